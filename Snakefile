@@ -1,0 +1,29 @@
+# Reproduction pipeline for five classic Japanese control-engineering reports.
+#
+#   snakemake --cores all            full reproduction, ends with results/ledger.md
+#   snakemake rootshift_fig1         one figure (its csv, png, svg and check.csv)
+#   snakemake -n                     list every target
+#
+# One rule per figure or table lives in workflow/rules/<doc>.smk.
+
+from snakemake.utils import validate
+
+
+configfile: "config/config.yaml"
+
+
+validate(config, "workflow/schemas/config.schema.yaml")
+
+
+include: "workflow/rules/common.smk"
+include: "workflow/rules/rootshift.smk"
+include: "workflow/rules/sensitivity.smk"
+include: "workflow/rules/ledger.smk"
+
+
+rule all:
+    default_target: True
+    input:
+        f"{RESULTS}/ledger.md",
+        f"{RESULTS}/checks.ok",
+        [target_outputs(t).values() for t in implemented_targets()],

@@ -1,0 +1,20 @@
+#!/usr/bin/env bash
+# Create ./.venv (if missing) and install servorepro with the pinned versions of constraints.txt.
+# Sourced by reproduce.sh and test.sh; safe to run repeatedly (pip skips what is installed).
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+py="${PYTHON:-python3.11}"
+command -v "$py" >/dev/null 2>&1 || py=python3
+if [ ! -x "$root/.venv/bin/python" ]; then
+  "$py" -m venv "$root/.venv"
+fi
+stamp="$root/.venv/.servorepro-installed"
+if [ ! -f "$stamp" ] || [ "$root/constraints.txt" -nt "$stamp" ] || [ "$root/pyproject.toml" -nt "$stamp" ]; then
+  "$root/.venv/bin/python" -m pip install --quiet --disable-pip-version-check --upgrade pip
+  "$root/.venv/bin/python" -m pip install --quiet --disable-pip-version-check \
+    -c "$root/constraints.txt" -e "$root[test]"
+  touch "$stamp"
+fi
+export PATH="$root/.venv/bin:$PATH"
+# Matplotlib without a display; no user config leaking into figures.
+export MPLBACKEND=Agg

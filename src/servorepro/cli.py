@@ -1,0 +1,68 @@
+"""Command line: build targets without Snakemake, list them, aggregate the ledger.
+
+    servorepro list                  implemented targets and their catalog numbers
+    servorepro build rootshift_fig1  build one target into results/
+    servorepro ledger                ledger from the check files present in results/
+"""
+
+from __future__ import annotations
+
+import argparse
+import logging
+import sys
+from pathlib import Path
+
+from .catalog import load_catalog
+from .fileio import InputError
+from .ledger import build_ledger, mismatches, render_markdown, write_ledger
+from .paths import REFERENCE_DIR
+from .pipeline import build_from_repo, builders, output_paths
+from .reference import load_reference
+
+
+def _ledger(results: Path) -> int:
+    catalog = load_catalog()
+    checks = {t: output_paths(t, results)["check.csv"] for t in catalog}
+    checks = {t: p for t, p in checks.items() if p.exists()}
+    refs = {p.stem: load_reference(p) for p in sorted(REFERENCE_DIR.glob("*.yaml"))}
+    ledger = build_ledger(catalog, checks, refs)
+    write_ledger(ledger, render_markdown(ledger, catalog, checks, refs),
+                 results / "ledger.csv", results / "ledger.md")
+    print(ledger["status"].value_counts().to_string())
+    problems = mismatches(checks)
+    for line in problems:
+        print(line, file=sys.stderr)
+    return 1 if problems else 0
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(prog="servorepro", description=__doc__,
+                                     formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--results", type=Path, default=Path("results"))
+    sub = parser.add_subparsers(dest="command", required=True)
+    sub.add_parser("list")
+    build = sub.add_parser("build")
+    build.add_argument("targets", nargs="+")
+    sub.add_parser("ledger")
+    args = parser.parse_args(argv)
+    logging.basicConfig(level=logging.INFO, format="%(levelname)s %(message)s")
+    try:
+        if args.command == "list":
+            catalog = load_catalog()
+            for name in sorted(builders()):
+                print(f"{name:32s} {catalog[name].original}")
+            return 0
+        if args.command == "build":
+            failed = 0
+            for name in args.targets:
+                checks = build_from_repo(name, args.results)
+                failed += int((~checks["status"].isin(["pass", "discrepancy"])).sum())
+            return 1 if failed else 0
+        return _ledger(args.results)
+    except InputError as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
+
+
+if __name__ == "__main__":
+    sys.exit(main())

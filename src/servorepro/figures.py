@@ -1,0 +1,57 @@
+"""Figure conventions: Japanese-capable font, caption block, PNG+SVG output."""
+
+from __future__ import annotations
+
+import textwrap
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import matplotlib_fontja  # noqa: E402,F401  (registers IPAexGothic for the Japanese captions)
+from matplotlib.figure import Figure  # noqa: E402
+
+from .catalog import Item  # noqa: E402
+from .fileio import atomic_path  # noqa: E402
+
+plt.rcParams.update({
+    "font.family": ["IPAexGothic", "DejaVu Sans"],
+    "svg.hashsalt": "servorepro",  # deterministic SVG ids
+    "svg.fonttype": "none",
+    "axes.grid": True,
+    "grid.alpha": 0.3,
+    "figure.dpi": 100,
+})
+# Deterministic PNG/SVG metadata: no creation dates.
+_METADATA = {"png": {"Software": None}, "svg": {"Date": None, "Creator": None}}
+
+
+def new_figure(nrows: int = 1, ncols: int = 1, width: float = 7.0, height: float = 4.5,
+               **kwargs) -> tuple[Figure, object]:
+    """A figure with ``nrows x ncols`` axes (returned as ``plt.subplots`` does)."""
+    fig, axes = plt.subplots(nrows, ncols, figsize=(width, height), squeeze=True, **kwargs)
+    return fig, axes
+
+
+def add_caption(fig: Figure, item: Item, parameters: str = "", status_hint: str = "") -> None:
+    """Write the caption (original number, Japanese, English) and the parameters below."""
+    width = int(fig.get_figwidth() * 15)  # characters per line at 8 pt
+    lines = textwrap.wrap(item.caption, width)
+    if parameters:
+        lines += textwrap.wrap("Parameters: " + parameters, width)
+    if status_hint:
+        lines += textwrap.wrap(status_hint, width)
+    height = fig.get_figheight()
+    pad = (0.15 * len(lines) + 0.12) / height
+    fig.tight_layout(rect=(0, pad, 1, 1))
+    fig.text(0.01, 0.01, "\n".join(lines), fontsize=8, va="bottom", ha="left")
+
+
+def save_figure(fig: Figure, png: str | Path, svg: str | Path) -> None:
+    """Save ``fig`` to PNG and SVG atomically, then close it."""
+    with atomic_path(png) as tmp:
+        fig.savefig(tmp, format="png", dpi=130, metadata=_METADATA["png"])
+    with atomic_path(svg) as tmp:
+        fig.savefig(tmp, format="svg", metadata=_METADATA["svg"])
+    plt.close(fig)

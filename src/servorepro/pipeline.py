@@ -1,0 +1,184 @@
+"""Building one target: run its builder, check it against the reference, write outputs.
+
+A builder is a function ``settings -> TargetResult`` registered under the target name with
+:func:`target`. ``settings`` is what its rule passes (the document's section of
+``config/config.yaml``, or the part of it the target depends on, so that changing a value
+reruns only the targets that use it). The builder computes; this module owns everything
+around it (caption, checks, files), so the figure modules stay thin.
+
+Expensive work shared by several targets (a parameter sweep) is a *step*: a function
+``(settings, outputs) -> None`` registered with :func:`step`, run by its own rule, that
+writes its output files (atomically, see :mod:`servorepro.fileio`). A target that consumes
+step outputs declares them, ``@target("doc_fig7", inputs=("sweep",))``, and receives them
+as keyword arguments (``Path``), ``fn(settings, sweep=path)``.
+"""
+
+from __future__ import annotations
+
+import importlib
+import logging
+import pkgutil
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import pandas as pd
+from matplotlib.figure import Figure
+
+from .catalog import load_catalog
+from .figures import add_caption, save_figure
+from .fileio import InputError, atomic_path, load_yaml, validate
+from .paths import CATALOG_PATH, CONFIG_PATH, REFERENCE_DIR
+from .reference import evaluate, load_reference
+
+log = logging.getLogger(__name__)
+
+
+@dataclass
+class TargetResult:
+    """What a builder returns.
+
+    ``table`` is written to ``<target>.csv`` (tidy, units in the column names),
+    ``figure`` gets the caption and is saved as PNG and SVG, ``obtained`` maps reference
+    entry ids to the values computed for them, ``notes`` adds a remark per entry id and
+    ``parameters`` is the one-line parameter summary printed under the figure.
+    """
+
+    table: pd.DataFrame
+    figure: Figure
+    obtained: dict[str, Any]
+    notes: dict[str, str] = field(default_factory=dict)
+    parameters: str = ""
+
+
+Builder = Callable[..., TargetResult]
+Step = Callable[[dict[str, Any], dict[str, Path]], None]
+BUILDERS: dict[str, Builder] = {}
+BUILDER_INPUTS: dict[str, tuple[str, ...]] = {}
+STEPS: dict[str, Step] = {}
+
+
+def target(name: str, inputs: tuple[str, ...] = ()) -> Callable[[Builder], Builder]:
+    """Register ``fn`` as the builder of target ``name``; ``inputs`` names the upstream
+    files (step outputs) it receives as keyword arguments."""
+
+    def register(fn: Builder) -> Builder:
+        if name in BUILDERS:
+            raise ValueError(f"target '{name}' registered twice")
+        BUILDERS[name] = fn
+        BUILDER_INPUTS[name] = tuple(inputs)
+        return fn
+
+    return register
+
+
+def step(name: str) -> Callable[[Step], Step]:
+    """Register ``fn(settings, outputs)`` as the shared step ``name``."""
+
+    def register(fn: Step) -> Step:
+        if name in STEPS:
+            raise ValueError(f"step '{name}' registered twice")
+        STEPS[name] = fn
+        return fn
+
+    return register
+
+
+def builders(doc: str | None = None) -> dict[str, Builder]:
+    """Registered builders, of one document or of all (importing the modules of
+    ``servorepro.targets`` registers them: adding a document means adding a module there).
+    With ``doc`` only that document's module is imported, so one broken document does not
+    stop the others."""
+    from . import targets
+
+    names = [m.name for m in pkgutil.iter_modules(targets.__path__)]
+    if doc is not None:
+        names = [n for n in names if n == doc]
+    for name in names:
+        importlib.import_module(f"{targets.__name__}.{name}")
+    if doc is None:
+        return BUILDERS
+    return {k: v for k, v in BUILDERS.items() if k.startswith(doc + "_")}
+
+
+def run_step(name: str, settings: dict[str, Any], outputs: dict[str, Path]) -> None:
+    """Run shared step ``name``; it must write every file of ``outputs``."""
+    builders(name.split("_", 1)[0])  # the document's target module registers its steps
+    if name not in STEPS:
+        raise InputError(f"unknown step '{name}'; registered steps: {sorted(STEPS)}")
+    log.info("running step %s", name)
+    STEPS[name](settings, outputs)
+    missing = [str(p) for p in outputs.values() if not Path(p).exists()]
+    if missing:
+        raise RuntimeError(f"step '{name}' did not write {missing}")
+
+
+def output_paths(target_name: str, results_dir: str | Path = "results") -> dict[str, Path]:
+    doc = target_name.split("_", 1)[0]
+    stem = Path(results_dir) / doc / target_name
+    return {ext: Path(f"{stem}.{ext}") for ext in ("csv", "png", "svg", "check.csv")}
+
+
+def load_config(path: str | Path = CONFIG_PATH) -> dict[str, Any]:
+    """Load ``config/config.yaml`` and validate it (as Snakemake's ``validate`` does)."""
+    config = load_yaml(path)
+    validate(config, "config.schema.yaml", f"config {path}")
+    return config
+
+
+def build_target(name: str, settings: dict[str, Any], reference_path: str | Path,
+                 outputs: dict[str, Path], catalog_path: str | Path = CATALOG_PATH,
+                 inputs: dict[str, Path] | None = None) -> pd.DataFrame:
+    """Build target ``name`` and write its csv, png, svg and check.csv; return the checks.
+
+    ``inputs`` holds the upstream files the builder declared (see :func:`target`).
+    """
+    registry = builders(name.split("_", 1)[0])
+    if name not in registry:
+        raise InputError(f"unknown target '{name}'; implemented targets: {sorted(registry)}")
+    inputs = inputs or {}
+    missing = [k for k in BUILDER_INPUTS[name] if k not in inputs]
+    if missing:
+        raise InputError(f"target '{name}' needs the inputs {list(BUILDER_INPUTS[name])}; "
+                         f"missing {missing} (build it with snakemake, which runs the steps)")
+    reference = load_reference(reference_path)
+    item = load_catalog(catalog_path)[name]
+    log.info("building %s (%s)", name, item.original)
+    kwargs = {k: Path(inputs[k]) for k in BUILDER_INPUTS[name]}
+    result = registry[name](settings, **kwargs)
+    checks = evaluate(reference.for_target(name), result.obtained, result.notes)
+    hints = []
+    if reference.corrections_for(name):
+        hints.append("Corrections applied: "
+                     + "; ".join(c["id"] for c in reference.corrections_for(name)))
+    if reference.assumptions_for(name):
+        hints.append("Assumed (not printed): "
+                     + "; ".join(f"{a['parameter']} = {a['value']}"
+                                 for a in reference.assumptions_for(name)))
+    add_caption(result.figure, item, result.parameters, " | ".join(hints))
+    with atomic_path(outputs["csv"]) as tmp:
+        result.table.to_csv(tmp, index=False)
+    save_figure(result.figure, outputs["png"], outputs["svg"])
+    # The check file is written last: its presence means the target is complete.
+    with atomic_path(outputs["check.csv"]) as tmp:
+        checks.to_csv(tmp, index=False)
+    for row in checks.itertuples():
+        log.info("check %-40s %-16s expected %s obtained %s", row.id, row.status,
+                 row.expected, row.obtained)
+    return checks
+
+
+def build_from_repo(name: str, results_dir: str | Path = "results",
+                    config_path: str | Path = CONFIG_PATH) -> pd.DataFrame:
+    """Build one target outside Snakemake, from the repository's config and reference.
+
+    The builder gets the whole document section of the config (a superset of what its
+    rule passes); targets that consume step outputs need Snakemake.
+    """
+    doc = name.split("_", 1)[0]
+    config = load_config(config_path)
+    if doc not in config:
+        raise InputError(f"config {config_path}: no section '{doc}' for target '{name}'")
+    return build_target(name, config[doc], REFERENCE_DIR / f"{doc}.yaml",
+                        output_paths(name, results_dir))

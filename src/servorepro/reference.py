@@ -1,0 +1,179 @@
+"""Digitized reference data and the comparison of obtained values against it.
+
+A reference file (``config/reference/<doc>.yaml``) holds one entry per printed number,
+table cell or claim. Each entry says what it expects: ``expect: pass`` (the default) or
+``expect: discrepancy`` (a printed value that is known not to reproduce, with its
+explanation). :func:`evaluate` turns obtained values into check rows whose ``status`` is
+
+- ``pass`` / ``fail``: agreement or not, for an entry expected to pass;
+- ``discrepancy`` / ``unexpected-pass``: disagreement or agreement, for an expected
+  discrepancy;
+- ``missing``: the builder produced no value for the entry.
+
+Only ``pass`` and ``discrepancy`` are the expected outcomes; anything else fails the
+pipeline's check step.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import pandas as pd
+
+from .fileio import InputError, load_yaml, validate
+
+OK_STATUSES = frozenset({"pass", "discrepancy"})
+AGREEMENT_KINDS = frozenset({"table", "text", "claim"})
+CHECK_COLUMNS = ["id", "expected", "obtained", "tolerance", "status", "note", "kind", "expect"]
+
+
+@dataclass(frozen=True)
+class Reference:
+    """The parsed reference file of one document."""
+
+    doc: str
+    entries: list[dict[str, Any]]
+    corrections: list[dict[str, Any]]
+    assumptions: list[dict[str, Any]]
+    path: Path
+
+    def for_target(self, target: str) -> list[dict[str, Any]]:
+        return [e for e in self.entries if e["target"] == target]
+
+    def corrections_for(self, target: str) -> list[dict[str, Any]]:
+        return [c for c in self.corrections if target in c["targets"]]
+
+    def assumptions_for(self, target: str) -> list[dict[str, Any]]:
+        return [a for a in self.assumptions if target in a["targets"]]
+
+
+def load_reference(path: str | Path) -> Reference:
+    """Load and validate a reference file (schema plus cross-field rules)."""
+    path = Path(path)
+    data = load_yaml(path)
+    validate(data, "reference.schema.yaml", f"reference file {path}")
+    entries = data["entries"]
+    seen: set[str] = set()
+    for entry in entries:
+        eid = entry["id"]
+        if eid in seen:
+            raise InputError(f"{path}: duplicate entry id '{eid}'")
+        seen.add(eid)
+        value = entry["value"]
+        if isinstance(value, str) and _looks_numeric(value):
+            raise InputError(f"{path}: entry '{eid}': value {value!r} is a string; write "
+                             "numbers with a signed exponent (1.0e+10), as YAML 1.1 requires")
+        compare = comparison_of(entry)
+        if compare in ("close", "le", "ge") and not isinstance(entry["value"], int | float):
+            raise InputError(f"{path}: entry '{eid}': compare '{compare}' needs a numeric value")
+        if compare == "close" and "tolerance" not in entry:
+            raise InputError(f"{path}: entry '{eid}': field 'tolerance' is required "
+                             "for numeric values (allowed: {abs: x} or {rel: x})")
+    return Reference(
+        doc=data["doc"],
+        entries=entries,
+        corrections=data.get("corrections", []),
+        assumptions=data.get("assumptions", []),
+        path=path,
+    )
+
+
+def _looks_numeric(text: str) -> bool:
+    try:
+        float(text)
+    except ValueError:
+        return False
+    return True
+
+
+def comparison_of(entry: dict[str, Any]) -> str:
+    if "compare" in entry:
+        return entry["compare"]
+    value = entry["value"]
+    return "close" if isinstance(value, int | float) and not isinstance(value, bool) else "eq"
+
+
+def agrees(entry: dict[str, Any], obtained: Any) -> bool:
+    """True when ``obtained`` satisfies the entry's comparison."""
+    compare = comparison_of(entry)
+    expected = entry["value"]
+    if compare == "eq":
+        if isinstance(expected, bool):
+            return isinstance(obtained, bool | int) and bool(obtained) == expected
+        return obtained == expected
+    try:
+        x = float(obtained)
+    except (TypeError, ValueError):
+        return False
+    if math.isnan(x):
+        return False
+    if compare == "le":
+        return x <= expected
+    if compare == "ge":
+        return x >= expected
+    tol = entry["tolerance"]
+    bound = tol["abs"] if "abs" in tol else tol["rel"] * abs(expected)
+    return abs(x - expected) <= bound
+
+
+def describe_tolerance(entry: dict[str, Any]) -> str:
+    compare = comparison_of(entry)
+    if compare == "eq":
+        return "exact"
+    if compare == "le":
+        return f"<= {entry['value']:g}"
+    if compare == "ge":
+        return f">= {entry['value']:g}"
+    tol = entry["tolerance"]
+    return f"abs {tol['abs']:g}" if "abs" in tol else f"rel {tol['rel']:g}"
+
+
+def status_of(entry: dict[str, Any], obtained: Any, present: bool) -> str:
+    if not present:
+        return "missing"
+    ok = agrees(entry, obtained)
+    if entry.get("expect", "pass") == "pass":
+        return "pass" if ok else "fail"
+    return "unexpected-pass" if ok else "discrepancy"
+
+
+def _format(value: Any) -> str:
+    if isinstance(value, bool) or value is None:
+        return str(value)
+    if isinstance(value, float | int):
+        return f"{value:.10g}"
+    return str(value)
+
+
+def evaluate(entries: list[dict[str, Any]], obtained: dict[str, Any],
+             notes: dict[str, str] | None = None) -> pd.DataFrame:
+    """Compare obtained values with the reference entries of one target.
+
+    ``obtained`` must not hold ids that have no entry: a value computed for a check that
+    nobody declared is a bug in the builder (or a missing reference entry).
+    """
+    notes = notes or {}
+    known = {e["id"] for e in entries}
+    unknown = sorted(set(obtained) - known)
+    if unknown:
+        raise InputError(f"obtained values for ids with no reference entry: {unknown}")
+    rows = []
+    for entry in entries:
+        eid = entry["id"]
+        present = eid in obtained
+        value = obtained.get(eid)
+        note_parts = [notes.get(eid, ""), entry.get("explanation", "")]
+        rows.append({
+            "id": eid,
+            "expected": _format(entry["value"]),
+            "obtained": _format(value) if present else "",
+            "tolerance": describe_tolerance(entry),
+            "status": status_of(entry, value, present),
+            "note": " | ".join(p.strip() for p in note_parts if p and p.strip()),
+            "kind": entry["kind"],
+            "expect": entry.get("expect", "pass"),
+        })
+    return pd.DataFrame(rows, columns=CHECK_COLUMNS)

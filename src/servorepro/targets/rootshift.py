@@ -1,0 +1,310 @@
+"""Figures of 002 檜崎「安定制御のための一計算法」 (NAL TM-80, 1966): 図1, 図2, 図3 and a
+convergence-basin map beyond the paper. The method lives in :mod:`servorepro.rootshift`."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+import pandas as pd
+
+from ..figures import new_figure
+from ..pipeline import TargetResult, target
+from ..rootshift import (
+    AffinePolynomial,
+    RootShiftError,
+    RootShiftHistory,
+    place_root_least_squares,
+    shift_roots,
+)
+
+# A history counts as converged when the iterates are roots of the final polynomial:
+# residual |g_i| at the printed level of case (a) (1e-10) and agreement with numpy.roots.
+CONVERGED_RESIDUAL = 1e-10
+ROOT_MATCH = 1e-8
+
+
+def example1_history(ex1: dict[str, Any], case: str) -> RootShiftHistory:
+    """Run one case (a)-(f) of example 1 (eq. 3.3): K and the non-shifted roots free."""
+    poly = AffinePolynomial(ex1["D"])
+    P, n = poly.n_params, poly.degree
+    shifted = P + ex1["shifted_root"] - 1
+    unknowns = [i for i in range(P + n) if i != shifted]
+    spec = ex1["cases"][case]
+    return shift_roots(poly, spec["alpha0"], ex1["K0"], shifted, unknowns, spec["increments"])
+
+
+def root_mismatch(history: RootShiftHistory, j: int = -1) -> float:
+    """Max distance between the iterate's roots ``-alpha`` and ``numpy.roots`` of f(x; K)."""
+    ours = np.sort_complex(-np.asarray(history.alpha[j], dtype=complex))
+    ref = np.sort_complex(history.polynomial_roots(j).astype(complex))
+    return float(np.max(np.abs(ours - ref)))
+
+
+def is_converged(history: RootShiftHistory) -> bool:
+    return (history.max_residual() <= CONVERGED_RESIDUAL
+            and root_mismatch(history) <= ROOT_MATCH)
+
+
+def history_table(history: RootShiftHistory, case: str) -> pd.DataFrame:
+    """One row per iteration: iterates, prescribed increment, corrections, residuals."""
+    P, n = history.poly.n_params, history.poly.degree
+    data: dict[str, Any] = {"case": case, "j": history.iterations}
+    alpha = history.alpha
+    for i in range(n):
+        if history.complex_roots:
+            data[f"alpha{i + 1}_re"] = alpha[:, i].real
+            data[f"alpha{i + 1}_im"] = alpha[:, i].imag
+        else:
+            data[f"alpha{i + 1}"] = alpha[:, i]
+    for t in range(P):
+        data[f"K{t + 1}"] = history.K[:, t]
+    data["delta_prescribed"] = history.delta
+    for k, comp in enumerate(history.unknowns):
+        name = history.labels[comp].replace(" ", "_").replace("a", "alpha", 1) \
+            if comp >= P else history.labels[comp]
+        data[f"correction_{name}"] = history.correction[:, k]
+    for i in range(n):
+        data[f"abs_g{i + 1}"] = np.abs(history.g[:, i])
+        if history.complex_roots:
+            data[f"g{i + 1}_re"] = history.g[:, i].real
+            data[f"g{i + 1}_im"] = history.g[:, i].imag
+    data["score_plus"] = history.sign_scores[:, 0]
+    data["score_minus"] = history.sign_scores[:, 1]
+    return pd.DataFrame(data)
+
+
+def _positive(values: np.ndarray) -> np.ndarray:
+    """|values| with exact zeros masked (log axes cannot show them)."""
+    out = np.abs(np.asarray(values)).astype(float)
+    return np.where(out > 0, out, np.nan)
+
+
+def _plot_history(ax_top, ax_bottom, history: RootShiftHistory, title: str) -> None:
+    j = history.iterations
+    P = history.poly.n_params
+    for i in range(history.poly.degree):
+        ax_top.semilogy(j, _positive(history.alpha[:, i]), "o-", ms=3, label=f"|α{i + 1}|")
+    for t in range(P):
+        ax_top.semilogy(j, _positive(history.K[:, t]), "s--", ms=3, label=f"|K{t + 1}|")
+    ax_top.set_title(title, fontsize=9)
+    ax_top.legend(fontsize=6, ncol=2)
+    for k, comp in enumerate(history.unknowns):
+        label = f"|δ{history.labels[comp]}|" if comp < P else f"|δ{comp - P + 1}|"
+        ax_bottom.semilogy(j, _positive(history.correction[:, k]), "^-", ms=3, label=label)
+    for i in range(history.poly.degree):
+        ax_bottom.semilogy(j, _positive(history.g[:, i]), "x:", ms=4, label=f"|g{i + 1}|")
+    ax_bottom.set_xlabel("iteration j")
+    ax_bottom.legend(fontsize=6, ncol=2)
+
+
+def _example1_figure(ex1: dict[str, Any], cases: list[str], labels: dict[str, str]
+                     ) -> tuple[pd.DataFrame, Any, dict[str, RootShiftHistory]]:
+    fig, axes = new_figure(2, len(cases), width=4.0 * len(cases), height=6.2, sharex="col")
+    histories = {}
+    for col, case in enumerate(cases):
+        h = example1_history(ex1, case)
+        histories[case] = h
+        verdict = "converges" if is_converged(h) else "does not converge"
+        _plot_history(axes[0, col], axes[1, col], h, f"{labels[case]} case ({case}): {verdict}")
+    axes[0, 0].set_ylabel("|α_i|, |K|")
+    axes[1, 0].set_ylabel("|corrections|, |g_i|")
+    table = pd.concat([history_table(histories[c], c) for c in cases], ignore_index=True)
+    return table, fig, histories
+
+
+def first_constant_iteration(history: RootShiftHistory, tol: float) -> int:
+    """First j from which every later iterate stays within ``tol`` of the final one."""
+    dev = np.max(np.abs(history.alpha - history.alpha[-1]), axis=1)
+    later_max = np.maximum.accumulate(dev[::-1])[::-1]
+    return int(np.argmax(later_max <= tol))
+
+
+@target("rootshift_fig1")
+def fig1(settings: dict[str, Any]) -> TargetResult:
+    ex1 = settings["example1"]
+    labels = {"a": "図1(a)", "b": "図1(b)", "c": "図1(c)"}
+    table, fig, hs = _example1_figure(ex1, ["a", "b", "c"], labels)
+    a, b, c = hs["a"], hs["b"], hs["c"]
+    j8 = 8
+    lo, hi = ex1["region"]
+    obtained = {
+        "ex1a_alpha1_j8": float(a.alpha[j8, 0]),
+        "ex1a_alpha2_j8": float(a.alpha[j8, 1]),
+        "ex1a_alpha3_j8": float(a.alpha[j8, 2]),
+        "ex1a_constant_from_j": first_constant_iteration(a, 1e-8),
+        "ex1a_corrections_j8": a.max_correction(j8),
+        "ex1a_residual_j8": a.max_residual(j8),
+        "ex1a_alpha3_in_region": bool(lo < a.alpha[-1, 2] < hi),
+        "ex1a_k_exact": float(a.K[-1, 0]),
+        "ex1a_roots_numpy": root_mismatch(a),
+        "ex1b_residual_not_small": bool(b.max_residual() > 1e-6),
+        "ex1b_alpha_not_converged": bool(np.max(np.abs(b.alpha[-1] - b.alpha[-2])) > 1e-3),
+        "ex1c_g12_not_small": bool(np.max(np.abs(c.g[-1, :2])) > 1e-6),
+        "ex1c_alpha_not_converged": bool(np.max(np.abs(c.alpha[-1] - c.alpha[-2])) > 1e-3),
+    }
+    notes = {
+        "ex1a_corrections_j8": "float64 arithmetic drives the corrections to ~1e-16; the "
+                               "paper's ~1e-8 floor reflects its machine's precision",
+        "ex1a_residual_j8": "obtained max |g_i| at j=8 in float64; paper ~1e-10..1e-11",
+        "ex1b_residual_not_small": f"max |g_i| at the last step = {b.max_residual():.3g}",
+        "ex1c_g12_not_small": f"max |g_1|, |g_2| at the last step = "
+                              f"{np.max(np.abs(c.g[-1, :2])):.3g}",
+    }
+    params = (f"f(x)=x^3+(-0.26+K)x^2+(-0.26+K/2)x+0.0013, K0={ex1['K0'][0]}; "
+              + "; ".join(f"({k}) α0={ex1['cases'][k]['alpha0']}" for k in "abc")
+              + "; δ3 schedules as printed")
+    return TargetResult(table, fig, obtained, notes, params)
+
+
+@target("rootshift_fig2")
+def fig2(settings: dict[str, Any]) -> TargetResult:
+    ex1 = settings["example1"]
+    labels = {"d": "図2(a)", "e": "図2(b)", "f": "図2(c)"}
+    table, fig, hs = _example1_figure(ex1, ["d", "e", "f"], labels)
+    obtained: dict[str, Any] = {}
+    notes: dict[str, str] = {}
+    for case, h in hs.items():
+        obtained[f"ex1{case}_converged"] = is_converged(h)
+        obtained[f"ex1{case}_stable"] = bool(np.all(h.alpha[-1] > 0))
+        signs = "".join("+" if d > 0 else "-" if d < 0 else "0" for d in h.delta[1:])
+        notes[f"ex1{case}_converged"] = (f"max |g_i| = {h.max_residual():.3g}, roots vs "
+                                         f"numpy.roots {root_mismatch(h):.2g}; chosen "
+                                         f"signs {signs}; final α3 = {h.alpha[-1, 2]:.6f}")
+    params = (f"as 図1(a) (α0 = {ex1['cases']['d']['alpha0']}, K0 = {ex1['K0'][0]}); "
+              "± steps keep the sign whose following correction is smaller")
+    return TargetResult(table, fig, obtained, notes, params)
+
+
+def example2_history(ex2: dict[str, Any], solver: str = "lstsq") -> RootShiftHistory:
+    """Example 2 (eq. 3.5) as printed: δ on Re α_A, Im α_C held at 0, the rest free."""
+    poly = AffinePolynomial(ex2["D"])
+    P, n = poly.n_params, poly.degree
+    alpha0 = np.asarray(ex2["alpha0_real"]) + 1j * np.asarray(ex2["alpha0_imag"])
+    shifted = P  # Re alpha_A  (the paper's alpha_1)
+    held = P + 2 * n - 1  # Im alpha_C: alpha_C is a real root
+    unknowns = [i for i in range(P + 2 * n) if i not in (shifted, held)]
+    increments = [10.0 ** -(j + 1) for j in range(1, ex2["steps"] + 1)]
+    return shift_roots(poly, alpha0, ex2["K0"], shifted, unknowns, increments,
+                       complex_roots=True, solver=solver)
+
+
+@target("rootshift_fig3")
+def fig3(settings: dict[str, Any]) -> TargetResult:
+    ex2 = settings["example2"]
+    h = example2_history(ex2, solver="lstsq")
+    try:
+        example2_history(ex2, solver="solve")
+        literal_fails_at = 0
+    except RootShiftError as exc:
+        literal_fails_at = exc.step or 0
+    cond = h.step_condition_numbers()
+    table = history_table(h, "example2")
+    table["step_matrix_cond"] = cond
+    fig, (ax_g, ax_k) = new_figure(1, 2, width=10.0, height=4.6)
+    j = h.iterations
+    for i, name in enumerate("ABC"):
+        ax_g.semilogy(j, _positive(h.g[:, i].real), "o-", ms=3, label=f"|g_{name}R|")
+        ax_g.semilogy(j, _positive(h.g[:, i].imag), "x--", ms=4, label=f"|g_{name}I|")
+    ax_g.set_xlabel("iteration j")
+    ax_g.set_ylabel("|g|")
+    ax_g.set_title("図3: residuals f(-α) (real and imaginary parts)", fontsize=9)
+    ax_g.legend(fontsize=7, ncol=2)
+    for t in range(h.poly.n_params):
+        ax_k.plot(j, h.K[:, t], "s-", ms=3, label=f"K{t + 1}")
+    ax_k.set_xlabel("iteration j")
+    ax_k.set_ylabel("K")
+    ax_k2 = ax_k.twinx()
+    ax_k2.semilogy(j, cond, "k:", label="cond(step matrix)")
+    ax_k2.set_ylabel("condition number of the step system")
+    ax_k.legend(fontsize=7, loc="center right")
+    ax_k.set_title("parameters and step-system conditioning", fontsize=9)
+    total_shift = float(np.sum(np.abs(h.delta[1:])))
+    dK = float(np.max(np.abs(h.K[-1] - h.K[0])))
+    obtained = {
+        "ex2_g_to_zero": h.max_residual(),
+        "ex2_k_varies": dK / total_shift,
+        "ex2_conjugate_limit": bool(abs(h.alpha[-1, 0] - np.conj(h.alpha[-1, 1])) < 1e-8),
+        "ex2_singular_limit": float(cond[-1]),
+    }
+    notes = {
+        "ex2_k_varies": f"max |K_final - K_0| = {dK:.4f} against a total prescribed shift "
+                        f"{total_shift:.4f} of Re α_A",
+        "ex2_singular_limit": ("the literal solve (LU/Cramer) hits an exactly singular step at "
+                               f"j = {literal_fails_at}; the figure uses minimum-norm steps"
+                               if literal_fails_at else "the literal solve never failed"),
+        "ex2_conjugate_limit": f"final α_A = {h.alpha[-1, 0]:.6f}, α_B = {h.alpha[-1, 1]:.6f}",
+    }
+    params = (f"f(x)=x^3+(2+K1/2+K2/2)x^2+(3+K1/2+K2)x+0.021; K0={ex2['K0']}; "
+              f"α0 = {list(ex2['alpha0_real'])} + j{list(ex2['alpha0_imag'])}; "
+              f"jδ1 = 10^-(j+1), j = 1..{ex2['steps']}")
+    return TargetResult(table, fig, obtained, notes, params)
+
+
+def _grid(spec: dict[str, Any]) -> np.ndarray:
+    return np.linspace(spec["start"], spec["stop"], spec["num"])
+
+
+def basin_table(settings: dict[str, Any]) -> pd.DataFrame:
+    """Classify initial guesses (α1_0, α2_0) by convergence of both methods (case (a))."""
+    ex1, basin = settings["example1"], settings["basin"]
+    poly = AffinePolynomial(ex1["D"])
+    P, n = poly.n_params, poly.degree
+    shifted = P + ex1["shifted_root"] - 1
+    unknowns = [i for i in range(P + n) if i != shifted]
+    increments = ex1["cases"]["a"]["increments"]
+    target_alpha = basin["alpha3_0"] + float(np.sum(increments))
+    tol = basin["residual_tol"]
+    rows = []
+    for a1 in _grid(basin["alpha1"]):
+        for a2 in _grid(basin["alpha2"]):
+            alpha0 = [a1, a2, basin["alpha3_0"]]
+            try:
+                h = shift_roots(poly, alpha0, ex1["K0"], shifted, unknowns, increments)
+                ok = bool(h.max_residual() <= tol and np.all(np.isfinite(h.alpha[-1])))
+                method_alpha = np.sort(h.alpha[-1])
+            except RootShiftError:
+                ok, method_alpha = False, np.full(n, np.nan)
+            ls = place_root_least_squares(poly, target_alpha, shifted - P, alpha0, ex1["K0"],
+                                          residual_tol=tol)
+            rows.append({
+                "alpha1_0": a1, "alpha2_0": a2, "alpha3_0": basin["alpha3_0"],
+                "method_converged": ok,
+                "method_alpha_min": method_alpha[0], "method_alpha_max": method_alpha[-1],
+                "lsq_converged": ls.converged, "lsq_nfev": ls.nfev,
+                "lsq_alpha_min": float(np.min(ls.alpha)), "lsq_alpha_max": float(np.max(ls.alpha)),
+            })
+    return pd.DataFrame(rows)
+
+
+@target("rootshift_basin")
+def basin(settings: dict[str, Any]) -> TargetResult:
+    ex1, spec = settings["example1"], settings["basin"]
+    table = basin_table(settings)
+    a1, a2 = _grid(spec["alpha1"]), _grid(spec["alpha2"])
+    fig, axes = new_figure(1, 2, width=10.0, height=4.8, sharey=True)
+    for ax, col, title in ((axes[0], "method_converged", "iterative root shifting (TM-80)"),
+                           (axes[1], "lsq_converged", "scipy least_squares (full system)")):
+        grid = table[col].to_numpy().reshape(a1.size, a2.size).T.astype(float)
+        ax.pcolormesh(a1, a2, grid, cmap="Greens", vmin=-0.2, vmax=1.2, shading="nearest")
+        ax.plot(*ex1["cases"]["a"]["alpha0"][:2], "r*", ms=10, label="case (a) guess")
+        ax.set_title(f"{title}: {table[col].mean():.0%} converge", fontsize=9)
+        ax.set_xlabel("α1_0")
+        ax.legend(fontsize=7, loc="upper left")
+    axes[0].set_ylabel("α2_0")
+    a_guess = ex1["cases"]["a"]["alpha0"][:2]
+    near = table.iloc[((table["alpha1_0"] - a_guess[0]) ** 2
+                       + (table["alpha2_0"] - a_guess[1]) ** 2).idxmin()]
+    obtained = {
+        "basin_case_a_converges": bool(near["method_converged"]),
+        "basin_lsq_at_least_as_large": bool(table["lsq_converged"].mean()
+                                            >= table["method_converged"].mean()),
+    }
+    notes = {
+        "basin_lsq_at_least_as_large": (f"converged fraction: method "
+                                        f"{table['method_converged'].mean():.3f}, least squares "
+                                        f"{table['lsq_converged'].mean():.3f}"),
+    }
+    params = (f"case (a) schedule, α3_0 = {spec['alpha3_0']}, K0 = {ex1['K0'][0]}; grid "
+              f"{a1.size}x{a2.size}; converged: max |g_i| <= {spec['residual_tol']:g}")
+    return TargetResult(table, fig, obtained, notes, params)

@@ -1,0 +1,50 @@
+"""Completeness: every figure and table labelled in the seeds has a catalog (ledger) row,
+and every computed item with a builder has reference entries or a stated reason."""
+
+from __future__ import annotations
+
+import re
+
+import pytest
+
+from servorepro.catalog import load_catalog
+from servorepro.paths import REFERENCE_DIR, SEED_DIR
+from servorepro.pipeline import builders
+from servorepro.reference import load_reference
+
+# Seed label patterns -> catalog target names, per document.
+LABELS = {
+    "hydraulic": ("000_*.txt", [(r"図 ?(\d+)", "hydraulic_fig{0}"),
+                                (r"表 ?(\d+)", "hydraulic_table{0}")]),
+    "hirai": ("001_*.txt", [(r"(?:第|オ) ?(\d) ?[.・\-] ?(\d+) ?図", "hirai_fig{0}_{1}"),
+                            (r"付 ?第? ?(\d+) ?図", "hirai_fig_appendix{0}"),
+                            (r"付 ?第? ?(\d+) ?表", "hirai_table_appendix")]),
+    "rootshift": ("002_*.txt", [(r"図 ?(\d+)", "rootshift_fig{0}")]),
+    "sensitivity": ("003_*.txt", [(r"図 ?(\d+)", "sensitivity_fig{0}")]),
+    "railway": ("004_*.txt", [(r"Fig\. ?(\d+)", "railway_fig{0}"),
+                              (r"Table ?(\d+)", "railway_table{0}")]),
+}
+
+
+@pytest.mark.parametrize("doc", sorted(LABELS))
+def test_every_seed_label_has_a_catalog_row(doc):
+    pattern, rules = LABELS[doc]
+    seeds = sorted(SEED_DIR.glob(pattern))
+    if not seeds:
+        pytest.skip(f"seed of {doc} not found beside the repository ({SEED_DIR})")
+    text = seeds[0].read_text(encoding="utf-8")
+    catalog = load_catalog()
+    found = {fmt.format(*m.groups()) for regex, fmt in rules for m in re.finditer(regex, text)}
+    # The OCR labels the appendix figure cited as 付3図 once as 付第2図 (see catalog note).
+    missing = sorted(found - set(catalog))
+    assert not missing, f"seed labels without a catalog row: {missing}"
+    assert len(found) >= 3
+
+
+def test_every_builder_is_catalogued_and_has_reference_entries():
+    catalog = load_catalog()
+    for name in builders():
+        assert name in catalog, f"builder {name} has no catalog row"
+        doc = catalog[name].doc
+        ref = load_reference(REFERENCE_DIR / f"{doc}.yaml")
+        assert ref.for_target(name), f"{name} has no reference entries"

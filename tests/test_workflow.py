@@ -1,0 +1,94 @@
+"""The Snakemake workflow: DAG lists every target, a single target builds alone, and bad
+configuration or reference files fail before any computation with a message naming the
+field. Each test runs Snakemake in a scratch copy of the workflow files."""
+
+from __future__ import annotations
+
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pandas as pd
+import pytest
+import yaml
+
+from servorepro.catalog import load_catalog
+from servorepro.paths import REPO_ROOT
+from servorepro.pipeline import builders
+
+SNAKEMAKE = [sys.executable, "-m", "snakemake"]
+
+
+@pytest.fixture
+def workdir(tmp_path: Path) -> Path:
+    for name in ("Snakefile", "workflow", "config"):
+        src = REPO_ROOT / name
+        if src.is_dir():
+            shutil.copytree(src, tmp_path / name)
+        else:
+            shutil.copy(src, tmp_path / name)
+    return tmp_path
+
+
+def run(workdir: Path, *args: str) -> subprocess.CompletedProcess:
+    return subprocess.run([*SNAKEMAKE, *args], cwd=workdir, capture_output=True, text=True,
+                          timeout=600)
+
+
+def test_dry_run_lists_every_implemented_target(workdir):
+    proc = run(workdir, "-n", "--quiet", "rules")
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    out = proc.stdout + proc.stderr
+    catalog = load_catalog()
+    for name in builders():
+        assert name in catalog
+        assert name in out, f"{name} missing from the dry run"
+    for name in ("ledger", "check"):
+        assert name in out
+
+
+def test_single_target_builds_alone(workdir):
+    proc = run(workdir, "rootshift_fig1", "-c1")
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    results = workdir / "results" / "rootshift"
+    built = sorted(p.name for p in results.iterdir())
+    assert built == sorted(f"rootshift_fig1.{ext}" for ext in ("csv", "png", "svg",
+                                                                  "check.csv"))
+    checks = pd.read_csv(results / "rootshift_fig1.check.csv")
+    assert set(checks["status"]) <= {"pass", "discrepancy"}
+    assert (workdir / "logs" / "rootshift" / "rootshift_fig1.log").exists()
+
+
+def _edit_yaml(path: Path, edit) -> None:
+    data = yaml.safe_load(path.read_text(encoding="utf-8"))
+    edit(data)
+    path.write_text(yaml.safe_dump(data, allow_unicode=True), encoding="utf-8")
+
+
+@pytest.mark.parametrize("edit, message", [
+    (lambda c: c["rootshift"]["example2"].__setitem__("steps", "ten"), "steps"),
+    (lambda c: c["rootshift"]["example2"].pop("steps"), "steps"),
+    (lambda c: c["rootshift"]["example2"].__setitem__("steps", 0), "steps"),
+    (lambda c: c["rootshift"]["basin"]["alpha1"].__setitem__("num", 10**6), "num"),
+])
+def test_bad_config_fails_before_computation(workdir, edit, message):
+    _edit_yaml(workdir / "config" / "config.yaml", edit)
+    proc = run(workdir, "-n")
+    assert proc.returncode != 0
+    assert message in proc.stdout + proc.stderr
+    assert not (workdir / "results").exists()
+
+
+def test_malformed_reference_fails_naming_the_field(workdir):
+    _edit_yaml(workdir / "config" / "reference" / "rootshift.yaml",
+               lambda r: r["entries"][0].__setitem__("kind", "guess"))
+    proc = run(workdir, "-n")
+    assert proc.returncode != 0
+    assert "entries/0/kind" in proc.stdout + proc.stderr
+
+
+def test_unknown_target_is_refused(workdir):
+    proc = run(workdir, "-n", "rootshift_fig99")
+    assert proc.returncode != 0
+    assert "rootshift_fig99" in proc.stdout + proc.stderr

@@ -1,0 +1,21 @@
+"""Snakemake script: aggregate all check files into results/ledger.{md,csv}."""
+
+from pathlib import Path
+
+from servorepro.catalog import DOCS, load_catalog
+from servorepro.ledger import build_ledger, render_markdown, write_ledger
+from servorepro.reference import load_reference
+
+snakemake = globals()["snakemake"]
+
+catalog = load_catalog(snakemake.input.catalog)
+checks = {name: Path(path) for name, path in snakemake.input.items()
+          if name.split("_", 1)[0] in DOCS}
+references = {}
+for path in snakemake.input.references:
+    ref = load_reference(path)
+    references[ref.doc] = ref
+ledger = build_ledger(catalog, checks, references)
+write_ledger(ledger, render_markdown(ledger, catalog, checks, references),
+             Path(snakemake.output.csv), Path(snakemake.output.md))
+Path(snakemake.log[0]).write_text(ledger["status"].value_counts().to_string() + "\n")
