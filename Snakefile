@@ -16,8 +16,11 @@ validate(config, "workflow/schemas/config.schema.yaml")
 
 
 include: "workflow/rules/common.smk"
+include: "workflow/rules/hydraulic.smk"
+include: "workflow/rules/hirai.smk"
 include: "workflow/rules/rootshift.smk"
 include: "workflow/rules/sensitivity.smk"
+include: "workflow/rules/railway.smk"
 include: "workflow/rules/ledger.smk"
 
 

@@ -3,6 +3,12 @@
 
 results_dir: results
 
+# 000 池谷・梶井「油圧式ソフトサーボ機構非線形モデルの数値解析」 (NAL TR-462, 1976)
+hydraulic: {}
+
+# 001 平井「非線形要素を持つサーボ機構の振動現象に関する研究」 (1962), chapters 1-5
+hirai: {}
+
 # 002 檜崎「安定制御のための一計算法」 (NAL TM-80, 1966), section 3.
 rootshift:
   example1:
@@ -67,3 +73,6 @@ sensitivity:
     rise_levels: [0.1, 0.9]
     settling_band: 0.02
     settling_max_rel_change: 0.10  # "hardly changes": |dt_s|/t_s <= |dP|/P (= 10 %)
+
+# 004 谷藤・永江「鉄道車両のアクティブ制振 … H∞制御則」 (JSME C 62-602, 1996)
+railway: {}

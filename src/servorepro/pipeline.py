@@ -88,13 +88,13 @@ def step(name: str) -> Callable[[Step], Step]:
 def builders(doc: str | None = None) -> dict[str, Builder]:
     """Registered builders, of one document or of all (importing the modules of
     ``servorepro.targets`` registers them: adding a document means adding a module there).
-    With ``doc`` only that document's module is imported, so one broken document does not
-    stop the others."""
+    With ``doc`` only that document's modules (``<doc>.py`` or ``<doc>_<part>.py``) are
+    imported, so one broken document does not stop the others."""
     from . import targets
 
     names = [m.name for m in pkgutil.iter_modules(targets.__path__)]
     if doc is not None:
-        names = [n for n in names if n == doc]
+        names = [n for n in names if n == doc or n.startswith(doc + "_")]
     for name in names:
         importlib.import_module(f"{targets.__name__}.{name}")
     if doc is None:

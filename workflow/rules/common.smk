@@ -37,9 +37,11 @@ def reference_file(target):
 def code_files(doc):
     """The library code a document's targets run: every module of the package except the
     other documents' figure builders. Listed as inputs so a code change reruns them."""
-    own = f"src/servorepro/targets/{doc}.py"
+    def own(p):
+        return p.stem == doc or p.stem.startswith(doc + "_") or p.name == "__init__.py"
+
     return sorted(str(p) for p in Path("src/servorepro").rglob("*.py")
-                  if "targets" not in p.parts or str(p) == own or p.name == "__init__.py")
+                  if "targets" not in p.parts or own(p))
 
 
 def check_inputs(wildcards):

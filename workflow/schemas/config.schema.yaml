@@ -1,7 +1,7 @@
 $schema: "https://json-schema.org/draft/2020-12/schema"
 description: Configuration of the reproduction pipeline (config/config.yaml).
 type: object
-required: [results_dir, rootshift, sensitivity]
+required: [results_dir, hydraulic, hirai, rootshift, sensitivity, railway]
 additionalProperties: false
 $defs:
   number_list:
@@ -30,6 +30,12 @@ $defs:
       num: {type: integer, minimum: 2, maximum: 2000}
 properties:
   results_dir: {type: string}
+  hydraulic:
+    type: object
+  hirai:
+    type: object
+  railway:
+    type: object
   rootshift:
     type: object
     required: [example1, example2, basin]

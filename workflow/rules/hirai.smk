@@ -1,0 +1,1 @@
+# Rules of document 'hirai': one rule per figure or table (spec: shared/spec/).
