@@ -15,6 +15,11 @@ configfile: "config/config.yaml"
 validate(config, "workflow/schemas/config.schema.yaml")
 
 
+# Front page of `snakemake --report results/report.html`: the ledger (written by the
+# ledger rule, so build the pipeline before the report).
+report: f"{config['results_dir']}/report/workflow.rst"
+
+
 include: "workflow/rules/common.smk"
 include: "workflow/rules/hydraulic.smk"
 include: "workflow/rules/hirai.smk"

@@ -5,5 +5,15 @@ set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 source "$root/scripts/setup.sh"
 cd "$root"
-snakemake --workflow-profile workflow/profiles/default "$@"
-echo "Ledger: $root/results/ledger.md"
+status=0
+snakemake --workflow-profile workflow/profiles/default "$@" || status=$?
+if [ -f results/ledger.md ]; then
+  # The browsable report (figures with captions, the ledger as front page); it needs the
+  # outputs of every implemented target, so it is built after a complete run only.
+  if [ "$#" -eq 0 ] && [ "$status" -eq 0 ]; then
+    snakemake --report results/report.html
+    echo "Report: $root/results/report.html"
+  fi
+  echo "Ledger: $root/results/ledger.md"
+fi
+exit "$status"

@@ -15,7 +15,7 @@ import yaml
 
 from servorepro.catalog import load_catalog
 from servorepro.paths import REPO_ROOT
-from servorepro.pipeline import builders
+from servorepro.pipeline import OUTPUT_EXTENSIONS, builders
 
 SNAKEMAKE = [sys.executable, "-m", "snakemake"]
 
@@ -53,8 +53,7 @@ def test_single_target_builds_alone(workdir):
     assert proc.returncode == 0, proc.stdout + proc.stderr
     results = workdir / "results" / "rootshift"
     built = sorted(p.name for p in results.iterdir())
-    assert built == sorted(f"rootshift_fig1.{ext}" for ext in ("csv", "png", "svg",
-                                                                  "check.csv"))
+    assert built == sorted(f"rootshift_fig1.{ext}" for ext in OUTPUT_EXTENSIONS)
     checks = pd.read_csv(results / "rootshift_fig1.check.csv")
     assert set(checks["status"]) <= {"pass", "discrepancy"}
     assert (workdir / "logs" / "rootshift" / "rootshift_fig1.log").exists()

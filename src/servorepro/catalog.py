@@ -29,6 +29,13 @@ class Item:
         return f"{self.original}{ja} — {self.caption_en}"
 
 
+def load_documents(path: str | Path = CATALOG_PATH) -> dict[str, dict]:
+    """The catalog's ``documents`` section: seed, Japanese/English titles, spec files."""
+    data = load_yaml(path)
+    validate(data, "catalog.schema.yaml", f"catalog {path}")
+    return data["documents"]
+
+
 def load_catalog(path: str | Path = CATALOG_PATH) -> dict[str, Item]:
     """Return the catalog items keyed by target name, in document order."""
     data = load_yaml(path)

@@ -4,7 +4,8 @@ Status of a row (PIPELINE.md): ``schematic`` and ``not-reproducible`` come from 
 catalog kind; ``pending`` means no target has been built; otherwise the checks decide:
 ``failing`` (an entry's outcome differs from what the reference expects), ``discrepancy``
 (an expected discrepancy is recorded), ``assumed-parameters``, ``reproduced-with-corrections``
-or ``reproduced``; ``unchecked`` is a built target with no reference entries.
+or ``reproduced``; ``unchecked`` is a built target with no reference entries, ``extra`` a
+target beyond the paper (its checks still count for the check step).
 """
 
 from __future__ import annotations
@@ -31,6 +32,8 @@ def _status(item: Item, checks: pd.DataFrame | None, reference: Reference | None
         return "pending"
     if (~checks["status"].isin(OK_STATUSES)).any():
         return "failing"
+    if item.kind == "extra":
+        return "extra"
     if len(checks) == 0:
         return "unchecked"
     if (checks["status"] == "discrepancy").any():

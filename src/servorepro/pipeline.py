@@ -24,11 +24,12 @@ from pathlib import Path
 from typing import Any
 
 import pandas as pd
+import yaml
 from matplotlib.figure import Figure
 
 from .catalog import load_catalog
 from .figures import add_caption, save_figure
-from .fileio import InputError, atomic_path, load_yaml, validate
+from .fileio import InputError, atomic_path, load_yaml, validate, write_text
 from .paths import CATALOG_PATH, CONFIG_PATH, REFERENCE_DIR
 from .reference import evaluate, load_reference
 
@@ -51,6 +52,9 @@ class TargetResult:
     notes: dict[str, str] = field(default_factory=dict)
     parameters: str = ""
 
+
+# What every target writes; the check file last (its presence means the target is complete).
+OUTPUT_EXTENSIONS = ("csv", "png", "svg", "meta.yaml", "check.csv")
 
 Builder = Callable[..., TargetResult]
 Step = Callable[[dict[str, Any], dict[str, Path]], None]
@@ -117,7 +121,7 @@ def run_step(name: str, settings: dict[str, Any], outputs: dict[str, Path]) -> N
 def output_paths(target_name: str, results_dir: str | Path = "results") -> dict[str, Path]:
     doc = target_name.split("_", 1)[0]
     stem = Path(results_dir) / doc / target_name
-    return {ext: Path(f"{stem}.{ext}") for ext in ("csv", "png", "svg", "check.csv")}
+    return {ext: Path(f"{stem}.{ext}") for ext in OUTPUT_EXTENSIONS}
 
 
 def load_config(path: str | Path = CONFIG_PATH) -> dict[str, Any]:
@@ -130,7 +134,9 @@ def load_config(path: str | Path = CONFIG_PATH) -> dict[str, Any]:
 def build_target(name: str, settings: dict[str, Any], reference_path: str | Path,
                  outputs: dict[str, Path], catalog_path: str | Path = CATALOG_PATH,
                  inputs: dict[str, Path] | None = None) -> pd.DataFrame:
-    """Build target ``name`` and write its csv, png, svg and check.csv; return the checks.
+    """Build target ``name`` and write its outputs (:data:`OUTPUT_EXTENSIONS`): the table,
+    the figure, ``meta.yaml`` (caption, parameters, corrections and assumptions, for the
+    report) and the checks; return the checks.
 
     ``inputs`` holds the upstream files the builder declared (see :func:`target`).
     """
@@ -160,6 +166,13 @@ def build_target(name: str, settings: dict[str, Any], reference_path: str | Path
     with atomic_path(outputs["csv"]) as tmp:
         result.table.to_csv(tmp, index=False)
     save_figure(result.figure, outputs["png"], outputs["svg"])
+    meta = {"target": name, "doc": item.doc, "original": item.original,
+            "caption_ja": item.caption_ja, "caption_en": item.caption_en,
+            "parameters": result.parameters,
+            "corrections": [c["id"] for c in reference.corrections_for(name)],
+            "assumptions": [f"{a['parameter']} = {a['value']}"
+                            for a in reference.assumptions_for(name)]}
+    write_text(outputs["meta.yaml"], yaml.safe_dump(meta, allow_unicode=True, sort_keys=False))
     # The check file is written last: its presence means the target is complete.
     with atomic_path(outputs["check.csv"]) as tmp:
         checks.to_csv(tmp, index=False)

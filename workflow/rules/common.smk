@@ -1,13 +1,14 @@
 # Shared helpers of the rule files: catalog, reference validation, output naming.
 
-import yaml
 from pathlib import Path
 
-from servorepro.catalog import load_catalog
+from servorepro.catalog import load_catalog, load_documents
 from servorepro.pipeline import output_paths
 from servorepro.reference import load_reference
 
 CATALOG = load_catalog("config/catalog.yaml")
+DOC_TITLES = {doc: meta["title_en"]
+              for doc, meta in load_documents("config/catalog.yaml").items()}
 RESULTS = config["results_dir"]
 
 # Every reference file is validated when the workflow is parsed, so a malformed file
@@ -20,8 +21,18 @@ REFERENCES = {
 
 
 def target_outputs(target):
-    """Output files of a figure/table target, keyed by extension."""
-    return {ext.replace(".", "_"): str(p) for ext, p in output_paths(target, RESULTS).items()}
+    """Output files of a figure/table target, keyed by extension; the PNG goes into the
+    HTML report (snakemake --report), captioned by the file the ledger rule writes."""
+    outputs = {ext.replace(".", "_"): str(p) for ext, p in output_paths(target, RESULTS).items()}
+    item = CATALOG[target]
+    outputs["png"] = report(outputs["png"], caption=str(Path(caption_file(target)).resolve()),
+                            category=f"{item.doc}: {DOC_TITLES[item.doc]}",
+                            labels={"target": target, "original": item.original})
+    return outputs
+
+
+def caption_file(target):
+    return f"{RESULTS}/report/{target}.rst"
 
 
 def implemented_targets():

@@ -10,6 +10,7 @@ rule ledger:
     output:
         md=f"{RESULTS}/ledger.md",
         csv=f"{RESULTS}/ledger.csv",
+        report_dir=directory(f"{RESULTS}/report"),
     log:
         "logs/ledger.log",
     resources:

@@ -2,9 +2,10 @@
 
 from pathlib import Path
 
-from servorepro.catalog import DOCS, load_catalog
+from servorepro.catalog import DOCS, load_catalog, load_documents
 from servorepro.ledger import build_ledger, render_markdown, write_ledger
 from servorepro.reference import load_reference
+from servorepro.report import write_report_pages
 
 snakemake = globals()["snakemake"]
 
@@ -18,4 +19,6 @@ for path in snakemake.input.references:
 ledger = build_ledger(catalog, checks, references)
 write_ledger(ledger, render_markdown(ledger, catalog, checks, references),
              Path(snakemake.output.csv), Path(snakemake.output.md))
+write_report_pages(ledger, catalog, load_documents(snakemake.input.catalog), checks,
+                   Path(snakemake.output.report_dir))
 Path(snakemake.log[0]).write_text(ledger["status"].value_counts().to_string() + "\n")
