@@ -4,5 +4,5 @@ set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 source "$root/scripts/setup.sh"
 cd "$root"
-ruff check src tests workflow/scripts
+ruff check src tests workflow/scripts benchmarks
 python -m pytest "$@"
