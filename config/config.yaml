@@ -7,7 +7,58 @@ results_dir: results
 hydraulic: {}
 
 # 001 平井「非線形要素を持つサーボ機構の振動現象に関する研究」 (1962), chapters 1-5
-hirai: {}
+hirai:
+  # 001 平井「非線形要素を持つサーボ機構の振動現象に関する研究」 (spec shared/spec/001_*.md)
+  ch1_2:
+    # Chapter 1, second-order servo with Coulomb friction (normalised, omega = omega_a/omega_0)
+    fig1_6: {omega: 2.0, zeta: 0.6, f: 0.2, n_points: 801}        # printed (L265)
+    fig1_7:
+      zeta: [0.2, 0.4, 0.6, 0.8, 1.0]                             # assumed (A1)
+      omega: {start: 0.1, stop: 10.0, num: 2000}
+    fig1_8_9:                                                     # shared by Figs 1.8, 1.9
+      zeta: 0.6                                                   # assumed (A1)
+      f: [0.0, 0.1, 0.2, 0.3, 0.4]                                # assumed (A1)
+      omega: {start: 0.1, stop: 5.0, num: 300}
+    fig1_10_11:                                                   # theory overlay only
+      omega0: 18.8                                                # printed (L367)
+      zeta: 0.6                                                   # assumed (rig not given)
+      f: [0.0, 0.1, 0.2, 0.3, 0.4]                                # assumed
+      omega: {start: 0.1, stop: 5.0, num: 200}
+    fig1_14:
+      cases: [[0.4, 0.5], [0.4, 1.5]]                             # printed (L470)
+      omega: {start: 0.05, stop: 10.0, num: 2000}
+    # Chapter 2, relay servo with Coulomb friction (dimensional, rad/s)
+    relay: {KM: 50.0, T1: 0.1}                                    # printed (L610)
+    fig2_5: {h: 10.0, alpha: {start: 0.0, stop: 0.95, num: 96}}   # alpha = F/M
+    fig2_6: {h: 10.0, alpha: 0.2}                                 # printed (L621)
+    fig2_8:
+      h: 10.0                                                     # printed (L690)
+      alpha: [0.0, 0.2, 0.4, 0.6, 0.8]                            # assumed (A2)
+      omega: {start: 1.0, stop: 100.0, num: 1200}
+    fig2_9:
+      h: 0.0                                                      # printed (L697, "k=0")
+      alpha: [0.0, 0.2, 0.4, 0.6, 0.8]                            # assumed (A2)
+      omega: {start: 1.0, stop: 100.0, num: 400}
+    fig2_10: {alpha: 0.1, A: 10.0, omega: 20.0, h: 0.0}           # h assumed (A5)
+    fig2_11:
+      h: 0.0                                                      # printed (L723)
+      A: 10.0                                                     # assumed (A2)
+      alpha: [0.0, 0.2, 0.4, 0.6, 0.8]                            # assumed (A2)
+      omega: {start: 1.0, stop: 1000.0, num: 600}
+    stability:
+      self_h: 10.0
+      self_alpha: [0.1, 0.2, 0.5, 0.9]
+      forced:                                                     # [A, omega, alpha, h]
+        - [10.0, 20.0, 0.1, 0.0]
+        - [10.0, 20.0, 0.1, 10.0]
+        - [10.0, 8.0, 0.4, 0.0]
+        - [10.0, 5.0, 0.2, 10.0]
+    fig2_13:
+      h: 10.0                                                     # assumed (A3)
+      alpha: [0.0, 0.2, 0.4, 0.6, 0.8]                            # assumed
+      omega: {start: 0.5, stop: 12.0, num: 400}
+    fig2_14: {h: 10.0, alpha: {start: 0.0, stop: 0.9, num: 91}}   # h assumed (A3)
+    appendix: {omega0: 1.7, zeta: 0.3, T: 1.3, T1: 0.4, n_points: 201}
 
 # 002 檜崎「安定制御のための一計算法」 (NAL TM-80, 1966), section 3.
 rootshift:

@@ -18,3 +18,7 @@ fi
 export PATH="$root/.venv/bin:$PATH"
 # Matplotlib without a display; no user config leaking into figures.
 export MPLBACKEND=Agg
+# One BLAS thread per process: the matrices are small and Snakemake runs jobs in parallel,
+# so multi-threaded BLAS only oversubscribes the cores (15x slower H-inf bisections seen).
+export OMP_NUM_THREADS="${OMP_NUM_THREADS:-1}" OPENBLAS_NUM_THREADS="${OPENBLAS_NUM_THREADS:-1}"
+export MKL_NUM_THREADS="${MKL_NUM_THREADS:-1}"

@@ -2,7 +2,8 @@
 
 from __future__ import annotations
 
-import textwrap
+import re
+import unicodedata
 from pathlib import Path
 
 import matplotlib
@@ -34,14 +35,36 @@ def new_figure(nrows: int = 1, ncols: int = 1, width: float = 7.0, height: float
     return fig, axes
 
 
+def display_width(text: str) -> int:
+    """Width in columns: full-width (CJK) characters count twice."""
+    return sum(2 if unicodedata.east_asian_width(c) in "WF" else 1 for c in text)
+
+
+def wrap(text: str, width: int) -> list[str]:
+    """Greedy line wrapping by display width; words longer than a line (Japanese text has
+    no spaces) are broken between characters."""
+    lines: list[str] = []
+    line = ""
+    for word in re.findall(r"\S+\s*", text):
+        for piece in ([word] if display_width(word) <= width else list(word)):
+            if line.strip() and display_width(line + piece.rstrip()) > width:
+                lines.append(line.rstrip())
+                line = piece.lstrip()
+            else:
+                line += piece
+    if line.strip():
+        lines.append(line.rstrip())
+    return lines
+
+
 def add_caption(fig: Figure, item: Item, parameters: str = "", status_hint: str = "") -> None:
     """Write the caption (original number, Japanese, English) and the parameters below."""
     width = int(fig.get_figwidth() * 15)  # characters per line at 8 pt
-    lines = textwrap.wrap(item.caption, width)
+    lines = wrap(item.caption, width)
     if parameters:
-        lines += textwrap.wrap("Parameters: " + parameters, width)
+        lines += wrap("Parameters: " + parameters, width)
     if status_hint:
-        lines += textwrap.wrap(status_hint, width)
+        lines += wrap(status_hint, width)
     height = fig.get_figheight()
     pad = (0.15 * len(lines) + 0.12) / height
     fig.tight_layout(rect=(0, pad, 1, 1))

@@ -34,6 +34,164 @@ properties:
     type: object
   hirai:
     type: object
+    description: "001 Hirai dissertation; one sub-block per chapter group (ch3, ch4_5 to follow)"
+    required: [ch1_2]
+    additionalProperties: false
+    $defs:
+      zeta: {type: number, exclusiveMinimum: 0, maximum: 10}
+      ratio: {type: number, minimum: 0, maximum: 0.99}
+      f_list: {type: array, items: {type: number, minimum: 0, maximum: 2}, minItems: 1}
+      alpha_list: {type: array, items: {$ref: "#/properties/hirai/$defs/ratio"}, minItems: 1}
+      positive: {type: number, exclusiveMinimum: 0}
+      nonneg: {type: number, minimum: 0}
+    properties:
+      ch1_2:
+        type: object
+        required: [fig1_6, fig1_7, fig1_8_9, fig1_10_11, fig1_14, relay, fig2_5, fig2_6,
+                   fig2_8, fig2_9, fig2_10, fig2_11, stability, fig2_13, fig2_14, appendix]
+        additionalProperties: false
+        properties:
+          fig1_6:
+            type: object
+            required: [omega, zeta, f, n_points]
+            additionalProperties: false
+            properties:
+              omega: {$ref: "#/properties/hirai/$defs/positive"}
+              zeta: {$ref: "#/properties/hirai/$defs/zeta"}
+              f: {type: number, minimum: 0, maximum: 2}
+              n_points: {type: integer, minimum: 50, maximum: 20000}
+          fig1_7:
+            type: object
+            required: [zeta, omega]
+            additionalProperties: false
+            properties:
+              zeta: {type: array, items: {$ref: "#/properties/hirai/$defs/zeta"}, minItems: 1}
+              omega: {$ref: "#/$defs/grid"}
+          fig1_8_9:
+            type: object
+            required: [zeta, f, omega]
+            additionalProperties: false
+            properties:
+              zeta: {$ref: "#/properties/hirai/$defs/zeta"}
+              f: {$ref: "#/properties/hirai/$defs/f_list"}
+              omega: {$ref: "#/$defs/grid"}
+          fig1_10_11:
+            type: object
+            required: [omega0, zeta, f, omega]
+            additionalProperties: false
+            properties:
+              omega0: {$ref: "#/properties/hirai/$defs/positive"}
+              zeta: {$ref: "#/properties/hirai/$defs/zeta"}
+              f: {$ref: "#/properties/hirai/$defs/f_list"}
+              omega: {$ref: "#/$defs/grid"}
+          fig1_14:
+            type: object
+            required: [cases, omega]
+            additionalProperties: false
+            properties:
+              cases:
+                type: array
+                minItems: 1
+                items:
+                  type: array
+                  items: {$ref: "#/properties/hirai/$defs/zeta"}
+                  minItems: 2
+                  maxItems: 2
+              omega: {$ref: "#/$defs/grid"}
+          relay:
+            type: object
+            required: [KM, T1]
+            additionalProperties: false
+            properties:
+              KM: {$ref: "#/properties/hirai/$defs/positive"}
+              T1: {$ref: "#/properties/hirai/$defs/positive"}
+          fig2_5:
+            type: object
+            required: [h, alpha]
+            additionalProperties: false
+            properties:
+              h: {$ref: "#/properties/hirai/$defs/positive"}
+              alpha: {$ref: "#/$defs/grid"}
+          fig2_6:
+            type: object
+            required: [h, alpha]
+            additionalProperties: false
+            properties:
+              h: {$ref: "#/properties/hirai/$defs/positive"}
+              alpha: {$ref: "#/properties/hirai/$defs/ratio"}
+          fig2_8: &region
+            type: object
+            required: [h, alpha, omega]
+            additionalProperties: false
+            properties:
+              h: {$ref: "#/properties/hirai/$defs/nonneg"}
+              alpha: {$ref: "#/properties/hirai/$defs/alpha_list"}
+              omega: {$ref: "#/$defs/grid"}
+          fig2_9: *region
+          fig2_10:
+            type: object
+            required: [alpha, A, omega, h]
+            additionalProperties: false
+            properties:
+              alpha: {$ref: "#/properties/hirai/$defs/ratio"}
+              A: {$ref: "#/properties/hirai/$defs/positive"}
+              omega: {$ref: "#/properties/hirai/$defs/positive"}
+              h: {$ref: "#/properties/hirai/$defs/nonneg"}
+          fig2_11:
+            type: object
+            required: [h, A, alpha, omega]
+            additionalProperties: false
+            properties:
+              h: {$ref: "#/properties/hirai/$defs/nonneg"}
+              A: {$ref: "#/properties/hirai/$defs/positive"}
+              alpha: {$ref: "#/properties/hirai/$defs/alpha_list"}
+              omega: {$ref: "#/$defs/grid"}
+          stability:
+            type: object
+            required: [self_h, self_alpha, forced]
+            additionalProperties: false
+            properties:
+              self_h: {$ref: "#/properties/hirai/$defs/positive"}
+              self_alpha: {$ref: "#/properties/hirai/$defs/alpha_list"}
+              forced:
+                type: array
+                minItems: 1
+                description: "[A, omega, alpha, h] per forced case"
+                items:
+                  type: array
+                  minItems: 4
+                  maxItems: 4
+                  prefixItems:
+                    - {$ref: "#/properties/hirai/$defs/positive"}
+                    - {$ref: "#/properties/hirai/$defs/positive"}
+                    - {$ref: "#/properties/hirai/$defs/ratio"}
+                    - {$ref: "#/properties/hirai/$defs/nonneg"}
+          fig2_13:
+            type: object
+            required: [h, alpha, omega]
+            additionalProperties: false
+            properties:
+              h: {$ref: "#/properties/hirai/$defs/positive"}
+              alpha: {$ref: "#/properties/hirai/$defs/alpha_list"}
+              omega: {$ref: "#/$defs/grid"}
+          fig2_14:
+            type: object
+            required: [h, alpha]
+            additionalProperties: false
+            properties:
+              h: {$ref: "#/properties/hirai/$defs/positive"}
+              alpha: {$ref: "#/$defs/grid"}
+          appendix:
+            type: object
+            required: [omega0, zeta, T, T1, n_points]
+            additionalProperties: false
+            properties:
+              omega0: {$ref: "#/properties/hirai/$defs/positive"}
+              zeta: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
+              T: {$ref: "#/properties/hirai/$defs/positive"}
+              T1: {$ref: "#/properties/hirai/$defs/positive"}
+              n_points: {type: integer, minimum: 2, maximum: 5000}
+
   railway:
     type: object
   rootshift:

@@ -1,0 +1,71 @@
+"""Steady-state responses to a unit square wave (Hirai, Appendix 1 and its Table 1).
+
+The square wave is +1 on ``[0, T)`` and -1 on ``[T, 2T)``; the responses are antiperiodic.
+:func:`table1` holds the six closed forms printed in 付第1表 (``T_i`` read as ``T1``, C27);
+:func:`periodic_response` computes the same for any strictly proper plant by the exact
+periodic solution of its state-space model (matrix exponentials), the independent check.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+
+import numpy as np
+from numpy.typing import ArrayLike
+
+from .relay import _flow, _x0, as_state_space
+
+__all__ = ["TABLE1_ROWS", "periodic_response", "table1", "table1_plant"]
+
+TABLE1_ROWS = ("1/(1+T1 s)", "1/s", "1/s^2", "1/(s(1+T1 s))",
+               "s/(s^2+2 zeta w0 s+w0^2)", "1/(s^2+2 zeta w0 s+w0^2)")
+
+
+def table1(row: str, tau: ArrayLike, T: float, T1: float = 1.0, omega0: float = 1.0,
+           zeta: float = 0.5) -> np.ndarray:
+    """z(tau), 0 <= tau <= T, of 付第1表 row ``row`` (one of :data:`TABLE1_ROWS`)."""
+    t = np.asarray(tau, dtype=float)
+    th = np.tanh(T / (2 * T1))
+    a, b = zeta * omega0, omega0 * np.sqrt(1 - zeta**2)
+    ea = np.exp(-a * T)
+    den = 1 + 2 * ea * np.cos(b * T) + ea**2
+    forms: dict[str, Callable[[], np.ndarray]] = {
+        TABLE1_ROWS[0]: lambda: 1 - (1 + th) * np.exp(-t / T1),
+        TABLE1_ROWS[1]: lambda: t - T / 2,
+        TABLE1_ROWS[2]: lambda: t**2 / 2 - t * T / 2,
+        TABLE1_ROWS[3]: lambda: t - T / 2 - T1 * (1 - (1 + th) * np.exp(-t / T1)),
+        # rows 5, 6: alpha = zeta w0, beta = w0 sqrt(1 - zeta^2) (here a, b)
+        TABLE1_ROWS[4]: lambda: (2 / b) * (np.sin(b * t) - np.sin(b * (T - t)) * ea) / den
+        * np.exp(-a * t),
+        TABLE1_ROWS[5]: lambda: (1 / omega0**2) * (1 - (2 / b) * np.exp(-a * t) / den * (
+            (a + ea * a * np.cos(b * T) + ea * b * np.sin(b * T)) * np.sin(b * t)
+            + (b + ea * b * np.cos(b * T) - ea * a * np.sin(b * T)) * np.cos(b * t))),
+    }
+    if row not in forms:
+        raise ValueError(f"table1: unknown row {row!r}; allowed: {list(TABLE1_ROWS)}")
+    return forms[row]()
+
+
+def table1_plant(row: str, T1: float = 1.0, omega0: float = 1.0, zeta: float = 0.5
+                 ) -> tuple[list[float], list[float]]:
+    """``(num, den)`` of the transfer function of a 付第1表 row."""
+    plants = {
+        TABLE1_ROWS[0]: ([1.0], [T1, 1.0]),
+        TABLE1_ROWS[1]: ([1.0], [1.0, 0.0]),
+        TABLE1_ROWS[2]: ([1.0], [1.0, 0.0, 0.0]),
+        TABLE1_ROWS[3]: ([1.0], [T1, 1.0, 0.0]),
+        TABLE1_ROWS[4]: ([1.0, 0.0], [1.0, 2 * zeta * omega0, omega0**2]),
+        TABLE1_ROWS[5]: ([1.0], [1.0, 2 * zeta * omega0, omega0**2]),
+    }
+    if row not in plants:
+        raise ValueError(f"table1_plant: unknown row {row!r}; allowed: {list(TABLE1_ROWS)}")
+    return plants[row]
+
+
+def periodic_response(plant, tau: ArrayLike, T: float) -> np.ndarray:
+    """Antiperiodic steady-state output of a strictly proper plant driven by the unit
+    square wave, at ``0 <= tau <= T`` (exact, via the periodic state ``x(0)``)."""
+    A, B, C = as_state_space(plant)
+    x0 = _x0(A, B, 1.0, T)[0]
+    Phi, Gam = _flow(A, B, np.atleast_1d(np.asarray(tau, dtype=float)))
+    return (Phi @ x0 + Gam) @ C

@@ -1,0 +1,881 @@
+"""Figures of 001 平井「非線形要素を持つサーボ機構の振動現象に関する研究」, chapters 1-2 and
+Appendix 1: the Coulomb-friction servo (Figs 1.6-1.14), the relay servo with Coulomb
+friction (Figs 2.5-2.14), the stability verdict of ch. 2 sec. 4 and 付第1表.
+
+The builders are thin: the closed forms live in :mod:`servorepro.nonlinear.friction`,
+:mod:`~servorepro.nonlinear.relay_servo` and :mod:`~servorepro.nonlinear.squarewave`; the
+event-driven simulations of :mod:`~servorepro.nonlinear.loops` give the independent
+values that some reference entries compare with (kind ``derived``).
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+import pandas as pd
+
+from ..figures import new_figure
+from ..nonlinear import friction as fr
+from ..nonlinear.loops import (
+    coulomb_servo_loop,
+    half_period_jacobian,
+    relay_servo_loop,
+    stuck_fraction,
+    third_order_loop,
+    upward_crossings,
+)
+from ..nonlinear.relay import relay_limit_cycle
+from ..nonlinear.relay_servo import (
+    FRICTION_GAIN_RULES,
+    RelayServo,
+    characteristic_cubic,
+    floquet_roots,
+    graphical_j1_phase,
+    graphical_j2_phase,
+    graphical_self_oscillation,
+    j_functions,
+)
+from ..nonlinear.simulate import LoopMode
+from ..nonlinear.squarewave import TABLE1_ROWS, periodic_response, table1, table1_plant
+from ..pipeline import TargetResult, target
+
+# Simulation settings of every cross-check (spec 2.5): tolerances 1e-10/1e-12, steady state
+# after many periods; the closed forms then agree to ~1e-10, so 1e-6 bounds are safe.
+SIM = {"rtol": 1e-10, "atol": 1e-12}
+N_PERIODS = 40
+
+
+def _geom(grid: dict[str, Any]) -> np.ndarray:
+    return np.geomspace(grid["start"], grid["stop"], grid["num"])
+
+
+def _lin(grid: dict[str, Any]) -> np.ndarray:
+    return np.linspace(grid["start"], grid["stop"], grid["num"])
+
+
+def _value_at(x: np.ndarray, y: np.ndarray, x0: float) -> float:
+    """Value of a sampled curve at ``x0`` (log-linear interpolation)."""
+    return float(np.interp(np.log(x0), np.log(x), y))
+
+
+def _simulate_second_order(omega: float, zeta: float, f: float):
+    """Steady state of (1.4) from rest: trajectory and the last full-period start."""
+    traj = coulomb_servo_loop(zeta, f, omega).simulate(
+        [0.0, 0.0], N_PERIODS * 2 * np.pi / omega, max_step=np.pi / omega / 25, **SIM)
+    up = upward_crossings(traj)
+    return traj, up[up <= traj.t_end - 2 * np.pi / omega][-1]
+
+
+def _wrap(angle: float) -> float:
+    return float(np.angle(np.exp(1j * angle)))
+
+
+# ---------------------------------------------------------------------------- chapter 1
+@target("hirai_fig1_6")
+def fig1_6(settings: dict[str, Any]) -> TargetResult:
+    settings = settings["ch1_2"]  # the rule passes {"ch1_2": {only the keys used}}
+    p = settings["fig1_6"]
+    w, z, f = p["omega"], p["zeta"], p["f"]
+    resp = fr.velocity_waveform(w, z, f)
+    T = resp.half_period
+    tau = np.linspace(0, 2 * T, p["n_points"])
+    v = resp.velocity(tau)
+    traj, t_up = _simulate_second_order(w, z, f)
+    v_sim = traj.evaluate(t_up + tau)[1]
+    table = pd.DataFrame({"tau": tau, "theta_dot_over_A": v, "theta_dot_over_A_sim": v_sim,
+                          "r_over_A": resp.input(tau)})
+    fig, ax = new_figure()
+    ax.plot(tau, v, "k-", label="θ̇/A, closed form (1.9)")
+    ax.plot(tau[::25], v_sim[::25], "o", mfc="none", color="C3", ms=5,
+            label="event-driven simulation")
+    ax.plot(tau, resp.input(tau), "--", color="C0", lw=1, label="input r/A = sin(ωτ+ξ)")
+    ax.axvline(T, color="0.6", lw=0.8)
+    ax.set_xlabel("τ = ω₀t")
+    ax.set_ylabel("θ̇/A")
+    ax.set_xlim(0, 2 * T)
+    ax.legend(fontsize=8, loc="lower left")
+    obtained = {
+        "ch1_fig1_6_xi_deg": float(np.degrees(resp.xi)),
+        "ch1_fig1_6_vmax": float(fr.max_velocity(w, z, f)),
+        "ch1_fig1_6_not_sticking": bool(f < float(fr.sticking_limit(w, z))),
+        "ch1_fig1_6_sim_waveform": float(np.max(np.abs(v_sim - v))),
+        "ch1_fig1_6_sim_xi": abs(_wrap(w * t_up) - resp.xi),
+    }
+    return TargetResult(table, fig, obtained,
+                        parameters=f"ω = {w}, ζ = {z}, F/KA = {f} (printed)")
+
+
+@target("hirai_fig1_7")
+def fig1_7(settings: dict[str, Any]) -> TargetResult:
+    settings = settings["ch1_2"]  # the rule passes {"ch1_2": {only the keys used}}
+    p = settings["fig1_7"]
+    w = _geom(p["omega"])
+    fig, ax = new_figure()
+    rows, lims = [], {}
+    for z in p["zeta"]:
+        lim = fr.sticking_limit(w, z)
+        lims[z] = lim
+        rows.append(pd.DataFrame({"zeta": z, "omega": w, "F_over_KA_limit": lim,
+                                  "form": "corrected (1.18)"}))
+        ax.semilogx(w, lim, label=f"ζ = {z:g}")
+    z_pr = 0.6 if 0.6 in p["zeta"] else p["zeta"][0]
+    printed = fr.sticking_limit_printed_c7(w, z_pr) if z_pr < 1 else None
+    if printed is not None:
+        rows.append(pd.DataFrame({"zeta": z_pr, "omega": w, "F_over_KA_limit": printed,
+                                  "form": "printed (1.18)"}))
+        ax.semilogx(w, printed, ":", color="0.3", label=f"ζ = {z_pr:g}, (1.18) as printed")
+    ax.axhline(2 / np.sqrt(4 + np.pi**2), color="0.5", lw=0.8, ls="--")
+    ax.text(w[0], 2 / np.sqrt(4 + np.pi**2) + 0.01, "2/√(4+π²) (ω→∞)", fontsize=7)
+    ax.set_xlabel("ω = ω_a/ω₀")
+    ax.set_ylabel("(F/KA) at the sticking limit")
+    ax.text(0.15, 0.45, "sticking above the curves", fontsize=8)
+    ax.legend(fontsize=8, loc="lower right")
+    zs = np.array(p["zeta"])
+    at = {x: np.array([float(fr.sticking_limit(x, z)) for z in zs]) for x in (0.5, 10.0)}
+    spread = float(np.ptp(at[10.0]) / np.mean(at[10.0]))
+    # validity of the non-sticking solution on the limit (A8): velocity > 0 on (0, T)
+    valid = True
+    for z in zs:
+        for x in w[:: max(1, w.size // 200)]:
+            r = fr.SecondOrderResponse(float(x), float(z), float(fr.sticking_limit(x, z)),
+                                       float(fr.sticking_limit_phase(x, z)))
+            tt = np.linspace(0, r.half_period, 402)[1:-1]
+            valid &= bool(np.all(r.velocity(tt) > -1e-12))
+    lim62 = float(fr.sticking_limit(2.0, 0.6))
+    stuck = {k: stuck_fraction(*_stuck_run(2.0, 0.6, k * lim62)) for k in (0.97, 1.03)}
+    obtained = {
+        "ch1_fig1_7_lim_z06_w05": float(fr.sticking_limit(0.5, 0.6)),
+        "ch1_fig1_7_lim_z06_w1": float(fr.sticking_limit(1.0, 0.6)),
+        "ch1_fig1_7_lim_z06_w2": lim62,
+        "ch1_fig1_7_lim_z02_w1": float(fr.sticking_limit(1.0, 0.2)),
+        "ch1_fig1_7_lim_z10_w5": float(fr.sticking_limit(5.0, 1.0)),
+        "ch1_fig1_7_high_freq_asymptote": float(fr.sticking_limit(1e4, 0.6)),
+        "ch1_fig1_7_low_freq_asymptote": float(fr.sticking_limit(0.01, 0.6) / (0.01**2 / 2)),
+        "ch1_fig1_7_claim_high_freq_zeta_independent": spread,
+        "ch1_fig1_7_claim_low_freq_smaller_zeta_wider": bool(np.all(np.diff(at[0.5]) < 0)),
+        "ch1_fig1_7_printed_c7_w2": float(fr.sticking_limit_printed_c7(2.0, 0.6)),
+        "ch1_fig1_7_valid_nonsticking": valid,
+        "ch1_fig1_7_sim_below_no_stick": stuck[0.97],
+        "ch1_fig1_7_sim_above_sticks": stuck[1.03],
+    }
+    notes = {"ch1_fig1_7_claim_high_freq_zeta_independent":
+             f"(max-min)/mean over ζ ∈ {list(zs)} at ω = 10; at ω = 0.5 it is "
+             f"{np.ptp(at[0.5]) / np.mean(at[0.5]):.3f}"}
+    return TargetResult(pd.concat(rows, ignore_index=True), fig, obtained, notes,
+                        parameters=f"ζ = {', '.join(f'{z:g}' for z in zs)} (assumed); "
+                                   f"dotted: (1.18) as printed (C7) at ζ = {z_pr:g}")
+
+
+def _stuck_run(omega: float, zeta: float, f: float):
+    traj = coulomb_servo_loop(zeta, f, omega).simulate(
+        [0.0, 0.0], N_PERIODS * 2 * np.pi / omega, max_step=np.pi / omega / 25, **SIM)
+    return traj, traj.t_end - 10 * 2 * np.pi / omega
+
+
+def _family_1_8_9(p: dict[str, Any]) -> tuple[np.ndarray, dict[float, np.ndarray],
+                                             dict[float, np.ndarray]]:
+    w = _geom(p["omega"])
+    z = p["zeta"]
+    gain = {f: fr.max_velocity(w, z, f) for f in p["f"]}
+    xi = {f: np.degrees(fr.phase(w, z, f)) for f in p["f"]}
+    return w, gain, xi
+
+
+@target("hirai_fig1_8")
+def fig1_8(settings: dict[str, Any]) -> TargetResult:
+    settings = settings["ch1_2"]  # the rule passes {"ch1_2": {only the keys used}}
+    p = settings["fig1_8_9"]
+    z = p["zeta"]
+    w, gain, _ = _family_1_8_9(p)
+    flim = fr.sticking_limit(w, z)
+    boundary = np.array([float(fr.max_velocity(x, z, float(fl)))
+                         for x, fl in zip(w, flim, strict=True)])
+    fig, ax = new_figure()
+    for f, g in gain.items():
+        ax.semilogx(w, g, label=f"F/KA = {f:g}")
+    ax.semilogx(w, boundary, "k--", lw=1, label="sticking limit")
+    # below the boundary the friction ratio exceeds the limit: the output sticks
+    ax.fill_between(w, 0, boundary, hatch="///", facecolor="none", edgecolor="0.6", lw=0)
+    ax.set_ylim(0, None)
+    ax.set_xlabel("ω = ω_a/ω₀")
+    ax.set_ylabel("|θ̇max / A|")
+    ax.legend(fontsize=8)
+    rows = [pd.DataFrame({"F_over_KA": f, "omega": w, "theta_dot_max_over_A": g})
+            for f, g in gain.items()]
+    rows.append(pd.DataFrame({"F_over_KA": flim, "omega": w, "theta_dot_max_over_A": boundary,
+                              "curve": "sticking-limit boundary"}))
+    table = pd.concat(rows, ignore_index=True)
+    # claim L347: gain maximal near the natural frequency; drops as F/KA grows
+    peaks = [float(w[np.nanargmax(g)]) for f, g in gain.items() if f <= 0.2]
+    stacked = np.vstack([gain[f] for f in sorted(gain)])
+    both = ~np.isnan(stacked[1:]) & ~np.isnan(stacked[:-1])
+    drops = bool(np.all(np.diff(stacked, axis=0)[both] < 0))
+    traj, t_up = _simulate_second_order(1.0, z, 0.2)
+    tt = np.linspace(0, np.pi, 2001)
+    vmax_sim = float(np.max(traj.evaluate(t_up + tt)[1]))
+    obtained = {
+        "ch1_fig1_8_linear_peak": float(fr.max_velocity(1.0, z, 0.0)),
+        "ch1_fig1_8_f01_w1": float(fr.max_velocity(1.0, z, 0.1)),
+        "ch1_fig1_8_f02_w08": float(fr.max_velocity(0.8, z, 0.2)),
+        "ch1_fig1_8_f04_w2": float(fr.max_velocity(2.0, z, 0.4)),
+        "ch1_fig1_8_onset_f03": fr.sticking_onset(0.3, z),
+        "ch1_fig1_8_boundary_w1": float(fr.max_velocity(1.0, z, float(fr.sticking_limit(1, z)))),
+        "ch1_fig1_8_claim_peak_near_natural": float(np.max(np.abs(np.log(peaks)))),
+        "ch1_fig1_8_claim_gain_drops_with_friction": drops,
+        "ch1_fig1_8_sim_vmax": abs(vmax_sim - float(fr.max_velocity(1.0, z, 0.2))),
+    }
+    notes = {"ch1_fig1_8_claim_peak_near_natural":
+             f"max |ln ω_peak| over F/KA ≤ 0.2; peaks at ω = {[round(x, 3) for x in peaks]}"}
+    return TargetResult(table, fig, obtained, notes,
+                        parameters=f"ζ = {z:g}, F/KA = {', '.join(f'{f:g}' for f in p['f'])} "
+                                   "(assumed); hatched: output sticks")
+
+
+@target("hirai_fig1_9")
+def fig1_9(settings: dict[str, Any]) -> TargetResult:
+    settings = settings["ch1_2"]  # the rule passes {"ch1_2": {only the keys used}}
+    p = settings["fig1_8_9"]
+    z = p["zeta"]
+    w, _, xi = _family_1_8_9(p)
+    xi_lim = np.degrees(fr.sticking_limit_phase(w, z))
+    fig, ax = new_figure()
+    circles = {}
+    for f, x in xi.items():
+        (line,) = ax.semilogx(w, x, label=f"F/KA = {f:g}")
+        if f > 0:
+            wc = fr.sticking_onset(f, z)
+            circles[f] = (wc, float(np.degrees(fr.phase(wc * (1 + 1e-12), z, f))))
+            ax.plot(*circles[f], "o", mfc="none", color=line.get_color(), ms=7)
+    ax.semilogx(w, xi_lim, "k--", lw=1, label="sticking limit")
+    f_pr = 0.2 if 0.2 in xi else max(xi)
+    xi_pr = np.degrees(fr.phase_printed_c8(w, z, f_pr)) if z < 1 else np.full_like(w, np.nan)
+    ax.semilogx(w, xi_pr, ":", color="0.3", label=f"F/KA = {f_pr:g}, (1.20) as printed (C8)")
+    ax.set_xlabel("ω = ω_a/ω₀")
+    ax.set_ylabel("ξ [deg]")
+    ax.set_title("ξ: input phase at the upward zero crossing of the output velocity",
+                 fontsize=8)
+    ax.legend(fontsize=8)
+    rows = [pd.DataFrame({"F_over_KA": f, "omega": w, "xi_deg": x}) for f, x in xi.items()]
+    rows.append(pd.DataFrame({"F_over_KA": fr.sticking_limit(w, z), "omega": w,
+                              "xi_deg": xi_lim, "curve": "sticking-limit locus"}))
+    rows.append(pd.DataFrame({"F_over_KA": f_pr, "omega": w, "xi_deg": xi_pr,
+                              "curve": "(1.20) as printed"}))
+    rows.append(pd.DataFrame({"F_over_KA": list(circles), "omega": [c[0] for c in circles.values()],
+                              "xi_deg": [c[1] for c in circles.values()],
+                              "curve": "sticking onset (circle)"}))
+    beta = np.sqrt(1 - z**2) if z < 1 else np.nan
+    at_beta = [float(np.degrees(fr.phase(beta, z, f))) for f in p["f"]
+               if f <= float(fr.sticking_limit(beta, z))]
+    hi = [float(np.degrees(fr.phase(5.0, z, f))) for f in sorted(p["f"])]
+    traj, t_up = _simulate_second_order(3.0, z, 0.3)
+    obtained = {
+        "ch1_fig1_9_f02_w2": float(np.degrees(fr.phase(2.0, z, 0.2))),
+        "ch1_fig1_9_f04_w5": float(np.degrees(fr.phase(5.0, z, 0.4))),
+        "ch1_fig1_9_circle_f02_omega": circles[0.2][0] if 0.2 in circles else None,
+        "ch1_fig1_9_circle_f02_xi": circles[0.2][1] if 0.2 in circles else None,
+        "ch1_fig1_9_dashed_w20": float(np.degrees(fr.sticking_limit_phase(20.0, z))),
+        "ch1_fig1_9_dashed_asymptote": float(np.degrees(fr.sticking_limit_phase(1e5, z))),
+        "ch1_fig1_9_curves_cross_at_beta": float(np.ptp(at_beta)),
+        "ch1_fig1_9_claim_friction_leads_high_freq": bool(np.all(np.diff(hi) < 0)),
+        "ch1_fig1_9_sim_xi": abs(_wrap(3.0 * t_up) - float(fr.phase(3.0, z, 0.3))),
+        "ch1_fig1_9_printed_c8_w2": float(np.degrees(fr.phase_printed_c8(2.0, z, 0.2))),
+    }
+    obtained = {k: v for k, v in obtained.items() if v is not None}
+    return TargetResult(pd.concat(rows, ignore_index=True), fig, obtained,
+                        parameters=f"ζ = {z:g}, F/KA = {', '.join(f'{f:g}' for f in p['f'])} "
+                                   "(assumed); ξ plotted as defined (A4); circles: sticking "
+                                   "onset; dashed: sticking-limit locus; dotted: (1.20) as "
+                                   "printed (C8)")
+
+
+def _theory_overlay(settings: dict[str, Any], quantity: str) -> TargetResult:
+    p = settings["fig1_10_11"]
+    w = _geom(p["omega"])
+    wa = w * p["omega0"]
+    fig, ax = new_figure()
+    rows = []
+    for f in p["f"]:
+        y = fr.max_velocity(w, p["zeta"], f) if quantity == "gain" \
+            else np.degrees(fr.phase(w, p["zeta"], f))
+        ax.semilogx(wa, y, label=f"theory, F/KA = {f:g}")
+        rows.append(pd.DataFrame({"F_over_KA": f, "omega_a_rad_s": wa, "omega": w,
+                                  quantity: y}))
+    ax.set_xlabel("ω_a [rad/s]  (ω = ω_a/18.8)")
+    ax.set_ylabel("|θ̇max/A|" if quantity == "gain" else "ξ [deg]")
+    ax.set_title("THEORY OVERLAY ONLY — the measured points are not available", fontsize=9,
+                 color="C3")
+    ax.legend(fontsize=8)
+    table = pd.concat(rows, ignore_index=True)
+    lin = fr.max_velocity(w, p["zeta"], 0.0)
+    obtained = {f"ch1_fig1_{'10' if quantity == 'gain' else '11'}_overlay_omega0":
+                float(wa[np.argmax(lin)]) if quantity == "gain"
+                else float(np.interp(0.0, np.degrees(fr.phase(w, p["zeta"], 0.0)), wa))}
+    return TargetResult(table, fig, obtained,
+                        parameters=f"ω₀ = {p['omega0']} rad/s (printed); ζ = {p['zeta']}, "
+                                   f"F/KA = {', '.join(f'{f:g}' for f in p['f'])} (assumed: "
+                                   "the rig's ζ and K′ are not given)")
+
+
+@target("hirai_fig1_10")
+def fig1_10(settings: dict[str, Any]) -> TargetResult:
+    settings = settings["ch1_2"]  # the rule passes {"ch1_2": {only the keys used}}
+    return _theory_overlay(settings, "gain")
+
+
+@target("hirai_fig1_11")
+def fig1_11(settings: dict[str, Any]) -> TargetResult:
+    settings = settings["ch1_2"]  # the rule passes {"ch1_2": {only the keys used}}
+    return _theory_overlay(settings, "xi_deg")
+
+
+@target("hirai_fig1_14")
+def fig1_14(settings: dict[str, Any]) -> TargetResult:
+    settings = settings["ch1_2"]  # the rule passes {"ch1_2": {only the keys used}}
+    p = settings["fig1_14"]
+    w = _geom(p["omega"])
+    fig, ax = new_figure()
+    rows = []
+    for z1, z2 in p["cases"]:
+        lim = fr.third_order_sticking_limit(w, z1, z2)
+        pr = fr.third_order_sticking_limit(w, z1, z2, h1_rule="printed")
+        (line,) = ax.semilogx(w, lim, label=f"ζ₁ = {z1:g}, ζ₂ = {z2:g}")
+        ax.semilogx(w, pr, ":", color=line.get_color(), lw=1,
+                    label="  same with printed h′ = h/√c (C11)")
+        rows.append(pd.DataFrame({"zeta1": z1, "zeta2": z2, "omega": w,
+                                  "F_over_K2A_limit": lim, "F_over_K2A_limit_printed_h1": pr}))
+    ax.set_xlabel("ω = ω_a/ω₀")
+    ax.set_ylabel("F/(K₂A) at the sticking limit")
+    ax.legend(fontsize=8)
+    fac = fr.third_order_factors(0.4, 0.5)
+    lim1 = float(fr.third_order_sticking_limit(1.0, 0.4, 1.5))
+    stuck = {}
+    for k in (0.97, 1.03):
+        traj = third_order_loop(0.4, 1.5, k * lim1, 1.0).simulate(
+            [0.0, 0.0, 0.0], 60 * np.pi, max_step=np.pi / 25, **SIM)
+        stuck[k] = stuck_fraction(traj, traj.t_end - 20 * np.pi)
+    obtained = {
+        "ch1_fig1_14_a_case1": fac.a,
+        "ch1_fig1_14_h1_equals_d_over_a": abs(fac.h1 - fac.d / fac.a),
+        "ch1_fig1_14_case1_w07": float(fr.third_order_sticking_limit(0.7, 0.4, 0.5)),
+        "ch1_fig1_14_case1_w1": float(fr.third_order_sticking_limit(1.0, 0.4, 0.5)),
+        "ch1_fig1_14_case2_w1": lim1,
+        "ch1_fig1_14_case2_w2": float(fr.third_order_sticking_limit(2.0, 0.4, 1.5)),
+        "ch1_fig1_14_low_freq_asymptote":
+            float(fr.third_order_sticking_limit(0.02, 0.4, 0.5) / (0.02**2 / 2)),
+        "ch1_fig1_14_large_zeta2_recovers_2nd_order":
+            float(fr.third_order_sticking_limit(1.0, 0.4, 200.0)),
+        "ch1_fig1_14_printed_h1_w1": float(fr.third_order_sticking_limit(1.0, 0.4, 0.5,
+                                                                        "printed")),
+        "ch1_fig1_14_sim_below_no_stick": stuck[0.97],
+        "ch1_fig1_14_sim_above_sticks": stuck[1.03],
+    }
+    return TargetResult(pd.concat(rows, ignore_index=True), fig, obtained,
+                        parameters="(ζ₁, ζ₂) = " + ", ".join(f"({a:g}, {b:g})"
+                                                            for a, b in p["cases"])
+                        + " (printed); dotted: printed h′ = h/√c")
+
+
+# ---------------------------------------------------------------------------- chapter 2
+def _servo(settings: dict[str, Any], h: float, alpha: float) -> RelayServo:
+    r = settings["relay"]
+    return RelayServo(KM=r["KM"], T1=r["T1"], h=h, alpha=alpha)
+
+
+def _relay_params(settings: dict[str, Any]) -> str:
+    r = settings["relay"]
+    return f"KM = {r['KM']:g}, T₁ = {r['T1']:g}"
+
+
+@target("hirai_fig2_5")
+def fig2_5(settings: dict[str, Any]) -> TargetResult:
+    settings = settings["ch1_2"]  # the rule passes {"ch1_2": {only the keys used}}
+    p = settings["fig2_5"]
+    alphas = _lin(p["alpha"])
+    sols = [_servo(settings, p["h"], a).self_oscillation() for a in alphas]
+    w0 = np.array([s.omega0 for s in sols])
+    phi2 = np.degrees([s.phi2 for s in sols])
+    fig, ax = new_figure()
+    ax.plot(alphas, w0, "k-", label="ω₀ (left axis)")
+    ax.set_xlabel("F/M")
+    ax.set_ylabel("ω₀ [rad/s]")
+    ax2 = ax.twinx()
+    ax2.plot(alphas, phi2, "C3--", label="φ₂ (right axis)")
+    ax2.set_ylabel("φ₂ [deg]")
+    ax2.grid(False)
+    # simulated points: period of the relay switching, delay to the velocity reversal
+    sim_a = alphas[:: max(1, alphas.size // 8)]
+    sim = [_simulate_self(settings, p["h"], a) for a in sim_a]
+    ax.plot(sim_a, [s[0] for s in sim], "o", mfc="none", color="k", label="simulation")
+    ax2.plot(sim_a, np.degrees([s[1] for s in sim]), "s", mfc="none", color="C3")
+    fig.legend(fontsize=8, loc="upper right", bbox_to_anchor=(0.88, 0.88))
+    table = pd.DataFrame({"F_over_M": alphas, "omega0_rad_s": w0, "phi2_deg": phi2})
+    at = {a: _servo(settings, p["h"], a).self_oscillation() for a in (0.0, 0.2, 0.5, 0.9)}
+    r = settings["relay"]
+    lc = relay_limit_cycle(([r["KM"]], [r["T1"], 1.0, 0.0]), M=1.0, h=p["h"])
+    dw, dp = np.diff(w0), np.diff(phi2)
+    sim02 = _simulate_self(settings, p["h"], 0.2)
+    obtained = {
+        "ch2_fig2_5_omega0_a0": at[0.0].omega0,
+        "ch2_fig2_5_omega0_a02": at[0.2].omega0,
+        "ch2_fig2_5_omega0_a05": at[0.5].omega0,
+        "ch2_fig2_5_omega0_a09": at[0.9].omega0,
+        "ch2_fig2_5_phi2_deg_a0": float(np.degrees(at[0.0].phi2)),
+        "ch2_fig2_5_phi2_deg_a02": float(np.degrees(at[0.2].phi2)),
+        "ch2_fig2_5_claim_omega0_decreasing_accelerating":
+            bool(np.all(dw < 0) and np.all(np.diff(dw) < 0)),
+        "ch2_fig2_5_claim_phi2_decreasing_fastest_at_small":
+            bool(np.all(dp < 0) and abs(dp[0]) > abs(dp[-1])),
+        "ch2_fig2_5_generic_relay_solver_a0": abs(lc.frequency - at[0.0].omega0),
+        "ch2_fig2_5_sim_omega0_a02": abs(sim02[0] - at[0.2].omega0),
+        "ch2_fig2_5_sim_phi2_a02": abs(sim02[1] - at[0.2].phi2),
+    }
+    return TargetResult(table, fig, obtained,
+                        parameters=f"{_relay_params(settings)}, h = {p['h']:g} (printed); "
+                                   "markers: event-driven simulation")
+
+
+def _simulate_self(settings: dict[str, Any], h: float, alpha: float) -> tuple[float, float]:
+    """Self-oscillation (omega0, phi2) read off an event-driven simulation."""
+    servo = _servo(settings, h, alpha)
+    guess = servo.self_oscillation()
+    traj = relay_servo_loop(servo).simulate([-h / 2, 0.0], 12 * 2 * guess.T, relay0=1,
+                                            max_step=guess.T / 25, **SIM)
+    sw = traj.event_times("relay+")
+    up = upward_crossings(traj)
+    t_up = up[up > sw[-2]][0]
+    w0 = 2 * np.pi / (sw[-1] - sw[-2])
+    return float(w0), float(w0 * (t_up - sw[-2]))
+
+
+@target("hirai_fig2_6")
+def fig2_6(settings: dict[str, Any]) -> TargetResult:
+    settings = settings["ch1_2"]  # the rule passes {"ch1_2": {only the keys used}}
+    p = settings["fig2_6"]
+    servo = _servo(settings, p["h"], p["alpha"])
+    so = servo.self_oscillation()
+    t = np.linspace(0, 2 * so.T, 801)
+    th, v = so.theta(t), so.velocity(t)
+    traj = relay_servo_loop(servo).simulate([float(so.theta(0.0)), float(so.velocity(0.0))],
+                                            20 * so.T, relay0=1, max_step=so.T / 25, **SIM)
+    sw = traj.event_times("relay+")
+    th_sim = traj.evaluate(sw[-2] + t)[0]
+    fig, ax = new_figure()
+    ax.plot(t, th, "k-", label="θ(t), closed form (2.7), (2.8)")
+    ax.plot(t[::25], th_sim[::25], "o", mfc="none", color="C3", label="simulation")
+    ax.axhline(p["h"] / 2, color="0.6", lw=0.8, ls=":")
+    ax.axhline(-p["h"] / 2, color="0.6", lw=0.8, ls=":")
+    ax.axvline(so.t2, color="C0", lw=0.8, ls="--")
+    ax.text(so.t2, ax.get_ylim()[0], " t₂", color="C0", fontsize=8, va="bottom")
+    ax.set_xlabel("t [s]")
+    ax.set_ylabel("θ [rad]")
+    ax.legend(fontsize=8)
+    table = pd.DataFrame({"t_s": t, "theta": th, "theta_dot": v, "theta_sim": th_sim})
+    eps = 1e-7   # one-sided differences: error ~ eps * (third derivative) / 2 ~ 3e-4
+    acc_before = (float(so.velocity(so.t2)) - float(so.velocity(so.t2 - eps))) / eps
+    acc_after = (float(so.velocity(so.t2 + eps)) - float(so.velocity(so.t2))) / eps
+    obtained = {
+        "ch2_fig2_6_omega0": so.omega0,
+        "ch2_fig2_6_half_period": so.T,
+        "ch2_fig2_6_t2": so.t2,
+        "ch2_fig2_6_theta0": float(so.theta(0.0)),
+        "ch2_fig2_6_theta_min": float(so.theta(so.t2)),
+        "ch2_fig2_6_velocity_end": float(so.velocity(so.T * (1 - 1e-12))),
+        "ch2_fig2_6_accel_before_t2": acc_before,
+        "ch2_fig2_6_accel_after_t2": acc_after,
+        "ch2_fig2_6_sim_waveform": float(np.max(np.abs(th_sim - th))),
+    }
+    return TargetResult(table, fig, obtained,
+                        parameters=f"{_relay_params(settings)}, h = {p['h']:g}, "
+                                   f"F/M = {p['alpha']:g} (printed)")
+
+
+def _region(settings: dict[str, Any], key: str, log_y: bool
+            ) -> tuple[np.ndarray, dict[float, np.ndarray], Any, Any]:
+    p = settings[key]
+    w = _geom(p["omega"])
+    amin = {a: _servo(settings, p["h"], a).A_min(w) for a in p["alpha"]}
+    fig, ax = new_figure()
+    for a, y in amin.items():
+        ax.semilogx(w, np.where(y > 0, y, np.nan), label=f"F/M = {a:g}")
+    if log_y:
+        ax.set_yscale("log")
+    else:  # linear: the notch at the self-oscillation frequency shows as a V
+        ax.set_ylim(0, 4 * p["h"] if p["h"] > 0 else None)
+    ax.set_xlabel("ω [rad/s]")
+    ax.set_ylabel("A_min [rad]")
+    ax.text(0.6, 0.9, "fundamental harmonic above the curves", transform=ax.transAxes,
+            fontsize=8, ha="center")
+    ax.legend(fontsize=8, loc="lower left")
+    return w, amin, fig, ax
+
+
+@target("hirai_fig2_8")
+def fig2_8(settings: dict[str, Any]) -> TargetResult:
+    settings = settings["ch1_2"]  # the rule passes {"ch1_2": {only the keys used}}
+    p = settings["fig2_8"]
+    w, amin, fig, ax = _region(settings, "fig2_8", log_y=False)
+    table = pd.concat([pd.DataFrame({"F_over_M": a, "omega_rad_s": w, "A_min": y})
+                       for a, y in amin.items()], ignore_index=True)
+    notch_err, notch_val = 0.0, 0.0
+    for a, y in amin.items():
+        w0 = _servo(settings, p["h"], a).self_oscillation().omega0
+        k = int(np.argmin(y))
+        step = np.log(w[1] / w[0])
+        notch_err = max(notch_err, abs(np.log(w[k] / w0)) / step)
+        notch_val = max(notch_val, float(_servo(settings, p["h"], a).A_min(w0)))
+    s02 = _servo(settings, p["h"], 0.2)
+    # L731: with hysteresis an amplitude A < h/2 gives a fundamental only in a finite band
+    A_band = 0.8 * p["h"] / 2
+    inside = s02.A_min(w) <= A_band
+    edges = np.flatnonzero(np.diff(inside.astype(int)))
+    finite_band = bool(inside.any() and not inside[0] and not inside[-1] and edges.size == 2)
+    obtained = {
+        "ch2_fig2_8_claim_finite_band_with_hysteresis": finite_band,
+        "ch2_fig2_8_a0_w2": float(_servo(settings, p["h"], 0.0).A_min(2.0)),
+        "ch2_fig2_8_a02_w10": float(s02.A_min(10.0)),
+        "ch2_fig2_8_a06_w20": float(_servo(settings, p["h"], 0.6).A_min(20.0)),
+        "ch2_fig2_8_a08_w4": float(_servo(settings, p["h"], 0.8).A_min(4.0)),
+        "ch2_fig2_8_claim_notch_at_omega0": notch_err,
+        "ch2_fig2_8_notch_zero": notch_val,
+        "ch2_fig2_8_high_freq_h_over_2": float(s02.A_min(1e4)),
+        "ch2_fig2_8_sim_fundamental": _forced_sim_check(s02, 1.5 * float(s02.A_min(20.0)),
+                                                        20.0),
+    }
+    notes = {"ch2_fig2_8_claim_notch_at_omega0":
+             "max over F/M of |ln(ω_argmin/ω₀)| in units of the grid step",
+             "ch2_fig2_8_claim_finite_band_with_hysteresis":
+             f"F/M = 0.2, A = {A_band:g}: fundamental for ω in "
+             f"[{w[edges[0] + 1]:.3f}, {w[edges[-1]]:.3f}] rad/s" if edges.size else ""}
+    return TargetResult(table, fig, obtained, notes,
+                        parameters=f"h = {p['h']:g} (printed); {_relay_params(settings)}, "
+                                   f"F/M = {', '.join(f'{a:g}' for a in p['alpha'])} (assumed)")
+
+
+def _forced_sim_check(servo: RelayServo, A: float, omega: float) -> float:
+    """Simulate the forced loop from the analytic state; return the largest deviation of
+    the relay switching phase and period from the fundamental-harmonic solution (rad)."""
+    fo = servo.forced(A, omega)
+    loop = relay_servo_loop(servo, A, omega, fo.phi1)
+    x0 = [float(fo.theta(0.0)) * 1.02, float(fo.velocity(0.0))]  # perturbed start
+    traj = loop.simulate(x0, 30 * fo.T, relay0=1, max_step=fo.T / 25, **SIM)
+    sw = traj.event_times("relay+")
+    phase_err = abs(_wrap(omega * sw[-1]))
+    period_err = abs(omega * (sw[-1] - sw[-2]) - 2 * np.pi)
+    return float(max(phase_err, period_err))
+
+
+@target("hirai_fig2_9")
+def fig2_9(settings: dict[str, Any]) -> TargetResult:
+    settings = settings["ch1_2"]  # the rule passes {"ch1_2": {only the keys used}}
+    p = settings["fig2_9"]
+    w, amin, fig, ax = _region(settings, "fig2_9", log_y=True)
+    r = settings["relay"]
+    for a in p["alpha"]:
+        asym = r["KM"] * ((1 - a) * (np.pi / (2 * w) - r["T1"])
+                          + a * r["T1"] * np.log(2 / (1 + a)))
+        ax.loglog(w[w < 3], asym[w < 3], ":", color="0.5", lw=1)
+    table = pd.concat([pd.DataFrame({"F_over_M": a, "omega_rad_s": w, "A_min": y})
+                       for a, y in amin.items()], ignore_index=True)
+    mono = all(bool(np.all(np.diff(y) < 0)) for y in amin.values())
+    s0 = _servo(settings, p["h"], 0.0)
+    a, wl = 0.4, 0.3
+    asym = r["KM"] * ((1 - a) * (np.pi / (2 * wl) - r["T1"]) + a * r["T1"] * np.log(2 / (1 + a)))
+    obtained = {
+        "ch2_fig2_9_a0_w10": float(s0.A_min(10.0)),
+        "ch2_fig2_9_a02_w20": float(_servo(settings, p["h"], 0.2).A_min(20.0)),
+        "ch2_fig2_9_a08_w2": float(_servo(settings, p["h"], 0.8).A_min(2.0)),
+        "ch2_fig2_9_no_notch_monotone": mono,
+        "ch2_fig2_9_high_freq_to_zero": float(s0.A_min(1e4)),
+        "ch2_fig2_9_low_freq_asymptote": float(_servo(settings, p["h"], a).A_min(wl)) / asym,
+        "ch2_fig2_9_sim_fundamental": _forced_sim_check(_servo(settings, p["h"], 0.4),
+                                                        1.5 * float(_servo(settings, p["h"],
+                                                                           0.4).A_min(8.0)),
+                                                        8.0),
+    }
+    return TargetResult(table, fig, obtained,
+                        parameters=f"h = {p['h']:g} (printed); {_relay_params(settings)}, "
+                                   f"F/M = {', '.join(f'{a:g}' for a in p['alpha'])} (assumed);"
+                                   " dotted: low-ω asymptote")
+
+
+@target("hirai_fig2_10")
+def fig2_10(settings: dict[str, Any]) -> TargetResult:
+    settings = settings["ch1_2"]  # the rule passes {"ch1_2": {only the keys used}}
+    p = settings["fig2_10"]
+    servo = _servo(settings, p["h"], p["alpha"])
+    fo = servo.forced(p["A"], p["omega"])
+    t = np.linspace(0, 2 * fo.T, 801)
+    v = fo.velocity(t)
+    loop = relay_servo_loop(servo, p["A"], p["omega"], fo.phi1)
+    traj = loop.simulate([0.0, 0.0], 40 * fo.T, relay0=1, max_step=fo.T / 25, **SIM)
+    sw = traj.event_times("relay+")
+    t0 = sw[-2]
+    v_sim = traj.evaluate(t0 + t)[1]
+    fig, ax = new_figure()
+    ax.plot(t, v, "k-", label="θ′(t), closed form (2.21)")
+    ax.plot(t[::25], v_sim[::25], "o", mfc="none", color="C3", label="simulation (from rest)")
+    ax2 = ax.twinx()
+    ax2.plot(t, fo.input(t), "C0--", lw=1, label=f"input r(t) (h = {p['h']:g}, assumed)")
+    ax2.set_ylabel("r [rad]")
+    ax2.grid(False)
+    ax.set_xlabel("t [s]")
+    ax.set_ylabel("θ′ [rad/s]")
+    fig.legend(fontsize=8, loc="upper left", bbox_to_anchor=(0.1, 0.9))
+    table = pd.DataFrame({"t_s": t, "theta_dot": v, "theta_dot_sim": v_sim,
+                          "r": fo.input(t)})
+    obtained = {
+        "ch2_fig2_10_t2": fo.t2,
+        "ch2_fig2_10_phi2_deg": float(np.degrees(fo.phi2)),
+        "ch2_fig2_10_velocity_end": float(fo.velocity(fo.T * (1 - 1e-12))),
+        "ch2_fig2_10_phi1_deg": float(np.degrees(fo.phi1)),
+        "ch2_fig2_10_sim_waveform": float(np.max(np.abs(v_sim - v))),
+        "ch2_fig2_10_sim_phase": abs(_wrap(p["omega"] * t0)),
+    }
+    return TargetResult(table, fig, obtained,
+                        parameters=f"{_relay_params(settings)}, F/M = {p['alpha']:g}, "
+                                   f"A = {p['A']:g}, ω = {p['omega']:g} (printed); "
+                                   f"h = {p['h']:g} (assumed, sets only the input phase)")
+
+
+@target("hirai_fig2_11")
+def fig2_11(settings: dict[str, Any]) -> TargetResult:
+    settings = settings["ch1_2"]  # the rule passes {"ch1_2": {only the keys used}}
+    from scipy.optimize import brentq
+
+    p = settings["fig2_11"]
+    w = _geom(p["omega"])
+    A = p["A"]
+    fig, ax = new_figure()
+    rows, circ = [], {}
+    for a in p["alpha"]:
+        servo = _servo(settings, p["h"], a)
+        phi = np.degrees(servo.forced_phase(A, w))
+        (line,) = ax.semilogx(w, phi, label=f"F/M = {a:g}")
+        d = servo.A_min(w) - A
+        k = int(np.nonzero((d[:-1] > 0) & (d[1:] <= 0))[0][0])
+        wc = brentq(lambda x, s=servo: float(s.A_min(x)) - A, w[k], w[k + 1], xtol=1e-13)
+        circ[a] = (wc, float(np.degrees(servo.forced_phase(A, wc * (1 + 1e-12)))))
+        ax.plot(*circ[a], "o", mfc="none", ms=7, color=line.get_color())
+        ax.axhline(-90 * (1 - a), color=line.get_color(), lw=0.6, ls=":")
+        rows.append(pd.DataFrame({"F_over_M": a, "omega_rad_s": w, "phi_deg": phi}))
+    ax.set_xlabel("ω [rad/s]")
+    ax.set_ylabel("φ = −(φ₁+φ₂) [deg] (velocity phase lead, A6)")
+    ax.legend(fontsize=8)
+    table = pd.concat(rows, ignore_index=True)
+    hi = [float(np.degrees(_servo(settings, p["h"], a).forced_phase(A, 1e5)))
+          for a in sorted(p["alpha"])]
+    circle_on_boundary = max(abs(float(_servo(settings, p["h"], a).A_min(c[0])) - A)
+                             for a, c in circ.items())
+    obtained = {
+        "ch2_fig2_11_circle_a0_omega": circ[0.0][0],
+        "ch2_fig2_11_circle_a0_phi": circ[0.0][1],
+        "ch2_fig2_11_a0_w20": float(np.degrees(_servo(settings, p["h"], 0.0).forced_phase(A, 20))),
+        "ch2_fig2_11_a02_w20": float(np.degrees(_servo(settings, p["h"], 0.2)
+                                                .forced_phase(A, 20))),
+        "ch2_fig2_11_a06_w100": float(np.degrees(_servo(settings, p["h"], 0.6)
+                                                 .forced_phase(A, 100))),
+        "ch2_fig2_11_claim_asymptote_above_minus90_increasing":
+            bool(all(x > -90 for x in hi[1:]) and np.all(np.diff(hi) > 0)),
+        "ch2_fig2_11_claim_circles_on_fig2_9_boundary": circle_on_boundary,
+    }
+    return TargetResult(table, fig, obtained,
+                        parameters=f"h = {p['h']:g} (printed); A = {A:g}, "
+                                   f"{_relay_params(settings)}, F/M = "
+                                   f"{', '.join(f'{a:g}' for a in p['alpha'])} (assumed); "
+                                   "dotted: −90°(1−F/M) asymptotes")
+
+
+@target("hirai_text_ch2_stability")
+def text_ch2_stability(settings: dict[str, Any]) -> TargetResult:
+    settings = settings["ch1_2"]  # the rule passes {"ch1_2": {only the keys used}}
+    p = settings["stability"]
+    rows = []
+    cases = [("self", 0.0, None, a, p["self_h"]) for a in p["self_alpha"]]
+    cases += [("forced", A, w, a, h) for A, w, a, h in p["forced"]]
+    for kind, A, w, a, h in cases:
+        servo = _servo(settings, h, a)
+        if kind == "self":
+            sol = servo.self_oscillation()
+            T, kw, phi1 = sol.T, {}, 0.0
+            x_at = sol
+        else:
+            sol = servo.forced(A, w)
+            T, kw, phi1 = sol.T, {"A": A, "omega": w, "phi1": sol.phi1}, sol.phi1
+            x_at = sol
+        row = {"case": kind, "A": A, "omega": w if w else np.pi / T, "F_over_M": a, "h": h}
+        for rule in FRICTION_GAIN_RULES:
+            z = np.sort_complex(floquet_roots(servo, T, rule, **kw))
+            row[f"max_abs_Z_{rule}"] = float(np.max(np.abs(z)))
+            row[f"min_abs_Z_{rule}"] = float(np.min(np.abs(z)))
+            row[f"roots_{rule}"] = " ".join(f"{c.real:.6f}{c.imag:+.6f}j" for c in z)
+        a0, a1, a2, a3 = characteristic_cubic(servo, T, "exact", **kw)
+        row["jury_printed_3rd_exact_cubic"] = a0 * (a2 - a0) + (a3 - a0) * a3
+        row["jury_corrected_3rd_exact_cubic"] = a0 * (a0 - a2) + a3 * (a1 - a3)
+        ts = (sol.t2 + T) / 2    # sample away from both switching instants
+        loop = relay_servo_loop(servo, A, w or 1.0, phi1)
+        J = half_period_jacobian(loop, [float(x_at.theta(ts)), float(x_at.velocity(ts))],
+                                 LoopMode(1, 1, 1), ts, T, max_step=T / 25, **SIM)
+        zf = np.sort_complex(np.linalg.eigvals(J))
+        row["roots_simulated_floquet"] = " ".join(f"{c.real:.6f}{c.imag:+.6f}j" for c in zf)
+        row["max_abs_Z_simulated"] = float(np.max(np.abs(zf)))
+        rows.append(row)
+    table = pd.DataFrame(rows)
+    self_rows, forced_rows = table[table.case == "self"], table[table.case == "forced"]
+    fig, ax = new_figure()
+    x = np.arange(len(table))
+    for k, rule in enumerate(FRICTION_GAIN_RULES):
+        ax.bar(x + 0.2 * (k - 1.5), table[f"max_abs_Z_{rule}"], 0.2, label=rule)
+    ax.bar(x + 0.3, table["max_abs_Z_simulated"], 0.2, label="simulated Floquet", color="k")
+    ax.axhline(1.0, color="C3", lw=1)
+    ax.set_xticks(x, [f"{r.case}\nF/M={r.F_over_M:g}\nh={r.h:g}" for r in table.itertuples()],
+                  fontsize=6)
+    ax.set_ylabel("max |Z| of (2.55) (physical roots)")
+    ax.legend(fontsize=7)
+    f1 = forced_rows.iloc[0]
+    z_sim = np.sort(np.abs(np.array([complex(s) for s in
+                                     f1["roots_simulated_floquet"].split()])))
+    servo = _servo(settings, p["forced"][0][3], p["forced"][0][2])
+    fo = servo.forced(p["forced"][0][0], p["forced"][0][1])
+    z_ex = np.sort(np.abs(floquet_roots(servo, fo.T, "exact", A=fo.A, omega=fo.omega,
+                                        phi1=fo.phi1)))
+    so = _servo(settings, p["self_h"], 0.2).self_oscillation()
+    z_self = floquet_roots(so.servo, so.T, "exact")
+    # Jury third condition, printed (2.56) vs corrected (C22), on the exact cubic (spec 4.4)
+    a0, a1, a2, a3 = characteristic_cubic(servo, fo.T, "exact", A=fo.A, omega=fo.omega,
+                                          phi1=fo.phi1)
+    obtained = {
+        "ch2_stability_printed_verdict_stable": bool(table["max_abs_Z_printed"].max() < 1),
+        "ch2_stability_exact_forced_stable": bool(forced_rows["max_abs_Z_exact"].max() < 1),
+        "ch2_stability_exact_self_neutral_root":
+            float(z_self[np.argmin(np.abs(z_self + 1))].real),
+        "ch2_stability_exact_self_other_inside": bool(self_rows["min_abs_Z_exact"].max() < 1),
+        "ch2_stability_harmonic_mean_flags_self_unstable":
+            bool(self_rows["max_abs_Z_harmonic_mean"].min() > 1),
+        "ch2_stability_floquet_matches_exact": float(np.max(np.abs(z_sim - z_ex))),
+        "ch2_stability_forced1_largest_root": float(z_ex[-1]),
+        "ch2_stability_jury_printed_wrong": float(a0 * (a2 - a0) + (a3 - a0) * a3),
+        "ch2_stability_jury_corrected": float(a0 * (a0 - a2) + a3 * (a1 - a3)),
+    }
+    return TargetResult(table, fig, obtained,
+                        parameters=f"{_relay_params(settings)}; self-oscillation h = "
+                                   f"{p['self_h']:g}; forced cases [A, ω, F/M, h] = "
+                                   f"{p['forced']}")
+
+
+@target("hirai_fig2_13")
+def fig2_13(settings: dict[str, Any]) -> TargetResult:
+    settings = settings["ch1_2"]  # the rule passes {"ch1_2": {only the keys used}}
+    p = settings["fig2_13"]
+    w = _geom(p["omega"])
+    fig, ax = new_figure()
+    rows = []
+    for a in p["alpha"]:
+        servo = _servo(settings, p["h"], a)
+        j2 = graphical_j2_phase(servo, w)
+        j1 = graphical_j1_phase(servo, w)
+        (line,) = ax.plot(w, np.degrees(j2), "-", label=f"J₂, F/M = {a:g}")
+        if a == 0:
+            wv, _ = graphical_self_oscillation(servo)
+            ax.axvline(wv, color=line.get_color(), ls="--", lw=1)
+        else:
+            ax.plot(w, np.degrees(j1), "--", color=line.get_color())
+        wx, px = graphical_self_oscillation(servo)
+        ax.plot(wx, np.degrees(px), "o", color=line.get_color(), ms=4)
+        rows.append(pd.DataFrame({"F_over_M": a, "omega0_rad_s": w, "phi2_J2_deg": np.degrees(j2),
+                                  "phi2_J1_deg": np.degrees(j1)}))
+    ax.set_xlabel("ω₀ [rad/s]")
+    ax.set_ylabel("φ₂ [deg]")
+    ax.set_ylim(-10, 90)
+    ax.legend(fontsize=7, title="solid: J₂ locus, dashed: J₁ locus", title_fontsize=7)
+    s02, s05 = _servo(settings, p["h"], 0.2), _servo(settings, p["h"], 0.5)
+    # generic (2.69) evaluation on the explicit loci: Im J2 = 0 and Im J1 = -h/2
+    j1v, _ = j_functions(s02, 7.5, graphical_j1_phase(s02, 7.5))
+    _, j2v = j_functions(s02, 4.0, graphical_j2_phase(s02, 4.0))
+    obtained = {
+        "ch2_fig2_13_j2_a02_w2": float(graphical_j2_phase(s02, 2.0)),
+        "ch2_fig2_13_j2_a02_w10": float(graphical_j2_phase(s02, 10.0)),
+        "ch2_fig2_13_j1_a02_w75": float(graphical_j1_phase(s02, 7.5)),
+        "ch2_fig2_13_j1_a05_w6": float(graphical_j1_phase(s05, 6.0)),
+        "ch2_fig2_13_j1_a02_none_below_6": bool(np.isnan(graphical_j1_phase(s02, 6.0))),
+        "ch2_fig2_13_loci_satisfy_2_69": float(max(abs(j1v.imag + p["h"] / 2), abs(j2v.imag))),
+    }
+    return TargetResult(pd.concat(rows, ignore_index=True), fig, obtained,
+                        parameters=f"{_relay_params(settings)}, n = 1 (printed); h = "
+                                   f"{p['h']:g}, F/M = {', '.join(f'{a:g}' for a in p['alpha'])}"
+                                   " (assumed); dots: intersections")
+
+
+@target("hirai_fig2_14")
+def fig2_14(settings: dict[str, Any]) -> TargetResult:
+    settings = settings["ch1_2"]  # the rule passes {"ch1_2": {only the keys used}}
+    p = settings["fig2_14"]
+    alphas = _lin(p["alpha"])
+    ex = [_servo(settings, p["h"], a).self_oscillation() for a in alphas]
+    gr = [graphical_self_oscillation(_servo(settings, p["h"], a)) for a in alphas]
+    w_ex, w_gr = np.array([s.omega0 for s in ex]), np.array([g[0] for g in gr])
+    p_ex, p_gr = np.degrees([s.phi2 for s in ex]), np.degrees([g[1] for g in gr])
+    fig, ax = new_figure()
+    ax.plot(alphas, w_ex, "k-", label="ω₀ exact (Fig 2.5)")
+    ax.plot(alphas, w_gr, "k:", label="ω₀ graphical (n = 1)")
+    ax.set_xlabel("F/M")
+    ax.set_ylabel("ω₀ [rad/s]")
+    ax2 = ax.twinx()
+    ax2.plot(alphas, p_ex, "C3-", label="φ₂ exact")
+    ax2.plot(alphas, p_gr, "C3:", label="φ₂ graphical")
+    ax2.set_ylabel("φ₂ [deg]", color="C3")
+    ax2.grid(False)
+    fig.legend(fontsize=8, loc="upper right", bbox_to_anchor=(0.88, 0.88))
+    table = pd.DataFrame({"F_over_M": alphas, "omega0_exact": w_ex, "omega0_graphical": w_gr,
+                          "phi2_exact_deg": p_ex, "phi2_graphical_deg": p_gr})
+    g = {a: graphical_self_oscillation(_servo(settings, p["h"], a)) for a in (0.0, 0.4, 0.8)}
+    obtained = {
+        "ch2_fig2_14_graphical_omega0_a0": g[0.0][0],
+        "ch2_fig2_14_graphical_omega0_a04": g[0.4][0],
+        "ch2_fig2_14_graphical_phi2_a0": g[0.0][1],
+        "ch2_fig2_14_graphical_phi2_a08": g[0.8][1],
+        "ch2_fig2_14_graphical_underestimates_omega0": bool(np.all(w_gr < w_ex)),
+        "ch2_fig2_14_graphical_overestimates_phi2": bool(np.all(p_gr > p_ex)),
+    }
+    return TargetResult(table, fig, obtained,
+                        parameters=f"{_relay_params(settings)}, n = 1 (printed); h = "
+                                   f"{p['h']:g} (assumed, A3)")
+
+
+# ---------------------------------------------------------------------------- appendix
+@target("hirai_table_appendix")
+def table_appendix(settings: dict[str, Any]) -> TargetResult:
+    settings = settings["ch1_2"]  # the rule passes {"ch1_2": {only the keys used}}
+    p = settings["appendix"]
+    T, T1, w0, z = p["T"], p["T1"], p["omega0"], p["zeta"]
+    tau = np.linspace(0, T, p["n_points"])
+    rows = []
+    fig, ax = new_figure()
+    errs = {}
+    for row in TABLE1_ROWS:
+        closed = table1(row, tau, T, T1, w0, z)
+        exact = periodic_response(table1_plant(row, T1, w0, z), tau, T)
+        errs[row] = float(np.max(np.abs(closed - exact)))
+        rows.append(pd.DataFrame({"G": row, "tau": tau, "z_table": closed,
+                                  "z_periodic_state_space": exact}))
+        (line,) = ax.plot(tau, closed, label=f"G = {row}")
+        ax.plot(tau[::20], exact[::20], "o", mfc="none", color=line.get_color(), ms=4)
+    ax.set_xlabel("τ (0 ≤ τ ≤ T)")
+    ax.set_ylabel("z(τ)")
+    ax.legend(fontsize=7)
+    ax.set_title("lines: 付第1表 closed forms; circles: exact periodic solution (state space)",
+                 fontsize=8)
+    table = pd.concat(rows, ignore_index=True)
+    z0 = {row: float(table1(row, 0.0, T, T1, w0, z)) for row in TABLE1_ROWS}
+    obtained = {
+        "app_table1_max_error": max(errs.values()),
+        "app_table1_row1_tau0": z0[TABLE1_ROWS[0]],
+        "app_table1_row5_tau0": z0[TABLE1_ROWS[4]],
+        "app_table1_row6_tau0": z0[TABLE1_ROWS[5]],
+        "app_table1_antiperiodic": float(max(abs(float(table1(r, T, T, T1, w0, z)) + z0[r])
+                                             for r in TABLE1_ROWS)),
+    }
+    notes = {"app_table1_max_error": "; ".join(f"{k}: {v:.2g}" for k, v in errs.items())}
+    return TargetResult(table, fig, obtained, notes,
+                        parameters=f"test point ω₀ = {w0}, ζ = {z}, T = {T}, T₁ = {T1} "
+                                   "(spec 5.1)")

@@ -1,0 +1,78 @@
+"""Hirai chapters 1-2 and Appendix 1: every target builds and checks in-process, the
+reference file covers what the builders compute, and the config block is validated."""
+
+from __future__ import annotations
+
+import copy
+
+import pandas as pd
+import pytest
+
+from servorepro.catalog import load_catalog
+from servorepro.fileio import InputError, validate
+from servorepro.paths import CATALOG_PATH, REFERENCE_DIR
+from servorepro.pipeline import build_target, builders, output_paths
+from servorepro.reference import OK_STATUSES, load_reference
+
+TARGETS = ["hirai_fig1_6", "hirai_fig1_7", "hirai_fig1_8", "hirai_fig1_9", "hirai_fig1_10",
+           "hirai_fig1_11", "hirai_fig1_14", "hirai_fig2_5", "hirai_fig2_6", "hirai_fig2_8",
+           "hirai_fig2_9", "hirai_fig2_10", "hirai_fig2_11", "hirai_text_ch2_stability",
+           "hirai_fig2_13", "hirai_fig2_14", "hirai_table_appendix"]
+REF = REFERENCE_DIR / "hirai.yaml"
+
+
+@pytest.fixture(scope="module")
+def settings(config) -> dict:
+    return config["hirai"]
+
+
+@pytest.mark.parametrize("name", TARGETS)
+def test_builder_checks(name: str, settings: dict, tmp_path) -> None:
+    outputs = output_paths(name, tmp_path)
+    checks = build_target(name, settings, REF, outputs, CATALOG_PATH)
+    ids = {e["id"] for e in load_reference(REF).for_target(name)}
+    assert set(checks["id"]) == ids
+    bad = checks[~checks["status"].isin(OK_STATUSES)]
+    assert bad.empty, bad.to_string()
+    for path in outputs.values():
+        assert path.exists() and path.stat().st_size > 0
+    assert len(pd.read_csv(outputs["csv"])) > 0
+
+
+def test_every_chapter_1_2_computed_item_has_a_builder() -> None:
+    catalog = load_catalog()
+    registered = set(builders("hirai"))
+    computed = {t for t, item in catalog.items() if item.doc == "hirai"
+                and item.kind not in ("schematic",)
+                and (t.startswith(("hirai_fig1_", "hirai_fig2_"))
+                     or t in ("hirai_table_appendix", "hirai_text_ch2_stability"))}
+    assert computed <= registered, sorted(computed - registered)
+    assert set(TARGETS) == registered & set(TARGETS)
+
+
+def test_reference_ids_are_chapter_prefixed_and_corrections_cover_targets() -> None:
+    ref = load_reference(REF)
+    for entry in ref.entries:
+        if entry["target"] in TARGETS:
+            assert entry["id"].startswith(("ch1_", "ch2_", "app_")), entry["id"]
+            if entry["kind"] == "claim":
+                assert "L" in entry["source"] or "「" in entry["source"]
+    targets_with_corr = {t for c in ref.corrections for t in c["targets"]}
+    assert {"hirai_fig1_7", "hirai_fig1_9", "hirai_fig1_14",
+            "hirai_text_ch2_stability"} <= targets_with_corr
+
+
+@pytest.mark.parametrize("path, value, match", [
+    (("fig2_6", "alpha"), 1.0, "alpha"),
+    (("fig1_6", "zeta"), 0.0, "zeta"),
+    (("fig1_7", "omega", "num"), 1, "num"),
+    (("relay", "extra"), 1, "extra"),
+])
+def test_config_schema_rejects_bad_values(config, path, value, match) -> None:
+    bad = copy.deepcopy(config)
+    node = bad["hirai"]["ch1_2"]
+    for key in path[:-1]:
+        node = node[key]
+    node[path[-1]] = value
+    with pytest.raises(InputError, match=match):
+        validate(bad, "config.schema.yaml", "config")
