@@ -1,0 +1,255 @@
+"""H∞ norm of a continuous- or discrete-time LTI system (Bruinsma–Steinbuch).
+
+The H∞ norm of a stable system ``G(s) = C (sI - A)^{-1} B + D`` is
+``sup_w sigma_max(G(jw))``. :func:`hinf_norm_peak` implements the quadratically convergent
+level-set algorithm of Bruinsma & Steinbuch (1990), an improvement of Boyd, Balakrishnan &
+Kabamba (1989): ``gamma`` is a singular value of ``G(jw)`` exactly when ``jw`` is an
+eigenvalue of the Hamiltonian ``H(gamma)``, so each iteration raises the lower bound to the
+largest ``sigma_max`` at the midpoints of the intervals where ``sigma_max > gamma``, and stops
+when ``H((1 + 2 rtol) gamma)`` has no imaginary eigenvalue. It is independent of slycot's
+``ab13dd`` (a different implementation of the same idea, used in the tests as a cross-check)
+and of the dense frequency sweep :func:`sigma_max_grid`.
+
+Discrete-time systems are mapped to continuous time by the bilinear (Cayley) transform,
+which maps the unit circle onto the imaginary axis and so preserves the H∞ norm exactly.
+"""
+
+from __future__ import annotations
+
+import control as ct
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+from scipy import linalg
+
+__all__ = ["hinf_norm", "hinf_norm_peak", "is_stable", "sigma_max_grid", "spectral_abscissa"]
+
+
+def _abcd(sys: ct.StateSpace) -> tuple[NDArray, NDArray, NDArray, NDArray]:
+    if not isinstance(sys, ct.StateSpace):
+        raise ValueError(f"sys must be a control.StateSpace, got {type(sys).__name__}")
+    return (np.asarray(sys.A, float), np.asarray(sys.B, float),
+            np.asarray(sys.C, float), np.asarray(sys.D, float))
+
+
+def spectral_abscissa(sys: ct.StateSpace) -> float:
+    """Largest real part of the poles (``-inf`` for a static gain); continuous time only."""
+    a = np.asarray(sys.A, float)
+    return float(np.max(np.linalg.eigvals(a).real)) if a.size else -np.inf
+
+
+def is_stable(sys: ct.StateSpace) -> bool:
+    """Whether every pole is in the open left half plane (continuous) or unit disc (discrete).
+
+    Parameters
+    ----------
+    sys : control.StateSpace
+        The system; ``sys.dt`` selects the stability region.
+
+    Returns
+    -------
+    bool
+    """
+    a = np.asarray(sys.A, float)
+    if a.size == 0:
+        return True
+    eig = np.linalg.eigvals(a)
+    if sys.isdtime():
+        return bool(np.max(np.abs(eig)) < 1.0)
+    return bool(np.max(eig.real) < 0.0)
+
+
+def _to_continuous(a, b, c, d):
+    # Cayley transform z = (1 + s)/(1 - s); requires no pole at z = -1 (true when stable).
+    n = a.shape[0]
+    ipa = np.eye(n) + a
+    m = np.linalg.solve(ipa, np.eye(n))
+    ac = m @ (a - np.eye(n))
+    bc = np.sqrt(2.0) * m @ b
+    cc = np.sqrt(2.0) * c @ m
+    dc = d - c @ m @ b
+    return ac, bc, cc, dc
+
+
+def _freqresp_sigma(a, b, c, d, omegas: NDArray) -> NDArray:
+    """Largest singular value of ``C (jw I - A)^{-1} B + D`` at each ``w``.
+
+    ``nan`` where ``jw I - A`` is numerically singular (a stable pole within rounding of
+    the axis, e.g. a near-integrator next to a pole at -1e9); callers skip those points.
+    """
+    n = a.shape[0]
+    out = np.empty(len(omegas))
+    for i, w in enumerate(omegas):
+        try:
+            g = d + c @ np.linalg.solve(1j * w * np.eye(n) - a, b) if n else d
+            out[i] = np.linalg.norm(g, 2)
+        except np.linalg.LinAlgError:
+            out[i] = np.nan
+    return out
+
+
+def sigma_max_grid(sys: ct.StateSpace, omega: ArrayLike) -> NDArray:
+    """``sigma_max(G(jw))`` (continuous) or ``sigma_max(G(e^{jw dt}))`` on a frequency grid.
+
+    Parameters
+    ----------
+    sys : control.StateSpace
+        The system.
+    omega : array_like
+        Frequencies in rad/s.
+
+    Returns
+    -------
+    ndarray
+        The largest singular value at each frequency.
+    """
+    a, b, c, d = _abcd(sys)
+    omega = np.atleast_1d(np.asarray(omega, float))
+    if sys.isdtime():
+        z = np.exp(1j * omega * sys.dt)
+        n = a.shape[0]
+        return np.array([np.linalg.norm(d + c @ np.linalg.solve(zi * np.eye(n) - a, b), 2)
+                         for zi in z])
+    return _freqresp_sigma(a, b, c, d, omega)
+
+
+def _hamiltonian_crossings(a, b, c, d, gamma: float, tol: float) -> NDArray:
+    """Nonnegative frequencies where ``gamma`` is a singular value of ``G(jw)``."""
+    nu, ny = b.shape[1], c.shape[0]
+    r = d.T @ d - gamma**2 * np.eye(nu)
+    s = d @ d.T - gamma**2 * np.eye(ny)
+    rinv_dt = np.linalg.solve(r, d.T)
+    h = np.block([
+        [a - b @ rinv_dt @ c, -gamma * b @ np.linalg.solve(r, b.T)],
+        [gamma * c.T @ np.linalg.solve(s, c), -a.T + c.T @ d @ np.linalg.solve(r, b.T)],
+    ])
+    eig = linalg.eigvals(h)
+    # Candidates: real part small relative to the eigenvalue, or at rounding level of H.
+    floor = 1e3 * np.finfo(float).eps * max(1.0, float(np.linalg.norm(h, 1)))
+    cand = eig[(np.abs(eig.real) <= np.maximum(tol * np.abs(eig), floor)) & (eig.imag >= 0)]
+    w = np.unique(np.abs(cand.imag))
+    if len(w) == 0:
+        return w
+    # Keep only frequencies where gamma really is a singular value (rejects stable or
+    # unstable poles of H that the floor let through, e.g. near s = 0).
+    keep = []
+    n = a.shape[0]
+    for wi in w:
+        try:
+            g = d + c @ np.linalg.solve(1j * wi * np.eye(n) - a, b)
+        except np.linalg.LinAlgError:
+            keep.append(False)
+            continue
+        sv = np.linalg.svd(g, compute_uv=False)
+        keep.append(np.min(np.abs(sv - gamma)) <= 1e-6 * gamma)
+    return w[np.asarray(keep)]
+
+
+def hinf_norm_peak(sys: ct.StateSpace, rtol: float = 1e-8,
+                   maxiter: int = 100) -> tuple[float, float]:
+    """H∞ norm and a peak frequency of a stable LTI system.
+
+    Parameters
+    ----------
+    sys : control.StateSpace
+        Continuous- or discrete-time system.
+    rtol : float, optional
+        Relative accuracy of the returned norm (the true norm lies in
+        ``[norm, norm (1 + 2 rtol)]`` up to the eigenvalue accuracy).
+    maxiter : int, optional
+        Iteration limit of the level-set loop (it converges in a few iterations).
+
+    Returns
+    -------
+    norm : float
+        The H∞ norm; ``inf`` for an unstable system.
+    omega_peak : float
+        A frequency (rad/s) where ``sigma_max`` attains ``norm`` (``inf`` if unstable; for a
+        discrete system in rad/s of the sampling period ``dt``).
+
+    Raises
+    ------
+    ValueError
+        If ``rtol`` is not in ``(0, 0.1]``.
+    RuntimeError
+        If the iteration does not converge in ``maxiter`` steps.
+    """
+    if not 0.0 < rtol <= 0.1:
+        raise ValueError(f"rtol must be in (0, 0.1], got {rtol}")
+    a, b, c, d = _abcd(sys)
+    if not is_stable(sys):
+        return np.inf, np.inf
+    dt = sys.dt if sys.isdtime() else None
+    if dt is not None and a.size:
+        a, b, c, d = _to_continuous(a, b, c, d)
+    if a.size == 0 or b.size == 0 or c.size == 0:
+        return float(np.linalg.norm(d, 2)) if d.size else 0.0, 0.0
+
+    # Balancing improves the accuracy of the Hamiltonian eigenvalues of badly scaled models.
+    _, (sca, perm) = linalg.matrix_balance(a, permute=False, separate=True)
+    a = a * (1.0 / sca)[:, None] * sca[None, :]
+    b = b / sca[:, None]
+    c = c * sca[None, :]
+
+    poles = np.linalg.eigvals(a)
+    # Initial lower bound (Bruinsma-Steinbuch use G(0) and the least damped pole): here
+    # G(0), G(j|p|) and G(j Im p) at every pole, and a coarse log grid over the pole range.
+    # The extra points cost O(n) solves and keep the iteration from missing a peak that
+    # the Hamiltonian eigenvalues cannot resolve on badly scaled loops (poles from -1e-9 to
+    # -1e9, e.g. control.hinfsyn's controller on ROC.jl's Gsyn3 case).
+    mag = np.abs(poles)
+    cand = [0.0, *mag, *np.abs(poles.imag)]
+    pos = mag[mag > 0]
+    if pos.size:
+        # Three decades below the slowest pole: low-frequency plateaus can peak there
+        # (COMPleib HE6's loop: 1.6e-7 above the plateau at 2.5e-5 rad/s).
+        cand.extend(np.logspace(np.log10(pos.min()) - 3, np.log10(pos.max()) + 1, 60))
+    cand = np.unique(np.asarray(cand, float))
+    sig = np.nan_to_num(_freqresp_sigma(a, b, c, d, cand), nan=0.0)
+    k = int(np.argmax(sig))
+    lower, w_peak = float(sig[k]), float(cand[k])
+    lower = max(lower, float(np.linalg.norm(d, 2)))
+    if lower == 0.0:
+        return 0.0, 0.0
+    for _ in range(maxiter):
+        gamma = (1.0 + 2.0 * rtol) * lower
+        w = _hamiltonian_crossings(a, b, c, d, gamma, tol=1e-6)
+        if len(w) == 0:
+            break
+        # sigma_max exceeds gamma only between consecutive crossings; 0 covers [-w1, w1].
+        mids = np.concatenate([[0.0], (w[:-1] + w[1:]) / 2])
+        sig = np.nan_to_num(_freqresp_sigma(a, b, c, d, mids), nan=0.0)
+        k = int(np.argmax(sig))
+        if sig[k] <= gamma:
+            # Near-imaginary eigenvalues that are not crossings: gamma is an upper bound.
+            break
+        lower, w_peak = float(sig[k]), float(mids[k])
+    else:
+        raise RuntimeError(f"hinf_norm: level-set iteration did not converge in {maxiter} "
+                           f"steps (n={a.shape[0]}, last lower bound {lower})")
+    if dt is not None:
+        # Undo the Cayley map s = j tan(theta/2) -> theta = 2 arctan(w).
+        w_peak = 2.0 * np.arctan(w_peak) / dt
+    return lower, w_peak
+
+
+def hinf_norm(sys: ct.StateSpace, rtol: float = 1e-8) -> float:
+    """H∞ norm of an LTI system, ``inf`` if it is unstable.
+
+    Parameters
+    ----------
+    sys : control.StateSpace
+        Continuous- or discrete-time system.
+    rtol : float, optional
+        Relative accuracy (see :func:`hinf_norm_peak`).
+
+    Returns
+    -------
+    float
+
+    Examples
+    --------
+    >>> import control as ct
+    >>> round(hinf_norm(ct.ss(ct.tf([1], [1, 0.2, 1]))), 6)
+    5.025189
+    """
+    return hinf_norm_peak(sys, rtol=rtol)[0]

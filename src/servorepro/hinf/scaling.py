@@ -1,0 +1,195 @@
+"""Norm-preserving rescalings of a generalised plant for numerically robust synthesis.
+
+Each transformation changes the plant's realisation or the units of ``u``, ``y`` and time,
+but not the closed-loop H∞ norm achievable from ``w`` to ``z``: a controller designed for the
+scaled plant is mapped back by the returned ``unscale`` function and achieves the same norm
+on the original plant.
+
+- :func:`normalise_io`: unit-norm columns of ``B2`` and rows of ``C2``
+  (``u = Su u~``, ``y~ = Sy y``, so ``K = Su K~ Sy``);
+- :func:`time_scale`: ``s = w0 s~`` (``A, B -> A/w0, B/w0``; ``K(s) = K~(s/w0)``);
+- :func:`balance`: Gramian (square-root) balancing of a stable plant; a state
+  transformation leaves ``K`` unchanged.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+
+import control as ct
+import numpy as np
+from numpy.typing import NDArray
+from scipy import linalg
+
+from servorepro.hinf.plant import partition
+
+__all__ = ["balance", "normalise_io", "scale_plant", "time_scale", "typical_frequency"]
+
+Unscale = Callable[[ct.StateSpace], ct.StateSpace]
+
+
+def _identity(k: ct.StateSpace) -> ct.StateSpace:
+    return k
+
+
+def normalise_io(plant: ct.StateSpace, nmeas: int,
+                 ncon: int) -> tuple[ct.StateSpace, Unscale, dict]:
+    """Scale controls and measurements so that ``B2`` has unit columns, ``C2`` unit rows.
+
+    Returns
+    -------
+    scaled : control.StateSpace
+    unscale : callable
+        Maps a controller of ``scaled`` to one of ``plant``.
+    info : dict
+        ``{"su": ..., "sy": ...}`` (the diagonal scalings).
+    """
+    p = partition(plant, nmeas, ncon)
+    nb = np.linalg.norm(p.B2, axis=0)
+    nc = np.linalg.norm(p.C2, axis=1)
+    # Channels with no state coupling keep their units (scaling them is meaningless).
+    su = np.where(nb > 0, 1.0 / np.where(nb > 0, nb, 1.0), 1.0)
+    sy = np.where(nc > 0, 1.0 / np.where(nc > 0, nc, 1.0), 1.0)
+    b = np.hstack([p.B1, p.B2 * su])
+    c = np.vstack([p.C1, sy[:, None] * p.C2])
+    d = np.block([[p.D11, p.D12 * su], [sy[:, None] * p.D21, sy[:, None] * p.D22 * su]])
+
+    def unscale(k: ct.StateSpace) -> ct.StateSpace:
+        return ct.ss(k.A, np.asarray(k.B) * sy, su[:, None] * np.asarray(k.C),
+                     su[:, None] * np.asarray(k.D) * sy)
+
+    return ct.ss(p.A, b, c, d), unscale, {"su": su, "sy": sy}
+
+
+def typical_frequency(a: NDArray) -> float:
+    """Geometric mean of the eigenvalue magnitudes of ``a`` within 1/100 of the largest.
+
+    Returns 1 for a zero or empty matrix.
+    """
+    if a.size == 0:
+        return 1.0
+    mag = np.abs(np.linalg.eigvals(a))
+    # Ignore near-integrators: a mode 100x slower than the fastest would set the time unit.
+    mag = mag[mag >= 1e-2 * float(mag.max())]
+    return float(np.exp(np.mean(np.log(mag)))) if mag.size else 1.0
+
+
+def time_scale(plant: ct.StateSpace, w0: float | None = None
+               ) -> tuple[ct.StateSpace, Unscale, dict]:
+    """Rescale time by ``w0`` (rad/s): the scaled plant is ``P~(s~) = P(w0 s~)``.
+
+    Parameters
+    ----------
+    plant : control.StateSpace
+    w0 : float, optional
+        Default :func:`typical_frequency` of ``A``.
+
+    Raises
+    ------
+    ValueError
+        If ``w0`` is not finite and > 0.
+    """
+    w0 = typical_frequency(np.asarray(plant.A, float)) if w0 is None else float(w0)
+    if not (np.isfinite(w0) and w0 > 0):
+        raise ValueError(f"w0 must be finite and > 0, got {w0}")
+
+    def unscale(k: ct.StateSpace) -> ct.StateSpace:
+        return ct.ss(w0 * np.asarray(k.A), w0 * np.asarray(k.B), k.C, k.D)
+
+    scaled = ct.ss(np.asarray(plant.A) / w0, np.asarray(plant.B) / w0, plant.C, plant.D)
+    return scaled, unscale, {"w0": w0}
+
+
+def balance(plant: ct.StateSpace, max_cond: float = 1e4
+            ) -> tuple[ct.StateSpace, Unscale, dict]:
+    """Gramian (square-root) balancing of a stable plant's realisation.
+
+    Non-minimal plants have singular Gramians; they are regularised by ``1e-12`` of their
+    trace. The realisation is left unchanged when the plant is unstable (no Gramians) or the
+    balancing transformation's condition number exceeds ``max_cond`` (nearly uncontrollable
+    or unobservable modes, where balancing makes the LMI worse: ROC.jl's Gsyn3 case). Diagonal
+    balancing is not used: it moved the LMI optimum of COMPleib AC4 47 % up.
+
+    Returns
+    -------
+    scaled : control.StateSpace
+    unscale : callable
+        The identity (state transformations do not change the controller).
+    info : dict
+        ``{"balance": "gramian" | "none", "cond_T": ...}``.
+    """
+    a, b, c, d = (np.asarray(m, float) for m in (plant.A, plant.B, plant.C, plant.D))
+    n = a.shape[0]
+    cond = 1.0
+    if n and np.max(np.linalg.eigvals(a).real) < 0:
+        try:
+            wc = linalg.solve_continuous_lyapunov(a, -b @ b.T)
+            wo = linalg.solve_continuous_lyapunov(a.T, -c.T @ c)
+            wc = (wc + wc.T) / 2 + 1e-12 * np.trace(wc) * np.eye(n)
+            wo = (wo + wo.T) / 2 + 1e-12 * np.trace(wo) * np.eye(n)
+            lc = linalg.cholesky(wc, lower=True)
+            lo = linalg.cholesky(wo, lower=True)
+            u, s, vt = linalg.svd(lo.T @ lc)
+            t = (s ** -0.5)[:, None] * (u.T @ lo.T)
+            ti = lc @ vt.T * (s ** -0.5)[None, :]
+            cond = float(np.linalg.cond(t))
+            if np.isfinite(cond) and cond <= max_cond:
+                return (ct.ss(t @ a @ ti, t @ b, c @ ti, d), _identity,
+                        {"balance": "gramian", "cond_T": cond})
+        except (linalg.LinAlgError, ValueError):
+            cond = np.inf
+    return plant, _identity, {"balance": "none", "cond_T": cond}
+
+
+def scale_plant(plant: ct.StateSpace, nmeas: int, ncon: int, *, io: bool = True,
+                time: bool = True, gramian: bool = True
+                ) -> tuple[ct.StateSpace, Unscale, dict]:
+    """Apply :func:`normalise_io`, :func:`time_scale` and :func:`balance` in that order.
+
+    Parameters
+    ----------
+    plant : control.StateSpace
+        Generalised plant.
+    nmeas, ncon : int
+        Control-channel sizes.
+    io, time, gramian : bool, optional
+        Switch the individual steps.
+
+    Returns
+    -------
+    scaled : control.StateSpace
+    unscale : callable
+        Maps a controller designed for ``scaled`` to one for ``plant``.
+    info : dict
+        The parameters of every step applied.
+
+    Examples
+    --------
+    >>> import control as ct
+    >>> P = ct.ss([[-100.0]], [[1.0, 50.0]], [[1.0], [0.0], [2.0]], [[0, 0], [0, 1], [1, 0]])
+    >>> Ps, unscale, info = scale_plant(P, 1, 1)
+    >>> round(info["w0"], 6)
+    100.0
+    """
+    steps: list[Unscale] = []
+    info: dict = {}
+    cur = plant
+    if io:
+        cur, f, i = normalise_io(cur, nmeas, ncon)
+        steps.append(f)
+        info.update(i)
+    if time:
+        cur, f, i = time_scale(cur)
+        steps.append(f)
+        info.update(i)
+    if gramian:
+        cur, f, i = balance(cur)
+        steps.append(f)
+        info.update(i)
+
+    def unscale(k: ct.StateSpace) -> ct.StateSpace:
+        for f in reversed(steps):
+            k = f(k)
+        return k
+
+    return cur, unscale, info
