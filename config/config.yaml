@@ -59,6 +59,180 @@ hirai:
       omega: {start: 0.5, stop: 12.0, num: 400}
     fig2_14: {h: 10.0, alpha: {start: 0.0, stop: 0.9, num: 91}}   # h assumed (A3)
     appendix: {omega0: 1.7, zeta: 0.3, T: 1.3, T1: 0.4, n_points: 201}
+  ch3:
+    # Chapter 3, Part A: dead time in the electrical part, normalised (3.3) (spec 001_ch3.md)
+    zeta: [0.2, 0.4, 0.6, 0.8, 1.0]                               # assumed (A4)
+    omega: {start: 0.02, stop: 0.9995, num: 1500}                 # DF frequency grid (0, 1)
+    dde: {dt: 0.002, tau_end: 200.0, n_grid: 24, n_pass: 2}       # threshold search (6.1)
+    fig3_5: {eps0: 2.0, sim: [[0.4, 1.0], [0.4, 1.5], [0.4, 2.0], [0.2, 1.0]]}  # assumed (A4); sim = [zeta, L]
+    fig3_6: {zeta: 0.4, eps0: [1.0, 2.0, 3.0], sim: [[1.0, 1.0], [1.0, 1.5]]}   # assumed (A4); sim = [eps0, L]
+    fig3_10: {zeta: 0.4, L: [0.4, 1.0], x0: 2.0, dtau: 0.2, tau_end: 20.0, dt: 5.0e-4}  # printed (L1188, A5)
+    fig3_11: {zeta: 0.4, fk: 0.5, L: 1.0, eps0: 2.0, dtau: 0.2, tau_end: 12.0, dt: 5.0e-4}  # printed (L1207)
+    # Part B: relay with switching dead time, dimensional (s, rad/s)
+    relay: {KM: 50.0, T1: 0.1, L: 0.05}                           # printed (L1343)
+    fig3_16:
+      alpha: [0.0, 0.1, 0.2, 0.3, 0.4]                            # assumed (B2)
+      omega: {start: 0.5, stop: 62.5, num: 1241}
+    fig3_17: {A: 10.0, omega: 20.0, alpha: [0.1, 0.4]}            # printed (L1343-1351)
+    fig3_19: {A: 10.0, omega: 20.0, alpha: 0.6}                   # printed (L1414-1420)
+    L_family: [0.01, 0.02, 0.05, 0.1]                             # assumed (B3)
+    fig3_20: {alpha_num: 400}
+    fig3_21: {L: {start: 0.005, stop: 0.5, num: 100}}
+    fig3_22_23: {alpha_num: 60}
+    fig3_24: {alpha: 0.1}                                         # printed (L1503-1507)
+  ch4_5:
+    # Chapter 4, relay + backlash servo (rad/s). KM, T1 printed for Figs 4.4, 4.11, 4.12,
+    # 4.20, 4.21 (L1730, L1928, L2060); used for every ch. 4 figure (spec A-2). Families of
+    # b, h, L not printed: spec A-2 proposal. sim_above/below: [b, h, L, A, omega] points of
+    # the period-1 simulation check (spec 8.1), chosen from the spec's simulated brackets.
+    motor: {KM: 50.0, T1: 0.1}
+    fig4_4: {omega: 5.0, n_points: 401}                           # printed (L1730)
+    fig4_6:
+      h: 0.0
+      L: 0.0
+      b: [0.0, 0.5, 1.0, 2.0]                                     # assumed (A-2)
+      omega: {start: 1.0, stop: 40.0, num: 2000}
+      A_range: [0.01, 50.0]
+      check_omega: [5.0, 10.0]
+      sim_above: [1.0, 0.0, 0.0, 2.6, 10.0]
+      sim_below: [1.0, 0.0, 0.0, 1.5, 10.0]
+    fig4_7:
+      h: 2.0                                                      # printed (L1830)
+      L: 0.0
+      b: [0.0, 0.5, 1.0, 2.0]                                     # assumed (A-2)
+      omega: {start: 1.0, stop: 40.0, num: 2000}
+      A_range: [0.01, 50.0]
+      check_omega: [5.0, 10.0]
+      sim_above: [1.0, 2.0, 0.0, 9.5, 5.0]
+      sim_below: [1.0, 2.0, 0.0, 7.5, 5.0]
+    fig4_11:
+      h: 0.0
+      L: 0.2                                                      # printed (L1928)
+      b: [0.0, 0.5, 1.0, 2.0]                                     # assumed (A-2)
+      omega: {start: 1.0, stop: 16.0, num: 2000}
+      A_range: [0.01, 50.0]
+      check_omega: [5.0, 8.0]
+      sim_above: [1.0, 0.0, 0.2, 1.5, 8.0]
+      sim_below: [1.0, 0.0, 0.2, 0.3, 8.0]
+    fig4_12:
+      h: 0.0
+      L: 0.1                                                      # printed (L1928)
+      b: [0.0, 0.5, 1.0, 2.0]                                     # assumed (A-2)
+      omega: {start: 1.0, stop: 32.0, num: 2000}
+      A_range: [0.01, 50.0]
+      check_omega: [5.0, 10.0]
+      sim_above: [1.0, 0.0, 0.1, 2.0, 12.0]
+      sim_below: [1.0, 0.0, 0.1, 0.3, 12.0]
+    fig4_13:
+      h: 0.0
+      b: 1.0                                                      # assumed (A-2)
+      L: [0.0, 0.05, 0.1, 0.2]                                    # assumed (A-2)
+      omega: {start: 1.0, stop: 30.0, num: 2000}
+      A_range: [0.01, 50.0]
+      check_curves: [0.0, 0.1, 0.2]                               # spec tabulates these
+      check_omega: [5.0]
+      sim_above: [1.0, 0.0, 0.05, 10.0, 5.0]
+      sim_below: [1.0, 0.0, 0.05, 5.0, 5.0]
+    fig4_14:
+      h: 2.0                                                      # assumed (A-2)
+      L: 0.1                                                      # printed (L1963)
+      b: [0.0, 0.5, 1.0, 2.0]                                     # assumed (A-2)
+      omega: {start: 1.0, stop: 32.0, num: 2000}
+      A_range: [0.01, 50.0]
+      check_omega: [5.0, 8.0]
+      sim_above: [1.0, 2.0, 0.1, 8.0, 5.0]
+      sim_below: [1.0, 2.0, 0.1, 4.0, 5.0]
+    fig4_15:
+      h: 2.0                                                      # assumed (A-2)
+      L: 0.2                                                      # printed (L1963)
+      b: [0.0, 0.5, 1.0, 2.0]                                     # assumed (A-2)
+      omega: {start: 1.0, stop: 16.0, num: 2000}
+      A_range: [0.01, 50.0]
+      check_omega: [5.0, 8.0]
+      sim_above: [1.0, 2.0, 0.2, 5.0, 5.0]
+      sim_below: [1.0, 2.0, 0.2, 2.0, 5.0]
+    fig4_16:
+      h: 2.0                                                      # assumed (A-2)
+      b: 1.0                                                      # assumed (A-2)
+      L: [0.0, 0.05, 0.1, 0.2]                                    # assumed (A-2)
+      omega: {start: 1.0, stop: 30.0, num: 2000}
+      A_range: [0.01, 50.0]
+      check_curves: [0.0, 0.1, 0.2]                               # spec tabulates these
+      check_omega: [5.0]
+      sim_above: [1.0, 2.0, 0.05, 9.0, 5.0]
+      sim_below: [1.0, 2.0, 0.05, 4.0, 5.0]
+    # self-oscillation frequency; check: {label: [b, h, L]}; sim: [b, h, L]
+    fig4_8:
+      L: 0.0
+      h: [0.0, 1.0, 2.0, 5.0]                                     # assumed (A-2)
+      b: {start: 0.0, stop: 3.0, num: 61}
+      omega_max: 40.0
+      check: {b1h0: [1.0, 0.0, 0.0], b2h0: [2.0, 0.0, 0.0], b1h2: [1.0, 2.0, 0.0]}
+      sim: [1.0, 0.0, 0.0]
+    fig4_17:
+      L: 0.1                                                      # assumed (A-2)
+      h: [0.0, 1.0, 2.0, 5.0]                                     # assumed (A-2)
+      b: {start: 0.0, stop: 3.0, num: 61}
+      omega_max: 16.0
+      check: {b1h0: [1.0, 0.0, 0.1], b0h0: [0.0, 0.0, 0.1]}
+      sim: [1.0, 0.0, 0.1]
+    fig4_18:
+      h: 2.0                                                      # assumed (A-2)
+      L: [0.0, 0.05, 0.1, 0.2]                                    # assumed (A-2)
+      b: {start: 0.0, stop: 3.0, num: 61}
+      omega_max: 20.0
+      check: {b1l005: [1.0, 2.0, 0.05], b1l02: [1.0, 2.0, 0.2]}
+      sim: [1.0, 2.0, 0.05]
+    fig4_20:
+      b: 1.0                                                      # printed (L2060)
+      omega: {start: 8.0, stop: 60.0, num: 600}
+      a: {start: 1.0005, stop: 8.0, num: 600}
+      omega_marks: [10.0, 12.0, 15.8, 20.0, 25.0, 40.0]
+      a_marks: [1.5, 2.0, 3.0, 5.0]
+      printed_omega: 15.8                                         # printed (L2066)
+      probe: 0.3
+      re_range: [-0.08, 0.0]
+      im_range: [-0.06, 0.0]
+    fig4_21:
+      b: 1.0                                                      # printed (L2113)
+      L: 0.1                                                      # printed (L2113)
+      omega_p: [8.0, 9.0, 9.6, 11.0, 12.0]
+      omega: {start: 6.0, stop: 60.0, num: 600}
+      a: {start: 1.0005, stop: 8.0, num: 600}
+      omega_marks: [8.0, 9.6, 12.0, 15.0, 20.0]
+      a_marks: [2.0, 3.0, 5.0]
+      printed_omega: 9.6                                          # printed (L2113)
+      probe: 0.3
+      re_range: [-0.12, 0.0]
+      im_range: [-0.1, 0.0]
+    # Chapter 5 section 2 (inertial load): only theta_B printed (L2340, L2344); the rest
+    # assumed (spec A-9), labelled on the figures.
+    inertial: {zeta: 0.1, m: 1.0, n: 1.0, F_over_K: 0.2, FM_over_K: 0.1}
+    fig5_4: {theta_B: 0.5, theta_L0: 2.0, tau_max: 60.0}
+    fig5_5: {theta_B: 2.5, theta_L0: 2.0, tau_max: 300.0, tau_plot: 40.0, tau_sim: 300.0,
+             theta_L0_all: [0.5, 1.0, 2.0, 4.0]}
+    # Chapter 5 section 3 (massless load), normalised T1 = b = 1
+    fig5_7:
+      k: 7.0                                                      # printed (L2441)
+      F_over_KA: 0.2                                              # printed (L2441)
+      u: {start: 0.46, stop: 3.0, num: 400}
+      delta: {start: 0.0, stop: 0.95, num: 400}
+      u_marks: [0.5, 0.75, 1.0, 1.23, 1.5, 2.0, 3.0]
+      delta_marks: [0.3, 0.5, 0.745, 0.9]
+      printed_u: [1.23, 0.55]                                     # printed (L2435-2437)
+      re_range: [-5.0, 0.0]
+      im_range: [-16.0, 0.0]
+    fig5_8:
+      F_over_KA: [0.0, 0.1, 0.2, 0.3]                             # assumed (A-16)
+      u: {start: 0.05, stop: 4.0, num: 1500}
+      k_max: 20.0
+      a_max: 2.5
+      sim_k: 3.3
+      sim_t: 300.0
+    fig5_10:
+      u: {start: 0.05, stop: 20.0, num: 400}
+      check_u: [0.5, 1.0, 2.0, 5.0]
+      sim_u: [1.0, 2.0]
 
 # 002 檜崎「安定制御のための一計算法」 (NAL TM-80, 1966), section 3.
 rootshift:

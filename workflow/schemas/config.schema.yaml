@@ -191,6 +191,315 @@ properties:
               T: {$ref: "#/properties/hirai/$defs/positive"}
               T1: {$ref: "#/properties/hirai/$defs/positive"}
               n_points: {type: integer, minimum: 2, maximum: 5000}
+      ch3:
+        type: object
+        description: "chapter 3 (spec 001_ch3.md): Part A normalised, Part B in s and rad/s"
+        required: [zeta, omega, dde, fig3_5, fig3_6, fig3_10, fig3_11, relay, fig3_16,
+                   fig3_17, fig3_19, L_family, fig3_20, fig3_21, fig3_22_23, fig3_24]
+        additionalProperties: false
+        properties:
+          zeta: {type: array, items: {type: number, minimum: 0, maximum: 5}, minItems: 1}
+          omega:
+            description: normalised DF frequency grid, inside (0, 1)
+            type: object
+            required: [start, stop, num]
+            additionalProperties: false
+            properties:
+              start: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
+              stop: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
+              num: {type: integer, minimum: 10, maximum: 20000}
+          dde:
+            type: object
+            required: [dt, tau_end, n_grid, n_pass]
+            additionalProperties: false
+            properties:
+              dt: {type: number, exclusiveMinimum: 0, maximum: 0.05}
+              tau_end: {type: number, minimum: 10, maximum: 2000}
+              n_grid: {type: integer, minimum: 4, maximum: 200}
+              n_pass: {type: integer, minimum: 1, maximum: 5}
+          fig3_5:
+            type: object
+            required: [eps0, sim]
+            additionalProperties: false
+            properties:
+              eps0: {$ref: "#/properties/hirai/$defs/positive"}
+              sim: {type: array, items: {type: array, items: {type: number, exclusiveMinimum: 0}, minItems: 2, maxItems: 2}}
+          fig3_6:
+            type: object
+            required: [zeta, eps0, sim]
+            additionalProperties: false
+            properties:
+              zeta: {type: number, minimum: 0, maximum: 5}
+              eps0: {type: array, items: {type: number, exclusiveMinimum: 0}, minItems: 1}
+              sim: {type: array, items: {type: array, items: {type: number, exclusiveMinimum: 0}, minItems: 2, maxItems: 2}}
+          fig3_10:
+            type: object
+            required: [zeta, L, x0, dtau, tau_end, dt]
+            additionalProperties: false
+            properties:
+              zeta: {type: number, minimum: 0, maximum: 5}
+              L: {type: array, items: {type: number, exclusiveMinimum: 0}, minItems: 1}
+              x0: {type: number}
+              dtau: {type: number, exclusiveMinimum: 0, maximum: 1}
+              tau_end: {type: number, exclusiveMinimum: 0, maximum: 200}
+              dt: {type: number, exclusiveMinimum: 0, maximum: 0.01}
+          fig3_11:
+            type: object
+            required: [zeta, fk, L, eps0, dtau, tau_end, dt]
+            additionalProperties: false
+            properties:
+              zeta: {type: number, minimum: 0, maximum: 5}
+              fk: {type: number, minimum: 0}
+              L: {type: number, exclusiveMinimum: 0}
+              eps0: {type: number}
+              dtau: {type: number, exclusiveMinimum: 0, maximum: 1}
+              tau_end: {type: number, exclusiveMinimum: 0, maximum: 200}
+              dt: {type: number, exclusiveMinimum: 0, maximum: 0.01}
+          relay:
+            type: object
+            required: [KM, T1, L]
+            additionalProperties: false
+            properties:
+              KM: {$ref: "#/properties/hirai/$defs/positive"}
+              T1: {$ref: "#/properties/hirai/$defs/positive"}
+              L: {$ref: "#/properties/hirai/$defs/positive"}
+          fig3_16:
+            type: object
+            required: [alpha, omega]
+            additionalProperties: false
+            properties:
+              alpha: {$ref: "#/properties/hirai/$defs/alpha_list"}
+              omega: {$ref: "#/$defs/grid"}
+          fig3_17:
+            type: object
+            required: [A, omega, alpha]
+            additionalProperties: false
+            properties:
+              A: {$ref: "#/properties/hirai/$defs/positive"}
+              omega: {$ref: "#/properties/hirai/$defs/positive"}
+              alpha: {$ref: "#/properties/hirai/$defs/alpha_list"}
+          fig3_19:
+            type: object
+            required: [A, omega, alpha]
+            additionalProperties: false
+            properties:
+              A: {$ref: "#/properties/hirai/$defs/positive"}
+              omega: {$ref: "#/properties/hirai/$defs/positive"}
+              alpha: {$ref: "#/properties/hirai/$defs/ratio"}
+          L_family: {type: array, items: {$ref: "#/properties/hirai/$defs/positive"}, minItems: 1}
+          fig3_20:
+            type: object
+            required: [alpha_num]
+            additionalProperties: false
+            properties:
+              alpha_num: {type: integer, minimum: 10, maximum: 5000}
+          fig3_21:
+            type: object
+            required: [L]
+            additionalProperties: false
+            properties:
+              L: {$ref: "#/$defs/grid"}
+          fig3_22_23:
+            type: object
+            required: [alpha_num]
+            additionalProperties: false
+            properties:
+              alpha_num: {type: integer, minimum: 5, maximum: 1000}
+          fig3_24:
+            type: object
+            required: [alpha]
+            additionalProperties: false
+            properties:
+              alpha: {$ref: "#/properties/hirai/$defs/ratio"}
+      ch4_5:
+        type: object
+        description: "chapters 4-5 (spec 001_ch4_5.md): ch. 4 in s and rad/s, ch. 5 section 3 normalised T1 = b = 1"
+        required: [motor, fig4_4, fig4_6, fig4_7, fig4_11, fig4_12, fig4_13, fig4_14, fig4_15,
+                   fig4_16, fig4_8, fig4_17, fig4_18, fig4_20, fig4_21, inertial, fig5_4,
+                   fig5_5, fig5_7, fig5_8, fig5_10]
+        additionalProperties: false
+        $defs:
+          nonneg: {type: number, minimum: 0}
+          positive: {type: number, exclusiveMinimum: 0}
+          nonneg_list: {type: array, items: {type: number, minimum: 0}, minItems: 1}
+          pos_grid:
+            type: object
+            required: [start, stop, num]
+            additionalProperties: false
+            properties:
+              start: {type: number, exclusiveMinimum: 0}
+              stop: {type: number, exclusiveMinimum: 0}
+              num: {type: integer, minimum: 2, maximum: 20000}
+          range: {type: array, items: {type: number}, minItems: 2, maxItems: 2}
+          sim_point:
+            description: "[b, h, L, A, omega] of a period-1 simulation check"
+            type: array
+            items: {type: number, minimum: 0}
+            minItems: 5
+            maxItems: 5
+          bhl:
+            description: "[b, h, L]"
+            type: array
+            items: {type: number, minimum: 0}
+            minItems: 3
+            maxItems: 3
+          region:
+            description: "forced-oscillation region; exactly one of b, L is a list (the family)"
+            type: object
+            required: [h, L, b, omega, A_range, check_omega, sim_above, sim_below]
+            additionalProperties: false
+            properties:
+              h: {$ref: "#/properties/hirai/properties/ch4_5/$defs/nonneg"}
+              b: {oneOf: [{$ref: "#/properties/hirai/properties/ch4_5/$defs/nonneg"}, {$ref: "#/properties/hirai/properties/ch4_5/$defs/nonneg_list"}]}
+              L:
+                oneOf:
+                  - {type: number, minimum: 0, maximum: 1}
+                  - {type: array, items: {type: number, minimum: 0, maximum: 1}, minItems: 1}
+              omega: {$ref: "#/properties/hirai/properties/ch4_5/$defs/pos_grid"}
+              A_range: {$ref: "#/properties/hirai/properties/ch4_5/$defs/range"}
+              check_omega: {type: array, items: {type: number, exclusiveMinimum: 0}}
+              check_curves:
+                description: "family values whose curve values are checked (default: all)"
+                type: array
+                items: {type: number, minimum: 0}
+              sim_above: {$ref: "#/properties/hirai/properties/ch4_5/$defs/sim_point"}
+              sim_below: {$ref: "#/properties/hirai/properties/ch4_5/$defs/sim_point"}
+          self_osc:
+            description: "self-oscillation frequency vs b; exactly one of h, L is a list"
+            type: object
+            required: [h, L, b, omega_max, check, sim]
+            additionalProperties: false
+            properties:
+              h: {oneOf: [{$ref: "#/properties/hirai/properties/ch4_5/$defs/nonneg"}, {$ref: "#/properties/hirai/properties/ch4_5/$defs/nonneg_list"}]}
+              L:
+                oneOf:
+                  - {type: number, minimum: 0, maximum: 1}
+                  - {type: array, items: {type: number, minimum: 0, maximum: 1}, minItems: 1}
+              b:
+                type: object
+                required: [start, stop, num]
+                additionalProperties: false
+                properties:
+                  start: {type: number, minimum: 0}
+                  stop: {type: number, exclusiveMinimum: 0}
+                  num: {type: integer, minimum: 2, maximum: 2000}
+              omega_max: {$ref: "#/properties/hirai/properties/ch4_5/$defs/positive"}
+              check: {type: object, additionalProperties: {$ref: "#/properties/hirai/properties/ch4_5/$defs/bhl"}}
+              sim: {$ref: "#/properties/hirai/properties/ch4_5/$defs/bhl"}
+          loci:
+            type: object
+            required: [b, omega, a, omega_marks, a_marks, printed_omega, probe, re_range,
+                       im_range]
+            additionalProperties: false
+            properties:
+              b: {$ref: "#/properties/hirai/properties/ch4_5/$defs/positive"}
+              L: {type: number, minimum: 0, maximum: 1}
+              omega_p: {type: array, items: {type: number, exclusiveMinimum: 0}, minItems: 1}
+              omega: {$ref: "#/properties/hirai/properties/ch4_5/$defs/pos_grid"}
+              a: {$ref: "#/properties/hirai/properties/ch4_5/$defs/pos_grid"}
+              omega_marks: {type: array, items: {type: number, exclusiveMinimum: 0}}
+              a_marks: {type: array, items: {type: number, exclusiveMinimum: 0}}
+              printed_omega: {$ref: "#/properties/hirai/properties/ch4_5/$defs/positive"}
+              probe: {type: number, exclusiveMinimum: 0, maximum: 1}
+              re_range: {$ref: "#/properties/hirai/properties/ch4_5/$defs/range"}
+              im_range: {$ref: "#/properties/hirai/properties/ch4_5/$defs/range"}
+          phase_plane:
+            type: object
+            required: [theta_B, theta_L0, tau_max]
+            additionalProperties: false
+            properties:
+              theta_B: {$ref: "#/properties/hirai/properties/ch4_5/$defs/nonneg"}
+              theta_L0: {type: number, not: {const: 0}}
+              tau_max: {type: number, exclusiveMinimum: 0, maximum: 5000}
+              tau_plot: {type: number, exclusiveMinimum: 0, maximum: 5000}
+              tau_sim: {type: number, exclusiveMinimum: 0, maximum: 5000}
+              theta_L0_all: {type: array, items: {type: number, not: {const: 0}}, minItems: 1}
+        properties:
+          motor:
+            type: object
+            required: [KM, T1]
+            additionalProperties: false
+            properties:
+              KM: {$ref: "#/properties/hirai/properties/ch4_5/$defs/positive"}
+              T1: {$ref: "#/properties/hirai/properties/ch4_5/$defs/positive"}
+          fig4_4:
+            type: object
+            required: [omega, n_points]
+            additionalProperties: false
+            properties:
+              omega: {$ref: "#/properties/hirai/properties/ch4_5/$defs/positive"}
+              n_points: {type: integer, minimum: 10, maximum: 20000}
+          fig4_6: {$ref: "#/properties/hirai/properties/ch4_5/$defs/region"}
+          fig4_7: {$ref: "#/properties/hirai/properties/ch4_5/$defs/region"}
+          fig4_11: {$ref: "#/properties/hirai/properties/ch4_5/$defs/region"}
+          fig4_12: {$ref: "#/properties/hirai/properties/ch4_5/$defs/region"}
+          fig4_13: {$ref: "#/properties/hirai/properties/ch4_5/$defs/region"}
+          fig4_14: {$ref: "#/properties/hirai/properties/ch4_5/$defs/region"}
+          fig4_15: {$ref: "#/properties/hirai/properties/ch4_5/$defs/region"}
+          fig4_16: {$ref: "#/properties/hirai/properties/ch4_5/$defs/region"}
+          fig4_8: {$ref: "#/properties/hirai/properties/ch4_5/$defs/self_osc"}
+          fig4_17: {$ref: "#/properties/hirai/properties/ch4_5/$defs/self_osc"}
+          fig4_18: {$ref: "#/properties/hirai/properties/ch4_5/$defs/self_osc"}
+          fig4_20: {$ref: "#/properties/hirai/properties/ch4_5/$defs/loci"}
+          fig4_21: {$ref: "#/properties/hirai/properties/ch4_5/$defs/loci"}
+          inertial:
+            type: object
+            required: [zeta, m, n, F_over_K, FM_over_K]
+            additionalProperties: false
+            properties:
+              zeta: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
+              m: {$ref: "#/properties/hirai/properties/ch4_5/$defs/nonneg"}
+              n: {$ref: "#/properties/hirai/properties/ch4_5/$defs/nonneg"}
+              F_over_K: {$ref: "#/properties/hirai/properties/ch4_5/$defs/nonneg"}
+              FM_over_K: {$ref: "#/properties/hirai/properties/ch4_5/$defs/nonneg"}
+          fig5_4: {$ref: "#/properties/hirai/properties/ch4_5/$defs/phase_plane"}
+          fig5_5: {$ref: "#/properties/hirai/properties/ch4_5/$defs/phase_plane"}
+          fig5_7:
+            type: object
+            required: [k, F_over_KA, u, delta, u_marks, delta_marks, printed_u, re_range,
+                       im_range]
+            additionalProperties: false
+            properties:
+              k: {$ref: "#/properties/hirai/properties/ch4_5/$defs/positive"}
+              F_over_KA: {type: number, minimum: 0, maximum: 0.53}
+              u: {$ref: "#/properties/hirai/properties/ch4_5/$defs/pos_grid"}
+              delta:
+                type: object
+                required: [start, stop, num]
+                additionalProperties: false
+                properties:
+                  start: {type: number, minimum: 0, exclusiveMaximum: 1}
+                  stop: {type: number, minimum: 0, exclusiveMaximum: 1}
+                  num: {type: integer, minimum: 2, maximum: 20000}
+              u_marks: {type: array, items: {type: number, exclusiveMinimum: 0}}
+              delta_marks: {type: array, items: {type: number, minimum: 0, exclusiveMaximum: 1}}
+              printed_u: {type: array, items: {type: number, exclusiveMinimum: 0}, minItems: 2, maxItems: 2}
+              re_range: {$ref: "#/properties/hirai/properties/ch4_5/$defs/range"}
+              im_range: {$ref: "#/properties/hirai/properties/ch4_5/$defs/range"}
+          fig5_8:
+            type: object
+            required: [F_over_KA, u, k_max, a_max, sim_k, sim_t]
+            additionalProperties: false
+            properties:
+              F_over_KA:
+                description: "family; must contain 0 (the F = 0 threshold is checked)"
+                type: array
+                items: {type: number, minimum: 0, maximum: 0.53}
+                minItems: 1
+                contains: {const: 0}
+              u: {$ref: "#/properties/hirai/properties/ch4_5/$defs/pos_grid"}
+              k_max: {$ref: "#/properties/hirai/properties/ch4_5/$defs/positive"}
+              a_max: {$ref: "#/properties/hirai/properties/ch4_5/$defs/positive"}
+              sim_k: {$ref: "#/properties/hirai/properties/ch4_5/$defs/positive"}
+              sim_t: {type: number, minimum: 10, maximum: 5000}
+          fig5_10:
+            type: object
+            required: [u, check_u, sim_u]
+            additionalProperties: false
+            properties:
+              u: {$ref: "#/properties/hirai/properties/ch4_5/$defs/pos_grid"}
+              check_u: {type: array, items: {type: number, exclusiveMinimum: 0}}
+              sim_u: {type: array, items: {type: number, exclusiveMinimum: 0}}
 
   railway:
     type: object

@@ -1,0 +1,226 @@
+"""Relay servo with a backlash element (Hirai 1962, chapter 4).
+
+Loop: error ``x = r - theta``, relay ``+-M`` (switching at ``x = +-h/2``, optionally with a
+switching dead time ``L`` during which the output is zero, Fig 4.10), motor
+``K/(s(1 + T1 s))`` with output ``z``, massless backlash of half-width ``b`` (total play 2b)
+with output ``theta``. Only the product ``KM`` matters.
+
+The relay output is a known square wave, so the motor's fundamental is a phasor
+(:func:`motor_fundamental`, eqs. (4.4), (4.14)) and the backlash's fundamental follows from
+its describing function (:func:`backlash_df`, (4.5)). The Tsypkin hodograph
+``J(omega)`` (:func:`tsypkin_j`, (4.9), (4.17)) gives the forced fundamental-harmonic
+region (:func:`forced_boundary`, :func:`no_output_frequency`) and the describing-function
+self-oscillation (:func:`self_oscillation_df`, identical to the intersection of the loci of
+(4.22') and (4.26'), :func:`amplitude_locus`). :func:`self_oscillation_exact` is the exact
+periodic solution: backlash ``b`` plus hysteresis ``h`` is exactly a relay with hysteresis
+``h + 2b`` (spec 2.8).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numpy.typing import ArrayLike
+from scipy.optimize import brentq
+
+from .describing import DESCRIBING_FUNCTIONS
+
+__all__ = [
+    "amplitude_locus",
+    "backlash_df",
+    "enclosed",
+    "forced_boundary",
+    "frequency_locus",
+    "motor_fundamental",
+    "motor_waveform",
+    "no_output_frequency",
+    "self_oscillation_df",
+    "self_oscillation_exact",
+    "semi_exact_bound",
+    "tsypkin_j",
+]
+
+
+def _check(KM: float, T1: float, b: float = 0.0, h: float = 0.0, L: float = 0.0) -> None:
+    if not KM > 0 or not T1 > 0:
+        raise ValueError(f"need KM > 0 and T1 > 0; got KM={KM}, T1={T1}")
+    if b < 0 or h < 0 or L < 0:
+        raise ValueError(f"need b >= 0, h >= 0, L >= 0; got b={b}, h={h}, L={L}")
+
+
+def backlash_df(delta: ArrayLike) -> np.ndarray:
+    """Backlash describing function ``N_B = g1 + j g2`` of (4.5) against ``delta = b/a``
+    (zero for ``delta >= 1``: the output never moves)."""
+    d = np.clip(np.asarray(delta, dtype=float), 0.0, 1.0)
+    return DESCRIBING_FUNCTIONS["backlash"](1.0 / np.maximum(d, 1e-300), b=1.0) * (d < 1.0)
+
+
+def motor_fundamental(omega: ArrayLike, KM: float, T1: float, L: float = 0.0) -> np.ndarray:
+    """Phasor ``a_L e^{j phi_L}`` of the motor's fundamental ``z1`` for the relay square
+    wave of angular frequency ``omega`` ((4.4); with dead time (4.14) in the closed form
+    ``-pi/2 - atan(omega T1) - omega L/2``, which has no branch jump, spec C5)."""
+    _check(KM, T1, L=L)
+    w = np.asarray(omega, dtype=float)
+    return (4 * KM / np.pi * np.cos(w * L / 2) * np.exp(-0.5j * w * L)
+            / (1j * w * (1 + 1j * w * T1)))
+
+
+def tsypkin_j(omega: ArrayLike, b: float, KM: float, T1: float, L: float = 0.0
+              ) -> np.ndarray:
+    """Tsypkin hodograph ``J(omega)``: the phasor of the backlash output's fundamental,
+    ``J = a_L N_B(b/a_L) e^{j phi_L}`` ((4.9), (4.17)); independent of ``h``."""
+    _check(KM, T1, b=b, L=L)
+    P = motor_fundamental(omega, KM, T1, L)
+    return P * backlash_df(b / np.abs(P))
+
+
+def forced_boundary(omega: ArrayLike, b: float, h: float, KM: float, T1: float,
+                    L: float = 0.0) -> np.ndarray:
+    """Least input amplitude ``A_c(omega)`` for the fundamental-harmonic forced oscillation.
+
+    The distance from ``J`` to the half-line ``{Im w = -h/2, Re w < 0}`` ((4.8), (4.11),
+    (4.16), (4.18) with ``Re < 0``, spec 2.3): the circle ``|F| = A`` about ``J`` must
+    reach it. Only meaningful left of :func:`no_output_frequency`.
+    """
+    _check(KM, T1, b, h, L)
+    J = tsypkin_j(omega, b, KM, T1, L)
+    return np.where(J.real < 0, np.abs(J.imag + h / 2), np.abs(J + 0.5j * h))
+
+
+def no_output_frequency(b: float, KM: float, T1: float, L: float = 0.0) -> float:
+    """``omega_dash`` where the motor's fundamental amplitude equals ``b`` (dashed lines of
+    Figs 4.6-4.16; no output to the right). ``pi/L`` for ``b = 0`` with dead time (the
+    fundamental vanishes there), ``inf`` for ``b = 0`` without."""
+    _check(KM, T1, b=b, L=L)
+    if L == 0:
+        if b == 0:
+            return float("inf")
+        c = 4 * KM / (np.pi * b)
+        return float(np.sqrt((-1 + np.sqrt(1 + 4 * T1**2 * c**2)) / (2 * T1**2)))
+    w_max = np.pi / L
+    if b == 0:
+        return float(w_max)
+
+    def f(w):
+        return abs(motor_fundamental(w, KM, T1, L)) - b
+    return float(brentq(f, 1e-9 * w_max, w_max * (1 - 1e-12), xtol=1e-12))
+
+
+def self_oscillation_df(b: float, h: float, KM: float, T1: float, L: float = 0.0,
+                        n_scan: int = 4000) -> tuple[float, float]:
+    """Describing-function self-oscillation ``(omega0, a)``: ``Im J = -h/2`` with
+    ``Re J < 0`` (spec 2.5, 2.6; the intersection P of Figs 4.20, 4.21).
+
+    ``a`` is the motor's fundamental amplitude ``a_L(omega0)``. The lowest root in
+    ``(0, omega_dash)`` is returned (scan of ``n_scan`` log-spaced points, then
+    ``brentq``); ``(nan, nan)`` when there is none (ideal relay, no backlash, no dead time).
+    """
+    _check(KM, T1, b, h, L)
+    w_hi = no_output_frequency(b, KM, T1, L)
+    if not np.isfinite(w_hi):
+        w_hi = 1e4 / T1
+    w = np.geomspace(1e-3 / T1, w_hi * (1 - 1e-9), n_scan)
+    J = tsypkin_j(w, b, KM, T1, L)
+    g = J.imag + h / 2
+    idx = np.flatnonzero((g[:-1] < 0) & (g[1:] >= 0) & (J.real[:-1] < 0))
+    if idx.size == 0:
+        return float("nan"), float("nan")
+    k = idx[0]
+    w0 = brentq(lambda x: float(tsypkin_j(x, b, KM, T1, L).imag) + h / 2, w[k], w[k + 1],
+                xtol=1e-13)
+    return float(w0), float(abs(motor_fundamental(w0, KM, T1, L)))
+
+
+def _zL(t: np.ndarray, T: float, KM: float, T1: float, L: float) -> np.ndarray:
+    """Motor position on ``0 <= t <= T`` for the dead-time square wave, (4.13) (L = 0: (4.3))."""
+    den = 1 + np.exp(-T / T1)
+    early = -(T - L) / 2 + T1 * (1 - np.exp(-(T - L) / T1)) / den * np.exp(-t / T1)
+    late = ((t - L - (T - L) / 2)
+            - T1 * (1 - (1 + np.exp(-L / T1)) / den * np.exp(-(t - L) / T1)))
+    return KM * np.where(t < L, early, late)
+
+
+def motor_waveform(t: ArrayLike, omega: float, KM: float, T1: float, L: float = 0.0
+                   ) -> np.ndarray:
+    """Exact steady-state motor position ``z(t)`` for the relay square wave (output 0 on
+    ``[0, L)``, ``+M`` on ``[L, T)``, then antisymmetric, ``T = pi/omega``), any ``t``;
+    (4.3) and (4.13) extended by ``z(t + T) = -z(t)``."""
+    _check(KM, T1, L=L)
+    T = np.pi / omega
+    if L >= T:
+        raise ValueError(f"dead time L={L} must be shorter than the half period {T}")
+    t = np.asarray(t, dtype=float)
+    n = np.floor(t / T)
+    return np.where(n % 2 == 0, 1.0, -1.0) * _zL(t - n * T, T, KM, T1, L)
+
+
+def semi_exact_bound(omega: ArrayLike, b: float, h: float, KM: float, T1: float,
+                     L: float = 0.0) -> np.ndarray:
+    """Necessary input amplitude ``|z(T) - b - h/2|`` of the exact forced-oscillation
+    conditions (spec 2.8; a cross-check, not the author's method)."""
+    _check(KM, T1, b, h, L)
+    w = np.asarray(omega, dtype=float)
+    T = np.pi / w
+    return np.abs(_zL(T, T, KM, T1, L) - b - h / 2)
+
+
+def self_oscillation_exact(b: float, h: float, KM: float, T1: float, L: float = 0.0
+                           ) -> float:
+    """Exact self-oscillation frequency: ``z_L(T) = b + h/2`` with ``omega0 = pi/T``.
+
+    At the switching instant the backlash is engaged (``theta = z - b``), so the loop is
+    exactly a backlash-free relay servo with hysteresis ``h + 2b`` (spec 2.8).
+    ``inf`` for ``b = h = L = 0`` (infinitely fast chattering).
+    """
+    _check(KM, T1, b, h, L)
+    level = b + h / 2
+
+    def g(T):
+        return float(_zL(np.asarray(T), T, KM, T1, L)) - level
+    if level == 0 and L == 0:
+        return float("inf")
+    # g(L) <= 0 and g grows like KM T/2; the root wanted is the first sign change beyond
+    # the trivial T = L (g < 0 just above L when dead time is present).
+    T_grid = L + np.geomspace(1e-6 * T1, 1e3 * T1 + 2 * level / KM, 4000)
+    vals = _zL(T_grid, T_grid, KM, T1, L) - level
+    idx = np.flatnonzero((vals[:-1] < 0) & (vals[1:] >= 0))
+    if idx.size == 0:
+        raise RuntimeError(f"self_oscillation_exact: no root for b={b}, h={h}, L={L}, "
+                           f"KM={KM}, T1={T1}")
+    T = brentq(g, T_grid[idx[0]], T_grid[idx[0] + 1], xtol=1e-14)
+    return float(np.pi / T)
+
+
+def frequency_locus(omega: ArrayLike, T1: float) -> np.ndarray:
+    """``G(j omega) = 1/(j omega (1 + j omega T1))`` (Figs 4.20, 4.21)."""
+    w = np.asarray(omega, dtype=float)
+    return 1.0 / (1j * w * (1 + 1j * w * T1))
+
+
+def amplitude_locus(a: ArrayLike, b: float, KM: float, L: float = 0.0,
+                    omega_p: float = 0.0) -> np.ndarray:
+    """Amplitude locus ``-1/(K N0L(a, omega_p))`` of (4.22') / (4.26') (K dropped from
+    (4.24), spec C9): ``pi a / (4KM cos(omega_p L/2)) e^{j(pi - psi(b/a) + omega_p L/2)}``."""
+    if not KM > 0 or b < 0 or L < 0:
+        raise ValueError(f"need KM > 0, b >= 0, L >= 0; got KM={KM}, b={b}, L={L}")
+    a = np.asarray(a, dtype=float)
+    psi = np.angle(backlash_df(b / a))
+    return (np.pi * a / (4 * KM * np.cos(omega_p * L / 2))
+            * np.exp(1j * (np.pi - psi + omega_p * L / 2)))
+
+
+def enclosed(points: ArrayLike, locus: ArrayLike) -> np.ndarray:
+    """Loeb's test of Figs 4.20, 4.21, 5.7: is a point of an amplitude locus enclosed by a
+    third-quadrant frequency locus (Nyquist contour closed to the right)?
+
+    The locus is a dense sample whose real part is monotone; a point is enclosed when it
+    lies below the locus at the same real part (nan outside the sampled range).
+    """
+    pts = np.asarray(points, dtype=complex)
+    loc = np.asarray(locus, dtype=complex)
+    loc = loc[np.isfinite(loc)]
+    order = np.argsort(loc.real)
+    re, im = loc.real[order], loc.imag[order]
+    if np.any(np.diff(re) <= 0):
+        raise ValueError("enclosed: the locus's real part must be strictly monotone")
+    im_at = np.interp(pts.real, re, im, left=np.nan, right=np.nan)
+    return np.where(np.isnan(im_at), np.nan, pts.imag < im_at)

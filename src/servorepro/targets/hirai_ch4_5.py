@@ -1,0 +1,564 @@
+"""Figures of 001 平井「非線形要素を持つサーボ機構の振動現象に関する研究」, chapters 4-5: the
+relay servo with backlash (Figs 4.4-4.21) and the servo with Coulomb friction and backlash
+(Figs 5.4-5.10).
+
+The builders are thin: the closed forms live in :mod:`servorepro.nonlinear.backlash` and
+:mod:`~servorepro.nonlinear.friction_backlash`; the event-driven simulations of
+:mod:`~servorepro.nonlinear.backlash_sim` give the independent values that the reference
+entries of kind ``derived`` compare with.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+import pandas as pd
+
+from ..figures import new_figure
+from ..nonlinear import backlash as bl
+from ..nonlinear import backlash_sim as sim
+from ..nonlinear import friction_backlash as fb
+from ..pipeline import TargetResult, target
+
+
+def _lin(grid: dict[str, Any]) -> np.ndarray:
+    return np.linspace(grid["start"], grid["stop"], grid["num"])
+
+
+def _part(settings: dict[str, Any], key: str) -> tuple[dict[str, Any], dict[str, Any]]:
+    """The rule passes ``{"ch4_5": {"motor": ..., key: ...}}`` (only the keys used)."""
+    s = settings["ch4_5"]
+    return s.get("motor", {}), s[key]
+
+
+def _curves(p: dict[str, Any], family: str) -> list[dict[str, float]]:
+    """One dict of scalar parameters per curve: the key ``family`` holds the list."""
+    return [{**{k: v for k, v in p.items() if k in ("b", "h", "L")}, family: x}
+            for x in p[family]]
+
+
+def _decreasing(values: list[float]) -> bool:
+    return bool(np.all(np.diff(values) < 0))
+
+
+# ---------------------------------------------------------------- chapter 4: Fig 4.4
+@target("hirai_fig4_4")
+def fig4_4(settings: dict[str, Any]) -> TargetResult:
+    motor, p = _part(settings, "fig4_4")
+    KM, T1, w = motor["KM"], motor["T1"], p["omega"]
+    T = np.pi / w
+    t = np.linspace(0, 2 * T, p["n_points"])
+    z = bl.motor_waveform(t, w, KM, T1)
+    P = bl.motor_fundamental(w, KM, T1)
+    z1 = np.abs(P) * np.sin(w * t + np.angle(P))
+    t_sim, z_sim = sim.square_wave_motor(KM, T1, w)
+    # numerical Fourier analysis of the exact waveform (trapezoid on a fine grid)
+    tf = np.linspace(0, 2 * T, 20001)[:-1]
+    c = 2 * np.mean(bl.motor_waveform(tf, w, KM, T1) * np.exp(-1j * w * tf))
+    fourier = complex(c * 1j)  # sin-phasor: z ~ Im(P e^{jwt}) = Re(-jP e^{jwt})
+    table = pd.DataFrame({"t_s": t, "z": z, "z1": z1,
+                          "z_sim": np.interp(t, t_sim, z_sim)})
+    fig, ax = new_figure()
+    ax.plot(t, z, "k-", label="Z(t), exact (4.3)")
+    ax.plot(t, z1, "--", color="C0", label="Z1(t), fundamental (4.4)")
+    ax.plot(t_sim[::20], z_sim[::20], "o", mfc="none", color="C3", ms=5,
+            label="simulation (20 periods from rest)")
+    ax.set_xlabel("t [s]")
+    ax.set_ylabel("motor position Z")
+    ax.set_xlim(0, 2 * T)
+    ax.legend(fontsize=8)
+    obtained = {
+        "ch4_fig4_4_z0": float(z[0]),
+        "ch4_fig4_4_a": float(np.abs(P)),
+        "ch4_fig4_4_phi": float(np.angle(P)),
+        "ch4_fig4_4_fourier": abs(fourier - P) / abs(P),
+        "ch4_fig4_4_sim": float(np.max(np.abs(z_sim - bl.motor_waveform(t_sim, w, KM, T1)))),
+    }
+    return TargetResult(table, fig, obtained, parameters=f"KM = {KM}, T1 = {T1} s, "
+                        f"ω = {w} rad/s (printed)")
+
+
+# ---------------------------------------------------------------- Figs 4.6, 4.7, 4.11-4.16
+def _region(settings: dict[str, Any], key: str, fig_id: str) -> TargetResult:
+    motor, p = _part(settings, key)
+    KM, T1 = motor["KM"], motor["T1"]
+    family = "b" if isinstance(p["b"], list) else "L"
+    curves = _curves(p, family)
+    w = _lin(p["omega"])
+    fig, ax = new_figure(width=7.5, height=5.0)
+    rows, obtained, dashes, areas = [], {}, [], []
+    for i, c in enumerate(curves):
+        b, h, L = c["b"], c["h"], c["L"]
+        w_dash = bl.no_output_frequency(b, KM, T1, L)
+        ok = w < w_dash
+        ac = np.where(ok, bl.forced_boundary(w, b, h, KM, T1, L), np.nan)
+        semi = np.where(ok, bl.semi_exact_bound(w, b, h, KM, T1, L), np.nan)
+        rows.append(pd.DataFrame({"b": b, "h": h, "L_s": L, "omega_rad_s": w, "A_c": ac,
+                                  "A_semi_exact": semi, "omega_dash": w_dash}))
+        lab = f"b = {b}" if family == "b" else f"L = {L} s"
+        ax.plot(w, ac, "-", color=f"C{i}", label=f"{lab}: A_c (DF)")
+        ax.plot(w, semi, ":", color=f"C{i}", lw=1)
+        if np.isfinite(w_dash) and w_dash <= w[-1]:
+            ax.axvline(w_dash, color=f"C{i}", ls="--", lw=1)
+        dashes.append(w_dash)
+        areas.append(float(np.trapezoid(np.nan_to_num(ac), w)))
+        if c[family] not in p.get("check_curves", p[family]):
+            continue
+        # the zero of A_c is the DF self-oscillation (Fig 4.8); none for b = h = L = 0
+        w0 = bl.self_oscillation_df(b, h, KM, T1, L)[0]
+        tag = f"{family}{c[family]:g}".replace(".", "p").lower()
+        if np.isfinite(w_dash):
+            obtained[f"ch4_{fig_id}_wdash_{tag}"] = w_dash
+        if np.isfinite(w0):
+            obtained[f"ch4_{fig_id}_zero_{tag}"] = w0
+        for wp in p["check_omega"]:
+            obtained[f"ch4_{fig_id}_ac_{tag}_w{wp:g}".replace(".", "p")] = float(
+                bl.forced_boundary(wp, b, h, KM, T1, L))
+    ax.plot([], [], "k:", lw=1, label="semi-exact bound |z(T) − b − h/2| (check)")
+    ax.plot([], [], "k--", lw=1, label="no-output limit (dashed)")
+    for name, (b, h, L, A, wp) in (("above", p["sim_above"]), ("below", p["sim_below"])):
+        period1 = sim.is_period_one(KM, T1, b, h, L, A, wp)
+        obtained[f"ch4_{fig_id}_sim_{name}"] = period1
+        ax.plot(wp, A, "o" if period1 else "x", color="k", ms=7, mfc="none")
+    ax.plot([], [], "ko", mfc="none", label="simulation: period-1")
+    ax.plot([], [], "kx", label="simulation: not period-1")
+    ax.set_yscale("log")
+    ax.set_ylim(p["A_range"])
+    ax.set_xlim(w[0], w[-1])
+    ax.set_xlabel("input angular frequency ω [rad/s]")
+    ax.set_ylabel("input amplitude A")
+    ax.legend(fontsize=7, ncol=2, loc="lower left")
+    obtained[f"ch4_{fig_id}_dash_shrinks"] = _decreasing(dashes)
+    if family == "b":  # L1813: the region below the curve shrinks as b grows
+        obtained[f"ch4_{fig_id}_area_shrinks"] = _decreasing(areas)
+    fixed = {k: p[k] for k in ("b", "h", "L") if k != family}
+    params = (f"KM = {KM}, T1 = {T1} s, " + ", ".join(f"{k} = {v}" for k, v in fixed.items())
+              + f"; family {family} = {p[family]}; fundamental harmonic above the curve and "
+              "left of the dashed line")
+    return TargetResult(pd.concat(rows, ignore_index=True), fig, obtained, parameters=params)
+
+
+def _register_region(fig_id: str) -> None:
+    @target(f"hirai_{fig_id}")
+    def build(settings: dict[str, Any]) -> TargetResult:
+        return _region(settings, fig_id, fig_id)
+    build.__name__ = fig_id
+
+
+for _fig in ("fig4_6", "fig4_7", "fig4_11", "fig4_12", "fig4_13", "fig4_14", "fig4_15",
+             "fig4_16"):
+    _register_region(_fig)
+
+
+# ---------------------------------------------------------------- Figs 4.8, 4.17, 4.18
+def _self_oscillation(settings: dict[str, Any], key: str, fig_id: str) -> TargetResult:
+    motor, p = _part(settings, key)
+    KM, T1 = motor["KM"], motor["T1"]
+    family = "h" if isinstance(p["h"], list) else "L"
+    b_grid = _lin(p["b"])
+    fig, ax = new_figure()
+    rows, obtained, by_curve = [], {}, {}
+    for i, c in enumerate(_curves(p, family)):
+        h, L = c["h"], c["L"]
+        df = np.array([bl.self_oscillation_df(b, h, KM, T1, L)[0] for b in b_grid])
+        ex = np.array([bl.self_oscillation_exact(b, h, KM, T1, L) for b in b_grid])
+        rows.append(pd.DataFrame({"h": h, "L_s": L, "b": b_grid, "omega0_df": df,
+                                  "omega0_exact": ex}))
+        lab = f"h = {h}" if family == "h" else f"L = {L} s"
+        ax.plot(b_grid, df, "-", color=f"C{i}", label=f"{lab} (DF, author's method)")
+        ax.plot(b_grid, np.where(np.isfinite(ex), ex, np.nan), "--", color=f"C{i}", lw=1)
+        by_curve[c[family]] = df
+    ax.plot([], [], "k--", lw=1, label="exact periodic solution (check)")
+    b_s, h_s, L_s = p["sim"]
+    traj = sim.RelayBacklashLoop(KM, T1, b_s, h_s, L_s).simulate(3.0, 3.0 - b_s, 4.0)
+    w_sim = sim.switch_frequency(traj, "relay+", 2.0)
+    w_ex = bl.self_oscillation_exact(b_s, h_s, KM, T1, L_s)
+    ax.plot(b_s, w_sim, "k*", ms=10, label=f"simulation (b={b_s}, h={h_s}, L={L_s})")
+    for label, (b, h, L) in p["check"].items():
+        obtained[f"ch4_{fig_id}_{label}_df"] = bl.self_oscillation_df(b, h, KM, T1, L)[0]
+        obtained[f"ch4_{fig_id}_{label}_exact"] = bl.self_oscillation_exact(b, h, KM, T1, L)
+    obtained[f"ch4_{fig_id}_sim_vs_exact"] = abs(w_sim - w_ex) / w_ex
+    pos = b_grid > 0
+    obtained[f"ch4_{fig_id}_decreasing_b"] = all(
+        _decreasing(list(v[pos][np.isfinite(v[pos])])) for v in by_curve.values())
+    grid_vals = np.array(list(by_curve.values()))
+    obtained[f"ch4_{fig_id}_decreasing_{family.lower()}"] = bool(
+        np.all(np.diff(grid_vals[:, pos], axis=0) < 0))
+    if fig_id == "fig4_8":
+        h0 = by_curve.get(0.0)
+        obtained["ch4_fig4_8_h0_needs_b"] = bool(np.isnan(h0[0]) and np.all(np.isfinite(h0[pos])))
+    if fig_id == "fig4_17":
+        obtained["ch4_fig4_17_deadtime_alone"] = bool(np.isfinite(by_curve[0.0][0]))
+    ax.set_xlabel("backlash half-width b")
+    ax.set_ylabel("self-oscillation angular frequency ω₀ [rad/s]")
+    ax.set_ylim(0, p["omega_max"])
+    ax.legend(fontsize=7)
+    fixed = "h" if family == "L" else "L"
+    params = (f"KM = {KM}, T1 = {T1} s, {fixed} = {p[fixed]}; family {family} = {p[family]}")
+    return TargetResult(pd.concat(rows, ignore_index=True), fig, obtained, parameters=params)
+
+
+def _register_self(fig_id: str) -> None:
+    @target(f"hirai_{fig_id}")
+    def build(settings: dict[str, Any]) -> TargetResult:
+        return _self_oscillation(settings, fig_id, fig_id)
+    build.__name__ = fig_id
+
+
+for _fig in ("fig4_8", "fig4_17", "fig4_18"):
+    _register_self(_fig)
+
+
+# ---------------------------------------------------------------- Figs 4.20, 4.21
+def _loci(settings: dict[str, Any], key: str) -> TargetResult:
+    motor, p = _part(settings, key)
+    KM, T1, b, L = motor["KM"], motor["T1"], p["b"], p.get("L", 0.0)
+    w = _lin(p["omega"])
+    a = _lin(p["a"])
+    G = bl.frequency_locus(w, T1)
+    w0, a0 = bl.self_oscillation_df(b, 0.0, KM, T1, L)
+    omega_p = p.get("omega_p", [0.0])
+    fig, ax = new_figure(width=7.0, height=5.5)
+    ax.plot(G.real, G.imag, "k-", lw=1.8, label="G(jω) (frequency locus)")
+    for wm in p["omega_marks"]:
+        g = bl.frequency_locus(wm, T1)
+        ax.plot(g.real, g.imag, "k.", ms=4)
+        ax.annotate(f"ω={wm:g}", (g.real, g.imag), fontsize=7, xytext=(3, 3),
+                    textcoords="offset points")
+    rows = [pd.DataFrame({"locus": "G", "parameter": w, "re": G.real, "im": G.imag})]
+    for i, wp in enumerate(omega_p if L > 0 else [0.0]):
+        N = bl.amplitude_locus(a, b, KM, L, wp)
+        lab = "−1/KN₀(a)" if L == 0 else f"−1/KN₀L(a, ω={wp:g})"
+        ax.plot(N.real, N.imag, "-", color=f"C{i}", lw=1, label=lab)
+        rows.append(pd.DataFrame({"locus": f"amplitude omega_p={wp:g}", "parameter": a,
+                                  "re": N.real, "im": N.imag}))
+    for am in p["a_marks"]:
+        N = bl.amplitude_locus(am, b, KM, L, w0 if L > 0 else 0.0)
+        ax.plot(N.real, N.imag, "C3|", ms=6)
+        ax.annotate(f"a={am:g}", (N.real, N.imag), fontsize=7, xytext=(0, -10),
+                    textcoords="offset points", color="C3")
+    P = bl.amplitude_locus(a0, b, KM, L, w0)
+    if L > 0:
+        Nw0 = bl.amplitude_locus(a, b, KM, L, w0)
+        ax.plot(Nw0.real, Nw0.imag, "C3-", lw=1.5, label=f"matching locus ω_p = {w0:.2f}")
+    ax.plot(P.real, P.imag, "ro", ms=7, label=f"P: ω = {w0:.2f}, a = {a0:.3f}")
+    ax.set_xlim(p["re_range"])
+    ax.set_ylim(p["im_range"])
+    ax.set_aspect("equal")
+    ax.set_xlabel("Re")
+    ax.set_ylabel("Im")
+    ax.legend(fontsize=7, loc="lower left")
+    # Loeb's rule (L2068): enclosed below P in amplitude, not enclosed above -> stable
+    G_dense = bl.frequency_locus(np.geomspace(1, 1e4, 20000), T1)
+    below = bl.amplitude_locus(a0 - p["probe"], b, KM, L, w0)
+    above = bl.amplitude_locus(a0 + p["probe"], b, KM, L, w0)
+    stable = bool(bl.enclosed(below, G_dense) == 1 and bl.enclosed(above, G_dense) == 0)
+    gap = abs(bl.frequency_locus(w0, T1) - P)
+    return TargetResult(pd.concat(rows, ignore_index=True), fig,
+                        {"omega": w0, "a": a0, "stable": stable, "gap": float(gap),
+                         "a_formula": float(abs(bl.motor_fundamental(p["printed_omega"], KM,
+                                                                      T1, L)))},
+                        parameters=f"b = {b}, KM = {KM}, T1 = {T1} s"
+                        + (f", L = {L} s; amplitude loci for ω_p = {omega_p}" if L else ""))
+
+
+@target("hirai_fig4_20")
+def fig4_20(settings: dict[str, Any]) -> TargetResult:
+    res = _loci(settings, "fig4_20")
+    o = res.obtained
+    motor, p = _part(settings, "fig4_20")
+    res.obtained = {"ch4_fig4_20_omega_df": o["omega"], "ch4_fig4_20_omega_exact":
+                    bl.self_oscillation_exact(p["b"], 0.0, motor["KM"], motor["T1"]),
+                    "ch4_fig4_20_a_df": o["a"], "ch4_fig4_20_a_of_printed_omega":
+                    o["a_formula"], "ch4_fig4_20_stable": o["stable"],
+                    "ch4_fig4_20_intersection_gap": o["gap"]}
+    return res
+
+
+@target("hirai_fig4_21")
+def fig4_21(settings: dict[str, Any]) -> TargetResult:
+    res = _loci(settings, "fig4_21")
+    o = res.obtained
+    motor, p = _part(settings, "fig4_21")
+    res.obtained = {"ch4_fig4_21_omega_df": o["omega"], "ch4_fig4_21_omega_exact":
+                    bl.self_oscillation_exact(p["b"], 0.0, motor["KM"], motor["T1"], p["L"]),
+                    "ch4_fig4_21_a_df": o["a"], "ch4_fig4_21_stable": o["stable"],
+                    "ch4_fig4_21_intersection_gap": o["gap"]}
+    return res
+
+
+# ---------------------------------------------------------------- chapter 5 section 2
+def _inertial(settings: dict[str, Any], key: str) -> tuple[fb.InertialBacklash, dict]:
+    s = settings["ch4_5"]
+    c, p = s["inertial"], s[key]
+    return fb.InertialBacklash(c["zeta"], c["m"], c["n"], c["F_over_K"], c["FM_over_K"],
+                               p["theta_B"]), p
+
+
+def _phase_plane(prm: fb.InertialBacklash, p: dict[str, Any]):
+    samples, events = fb.phase_plane_trajectory(prm, p["theta_L0"], p["tau_max"])
+    fig, ax = new_figure(width=7.5, height=5.0)
+    ax.plot(samples.theta_M, samples.dtheta_M, "k-", lw=1.2, label="motor θ_M (solid)")
+    ax.plot(samples.theta_L, samples.dtheta_L, "C0--", lw=1.0, label="load θ_L (dashed)")
+    imp = events[events.event == "impact"]
+    ax.plot(imp.theta_M, imp.dtheta_M_after, "k.", ms=4)
+    for d, sym in ((1, "⊕"), (-1, "⊖")):
+        ax.annotate(sym, (prm.focus(d), 0), ha="center", va="center", fontsize=12, color="C3")
+    lim = max(float(np.abs(samples.theta_L).max()), prm.F_over_K) + prm.theta_B / 2 + 0.3
+    thL = np.linspace(prm.FM_over_K + 1e-3, lim, 200)
+    for sgn in (1, -1):
+        x, v = fb.separation_boundary(prm, sgn * thL, exact=True)
+        ax.plot(x, v, color="0.5", lw=0.8, label="separated→engaged boundary (5.6)"
+                if sgn == 1 else None)
+        x, v = fb.separation_boundary(prm, sgn * thL, exact=False)
+        ax.plot(x, v, ":", color="0.5", lw=0.8, label="parabolic approximation (5.10)"
+                if sgn == 1 else None)
+    ax.axhline(0, color="0.3", lw=0.6)
+    ax.set_xlabel("θ_M, θ_L")
+    ax.set_ylabel("dθ/dτ")
+    vmax = 1.15 * float(np.abs(samples.dtheta_M).max())
+    ax.set_ylim(-vmax, vmax)
+    ax.set_xlim(-lim, lim)
+    ax.legend(fontsize=7, loc="upper right")
+    return samples, events, fig
+
+
+def _params_text(prm: fb.InertialBacklash, p: dict[str, Any]) -> str:
+    return (f"θB = {prm.theta_B} (printed); assumed: ζ = {prm.zeta}, m = {prm.m}, n = {prm.n},"
+            f" F/K = {prm.F_over_K}, F_M/K = {prm.FM_over_K}, start at rest θ_L0 = "
+            f"{p['theta_L0']}, θ_M0 = θ_L0 + θB/2")
+
+
+@target("hirai_fig5_4")
+def fig5_4(settings: dict[str, Any]) -> TargetResult:
+    prm, p = _inertial(settings, "fig5_4")
+    samples, events, fig = _phase_plane(prm, p)
+    last = events.iloc[-1]
+    traj = sim.InertialBacklashLoop(prm).simulate(p["theta_L0"], p["tau_max"])
+    x_end = traj.evaluate(traj.t_end)[:, 0]
+    obtained = {
+        "ch5_fig5_4_comes_to_rest": bool(last.event == "rest" and
+                                         abs(last.theta_L) <= prm.F_over_K),
+        "ch5_fig5_4_rest_theta_m": float(last.theta_M),
+        "ch5_fig5_4_rest_theta_l": float(last.theta_L),
+        "ch5_fig5_4_first_impact_speed": float(events.iloc[0].dtheta_M_before),
+        "ch5_fig5_4_sim_rest": float(max(abs(x_end[0] - last.theta_M),
+                                         abs(x_end[2] - last.theta_L))),
+    }
+    return TargetResult(samples, fig, obtained, parameters=_params_text(prm, p))
+
+
+@target("hirai_fig5_5")
+def fig5_5(settings: dict[str, Any]) -> TargetResult:
+    prm, p = _inertial(settings, "fig5_5")
+    shown = {**p, "tau_max": p["tau_plot"]}
+    samples, events, fig = _phase_plane(prm, shown)
+    rests = {}
+    for x0 in p["theta_L0_all"]:
+        ev = fb.phase_plane_trajectory(prm, x0, p["tau_max"])[1]
+        stops = ev[ev.event == "stop"]
+        rests[x0] = stops
+    ref = rests[p["theta_L0"]]
+    spread = max(abs(abs(r.theta_L.iloc[-1]) - abs(ref.theta_L.iloc[-1]))
+                 for r in rests.values())
+    half_period = float(np.diff(ref.tau.to_numpy())[-1])
+    # independent check: numerical integration of the same hybrid model, same start
+    traj = sim.InertialBacklashLoop(prm).simulate(p["theta_L0"], p["tau_sim"])
+    t_stop = traj.event_times("stop")
+    t_ref = ref.tau.to_numpy()[: t_stop.size]
+    obtained = {
+        "ch5_fig5_5_sustained": bool(ref.tau.iloc[-1] > p["tau_max"] - 2 * half_period),
+        "ch5_fig5_5_attracting": spread,
+        "ch5_fig5_5_load_rest": float(abs(ref.theta_L.iloc[-1])),
+        "ch5_fig5_5_half_period": half_period,
+        "ch5_fig5_5_sim_stop_times": float(np.max(np.abs(t_stop[: t_ref.size] - t_ref))),
+    }
+    return TargetResult(samples, fig, obtained, parameters=_params_text(prm, p)
+                        + f"; limit cycle reached from θ_L0 = {p['theta_L0_all']}")
+
+
+# ---------------------------------------------------------------- chapter 5 section 3
+def _complex_plane(p: dict[str, Any], stability: bool) -> TargetResult:
+    k, f = p["k"], p["F_over_KA"]
+    u = np.geomspace(p["u"]["start"], p["u"]["stop"], p["u"]["num"])
+    u = u[u > fb.stop_frequency(f)] if f > 0 else u
+    d = _lin(p["delta"])
+    G = fb.g_df(u, k, f)
+    N = fb.minus_inv_gdb(d)
+    pts = fb.intersections(k, f)
+    fig, ax = new_figure(width=6.5, height=6.0)
+    ax.plot(G.real, G.imag, "k-", lw=1.8, label=f"G_DF(ωT1), KK1T1 = {k}, F/KA = {f}")
+    ax.plot(N.real, N.imag, "C0-", lw=1.3, label="−1/G_DB(b/Z_p) (amplitude locus)")
+    for um in p["u_marks"]:
+        g = fb.g_df(um, k, f)
+        ax.plot(g.real, g.imag, "k.", ms=4)
+        ax.annotate(f"ωT1={um:g}", (g.real, g.imag), fontsize=7, xytext=(4, 0),
+                    textcoords="offset points")
+    for dm in p["delta_marks"]:
+        n = fb.minus_inv_gdb(dm)
+        ax.plot(n.real, n.imag, "C0.", ms=4)
+        ax.annotate(f"b/Zp={dm:g}", (n.real, n.imag), fontsize=7, xytext=(-48, -2),
+                    textcoords="offset points", color="C0")
+    for name, s in zip(("P1", "P2"), pts, strict=False):
+        n = fb.minus_inv_gdb(s["delta"])
+        ax.plot(n.real, n.imag, "ro", ms=6)
+        ax.annotate(f"{name}: ωT1={s['u']:.3f}, b/Zp={s['delta']:.3f}", (n.real, n.imag),
+                    fontsize=8, xytext=(8, -4), textcoords="offset points", color="r")
+    G_dense = fb.g_df(np.geomspace(fb.stop_frequency(f) * 1.0001 if f > 0 else 1e-3, 1e3,
+                                   20000), k, f)
+    inside = bl.enclosed(N, G_dense)
+    if stability and len(pts) == 2:
+        seg = (d > pts[0]["delta"]) & (d < pts[1]["delta"])
+        ax.plot(N.real[seg], N.imag[seg], "C3-", lw=3, alpha=0.5,
+                label="enclosed segment (unstable amplitudes)")
+        for name, dd, off in (("P1'", pts[0]["delta"] - 0.06, (-30, 6)),
+                              ("P1''", 0.5 * (pts[0]["delta"] + pts[1]["delta"]), (8, 0))):
+            n = fb.minus_inv_gdb(dd)
+            ax.plot(n.real, n.imag, "C3s", ms=4)
+            ax.annotate(name, (n.real, n.imag), fontsize=8, xytext=off,
+                        textcoords="offset points", color="C3")
+    ax.set_xlim(p["re_range"])
+    ax.set_ylim(p["im_range"])
+    ax.set_xlabel("Re")
+    ax.set_ylabel("Im")
+    ax.legend(fontsize=7, loc="lower left")
+    table = pd.concat([pd.DataFrame({"locus": "G_DF", "parameter": u, "re": G.real,
+                                     "im": G.imag}),
+                       pd.DataFrame({"locus": "-1/G_DB", "parameter": d, "re": N.real,
+                                     "im": N.imag, "enclosed": inside})], ignore_index=True)
+    return TargetResult(table, fig, {"pts": pts, "inside": (d, inside)},
+                        parameters=f"F/KA = {f}, KK1T1 = {k} (printed)")
+
+
+@target("hirai_fig5_7")
+def fig5_7(settings: dict[str, Any]) -> TargetResult:
+    p = settings["ch4_5"]["fig5_7"]
+    res = _complex_plane(p, stability=False)
+    P1, P2 = res.obtained["pts"]
+    at = fb.gain_curve(np.array(p["printed_u"]), p["F_over_KA"])
+    obtained = {"ch5_fig5_7_n_intersections": len(res.obtained["pts"])}
+    for name, s in (("p1", P1), ("p2", P2)):
+        for q in ("u", "delta", "zp_over_a", "a_over_b"):
+            obtained[f"ch5_fig5_7_{name}_{q}"] = s[q]
+    for i, name in enumerate(("p1", "p2")):
+        obtained[f"ch5_fig5_7_{name}_at_u_delta"] = float(at.delta[i])
+        obtained[f"ch5_fig5_7_{name}_at_u_zp_over_a"] = float(at.zp_over_a[i])
+        obtained[f"ch5_fig5_7_{name}_at_u_a_over_b"] = float(at.a_over_b[i])
+    obtained["ch5_fig5_7_printed_arithmetic_p1"] = 1 / (0.745 * 3.14)
+    obtained["ch5_fig5_7_printed_arithmetic_p2"] = 1 / (0.908 * 8.57)
+    res.obtained = obtained
+    return res
+
+
+@target("hirai_fig5_9")
+def fig5_9(settings: dict[str, Any]) -> TargetResult:
+    p = settings["ch4_5"]["fig5_7"]
+    res = _complex_plane(p, stability=True)
+    P1, P2 = res.obtained["pts"]
+    d, inside = res.obtained["inside"]
+    between = inside[(d > P1["delta"] + 1e-3) & (d < P2["delta"] - 1e-3)]
+    larger = inside[(d < P1["delta"] - 1e-3) & (d > P1["delta"] - 0.1)]
+    smaller = inside[(d > P2["delta"] + 1e-3) & (d < P2["delta"] + 0.03)]
+    # beyond the stop limit G_DF does not exist (motor stopped): only defined points count
+    smaller = smaller[~np.isnan(smaller)]
+    res.obtained = {
+        # P1 stable: growing amplitude (smaller b/Zp) leaves the enclosed segment there
+        "ch5_fig5_9_p1_stable": bool(np.all(between == 1) and np.all(larger == 0)),
+        # P2 unstable: amplitudes just below P2 are not enclosed (decay away from P2)
+        "ch5_fig5_9_p2_unstable": bool(np.all(between == 1) and smaller.size > 0
+                                       and np.all(smaller == 0)),
+    }
+    return res
+
+
+@target("hirai_fig5_8")
+def fig5_8(settings: dict[str, Any]) -> TargetResult:
+    p = settings["ch4_5"]["fig5_8"]
+    u = np.geomspace(p["u"]["start"], p["u"]["stop"], p["u"]["num"])
+    fig, ax = new_figure(width=7.5, height=5.0)
+    rows, dots, stops = [], {}, []
+    for i, f in enumerate(p["F_over_KA"]):
+        uu = u[u > fb.stop_frequency(f)] if f > 0 else u
+        c = fb.gain_curve(uu, f)
+        rows.append(pd.DataFrame({"F_over_KA": f, "omega_T1": uu, "KK1T1": c.k,
+                                  "A_over_b": c.a_over_b, "b_over_Zp": c.delta}))
+        ax.plot(c.k, c.a_over_b, "-", color=f"C{i}", label=f"F/KA = {f}")
+        dot = fb.stability_boundary(f)
+        dots[f] = dot
+        if dot is not None:
+            ax.plot(dot["k"], dot["a_over_b"], "ko", ms=6)
+        if f > 0:
+            us = fb.stop_frequency(f)
+            s = fb.gain_curve(us * (1 + 1e-9), f)
+            stops.append((float(s.k[0]), float(s.a_over_b[0])))
+            ax.plot(*stops[-1], "^", color=f"C{i}", ms=7, mfc="none")
+    if stops:
+        ax.plot(*zip(*stops, strict=True), "k--", lw=1, label="friction stop limit (5.37)")
+    i_arrow = np.searchsorted(u, 1.5)
+    c0 = fb.gain_curve(u[[i_arrow, i_arrow + 20]], 0.0)
+    ax.annotate("", xy=(c0.k[1], c0.a_over_b[1]), xytext=(c0.k[0], c0.a_over_b[0]),
+                arrowprops={"arrowstyle": "->", "color": "C0"})
+    ax.plot([], [], "ko", label="● stable/unstable boundary (min KK1T1)")
+    ax.set_xlim(0, p["k_max"])
+    ax.set_ylim(0, p["a_max"])
+    ax.set_xlabel("KK1T1")
+    ax.set_ylabel("A/b")
+    ax.legend(fontsize=7, loc="upper left")
+    # cross-check: the fixed-F (here F = 0) simulation sustains oscillation below the DF
+    # threshold, i.e. the DF is slightly optimistic (spec Fig 5.8)
+    traj = sim.FrictionBacklashLoop(p["sim_k"], 0.0).simulate(4.0, 3.0, p["sim_t"])
+    t_late = p["sim_t"] * 0.75
+    late = traj.evaluate(np.linspace(t_late, p["sim_t"], 2000))[2]
+    k_min = [dots[f]["k"] if dots[f] else np.inf for f in p["F_over_KA"]]
+    obtained = {
+        "ch5_fig5_8_threshold_f0": dots[0.0]["k"],
+        "ch5_fig5_8_dot_f0_u": dots[0.0]["u"],
+        "ch5_fig5_8_friction_raises_gain": _decreasing(k_min[::-1]),
+        "ch5_fig5_8_sim_sustains_below_df": bool(np.ptp(late) > 0.1 and
+                                                p["sim_k"] < dots[0.0]["k"]),
+    }
+    for f in p["F_over_KA"]:
+        if dots[f]:
+            obtained[f"ch5_fig5_8_dot_k_f{f:g}".replace(".", "p")] = dots[f]["k"]
+    return TargetResult(pd.concat(rows, ignore_index=True), fig, obtained,
+                        parameters=f"family F/KA = {p['F_over_KA']} (assumed); T1 = b = 1 "
+                        "normalisation; simulation check at F = 0, "
+                        f"KK1T1 = {p['sim_k']}")
+
+
+@target("hirai_fig5_10")
+def fig5_10(settings: dict[str, Any]) -> TargetResult:
+    p = settings["ch4_5"]["fig5_10"]
+    u = np.geomspace(p["u"]["start"], p["u"]["stop"], p["u"]["num"])
+    f = fb.stop_limit(u)
+    fig, ax = new_figure()
+    ax.plot(u, f, "k-", label="(5.37)")
+    ax.axhline(1 / np.sqrt(1 + np.pi**2 / 4), color="0.5", ls=":", lw=1,
+               label="ωT1 → ∞: 1/√(1+π²/4)")
+    obtained, notes = {}, {}
+    for uc in p["check_u"]:
+        obtained[f"ch5_fig5_10_u{uc:g}".replace(".", "p")] = float(fb.stop_limit(uc))
+    brackets = []
+    for us in p["sim_u"]:
+        f0 = float(fb.stop_limit(us))
+        # asymmetric start bracket, so that (5.37) is not a bisection point itself
+        lo, hi = sim.stop_onset(us, 0.93 * f0, 1.05 * f0)
+        brackets.append((us, lo, hi))
+        ax.errorbar(us, 0.5 * (lo + hi), yerr=0.5 * (hi - lo), fmt="o", color="C3",
+                    mfc="none")
+        key = f"ch5_fig5_10_sim_u{us:g}".replace(".", "p")
+        obtained[key] = bool(lo <= f0 <= hi)
+        notes[key] = f"simulated onset in [{lo:.5f}, {hi:.5f}], (5.37) {f0:.5f}"
+    ax.plot([], [], "o", color="C3", mfc="none", label="simulation: sticking onset")
+    ax.fill_between(u, f, 0.6, color="0.9", label="stop region")
+    ax.set_xscale("log")
+    ax.set_ylim(0, 0.6)
+    ax.set_xlabel("ωT1")
+    ax.set_ylabel("F/KA")
+    ax.legend(fontsize=8, loc="upper left")
+    obtained["ch5_fig5_10_monotone"] = bool(np.all(np.diff(f) > 0))
+    table = pd.DataFrame({"omega_T1": u, "F_over_KA_stop": f})
+    return TargetResult(table, fig, obtained, notes, parameters="closed form (5.37); simulation of "
+                        "the motor alone with stiction at ωT1 = "
+                        + ", ".join(f"{b[0]:g}" for b in brackets))

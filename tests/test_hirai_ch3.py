@@ -1,0 +1,267 @@
+"""Hirai ch. 3: closed forms of :mod:`servorepro.nonlinear.deadtime` against independent
+methods (characteristic roots of the delay equation, method-of-steps integration with
+scipy, the stick-slip delay simulation, the exact event-driven relay simulation).
+
+Tolerances: the trapezoidal DDE integrator is second order (dt = 1e-3: errors ~1e-5 on
+O(1) signals); the relay simulation runs DOP853 at rtol 1e-10 with exact event location
+(errors ~1e-9 once the transient has decayed).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from scipy.integrate import solve_ivp
+from scipy.optimize import brentq, fsolve
+
+from servorepro.nonlinear import deadtime as dt
+from servorepro.nonlinear.delay_sim import (
+    friction_threshold,
+    relay_delay_loop,
+    simulate_friction_dde,
+    switching_times,
+)
+
+SIM = {"rtol": 1e-10, "atol": 1e-12}
+
+
+# ------------------------------------------------------------------------------ Part A
+def _rightmost_root(zeta: float, L: float, s0: complex) -> complex:
+    """Newton on the quasi-polynomial s^2 + 2 zeta s + exp(-L s) from s0."""
+    def f(p):
+        s = p[0] + 1j * p[1]
+        v = s**2 + 2 * zeta * s + np.exp(-L * s)
+        return [v.real, v.imag]
+    re, im = fsolve(f, [s0.real, s0.imag], xtol=1e-13)
+    return re + 1j * im
+
+
+@pytest.mark.parametrize("zeta", [0.2, 0.4, 0.8])
+def test_df_curve_is_the_hopf_crossing(zeta):
+    """F = 0: the point (L_c, omega_c) of Figs 3.2-3.4 is where the characteristic root
+    of the linear delay loop crosses the imaginary axis."""
+    wc, Lc = dt.critical_frequency(zeta), dt.critical_delay(zeta)
+    s = _rightmost_root(zeta, Lc, 1j * wc)
+    assert abs(s - 1j * wc) < 1e-9
+    below = _rightmost_root(zeta, 0.95 * Lc, 1j * wc)
+    above = _rightmost_root(zeta, 1.05 * Lc, 1j * wc)
+    assert below.real < 0 < above.real
+
+
+def test_df_formulas_and_printed_forms():
+    assert dt.critical_delay(0.4) == pytest.approx(0.8808, abs=5e-5)
+    w = np.array([0.3, 0.5, 0.7])
+    # (3.7): cos(omega L) = omega^2, sin(omega L) = (2 zeta + 4F/(pi K a)) omega
+    L = dt.df_delay(w)
+    f = dt.df_friction_ratio(w, 0.4)
+    np.testing.assert_allclose(np.cos(w * L), w**2, atol=1e-14)
+    np.testing.assert_allclose(np.sin(w * L), (0.8 + 4 / np.pi * f) * w, atol=1e-14)
+    assert dt.df_delay(np.sqrt(1 / 1.64), form="printed") == pytest.approx(1.0213, abs=1e-4)
+    assert np.all(dt.limit_cycle_criterion(w, 0.5, 2.0) < 0)
+
+
+def test_dde_integrator_against_method_of_steps():
+    """F = 0, L = 1: the ring-buffer trapezoidal integrator against scipy solve_ivp
+    segment by segment (method of steps, history from the previous dense output)."""
+    zeta, L, n_seg = 0.4, 1.0, 8
+    hist = [lambda t: np.array([2.0 + 0 * t, 0 * t])]
+    y0 = [2.0, 0.0]
+    for k in range(n_seg):
+        prev = hist[-1]
+        sol = solve_ivp(lambda t, y, p=prev: [y[1], -2 * zeta * y[1] - p(t - L)[0]],
+                        (k * L, (k + 1) * L), y0, rtol=1e-11, atol=1e-12, dense_output=True)
+        hist.append(sol.sol)
+        y0 = sol.y[:, -1]
+    r = simulate_friction_dde(zeta, L, 0.0, 2.0, n_seg * L, dt=1e-3, record_every=100)
+    ref = np.array([hist[1 + min(int(t // L), n_seg - 1)](t)[0] for t in r["tau_rec"]])
+    assert np.max(np.abs(r["eps_rec"] - ref)) < 5e-5
+
+
+def test_dde_stability_matches_critical_delay():
+    """zeta = 0.4: decays just below L_c = 0.881, grows just above (the printed 0.75 is
+    inside the stable range)."""
+    res = {L: simulate_friction_dde(0.4, L, 0.0, 2.0, 60.0, dt=2e-3, record_every=50)
+           for L in (0.75, 0.85, 0.91)}
+    ratio = {L: np.abs(r["eps_rec"][-300:]).max() / np.abs(r["eps_rec"][:300]).max()
+             for L, r in res.items()}
+    assert ratio[0.75] < ratio[0.85] < 1 < ratio[0.91]
+
+
+def test_stick_slip_case_of_fig3_11_converges():
+    a = simulate_friction_dde(0.4, 1.0, 0.5, 2.0, 12.0, dt=1e-3)
+    b = simulate_friction_dde(0.4, 1.0, 0.5, 2.0, 12.0, dt=2.5e-4)
+    assert a["stuck"] and b["stuck"]
+    assert abs(float(a["eps"]) - float(b["eps"])) < 1e-4
+    assert float(b["eps"]) == pytest.approx(0.299, abs=1e-3)
+
+
+def test_vectorised_columns_equal_single_runs():
+    fk = np.array([0.05, 0.5])
+    r = simulate_friction_dde(0.4, 1.0, fk, 2.0, 15.0, dt=1e-3)
+    for k, f in enumerate(fk):
+        s = simulate_friction_dde(0.4, 1.0, f, 2.0, 15.0, dt=1e-3)
+        assert float(s["eps"]) == r["eps"][k]
+
+
+def test_simulated_threshold_near_df_limit():
+    """Fig 3.5 ○ point: the stick-slip threshold lies within 10 % of the DF limit."""
+    w = brentq(lambda x: float(dt.df_delay(x)) - 1.0, 0.5, 0.99)
+    df = float(dt.stability_limit(w, 0.4, 2.0))
+    sim = friction_threshold(0.4, 1.0, 2.0, fk_max=1.0, n_grid=16, n_pass=2, tau_end=150.0)
+    assert df == pytest.approx(0.1173, abs=1e-4)
+    assert abs(sim - df) / df < 0.10
+
+
+@pytest.mark.parametrize("L", [0.4, 1.0])
+def test_delta_method_follows_the_exact_solution(L):
+    d = dt.delta_method(0.4, L, 2.0, 0.2, 8.0)
+    r = simulate_friction_dde(0.4, L, 0.0, 2.0, 8.0, dt=1e-3, record_every=1)
+    x_exact = np.interp(d["tau"], r["tau_rec"], r["eps_rec"])
+    assert np.max(np.abs(d["x"] - x_exact)) < 0.05 * 2.0
+
+
+# ------------------------------------------------------------------------------ Part B
+def _steady(servo, A, omega, x0, t_end):
+    loop = relay_delay_loop(servo.KM, servo.T1, servo.L, servo.alpha,
+                            lambda t: A * np.sin(omega * t))
+    traj = loop.simulate(x0, t_end, **SIM)
+    return traj, switching_times(traj, upward=True)
+
+
+def test_no_stagnation_waveform_identities():
+    s = dt.RelayDeadTime(50, 0.1, 0.05, 0.1)
+    T = np.pi / 20
+    t0 = float(s.t0(20))
+    th, v = s.waveform(np.array([0.0, s.L - 1e-12, s.L + 1e-12, t0, T]), 20)
+    assert abs(v[1] - v[2]) < 1e-8 and abs(th[1] - th[2]) < 1e-8   # continuity at L
+    assert abs(v[3]) < 1e-10                                        # (3.25): theta'(t0) = 0
+    assert v[4] == pytest.approx(-v[0]) and th[4] == pytest.approx(-th[0])
+    # stagnation limit (3.40) is t0 = L
+    assert float(s.t0(s.omega_stag() * (1 - 1e-12))) == pytest.approx(s.L, abs=1e-9)
+
+
+@pytest.mark.parametrize("alpha", [0.1, 0.4])
+def test_forced_waveform_against_relay_simulation(alpha):
+    s = dt.RelayDeadTime(50, 0.1, 0.05, alpha)
+    traj, sw = _steady(s, 10.0, 20.0, [0.0, 0.0], 8.0)
+    assert np.diff(sw[-4:]) * 20 / (2 * np.pi) == pytest.approx(1.0, abs=1e-6)
+    t = np.linspace(0, 2 * np.pi / 20, 200, endpoint=False)
+    np.testing.assert_allclose(traj.evaluate(sw[-2] + t)[1], s.waveform(t, 20.0)[1], atol=1e-3)
+    # phase phi1 of (3.28): the input phase at the upward switching
+    phi_sim = np.angle(np.exp(1j * 20 * sw[-1]))
+    assert phi_sim == pytest.approx(np.arcsin(50 * float(s.Q(20.0)) / 10), abs=1e-5)
+
+
+def test_stagnation_waveform_and_switching_value_against_simulation():
+    s = dt.RelayDeadTime(50, 0.1, 0.05, 0.6)
+    traj, sw = _steady(s, 10.0, 20.0, [0.0, 0.0], 20.0)
+    t = np.linspace(0, 2 * np.pi / 20, 300, endpoint=False)
+    np.testing.assert_allclose(traj.evaluate(sw[-2] + s.L + t)[1],
+                               s.stagnation_waveform(t, 20.0)[1], atol=1e-4)
+    st = s.stagnation(20.0)
+    theta_switch = float(traj.evaluate(sw[-1])[0, 0])
+    assert abs(theta_switch) == pytest.approx(abs(st["theta_s"]), abs=1e-4)   # corrected
+    assert abs(abs(theta_switch) - abs(st["theta0"])) > 0.2                    # not (3.37)
+
+
+@pytest.mark.parametrize("alpha, omega", [(0.1, 21.571), (0.3, 29.422)])
+def test_self_oscillation_against_simulation(alpha, omega):
+    s = dt.RelayDeadTime(50, 0.1, 0.05, alpha)
+    w, t0 = s.self_oscillation()
+    assert w == pytest.approx(omega, abs=2e-3)
+    traj, sw = _steady(s, 0.0, 1.0, [0.3, 0.0], 4.0)
+    assert 2 * np.pi / (sw[-1] - sw[-2]) == pytest.approx(w, rel=1e-7)
+    t = np.linspace(0, 2 * np.pi / w, 100, endpoint=False)
+    np.testing.assert_allclose(traj.evaluate(sw[-2] + t)[1], s.waveform(t, w)[1], atol=1e-5)
+
+
+def test_high_frequency_branch_decided_by_simulation():
+    """omega = 35, F/M = 0.4: the published bound (3.38) is 0.196, the corrected 0.0124;
+    the response locks at A = 0.05, below the published bound."""
+    s = dt.RelayDeadTime(50, 0.1, 0.05, 0.4)
+    assert s.minimum_amplitude([35.0], "published")[0] == pytest.approx(0.196, abs=1e-3)
+    assert s.minimum_amplitude([35.0], "corrected")[0] == pytest.approx(0.0124, abs=1e-4)
+    _, sw = _steady(s, 0.05, 35.0, [0.0, 0.0], 8.0)
+    assert np.abs(np.diff(sw[-6:]) * 35 / (2 * np.pi) - 1).max() < 1e-4
+
+
+def test_existence_limit_consistent_with_self_oscillation():
+    """At alpha* the self-oscillation (3.41) meets the stagnation limit: its frequency
+    tends to omega_s (3.44) and t0 to L."""
+    a_star = dt.self_oscillation_limit_alpha(0.05, 0.1)
+    assert a_star == pytest.approx(0.3493, abs=1e-4)
+    below = dt.RelayDeadTime(50, 0.1, 0.05, a_star - 1e-6).self_oscillation()
+    assert below is not None
+    assert below[1] == pytest.approx(0.05, abs=1e-4)
+    assert below[0] == pytest.approx(dt.RelayDeadTime(50, 0.1, 0.05, a_star).omega_s_limit(),
+                                     rel=1e-3)
+    assert dt.RelayDeadTime(50, 0.1, 0.05, a_star + 1e-3).self_oscillation() is None
+
+
+def test_invalid_parameters_name_the_parameter():
+    with pytest.raises(ValueError, match="alpha"):
+        dt.RelayDeadTime(50, 0.1, 0.05, 1.2)
+    with pytest.raises(ValueError, match="omega"):
+        dt.RelayDeadTime(50, 0.1, 0.05, 0.1).Q(70.0)
+    with pytest.raises(ValueError, match="form"):
+        dt.df_delay(0.5, form="ocr")
+    with pytest.raises(ValueError, match="branch"):
+        dt.RelayDeadTime(50, 0.1, 0.05, 0.1).minimum_amplitude([10.0], "other")
+    with pytest.raises(ValueError, match="fk"):
+        simulate_friction_dde(0.4, 1.0, -0.1, 2.0, 1.0)
+    with pytest.raises(ValueError, match="omega"):
+        dt.df_friction_ratio(1.5, 0.4)
+
+
+# ------------------------------------------------------------------ sec. 3.3 (sampled)
+def test_sampled_roots_equal_simulated_floquet_multipliers():
+    """Fig 3.17(b): the corrected 2x2 roots are the eigenvalues of the Jacobian of the
+    simulated half-period map (an independent linearisation of the hybrid orbit); the
+    author's 3x3 underestimates the slowest mode (0.626 vs 0.749)."""
+    from servorepro.nonlinear import sampled
+    from servorepro.nonlinear.loops import half_period_jacobian
+    from servorepro.nonlinear.simulate import LoopMode
+
+    s = dt.RelayDeadTime(50, 0.1, 0.05, 0.4)
+    case = sampled.PeriodicCase(s, 10.0, 20.0)
+    coef, d = sampled.corrected_polynomial(case)
+    res = sampled.stability_roots(coef, d, self_oscillation=False)
+    traj, sw = _steady(s, 10.0, 20.0, [0.0, 0.0], 8.0)
+    T = np.pi / 20
+    t_mid = sw[-2] + (float(s.t0(20.0)) + T) / 2
+    loop = relay_delay_loop(50, 0.1, 0.05, 0.4, lambda t: 10 * np.sin(20 * t))
+    J = half_period_jacobian(loop, traj.evaluate(t_mid)[:, 0], LoopMode(1, 1, 1), t_mid, T,
+                             rtol=1e-11, atol=1e-13)
+    eig = np.sort(np.abs(np.linalg.eigvals(J)))
+    modes = np.sort(np.abs(res["modes"]))
+    assert eig[-1] == pytest.approx(modes[-1], abs=1e-6)
+    assert eig[0] == pytest.approx(modes[0], abs=1e-6)
+    author = sampled.stability_roots(*sampled.author_polynomial(case), self_oscillation=False)
+    assert author["stable"] and author["max_modulus"] == pytest.approx(0.626, abs=1e-3)
+    literal = sampled.stability_roots(*sampled.author_polynomial(case, sigma=-1.0),
+                                      self_oscillation=False)
+    assert not literal["stable"]
+
+
+def test_sampled_self_oscillation_neutral_mode():
+    from servorepro.nonlinear import sampled
+
+    s = dt.RelayDeadTime(50, 0.1, 0.05, 0.1)
+    w, _ = s.self_oscillation()
+    v = sampled.verdicts(sampled.PeriodicCase(s, 0.0, w))
+    assert abs(v["author_kf_after"]["neutral"][0] + 1) < 1e-8
+    assert v["author_kf_after"]["stable"] and v["corrected"]["stable"]
+    assert not v["author"]["stable"]          # the displaced neutral root −1.017
+    # B0 = sum of the quintic's coefficients = N(1) = 0 (spurious z = 1)
+    coef, _ = sampled.author_polynomial(sampled.PeriodicCase(s, 0.0, w))
+    assert abs(np.polyval(coef, 1.0)) < 1e-10 * np.abs(coef).max()
+
+
+def test_stagnating_self_oscillation_at_the_corrected_branch_zero():
+    """F/M = 0.4 (beyond alpha*): the corrected stagnation branch reaches A = 0 at the
+    frequency of the small stagnating self-oscillation that the simulation finds (B7)."""
+    s = dt.RelayDeadTime(50, 0.1, 0.05, 0.4)
+    w = brentq(lambda x: s.stagnation(x)["theta_s"], 30.0, 60.0)
+    assert w == pytest.approx(39.867, abs=1e-3)
+    _, sw = _steady(s, 0.0, 1.0, [0.1, 0.0], 6.0)
+    assert 2 * np.pi / (sw[-1] - sw[-2]) == pytest.approx(w, rel=1e-6)

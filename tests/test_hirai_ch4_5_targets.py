@@ -1,0 +1,74 @@
+"""Hirai chapters 4-5: the targets build and check in-process (a fast subset; the rest is
+built by Snakemake), every computed catalog item has a builder and reference entries,
+and the config block is validated."""
+
+from __future__ import annotations
+
+import copy
+
+import pandas as pd
+import pytest
+
+from servorepro.catalog import load_catalog
+from servorepro.fileio import InputError, validate
+from servorepro.paths import CATALOG_PATH, REFERENCE_DIR
+from servorepro.pipeline import build_target, builders, output_paths
+from servorepro.reference import OK_STATUSES, load_reference
+
+REF = REFERENCE_DIR / "hirai.yaml"
+FAST = ["hirai_fig4_4", "hirai_fig4_6", "hirai_fig4_8", "hirai_fig4_20", "hirai_fig4_21",
+        "hirai_fig5_4", "hirai_fig5_7", "hirai_fig5_8", "hirai_fig5_9"]
+
+
+@pytest.fixture(scope="module")
+def settings(config) -> dict:
+    return config["hirai"]
+
+
+@pytest.mark.parametrize("name", FAST)
+def test_builder_checks(name: str, settings: dict, tmp_path) -> None:
+    outputs = output_paths(name, tmp_path)
+    checks = build_target(name, settings, REF, outputs, CATALOG_PATH)
+    ids = {e["id"] for e in load_reference(REF).for_target(name)}
+    assert set(checks["id"]) == ids
+    bad = checks[~checks["status"].isin(OK_STATUSES)]
+    assert bad.empty, bad.to_string()
+    for path in outputs.values():
+        assert path.exists() and path.stat().st_size > 0
+    assert len(pd.read_csv(outputs["csv"])) > 0
+
+
+def test_every_chapter_4_5_computed_item_has_a_builder_and_entries() -> None:
+    catalog = load_catalog()
+    ref = load_reference(REF)
+    computed = {t for t, item in catalog.items() if item.doc == "hirai"
+                and item.kind != "schematic" and t.startswith(("hirai_fig4_", "hirai_fig5_"))}
+    assert computed <= set(builders("hirai")), sorted(computed - set(builders("hirai")))
+    for name in computed:
+        entries = ref.for_target(name)
+        assert entries, name
+        assert all(e["id"].startswith(("ch4_", "ch5_")) for e in entries)
+        # every discrepancy is explained; every claim quotes the source
+        for e in entries:
+            if e.get("expect") == "discrepancy":
+                assert len(e["explanation"]) > 40
+            if e["kind"] in ("claim", "text"):
+                assert "L" in e["source"] or "「" in e["source"], e["id"]
+
+
+@pytest.mark.parametrize("path, value, match", [
+    (("motor", "KM"), 0.0, "KM"),
+    (("fig4_6", "sim_above"), [1.0, 0.0, 0.0, 2.6], "sim_above"),
+    (("inertial", "zeta"), 1.0, "zeta"),
+    (("fig5_7", "delta", "stop"), 1.0, "stop"),
+    (("fig5_8", "F_over_KA"), [0.1, 0.2], "F_over_KA"),
+    (("fig4_20", "extra"), 1, "extra"),
+])
+def test_config_schema_rejects_bad_values(config, path, value, match) -> None:
+    bad = copy.deepcopy(config)
+    node = bad["hirai"]["ch4_5"]
+    for key in path[:-1]:
+        node = node[key]
+    node[path[-1]] = value
+    with pytest.raises(InputError, match=match):
+        validate(bad, "config.schema.yaml", "config")
