@@ -4,7 +4,34 @@
 results_dir: results
 
 # 000 池谷・梶井「油圧式ソフトサーボ機構非線形モデルの数値解析」 (NAL TR-462, 1976)
-hydraulic: {}
+hydraulic:
+  # Model treatment used by every target: as_written (the report's model) or relief_clip
+  # (P clipped to [-1, 1] by a relief valve, valve input Z clipped to [-1, 1]).
+  treatment: as_written
+  # Table 1 grid, plus tau 0.6 and 0.8 (used by the text and Table 2).
+  grid:
+    tau: [0.1, 0.15, 0.2, 0.3, 0.4, 0.6, 0.7, 0.8, 1.0, 1.5, 2.0, 3.0, 4.0, 7.0, 10.0]
+    C_L: [0.25, 0.5, 0.75, 1.0, 1.5, 2.0, 2.5, 3.0, 4.0, 5.0, 7.0, 10.0]
+    R_f: [0.0, 0.1, 0.2, 0.3, 0.4, 0.6, 0.8, 1.0, 1.2, 1.4, 1.6, 1.8, 2.0]
+  # Jobs the grid sweep is scattered over (cases i::n, gathered in grid order); raise it on
+  # a cluster, for a finer grid or for the slow relief_clip treatment.
+  sweep_chunks: 1
+  # Numerical settings (not from the report): fast grid solver and per-case reference.
+  fast: {h_rel: 2.5e-3, eta: 5.0e-2, lock_resolution: 0.05, amp_stop: 1.0e-6, t_max: 2000.0}
+  reference: {method: BDF, rtol: 1.0e-10, atol: 1.0e-12, eps_lock: 1.0e-7, amp_stop: 1.0e-7, t_max: 2000.0}
+  fig7: {C_L: 0.25, tau: [0.3, 0.8], R_f: [0.0, 0.2, 0.4, 0.6, 1.0], t_end: 8.0}
+  fig8: {tau_fixed: [0.3, 0.4, 0.8], C_L_family: [0.25, 0.5, 0.75, 1.0],
+         C_L_fixed: [0.25, 0.5, 1.0], tau_family: [0.3, 0.4, 0.6, 0.8]}
+  fig9: {C_L: [0.25, 0.5, 1.0], tau: [0.3, 0.4, 0.8], R_f: [0.0, 0.2, 0.4, 0.6, 1.0]}
+  # Table 2 overshoot criterion: delta_Y <= delta_y_max on the R_f grid of step R_f_step.
+  table2: {tau: [0.3, 0.4, 0.6, 0.8], C_L: [0.25, 0.5, 0.75, 1.0], R_f_step: 0.2,
+           R_f_max: 2.0, delta_y_max: 0.03}
+  # Section 5 values: fixed parameters of the three ratios (not stated in the report) and
+  # the tau of the two overshoots (0.6: identified from the 0.13 overshoot; 0.8: the
+  # nearby captions).
+  text_values: {tau: 0.3, C_L: 0.25, R_f: 0.0, R_f_pair: [0.0, 1.0], tau_pair: [0.3, 0.8],
+                C_L_pair: [0.25, 1.0], overshoot_tau: 0.6, caption_tau: 0.8,
+                overshoot_C_L: [0.25, 1.0]}
 
 # 001 平井「非線形要素を持つサーボ機構の振動現象に関する研究」 (1962), chapters 1-5
 hirai:

@@ -32,6 +32,93 @@ properties:
   results_dir: {type: string}
   hydraulic:
     type: object
+    required: [treatment, grid, sweep_chunks, fast, reference, fig7, fig8, fig9, table2,
+               text_values]
+    additionalProperties: false
+    properties:
+      treatment: {enum: [as_written, relief_clip]}
+      sweep_chunks: {type: integer, minimum: 1, maximum: 10000}
+      grid:
+        type: object
+        required: [tau, C_L, R_f]
+        additionalProperties: false
+        properties:
+          tau: {type: array, items: {type: number, exclusiveMinimum: 0}, minItems: 1}
+          C_L: {type: array, items: {type: number, exclusiveMinimum: 0}, minItems: 1}
+          R_f: {type: array, items: {type: number, minimum: 0}, minItems: 1}
+      fast:
+        type: object
+        required: [h_rel, eta, lock_resolution, amp_stop, t_max]
+        additionalProperties: false
+        properties:
+          h_rel: {type: number, exclusiveMinimum: 0, maximum: 0.05}
+          eta: {type: number, exclusiveMinimum: 0, maximum: 0.2}
+          lock_resolution: {type: number, exclusiveMinimum: 0, maximum: 1}
+          amp_stop: {type: number, exclusiveMinimum: 0, maximum: 1.0e-3}
+          t_max: {type: number, exclusiveMinimum: 0}
+      reference:
+        type: object
+        required: [method, rtol, atol, eps_lock, amp_stop, t_max]
+        additionalProperties: false
+        properties:
+          method: {enum: [BDF, Radau, LSODA, RK45, DOP853, RK23]}
+          rtol: {type: number, exclusiveMinimum: 0, maximum: 1.0e-3}
+          atol: {type: number, exclusiveMinimum: 0, maximum: 1.0e-3}
+          eps_lock: {type: number, exclusiveMinimum: 0, maximum: 1.0e-3}
+          amp_stop: {type: number, exclusiveMinimum: 0, maximum: 1.0e-3}
+          t_max: {type: number, exclusiveMinimum: 0}
+      fig7:
+        type: object
+        required: [C_L, tau, R_f, t_end]
+        additionalProperties: false
+        properties:
+          C_L: {type: number, exclusiveMinimum: 0}
+          tau: {type: array, items: {type: number, exclusiveMinimum: 0}, minItems: 1}
+          R_f: {type: array, items: {type: number, minimum: 0}, minItems: 1}
+          t_end: {type: number, exclusiveMinimum: 0}
+      fig8:
+        type: object
+        required: [tau_fixed, C_L_family, C_L_fixed, tau_family]
+        additionalProperties: false
+        properties:
+          tau_fixed: {type: array, items: {type: number, exclusiveMinimum: 0}, minItems: 1}
+          C_L_family: {type: array, items: {type: number, exclusiveMinimum: 0}, minItems: 2}
+          C_L_fixed: {type: array, items: {type: number, exclusiveMinimum: 0}, minItems: 1}
+          tau_family: {type: array, items: {type: number, exclusiveMinimum: 0}, minItems: 2}
+      fig9:
+        type: object
+        required: [C_L, tau, R_f]
+        additionalProperties: false
+        properties:
+          C_L: {type: array, items: {type: number, exclusiveMinimum: 0}, minItems: 1}
+          tau: {type: array, items: {type: number, exclusiveMinimum: 0}, minItems: 1}
+          R_f: {type: array, items: {type: number, minimum: 0}, minItems: 2}
+      table2:
+        type: object
+        required: [tau, C_L, R_f_step, R_f_max, delta_y_max]
+        additionalProperties: false
+        properties:
+          tau: {type: array, items: {type: number, exclusiveMinimum: 0}, minItems: 1}
+          C_L: {type: array, items: {type: number, exclusiveMinimum: 0}, minItems: 1}
+          R_f_step: {type: number, exclusiveMinimum: 0}
+          R_f_max: {type: number, exclusiveMinimum: 0}
+          delta_y_max: {type: number, minimum: 0}
+      text_values:
+        type: object
+        required: [tau, C_L, R_f, R_f_pair, tau_pair, C_L_pair, overshoot_tau, caption_tau,
+                   overshoot_C_L]
+        additionalProperties: false
+        properties:
+          tau: {type: number, exclusiveMinimum: 0}
+          C_L: {type: number, exclusiveMinimum: 0}
+          R_f: {type: number, minimum: 0}
+          R_f_pair: {type: array, items: {type: number, minimum: 0}, minItems: 2, maxItems: 2}
+          tau_pair: {type: array, items: {type: number, exclusiveMinimum: 0}, minItems: 2, maxItems: 2}
+          C_L_pair: {type: array, items: {type: number, exclusiveMinimum: 0}, minItems: 2, maxItems: 2}
+          overshoot_tau: {type: number, exclusiveMinimum: 0}
+          caption_tau: {type: number, exclusiveMinimum: 0}
+          overshoot_C_L: {type: array, items: {type: number, exclusiveMinimum: 0}, minItems: 2, maxItems: 2}
+
   hirai:
     type: object
     description: "001 Hirai dissertation; one sub-block per chapter group (ch3, ch4_5 to follow)"

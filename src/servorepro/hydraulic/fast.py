@@ -1,0 +1,304 @@
+"""Fast solver: the whole parameter grid advanced at once by exact-part splitting.
+
+Each step is a Strang splitting of the model into two exactly solvable parts:
+
+- the velocity equation with the spool frozen, ``C_L dV/dT = s - V|V|/X^2``: with
+  ``w = sV`` and ``k = |X|`` its solution is ``k tanh``-type for ``w >= 0`` (addition
+  formula ``w = k (r + t)/(1 + r t)``, ``r = w0/k``, ``t = tanh(T/(C_L k))``) and
+  ``k tan``-type for ``w < 0`` (just after the spool passed null). It relaxes to
+  ``V = X`` at any step size, so the hydraulic lock (stiffness ``2|V|/(C_L X^2)``
+  unbounded) needs no special step control;
+- ``(Y, X)`` with ``V`` frozen: ``Y`` linear in time and ``X`` the exact solution of the
+  first-order lag.
+
+The frozen-spool relaxation misses the ``V = rho X`` slow manifold where ``C_L |X| < ~h``;
+there (close to the lock) the step is the same splitting in ``u = V/X``: ``u`` with
+``Y, X`` frozen (a Riccati equation whose stable root is ``rho``, exact) and ``(Y, X)``
+with ``u`` frozen (linear, matrix exponential). At each crossing the acceleration gets the
+exact one-sided limits ``rho^2 - 1`` and ``1 - 1/rho^2`` with ``rho`` from ``a = |Y_c|/tau``
+(``X = V = 0`` at the crossing). Elsewhere ``|P|`` is taken at the step points and refined
+by cubic Hermite interpolation with the analytic ``dP/dT``. ``Y`` has interior maxima only
+at the crossings (``V`` has the sign of ``X``), where it is interpolated.
+
+Every lane (one parameter set) has its own step: fixed (scaled with ``tau``) wherever
+``|P|`` may reach its maximum, cut near a lock whose pressure limit may set G, and
+elsewhere sized so that the state moves by a fraction ``eta`` of its amplitude; a lane
+retires when settled.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .model import check_parameters, initial_state, lock_ratio, pressure_rate
+from .solve import SolverError
+
+
+def _hermite(f0, f1, m0, m1, th):
+    t2, t3 = th * th, th * th * th
+    return ((2 * t3 - 3 * t2 + 1) * f0 + (t3 - 2 * t2 + th) * m0
+            + (-2 * t3 + 3 * t2) * f1 + (t3 - t2) * m1)
+
+
+def _hermite_max(f0, f1, d0, d1, h):
+    """Largest ``|f|`` of the cubic Hermite interpolant on each step and its fraction."""
+    m0, m1 = h * d0, h * d1
+    A = 6 * f0 + 3 * m0 - 6 * f1 + 3 * m1
+    B = -6 * f0 - 4 * m0 + 6 * f1 - 2 * m1
+    C = m0
+    best = np.maximum(np.abs(f0), np.abs(f1))
+    theta = np.where(np.abs(f1) >= np.abs(f0), 1.0, 0.0)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        disc = np.sqrt(np.maximum(B * B - 4 * A * C, 0.0))
+        quad = np.abs(A) > 1e-14 * (np.abs(B) + np.abs(C) + 1e-300)
+        roots = (np.where(quad, (-B + disc) / (2 * A), -C / B),
+                 np.where(quad, (-B - disc) / (2 * A), np.nan))
+    for th in roots:
+        ok = np.isfinite(th) & (th > 0) & (th < 1)
+        th = np.where(ok, th, 0.0)
+        val = np.abs(_hermite(f0, f1, m0, m1, th))
+        better = ok & (val > best)
+        best = np.where(better, val, best)
+        theta = np.where(better, th, theta)
+    return best, theta
+
+
+def _velocity_step(v, x, C_L, dt):
+    """Exact solution of ``C_L dV/dT = s - V|V|/X^2`` with ``X`` frozen, after ``dt``."""
+    s = np.sign(x)
+    k = np.abs(x)
+    w0 = s * v
+    theta = dt / (C_L * k)
+    with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
+        # w < 0 first rises through 0 along k tan(atan(w0/k) + theta) ...
+        phi0 = np.arctan(np.minimum(w0, 0.0) / k)
+        rise = np.minimum(theta, -phi0)
+        w_neg = k * np.tan(phi0 + rise)
+        r = np.where(w0 < 0, 0.0, w0 / k)
+        th = np.where(w0 < 0, theta - rise, theta)
+        t = np.tanh(th)
+        w_pos = k * (r + t) / (1.0 + r * t)
+    w = np.where((w0 < 0) & (theta < -phi0), w_neg, w_pos)
+    return s * w
+
+
+def _position_step(y, v, x, tau, R_f, h):
+    """Exact step of ``Y' = V, tau X' = -Y - R_f V - X`` with ``V`` frozen."""
+    # X' + X/tau = (c0 + c1 t)/tau with c0 = -Y - R_f V, c1 = -V.
+    c0, c1 = -y - R_f * v, -v
+    xp0 = c0 - c1 * tau
+    e = np.exp(-h / tau)
+    return y + v * h, c0 + c1 * (h - tau) + (x - xp0) * e
+
+
+def _ratio_step(y, u, x, tau, C_L, R_f, dt):
+    """Exact flow of ``u = V/X`` with ``Y, X`` frozen: ``C_L|X| u' = 1 - b0 u - k u^2``.
+
+    ``b0 = C_L (-sY - |X|)/tau`` and ``k = 1 - C_L R_f |X|/tau`` (the velocity feedback
+    makes ``d|X|/dT`` depend on ``u``); used near the lock, where ``k > 0``. Its stable
+    root is the slow manifold: ``rho`` approaching the lock, ``1/rho`` leaving it.
+    """
+    k_abs = np.abs(x)
+    b0 = C_L * (-np.sign(x) * y - k_abs) / tau
+    kq = 1.0 - C_L * R_f * k_abs / tau
+    delta = np.sqrt(b0 * b0 + 4.0 * kq)
+    up = (-b0 + delta) / (2.0 * kq)
+    um = (-b0 - delta) / (2.0 * kq)
+    with np.errstate(over="ignore", under="ignore", divide="ignore", invalid="ignore"):
+        g = (u - up) / (u - um) * np.exp(-delta * dt / (C_L * k_abs))
+    return (up - um * g) / (1.0 - g)
+
+
+def _linear_step(y, x, u, tau, R_f, h):
+    """Exact step of ``Y' = u X, tau X' = -Y - (1 + R_f u) X`` with ``u`` frozen."""
+    m = -0.5 * (1.0 + R_f * u) / tau
+    q = np.sqrt((m * m - u / tau).astype(complex))
+    qh = q * h
+    small = np.abs(qh) < 1e-8
+    c = np.cosh(qh).real
+    sh = np.where(small, h, (np.sinh(qh) / np.where(small, 1.0, q)).real)
+    e = np.exp(m * h)
+    # exp(Mh) = e^{mh} [c I + sh (M - m I)],  M = [[0, u], [-1/tau, -(1 + R_f u)/tau]]
+    return (e * ((c - sh * m) * y + sh * u * x),
+            e * (-sh / tau * y + (c + sh * (-(1.0 + R_f * u) / tau - m)) * x))
+
+
+def _v_split(y, v, x, tau, C_L, R_f, h):
+    """Strang step in (V | Y, X): returns V at the half step and the new Y, X, V."""
+    vh = _velocity_step(v, x, C_L, 0.5 * h)
+    y1, x1 = _position_step(y, vh, x, tau, R_f, h)
+    return vh, y1, x1, _velocity_step(vh, x1, C_L, 0.5 * h)
+
+
+def _u_split(y, v, x, tau, C_L, R_f, h):
+    """Strang step in (u | Y, X) with u = V/X: same returns as :func:`_v_split`."""
+    u_h = _ratio_step(y, v / x, x, tau, C_L, R_f, 0.5 * h)
+    y1, x1 = _linear_step(y, x, u_h, tau, R_f, h)
+    u1 = _ratio_step(y1, u_h, x1, tau, C_L, R_f, 0.5 * h)
+    return u_h * x, y1, x1, u1 * x1
+
+
+def solve_fast(tau, C_L, R_f, treatment: str = "as_written", h_rel: float = 2.5e-3,
+               eta: float = 5e-2, lock_resolution: float = 0.05, amp_stop: float = 1e-6,
+               tail_amplitude: float = 1e-2, t_max: float = 2000.0,
+               max_iter: int = 1_000_000, initial=None) -> dict[str, np.ndarray]:
+    """Solve the braking transient of eq (19) for every parameter set at once.
+
+    Parameters
+    ----------
+    tau, C_L, R_f : array_like
+        Parameter sets (broadcast together), constraints as :class:`.model.SoftServo`.
+    treatment : str
+        Only ``"as_written"`` (the clipped velocity equation has no closed form here; use
+        :func:`.solve.solve_reference` for ``"relief_clip"``).
+    h_rel : float
+        Step wherever G may be set, ``h_rel * min(1, tau) * max(1, tau)**0.5``; the error
+        is second order in it.
+    eta : float
+        Step where it may not (``|P|`` and the limit at a coming lock below half the
+        largest ``|P|`` so far, or amplitude below ``tail_amplitude``): ``eta`` times
+        amplitude over rate of change, never shorter than the other.
+    lock_resolution : float
+        Approaching a lock whose one-sided limit ``rho^2 - 1`` (from the current ``a``)
+        reaches half the largest ``|P|`` so far, the step is cut to
+        ``lock_resolution * C_L |X| / rho`` so the sharp peak of ``|P|`` just before the
+        crossing is resolved (``C_L |X| / rho`` is the velocity's relaxation time there).
+    amp_stop, tail_amplitude, t_max : float
+        Stop below the amplitude ``amp_stop`` (``sqrt(Y^2 + V^2 + X^2)``); tail below
+        ``tail_amplitude``; time limit.
+    max_iter : int
+        Iteration limit; exceeding it raises :class:`.solve.SolverError`.
+    initial : (Y, V, X) array_like, optional
+        Initial states (broadcast against the parameters); default eq (19). ``X`` must not
+        be 0 and ``V`` must not have the opposite sign of ``X``.
+
+    Returns
+    -------
+    dict of ndarray
+        ``tau, C_L, R_f, G, delta_Y, T_G, max_abs_P, valid, max_abs_Z, n_locks, T_end,
+        settled, n_steps`` per lane (fields as :class:`.solve.Outcome`).
+    """
+    if treatment != "as_written":
+        raise ValueError(f"solve_fast: treatment={treatment!r} not supported; allowed: "
+                         "'as_written' (use solve_reference for 'relief_clip')")
+    tau, C_L, R_f = (np.array(a, dtype=float).ravel() for a in np.broadcast_arrays(tau, C_L, R_f))
+    check_parameters(tau, C_L, R_f, treatment)
+    n = tau.size
+    if initial is None:
+        Y, V, X = (np.asarray(a, dtype=float).copy() for a in initial_state(R_f))
+    else:
+        Y, V, X = (np.broadcast_to(np.asarray(a, dtype=float), (n,)).copy() for a in initial)
+        if np.any(X == 0) or np.any(V * X < 0):
+            raise ValueError("parameter initial invalid; allowed: X != 0 and V of the sign "
+                             "of X (or 0)")
+    T = np.zeros(n)
+    H0 = h_rel * np.minimum(1.0, tau) * np.sqrt(np.maximum(1.0, tau))
+    best_p, t_best = np.zeros(n), np.zeros(n)
+    max_y, max_z = Y.copy(), np.abs(-Y - R_f * V)
+    n_locks, n_steps = np.zeros(n, dtype=int), np.zeros(n, dtype=int)
+    settled, active = np.zeros(n, dtype=bool), np.ones(n, dtype=bool)
+    idx = np.arange(n)
+    for it in range(max_iter):
+        if it % 64 == 0:  # compact the working set now and then (gathers are not free)
+            idx = np.flatnonzero(active)
+            if idx.size == 0:
+                break
+            ta, cl, rf = tau[idx], C_L[idx], R_f[idx]
+            y, v, x, t = Y[idx], V[idx], X[idx], T[idx]
+            live = active[idx]
+            h0 = H0[idx]
+            bp, tb, my, mz = best_p[idx], t_best[idx], max_y[idx], max_z[idx]
+            nl, ns = n_locks[idx], n_steps[idx]
+        amp = np.sqrt(y * y + v * v + x * x)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            pc = np.sign(x) - v * np.abs(v) / (x * x)
+            xd = (-y - rf * v - x) / ta
+            rate = np.sqrt(v * v + (pc / cl) ** 2 + xd * xd)
+            # Quiet: |P| and the limit at a coming lock are well below the largest |P| so
+            # far, so no step can set G; there the step follows the solution's own rate.
+            rho = lock_ratio(cl, np.abs(xd))
+            p_lock = rho * rho - 1.0
+            # ... and no lock is coming with a new largest Y (a Delta Y candidate).
+            overshoot = (np.sign(x) * xd < 0) & (y > 0) & (y > 0.5 * my)
+            quiet = (((np.abs(pc) < 0.5 * bp) & (p_lock < 0.5 * bp) & ~overshoot)
+                     | (amp < tail_amplitude))
+            h = np.where(quiet, np.maximum(h0, eta * amp / rate), h0)
+            # Resolve the |P| peak just before a lock that may set G.
+            # (the velocity relaxes at the rate 2 rho / (C_L |X|) there)
+            h_lock = lock_resolution * cl * np.abs(x) / rho
+            near = (p_lock > 0.5 * bp) & (h_lock < h)
+            h = np.where(near, np.maximum(h_lock, 1e-4 * h0), h)
+        h = np.where(live & np.isfinite(h), h, 0.0)
+        h = np.minimum(h, np.maximum(t_max - t, 0.0))
+        with np.errstate(divide="ignore", invalid="ignore"):
+            # The splitting in u = V/X keeps the slow manifold of the lock exact; it needs
+            # k = 1 - C_L R_f |X| / tau > 0 (else its Riccati part is unstable), so lanes
+            # far from the lock with strong velocity feedback use the splitting in V.
+            ulane = (cl * rf * np.abs(x) < 0.5 * ta) & (x != 0)
+            if np.all(ulane):
+                vh, y1, x1, v1 = _u_split(y, v, x, ta, cl, rf, h)
+            else:
+                vh, y1, x1, v1 = _v_split(y, v, x, ta, cl, rf, h)
+                if np.any(ulane):
+                    j = ulane
+                    vh[j], y1[j], x1[j], v1[j] = _u_split(y[j], v[j], x[j], ta[j], cl[j],
+                                                          rf[j], h[j])
+            crossed = live & (np.sign(x1) != np.sign(x))
+            # |P| at the step points with dP/dT for the Hermite refinement.
+            s0, s1 = np.sign(x), np.sign(x1)
+            p0 = s0 - v * np.abs(v) / (x * x)
+            p1 = s1 - v1 * np.abs(v1) / (x1 * x1)
+            d0 = pressure_rate(v, x, p0 / cl, (-y - rf * v - x) / ta, s0, False)
+            d1 = pressure_rate(v1, x1, p1 / cl, (-y1 - rf * v1 - x1) / ta, s1, False)
+        # Refine only where the step resolves the velocity relaxation (C_L|X| >> h).
+        far = ~crossed & (cl * np.minimum(np.abs(x), np.abs(x1)) > 5.0 * h)
+        if np.any(far & ~quiet):  # in a quiet step no interior peak can set G
+            pm, th = _hermite_max(p0, p1, d0, d1, h)
+            pm = np.where(far, pm, np.maximum(np.abs(p0), np.abs(p1)))
+            th = np.where(far, th, np.where(np.abs(p1) >= np.abs(p0), 1.0, 0.0))
+        else:
+            pm = np.maximum(np.abs(p0), np.abs(p1))
+            th = np.where(np.abs(p1) >= np.abs(p0), 1.0, 0.0)
+        # V has the sign of X, so Y has interior maxima only at the crossings (added below).
+        ym = np.maximum(y, y1)
+        if np.any(crossed):
+            c = crossed
+            frac = x[c] / (x[c] - x1[c])
+            yc = _hermite(y[c], y1[c], h[c] * v[c], h[c] * v1[c], frac)
+            rho = lock_ratio(cl[c], np.abs(yc) / ta[c])
+            p_lim = rho * rho - 1.0
+            th[c] = np.where(p_lim >= pm[c], frac, th[c])
+            pm[c] = np.maximum(pm[c], p_lim)
+            ym[c] = np.maximum(ym[c], yc)
+            nl[c] += 1
+        better = live & (pm > bp)
+        bp = np.where(better, pm, bp)
+        tb = np.where(better, t + th * h, tb)
+        my = np.where(live, np.maximum(my, ym), my)
+        mz = np.where(live, np.maximum(mz, np.abs(-y1 - rf * v1)), mz)
+        y, v, x, t = (np.where(live, new, old) for new, old in
+                      ((y1, y), (v1, v), (x1, x), (t + h, t)))
+        ns = ns + live
+        amp1 = np.sqrt(y * y + v * v + x * x)
+        if not np.all(np.isfinite(amp1[live])):
+            i = idx[live & ~np.isfinite(amp1)][0]
+            raise SolverError(f"solve_fast: non-finite state for tau={tau[i]}, C_L={C_L[i]}, "
+                              f"R_f={R_f[i]} at T={T[i]:.6g}")
+        done = live & (amp1 < amp_stop)
+        finished = done | (live & (t >= t_max))
+        if np.any(finished) or it % 64 == 63:
+            settled[idx[done]] = True
+            live = live & ~finished
+            active[idx] = live
+            Y[idx], V[idx], X[idx], T[idx] = y, v, x, t
+            best_p[idx], t_best[idx], max_y[idx], max_z[idx] = bp, tb, my, mz
+            n_locks[idx], n_steps[idx] = nl, ns
+    else:
+        bad = np.flatnonzero(active)[:5]
+        raise SolverError(f"solve_fast: {int(active.sum())} lanes unfinished after "
+                          f"max_iter={max_iter}, e.g. (tau, C_L, R_f) = "
+                          f"{[(float(tau[i]), float(C_L[i]), float(R_f[i])) for i in bad]}")
+    return {"tau": tau, "C_L": C_L, "R_f": R_f, "G": best_p / C_L,
+            "delta_Y": np.maximum(max_y, 0.0), "T_G": t_best, "max_abs_P": best_p,
+            "valid": best_p <= 1.0, "max_abs_Z": max_z, "n_locks": n_locks, "T_end": T,
+            "settled": settled, "n_steps": n_steps}
