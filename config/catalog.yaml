@@ -1031,3 +1031,11 @@ items:
     caption_en: "Value of γ for designing controller"
     source: "seed lines ~222–224; spec 004_railway_hinf.md §Figures and tables"
     note: "type 1: 150, type 2: 95, type 3: 75, type 4: 40; spec adds the synthesis results at those γ"
+  - target: railway_weight_study
+    doc: railway
+    original: "— (beyond the paper)"
+    kind: extra
+    caption_ja: ""
+    caption_en: "Weight sensitivity: type-2 instability threshold and type-4 stability limit against the roll-weight factor, the W_yB corner, the W_u shape, the fictitious noise and the back-off"
+    source: "issue 7 item 5; spec 004_railway_hinf.md §Controller design"
+    note: "not a figure of the document; shows which conclusions survive the unprinted weights"

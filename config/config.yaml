@@ -327,4 +327,58 @@ sensitivity:
     settling_max_rel_change: 0.10  # "hardly changes": |dt_s|/t_s <= |dP|/P (= 10 %)
 
 # 004 谷藤・永江「鉄道車両のアクティブ制振 … H∞制御則」 (JSME C 62-602, 1996)
-railway: {}
+railway:
+  # Vehicle of section 2.2 as printed (SI units; b = half of the printed 2b = 0.400 m).
+  vehicle: {m1: 30.0, m2: 30.2, I: 1.04, kL1: 2.30e+5, kL2: 1.80e+4, kV2: 1.06e+4,
+            b: 0.200, h1: 0.169, h2: 0.200, As: 1.25e-4, rP: 1.27e+11}
+  # Weights: eqs 10-15 are lost in the OCR; every value but roll_factor (printed 20x) and
+  # bogie (eq 16, 1e-8) is assumed (reference file, assumptions). W_u gain: calibrated so
+  # that the type-2 central controller loses stability at gamma = 95 (the threshold
+  # scales exactly as 1/gain; entry fig5.type2_threshold is a calibration).
+  weights:
+    corner_hz: {A: 3.0, B: 15.0}
+    roll_factor: 20.0
+    bogie: 1.0e-8
+    W_u: {gain: 1.661e-4, zero_hz: 8.0, pole_hz: 0.5, order: 2}
+    noise: {y2: [1.0, 0.1], y3: [1.0e-3, 1.0e-3, 1.0e-4]}   # y2 printed (eq 9); y3 assumed
+  backoff: 1.01              # central controller at 1.01 x the optimal level (assumed)
+  design_gamma: {type1: 150.0, type2: 95.0, type3: 75.0, type4: 40.0}   # Table 2
+  frequency_hz: {min: 1.0, max: 40.0, num: 600}   # Figs 6-8 axis (1-40 Hz)
+  fig4: {gamma: 50.0}
+  # Band between the two natural frequencies (2.2, 11.8 Hz) where W_yB should help
+  # ("中間周波数領域"); chosen before the responses were computed.
+  fig6: {mid_band_hz: [3.0, 10.0]}
+  fig9: {flat_range: [0.6, 1.66]}   # the experimental range 30.2/50.2 .. 50.2/30.2
+  # Shared gamma sweep (Figs 5, 7, Table 2): types 2 and 4, log grid on [1, 200].
+  gamma_sweep: {min: 1.0, max: 200.0, num: 24, types: [2, 4]}
+  # Syntheses drawn: the Riccati central controller (the paper's method) and, when listed,
+  # the LMI controller beside it.
+  methods: [riccati, lmi]
+  sampling:
+    periods_ms: [1.0, 5.0]
+    methods: [tustin, zoh]
+    delays: [false, true]
+    fig7: {type: 4, gamma_5ms: 40.0, gamma_1ms: 10.0}
+  mass:
+    roll_inertia: fixed      # I kept at 1.04 kg m^2 when m2 varies (assumed; 'scaled' noted)
+    type: 4
+    gamma: 10.0
+    design_m2: [30.2, 50.2]
+    fig8_m2: [30.2, 40.2, 50.2]
+    ratio: {min: 0.2, max: 4.0, num: 77}
+    range_search: {lo: 0.05, hi: 10.0}
+  # Beyond the paper: one factor at a time (type-2 threshold and type-4 limit).
+  weight_study:
+    roll_factor: [10.0, 40.0]
+    corner_B_hz: [10.0, 20.0]
+    W_u_shapes: [[2.0, 0.1]]      # (zero, pole) [Hz]; the spec's variant
+    noise_scale: [0.1, 10.0]
+    backoff: [1.001, 1.1]
+    grid: {min: 0.1, max: 1000.0, num: 9}
+    xtol: 2.0e-2
+  lqg:                       # ref (4) not available: own tuning (assumed)
+    measured: y3
+    rho: 1.0e-6
+    roll_factor: 20.0
+    w_intensity: 1.0
+    v_intensity: [1.0e-4, 1.0e-4, 1.0e-4]

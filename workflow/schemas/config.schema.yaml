@@ -118,7 +118,6 @@ properties:
           overshoot_tau: {type: number, exclusiveMinimum: 0}
           caption_tau: {type: number, exclusiveMinimum: 0}
           overshoot_C_L: {type: array, items: {type: number, exclusiveMinimum: 0}, minItems: 2, maxItems: 2}
-
   hirai:
     type: object
     description: "001 Hirai dissertation; one sub-block per chapter group (ch3, ch4_5 to follow)"
@@ -587,9 +586,184 @@ properties:
               u: {$ref: "#/properties/hirai/properties/ch4_5/$defs/pos_grid"}
               check_u: {type: array, items: {type: number, exclusiveMinimum: 0}}
               sim_u: {type: array, items: {type: number, exclusiveMinimum: 0}}
-
   railway:
     type: object
+    required: [vehicle, weights, backoff, design_gamma, frequency_hz, fig4, fig6, fig9,
+               gamma_sweep, methods, sampling, mass, weight_study, lqg]
+    additionalProperties: false
+    properties:
+      vehicle:
+        type: object
+        required: [m1, m2, I, kL1, kL2, kV2, b, h1, h2, As, rP]
+        additionalProperties: false
+        properties:
+          m1: {type: number, exclusiveMinimum: 0}
+          m2: {type: number, exclusiveMinimum: 0}
+          I: {type: number, exclusiveMinimum: 0}
+          kL1: {type: number, exclusiveMinimum: 0}
+          kL2: {type: number, exclusiveMinimum: 0}
+          kV2: {type: number, exclusiveMinimum: 0}
+          b: {type: number, exclusiveMinimum: 0}
+          h1: {type: number}
+          h2: {type: number}
+          As: {type: number, exclusiveMinimum: 0}
+          rP: {type: number, exclusiveMinimum: 0}
+      weights:
+        type: object
+        required: [corner_hz, roll_factor, bogie, W_u, noise]
+        additionalProperties: false
+        properties:
+          corner_hz:
+            type: object
+            required: [A, B]
+            additionalProperties: false
+            properties:
+              A: {type: number, exclusiveMinimum: 0}
+              B: {type: number, exclusiveMinimum: 0}
+          roll_factor: {type: number, exclusiveMinimum: 0}
+          bogie: {type: number, exclusiveMinimum: 0}
+          W_u:
+            type: object
+            required: [gain, zero_hz, pole_hz, order]
+            additionalProperties: false
+            properties:
+              gain: {type: number, exclusiveMinimum: 0}
+              zero_hz: {type: number, exclusiveMinimum: 0}
+              pole_hz: {type: number, exclusiveMinimum: 0}
+              order: {enum: [0, 1, 2, 3]}
+          noise:
+            type: object
+            required: [y2, y3]
+            additionalProperties: false
+            properties:
+              y2: {type: array, items: {type: number, exclusiveMinimum: 0}, minItems: 2, maxItems: 2}
+              y3: {type: array, items: {type: number, exclusiveMinimum: 0}, minItems: 3, maxItems: 3}
+      backoff: {type: number, minimum: 1.0, maximum: 2.0}
+      design_gamma:
+        type: object
+        required: [type1, type2, type3, type4]
+        additionalProperties: false
+        properties:
+          type1: {type: number, exclusiveMinimum: 0}
+          type2: {type: number, exclusiveMinimum: 0}
+          type3: {type: number, exclusiveMinimum: 0}
+          type4: {type: number, exclusiveMinimum: 0}
+      frequency_hz:
+        type: object
+        required: [min, max, num]
+        additionalProperties: false
+        properties:
+          min: {type: number, exclusiveMinimum: 0}
+          max: {type: number, exclusiveMinimum: 0}
+          num: {type: integer, minimum: 10, maximum: 5000}
+      fig4:
+        type: object
+        required: [gamma]
+        additionalProperties: false
+        properties:
+          gamma: {type: number, exclusiveMinimum: 0}
+      fig6:
+        type: object
+        required: [mid_band_hz]
+        additionalProperties: false
+        properties:
+          mid_band_hz: {type: array, items: {type: number, exclusiveMinimum: 0}, minItems: 2,
+                        maxItems: 2}
+      fig9:
+        type: object
+        required: [flat_range]
+        additionalProperties: false
+        properties:
+          flat_range: {type: array, items: {type: number, exclusiveMinimum: 0}, minItems: 2,
+                       maxItems: 2}
+      gamma_sweep:
+        type: object
+        required: [min, max, num, types]
+        additionalProperties: false
+        properties:
+          min: {type: number, exclusiveMinimum: 0}
+          max: {type: number, exclusiveMinimum: 0}
+          num: {type: integer, minimum: 2, maximum: 200}
+          types: {type: array, items: {enum: [1, 2, 3, 4]}, minItems: 1, uniqueItems: true}
+      methods:
+        type: array
+        items: {enum: [riccati, lmi]}
+        minItems: 1
+        uniqueItems: true
+        contains: {const: riccati}
+      sampling:
+        type: object
+        required: [periods_ms, methods, delays, fig7]
+        additionalProperties: false
+        properties:
+          periods_ms: {type: array, items: {type: number, exclusiveMinimum: 0}, minItems: 1}
+          methods: {type: array, items: {enum: [tustin, zoh]}, minItems: 1, uniqueItems: true}
+          delays: {type: array, items: {type: boolean}, minItems: 1, uniqueItems: true}
+          fig7:
+            type: object
+            required: [type, gamma_5ms, gamma_1ms]
+            additionalProperties: false
+            properties:
+              type: {enum: [1, 2, 3, 4]}
+              gamma_5ms: {type: number, exclusiveMinimum: 0}
+              gamma_1ms: {type: number, exclusiveMinimum: 0}
+      mass:
+        type: object
+        required: [roll_inertia, type, gamma, design_m2, fig8_m2, ratio, range_search]
+        additionalProperties: false
+        properties:
+          roll_inertia: {enum: [fixed, scaled]}
+          type: {enum: [1, 2, 3, 4]}
+          gamma: {type: number, exclusiveMinimum: 0}
+          design_m2: {type: array, items: {type: number, exclusiveMinimum: 0}, minItems: 1}
+          fig8_m2: {type: array, items: {type: number, exclusiveMinimum: 0}, minItems: 1}
+          ratio:
+            type: object
+            required: [min, max, num]
+            additionalProperties: false
+            properties:
+              min: {type: number, exclusiveMinimum: 0}
+              max: {type: number, exclusiveMinimum: 0}
+              num: {type: integer, minimum: 2, maximum: 2000}
+          range_search:
+            type: object
+            required: [lo, hi]
+            additionalProperties: false
+            properties:
+              lo: {type: number, exclusiveMinimum: 0}
+              hi: {type: number, exclusiveMinimum: 0}
+      weight_study:
+        type: object
+        required: [roll_factor, corner_B_hz, W_u_shapes, noise_scale, backoff, grid, xtol]
+        additionalProperties: false
+        properties:
+          roll_factor: {type: array, items: {type: number, exclusiveMinimum: 0}}
+          corner_B_hz: {type: array, items: {type: number, exclusiveMinimum: 0}}
+          W_u_shapes:
+            type: array
+            items: {type: array, items: {type: number, exclusiveMinimum: 0}, minItems: 2,
+                    maxItems: 2}
+          noise_scale: {type: array, items: {type: number, exclusiveMinimum: 0}}
+          backoff: {type: array, items: {type: number, minimum: 1.0, maximum: 2.0}}
+          grid:
+            type: object
+            required: [min, max, num]
+            additionalProperties: false
+            properties:
+              min: {type: number, exclusiveMinimum: 0}
+              max: {type: number, exclusiveMinimum: 0}
+              num: {type: integer, minimum: 2, maximum: 100}
+          xtol: {type: number, exclusiveMinimum: 0, maximum: 0.5}
+      lqg:
+        type: object
+        required: [measured, rho, roll_factor, w_intensity, v_intensity]
+        additionalProperties: false
+        properties:
+          measured: {enum: [y2, y3]}
+          rho: {type: number, exclusiveMinimum: 0}
+          roll_factor: {type: number, exclusiveMinimum: 0}
+          w_intensity: {type: number, exclusiveMinimum: 0}
+          v_intensity: {type: array, items: {type: number, exclusiveMinimum: 0}, minItems: 2, maxItems: 3}
   rootshift:
     type: object
     required: [example1, example2, basin]

@@ -1,0 +1,41 @@
+"""Railway H-infinity active suspension (004, Tanifuji & Nagae 1996).
+
+Submodules: :mod:`.plant` (3-DOF half vehicle, eq 5, and its second-order model),
+:mod:`.weights` (Table 1 types, weights, generalised plant eqs 6-9), :mod:`.design`
+(H-infinity designs through :mod:`servorepro.hinf`, LQG, discretisation) and
+:mod:`.analysis` (closed loops, ``alpha_Km``/``alpha_cm``, frequency responses, mass
+variation, sampled-data loops).
+"""
+
+from .analysis import (
+    closed_loop,
+    controller_alpha,
+    displacement_responses,
+    frequency_response,
+    mass_sweep,
+    min_stable_level,
+    open_loop,
+    sampled_closed_loop,
+    sampled_response,
+    spectral_abscissa,
+    spectral_radius,
+    stability_range,
+)
+from .design import HinfDesign, LQGTuning, design_hinf, discretize, lqg_controller
+from .plant import (
+    STATE_NAMES,
+    VehicleParameters,
+    open_loop_modes,
+    second_order_model,
+    state_space_plant,
+)
+from .weights import CONTROLLER_TYPES, MEASUREMENTS, Weights, controller_type, generalized_plant
+
+__all__ = [
+    "CONTROLLER_TYPES", "MEASUREMENTS", "STATE_NAMES", "HinfDesign", "LQGTuning",
+    "VehicleParameters", "Weights", "closed_loop", "controller_alpha", "controller_type",
+    "design_hinf", "discretize", "displacement_responses", "frequency_response",
+    "generalized_plant", "lqg_controller", "mass_sweep", "min_stable_level", "open_loop",
+    "open_loop_modes", "sampled_closed_loop", "sampled_response", "second_order_model",
+    "spectral_abscissa", "spectral_radius", "stability_range", "state_space_plant",
+]

@@ -1,0 +1,195 @@
+"""Closed-loop analysis of the vehicle under a controller ``K: y -> u`` (``u = +K y``).
+
+Continuous loops (:func:`closed_loop`), the stability measures of the paper (``alpha_Km``:
+largest real part of the controller poles, :func:`controller_alpha`; ``alpha_cm``: of the
+closed-loop poles, :func:`spectral_abscissa`), frequency responses ``|x2/x_R|``,
+``|phi/x_R|`` (equal to ``|x2'/x_R'|``, ``|phi'/x_R'|`` of the velocity form), stability
+ranges over the body mass, and sampled-data loops with a discrete controller.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+
+import control as ct
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+from scipy.optimize import brentq
+
+from .plant import STATE_NAMES, VehicleParameters, state_space_plant
+from .weights import MEASUREMENTS
+
+
+def _abcd(sys: ct.StateSpace) -> tuple[NDArray, NDArray, NDArray, NDArray]:
+    return (np.atleast_2d(np.asarray(sys.A, dtype=float)),
+            np.asarray(sys.B, dtype=float).reshape(sys.nstates, sys.ninputs),
+            np.asarray(sys.C, dtype=float).reshape(sys.noutputs, sys.nstates),
+            np.asarray(sys.D, dtype=float).reshape(sys.noutputs, sys.ninputs))
+
+
+def measurement_matrix(measured: str) -> NDArray:
+    """Rows of the identity selecting the accelerations of ``"y2"`` or ``"y3"``."""
+    if measured not in MEASUREMENTS:
+        raise ValueError(f"measured must be one of {sorted(MEASUREMENTS)}, got {measured!r}")
+    return np.eye(6)[[STATE_NAMES.index(n) for n in MEASUREMENTS[measured]]]
+
+
+def closed_loop(vehicle: VehicleParameters, K: ct.StateSpace, measured: str) -> ct.StateSpace:
+    """Continuous closed loop ``w -> [x0; u]`` with ``u = K y`` (positive feedback).
+
+    The vehicle has no feedthrough to the accelerations (they are states), so the loop is
+    well posed for any ``D_K``.
+    """
+    Cy = measurement_matrix(measured)
+    veh = state_space_plant(vehicle)
+    A, B = np.asarray(veh.A), np.asarray(veh.B)
+    B1, B2 = B[:, :1], B[:, 1:]
+    Ak, Bk, Ck, Dk = _abcd(K)
+    if Bk.shape[1] != Cy.shape[0] or Ck.shape[0] != 1:
+        raise ValueError(f"K must map the {Cy.shape[0]} measurements of {measured} to one "
+                         f"input, got {K.ninputs} inputs and {K.noutputs} outputs")
+    nk = Ak.shape[0]
+    Acl = np.block([[A + B2 @ Dk @ Cy, B2 @ Ck], [Bk @ Cy, Ak]])
+    Bcl = np.vstack([B1, np.zeros((nk, 1))])
+    Ccl = np.vstack([np.hstack([np.eye(6), np.zeros((6, nk))]), np.hstack([Dk @ Cy, Ck])])
+    return ct.ss(Acl, Bcl, Ccl, np.zeros((7, 1)), inputs=["w"],
+                 outputs=list(STATE_NAMES) + ["u"])
+
+
+def spectral_abscissa(sys: ct.StateSpace) -> float:
+    """Largest real part of the poles (``alpha_cm`` of a closed loop)."""
+    A = _abcd(sys)[0]
+    return float(np.linalg.eigvals(A).real.max()) if A.size else -np.inf
+
+
+def controller_alpha(K: ct.StateSpace) -> float:
+    """``alpha_Km``: largest real part of the controller poles."""
+    return spectral_abscissa(K)
+
+
+def frequency_response(sys: ct.StateSpace, f_hz: ArrayLike) -> NDArray:
+    """``G(j 2 pi f)`` as an array ``(noutputs, ninputs, nf)`` (batched linear solves)."""
+    A, B, C, D = _abcd(sys)
+    s = 2j * np.pi * np.asarray(f_hz, dtype=float)
+    n = A.shape[0]
+    X = np.linalg.solve(s[:, None, None] * np.eye(n) - A, np.broadcast_to(B, (s.size, *B.shape)))
+    return np.moveaxis(C @ X + D, 0, -1)
+
+
+def displacement_responses(sys: ct.StateSpace, f_hz: ArrayLike) -> dict[str, NDArray]:
+    """``|x2/x_R|`` and ``|phi/x_R|`` [rad/m] of a system with input ``w`` and the six
+    vehicle states among its outputs (the velocity ratios equal the displacement ratios)."""
+    H = frequency_response(sys, f_hz)
+    i2, ip = STATE_NAMES.index("x2_dot"), STATE_NAMES.index("phi_dot")
+    return {"x2": np.abs(H[i2, 0]), "phi": np.abs(H[ip, 0])}
+
+
+def open_loop(vehicle: VehicleParameters) -> ct.StateSpace:
+    """The uncontrolled vehicle ``w -> x0``."""
+    veh = state_space_plant(vehicle)
+    return ct.ss(veh.A, np.asarray(veh.B)[:, :1], np.eye(6), np.zeros((6, 1)))
+
+
+def mass_sweep(vehicle: VehicleParameters, K: ct.StateSpace, measured: str,
+               ratios: ArrayLike, roll_inertia: str = "fixed") -> NDArray:
+    """``alpha_cm`` of the loop with the controller fixed and the body mass ``ratio * m2``."""
+    return np.array([spectral_abscissa(closed_loop(
+        vehicle.with_body_mass(r * vehicle.m2, roll_inertia), K, measured))
+        for r in np.asarray(ratios, dtype=float)])
+
+
+def stability_range(vehicle: VehicleParameters, K: ct.StateSpace, measured: str,
+                    roll_inertia: str = "fixed", lo: float = 0.01, hi: float = 20.0,
+                    num: int = 200) -> tuple[float, float]:
+    """Mass-ratio interval around 1 on which the loop is stable (bracketed on a log grid
+    ``[lo, hi]``, then refined with Brent's method). An end without a crossing is returned
+    as the grid end (``lo`` or ``hi``); ``(nan, nan)`` when the nominal loop is unstable."""
+    def alpha(r: float) -> float:
+        return mass_sweep(vehicle, K, measured, [r], roll_inertia)[0]
+
+    if alpha(1.0) >= 0:
+        return (np.nan, np.nan)
+    down = np.geomspace(1.0, lo, num)
+    up = np.geomspace(1.0, hi, num)
+    return (_first_crossing(alpha, down, lo), _first_crossing(alpha, up, hi))
+
+
+def _first_crossing(fn: Callable[[float], float], grid: NDArray, end: float) -> float:
+    prev = grid[0]
+    for r in grid[1:]:
+        if fn(r) >= 0:
+            return float(brentq(fn, prev, r, xtol=1e-6))
+        prev = r
+    return float(end)
+
+
+# ---------------------------------------------------------------------- sampled data
+
+
+def sampled_closed_loop(vehicle: VehicleParameters, Kd: ct.StateSpace,
+                        measured: str) -> ct.StateSpace:
+    """Discrete loop at the sampling instants: vehicle with zero-order hold on ``u``
+    (exact), ``w`` held as well, discrete controller ``Kd`` (``u = +Kd y``)."""
+    if not Kd.isdtime(strict=True):
+        raise ValueError("Kd must be a discrete-time controller (control.StateSpace with dt)")
+    Ts = float(Kd.dt)
+    veh = ct.sample_system(state_space_plant(vehicle), Ts, method="zoh")
+    Cy = measurement_matrix(measured)
+    A, B = np.asarray(veh.A), np.asarray(veh.B)
+    B1, B2 = B[:, :1], B[:, 1:]
+    Ak, Bk, Ck, Dk = _abcd(Kd)
+    nk = Ak.shape[0]
+    Acl = np.block([[A + B2 @ Dk @ Cy, B2 @ Ck], [Bk @ Cy, Ak]])
+    Bcl = np.vstack([B1, np.zeros((nk, 1))])
+    Ccl = np.hstack([np.eye(6), np.zeros((6, nk))])
+    return ct.ss(Acl, Bcl, Ccl, np.zeros((6, 1)), Ts)
+
+
+def spectral_radius(sys: ct.StateSpace) -> float:
+    """Largest pole modulus of a discrete system (stable when < 1)."""
+    return float(np.abs(np.linalg.eigvals(_abcd(sys)[0])).max())
+
+
+def sampled_response(vehicle: VehicleParameters, Kd: ct.StateSpace, measured: str,
+                     f_hz: ArrayLike) -> dict[str, NDArray]:
+    """``|x2/x_R|``, ``|phi/x_R|`` of the sampled-data loop, fundamental component.
+
+    The continuous vehicle is driven by ``x_R`` and by the held controller output; the
+    controller sees the sampled accelerations. Keeping only the fundamental (aliases of
+    the sampled measurement dropped, valid well below the Nyquist frequency) the loop
+    gain is ``H(jw) = Kd(e^{jwT}) (1 - e^{-jwT})/(jwT)`` and
+    ``x = P_xw w + P_xu H (1 - P_yu H)^{-1} P_yw w``.
+    """
+    Ts = float(Kd.dt)
+    f = np.asarray(f_hz, dtype=float)
+    w = 2 * np.pi * f
+    z = np.exp(1j * w * Ts)
+    Ak, Bk, Ck, Dk = _abcd(Kd)
+    nk = Ak.shape[0]
+    Kz = Ck @ np.linalg.solve(z[:, None, None] * np.eye(nk) - Ak,
+                              np.broadcast_to(Bk, (z.size, *Bk.shape))) + Dk  # (nf, 1, ny)
+    hold = (1 - np.exp(-1j * w * Ts)) / (1j * w * Ts)
+    Hs = Kz[:, 0, :] * hold[:, None]  # (nf, ny)
+    veh = state_space_plant(vehicle)
+    P = frequency_response(veh, f)  # (6, 2, nf)
+    Cy = measurement_matrix(measured)
+    Pyw = np.einsum("ij,jf->fi", Cy, P[:, 0, :])
+    Pyu = np.einsum("ij,jf->fi", Cy, P[:, 1, :])
+    u = (Hs * Pyw).sum(axis=1) / (1 - (Hs * Pyu).sum(axis=1))
+    X = P[:, 0, :] + P[:, 1, :] * u[None, :]
+    i2, ip = STATE_NAMES.index("x2_dot"), STATE_NAMES.index("phi_dot")
+    return {"x2": np.abs(X[i2]), "phi": np.abs(X[ip])}
+
+
+def min_stable_level(levels: Sequence[float], stable: Sequence[bool]) -> float:
+    """Smallest level of a grid above which every level is stable (``nan`` if none):
+    the paper's 'stable down to gamma = ...' read on a sweep."""
+    lv = np.asarray(levels, dtype=float)
+    st = np.asarray(stable, dtype=bool)
+    order = np.argsort(lv)[::-1]
+    best = np.nan
+    for k in order:
+        if not st[k]:
+            break
+        best = lv[k]
+    return float(best)

@@ -1,0 +1,194 @@
+"""Controllers for the vehicle: H-infinity designs (types 1-4), LQG, discretisation.
+
+The H-infinity syntheses are those of :mod:`servorepro.hinf` (imported when used): the
+checked Riccati bisection gives the optimal level of the generalised plant, and the central
+controller at ``backoff x`` that level is the paper's method (MATLAB's ``hinfsyn``); the
+LMI controller at the same back-off is reported beside it.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import Any, Literal
+
+import control as ct
+import numpy as np
+
+from .analysis import measurement_matrix
+from .plant import STATE_NAMES, VehicleParameters, state_space_plant
+from .weights import Weights, generalized_plant
+
+
+@dataclass
+class HinfDesign:
+    """One H-infinity design: the controller, the optimal and achieved levels."""
+
+    controller: ct.StateSpace
+    gamma_opt: float        # optimal closed-loop H-infinity norm of the generalised plant
+    gamma_achieved: float   # recomputed norm of the closed loop with ``controller``
+    method: str
+    ctype: int
+    weight_gamma: float     # the paper's gamma (inverse weight gain)
+    timings: dict[str, float] = field(default_factory=dict)
+
+
+def design_hinf(vehicle: VehicleParameters, ctype: int, gamma: float, weights: Weights,
+                method: Literal["riccati", "lmi"] = "riccati",
+                backoff: float = 1.01) -> HinfDesign:
+    """Near-optimal H-infinity controller of type ``ctype`` at the weight gain ``gamma``.
+
+    ``method="riccati"``: the optimal level by the checked bisection, then the central
+    controller at ``backoff`` times that level. ``method="lmi"``: the LMI synthesis with
+    the same back-off (its controller is not the central one).
+
+    Raises
+    ------
+    ValueError
+        For an unknown ``method`` or ``backoff < 1``.
+    servorepro.hinf.HinfSynthesisError
+        When the solver fails (the message names the plant and the solver status).
+    """
+    from ..hinf import riccati_synthesis  # the toolkit of issue 7, part A
+
+    if method not in ("riccati", "lmi"):
+        raise ValueError(f"method must be 'riccati' or 'lmi', got {method!r}")
+    if not (math.isfinite(backoff) and backoff >= 1.0):
+        raise ValueError(f"backoff must be >= 1, got {backoff}")
+    gp = generalized_plant(vehicle, ctype, gamma, weights)
+    if method == "riccati":
+        opt = riccati_synthesis(gp.system, gp.nmeas, gp.ncon)
+        gamma_opt = float(opt.gamma_certified)  # smallest accepted level (bisection rtol)
+        timings = {f"opt_{k}": v for k, v in opt.timings.items()}
+        res = riccati_synthesis(gp.system, gp.nmeas, gp.ncon, gamma=backoff * gamma_opt)
+    else:
+        from ..hinf import lmi_synthesis
+
+        res = lmi_synthesis(gp.system, gp.nmeas, gp.ncon, backoff=backoff)
+        gamma_opt = float(res.info["gamma_opt"])  # the LMI optimum; design at backoff x it
+        timings = {}
+    timings.update(res.timings)
+    return HinfDesign(res.controller, gamma_opt, float(res.gamma), method, ctype,
+                      float(gamma), timings)
+
+
+@dataclass(frozen=True)
+class LQGTuning:
+    """LQG tuning (ref (4) is not available; own documented choice).
+
+    Cost ``int (x2''^2 + (roll_factor phi'')^2 + rho u^2) dt``; Kalman filter with the
+    track-velocity disturbance ``w`` of intensity ``w_intensity`` and white measurement
+    noise of intensities ``v_intensity`` (one per measured acceleration).
+    """
+
+    rho: float
+    roll_factor: float
+    w_intensity: float
+    v_intensity: tuple[float, ...]
+
+    def __post_init__(self) -> None:
+        for name in ("rho", "roll_factor", "w_intensity"):
+            value = getattr(self, name)
+            if not (math.isfinite(value) and value > 0):
+                raise ValueError(f"LQGTuning.{name} must be finite and > 0, got {value}")
+        if min(self.v_intensity) <= 0:
+            raise ValueError(f"LQGTuning.v_intensity must be > 0, got {self.v_intensity}")
+
+
+def lqg_controller(vehicle: VehicleParameters, measured: str,
+                   tuning: LQGTuning) -> ct.StateSpace:
+    """LQG controller ``K: y -> u`` (positive feedback ``u = +K y``).
+
+    ``K = ss(A - B2 Kc - L Cy, L, -Kc, 0)`` with the LQR gain ``Kc`` and the Kalman gain
+    ``L`` of the vehicle designed at ``vehicle``.
+    """
+    Cy = measurement_matrix(measured)
+    if len(tuning.v_intensity) != Cy.shape[0]:
+        raise ValueError(f"LQGTuning.v_intensity needs {Cy.shape[0]} values for {measured}, "
+                         f"got {len(tuning.v_intensity)}")
+    veh = state_space_plant(vehicle)
+    A, B = np.asarray(veh.A), np.asarray(veh.B)
+    B1, B2 = B[:, :1], B[:, 1:]
+    Cz = np.eye(6)[[STATE_NAMES.index("x2_ddot"), STATE_NAMES.index("phi_ddot")]]
+    Cz = np.diag([1.0, tuning.roll_factor]) @ Cz
+    Kc, _, _ = ct.lqr(A, B2, Cz.T @ Cz, np.array([[tuning.rho]]))
+    L, _, _ = ct.lqe(A, B1, Cy, np.array([[tuning.w_intensity]]),
+                     np.diag(tuning.v_intensity))
+    Kc, L = np.asarray(Kc), np.asarray(L)
+    return ct.ss(A - B2 @ Kc - L @ Cy, L, -Kc, np.zeros((1, Cy.shape[0])))
+
+
+def discretize(K: ct.StateSpace, Ts: float, method: Literal["tustin", "zoh"] = "tustin",
+               delay: bool = False) -> ct.StateSpace:
+    """Discrete controller at the sampling period ``Ts`` [s].
+
+    ``method`` is ``"tustin"`` (bilinear) or ``"zoh"``; ``delay=True`` appends one
+    sample of computation delay, ``u[k] = v[k-1]``.
+    """
+    if method not in ("tustin", "zoh"):
+        raise ValueError(f"method must be 'tustin' or 'zoh', got {method!r}")
+    if not (math.isfinite(Ts) and Ts > 0):
+        raise ValueError(f"Ts must be finite and > 0, got {Ts}")
+    Kd = ct.sample_system(K, Ts, method=method)
+    if not delay:
+        return Kd
+    unit_delay = ct.ss([[0.0]], [[1.0]], [[1.0]], [[0.0]], Ts)
+    return ct.series(Kd, unit_delay)
+
+
+def summary(design: HinfDesign) -> dict[str, Any]:
+    """Flat record of a design for tables."""
+    return {"type": design.ctype, "gamma_weight": design.weight_gamma,
+            "gamma_opt": design.gamma_opt, "gamma_achieved": design.gamma_achieved,
+            "method": design.method,
+            "alpha_Km [1/s]": float(np.linalg.eigvals(design.controller.A).real.max())
+            if design.controller.nstates else -np.inf}
+
+
+def controller_instability_threshold(vehicle: VehicleParameters, ctype: int, weights: Weights,
+                                     lo: float, hi: float, backoff: float = 1.01,
+                                     xtol: float = 1e-3) -> float:
+    """Weight gain ``gamma`` in ``[lo, hi]`` below which the central controller of type
+    ``ctype`` has unstable poles (``alpha_Km = 0``), by Brent's method on ``alpha_Km``.
+
+    ``alpha_Km`` must change sign on ``[lo, hi]`` (stable at ``hi``, unstable at ``lo``);
+    otherwise a ValueError names the values found. ``xtol`` is relative.
+    """
+    def alpha(log_gamma: float) -> float:
+        d = design_hinf(vehicle, ctype, float(np.exp(log_gamma)), weights, backoff=backoff)
+        return float(np.linalg.eigvals(d.controller.A).real.max())
+
+    a_lo, a_hi = alpha(np.log(lo)), alpha(np.log(hi))
+    if not (a_lo > 0 > a_hi):
+        raise ValueError(f"alpha_Km does not change sign on gamma in [{lo}, {hi}] for type "
+                         f"{ctype}: alpha_Km = {a_lo:.4g} at {lo}, {a_hi:.4g} at {hi}")
+    from scipy.optimize import brentq
+
+    return float(np.exp(brentq(alpha, np.log(lo), np.log(hi), xtol=xtol)))
+
+
+def stability_threshold(vehicle: VehicleParameters, ctype: int, weights: Weights,
+                        grid: np.ndarray, backoff: float = 1.01,
+                        xtol: float = 1e-3) -> float:
+    """Smallest weight gain ``gamma`` above which the central controller of type ``ctype``
+    is stable: scanned on ``grid`` from the top, then refined by Brent's method.
+
+    Returns ``grid.min()`` when every grid design is stable and ``nan`` when the largest
+    is unstable. Because scaling every performance output by ``gamma`` leaves the
+    H-infinity controller unchanged, the threshold is exactly proportional to
+    ``1/weights.wu_gain`` (used to calibrate that gain).
+    """
+    from scipy.optimize import brentq
+
+    g = np.sort(np.asarray(grid, dtype=float))[::-1]
+
+    def alpha(log_gamma: float) -> float:
+        d = design_hinf(vehicle, ctype, float(np.exp(log_gamma)), weights, backoff=backoff)
+        return float(np.linalg.eigvals(d.controller.A).real.max())
+
+    if alpha(np.log(g[0])) >= 0:
+        return float("nan")
+    for hi, lo in zip(g[:-1], g[1:], strict=True):
+        if alpha(np.log(lo)) >= 0:
+            return float(np.exp(brentq(alpha, np.log(lo), np.log(hi), xtol=xtol)))
+    return float(g[-1])

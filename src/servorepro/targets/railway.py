@@ -1,0 +1,764 @@
+"""Builders of 004 谷藤・永江「鉄道車両のアクティブ制振 … H∞制御則」 (spec 004_railway_hinf.md).
+
+``settings`` is (a part of) the ``railway`` section of ``config/config.yaml``. The models and
+solvers live in :mod:`servorepro.railway` and :mod:`servorepro.hinf`; these functions only
+assemble tables, figures and the values checked against ``config/reference/railway.yaml``.
+Figs 6-8 are measurements in the paper; the builders draw their simulated counterparts.
+"""
+
+from __future__ import annotations
+
+import logging
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pandas as pd
+
+from .. import railway as rw
+from ..figures import new_figure
+from ..fileio import atomic_path
+from ..hinf import HinfSynthesisError
+from ..pipeline import TargetResult, step, target
+from ..railway.design import controller_instability_threshold
+
+log = logging.getLogger(__name__)
+MEAS = {1: "y2", 2: "y2", 3: "y3", 4: "y3"}
+TYPE_COLORS = {1: "C0", 2: "C3", 3: "C2", 4: "C1"}
+
+
+# ------------------------------------------------------------------ settings helpers
+def _vehicle(settings: dict[str, Any]) -> rw.VehicleParameters:
+    return rw.VehicleParameters(**settings["vehicle"])
+
+
+def _weights(settings: dict[str, Any]) -> rw.Weights:
+    return rw.Weights.from_config(settings["weights"])
+
+
+def _freq(settings: dict[str, Any]) -> np.ndarray:
+    f = settings["frequency_hz"]
+    return np.geomspace(f["min"], f["max"], f["num"])
+
+
+def _weights_text(settings: dict[str, Any]) -> str:
+    w = settings["weights"]
+    wu = w["W_u"]
+    return (f"W_yL = (1/γ)·wc/(s+wc), fA = {w['corner_hz']['A']:g} Hz, "
+            f"fB = {w['corner_hz']['B']:g} Hz; W_yR = {w['roll_factor']:g}·W_yL; "
+            f"W_yT = {w['bogie']:g}; W_u = {wu['gain']:.4g}·((s+2π·{wu['zero_hz']:g})/"
+            f"(s+2π·{wu['pole_hz']:g}))^{wu['order']}; d(y2) = {w['noise']['y2']}, "
+            f"d(y3) = {w['noise']['y3']}; back-off {settings['backoff']:g}")
+
+
+def _sampling_variants(sampling: dict[str, Any]) -> list[tuple[float, str, bool]]:
+    return [(ts, m, d) for ts in sampling["periods_ms"] for m in sampling["methods"]
+            for d in sampling["delays"]]
+
+
+def _variant_column(ts_ms: float, method: str, delay: bool) -> str:
+    return f"rho_{ts_ms:g}ms_{method}{'_delay' if delay else ''}"
+
+
+def _db(x: np.ndarray) -> np.ndarray:
+    return 20 * np.log10(x)
+
+
+# ------------------------------------------------------------------ Table 1
+@target("railway_table1")
+def table1(settings: dict[str, Any]) -> TargetResult:
+    """Table 1 as used, with the plant of eq (5) and its cross-check."""
+    veh = _vehicle(settings)
+    W = _weights(settings)
+    rows = []
+    for n, t in rw.CONTROLLER_TYPES.items():
+        gp = rw.generalized_plant(veh, n, 50.0, W)
+        rows.append({
+            "type": n, "measured": " ".join(t.outputs),
+            "body weights": f"W_y{t.shape}L, W_y{t.shape}R = {W.roll_factor:g}·W_y{t.shape}L",
+            "corner [Hz]": W.corner_hz[t.shape],
+            "bogie weight": f"W_yT = {W.bogie:g}" if t.measured == "y3" else "",
+            "control weight": "W_u",
+            "fictitious noise d": ", ".join(f"{d:g}" for d in W.noise[t.measured]),
+            "generalised plant states": gp.system.nstates,
+            "w inputs (x_R' + noise)": gp.system.ninputs - 1,
+            "z outputs": gp.system.noutputs - gp.nmeas,
+        })
+    table = pd.DataFrame(rows)
+    ss = rw.state_space_plant(veh)
+    modes = rw.open_loop_modes(veh)
+    osc = [m for m in modes if abs(m.pole.imag) > 0]
+    f = _freq(settings)
+    # Independent check: the second-order model in displacement form.
+    H_ss = rw.frequency_response(ss, f)
+    H_2nd = rw.frequency_response(rw.second_order_model(veh), f)
+    i2 = rw.STATE_NAMES.index("x2_dot")
+    err_w = np.max(np.abs(H_ss[i2, 0] - H_2nd[1, 0]) / np.abs(H_2nd[1, 0]))
+    err_u = np.max(np.abs(H_ss[i2, 1] - H_2nd[1, 1] / veh.As) / np.abs(H_2nd[1, 1] / veh.As))
+    poles_ss = np.sort_complex(np.linalg.eigvals(ss.A))
+    poles_2nd = np.sort_complex(np.linalg.eigvals(rw.second_order_model(veh).A))
+    pole_err = np.max(np.abs(poles_ss - poles_2nd)) / np.max(np.abs(poles_2nd))
+    A = np.asarray(ss.A)
+    obtained = {
+        "table1.type3_measured": " ".join(rw.controller_type(3).outputs),
+        "table1.type2_shape": rw.controller_type(2).shape,
+        "plant.a21": A[1, 0], "plant.a22": A[1, 1], "plant.a43": A[3, 2],
+        "plant.a46": A[3, 5], "plant.a65": A[5, 4], "plant.a66": A[5, 5],
+        "plant.b01_2": float(ss.B[1, 0]), "plant.b02_6": float(ss.B[5, 1]),
+        "plant.f1_hz": osc[0].frequency_hz, "plant.zeta1": osc[0].damping,
+        "plant.f2_hz": osc[1].frequency_hz,
+        "plant.second_order_rel_error": float(max(err_w, err_u, pole_err)),
+    }
+    notes = {"plant.f1_hz": f"lower sway, x2/phi = {osc[0].x2_over_phi.real:.3f} m/rad",
+             "plant.second_order_rel_error":
+                 f"w->x2' vs x_R->x2 {err_w:.2e}, u->x2' vs (p_v->x2)/A_s {err_u:.2e}, "
+                 f"poles {pole_err:.2e}"}
+    fig, ax = new_figure(1, 1, width=10.0, height=3.2)
+    ax.axis("off")
+    shown = table[["type", "measured", "body weights", "corner [Hz]", "bogie weight",
+                   "control weight", "fictitious noise d", "generalised plant states"]]
+    tab = ax.table(cellText=shown.astype(str).values, colLabels=list(shown.columns),
+                   loc="center", cellLoc="center")
+    tab.auto_set_font_size(False)
+    tab.set_fontsize(7.5)
+    tab.scale(1.0, 1.5)
+    params = ("vehicle as printed (section 2.2); " + _weights_text(settings)
+              + f"; open-loop modes {', '.join(f'{m.frequency_hz:.2f} Hz' for m in osc)}")
+    return TargetResult(table, fig, obtained, notes, params)
+
+
+# ------------------------------------------------------------------ Fig. 4
+@target("railway_fig4")
+def fig4(settings: dict[str, Any]) -> TargetResult:
+    """Weight magnitudes at gamma = 50 with the uncontrolled body-lateral acceleration."""
+    veh = _vehicle(settings)
+    W = _weights(settings)
+    gamma = settings["fig4"]["gamma"]
+    f = np.geomspace(0.1, 100.0, 600)
+    w_AL = rw.weights.magnitude(W.body_lateral("A", gamma), f)
+    w_BL = rw.weights.magnitude(W.body_lateral("B", gamma), f)
+    w_u = rw.weights.magnitude(W.control(), f)
+    ol = rw.frequency_response(rw.open_loop(veh), f)
+    # x2''/x_R = (x2''/x_R') * j w.
+    acc = np.abs(ol[rw.STATE_NAMES.index("x2_ddot"), 0]) * 2 * np.pi * f
+    table = pd.DataFrame({"f [Hz]": f, "|W_yAL| [-]": w_AL, "|W_yBL| [-]": w_BL,
+                          "|W_yT| [-]": W.bogie, "|W_u| [-]": w_u,
+                          "|x2''/x_R| uncontrolled [1/s^2]": acc, "gamma [-]": gamma})
+    fig, ax = new_figure(1, 1, width=7.5, height=5.0)
+    ax.loglog(f, w_AL, "C0", label=f"W_yAL (γ = {gamma:g})")
+    ax.loglog(f, w_BL, "C3", label=f"W_yBL (γ = {gamma:g})")
+    ax.loglog(f, w_u, "C2", label="W_u")
+    ax.loglog(f, np.full_like(f, W.bogie), "C7", ls=":", label="W_yT")
+    ax.set_xlabel("Frequency (Hz)")
+    ax.set_ylabel("Gain of weighting function")
+    ax2 = ax.twinx()
+    ax2.loglog(f, acc, "k--", lw=1, label="|ẍ2/x_R| uncontrolled (right axis)")
+    ax2.set_ylabel("|ẍ2 / x_R|  (1/s²)")
+    ax2.grid(False)
+    lines = ax.get_lines() + ax2.get_lines()
+    ax.legend(lines, [ln.get_label() for ln in lines], fontsize=8, loc="lower left")
+    k1 = np.argmax(acc * (f < 5))
+    obtained = {"fig4.w_bl_dc": float(abs(W.body_lateral("B", gamma)(0.0))),
+                "fig4.acc_peak_hz": float(f[k1]),
+                "fig4.w_u_dc_over_hf": float(w_u[0] / w_u[-1])}
+    return TargetResult(table, fig, obtained, {}, _weights_text(settings))
+
+
+# ------------------------------------------------------------------ shared gamma sweep
+def _sweep_settings_keys() -> tuple[str, ...]:
+    return ("vehicle", "weights", "backoff", "gamma_sweep", "sampling")
+
+
+@step("railway_gamma_sweep")
+def gamma_sweep(settings: dict[str, Any], outputs: dict[str, Path]) -> None:
+    """Designs of the sweep types on the gamma grid: levels, alpha_Km, alpha_cm and the
+    spectral radius of every sampled-data variant."""
+    veh = _vehicle(settings)
+    W = _weights(settings)
+    gs = settings["gamma_sweep"]
+    gammas = np.geomspace(gs["min"], gs["max"], gs["num"])
+    variants = _sampling_variants(settings["sampling"])
+    rows = []
+    for t in gs["types"]:
+        for method in settings["methods"]:
+            for g in gammas:
+                row: dict[str, Any] = {"type": t, "method": method, "gamma": g}
+                try:
+                    d = rw.design_hinf(veh, t, float(g), W, method=method,
+                                       backoff=settings["backoff"])
+                except Exception as exc:  # a failed design is a data point, not a crash
+                    row.update({"status": f"failed: {exc}"[:300]})
+                    rows.append(row)
+                    continue
+                K = d.controller
+                row.update({"status": "ok", "gamma_opt": d.gamma_opt,
+                            "gamma_achieved": d.gamma_achieved,
+                            "alpha_Km [1/s]": rw.controller_alpha(K),
+                            "alpha_cm [1/s]": rw.spectral_abscissa(
+                                rw.closed_loop(veh, K, MEAS[t])),
+                            "controller_states": K.nstates})
+                for ts, m, delay in variants:
+                    Kd = rw.discretize(K, ts * 1e-3, m, delay)
+                    row[_variant_column(ts, m, delay)] = rw.spectral_radius(
+                        rw.sampled_closed_loop(veh, Kd, MEAS[t]))
+                rows.append(row)
+    with atomic_path(outputs["sweep"]) as tmp:
+        pd.DataFrame(rows).to_csv(tmp, index=False)
+
+
+def _load_sweep(path: Path, method: str = "riccati") -> pd.DataFrame:
+    df = pd.read_csv(path)
+    return df[(df["method"] == method) & (df["status"] == "ok")]
+
+
+def _threshold_from_grid(g: np.ndarray, alpha: np.ndarray) -> float:
+    """Largest grid gamma with alpha > 0 interpolated (log gamma) to the crossing."""
+    order = np.argsort(g)[::-1]
+    g, alpha = g[order], alpha[order]
+    for k in range(1, g.size):
+        if alpha[k] > 0 >= alpha[k - 1]:
+            return float(g[k])
+    return float("nan")
+
+
+# ------------------------------------------------------------------ Fig. 5
+@target("railway_fig5", inputs=("sweep",))
+def fig5(settings: dict[str, Any], sweep: Path) -> TargetResult:
+    """alpha_Km vs gamma for types 2 and 4 (Riccati central controller; LMI beside it)."""
+    veh = _vehicle(settings)
+    W = _weights(settings)
+    df_all = pd.read_csv(sweep)
+    fig, ax = new_figure(1, 1, width=7.5, height=5.0)
+    for method, ls in (("riccati", "-o"), ("lmi", "--s")):
+        df = df_all[(df_all["method"] == method) & (df_all["status"] == "ok")]
+        for t in sorted(df["type"].unique()):
+            d = df[df["type"] == t]
+            a = d["alpha_Km [1/s]"].to_numpy()
+            # Symmetric log scale: alpha_Km spans -1 ... 1e4 rad/s.
+            ax.plot(d["gamma"], a, ls, color=TYPE_COLORS[int(t)], ms=3,
+                    label=f"type {int(t)} ({method}{', central' if method == 'riccati' else ''})")
+    ax.set_xscale("log")
+    ax.set_yscale("symlog", linthresh=1e-3)
+    ax.axhline(0.0, color="k", lw=0.8)
+    ax.set_xlabel("γ (inverse gain of W_yBL, W_yBR)")
+    ax.set_ylabel("α_Km  (max Re of controller poles)  [1/s]")
+    # Calibration: the type-2 threshold by Brent's method between the grid points.
+    ric = _load_sweep(sweep)
+    t2, t4 = ric[ric["type"] == 2], ric[ric["type"] == 4]
+    g_grid = _threshold_from_grid(t2["gamma"].to_numpy(), t2["alpha_Km [1/s]"].to_numpy())
+    hi = float(t2["gamma"][t2["gamma"] > g_grid].min())
+    threshold = controller_instability_threshold(veh, 2, W, g_grid, hi,
+                                                 backoff=settings["backoff"], xtol=1e-4)
+    ax.axvline(threshold, color="C3", ls=":", lw=1)
+    ax.annotate(f"type 2 threshold γ = {threshold:.1f}", (threshold, 1e-2), fontsize=8,
+                color="C3", xytext=(5, 0), textcoords="offset points")
+    # Experimental limits of the paper (5 ms: type 4 at 40; 1 ms: type 4 at 10).
+    for g, mk, lab in ((40.0, "^", "type 4, 5 ms experimental limit (▲)"),
+                       (10.0, "v", "type 4, 1 ms experimental limit (△)")):
+        ax.plot([g], [ric.loc[(ric["type"] == 4), "alpha_Km [1/s]"].iloc[
+            int(np.argmin(np.abs(t4["gamma"].to_numpy() - g)))]], mk, color="k", mfc="none",
+            ms=8, label=lab)
+    ax.legend(fontsize=7.5, loc="upper right")
+    t4_stable = t4["alpha_Km [1/s]"].to_numpy() < 0
+    below = t2[t2["gamma"] < threshold]["alpha_Km [1/s]"].to_numpy()
+    a4_at40 = float(t4.iloc[int(np.argmin(np.abs(t4["gamma"].to_numpy() - 40.0)))][
+        "alpha_Km [1/s]"])
+    a2_at95 = float(t2.iloc[int(np.argmin(np.abs(t2["gamma"].to_numpy() - 95.0)))][
+        "alpha_Km [1/s]"])
+    min4 = rw.min_stable_level(t4["gamma"].to_numpy(), t4_stable)
+    obtained = {
+        "fig5.type2_threshold": threshold,
+        "fig5.type2_unstable_below_threshold": bool(below.size > 0 and np.all(below > 0)),
+        "fig5.type4_min_stable_gamma": min4,
+        "fig5.type4_alpha_km_larger": bool(a4_at40 > a2_at95),
+    }
+    notes = {
+        "fig5.type4_min_stable_gamma":
+            f"alpha_Km of type 4 at gamma = {t4['gamma'].min():g}: "
+            f"{t4['alpha_Km [1/s]'].iloc[int(np.argmin(t4['gamma'].to_numpy()))]:.4g} 1/s",
+        "fig5.type4_alpha_km_larger":
+            f"alpha_Km type 4 (gamma≈40) = {a4_at40:.4g}, type 2 (gamma≈95) = {a2_at95:.4g}",
+    }
+    table = df_all
+    return TargetResult(table, fig, obtained, notes, _weights_text(settings))
+
+
+# ------------------------------------------------------------------ designs at fixed gamma
+def _designs(settings: dict[str, Any], veh: rw.VehicleParameters, ctype: int,
+             gamma: float) -> dict[str, rw.HinfDesign]:
+    """The design of every configured synthesis method at one gamma."""
+    W = _weights(settings)
+    out = {}
+    for m in settings["methods"]:
+        try:
+            out[m] = rw.design_hinf(veh, ctype, gamma, W, method=m, backoff=settings["backoff"])
+        except HinfSynthesisError:
+            if m == "riccati":  # the paper's method: its failure is an error
+                raise
+            log.warning("%s synthesis failed for type %d at gamma %g", m, ctype, gamma)
+    return out
+
+
+def _band_mean_db(f: np.ndarray, mag: np.ndarray, band: tuple[float, float]) -> float:
+    sel = (f >= band[0]) & (f <= band[1])
+    return float(np.mean(_db(mag[sel])))
+
+
+METHOD_STYLE = {"riccati": "-", "lmi": "--"}
+
+
+# ------------------------------------------------------------------ Fig. 6
+@target("railway_fig6")
+def fig6(settings: dict[str, Any]) -> TargetResult:
+    """|x2/x_R| of types 1-4 at their Table 2 gamma (continuous controllers) vs uncontrolled."""
+    veh = _vehicle(settings)
+    f = _freq(settings)
+    band = tuple(settings["fig6"]["mid_band_hz"])
+    ol = rw.displacement_responses(rw.open_loop(veh), f)["x2"]
+    rows = [{"f [Hz]": fi, "controller": "uncontrolled", "method": "", "gamma": np.nan,
+             "|x2/x_R| [-]": v} for fi, v in zip(f, ol, strict=True)]
+    fig, axes = new_figure(1, 2, width=11.0, height=4.8, sharey=True)
+    mid: dict[tuple[int, str], float] = {}
+    for ax, pair, label in zip(axes, ((1, 2), (3, 4)), ("(a) Type 1 and 2", "(b) Type 3 and 4"),
+                               strict=True):
+        ax.loglog(f, ol, "k:", label="uncontrolled")
+        for t in pair:
+            g = settings["design_gamma"][f"type{t}"]
+            for m, d in _designs(settings, veh, t, g).items():
+                cl = rw.closed_loop(veh, d.controller, MEAS[t])
+                x2 = rw.displacement_responses(cl, f)["x2"]
+                mid[(t, m)] = _band_mean_db(f, x2, band)
+                ax.loglog(f, x2, METHOD_STYLE[m], color=TYPE_COLORS[t],
+                          label=f"type {t}, γ = {g:g} ({m})")
+                rows += [{"f [Hz]": fi, "controller": f"type {t}", "method": m, "gamma": g,
+                          "|x2/x_R| [-]": v} for fi, v in zip(f, x2, strict=True)]
+        ax.axvspan(*band, color="0.9", zorder=0)
+        ax.set_xlabel("Frequency (Hz)\n" + label)
+        ax.set_xlim(f[0], f[-1])
+        ax.legend(fontsize=8)
+    axes[0].set_ylabel("|x2 / x_R|  (simulated counterpart, continuous K)")
+    obtained = {
+        "fig6.type2_minus_type1_mid_db": mid[(2, "riccati")] - mid[(1, "riccati")],
+        "fig6.type4_minus_type3_mid_db": mid[(4, "riccati")] - mid[(3, "riccati")],
+    }
+    notes = {k: "band means [dB]: " + ", ".join(f"type {t} {m}: {v:.2f}"
+                                                for (t, m), v in sorted(mid.items()))
+             for k in obtained}
+    return TargetResult(pd.DataFrame(rows), fig, obtained, notes,
+                        f"Table 2 γ; mid band {band[0]:g}-{band[1]:g} Hz shaded; "
+                        + _weights_text(settings))
+
+
+# ------------------------------------------------------------------ Table 2
+@target("railway_table2")
+def table2(settings: dict[str, Any]) -> TargetResult:
+    """Table 2 gammas with the synthesis results at those gammas."""
+    veh = _vehicle(settings)
+    rows = []
+    obtained: dict[str, Any] = {}
+    levels: dict[tuple[int, str], float] = {}
+    for t in (1, 2, 3, 4):
+        g = settings["design_gamma"][f"type{t}"]
+        for m, d in _designs(settings, veh, t, g).items():
+            a_km = rw.controller_alpha(d.controller)
+            a_cm = rw.spectral_abscissa(rw.closed_loop(veh, d.controller, MEAS[t]))
+            levels[(t, m)] = d.gamma_opt
+            rows.append({"type": t, "gamma (Table 2)": g, "method": m,
+                         "optimal level [-]": d.gamma_opt, "achieved norm [-]": d.gamma_achieved,
+                         "alpha_Km [1/s]": a_km, "alpha_cm [1/s]": a_cm,
+                         "controller states": d.controller.nstates,
+                         "time [s]": sum(d.timings.values())})
+            if m == "riccati":
+                obtained[f"table2.type{t}_loop_stable"] = bool(a_cm < 0)
+                if t != 2:
+                    obtained[f"table2.type{t}_controller_stable"] = bool(a_km < 0)
+    if "lmi" in settings["methods"]:
+        diffs = [abs(levels[(t, "lmi")] / levels[(t, "riccati")] - 1) for t in (1, 2, 3, 4)
+                 if (t, "lmi") in levels]
+        obtained["table2.lmi_riccati_rel_diff"] = max(diffs) if len(diffs) == 4 else np.nan
+    table = pd.DataFrame(rows)
+    fig, ax = new_figure(1, 1, width=10.0, height=2.8)
+    ax.axis("off")
+    shown = table.copy()
+    for c in shown.columns:
+        if shown[c].dtype.kind == "f":
+            shown[c] = shown[c].map(lambda v: f"{v:.5g}")
+    tab = ax.table(cellText=shown.astype(str).values, colLabels=list(shown.columns),
+                   loc="center", cellLoc="center")
+    tab.auto_set_font_size(False)
+    tab.set_fontsize(7.5)
+    tab.scale(1.0, 1.4)
+    return TargetResult(table, fig, obtained, {}, _weights_text(settings))
+
+
+# ------------------------------------------------------------------ Figs 8, 9 (mass)
+def _mass_designs(settings: dict[str, Any]) -> dict[float, dict[str, rw.HinfDesign]]:
+    veh = _vehicle(settings)
+    ms = settings["mass"]
+    return {m2: _designs(settings, veh.with_body_mass(m2, ms["roll_inertia"]), ms["type"],
+                         ms["gamma"]) for m2 in ms["design_m2"]}
+
+
+@target("railway_fig8")
+def fig8(settings: dict[str, Any]) -> TargetResult:
+    """|x2/x_R|, |phi/x_R| under body-mass variation, designs at 30.2 and 50.2 kg."""
+    veh = _vehicle(settings)
+    ms = settings["mass"]
+    t = ms["type"]
+    f = _freq(settings)
+    designs = _mass_designs(settings)
+    fig, axes = new_figure(2, len(designs), width=11.0, height=7.5, sharex=True)
+    axes = np.atleast_2d(axes).reshape(2, len(designs))
+    rows = []
+    peaks: dict[tuple[float, float], float] = {}
+    stable = True
+    reduction: dict[float, float] = {}
+    alphas: dict[tuple[str, float, float], float] = {}
+    for j, (m_design, by_method) in enumerate(designs.items()):
+        design_veh = veh.with_body_mass(m_design, ms["roll_inertia"])
+        un = rw.displacement_responses(rw.open_loop(design_veh), f)
+        for i, q in enumerate(("x2", "phi")):
+            axes[i, j].loglog(f, un[q], "k:", label=f"uncontrolled, {m_design:g} kg")
+        plants = sorted(ms["fig8_m2"], reverse=m_design > veh.m2)
+        for k, m_plant in enumerate(plants):
+            pv = veh.with_body_mass(m_plant, ms["roll_inertia"])
+            for m, d in by_method.items():
+                cl = rw.closed_loop(pv, d.controller, MEAS[t])
+                a_cm = rw.spectral_abscissa(cl)
+                alphas[(m, m_design, m_plant)] = a_cm
+                if m == "riccati":  # the claim is about the paper's (central) controller
+                    stable &= a_cm < 0
+                r = rw.displacement_responses(cl, f)
+                if m == "riccati":
+                    peaks[(m_design, m_plant)] = float(r["x2"].max())
+                    if m_plant == m_design:
+                        reduction[m_design] = float(np.mean(_db(r["x2"] / un["x2"])))
+                if a_cm >= 0:  # no steady-state response: say so instead of drawing it
+                    axes[0, j].plot([], [], METHOD_STYLE[m], color=f"C{k}",
+                                    label=f"m2 = {m_plant:g} kg ({m}): UNSTABLE")
+                    continue
+                for i, q in enumerate(("x2", "phi")):
+                    axes[i, j].loglog(f, r[q], METHOD_STYLE[m], color=f"C{k}",
+                                      label=f"m2 = {m_plant:g} kg ({m})")
+                rows += [{"design m2 [kg]": m_design, "plant m2 [kg]": m_plant, "method": m,
+                          "f [Hz]": fi, "|x2/x_R| [-]": a, "|phi/x_R| [rad/m]": b}
+                         for fi, a, b in zip(f, r["x2"], r["phi"], strict=True)]
+        axes[0, j].set_title(f"({'ab'[j]}) design m2 = {m_design:g} kg, type {t}, "
+                             f"γ = {ms['gamma']:g}", fontsize=9)
+        axes[1, j].set_xlabel("Frequency (Hz)")
+        axes[0, j].legend(fontsize=7)
+    axes[0, 0].set_ylabel("|x2 / x_R|")
+    axes[1, 0].set_ylabel("|φ / x_R|  (rad/m)")
+    m_lo, m_hi = min(designs), max(designs)
+
+    def worst(md: float) -> float:
+        return max(float(_db(np.array(peaks[(md, mp)] / peaks[(md, md)])))
+                   for d_, mp in peaks if d_ == md)
+
+    peak_txt = "peaks |x2/x_R|: " + ", ".join(
+        f"design {md:g}/plant {mp:g}: {v:.3f}" for (md, mp), v in sorted(peaks.items()))
+    obtained = {"fig8.all_stable": bool(stable),
+                "fig8.increase_peak_change_db": worst(m_lo),
+                "fig8.decrease_peak_change_db": worst(m_hi),
+                "fig8.heavy_design_less_effective": bool(reduction[m_hi] > reduction[m_lo])}
+    notes = {"fig8.all_stable": "alpha_cm [1/s]: " + ", ".join(
+        f"{m} {md:g}->{mp:g} kg: {a:.3g}" for (m, md, mp), a in sorted(alphas.items())),
+             "fig8.increase_peak_change_db": peak_txt, "fig8.decrease_peak_change_db": peak_txt,
+             "fig8.heavy_design_less_effective":
+                 "mean dB(controlled/uncontrolled) on 1-40 Hz at the design mass: " + ", ".join(
+                     f"{k:g} kg: {v:.2f}" for k, v in reduction.items())}
+    params = (f"type {t}, γ = {ms['gamma']:g}, continuous controller; roll inertia "
+              f"{ms['roll_inertia']} when m2 varies; " + _weights_text(settings))
+    return TargetResult(pd.DataFrame(rows), fig, obtained, notes, params)
+
+
+def _ratio_grid(settings: dict[str, Any]) -> np.ndarray:
+    r = settings["mass"]["ratio"]
+    return np.geomspace(r["min"], r["max"], r["num"])
+
+
+@target("railway_fig9")
+def fig9(settings: dict[str, Any]) -> TargetResult:
+    """alpha_cm vs mass ratio for the 30.2 and 50.2 kg designs (type 4, gamma = 10)."""
+    veh = _vehicle(settings)
+    ms = settings["mass"]
+    t = ms["type"]
+    ratios = _ratio_grid(settings)
+    designs = _mass_designs(settings)
+    fig, ax = new_figure(1, 1, width=7.5, height=5.0)
+    rows = []
+    obtained: dict[str, Any] = {}
+    notes: dict[str, str] = {}
+    lo_claim, hi_claim = settings["fig9"]["flat_range"]
+    for k, (m_design, by_method) in enumerate(designs.items()):
+        dv = veh.with_body_mass(m_design, ms["roll_inertia"])
+        for m, d in by_method.items():
+            alpha = rw.mass_sweep(dv, d.controller, MEAS[t], ratios, ms["roll_inertia"])
+            ax.plot(ratios * 100, alpha, METHOD_STYLE[m], color=f"C{k}",
+                    label=f"design m2 = {m_design:g} kg ({m})")
+            rows += [{"design m2 [kg]": m_design, "method": m, "mass ratio [-]": r,
+                      "plant m2 [kg]": r * m_design, "alpha_cm [1/s]": a}
+                     for r, a in zip(ratios, alpha, strict=True)]
+            if m != "riccati":
+                continue
+            lo, hi = rw.stability_range(dv, d.controller, MEAS[t], ms["roll_inertia"],
+                                        **settings["mass"]["range_search"])
+            sel = (ratios >= lo_claim) & (ratios <= hi_claim)
+            spread = float((alpha[sel].max() - alpha[sel].min()) / abs(alpha[sel].mean()))
+            key = f"m{m_design:g}".replace(".", "_")
+            obtained[f"fig9.{key}_flat_spread"] = spread
+            obtained[f"fig9.{key}_lower_limit_ratio"] = lo
+            obtained[f"fig9.{key}_lower_limit_kg"] = lo * m_design
+            obtained[f"fig9.{key}_upper_limit_ratio"] = hi
+            obtained[f"fig9.{key}_plateau"] = float(np.median(alpha[sel]))
+            other = "scaled" if ms["roll_inertia"] == "fixed" else "fixed"
+            lo_o, hi_o = rw.stability_range(dv, d.controller, MEAS[t], other,
+                                            **settings["mass"]["range_search"])
+            notes[f"fig9.{key}_flat_spread"] = (
+                f"alpha_cm on [{lo_claim:g}, {hi_claim:g}]: {alpha[sel].min():.4g} … "
+                f"{alpha[sel].max():.4g} 1/s; stable for mass ratio {lo:.3f} … {hi:.3f} "
+                f"(roll inertia {ms['roll_inertia']}; with I {other}: {lo_o:.3f} … {hi_o:.3f})")
+            for r_mark, mk in ((1.0, "o"),):
+                ax.plot([r_mark * 100], [np.interp(r_mark, ratios, alpha)], mk, color=f"C{k}",
+                        mfc="none" if k == 0 else f"C{k}", ms=8)
+    d_x2 = settings["weights"]["noise"]["y3"][1]
+    ax.axhline(-d_x2 / np.sqrt(2), color="0.5", ls=":", lw=1,
+               label=f"−d_x2/√2 = {-d_x2 / np.sqrt(2):.2e} (pinned pole)")
+    ax.axhline(0.0, color="k", lw=0.8)
+    ax.set_yscale("symlog", linthresh=1e-4)
+    ax.set_xscale("log")
+    ax.set_xlabel("Mass ratio (controlled body mass / design mass)  (%)")
+    ax.set_ylabel("α_cm  (max Re of closed-loop poles)  [1/s]")
+    ax.legend(fontsize=8)
+    params = (f"type {t}, γ = {ms['gamma']:g}; roll inertia {ms['roll_inertia']}; "
+              + _weights_text(settings))
+    return TargetResult(pd.DataFrame(rows), fig, obtained, notes, params)
+
+
+# ------------------------------------------------------------------ Fig. 10 (LQG)
+@target("railway_fig10")
+def fig10(settings: dict[str, Any]) -> TargetResult:
+    """alpha_cm (alpha_max) vs mass ratio for the own LQG controller, with H-infinity type 4."""
+    veh = _vehicle(settings)
+    ms = settings["mass"]
+    lq = settings["lqg"]
+    tuning = rw.LQGTuning(lq["rho"], lq["roll_factor"], lq["w_intensity"],
+                          tuple(lq["v_intensity"]))
+    K = rw.lqg_controller(veh, lq["measured"], tuning)
+    ratios = _ratio_grid(settings)
+    alpha = rw.mass_sweep(veh, K, lq["measured"], ratios, ms["roll_inertia"])
+    lo, hi = rw.stability_range(veh, K, lq["measured"], ms["roll_inertia"],
+                                **ms["range_search"])
+    hinf = _designs(settings, veh, ms["type"], ms["gamma"])["riccati"]
+    alpha_h = rw.mass_sweep(veh, hinf.controller, MEAS[ms["type"]], ratios, ms["roll_inertia"])
+    lo_h, hi_h = rw.stability_range(veh, hinf.controller, MEAS[ms["type"]], ms["roll_inertia"],
+                                    **ms["range_search"])
+    fig, ax = new_figure(1, 1, width=7.5, height=5.0)
+    ax.plot(ratios * 100, alpha, "C4-", label=f"LQG ({lq['measured']}, own tuning)")
+    ax.plot(ratios * 100, alpha_h, "C1--", lw=1,
+            label=f"H∞ type {ms['type']}, γ = {ms['gamma']:g} (Fig. 9)")
+    ax.axhline(0.0, color="k", lw=0.8)
+    ax.set_xscale("log")
+    ax.set_yscale("symlog", linthresh=1e-4)
+    ax.set_xlabel("Mass ratio (controlled body mass / design mass)  (%)")
+    ax.set_ylabel("α_max  (max Re of closed-loop poles)  [1/s]")
+    ax.legend(fontsize=8)
+    lo_c, hi_c = settings["fig9"]["flat_range"]
+    sel = (ratios >= lo_c) & (ratios <= hi_c)
+    best = float(ratios[sel][np.argmin(alpha[sel])])
+    spread = float((alpha[sel].max() - alpha[sel].min()) / abs(np.median(alpha[sel])))
+    obtained = {
+        "fig10.best_ratio": best,
+        "fig10.decrease_worse_than_increase": bool(
+            np.interp(lo_c, ratios, alpha) > np.interp(hi_c, ratios, alpha)),
+        # The lower limits coincide (structural, see fig9): compare them to 1e-6.
+        "fig10.lqg_range_narrower_than_hinf": bool(lo >= lo_h * (1 - 1e-6) and hi < hi_h),
+        "fig10.lower_limit_ratio": lo,
+    }
+    notes = {"fig10.best_ratio": f"alpha on [{lo_c:g}, {hi_c:g}]: {alpha[sel].min():.4g} … "
+                                 f"{alpha[sel].max():.4g} 1/s (relative spread {spread:.3g})",
+             "fig10.lqg_range_narrower_than_hinf":
+                 f"LQG stable for mass ratio {lo:.3f} … {hi:.3f}; H∞ {lo_h:.3f} … {hi_h:.3f}"}
+    table = pd.DataFrame({"mass ratio [-]": ratios, "alpha_max LQG [1/s]": alpha,
+                          "alpha_cm Hinf type4 [1/s]": alpha_h})
+    params = (f"LQG: cost ∫(ẍ2² + ({lq['roll_factor']:g}·φ̈)² + {lq['rho']:g}·u²)dt, "
+              f"W = {lq['w_intensity']:g} on x_R', V = {lq['v_intensity']}; design m2 = "
+              f"{veh.m2:g} kg; roll inertia {ms['roll_inertia']}")
+    return TargetResult(table, fig, obtained, notes, params)
+
+
+# ------------------------------------------------------------------ Fig. 7 (sampling)
+@target("railway_fig7", inputs=("sweep",))
+def fig7(settings: dict[str, Any], sweep: Path) -> TargetResult:
+    """Type 4 discretised at 5 ms (gamma = 40) and 1 ms (gamma = 10): sampled-data
+    |x2/x_R| (fundamental component), and the smallest stable gamma per variant."""
+    veh = _vehicle(settings)
+    sp = settings["sampling"]
+    cfg7 = sp["fig7"]
+    t = cfg7["type"]
+    f = _freq(settings)
+    ric = _load_sweep(sweep)
+    variants = _sampling_variants(sp)
+    limits = []
+    for ctype in sorted(ric["type"].unique()):
+        d = ric[ric["type"] == ctype]
+        for ts, m, delay in variants:
+            rho = d[_variant_column(ts, m, delay)].to_numpy()
+            limits.append({"type": int(ctype), "Ts [ms]": ts, "method": m, "delay": delay,
+                           "min stable gamma": rw.min_stable_level(d["gamma"].to_numpy(),
+                                                                   rho < 1.0)})
+    lim = pd.DataFrame(limits)
+    fig, (ax, ax2) = new_figure(1, 2, width=12.0, height=5.0)
+    ax.loglog(f, rw.displacement_responses(rw.open_loop(veh), f)["x2"], "k:",
+              label="uncontrolled")
+    rows = []
+    mid = {}
+    band = tuple(settings["fig6"]["mid_band_hz"])
+    for ts, g, color in ((5.0, cfg7["gamma_5ms"], "C0"), (1.0, cfg7["gamma_1ms"], "C3")):
+        d = _designs(settings, veh, t, g)["riccati"]
+        cont = rw.displacement_responses(rw.closed_loop(veh, d.controller, MEAS[t]), f)["x2"]
+        ax.loglog(f, cont, color=color, lw=0.8, alpha=0.5, label=f"γ = {g:g}, continuous K")
+        for m in sp["methods"]:
+            for delay in sp["delays"]:
+                Kd = rw.discretize(d.controller, ts * 1e-3, m, delay)
+                rho = rw.spectral_radius(rw.sampled_closed_loop(veh, Kd, MEAS[t]))
+                x2 = rw.sampled_response(veh, Kd, MEAS[t], f)["x2"]
+                ls = {("tustin", False): "-", ("tustin", True): "--", ("zoh", False): "-.",
+                      ("zoh", True): ":"}[(m, delay)]
+                ok = rho < 1
+                if ok:
+                    ax.loglog(f, x2, ls, color=color,
+                              label=f"{ts:g} ms, γ = {g:g}, {m}{' + delay' if delay else ''}")
+                if (m, delay) == ("tustin", True):
+                    mid[ts] = _band_mean_db(f, x2, band) if ok else np.inf
+                rows += [{"Ts [ms]": ts, "gamma": g, "method": m, "delay": delay,
+                          "spectral radius": rho, "f [Hz]": fi, "|x2/x_R| [-]": v}
+                         for fi, v in zip(f, x2, strict=True)]
+    ax.set_xlabel("Frequency (Hz)")
+    ax.set_ylabel("|x2 / x_R|  (sampled-data, fundamental)")
+    ax.set_xlim(f[0], f[-1])
+    ax.legend(fontsize=6.5)
+    for (ctype, ts), grp in lim.groupby(["type", "Ts [ms]"]):
+        labels = [f"{m}{'+d' if dl else ''}" for m, dl in zip(grp["method"], grp["delay"],
+                                                               strict=True)]
+        ax2.plot(labels, grp["min stable gamma"], "o-" if ts == 1.0 else "s--",
+                 color=TYPE_COLORS[int(ctype)], label=f"type {int(ctype)}, {ts:g} ms")
+    ax2.set_yscale("log")
+    ax2.set_ylabel("smallest stable γ on the sweep grid")
+    ax2.set_xlabel("discretisation")
+    ax2.legend(fontsize=8)
+
+    def limit(ctype: int, ts: float, m: str = "tustin", delay: bool = True) -> float:
+        sel = lim[(lim["type"] == ctype) & (lim["Ts [ms]"] == ts) & (lim["method"] == m)
+                  & (lim["delay"] == delay)]
+        return float(sel["min stable gamma"].iloc[0])
+
+    obtained = {
+        "fig7.type4_5ms_min_gamma": limit(4, 5.0),
+        "fig7.type4_1ms_min_gamma": limit(4, 1.0),
+        "fig7.type4_1ms_helps": bool(limit(4, 1.0) < limit(4, 5.0)),
+        "fig7.type2_1ms_no_help": bool(limit(2, 1.0) >= limit(2, 5.0)),
+        "fig7.1ms_better_response": bool(mid[1.0] < mid[5.0]),
+    }
+    rng = {k: (lim[(lim["type"] == k[0]) & (lim["Ts [ms]"] == k[1])]["min stable gamma"])
+           for k in ((4, 5.0), (4, 1.0), (2, 5.0), (2, 1.0))}
+    summary_txt = "; ".join(f"type {k[0]} {k[1]:g} ms: {v.min():.3g}-{v.max():.3g}"
+                            for k, v in rng.items())
+    notes = {k: "all variants: " + summary_txt for k in obtained}
+    notes["fig7.1ms_better_response"] = (f"mid-band means (tustin + delay) [dB]: 5 ms "
+                                         f"{mid[5.0]:.2f}, 1 ms {mid[1.0]:.2f}")
+    table = pd.concat([pd.DataFrame(rows), lim.assign(**{"f [Hz]": np.nan})],
+                      ignore_index=True)
+    params = (f"type {t}; reference variant Tustin + one-sample delay; sampled loop: "
+              "ZOH plant, stability by spectral radius; responses: fundamental component; "
+              + _weights_text(settings))
+    return TargetResult(table, fig, obtained, notes, params)
+
+
+# ------------------------------------------------------------------ weight study (beyond)
+def _study_variants(settings: dict[str, Any]) -> list[tuple[str, str, rw.Weights, float]]:
+    """(factor, value label, weights, back-off): one factor at a time from the baseline."""
+    from dataclasses import replace
+
+    base = _weights(settings)
+    st = settings["weight_study"]
+    out = [("baseline", "—", base, settings["backoff"])]
+    for r in st["roll_factor"]:
+        out.append(("roll-weight factor", f"{r:g}", replace(base, roll_factor=r),
+                    settings["backoff"]))
+    for fb in st["corner_B_hz"]:
+        out.append(("corner fB [Hz]", f"{fb:g}",
+                    replace(base, corner_hz={**base.corner_hz, "B": fb}), settings["backoff"]))
+    for shape in st["W_u_shapes"]:
+        out.append(("W_u shape (zero, pole) [Hz]", f"({shape[0]:g}, {shape[1]:g})",
+                    replace(base, wu_zero_hz=shape[0], wu_pole_hz=shape[1]),
+                    settings["backoff"]))
+    for k in st["noise_scale"]:
+        out.append(("y3 noise scale", f"{k:g}",
+                    replace(base, noise={**base.noise,
+                                         "y3": tuple(k * d for d in base.noise["y3"])}),
+                    settings["backoff"]))
+    for b in st["backoff"]:
+        out.append(("back-off", f"{b:g}", base, b))
+    return out
+
+
+@target("railway_weight_study")
+def weight_study(settings: dict[str, Any]) -> TargetResult:
+    """How the type-2 threshold and the type-4 stability limit move with the weights.
+
+    Both thresholds scale exactly as ``1/cu``, so their ratio (the type-4 advantage) does
+    not depend on the calibration, and after recalibrating cu so that type 2 stays at 95
+    the type-4 limit is ``95 * gamma4 / gamma2``.
+    """
+    veh = _vehicle(settings)
+    st = settings["weight_study"]
+    grid = np.geomspace(st["grid"]["min"], st["grid"]["max"], st["grid"]["num"])
+    target_t2 = settings["design_gamma"]["type2"]
+    rows = []
+    for factor, label, W, b in _study_variants(settings):
+        g2 = rw.design.stability_threshold(veh, 2, W, grid, b, xtol=st["xtol"])
+        g4 = rw.design.stability_threshold(veh, 4, W, grid, b, xtol=st["xtol"])
+        rows.append({"factor": factor, "value": label, "backoff": b,
+                     "gamma2 threshold (cu fixed)": g2, "gamma4 limit (cu fixed)": g4,
+                     "type 4 stable on the whole grid": bool(g4 <= grid.min()),
+                     "advantage gamma2/gamma4": g2 / g4,
+                     "gamma4 limit (cu recalibrated to type 2 = 95)": target_t2 * g4 / g2})
+    table = pd.DataFrame(rows)
+    # Exact 1/cu scaling, checked once with halved cu.
+    base = _weights(settings)
+    from dataclasses import replace
+
+    half = rw.design.stability_threshold(veh, 2, replace(base, wu_gain=base.wu_gain / 2),
+                                         grid, settings["backoff"], xtol=st["xtol"])
+    scaling = half / (2 * table["gamma2 threshold (cu fixed)"].iloc[0])
+    fig, (ax1, ax2) = new_figure(1, 2, width=12.0, height=5.2)
+    labels = [f"{f}: {v}" if f != "baseline" else "baseline" for f, v in
+              zip(table["factor"], table["value"], strict=True)]
+    y = np.arange(len(labels))
+    ax1.barh(y, table["gamma2 threshold (cu fixed)"], color="C3")
+    ax1.set_yticks(y, labels, fontsize=7)
+    ax1.invert_yaxis()
+    ax1.set_xscale("log")
+    ax1.axvline(target_t2, color="k", ls=":", lw=1)
+    ax1.set_xlabel("type-2 threshold γ (cu fixed at the calibrated value)")
+    ax2.barh(y, table["gamma4 limit (cu recalibrated to type 2 = 95)"], color="C1")
+    ax2.set_yticks(y, [""] * len(y))
+    ax2.invert_yaxis()
+    ax2.set_xscale("log")
+    ax2.axvline(1.0, color="k", ls=":", lw=1)
+    ax2.set_xlabel(f"type-4 stability limit γ, cu recalibrated (type 2 at {target_t2:g})\n"
+                   f"(bar at {grid.min():g} = stable on the whole grid)")
+    wu_var = table[(table["factor"] == "W_u shape (zero, pole) [Hz]")]
+    obtained = {
+        "study.cu_scaling": float(scaling),
+        "study.min_advantage": float(table["advantage gamma2/gamma4"].min()),
+        "study.wu_variant_type4_limit": float(
+            wu_var["gamma4 limit (cu recalibrated to type 2 = 95)"].min()),
+    }
+    notes = {"study.min_advantage": "; ".join(
+        f"{lab}: {a:.3g}" for lab, a in zip(labels, table["advantage gamma2/gamma4"],
+                                            strict=True))}
+    params = (f"one factor at a time from the baseline; grid {grid.min():g}-{grid.max():g} "
+              f"({grid.size} pts) + Brent (xtol {st['xtol']:g}); " + _weights_text(settings))
+    return TargetResult(table, fig, obtained, notes, params)

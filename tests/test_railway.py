@@ -1,0 +1,338 @@
+"""Railway H-infinity suspension (004): plant, weights, loops and discretisation against
+independent models (second-order equations of motion, time-domain simulation, the
+separation principle), and the fast targets against their reference entries."""
+
+from __future__ import annotations
+
+import control as ct
+import numpy as np
+import pytest
+from scipy.integrate import solve_ivp
+
+from servorepro import railway as rw
+from servorepro.railway.analysis import measurement_matrix
+from servorepro.reference import OK_STATUSES
+
+P = rw.VehicleParameters()
+
+# A0, B01, B02 of the spec (5 significant digits), derived independently by hand.
+A0_SPEC = np.array([
+    [0, 1, 0, 0, 0, 0],
+    [-8266.67, -66.146, 600.00, 66.146, 101.40, 13.229],
+    [0, 0, 0, 1, 0, 0],
+    [596.03, 65.708, -596.03, -65.708, -100.73, -13.142],
+    [0, 0, 0, 0, 0, 1],
+    [2925.0, 381.61, -2925.0, -381.61, -902.02, -76.322]])
+B01_SPEC = np.array([0, 7666.7, 0, 0, 0, 0])
+B02_SPEC = np.array([0, -0.033333, 0, 0.033113, 0, 0.19231])
+
+
+def _hinf_available() -> bool:
+    try:
+        from servorepro.hinf import riccati_synthesis  # noqa: F401
+    except ImportError:
+        return False
+    return True
+
+
+needs_hinf = pytest.mark.skipif(not _hinf_available(), reason="servorepro.hinf not available")
+
+
+# ------------------------------------------------------------------ plant
+def test_state_form_matches_spec_matrices():
+    ss = rw.state_space_plant(P)
+    np.testing.assert_allclose(ss.A, A0_SPEC, rtol=6e-5, atol=1e-9)
+    np.testing.assert_allclose(ss.B[:, 0], B01_SPEC, rtol=6e-5)
+    np.testing.assert_allclose(ss.B[:, 1], B02_SPEC, rtol=6e-5)
+
+
+def test_state_form_matches_second_order_model():
+    """Same poles; w -> x2' equals x_R -> x2 and u -> x2' equals (p_v -> x2)/A_s."""
+    ss, so = rw.state_space_plant(P), rw.second_order_model(P)
+    np.testing.assert_allclose(np.sort_complex(np.linalg.eigvals(ss.A)),
+                               np.sort_complex(np.linalg.eigvals(so.A)), rtol=1e-10)
+    f = np.geomspace(0.5, 50, 40)
+    H1, H2 = rw.frequency_response(ss, f), rw.frequency_response(so, f)
+    for i_ss, i_so in ((2, 1), (0, 0), (4, 2)):
+        np.testing.assert_allclose(H1[i_ss, 0], H2[i_so, 0], rtol=1e-9)
+        np.testing.assert_allclose(H1[i_ss, 1], H2[i_so, 1] / P.As, rtol=1e-9)
+
+
+def test_modes_of_the_spec():
+    modes = [m for m in rw.open_loop_modes(P) if m.pole.imag > 0]
+    assert modes[0].pole == pytest.approx(-0.180 + 13.81j, abs=5e-3)
+    assert modes[1].pole == pytest.approx(-5.65 + 73.98j, abs=5e-3)
+    assert modes[0].x2_over_phi.real == pytest.approx(-0.215, abs=1e-3)
+    real = sorted(m.pole.real for m in rw.open_loop_modes(P) if m.pole.imag == 0)
+    np.testing.assert_allclose(real, [-187.0, -9.48], atol=0.05)  # spec: 4 digits
+
+
+def _sine_amplitude(t, x, f, decay=None):
+    """Least-squares amplitude of the f-Hz component of x(t) (plus a constant and, if
+    given, a slow transient exp(-decay t))."""
+    w = 2 * np.pi * f
+    cols = [np.sin(w * t), np.cos(w * t), np.ones_like(t)]
+    if decay is not None:
+        cols.append(np.exp(-decay * (t - t[0])))
+    M = np.column_stack(cols)
+    c = np.linalg.lstsq(M, x, rcond=None)[0]
+    return float(np.hypot(c[0], c[1]))
+
+
+@pytest.mark.parametrize("f", [2.2, 11.7])
+def test_open_loop_response_against_time_simulation(f):
+    """|x2/x_R| of the state form against integrating M q'' + C q' + K q = F x_R."""
+    M, C, K, F, _ = rw.plant.system_matrices(P)
+    Minv = np.linalg.inv(M)
+    w = 2 * np.pi * f
+
+    def rhs(t, s):
+        q, v = s[:3], s[3:]
+        return np.concatenate([v, Minv @ (F[:, 0] * np.sin(w * t) - C @ v - K @ q)])
+
+    # The lightest mode decays as exp(-0.18 t): integrate 60 s, fit the last 3 s.
+    t_end = 60.0
+    t = np.linspace(t_end - 3.0, t_end, 3001)
+    sol = solve_ivp(rhs, (0, t_end), np.zeros(6), t_eval=t, rtol=1e-9, atol=1e-12,
+                    method="DOP853")
+    amp = _sine_amplitude(t, sol.y[1], f)
+    exact = rw.displacement_responses(rw.open_loop(P), [f])["x2"][0]
+    # Transient residue exp(-0.18*57) ~ 3.5e-5 of the initial amplitude.
+    assert amp == pytest.approx(exact, rel=1e-3)
+
+
+# ------------------------------------------------------------------ weights, generalised plant
+def test_generalized_plant_structure_and_open_loop_channels():
+    W = rw.Weights()
+    for n, t in rw.CONTROLLER_TYPES.items():
+        gp = rw.generalized_plant(P, n, 50.0, W)
+        ny = len(t.outputs)
+        assert gp.system.nstates == 10 and gp.nmeas == ny
+        D = np.asarray(gp.system.D)
+        D12, D21 = D[:-ny, -1:], D[-ny:, :-1]
+        assert np.linalg.matrix_rank(D12) == 1 and np.linalg.matrix_rank(D21) == ny
+    # w -> z_L of type 2 equals W_yBL(s) * (x2''/w)(s): an independent product of TFs.
+    gp = rw.generalized_plant(P, 2, 50.0, W)
+    f = np.array([0.7, 2.2, 9.0])
+    Hg = rw.frequency_response(gp.system, f)[0, 0]
+    Hv = rw.frequency_response(rw.open_loop(P), f)[rw.STATE_NAMES.index("x2_ddot"), 0]
+    np.testing.assert_allclose(Hg, np.asarray(W.body_lateral("B", 50.0)(2j * np.pi * f)) * Hv,
+                               rtol=1e-9)
+    Hu = rw.frequency_response(gp.system, f)[2, -1]  # z_u from u (type 2: z_L, z_R, z_u)
+    np.testing.assert_allclose(Hu, np.asarray(W.control()(2j * np.pi * f)), rtol=1e-9)
+
+
+@pytest.mark.parametrize("kwargs, message", [
+    ({"wu_gain": -1.0}, "wu_gain"),
+    ({"corner_hz": {"A": 3.0}}, "corner_hz"),
+    ({"noise": {"y2": (1.0,), "y3": (1, 1, 1)}}, "noise"),
+    ({"wu_order": 5}, "wu_order"),
+])
+def test_weights_reject_bad_values(kwargs, message):
+    with pytest.raises(ValueError, match=message):
+        rw.Weights(**kwargs)
+
+
+def test_bad_arguments_are_named():
+    with pytest.raises(ValueError, match="controller type"):
+        rw.generalized_plant(P, 5, 50.0, rw.Weights())
+    with pytest.raises(ValueError, match="gamma"):
+        rw.generalized_plant(P, 2, 0.0, rw.Weights())
+    with pytest.raises(ValueError, match="m2"):
+        rw.VehicleParameters(m2=-1.0)
+    with pytest.raises(ValueError, match="roll_inertia"):
+        P.with_body_mass(40.0, "free")
+    with pytest.raises(ValueError, match="measured"):
+        measurement_matrix("y4")
+
+
+def test_mass_variation_roll_inertia_choice():
+    assert P.with_body_mass(50.2).I == P.I
+    assert P.with_body_mass(50.2, "scaled").I == pytest.approx(P.I * 50.2 / 30.2)
+
+
+# ------------------------------------------------------------------ LQG and loops
+def _lqg():
+    return rw.lqg_controller(P, "y3", rw.LQGTuning(1e-6, 20.0, 1.0, (1e-4, 1e-4, 1e-4)))
+
+
+def test_lqg_loop_obeys_separation_principle():
+    """Closed-loop poles = eig(A - B2 Kc) U eig(A - L C): the loop sign convention."""
+    K = _lqg()
+    cl = rw.closed_loop(P, K, "y3")
+    veh = rw.state_space_plant(P)
+    A, B2 = np.asarray(veh.A), np.asarray(veh.B)[:, 1:]
+    Cy = measurement_matrix("y3")
+    Kc = -np.asarray(K.C)
+    L = np.asarray(K.B)
+    expected = np.concatenate([np.linalg.eigvals(A - B2 @ Kc), np.linalg.eigvals(A - L @ Cy)])
+    got = np.linalg.eigvals(cl.A)
+    d = np.abs(got[:, None] - expected[None, :]).min(axis=1)
+    assert d.max() <= 1e-6 * np.abs(expected).max()
+
+
+def test_closed_loop_response_against_time_simulation():
+    """Closed-loop |x2/x_R| against integrating the vehicle and controller ODEs together
+    (built from the raw matrices, not from :func:`closed_loop`)."""
+    K = rw.lqg_controller(P, "y3", rw.LQGTuning(1e-4, 20.0, 1.0, (1e-2, 1e-2, 1e-2)))
+    veh = rw.state_space_plant(P)
+    A, B = np.asarray(veh.A), np.asarray(veh.B)
+    Ak, Bk, Ck = np.asarray(K.A), np.asarray(K.B), np.asarray(K.C)
+    Cy = measurement_matrix("y3")
+    nk = Ak.shape[0]
+    J = np.block([[A, B[:, 1:] @ Ck], [Bk @ Cy, Ak]])  # u = +K y
+    f = 3.0
+    w = 2 * np.pi * f
+    forcing = np.concatenate([B[:, 0], np.zeros(nk)])
+
+    def rhs(t, s):
+        return J @ s + forcing * w * np.cos(w * t)  # w = x_R' for x_R = sin(w t)
+
+    cl = rw.closed_loop(P, K, "y3")
+    decay = -rw.spectral_abscissa(cl)
+    # The slowest pole (pinned near -0.07 by the acceleration measurement) is fitted as
+    # a transient term; the others have decayed by exp(-8.8 * 20) at t = 20 s.
+    t_end = 22.0
+    t = np.linspace(t_end - 2.0, t_end, 2001)
+    # Stiff (controller poles to 1e5 rad/s): implicit Radau with the exact Jacobian.
+    sol = solve_ivp(rhs, (0, t_end), np.zeros(6 + nk), t_eval=t, rtol=1e-8, atol=1e-12,
+                    method="Radau", jac=lambda t, s: J)
+    amp = _sine_amplitude(t, sol.y[rw.STATE_NAMES.index("x2_dot")], f, decay) / w
+    exact = rw.displacement_responses(cl, [f])["x2"][0]
+    # rtol 1e-8 integration; the fitted transient leaves < 1e-4 relative.
+    assert amp == pytest.approx(exact, rel=1e-3)
+
+
+# ------------------------------------------------------------------ discretisation
+def test_discretize_tustin_zoh_and_delay():
+    K = ct.ss([[-2.0]], [[1.0]], [[3.0]], [[0.5]])
+    Ts = 0.005
+    zoh = rw.discretize(K, Ts, "zoh")
+    assert zoh.A[0, 0] == pytest.approx(np.exp(-2 * Ts))
+    tus = rw.discretize(K, Ts, "tustin")
+    # Tustin maps s = (2/Ts)(z-1)/(z+1): same DC gain, pole (1 - Ts)/(1 + Ts).
+    assert tus.A[0, 0] == pytest.approx((1 - Ts) / (1 + Ts))
+    assert ct.dcgain(tus) == pytest.approx(ct.dcgain(K))
+    dl = rw.discretize(K, Ts, "tustin", delay=True)
+    z = np.exp(1j * 2 * np.pi * 7.0 * Ts)
+    assert dl(z) == pytest.approx(tus(z) / z)
+    with pytest.raises(ValueError, match="method"):
+        rw.discretize(K, Ts, "foh")
+
+
+def test_sampled_loop_against_simulation():
+    """Spectral radius and the fundamental response of the sampled-data loop against a
+    sample-by-sample simulation with the continuous vehicle integrated between samples."""
+    # A moderate tuning: the cheap-control LQG has poles near -7.7e5 rad/s, beyond 1 ms.
+    K = rw.lqg_controller(P, "y3", rw.LQGTuning(1e-4, 20.0, 1.0, (1e-2, 1e-2, 1e-2)))
+    Ts = 0.001
+    Kd = rw.discretize(K, Ts, "tustin", delay=True)
+    assert rw.spectral_radius(rw.sampled_closed_loop(P, Kd, "y3")) < 1
+    veh = rw.state_space_plant(P)
+    A, B = np.asarray(veh.A), np.asarray(veh.B)
+    Cy = measurement_matrix("y3")
+    f = 2.0
+    w = 2 * np.pi * f
+    # Exact integration between samples: the input u is held; x_R' = w cos(w t) is not,
+    # so integrate it with a fine ODE step.
+    n_steps = int(30.0 / Ts)
+    x, xk = np.zeros(6), np.zeros(Kd.nstates)
+    Ak, Bk, Ck, Dk = (np.asarray(m) for m in (Kd.A, Kd.B, Kd.C, Kd.D))
+    from scipy.linalg import expm
+    # Augmented exponential integrates x' = A x + B1 w cos + B2 u exactly for held u and a
+    # sinusoid generated by a 2-state oscillator.
+    Aa = np.zeros((9, 9))
+    Aa[:6, :6] = A
+    Aa[:6, 6] = B[:, 0] * w      # w*cos state
+    Aa[:6, 8] = B[:, 1]          # held u
+    Aa[6:8, 6:8] = [[0, -w], [w, 0]]  # [cos, sin]' = [[0,-w],[w,0]] [cos, sin]
+    Phi = expm(Aa * Ts)
+    xs = np.zeros(n_steps)
+    state = np.zeros(9)
+    state[6] = 1.0
+    for k in range(n_steps):
+        y = Cy @ state[:6]
+        u = (Ck @ xk + Dk @ y)[0]
+        xk = Ak @ xk + Bk @ y
+        state[8] = u
+        state = Phi @ state
+        xs[k] = state[rw.STATE_NAMES.index("x2_dot")]
+    t = (np.arange(n_steps) + 1) * Ts
+    keep = t > 27.0
+    amp = _sine_amplitude(t[keep], xs[keep], f) / w
+    approx = rw.sampled_response(P, Kd, "y3", [f])["x2"][0]
+    # Aliased components are attenuated by the plant; 1 % covers them at 1 ms.
+    assert amp == pytest.approx(approx, rel=1e-2)
+    del x
+
+
+def test_min_stable_level():
+    assert rw.min_stable_level([1, 2, 4, 8], [False, True, True, True]) == 2
+    assert rw.min_stable_level([1, 2, 4, 8], [True, False, True, True]) == 4
+    assert np.isnan(rw.min_stable_level([1, 2], [True, False]))
+
+
+# ------------------------------------------------------------------ H-infinity designs
+@needs_hinf
+def test_hinf_design_type4_loop_and_pinned_pole():
+    from servorepro.hinf import closed_loop, hinf_norm
+
+    W = rw.Weights(wu_gain=1.661e-4)
+    d = rw.design_hinf(P, 4, 40.0, W)
+    gp = rw.generalized_plant(P, 4, 40.0, W)
+    lft = closed_loop(gp.system, d.controller, gp.nmeas, gp.ncon)  # part A's LFT
+    # The achieved norm is below the level and recomputed independently here.
+    assert hinf_norm(lft) == pytest.approx(d.gamma_achieved, rel=1e-5)
+    assert d.gamma_achieved <= 1.01 * d.gamma_opt * (1 + 1e-6)
+    # Every pole of our vehicle loop is a pole of the generalised-plant loop (sign check).
+    ours = np.linalg.eigvals(rw.closed_loop(P, d.controller, "y3").A)
+    theirs = np.linalg.eigvals(lft.A)
+    assert np.abs(ours[:, None] - theirs[None, :]).min(axis=1).max() < 1e-6 * np.abs(
+        theirs).max()
+    # alpha_cm is the pole pinned at -d_x2/sqrt(2) (acceleration measurement zeros at s=0).
+    assert rw.spectral_abscissa(rw.closed_loop(P, d.controller, "y3")) == pytest.approx(
+        -1e-3 / np.sqrt(2), rel=1e-6)
+
+
+# ------------------------------------------------------------------ fast targets
+@pytest.mark.parametrize("name", ["railway_table1", "railway_fig4"])
+def test_fast_targets_check(built, name):
+    checks = built(name)
+    assert set(checks["status"]) <= OK_STATUSES, checks[~checks["status"].isin(OK_STATUSES)]
+
+
+@needs_hinf
+@pytest.mark.parametrize("name", ["railway_table2", "railway_fig9", "railway_fig10"])
+def test_synthesis_targets_check(built, name):
+    checks = built(name)
+    assert set(checks["status"]) <= OK_STATUSES, checks[~checks["status"].isin(OK_STATUSES)]
+
+
+@needs_hinf
+def test_controller_depends_only_on_gamma_times_cu():
+    """Scaling every performance output by gamma leaves the H-infinity controller
+    unchanged: the design at (gamma, cu) equals that at (2 gamma, cu/2). The calibration
+    of cu (threshold exactly proportional to 1/cu) rests on this."""
+    W1 = rw.Weights(wu_gain=2e-4)
+    W2 = rw.Weights(wu_gain=1e-4)
+    d1 = rw.design_hinf(P, 2, 60.0, W1)
+    d2 = rw.design_hinf(P, 2, 120.0, W2)
+    # Optimal levels scale by 1/2 (z scaled by 1/2) within the bisection tolerance.
+    assert d2.gamma_opt == pytest.approx(d1.gamma_opt / 2, rel=3e-4)
+    f = np.array([1.0, 5.0, 20.0])
+    K1 = rw.frequency_response(d1.controller, f)
+    K2 = rw.frequency_response(d2.controller, f)
+    np.testing.assert_allclose(K1, K2, rtol=5e-2)  # central controllers at slightly
+    # different relative levels (bisection rtol 1e-4): close, not identical.
+
+
+@needs_hinf
+def test_lmi_and_riccati_optimal_levels_agree_on_railway_plant():
+    pytest.importorskip("cvxpy")
+    from servorepro.hinf import lmi_synthesis
+
+    W = rw.Weights(wu_gain=1.661e-4)
+    d = rw.design_hinf(P, 4, 40.0, W)
+    gp = rw.generalized_plant(P, 4, 40.0, W)
+    res = lmi_synthesis(gp.system, gp.nmeas, gp.ncon)
+    assert res.info["gamma_opt"] == pytest.approx(d.gamma_opt, rel=1e-3)
