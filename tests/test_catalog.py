@@ -43,8 +43,10 @@ def test_every_seed_label_has_a_catalog_row(doc):
 
 def test_every_builder_is_catalogued_and_has_reference_entries():
     catalog = load_catalog()
+    references = {}
     for name in builders():
         assert name in catalog, f"builder {name} has no catalog row"
         doc = catalog[name].doc
-        ref = load_reference(REFERENCE_DIR / f"{doc}.yaml")
-        assert ref.for_target(name), f"{name} has no reference entries"
+        if doc not in references:
+            references[doc] = load_reference(REFERENCE_DIR / f"{doc}.yaml")
+        assert references[doc].for_target(name), f"{name} has no reference entries"

@@ -45,14 +45,37 @@ def reference_file(target):
     return f"config/reference/{CATALOG[target].doc}.yaml"
 
 
-def code_files(doc):
-    """The library code a document's targets run: every module of the package except the
-    other documents' figure builders. Listed as inputs so a code change reruns them."""
-    def own(p):
-        return p.stem == doc or p.stem.startswith(doc + "_") or p.name == "__init__.py"
+# The library code each document's targets run (beside the framework modules).
+LIBRARIES = {
+    "hydraulic": ["hydraulic"],
+    "hirai": ["nonlinear"],
+    "rootshift": ["rootshift.py"],
+    "sensitivity": ["sensitivity.py"],
+    "railway": ["railway", "hinf"],
+}
 
-    return sorted(str(p) for p in Path("src/servorepro").rglob("*.py")
-                  if "targets" not in p.parts or own(p))
+
+def code_files(doc):
+    """Code a document's targets run: the framework modules at the package top level, the
+    document's library modules or packages (LIBRARIES) and its figure builders. Listed as
+    rule inputs so that a code change reruns exactly the documents that use it."""
+    pkg = Path("src/servorepro")
+    libraries = {pkg / name for name in LIBRARIES[doc]}
+    files = []
+    for p in sorted(pkg.rglob("*.py")):
+        top = pkg / p.relative_to(pkg).parts[0]
+        if p.parent == pkg and p.stem not in _LIBRARY_MODULES | _NOT_RUN_BY_TARGETS:
+            files.append(p)  # framework: pipeline, reference, figures, ...
+        elif top in libraries or p in libraries:
+            files.append(p)
+        elif p.parent == pkg / "targets" and (p.stem == doc or p.stem.startswith(doc + "_")
+                                              or p.name == "__init__.py"):
+            files.append(p)
+    return [str(p) for p in files]
+
+
+_LIBRARY_MODULES = {name.removesuffix(".py") for names in LIBRARIES.values() for name in names}
+_NOT_RUN_BY_TARGETS = {"cli", "ledger", "report"}
 
 
 def check_inputs(wildcards):
