@@ -265,3 +265,11 @@ def test_stagnating_self_oscillation_at_the_corrected_branch_zero():
     assert w == pytest.approx(39.867, abs=1e-3)
     _, sw = _steady(s, 0.0, 1.0, [0.1, 0.0], 6.0)
     assert 2 * np.pi / (sw[-1] - sw[-2]) == pytest.approx(w, rel=1e-6)
+
+
+@pytest.mark.parametrize("name", ["hirai_fig3_4", "hirai_text_ch3_s0", "hirai_text_ch3_s1"])
+def test_verdict_targets_meet_their_reference_entries(built, name):
+    checks = built(name)
+    assert len(checks) > 0
+    bad = checks[~checks["status"].isin(["pass", "discrepancy"])]
+    assert bad.empty, bad.to_string()

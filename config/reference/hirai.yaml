@@ -200,8 +200,7 @@ corrections:
     effect: 'Fig 3.16 draws both: published branch solid (jumps ×1.4-×6.7 at the ○), corrected dashed (continuous)'
   - id: ch3_c_s1_sigma_sign
     targets:
-    - hirai_fig3_17
-    - hirai_fig3_24
+    - hirai_text_ch3_s1
     where: §3.3 L1620–L1630
     printed: '[sG]* = −(1/T1) z/(z−d) (and the two shifted forms)'
     corrected: +(1/T1) z/(z−d)
@@ -210,8 +209,7 @@ corrections:
     effect: S-1 verdicts; both signs are evaluated and reported
   - id: ch3_c_s1_gains_K
     targets:
-    - hirai_fig3_17
-    - hirai_fig3_24
+    - hirai_text_ch3_s1
     where: §3.3 (3.45)–(3.63); L1619 cross-references
     printed: pulse transfer functions with G = 1/(s(1+T1s)); 「(2.53)~(2.55)」, 「(3.46)式の Ψ*」
     corrected: loop gains KM/|x'|, KF/|θ0''| (K restored); (2.48)–(2.50), (3.64)
@@ -220,8 +218,7 @@ corrections:
     effect: k_x, k_L, k_F of S-1
   - id: ch3_c_s1_second_jump
     targets:
-    - hirai_fig3_17
-    - hirai_fig3_24
+    - hirai_text_ch3_s1
     where: eq. (3.46)
     printed: second relay jump at t_k + L weighted by M x_d(t_k+L)/|x'(t_k+L)|
     corrected: 'weight M x_d(t_k)/|x''(t_k)| (same zero crossing): the corrected 2x2 determinant'
@@ -1544,7 +1541,7 @@ entries:
     source: spec 001_ch3.md Fig 3.4 「ωL = arccos(0.72995) = 0.7527 rad」
     kind: derived
   - id: ch3_s0_criterion_negative
-    target: hirai_fig3_4
+    target: hirai_text_ch3_s0
     quantity: the corrected criterion (3.11) is negative along every curve (DF limit cycle unstable)
     value: true
     compare: eq
@@ -2584,7 +2581,7 @@ entries:
     kind: derived
   # ---- chapter 3, §3.3 sampled-data stability (S-1)
   - id: ch3_s1_a_k_x
-    target: hirai_fig3_17
+    target: hirai_text_ch3_s1
     quantity: 'Fig 3.17(a): relay gain k_x = KM/|x''(T)|'
     value: 0.22149
     tolerance:
@@ -2593,7 +2590,7 @@ entries:
     source: spec 001_ch3.md S-1 inputs (ours)
     kind: derived
   - id: ch3_s1_a_k_l
-    target: hirai_fig3_17
+    target: hirai_text_ch3_s1
     quantity: 'Fig 3.17(a): relay gain k_L = KM/|x''(T+L)|'
     value: 0.40687
     tolerance:
@@ -2602,7 +2599,7 @@ entries:
     source: spec 001_ch3.md S-1 inputs (ours)
     kind: derived
   - id: ch3_s1_a_author_max_modulus
-    target: hirai_fig3_17
+    target: hirai_text_ch3_s1
     quantity: 'Fig 3.17(a): largest |z| of the author''s quintic (3.66), σ = +1, z = 1 and z = d removed'
     value: 0.416
     tolerance:
@@ -2611,7 +2608,7 @@ entries:
     source: spec 001_ch3.md S-1 results (ours)
     kind: derived
   - id: ch3_s1_a_corrected_max_modulus
-    target: hirai_fig3_17
+    target: hirai_text_ch3_s1
     quantity: 'Fig 3.17(a): largest |z| of the corrected 2x2 determinant (z = −1 set apart for the self-oscillation)'
     value: 0.4411
     tolerance:
@@ -2620,21 +2617,21 @@ entries:
     source: 'spec 001_ch3.md S-1 「(a): 0.4394 ± 0.0385j … (b): 0.7487 … Fig 3.24: −1 (neutral), −0.451」'
     kind: derived
   - id: ch3_s1_a_corrected_stable
-    target: hirai_fig3_17
+    target: hirai_text_ch3_s1
     quantity: 'Fig 3.17(a): stable by the corrected sampled-data model'
     value: true
     compare: eq
     source: '§3.3 L1663: 「数値計算の結果、先に求めた振動は安定」'
     kind: claim
   - id: ch3_s1_a_author_stable
-    target: hirai_fig3_17
+    target: hirai_text_ch3_s1
     quantity: 'Fig 3.17(a): stable by the author''s 3x3 (3.64) with σ = +1 (after removing the spurious z = 1)'
     value: true
     compare: eq
     source: '§3.3 L1663: 「数値計算の結果、先に求めた振動は安定」'
     kind: claim
   - id: ch3_s1_a_sim_floquet
-    target: hirai_fig3_17
+    target: hirai_text_ch3_s1
     quantity: 'Fig 3.17(a): | max |eig| of the simulated half-period map Jacobian − corrected 2x2 max |z| |'
     value: 1.0e-05
     compare: le
@@ -2642,7 +2639,7 @@ entries:
     kind: derived
     tolerance_reason: 'central differences (ε = 1e-6) on DOP853 rtol 1e-11 trajectories: Jacobian error ~1e-8'
   - id: ch3_s1_b_k_x
-    target: hirai_fig3_17
+    target: hirai_text_ch3_s1
     quantity: 'Fig 3.17(b): relay gain k_x = KM/|x''(T)|'
     value: 0.22823
     tolerance:
@@ -2651,7 +2648,7 @@ entries:
     source: spec 001_ch3.md S-1 inputs (ours)
     kind: derived
   - id: ch3_s1_b_k_l
-    target: hirai_fig3_17
+    target: hirai_text_ch3_s1
     quantity: 'Fig 3.17(b): relay gain k_L = KM/|x''(T+L)|'
     value: 0.42838
     tolerance:
@@ -2660,7 +2657,7 @@ entries:
     source: spec 001_ch3.md S-1 inputs (ours)
     kind: derived
   - id: ch3_s1_b_author_max_modulus
-    target: hirai_fig3_17
+    target: hirai_text_ch3_s1
     quantity: 'Fig 3.17(b): largest |z| of the author''s quintic (3.66), σ = +1, z = 1 and z = d removed'
     value: 0.626
     tolerance:
@@ -2669,7 +2666,7 @@ entries:
     source: spec 001_ch3.md S-1 results (ours)
     kind: derived
   - id: ch3_s1_b_corrected_max_modulus
-    target: hirai_fig3_17
+    target: hirai_text_ch3_s1
     quantity: 'Fig 3.17(b): largest |z| of the corrected 2x2 determinant (z = −1 set apart for the self-oscillation)'
     value: 0.7487
     tolerance:
@@ -2678,21 +2675,21 @@ entries:
     source: 'spec 001_ch3.md S-1 「(a): 0.4394 ± 0.0385j … (b): 0.7487 … Fig 3.24: −1 (neutral), −0.451」'
     kind: derived
   - id: ch3_s1_b_corrected_stable
-    target: hirai_fig3_17
+    target: hirai_text_ch3_s1
     quantity: 'Fig 3.17(b): stable by the corrected sampled-data model'
     value: true
     compare: eq
     source: '§3.3 L1663: 「数値計算の結果、先に求めた振動は安定」'
     kind: claim
   - id: ch3_s1_b_author_stable
-    target: hirai_fig3_17
+    target: hirai_text_ch3_s1
     quantity: 'Fig 3.17(b): stable by the author''s 3x3 (3.64) with σ = +1 (after removing the spurious z = 1)'
     value: true
     compare: eq
     source: '§3.3 L1663: 「数値計算の結果、先に求めた振動は安定」'
     kind: claim
   - id: ch3_s1_b_sim_floquet
-    target: hirai_fig3_17
+    target: hirai_text_ch3_s1
     quantity: 'Fig 3.17(b): | max |eig| of the simulated half-period map Jacobian − corrected 2x2 max |z| |'
     value: 1.0e-05
     compare: le
@@ -2700,7 +2697,7 @@ entries:
     kind: derived
     tolerance_reason: 'central differences (ε = 1e-6) on DOP853 rtol 1e-11 trajectories: Jacobian error ~1e-8'
   - id: ch3_s1_24_k_x
-    target: hirai_fig3_24
+    target: hirai_text_ch3_s1
     quantity: 'Fig 3.24 self-oscillation: relay gain k_x = KM/|x''(T)|'
     value: 2.10191
     tolerance:
@@ -2709,7 +2706,7 @@ entries:
     source: spec 001_ch3.md S-1 inputs (ours)
     kind: derived
   - id: ch3_s1_24_k_l
-    target: hirai_fig3_24
+    target: hirai_text_ch3_s1
     quantity: 'Fig 3.24 self-oscillation: relay gain k_L = KM/|x''(T+L)|'
     value: 4.01259
     tolerance:
@@ -2718,7 +2715,7 @@ entries:
     source: spec 001_ch3.md S-1 inputs (ours)
     kind: derived
   - id: ch3_s1_24_author_max_modulus
-    target: hirai_fig3_24
+    target: hirai_text_ch3_s1
     quantity: 'Fig 3.24 self-oscillation: largest |z| of the author''s quintic (3.66), σ = +1, z = 1 and z = d removed'
     value: 1.017
     tolerance:
@@ -2727,7 +2724,7 @@ entries:
     source: spec 001_ch3.md S-1 results (ours)
     kind: derived
   - id: ch3_s1_24_corrected_max_modulus
-    target: hirai_fig3_24
+    target: hirai_text_ch3_s1
     quantity: 'Fig 3.24 self-oscillation: largest |z| of the corrected 2x2 determinant (z = −1 set apart for the self-oscillation)'
     value: 0.4508
     tolerance:
@@ -2736,21 +2733,21 @@ entries:
     source: 'spec 001_ch3.md S-1 「(a): 0.4394 ± 0.0385j … (b): 0.7487 … Fig 3.24: −1 (neutral), −0.451」'
     kind: derived
   - id: ch3_s1_24_corrected_stable
-    target: hirai_fig3_24
+    target: hirai_text_ch3_s1
     quantity: 'Fig 3.24 self-oscillation: stable by the corrected sampled-data model'
     value: true
     compare: eq
     source: '§3.3 L1663: 「数値計算の結果、先に求めた振動は安定」'
     kind: claim
   - id: ch3_s1_a_sigma_minus_stable
-    target: hirai_fig3_17
+    target: hirai_text_ch3_s1
     quantity: 'Fig 3.17(a): stable with the literal σ = −1 of Ch. 3'
     value: true
     compare: eq
     source: spec 001_ch3.md S-1 B4
     kind: derived
   - id: ch3_s1_b_sigma_minus_stable
-    target: hirai_fig3_17
+    target: hirai_text_ch3_s1
     quantity: 'Fig 3.17(b): stable with the literal σ = −1 (L1620–1630)'
     value: false
     compare: eq
@@ -2758,7 +2755,7 @@ entries:
     kind: derived
     note: reason for correction ch3_c_s1_sigma_sign
   - id: ch3_s1_24_author_stable
-    target: hirai_fig3_24
+    target: hirai_text_ch3_s1
     quantity: 'Fig 3.24: stable by the author''s 3x3 as printed (author''s k_F (3.47), σ = +1, only z = 1 removed)'
     value: true
     compare: eq
@@ -2772,7 +2769,7 @@ entries:
       ch3_s1_24_kf_after_neutral) and the rest is stable, as is the corrected 2x2 and the simulation (the orbit converges
       from θ = 0.3). The source''s verdict ''stable'' is right; its test as printed does not show it.'
   - id: ch3_s1_24_kf_after_neutral
-    target: hirai_fig3_24
+    target: hirai_text_ch3_s1
     quantity: 'Fig 3.24: |z + 1| of the neutral root with k_F = 2αT1/(1−α)'
     value: 1.0e-08
     compare: le
@@ -2780,14 +2777,14 @@ entries:
     kind: derived
     tolerance_reason: 'polynomial root of a 5th-degree interpolant: rounding ~1e-12'
   - id: ch3_s1_24_kf_after_stable
-    target: hirai_fig3_24
+    target: hirai_text_ch3_s1
     quantity: 'Fig 3.24: stable by the author''s 3x3 with k_F from θ''''(t0+), z = −1 set apart'
     value: true
     compare: eq
     source: '§3.3 L1663: 「数値計算の結果、先に求めた振動は安定」'
     kind: claim
   - id: ch3_s1_24_sigma_minus_stable
-    target: hirai_fig3_24
+    target: hirai_text_ch3_s1
     quantity: 'Fig 3.24: stable with the literal σ = −1'
     value: false
     compare: eq

@@ -1153,3 +1153,48 @@ rule hirai_fig5_10:
         runtime=10,
     script:
         "../scripts/build_target.py"
+
+
+# Chapter 3 verdicts without a figure (S-0, S-1) --------------------------------
+
+
+rule hirai_text_ch3_s0:
+    input:
+        reference="config/reference/hirai.yaml",
+        catalog="config/catalog.yaml",
+        code=code_files("hirai"),
+    output:
+        **target_outputs("hirai_text_ch3_s0"),
+    params:
+        settings=hirai_ch3("zeta", "omega"),
+    log:
+        "logs/hirai/hirai_text_ch3_s0.log",
+    benchmark:
+        "logs/benchmark/hirai_text_ch3_s0.tsv"
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=10,
+    script:
+        "../scripts/build_target.py"
+
+
+rule hirai_text_ch3_s1:
+    input:
+        reference="config/reference/hirai.yaml",
+        catalog="config/catalog.yaml",
+        code=code_files("hirai"),
+    output:
+        **target_outputs("hirai_text_ch3_s1"),
+    params:
+        settings=hirai_ch3("relay", "fig3_17", "fig3_24"),
+    log:
+        "logs/hirai/hirai_text_ch3_s1.log",
+    benchmark:
+        "logs/benchmark/hirai_text_ch3_s1.tsv"
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=10,
+    script:
+        "../scripts/build_target.py"

@@ -123,7 +123,6 @@ def fig3_4(settings: dict[str, Any]) -> TargetResult:
         "ch3_fig3_4_lc_z02": dt.critical_delay(0.2),
         "ch3_fig3_4_lc_z10": dt.critical_delay(1.0),
         "ch3_fig3_4_phase_at_lc_z04": float(dt.critical_frequency(0.4) * dt.critical_delay(0.4)),
-        "ch3_s0_criterion_negative": bool(np.all(table["criterion_sign"] < 0)),
     }
     return TargetResult(table, fig, obtained,
                         parameters=f"ζ = {s['zeta']} (assumed, A4); F = 0 intercepts L_c(ζ)")
@@ -487,16 +486,6 @@ def fig3_17(settings: dict[str, Any]) -> TargetResult:
             f"ch3_fig3_17{lab}_sim_waveform": float(np.max(np.abs(v_sim - v[:-1]))),
             f"ch3_fig3_17{lab}_no_stagnation": bool(t0 >= sv.L and w < sv.omega_stag()),
         })
-        obtained.update(_s1_obtained(sampled.PeriodicCase(sv, A, w), f"ch3_s1_{lab}"))
-        # Floquet multipliers of the simulated orbit: Jacobian of the half-period map
-        # sampled where the output is +M and theta' > 0 (no transfer pending)
-        t_mid = sw[-2] + (t0 + T) / 2
-        loop = relay_delay_loop(sv.KM, sv.T1, sv.L, a, lambda x: A * np.sin(w * x))
-        J = half_period_jacobian(loop, traj.evaluate(t_mid)[:, 0], LoopMode(1, 1, 1), t_mid, T,
-                                 rtol=1e-11, atol=1e-13)
-        z_sim = float(np.max(np.abs(np.linalg.eigvals(J))))
-        obtained[f"ch3_s1_{lab}_sim_floquet"] = abs(
-            z_sim - obtained[f"ch3_s1_{lab}_corrected_max_modulus"])
     return TargetResult(pd.concat(rows), fig, obtained,
                         parameters=f"KM = {s['relay']['KM']}, T1 = {s['relay']['T1']}, "
                                    f"L = {s['relay']['L']}, A = {A}, ω = {w} (printed)")
@@ -700,7 +689,6 @@ def fig3_24(settings: dict[str, Any]) -> TargetResult:
                 "ch3_fig3_24_max_theta": float(np.max(np.abs(th))),
                 "ch3_fig3_24_sim_period": abs(float(sw[-1] - sw[-2]) / (2 * T) - 1),
                 "ch3_fig3_24_sim_waveform": float(np.max(np.abs(v_sim - v[:-1])))}
-    obtained.update(_s1_obtained(sampled.PeriodicCase(sv, 0.0, w), "ch3_s1_24"))
     table = pd.DataFrame({"t": t, "theta": th, "theta_dot": v})
     return TargetResult(table, fig, obtained,
                         parameters=f"KM = {s['relay']['KM']}, T1 = {s['relay']['T1']}, "
@@ -721,3 +709,88 @@ def _s1_obtained(case: sampled.PeriodicCase, prefix: str) -> dict[str, Any]:
             v["author_kf_after"]["neutral"] + 1)))
         out[f"{prefix}_kf_after_stable"] = v["author_kf_after"]["stable"]
     return out
+
+
+@target("hirai_text_ch3_s0")
+def text_ch3_s0(settings: dict[str, Any]) -> TargetResult:
+    """S-0 (sec. 2.2): sign of the limit-cycle stability criterion (3.10)/(3.11) along the
+    describing-function curves of Fig 3.4; negative everywhere means 'unstable'."""
+    s = _s(settings)
+    w = _grid(s["omega"])
+    rows = []
+    fig, ax = new_figure()
+    for z in s["zeta"]:
+        f = dt.df_friction_ratio(w, z)
+        ok = f >= 0
+        L = dt.df_delay(w[ok])
+        crit = dt.limit_cycle_criterion(w[ok], 1.0, 1.0)  # sign only (F/K = a = 1)
+        rows.append(pd.DataFrame({"zeta": z, "omega": w[ok], "L": L, "criterion": crit}))
+        ax.plot(L, crit, label=f"ζ = {z:g}")
+    ax.axhline(0, color="0.3", lw=0.8)
+    ax.set_xlim(0, 4)
+    ax.set_xlabel("L = ω₀L′ along the Fig 3.4 curve")
+    ax.set_ylabel("stability criterion (3.10)/(3.11), F/K = a = 1")
+    ax.text(0.05, 0.95, "< 0: the limit cycle is unstable", transform=ax.transAxes,
+            fontsize=8, va="top")
+    ax.legend(fontsize=7)
+    table = pd.concat(rows)
+    obtained = {"ch3_s0_criterion_negative": bool(np.all(table["criterion"] < 0))}
+    return TargetResult(table, fig, obtained,
+                        parameters=f"ζ = {s['zeta']} (assumed, A4); ω grid of Fig 3.4")
+
+
+def _s1_rows(s: dict[str, Any]) -> tuple[pd.DataFrame, dict[str, Any]]:
+    """S-1 verdicts of the periodic oscillations of Figs 3.17(a), 3.17(b) and 3.24, with the
+    Floquet multipliers of the simulated orbits (Jacobian of the half-period map) for the
+    forced cases as the independent check."""
+    p = s["fig3_17"]
+    A, w = p["A"], p["omega"]
+    T = np.pi / w
+    rows, obtained = [], {}
+    for a, lab in zip(p["alpha"], "ab", strict=False):
+        sv = _servo(s, a)
+        t0 = float(sv.t0(w))
+        traj, sw = _sim_period(sv, A, w, [0.0, 0.0], 8.0)
+        values = _s1_obtained(sampled.PeriodicCase(sv, A, w), f"ch3_s1_{lab}")
+        # sampled where the output is +M and theta' > 0 (no transfer pending)
+        t_mid = sw[-2] + (t0 + T) / 2
+        loop = relay_delay_loop(sv.KM, sv.T1, sv.L, a, lambda x: A * np.sin(w * x))
+        J = half_period_jacobian(loop, traj.evaluate(t_mid)[:, 0], LoopMode(1, 1, 1), t_mid, T,
+                                 rtol=1e-11, atol=1e-13)
+        z_sim = float(np.max(np.abs(np.linalg.eigvals(J))))
+        values[f"ch3_s1_{lab}_sim_floquet"] = abs(
+            z_sim - values[f"ch3_s1_{lab}_corrected_max_modulus"])
+        obtained.update(values)
+        rows.append({"case": f"Fig 3.17({lab})", "alpha": a, "A": A, "omega": w,
+                     "author_max_modulus": values[f"ch3_s1_{lab}_author_max_modulus"],
+                     "corrected_max_modulus": values[f"ch3_s1_{lab}_corrected_max_modulus"],
+                     "simulated_max_modulus": z_sim})
+    a = s["fig3_24"]["alpha"]
+    sv = _servo(s, a)
+    w24, _ = sv.self_oscillation()
+    values = _s1_obtained(sampled.PeriodicCase(sv, 0.0, w24), "ch3_s1_24")
+    obtained.update(values)
+    rows.append({"case": "Fig 3.24", "alpha": a, "A": 0.0, "omega": w24,
+                 "author_max_modulus": values["ch3_s1_24_author_max_modulus"],
+                 "corrected_max_modulus": values["ch3_s1_24_corrected_max_modulus"],
+                 "simulated_max_modulus": np.nan})
+    return pd.DataFrame(rows), obtained
+
+
+@target("hirai_text_ch3_s1")
+def text_ch3_s1(settings: dict[str, Any]) -> TargetResult:
+    s = _s(settings)
+    table, obtained = _s1_rows(s)
+    fig, ax = new_figure()
+    x = np.arange(len(table))
+    for k, (col, label) in enumerate((("author_max_modulus", "author's 3×3 (as printed)"),
+                                      ("corrected_max_modulus", "corrected 2×2"),
+                                      ("simulated_max_modulus", "simulated orbit (Floquet)"))):
+        ax.bar(x + (k - 1) * 0.27, table[col], width=0.25, label=label)
+    ax.axhline(1.0, color="C3", lw=0.8, ls="--", label="|z| = 1 (stability limit)")
+    ax.set_xticks(x, table["case"])
+    ax.set_ylabel("largest |z| of the sampled-data characteristic equation")
+    ax.legend(fontsize=7)
+    return TargetResult(table, fig, obtained,
+                        parameters=f"KM = {s['relay']['KM']}, T1 = {s['relay']['T1']}, "
+                                   f"L = {s['relay']['L']}; cases of Figs 3.17(a), (b), 3.24")
