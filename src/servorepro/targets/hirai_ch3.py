@@ -86,6 +86,16 @@ def fig3_3(settings: dict[str, Any]) -> TargetResult:
                         parameters=f"ζ = {s['zeta']} (assumed, A4); √(1−ω⁴) form (3.9) corrected")
 
 
+def _df_curve(w: np.ndarray, zeta: float) -> pd.DataFrame:
+    """The describing-function self-oscillation curve of Fig 3.4 (where F/(Ka) >= 0) with
+    the limit-cycle stability criterion (3.10)/(3.11) along it (its sign: F/K = a = 1)."""
+    f = dt.df_friction_ratio(w, zeta)
+    ok = f >= 0
+    return pd.DataFrame({"zeta": zeta, "omega": w[ok], "L": dt.df_delay(w[ok]),
+                         "F_over_Ka": f[ok],
+                         "criterion": dt.limit_cycle_criterion(w[ok], 1.0, 1.0)})
+
+
 @target("hirai_fig3_4")
 def fig3_4(settings: dict[str, Any]) -> TargetResult:
     s = _s(settings)
@@ -93,13 +103,10 @@ def fig3_4(settings: dict[str, Any]) -> TargetResult:
     rows = []
     fig, ax = new_figure()
     for z in s["zeta"]:
-        f = dt.df_friction_ratio(w, z)
-        ok = f >= 0
-        L = dt.df_delay(w[ok])
-        crit = dt.limit_cycle_criterion(w[ok], 1.0, 1.0)  # sign only (F/K = a = 1)
-        rows.append(pd.DataFrame({"zeta": z, "omega": w[ok], "L": L, "F_over_Ka": f[ok],
-                                  "criterion_sign": np.sign(crit)}))
-        ax.plot(L, f[ok], label=f"ζ = {z:g}  (L_c = {dt.critical_delay(z):.3f})")
+        curve = _df_curve(w, z)
+        rows.append(curve.assign(criterion_sign=np.sign(curve.pop("criterion"))))
+        ax.plot(curve["L"], curve["F_over_Ka"],
+                label=f"ζ = {z:g}  (L_c = {dt.critical_delay(z):.3f})")
     # the printed (OCR'd) formulas for ζ = 0.4, for comparison
     fp = dt.df_friction_ratio(w, 0.4, form="printed")
     okp = fp >= 0
@@ -720,12 +727,9 @@ def text_ch3_s0(settings: dict[str, Any]) -> TargetResult:
     rows = []
     fig, ax = new_figure()
     for z in s["zeta"]:
-        f = dt.df_friction_ratio(w, z)
-        ok = f >= 0
-        L = dt.df_delay(w[ok])
-        crit = dt.limit_cycle_criterion(w[ok], 1.0, 1.0)  # sign only (F/K = a = 1)
-        rows.append(pd.DataFrame({"zeta": z, "omega": w[ok], "L": L, "criterion": crit}))
-        ax.plot(L, crit, label=f"ζ = {z:g}")
+        curve = _df_curve(w, z)
+        rows.append(curve)
+        ax.plot(curve["L"], curve["criterion"], label=f"ζ = {z:g}")
     ax.axhline(0, color="0.3", lw=0.8)
     ax.set_xlim(0, 4)
     ax.set_xlabel("L = ω₀L′ along the Fig 3.4 curve")
