@@ -9,6 +9,7 @@ import pytest
 
 from servorepro.paths import CATALOG_PATH, REFERENCE_DIR
 from servorepro.pipeline import build_target, load_config, output_paths
+from servorepro.reference import OK_STATUSES, load_reference
 
 
 @pytest.fixture(scope="session")
@@ -34,3 +35,24 @@ def built(config, results_dir):
         return cache[name]
 
     return build
+
+
+@pytest.fixture(scope="session")
+def target_ok(built, results_dir):
+    """Build a target and assert it is complete: every output written and non-empty, one
+    check row per reference entry, every outcome as its entry expects."""
+
+    def check(name: str) -> pd.DataFrame:
+        checks = built(name)
+        doc = name.split("_", 1)[0]
+        ids = {e["id"] for e in load_reference(REFERENCE_DIR / f"{doc}.yaml").for_target(name)}
+        assert ids and set(checks["id"]) == ids
+        bad = checks[~checks["status"].isin(OK_STATUSES)]
+        assert bad.empty, bad.to_string()
+        outputs = output_paths(name, results_dir)
+        for path in outputs.values():
+            assert path.exists() and path.stat().st_size > 0, path
+        assert len(pd.read_csv(outputs["csv"])) > 0
+        return checks
+
+    return check

@@ -5,14 +5,13 @@ from __future__ import annotations
 
 import copy
 
-import pandas as pd
 import pytest
 
 from servorepro.catalog import load_catalog
 from servorepro.fileio import InputError, validate
-from servorepro.paths import CATALOG_PATH, REFERENCE_DIR
-from servorepro.pipeline import build_target, builders, output_paths
-from servorepro.reference import OK_STATUSES, load_reference
+from servorepro.paths import REFERENCE_DIR
+from servorepro.pipeline import builders
+from servorepro.reference import load_reference
 
 TARGETS = ["hirai_fig1_6", "hirai_fig1_7", "hirai_fig1_8", "hirai_fig1_9", "hirai_fig1_10",
            "hirai_fig1_11", "hirai_fig1_14", "hirai_fig2_5", "hirai_fig2_6", "hirai_fig2_8",
@@ -21,22 +20,9 @@ TARGETS = ["hirai_fig1_6", "hirai_fig1_7", "hirai_fig1_8", "hirai_fig1_9", "hira
 REF = REFERENCE_DIR / "hirai.yaml"
 
 
-@pytest.fixture(scope="module")
-def settings(config) -> dict:
-    return config["hirai"]
-
-
 @pytest.mark.parametrize("name", TARGETS)
-def test_builder_checks(name: str, settings: dict, tmp_path) -> None:
-    outputs = output_paths(name, tmp_path)
-    checks = build_target(name, settings, REF, outputs, CATALOG_PATH)
-    ids = {e["id"] for e in load_reference(REF).for_target(name)}
-    assert set(checks["id"]) == ids
-    bad = checks[~checks["status"].isin(OK_STATUSES)]
-    assert bad.empty, bad.to_string()
-    for path in outputs.values():
-        assert path.exists() and path.stat().st_size > 0
-    assert len(pd.read_csv(outputs["csv"])) > 0
+def test_builder_checks(name: str, target_ok) -> None:
+    target_ok(name)
 
 
 def test_every_chapter_1_2_computed_item_has_a_builder() -> None:

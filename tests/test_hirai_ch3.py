@@ -268,8 +268,5 @@ def test_stagnating_self_oscillation_at_the_corrected_branch_zero():
 
 
 @pytest.mark.parametrize("name", ["hirai_fig3_4", "hirai_text_ch3_s0", "hirai_text_ch3_s1"])
-def test_verdict_targets_meet_their_reference_entries(built, name):
-    checks = built(name)
-    assert len(checks) > 0
-    bad = checks[~checks["status"].isin(["pass", "discrepancy"])]
-    assert bad.empty, bad.to_string()
+def test_verdict_targets_meet_their_reference_entries(target_ok, name):
+    target_ok(name)

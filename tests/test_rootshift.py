@@ -128,8 +128,5 @@ def test_bad_arguments_name_the_problem(kwargs, message):
 
 
 @pytest.mark.parametrize("name", ["rootshift_fig1", "rootshift_fig2", "rootshift_fig3"])
-def test_targets_meet_their_reference_entries(built, name):
-    checks = built(name)
-    assert len(checks) > 0
-    bad = checks[~checks["status"].isin(["pass", "discrepancy"])]
-    assert bad.empty, bad.to_string()
+def test_targets_meet_their_reference_entries(target_ok, name):
+    target_ok(name)
