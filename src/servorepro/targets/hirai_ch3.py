@@ -63,6 +63,16 @@ def fig3_2(settings: dict[str, Any]) -> TargetResult:
     return TargetResult(table, fig, obtained, parameters="independent of ζ and F (3.8)")
 
 
+def _df_curve(w: np.ndarray, zeta: float) -> pd.DataFrame:
+    """The describing-function self-oscillation curve of Fig 3.4 (where F/(Ka) >= 0) with
+    the limit-cycle stability criterion (3.10)/(3.11) along it (its sign: F/K = a = 1)."""
+    f = dt.df_friction_ratio(w, zeta)
+    ok = f >= 0
+    return pd.DataFrame({"zeta": zeta, "omega": w[ok], "L": dt.df_delay(w[ok]),
+                         "F_over_Ka": f[ok],
+                         "criterion": dt.limit_cycle_criterion(w[ok], 1.0, 1.0)})
+
+
 @target("hirai_fig3_3")
 def fig3_3(settings: dict[str, Any]) -> TargetResult:
     s = _s(settings)
@@ -70,10 +80,9 @@ def fig3_3(settings: dict[str, Any]) -> TargetResult:
     rows = []
     fig, ax = new_figure()
     for z in s["zeta"]:
-        f = dt.df_friction_ratio(w, z)
-        ok = f >= 0
-        rows.append(pd.DataFrame({"zeta": z, "omega": w[ok], "F_over_Ka": f[ok]}))
-        ax.plot(w[ok], f[ok], label=f"ζ = {z:g}")
+        curve = _df_curve(w, z)[["zeta", "omega", "F_over_Ka"]]
+        rows.append(curve)
+        ax.plot(curve["omega"], curve["F_over_Ka"], label=f"ζ = {z:g}")
     ax.set_xlim(0, 1)
     ax.set_ylim(0, 3)
     ax.set_xlabel("ω (normalised)")
@@ -84,16 +93,6 @@ def fig3_3(settings: dict[str, Any]) -> TargetResult:
     obtained["ch3_fig3_3_omega_c_z04"] = dt.critical_frequency(0.4)
     return TargetResult(pd.concat(rows), fig, obtained,
                         parameters=f"ζ = {s['zeta']} (assumed, A4); √(1−ω⁴) form (3.9) corrected")
-
-
-def _df_curve(w: np.ndarray, zeta: float) -> pd.DataFrame:
-    """The describing-function self-oscillation curve of Fig 3.4 (where F/(Ka) >= 0) with
-    the limit-cycle stability criterion (3.10)/(3.11) along it (its sign: F/K = a = 1)."""
-    f = dt.df_friction_ratio(w, zeta)
-    ok = f >= 0
-    return pd.DataFrame({"zeta": zeta, "omega": w[ok], "L": dt.df_delay(w[ok]),
-                         "F_over_Ka": f[ok],
-                         "criterion": dt.limit_cycle_criterion(w[ok], 1.0, 1.0)})
 
 
 @target("hirai_fig3_4")
