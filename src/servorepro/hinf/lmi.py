@@ -5,9 +5,16 @@ Scherer, Gahinet & Chilali (1997, IEEE TAC 42(7)); the plant is first rescaled
 (:func:`~servorepro.hinf.scaling.scale_plant`: without it Clarabel ends 1.5–54 % above
 the optimum or fails on the railway plant) and ``D22`` is removed by loop shifting.
 
-Two solves: (1) minimise ``gamma`` (the LMI optimum ``gamma_opt``), by default in the
+Two stages: (1) minimise ``gamma`` (the LMI optimum ``gamma_opt``), by default in the
 projection LMI of Gahinet & Apkarian (1994), which has fewer variables and stays within
-1e-3 of the COMPleib optima where the change-of-variables minimiser stalls higher; (2) at
+1e-3 of the COMPleib optima where the change-of-variables minimiser stalls higher. The
+interior-point solve depends on the state coordinates: it is repeated in the coordinates
+that make the first solution's ``R`` and ``S`` equal and diagonal (``refinements``), and
+the better solve is kept (a clean status first, then the lower level). Without this REA3
+ends inaccurate and 59 % low, JE3 and NN15 stall 6.7e-3 and 5.7e-3 high; with it all 47
+COMPleib and literature cases of ``../shared/benchmarks`` are within their tolerance. If
+the solve fails altogether, it is retried with the time scale split symmetrically
+between ``B`` and ``C`` (WEC1). (2) at
 the design level ``backoff * gamma_opt`` (or a given ``gamma``), maximise ``beta`` in
 ``[[X, beta I], [beta I, Y]] >= 0``, which keeps ``I - X Y`` away from singular so the
 controller reconstruction is well conditioned (at the optimum it is not: controllers with
@@ -39,7 +46,7 @@ from servorepro.hinf.plant import (
     partition,
     undo_loop_shift,
 )
-from servorepro.hinf.scaling import scale_plant
+from servorepro.hinf.scaling import balance_solution, scale_plant
 
 __all__ = ["lmi_synthesis"]
 
@@ -100,7 +107,51 @@ def _projection_problem(p: Partition, margin: float):
         cons.append((m + m.T) / 2 << -margin * np.eye(m.shape[0]))
     cpl = cp.bmat([[r, np.eye(n)], [np.eye(n), s]])
     cons.append((cpl + cpl.T) / 2 >> 0)
-    return cp.Problem(cp.Minimize(g), cons), g
+    return cp.Problem(cp.Minimize(g), cons), g, r, s
+
+
+def _rank(status: str) -> int:
+    """0 for a clean solve, 1 for an inaccurate one, 2 for a failure."""
+    return 0 if status == "optimal" else 1 if status == "optimal_inaccurate" else 2
+
+
+def _projection_level(plant: ct.StateSpace, nmeas: int, ncon: int, margin: float,
+                      solver: str, options: dict, refinements: int, statuses: dict,
+                      timings: dict, tag: str = "") -> tuple[float, ct.StateSpace, list[dict]]:
+    """Optimal level by the projection LMI, refined by re-solving in balanced coordinates.
+
+    After each solve the plant is transformed so that the solution's ``R`` and ``S`` become
+    equal and diagonal (:func:`~servorepro.hinf.scaling.balance_solution`) and the LMI is
+    solved again. Of all solves the best is kept: a clean (``optimal``) status beats an
+    inaccurate one (an inaccurate minimiser may sit far *below* the optimum: REA3, 59 %),
+    and among equal statuses the lower level (a stalled solve ends above the optimum:
+    JE3 +6.7e-3, NN15 +5.7e-3 before refinement, 2e-5 and 1e-6 after).
+
+    Returns the level, the plant in the coordinates of the kept solve (same transfer
+    function) and one record per solve; ``gamma_opt`` is ``nan`` if every solve failed.
+    """
+    cur, best, best_plant, attempts = plant, None, plant, []
+    for i in range(refinements + 1):
+        prob, g, r, s = _projection_problem(partition(cur, nmeas, ncon), margin)
+        key = ("minimise" if i == 0 else f"minimise[refined {i}]") + tag
+        statuses[key], timings[key] = _solve(prob, solver, options)
+        ok = statuses[key] in _OK and g.value is not None
+        rec = {"stage": key, "status": statuses[key],
+               "gamma": float(g.value) if ok else math.nan}
+        attempts.append(rec)
+        if not ok:
+            break
+        if best is None or (_rank(rec["status"]), rec["gamma"]) < (_rank(best["status"]),
+                                                                   best["gamma"]):
+            best, best_plant = rec, cur
+        if i == refinements:
+            break
+        try:
+            cur, _, binfo = balance_solution(cur, r.value, s.value)
+        except ValueError:  # R or S numerically singular: no refinement possible
+            break
+        rec["cond_T_next"] = binfo["cond_T"]
+    return (best["gamma"] if best else math.nan), best_plant, attempts
 
 
 def _variables(p: Partition, feedthrough: bool):
@@ -146,7 +197,8 @@ def lmi_synthesis(plant: ct.StateSpace, nmeas: int, ncon: int, *,
                   gamma: float | None = None, backoff: float = 1.01, solver: str = "CLARABEL",
                   scaling: bool = True, margin: float = 1e-8, feedthrough: bool = False,
                   solver_options: dict | None = None, norm_rtol: float = 1e-8,
-                  level_method: str = "projection", escalations: int = 2) -> HinfResult:
+                  level_method: str = "projection", escalations: int = 2,
+                  refinements: int = 1) -> HinfResult:
     """H∞ synthesis by the scaled change-of-variables LMI, solved with cvxpy.
 
     Parameters
@@ -181,6 +233,11 @@ def lmi_synthesis(plant: ct.StateSpace, nmeas: int, ncon: int, *,
         ``backoff`` is not applied and the reconstruction is ill-conditioned); ``backoff=1``
         implies it.
 
+    refinements : int, optional
+        With the projection method: after the first solve, re-solve this many times in
+        the coordinates that balance the solution's ``R`` and ``S`` and keep the best solve
+        (clean status first, then the lower level; records in ``info["level_attempts"]``).
+        The controller is designed in the kept solve's coordinates. ``0`` disables it.
     escalations : int, optional
         When the fixed-level solve fails or the rebuilt controller is unstable, retry up to
         this many times at back-offs ``1 + 10**j (backoff - 1)`` (only when ``gamma`` is not
@@ -221,6 +278,8 @@ def lmi_synthesis(plant: ct.StateSpace, nmeas: int, ncon: int, *,
                          f"got {level_method!r}")
     if not (math.isfinite(backoff) and backoff >= 1.0):
         raise ValueError(f"backoff must be finite and >= 1, got {backoff}")
+    if not (isinstance(refinements, int) and refinements >= 0):
+        raise ValueError(f"refinements must be an integer >= 0, got {refinements!r}")
     if not (math.isfinite(margin) and margin >= 0.0):
         raise ValueError(f"margin must be finite and >= 0, got {margin}")
     if gamma is not None and not (math.isfinite(gamma) and gamma > 0):
@@ -232,12 +291,6 @@ def lmi_synthesis(plant: ct.StateSpace, nmeas: int, ncon: int, *,
     d = np.asarray(plant.D, float).copy()
     d[p0.dims["nz"]:, p0.dims["nw"]:] = 0.0
     plant0 = ct.ss(plant.A, plant.B, plant.C, d)
-    if scaling:
-        scaled, unscale, scale_info = scale_plant(plant0, nmeas, ncon)
-    else:
-        scaled, unscale, scale_info = plant0, (lambda k: k), {}
-    p = partition(scaled, nmeas, ncon)
-    n = p.A.shape[0]
     statuses: dict[str, str] = {}
     timings: dict[str, float] = {}
 
@@ -246,15 +299,31 @@ def lmi_synthesis(plant: ct.StateSpace, nmeas: int, ncon: int, *,
         return HinfSynthesisError(f"lmi_synthesis ({stage}): plant ({dims}), gamma={lvl}, "
                                   f"solver {solver} status: {status}")
 
+    # The scaled plant; if the projection solve fails on it altogether, the same scaling
+    # with the time scale split symmetrically between B and C is tried (WEC1).
+    projection = gamma is None and level_method == "projection" and backoff > 1.0
+    variants = ({}, {"symmetric_time": True}) if scaling else (None,)
+    gamma_opt, level_attempts = math.nan, []
+    for j, variant in enumerate(variants if projection else variants[:1]):
+        if variant is None:
+            scaled, unscale, scale_info = plant0, (lambda k: k), {}
+        else:
+            scaled, unscale, scale_info = scale_plant(plant0, nmeas, ncon, **variant)
+        if not projection:
+            break
+        tag = "" if j == 0 else "[symmetric time]"
+        gamma_opt, scaled, attempts = _projection_level(
+            scaled, nmeas, ncon, margin, solver, options, refinements, statuses, timings, tag)
+        level_attempts += attempts
+        if math.isfinite(gamma_opt):
+            break
+    p = partition(scaled, nmeas, ncon)
+    n = p.A.shape[0]
     x, y, ah, bh, ch, dh = _variables(p, feedthrough)
     coupling = cp.bmat([[x, np.eye(n)], [np.eye(n), y]])
-    gamma_opt = math.nan
-    if gamma is None and level_method == "projection" and backoff > 1.0:
-        prob, g = _projection_problem(p, margin)
-        statuses["minimise"], timings["minimise"] = _solve(prob, solver, options)
-        if statuses["minimise"] not in _OK or g.value is None:
-            raise fail("minimise, projection", None, statuses["minimise"])
-        gamma_opt = float(g.value)
+    if projection:
+        if not math.isfinite(gamma_opt):
+            raise fail("minimise, projection", None, _join(statuses))
         level = backoff * gamma_opt
     elif gamma is None:
         g = cp.Variable(nonneg=True)
@@ -325,6 +394,7 @@ def lmi_synthesis(plant: ct.StateSpace, nmeas: int, ncon: int, *,
         controller=k, gamma=achieved, gamma_certified=level, closed_loop=loop, method="lmi",
         status=status, timings=timings,
         info={"gamma_opt": gamma_opt, "level_method": level_method,
+              "level_attempts": level_attempts,
               "backoff": backoff if gamma is None else math.nan, "levels_tried": tried,
               "beta": beta, "cond_I_minus_XY": cond,
               "level_exceeded": exceeded, "scaling": scale_info,

@@ -9,11 +9,16 @@ on the original plant.
   (``u = Su u~``, ``y~ = Sy y``, so ``K = Su K~ Sy``);
 - :func:`time_scale`: ``s = w0 s~`` (``A, B -> A/w0, B/w0``; ``K(s) = K~(s/w0)``);
 - :func:`balance`: Gramian (square-root) balancing of a stable plant; a state
-  transformation leaves ``K`` unchanged.
+  transformation leaves ``K`` unchanged;
+- :func:`balance_solution`: the same balancing with two positive definite matrices of a
+  solved LMI (``R``, ``S`` of the projection LMI) in place of the Gramians: in the new
+  coordinates both become the same diagonal matrix, which is what an interior-point solver
+  handles best (unstable plants have no Gramians, but every solved LMI has ``R``, ``S``).
 """
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable
 
 import control as ct
@@ -23,7 +28,8 @@ from scipy import linalg
 
 from servorepro.hinf.plant import partition
 
-__all__ = ["balance", "normalise_io", "scale_plant", "time_scale", "typical_frequency"]
+__all__ = ["balance", "balance_solution", "normalise_io", "scale_plant", "time_scale",
+           "typical_frequency"]
 
 Unscale = Callable[[ct.StateSpace], ct.StateSpace]
 
@@ -74,7 +80,7 @@ def typical_frequency(a: NDArray) -> float:
     return float(np.exp(np.mean(np.log(mag)))) if mag.size else 1.0
 
 
-def time_scale(plant: ct.StateSpace, w0: float | None = None
+def time_scale(plant: ct.StateSpace, w0: float | None = None, *, symmetric: bool = False
                ) -> tuple[ct.StateSpace, Unscale, dict]:
     """Rescale time by ``w0`` (rad/s): the scaled plant is ``P~(s~) = P(w0 s~)``.
 
@@ -83,6 +89,11 @@ def time_scale(plant: ct.StateSpace, w0: float | None = None
     plant : control.StateSpace
     w0 : float, optional
         Default :func:`typical_frequency` of ``A``.
+    symmetric : bool, optional
+        Realise ``P~`` as ``(A/w0, B/sqrt(w0), C/sqrt(w0), D)`` instead of
+        ``(A/w0, B/w0, C, D)``: the same transfer function in states scaled by
+        ``sqrt(w0)``, which changes the relative size of the LMI variables and so how an
+        interior-point solver fares on plants that cannot be Gramian-balanced.
 
     Raises
     ------
@@ -96,8 +107,31 @@ def time_scale(plant: ct.StateSpace, w0: float | None = None
     def unscale(k: ct.StateSpace) -> ct.StateSpace:
         return ct.ss(w0 * np.asarray(k.A), w0 * np.asarray(k.B), k.C, k.D)
 
-    scaled = ct.ss(np.asarray(plant.A) / w0, np.asarray(plant.B) / w0, plant.C, plant.D)
-    return scaled, unscale, {"w0": w0}
+    kb, kc = (math.sqrt(w0), math.sqrt(w0)) if symmetric else (w0, 1.0)
+    scaled = ct.ss(np.asarray(plant.A) / w0, np.asarray(plant.B) / kb,
+                   np.asarray(plant.C) / kc, plant.D)
+    return scaled, unscale, {"w0": w0, "time_split": "symmetric" if symmetric else "B"}
+
+
+def _balancing(p: NDArray, q: NDArray, reg: float = 0.0
+               ) -> tuple[NDArray, NDArray, NDArray]:
+    """``T`` with ``T p T^T = T^-T q T^-1 = diag(sigma)`` for positive definite ``p``, ``q``
+    (square-root method, each first regularised by ``reg`` times its trace); returns
+    ``T``, ``T^-1`` and ``sigma``."""
+    n = p.shape[0]
+    p = (p + p.T) / 2 + reg * np.trace(p) * np.eye(n)
+    q = (q + q.T) / 2 + reg * np.trace(q) * np.eye(n)
+    lp = linalg.cholesky(p, lower=True)
+    lq = linalg.cholesky(q, lower=True)
+    u, s, vt = linalg.svd(lq.T @ lp)
+    t = (s ** -0.5)[:, None] * (u.T @ lq.T)
+    ti = lp @ vt.T * (s ** -0.5)[None, :]
+    return t, ti, s
+
+
+def _transform(plant: ct.StateSpace, t: NDArray, ti: NDArray) -> ct.StateSpace:
+    a, b, c = (np.asarray(m, float) for m in (plant.A, plant.B, plant.C))
+    return ct.ss(t @ a @ ti, t @ b, c @ ti, plant.D)
 
 
 def balance(plant: ct.StateSpace, max_cond: float = 1e4
@@ -118,31 +152,60 @@ def balance(plant: ct.StateSpace, max_cond: float = 1e4
     info : dict
         ``{"balance": "gramian" | "none", "cond_T": ...}``.
     """
-    a, b, c, d = (np.asarray(m, float) for m in (plant.A, plant.B, plant.C, plant.D))
+    a, b, c = (np.asarray(m, float) for m in (plant.A, plant.B, plant.C))
     n = a.shape[0]
     cond = 1.0
     if n and np.max(np.linalg.eigvals(a).real) < 0:
         try:
             wc = linalg.solve_continuous_lyapunov(a, -b @ b.T)
             wo = linalg.solve_continuous_lyapunov(a.T, -c.T @ c)
-            wc = (wc + wc.T) / 2 + 1e-12 * np.trace(wc) * np.eye(n)
-            wo = (wo + wo.T) / 2 + 1e-12 * np.trace(wo) * np.eye(n)
-            lc = linalg.cholesky(wc, lower=True)
-            lo = linalg.cholesky(wo, lower=True)
-            u, s, vt = linalg.svd(lo.T @ lc)
-            t = (s ** -0.5)[:, None] * (u.T @ lo.T)
-            ti = lc @ vt.T * (s ** -0.5)[None, :]
+            t, ti, _ = _balancing(wc, wo, reg=1e-12)
             cond = float(np.linalg.cond(t))
             if np.isfinite(cond) and cond <= max_cond:
-                return (ct.ss(t @ a @ ti, t @ b, c @ ti, d), _identity,
-                        {"balance": "gramian", "cond_T": cond})
+                return _transform(plant, t, ti), _identity, {"balance": "gramian",
+                                                             "cond_T": cond}
         except (linalg.LinAlgError, ValueError):
             cond = np.inf
     return plant, _identity, {"balance": "none", "cond_T": cond}
 
 
+def balance_solution(plant: ct.StateSpace, r: NDArray, s: NDArray
+                     ) -> tuple[ct.StateSpace, Unscale, dict]:
+    """State transformation that balances two LMI solution matrices.
+
+    For the projection LMI (``A R + R A^T ...``, ``A^T S + S A ...``) the variables
+    transform as ``R -> T R T^T`` and ``S -> T^-T S T^-1``; this ``T`` makes both equal to
+    ``diag(sigma)``, so a re-solve in the new coordinates starts from a well-scaled
+    solution (the conditioning of ``R`` and ``S`` drops to ``cond(R S)^(1/2)``).
+
+    Returns
+    -------
+    balanced : control.StateSpace
+        ``(T A T^-1, T B, C T^-1, D)``.
+    unscale : callable
+        The identity.
+    info : dict
+        ``{"T": ..., "sigma": ..., "cond_T": ...}`` with ``T R T^T = diag(sigma)``.
+
+    Raises
+    ------
+    ValueError
+        If ``r`` or ``s`` is not a positive definite ``n x n`` matrix (``n`` the plant order).
+    """
+    n = plant.nstates
+    r, s = np.asarray(r, float), np.asarray(s, float)
+    if r.shape != (n, n) or s.shape != (n, n):
+        raise ValueError(f"r and s must be {n}x{n}; got {r.shape} and {s.shape}")
+    try:
+        t, ti, sigma = _balancing(r, s)
+    except linalg.LinAlgError as exc:
+        raise ValueError(f"r and s must be positive definite ({exc})") from None
+    return _transform(plant, t, ti), _identity, {"T": t, "sigma": sigma,
+                                                 "cond_T": float(np.linalg.cond(t))}
+
+
 def scale_plant(plant: ct.StateSpace, nmeas: int, ncon: int, *, io: bool = True,
-                time: bool = True, gramian: bool = True
+                time: bool = True, gramian: bool = True, symmetric_time: bool = False
                 ) -> tuple[ct.StateSpace, Unscale, dict]:
     """Apply :func:`normalise_io`, :func:`time_scale` and :func:`balance` in that order.
 
@@ -154,6 +217,8 @@ def scale_plant(plant: ct.StateSpace, nmeas: int, ncon: int, *, io: bool = True,
         Control-channel sizes.
     io, time, gramian : bool, optional
         Switch the individual steps.
+    symmetric_time : bool, optional
+        Passed to :func:`time_scale` as ``symmetric``.
 
     Returns
     -------
@@ -179,7 +244,7 @@ def scale_plant(plant: ct.StateSpace, nmeas: int, ncon: int, *, io: bool = True,
         steps.append(f)
         info.update(i)
     if time:
-        cur, f, i = time_scale(cur)
+        cur, f, i = time_scale(cur, symmetric=symmetric_time)
         steps.append(f)
         info.update(i)
     if gramian:
