@@ -2,7 +2,8 @@
 
 For each plant (regular COMPleib plants, the literature cases and, when
 ``servorepro.railway`` is importable, the railway generalised plants of the four controller
-types at their Table 2 gammas) this measures, in the same run,
+types at their Table 2 gammas and type 4 at the 1 ms gamma, with the configured vehicle and
+weights) this measures, in the same run,
 
 - ``riccati``: :func:`servorepro.hinf.riccati_synthesis` (checked bisection, default rtol);
 - ``central``: one checked central controller at 1.01 x the optimum (what a sweep costs);
@@ -60,13 +61,20 @@ def _plants(names: list[str], railway: bool):
     if not railway:
         return
     try:
-        from servorepro.railway.plant import VehicleParameters
-        from servorepro.railway.weights import Weights, generalized_plant
+        from servorepro import railway as rw
+        from servorepro.pipeline import load_config
     except ImportError:
         print("(servorepro.railway not available: railway plants skipped)")
         return
-    for ctype, gamma in ((1, 150.0), (2, 95.0), (3, 75.0), (4, 40.0), (4, 10.0)):
-        gp = generalized_plant(VehicleParameters(), ctype, gamma, Weights())
+    # The configured vehicle and weights (calibrated W_u gain), as the targets and
+    # benchmarks/railway_synthesis.py use them.
+    cfg = load_config()["railway"]
+    veh = rw.VehicleParameters(**cfg["vehicle"])
+    weights = rw.Weights.from_config(cfg["weights"])
+    cases = [(t, cfg["design_gamma"][f"type{t}"]) for t in (1, 2, 3, 4)]
+    cases.append((cfg["sampling"]["fig7"]["type"], cfg["sampling"]["fig7"]["gamma_1ms"]))
+    for ctype, gamma in cases:
+        gp = rw.generalized_plant(veh, ctype, gamma, weights)
         yield f"railway_t{ctype}_g{gamma:g}", gp.system, gp.nmeas, gp.ncon, None
 
 
