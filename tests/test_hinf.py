@@ -1,14 +1,13 @@
 """Tests of the H∞ norm and the checked Riccati synthesis (servorepro.hinf).
 
 The COMPleib and literature benchmarks live in ``../shared/benchmarks``; those tests skip
-when it is absent. A CI-sized subset runs by default; ``SERVOREPRO_SLOW=1`` runs every
+when it is absent. A CI-sized subset runs by default; ``pytest -m slow`` runs every
 regular COMPleib plant.
 """
 
 from __future__ import annotations
 
 import math
-import os
 
 import control as ct
 import numpy as np
@@ -26,7 +25,6 @@ from servorepro.hinf import (
 )
 from servorepro.hinf import compleib as cl
 
-SLOW = os.environ.get("SERVOREPRO_SLOW") == "1"
 HAVE_BENCH = cl.benchmark_dir().is_dir()
 needs_bench = pytest.mark.skipif(not HAVE_BENCH, reason="../shared/benchmarks not present")
 
@@ -174,8 +172,8 @@ RICCATI_CI = {"AC4", "HE5", "NN14", "EB2"}
 
 
 def _riccati_params() -> list:
-    return [pytest.param(n, marks=() if SLOW or n in RICCATI_CI else pytest.mark.skip(
-        reason="set SERVOREPRO_SLOW=1")) for n in _regular_compleib()]
+    return [pytest.param(n, marks=() if n in RICCATI_CI else pytest.mark.slow)
+            for n in _regular_compleib()]
 
 
 def _check_design(plant: ct.StateSpace, nmeas: int, ncon: int, res,

@@ -1,6 +1,6 @@
 """Tests of the scaled cvxpy LMI synthesis and the plant scalings (servorepro.hinf).
 
-CI subset by default; ``SERVOREPRO_SLOW=1`` runs every COMPleib plant with a reference.
+CI subset by default; ``pytest -m slow`` runs every other COMPleib plant with a reference.
 Plants where the LMI is known not to reach the reference are strict xfails with the
 observed result, so a change in behaviour is noticed either way.
 """
@@ -8,7 +8,6 @@ observed result, so a change in behaviour is noticed either way.
 from __future__ import annotations
 
 import math
-import os
 import warnings
 
 import control as ct
@@ -33,7 +32,6 @@ from servorepro.hinf.scaling import (
     time_scale,
 )
 
-SLOW = os.environ.get("SERVOREPRO_SLOW") == "1"
 HAVE_BENCH = cl.benchmark_dir().is_dir()
 needs_bench = pytest.mark.skipif(not HAVE_BENCH, reason="../shared/benchmarks not present")
 
@@ -202,8 +200,8 @@ def _lmi_params() -> list:
     out = []
     for name in cl.compleib_names() + cl.misc_case_names():
         marks = []
-        if not (SLOW or name in LMI_CI):
-            marks.append(pytest.mark.skip(reason="set SERVOREPRO_SLOW=1"))
+        if name not in LMI_CI:
+            marks.append(pytest.mark.slow)
         if name in KNOWN_FAIL:
             marks.append(pytest.mark.xfail(reason=KNOWN_FAIL[name], strict=True))
         out.append(pytest.param(name, marks=marks))
