@@ -248,7 +248,9 @@ def lmi_synthesis(plant: ct.StateSpace, nmeas: int, ncon: int, *,
     HinfResult
         ``gamma_certified`` is the design level, ``gamma`` the recomputed achieved norm;
         ``info`` holds ``gamma_opt`` (the LMI optimum, ``nan`` for a given ``gamma``),
-        ``beta``, ``cond_I_minus_XY``, ``scaling`` and the solver statuses.
+        ``level_attempts`` (stage, status and level of every projection solve),
+        ``levels_tried``, ``beta``, ``cond_I_minus_XY``, ``scaling`` and the solver
+        statuses.
 
     Raises
     ------
