@@ -220,6 +220,17 @@ hirai:
       probe: 0.3
       re_range: [-0.08, 0.0]
       im_range: [-0.06, 0.0]
+      # A-18 (L2070, L2123): stability asserted for every b and with hysteresis, no other
+      # case printed. The families are ASSUMED, fixed before any result was computed.
+      family:
+        b: [0.25, 0.5, 1.0, 2.0, 4.0]                             # assumed (A-18)
+        h: [0.5, 1.0, 2.0]                                        # assumed (A-18); grid b x h
+        probe: 0.1            # Loeb probes a_P (1 -+ probe k/n_probe), k = 1..n_probe
+        n_probe: 5
+        sim_start: [0.1, 3.0] # from rest at z = theta = s z_peak (exact cycle): below, above
+        sim_periods: 10       # simulated periods (of the exact cycle) per start
+        sim_last: 2           # last periods compared
+        sim_rtol: 1.0e-04     # converged: last peaks and periods within this of the exact cycle
     fig4_21:
       b: 1.0                                                      # printed (L2113)
       L: 0.1                                                      # printed (L2113)
@@ -232,6 +243,17 @@ hirai:
       probe: 0.3
       re_range: [-0.12, 0.0]
       im_range: [-0.1, 0.0]
+      # A-18 (L2115, L2123): the same ASSUMED families with the printed L = 0.1, fixed
+      # before any result was computed.
+      family:
+        b: [0.25, 0.5, 1.0, 2.0, 4.0]                             # assumed (A-18)
+        h: [0.5, 1.0, 2.0]                                        # assumed (A-18); grid b x h
+        probe: 0.1            # Loeb probes a_P (1 -+ probe k/n_probe), k = 1..n_probe
+        n_probe: 5
+        sim_start: [0.1, 3.0] # from rest at z = theta = s z_peak (exact cycle): below, above
+        sim_periods: 10       # simulated periods (of the exact cycle) per start
+        sim_last: 2           # last periods compared
+        sim_rtol: 1.0e-04     # converged: last peaks and periods within this of the exact cycle
     # Chapter 5 section 2 (inertial load): only theta_B printed (L2340, L2344); the rest
     # assumed (spec A-9), labelled on the figures.
     inertial: {zeta: 0.1, m: 1.0, n: 1.0, F_over_K: 0.2, FM_over_K: 0.1}

@@ -133,6 +133,115 @@ def test_forced_region_boundary_against_period_one_simulation():
     assert not sim.is_period_one(KM, T1, 1.0, 0.0, 0.0, 0.6 * min(ac, semi), 12.0)
 
 
+# ---------------------------------------------------------------- stability (A-18)
+def _numeric_minus_inv_kn0(a: float, b: float, h: float, L: float, w: float) -> complex:
+    """-1/(K N0L) by time-domain Fourier analysis, independent of the closed forms:
+    z = a sin(wt) -> sampled backlash -> its fundamental theta1 (the DF hypothesis of
+    Fig 4.19) -> relay +-1 switching at +-h/2, output 0 for L after each switching ->
+    fundamental of the relay output over the last of three periods (K M = KM)."""
+    P, n = 2 * np.pi / w, 100000
+    t = np.arange(3 * n) * P / n
+    th = _backlash_output(a * np.sin(w * t), b)
+    last = t >= 2 * P
+    c_th = 2 * np.mean(th[last] * np.exp(-1j * w * t[last]))
+    x = (c_th * np.exp(1j * w * t)).real
+    u = np.empty_like(t)
+    s, t_sw = (1 if x[0] > 0 else -1), -np.inf
+    for i, (ti, xi) in enumerate(zip(t, x, strict=True)):
+        if (s < 0 and xi > h / 2) or (s > 0 and xi < -h / 2):
+            s, t_sw = -s, ti
+        u[i] = s if ti - t_sw >= L else 0.0
+    c_u = 2 * np.mean(u[last] * np.exp(-1j * w * t[last]))
+    n0 = c_u / (-1j * a)  # z = Re(-j a e^{jwt})
+    return -1.0 / (KM * n0)
+
+
+@pytest.mark.parametrize("a,b,h,L,w", [(2.0, 1.0, 0.0, 0.0, 16.0), (2.5, 1.0, 1.0, 0.0, 14.0),
+                                       (3.0, 0.5, 2.0, 0.0, 12.0), (4.0, 1.0, 1.0, 0.1, 9.0),
+                                       (1.5, 0.25, 0.5, 0.1, 11.0)])
+def test_amplitude_locus_with_hysteresis_and_dead_time_matches_fourier_analysis(a, b, h, L, w):
+    num = _numeric_minus_inv_kn0(a, b, h, L, w)
+    ana = complex(bl.amplitude_locus(a, b, KM, L, w, h))
+    # sampling: switching instants quantised to P/1e5 (~6e-5 of the fundamental)
+    assert abs(num - ana) < 5e-4 * abs(ana)
+    if h > 0:  # the hysteresis lag is visible: the h = 0 locus is far off
+        assert abs(complex(bl.amplitude_locus(a, b, KM, L, w)) - ana) > 1e-2 * abs(ana)
+
+
+def test_amplitude_locus_undefined_where_the_relay_never_switches():
+    # relay input amplitude a rho = h/2 at the start of the locus; below it: nan
+    a = np.array([1.05, 1.2, 3.0])
+    N = bl.amplitude_locus(a, 1.0, KM, h=2.0)
+    x = a * np.abs(bl.backlash_df(1.0 / a))
+    assert np.all(np.isnan(N[x < 1.0])) and np.all(np.isfinite(N[x > 1.0]))
+    assert np.array_equal(bl.amplitude_locus(a, 1.0, KM, h=0.0), bl.amplitude_locus(a, 1.0, KM))
+    with pytest.raises(ValueError, match="h >= 0"):
+        bl.amplitude_locus(a, 1.0, KM, h=-1.0)
+
+
+@pytest.mark.parametrize("b,h,L", [(1.0, 0.0, 0.0), (0.5, 2.0, 0.0), (4.0, 1.0, 0.1),
+                                   (0.25, 0.5, 0.1)])
+def test_df_intersections_are_the_loci_intersections(b, h, L):
+    roots = bl.df_intersections(b, h, KM, T1, L)
+    assert len(roots) == 1
+    w0, a0 = roots[0]
+    assert (w0, a0) == pytest.approx(bl.self_oscillation_df(b, h, KM, T1, L), rel=1e-12)
+    # Tsypkin root (J = P N_B) vs the locus of the relay-with-hysteresis DF
+    assert abs(bl.frequency_locus(w0, T1) - bl.amplitude_locus(a0, b, KM, L, w0, h)) < 1e-9
+    assert bl.df_intersections(0.0, 0.0, KM, T1) == []  # ideal relay, no backlash
+
+
+def _enclosed_closed_form(p: np.ndarray) -> np.ndarray:
+    """Below G(j w) = 1/(jw(1 + jw T1)) at the same real part: u^2 = -T1/Re - 1,
+    Im G = -T1/(u (1 + u^2)); left of the asymptote Re = -T1: not enclosed."""
+    re = p.real
+    u = np.sqrt(np.maximum(-T1 / re - 1, 1e-300))
+    return np.where(re <= -T1, False, p.imag < -T1 / (u * (1 + u**2)))
+
+
+@pytest.mark.parametrize("b,h,L,probe,n", [(1.0, 0.0, 0.0, 0.1, 5), (2.0, 1.0, 0.0, 0.1, 5),
+                                           (1.0, 2.0, 0.1, 0.1, 5), (1.0, 0.0, 0.0, 0.9, 9)])
+def test_loeb_stability_counts_against_the_closed_form_contour(b, h, L, probe, n):
+    (v,) = bl.loeb_stability(b, h, KM, T1, L, probe=probe, n_probe=n)
+    k = np.arange(1, n + 1) * probe / n
+    below = _enclosed_closed_form(bl.amplitude_locus(v.a * (1 - k), b, KM, L, v.omega, h))
+    above = _enclosed_closed_form(bl.amplitude_locus(v.a * (1 + k), b, KM, L, v.omega, h))
+    assert (v.below_enclosed, v.above_free) == (int(below.sum()), int((~above).sum()))
+    assert v.stable == bool(below.all() and not above.any())
+    if probe > 0.5:  # probes with a < b: the backlash passes nothing, nothing is enclosed
+        assert 0 < v.below_enclosed < n and not v.stable
+
+
+def test_loeb_stability_fails_on_undefined_probes():
+    # a_P (1 - 0.99) < b: the backlash passes nothing, the hysteresis relay never switches
+    (v,) = bl.loeb_stability(1.0, 2.0, KM, T1, probe=0.99, n_probe=1)
+    assert v.below_enclosed == 0 and not v.stable
+    with pytest.raises(ValueError, match="probe"):
+        bl.loeb_stability(1.0, 0.0, KM, T1, probe=1.5)
+
+
+@pytest.mark.parametrize("b,h,L", [(1.0, 0.0, 0.0), (0.5, 2.0, 0.0), (2.0, 1.0, 0.1)])
+def test_self_oscillation_peak_against_the_waveform_and_simulation(b, h, L):
+    w0 = bl.self_oscillation_exact(b, h, KM, T1, L)
+    peak = bl.self_oscillation_peak(b, h, KM, T1, L)
+    t = np.linspace(0, 2 * np.pi / w0, 400001)
+    assert peak == pytest.approx(np.max(np.abs(bl.motor_waveform(t, w0, KM, T1, L))), rel=1e-9)
+    for start in (0.1 * peak, 3.0 * peak):
+        run = sim.cycle_approach(KM, T1, b, h, L, start, 10 * 2 * np.pi / w0)
+        w_s, p_s = run.settled(2)
+        assert w_s == pytest.approx(w0, rel=SIM_TOL) and p_s == pytest.approx(peak, rel=SIM_TOL)
+        assert run.deviation(2, w0, peak) < SIM_TOL
+        assert run.deviation(2, 1.01 * w0, peak) > 5e-3  # a wrong cycle is detected
+        assert run.peaks[0] == pytest.approx(max(start, b + h / 2), rel=1e-6)
+
+
+def test_cycle_approach_bad_arguments():
+    with pytest.raises(ValueError, match="t_end"):
+        sim.cycle_approach(KM, T1, 1.0, 0.0, 0.0, 1.0, 0.0)
+    short = sim.cycle_approach(KM, T1, 1.0, 0.0, 0.0, 1.0, 0.05)
+    assert short.deviation(2, 16.87, 1.9) == np.inf and np.isnan(short.settled(2)[0])
+
+
 def test_no_output_frequency():
     for L in (0.0, 0.1):
         w = bl.no_output_frequency(1.0, KM, T1, L)

@@ -49,6 +49,9 @@ def test_every_chapter_4_5_computed_item_has_a_builder_and_entries() -> None:
     (("fig5_7", "delta", "stop"), 1.0, "stop"),
     (("fig5_8", "F_over_KA"), [0.1, 0.2], "F_over_KA"),
     (("fig4_20", "extra"), 1, "extra"),
+    (("fig4_20", "family", "probe"), 1.5, "probe"),
+    (("fig4_21", "family", "sim_start"), [0.1], "sim_start"),
+    (("fig4_21", "family", "spare"), 1, "spare"),
 ])
 def test_config_schema_rejects_bad_values(config, path, value, match) -> None:
     bad = copy.deepcopy(config)
@@ -58,3 +61,30 @@ def test_config_schema_rejects_bad_values(config, path, value, match) -> None:
     node[path[-1]] = value
     with pytest.raises(InputError, match=match):
         validate(bad, "config.schema.yaml", "config")
+
+
+@pytest.mark.parametrize("key, value, match", [
+    ("sim_start", [2.0, 3.0], "sim_start"),
+    ("sim_last", 10, "sim_last"),
+])
+def test_stability_family_rejects_inconsistent_settings(config, key, value, match) -> None:
+    s = copy.deepcopy(config["hirai"])
+    s["ch4_5"]["fig4_20"]["family"][key] = value
+    with pytest.raises(ValueError, match=match):
+        builders("hirai")["hirai_fig4_20"](s)
+
+
+def test_stability_family_table_lists_every_case(built, results_dir, config) -> None:
+    """The per-case verdicts behind ch4_fig4_20_stable_all_b etc. are in the CSV, one row
+    per assumed case (b family at h = 0, then the b x h grid)."""
+    import pandas as pd
+
+    from servorepro.pipeline import output_paths
+
+    built("hirai_fig4_20")
+    table = pd.read_csv(output_paths("hirai_fig4_20", results_dir)["csv"])
+    fam = config["hirai"]["ch4_5"]["fig4_20"]["family"]
+    cases = table[table.locus == "P family"]
+    assert len(cases) == len(fam["b"]) * (1 + len(fam["h"]))
+    assert set(cases.b) == set(fam["b"]) and set(cases.h) == {0.0, *fam["h"]}
+    assert cases.n_intersections.min() >= 1

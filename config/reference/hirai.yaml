@@ -4494,6 +4494,42 @@ entries:
     tolerance_reason: identity of spec 2.7 (phase and magnitude balance), root found to xtol 1e-13
     source: 'spec §2.7: the intersection of (4.22'') is identical to the Tsypkin condition §2.5(i)'
     kind: derived
+  - id: ch4_fig4_20_stable_all_b
+    target: hirai_fig4_20
+    quantity: 'Loeb test at every DF intersection, every b of the assumed family (h = 0): −1/KN0 at a_P(1 − 0.02k), k = 1..5, enclosed by G(jω), at a_P(1 + 0.02k) not'
+    value: true
+    source: 'L2070: 「バックラッシュの幅 b をかえても同様な軌跡を得、結局第2節で論じたリレーのきりかえにむだ時間のない場合の自励振動は安定である」'
+    kind: claim
+    note: 'family ASSUMED (spec A-18; the document prints only b = 1), fixed in config before computing: b in [0.25, 0.5, 1, 2, 4]; relative probes ±2..10 % (the printed-b entry keeps ±0.3)'
+  - id: ch4_fig4_20_sim_attracting_all_b
+    target: hirai_fig4_20
+    quantity: 'simulation (h = 0), every b of the family: from rest at z = θ = 0.1 and 3 × the exact cycle peak, the last 2 of 10 periods (frequency and |z| peaks) within 1e-4 of the exact cycle'
+    value: true
+    source: 'L2070: 「バックラッシュの幅 b をかえても同様な軌跡を得、結局第2節で論じたリレーのきりかえにむだ時間のない場合の自励振動は安定である」; spec 8.1 (the simulated limit cycles are attracting)'
+    kind: claim
+    note: 'family ASSUMED (spec A-18; the document prints only b = 1), fixed in config before computing: b in [0.25, 0.5, 1, 2, 4]; the starts and the 1e-4 criterion fixed before computing'
+  - id: ch4_fig4_20_stable_hysteresis
+    target: hirai_fig4_20
+    quantity: 'Loeb test as above with relay hysteresis (DF lag asin(h/2aρ)), grid b x h, h in [0.5, 1, 2]'
+    value: true
+    source: 'L2117–2123: 「以上第4.1節および第4.2節ではリレーにヒステリシスがない場合を論じたが、ヒステリシスのある場合も同様な考察をすればこの自励振動も安定である」 (covers both sections; here 4.1, no dead time)'
+    kind: claim
+    note: 'family ASSUMED (spec A-18; the document prints only b = 1), fixed in config before computing: b in [0.25, 0.5, 1, 2, 4], h in [0.5, 1, 2] (grid of 15 cases)'
+  - id: ch4_fig4_20_sim_attracting_hysteresis
+    target: hirai_fig4_20
+    quantity: 'simulation as above on the grid b x h, h in [0.5, 1, 2]'
+    value: true
+    source: 'L2117–2123: 「以上第4.1節および第4.2節ではリレーにヒステリシスがない場合を論じたが、ヒステリシスのある場合も同様な考察をすればこの自励振動も安定である」 (covers both sections; here 4.1, no dead time); spec 8.1'
+    kind: claim
+    note: 'family ASSUMED (spec A-18; the document prints only b = 1), fixed in config before computing: b in [0.25, 0.5, 1, 2, 4], h in [0.5, 1, 2]'
+  - id: ch4_fig4_20_family_gap
+    target: hirai_fig4_20
+    quantity: 'max over the family of |G(jω_P) − (−1/KN0(a_P, ω_P; h))|: the Tsypkin root Im J = −h/2 is the loci intersection'
+    value: 1.0e-09
+    compare: le
+    tolerance_reason: identity (spec 2.5(ii), 2.7 with the hysteresis DF), roots to xtol 1e-13
+    source: 'spec §2.7: the intersection of (4.22'') / (4.26'') is the Tsypkin condition; with h the relay DF lags by asin(h/2X)'
+    kind: derived
   - id: ch4_fig4_21_omega_df
     target: hirai_fig4_21
     quantity: 'matching intersection: ω'
@@ -4538,6 +4574,42 @@ entries:
     compare: le
     tolerance_reason: identity of spec 2.7 (root to xtol 1e-13)
     source: 'spec §2.7: (4.26'') is identical to the Tsypkin condition of §2.6'
+    kind: derived
+  - id: ch4_fig4_21_stable_all_b
+    target: hirai_fig4_21
+    quantity: 'Loeb test at every DF intersection, every b of the assumed family (h = 0, L = 0.1): −1/KN0L at a_P(1 − 0.02k), k = 1..5, enclosed by G(jω), at a_P(1 + 0.02k) not'
+    value: true
+    source: 'L2115: 「バックラッシュの幅 b をかえても同様な軌跡を得、結局第3節で論じたリレーのきりかえにむだ時間のある場合の自励振動は安定である」'
+    kind: claim
+    note: 'family ASSUMED (spec A-18; the document prints only b = 1), fixed in config before computing: b in [0.25, 0.5, 1, 2, 4]; relative probes ±2..10 % (the printed-b entry keeps ±0.3)'
+  - id: ch4_fig4_21_sim_attracting_all_b
+    target: hirai_fig4_21
+    quantity: 'simulation (h = 0, L = 0.1), every b of the family: from rest at z = θ = 0.1 and 3 × the exact cycle peak, the last 2 of 10 periods (frequency and |z| peaks) within 1e-4 of the exact cycle'
+    value: true
+    source: 'L2115: 「バックラッシュの幅 b をかえても同様な軌跡を得、結局第3節で論じたリレーのきりかえにむだ時間のある場合の自励振動は安定である」; spec 8.1 (the simulated limit cycles are attracting)'
+    kind: claim
+    note: 'family ASSUMED (spec A-18; the document prints only b = 1), fixed in config before computing: b in [0.25, 0.5, 1, 2, 4]; the starts and the 1e-4 criterion fixed before computing'
+  - id: ch4_fig4_21_stable_hysteresis
+    target: hirai_fig4_21
+    quantity: 'Loeb test as above with relay hysteresis (DF lag asin(h/2aρ)), grid b x h, h in [0.5, 1, 2], L = 0.1'
+    value: true
+    source: 'L2117–2123: 「以上第4.1節および第4.2節ではリレーにヒステリシスがない場合を論じたが、ヒステリシスのある場合も同様な考察をすればこの自励振動も安定である」 (covers both sections; here 4.2, dead time L)'
+    kind: claim
+    note: 'family ASSUMED (spec A-18; the document prints only b = 1), fixed in config before computing: b in [0.25, 0.5, 1, 2, 4], h in [0.5, 1, 2] (grid of 15 cases)'
+  - id: ch4_fig4_21_sim_attracting_hysteresis
+    target: hirai_fig4_21
+    quantity: 'simulation as above on the grid b x h, h in [0.5, 1, 2], L = 0.1'
+    value: true
+    source: 'L2117–2123: 「以上第4.1節および第4.2節ではリレーにヒステリシスがない場合を論じたが、ヒステリシスのある場合も同様な考察をすればこの自励振動も安定である」 (covers both sections; here 4.2, dead time L); spec 8.1'
+    kind: claim
+    note: 'family ASSUMED (spec A-18; the document prints only b = 1), fixed in config before computing: b in [0.25, 0.5, 1, 2, 4], h in [0.5, 1, 2]'
+  - id: ch4_fig4_21_family_gap
+    target: hirai_fig4_21
+    quantity: 'max over the family of |G(jω_P) − (−1/KN0L(a_P, ω_P; h))|: the Tsypkin root Im J = −h/2 is the loci intersection'
+    value: 1.0e-09
+    compare: le
+    tolerance_reason: identity (spec 2.5(ii), 2.7 with the hysteresis DF), roots to xtol 1e-13
+    source: 'spec §2.7: the intersection of (4.22'') / (4.26'') is the Tsypkin condition; with h the relay DF lags by asin(h/2X)'
     kind: derived
   - id: ch5_fig5_4_comes_to_rest
     target: hirai_fig5_4

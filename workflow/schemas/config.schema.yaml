@@ -489,6 +489,25 @@ properties:
               probe: {type: number, exclusiveMinimum: 0, maximum: 1}
               re_range: {$ref: "#/properties/hirai/properties/ch4_5/$defs/range"}
               im_range: {$ref: "#/properties/hirai/properties/ch4_5/$defs/range"}
+              family:
+                description: "assumed b, h families of the stability claims (A-18): Loeb's rule and simulation"
+                type: object
+                required: [b, h, probe, n_probe, sim_start, sim_periods, sim_last, sim_rtol]
+                additionalProperties: false
+                properties:
+                  b: {type: array, items: {type: number, exclusiveMinimum: 0}, minItems: 1}
+                  h: {type: array, items: {type: number, exclusiveMinimum: 0}, minItems: 1}
+                  probe: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
+                  n_probe: {type: integer, minimum: 1, maximum: 100}
+                  sim_start:
+                    description: "[below, above]: start from rest at z = theta = s times the exact cycle peak"
+                    type: array
+                    items: {type: number, exclusiveMinimum: 0}
+                    minItems: 2
+                    maxItems: 2
+                  sim_periods: {type: integer, minimum: 2, maximum: 100}
+                  sim_last: {type: integer, minimum: 1, maximum: 50}
+                  sim_rtol: {type: number, exclusiveMinimum: 0, maximum: 0.1}
           phase_plane:
             type: object
             required: [theta_B, theta_L0, tau_max]

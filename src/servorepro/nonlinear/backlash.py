@@ -11,12 +11,16 @@ its describing function (:func:`backlash_df`, (4.5)). The Tsypkin hodograph
 ``J(omega)`` (:func:`tsypkin_j`, (4.9), (4.17)) gives the forced fundamental-harmonic
 region (:func:`forced_boundary`, :func:`no_output_frequency`) and the describing-function
 self-oscillation (:func:`self_oscillation_df`, identical to the intersection of the loci of
-(4.22') and (4.26'), :func:`amplitude_locus`). :func:`self_oscillation_exact` is the exact
+(4.22') and (4.26'), :func:`amplitude_locus`, which also takes the relay hysteresis ``h``).
+:func:`df_intersections` lists every such intersection and :func:`loeb_stability` applies
+the author's stability rule to each (L2068). :func:`self_oscillation_exact` is the exact
 periodic solution: backlash ``b`` plus hysteresis ``h`` is exactly a relay with hysteresis
 ``h + 2b`` (spec 2.8).
 """
 
 from __future__ import annotations
+
+from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import ArrayLike
@@ -25,16 +29,20 @@ from scipy.optimize import brentq
 from .describing import DESCRIBING_FUNCTIONS
 
 __all__ = [
+    "LoebVerdict",
     "amplitude_locus",
     "backlash_df",
+    "df_intersections",
     "enclosed",
     "forced_boundary",
     "frequency_locus",
+    "loeb_stability",
     "motor_fundamental",
     "motor_waveform",
     "no_output_frequency",
     "self_oscillation_df",
     "self_oscillation_exact",
+    "self_oscillation_peak",
     "semi_exact_bound",
     "tsypkin_j",
 ]
@@ -190,6 +198,22 @@ def self_oscillation_exact(b: float, h: float, KM: float, T1: float, L: float = 
     return float(np.pi / T)
 
 
+def self_oscillation_peak(b: float, h: float, KM: float, T1: float, L: float = 0.0
+                          ) -> float:
+    """Peak ``max |z|`` of the motor position in the exact self-oscillation.
+
+    On the half period ``[0, T]`` of (4.13) the velocity is negative up to
+    ``t* = L + T1 ln((1 + e^{-L/T1}) / (1 + e^{-T/T1}))`` and positive after, so the peak
+    is ``-z_L(t*)`` with ``T = pi / omega0`` of :func:`self_oscillation_exact`.
+    """
+    w0 = self_oscillation_exact(b, h, KM, T1, L)
+    if not np.isfinite(w0):
+        return 0.0
+    T = np.pi / w0
+    t_star = L + T1 * np.log((1 + np.exp(-L / T1)) / (1 + np.exp(-T / T1)))
+    return float(-_zL(np.asarray(t_star), T, KM, T1, L))
+
+
 def frequency_locus(omega: ArrayLike, T1: float) -> np.ndarray:
     """``G(j omega) = 1/(j omega (1 + j omega T1))`` (Figs 4.20, 4.21)."""
     w = np.asarray(omega, dtype=float)
@@ -197,15 +221,95 @@ def frequency_locus(omega: ArrayLike, T1: float) -> np.ndarray:
 
 
 def amplitude_locus(a: ArrayLike, b: float, KM: float, L: float = 0.0,
-                    omega_p: float = 0.0) -> np.ndarray:
+                    omega_p: float = 0.0, h: float = 0.0) -> np.ndarray:
     """Amplitude locus ``-1/(K N0L(a, omega_p))`` of (4.22') / (4.26') (K dropped from
-    (4.24), spec C9): ``pi a / (4KM cos(omega_p L/2)) e^{j(pi - psi(b/a) + omega_p L/2)}``."""
-    if not KM > 0 or b < 0 or L < 0:
-        raise ValueError(f"need KM > 0, b >= 0, L >= 0; got KM={KM}, b={b}, L={L}")
+    (4.24), spec C9), with relay hysteresis ``h`` (switching at ``+-h/2``):
+
+    ``pi a / (4KM cos(omega_p L/2)) e^{j(pi - psi(b/a) + omega_p L/2 + alpha)}``,
+    ``alpha = asin(h / (2 a rho(b/a)))``: the relay's input is the backlash fundamental of
+    amplitude ``a rho`` and its DF lags by ``alpha`` (nan where ``a rho < h/2``: the relay
+    never switches). ``h = 0`` is the author's (4.22'), (4.26').
+    """
+    if not KM > 0 or b < 0 or L < 0 or h < 0:
+        raise ValueError(f"need KM > 0, b >= 0, L >= 0, h >= 0; got KM={KM}, b={b}, L={L}, "
+                         f"h={h}")
     a = np.asarray(a, dtype=float)
-    psi = np.angle(backlash_df(b / a))
+    nb = backlash_df(b / a)
+    psi = np.angle(nb)
+    if h > 0:
+        x = a * np.abs(nb)  # relay input amplitude
+        ratio = np.divide(h / 2, x, out=np.full_like(x, np.inf), where=x > 0)
+        alpha = np.where(ratio <= 1, np.arcsin(np.minimum(ratio, 1.0)), np.nan)
+    else:
+        alpha = 0.0
     return (np.pi * a / (4 * KM * np.cos(omega_p * L / 2))
-            * np.exp(1j * (np.pi - psi + omega_p * L / 2)))
+            * np.exp(1j * (np.pi - psi + omega_p * L / 2 + alpha)))
+
+
+def df_intersections(b: float, h: float, KM: float, T1: float, L: float = 0.0,
+                     n_scan: int = 4000) -> list[tuple[float, float]]:
+    """Every describing-function self-oscillation ``(omega, a)``: the roots of
+    ``Im J = -h/2`` with ``Re J < 0`` in ``(0, omega_dash)`` (both crossing directions;
+    :func:`self_oscillation_df` returns the lowest upward one), ``a = a_L(omega)``.
+
+    Each is an intersection of ``G(j omega)`` with the ``omega_p = omega`` amplitude locus
+    (:func:`amplitude_locus`, spec 2.7). Scan of ``n_scan`` log-spaced points, then ``brentq``.
+    """
+    _check(KM, T1, b, h, L)
+    w_hi = no_output_frequency(b, KM, T1, L)
+    if not np.isfinite(w_hi):
+        w_hi = 1e4 / T1
+    w = np.geomspace(1e-3 / T1, w_hi * (1 - 1e-9), n_scan)
+    J = tsypkin_j(w, b, KM, T1, L)
+    g = J.imag + h / 2
+    idx = np.flatnonzero((np.sign(g[:-1]) != np.sign(g[1:])) & (J.real[:-1] < 0)
+                         & (J.real[1:] < 0))
+    out = []
+    for k in idx:
+        w0 = brentq(lambda x: float(tsypkin_j(x, b, KM, T1, L).imag) + h / 2, w[k], w[k + 1],
+                    xtol=1e-13)
+        out.append((float(w0), float(abs(motor_fundamental(w0, KM, T1, L)))))
+    return out
+
+
+@dataclass(frozen=True)
+class LoebVerdict:
+    """Loeb's rule at one intersection P: ``n_probe`` amplitudes below and above ``a_P``."""
+
+    omega: float
+    a: float
+    below_enclosed: int   # probes a < a_P enclosed by G(j omega) (amplitude grows)
+    above_free: int       # probes a > a_P not enclosed (amplitude decays)
+    n_probe: int
+
+    @property
+    def stable(self) -> bool:
+        """Stable limit cycle: the locus leaves the enclosed region as ``a`` grows."""
+        return self.below_enclosed == self.n_probe and self.above_free == self.n_probe
+
+
+def loeb_stability(b: float, h: float, KM: float, T1: float, L: float = 0.0,
+                   probe: float = 0.1, n_probe: int = 5) -> list[LoebVerdict]:
+    """The author's stability rule (L2068-2070, Loeb) at every DF intersection.
+
+    At each :func:`df_intersections` point ``(omega_P, a_P)`` the ``omega_p = omega_P``
+    amplitude locus is probed at ``a_P (1 -+ probe k/n_probe)``, ``k = 1..n_probe``:
+    enclosed by the Nyquist contour of ``G`` (:func:`enclosed`) means a growing
+    amplitude. A probe on an undefined part of the locus (``a rho < h/2``) or outside the
+    sampled contour counts as failing. Empty list: no self-oscillation.
+    """
+    if not 0 < probe < 1 or n_probe < 1:
+        raise ValueError(f"loeb_stability: need 0 < probe < 1, n_probe >= 1; got "
+                         f"probe={probe}, n_probe={n_probe}")
+    G = frequency_locus(np.geomspace(1e-4 / T1, 1e4 / T1, 40000), T1)
+    k = np.arange(1, n_probe + 1) * probe / n_probe
+    out = []
+    for w0, a0 in df_intersections(b, h, KM, T1, L):
+        below = enclosed(amplitude_locus(a0 * (1 - k), b, KM, L, w0, h), G)
+        above = enclosed(amplitude_locus(a0 * (1 + k), b, KM, L, w0, h), G)
+        out.append(LoebVerdict(w0, a0, int(np.sum(below == 1)), int(np.sum(above == 0)),
+                               n_probe))
+    return out
 
 
 def enclosed(points: ArrayLike, locus: ArrayLike) -> np.ndarray:

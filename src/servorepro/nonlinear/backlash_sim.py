@@ -24,9 +24,9 @@ import numpy as np
 
 from .simulate import Guard, Trajectory, simulate_hybrid
 
-__all__ = ["FrictionBacklashLoop", "InertialBacklashLoop", "RelayBacklashLoop",
-           "fundamental", "is_period_one", "square_wave_motor", "stop_onset",
-           "switch_frequency"]
+__all__ = ["CycleApproach", "FrictionBacklashLoop", "InertialBacklashLoop",
+           "RelayBacklashLoop", "cycle_approach", "fundamental", "is_period_one",
+           "square_wave_motor", "stop_onset", "switch_frequency"]
 
 SIM = {"rtol": 1e-10, "atol": 1e-12}
 
@@ -275,6 +275,72 @@ def is_period_one(KM: float, T1: float, b: float, h: float, L: float, A: float,
         if np.ptp(spread) >= 0.01:
             return False
     return True
+
+
+@dataclass(frozen=True)
+class CycleApproach:
+    """Self-oscillation of :class:`RelayBacklashLoop` from rest at ``z = theta = start``.
+
+    ``peaks[k]`` is ``max |z|`` between the ``k``-th and ``(k+1)``-th relay switchings
+    (``peaks[0]``: from ``t = 0`` to the first switching, i.e. the initial swing);
+    ``periods[k]`` the interval between consecutive same-direction switchings.
+    """
+
+    start: float
+    peaks: np.ndarray
+    periods: np.ndarray
+
+    def settled(self, n_last: int) -> tuple[float, float]:
+        """Mean ``(omega, peak)`` over the last ``n_last`` periods."""
+        if self.periods.size < n_last or self.peaks.size < 2 * n_last + 1:
+            return float("nan"), float("nan")
+        return (float(2 * np.pi / np.mean(self.periods[-n_last:])),
+                float(np.mean(self.peaks[-2 * n_last:])))
+
+    def deviation(self, n_last: int, omega: float, peak: float) -> float:
+        """Largest relative deviation of the last ``n_last`` periods (and their ``2 n_last``
+        half-cycle peaks) from a cycle ``(omega, peak)``; ``inf`` if not sustained."""
+        if self.periods.size < n_last or self.peaks.size < 2 * n_last + 1:
+            return float("inf")
+        dw = np.abs(2 * np.pi / self.periods[-n_last:] - omega) / omega
+        dp = np.abs(self.peaks[-2 * n_last:] - peak) / peak
+        return float(max(dw.max(), dp.max()))
+
+
+def cycle_approach(KM: float, T1: float, b: float, h: float, L: float, start: float,
+                   t_end: float, n_grid: int = 200) -> CycleApproach:
+    """Simulate the self-oscillating loop (``r = 0``) from rest at ``z = theta = start``
+    (backlash centred) to ``t_end`` and record the swing peaks and periods
+    (:class:`CycleApproach`); each peak is the maximum of ``|z|`` on ``n_grid`` points of
+    the dense output per half cycle, refined by a bounded scalar search. Spec 8.1: the
+    simulated limit cycles are attracting.
+    """
+    if not t_end > 0 or n_grid < 10:
+        raise ValueError(f"cycle_approach: need t_end > 0, n_grid >= 10; got t_end={t_end}, "
+                         f"n_grid={n_grid}")
+    from scipy.optimize import minimize_scalar
+
+    traj = RelayBacklashLoop(KM, T1, b, h, L).simulate(start, start, t_end)
+    t_sw = np.array([t for t, name, _, _ in traj.events if name.startswith("relay")])
+    edges = np.concatenate([[0.0], t_sw, [traj.t_end]])
+
+    def absz(t: float) -> float:
+        return float(abs(traj.evaluate(t)[0, 0]))
+
+    peaks = []
+    for t0, t1 in zip(edges[:-2], edges[1:-1], strict=True):
+        tg = np.linspace(t0, t1, n_grid)
+        zg = np.abs(traj.evaluate(tg)[0])
+        i = int(np.argmax(zg))
+        if 0 < i < n_grid - 1:  # refine the interior maximum on the dense output
+            opt = minimize_scalar(lambda t: -absz(t), bounds=(tg[i - 1], tg[i + 1]),
+                                  method="bounded", options={"xatol": 1e-12})
+            peaks.append(max(float(zg[i]), -float(opt.fun)))
+        else:
+            peaks.append(float(zg[i]))
+    up = traj.event_times("relay+")
+    return CycleApproach(float(start), np.array(peaks), np.diff(up) if up.size else
+                         np.zeros(0))
 
 
 def square_wave_motor(KM: float, T1: float, omega: float, n_periods: int = 20,

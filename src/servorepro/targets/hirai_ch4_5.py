@@ -211,7 +211,8 @@ for _fig in ("fig4_8", "fig4_17", "fig4_18"):
 
 
 # ---------------------------------------------------------------- Figs 4.20, 4.21
-def _loci(settings: dict[str, Any], key: str) -> TargetResult:
+def _loci(settings: dict[str, Any], key: str, panels: int = 1) -> TargetResult:
+    """The printed case; with ``panels = 2`` the figure has a free right-hand axes."""
     motor, p = _part(settings, key)
     KM, T1, b, L = motor["KM"], motor["T1"], p["b"], p.get("L", 0.0)
     w = _lin(p["omega"])
@@ -219,7 +220,8 @@ def _loci(settings: dict[str, Any], key: str) -> TargetResult:
     G = bl.frequency_locus(w, T1)
     w0, a0 = bl.self_oscillation_df(b, 0.0, KM, T1, L)
     omega_p = p.get("omega_p", [0.0])
-    fig, ax = new_figure(width=7.0, height=5.5)
+    fig, axes = new_figure(1, panels, width=7.0 * panels - 1.0 * (panels - 1), height=5.5)
+    ax = axes[0] if panels > 1 else axes
     ax.plot(G.real, G.imag, "k-", lw=1.8, label="G(jω) (frequency locus)")
     for wm in p["omega_marks"]:
         g = bl.frequency_locus(wm, T1)
@@ -263,28 +265,150 @@ def _loci(settings: dict[str, Any], key: str) -> TargetResult:
                         + (f", L = {L} s; amplitude loci for ω_p = {omega_p}" if L else ""))
 
 
+def _stability_family(KM: float, T1: float, L: float, fam: dict[str, Any]) -> pd.DataFrame:
+    """One row per assumed case ``(b, 0)``, ``b`` in ``fam["b"]``, and ``(b, h)`` on the
+    grid ``fam["b"] x fam["h"]`` (A-18): Loeb's rule at every DF intersection (the
+    author's method) and the simulated approach to the exact cycle from below and above."""
+    lo, hi = fam["sim_start"]
+    if not lo < 1 < hi:
+        raise ValueError(f"family.sim_start must be [below < 1, above > 1]; got "
+                         f"{fam['sim_start']}")
+    if fam["sim_last"] >= fam["sim_periods"]:
+        raise ValueError(f"family.sim_last={fam['sim_last']} must be < family.sim_periods="
+                         f"{fam['sim_periods']}")
+    cases = [(b, 0.0) for b in fam["b"]] + [(b, h) for b in fam["b"] for h in fam["h"]]
+    rows = []
+    for b, h in cases:
+        verdicts = bl.loeb_stability(b, h, KM, T1, L, fam["probe"], fam["n_probe"])
+        w_ex = bl.self_oscillation_exact(b, h, KM, T1, L)
+        peak = bl.self_oscillation_peak(b, h, KM, T1, L)
+        t_end = fam["sim_periods"] * 2 * np.pi / w_ex
+        runs = [sim.cycle_approach(KM, T1, b, h, L, s * peak, t_end) for s in (lo, hi)]
+        dev = [r.deviation(fam["sim_last"], w_ex, peak) for r in runs]
+        first = [r.peaks[0] / peak for r in runs]
+        v0 = verdicts[0] if verdicts else None
+        P = (bl.amplitude_locus(v0.a, b, KM, L, v0.omega, h) if v0 else complex("nan"))
+        rows.append({
+            "b": b, "h": h, "L_s": L, "n_intersections": len(verdicts),
+            "omega_P": v0.omega if v0 else np.nan, "a_P": v0.a if v0 else np.nan,
+            "re_P": P.real, "im_P": P.imag,
+            "gap_P": float(abs(bl.frequency_locus(v0.omega, T1) - P)) if v0 else np.nan,
+            "loeb_below_enclosed": min((v.below_enclosed for v in verdicts), default=0),
+            "loeb_above_free": min((v.above_free for v in verdicts), default=0),
+            "loeb_stable": bool(verdicts) and all(v.stable for v in verdicts),
+            "omega_exact": w_ex, "peak_exact": peak,
+            "first_peak_below": first[0], "first_peak_above": first[1],
+            "sim_deviation": max(dev),
+            "sim_attracting": bool(max(dev) < fam["sim_rtol"] and first[0] < 1 < first[1]),
+        })
+    return pd.DataFrame(rows)
+
+
+def _family_notes(cases: pd.DataFrame, n_probe: int) -> tuple[str, str]:
+    """Per-case summaries: (Loeb, simulation)."""
+    loeb, simn = [], []
+    for c in cases.itertuples():
+        tag = f"b={c.b:g},h={c.h:g}"
+        loeb.append(f"{tag}: P ω={c.omega_P:.3f} a={c.a_P:.3f}, enclosed below "
+                    f"{c.loeb_below_enclosed}/{n_probe}, free above {c.loeb_above_free}/"
+                    f"{n_probe} -> {'stable' if c.loeb_stable else 'NOT stable'}")
+        simn.append(f"{tag}: starts {c.first_peak_below:.2f}x/{c.first_peak_above:.2f}x peak "
+                    f"{c.peak_exact:.3f}, dev {c.sim_deviation:.1e} -> "
+                    f"{'attracting' if c.sim_attracting else 'NOT attracting'}")
+    return "; ".join(loeb), "; ".join(simn)
+
+
+def _draw_family(ax, cases: pd.DataFrame, KM: float, T1: float, L: float,
+                 a_grid: np.ndarray) -> pd.DataFrame:
+    """Overview panel: G, the h = 0 family loci (at omega_p = omega_P) and every P, marked
+    by its two verdicts; returns the drawn loci as tidy rows."""
+    re_min = float(np.nanmin(cases.re_P)) * 1.25
+    im_min = float(np.nanmin(cases.im_P)) * 1.15
+    w = np.geomspace(1.0, 1e3, 3000)
+    G = bl.frequency_locus(w, T1)
+    ax.plot(G.real, G.imag, "k-", lw=1.4, label="G(jω)")
+    rows = []
+    bs = sorted(cases.b.unique())
+    markers = dict(zip(sorted(cases.h.unique()), "os^Dv<>", strict=False))
+    for i, b in enumerate(bs):
+        c0 = cases[(cases.b == b) & (cases.h == 0)].iloc[0]
+        a = b + (a_grid - 1.0) * max(1.0, b)  # a_grid starts just above 1
+        N = bl.amplitude_locus(a, b, KM, L, c0.omega_P if L > 0 else 0.0)
+        ax.plot(N.real, N.imag, "-", color=f"C{i}", lw=0.8, alpha=0.6,
+                label=f"b = {b:g}: " + ("−1/KN₀L(a, ω_P) (h = 0)" if L else "−1/KN₀ (h = 0)"))
+        rows.append(pd.DataFrame({"locus": f"family b={b:g} h=0", "parameter": a,
+                                  "re": N.real, "im": N.imag}))
+        for c in cases[cases.b == b].itertuples():
+            ok = c.loeb_stable and c.sim_attracting
+            ax.plot(c.re_P, c.im_P, markers[c.h], color=f"C{i}", ms=5,
+                    mfc=f"C{i}" if ok else "none", mec="k" if ok else "r")
+    for h, m in markers.items():
+        ax.plot([], [], m, color="0.4", ms=5, label=f"P, h = {h:g}")
+    ax.plot([], [], "o", mfc="none", mec="r", ms=5, label="open red: a verdict fails")
+    ax.set_xlim(re_min, 0.0)
+    ax.set_ylim(im_min, 0.0)
+    ax.set_xlabel("Re")
+    ax.set_ylabel("Im")
+    ax.set_title("assumed family (A-18): filled = Loeb stable and simulation attracting",
+                 fontsize=8)
+    ax.legend(fontsize=6, loc="lower right")
+    return pd.concat(rows, ignore_index=True)
+
+
+def _loci_with_family(settings: dict[str, Any], key: str, prefix: str) -> TargetResult:
+    """Figs 4.20, 4.21: the printed case (left) and the assumed b, h family (right)."""
+    motor, p = _part(settings, key)
+    KM, T1, L, fam = motor["KM"], motor["T1"], p.get("L", 0.0), p["family"]
+    res = _loci(settings, key, panels=2)
+    cases = _stability_family(KM, T1, L, fam)
+    fig = res.figure
+    drawn = _draw_family(fig.axes[1], cases, KM, T1, L, _lin(p["a"]))
+    no_h, with_h = cases[cases.h == 0], cases[cases.h > 0]
+    loeb_b, sim_b = _family_notes(no_h, fam["n_probe"])
+    loeb_h, sim_h = _family_notes(with_h, fam["n_probe"])
+    obtained = {
+        f"{prefix}_stable_all_b": bool(no_h.loeb_stable.all()),
+        f"{prefix}_sim_attracting_all_b": bool(no_h.sim_attracting.all()),
+        f"{prefix}_stable_hysteresis": bool(with_h.loeb_stable.all()),
+        f"{prefix}_sim_attracting_hysteresis": bool(with_h.sim_attracting.all()),
+        f"{prefix}_family_gap": float(cases.gap_P.max()),
+    }
+    notes = {f"{prefix}_stable_all_b": loeb_b, f"{prefix}_sim_attracting_all_b": sim_b,
+             f"{prefix}_stable_hysteresis": loeb_h,
+             f"{prefix}_sim_attracting_hysteresis": sim_h}
+    verdicts = cases.assign(locus="P family", parameter=cases.a_P, re=cases.re_P,
+                            im=cases.im_P)
+    table = pd.concat([res.table, drawn, verdicts], ignore_index=True)
+    params = (res.parameters + f"; right: assumed family b = {fam['b']} (h = 0) and b x h, "
+              f"h = {fam['h']}; Loeb probes a_P(1 ∓ {fam['probe']:g}k/{fam['n_probe']}), "
+              f"simulation from rest at {fam['sim_start']} x exact peak")
+    return TargetResult(table, fig, {**res.obtained, **obtained}, notes, parameters=params)
+
+
 @target("hirai_fig4_20")
 def fig4_20(settings: dict[str, Any]) -> TargetResult:
-    res = _loci(settings, "fig4_20")
+    res = _loci_with_family(settings, "fig4_20", "ch4_fig4_20")
     o = res.obtained
     motor, p = _part(settings, "fig4_20")
     res.obtained = {"ch4_fig4_20_omega_df": o["omega"], "ch4_fig4_20_omega_exact":
                     bl.self_oscillation_exact(p["b"], 0.0, motor["KM"], motor["T1"]),
                     "ch4_fig4_20_a_df": o["a"], "ch4_fig4_20_a_of_printed_omega":
                     o["a_formula"], "ch4_fig4_20_stable": o["stable"],
-                    "ch4_fig4_20_intersection_gap": o["gap"]}
+                    "ch4_fig4_20_intersection_gap": o["gap"],
+                    **{k: v for k, v in o.items() if k.startswith("ch4_")}}
     return res
 
 
 @target("hirai_fig4_21")
 def fig4_21(settings: dict[str, Any]) -> TargetResult:
-    res = _loci(settings, "fig4_21")
+    res = _loci_with_family(settings, "fig4_21", "ch4_fig4_21")
     o = res.obtained
     motor, p = _part(settings, "fig4_21")
     res.obtained = {"ch4_fig4_21_omega_df": o["omega"], "ch4_fig4_21_omega_exact":
                     bl.self_oscillation_exact(p["b"], 0.0, motor["KM"], motor["T1"], p["L"]),
                     "ch4_fig4_21_a_df": o["a"], "ch4_fig4_21_stable": o["stable"],
-                    "ch4_fig4_21_intersection_gap": o["gap"]}
+                    "ch4_fig4_21_intersection_gap": o["gap"],
+                    **{k: v for k, v in o.items() if k.startswith("ch4_")}}
     return res
 
 
