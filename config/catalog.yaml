@@ -702,7 +702,7 @@ items:
     caption_ja: "(4.22')式の複素平面表示"
     caption_en: "Complex-plane representation of Eq. (4.22')"
     source: "seed line ~2064 (text lines ~2060–2070); spec 001_ch4_5.md §3"
-    note: "b = 1, KM = 50, T1 = 0.1; source intersection P: ω = 15.8, a = 2.15 (DF gives 16.25, 2.05)"
+    note: "b = 1, KM = 50, T1 = 0.1; source intersection P: ω = 15.8, a = 2.15 (DF gives 16.25, 2.05). Right panel (beyond the figure): the stability claims of L2070/L2123 for other b and with hysteresis h, over an assumed family, by Loeb's rule and simulation"
   - target: hirai_fig4_21
     doc: hirai
     original: "第4.21図"
@@ -710,7 +710,7 @@ items:
     caption_ja: "(4.26')式の複素平面表示"
     caption_en: "Complex-plane representation of Eq. (4.26')"
     source: "seed line ~2121 (text line ~2113); spec 001_ch4_5.md §3"
-    note: "b = 1, KM = 50, T1 = 0.1, L = 0.1; source ω = 9.6 (DF gives 9.96)"
+    note: "b = 1, KM = 50, T1 = 0.1, L = 0.1; source ω = 9.6 (DF gives 9.96). Right panel (beyond the figure): the stability claims of L2115/L2123 for other b and with hysteresis h, over an assumed family, by Loeb's rule and simulation"
   # ------------------------------------------------------------------ hirai chapter 5
   - target: hirai_fig5_1
     doc: hirai
