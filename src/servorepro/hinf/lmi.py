@@ -31,6 +31,7 @@ from __future__ import annotations
 
 import math
 import time
+import warnings
 
 import control as ct
 import cvxpy as cp
@@ -169,7 +170,11 @@ def _variables(p: Partition, feedthrough: bool):
 def _solve(prob: cp.Problem, solver: str, options: dict) -> tuple[str, float]:
     t0 = time.perf_counter()
     try:
-        prob.solve(solver=solver, **options)
+        with warnings.catch_warnings():
+            # An inaccurate solve is not hidden: its status is recorded and acted on
+            # (ranked below clean solves, flagged in the result's status).
+            warnings.filterwarnings("ignore", message="Solution may be inaccurate")
+            prob.solve(solver=solver, **options)
         status = str(prob.status)
     except cp.error.SolverError as exc:
         status = f"solver error ({str(exc).split('.')[0]})"
