@@ -369,7 +369,9 @@ railway:
   fig4: {gamma: 50.0}
   # Band between the two natural frequencies (2.2, 11.8 Hz) where W_yB should help
   # ("中間周波数領域"); chosen before the responses were computed.
-  fig6: {mid_band_hz: [3.0, 10.0]}
+  # The experiments of Fig. 6 ran at 5 ms sampling (4.1.2: 「サンプリング周期は5msとし」):
+  # the sampled-data loops are drawn beside the continuous ones.
+  fig6: {mid_band_hz: [3.0, 10.0], sampling_ms: 5.0}
   fig9: {flat_range: [0.6, 1.66]}   # the experimental range 30.2/50.2 .. 50.2/30.2
   # Shared gamma sweep (Figs 5, 7, Table 2): types 2 and 4, log grid on [1, 200].
   gamma_sweep: {min: 1.0, max: 200.0, num: 24, types: [2, 4]}
@@ -380,11 +382,15 @@ railway:
     periods_ms: [1.0, 5.0]
     methods: [tustin, zoh]
     delays: [false, true]
+    # The DSP implementation is not described: the variant drawn and checked in Figs 6-8
+    # (all variants are reported in Fig. 7); must be one of methods x delays.
+    reference: {method: tustin, delay: true}
     fig7: {type: 4, gamma_5ms: 40.0, gamma_1ms: 10.0}
   mass:
     roll_inertia: fixed      # I kept at 1.04 kg m^2 when m2 varies (assumed; 'scaled' noted)
     type: 4
     gamma: 10.0
+    sampling_ms: 1.0         # Fig. 8 experiments: 「サンプリング周期は1 ms(γ=10)」 (4.2)
     design_m2: [30.2, 50.2]
     fig8_m2: [30.2, 40.2, 50.2]
     ratio: {min: 0.2, max: 4.0, num: 77}

@@ -98,10 +98,10 @@ assumptions:
     value: "cost ∫(ẍ2² + (20 φ̈)² + 1e-6 u²)dt; Kalman filter with W = 1 on x_R', V = 1e-4 per measured acceleration (y3)"
     reason: "the appendix only shows the result; the tuning is our own, with the same 20x roll weighting as the H∞ weights"
   - id: a8_sampled_data
-    targets: [railway_fig7]
+    targets: [railway_fig6, railway_fig7, railway_fig8]
     parameter: "how the discretised controller is evaluated"
-    value: "stability: discrete loop with the ZOH-discretised vehicle (exact at the samples); responses: fundamental component of the sampled-data loop; reference variant Tustin + one-sample delay"
-    reason: "the DSP implementation (discretisation, computation delay) is not described; all four variants are reported"
+    value: "stability: discrete loop with the ZOH-discretised vehicle (exact at the samples); responses: fundamental component of the sampled-data loop; reference variant Tustin + one-sample delay (config sampling.reference), used for Figs 6 (5 ms) and 8 (1 ms)"
+    reason: "the DSP implementation (discretisation, computation delay) is not described; all four variants are reported in Fig. 7"
 
 entries:
   # ------------------------------------------------------------ Table 1 and the plant (2.2)
@@ -302,12 +302,57 @@ entries:
     expect: discrepancy
     explanation: >-
       With continuous controllers at the Table 2 γ and the assumed weights, type 4 is
-      2.96 dB worse than type 3 on 3-10 Hz (band means −5.27 vs −8.23 dB); the W_yB weight
+      2.96 dB worse than type 3 on 3-10 Hz (band means −5.26 vs −8.23 dB); the W_yB weight
       with a 15 Hz corner spreads the effort over a wider band and lowers the 2.2 Hz
       reduction. The paper's improvement is measured on the rig (5 ms sampling, model error),
       where type 3's controller stability limited what could be applied; the simulated
       counterpart cannot reproduce an effect the paper attributes to robustness to model
       error (「モデル誤差の影響が低減される」).
+  - id: fig6.sampled_type2_minus_type1_mid_db
+    target: railway_fig6
+    quantity: "as fig6.type2_minus_type1_mid_db with the Riccati controllers in the sampled-data loop at the experiment's 5 ms (Tustin + one-sample delay); nan when a loop is unstable (no steady-state response)"
+    value: -1.0
+    compare: ge
+    tolerance_reason: "1 dB: the smallest difference readable on the paper's dB-scale plots; band and bound fixed before the responses were computed"
+    source: "4.1.2: 「タイプ2ではほとんど制振効果の改善は見られない」, with 「各コントローラはサンプリング周期は5msとし」"
+    kind: claim
+    expect: discrepancy
+    explanation: >-
+      The type-2 loop at γ = 95 is unstable with its controller sampled at 5 ms (spectral
+      radius 2.32 with Tustin + one-sample delay, unstable modes at 62.4 Hz; 2.3-4.8 over
+      the four discretisations), so there is no steady-state response to compare and the
+      obtained value is nan. In the model the sampled type-2 loop is stable only from
+      γ ≈ 126-159 at 5 ms (fig7), above the Table 2 value 95 that ran on the rig. The
+      other sampled loops are stable (type 1: −8.60 dB sampled, −8.55 dB continuous).
+  - id: fig6.sampled_type4_minus_type3_mid_db
+    target: railway_fig6
+    quantity: "as fig6.type4_minus_type3_mid_db with the Riccati controllers in the sampled-data loop at 5 ms (Tustin + one-sample delay)"
+    value: -1.0
+    compare: le
+    tolerance_reason: "1 dB, as fig6.type2_minus_type1_mid_db; fixed before the responses were computed"
+    source: "4.1.2: 「タイプ4では中間周波数領域での制振効果の改善が見られる」, with 「サンプリング周期は5msとし」"
+    kind: claim
+    expect: discrepancy
+    explanation: >-
+      Sampled at 5 ms type 4 is still 1.35 dB worse than type 3 on 3-10 Hz (band means
+      −6.85 vs −8.20 dB): sampling with the one-sample delay lowers type 4's band mean by
+      1.6 dB against its continuous loop (−5.26 dB) and leaves type 3 almost unchanged
+      (−8.20 against −8.23 dB), which narrows the continuous gap of 2.96 dB but does not
+      reverse it. See fig6.type4_minus_type3_mid_db for the weights.
+  - id: fig6.sampled_all_stable
+    target: railway_fig6
+    quantity: "the sampled-data loop (5 ms, Tustin + one-sample delay, ZOH vehicle) of every type at its Table 2 γ has spectral radius < 1"
+    value: true
+    source: "4.1.2: 「各コントローラはサンプリング周期は5msとし、それぞれ実験上、最良とみなせるものを用いた」 and Table 2 (all four controllers ran on the rig)"
+    kind: claim
+    expect: discrepancy
+    explanation: >-
+      Types 1, 3 and 4 are stable (spectral radius 0.99811, 1 − 3.54e-6 and 1 − 3.54e-6;
+      the last two are the pinned pole e^{−T d_x2/√2}), type 2 at γ = 95 is not: spectral
+      radius 2.32 (modes at 62.4 Hz). The model's type-2 sampled loop needs γ ≥ 126-159
+      at both periods (fig7.type2_1ms_no_help), so the printed γ = 95 for type 2 at 5 ms
+      does not reproduce with the assumed weights; its continuous loop is stable
+      (table2.type2_loop_stable) and its controller stability is the calibration point.
   # ------------------------------------------------------------ Table 2
   - id: table2.type1_loop_stable
     target: railway_table2
@@ -393,13 +438,56 @@ entries:
     value: true
     source: "4.1.1: 「タイプ2では…1msでは5msの場合よりもγ値を小さくすることができなかった」"
     kind: claim
-    note: "the paper's reason (a zero near z = 1) is not checked; the model limits are ≈126-159 at both periods (spec: 130-200)"
+    note: "the model limits are ≈126-159 at both periods (spec: 130-200); the paper's reason (a zero near z = 1) is checked in fig7.type2_zero_closer_than_type4 and does not single out type 2 in the model"
   - id: fig7.1ms_better_response
     target: railway_fig7
     quantity: "mean dB of |x2/x_R| on 3-10 Hz: 1 ms at γ = 10 below 5 ms at γ = 40 (Tustin + delay)"
     value: true
     source: "4.1.2: 「サンプリング周期を5msから1msに短縮することにより、さらに大幅な制振性能の改善が可能となる」"
     kind: claim
+  - id: fig7.type2_zero_distance_1ms
+    target: railway_fig7
+    quantity: "|1 − z| of the real zero nearest to z = 1 over the channels of the type-2 Riccati controller (γ = 95) discretised at 1 ms (Tustin + one-sample delay)"
+    value: 8.974e-4
+    tolerance: {rel: 1.0e-3}
+    tolerance_reason: "closed form from the continuous zero quoted to 4 digits; the central controller moves slightly with the bisection's optimal level (rtol 1e-4)"
+    source: "project cross-check: Tustin image |s|T/(1 + |s|T/2) of the continuous zero s = −0.8978 1/s of the ẍ2 channel (zeros of the continuous channel, control.zeros); the one-sample delay adds a pole only"
+    kind: derived
+  - id: fig7.type2_zero_distance_5ms
+    target: railway_fig7
+    quantity: "the same at 5 ms"
+    value: 4.479e-3
+    tolerance: {rel: 1.0e-3}
+    tolerance_reason: "as fig7.type2_zero_distance_1ms"
+    source: "project cross-check: |s|T/(1 + |s|T/2) with s = −0.8978 1/s, T = 5 ms"
+    kind: derived
+  - id: fig7.type4_zero_distance_1ms
+    target: railway_fig7
+    quantity: "|1 − z| of the real zero nearest to z = 1 over the channels of the type-4 Riccati controller (γ = 10, Fig. 7's 1 ms design) discretised at 1 ms (Tustin + one-sample delay)"
+    value: 7.066e-7
+    tolerance: {rel: 1.0e-3}
+    tolerance_reason: "as fig7.type2_zero_distance_1ms"
+    source: "project cross-check: |s|T/(1 + |s|T/2) of the continuous zero s = −7.066e-4 1/s of the φ̈ channel"
+    kind: derived
+  - id: fig7.type2_zero_closer_than_type4
+    target: railway_fig7
+    quantity: "at 1 ms the type-2 controller (γ = 95) has a real zero closer to z = 1 than the type-4 controller (γ = 10): nearest over the channels, Tustin + one-sample delay"
+    value: true
+    source: "4.1.1: 「タイプ2では,サンプリング周期を短縮すると実軸上の1に極めて近い位置に零点が現れるため安定性に問題が生じ」"
+    kind: claim
+    expect: discrepancy
+    explanation: >-
+      A slow continuous zero s0 of any controller maps to 1 − |s0|T/(1 + |s0|T/2) under
+      Tustin (≈ e^{s0 T}), so zeros approach z = 1 in proportion to the sampling period for
+      every type. Type 2's nearest real zero is at 1 − 8.97e-4 at 1 ms (1 − 4.48e-3 at 5 ms;
+      ẍ2 channel, s0 = −0.898 1/s, next to a controller pole at 1 − 9.96e-4); type 4's is at
+      1 − 7.07e-7 (φ̈ channel, s0 = −7.07e-4 1/s), three orders of magnitude closer, and it
+      nearly cancels the controller pole at 1 − 6.93e-7 (gap 1.4e-8). In the model a zero
+      near 1 does not single out type 2. The model's type-2 sampled loop at γ = 95 is
+      unstable at both periods through modes far from z = 1 (62.4 Hz at 5 ms, 214 Hz at
+      1 ms), which also reproduces 'no gain from 1 ms' (fig7.type2_1ms_no_help) for another
+      reason. The rig's controller realisation and word length are not described and not
+      modelled.
   # ------------------------------------------------------------ Fig. 8 (4.2), simulated counterpart
   - id: fig8.all_stable
     target: railway_fig8
@@ -441,6 +529,35 @@ entries:
       In the model the heavier design reduces more (−1.45 dB mean against −0.60 dB). The
       paper attributes its result to using the same weights and γ for both masses, which
       is what is done here; the measured difference is not reproduced by the model.
+  - id: fig8.sampled_all_stable
+    target: railway_fig8
+    quantity: "every loop of Fig. 8 with the Riccati controller sampled at the experiment's 1 ms (Tustin + one-sample delay, ZOH vehicle) has spectral radius < 1"
+    value: true
+    source: "4.2: 「サンプリング周期は1 ms(γ=10)としている」; 「車体質量が増加する場合および減少する場合の両方において」 (all six conditions were run)"
+    kind: claim
+    note: "the spectral radius is the pinned pole e^{−T d_x2/√2} = 1 − 7.07e-7 in all six loops"
+  - id: fig8.sampled_increase_peak_change_db
+    target: railway_fig8
+    quantity: "as fig8.increase_peak_change_db with the Riccati controller in the sampled-data loop at 1 ms (Tustin + one-sample delay) [dB]"
+    value: 3.0
+    compare: le
+    tolerance_reason: "'no marked degradation' taken as a peak rise of at most 3 dB (factor √2); bound fixed before the responses were computed"
+    source: "4.2: 「顕著な制振効果の劣化は認められない」 (Fig. 8(a)), 「サンプリング周期は1 ms」"
+    kind: claim
+  - id: fig8.sampled_decrease_peak_change_db
+    target: railway_fig8
+    quantity: "as fig8.decrease_peak_change_db with the Riccati controller in the sampled-data loop at 1 ms (Tustin + one-sample delay) [dB]"
+    value: 3.0
+    compare: le
+    tolerance_reason: "as fig8.increase_peak_change_db"
+    source: "4.2: 「顕著な制振効果の劣化は認められない」 (Fig. 8(b)), 「サンプリング周期は1 ms」"
+    kind: claim
+    expect: discrepancy
+    explanation: >-
+      Sampled at 1 ms the 50.2 kg design on the 30.2 kg body raises the peak |x2/x_R| from
+      4.07 to 6.27 (+3.75 dB, at the lower sway mode), 40.2 kg gives +1.04 dB; the
+      continuous loop gives +3.77 dB (fig8.decrease_peak_change_db). Sampling at 1 ms
+      lowers every peak by 1.5-2.0 % and does not change the outcome.
   # ------------------------------------------------------------ Fig. 9 (4.2)
   - id: fig9.m30_2_flat_spread
     target: railway_fig9

@@ -100,7 +100,7 @@ rule railway_fig6:
     output:
         **target_outputs("railway_fig6"),
     params:
-        settings=railway_settings("design_gamma", "frequency_hz", "fig6"),
+        settings=railway_settings("design_gamma", "frequency_hz", "fig6", "sampling"),
     log:
         "logs/railway/railway_fig6.log",
     benchmark:
@@ -143,7 +143,7 @@ rule railway_fig7:
     output:
         **target_outputs("railway_fig7"),
     params:
-        settings=railway_settings("frequency_hz", "fig6", "sampling"),
+        settings=railway_settings("design_gamma", "frequency_hz", "fig6", "sampling"),
     log:
         "logs/railway/railway_fig7.log",
     benchmark:
@@ -164,7 +164,7 @@ rule railway_fig8:
     output:
         **target_outputs("railway_fig8"),
     params:
-        settings=railway_settings("frequency_hz", "fig6", "mass"),
+        settings=railway_settings("frequency_hz", "fig6", "mass", "sampling"),
     log:
         "logs/railway/railway_fig8.log",
     benchmark:

@@ -683,11 +683,12 @@ properties:
           gamma: {type: number, exclusiveMinimum: 0}
       fig6:
         type: object
-        required: [mid_band_hz]
+        required: [mid_band_hz, sampling_ms]
         additionalProperties: false
         properties:
           mid_band_hz: {type: array, items: {type: number, exclusiveMinimum: 0}, minItems: 2,
                         maxItems: 2}
+          sampling_ms: {type: number, exclusiveMinimum: 0}
       fig9:
         type: object
         required: [flat_range]
@@ -712,12 +713,19 @@ properties:
         contains: {const: riccati}
       sampling:
         type: object
-        required: [periods_ms, methods, delays, fig7]
+        required: [periods_ms, methods, delays, reference, fig7]
         additionalProperties: false
         properties:
           periods_ms: {type: array, items: {type: number, exclusiveMinimum: 0}, minItems: 1}
           methods: {type: array, items: {enum: [tustin, zoh]}, minItems: 1, uniqueItems: true}
           delays: {type: array, items: {type: boolean}, minItems: 1, uniqueItems: true}
+          reference:
+            type: object
+            required: [method, delay]
+            additionalProperties: false
+            properties:
+              method: {enum: [tustin, zoh]}
+              delay: {type: boolean}
           fig7:
             type: object
             required: [type, gamma_5ms, gamma_1ms]
@@ -728,12 +736,14 @@ properties:
               gamma_1ms: {type: number, exclusiveMinimum: 0}
       mass:
         type: object
-        required: [roll_inertia, type, gamma, design_m2, fig8_m2, ratio, range_search]
+        required: [roll_inertia, type, gamma, sampling_ms, design_m2, fig8_m2, ratio,
+                   range_search]
         additionalProperties: false
         properties:
           roll_inertia: {enum: [fixed, scaled]}
           type: {enum: [1, 2, 3, 4]}
           gamma: {type: number, exclusiveMinimum: 0}
+          sampling_ms: {type: number, exclusiveMinimum: 0}
           design_m2: {type: array, items: {type: number, exclusiveMinimum: 0}, minItems: 1}
           fig8_m2: {type: array, items: {type: number, exclusiveMinimum: 0}, minItems: 1}
           ratio:

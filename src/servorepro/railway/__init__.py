@@ -4,10 +4,12 @@ Submodules: :mod:`.plant` (3-DOF half vehicle, eq 5, and its second-order model)
 :mod:`.weights` (Table 1 types, weights, generalised plant eqs 6-9), :mod:`.design`
 (H-infinity designs through :mod:`servorepro.hinf`, LQG, discretisation) and
 :mod:`.analysis` (closed loops, ``alpha_Km``/``alpha_cm``, frequency responses, mass
-variation, sampled-data loops).
+variation, sampled-data loops, zeros of discrete controllers).
 """
 
 from .analysis import (
+    ChannelZeros,
+    channel_zeros,
     closed_loop,
     controller_alpha,
     displacement_responses,
@@ -20,6 +22,7 @@ from .analysis import (
     spectral_abscissa,
     spectral_radius,
     stability_range,
+    tustin_to_s,
 )
 from .design import HinfDesign, LQGTuning, design_hinf, discretize, lqg_controller
 from .plant import (
@@ -32,10 +35,11 @@ from .plant import (
 from .weights import CONTROLLER_TYPES, MEASUREMENTS, Weights, controller_type, generalized_plant
 
 __all__ = [
-    "CONTROLLER_TYPES", "MEASUREMENTS", "STATE_NAMES", "HinfDesign", "LQGTuning",
-    "VehicleParameters", "Weights", "closed_loop", "controller_alpha", "controller_type",
-    "design_hinf", "discretize", "displacement_responses", "frequency_response",
-    "generalized_plant", "lqg_controller", "mass_sweep", "min_stable_level", "open_loop",
-    "open_loop_modes", "sampled_closed_loop", "sampled_response", "second_order_model",
-    "spectral_abscissa", "spectral_radius", "stability_range", "state_space_plant",
+    "CONTROLLER_TYPES", "MEASUREMENTS", "STATE_NAMES", "ChannelZeros", "HinfDesign",
+    "LQGTuning", "VehicleParameters", "Weights", "channel_zeros", "closed_loop",
+    "controller_alpha", "controller_type", "design_hinf", "discretize",
+    "displacement_responses", "frequency_response", "generalized_plant", "lqg_controller",
+    "mass_sweep", "min_stable_level", "open_loop", "open_loop_modes", "sampled_closed_loop",
+    "sampled_response", "second_order_model", "spectral_abscissa", "spectral_radius",
+    "stability_range", "state_space_plant", "tustin_to_s",
 ]

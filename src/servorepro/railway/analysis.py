@@ -4,12 +4,14 @@ Continuous loops (:func:`closed_loop`), the stability measures of the paper (``a
 largest real part of the controller poles, :func:`controller_alpha`; ``alpha_cm``: of the
 closed-loop poles, :func:`spectral_abscissa`), frequency responses ``|x2/x_R|``,
 ``|phi/x_R|`` (equal to ``|x2'/x_R'|``, ``|phi'/x_R'|`` of the velocity form), stability
-ranges over the body mass, and sampled-data loops with a discrete controller.
+ranges over the body mass, sampled-data loops with a discrete controller, and the zeros
+of a discrete controller near ``z = 1`` (:func:`channel_zeros`).
 """
 
 from __future__ import annotations
 
 from collections.abc import Callable, Sequence
+from dataclasses import dataclass
 
 import control as ct
 import numpy as np
@@ -193,3 +195,70 @@ def min_stable_level(levels: Sequence[float], stable: Sequence[bool]) -> float:
             break
         best = lv[k]
     return float(best)
+
+
+# ---------------------------------------------------------------------- controller zeros
+
+
+@dataclass(frozen=True)
+class ChannelZeros:
+    """Zeros of one channel ``u/y_i`` of a discrete MISO controller, seen from ``z = 1``.
+
+    ``nearest_real_zero`` is the real zero closest to ``z = 1`` (``nan`` when the channel
+    has none), ``zero_distance`` its distance ``|1 - z|`` (``inf`` when none),
+    ``nearest_pole`` the controller pole closest to that zero and ``pole_gap`` their
+    distance (a small gap relative to ``zero_distance`` is a near cancellation).
+    """
+
+    channel: int
+    zeros: NDArray
+    nearest_real_zero: float
+    zero_distance: float
+    nearest_pole: complex
+    pole_gap: float
+
+
+def channel_zeros(Kd: ct.StateSpace, real_tol: float = 1e-3) -> list[ChannelZeros]:
+    """Finite (invariant) zeros of every channel ``u/y_i`` of a discrete controller
+    ``Kd: y -> u`` and the real zero of each channel nearest to ``z = 1``.
+
+    A zero counts as real when ``|Im z| <= real_tol * |1 - z|``: a double real zero split
+    by rounding into a pair with a negligible imaginary part stays real, at any distance
+    from 1. The zeros of the realisation include decoupling zeros, which cancel a pole
+    exactly (``pole_gap`` at rounding level).
+
+    Raises
+    ------
+    ValueError
+        If ``Kd`` is continuous, has more than one output, or ``real_tol`` is not in
+        ``[0, 1)``.
+    """
+    if not Kd.isdtime(strict=True):
+        raise ValueError("Kd must be a discrete-time controller (control.StateSpace with dt)")
+    if Kd.noutputs != 1:
+        raise ValueError(f"Kd must have one output (u), got {Kd.noutputs}")
+    if not (0.0 <= real_tol < 1.0):
+        raise ValueError(f"real_tol must be in [0, 1), got {real_tol}")
+    A, B, C, D = _abcd(Kd)
+    poles = np.linalg.eigvals(A) if A.size else np.array([], dtype=complex)
+    out = []
+    for i in range(B.shape[1]):
+        zeros = np.sort_complex(np.asarray(
+            ct.ss(A, B[:, i:i + 1], C, D[:, i:i + 1], Kd.dt).zeros(), dtype=complex))
+        dist = np.abs(1.0 - zeros)
+        real = np.abs(zeros.imag) <= real_tol * dist
+        if not real.any():
+            out.append(ChannelZeros(i, zeros, float("nan"), float("inf"), complex("nan"),
+                                    float("nan")))
+            continue
+        k = np.flatnonzero(real)[np.argmin(dist[real])]
+        z0 = float(zeros[k].real)
+        pole = complex(poles[np.argmin(np.abs(poles - z0))]) if poles.size else complex("nan")
+        out.append(ChannelZeros(i, zeros, z0, float(abs(1.0 - z0)), pole, float(abs(pole - z0))))
+    return out
+
+
+def tustin_to_s(z: ArrayLike, Ts: float) -> NDArray:
+    """Continuous-time equivalent ``s = (2/Ts)(z - 1)/(z + 1)`` of a Tustin-mapped point."""
+    z = np.asarray(z)
+    return 2.0 / Ts * (z - 1.0) / (z + 1.0)

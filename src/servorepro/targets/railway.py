@@ -9,6 +9,7 @@ Figs 6-8 are measurements in the paper; the builders draw their simulated counte
 from __future__ import annotations
 
 import logging
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
@@ -25,6 +26,8 @@ from ..railway.design import controller_instability_threshold
 log = logging.getLogger(__name__)
 MEAS = {1: "y2", 2: "y2", 3: "y3", 4: "y3"}
 TYPE_COLORS = {1: "C0", 2: "C3", 3: "C2", 4: "C1"}
+METHOD_STYLE = {"riccati": "-", "lmi": "--"}
+SAMPLED_STYLE = "-."  # Riccati controller in the sampled-data loop
 
 
 # ------------------------------------------------------------------ settings helpers
@@ -299,53 +302,151 @@ def _designs(settings: dict[str, Any], veh: rw.VehicleParameters, ctype: int,
     return out
 
 
+def _reference_variant(settings: dict[str, Any]) -> tuple[str, bool]:
+    """The discretisation drawn and checked (``sampling.reference``)."""
+    ref = settings["sampling"]["reference"]
+    return ref["method"], bool(ref["delay"])
+
+
+def _variant_text(method: str, delay: bool) -> str:
+    return f"{method.capitalize()}{' + one-sample delay' if delay else ''}"
+
+
+@dataclass(frozen=True)
+class _SampledLoop:
+    """A controller discretised and closed around the ZOH-sampled vehicle."""
+
+    rho: float                  # spectral radius of the sampled loop
+    unstable_hz: tuple[float, ...]  # frequencies of the modes with |z| >= 1
+    x2: np.ndarray              # |x2/x_R| (fundamental component; nan when unstable)
+    phi: np.ndarray
+    mid_db: float               # band mean of x2 in dB (nan when unstable)
+
+    @property
+    def stable(self) -> bool:
+        return self.rho < 1.0
+
+    def describe(self) -> str:
+        if self.stable:
+            return f"{self.rho:.7f} (1 − ρ = {1 - self.rho:.3g})"
+        return (f"{self.rho:.3g}, UNSTABLE (modes with |z| ≥ 1 at "
+                + ", ".join(f"{h:.1f}" for h in self.unstable_hz) + " Hz)")
+
+
+def _sampled_loop(vehicle: rw.VehicleParameters, K: Any, measured: str, ts_ms: float,
+                  method: str, delay: bool, f: np.ndarray,
+                  band: tuple[float, float]) -> _SampledLoop:
+    Ts = ts_ms * 1e-3
+    Kd = rw.discretize(K, Ts, method, delay)
+    ev = np.linalg.eigvals(np.asarray(rw.sampled_closed_loop(vehicle, Kd, measured).A))
+    rho = float(np.abs(ev).max())
+    hz = sorted({round(float(abs(np.angle(e))) / (2 * np.pi * Ts), 1) for e in ev
+                 if abs(e) >= 1.0})
+    if rho >= 1.0:  # no steady-state response
+        nan = np.full_like(f, np.nan)
+        return _SampledLoop(rho, tuple(hz), nan, nan, float("nan"))
+    r = rw.sampled_response(vehicle, Kd, measured, f)
+    return _SampledLoop(rho, (), r["x2"], r["phi"], _band_mean_db(f, r["x2"], band))
+
+
+def _loop_styles(settings: dict[str, Any], sampled_label: str) -> dict[str, dict[str, Any]]:
+    styles = {"uncontrolled": {"ls": ":", "color": "k"},
+              "Riccati (central), continuous K": {"ls": METHOD_STYLE["riccati"], "color": "0.3"}}
+    if "lmi" in settings["methods"]:
+        styles["LMI, continuous K"] = {"ls": METHOD_STYLE["lmi"], "color": "0.3"}
+    styles[sampled_label] = {"ls": SAMPLED_STYLE, "color": "0.3", "lw": 1.4}
+    return styles
+
+
+def _style_legend(ax: Any, colors: dict[str, str], styles: dict[str, dict[str, Any]],
+                  extra: list[str], ncol: int = 2, bbox_y: float = -0.22) -> None:
+    """Legend below ``ax``: one entry per colour, one per line style, then text lines."""
+    from matplotlib.lines import Line2D
+
+    handles = [Line2D([], [], color=c, lw=2.5) for c in colors.values()]
+    handles += [Line2D([], [], **kw) for kw in styles.values()]
+    handles += [Line2D([], [], ls="none") for _ in extra]
+    labels = list(colors) + list(styles) + extra
+    ax.legend(handles, labels, fontsize=7, loc="upper center", ncol=ncol,
+              bbox_to_anchor=(0.5, bbox_y), frameon=False)
+
+
 def _band_mean_db(f: np.ndarray, mag: np.ndarray, band: tuple[float, float]) -> float:
     sel = (f >= band[0]) & (f <= band[1])
     return float(np.mean(_db(mag[sel])))
 
 
-METHOD_STYLE = {"riccati": "-", "lmi": "--"}
-
-
 # ------------------------------------------------------------------ Fig. 6
 @target("railway_fig6")
 def fig6(settings: dict[str, Any]) -> TargetResult:
-    """|x2/x_R| of types 1-4 at their Table 2 gamma (continuous controllers) vs uncontrolled."""
+    """|x2/x_R| of types 1-4 at their Table 2 gamma vs uncontrolled: continuous controllers
+    and the Riccati controllers discretised at the experiment's sampling period."""
     veh = _vehicle(settings)
     f = _freq(settings)
     band = tuple(settings["fig6"]["mid_band_hz"])
+    ts = settings["fig6"]["sampling_ms"]
+    method, delay = _reference_variant(settings)
+    loop_name = f"sampled {ts:g} ms, {_variant_text(method, delay)}"
     ol = rw.displacement_responses(rw.open_loop(veh), f)["x2"]
     rows = [{"f [Hz]": fi, "controller": "uncontrolled", "method": "", "gamma": np.nan,
-             "|x2/x_R| [-]": v} for fi, v in zip(f, ol, strict=True)]
-    fig, axes = new_figure(1, 2, width=11.0, height=4.8, sharey=True)
+             "loop": "open", "|x2/x_R| [-]": v} for fi, v in zip(f, ol, strict=True)]
+    fig, axes = new_figure(1, 2, width=11.0, height=6.4, sharey=True)
     mid: dict[tuple[int, str], float] = {}
+    sampled: dict[int, _SampledLoop] = {}
     for ax, pair, label in zip(axes, ((1, 2), (3, 4)), ("(a) Type 1 and 2", "(b) Type 3 and 4"),
                                strict=True):
-        ax.loglog(f, ol, "k:", label="uncontrolled")
+        ax.loglog(f, ol, "k:")
+        colors = {}
         for t in pair:
             g = settings["design_gamma"][f"type{t}"]
+            colors[f"type {t}, γ = {g:g}"] = TYPE_COLORS[t]
             for m, d in _designs(settings, veh, t, g).items():
                 cl = rw.closed_loop(veh, d.controller, MEAS[t])
                 x2 = rw.displacement_responses(cl, f)["x2"]
                 mid[(t, m)] = _band_mean_db(f, x2, band)
-                ax.loglog(f, x2, METHOD_STYLE[m], color=TYPE_COLORS[t],
-                          label=f"type {t}, γ = {g:g} ({m})")
+                ax.loglog(f, x2, METHOD_STYLE[m], color=TYPE_COLORS[t])
                 rows += [{"f [Hz]": fi, "controller": f"type {t}", "method": m, "gamma": g,
-                          "|x2/x_R| [-]": v} for fi, v in zip(f, x2, strict=True)]
+                          "loop": "continuous", "|x2/x_R| [-]": v}
+                         for fi, v in zip(f, x2, strict=True)]
+                if m != "riccati":
+                    continue
+                sl = _sampled_loop(veh, d.controller, MEAS[t], ts, method, delay, f, band)
+                sampled[t] = sl
+                if sl.stable:
+                    ax.loglog(f, sl.x2, SAMPLED_STYLE, color=TYPE_COLORS[t], lw=1.4)
+                    rows += [{"f [Hz]": fi, "controller": f"type {t}", "method": m,
+                              "gamma": g, "loop": loop_name, "spectral radius": sl.rho,
+                              "|x2/x_R| [-]": v} for fi, v in zip(f, sl.x2, strict=True)]
         ax.axvspan(*band, color="0.9", zorder=0)
-        ax.set_xlabel("Frequency (Hz)\n" + label)
+        ax.set_xlabel("Frequency (Hz)")
+        ax.set_title(label, fontsize=9)
         ax.set_xlim(f[0], f[-1])
-        ax.legend(fontsize=8)
-    axes[0].set_ylabel("|x2 / x_R|  (simulated counterpart, continuous K)")
+        unstable = [f"type {t} {ts:g} ms sampled: UNSTABLE (ρ = {sampled[t].rho:.3g}), "
+                    "not drawn" for t in pair if not sampled[t].stable]
+        _style_legend(ax, colors, _loop_styles(settings, f"Riccati, {loop_name}"), unstable,
+                      bbox_y=-0.14)
+    axes[0].set_ylabel("|x2 / x_R|  (simulated counterpart)")
     obtained = {
         "fig6.type2_minus_type1_mid_db": mid[(2, "riccati")] - mid[(1, "riccati")],
         "fig6.type4_minus_type3_mid_db": mid[(4, "riccati")] - mid[(3, "riccati")],
+        "fig6.sampled_type2_minus_type1_mid_db": sampled[2].mid_db - sampled[1].mid_db,
+        "fig6.sampled_type4_minus_type3_mid_db": sampled[4].mid_db - sampled[3].mid_db,
+        "fig6.sampled_all_stable": bool(all(sl.stable for sl in sampled.values())),
     }
-    notes = {k: "band means [dB]: " + ", ".join(f"type {t} {m}: {v:.2f}"
-                                                for (t, m), v in sorted(mid.items()))
-             for k in obtained}
+    cont_txt = "band means [dB]: " + ", ".join(f"type {t} {m}: {v:.2f}"
+                                               for (t, m), v in sorted(mid.items()))
+    samp_txt = (f"{loop_name}, band means [dB] (nan: unstable loop, no steady state): "
+                + ", ".join(f"type {t}: {sl.mid_db:.2f}" for t, sl in sorted(sampled.items())))
+    notes = {k: cont_txt for k in ("fig6.type2_minus_type1_mid_db",
+                                   "fig6.type4_minus_type3_mid_db")}
+    notes.update({k: samp_txt for k in ("fig6.sampled_type2_minus_type1_mid_db",
+                                        "fig6.sampled_type4_minus_type3_mid_db")})
+    notes["fig6.sampled_all_stable"] = f"{loop_name}, spectral radius: " + "; ".join(
+        f"type {t}: {sl.describe()}" for t, sl in sorted(sampled.items()))
     return TargetResult(pd.DataFrame(rows), fig, obtained, notes,
-                        f"Table 2 γ; mid band {band[0]:g}-{band[1]:g} Hz shaded; "
+                        f"Table 2 γ; mid band {band[0]:g}-{band[1]:g} Hz shaded; continuous "
+                        f"controllers and the Riccati controllers {loop_name} (ZOH plant, "
+                        "stability by spectral radius, response: fundamental component); "
                         + _weights_text(settings))
 
 
@@ -401,16 +502,23 @@ def _mass_designs(settings: dict[str, Any]) -> dict[float, dict[str, rw.HinfDesi
 
 @target("railway_fig8")
 def fig8(settings: dict[str, Any]) -> TargetResult:
-    """|x2/x_R|, |phi/x_R| under body-mass variation, designs at 30.2 and 50.2 kg."""
+    """|x2/x_R|, |phi/x_R| under body-mass variation, designs at 30.2 and 50.2 kg:
+    continuous controllers and the Riccati controller in the sampled-data loop."""
     veh = _vehicle(settings)
     ms = settings["mass"]
     t = ms["type"]
+    ts = ms["sampling_ms"]
+    method, delay = _reference_variant(settings)
+    loop_name = f"sampled {ts:g} ms, {_variant_text(method, delay)}"
     f = _freq(settings)
+    band = tuple(settings["fig6"]["mid_band_hz"])
     designs = _mass_designs(settings)
-    fig, axes = new_figure(2, len(designs), width=11.0, height=7.5, sharex=True)
+    fig, axes = new_figure(2, len(designs), width=11.0, height=8.6, sharex=True)
     axes = np.atleast_2d(axes).reshape(2, len(designs))
     rows = []
     peaks: dict[tuple[float, float], float] = {}
+    peaks_s: dict[tuple[float, float], float] = {}
+    sampled: dict[tuple[float, float], _SampledLoop] = {}
     stable = True
     reduction: dict[float, float] = {}
     alphas: dict[tuple[str, float, float], float] = {}
@@ -418,57 +526,90 @@ def fig8(settings: dict[str, Any]) -> TargetResult:
         design_veh = veh.with_body_mass(m_design, ms["roll_inertia"])
         un = rw.displacement_responses(rw.open_loop(design_veh), f)
         for i, q in enumerate(("x2", "phi")):
-            axes[i, j].loglog(f, un[q], "k:", label=f"uncontrolled, {m_design:g} kg")
+            axes[i, j].loglog(f, un[q], "k:")
         plants = sorted(ms["fig8_m2"], reverse=m_design > veh.m2)
+        colors: dict[str, str] = {}
+        unstable: list[str] = []
         for k, m_plant in enumerate(plants):
+            colors[f"plant m2 = {m_plant:g} kg"] = f"C{k}"
             pv = veh.with_body_mass(m_plant, ms["roll_inertia"])
             for m, d in by_method.items():
                 cl = rw.closed_loop(pv, d.controller, MEAS[t])
                 a_cm = rw.spectral_abscissa(cl)
                 alphas[(m, m_design, m_plant)] = a_cm
-                if m == "riccati":  # the claim is about the paper's (central) controller
-                    stable &= a_cm < 0
                 r = rw.displacement_responses(cl, f)
-                if m == "riccati":
+                if m == "riccati":  # the claims are about the paper's (central) controller
+                    stable &= a_cm < 0
                     peaks[(m_design, m_plant)] = float(r["x2"].max())
                     if m_plant == m_design:
                         reduction[m_design] = float(np.mean(_db(r["x2"] / un["x2"])))
+                    sl = _sampled_loop(pv, d.controller, MEAS[t], ts, method, delay, f, band)
+                    sampled[(m_design, m_plant)] = sl
+                    peaks_s[(m_design, m_plant)] = float(sl.x2.max())  # nan when unstable
+                    if sl.stable:
+                        for i, q in enumerate(("x2", "phi")):
+                            axes[i, j].loglog(f, getattr(sl, q), SAMPLED_STYLE,
+                                              color=f"C{k}", lw=1.4)
+                        rows += [{"design m2 [kg]": m_design, "plant m2 [kg]": m_plant,
+                                  "method": m, "loop": loop_name, "spectral radius": sl.rho,
+                                  "f [Hz]": fi, "|x2/x_R| [-]": a, "|phi/x_R| [rad/m]": b}
+                                 for fi, a, b in zip(f, sl.x2, sl.phi, strict=True)]
+                    else:
+                        unstable.append(f"m2 = {m_plant:g} kg ({m}, {ts:g} ms sampled): "
+                                        f"UNSTABLE (ρ = {sl.rho:.3g}), not drawn")
                 if a_cm >= 0:  # no steady-state response: say so instead of drawing it
-                    axes[0, j].plot([], [], METHOD_STYLE[m], color=f"C{k}",
-                                    label=f"m2 = {m_plant:g} kg ({m}): UNSTABLE")
+                    unstable.append(f"m2 = {m_plant:g} kg ({m}, continuous): UNSTABLE, "
+                                    "not drawn")
                     continue
                 for i, q in enumerate(("x2", "phi")):
-                    axes[i, j].loglog(f, r[q], METHOD_STYLE[m], color=f"C{k}",
-                                      label=f"m2 = {m_plant:g} kg ({m})")
+                    axes[i, j].loglog(f, r[q], METHOD_STYLE[m], color=f"C{k}")
                 rows += [{"design m2 [kg]": m_design, "plant m2 [kg]": m_plant, "method": m,
-                          "f [Hz]": fi, "|x2/x_R| [-]": a, "|phi/x_R| [rad/m]": b}
+                          "loop": "continuous", "f [Hz]": fi, "|x2/x_R| [-]": a,
+                          "|phi/x_R| [rad/m]": b}
                          for fi, a, b in zip(f, r["x2"], r["phi"], strict=True)]
         axes[0, j].set_title(f"({'ab'[j]}) design m2 = {m_design:g} kg, type {t}, "
                              f"γ = {ms['gamma']:g}", fontsize=9)
         axes[1, j].set_xlabel("Frequency (Hz)")
-        axes[0, j].legend(fontsize=7)
+        styles = _loop_styles(settings, f"Riccati, {loop_name}")
+        styles[f"uncontrolled, {m_design:g} kg"] = styles.pop("uncontrolled")
+        _style_legend(axes[1, j], colors, styles, unstable, bbox_y=-0.16)
     axes[0, 0].set_ylabel("|x2 / x_R|")
     axes[1, 0].set_ylabel("|φ / x_R|  (rad/m)")
     m_lo, m_hi = min(designs), max(designs)
 
-    def worst(md: float) -> float:
-        return max(float(_db(np.array(peaks[(md, mp)] / peaks[(md, md)])))
-                   for d_, mp in peaks if d_ == md)
+    def worst(pk: dict[tuple[float, float], float], md: float) -> float:
+        """Largest peak rise [dB] against the nominal plant (nan if a loop is unstable)."""
+        vals = [float(_db(np.array(pk[(md, mp)] / pk[(md, md)]))) for d_, mp in pk if d_ == md]
+        return float("nan") if np.isnan(vals).any() else max(vals)
 
-    peak_txt = "peaks |x2/x_R|: " + ", ".join(
-        f"design {md:g}/plant {mp:g}: {v:.3f}" for (md, mp), v in sorted(peaks.items()))
+    def peak_text(pk: dict[tuple[float, float], float]) -> str:
+        return "peaks |x2/x_R|: " + ", ".join(
+            f"design {md:g}/plant {mp:g}: {v:.3f}" for (md, mp), v in sorted(pk.items()))
+
     obtained = {"fig8.all_stable": bool(stable),
-                "fig8.increase_peak_change_db": worst(m_lo),
-                "fig8.decrease_peak_change_db": worst(m_hi),
-                "fig8.heavy_design_less_effective": bool(reduction[m_hi] > reduction[m_lo])}
+                "fig8.increase_peak_change_db": worst(peaks, m_lo),
+                "fig8.decrease_peak_change_db": worst(peaks, m_hi),
+                "fig8.heavy_design_less_effective": bool(reduction[m_hi] > reduction[m_lo]),
+                "fig8.sampled_all_stable": bool(all(sl.stable for sl in sampled.values())),
+                "fig8.sampled_increase_peak_change_db": worst(peaks_s, m_lo),
+                "fig8.sampled_decrease_peak_change_db": worst(peaks_s, m_hi)}
+    sampled_peaks = f"{loop_name}, " + peak_text(peaks_s)
     notes = {"fig8.all_stable": "alpha_cm [1/s]: " + ", ".join(
         f"{m} {md:g}->{mp:g} kg: {a:.3g}" for (m, md, mp), a in sorted(alphas.items())),
-             "fig8.increase_peak_change_db": peak_txt, "fig8.decrease_peak_change_db": peak_txt,
+             "fig8.increase_peak_change_db": peak_text(peaks),
+             "fig8.decrease_peak_change_db": peak_text(peaks),
              "fig8.heavy_design_less_effective":
                  "mean dB(controlled/uncontrolled) on 1-40 Hz at the design mass: " + ", ".join(
-                     f"{k:g} kg: {v:.2f}" for k, v in reduction.items())}
-    params = (f"type {t}, γ = {ms['gamma']:g}, continuous controller; roll inertia "
-              f"{ms['roll_inertia']} when m2 varies; " + _weights_text(settings))
+                     f"{k:g} kg: {v:.2f}" for k, v in reduction.items()),
+             "fig8.sampled_all_stable": f"{loop_name}, spectral radius: " + "; ".join(
+                 f"{md:g}->{mp:g} kg: {sl.describe()}" for (md, mp), sl in sorted(
+                     sampled.items())),
+             "fig8.sampled_increase_peak_change_db": sampled_peaks,
+             "fig8.sampled_decrease_peak_change_db": sampled_peaks}
+    params = (f"type {t}, γ = {ms['gamma']:g}; continuous controllers and the Riccati "
+              f"controller {loop_name} (ZOH plant, stability by spectral radius, responses: "
+              f"fundamental component); roll inertia {ms['roll_inertia']} when m2 varies; "
+              + _weights_text(settings))
     return TargetResult(pd.DataFrame(rows), fig, obtained, notes, params)
 
 
@@ -588,14 +729,71 @@ def fig10(settings: dict[str, Any]) -> TargetResult:
 
 
 # ------------------------------------------------------------------ Fig. 7 (sampling)
+def _zero_rows(K: Any, ctype: int, gamma: float, measured: str, ts_ms: float, method: str,
+               delay: bool) -> list[dict[str, Any]]:
+    """Per channel: the real zero of the discretised controller nearest to z = 1."""
+    Ts = ts_ms * 1e-3
+    rows = []
+    for cz in rw.channel_zeros(rw.discretize(K, Ts, method, delay)):
+        z = cz.nearest_real_zero
+        s_eq = rw.tustin_to_s(z, Ts) if method == "tustin" else np.log(z + 0j) / Ts
+        rows.append({"part": "controller zeros", "type": ctype, "gamma": gamma,
+                     "Ts [ms]": ts_ms, "method": method, "delay": delay,
+                     "channel": rw.MEASUREMENTS[measured][cz.channel],
+                     "nearest real zero z": z, "zero distance |1 - z|": cz.zero_distance,
+                     "equivalent s [1/s]": float(np.real(s_eq)),
+                     "|1 - p|, pole nearest the zero": float(abs(1 - cz.nearest_pole)),
+                     "zero-pole gap": cz.pole_gap})
+    return rows
+
+
+def _plot_zero_distances(ax: Any, zeros: pd.DataFrame) -> None:
+    """Distance from z = 1 of each channel's nearest real zero (filled) and of the
+    controller pole nearest to it (open), per controller and period."""
+    from matplotlib.lines import Line2D
+
+    markers = {"x1_ddot": "s", "x2_ddot": "o", "phi_ddot": "^"}
+    names = {"x1_ddot": "bogie lateral acc.", "x2_ddot": "body lateral acc.",
+             "phi_ddot": "body roll acc."}
+    groups = list(zeros.groupby(["type", "gamma", "Ts [ms]"], sort=False))
+    for k, ((ctype, _, _), grp) in enumerate(groups):
+        for j, (_, r) in enumerate(grp.iterrows()):
+            x = k - 0.2 + 0.2 * j
+            mk = markers[r["channel"]]
+            ax.plot([x], [r["zero distance |1 - z|"]], mk, color=TYPE_COLORS[ctype], ms=8)
+            ax.plot([x], [r["|1 - p|, pole nearest the zero"]], mk, mfc="none",
+                    color=TYPE_COLORS[ctype], ms=11)
+    ax.set_xticks(range(len(groups)), [f"type {c}, γ = {g:g}\n{ts:g} ms"
+                                       for (c, g, ts), _ in groups], fontsize=8)
+    ax.set_xlim(-0.6, len(groups) - 0.4)
+    ax.set_yscale("log")
+    ax.set_ylabel("|1 − z|")
+    ax.set_title("(c) nearest real controller zero to z = 1, per channel", fontsize=9)
+    present = [ch for ch in markers if ch in set(zeros["channel"])]
+    handles = [Line2D([], [], marker=markers[ch], ls="none", color="0.3", ms=7)
+               for ch in present]
+    handles += [Line2D([], [], marker="o", ls="none", color="0.3", ms=7),
+                Line2D([], [], marker="o", ls="none", color="0.3", mfc="none", ms=10)]
+    labels = [f"{names[ch]} channel" for ch in present]
+    labels += ["filled: the zero", "open: the controller pole nearest to it"]
+    ax.legend(handles, labels, fontsize=7, ncol=2, loc="upper center",
+              bbox_to_anchor=(0.5, -0.17), frameon=False)
+
+
 @target("railway_fig7", inputs=("sweep",))
 def fig7(settings: dict[str, Any], sweep: Path) -> TargetResult:
     """Type 4 discretised at 5 ms (gamma = 40) and 1 ms (gamma = 10): sampled-data
-    |x2/x_R| (fundamental component), and the smallest stable gamma per variant."""
+    |x2/x_R| (fundamental component), the smallest stable gamma per variant, and the
+    zeros near z = 1 of the discretised type-2 (Table 2 gamma) and type-4 controllers."""
     veh = _vehicle(settings)
     sp = settings["sampling"]
     cfg7 = sp["fig7"]
     t = cfg7["type"]
+    ref_m, ref_d = _reference_variant(settings)
+    if ref_m not in sp["methods"] or ref_d not in sp["delays"]:
+        raise ValueError(f"railway.sampling.reference ({ref_m}, delay {ref_d}) must be one "
+                         f"of sampling.methods {sp['methods']} x sampling.delays "
+                         f"{sp['delays']}")
     f = _freq(settings)
     ric = _load_sweep(sweep)
     variants = _sampling_variants(sp)
@@ -604,18 +802,24 @@ def fig7(settings: dict[str, Any], sweep: Path) -> TargetResult:
         d = ric[ric["type"] == ctype]
         for ts, m, delay in variants:
             rho = d[_variant_column(ts, m, delay)].to_numpy()
-            limits.append({"type": int(ctype), "Ts [ms]": ts, "method": m, "delay": delay,
+            limits.append({"part": "stability limit", "type": int(ctype), "Ts [ms]": ts,
+                           "method": m, "delay": delay,
                            "min stable gamma": rw.min_stable_level(d["gamma"].to_numpy(),
                                                                    rho < 1.0)})
     lim = pd.DataFrame(limits)
-    fig, (ax, ax2) = new_figure(1, 2, width=12.0, height=5.0)
+    fig, (ax, ax2, ax3) = new_figure(1, 3, width=15.5, height=6.0)
     ax.loglog(f, rw.displacement_responses(rw.open_loop(veh), f)["x2"], "k:",
               label="uncontrolled")
     rows = []
+    zero_rows: list[dict[str, Any]] = []
     mid = {}
     band = tuple(settings["fig6"]["mid_band_hz"])
+    g2 = settings["design_gamma"]["type2"]
+    K2 = _designs(settings, veh, 2, g2)["riccati"].controller
     for ts, g, color in ((5.0, cfg7["gamma_5ms"], "C0"), (1.0, cfg7["gamma_1ms"], "C3")):
         d = _designs(settings, veh, t, g)["riccati"]
+        zero_rows += _zero_rows(K2, 2, g2, MEAS[2], ts, ref_m, ref_d)
+        zero_rows += _zero_rows(d.controller, t, g, MEAS[t], ts, ref_m, ref_d)
         cont = rw.displacement_responses(rw.closed_loop(veh, d.controller, MEAS[t]), f)["x2"]
         ax.loglog(f, cont, color=color, lw=0.8, alpha=0.5, label=f"γ = {g:g}, continuous K")
         for m in sp["methods"]:
@@ -629,15 +833,17 @@ def fig7(settings: dict[str, Any], sweep: Path) -> TargetResult:
                 if ok:
                     ax.loglog(f, x2, ls, color=color,
                               label=f"{ts:g} ms, γ = {g:g}, {m}{' + delay' if delay else ''}")
-                if (m, delay) == ("tustin", True):
+                if (m, delay) == (ref_m, ref_d):
                     mid[ts] = _band_mean_db(f, x2, band) if ok else np.inf
-                rows += [{"Ts [ms]": ts, "gamma": g, "method": m, "delay": delay,
-                          "spectral radius": rho, "f [Hz]": fi, "|x2/x_R| [-]": v}
-                         for fi, v in zip(f, x2, strict=True)]
+                rows += [{"part": "response", "Ts [ms]": ts, "gamma": g, "method": m,
+                          "delay": delay, "spectral radius": rho, "f [Hz]": fi,
+                          "|x2/x_R| [-]": v} for fi, v in zip(f, x2, strict=True)]
     ax.set_xlabel("Frequency (Hz)")
     ax.set_ylabel("|x2 / x_R|  (sampled-data, fundamental)")
     ax.set_xlim(f[0], f[-1])
-    ax.legend(fontsize=6.5)
+    ax.set_title("(a) type 4, sampled-data responses", fontsize=9)
+    ax.legend(fontsize=6.5, ncol=2, loc="upper center", bbox_to_anchor=(0.5, -0.17),
+              frameon=False)
     for (ctype, ts), grp in lim.groupby(["type", "Ts [ms]"]):
         labels = [f"{m}{'+d' if dl else ''}" for m, dl in zip(grp["method"], grp["delay"],
                                                                strict=True)]
@@ -646,31 +852,69 @@ def fig7(settings: dict[str, Any], sweep: Path) -> TargetResult:
     ax2.set_yscale("log")
     ax2.set_ylabel("smallest stable γ on the sweep grid")
     ax2.set_xlabel("discretisation")
-    ax2.legend(fontsize=8)
+    ax2.set_title("(b) smallest stable γ", fontsize=9)
+    ax2.legend(fontsize=7.5, ncol=2, loc="upper center", bbox_to_anchor=(0.5, -0.17),
+               frameon=False)
 
-    def limit(ctype: int, ts: float, m: str = "tustin", delay: bool = True) -> float:
+    def limit(ctype: int, ts: float, m: str = ref_m, delay: bool = ref_d) -> float:
         sel = lim[(lim["type"] == ctype) & (lim["Ts [ms]"] == ts) & (lim["method"] == m)
                   & (lim["delay"] == delay)]
         return float(sel["min stable gamma"].iloc[0])
 
+    zeros = pd.DataFrame(zero_rows)
+    _plot_zero_distances(ax3, zeros)
+
+    def nearest(ctype: int, ts: float) -> pd.Series:
+        """The channel row with the real zero nearest to z = 1."""
+        sel = zeros[(zeros["type"] == ctype) & (zeros["Ts [ms]"] == ts)]
+        return sel.loc[sel["zero distance |1 - z|"].idxmin()]
+
+    z2_1, z2_5, z4_1 = nearest(2, 1.0), nearest(2, 5.0), nearest(t, 1.0)
     obtained = {
         "fig7.type4_5ms_min_gamma": limit(4, 5.0),
         "fig7.type4_1ms_min_gamma": limit(4, 1.0),
         "fig7.type4_1ms_helps": bool(limit(4, 1.0) < limit(4, 5.0)),
         "fig7.type2_1ms_no_help": bool(limit(2, 1.0) >= limit(2, 5.0)),
         "fig7.1ms_better_response": bool(mid[1.0] < mid[5.0]),
+        "fig7.type2_zero_distance_1ms": float(z2_1["zero distance |1 - z|"]),
+        "fig7.type2_zero_distance_5ms": float(z2_5["zero distance |1 - z|"]),
+        "fig7.type4_zero_distance_1ms": float(z4_1["zero distance |1 - z|"]),
+        "fig7.type2_zero_closer_than_type4": bool(z2_1["zero distance |1 - z|"]
+                                                  < z4_1["zero distance |1 - z|"]),
     }
     rng = {k: (lim[(lim["type"] == k[0]) & (lim["Ts [ms]"] == k[1])]["min stable gamma"])
            for k in ((4, 5.0), (4, 1.0), (2, 5.0), (2, 1.0))}
     summary_txt = "; ".join(f"type {k[0]} {k[1]:g} ms: {v.min():.3g}-{v.max():.3g}"
                             for k, v in rng.items())
-    notes = {k: "all variants: " + summary_txt for k in obtained}
-    notes["fig7.1ms_better_response"] = (f"mid-band means (tustin + delay) [dB]: 5 ms "
+    variant = _variant_text(ref_m, ref_d)
+    notes = {k: "all variants: " + summary_txt
+             for k in ("fig7.type4_5ms_min_gamma", "fig7.type4_1ms_min_gamma",
+                       "fig7.type4_1ms_helps", "fig7.type2_1ms_no_help")}
+    notes["fig7.1ms_better_response"] = (f"mid-band means ({variant}) [dB]: 5 ms "
                                          f"{mid[5.0]:.2f}, 1 ms {mid[1.0]:.2f}")
-    table = pd.concat([pd.DataFrame(rows), lim.assign(**{"f [Hz]": np.nan})],
+
+    def zero_txt(r: pd.Series) -> str:
+        return (f"type {r['type']} γ = {r['gamma']:g}, {r['Ts [ms]']:g} ms: z = 1 − "
+                f"{r['zero distance |1 - z|']:.3g} in the {r['channel']} channel "
+                f"(s = {r['equivalent s [1/s]']:.4g} 1/s; nearest controller pole at "
+                f"1 − {r['|1 - p|, pole nearest the zero']:.3g}, gap {r['zero-pole gap']:.3g})")
+
+    loops2 = "; ".join(
+        f"{ts:g} ms: {_sampled_loop(veh, K2, MEAS[2], ts, ref_m, ref_d, f, band).describe()}"
+        for ts in (5.0, 1.0))
+    zero_note = (f"Riccati central controllers, {variant} (the delay adds a pole at z = 0 "
+                 "only); nearest real zero to z = 1 over the channels: "
+                 + "; ".join(zero_txt(r) for r in (z2_5, z2_1, nearest(t, 5.0), z4_1))
+                 + f". Type-2 sampled loop at γ = {g2:g}, spectral radius: {loops2}")
+    for k in ("fig7.type2_zero_distance_1ms", "fig7.type2_zero_distance_5ms",
+              "fig7.type4_zero_distance_1ms", "fig7.type2_zero_closer_than_type4"):
+        notes[k] = zero_note
+    notes["fig7.type2_1ms_no_help"] += "; controller zeros: see fig7.type2_zero_closer_than_type4"
+    table = pd.concat([pd.DataFrame(rows), lim.assign(**{"f [Hz]": np.nan}), zeros],
                       ignore_index=True)
-    params = (f"type {t}; reference variant Tustin + one-sample delay; sampled loop: "
+    params = (f"type {t}; reference variant {variant} (sampling.reference); sampled loop: "
               "ZOH plant, stability by spectral radius; responses: fundamental component; "
+              f"controller zeros of type 2 (γ = {g2:g}) and type {t} at both periods; "
               + _weights_text(settings))
     return TargetResult(table, fig, obtained, notes, params)
 
