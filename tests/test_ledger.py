@@ -26,10 +26,11 @@ def _item(target, kind="computed"):
 
 def test_statuses_from_checks_and_catalog(tmp_path):
     names = ["rootshift_a", "rootshift_b", "rootshift_c", "rootshift_d", "rootshift_e",
-             "rootshift_f", "rootshift_g"]
+             "rootshift_f", "rootshift_g", "rootshift_h", "rootshift_i"]
     catalog = {n: _item(n) for n in names}
     catalog["rootshift_f"] = _item("rootshift_f", "schematic")
     catalog["rootshift_g"] = _item("rootshift_g", "experimental")
+    catalog["rootshift_h"] = _item("rootshift_h", "experimental")
     ref = Reference(doc="rootshift", entries=[], path=tmp_path,
                     corrections=[{"id": "c", "targets": ["rootshift_c"], "where": "eq 1",
                                   "printed": "x", "corrected": "y", "reason": "ocr"}],
@@ -40,6 +41,10 @@ def test_statuses_from_checks_and_catalog(tmp_path):
         "rootshift_b": _checks(tmp_path, "b", ["pass", "discrepancy"]),
         "rootshift_c": _checks(tmp_path, "c", ["pass"]),
         "rootshift_d": _checks(tmp_path, "d", ["pass"]),
+        # experimental items with a checked simulated counterpart
+        "rootshift_g": _checks(tmp_path, "g", ["pass", "discrepancy"]),
+        "rootshift_h": _checks(tmp_path, "h", ["pass", "fail"]),
+        "rootshift_i": _checks(tmp_path, "i", ["unexpected-pass"]),
     }
     ledger = build_ledger(catalog, files, {"rootshift": ref}).set_index("target")
     assert ledger.loc["rootshift_a", "status"] == "reproduced"
@@ -51,6 +56,8 @@ def test_statuses_from_checks_and_catalog(tmp_path):
     assert ledger.loc["rootshift_e", "status"] == "pending"
     assert ledger.loc["rootshift_f", "status"] == "schematic"
     assert ledger.loc["rootshift_g", "status"] == "not-reproducible"
+    assert ledger.loc["rootshift_h", "status"] == "failing"   # not hidden by the kind
+    assert ledger.loc["rootshift_i", "status"] == "failing"
     md = render_markdown(ledger.reset_index(), catalog, files, {"rootshift": ref})
     assert "rootshift_e" in md and "| pending |" in md
 

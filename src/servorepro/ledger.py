@@ -1,8 +1,10 @@
 """The reproduction ledger: one row per figure and table of every document.
 
 Status of a row (PIPELINE.md): ``schematic`` and ``not-reproducible`` come from the
-catalog kind; ``pending`` means no target has been built; otherwise the checks decide:
-``failing`` (an entry's outcome differs from what the reference expects), ``discrepancy``
+catalog kind, except that ``failing`` (an entry's outcome differs from what the reference
+expects) overrides ``not-reproducible`` when an experimental item's simulated counterpart
+is checked; ``pending`` means no target has been built; otherwise the checks decide:
+``failing``, ``discrepancy``
 (an expected discrepancy is recorded), ``assumed-parameters``, ``reproduced-with-corrections``
 or ``reproduced``; ``unchecked`` is a built target with no reference entries, ``extra`` a
 target beyond the paper (its checks still count for the check step).
@@ -26,12 +28,14 @@ LEDGER_COLUMNS = ["doc", "target", "original", "kind", "status", "entries", "pas
 def _status(item: Item, checks: pd.DataFrame | None, reference: Reference | None) -> str:
     if item.kind == "schematic":
         return "schematic"
+    # A failing entry shows even on an experimental item whose simulated counterpart is
+    # checked (railway Figs 6-8): the ledger must not hide what the check step rejects.
+    if checks is not None and (~checks["status"].isin(OK_STATUSES)).any():
+        return "failing"
     if item.kind == "experimental":
         return "not-reproducible"
     if checks is None:
         return "pending"
-    if (~checks["status"].isin(OK_STATUSES)).any():
-        return "failing"
     if item.kind == "extra":
         return "extra"
     if len(checks) == 0:
