@@ -122,18 +122,29 @@ def self_oscillation_df(b: float, h: float, KM: float, T1: float, L: float = 0.0
     ``(0, omega_dash)`` is returned (scan of ``n_scan`` log-spaced points, then
     ``brentq``); ``(nan, nan)`` when there is none (ideal relay, no backlash, no dead time).
     """
+    w, J, g = _scan_j(b, h, KM, T1, L, n_scan)
+    idx = np.flatnonzero((g[:-1] < 0) & (g[1:] >= 0) & (J.real[:-1] < 0))
+    if idx.size == 0:
+        return float("nan"), float("nan")
+    return _df_root(b, h, KM, T1, L, w[idx[0]], w[idx[0] + 1])
+
+
+def _scan_j(b: float, h: float, KM: float, T1: float, L: float, n_scan: int
+            ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """``omega`` log grid on ``(0, omega_dash)``, ``J(omega)`` and ``Im J + h/2`` on it."""
     _check(KM, T1, b, h, L)
     w_hi = no_output_frequency(b, KM, T1, L)
     if not np.isfinite(w_hi):
         w_hi = 1e4 / T1
     w = np.geomspace(1e-3 / T1, w_hi * (1 - 1e-9), n_scan)
     J = tsypkin_j(w, b, KM, T1, L)
-    g = J.imag + h / 2
-    idx = np.flatnonzero((g[:-1] < 0) & (g[1:] >= 0) & (J.real[:-1] < 0))
-    if idx.size == 0:
-        return float("nan"), float("nan")
-    k = idx[0]
-    w0 = brentq(lambda x: float(tsypkin_j(x, b, KM, T1, L).imag) + h / 2, w[k], w[k + 1],
+    return w, J, J.imag + h / 2
+
+
+def _df_root(b: float, h: float, KM: float, T1: float, L: float, w_lo: float,
+             w_hi: float) -> tuple[float, float]:
+    """The root of ``Im J = -h/2`` bracketed by ``[w_lo, w_hi]`` and its ``a = a_L``."""
+    w0 = brentq(lambda x: float(tsypkin_j(x, b, KM, T1, L).imag) + h / 2, w_lo, w_hi,
                 xtol=1e-13)
     return float(w0), float(abs(motor_fundamental(w0, KM, T1, L)))
 
@@ -255,21 +266,10 @@ def df_intersections(b: float, h: float, KM: float, T1: float, L: float = 0.0,
     Each is an intersection of ``G(j omega)`` with the ``omega_p = omega`` amplitude locus
     (:func:`amplitude_locus`, spec 2.7). Scan of ``n_scan`` log-spaced points, then ``brentq``.
     """
-    _check(KM, T1, b, h, L)
-    w_hi = no_output_frequency(b, KM, T1, L)
-    if not np.isfinite(w_hi):
-        w_hi = 1e4 / T1
-    w = np.geomspace(1e-3 / T1, w_hi * (1 - 1e-9), n_scan)
-    J = tsypkin_j(w, b, KM, T1, L)
-    g = J.imag + h / 2
+    w, J, g = _scan_j(b, h, KM, T1, L, n_scan)
     idx = np.flatnonzero((np.sign(g[:-1]) != np.sign(g[1:])) & (J.real[:-1] < 0)
                          & (J.real[1:] < 0))
-    out = []
-    for k in idx:
-        w0 = brentq(lambda x: float(tsypkin_j(x, b, KM, T1, L).imag) + h / 2, w[k], w[k + 1],
-                    xtol=1e-13)
-        out.append((float(w0), float(abs(motor_fundamental(w0, KM, T1, L)))))
-    return out
+    return [_df_root(b, h, KM, T1, L, w[k], w[k + 1]) for k in idx]
 
 
 @dataclass(frozen=True)
