@@ -164,7 +164,7 @@ rule railway_fig8:
     output:
         **target_outputs("railway_fig8"),
     params:
-        settings=railway_settings("frequency_hz", "fig6", "mass", "sampling"),
+        settings=railway_settings("frequency_hz", "mass", "sampling"),
     log:
         "logs/railway/railway_fig8.log",
     benchmark:

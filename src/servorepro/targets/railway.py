@@ -335,7 +335,8 @@ class _SampledLoop:
 
 def _sampled_loop(vehicle: rw.VehicleParameters, K: Any, measured: str, ts_ms: float,
                   method: str, delay: bool, f: np.ndarray,
-                  band: tuple[float, float]) -> _SampledLoop:
+                  band: tuple[float, float] | None = None) -> _SampledLoop:
+    """``mid_db`` is the band mean of ``x2`` over ``band`` (``nan`` without a band)."""
     Ts = ts_ms * 1e-3
     Kd = rw.discretize(K, Ts, method, delay)
     ev = np.linalg.eigvals(np.asarray(rw.sampled_closed_loop(vehicle, Kd, measured).A))
@@ -346,7 +347,8 @@ def _sampled_loop(vehicle: rw.VehicleParameters, K: Any, measured: str, ts_ms: f
         nan = np.full_like(f, np.nan)
         return _SampledLoop(rho, tuple(hz), nan, nan, float("nan"))
     r = rw.sampled_response(vehicle, Kd, measured, f)
-    return _SampledLoop(rho, (), r["x2"], r["phi"], _band_mean_db(f, r["x2"], band))
+    mid = _band_mean_db(f, r["x2"], band) if band is not None else float("nan")
+    return _SampledLoop(rho, (), r["x2"], r["phi"], mid)
 
 
 def _loop_styles(settings: dict[str, Any], sampled_label: str) -> dict[str, dict[str, Any]]:
@@ -511,7 +513,6 @@ def fig8(settings: dict[str, Any]) -> TargetResult:
     method, delay = _reference_variant(settings)
     loop_name = f"sampled {ts:g} ms, {_variant_text(method, delay)}"
     f = _freq(settings)
-    band = tuple(settings["fig6"]["mid_band_hz"])
     designs = _mass_designs(settings)
     fig, axes = new_figure(2, len(designs), width=11.0, height=8.6, sharex=True)
     axes = np.atleast_2d(axes).reshape(2, len(designs))
@@ -543,7 +544,7 @@ def fig8(settings: dict[str, Any]) -> TargetResult:
                     peaks[(m_design, m_plant)] = float(r["x2"].max())
                     if m_plant == m_design:
                         reduction[m_design] = float(np.mean(_db(r["x2"] / un["x2"])))
-                    sl = _sampled_loop(pv, d.controller, MEAS[t], ts, method, delay, f, band)
+                    sl = _sampled_loop(pv, d.controller, MEAS[t], ts, method, delay, f)
                     sampled[(m_design, m_plant)] = sl
                     peaks_s[(m_design, m_plant)] = float(sl.x2.max())  # nan when unstable
                     if sl.stable:
