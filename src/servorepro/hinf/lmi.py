@@ -309,13 +309,13 @@ def lmi_synthesis(plant: ct.StateSpace, nmeas: int, ncon: int, *,
     # The scaled plant; if the projection solve fails on it altogether, the same scaling
     # with the time scale split symmetrically between B and C is tried (WEC1).
     projection = gamma is None and level_method == "projection" and backoff > 1.0
-    variants = ({}, {"symmetric_time": True}) if scaling else (None,)
+    variants = ({}, {"symmetric_time": True}) if scaling and projection else ({},)
     gamma_opt, level_attempts = math.nan, []
-    for j, variant in enumerate(variants if projection else variants[:1]):
-        if variant is None:
-            scaled, unscale, scale_info = plant0, (lambda k: k), {}
-        else:
+    for j, variant in enumerate(variants):
+        if scaling:
             scaled, unscale, scale_info = scale_plant(plant0, nmeas, ncon, **variant)
+        else:
+            scaled, unscale, scale_info = plant0, (lambda k: k), {}
         if not projection:
             break
         tag = "" if j == 0 else "[symmetric time]"
