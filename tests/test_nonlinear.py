@@ -25,6 +25,7 @@ from servorepro.nonlinear.loops import (
     third_order_loop,
     upward_crossings,
 )
+from servorepro.nonlinear.periodic import fold_antiperiodic
 from servorepro.nonlinear.relay import relay_limit_cycles
 from servorepro.nonlinear.relay_servo import (
     RelayServo,
@@ -38,6 +39,7 @@ from servorepro.nonlinear.relay_servo import (
 from servorepro.nonlinear.simulate import LoopMode, ServoLoop
 from servorepro.nonlinear.squarewave import (
     TABLE1_ROWS,
+    delayed_switch_motor,
     periodic_response,
     table1,
     table1_plant,
@@ -446,3 +448,28 @@ def test_graphical_method_equals_describing_function_balance_without_friction():
     assert w == pytest.approx(w_graph, rel=1e-9)
     # and it differs from the exact cycle (8.0094) by the first-harmonic error
     assert relay_limit_cycle(([50.0], [0.1, 1.0, 0.0]), h=10.0).frequency > w + 0.1
+
+
+def test_fold_antiperiodic() -> None:
+    sign, s = fold_antiperiodic([-0.5, 0.0, 0.5, 1.0, 1.5, 2.5], 1.0)
+    assert np.array_equal(sign, [-1, 1, 1, -1, -1, 1])
+    assert np.allclose(s, [0.5, 0.0, 0.5, 0.0, 0.5, 0.5])
+
+
+@pytest.mark.parametrize("L", [0.0, 0.03, 0.1])
+def test_delayed_switch_motor(L: float) -> None:
+    T, T1 = 0.3, 0.1
+    s = np.linspace(0.0, T, 601)
+    pos, vel = delayed_switch_motor(s, T, T1, L)
+    if L == 0.0:  # the plain square wave: 付第1表 row 4 and the exact periodic solution
+        row = "1/(s(1+T1 s))"
+        assert np.allclose(pos, table1(row, s, T, T1=T1), atol=1e-12)
+        assert np.allclose(pos, periodic_response(table1_plant(row, T1=T1), s, T), atol=1e-10)
+    # antiperiodic (z(T) = -z(0)), continuous at the switch and vel = d pos / ds
+    p0, v0 = delayed_switch_motor(np.array([0.0, T]), T, T1, L)
+    assert p0[1] == pytest.approx(-p0[0], abs=1e-12) and v0[1] == pytest.approx(-v0[0], abs=1e-12)
+    assert np.allclose(np.gradient(pos, s)[1:-1], vel[1:-1], atol=2e-3)
+    # independent: integrate x'' = (u - x')/T1 from the closed-form state at s = 0
+    sol = solve_ivp(lambda t, y: [y[1], ((0.0 if t < L else 1.0) - y[1]) / T1], (0.0, T),
+                    [p0[0], v0[0]], max_step=1e-4, rtol=1e-10, atol=1e-12, t_eval=s)
+    assert np.allclose(sol.y[0], pos, atol=1e-8) and np.allclose(sol.y[1], vel, atol=1e-7)

@@ -27,6 +27,8 @@ from numpy.typing import ArrayLike
 from scipy.optimize import brentq
 
 from .describing import DESCRIBING_FUNCTIONS
+from .periodic import fold_antiperiodic
+from .squarewave import delayed_switch_motor
 
 __all__ = [
     "LoebVerdict",
@@ -151,11 +153,7 @@ def _df_root(b: float, h: float, KM: float, T1: float, L: float, w_lo: float,
 
 def _zL(t: np.ndarray, T: float, KM: float, T1: float, L: float) -> np.ndarray:
     """Motor position on ``0 <= t <= T`` for the dead-time square wave, (4.13) (L = 0: (4.3))."""
-    den = 1 + np.exp(-T / T1)
-    early = -(T - L) / 2 + T1 * (1 - np.exp(-(T - L) / T1)) / den * np.exp(-t / T1)
-    late = ((t - L - (T - L) / 2)
-            - T1 * (1 - (1 + np.exp(-L / T1)) / den * np.exp(-(t - L) / T1)))
-    return KM * np.where(t < L, early, late)
+    return KM * delayed_switch_motor(t, T, T1, L)[0]
 
 
 def motor_waveform(t: ArrayLike, omega: float, KM: float, T1: float, L: float = 0.0
@@ -167,9 +165,8 @@ def motor_waveform(t: ArrayLike, omega: float, KM: float, T1: float, L: float = 
     T = np.pi / omega
     if L >= T:
         raise ValueError(f"dead time L={L} must be shorter than the half period {T}")
-    t = np.asarray(t, dtype=float)
-    n = np.floor(t / T)
-    return np.where(n % 2 == 0, 1.0, -1.0) * _zL(t - n * T, T, KM, T1, L)
+    sign, s = fold_antiperiodic(t, T)
+    return sign * _zL(s, T, KM, T1, L)
 
 
 def semi_exact_bound(omega: ArrayLike, b: float, h: float, KM: float, T1: float,

@@ -23,6 +23,9 @@ import numpy as np
 from numpy.typing import ArrayLike
 from scipy.optimize import brentq
 
+from .periodic import fold_antiperiodic
+from .squarewave import delayed_switch_motor
+
 __all__ = [
     "DF_FORMS",
     "RelayDeadTime",
@@ -225,19 +228,9 @@ class RelayDeadTime:
         if t0 < L:
             raise ValueError(f"no-stagnation solution needs t0 >= L (omega <= omega_stag = "
                              f"{self.omega_stag():.6g}); got omega={omega}")
-        t = np.asarray(t, dtype=float)
-        k = np.floor(t / T)
-        sign = np.where(k % 2 == 0, 1.0, -1.0)
-        tt = t - k * T
-        D = 1 + np.exp(-T / T1)
+        sign, tt = fold_antiperiodic(t, T)
         u = np.tanh(T / (2 * T1))
-        first = tt <= L
-        thM = np.where(first,
-                       -(T - L) / 2 + T1 * (1 - np.exp(-(T - L) / T1)) / D * np.exp(-tt / T1),
-                       (tt - L - (T - L) / 2)
-                       - T1 * (1 - (1 + np.exp(-L / T1)) / D * np.exp(-(tt - L) / T1)))
-        vM = np.where(first, -(1 - np.exp(-(T - L) / T1)) / D * np.exp(-tt / T1),
-                      1 - (1 + np.exp(-L / T1)) / D * np.exp(-(tt - L) / T1))
+        thM, vM = delayed_switch_motor(tt, T, T1, L)  # the relay's part, (3.19)-(3.20)
         before = tt <= t0
         thF = a * np.where(before,
                            -(tt + T / 2 - t0) + T1 * (1 - (1 + u) * np.exp(-(tt + T - t0) / T1)),
@@ -269,10 +262,7 @@ class RelayDeadTime:
         if st["T_stop"] > L:
             raise ValueError(f"stagnation solution needs T' <= L; got T'={st['T_stop']:.6g} "
                              f"at omega={omega}")
-        t = np.asarray(t, dtype=float)
-        k = np.floor(t / T)
-        sign = np.where(k % 2 == 0, 1.0, -1.0)
-        tt = t - k * T
+        sign, tt = fold_antiperiodic(t, T)
         th0 = st["theta0"] / KM
         C1, Ts = st["C1"], st["T_stop"]
         C2 = (1 - a) * (T - L) + T1 * a

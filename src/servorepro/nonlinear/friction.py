@@ -20,6 +20,8 @@ import numpy as np
 from numpy.typing import ArrayLike
 from scipy.optimize import brentq
 
+from .periodic import fold_antiperiodic
+
 __all__ = [
     "SecondOrderResponse",
     "ThirdOrderFactors",
@@ -186,11 +188,7 @@ class SecondOrderResponse:
         return self._both(tau)[1]
 
     def _both(self, tau: ArrayLike) -> tuple[np.ndarray, np.ndarray]:
-        tau = np.asarray(tau, dtype=float)
-        T = self.half_period
-        k = np.floor(tau / T)
-        sign = np.where(k % 2 == 0, 1.0, -1.0)
-        t = tau - k * T
+        sign, t = fold_antiperiodic(tau, self.half_period)
         b1, psi = _linear(np.asarray(self.omega), self.zeta)
         z, zd = self._z(t)
         ph = self.omega * t + self.xi + psi
@@ -380,10 +378,7 @@ def third_order_velocity(tau: ArrayLike, omega: float, zeta1: float, zeta2: floa
         raise ValueError(f"third_order_velocity: the output sticks at omega={omega}, "
                          f"zeta1={zeta1}, zeta2={zeta2}, F/K2A={f}")
     T, D, E, N, th, U, V, Mg, phi = _third_parts(np.asarray(float(omega)), fac)
-    tau = np.asarray(tau, dtype=float)
-    k = np.floor(tau / T)
-    sign = np.where(k % 2 == 0, 1.0, -1.0)
-    t = tau - k * T
+    sign, t = fold_antiperiodic(tau, T)
     a, b, d, g, h1, gam = fac.a, fac.b, fac.d, fac.g, fac.h1, fac.gamma
     brace = ((g * D + h1 * (gam * E - b / 2 * D)) * np.sin(gam * t)
              + (g * E - h1 * (gam * D + b / 2 * E)) * np.cos(gam * t))

@@ -19,6 +19,8 @@ import numpy as np
 from scipy.linalg import expm
 from scipy.optimize import brentq, minimize_scalar
 
+from .periodic import fold_antiperiodic
+
 __all__ = ["RelayLimitCycle", "as_state_space", "relay_limit_cycle", "relay_limit_cycles"]
 
 
@@ -94,12 +96,9 @@ class RelayLimitCycle:
     def relay_input(self, t) -> np.ndarray:
         """``e(t) = -y(t)`` on the cycle (antiperiodic extension), t from the switch to +M."""
         t = np.atleast_1d(np.asarray(t, dtype=float))
-        T = self.half_period
-        k = np.floor(t / T)
-        s = t - k * T
+        sign, s = fold_antiperiodic(t, self.half_period)
         Phi, Gam = _flow(self.A, self.B, s)
         x = Phi @ self.x0 + Gam * self.M
-        sign = np.where(k % 2 == 0, 1.0, -1.0)
         return -sign * (x @ self.C)
 
 

@@ -20,6 +20,8 @@ import numpy as np
 from numpy.typing import ArrayLike
 from scipy.optimize import brentq
 
+from .periodic import fold_antiperiodic
+
 __all__ = [
     "FRICTION_GAIN_RULES",
     "ForcedOscillation",
@@ -81,10 +83,7 @@ class RelayServo:
         return self._waveform(t, T)[1]
 
     def _waveform(self, t: ArrayLike, T: float) -> tuple[np.ndarray, np.ndarray]:
-        t = np.asarray(t, dtype=float)
-        k = np.floor(t / T)
-        sign = np.where(k % 2 == 0, 1.0, -1.0)
-        s = t - k * T
+        sign, s = fold_antiperiodic(t, T)
         a, T1, KM = self.alpha, self.T1, self.KM
         C, t2 = float(self.C(T)), float(self.t2(T))
         base = (s - T / 2) - T1 * (1 - C * np.exp(-s / T1))

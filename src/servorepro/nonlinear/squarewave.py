@@ -15,7 +15,8 @@ from numpy.typing import ArrayLike
 
 from .relay import _flow, _x0, as_state_space
 
-__all__ = ["TABLE1_ROWS", "periodic_response", "table1", "table1_plant"]
+__all__ = ["TABLE1_ROWS", "delayed_switch_motor", "periodic_response", "table1",
+           "table1_plant"]
 
 TABLE1_ROWS = ("1/(1+T1 s)", "1/s", "1/s^2", "1/(s(1+T1 s))",
                "s/(s^2+2 zeta w0 s+w0^2)", "1/(s^2+2 zeta w0 s+w0^2)")
@@ -60,6 +61,27 @@ def table1_plant(row: str, T1: float = 1.0, omega0: float = 1.0, zeta: float = 0
     if row not in plants:
         raise ValueError(f"table1_plant: unknown row {row!r}; allowed: {list(TABLE1_ROWS)}")
     return plants[row]
+
+
+def delayed_switch_motor(s: ArrayLike, T: float, T1: float, L: float
+                         ) -> tuple[np.ndarray, np.ndarray]:
+    """Steady state of the motor ``1/(s (1 + T1 s))`` driven by the antiperiodic relay
+    output that is 0 on ``[0, L)`` and +1 on ``[L, T)`` (a relay whose switching takes
+    the dead time ``L``): ``(position, velocity)`` at ``0 <= s <= T``.
+
+    Hirai (3.19)-(3.20) (chapter 3, friction-free part) and (4.13) (chapter 4); ``L = 0``
+    is row ``1/(s(1+T1 s))`` of 付第1表.
+    """
+    s = np.asarray(s, dtype=float)
+    D = 1 + np.exp(-T / T1)
+    first = s < L
+    pos = np.where(first,
+                   -(T - L) / 2 + T1 * (1 - np.exp(-(T - L) / T1)) / D * np.exp(-s / T1),
+                   (s - L - (T - L) / 2)
+                   - T1 * (1 - (1 + np.exp(-L / T1)) / D * np.exp(-(s - L) / T1)))
+    vel = np.where(first, -(1 - np.exp(-(T - L) / T1)) / D * np.exp(-s / T1),
+                   1 - (1 + np.exp(-L / T1)) / D * np.exp(-(s - L) / T1))
+    return pos, vel
 
 
 def periodic_response(plant, tau: ArrayLike, T: float) -> np.ndarray:
