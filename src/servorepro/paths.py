@@ -8,4 +8,4 @@ CONFIG_DIR = REPO_ROOT / "config"
 REFERENCE_DIR = CONFIG_DIR / "reference"
 CATALOG_PATH = CONFIG_DIR / "catalog.yaml"
 CONFIG_PATH = CONFIG_DIR / "config.yaml"
-SEED_DIR = REPO_ROOT.parent / "shared" / "seeds"
+SEED_DIR = CONFIG_DIR / "seeds"  # copies of ../shared/seeds (the OCR text of the documents)

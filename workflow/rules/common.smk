@@ -14,7 +14,7 @@ RESULTS = config["results_dir"]
 # Every reference file is validated when the workflow is parsed, so a malformed file
 # fails before any computation.
 REFERENCES = {
-    doc: load_reference(f"config/reference/{doc}.yaml")
+    doc: load_reference(f"config/reference/{doc}.yaml", targets=CATALOG)
     for doc in sorted({item.doc for item in CATALOG.values()})
     if Path(f"config/reference/{doc}.yaml").exists()
 }
@@ -75,7 +75,7 @@ def code_files(doc):
 
 
 _LIBRARY_MODULES = {name.removesuffix(".py") for names in LIBRARIES.values() for name in names}
-_NOT_RUN_BY_TARGETS = {"cli", "ledger", "report"}
+_NOT_RUN_BY_TARGETS = {"cli", "ledger", "report", "seeds"}
 
 
 def check_inputs(wildcards):
