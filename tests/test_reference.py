@@ -12,7 +12,8 @@ from servorepro.reference import evaluate, load_reference
 
 def entry(**kw):
     base = {"id": "x", "target": "rootshift_fig1", "quantity": "q", "value": 1.0,
-            "tolerance": {"abs": 0.1}, "tolerance_reason": "r", "source": "§3.1", "kind": "text"}
+            "tolerance": {"abs": 0.1}, "tolerance_reason": "r",
+            "source": {"where": "§3.1", "line": 1, "quote": "q"}, "kind": "text"}
     base.update(kw)
     return base
 
@@ -57,6 +58,45 @@ def test_discrepancy_requires_an_explanation(tmp_path):
     bad = {"doc": "rootshift", "seed": "s", "entries": [entry(expect="discrepancy")]}
     with pytest.raises(InputError, match="explanation"):
         load_reference(_write(tmp_path, bad))
+
+
+@pytest.mark.parametrize("change, message", [
+    ({"tolerance": {"abs": float("inf")}}, "maximum"),
+    ({"tolerance": {"abs": float("nan")}}, "finite"),
+    ({"value": float("nan")}, "finite"),
+    ({"tolerance": {"abs": 0.0}}, "minimum"),
+    ({"source": {"where": "§3.1: 「paraphrase」"}}, "does not match"),
+    ({"source": {"where": "§3.1"}}, "'line' is a required property"),
+    ({"source": {"where": "§3.1", "line": 3}}, "'quote' is a dependency of 'line'"),
+    ({"source": "§3.1: 「q」"}, "is not of type 'object'"),
+])
+def test_bad_entries_are_refused_naming_the_field(tmp_path, change, message):
+    bad = {"doc": "rootshift", "seed": "s", "entries": [entry(**change)]}
+    with pytest.raises(InputError, match=message):
+        load_reference(_write(tmp_path, bad))
+
+
+def test_assumption_must_name_existing_entries(tmp_path):
+    asm = {"id": "a", "targets": ["rootshift_fig1"], "parameter": "p", "value": 1,
+           "reason": "r", "decides": ["nope"]}
+    bad = {"doc": "rootshift", "seed": "s", "entries": [entry()], "assumptions": [asm]}
+    with pytest.raises(InputError, match="decides unknown entries.*nope"):
+        load_reference(_write(tmp_path, bad))
+
+
+def test_entry_for_a_target_not_in_the_catalog_is_refused(tmp_path):
+    path = _write(tmp_path, {"doc": "rootshift", "seed": "s", "entries": [entry()]})
+    assert load_reference(path, targets=["rootshift_fig1"]).entries
+    with pytest.raises(InputError, match="not in the catalog.*rootshift_fig1"):
+        load_reference(path, targets=["rootshift_fig2"])
+
+
+def test_check_rows_report_the_deviation():
+    rows = evaluate([entry(value=2.0)], {"x": 2.5})
+    assert rows.loc[0, "deviation_abs"] == "0.5" and rows.loc[0, "deviation_rel"] == "0.25"
+    assert rows.loc[0, "line"] == 1
+    flags = evaluate([entry(value=True, compare="eq")], {"x": True})
+    assert flags.loc[0, "deviation_abs"] == ""
 
 
 def test_numeric_string_value_is_rejected(tmp_path):

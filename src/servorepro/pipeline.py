@@ -60,18 +60,24 @@ Builder = Callable[..., TargetResult]
 Step = Callable[[dict[str, Any], dict[str, Path]], None]
 BUILDERS: dict[str, Builder] = {}
 BUILDER_INPUTS: dict[str, tuple[str, ...]] = {}
+BUILDER_TAKES_ENTRIES: set[str] = set()
 STEPS: dict[str, Step] = {}
 
 
-def target(name: str, inputs: tuple[str, ...] = ()) -> Callable[[Builder], Builder]:
+def target(name: str, inputs: tuple[str, ...] = (),
+           entries: bool = False) -> Callable[[Builder], Builder]:
     """Register ``fn`` as the builder of target ``name``; ``inputs`` names the upstream
-    files (step outputs) it receives as keyword arguments."""
+    files (step outputs) it receives as keyword arguments. With ``entries=True`` it also
+    receives ``entries``: its reference entries keyed by id, so that it evaluates each at
+    the entry's ``at:`` point (PIPELINE.md: never at values written only in code)."""
 
     def register(fn: Builder) -> Builder:
         if name in BUILDERS:
             raise ValueError(f"target '{name}' registered twice")
         BUILDERS[name] = fn
         BUILDER_INPUTS[name] = tuple(inputs)
+        if entries:
+            BUILDER_TAKES_ENTRIES.add(name)
         return fn
 
     return register
@@ -148,10 +154,15 @@ def build_target(name: str, settings: dict[str, Any], reference_path: str | Path
     if missing:
         raise InputError(f"target '{name}' needs the inputs {list(BUILDER_INPUTS[name])}; "
                          f"missing {missing} (build it with snakemake, which runs the steps)")
-    reference = load_reference(reference_path)
-    item = load_catalog(catalog_path)[name]
+    catalog = load_catalog(catalog_path)
+    if name not in catalog:
+        raise InputError(f"target '{name}' has no row in the catalog {catalog_path}")
+    reference = load_reference(reference_path, targets=catalog)
+    item = catalog[name]
     log.info("building %s (%s)", name, item.original)
-    kwargs = {k: Path(inputs[k]) for k in BUILDER_INPUTS[name]}
+    kwargs: dict[str, Any] = {k: Path(inputs[k]) for k in BUILDER_INPUTS[name]}
+    if name in BUILDER_TAKES_ENTRIES:
+        kwargs["entries"] = {e["id"]: e for e in reference.for_target(name)}
     result = registry[name](settings, **kwargs)
     checks = evaluate(reference.for_target(name), result.obtained, result.notes)
     hints = []

@@ -17,7 +17,8 @@ pipeline's check step.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from collections.abc import Iterable
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
@@ -27,7 +28,8 @@ from .fileio import InputError, load_yaml, validate
 
 OK_STATUSES = frozenset({"pass", "discrepancy"})
 AGREEMENT_KINDS = frozenset({"table", "text", "claim"})
-CHECK_COLUMNS = ["id", "expected", "obtained", "tolerance", "status", "note", "kind", "expect"]
+CHECK_COLUMNS = ["id", "expected", "obtained", "tolerance", "status", "deviation_abs",
+                 "deviation_rel", "note", "kind", "expect", "line"]
 
 
 @dataclass(frozen=True)
@@ -39,6 +41,7 @@ class Reference:
     corrections: list[dict[str, Any]]
     assumptions: list[dict[str, Any]]
     path: Path
+    not_carried: list[dict[str, Any]] = field(default_factory=list)
 
     def for_target(self, target: str) -> list[dict[str, Any]]:
         return [e for e in self.entries if e["target"] == target]
@@ -50,8 +53,10 @@ class Reference:
         return [a for a in self.assumptions if target in a["targets"]]
 
 
-def load_reference(path: str | Path) -> Reference:
-    """Load and validate a reference file (schema plus cross-field rules)."""
+def load_reference(path: str | Path, targets: Iterable[str] | None = None) -> Reference:
+    """Load and validate a reference file (schema plus cross-field rules). With
+    ``targets`` (the catalog's), an entry, correction or assumption naming any other
+    target is refused: it would never be evaluated."""
     path = Path(path)
     data = load_yaml(path)
     validate(data, "reference.schema.yaml", f"reference file {path}")
@@ -62,6 +67,13 @@ def load_reference(path: str | Path) -> Reference:
         if eid in seen:
             raise InputError(f"{path}: duplicate entry id '{eid}'")
         seen.add(eid)
+        # jsonschema bounds are silently true for NaN: finiteness is checked here.
+        numbers = {"value": entry["value"], **{f"tolerance/{k}": v
+                                               for k, v in entry.get("tolerance", {}).items()}}
+        for field_name, number in numbers.items():
+            if isinstance(number, float) and not math.isfinite(number):
+                raise InputError(f"{path}: entry '{eid}': field '{field_name}' must be a "
+                                 f"finite number, got {number}")
         value = entry["value"]
         if isinstance(value, str) and _looks_numeric(value):
             raise InputError(f"{path}: entry '{eid}': value {value!r} is a string; write "
@@ -72,12 +84,27 @@ def load_reference(path: str | Path) -> Reference:
         if compare == "close" and "tolerance" not in entry:
             raise InputError(f"{path}: entry '{eid}': field 'tolerance' is required "
                              "for numeric values (allowed: {abs: x} or {rel: x})")
+    if targets is not None:
+        known = set(targets)
+        named = [(f"entry '{e['id']}'", [e["target"]]) for e in entries] + [
+            (f"{section[:-1]} '{x['id']}'", x["targets"])
+            for section in ("corrections", "assumptions") for x in data.get(section, [])]
+        for what, names in named:
+            bad = sorted(set(names) - known)
+            if bad:
+                raise InputError(f"{path}: {what} names targets not in the catalog: {bad}")
+    for asm in data.get("assumptions", []):
+        unknown = sorted(set(asm.get("decides", [])) - seen)
+        if unknown:
+            raise InputError(f"{path}: assumption '{asm['id']}' decides unknown entries "
+                             f"{unknown}")
     return Reference(
         doc=data["doc"],
         entries=entries,
         corrections=data.get("corrections", []),
         assumptions=data.get("assumptions", []),
         path=path,
+        not_carried=data.get("not_carried", []),
     )
 
 
@@ -140,6 +167,23 @@ def status_of(entry: dict[str, Any], obtained: Any, present: bool) -> str:
     return "unexpected-pass" if ok else "discrepancy"
 
 
+def deviation(entry: dict[str, Any], obtained: Any) -> tuple[str, str]:
+    """(obtained - expected, (obtained - expected)/|expected|) for numeric entries, so a
+    reader sees how close a pass or a discrepancy is; empty strings where not numeric."""
+    expected = entry["value"]
+    if isinstance(expected, bool) or not isinstance(expected, int | float):
+        return "", ""
+    try:
+        x = float(obtained)
+    except (TypeError, ValueError):
+        return "", ""
+    if isinstance(obtained, bool) or not math.isfinite(x):
+        return "", ""
+    diff = x - expected
+    rel = _format(diff / abs(expected)) if expected != 0 else ""
+    return _format(diff), rel
+
+
 def _format(value: Any) -> str:
     if isinstance(value, bool) or value is None:
         return str(value)
@@ -166,14 +210,18 @@ def evaluate(entries: list[dict[str, Any]], obtained: dict[str, Any],
         present = eid in obtained
         value = obtained.get(eid)
         note_parts = [notes.get(eid, ""), entry.get("explanation", "")]
+        dev_abs, dev_rel = deviation(entry, value) if present else ("", "")
         rows.append({
             "id": eid,
             "expected": _format(entry["value"]),
             "obtained": _format(value) if present else "",
             "tolerance": describe_tolerance(entry),
             "status": status_of(entry, value, present),
+            "deviation_abs": dev_abs,
+            "deviation_rel": dev_rel,
             "note": " | ".join(p.strip() for p in note_parts if p and p.strip()),
             "kind": entry["kind"],
             "expect": entry.get("expect", "pass"),
+            "line": entry["source"].get("line", ""),
         })
     return pd.DataFrame(rows, columns=CHECK_COLUMNS)
