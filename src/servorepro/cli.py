@@ -28,8 +28,8 @@ def _ledger(results: Path) -> int:
     ledger = build_ledger(catalog, checks, refs)
     write_ledger(ledger, render_markdown(ledger, catalog, checks, refs),
                  results / "ledger.csv", results / "ledger.md")
-    print(ledger["status"].value_counts().to_string())
-    problems = mismatches(checks)
+    print(ledger["outcome"].value_counts().to_string())
+    problems = mismatches(checks, refs)
     for line in problems:
         print(line, file=sys.stderr)
     return 1 if problems else 0

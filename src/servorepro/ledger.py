@@ -1,13 +1,19 @@
 """The reproduction ledger: one row per figure and table of every document.
 
-Status of a row (PIPELINE.md): ``schematic`` and ``not-reproducible`` come from the
-catalog kind, except that ``failing`` (an entry's outcome differs from what the reference
-expects) overrides ``not-reproducible`` when an experimental item's simulated counterpart
-is checked; ``pending`` means no target has been built; otherwise the checks decide:
-``failing``, ``discrepancy``
-(an expected discrepancy is recorded), ``assumed-parameters``, ``reproduced-with-corrections``
-or ``reproduced``; ``unchecked`` is a built target with no reference entries, ``extra`` a
-target beyond the paper (its checks still count for the check step).
+Each row has two columns computed from its check entries only (PIPELINE.md "Status"):
+
+- ``outcome``: ``reproduced`` (at least one agreement entry — table/text/claim — and every
+  one passes), ``partly-reproduced`` (some pass, some are discrepancies), ``discrepancy``
+  (none passes), ``computed`` (only derived entries: the document prints nothing to
+  compare with), ``not-reproducible`` (experimental measurements), ``schematic``,
+  ``pending`` (not built), and ``failing`` when an entry's status differs from what its
+  reference expects (the check step then fails; shown on every kind of row);
+- ``basis``: ``as-printed``, ``with-corrections`` (documented corrections of the source
+  apply to the target) or ``with-assumptions`` (values the document does not print:
+  assumptions or calibration entries of the target).
+
+Per document the ledger also shows coverage: the checkable items found in the seed, how
+many are carried as entries and how many are listed as not carried, with the reasons.
 """
 
 from __future__ import annotations
@@ -19,13 +25,29 @@ import pandas as pd
 
 from .catalog import DOCS, Item
 from .fileio import atomic_path, write_text
-from .reference import AGREEMENT_KINDS, OK_STATUSES, Reference
+from .reference import AGREEMENT_KINDS, CHECK_COLUMNS, OK_STATUSES, Reference
 
-LEDGER_COLUMNS = ["doc", "target", "original", "kind", "status", "entries", "passed",
-                  "failed", "expected_discrepancies"]
+LEDGER_COLUMNS = ["doc", "target", "original", "kind", "outcome", "basis", "agreement_passed",
+                  "discrepancies", "derived_passed", "calibrations", "failed", "entries"]
+CARRIED_KINDS = AGREEMENT_KINDS | {"calibration"}
+
+EXPLANATION = """\
+**outcome** says what the checks show: `reproduced` (every agreement entry — a printed
+table cell, number or claim — passes), `partly-reproduced` (some pass, some are
+discrepancies), `discrepancy` (none passes), `computed` (the document prints nothing to
+compare with; only the project's own cross-checks), `not-reproducible` (experimental
+data), `schematic`, `pending`, `failing` (an entry differs from its expectation).
+**basis** says on what: `as-printed`, `with-corrections` (documented OCR/typesetting
+corrections of the source) or `with-assumptions` (values the document does not print,
+stated in the reference file with the entries each one decides). Derived entries and
+calibrations are checked but never counted as agreement."""
 
 
-def _status(item: Item, checks: pd.DataFrame | None, reference: Reference | None) -> str:
+def read_checks(path: Path) -> pd.DataFrame:
+    return pd.read_csv(path, dtype=str, keep_default_na=False)
+
+
+def outcome_of(item: Item, checks: pd.DataFrame | None) -> str:
     if item.kind == "schematic":
         return "schematic"
     # A failing entry shows even on an experimental item whose simulated counterpart is
@@ -36,17 +58,40 @@ def _status(item: Item, checks: pd.DataFrame | None, reference: Reference | None
         return "not-reproducible"
     if checks is None:
         return "pending"
-    if item.kind == "extra":
-        return "extra"
-    if len(checks) == 0:
-        return "unchecked"
-    if (checks["status"] == "discrepancy").any():
-        return "discrepancy"
-    if reference is not None and reference.assumptions_for(item.target):
-        return "assumed-parameters"
+    agreement = checks[checks["kind"].isin(AGREEMENT_KINDS)]
+    if agreement.empty:
+        return "computed"
+    passed = int((agreement["status"] == "pass").sum())
+    if passed == len(agreement):
+        return "reproduced"
+    return "discrepancy" if passed == 0 else "partly-reproduced"
+
+
+def basis_of(item: Item, checks: pd.DataFrame | None, reference: Reference | None) -> str:
+    if item.kind == "schematic" or checks is None:
+        return ""
+    if (checks["kind"] == "calibration").any() or (
+            reference is not None and reference.assumptions_for(item.target)):
+        return "with-assumptions"
     if reference is not None and reference.corrections_for(item.target):
-        return "reproduced-with-corrections"
-    return "reproduced"
+        return "with-corrections"
+    return "as-printed"
+
+
+def _counts(checks: pd.DataFrame | None) -> dict[str, int]:
+    if checks is None:
+        return {"agreement_passed": 0, "discrepancies": 0, "derived_passed": 0,
+                "calibrations": 0, "failed": 0, "entries": 0}
+    agreement = checks["kind"].isin(AGREEMENT_KINDS)
+    return {
+        "agreement_passed": int(((checks["status"] == "pass") & agreement).sum()),
+        "discrepancies": int(((checks["status"] == "discrepancy") & agreement).sum()),
+        "derived_passed": int(((checks["status"] == "pass")
+                               & (checks["kind"] == "derived")).sum()),
+        "calibrations": int((checks["kind"] == "calibration").sum()),
+        "failed": int((~checks["status"].isin(OK_STATUSES)).sum()),
+        "entries": len(checks),
+    }
 
 
 def build_ledger(catalog: dict[str, Item], check_files: dict[str, Path],
@@ -57,29 +102,59 @@ def build_ledger(catalog: dict[str, Item], check_files: dict[str, Path],
         raise ValueError(f"check files for targets missing from the catalog: {unknown}")
     rows = []
     for item in catalog.values():
-        checks = pd.read_csv(check_files[item.target], dtype=str, keep_default_na=False) \
-            if item.target in check_files else None
-        status = _status(item, checks, references.get(item.doc))
-        if checks is None:
-            counts = {"entries": 0, "passed": 0, "failed": 0, "expected_discrepancies": 0}
-        else:
-            agreement = checks["kind"].isin(AGREEMENT_KINDS)
-            counts = {
-                "entries": len(checks),
-                "passed": int(((checks["status"] == "pass") & agreement).sum()),
-                "failed": int((~checks["status"].isin(OK_STATUSES)).sum()),
-                "expected_discrepancies": int((checks["status"] == "discrepancy").sum()),
-            }
+        checks = read_checks(check_files[item.target]) if item.target in check_files else None
         rows.append({"doc": item.doc, "target": item.target, "original": item.original,
-                     "kind": item.kind, "status": status, **counts})
+                     "kind": item.kind, "outcome": outcome_of(item, checks),
+                     "basis": basis_of(item, checks, references.get(item.doc)),
+                     **_counts(checks)})
     return pd.DataFrame(rows, columns=LEDGER_COLUMNS)
 
 
-def mismatches(check_files: dict[str, Path]) -> list[str]:
-    """Entries whose outcome differs from what their reference entry expects."""
+def coverage(reference: Reference) -> dict[str, int]:
+    """Checkable items of a document: carried as entries (agreement and calibration
+    kinds) plus those listed under ``not_carried``."""
+    carried = sum(e["kind"] in CARRIED_KINDS for e in reference.entries)
+    not_carried = len(reference.not_carried)
+    return {"checkable": carried + not_carried, "carried": carried, "not_carried": not_carried}
+
+
+def incomplete_checks(target: str, checks: pd.DataFrame, reference: Reference) -> list[str]:
+    """Why a check file is not a complete evaluation of the target's entries (empty when
+    it is): every column present, every entry exactly once, no unknown id."""
+    missing_cols = [c for c in CHECK_COLUMNS if c not in checks.columns]
+    if missing_cols:
+        return [f"{target}: check file lacks the columns {missing_cols}"]
+    expected = [e["id"] for e in reference.for_target(target)]
+    got = list(checks["id"])
+    problems = []
+    repeated = sorted({i for i in got if got.count(i) > 1})
+    if repeated:
+        problems.append(f"{target}: entries evaluated more than once: {repeated}")
+    absent = [i for i in expected if i not in got]
+    if absent:
+        problems.append(f"{target}: check file has no row for {len(absent)} of "
+                        f"{len(expected)} entries: {absent[:5]}")
+    extra = sorted(set(got) - set(expected))
+    if extra:
+        problems.append(f"{target}: check rows for ids with no reference entry: {extra[:5]}")
+    return problems
+
+
+def mismatches(check_files: dict[str, Path],
+               references: dict[str, Reference] | None = None) -> list[str]:
+    """Entries whose outcome differs from what their reference entry expects, and (with
+    ``references``) check files that do not evaluate every entry of their target once."""
     problems = []
     for target, path in sorted(check_files.items()):
-        checks = pd.read_csv(path, dtype=str, keep_default_na=False)
+        checks = read_checks(path)
+        if references is not None:
+            doc = target.split("_", 1)[0]
+            if doc not in references:
+                problems.append(f"{target}: no reference file for document '{doc}'")
+                continue
+            problems += incomplete_checks(target, checks, references[doc])
+        if "status" not in checks.columns:
+            continue
         for row in checks.itertuples():
             if row.status not in OK_STATUSES:
                 problems.append(f"{target}: {row.id}: {row.status} (expected {row.expected}, "
@@ -96,40 +171,61 @@ def _markdown_table(df: pd.DataFrame) -> str:
     return "\n".join(lines)
 
 
+def summary_line(part: pd.DataFrame) -> str:
+    """Outcome counts and agreement counts of a set of ledger rows."""
+    outcomes = Counter(part["outcome"])
+    return (", ".join(f"{k} {v}" for k, v in sorted(outcomes.items()))
+            + f" — agreement entries passed {part['agreement_passed'].sum()}, "
+            f"discrepancies {part['discrepancies'].sum()}; derived entries passed "
+            f"{part['derived_passed'].sum()}; calibrations {part['calibrations'].sum()}")
+
+
+def coverage_line(reference: Reference) -> str:
+    cov = coverage(reference)
+    reasons = Counter(item["category"] for item in reference.not_carried)
+    why = ", ".join(f"{k} {v}" for k, v in sorted(reasons.items()))
+    return (f"Coverage: {cov['checkable']} checkable items in the seed, {cov['carried']} "
+            f"carried as entries, {cov['not_carried']} not carried" + (f" ({why})" if why else ""))
+
+
 def render_markdown(ledger: pd.DataFrame, catalog: dict[str, Item],
                     check_files: dict[str, Path], references: dict[str, Reference]) -> str:
     """The human-readable ledger: summary, one table per document, then the notes."""
-    out = ["# Reproduction ledger", ""]
-    totals = Counter(ledger["status"])
-    out.append("Status counts: " + ", ".join(f"{k} {v}" for k, v in sorted(totals.items())))
-    out.append("")
+    out = ["# Reproduction ledger", "", EXPLANATION, "", "All documents: " + summary_line(ledger),
+           ""]
     for doc in DOCS:
         part = ledger[ledger["doc"] == doc].copy()
         if part.empty:
             continue
         part["caption"] = [catalog[t].caption_en for t in part["target"]]
-        counts = Counter(part["status"])
-        out += [f"## {doc}", "",
-                ", ".join(f"{k} {v}" for k, v in sorted(counts.items())), "",
-                _markdown_table(part.drop(columns=["doc"])), ""]
+        ref = references.get(doc)
+        out += [f"## {doc}", "", summary_line(part), ""]
+        if ref is not None:
+            out += [coverage_line(ref), ""]
+        out += [_markdown_table(part.drop(columns=["doc"])), ""]
         notes = []
         for target in part["target"]:
             if target not in check_files:
                 continue
-            checks = pd.read_csv(check_files[target], dtype=str, keep_default_na=False)
-            for row in checks.itertuples():
+            for row in read_checks(check_files[target]).itertuples():
                 if row.status != "pass" and row.note:
-                    notes.append(f"- `{target}` / `{row.id}` ({row.status}): expected "
-                                 f"{row.expected}, obtained {row.obtained}. {row.note}")
-        ref = references.get(doc)
+                    notes.append(f"- `{target}` / `{row.id}` ({row.status}, {row.kind}): "
+                                 f"expected {row.expected}, obtained {row.obtained}. {row.note}")
         if ref is not None:
             for corr in ref.corrections:
                 notes.append(f"- correction `{corr['id']}` ({', '.join(corr['targets'])}): "
                              f"{corr['where']}: printed `{corr['printed']}` → "
                              f"`{corr['corrected']}`. {corr['reason']}")
             for asm in ref.assumptions:
+                decides = asm.get("decides")
+                told = ("decides " + ", ".join(f"`{d}`" for d in decides) if decides
+                        else "decides no entry's outcome" if decides == [] else
+                        "entries it decides: not stated")
                 notes.append(f"- assumption `{asm['id']}` ({', '.join(asm['targets'])}): "
-                             f"{asm['parameter']} = {asm['value']}. {asm['reason']}")
+                             f"{asm['parameter']} = {asm['value']}. {asm['reason']} ({told})")
+            for item in ref.not_carried:
+                notes.append(f"- not carried (line {item['line']}, {item['category']}): "
+                             f"「{item['quote']}」 — {item['reason']}")
         if notes:
             out += ["### Notes", ""] + notes + [""]
     return "\n".join(out)

@@ -14,26 +14,37 @@ import pandas as pd
 
 from .catalog import DOCS, Item
 from .fileio import load_yaml, write_text
+from .ledger import EXPLANATION
 
 _SPECIAL = str.maketrans({c: "\\" + c for c in "*`|_\\[]<>"})
 
 
+def jinja_escape(text: str) -> str:
+    """Make ``text`` inert for Jinja: Snakemake renders every caption and the front page
+    as a Jinja template, so a ``{{ ... }}`` or ``{% ... %}`` in a reference or catalog
+    string would run. Every ``{`` becomes an expression that prints ``{``."""
+    return str(text).replace("{", "{{ '{' }}")
+
+
 def rst_escape(text: str) -> str:
-    return str(text).translate(_SPECIAL)
+    """Data string -> reStructuredText that shows it literally (and inert for Jinja)."""
+    return jinja_escape(str(text).translate(_SPECIAL))
 
 
 def _literal(text: str) -> str:
-    return "::\n\n    " + str(text).replace("\n", "\n    ") + "\n"
+    return "::\n\n    " + jinja_escape(text).replace("\n", "\n    ") + "\n"
 
 
 def caption_rst(item: Item, row: pd.Series, meta: dict | None) -> str:
     """Caption of one figure in the report."""
     lines = [f"**{rst_escape(item.original)}** {rst_escape(item.caption_ja)}", "",
              rst_escape(item.caption_en), "",
-             f"Status: **{row['status']}** — {row['entries']} reference entries, "
-             f"{row['passed']} passed, {row['failed']} failed, "
-             f"{row['expected_discrepancies']} expected discrepancies "
-             f"(target ``{item.target}``).", ""]
+             f"Outcome: **{row['outcome']}** ({row['basis'] or 'n/a'}) — "
+             f"{row['entries']} reference entries: {row['agreement_passed']} agreement "
+             f"entries passed, {row['discrepancies']} discrepancies, "
+             f"{row['derived_passed']} derived cross-checks passed, "
+             f"{row['calibrations']} calibrations, {row['failed']} failed "
+             f"(target ``{rst_escape(item.target)}``).", ""]
     if meta and meta.get("parameters"):
         lines += ["Parameters" + _literal(meta["parameters"])]
     if meta and meta.get("assumptions"):
@@ -57,13 +68,14 @@ def _table(df: pd.DataFrame) -> str:
 def front_page_rst(ledger: pd.DataFrame, catalog: dict[str, Item],
                    titles: dict[str, dict]) -> str:
     """The report's front page: what the pipeline does, then the ledger per document."""
-    counts = ledger["status"].value_counts().sort_index()
+    counts = ledger["outcome"].value_counts().sort_index()
     out = ["Reproduction of five classic Japanese control-engineering reports (1962–1996).",
            "Every figure and table of every document has a row in the ledger below; the",
            "figures built so far are under *Results*, grouped by document, each captioned",
            "with its original number, the Japanese caption, an English translation, the",
-           "parameters used and its status.", "",
-           "Status counts: " + ", ".join(f"{k} {v}" for k, v in counts.items()), ""]
+           "parameters used and its outcome.", "",
+           rst_escape(EXPLANATION.replace("**", "").replace("`", "")), "",
+           "Outcome counts: " + ", ".join(f"{k} {v}" for k, v in counts.items()), ""]
     for doc in DOCS:
         part = ledger[ledger["doc"] == doc]
         if part.empty:

@@ -24,6 +24,7 @@ rule check:
     input:
         unpack(check_inputs),
         ledger=f"{RESULTS}/ledger.csv",
+        references=[f"config/reference/{doc}.yaml" for doc in REFERENCES],
     output:
         touch(f"{RESULTS}/checks.ok"),
     log:

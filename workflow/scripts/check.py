@@ -5,12 +5,19 @@ from pathlib import Path
 
 from servorepro.catalog import DOCS
 from servorepro.ledger import mismatches
+from servorepro.reference import load_reference
 
 snakemake = globals()["snakemake"]
 
 checks = {name: Path(path) for name, path in snakemake.input.items()
           if name.split("_", 1)[0] in DOCS}
-problems = mismatches(checks)
+references = {}
+for path in snakemake.input.references:
+    ref = load_reference(path)
+    references[ref.doc] = ref
+# Every entry must have been evaluated exactly once in a complete check file: a truncated
+# or header-only file fails here rather than passing as "no mismatches".
+problems = mismatches(checks, references)
 report = "\n".join(problems) if problems else f"all entries as expected ({len(checks)} targets)"
 Path(snakemake.log[0]).write_text(report + "\n")
 if problems:
