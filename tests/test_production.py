@@ -60,10 +60,10 @@ def test_report_has_every_target_and_the_ledger(local_run):
     html = (local_run / "results" / "report.html").read_text(encoding="utf-8")
     for name in builders():
         assert f"results/{name.split('_', 1)[0]}/{name}.png" in html, name
-    assert "Status counts" in html  # the ledger front page
+    assert "Outcome counts" in html  # the ledger front page
     ledger = pd.read_csv(local_run / "results" / "ledger.csv")
     assert set(load_catalog()) == set(ledger["target"])
-    for name in ledger.loc[ledger["status"] == "pending", "target"]:
+    for name in ledger.loc[ledger["outcome"] == "pending", "target"]:
         assert name in html  # pending rows are listed on the front page too
 
 
