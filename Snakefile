@@ -6,10 +6,17 @@
 #
 # One rule per figure or table lives in workflow/rules/<doc>.smk.
 
-from snakemake.utils import validate
+from snakemake.utils import update_config, validate
 
+from servorepro.fileio import load_yaml
 
-configfile: "config/config.yaml"
+# config/config.yaml is read with the project's strict loader (file:line:column in YAML
+# errors, duplicate keys and aliases refused, NaN/inf refused); --configfile/--config
+# values given on the command line override it, as with Snakemake's configfile directive.
+_overrides = dict(config)
+config.clear()
+config.update(load_yaml("config/config.yaml"))
+update_config(config, _overrides)
 
 
 validate(config, "workflow/schemas/config.schema.yaml")

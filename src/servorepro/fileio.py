@@ -8,6 +8,7 @@ looks finished.
 from __future__ import annotations
 
 import contextlib
+import math
 import os
 import tempfile
 from collections.abc import Iterator
@@ -24,16 +25,68 @@ class InputError(ValueError):
     """A configuration, reference or catalog file is malformed."""
 
 
-def load_yaml(path: str | Path) -> Any:
-    """Read a YAML file, naming the file in the error if it does not parse."""
+class _StrictLoader(yaml.SafeLoader):
+    """SafeLoader that refuses what our input files never need and a typo can produce:
+    a key given twice in one mapping (PyYAML silently keeps the last) and aliases (an
+    alias bomb expands to gigabytes; no config, reference or catalog file uses them)."""
+
+    def compose_node(self, parent: Any, index: Any) -> Any:
+        if self.check_event(yaml.AliasEvent):
+            event = self.peek_event()
+            raise yaml.constructor.ConstructorError(
+                None, None, f"alias *{event.anchor} is not allowed (write the value out)",
+                event.start_mark)
+        return super().compose_node(parent, index)
+
+    def construct_mapping(self, node: yaml.MappingNode, deep: bool = False) -> dict:
+        seen: dict[Any, yaml.Mark] = {}
+        for key_node, _ in node.value:
+            key = self.construct_object(key_node, deep=True)
+            if key in seen:
+                first = seen[key]
+                raise yaml.constructor.ConstructorError(
+                    None, None, f"key {key!r} given twice (first on line {first.line + 1})",
+                    key_node.start_mark)
+            seen[key] = key_node.start_mark
+        return super().construct_mapping(node, deep=deep)
+
+
+def non_finite_numbers(data: Any, where: str = "") -> list[str]:
+    """Field paths of NaN/inf numbers in a parsed file (schema bounds are true for NaN)."""
+    if isinstance(data, float):
+        return [] if math.isfinite(data) else [where or "<top level>"]
+    if isinstance(data, dict):
+        items = data.items()
+    elif isinstance(data, list):
+        items = enumerate(data)
+    else:
+        return []
+    return [p for k, v in items for p in non_finite_numbers(v, f"{where}/{k}" if where
+                                                              else str(k))]
+
+
+def load_yaml(path: str | Path, strict: bool = True) -> Any:
+    """Read a YAML file, naming the file, line and column in the error. ``strict`` (the
+    default, for every user-edited input) refuses duplicate keys, aliases and non-finite
+    numbers; the project's own schemas are read with the plain safe loader."""
     path = Path(path)
+    loader = _StrictLoader if strict else yaml.SafeLoader
     try:
         with path.open(encoding="utf-8") as fh:
-            return yaml.safe_load(fh)
+            data = yaml.load(fh, Loader=loader)  # noqa: S506 (both are SafeLoaders)
+    except yaml.MarkedYAMLError as exc:
+        mark = exc.problem_mark or exc.context_mark
+        where = f"{path}:{mark.line + 1}:{mark.column + 1}" if mark else str(path)
+        raise InputError(f"{where}: not valid YAML: {exc.problem or exc}") from exc
     except yaml.YAMLError as exc:
         raise InputError(f"{path}: not valid YAML: {exc}") from exc
     except FileNotFoundError as exc:
         raise InputError(f"{path}: file not found") from exc
+    bad = non_finite_numbers(data) if strict else []
+    if bad:
+        raise InputError(f"{path}: field '{bad[0]}' must be a finite number (NaN and "
+                         f"infinity are not allowed); {len(bad)} such field(s)")
+    return data
 
 
 def validate(data: Any, schema_name: str, what: str) -> None:
@@ -41,7 +94,7 @@ def validate(data: Any, schema_name: str, what: str) -> None:
 
     The error names the offending field (as a path) and what the schema allows.
     """
-    schema = load_yaml(SCHEMA_DIR / schema_name)
+    schema = load_yaml(SCHEMA_DIR / schema_name, strict=False)
     validator = jsonschema.Draft202012Validator(schema)
     errors = sorted(validator.iter_errors(data), key=lambda e: list(e.absolute_path))
     if errors:

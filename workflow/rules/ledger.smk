@@ -5,12 +5,16 @@
 rule ledger:
     input:
         unpack(check_inputs),
+        metas=[target_outputs(t)["meta_yaml"] for t in implemented_targets()],
         catalog="config/catalog.yaml",
         references=[f"config/reference/{doc}.yaml" for doc in REFERENCES],
     output:
         md=f"{RESULTS}/ledger.md",
         csv=f"{RESULTS}/ledger.csv",
-        report_dir=directory(f"{RESULTS}/report"),
+        # The report pages are listed one by one (not a directory() output, which
+        # Snakemake would delete recursively with whatever a user put there).
+        front=f"{RESULTS}/report/workflow.rst",
+        captions=[caption_file(t) for t in implemented_targets()],
     log:
         "logs/ledger.log",
     resources:

@@ -1,0 +1,82 @@
+"""Bad inputs are refused before any computation, with a message that names the field
+(issue 15: the count of silent acceptances stays at 0). One row per probe."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+import yaml
+
+from servorepro.fileio import InputError, load_yaml
+from servorepro.paths import CONFIG_PATH, REPO_ROOT
+from servorepro.pipeline import load_config
+
+CONFIG_TEXT = CONFIG_PATH.read_text(encoding="utf-8")
+
+
+def _config_with(tmp_path: Path, text: str) -> Path:
+    path = tmp_path / "config.yaml"
+    path.write_text(text, encoding="utf-8")
+    return path
+
+
+def _replace(old: str, new: str) -> str:
+    assert CONFIG_TEXT.count(old) == 1, old
+    return CONFIG_TEXT.replace(old, new)
+
+
+@pytest.mark.parametrize("text, message", [
+    (CONFIG_TEXT + "results_dir: other\n", r"config.yaml:\d+:1: .*'results_dir' given twice"),
+    (CONFIG_TEXT.replace("results_dir: results", "results_dir: &r results\nx: *r"),
+     r"alias \*r is not allowed"),
+    (_replace("results_dir: results", "results_dir: /tmp/out"), "results_dir"),
+    (_replace("results_dir: results", "results_dir: ''"), "results_dir"),
+    (_replace("results_dir: results", "results_dir: ../elsewhere"), "results_dir"),
+    (_replace("results_dir: results", "results_dir: ."), "results_dir"),
+    (_replace("results_dir: results", "results_dir: config"), "results_dir"),
+    (CONFIG_TEXT.replace("results_dir: results", "results_dir: [results"),
+     r"config.yaml:\d+:\d+: not valid YAML"),
+])
+def test_bad_config_is_refused_naming_the_place(tmp_path, text, message):
+    with pytest.raises(InputError, match=message):
+        load_config(_config_with(tmp_path, text))
+
+
+@pytest.mark.parametrize("value", [".nan", ".inf", "-.inf"])
+def test_non_finite_numbers_are_refused_in_any_field(tmp_path, value):
+    data = yaml.safe_load(CONFIG_TEXT)
+    section = data["rootshift"]["example1"]
+    section["K0"] = "PLACEHOLDER"
+    text = yaml.safe_dump(data, allow_unicode=True).replace("PLACEHOLDER", value)
+    with pytest.raises(InputError, match="rootshift/example1/K0' must be a finite number"):
+        load_config(_config_with(tmp_path, text))
+
+
+def test_alias_bomb_is_refused_at_once(tmp_path):
+    lines = ["a0: &a0 [x, x, x, x, x, x, x, x, x, x]"]
+    lines += [f"a{i}: &a{i} [*a{i-1}, *a{i-1}, *a{i-1}, *a{i-1}, *a{i-1}, *a{i-1}]"
+              for i in range(1, 12)]
+    path = _config_with(tmp_path, "\n".join(lines) + "\n")
+    with pytest.raises(InputError, match=r"config.yaml:2:\d+: .*alias \*a0 is not allowed"):
+        load_yaml(path)
+
+
+def test_snakemake_path_reports_file_line_and_column(tmp_path):
+    """The Snakefile reads the config with the same strict loader as the CLI."""
+    for name in ("Snakefile", "workflow", "config"):
+        src = REPO_ROOT / name
+        dest = tmp_path / name
+        if src.is_dir():
+            subprocess.run(["cp", "-r", str(src), str(dest)], check=True)
+        else:
+            dest.write_bytes(src.read_bytes())
+    (tmp_path / "config" / "config.yaml").write_text(CONFIG_TEXT + "results_dir: x\n",
+                                                      encoding="utf-8")
+    proc = subprocess.run([sys.executable, "-m", "snakemake", "-n"], cwd=tmp_path,
+                          capture_output=True, text=True, timeout=300)
+    assert proc.returncode != 0
+    assert "config/config.yaml:" in proc.stderr + proc.stdout
+    assert "'results_dir' given twice" in proc.stderr + proc.stdout
