@@ -6,6 +6,8 @@
 #
 # One rule per figure or table lives in workflow/rules/<doc>.smk.
 
+import sys
+
 from snakemake.utils import update_config, validate
 
 from servorepro.fileio import load_yaml
@@ -42,3 +44,18 @@ rule all:
         f"{RESULTS}/ledger.md",
         f"{RESULTS}/checks.ok",
         [target_outputs(t).values() for t in implemented_targets()],
+
+
+# A run that builds targets without the check rule (`snakemake rootshift_fig1`) still
+# fails when a built target's entries differ from their expectation; the outputs stay for
+# inspection (the full run's check rule does the same for every target).
+onsuccess:
+    from servorepro.ledger import mismatches
+
+    built = {job.rule.name for job in workflow.dag.jobs} & set(CATALOG)
+    files = {t: Path(target_outputs(t)["check_csv"]) for t in sorted(built)}
+    problems = mismatches({t: p for t, p in files.items() if p.exists()}, REFERENCES)
+    if problems:
+        print("Reference checks differ from what the reference files expect:\n"
+              + "\n".join(problems), file=sys.stderr)
+        raise SystemExit(1)

@@ -59,6 +59,18 @@ def test_single_target_builds_alone(workdir):
     assert (workdir / "logs" / "rootshift" / "rootshift_fig1.log").exists()
 
 
+def test_single_target_with_a_failing_check_exits_non_zero_and_keeps_outputs(workdir):
+    def break_first_entry(ref):
+        entry = next(e for e in ref["entries"] if e["target"] == "rootshift_fig1"
+                     and isinstance(e["value"], float))
+        entry["value"] = entry["value"] * 2 + 1.0
+    _edit_yaml(workdir / "config" / "reference" / "rootshift.yaml", break_first_entry)
+    proc = run(workdir, "rootshift_fig1", "-c1")
+    assert proc.returncode != 0
+    assert "rootshift_fig1: " in proc.stderr and ": fail (expected" in proc.stderr
+    assert (workdir / "results" / "rootshift" / "rootshift_fig1.check.csv").exists()
+
+
 def _edit_yaml(path: Path, edit) -> None:
     data = yaml.safe_load(path.read_text(encoding="utf-8"))
     edit(data)
