@@ -80,3 +80,24 @@ def test_snakemake_path_reports_file_line_and_column(tmp_path):
     assert proc.returncode != 0
     assert "config/config.yaml:" in proc.stderr + proc.stdout
     assert "'results_dir' given twice" in proc.stderr + proc.stdout
+
+
+def test_cli_refuses_outputs_locked_by_a_snakemake_run(tmp_path, monkeypatch, capsys):
+    from servorepro import cli
+    monkeypatch.chdir(tmp_path)
+    locks = tmp_path / ".snakemake" / "locks"
+    locks.mkdir(parents=True)
+    (locks / "0.output.lock").write_text("results/rootshift/rootshift_fig1.csv\n")
+    assert cli.main(["build", "rootshift_fig1"]) == 2
+    assert "a Snakemake run holds" in capsys.readouterr().err
+    assert not (tmp_path / "results").exists()
+
+
+def test_cli_build_holds_a_snakemake_lock_while_it_writes(tmp_path, monkeypatch):
+    from servorepro import cli
+    monkeypatch.chdir(tmp_path)
+    outputs = [tmp_path / "results" / "x.csv"]
+    with cli.snakemake_lock(outputs):
+        held = (tmp_path / ".snakemake" / "locks" / "0.output.lock").read_text()
+        assert str(outputs[0]) in held
+    assert not (tmp_path / ".snakemake" / "locks").exists()

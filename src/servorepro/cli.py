@@ -8,8 +8,12 @@
 from __future__ import annotations
 
 import argparse
+import contextlib
+import itertools
 import logging
+import os
 import sys
+from collections.abc import Iterator
 from pathlib import Path
 
 from .catalog import load_catalog
@@ -18,6 +22,47 @@ from .ledger import build_ledger, mismatches, render_markdown, write_ledger
 from .paths import REFERENCE_DIR
 from .pipeline import build_from_repo, builders, output_paths
 from .reference import load_reference
+
+LOCK_DIR = Path(".snakemake") / "locks"
+
+
+class LockedError(InputError):
+    """A Snakemake run in this directory holds a file the CLI would write."""
+
+
+@contextlib.contextmanager
+def snakemake_lock(outputs: list[Path]) -> Iterator[None]:
+    """Hold Snakemake's own lock on ``outputs`` while the CLI writes them.
+
+    Refuses when a running Snakemake has locked one of them (as input or output), and
+    writes a lock file in Snakemake's format (``.snakemake/locks/<n>.output.lock``) so a
+    Snakemake run started meanwhile refuses too, instead of taking half-written files
+    as up to date.
+    """
+    wanted = {os.path.abspath(p) for p in outputs}
+    if LOCK_DIR.is_dir():
+        for lock in sorted(LOCK_DIR.glob("*.lock")):
+            held = {os.path.abspath(line.strip())
+                    for line in lock.read_text().splitlines() if line.strip()}
+            if held & wanted:
+                raise LockedError(f"a Snakemake run holds {sorted(held & wanted)[0]} "
+                                  f"(lock {lock}); wait for it to finish, or run "
+                                  "`snakemake --unlock` if it was killed")
+    LOCK_DIR.mkdir(parents=True, exist_ok=True)
+    for n in itertools.count():
+        path = LOCK_DIR / f"{n}.output.lock"
+        try:
+            with path.open("x") as fh:
+                fh.write("\n".join(str(p) for p in outputs) + "\n")
+            break
+        except FileExistsError:
+            continue
+    try:
+        yield
+    finally:
+        path.unlink(missing_ok=True)
+        with contextlib.suppress(OSError):
+            LOCK_DIR.rmdir()
 
 
 def _ledger(results: Path) -> int:
@@ -55,7 +100,8 @@ def main(argv: list[str] | None = None) -> int:
         if args.command == "build":
             failed = 0
             for name in args.targets:
-                checks = build_from_repo(name, args.results)
+                with snakemake_lock(list(output_paths(name, args.results).values())):
+                    checks = build_from_repo(name, args.results)
                 failed += int((~checks["status"].isin(["pass", "discrepancy"])).sum())
             return 1 if failed else 0
         return _ledger(args.results)
