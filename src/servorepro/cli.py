@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import argparse
 import contextlib
+import importlib.metadata
 import itertools
 import logging
 import os
@@ -83,6 +84,8 @@ def _ledger(results: Path) -> int:
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="servorepro", description=__doc__,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--version", action="version",
+                        version=f"%(prog)s {importlib.metadata.version('servorepro')}")
     parser.add_argument("--results", type=Path, default=Path("results"))
     sub = parser.add_subparsers(dest="command", required=True)
     sub.add_parser("list")
@@ -110,5 +113,16 @@ def main(argv: list[str] | None = None) -> int:
         return 2
 
 
+def run() -> int:
+    """Console entry point: ``main`` with a closed pipe (``servorepro list | head``)
+    ending quietly, as Unix tools do."""
+    try:
+        return main()
+    except BrokenPipeError:
+        # Point stdout at devnull so the interpreter's final flush does not raise again.
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return 141  # what a shell reports for a process ended by SIGPIPE
+
+
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(run())
