@@ -101,3 +101,15 @@ def test_cli_build_holds_a_snakemake_lock_while_it_writes(tmp_path, monkeypatch)
         held = (tmp_path / ".snakemake" / "locks" / "0.output.lock").read_text()
         assert str(outputs[0]) in held
     assert not (tmp_path / ".snakemake" / "locks").exists()
+
+
+def test_outputs_get_the_umask_mode_not_0600(tmp_path):
+    import os
+
+    from servorepro.fileio import write_text
+    old = os.umask(0o022)
+    try:
+        write_text(tmp_path / "x.txt", "data")
+    finally:
+        os.umask(old)
+    assert (tmp_path / "x.txt").stat().st_mode & 0o777 == 0o644

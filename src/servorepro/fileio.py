@@ -105,12 +105,21 @@ def validate(data: Any, schema_name: str, what: str) -> None:
         raise InputError(f"{what} does not match {schema_name}:\n" + "\n".join(lines))
 
 
+def _umask() -> int:
+    mask = os.umask(0)
+    os.umask(mask)
+    return mask
+
+
 @contextlib.contextmanager
 def atomic_path(path: str | Path) -> Iterator[Path]:
     """Yield a temporary path beside ``path``; move it onto ``path`` on success."""
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=path.suffix)
+    # mkstemp creates the file 0600; results are meant to be read by colleagues and
+    # cluster users, so give it the mode a plain open() would (0666 minus the umask).
+    os.fchmod(fd, 0o666 & ~_umask())
     os.close(fd)
     tmp_path = Path(tmp)
     try:
