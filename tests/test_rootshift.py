@@ -57,6 +57,24 @@ def test_case_a_reaches_the_printed_roots_and_numpy_roots(config):
     assert h.alpha[-1, 2] == pytest.approx(0.12 + np.sum(h.delta[1:]), abs=1e-15)
 
 
+def test_printed_k0_roots_are_not_the_roots_of_eq_3_3():
+    """At K = 0.6 the cubic (3.3) has a complex pair, not the printed -0.10, -0.11, -0.12."""
+    r = EX1.roots([0.6])
+    # Vieta: the sum, pairwise sum and product of the roots give back the coefficients.
+    assert np.sum(r).real == pytest.approx(-(-0.26 + 0.6))
+    assert np.prod(r).real == pytest.approx(-0.0013)
+    assert np.sum(np.abs(r.imag) > 0.05) == 2
+    assert np.min(np.abs(r + 0.10)) > 0.04
+
+
+def test_initial_residual_reading_decides_case_c(config):
+    """0g_i of case (c) is larger than (a)'s after the first step, smaller at the guess."""
+    ex1 = config["rootshift"]["example1"]
+    a, c = example1_history(ex1, "a"), example1_history(ex1, "c")
+    assert c.max_residual(1) > a.max_residual(1)
+    assert c.max_residual(0) < a.max_residual(0)
+
+
 @pytest.mark.parametrize("case", ["b", "c"])
 def test_far_initial_guesses_do_not_converge(config, case):
     h = example1_history(config["rootshift"]["example1"], case)

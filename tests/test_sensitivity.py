@@ -220,11 +220,42 @@ def test_builder_checks(name: str, settings: dict, tmp_path) -> None:
         assert (row.status == "discrepancy") == (expected[row.id] == "discrepancy")
 
 
-def test_reference_ids_cover_examples(settings: dict) -> None:
+def test_reference_entries_cover_examples(settings: dict) -> None:
+    """Every printed section-4 quantity of every configured example has an entry whose
+    at: agrees with the example's configuration."""
     ref = load_reference(REFERENCE_DIR / "sensitivity.yaml")
     assert ref.doc == "sensitivity"
-    ids = {e["id"] for e in ref.entries}
-    for key in settings["examples"]:
-        for q in ("p3_prime", "q3_prime", "alpha_prime", "k2", "abs_dsj_dp",
-                  "k1_prime_consistency"):
-            assert f"{key}.{q}" in ids
+    points = {(e["at"].get("example"), e["at"]["output"]): e["at"]
+              for e in ref.for_target("sensitivity_table_examples")}
+    for key, ex in settings["examples"].items():
+        for out in ("P3_prime", "q3_prime", "alpha_prime", "K2", "abs_dsj_dp",
+                    "K1_prime_from_plant"):
+            at = points[key, out]
+            assert at["P_prime"] == ex["P_prime"]
+            if out == "K1_prime_from_plant":
+                assert (at["K1"], at["P"]) == (ex["K1"], ex["P"])
+            else:
+                assert (at["KVN"], at["K1_prime"], at["xi0"]) == (ex["KVN"], ex["K1_prime"],
+                                                                  settings["xi0"])
+
+
+@pytest.mark.parametrize("P", [0.4, 0.8])
+def test_rise_time_grows_with_the_plant_pole(P: float) -> None:
+    """The sign of the perturbation decides 'rise worse' (assumption a4): the 10-90 % rise
+    time increases monotonically with P (compensator fixed), so only P up slows the rise."""
+    d = sens.design_lag_lead(P, K1_PRINTED, XI0, KVN)
+    t = np.linspace(0.0, 30.0, 3001)
+    rise = [sens.step_metrics(t, sens.step_response(d, t, f)).rise_time
+            for f in (0.8, 0.9, 1.0, 1.1, 1.2)]
+    assert np.all(np.diff(rise) > 0)
+
+
+def test_fig4_spread_grows_with_kvn_below_p1() -> None:
+    """No jump at KVN = 1: the spread of |ds_j/dP| on 0 < P' < 1 grows smoothly with KVN."""
+    P = np.linspace(0.01, 0.99, 99)
+    spreads = []
+    for kvn in (0.6, 0.8, 0.9, 1.0, 1.1, 1.2, 1.4):
+        vals = [abs(sens.pole_sensitivity(d)) for d in sens.sensitivity_sweep(P, 1.0, XI0, kvn)
+                if d is not None and d.realisable]
+        spreads.append(sens.relative_spread(vals))
+    assert np.all(np.diff(spreads) > 0)

@@ -28,6 +28,22 @@ assumptions:
       §3.1(d) says both signs are computed and the second term of (2.8) compared (A_max vs
       B_max). That term depends only on the residual ε, not on δ_T, so it can only differ
       between the signs when evaluated after the trial step; this is the reading used.
+    decides: [ex1d_converged, ex1e_converged, ex1f_converged, ex1e_alpha3_change_larger,
+              ex1f_alpha3_change_larger, ex1def_g_decreasing]
+  - id: g_index_reading
+    targets: [rootshift_fig1]
+    parameter: "which residual the printed 0g_i of cases (b), (c) is"
+    value: "the paper's own index rule of §3.1(a): jg_i = f(-_{j+1}α_i; _{j+1}K), so 0g_i is the residual after the first step"
+    reason: >-
+      §3.1(a) defines jg_i with the iterate j+1 (line 353); (b) and (c) then speak of 0g_i.
+      The other reading, the residual f(-_0α_i; _0K) at the initial guess itself, is also
+      consistent with the wording of (b)/(c) ("giving α0 ... makes 0g_i larger").
+    readings: >-
+      after the first step (used, ex1b_g0_larger, ex1c_g0_larger): max |0g_i| (a) 6.95e-5,
+      (b) 1.07e2, (c) 2.22e3 - both larger, as printed. At the initial guess
+      (ex1c_g0_larger_at_guess): (a) 3.32e-4, (b) 3.08e-3, (c) 2.50e-5 - (c) is 13x SMALLER.
+      The reading decides case (c): underdetermined.
+    decides: [ex1b_g0_larger, ex1c_g0_larger, ex1c_g0_larger_at_guess]
   - id: ex2_shift_component
     targets: [rootshift_fig3]
     parameter: "component pushed by jδ_1"
@@ -35,11 +51,14 @@ assumptions:
     reason: >-
       The appendix numbers δ_1 as δK_1, but §3.2 numbers the roots α_1..α_5 (eq. 3.6) and
       pushes "jδ_1"; with α_C real, prescribing Re α_A leaves exactly 2n = 6 unknowns.
+    decides: [ex2_g_to_zero, ex2_k_varies, ex2_conjugate_limit, ex2_singular_limit]
   - id: ex2_steps
     targets: [rootshift_fig3]
     parameter: "number of iterations of example 2"
     value: 10
     reason: "Not printed (図3 is lost); 10 steps take jδ_1 down to 1e-11."
+    readings: "max |g| falls below 1e-10 from step 6 on (8.6e-8 at step 5), so any count >= 6 gives the same outcomes"
+    decides: [ex2_g_to_zero]
   - id: ex2_min_norm_step
     targets: [rootshift_fig3]
     parameter: "linear solver of a step"
@@ -49,189 +68,449 @@ assumptions:
       conjugate pair, where the step matrix becomes singular (Im α_C fixed removes one of
       the three antisymmetric directions); Cramer's rule (2.8) divides by a vanishing
       determinant there. Identical to the exact solve wherever that is regular.
+    decides: [ex2_g_to_zero, ex2_k_varies, ex2_conjugate_limit, ex2_singular_limit]
 
 entries:
   # ---------------------------------------------------------------- 図1 (cases a-c)
+  - id: ex1_k0_approx_roots
+    target: rootshift_fig1
+    quantity: >-
+      max distance between the printed approximate roots (-0.10, -0.11, -0.12) and the roots
+      of (3.3) at K = 0.6, matched one to one (optimal assignment)
+    at: {K: 0.6, printed_roots: [-0.10, -0.11, -0.12]}
+    value: 0.0
+    tolerance: {abs: 0.005}
+    tolerance_reason: "half a unit of the last printed digit (-0.10, -0.11, -0.12)"
+    source:
+      where: §3.1, after eq. (3.3)
+      line: 341
+      quote: ここで 0K=0.6 とすると, この近似根は 0α'1=-0.10, 0α'2=-0.11, 0α'3=-0.12 である
+      paraphrase: "with K0 = 0.6 the approximate roots are -0.10, -0.11, -0.12"
+    kind: text
+    expect: discrepancy
+    explanation: >-
+      The roots of (3.3) at K = 0.6 are -0.1440 ± 0.0656j and -0.0519 (numpy.roots): one
+      real root and a complex pair, up to 0.074 away from the printed real triple. The
+      printed values are only a rough initial guess: they make the coefficients nearly
+      match (residual f(-α) ~ 3e-4), and the cubic has a near-triple root, so a small
+      coefficient error moves its roots by several hundredths. The nearest polynomial with
+      real roots of that kind is the converged K = 0.5927 (roots -0.085, -0.116, -0.131).
   - id: ex1a_alpha1_j8
     target: rootshift_fig1
     quantity: "α_1 after j = 8 iterations, case (a)"
-    parameters: {case: a, j: 8}
+    at: {case: a, j: 8, root: 1}
     value: 8.5227496e-2
-    tolerance: {abs: 1.0e-8}
-    tolerance_reason: >-
-      the paper's own corrections δ_1, δ_2, δK were still ~1e-8 at j = 8 (printed), so its
-      8-digit values are uncertain at that level (exact converged value 0.0852274929)
-    source: "§3.1(a): 「j=8 では 8α1=8.5227496×10^-2」"
+    tolerance: {abs: 5.0e-10}
+    tolerance_reason: "half a unit of the last printed digit (8.5227496e-2: unit 1e-9)"
+    source:
+      where: §3.1(a)
+      line: 353
+      quote: j=8 では 8α1=8.5227496×10^-2
     kind: text
+    expect: discrepancy
+    explanation: >-
+      The same iteration in float64 gives 0.0852274929 at j = 8 (= the exact converged
+      root), 3.1e-9 below the printed value, six times the half-unit bound (rule 2: the
+      same approximate method as the paper, deviation beyond rule 1). Likely cause: the
+      paper's machine precision - its own corrections δ were still ~1e-8 at j = 8 (printed,
+      ex1a_corrections_j8), so its ninth digit is not significant. α_2 agrees to its
+      printed digits (ex1a_alpha2_j8).
   - id: ex1a_alpha2_j8
     target: rootshift_fig1
     quantity: "α_2 after j = 8 iterations, case (a)"
-    parameters: {case: a, j: 8}
+    at: {case: a, j: 8, root: 2}
     value: 1.1625986e-1
-    tolerance: {abs: 1.0e-8}
-    tolerance_reason: "as ex1a_alpha1_j8: printed corrections ~1e-8 at j = 8"
-    source: "§3.1(a): 「8α2=1.1625986×10^-1」"
+    tolerance: {abs: 5.0e-9}
+    tolerance_reason: "half a unit of the last printed digit (1.1625986e-1: unit 1e-8)"
+    source:
+      where: §3.1(a)
+      line: 353
+      quote: 8α2=1.1625986×10^-1
     kind: text
   - id: ex1a_alpha3_j8
     target: rootshift_fig1
     quantity: "α_3 after j = 8 iterations, case (a)"
-    parameters: {case: a, j: 8}
+    at: {case: a, j: 8, root: 3}
     value: 1.3120000e-1
-    tolerance: {abs: 1.0e-8}
-    tolerance_reason: "as ex1a_alpha1_j8 (α_3 = 0.12 + sum of the prescribed δ_3 exactly)"
-    source: "§3.1(a): 「8α3=1.3120000×10^-1」"
-    kind: text
+    tolerance: {abs: 5.0e-9}
+    tolerance_reason: "half a unit of the last printed digit (1.3120000e-1: unit 1e-8)"
+    source:
+      where: §3.1(a), line 353 (8α3 = 1.3120000e-1)
+    kind: derived
+    note: >-
+      by construction: α_3 is the pushed root, 0.12 plus the prescribed δ_3 = 1e-2 + 1e-3
+      + 2e-4 = 0.1312 exactly; the printed value is the input read back
   - id: ex1a_constant_from_j
     target: rootshift_fig1
-    quantity: "first iteration from which all α_i stay within 1e-8 of their final value, case (a)"
+    quantity: "first iteration from which all α_i stay within 5e-10 of their final value, case (a)"
+    at: {case: a, constancy_tol: 5.0e-10}
     value: 6
     compare: eq
-    source: "§3.1(a): 「計算回数 j=6 以後では α_i は一定値に収束し」"
+    source:
+      where: §3.1(a)
+      line: 353
+      quote: 計算回数 j=6 以後では α_i は一定値に収束し
     kind: claim
-    note: "1e-8 is the precision of the printed 8-digit roots (see ex1a_alpha1_j8)"
+    note: >-
+      'constant' read as unchanged in the printed digits: 5e-10 is half a unit of the finest
+      printed digit (α_1). The result is the same for 1e-8 ... 1e-10 (j = 6 each time).
   - id: ex1a_corrections_j8
     target: rootshift_fig1
-    quantity: "max(|δ_1|, |δ_2|, |δK|) at j = 8, case (a)"
-    value: 1.0e-8
-    compare: le
-    tolerance_reason: "the printed order of magnitude ~1e-8 is an upper bound of the corrections"
-    source: "§3.1(a): 「δ1, δ2 および δK は計算回数の増加に従って小さくなり, 10^-8 ぐらいになっている」"
-    kind: claim
+    quantity: "log10 max(|δ_1|, |δ_2|, |δK|) at j = 8 (the last plotted step), case (a)"
+    at: {case: a, j: 8}
+    value: -8.0
+    tolerance: {abs: 0.5}
+    tolerance_reason: >-
+      the printed '10^-8 ぐらい' is an order of magnitude: half a unit of the printed
+      exponent, i.e. within a factor √10 either side of 1e-8 (two-sided)
+    source:
+      where: §3.1(a)
+      line: 353
+      quote: δ1, δ2 および δK は計算回数の増加に従って小さくなり, 10^-8 ぐらいになっている
+      paraphrase: "δ_1, δ_2 and δK decrease with the iteration count to about 1e-8"
+    kind: text
+    expect: discrepancy
+    explanation: >-
+      In float64 the corrections keep falling quadratically (1.9e-8 at j = 6, 1.1e-14 at
+      j = 7, 7e-17 at j = 8): log10 = -16.2, eight decades below the printed level. The
+      printed floor ~1e-8 (and line 355: jδ_1 does not converge to 0) is the working
+      precision of the paper's machine, not a property of the method; the printed α_1
+      differs from the exact root by 3e-9 for the same reason (ex1a_alpha1_j8).
   - id: ex1a_residual_j8
     target: rootshift_fig1
-    quantity: "max |g_i| at j = 8, case (a)"
-    value: 1.0e-10
-    compare: le
-    tolerance_reason: "printed range 1e-10..1e-11 taken as an upper bound"
-    source: "§3.1(a): 「jg1, jg2, jg3 も小さくなり 10^-10 ~ 10^-11 になっている」"
-    kind: claim
+    quantity: "log10 max |g_i| at j = 8, case (a)"
+    at: {case: a, j: 8}
+    value: -10.5
+    tolerance: {abs: 1.0}
+    tolerance_reason: >-
+      printed range 10^-10 ~ 10^-11 (exponents -11 .. -10) widened by half a unit of the
+      exponent on each side: -11.5 <= log10 max|g| <= -9.5 (two-sided)
+    source:
+      where: §3.1(a)
+      line: 353
+      quote: jg1, jg2, jg3 も小さくなり 10^-10 ~ 10^-11 になっている
+    kind: text
+    expect: discrepancy
+    explanation: >-
+      float64 gives max |g_i| = 2.0e-18 at j = 8 (log10 -17.7; 2.7e-11 at j = 5 on the way
+      down). Same cause as ex1a_corrections_j8: the paper's residual floor is its machine
+      precision (terms of f are ~1e-3, so an 8-digit machine stops near 1e-11).
   - id: ex1a_alpha3_in_region
     target: rootshift_fig1
     quantity: "final α_3 inside the desired region 0.12 < α_3 < 0.133, case (a)"
+    at: {case: a, region: [0.12, 0.133]}
     value: true
-    source: "§3.1(a): 「0.12 < jα3 < 0.133 とすることであり」"
-    kind: claim
+    source:
+      where: §3.1(a), line 345 (0.12 < jα3 < 0.133)
+    kind: derived
+    note: "by construction: the final α_3 = 0.12 + sum of the prescribed δ_3 = 0.1312 (input)"
   - id: ex1a_k_exact
     target: rootshift_fig1
     quantity: "converged K of case (a)"
+    at: {case: a}
     value: 0.5926873552
     tolerance: {abs: 1.0e-9}
     tolerance_reason: "value computed for the spec to 10 digits (not printed in the paper)"
-    source: "spec 002_rootshift.md (exact converged roots of case (a)); not printed"
+    source:
+      where: spec 002_rootshift.md (exact converged roots of case (a)); not printed
     kind: derived
   - id: ex1a_roots_numpy
     target: rootshift_fig1
     quantity: "max |(-α_i) - numpy.roots(f(x; K))| at the final iterate, case (a)"
+    at: {case: a}
     value: 1.0e-10
     compare: le
     tolerance_reason: >-
       independent cross-check; a residual |g| ~ 1e-18 with |f'| ~ 1e-3 at the roots bounds
       the root error near 1e-15, so 1e-10 leaves room for any BLAS
-    source: "spec 002_rootshift.md §Beyond the paper (cross-check with numpy.roots)"
+    source:
+      where: spec 002_rootshift.md §Beyond the paper (cross-check with numpy.roots)
     kind: derived
+  - id: ex1b_g0_larger
+    target: rootshift_fig1
+    quantity: "max |0g_i| of case (b) exceeds that of case (a) (0g_i = f at the iterate j = 1, the paper's index rule)"
+    at: {case: b, compare_to: a, g_index: 0}
+    value: true
+    source:
+      where: §3.1(b)
+      line: 357
+      quote: すなわち 0g_i の値を (a) におけるよりも大きな値とした場合
+    kind: claim
   - id: ex1b_residual_not_small
     target: rootshift_fig1
     quantity: "max |g_i| after the last step of case (b) exceeds 1e-6"
+    at: {case: b, residual_floor: 1.0e-6}
     value: true
-    source: "§3.1(b): 「j とともに jg_i は十分小さな値にならず」"
+    source:
+      where: §3.1(b)
+      line: 365
+      quote: j とともに jg_i は十分小さな値にならず
     kind: claim
-    note: "1e-6 is four orders above case (a)'s printed residual level"
+    note: "1e-6 is four orders above case (a)'s printed residual level; obtained 1.2e-3"
   - id: ex1b_alpha_not_converged
     target: rootshift_fig1
     quantity: "α_i still change by more than 1e-3 in the last step of case (b)"
+    at: {case: b, step_floor: 1.0e-3}
     value: true
-    source: "§3.1(b): 「jα_i は一定値に収束しない」"
+    source:
+      where: §3.1(b)
+      line: 365
+      quote: jα_i は一定値に収束しない
     kind: claim
+    note: "1e-3 is 1 % of the roots' size (~0.1); a converging case moves by < 1e-8"
+  - id: ex1c_g0_larger
+    target: rootshift_fig1
+    quantity: "max |0g_i| of case (c) exceeds that of case (a) (0g_i = f at the iterate j = 1, the paper's index rule)"
+    at: {case: c, compare_to: a, g_index: 0}
+    value: true
+    source:
+      where: §3.1(c)
+      line: 367
+      quote: (a) の値よりも小さな値を与える 0g_i の値を大きくした
+    kind: claim
+  - id: ex1c_g0_larger_at_guess
+    target: rootshift_fig1
+    quantity: "max |f(-0α_i; 0K)| at the initial guess of case (c) exceeds that of case (a)"
+    at: {case: c, compare_to: a, g_index: initial_guess}
+    value: true
+    source:
+      where: §3.1(c)
+      line: 367
+      quote: (a) の値よりも小さな値を与える 0g_i の値を大きくした
+    kind: claim
+    expect: discrepancy
+    explanation: >-
+      Underdetermined (assumption g_index_reading). Read as the residual at the initial
+      guess itself, case (c)'s is max |f| = 2.5e-5, 13 times SMALLER than case (a)'s 3.3e-4
+      (α0 = 0.05 sits where the cubic is flat). With the paper's own index rule (0g_i
+      after the first step, ex1c_g0_larger) it is larger, as printed.
   - id: ex1c_g12_not_small
     target: rootshift_fig1
     quantity: "max(|g_1|, |g_2|) after the last step of case (c) exceeds 1e-6"
+    at: {case: c, residual_floor: 1.0e-6}
     value: true
-    source: "§3.1(c): 「g1, g2 が十分小さな値とならず」"
+    source:
+      where: §3.1(c)
+      line: 375
+      quote: g1, g2 が十分小さな値とならず
     kind: claim
+    note: "threshold as ex1b_residual_not_small"
   - id: ex1c_alpha_not_converged
     target: rootshift_fig1
     quantity: "α_i still change by more than 1e-3 in the last step of case (c)"
+    at: {case: c, step_floor: 1.0e-3}
     value: true
-    source: "§3.1(c): 「α_i は一定値に収束しない」"
+    source:
+      where: §3.1(c)
+      line: 375
+      quote: α_i は一定値に収束しない
     kind: claim
   # ---------------------------------------------------------------- 図2 (cases d-f)
   - id: ex1d_converged
     target: rootshift_fig2
     quantity: "case (d) converges: max |g_i| <= 1e-10 and roots agree with numpy.roots to 1e-8"
+    at: {case: d, residual_tol: 1.0e-10, root_match: 1.0e-8}
     value: true
-    source: "§3.1 summary: 「(a), (d), (e), および(f)のおのおのでは … g_i の値は小さくなり α_i は j の増大に伴って一定値に収束している」"
+    source:
+      where: §3.1 summary
+      line: 399
+      quote: (a), (d), (e), および(f)のおのおのでは … g_i の値は小さくなり α_i は j の増大に伴って一定値に収束している
     kind: claim
+    note: "1e-10 is the upper end of the printed residual level of case (a) (10^-10 ~ 10^-11)"
   - id: ex1e_converged
     target: rootshift_fig2
     quantity: "case (e) converges (criterion as ex1d_converged)"
+    at: {case: e, residual_tol: 1.0e-10, root_match: 1.0e-8}
     value: true
-    source: "§3.1 summary (as ex1d_converged); 図2(b)"
+    source:
+      where: §3.1 summary (one sentence for (a), (d), (e), (f))
+      line: 399
+      quote: (a), (d), (e), および(f)のおのおのでは … g_i の値は小さくなり α_i は j の増大に伴って一定値に収束している
     kind: claim
   - id: ex1f_converged
     target: rootshift_fig2
     quantity: "case (f) converges (criterion as ex1d_converged)"
+    at: {case: f, residual_tol: 1.0e-10, root_match: 1.0e-8}
     value: true
-    source: "§3.1 summary (as ex1d_converged); 図2(c)"
+    source:
+      where: §3.1 summary (one sentence for (a), (d), (e), (f))
+      line: 399
+      quote: (a), (d), (e), および(f)のおのおのでは … g_i の値は小さくなり α_i は j の増大に伴って一定値に収束している
     kind: claim
+    note: "max |g_i| at the last step is 2.5e-12: the schedule ends with ±1e-5 steps"
+  - id: ex1e_alpha3_change_larger
+    target: rootshift_fig2
+    quantity: "|final α_3 - 0.12| of case (e) exceeds that of case (d)"
+    at: {case: e, compare_to: d}
+    value: true
+    source:
+      where: §3.1(e)
+      line: 391
+      quote: α3 の最終値 α3 を変えて(d)に比べ変化分を大きくし
+      paraphrase: "(e) changes the final value of α_3, with a larger change than (d)"
+    kind: claim
+    expect: discrepancy
+    explanation: >-
+      With the sign selection (assumption sign_selection_reading) the chosen signs are
+      + - - (+) - - for (d) and + - (+) - - - - - for (e) (brackets: fixed sign); the final α_3 are 0.1189 (d, change -0.0011) and
+      0.11978 (e, change -0.00022): (e) moves α_3 five times LESS than (d). Only the
+      schedule's total magnitude is larger in (e) (0.02222 vs 0.0213) - that is an input.
+      The outcome rests on the sign reading; the paper's own signs are lost with 図2.
+  - id: ex1f_alpha3_change_larger
+    target: rootshift_fig2
+    quantity: "|final α_3 - 0.12| of case (f) exceeds that of case (e)"
+    at: {case: f, compare_to: e}
+    value: true
+    source:
+      where: §3.1(f)
+      line: 395
+      quote: α3 の最終値 α3 をさらに変えて、変化分を大きくし
+    kind: claim
+    note: "final α_3 = 0.113 (change -0.007) against 0.11978 for (e); decided by the sign reading"
+  - id: ex1def_g_decreasing
+    target: rootshift_fig2
+    quantity: >-
+      largest step-to-step rise factor of max_i |g_i| over cases (d), (e), (f), counting
+      steps whose residual is above the float64 floor 1e-14
+    at: {cases: [d, e, f], float_floor: 1.0e-14}
+    value: 3.1623
+    compare: le
+    tolerance_reason: >-
+      '減少の傾向' (a decreasing tendency) on the paper's log-scale plots: no rise by half a
+      decade (factor √10) or more between two steps; noise below 1e-14 is float64 rounding
+    source:
+      where: §3.1 conclusions
+      line: 401
+      quote: 土の両符号について計算し、g_i が常に減少の傾向になる計算をすることができる
+      reading: "土 is the OCR of ±"
+    kind: claim
+    note: >-
+      the strict reading (no rise at all) fails: max |g_i| rises at 1 step of (d), 2 of (e)
+      and 2 of (f) by factors 1.02-1.41 while falling 8-14 decades overall (the word 傾向
+      supports the trend reading used); the unsigned case (a) falls at every step
   - id: ex1d_stable
     target: rootshift_fig2
     quantity: "all final roots -α_i of case (d) in the left half plane"
+    at: {case: d}
     value: true
-    source: "まえがき: the purpose of the method is a stable characteristic equation"
-    kind: claim
+    source:
+      where: "project check; the aim of the method (まえがき, line 74: every root in a region)"
+    kind: derived
   - id: ex1e_stable
     target: rootshift_fig2
     quantity: "all final roots -α_i of case (e) in the left half plane"
+    at: {case: e}
     value: true
-    source: "まえがき (as ex1d_stable)"
-    kind: claim
+    source:
+      where: project check (as ex1d_stable)
+    kind: derived
   - id: ex1f_stable
     target: rootshift_fig2
     quantity: "all final roots -α_i of case (f) in the left half plane"
+    at: {case: f}
     value: true
-    source: "まえがき (as ex1d_stable)"
-    kind: claim
+    source:
+      where: project check (as ex1d_stable)
+    kind: derived
   # ---------------------------------------------------------------- 図3 (example 2)
   - id: ex2_g_to_zero
     target: rootshift_fig3
     quantity: "max |g| (real and imaginary parts of f(-α_A), f(-α_B), f(-α_C)) at the last step"
+    at: {steps: 10}
     value: 1.0e-10
     compare: le
-    tolerance_reason: "'g → 0' read at case (a)'s printed residual level"
-    source: "§3.3: 「lim_{j→∞} jg → 0 となったが」"
+    tolerance_reason: "'g → 0' read at case (a)'s printed residual level (upper end of 10^-10 ~ 10^-11)"
+    source:
+      where: §3.3
+      line: 463
+      quote: lim_{j→∞} jg → 0 となったが
     kind: claim
+    note: "a limit claim: one-sided by nature; it fails if the iteration stalls or diverges (step 5: 8.6e-8)"
   - id: ex2_k_varies
     target: rootshift_fig3
     quantity: "max |K_final - K_0| divided by the total prescribed shift of Re α_A"
+    at: {steps: 10}
     value: 10.0
     compare: ge
     tolerance_reason: "'comparatively large' read as an order of magnitude above the prescribed root shift"
-    source: "§3.3: 「jK_i の変動が比較的大きな値を示し」"
+    source:
+      where: §3.3
+      line: 463
+      quote: jK_i の変動が比較的大きな値を示し
     kind: claim
   - id: ex2_conjugate_limit
     target: rootshift_fig3
     quantity: "the iteration drives α_A and α_B to a complex-conjugate pair (|α_A - conj α_B| < 1e-8)"
+    at: {steps: 10, conjugate_tol: 1.0e-8}
     value: true
-    source: "project finding (the printed initial roots are not conjugate; a real cubic's are)"
+    source:
+      where: project finding (the printed initial roots are not conjugate; a real cubic's are)
     kind: derived
   - id: ex2_singular_limit
     target: rootshift_fig3
     quantity: "condition number of the step matrix at the last iterate"
+    at: {steps: 10}
     value: 1.0e+10
     compare: ge
     tolerance_reason: "a condition number above 1e10 marks the step system as numerically singular"
-    source: "project finding explaining the large K changes of §3.3"
+    source:
+      where: project finding explaining the large K changes of §3.3
     kind: derived
   # ---------------------------------------------------------------- beyond the paper
   - id: basin_case_a_converges
     target: rootshift_basin
     quantity: "the grid point nearest case (a)'s initial guess converges"
+    at: {alpha1_0: 0.10, alpha2_0: 0.11}
     value: true
-    source: "§3.1(a) (case (a) converges); consistency of the basin map"
+    source:
+      where: §3.1(a) (case (a) converges); consistency of the basin map
     kind: derived
   - id: basin_lsq_at_least_as_large
     target: rootshift_basin
     quantity: "least squares on the full system converges from at least as many initial guesses"
     value: true
-    source: "spec 002_rootshift.md §Beyond the paper (the method's basin is small)"
+    source:
+      where: spec 002_rootshift.md §Beyond the paper (the method's basin is small)
     kind: derived
+
+not_carried:
+  - {line: 74, quote: '制御系が安定であるためには', category: qualitative,
+     reason: "motivation: a stable system needs every root of the characteristic equation in a region"}
+  - {line: 118, quote: 'P=n の場合には', category: not-checkable,
+     reason: "general remark on the count of parameters (P = n determines K uniquely); no example"}
+  - {line: 150, quote: '(1.5) 式の Q_i を省略項として計算した場合', category: not-checkable,
+     reason: "algebraic identity (1.8)-(1.10): the residual of step j is that step's omitted quadratic term; holds for every step by construction, so a check could not fail"}
+  - {line: 305, quote: '固定点 ω_i に収束するための条件は次のようになる', category: not-checkable,
+     reason: "sufficient convergence condition (2.9), a theorem; no number of the examples is printed for it"}
+  - {line: 311, quote: 'この計算例としては、ロケット飛しょう体のピッキングのみを考えて', category: qualitative,
+     reason: "scope of the examples (pitching motion only)"}
+  - {line: 337, quote: 'W_PQ=1/2, C_1=C_2=-0.26, C_3=0.0013 とすると', target: rootshift_fig1, category: definition,
+     reason: "the coefficients of example 1 (3.3): inputs (config rootshift.example1.D)"}
+  - {line: 343, quote: 'この近似根はアナログ計算機で簡単に求めることができる', target: rootshift_fig1, category: not-checkable,
+     reason: "the analog computation is not reported; the printed roots themselves are carried (ex1_k0_approx_roots)"}
+  - {line: 349, quote: '10^-2, 10^-3, 10^-4, 10^-4, 0, 0, 0', target: rootshift_fig1, category: definition,
+     reason: "δ_3 schedule of case (a): input"}
+  - {line: 355, quote: 'jδ_1 は十分に小さな値であるが, 0 に収束しないのは', target: rootshift_fig1, category: duplicate,
+     reason: "the correction floor is carried by ex1a_corrections_j8 (printed ~1e-8; float64 goes to 7e-17); the attribution to the second term of (2.8) is an explanation, not a number"}
+  - {line: 359, quote: '0α1=0.25, 0α2=0.24, 0α3=0.23, 0K=0.6', target: rootshift_fig1, category: definition,
+     reason: "initial guess of case (b): input"}
+  - {line: 371, quote: 'α_1 = 0.050, α_2 = 0.051, α_3 = 0.052, K = 0.6', target: rootshift_fig1, category: definition,
+     reason: "initial guess of case (c): input"}
+  - {line: 385, quote: 'ここで土の符号のいずれを選ぶかは、まず両方の符号について計算し', target: rootshift_fig2, category: definition,
+     reason: "the sign rule of cases (d)-(f); implemented (assumption sign_selection_reading)"}
+  - {line: 383, quote: '±10^-2, ±10^-2, ±10^-3, 10^-4, ±10^-4, ±10^-4, 0, 0, 0', target: rootshift_fig2, category: definition,
+     reason: "δ_3 schedules of (d), (e) (line 393) and (f) (line 397): inputs"}
+  - {line: 399, quote: 'このことは最初に与える α_i(i=1, 2, 3) および K は f(x)=0 を満足する値の近似値であること', category: qualitative,
+     reason: "a requirement drawn from the examples; the basin map (rootshift_basin, derived) illustrates it"}
+  - {line: 429, quote: '0α1 = 0.100', target: rootshift_fig3, category: definition,
+     reason: "initial values of example 2 (lines 429-437) and the schedule jδ_i = 10^-(j+1) (line 447): inputs"}
+  - {line: 459, quote: '計算回数を横軸に取り、縦軸に誤差 g の絶対値を取り', target: rootshift_fig3, category: lost-figure,
+     reason: "describes the plot of 図3, which is lost; the recomputed |g| history is drawn"}
+  - {line: 463, quote: '誤差は jδ_i の大きさに影響されている', target: rootshift_fig3, category: qualitative,
+     reason: "causal attribution; in the model |g| falls together with jδ_1 (7.8e-1 at δ 1e-2 to 3.4e-14 at δ 1e-7, then the float floor), no predicate separates 'affected by δ' from convergence itself"}
+  - {line: 463, quote: '最初に与える 0α_i をさらに小さなものとして与えなければならない', target: rootshift_fig3, category: qualitative,
+     reason: "a recommendation, no result"}
+  - {line: 472, quote: '本論文の近似法により解くほうがよりすぐれた方法である', category: qualitative,
+     reason: "comparison with repeated root solving; no measure printed (the basin map compares with least squares instead)"}
+  - {line: 512, quote: '制御系が望ましい安定状態であるためには', category: duplicate,
+     reason: "abstract card (repeated on lines 512-529): restates the method, no numbers"}

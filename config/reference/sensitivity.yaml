@@ -38,92 +38,142 @@ assumptions:
   - id: a1_kvn_family
     targets: [sensitivity_fig4]
     parameter: "KVN family of Fig. 4"
-    value: "0.6, 0.8, 1.0, 1.2, 1.4"
-    reason: "the text says only 「KVN=1.2 内外の場合についても調べてみた」; values around 1.2 on both sides of 1"
+    value: "0.6, 0.8, 0.9, 1.0, 1.1, 1.2, 1.4"
+    reason: >-
+      the text says only 「KVN=1.2 内外の場合についても調べてみた」; values around 1.2 on
+      both sides of 1, including 0.9 and 1.1 (within ±10 % of the printed boundary KVN = 1)
+    decides: [fig4.kvn_gt1_varies_strongly, fig4.kvn_lt1_nearly_constant,
+              fig4.kvn_gt1_spread_exceeds_kvn_lt1, fig4.kvn_le08_flat_below_p1]
   - id: a2_p_grid
     targets: [sensitivity_fig4]
-    parameter: "P' grid of Fig. 4"
-    value: "0.01..2.0, 200 points"
-    reason: "the range of the lost figure is not printed; unrealisable points (P3' <= 0 or α' <= 0) are left out"
-  - id: a3_fig4_predicate
-    targets: [sensitivity_fig4]
-    parameter: "Fig. 4 claim predicate"
-    value: "spread (max−min)/mean over realisable 0 < P' < 1; flat <= 10 %, strong >= 20 %"
+    parameter: "P' range of Fig. 4 and of its claim predicates"
+    value: "0.01..2.0, 200 points; the claims are evaluated on every realisable point (P3' > 0 and α' > 0)"
     reason: >-
-      「変化が激しく」/「ほぼ一定」 are qualitative. P' < 1 (plant pole below ω0, lead
-      compensation) is the regime of both examples; on the upper branch P' > 1 (lag
-      compensation) the KVN < 1 curves are not flat (reported in the notes, not hidden).
-      The 10 %/20 % thresholds and the P' < 1 range were fixed after the curves had been
-      computed; the threshold-free entry fig4.kvn_gt1_spread_exceeds_kvn_lt1 does not
-      depend on them and is the one to trust.
+      The range of the lost figure is not printed, and the text restricts P' in no way
+      (「P' が色々変わった場合」), so the claims are read on the whole realisable grid. The
+      grid's end 2.0 = 2 (2ξ0) includes the second (lag) branch P' > 1 of the design.
+    readings: >-
+      (A) whole realisable grid 0 < P' <= 2 (used); (B) only 0 < P' < 1 (plant pole below
+      ω0, the regime of both examples; the reading used before issue 17, chosen after the
+      curves were known). Spreads (max-min)/mean, KVN 0.6/0.8/0.9/1.0/1.1/1.2/1.4:
+      (A) 0.062/0.478/0.565/0.620/0.659/0.687/0.712, (B) 0.062/0.083/0.107/0.136/0.183/
+      0.228/0.289 (KVN 0.6 is realisable only below P' = 1). The reading decides
+      fig4.kvn_gt1_varies_strongly (A pass, B fails at KVN 1.1) and, without the boundary
+      point 0.9, also fig4.kvn_lt1_nearly_constant: underdetermined (both shown in the notes).
+    decides: [fig4.kvn_gt1_varies_strongly, fig4.kvn_lt1_nearly_constant]
+  - id: a3_fig4_thresholds
+    targets: [sensitivity_fig4]
+    parameter: "thresholds of 「変化が激しく」/「ほぼ一定」"
+    value: "nearly constant: spread (max-min)/mean <= 0.10; varies strongly: spread >= 0.20"
+    reason: >-
+      qualitative words; 0.10 = every value within ±5 % of the mean, the customary reading
+      of 'practically constant'; 0.20 = twice that, so that the two predicates do not touch
+      (a curve between 10 % and 20 % is neither). Both were fixed after the curves had
+      been computed (before issue 17): the threshold-free entry
+      fig4.kvn_gt1_spread_exceeds_kvn_lt1 does not depend on them. Margins are in the notes.
+    decides: [fig4.kvn_gt1_varies_strongly, fig4.kvn_lt1_nearly_constant, fig4.kvn_le08_flat_below_p1]
   - id: a4_perturbation
     targets: [sensitivity_transient]
     parameter: "perturbation of the open-loop pole P"
-    value: "P × 0.9, 1.1 (claim at × 1.1), compensator fixed"
-    reason: "「P の値を微小変化させたとき」: size and sign not printed"
+    value: "P × 1.1 and P × 0.9 (both evaluated), compensator fixed"
+    reason: "「P の値を, 微小変化させたとき」: neither size nor sign is printed"
+    readings: >-
+      the sign decides 3 of the 4 printed statements: 10-90 % rise time ex1 1.533 -> 1.581
+      (×1.1, +3.1 %) / 1.489 (×0.9, -2.9 %); ex2 1.534 -> 1.614 (+5.2 %) / 1.461 (-4.8 %);
+      2 % settling time ex1 8.09 -> 7.66 (-5.2 %) / 8.37 (+3.5 %); ex2 7.95 -> 5.62 (-29 %) /
+      8.17 (+2.7 %). Rise 'worse' holds only for P increased, the ex2 settling claim only
+      for P decreased (or for ×1.05: 7.72, -3.0 %): underdetermined; both signs are entries.
+    decides: [transient.ex1.rise_worse, transient.ex2.rise_worse, transient.ex1.rise_worse_p_down,
+              transient.ex2.rise_worse_p_down, transient.ex1.settling_unchanged,
+              transient.ex2.settling_unchanged, transient.ex1.settling_unchanged_p_down,
+              transient.ex2.settling_unchanged_p_down]
   - id: a5_transient_metrics
     targets: [sensitivity_transient]
     parameter: "time grid and response metrics"
     value: "t' = ω0 t in 0..30 (3001 pts); rise 10–90 %; 2 % settling; |Δt_s|/t_s <= 10 %"
     reason: >-
       the analog-computer traces are lost and 「立ち上り」「応答時間」 are not defined; the
-      settling-time bound equals the relative size of the perturbation of P.
+      settling-time bound equals the relative size of the perturbation of P (a response
+      time that changes less than its cause 'hardly changes').
+    readings: >-
+      with a 5 % band instead of 2 % every settling entry passes (ex2 ×1.1: 5.116 -> 5.125,
+      +0.2 %); the 2 % settling time of ex2 jumps at ×1.1 because the first undershoot
+      enters the band. The band decides transient.ex2.settling_unchanged.
+    decides: [transient.ex2.settling_unchanged]
 
 entries:
   # ---------------------------------------------------------- section 4, example 1
   - id: ex1.p3_prime
     target: sensitivity_table_examples
     quantity: "P3' = P3/ω0 from eq. (3-1)"
-    parameters: {P_prime: 0.4, xi0: 0.5, KVN: 1.2}
+    at: {example: ex1, output: P3_prime, P_prime: 0.4, xi0: 0.5, KVN: 1.2, K1_prime: 0.016}
     value: 1.154
     tolerance: {abs: 0.0005}
     tolerance_reason: "half a unit of the last printed digit (1.154)"
-    source: "4. 例題: 「P'=0.4, P'_3=1.154, q'_3=0.554; α'=0.507, K_2=68.27」"
+    source:
+      where: 4. 例題
+      line: 295
+      quote: P'=0.4, P'_3=1.154, q'_3=0.554; α'=0.507, K_2=68.27
     kind: text
   - id: ex1.q3_prime
     target: sensitivity_table_examples
     quantity: "q3' = q3/ω0 from eq. (2-7)/(3-2)"
-    parameters: {P_prime: 0.4, xi0: 0.5, KVN: 1.2}
+    at: {example: ex1, output: q3_prime, P_prime: 0.4, xi0: 0.5, KVN: 1.2, K1_prime: 0.016}
     value: 0.554
     tolerance: {abs: 0.0005}
     tolerance_reason: "half a unit of the last printed digit (0.554)"
-    source: "4. 例題: 「q'_3=0.554」"
+    source:
+      where: 4. 例題
+      line: 295
+      quote: q'_3=0.554
     kind: text
   - id: ex1.alpha_prime
     target: sensitivity_table_examples
     quantity: "α' = α/ω0 from eq. (3-3)"
-    parameters: {P_prime: 0.4, xi0: 0.5, KVN: 1.2}
+    at: {example: ex1, output: alpha_prime, P_prime: 0.4, xi0: 0.5, KVN: 1.2, K1_prime: 0.016}
     value: 0.507
     tolerance: {abs: 0.0005}
     tolerance_reason: "half a unit of the last printed digit (0.507)"
-    source: "4. 例題: 「α'=0.507」"
+    source:
+      where: 4. 例題
+      line: 295
+      quote: α'=0.507
     kind: text
   - id: ex1.k2
     target: sensitivity_table_examples
     quantity: "K2 = (K1'K2)/K1' from eq. (2-15) with the printed K1' = 0.016"
-    parameters: {P_prime: 0.4, xi0: 0.5, KVN: 1.2, K1_prime: 0.016}
+    at: {example: ex1, output: K2, P_prime: 0.4, xi0: 0.5, KVN: 1.2, K1_prime: 0.016}
     value: 68.27
     tolerance: {abs: 0.005}
     tolerance_reason: "half a unit of the last printed digit (68.27)"
-    source: "4. 例題: 「K'_1=0.016 とする。… K_2=68.27」"
+    source:
+      where: 4. 例題
+      line: 295
+      quote: K'_1=0.016 とする。… K_2=68.27
     kind: text
   - id: ex1.abs_dsj_dp
     target: sensitivity_table_examples
     quantity: "|ds_j/dP| from eq. (3-4) at s_j' = −0.5 + j0.866"
-    parameters: {P_prime: 0.4, xi0: 0.5, KVN: 1.2}
+    at: {example: ex1, output: abs_dsj_dp, P_prime: 0.4, xi0: 0.5, KVN: 1.2, K1_prime: 0.016}
     value: 0.722
     tolerance: {abs: 0.0005}
     tolerance_reason: "half a unit of the last printed digit (0.722)"
-    source: "4. 例題: 「これらを (3-4) 式に代入する。|dsj/dp| = 0.722」"
+    source:
+      where: 4. 例題
+      line: 296
+      quote: これらを (3-4) 式に代入する。|dsj/dp| = 0.722
     kind: text
   - id: ex1.k1_prime_consistency
     target: sensitivity_table_examples
     quantity: "K1' = K1/ω0² with ω0 = P/P' = 10/0.4 = 25 rad/s (K1 = 100)"
-    parameters: {K1: 100, P: 10, P_prime: 0.4}
+    at: {example: ex1, output: K1_prime_from_plant, K1: 100, P: 10, P_prime: 0.4}
     value: 0.016
     tolerance: {abs: 0.0005}
     tolerance_reason: "half a unit of the last printed digit (0.016)"
-    source: "4. 例題: 「G(S)=100/(S(S+10)) とし, ξ0=0.5, KVN=1.2, K'_1=0.016 とする。P'=0.4」"
+    source:
+      where: 4. 例題
+      line: 295
+      quote: G(S)=100/S(S+10) とし, ξ0=0.5, KVN=1.2, K'_1=0.016 とする。P'=0.4
     kind: text
     expect: discrepancy
     explanation: >-
@@ -137,38 +187,50 @@ entries:
   - id: ex2.p3_prime
     target: sensitivity_table_examples
     quantity: "P3' = P3/ω0 from eq. (3-1)"
-    parameters: {P_prime: 0.8, xi0: 0.5, KVN: 1.2}
+    at: {example: ex2, output: P3_prime, P_prime: 0.8, xi0: 0.5, KVN: 1.2, K1_prime: 0.016}
     value: 5.0
     tolerance: {abs: 0.05}
     tolerance_reason: "half a unit of the last printed digit (5.0)"
-    source: "4. 例題: 「G(S)=100/(S(S+20)) となる場合も同様に P'=0.8, P'_3=5.0, q'_3=4.8, α'=2.67, K_2=112」"
+    source:
+      where: 4. 例題
+      line: 300
+      quote: G(S)=100/S(S+20) となる場合も同様に P'=0.8, P'_3=5.0
     kind: text
   - id: ex2.q3_prime
     target: sensitivity_table_examples
     quantity: "q3' = q3/ω0 from eq. (2-7)/(3-2)"
-    parameters: {P_prime: 0.8, xi0: 0.5, KVN: 1.2}
+    at: {example: ex2, output: q3_prime, P_prime: 0.8, xi0: 0.5, KVN: 1.2, K1_prime: 0.016}
     value: 4.8
     tolerance: {abs: 0.05}
     tolerance_reason: "half a unit of the last printed digit (4.8)"
-    source: "4. 例題: 「q'_3=4.8」"
+    source:
+      where: 4. 例題
+      line: 300
+      quote: q'_3=4.8
     kind: text
   - id: ex2.alpha_prime
     target: sensitivity_table_examples
     quantity: "α' = α/ω0 from eq. (3-3)"
-    parameters: {P_prime: 0.8, xi0: 0.5, KVN: 1.2}
+    at: {example: ex2, output: alpha_prime, P_prime: 0.8, xi0: 0.5, KVN: 1.2, K1_prime: 0.016}
     value: 2.67
     tolerance: {abs: 0.005}
     tolerance_reason: "half a unit of the last printed digit (2.67)"
-    source: "4. 例題: 「α'=2.67」"
+    source:
+      where: 4. 例題
+      line: 300
+      quote: α'=2.67
     kind: text
   - id: ex2.k2
     target: sensitivity_table_examples
     quantity: "K2 = (K1'K2)/K1' from eq. (2-15) with the printed K1' = 0.016"
-    parameters: {P_prime: 0.8, xi0: 0.5, KVN: 1.2, K1_prime: 0.016}
+    at: {example: ex2, output: K2, P_prime: 0.8, xi0: 0.5, KVN: 1.2, K1_prime: 0.016}
     value: 112
     tolerance: {abs: 0.5}
     tolerance_reason: "half a unit of the last printed digit (112)"
-    source: "4. 例題: 「K_2=112, K'_1=0.016, KVN=1.2」"
+    source:
+      where: 4. 例題
+      line: 300
+      quote: K_2=112, K'_1=0.016, KVN=1.2
     kind: text
     note: >-
       The exact value is K1'K2/K1' = 1.8/0.016 = 112.5, exactly on the half-unit bound
@@ -176,20 +238,26 @@ entries:
   - id: ex2.abs_dsj_dp
     target: sensitivity_table_examples
     quantity: "|ds_j/dP| from eq. (3-4) at s_j' = −0.5 + j0.866"
-    parameters: {P_prime: 0.8, xi0: 0.5, KVN: 1.2}
+    at: {example: ex2, output: abs_dsj_dp, P_prime: 0.8, xi0: 0.5, KVN: 1.2, K1_prime: 0.016}
     value: 0.603
     tolerance: {abs: 0.0005}
     tolerance_reason: "half a unit of the last printed digit (0.603)"
-    source: "4. 例題: 「|dsj/dp| = 0.603」"
+    source:
+      where: 4. 例題
+      line: 302
+      quote: '|dsj/dp| = 0.603'
     kind: text
   - id: ex2.k1_prime_consistency
     target: sensitivity_table_examples
     quantity: "K1' = K1/ω0² with ω0 = P/P' = 20/0.8 = 25 rad/s (K1 = 100)"
-    parameters: {K1: 100, P: 20, P_prime: 0.8}
+    at: {example: ex2, output: K1_prime_from_plant, K1: 100, P: 20, P_prime: 0.8}
     value: 0.016
     tolerance: {abs: 0.0005}
     tolerance_reason: "half a unit of the last printed digit (0.016)"
-    source: "4. 例題: 「G(S)=100/(S(S+20)) となる場合も同様に P'=0.8, … K'_1=0.016」"
+    source:
+      where: 4. 例題
+      line: 300
+      quote: G(S)=100/S(S+20) となる場合も同様に P'=0.8, … K'_1=0.016
     kind: text
     expect: discrepancy
     explanation: >-
@@ -197,77 +265,86 @@ entries:
       K1' = 100/625 = 0.16, not 0.016. The printed K2 = 112 follows from 0.016 (exact 112.5);
       with K1' = 0.16 it would be K2 = 11.25. |ds_j/dP| depends only on K1'K2 = 1.8.
   # ---------------------------------------------------------- section 3-1, eq. (3-4) constants
+  # The six constants are the arithmetic of ξ0 = 0.5 (an input): derived, never agreement.
   - id: sj_prime.real
     target: sensitivity_table_examples
     quantity: "Re s_j' = −ξ0"
-    parameters: {xi0: 0.5}
+    at: {xi0: 0.5, output: sj_real}
     value: -0.5
     tolerance: {abs: 0.05}
     tolerance_reason: "half a unit of the last printed digit (0.5)"
-    source: "3-1: 「代表根 S_j' は S_j' = −ξ0 + j√(1−ξ0²) = −0.5 + j0.866」"
-    kind: text
+    source:
+      where: 3-1, line 265 (S_j' = -0.5 + j0.866); the arithmetic of ξ0 = 0.5
+    kind: derived
   - id: sj_prime.imag
     target: sensitivity_table_examples
     quantity: "Im s_j' = √(1 − ξ0²)"
-    parameters: {xi0: 0.5}
+    at: {xi0: 0.5, output: sj_imag}
     value: 0.866
     tolerance: {abs: 0.0005}
     tolerance_reason: "half a unit of the last printed digit (0.866)"
-    source: "3-1: 「= −0.5 + j0.866」"
-    kind: text
+    source:
+      where: 3-1, line 265; the arithmetic of ξ0 = 0.5
+    kind: derived
   - id: eq3_4.three_sj2.real
     target: sensitivity_table_examples
     quantity: "Re 3 s_j'²"
-    parameters: {xi0: 0.5}
+    at: {xi0: 0.5, output: three_sj2_real}
     value: -1.5
     tolerance: {abs: 0.05}
     tolerance_reason: "half a unit of the last printed digit (1.5)"
-    source: "3-1, denominator of (3-4): 「{−1.5−j2.6+(−1+j1.732)(P'+P'_3)+P'P'_3+K'_1·K_2}」"
-    kind: text
+    source:
+      where: 3-1, denominator of (3-4), lines 271/273 (-1.5-j2.6); the arithmetic of ξ0 = 0.5
+    kind: derived
   - id: eq3_4.three_sj2.imag
     target: sensitivity_table_examples
     quantity: "Im 3 s_j'²"
-    parameters: {xi0: 0.5}
+    at: {xi0: 0.5, output: three_sj2_imag}
     value: -2.6
     tolerance: {abs: 0.05}
     tolerance_reason: "half a unit of the last printed digit (2.6)"
-    source: "3-1, (3-4): 「−1.5−j2.6」"
-    kind: text
+    source:
+      where: 3-1, (3-4), lines 271/273; the arithmetic of ξ0 = 0.5
+    kind: derived
   - id: eq3_4.two_sj.real
     target: sensitivity_table_examples
     quantity: "Re 2 s_j'"
-    parameters: {xi0: 0.5}
+    at: {xi0: 0.5, output: two_sj_real}
     value: -1
     tolerance: {abs: 0.5}
     tolerance_reason: "half a unit of the last printed digit (1)"
-    source: "3-1, (3-4): 「(−1+j1.732)(P'+P'_3)」"
-    kind: text
+    source:
+      where: 3-1, (3-4), lines 271/273 ((-1+j1.732)(P'+P'3)); the arithmetic of ξ0 = 0.5
+    kind: derived
   - id: eq3_4.two_sj.imag
     target: sensitivity_table_examples
     quantity: "Im 2 s_j'"
-    parameters: {xi0: 0.5}
+    at: {xi0: 0.5, output: two_sj_imag}
     value: 1.732
     tolerance: {abs: 0.0005}
     tolerance_reason: "half a unit of the last printed digit (1.732)"
-    source: "3-1, (3-4): 「(−1+j1.732)」"
-    kind: text
+    source:
+      where: 3-1, (3-4), lines 271/273; the arithmetic of ξ0 = 0.5
+    kind: derived
   # ---------------------------------------------------------- derived cross-checks (project)
   - id: ex1.closed_loop_root_error
     target: sensitivity_table_examples
     quantity: "max distance of the roots of s(s+P')(s+P3') + K1'K2 (s+α') from {s_j', conj s_j', −q3'}"
-    parameters: {P_prime: 0.4, xi0: 0.5, KVN: 1.2}
+    at: {example: ex1, output: closed_loop_root_error, P_prime: 0.4, xi0: 0.5, KVN: 1.2, K1_prime: 0.016}
     value: 1.0e-9
     compare: le
-    source: "spec 003_sensitivity.md §Model (「has roots s_j', conj(s_j'), −q3' (check this)」); eqs. (2-11), (2-4)"
+    source:
+      where: spec 003_sensitivity.md §Model (“has roots s_j', conj(s_j'), −q3' (check this)”); eqs. (2-11), (2-4)
     kind: derived
     note: "closes the chain: the design must place exactly these roots; companion-matrix roots are accurate to ~1e-15 here"
   - id: ex1.fd_rel_error
     target: sensitivity_table_examples
     quantity: "|FD − (2-24)| / |(2-24)|: central difference (dP'/P' = 1e-5) of the exact perturbed root vs the first-order ds_j/dP (complex)"
-    parameters: {P_prime: 0.4, fd_rel_step: 1.0e-5}
+    at: {example: ex1, output: fd_rel_error, P_prime: 0.4, xi0: 0.5, KVN: 1.2, K1_prime: 0.016, fd_rel_step: 1.0e-5}
     value: 1.0e-7
     compare: le
-    source: "spec 003_sensitivity.md §Beyond the paper (finite-difference check)"
+    source:
+      where: spec 003_sensitivity.md §Beyond the paper (finite-difference check)
     kind: derived
     note: >-
       central-difference error ≈ h² |s'''|/6 + ε/h ≈ 1e-10 + 2e-11 (h = 1e-5, derivatives O(1)
@@ -275,103 +352,220 @@ entries:
   - id: ex1.control_rel_error
     target: sensitivity_table_examples
     quantity: "|FD_control − (2-24)| / |(2-24)| with the poles of python-control's feedback(L) (dP'/P' = 1e-5)"
-    parameters: {P_prime: 0.4, fd_rel_step: 1.0e-5}
+    at: {example: ex1, output: control_rel_error, P_prime: 0.4, xi0: 0.5, KVN: 1.2, K1_prime: 0.016, fd_rel_step: 1.0e-5}
     value: 1.0e-7
     compare: le
-    source: "spec 003_sensitivity.md §Beyond the paper (python-control pole computation)"
+    source:
+      where: spec 003_sensitivity.md §Beyond the paper (python-control pole computation)
     kind: derived
     note: "same error budget as ex1.fd_rel_error; independent root finder (state-space eigenvalues)"
   - id: ex2.closed_loop_root_error
     target: sensitivity_table_examples
     quantity: "max distance of the roots of s(s+P')(s+P3') + K1'K2 (s+α') from {s_j', conj s_j', −q3'}"
-    parameters: {P_prime: 0.8, xi0: 0.5, KVN: 1.2}
+    at: {example: ex2, output: closed_loop_root_error, P_prime: 0.8, xi0: 0.5, KVN: 1.2, K1_prime: 0.016}
     value: 1.0e-9
     compare: le
-    source: "spec 003_sensitivity.md §Model; eqs. (2-11), (2-4)"
+    source:
+      where: spec 003_sensitivity.md §Model; eqs. (2-11), (2-4)
     kind: derived
   - id: ex2.fd_rel_error
     target: sensitivity_table_examples
     quantity: "|FD − (2-24)| / |(2-24)| (central difference, dP'/P' = 1e-5, complex)"
-    parameters: {P_prime: 0.8, fd_rel_step: 1.0e-5}
+    at: {example: ex2, output: fd_rel_error, P_prime: 0.8, xi0: 0.5, KVN: 1.2, K1_prime: 0.016, fd_rel_step: 1.0e-5}
     value: 1.0e-7
     compare: le
-    source: "spec 003_sensitivity.md §Beyond the paper"
+    source:
+      where: spec 003_sensitivity.md §Beyond the paper
     kind: derived
     note: "error budget as in ex1.fd_rel_error"
   - id: ex2.control_rel_error
     target: sensitivity_table_examples
     quantity: "|FD_control − (2-24)| / |(2-24)| with python-control poles (dP'/P' = 1e-5)"
-    parameters: {P_prime: 0.8, fd_rel_step: 1.0e-5}
+    at: {example: ex2, output: control_rel_error, P_prime: 0.8, xi0: 0.5, KVN: 1.2, K1_prime: 0.016, fd_rel_step: 1.0e-5}
     value: 1.0e-7
     compare: le
-    source: "spec 003_sensitivity.md §Beyond the paper"
+    source:
+      where: spec 003_sensitivity.md §Beyond the paper
     kind: derived
   # ---------------------------------------------------------- Fig. 4 claims (5. 結言)
   - id: fig4.kvn_gt1_varies_strongly
     target: sensitivity_fig4
     quantity: >-
-      every KVN > 1 curve of the family has relative spread (max−min)/mean of |ds_j/dP| >= 0.20
-      over its realisable points with 0 < P' < 1
-    parameters: {KVN: [1.2, 1.4], xi0: 0.5, claim_range: [0.0, 1.0], strong_min_spread: 0.20}
+      every KVN > 1 curve (1.1, 1.2, 1.4) has relative spread (max−min)/mean of |ds_j/dP|
+      >= 0.20 over its realisable points with 0 < P' <= 2
+    at: {KVN: [1.1, 1.2, 1.4], xi0: 0.5, P_range: [0.0, 2.0], min_spread: 0.20}
     value: true
-    source: "5. 結言: 「K_VN > 1 (K_V > ω0) の場合は Sensitivity の変化が激しく」"
+    source:
+      where: 5. 結言
+      line: 317
+      quote: K_VN > 1 (K_V > ω0) の場合は Sensitivity の変化が激しく
     kind: claim
+    note: >-
+      underdetermined between P' readings (assumption a2_p_grid): on 0 < P' < 1 only, the
+      boundary curve KVN = 1.1 has spread 0.183 < 0.20 and the entry would fail
   - id: fig4.kvn_lt1_nearly_constant
     target: sensitivity_fig4
     quantity: >-
-      every KVN < 1 curve of the family has relative spread (max−min)/mean of |ds_j/dP| <= 0.10
-      over its realisable points with 0 < P' < 1
-    parameters: {KVN: [0.6, 0.8], xi0: 0.5, claim_range: [0.0, 1.0], flat_max_spread: 0.10}
+      every KVN < 1 curve (0.6, 0.8, 0.9) has relative spread (max−min)/mean of |ds_j/dP|
+      <= 0.10 over its realisable points with 0 < P' <= 2
+    at: {KVN: [0.6, 0.8, 0.9], xi0: 0.5, P_range: [0.0, 2.0], max_spread: 0.10}
     value: true
-    source: "5. 結言: 「一方 K_VN < 1 (K_V < ω0) の場合は変化が少なくほぼ一定になっている」"
+    source:
+      where: 5. 結言
+      line: 317
+      quote: 一方 K_VN < 1 (K_V < ω0) の場合は変化が少なくほぼ一定になっている
     kind: claim
+    expect: discrepancy
+    explanation: >-
+      Not reproduced as printed. On the whole realisable P' range the KVN = 0.8 and 0.9
+      curves vary by 48 % and 57 % (their lag branch P' > 1.39 resp. 1.13 falls to
+      |ds_j/dP| ≈ 0.34-0.36); only KVN = 0.6, realisable only below P' = 1, stays within
+      6 %. Restricted to 0 < P' < 1 (the other reading, a2_p_grid) the boundary curve
+      KVN = 0.9 still exceeds the 10 % bound (10.7 %, by a margin the threshold decides)
+      while 0.6 and 0.8 pass (6.2 %, 8.3 %: the narrowed statement fig4.kvn_le08_flat_below_p1).
+      The spread grows smoothly with KVN on either range (no change of behaviour at KVN = 1).
+  - id: fig4.kvn_le08_flat_below_p1
+    target: sensitivity_fig4
+    quantity: "narrowed form: KVN 0.6 and 0.8 have spread <= 0.10 on 0 < P' < 1"
+    at: {KVN: [0.6, 0.8], xi0: 0.5, P_range: [0.0, 1.0], max_spread: 0.10}
+    value: true
+    source:
+      where: narrowing of fig4.kvn_lt1_nearly_constant (5. 結言, line 317)
+    kind: derived
   - id: fig4.kvn_gt1_spread_exceeds_kvn_lt1
     target: sensitivity_fig4
     quantity: >-
-      threshold-free form: the smallest spread among KVN > 1 exceeds the largest spread
-      among KVN < 1 (same P' range)
-    parameters: {KVN: [0.6, 0.8, 1.2, 1.4], xi0: 0.5, claim_range: [0.0, 1.0]}
+      threshold-free form: on each P' reading (0 < P' <= 2 and 0 < P' < 1) the smallest
+      spread among KVN > 1 (1.1, 1.2, 1.4) exceeds the largest among KVN < 1 (0.6, 0.8, 0.9)
+    at: {KVN_high: [1.1, 1.2, 1.4], KVN_low: [0.6, 0.8, 0.9], xi0: 0.5,
+         P_ranges: [[0.0, 2.0], [0.0, 1.0]]}
     value: true
-    source: "5. 結言: 「Sensitivity-Curve (図4) と K_V N との関係は、K_V N > 1 … 変化が激しく、一方 K_V N < 1 … ほぼ一定」"
+    source:
+      where: 5. 結言
+      line: 317
+      quote: Sensitivity-Curve (図4) と K_V N との関係は、K_V N > 1 … 変化が激しく、一方 K_V N < 1 … ほぼ一定
     kind: claim
   # ---------------------------------------------------------- transient-response claims (5. 結言)
   - id: transient.ex1.rise_worse
     target: sensitivity_transient
     quantity: "10–90 % rise time with P → 1.1 P (compensator fixed) is longer than the nominal"
-    parameters: {example: ex1, P_prime: 0.4, claim_factor: 1.1}
+    at: {example: ex1, metric: rise_worse, P_factor: 1.1}
     value: true
-    source: "5. 結言: 「Open-loop-pole の変動の … 影響は、図にも表わされているように、立ち上りが悪くなるけれども」"
+    source:
+      where: 5. 結言
+      line: 315
+      quote: Open-loop-pole の変動の Sensitivity に与える影響は、図にも表わされているように、立ち上りが悪くなるけれども
     kind: claim
+  - id: transient.ex1.rise_worse_p_down
+    target: sensitivity_transient
+    quantity: "10–90 % rise time with P → 0.9 P (compensator fixed) is longer than the nominal"
+    at: {example: ex1, metric: rise_worse, P_factor: 0.9}
+    value: true
+    source:
+      where: 5. 結言
+      line: 315
+      quote: 立ち上りが悪くなるけれども
+    kind: claim
+    expect: discrepancy
+    explanation: >-
+      Underdetermined (a4_perturbation): the sign of the perturbation is not printed. With
+      P decreased the rise is faster (1.533 -> 1.489, -2.9 %) and the overshoot larger
+      (20.1 -> 23.2 %); with P increased it is slower, as printed (transient.ex1.rise_worse).
   - id: transient.ex2.rise_worse
     target: sensitivity_transient
     quantity: "10–90 % rise time with P → 1.1 P (compensator fixed) is longer than the nominal"
-    parameters: {example: ex2, P_prime: 0.8, claim_factor: 1.1}
+    at: {example: ex2, metric: rise_worse, P_factor: 1.1}
     value: true
-    source: "5. 結言: 「立ち上りが悪くなるけれども」"
+    source:
+      where: 5. 結言
+      line: 315
+      quote: 立ち上りが悪くなるけれども
     kind: claim
+  - id: transient.ex2.rise_worse_p_down
+    target: sensitivity_transient
+    quantity: "10–90 % rise time with P → 0.9 P (compensator fixed) is longer than the nominal"
+    at: {example: ex2, metric: rise_worse, P_factor: 0.9}
+    value: true
+    source:
+      where: 5. 結言
+      line: 315
+      quote: 立ち上りが悪くなるけれども
+    kind: claim
+    expect: discrepancy
+    explanation: >-
+      Underdetermined (a4_perturbation): with P decreased the rise is faster (1.534 ->
+      1.461, -4.8 %); with P increased it is slower, as printed.
   - id: transient.ex1.settling_unchanged
     target: sensitivity_transient
     quantity: "|t_s(1.1 P) − t_s(P)| / t_s(P) <= 0.10 with the 2 % settling time t_s"
-    parameters: {example: ex1, P_prime: 0.4, claim_factor: 1.1, settling_band: 0.02,
-                 settling_max_rel_change: 0.10}
+    at: {example: ex1, metric: settling_unchanged, P_factor: 1.1, settling_band: 0.02, max_rel_change: 0.10}
     value: true
-    source: "5. 結言: 「応答時間は変化前とさほど変わらない」"
+    source:
+      where: 5. 結言
+      line: 315
+      quote: 応答時間は変化前とさほど変わらない
+    kind: claim
+  - id: transient.ex1.settling_unchanged_p_down
+    target: sensitivity_transient
+    quantity: "|t_s(0.9 P) − t_s(P)| / t_s(P) <= 0.10 with the 2 % settling time t_s"
+    at: {example: ex1, metric: settling_unchanged, P_factor: 0.9, settling_band: 0.02, max_rel_change: 0.10}
+    value: true
+    source:
+      where: 5. 結言
+      line: 315
+      quote: 応答時間は変化前とさほど変わらない
     kind: claim
   - id: transient.ex2.settling_unchanged
     target: sensitivity_transient
     quantity: "|t_s(1.1 P) − t_s(P)| / t_s(P) <= 0.10 with the 2 % settling time t_s"
-    parameters: {example: ex2, P_prime: 0.8, claim_factor: 1.1, settling_band: 0.02,
-                 settling_max_rel_change: 0.10}
+    at: {example: ex2, metric: settling_unchanged, P_factor: 1.1, settling_band: 0.02, max_rel_change: 0.10}
     value: true
-    source: "5. 結言: 「応答時間は変化前とさほど変わらない」"
+    source:
+      where: 5. 結言
+      line: 315
+      quote: 応答時間は変化前とさほど変わらない
     kind: claim
     expect: discrepancy
     explanation: >-
-      Not reproduced with the 2 % settling time: t_s drops from 7.95 to 5.62 (t' = ω0 t,
-      −29 %) because with P → 1.1 P the overshoot falls from 17.3 % to 14.1 % and the
-      first undershoot rises from 0.972 (outside the ±2 % band) to 0.981 (inside), so t_s
-      jumps from after the undershoot to the descent from the first peak (the 2 % settling
-      time is discontinuous in P here). The change is an
-      improvement, not a slower response. With a ±5 % band (reported in the csv, not used
-      for the check) t_s changes by +0.2 % (5.12 → 5.12), in line with the claim; the
-      paper does not define 「応答時間」. P → 0.9 P gives +2.7 % (7.95 → 8.17).
+      Underdetermined, not a convincing failure: an artefact of the 2 % criterion at this
+      one reading. t_s drops from 7.95 to 5.62 (t' = ω0 t, −29 %) because with P → 1.1 P the
+      overshoot falls from 17.3 % to 14.1 % and the first undershoot rises from 0.972
+      (outside the ±2 % band) to 0.981 (inside), so t_s jumps from after the undershoot to
+      the descent from the first peak (the 2 % settling time is discontinuous in P here).
+      The change is faster settling, not slower. With a ±5 % band (a5_transient_metrics)
+      t_s changes by +0.2 %; with P → 0.9 P by +2.7 % (transient.ex2.settling_unchanged_p_down);
+      with P → 1.05 P by −3.0 %.
+  - id: transient.ex2.settling_unchanged_p_down
+    target: sensitivity_transient
+    quantity: "|t_s(0.9 P) − t_s(P)| / t_s(P) <= 0.10 with the 2 % settling time t_s"
+    at: {example: ex2, metric: settling_unchanged, P_factor: 0.9, settling_band: 0.02, max_rel_change: 0.10}
+    value: true
+    source:
+      where: 5. 結言
+      line: 315
+      quote: 応答時間は変化前とさほど変わらない
+    kind: claim
+
+not_carried:
+  - {line: 19, quote: 'P の許容変動範囲を調べ', category: qualitative,
+     reason: "announces a study of the admissible range of P; no range is printed"}
+  - {line: 62, quote: 'K_VN = K_V/ω0 = 2K_V ξ0/ω0', category: definition,
+     reason: "normalisation of Kv (correction c1_kvn_definition); no result"}
+  - {line: 94, quote: '多くの場合, 閉ループ極, 零点の数の差は2か, あるいはそれ以上である', category: qualitative,
+     reason: "general premise of (2-11); holds for the model (pole excess 2), not a result"}
+  - {line: 211, quote: '与えられるのは, P, K_1, その他ダンピング定数 ξo, 速度定数 KV の4つである', category: definition,
+     reason: "the design inputs"}
+  - {line: 261, quote: 'ξo は 0.4~0.6 の間にあるため', category: definition,
+     reason: "motivation of the input ξ0 = 0.5"}
+  - {line: 282, quote: 'Potentiometer の①, ②, ③, ④, ⑤はそれぞれ', target: sensitivity_transient, category: definition,
+     reason: "analog-computer potentiometer settings (symbolic: (P'+P3'), α'K1'K2, ...); the loop they set is the one simulated"}
+  - {line: 284, quote: "P' が色々変わった場合について dsj/dp を調べてみると図4のような曲線になり", target: sensitivity_fig4, category: lost-figure,
+     reason: "describes the lost 図4 (inputs ξ0 = 0.5, KVN = 1.2 and a family 'around 1.2', assumption a1_kvn_family); its curves are recomputed, its claims carried as fig4.* entries"}
+  - {line: 286, quote: 'FACOM-270-20 を使用して計算した', category: not-checkable,
+     reason: "names the computer used"}
+  - {line: 304, quote: 'P の値を, 微小変化させたとき, 応答への影響は, 次の様になる', target: sensitivity_transient, category: lost-figure,
+     reason: "introduces the lost analog-computer traces (size and sign of the change not printed: a4_perturbation)"}
+  - {line: 311, quote: '0.016K の K に K1/100 を代入し', target: sensitivity_table_examples, category: duplicate,
+     reason: "the rule K1' = 0.016 K1/100 repeats the K1' inconsistency carried by ex1.k1_prime_consistency / ex2.k1_prime_consistency"}
+  - {line: 317, quote: 'Sensitivity による補償回路の設計は第2報でもって報告することにする', category: not-checkable,
+     reason: "refers to a second report"}

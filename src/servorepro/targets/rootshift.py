@@ -7,6 +7,7 @@ from typing import Any
 
 import numpy as np
 import pandas as pd
+from scipy.optimize import linear_sum_assignment
 
 from ..figures import new_figure
 from ..pipeline import TargetResult, target
@@ -120,57 +121,136 @@ def first_constant_iteration(history: RootShiftHistory, tol: float) -> int:
     return int(np.argmax(later_max <= tol))
 
 
-@target("rootshift_fig1")
-def fig1(settings: dict[str, Any]) -> TargetResult:
+def _initial_residual(ex1: dict[str, Any], case: str) -> float:
+    """max |f(-alpha_0; K_0)| at a case's printed initial guess (before any step)."""
+    poly = AffinePolynomial(ex1["D"])
+    alpha0 = np.asarray(ex1["cases"][case]["alpha0"], dtype=float)
+    return float(np.max(np.abs(poly(-alpha0, ex1["K0"]))))
+
+
+def _g0(history: RootShiftHistory, at: dict[str, Any], ex1: dict[str, Any], case: str
+        ) -> float:
+    """The printed 0g_i of cases (b)/(c) in the reading named by ``at['g_index']``.
+
+    ``0``: the paper's index rule jg_i = f(-_{j+1}alpha_i; _{j+1}K) (line 353), i.e. the
+    residual after the first step; ``initial_guess``: the residual at the guess itself."""
+    if at["g_index"] == "initial_guess":
+        return _initial_residual(ex1, case)
+    return history.max_residual(int(at["g_index"]) + 1)
+
+
+def _k0_root_distance(ex1: dict[str, Any], at: dict[str, Any]) -> tuple[float, np.ndarray]:
+    """Max distance of printed approximate roots from the roots of f(x; K), one-to-one."""
+    roots = AffinePolynomial(ex1["D"]).roots([at["K"]])
+    printed = np.asarray(at["printed_roots"], dtype=float)
+    cost = np.abs(printed[:, None] - roots[None, :])
+    rows, cols = linear_sum_assignment(cost)
+    return float(cost[rows, cols].max()), roots
+
+
+def _max_rise_factor(history: RootShiftHistory, floor: float) -> tuple[float, int]:
+    """Largest ratio max|g|_(j+1) / max|g|_j over steps above ``floor``; count of rises."""
+    g = np.max(np.abs(history.g), axis=1)
+    ratios = [g[k + 1] / g[k] for k in range(g.size - 1) if g[k + 1] > floor]
+    rises = sum(r > 1.0 for r in ratios)
+    return (max(ratios) if ratios else 0.0), rises
+
+
+@target("rootshift_fig1", entries=True)
+def fig1(settings: dict[str, Any], entries: dict[str, dict[str, Any]]) -> TargetResult:
     ex1 = settings["example1"]
     labels = {"a": "図1(a)", "b": "図1(b)", "c": "図1(c)"}
     table, fig, hs = _example1_figure(ex1, ["a", "b", "c"], labels)
-    a, b, c = hs["a"], hs["b"], hs["c"]
-    j8 = 8
-    lo, hi = ex1["region"]
-    obtained = {
-        "ex1a_alpha1_j8": float(a.alpha[j8, 0]),
-        "ex1a_alpha2_j8": float(a.alpha[j8, 1]),
-        "ex1a_alpha3_j8": float(a.alpha[j8, 2]),
-        "ex1a_constant_from_j": first_constant_iteration(a, 1e-8),
-        "ex1a_corrections_j8": a.max_correction(j8),
-        "ex1a_residual_j8": a.max_residual(j8),
-        "ex1a_alpha3_in_region": bool(lo < a.alpha[-1, 2] < hi),
-        "ex1a_k_exact": float(a.K[-1, 0]),
-        "ex1a_roots_numpy": root_mismatch(a),
-        "ex1b_residual_not_small": bool(b.max_residual() > 1e-6),
-        "ex1b_alpha_not_converged": bool(np.max(np.abs(b.alpha[-1] - b.alpha[-2])) > 1e-3),
-        "ex1c_g12_not_small": bool(np.max(np.abs(c.g[-1, :2])) > 1e-6),
-        "ex1c_alpha_not_converged": bool(np.max(np.abs(c.alpha[-1] - c.alpha[-2])) > 1e-3),
-    }
-    notes = {
-        "ex1a_corrections_j8": "float64 arithmetic drives the corrections to ~1e-16; the "
-                               "paper's ~1e-8 floor reflects its machine's precision",
-        "ex1a_residual_j8": "obtained max |g_i| at j=8 in float64; paper ~1e-10..1e-11",
-        "ex1b_residual_not_small": f"max |g_i| at the last step = {b.max_residual():.3g}",
-        "ex1c_g12_not_small": f"max |g_1|, |g_2| at the last step = "
-                              f"{np.max(np.abs(c.g[-1, :2])):.3g}",
-    }
+    obtained: dict[str, Any] = {}
+    notes: dict[str, str] = {}
+
+    at = entries["ex1_k0_approx_roots"]["at"]
+    dist, roots = _k0_root_distance(ex1, at)
+    obtained["ex1_k0_approx_roots"] = dist
+    notes["ex1_k0_approx_roots"] = ("roots of (3.3) at K = " f"{at['K']:g}: "
+                                    + ", ".join(f"{r:.4f}" for r in roots))
+    for eid in ("ex1a_alpha1_j8", "ex1a_alpha2_j8", "ex1a_alpha3_j8"):
+        at = entries[eid]["at"]
+        obtained[eid] = float(hs[at["case"]].alpha[at["j"], at["root"] - 1].real)
+    at = entries["ex1a_constant_from_j"]["at"]
+    obtained["ex1a_constant_from_j"] = first_constant_iteration(hs[at["case"]],
+                                                                at["constancy_tol"])
+    at = entries["ex1a_corrections_j8"]["at"]
+    corr = hs[at["case"]].max_correction(at["j"])
+    obtained["ex1a_corrections_j8"] = float(np.log10(corr))
+    notes["ex1a_corrections_j8"] = (f"max correction at j = {at['j']}: {corr:.3g}; per step: "
+                                    + ", ".join(f"{hs[at['case']].max_correction(k):.2g}"
+                                                for k in range(1, at["j"] + 1)))
+    at = entries["ex1a_residual_j8"]["at"]
+    res = hs[at["case"]].max_residual(at["j"])
+    obtained["ex1a_residual_j8"] = float(np.log10(res))
+    notes["ex1a_residual_j8"] = (f"max |g_i| at j = {at['j']}: {res:.3g}; per step: "
+                                 + ", ".join(f"{hs[at['case']].max_residual(k):.2g}"
+                                             for k in range(at["j"] + 1)))
+    at = entries["ex1a_alpha3_in_region"]["at"]
+    lo, hi = at["region"]
+    obtained["ex1a_alpha3_in_region"] = bool(lo < hs[at["case"]].alpha[-1, 2].real < hi)
+    obtained["ex1a_k_exact"] = float(hs[entries["ex1a_k_exact"]["at"]["case"]].K[-1, 0])
+    obtained["ex1a_roots_numpy"] = root_mismatch(hs[entries["ex1a_roots_numpy"]["at"]["case"]])
+    for eid in ("ex1b_g0_larger", "ex1c_g0_larger", "ex1c_g0_larger_at_guess"):
+        at = entries[eid]["at"]
+        mine = _g0(hs[at["case"]], at, ex1, at["case"])
+        ref = _g0(hs[at["compare_to"]], at, ex1, at["compare_to"])
+        obtained[eid] = bool(mine > ref)
+        notes[eid] = (f"max |0g_i| ({at['g_index']}): case ({at['case']}) {mine:.3g}, "
+                      f"case ({at['compare_to']}) {ref:.3g}")
+    for eid in ("ex1b_residual_not_small", "ex1c_g12_not_small"):
+        at = entries[eid]["at"]
+        h = hs[at["case"]]
+        # (c) prints the claim for g_1, g_2 only; (b) for every g_i.
+        g_last = np.abs(h.g[-1, :2] if eid == "ex1c_g12_not_small" else h.g[-1])
+        obtained[eid] = bool(np.max(g_last) > at["residual_floor"])
+        notes[eid] = f"max |g| at the last step = {np.max(g_last):.3g}"
+    for eid in ("ex1b_alpha_not_converged", "ex1c_alpha_not_converged"):
+        at = entries[eid]["at"]
+        h = hs[at["case"]]
+        last_step = float(np.max(np.abs(h.alpha[-1] - h.alpha[-2])))
+        obtained[eid] = bool(last_step > at["step_floor"])
+        notes[eid] = f"max |Δα_i| in the last step = {last_step:.3g}"
     params = (f"f(x)=x^3+(-0.26+K)x^2+(-0.26+K/2)x+0.0013, K0={ex1['K0'][0]}; "
               + "; ".join(f"({k}) α0={ex1['cases'][k]['alpha0']}" for k in "abc")
-              + "; δ3 schedules as printed")
+              + "; δ3 schedules as printed; float64 arithmetic")
     return TargetResult(table, fig, obtained, notes, params)
 
 
-@target("rootshift_fig2")
-def fig2(settings: dict[str, Any]) -> TargetResult:
+@target("rootshift_fig2", entries=True)
+def fig2(settings: dict[str, Any], entries: dict[str, dict[str, Any]]) -> TargetResult:
     ex1 = settings["example1"]
     labels = {"d": "図2(a)", "e": "図2(b)", "f": "図2(c)"}
     table, fig, hs = _example1_figure(ex1, ["d", "e", "f"], labels)
     obtained: dict[str, Any] = {}
     notes: dict[str, str] = {}
-    for case, h in hs.items():
-        obtained[f"ex1{case}_converged"] = is_converged(h)
-        obtained[f"ex1{case}_stable"] = bool(np.all(h.alpha[-1] > 0))
+    alpha3_0 = {c: float(ex1["cases"][c]["alpha0"][2]) for c in hs}
+
+    def change(case: str) -> float:
+        return abs(float(hs[case].alpha[-1, 2].real) - alpha3_0[case])
+
+    for eid in ("ex1d_converged", "ex1e_converged", "ex1f_converged"):
+        at = entries[eid]["at"]
+        h = hs[at["case"]]
+        obtained[eid] = bool(h.max_residual() <= at["residual_tol"]
+                             and root_mismatch(h) <= at["root_match"])
         signs = "".join("+" if d > 0 else "-" if d < 0 else "0" for d in h.delta[1:])
-        notes[f"ex1{case}_converged"] = (f"max |g_i| = {h.max_residual():.3g}, roots vs "
-                                         f"numpy.roots {root_mismatch(h):.2g}; chosen "
-                                         f"signs {signs}; final α3 = {h.alpha[-1, 2]:.6f}")
+        notes[eid] = (f"max |g_i| = {h.max_residual():.3g}, roots vs numpy.roots "
+                      f"{root_mismatch(h):.2g}; chosen signs {signs}; final α3 = "
+                      f"{h.alpha[-1, 2].real:.6f}")
+    for eid in ("ex1e_alpha3_change_larger", "ex1f_alpha3_change_larger"):
+        at = entries[eid]["at"]
+        obtained[eid] = bool(change(at["case"]) > change(at["compare_to"]))
+        notes[eid] = (f"|Δα3|: ({at['case']}) {change(at['case']):.5f}, "
+                      f"({at['compare_to']}) {change(at['compare_to']):.5f}")
+    at = entries["ex1def_g_decreasing"]["at"]
+    rises = {c: _max_rise_factor(hs[c], at["float_floor"]) for c in at["cases"]}
+    obtained["ex1def_g_decreasing"] = max(r[0] for r in rises.values())
+    notes["ex1def_g_decreasing"] = "; ".join(
+        f"({c}) largest rise ×{r:.3g}, {n} rising steps" for c, (r, n) in rises.items())
+    for eid in ("ex1d_stable", "ex1e_stable", "ex1f_stable"):
+        obtained[eid] = bool(np.all(hs[entries[eid]["at"]["case"]].alpha[-1].real > 0))
     params = (f"as 図1(a) (α0 = {ex1['cases']['d']['alpha0']}, K0 = {ex1['K0'][0]}); "
               "± steps keep the sign whose following correction is smaller")
     return TargetResult(table, fig, obtained, notes, params)
@@ -189,9 +269,12 @@ def example2_history(ex2: dict[str, Any], solver: str = "lstsq") -> RootShiftHis
                        complex_roots=True, solver=solver)
 
 
-@target("rootshift_fig3")
-def fig3(settings: dict[str, Any]) -> TargetResult:
-    ex2 = settings["example2"]
+@target("rootshift_fig3", entries=True)
+def fig3(settings: dict[str, Any], entries: dict[str, dict[str, Any]]) -> TargetResult:
+    steps = {e["at"]["steps"] for e in entries.values()}
+    if len(steps) != 1:
+        raise ValueError(f"rootshift_fig3 entries disagree on the step count: {sorted(steps)}")
+    ex2 = {**settings["example2"], "steps": steps.pop()}
     h = example2_history(ex2, solver="lstsq")
     try:
         example2_history(ex2, solver="solve")
@@ -224,7 +307,8 @@ def fig3(settings: dict[str, Any]) -> TargetResult:
     obtained = {
         "ex2_g_to_zero": h.max_residual(),
         "ex2_k_varies": dK / total_shift,
-        "ex2_conjugate_limit": bool(abs(h.alpha[-1, 0] - np.conj(h.alpha[-1, 1])) < 1e-8),
+        "ex2_conjugate_limit": bool(abs(h.alpha[-1, 0] - np.conj(h.alpha[-1, 1]))
+                                    < entries["ex2_conjugate_limit"]["at"]["conjugate_tol"]),
         "ex2_singular_limit": float(cond[-1]),
     }
     notes = {
@@ -277,8 +361,8 @@ def basin_table(settings: dict[str, Any]) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
-@target("rootshift_basin")
-def basin(settings: dict[str, Any]) -> TargetResult:
+@target("rootshift_basin", entries=True)
+def basin(settings: dict[str, Any], entries: dict[str, dict[str, Any]]) -> TargetResult:
     ex1, spec = settings["example1"], settings["basin"]
     table = basin_table(settings)
     a1, a2 = _grid(spec["alpha1"]), _grid(spec["alpha2"])
@@ -292,7 +376,8 @@ def basin(settings: dict[str, Any]) -> TargetResult:
         ax.set_xlabel("α1_0")
         ax.legend(fontsize=7, loc="upper left")
     axes[0].set_ylabel("α2_0")
-    a_guess = ex1["cases"]["a"]["alpha0"][:2]
+    at = entries["basin_case_a_converges"]["at"]
+    a_guess = (at["alpha1_0"], at["alpha2_0"])
     near = table.iloc[((table["alpha1_0"] - a_guess[0]) ** 2
                        + (table["alpha2_0"] - a_guess[1]) ** 2).idxmin()]
     obtained = {

@@ -43,19 +43,73 @@ def _plant_label(ex: dict[str, float]) -> str:
     return f"G = {ex['K1']:g}/(s(s+{ex['P']:g}))"
 
 
-@target("sensitivity_table_examples")
-def table_examples(settings: dict[str, Any]) -> TargetResult:
+def _entry_design(at: dict[str, Any]) -> sens.LagLeadDesign:
+    """The design chain evaluated at an entry's own ``at:`` point."""
+    return sens.design_lag_lead(at["P_prime"], at["K1_prime"], at["xi0"], at["KVN"])
+
+
+def _root_error(design: sens.LagLeadDesign) -> float:
+    """Distance of the closed-loop roots from the designed set {s_j, conj s_j, -q3'}."""
+    sj = design.dominant_root
+    roots = sens.closed_loop_roots(design)
+    expected = np.array([sj, sj.conjugate(), -design.q3])
+    dist = np.abs(roots[:, None] - expected[None, :])
+    return float(max(dist.min(axis=0).max(), dist.min(axis=1).max()))
+
+
+def _table_value(at: dict[str, Any]) -> Any:
+    """Evaluate one sensitivity_table_examples entry at its ``at:`` (dispatch on output)."""
+    out = at["output"]
+    if out == "K1_prime_from_plant":
+        omega0 = at["P"] / at["P_prime"]
+        return at["K1"] / omega0**2
+    if out.startswith(("sj_", "three_sj2_", "two_sj_")):
+        sj = sens.dominant_root(at["xi0"])
+        value = {"sj": sj, "three_sj2": 3 * sj * sj, "two_sj": 2 * sj}[out.rsplit("_", 1)[0]]
+        return value.real if out.endswith("_real") else value.imag
+    d = _entry_design(at)
+    if out == "P3_prime":
+        return d.P3
+    if out == "q3_prime":
+        return d.q3
+    if out == "alpha_prime":
+        return d.alpha
+    if out == "K2":
+        return d.K2
+    if out == "abs_dsj_dp":
+        return abs(sens.pole_sensitivity(d))
+    if out == "closed_loop_root_error":
+        return _root_error(d)
+    if out in ("fd_rel_error", "control_rel_error"):
+        method = "numpy" if out == "fd_rel_error" else "control"
+        fd = sens.finite_difference_sensitivity(d, at["fd_rel_step"], method=method)
+        dsdp = sens.pole_sensitivity(d)
+        return abs(fd - dsdp) / abs(dsdp)
+    raise ValueError(f"sensitivity_table_examples: unknown output '{out}' in at:")
+
+
+@target("sensitivity_table_examples", entries=True)
+def table_examples(settings: dict[str, Any], entries: dict[str, dict[str, Any]]
+                   ) -> TargetResult:
     """Section 4 worked examples: design chain, |ds_j/dP|, cross-checks and Ms."""
     xi0 = settings["xi0"]
     h = settings["fd_rel_step"]
     w = _frequency_grid(settings)
-    sj = sens.dominant_root(xi0)
-    obtained: dict[str, Any] = {
-        "sj_prime.real": sj.real, "sj_prime.imag": sj.imag,
-        "eq3_4.three_sj2.real": (3 * sj * sj).real, "eq3_4.three_sj2.imag": (3 * sj * sj).imag,
-        "eq3_4.two_sj.real": (2 * sj).real, "eq3_4.two_sj.imag": (2 * sj).imag,
-    }
+    obtained: dict[str, Any] = {eid: _table_value(e["at"]) for eid, e in entries.items()}
     notes: dict[str, str] = {}
+    for eid, e in entries.items():
+        at = e["at"]
+        if at["output"] == "K2":
+            d = _entry_design(at)
+            K1c = settings["examples"][at["example"]]["K1"] / _omega0(
+                settings["examples"][at["example"]]) ** 2
+            notes[eid] = (f"K1'K2 = {d.gain:.6g}; with the consistent K1' = {K1c:.4g}: "
+                          f"K2 = {d.gain / K1c:.6g}")
+        elif at["output"] == "abs_dsj_dp":
+            d = _entry_design(at)
+            dsdp = sens.pole_sensitivity(d)
+            ms, _ = sens.sensitivity_peak(d, w)
+            notes[eid] = f"ds_j/dP = {dsdp.real:.6f}{dsdp.imag:+.6f}j; Ms = {ms:.4f}"
     rows = []
     designs = _designs(settings)
     for key, (ex, design) in designs.items():
@@ -64,26 +118,7 @@ def table_examples(settings: dict[str, Any]) -> TargetResult:
         dsdp = sens.pole_sensitivity(design)
         fd = sens.finite_difference_sensitivity(design, h, method="numpy")
         fd_ct = sens.finite_difference_sensitivity(design, h, method="control")
-        roots = sens.closed_loop_roots(design)
-        expected_roots = np.array([sj, sj.conjugate(), -design.q3])
-        # Distance of each computed root from its nearest target root (and vice versa).
-        root_error = max(np.abs(roots[:, None] - expected_roots[None, :]).min(axis=0).max(),
-                         np.abs(roots[:, None] - expected_roots[None, :]).min(axis=1).max())
         ms, w_ms = sens.sensitivity_peak(design, w)
-        obtained.update({
-            f"{key}.p3_prime": design.P3,
-            f"{key}.q3_prime": design.q3,
-            f"{key}.alpha_prime": design.alpha,
-            f"{key}.k2": design.K2,
-            f"{key}.abs_dsj_dp": abs(dsdp),
-            f"{key}.k1_prime_consistency": K1_consistent,
-            f"{key}.closed_loop_root_error": float(root_error),
-            f"{key}.fd_rel_error": abs(fd - dsdp) / abs(dsdp),
-            f"{key}.control_rel_error": abs(fd_ct - dsdp) / abs(dsdp),
-        })
-        notes[f"{key}.k2"] = (f"K1'K2 = {design.gain:.6g}; with the consistent K1' = "
-                              f"{K1_consistent:.4g}: K2 = {design.gain / K1_consistent:.6g}")
-        notes[f"{key}.abs_dsj_dp"] = f"ds_j/dP = {dsdp.real:.6f}{dsdp.imag:+.6f}j; Ms = {ms:.4f}"
         for variant, K1p in (("printed K1'", ex["K1_prime"]),
                              ("consistent K1' = K1/omega0^2", K1_consistent)):
             d = design.with_K1(K1p)
@@ -99,6 +134,7 @@ def table_examples(settings: dict[str, Any]) -> TargetResult:
                 "abs_dsj_dP [-] (eq 3-4)": abs(dsdp),
                 "abs_dsj_dP_fd_numpy [-]": abs(fd), "abs_dsj_dP_fd_control [-]": abs(fd_ct),
                 "Ms [-] max|1/(1+GH)|": ms, "w_Ms [w/omega0]": w_ms,
+                "closed_loop_root_error [-]": _root_error(design),
             })
     table = pd.DataFrame(rows)
     fig = _examples_figure(designs, w)
@@ -149,69 +185,97 @@ def _examples_figure(designs: dict[str, tuple[dict[str, float], sens.LagLeadDesi
     return fig
 
 
-@target("sensitivity_fig4")
-def fig4(settings: dict[str, Any]) -> TargetResult:
+def _curve(P_grid: np.ndarray, K1: float, xi0: float, KVN: float) -> np.ndarray:
+    """|ds_j/dP| over the P' grid; NaN where the design is singular or unrealisable."""
+    values = np.full(P_grid.size, np.nan)
+    for i, d in enumerate(sens.sensitivity_sweep(P_grid, K1, xi0, KVN)):
+        if d is not None and d.realisable:
+            values[i] = abs(sens.pole_sensitivity(d))
+    return values
+
+
+@target("sensitivity_fig4", entries=True)
+def fig4(settings: dict[str, Any], entries: dict[str, dict[str, Any]]) -> TargetResult:
     """Fig. 4: |ds_j/dP| against P' for a KVN family, realisable designs only."""
     xi0 = settings["xi0"]
     cfg = settings["fig4"]
     grid = cfg["P_prime_grid"]
     P_grid = np.linspace(grid["start"], grid["stop"], grid["num"])
-    lo, hi = cfg["claim_range"]
-    if not lo < hi:
-        raise ValueError(f"sensitivity.fig4.claim_range must be increasing, got {[lo, hi]}")
     K1 = next(iter(settings["examples"].values()))["K1_prime"]  # only K2 depends on it
     example_kvn = {ex["KVN"] for ex in settings["examples"].values()}  # drawn bold
+    curves: dict[tuple[float, float], np.ndarray] = {}
+
+    def curve(KVN: float, xi: float) -> np.ndarray:
+        if (KVN, xi) not in curves:
+            curves[KVN, xi] = _curve(P_grid, K1, xi, KVN)
+        return curves[KVN, xi]
+
+    def spread(KVN: float, xi: float, P_range: list[float]) -> float:
+        lo, hi = P_range
+        if not lo < hi:
+            raise ValueError(f"sensitivity_fig4: P_range must be increasing, got {P_range}")
+        inside = (P_grid > lo) & (P_grid <= hi)
+        return sens.relative_spread(curve(KVN, xi)[inside])
+
     rows = []
-    spread: dict[float, float] = {}
-    spread_full: dict[float, float] = {}
     fig, ax = new_figure(width=8.0, height=5.2)
+    full = [0.0, float(P_grid.max())]
+    below1 = [0.0, 1.0]
     for KVN in cfg["KVN"]:
-        values = np.full(P_grid.size, np.nan)
-        for i, (P, d) in enumerate(zip(P_grid, sens.sensitivity_sweep(P_grid, K1, xi0, KVN),
-                                       strict=True)):
-            ok = d is not None and d.realisable
-            if ok:
-                values[i] = abs(sens.pole_sensitivity(d))
+        values = curve(KVN, xi0)
+        for P, d, v in zip(P_grid, sens.sensitivity_sweep(P_grid, K1, xi0, KVN), values,
+                           strict=True):
             rows.append({
-                "KVN [2 xi0 Kv/omega0]": KVN, "P_prime [P/omega0]": P, "realisable": ok,
-                "in_claim_range": bool(lo < P < hi),
+                "KVN [2 xi0 Kv/omega0]": KVN, "P_prime [P/omega0]": P,
+                "realisable": bool(np.isfinite(v)),
                 "P3_prime [P3/omega0]": d.P3 if d else np.nan,
                 "q3_prime [q3/omega0]": d.q3 if d else np.nan,
                 "alpha_prime [alpha/omega0]": d.alpha if d else np.nan,
                 "K1pK2 [K1 K2/omega0^2]": d.gain if d else np.nan,
-                "abs_dsj_dP [-] (eq 3-4)": values[i],
+                "abs_dsj_dP [-] (eq 3-4)": v,
             })
-        in_range = (P_grid > lo) & (P_grid < hi)
-        spread[KVN] = sens.relative_spread(values[in_range])
-        spread_full[KVN] = sens.relative_spread(values)
         ax.plot(P_grid, values, lw=1.8 if KVN in example_kvn else 1.1,
-                label=f"KVN = {KVN:g}  (spread on {lo:g}<P′<{hi:g}: {100 * spread[KVN]:.1f} %)")
+                label=(f"KVN = {KVN:g}  (spread: all P′ {100 * spread(KVN, xi0, full):.1f} %, "
+                       f"P′<1 {100 * spread(KVN, xi0, below1):.1f} %)"))
     for key, ex in settings["examples"].items():
         if key in _PRINTED_FIG4_POINTS:
             ax.plot(ex["P_prime"], _PRINTED_FIG4_POINTS[key], "k*", ms=10,
                     label="printed §4 example" if key == "ex1" else None)
-    ax.axvspan(lo, hi, color="0.9", zorder=-1, lw=0, label="P′ range of the claim predicate")
     ax.set_xlabel("P′ = P/ω0")
     ax.set_ylabel("|ds_j/dP|  (s_j′ = −ξ0 + j√(1−ξ0²))")
     ax.set_xlim(0, P_grid.max())
-    ax.legend(fontsize=7.5, loc="lower left")
+    ax.legend(fontsize=7, loc="lower left")
     table = pd.DataFrame(rows)
 
-    high = [k for k in cfg["KVN"] if k > 1]
-    low = [k for k in cfg["KVN"] if k < 1]
-    if not high or not low:
-        raise ValueError("sensitivity.fig4.KVN needs values both above and below 1 for the claim")
-    summary = ", ".join(f"{k:g}: {100 * spread[k]:.1f} %" for k in cfg["KVN"])
-    summary_full = ", ".join(f"{k:g}: {100 * spread_full[k]:.1f} %" for k in cfg["KVN"])
-    obtained = {
-        "fig4.kvn_gt1_varies_strongly": all(spread[k] >= cfg["strong_min_spread"] for k in high),
-        "fig4.kvn_lt1_nearly_constant": all(spread[k] <= cfg["flat_max_spread"] for k in low),
-        "fig4.kvn_gt1_spread_exceeds_kvn_lt1": min(spread[k] for k in high)
-        > max(spread[k] for k in low),
-    }
-    note = (f"spread (max-min)/mean on {lo:g} < P' < {hi:g}: {summary}; on the whole "
-            f"realisable grid (incl. the branch P' > 1): {summary_full}")
-    notes = dict.fromkeys(obtained, note)
+    def spreads_note(kvns: list[float], xi: float) -> str:
+        return "; ".join(f"{k:g}: all P' {spread(k, xi, full):.3f}, P'<1 "
+                         f"{spread(k, xi, below1):.3f}" for k in kvns)
+
+    obtained: dict[str, Any] = {}
+    notes: dict[str, str] = {}
+    for eid, e in entries.items():
+        at = e["at"]
+        if "min_spread" in at or "max_spread" in at:
+            s = {k: spread(k, at["xi0"], at["P_range"]) for k in at["KVN"]}
+            if "min_spread" in at:
+                obtained[eid] = all(v >= at["min_spread"] for v in s.values())
+                margin = min(s.values()) - at["min_spread"]
+            else:
+                obtained[eid] = all(v <= at["max_spread"] for v in s.values())
+                margin = at["max_spread"] - max(s.values())
+            notes[eid] = (f"spread on {at['P_range'][0]:g} < P' <= {at['P_range'][1]:g}: "
+                          + ", ".join(f"{k:g}: {v:.3f}" for k, v in s.items())
+                          + f"; margin {margin:+.3f}; both readings: "
+                          + spreads_note(at["KVN"], at["xi0"]))
+        else:
+            verdicts = []
+            for P_range in at["P_ranges"]:
+                high = min(spread(k, at["xi0"], P_range) for k in at["KVN_high"])
+                low = max(spread(k, at["xi0"], P_range) for k in at["KVN_low"])
+                verdicts.append((P_range, high, low))
+            obtained[eid] = all(high > low for _, high, low in verdicts)
+            notes[eid] = "; ".join(f"{r[0]:g}<P'<={r[1]:g}: min high {hi:.3f} vs max low "
+                                   f"{lo:.3f} (ratio {hi / lo:.2f})" for r, hi, lo in verdicts)
     parameters = (f"xi0 = {xi0:g}; KVN family = {', '.join(f'{k:g}' for k in cfg['KVN'])} "
                   f"(assumed); P' grid {grid['start']:g}..{grid['stop']:g} ({grid['num']} pts); "
                   f"gaps: P3' <= 0 or alpha' <= 0 (unrealisable) or singular at P' = 2 xi0/KVN; "
@@ -219,41 +283,44 @@ def fig4(settings: dict[str, Any]) -> TargetResult:
     return TargetResult(table, fig, obtained, notes, parameters)
 
 
-@target("sensitivity_transient")
-def transient(settings: dict[str, Any]) -> TargetResult:
+@target("sensitivity_transient", entries=True)
+def transient(settings: dict[str, Any], entries: dict[str, dict[str, Any]]) -> TargetResult:
     """Unit-step responses, nominal and with the plant pole P perturbed (compensator fixed)."""
     cfg = settings["transient"]
-    factors = list(cfg["P_factors"])
-    claim = cfg["claim_factor"]
-    if 1.0 not in factors or claim not in factors:
-        raise ValueError(f"sensitivity.transient.P_factors = {factors} must contain 1.0 and "
-                         f"claim_factor = {claim}")
     t = np.linspace(0.0, cfg["t_end"], cfg["num"])
     band = cfg["settling_band"]
     w = _frequency_grid(settings)
     designs = _designs(settings)
+    responses: dict[tuple[str, float], np.ndarray] = {}
+
+    def response(key: str, f: float) -> np.ndarray:
+        if (key, f) not in responses:
+            responses[key, f] = sens.step_response(designs[key][1], t, f)
+        return responses[key, f]
+
+    def metrics(key: str, f: float, b: float) -> sens.StepMetrics:
+        return sens.step_metrics(t, response(key, f), 1.0, b, cfg["rise_levels"])
+
     fig, axes = new_figure(1, len(designs), width=11.0, height=4.8, sharey=True)
     axes = np.atleast_1d(axes)
     rows = []
-    obtained: dict[str, Any] = {}
-    notes: dict[str, str] = {}
+    factors = sorted({1.0, *cfg["P_factors"]})
     for ax, (key, (ex, d)) in zip(axes, designs.items(), strict=True):
-        metrics = {}
         for f in factors:
-            y = sens.step_response(d, t, f)
-            m = sens.step_metrics(t, y, 1.0, band, cfg["rise_levels"])
-            ts5 = sens.step_metrics(t, y, 1.0, 0.05, cfg["rise_levels"]).settling_time
+            m = metrics(key, f, band)
+            ts5 = metrics(key, f, 0.05).settling_time
             ms, _ = sens.sensitivity_peak(d, w, f)
-            metrics[f] = m
             rows.append(pd.DataFrame({
                 "example": key, "plant": _plant_label(ex), "P_factor [-]": f,
-                "P_prime [P/omega0]": d.P * f, "t_norm [omega0 t]": t, "y [e_o/e_i]": y,
+                "P_prime [P/omega0]": d.P * f, "t_norm [omega0 t]": t,
+                "y [e_o/e_i]": response(key, f),
                 "rise_time_10_90 [omega0 t]": m.rise_time, "overshoot [%]": m.overshoot_pct,
                 f"settling_time_{100 * band:g}pct [omega0 t]": m.settling_time,
                 "settling_time_5pct [omega0 t]": ts5, "Ms [-]": ms,
             }))
             name = "nominal P" if f == 1.0 else f"P × {f:g}"
-            ax.plot(t, y, lw=1.8 if f == 1.0 else 1.2, ls="-" if f == 1.0 else "--",
+            ax.plot(t, response(key, f), lw=1.8 if f == 1.0 else 1.2,
+                    ls="-" if f == 1.0 else "--",
                     label=(f"{name} (P′ = {d.P * f:.3g}): t_r = {m.rise_time:.3f}, "
                            f"OS = {m.overshoot_pct:.1f} %, t_s = {m.settling_time:.2f}"))
         for level in (1 - band, 1 + band):
@@ -263,20 +330,31 @@ def transient(settings: dict[str, Any]) -> TargetResult:
         ax.set_xlabel("t′ = ω0 t")
         ax.set_xlim(0, min(cfg["t_end"], 20.0))
         ax.legend(fontsize=7, loc="lower right")
-        nom, per = metrics[1.0], metrics[claim]
-        d_rise = (per.rise_time - nom.rise_time) / nom.rise_time
-        d_settle = (per.settling_time - nom.settling_time) / nom.settling_time
-        obtained[f"transient.{key}.rise_worse"] = bool(per.rise_time > nom.rise_time)
-        obtained[f"transient.{key}.settling_unchanged"] = bool(
-            abs(d_settle) <= cfg["settling_max_rel_change"])
-        notes[f"transient.{key}.rise_worse"] = (
-            f"t_r {nom.rise_time:.4f} -> {per.rise_time:.4f} ({100 * d_rise:+.1f} %); "
-            + "; ".join(f"x{f:g}: t_r {metrics[f].rise_time:.4f}" for f in factors if f != 1.0))
-        notes[f"transient.{key}.settling_unchanged"] = (
-            f"t_s ({100 * band:g} %) {nom.settling_time:.4f} -> {per.settling_time:.4f} "
-            f"({100 * d_settle:+.1f} %); overshoot {nom.overshoot_pct:.2f} -> "
-            f"{per.overshoot_pct:.2f} %")
     axes[0].set_ylabel("e_o / e_i  (unit step)")
+
+    obtained: dict[str, Any] = {}
+    notes: dict[str, str] = {}
+    for eid, e in entries.items():
+        at = e["at"]
+        key, f = at["example"], at["P_factor"]
+        if at["metric"] == "rise_worse":
+            nom, per = metrics(key, 1.0, band), metrics(key, f, band)
+            obtained[eid] = bool(per.rise_time > nom.rise_time)
+            notes[eid] = (f"t_r {nom.rise_time:.4f} -> {per.rise_time:.4f} "
+                          f"({100 * (per.rise_time / nom.rise_time - 1):+.1f} %); overshoot "
+                          f"{nom.overshoot_pct:.2f} -> {per.overshoot_pct:.2f} %")
+        elif at["metric"] == "settling_unchanged":
+            b = at["settling_band"]
+            nom, per = metrics(key, 1.0, b), metrics(key, f, b)
+            rel = per.settling_time / nom.settling_time - 1
+            obtained[eid] = bool(abs(rel) <= at["max_rel_change"])
+            n5, p5 = metrics(key, 1.0, 0.05), metrics(key, f, 0.05)
+            notes[eid] = (f"t_s ({100 * b:g} %) {nom.settling_time:.4f} -> "
+                          f"{per.settling_time:.4f} ({100 * rel:+.1f} %, bound "
+                          f"{100 * at['max_rel_change']:g} %); with 5 %: {n5.settling_time:.4f}"
+                          f" -> {p5.settling_time:.4f}")
+        else:
+            raise ValueError(f"sensitivity_transient: unknown metric '{at['metric']}' ({eid})")
     table = pd.concat(rows, ignore_index=True)
     omegas = ", ".join(f"{k}: {_omega0(ex):g} rad/s" for k, (ex, _) in designs.items())
     parameters = (f"xi0 = {settings['xi0']:g}; compensators of §4 designed for the nominal P; "
