@@ -25,6 +25,8 @@ A0_SPEC = np.array([
     [2925.0, 381.61, -2925.0, -381.61, -902.02, -76.322]])
 B01_SPEC = np.array([0, 7666.7, 0, 0, 0, 0])
 B02_SPEC = np.array([0, -0.033333, 0, 0.033113, 0, 0.19231])
+# The regularised Riccati variant of types 3/4 (assumption a3): y3 noise eps (1, 1, 0.1).
+VARIANT_NOISE = {"y2": (1.0, 0.1), "y3": (1.0e-3, 1.0e-3, 1.0e-4)}
 
 
 def _hinf_available() -> bool:
@@ -110,7 +112,10 @@ def test_generalized_plant_structure_and_open_loop_channels():
         assert gp.system.nstates == 10 and gp.nmeas == ny
         D = np.asarray(gp.system.D)
         D12, D21 = D[:-ny, -1:], D[-ny:, :-1]
-        assert np.linalg.matrix_rank(D12) == 1 and np.linalg.matrix_rank(D21) == ny
+        # As printed only y2 carries the fictitious disturbance (eq 9): D21 = 0 for y3.
+        rank = ny if t.measured == "y2" else 0
+        assert np.linalg.matrix_rank(D12) == 1 and np.linalg.matrix_rank(D21) == rank
+        assert D21.shape == (ny, 1 + (ny if t.measured == "y2" else 0))
     # w -> z_L of type 2 equals W_yBL(s) * (x2''/w)(s): an independent product of TFs.
     gp = rw.generalized_plant(P, 2, 50.0, W)
     f = np.array([0.7, 2.2, 9.0])
@@ -290,7 +295,7 @@ def test_hinf_sampled_loops_of_figs_6_8_against_simulation(ctype, gamma, ts_ms, 
                                                            m_plant, f):
     """The sampled-data responses drawn in Figs 6 and 8 (Riccati controller, Tustin +
     one-sample delay) against the sample-by-sample simulation."""
-    W = rw.Weights(wu_gain=1.661e-4)
+    W = rw.Weights(wu_gain=1.661e-4, noise=VARIANT_NOISE)
     measured = "y2" if ctype <= 2 else "y3"
     d = rw.design_hinf(P.with_body_mass(m_design), ctype, gamma, W)
     Kd = rw.discretize(d.controller, ts_ms * 1e-3, "tustin", delay=True)
@@ -405,7 +410,7 @@ def test_min_stable_level():
 def test_hinf_design_type4_loop_and_pinned_pole():
     from servorepro.hinf import closed_loop, hinf_norm
 
-    W = rw.Weights(wu_gain=1.661e-4)
+    W = rw.Weights(wu_gain=1.661e-4, noise=VARIANT_NOISE)
     d = rw.design_hinf(P, 4, 40.0, W)
     gp = rw.generalized_plant(P, 4, 40.0, W)
     lft = closed_loop(gp.system, d.controller, gp.nmeas, gp.ncon)  # part A's LFT
@@ -460,8 +465,24 @@ def test_lmi_and_riccati_optimal_levels_agree_on_railway_plant():
     pytest.importorskip("cvxpy")
     from servorepro.hinf import lmi_synthesis
 
-    W = rw.Weights(wu_gain=1.661e-4)
+    W = rw.Weights(wu_gain=1.661e-4, noise=VARIANT_NOISE)
     d = rw.design_hinf(P, 4, 40.0, W)
     gp = rw.generalized_plant(P, 4, 40.0, W)
     res = lmi_synthesis(gp.system, gp.nmeas, gp.ncon)
     assert res.info["gamma_opt"] == pytest.approx(d.gamma_opt, rel=1e-3)
+
+
+@needs_hinf
+def test_as_printed_type4_is_singular_riccati_refuses_lmi_solves():
+    """Types 3/4 as printed (no y3 noise, D21 = 0): the Riccati method is refused with a
+    clear message; the LMI gives a stabilising controller whose level is the eps -> 0
+    limit of the regularised Riccati variant."""
+    pytest.importorskip("cvxpy")
+    W = rw.Weights(wu_gain=1.661e-4)
+    with pytest.raises(ValueError, match="D21"):
+        rw.design_hinf(P, 4, 40.0, W)
+    d = rw.design_hinf(P, 4, 40.0, W, method="lmi")
+    assert rw.spectral_abscissa(rw.closed_loop(P, d.controller, "y3")) < 0
+    v = rw.design_hinf(P, 4, 40.0, rw.Weights(wu_gain=1.661e-4, noise={
+        "y2": (1.0, 0.1), "y3": (1e-4, 1e-4, 1e-5)}))
+    assert v.gamma_opt == pytest.approx(d.gamma_opt, rel=1e-3)

@@ -5,726 +5,1631 @@
 # derived cross-checks of the project (never counted as agreement with the paper).
 doc: railway
 seed: 004_e4219aca1ce8778e.txt
-
 corrections:
-  - id: c1_m1_symbol
-    targets: [railway_table1, railway_fig4, railway_fig5, railway_fig6, railway_fig7,
-              railway_fig8, railway_fig9, railway_fig10, railway_table2]
-    where: "2.2, parameter list"
-    printed: "c_53, μ_II = 3.00 × 10^1 kg"
-    corrected: "m1 = 3.00 × 10^1 kg"
-    reason: "the list continues with m2, I, kL1 …; the bogie mass m1 of eq (1) is the only mass missing"
-  - id: c2_as_symbol
-    targets: [railway_table1, railway_fig4, railway_fig5, railway_fig6, railway_fig7,
-              railway_fig8, railway_fig9, railway_fig10, railway_table2]
-    where: "2.2, a22, a24, a44, a46, a64, a66"
-    printed: "r_P A_5^2"
-    corrected: "r_P A_s^2"
-    reason: "A_s is the piston area of eq (4); OCR reads the subscript s as 5"
-  - id: c3_roll_equation
-    targets: [railway_table1, railway_fig4, railway_fig5, railway_fig6, railway_fig7,
-              railway_fig8, railway_fig9, railway_fig10, railway_table2]
-    where: "2.2, eq (3) (truncated) and the A0 entries a25, a26, a41, a42, a62, a63 (lost; a43/a44 printed twice)"
-    printed: "I φ'' + k_L2 h1 (x2 + h1 φ − x1)  [rest of eq (3) lost]; a43 = −kL2/m2, a44 = −rP A5²/m2 (twice)"
-    corrected: "I φ'' + kL2 h1 (x2 + h1 φ − x1) + kV2 b² φ = h2 A_s p; a25 = kL2 h1/m1, a26 = c h2/m1, a41 = kL2/m2, a42 = c/m2, a62 = c h2/I, a63 = −kL2 h1/I (c = r_P A_s²)"
-    reason: >-
-      the only roll equation consistent with the printed a61, a64, a65, a66 and B02(6) = h2/I;
-      the missing entries follow from differentiating eqs (1)-(4). The model is built from
-      the equations of motion (M, C, K) and every printed entry is checked against it
-      (entries plant.*).
-  - id: c4_y2_measurement
-    targets: [railway_table1, railway_fig5, railway_fig6, railway_table2]
-    where: "3.1, definition of y2 and y3"
-    printed: "y2 = [ẍ2 φ̇]^T, y3 = [ẍ1 ẍ2 φ̇]^T"
-    corrected: "y2 = [ẍ2 φ̈]^T, y3 = [ẍ1 ẍ2 φ̈]^T"
-    reason: >-
-      section 2.1 and 3.2: only accelerations are measured (「それらの加速度のみを使用」),
-      and eq (9) names δ_φ the roll angular-acceleration disturbance (車体ロール角加速度).
-
+- id: c1_m1_symbol
+  targets:
+  - railway_table1
+  - railway_fig4
+  - railway_fig5
+  - railway_fig6
+  - railway_fig7
+  - railway_fig8
+  - railway_fig9
+  - railway_fig10
+  - railway_table2
+  where: 2.2, parameter list
+  printed: c_53, μ_II = 3.00 × 10^1 kg
+  corrected: m1 = 3.00 × 10^1 kg
+  reason: the list continues with m2, I, kL1 …; the bogie mass m1 of eq (1) is the only mass missing
+- id: c2_as_symbol
+  targets:
+  - railway_table1
+  - railway_fig4
+  - railway_fig5
+  - railway_fig6
+  - railway_fig7
+  - railway_fig8
+  - railway_fig9
+  - railway_fig10
+  - railway_table2
+  where: 2.2, a22, a24, a44, a46, a64, a66
+  printed: r_P A_5^2
+  corrected: r_P A_s^2
+  reason: A_s is the piston area of eq (4); OCR reads the subscript s as 5
+- id: c3_roll_equation
+  targets:
+  - railway_table1
+  - railway_fig4
+  - railway_fig5
+  - railway_fig6
+  - railway_fig7
+  - railway_fig8
+  - railway_fig9
+  - railway_fig10
+  - railway_table2
+  where: 2.2, eq (3) (truncated) and the A0 entries a25, a26, a41, a42, a62, a63 (lost; a43/a44 printed twice)
+  printed: I φ'' + k_L2 h1 (x2 + h1 φ − x1)  [rest of eq (3) lost]; a43 = −kL2/m2, a44 = −rP A5²/m2 (twice)
+  corrected: I φ'' + kL2 h1 (x2 + h1 φ − x1) + kV2 b² φ = h2 A_s p; a25 = kL2 h1/m1, a26 = c h2/m1, a41 = kL2/m2,
+    a42 = c/m2, a62 = c h2/I, a63 = −kL2 h1/I (c = r_P A_s²)
+  reason: the only roll equation consistent with the printed a61, a64, a65, a66 and B02(6) = h2/I; the missing entries
+    follow from differentiating eqs (1)-(4). The model is built from the equations of motion (M, C, K) and every
+    printed entry is checked against it (entries plant.*).
+- id: c4_y2_measurement
+  targets:
+  - railway_table1
+  - railway_fig5
+  - railway_fig6
+  - railway_table2
+  where: 3.1, definition of y2 and y3
+  printed: y2 = [ẍ2 φ̇]^T, y3 = [ẍ1 ẍ2 φ̇]^T
+  corrected: y2 = [ẍ2 φ̈]^T, y3 = [ẍ1 ẍ2 φ̈]^T
+  reason: 'section 2.1 and 3.2: only accelerations are measured (「それらの加速度のみを使用」), and eq (9) names δ_φ the roll
+    angular-acceleration disturbance (車体ロール角加速度).'
 assumptions:
-  - id: a1_weight_shapes
-    targets: [railway_table1, railway_fig4, railway_fig5, railway_fig6, railway_fig7,
-              railway_fig8, railway_fig9, railway_table2]
-    parameter: "body weights W_yAL, W_yBL (eqs 10-15 lost)"
-    value: "(1/γ)·wc/(s + wc), fA = 3 Hz (types 1/3), fB = 15 Hz (types 2/4); W_yR = 20·W_yL (printed)"
-    reason: >-
-      the text says W_yA shapes the first natural frequency (2.2 Hz) and W_yB the band from the
-      first to the second (11.8 Hz), and that γ is a gain factor of the weights; the spec's
-      first-order low-pass with corners just above each band is used.
-  - id: a2_control_weight
-    targets: [railway_table1, railway_fig4, railway_fig5, railway_fig6, railway_fig7,
-              railway_fig8, railway_fig9, railway_table2]
-    parameter: "control weight W_u"
-    value: "cu·((s + 2π·8)/(s + 2π·0.5))^2, cu = 1.661e-4 (calibrated)"
-    reason: >-
-      「低周波数領域での振動増大を抑制できるように設定」: a weight larger at low frequency.
-      The gain cu is not printed; the type-2 threshold scales exactly as 1/cu, so cu was
-      calibrated once (Brent search, cu = 1.0e-3 gives threshold 15.778, cu = 1.0e-3 ×
-      15.778/95 = 1.661e-4) so that type 2 loses controller stability at γ ≈ 95 (entry
-      fig5.type2_threshold, kind calibration).
-  - id: a3_y3_noise
-    targets: [railway_table1, railway_fig5, railway_fig6, railway_fig7, railway_fig8,
-              railway_fig9, railway_table2]
-    parameter: "fictitious measurement disturbance of y3 (types 3/4)"
-    value: "d = (1e-3, 1e-3, 1e-4) for (ẍ1, ẍ2, φ̈)"
-    reason: >-
-      the Riccati synthesis needs D21 of full row rank; the paper gives d only for y2
-      (d_x2 = 1.0, d_φ = 0.1). This choice fixes the pinned closed-loop pole at
-      −d_x2/√2 (the flat α_cm of Fig. 9) and type 4's stability advantage (weight study).
-  - id: a4_backoff
-    targets: [railway_fig5, railway_fig6, railway_fig7, railway_fig8, railway_fig9,
-              railway_table2]
-    parameter: "level of the central controller"
-    value: "1.01 × the optimal level (checked Riccati bisection, rtol 1e-4)"
-    reason: "the paper does not say how close to the optimum MATLAB's hinfsyn stopped; α_Km depends on it"
-  - id: a5_weights_on_noise_free_outputs
-    targets: [railway_fig5, railway_fig6, railway_fig7, railway_fig8, railway_fig9,
-              railway_table2]
-    parameter: "what W_y weighs"
-    value: "the noise-free accelerations (the fictitious disturbances of eq 9 enter y only)"
-    reason: "eq (9) modifies only the measurement equation (8); z_y is the performance output"
-  - id: a6_roll_inertia
-    targets: [railway_fig8, railway_fig9, railway_fig10]
-    parameter: "body roll inertia when the body mass varies"
-    value: "fixed at I = 1.04 kg m^2 (config mass.roll_inertia: fixed)"
-    reason: >-
-      not stated; the scale model's mass was changed with ballast, whose own inertia about
-      the body's roll axis is small. It shifts the stability bounds of the 30.2 kg type-4
-      design: 0.288-3.753 with I fixed, 0.36-3.42 with I scaled with m2 (reported in the
-      notes of fig9.*_flat_spread).
-  - id: a7_lqg_tuning
-    targets: [railway_fig10]
-    parameter: "LQG controller of ref (4) (not available)"
-    value: "cost ∫(ẍ2² + (20 φ̈)² + 1e-6 u²)dt; Kalman filter with W = 1 on x_R', V = 1e-4 per measured acceleration (y3)"
-    reason: "the appendix only shows the result; the tuning is our own, with the same 20x roll weighting as the H∞ weights"
-  - id: a8_sampled_data
-    targets: [railway_fig6, railway_fig7, railway_fig8]
-    parameter: "how the discretised controller is evaluated"
-    value: "stability: discrete loop with the ZOH-discretised vehicle (exact at the samples); responses: fundamental component of the sampled-data loop; reference variant Tustin + one-sample delay (config sampling.reference), used for Figs 6 (5 ms) and 8 (1 ms)"
-    reason: "the DSP implementation (discretisation, computation delay) is not described; all four variants are reported in Fig. 7"
-
+- id: a1_weight_shapes
+  targets:
+  - railway_table1
+  - railway_fig4
+  - railway_fig5
+  - railway_fig6
+  - railway_fig7
+  - railway_fig8
+  - railway_fig9
+  - railway_table2
+  parameter: body weights W_yAL, W_yBL (eqs 10-15 lost)
+  value: (1/γ)·wc/(s + wc), fA = 3 Hz (types 1/3), fB = 15 Hz (types 2/4); W_yR = 20·W_yL (printed)
+  reason: the text says W_yA shapes the first natural frequency (2.2 Hz) and W_yB the band from the first to the
+    second (11.8 Hz), and that γ is a gain factor of the weights; the spec's first-order low-pass with corners just
+    above each band is used.
+  decides:
+  - fig5.type2_threshold
+  - fig5.type2_unstable_below_threshold
+  - fig5.type4_min_stable_gamma
+  - fig5.type4_alpha_km_larger
+  - fig5.variant_type4_min_stable_gamma
+  - fig5.type4_unstable_grid_designs
+  - fig6.type2_minus_type1_mid_db
+  - fig6.type4_minus_type3_mid_db
+  - fig6.bogie_observation_improves_damping
+  - fig6.variant_bogie_observation_db
+  - fig6.variant_type4_minus_type3_mid_db
+  - fig6.sampled_type2_minus_type1_mid_db
+  - fig6.sampled_type4_minus_type3_mid_db
+  - fig6.sampled_all_stable
+  - table2.type1_loop_stable
+  - table2.type1_controller_stable
+  - table2.type2_loop_stable
+  - table2.type3_loop_stable
+  - table2.type3_controller_stable
+  - table2.type4_loop_stable
+  - table2.type4_controller_stable
+  - table2.type4_alpha_km
+  - fig7.type4_5ms_min_gamma
+  - fig7.type4_1ms_min_gamma
+  - fig7.type4_1ms_helps
+  - fig7.type2_1ms_no_help
+  - fig7.1ms_better_response
+  - fig7.type2_zero_distance_1ms
+  - fig7.type2_zero_distance_5ms
+  - fig7.type4_zero_distance_1ms
+  - fig7.type2_zero_closer_than_type4
+  - fig8.all_stable
+  - fig8.unstable_loops
+  - fig8.variant_all_stable
+  - fig8.increase_peak_change_db
+  - fig8.decrease_peak_change_db
+  - fig8.heavy_design_less_effective
+  - fig8.sampled_all_stable
+  - fig8.sampled_increase_peak_change_db
+  - fig8.sampled_decrease_peak_change_db
+  - fig9.m30_2_flat_spread
+  - fig9.m50_2_flat_spread
+  - fig9.m30_2_lower_limit_ratio
+  - fig9.m30_2_lower_limit_kg
+  - fig9.m30_2_upper_limit_ratio
+  - fig9.m50_2_lower_limit_ratio
+  - fig9.m50_2_lower_limit_kg
+  - fig9.m50_2_upper_limit_ratio
+  - fig9.unstable_grid_points
+  - fig9.variant_m30_2_flat_spread
+  - fig9.variant_m30_2_plateau
+  - fig9.variant_m50_2_plateau
+  - fig9.variant_m30_2_lower_limit_kg
+  - fig9.variant_m30_2_upper_limit_ratio
+  - fig10.lqg_range_narrower_than_hinf
+  - table2.lmi_riccati_rel_diff
+  - table2.eps_type4_level_ratio
+  - table2.eps_type4_alpha_cm
+  - table2.eps_type4_breakdown_level_ratio
+  - table2.eps_smallest_solved
+  - study.cu_scaling
+  - study.min_advantage
+  - study.wu_variant_type4_limit
+  - fig4.w_bl_dc
+- id: a2_control_weight
+  targets:
+  - railway_table1
+  - railway_fig4
+  - railway_fig5
+  - railway_fig6
+  - railway_fig7
+  - railway_fig8
+  - railway_fig9
+  - railway_table2
+  parameter: control weight W_u
+  value: cu·((s + 2π·8)/(s + 2π·0.5))^2, cu = 1.661e-4 (calibrated)
+  reason: '「低周波数領域での振動増大を抑制できるように設定」: a weight larger at low frequency. The gain cu is not printed; the type-2 threshold
+    scales exactly as 1/cu, so cu was calibrated once (Brent search, cu = 1.0e-3 gives threshold 15.778, cu = 1.0e-3
+    × 15.778/95 = 1.661e-4) so that type 2 loses controller stability at γ ≈ 95 (entry fig5.type2_threshold, kind
+    calibration).'
+  decides:
+  - fig5.type2_threshold
+  - fig5.type2_unstable_below_threshold
+  - fig5.type4_min_stable_gamma
+  - fig5.type4_alpha_km_larger
+  - fig5.variant_type4_min_stable_gamma
+  - fig5.type4_unstable_grid_designs
+  - fig6.type2_minus_type1_mid_db
+  - fig6.type4_minus_type3_mid_db
+  - fig6.bogie_observation_improves_damping
+  - fig6.variant_bogie_observation_db
+  - fig6.variant_type4_minus_type3_mid_db
+  - fig6.sampled_type2_minus_type1_mid_db
+  - fig6.sampled_type4_minus_type3_mid_db
+  - fig6.sampled_all_stable
+  - table2.type1_loop_stable
+  - table2.type1_controller_stable
+  - table2.type2_loop_stable
+  - table2.type3_loop_stable
+  - table2.type3_controller_stable
+  - table2.type4_loop_stable
+  - table2.type4_controller_stable
+  - table2.type4_alpha_km
+  - fig7.type4_5ms_min_gamma
+  - fig7.type4_1ms_min_gamma
+  - fig7.type4_1ms_helps
+  - fig7.type2_1ms_no_help
+  - fig7.1ms_better_response
+  - fig7.type2_zero_distance_1ms
+  - fig7.type2_zero_distance_5ms
+  - fig7.type4_zero_distance_1ms
+  - fig7.type2_zero_closer_than_type4
+  - fig8.all_stable
+  - fig8.unstable_loops
+  - fig8.variant_all_stable
+  - fig8.increase_peak_change_db
+  - fig8.decrease_peak_change_db
+  - fig8.heavy_design_less_effective
+  - fig8.sampled_all_stable
+  - fig8.sampled_increase_peak_change_db
+  - fig8.sampled_decrease_peak_change_db
+  - fig9.m30_2_flat_spread
+  - fig9.m50_2_flat_spread
+  - fig9.m30_2_lower_limit_ratio
+  - fig9.m30_2_lower_limit_kg
+  - fig9.m30_2_upper_limit_ratio
+  - fig9.m50_2_lower_limit_ratio
+  - fig9.m50_2_lower_limit_kg
+  - fig9.m50_2_upper_limit_ratio
+  - fig9.unstable_grid_points
+  - fig9.variant_m30_2_flat_spread
+  - fig9.variant_m30_2_plateau
+  - fig9.variant_m50_2_plateau
+  - fig9.variant_m30_2_lower_limit_kg
+  - fig9.variant_m30_2_upper_limit_ratio
+  - fig10.lqg_range_narrower_than_hinf
+  - table2.lmi_riccati_rel_diff
+  - table2.eps_type4_level_ratio
+  - table2.eps_type4_alpha_cm
+  - table2.eps_type4_breakdown_level_ratio
+  - table2.eps_smallest_solved
+  - study.cu_scaling
+  - study.min_advantage
+  - study.wu_variant_type4_limit
+  - fig4.w_bl_dc
+- id: a3_y3_noise
+  targets:
+  - railway_table1
+  - railway_fig5
+  - railway_fig6
+  - railway_fig7
+  - railway_fig8
+  - railway_fig9
+  - railway_table2
+  parameter: fictitious measurement disturbance of y3 (types 3/4)
+  value: 'none as printed (D21 = 0: types 3/4 designed by the LMI, assumption a9); regularised Riccati variant d
+    = eps (1, 1, 0.1), eps = 1e-3 (config weights.y3_variant)'
+  reason: §3.1 adds the fictitious disturbance only for y = y2 (line 133); the earlier primary design with noise
+    on y3 pinned a closed-loop pole at -d_x2/sqrt(2) on which several claims passed by construction. The variant
+    is kept only to show the eps -> 0 behaviour (Table 2, part eps study) and for the Riccati-based weight study.
+  decides:
+  - fig5.variant_type4_min_stable_gamma
+  - fig6.variant_bogie_observation_db
+  - fig6.variant_type4_minus_type3_mid_db
+  - table2.eps_type4_level_ratio
+  - table2.eps_type4_alpha_cm
+  - table2.eps_type4_breakdown_level_ratio
+  - table2.eps_smallest_solved
+  - fig8.variant_all_stable
+  - fig9.variant_m30_2_flat_spread
+  - fig9.variant_m30_2_plateau
+  - fig9.variant_m50_2_plateau
+  - fig9.variant_m30_2_lower_limit_kg
+  - fig9.variant_m30_2_upper_limit_ratio
+  - study.min_advantage
+  - study.wu_variant_type4_limit
+  - study.cu_scaling
+  readings: 'eps = 0.1 ... 1e-6 tried (Table 2 eps study): the level converges to the LMI optimum (ratio 1.00002-1.00006
+    down to 1e-4), alpha_cm = -eps/sqrt(2) -> 0; at 1e-5 the bisection breaks down, at 1e-6 it fails'
+- id: a4_backoff
+  targets:
+  - railway_fig5
+  - railway_fig6
+  - railway_fig7
+  - railway_fig8
+  - railway_fig9
+  - railway_table2
+  parameter: level of the central controller
+  value: 1.01 × the optimal level (checked Riccati bisection, rtol 1e-4)
+  reason: the paper does not say how close to the optimum MATLAB's hinfsyn stopped; α_Km depends on it
+  decides:
+  - fig5.type2_threshold
+  - fig5.type4_min_stable_gamma
+  - fig5.type4_alpha_km_larger
+  - fig5.type4_unstable_grid_designs
+  - table2.type4_controller_stable
+  - table2.type4_alpha_km
+  - study.wu_variant_type4_limit
+- id: a5_weights_on_noise_free_outputs
+  targets:
+  - railway_fig5
+  - railway_fig6
+  - railway_fig7
+  - railway_fig8
+  - railway_fig9
+  - railway_table2
+  parameter: what W_y weighs
+  value: the noise-free accelerations (the fictitious disturbances of eq 9 enter y only)
+  reason: eq (9) modifies only the measurement equation (8); z_y is the performance output
+  decides:
+  - fig5.type2_threshold
+  - fig5.type2_unstable_below_threshold
+  - fig6.type2_minus_type1_mid_db
+  - table2.type1_loop_stable
+  - table2.type2_loop_stable
+- id: a6_roll_inertia
+  targets:
+  - railway_fig8
+  - railway_fig9
+  - railway_fig10
+  parameter: body roll inertia when the body mass varies
+  value: 'fixed at I = 1.04 kg m^2 (config mass.roll_inertia: fixed)'
+  reason: 'not stated; the scale model''s mass was changed with ballast, whose own inertia about the body''s roll
+    axis is small. It shifts the stability bounds of the 30.2 kg type-4 design: 0.288-3.753 with I fixed, 0.36-3.42
+    with I scaled with m2 (reported in the notes of the fig9 entries).'
+  decides:
+  - fig8.all_stable
+  - fig8.unstable_loops
+  - fig8.variant_all_stable
+  - fig8.increase_peak_change_db
+  - fig8.decrease_peak_change_db
+  - fig8.heavy_design_less_effective
+  - fig8.sampled_all_stable
+  - fig8.sampled_increase_peak_change_db
+  - fig8.sampled_decrease_peak_change_db
+  - fig9.m30_2_lower_limit_ratio
+  - fig9.m30_2_lower_limit_kg
+  - fig9.m30_2_upper_limit_ratio
+  - fig9.m50_2_lower_limit_ratio
+  - fig9.m50_2_lower_limit_kg
+  - fig9.m50_2_upper_limit_ratio
+  - fig9.unstable_grid_points
+  - fig9.variant_m30_2_lower_limit_kg
+  - fig9.variant_m30_2_upper_limit_ratio
+  - fig10.best_ratio
+  - fig10.decrease_worse_than_increase
+  - fig10.lqg_range_narrower_than_hinf
+  - fig10.lower_limit_ratio
+- id: a7_lqg_tuning
+  targets:
+  - railway_fig10
+  parameter: LQG controller of ref (4) (not available)
+  value: cost ∫(ẍ2² + (20 φ̈)² + 1e-6 u²)dt; Kalman filter with W = 1 on x_R', V = 1e-4 per measured acceleration
+    (y3)
+  reason: the appendix only shows the result; the tuning is our own, with the same 20x roll weighting as the H∞
+    weights
+  decides:
+  - fig10.best_ratio
+  - fig10.decrease_worse_than_increase
+  - fig10.lqg_range_narrower_than_hinf
+  - fig10.lower_limit_ratio
+- id: a8_sampled_data
+  targets:
+  - railway_fig6
+  - railway_fig7
+  - railway_fig8
+  parameter: how the discretised controller is evaluated
+  value: 'stability: discrete loop with the ZOH-discretised vehicle (exact at the samples); responses: fundamental
+    component of the sampled-data loop; reference variant Tustin + one-sample delay (config sampling.reference),
+    used for Figs 6 (5 ms) and 8 (1 ms)'
+  reason: the DSP implementation (discretisation, computation delay) is not described; all four variants are reported
+    in Fig. 7
+  decides:
+  - fig6.sampled_type2_minus_type1_mid_db
+  - fig6.sampled_type4_minus_type3_mid_db
+  - fig6.sampled_all_stable
+  - fig7.type4_5ms_min_gamma
+  - fig7.type4_1ms_min_gamma
+  - fig7.type4_1ms_helps
+  - fig7.type2_1ms_no_help
+  - fig7.1ms_better_response
+  - fig7.type2_zero_distance_1ms
+  - fig7.type2_zero_distance_5ms
+  - fig7.type4_zero_distance_1ms
+  - fig7.type2_zero_closer_than_type4
+  - fig8.sampled_all_stable
+  - fig8.sampled_increase_peak_change_db
+  - fig8.sampled_decrease_peak_change_db
+- id: a9_types34_lmi
+  targets:
+  - railway_fig5
+  - railway_fig6
+  - railway_fig7
+  - railway_fig8
+  - railway_fig9
+  - railway_fig10
+  - railway_table2
+  parameter: synthesis of the as-printed types 3/4 (D21 = 0)
+  value: LMI synthesis (servorepro.hinf.lmi_synthesis, Clarabel, scaled) at 1.01 x its optimum, conditioning-maximising
+    reconstruction
+  reason: 'the singular problem has no Riccati (central) controller and MATLAB''s hinfsyn of 1996 would not take
+    it either; the paper does not say how its type-3/4 controllers were obtained. The LMI controller is not unique:
+    its poles (alpha_Km, sampled-loop stability, mass robustness) follow the reconstruction, so these entries are
+    decided by this choice.'
+  decides:
+  - fig5.type4_min_stable_gamma
+  - fig5.type4_alpha_km_larger
+  - fig5.type4_unstable_grid_designs
+  - fig6.type4_minus_type3_mid_db
+  - fig6.bogie_observation_improves_damping
+  - fig6.sampled_type4_minus_type3_mid_db
+  - fig6.sampled_all_stable
+  - table2.type3_loop_stable
+  - table2.type4_loop_stable
+  - table2.type3_controller_stable
+  - table2.type4_controller_stable
+  - table2.type4_alpha_km
+  - fig7.type4_5ms_min_gamma
+  - fig7.type4_1ms_min_gamma
+  - fig7.type4_1ms_helps
+  - fig7.1ms_better_response
+  - fig7.type4_zero_distance_1ms
+  - fig7.type2_zero_closer_than_type4
+  - fig8.all_stable
+  - fig8.unstable_loops
+  - fig8.increase_peak_change_db
+  - fig8.decrease_peak_change_db
+  - fig8.heavy_design_less_effective
+  - fig8.sampled_all_stable
+  - fig8.sampled_increase_peak_change_db
+  - fig8.sampled_decrease_peak_change_db
+  - fig9.m30_2_flat_spread
+  - fig9.m50_2_flat_spread
+  - fig9.m30_2_lower_limit_ratio
+  - fig9.m50_2_lower_limit_ratio
+  - fig9.m50_2_lower_limit_kg
+  - fig9.m30_2_upper_limit_ratio
+  - fig9.m50_2_upper_limit_ratio
+  - fig9.unstable_grid_points
+  - fig10.lqg_range_narrower_than_hinf
+not_carried:
+- line: 15
+  quote: In one such study, it was indicated that a LQG controller had low stability of the robustness to mass variation
+  category: not-checkable
+  reason: 'a result of ref (4), whose LQG controller is not available (our own LQG: fig10.*, derived)'
+- line: 15
+  quote: The control performance is improved further by shortening the sampling period
+  category: duplicate
+  reason: 'the same statement as 4.1.2 (line 231): fig7.1ms_better_response'
+- line: 15
+  quote: it is also shown that the
+  category: duplicate
+  reason: 'abstract: the H-infinity controller is more robust against mass variation; carried as fig9.*_limit_ratio
+    and fig8.all_stable (the comparison with ref (4)''s LQG is not checkable)'
+- line: 27
+  quote: 約1/6の縮小半車両モデルである
+  category: definition
+  reason: scale of the rig; the model uses the printed parameters
+- line: 27
+  quote: 1.0~30.0
+  category: experimental
+  reason: 'excitation range of the rig''s shaker (lines 27/40: 1.0-30.0 Hz)'
+- line: 109
+  quote: \mu_{II} = 3.00 \times 10^{1} \text{ kg}
+  category: definition
+  reason: printed parameters (lines 109-125), inputs of the model (corrections c1, c2)
+- line: 141
+  quote: 計算上,極が安定領域に収まるよ う試行錯誤的に調整し
+  category: not-checkable
+  reason: the trial-and-error tuning of d_x2, d_phi is not described; the printed values (line 143) are inputs
+- line: 143
+  quote: d_{x2}=1.0, d_{\phi}=0.1
+  category: definition
+  reason: printed fictitious-disturbance coefficients of y2, inputs
+- line: 176
+  quote: に対する重みの 20 倍として 与えている
+  category: definition
+  reason: printed roll weight factor, an input (config weights.roll_factor)
+- line: 178
+  quote: W_{yr}(s) = 10^{-8}
+  category: definition
+  reason: printed bogie weight (eq 16), an input
+- line: 182
+  quote: γ = 50のときのもの
+  category: definition
+  reason: evaluation point of Fig. 4 (fig4.w_bl_dc reads it back, derived)
+- line: 196
+  quote: γの範囲については1~200の間で計算を 行った
+  category: definition
+  reason: the computed range of Fig. 5, the sweep grid
+- line: 196
+  quote: 実験においてもタイプ4はタイプ2より小さいγ に対して安定な制御が行われた
+  category: experimental
+  reason: rig result (the experimental limit marks of Fig. 5)
+- line: 196
+  quote: 観測状態量の数を増やすことにより、モデル誤差 の影響が低減されるためと考えられる
+  category: qualitative
+  reason: an explanation (model error), no predicate on the model
+- line: 200
+  quote: より大きな重み関数を与えても安定な コントローラの設計が可能となる
+  category: duplicate
+  reason: 'the type-4 stability advantage: fig5.type4_min_stable_gamma, fig5.type2_threshold'
+- line: 215
+  quote: 観測状態量に台車左右加速度を加えたことによりコン トローラの安定性が向上し
+  category: qualitative
+  reason: an explanation of Fig. 6(b)
+- line: 231
+  quote: このコントローラは、図5における△、 ▲印に相当する
+  category: lost-figure
+  reason: refers to the marks of the lost Fig. 5
+- line: 231
+  quote: サンプリング周期5msでの実験は γ= 40 が限界であるが
+  target: railway_fig7
+  category: experimental
+  reason: the rig's stability limit at 5 ms (was entry fig7.type4_5ms_min_gamma as text); the model's limit is reported
+    as a derived entry
+- line: 231
+  quote: 1msにすると γ=10 まで安定な 制御を行うことができた
+  target: railway_fig7
+  category: experimental
+  reason: the rig's limit at 1 ms (was entry fig7.type4_1ms_min_gamma as text); the model's limit is reported as
+    a derived entry
+- line: 235
+  quote: 30.2 kgから 40.2 kg、50.2 kgへ増加させて制御したものである
+  category: definition
+  reason: the masses of Fig. 8, inputs (config mass.fig8_m2)
+- line: 242
+  quote: 50.2 kg の場合のコン トローラの設計においても 30.2 kg のものと同じ重み 関数および  $\gamma$  を使用したためと考えられる
+  category: qualitative
+  reason: an explanation; its premise (same weights and gamma) is what the model does (fig8.heavy_design_less_effective)
+- line: 251
+  quote: 文献(4)の LQC コン トローラ(付録参照)では、質量比が 100%付近のとき が最も安定であり
+  target: railway_fig10
+  category: not-checkable
+  reason: the LQG of ref (4) is not available; our own LQG tuning is compared in derived entries (fig10.best_ratio),
+    never agreement
+- line: 251
+  quote: 変動が生ずると安定性の低下が、 特に質量比が減少する方向で著しい
+  target: railway_fig10
+  category: not-checkable
+  reason: as the previous item (fig10.decrease_worse_than_increase, derived)
+- line: 251
+  quote: LQG コントローラでは変化するが、  $H_{oc}$ コントローラでは一定であるという点である
+  category: duplicate
+  reason: the H-infinity half is fig9.*_flat_spread; the LQG half is not checkable (ref (4))
+- line: 253
+  quote: 定 員乗車時の車体質量を用いて設計を行ったとしても、 質量変動に対する良好なロバスト制振性能を得ること ができる
+  category: duplicate
+  reason: 'the 50.2 kg design: fig8.decrease_peak_change_db, fig9.m50_2_lower_limit_ratio'
+- line: 259
+  quote: 車体のみでなく台車に関する状態量も観測することが望ましい
+  category: duplicate
+  reason: 'conclusion (1): fig5.type4_min_stable_gamma and fig6.bogie_observation_improves_damping (was the claim
+    study.min_advantage, now derived: its type 4 is the regularised variant)'
+- line: 270
+  quote: サンプリング周期を短縮したうえ,より大きな重み 関数を与えることができる場合があり
+  category: duplicate
+  reason: 'conclusion (2): fig7.type4_1ms_helps, fig7.1ms_better_response'
+- line: 272
+  quote: 制振効果の劣化が小さく
+  category: duplicate
+  reason: 'conclusion (3): fig8.increase_peak_change_db, fig8.decrease_peak_change_db'
+- line: 276
+  quote: 良好な制振 性能および車体質量の変動に対してロバスト性を有す るコントローラを定員乗車の条件で設計できることを 示した
+  category: duplicate
+  reason: 'summary: fig6.bogie_observation_improves_damping, fig9.m50_2_*'
+- line: 282
+  quote: 文献(4)で述べた LQG コントローラの質量比に対 する
+  category: not-checkable
+  reason: 'appendix Fig. 10 shows ref (4)''s LQG result, not available (our own LQG: fig10.*, derived)'
 entries:
-  # ------------------------------------------------------------ Table 1 and the plant (2.2)
-  - id: table1.type3_measured
-    target: railway_table1
-    quantity: "accelerations measured by type 3 (and 4)"
-    value: "x1_ddot x2_ddot phi_ddot"
-    source: "Table 1, 'Measured acc.': 'Body lateral, Body roll, Bogie lateral' for types 3, 4"
-    kind: table
-  - id: table1.type2_shape
-    target: railway_table1
-    quantity: "body-weight shape of type 2"
-    value: "B"
-    source: "Table 1, 'Weight func.': 'Wyol Wyon' (W_yBL, W_yBR) for type 2 (OCR garbled)"
-    kind: table
-  - id: plant.a21
-    target: railway_table1
-    quantity: "A0(2,1) of the model built from M, C, K vs the printed a21 = −(kL1 + kL2)/m1"
-    value: -8266.6667
-    tolerance: {rel: 1.0e-7}
-    tolerance_reason: "the printed formula evaluated at the printed parameters, to 8 digits"
-    source: "2.2, 「a21 = −(kL1 + kL2)/m1」 with m1 = 30.0 kg, kL1 = 230 kN/m, kL2 = 18.0 kN/m"
-    kind: text
-  - id: plant.a22
-    target: railway_table1
-    quantity: "A0(2,2) vs the printed a22 = −r_P A_s²/m1"
-    value: -66.145833
-    tolerance: {rel: 1.0e-7}
-    tolerance_reason: "the printed formula evaluated at the printed parameters, to 8 digits"
-    source: "2.2, 「a22 = −r_P A5²/m1」 (A5 = A_s, correction c2)"
-    kind: text
-  - id: plant.a43
-    target: railway_table1
-    quantity: "A0(4,3) vs the printed a43 = −kL2/m2"
-    value: -596.02649
-    tolerance: {rel: 1.0e-7}
-    tolerance_reason: "the printed formula evaluated at the printed parameters, to 8 digits"
-    source: "2.2, 「a43 = −kL2/m2」"
-    kind: text
-  - id: plant.a46
-    target: railway_table1
-    quantity: "A0(4,6) vs the printed a46 = −r_P A_s² h2/m2"
-    value: -13.141556
-    tolerance: {rel: 1.0e-7}
-    tolerance_reason: "the printed formula evaluated at the printed parameters, to 8 digits"
-    source: "2.2, 「a46 = −r_P A5² h2/m2」"
-    kind: text
-  - id: plant.a65
-    target: railway_table1
-    quantity: "A0(6,5) vs the printed a65 = −(kL2 h1² + kV2 b²)/I"
-    value: -902.01731
-    tolerance: {rel: 1.0e-7}
-    tolerance_reason: "the printed formula evaluated at the printed parameters, to 8 digits"
-    source: "2.2, 「a65 = −(kL2 h1² + kV2 b²)/I」 with 2b = 0.400 m"
-    kind: text
-  - id: plant.a66
-    target: railway_table1
-    quantity: "A0(6,6) vs the printed a66 = −r_P A_s² h2²/I"
-    value: -76.322115
-    tolerance: {rel: 1.0e-7}
-    tolerance_reason: "the printed formula evaluated at the printed parameters, to 8 digits"
-    source: "2.2, 「a66 = −r_P A5² h2²/I」"
-    kind: text
-  - id: plant.b01_2
-    target: railway_table1
-    quantity: "B01(2) vs the printed kL1/m1"
-    value: 7666.6667
-    tolerance: {rel: 1.0e-7}
-    tolerance_reason: "the printed formula evaluated at the printed parameters, to 8 digits"
-    source: "2.2, 「B01 = [0 kL1/m1 0 0 0 0]^T」"
-    kind: text
-  - id: plant.b02_6
-    target: railway_table1
-    quantity: "B02(6) vs the printed h2/I"
-    value: 0.19230769
-    tolerance: {rel: 1.0e-7}
-    tolerance_reason: "the printed formula evaluated at the printed parameters, to 8 digits"
-    source: "2.2, 「B02 = [0 −1/m1 0 1/m2 0 h2/I]^T」"
-    kind: text
-  - id: plant.f1_hz
-    target: railway_table1
-    quantity: "first natural frequency (lower sway) of the uncontrolled vehicle [Hz]"
-    value: 2.20
-    tolerance: {abs: 0.005}
-    tolerance_reason: "half a unit of the spec's last digit"
-    source: "spec 004 §Plant: 「−0.180 ± 13.81j (f1 = 2.20 Hz, zeta 0.013, lower sway)」 (not printed in the paper)"
-    kind: derived
-  - id: plant.zeta1
-    target: railway_table1
-    quantity: "damping ratio of the lower-sway mode"
-    value: 0.013
-    tolerance: {abs: 0.0005}
-    tolerance_reason: "half a unit of the spec's last digit"
-    source: "spec 004 §Plant: 「zeta 0.013」"
-    kind: derived
-  - id: plant.f2_hz
-    target: railway_table1
-    quantity: "second natural frequency (bogie lateral) [Hz]"
-    value: 11.81
-    tolerance: {abs: 0.005}
-    tolerance_reason: "half a unit of the spec's last digit"
-    source: "spec 004 §Plant: 「−5.65 ± 73.98j (f2 = 11.81 Hz, bogie lateral)」"
-    kind: derived
-  - id: plant.second_order_rel_error
-    target: railway_table1
-    quantity: "max relative difference, velocity-acceleration form (5) vs the second-order model (poles, w→x2' vs x_R→x2, u→x2' vs (p_v→x2)/A_s on 1-40 Hz)"
-    value: 1.0e-9
-    compare: le
-    tolerance_reason: "double-precision linear algebra on well-conditioned 6x6 systems (observed ~1e-14)"
-    source: "spec 004 §Plant: 「Cross-check the state-space model against a second-order model」"
-    kind: derived
-  # ------------------------------------------------------------ Fig. 4
-  - id: fig4.w_bl_dc
-    target: railway_fig4
-    quantity: "|W_yBL(0)| at γ = 50"
-    value: 0.02
-    tolerance: {rel: 1.0e-9}
-    tolerance_reason: "exact: the 1/γ factor of the weights (spec)"
-    source: "3.2: 「ẍ2 に対する重み W_yAL, W_yBL は、γ = 50 のときのもの」"
-    kind: derived
-  - id: fig4.acc_peak_hz
-    target: railway_fig4
-    quantity: "frequency of the low-frequency peak of the uncontrolled |ẍ2/x_R| [Hz]"
-    value: 2.20
-    tolerance: {abs: 0.03}
-    tolerance_reason: "grid step of the 600-point log grid on 0.1-100 Hz at 2.2 Hz (~0.025 Hz)"
-    source: "3.2: 「車体左右加速度の応答特性についても、あわせて図中に示す」; first natural frequency of the plant"
-    kind: derived
-  - id: fig4.w_u_dc_over_hf
-    target: railway_fig4
-    quantity: "|W_u| at 0.1 Hz over |W_u| at 100 Hz (W_u penalises low frequencies)"
-    value: 1.0
-    compare: ge
-    tolerance_reason: "qualitative: the weight must be larger at low frequency"
-    source: "3.2: 「制御入力 u に対する重み (W_u) については、低周波数領域での振動増大を抑制できるように設定する」 (checks the assumed shape a2 against the text; not agreement)"
-    kind: derived
-  # ------------------------------------------------------------ Fig. 5 (4.1.1)
-  - id: fig5.type2_threshold
-    target: railway_fig5
-    quantity: "γ below which the type-2 central controller has unstable poles (α_Km > 0)"
-    value: 95.0
-    tolerance: {abs: 2.5}
-    tolerance_reason: "「約95」: a value read to the nearest 5 in γ"
-    source: "4.1.1: 「タイプ2の場合、γを約95より小さくすると、安定性は著しく劣化している」"
-    kind: calibration
-    note: "used to fix the W_u gain cu (assumption a2); not agreement"
-  - id: fig5.type2_unstable_below_threshold
-    target: railway_fig5
-    quantity: "every type-2 grid design below the threshold has α_Km > 0 (sharp degradation, no recovery)"
-    value: true
-    source: "4.1.1: 「γを約95より小さくすると、安定性は著しく劣化している」"
-    kind: claim
-  - id: fig5.type4_min_stable_gamma
-    target: railway_fig5
-    quantity: "smallest grid γ above which every type-4 central controller is stable (α_Km < 0)"
-    value: 1.0
-    compare: le
-    tolerance_reason: "the claim is 'down to γ = 1', the lower end of the computed range"
-    source: "4.1.1: 「タイプ4では計算上, γを1まで小さくしても安定性は保たれる」"
-    kind: claim
-    expect: discrepancy
-    explanation: >-
-      With the assumed weights (a1-a3) and the calibrated cu the type-4 central controller
-      becomes mildly unstable at small γ (α_Km ≈ +0.27 at γ = 3, +1.8 at γ = 1, against
-      −7e-4 above; type 2 reaches +1e4): on the 24-point grid the smallest γ above which
-      every design is stable is 3.98 (the crossing lies near 3.4); stable up to 200. The spec's
-      feasibility study found the same (3.4-4.9 with this W_u) and full stability to γ = 1
-      with the variant W_u ∝ ((s + 2π·2)/(s + 2π·0.1))². railway_weight_study confirms it:
-      with that W_u shape (cu recalibrated) or with a back-off of 1.001 instead of 1.01,
-      type 4 is stable on the whole grid down to γ = 0.1; the roll factor (10-40), the
-      y3 noise (x0.1-x10) and fB (10-20 Hz) leave the limit at 2.9-4.6. The claim thus
-      depends on two unprinted choices (W_u shape, distance to the optimum). Type 4 is far
-      more stable than type 2 (threshold ≈ 95, advantage ≥ 15x in every variant), which is
-      the paper's point.
-  - id: fig5.type4_alpha_km_larger
-    target: railway_fig5
-    quantity: "α_Km of type 4 at γ = 40 (its 5 ms limit) exceeds α_Km of type 2 at γ = 95"
-    value: true
-    source: "4.1.1: 「両者を安定な制御が可能な α_Km の最大値で比較するとタイプ4のほうが大きく、安定性の余裕が小さい」"
-    kind: claim
-  # ------------------------------------------------------------ Fig. 6 (4.1.2), simulated counterpart
-  - id: fig6.type2_minus_type1_mid_db
-    target: railway_fig6
-    quantity: "mean dB of |x2/x_R| on 3-10 Hz, type 2 (γ = 95) minus type 1 (γ = 150); 'hardly any improvement' = type 2 gains less than 1 dB"
-    value: -1.0
-    compare: ge
-    tolerance_reason: "1 dB: the smallest difference readable on the paper's dB-scale plots; band and bound fixed before the responses were computed"
-    source: "4.1.2: 「タイプ2ではほとんど制振効果の改善は見られない」"
-    kind: claim
-  - id: fig6.type4_minus_type3_mid_db
-    target: railway_fig6
-    quantity: "mean dB of |x2/x_R| on 3-10 Hz, type 4 (γ = 40) minus type 3 (γ = 75); 'improvement' = type 4 at least 1 dB lower"
-    value: -1.0
-    compare: le
-    tolerance_reason: "1 dB, as fig6.type2_minus_type1_mid_db; fixed before the responses were computed"
-    source: "4.1.2: 「タイプ4では中間周波数領域での制振効果の改善が見られる」"
-    kind: claim
-    expect: discrepancy
-    explanation: >-
-      With continuous controllers at the Table 2 γ and the assumed weights, type 4 is
-      2.96 dB worse than type 3 on 3-10 Hz (band means −5.26 vs −8.23 dB); the W_yB weight
-      with a 15 Hz corner spreads the effort over a wider band and lowers the 2.2 Hz
-      reduction. The paper's improvement is measured on the rig (5 ms sampling, model error),
-      where type 3's controller stability limited what could be applied; the simulated
-      counterpart cannot reproduce an effect the paper attributes to robustness to model
-      error (「モデル誤差の影響が低減される」).
-  - id: fig6.sampled_type2_minus_type1_mid_db
-    target: railway_fig6
-    quantity: "as fig6.type2_minus_type1_mid_db with the Riccati controllers in the sampled-data loop at the experiment's 5 ms (Tustin + one-sample delay); nan when a loop is unstable (no steady-state response)"
-    value: -1.0
-    compare: ge
-    tolerance_reason: "1 dB: the smallest difference readable on the paper's dB-scale plots; band and bound fixed before the responses were computed"
-    source: "4.1.2: 「タイプ2ではほとんど制振効果の改善は見られない」, with 「各コントローラはサンプリング周期は5msとし」"
-    kind: claim
-    expect: discrepancy
-    explanation: >-
-      The type-2 loop at γ = 95 is unstable with its controller sampled at 5 ms (spectral
-      radius 2.32 with Tustin + one-sample delay, unstable modes at 62.4 Hz; 2.3-4.8 over
-      the four discretisations), so there is no steady-state response to compare and the
-      obtained value is nan. In the model the sampled type-2 loop is stable only from
-      γ ≈ 126-159 at 5 ms (fig7), above the Table 2 value 95 that ran on the rig. The
-      other sampled loops are stable (type 1: −8.60 dB sampled, −8.55 dB continuous).
-  - id: fig6.sampled_type4_minus_type3_mid_db
-    target: railway_fig6
-    quantity: "as fig6.type4_minus_type3_mid_db with the Riccati controllers in the sampled-data loop at 5 ms (Tustin + one-sample delay)"
-    value: -1.0
-    compare: le
-    tolerance_reason: "1 dB, as fig6.type2_minus_type1_mid_db; fixed before the responses were computed"
-    source: "4.1.2: 「タイプ4では中間周波数領域での制振効果の改善が見られる」, with 「サンプリング周期は5msとし」"
-    kind: claim
-    expect: discrepancy
-    explanation: >-
-      Sampled at 5 ms type 4 is still 1.35 dB worse than type 3 on 3-10 Hz (band means
-      −6.85 vs −8.20 dB): sampling with the one-sample delay lowers type 4's band mean by
-      1.6 dB against its continuous loop (−5.26 dB) and leaves type 3 almost unchanged
-      (−8.20 against −8.23 dB), which narrows the continuous gap of 2.96 dB but does not
-      reverse it. See fig6.type4_minus_type3_mid_db for the weights.
-  - id: fig6.sampled_all_stable
-    target: railway_fig6
-    quantity: "the sampled-data loop (5 ms, Tustin + one-sample delay, ZOH vehicle) of every type at its Table 2 γ has spectral radius < 1"
-    value: true
-    source: "4.1.2: 「各コントローラはサンプリング周期は5msとし、それぞれ実験上、最良とみなせるものを用いた」 and Table 2 (all four controllers ran on the rig)"
-    kind: claim
-    expect: discrepancy
-    explanation: >-
-      Types 1, 3 and 4 are stable (spectral radius 0.99811, 1 − 3.54e-6 and 1 − 3.54e-6;
-      the last two are the pinned pole e^{−T d_x2/√2}), type 2 at γ = 95 is not: spectral
-      radius 2.32 (modes at 62.4 Hz). The model's type-2 sampled loop needs γ ≥ 126-159
-      at both periods (fig7.type2_1ms_no_help), so the printed γ = 95 for type 2 at 5 ms
-      does not reproduce with the assumed weights; its continuous loop is stable
-      (table2.type2_loop_stable) and its controller stability is the calibration point.
-  # ------------------------------------------------------------ Table 2
-  - id: table2.type1_loop_stable
-    target: railway_table2
-    quantity: "closed loop of the type-1 design at γ = 150 is stable (α_cm < 0)"
-    value: true
-    source: "Table 2: 「Type 1: 150」, used in the experiments of Fig. 6 (so a working loop)"
-    kind: claim
-  - id: table2.type1_controller_stable
-    target: railway_table2
-    quantity: "type-1 controller at γ = 150 is stable (α_Km < 0)"
-    value: true
-    source: "Table 2 with 4.1.1 (controllers used on the rig were stable)"
-    kind: claim
-  - id: table2.type2_loop_stable
-    target: railway_table2
-    quantity: "closed loop of the type-2 design at γ = 95 is stable"
-    value: true
-    source: "Table 2: 「Type 2: 95」"
-    kind: claim
-    note: "type 2's controller stability at γ = 95 is the calibration point (fig5.type2_threshold), not checked here"
-  - id: table2.type3_loop_stable
-    target: railway_table2
-    quantity: "closed loop of the type-3 design at γ = 75 is stable"
-    value: true
-    source: "Table 2: 「Type 3: 75」"
-    kind: claim
-  - id: table2.type3_controller_stable
-    target: railway_table2
-    quantity: "type-3 controller at γ = 75 is stable"
-    value: true
-    source: "Table 2 with 4.1.1"
-    kind: claim
-  - id: table2.type4_loop_stable
-    target: railway_table2
-    quantity: "closed loop of the type-4 design at γ = 40 is stable"
-    value: true
-    source: "Table 2: 「Type 4: 40」"
-    kind: claim
-  - id: table2.type4_controller_stable
-    target: railway_table2
-    quantity: "type-4 controller at γ = 40 is stable"
-    value: true
-    source: "Table 2 with 4.1.1"
-    kind: claim
-  # ------------------------------------------------------------ Fig. 7 (4.1.1, 4.1.2)
-  - id: fig7.type4_5ms_min_gamma
-    target: railway_fig7
-    quantity: "smallest γ (sweep grid) above which the type-4 loop with the controller discretised at 5 ms (Tustin + one-sample delay) is stable"
-    value: 40.0
-    tolerance: {rel: 0.26}
-    tolerance_reason: "one step of the 24-point log grid on [1, 200] (ratio 1.259)"
-    source: "4.1.2: 「サンプリング周期5msでの実験は γ = 40 が限界であるが」"
-    kind: text
-    expect: discrepancy
-    explanation: >-
-      The sampled-data model loop (ZOH plant, exact at the sampling instants) stays stable
-      down to γ ≈ 8 at 5 ms (5.0-8.0 over Tustin/ZOH with and without delay): the printed 40
-      is an experimental limit of the rig, which adds model error, actuator dynamics and
-      quantisation that the model does not have. The spec's study found 6-18.
-  - id: fig7.type4_1ms_min_gamma
-    target: railway_fig7
-    quantity: "the same at 1 ms"
-    value: 10.0
-    tolerance: {rel: 0.26}
-    tolerance_reason: "one step of the 24-point log grid on [1, 200] (ratio 1.259)"
-    source: "4.1.2: 「1msにすると γ = 10 まで安定な制御を行うことができた」"
-    kind: text
-    expect: discrepancy
-    explanation: >-
-      At 1 ms the model loop is stable down to γ ≈ 2.5 (1.0-4.0 over the four
-      discretisations; the lower end is bounded by the continuous type-4 controller, which
-      itself turns unstable below γ ≈ 3.4). As for 5 ms, the printed value is an experimental
-      limit; the spec's study found 1-6.
-  - id: fig7.type4_1ms_helps
-    target: railway_fig7
-    quantity: "type 4: the smallest stable γ at 1 ms is below that at 5 ms"
-    value: true
-    source: "4.1.1: 「タイプ4についてサンプリング周期を1msまで短縮する制御では、γを下げても安定な制御が可能であった」"
-    kind: claim
-  - id: fig7.type2_1ms_no_help
-    target: railway_fig7
-    quantity: "type 2: the smallest stable γ at 1 ms is not below that at 5 ms"
-    value: true
-    source: "4.1.1: 「タイプ2では…1msでは5msの場合よりもγ値を小さくすることができなかった」"
-    kind: claim
-    note: "the model limits are ≈126-159 at both periods (spec: 130-200); the paper's reason (a zero near z = 1) is checked in fig7.type2_zero_closer_than_type4 and does not single out type 2 in the model"
-  - id: fig7.1ms_better_response
-    target: railway_fig7
-    quantity: "mean dB of |x2/x_R| on 3-10 Hz: 1 ms at γ = 10 below 5 ms at γ = 40 (Tustin + delay)"
-    value: true
-    source: "4.1.2: 「サンプリング周期を5msから1msに短縮することにより、さらに大幅な制振性能の改善が可能となる」"
-    kind: claim
-  - id: fig7.type2_zero_distance_1ms
-    target: railway_fig7
-    quantity: "|1 − z| of the real zero nearest to z = 1 over the channels of the type-2 Riccati controller (γ = 95) discretised at 1 ms (Tustin + one-sample delay)"
-    value: 8.974e-4
-    tolerance: {rel: 1.0e-3}
-    tolerance_reason: "closed form from the continuous zero quoted to 4 digits; the central controller moves slightly with the bisection's optimal level (rtol 1e-4)"
-    source: "project cross-check: Tustin image |s|T/(1 + |s|T/2) of the continuous zero s = −0.8978 1/s of the ẍ2 channel (zeros of the continuous channel, control.zeros); the one-sample delay adds a pole only"
-    kind: derived
-  - id: fig7.type2_zero_distance_5ms
-    target: railway_fig7
-    quantity: "the same at 5 ms"
-    value: 4.479e-3
-    tolerance: {rel: 1.0e-3}
-    tolerance_reason: "as fig7.type2_zero_distance_1ms"
-    source: "project cross-check: |s|T/(1 + |s|T/2) with s = −0.8978 1/s, T = 5 ms"
-    kind: derived
-  - id: fig7.type4_zero_distance_1ms
-    target: railway_fig7
-    quantity: "|1 − z| of the real zero nearest to z = 1 over the channels of the type-4 Riccati controller (γ = 10, Fig. 7's 1 ms design) discretised at 1 ms (Tustin + one-sample delay)"
-    value: 7.066e-7
-    tolerance: {rel: 1.0e-3}
-    tolerance_reason: "as fig7.type2_zero_distance_1ms"
-    source: "project cross-check: |s|T/(1 + |s|T/2) of the continuous zero s = −7.066e-4 1/s of the φ̈ channel"
-    kind: derived
-  - id: fig7.type2_zero_closer_than_type4
-    target: railway_fig7
-    quantity: "at 1 ms the type-2 controller (γ = 95) has a real zero closer to z = 1 than the type-4 controller (γ = 10): nearest over the channels, Tustin + one-sample delay"
-    value: true
-    source: "4.1.1: 「タイプ2では,サンプリング周期を短縮すると実軸上の1に極めて近い位置に零点が現れるため安定性に問題が生じ」"
-    kind: claim
-    expect: discrepancy
-    explanation: >-
-      A slow continuous zero s0 of any controller maps to 1 − |s0|T/(1 + |s0|T/2) under
-      Tustin (≈ e^{s0 T}), so zeros approach z = 1 in proportion to the sampling period for
-      every type. Type 2's nearest real zero is at 1 − 8.97e-4 at 1 ms (1 − 4.48e-3 at 5 ms;
-      ẍ2 channel, s0 = −0.898 1/s, next to a controller pole at 1 − 9.96e-4); type 4's is at
-      1 − 7.07e-7 (φ̈ channel, s0 = −7.07e-4 1/s), three orders of magnitude closer, and it
-      nearly cancels the controller pole at 1 − 6.93e-7 (gap 1.4e-8). In the model a zero
-      near 1 does not single out type 2. The model's type-2 sampled loop at γ = 95 is
-      unstable at both periods through modes far from z = 1 (62.4 Hz at 5 ms, 214 Hz at
-      1 ms), which also reproduces 'no gain from 1 ms' (fig7.type2_1ms_no_help) for another
-      reason. The rig's controller realisation and word length are not described and not
-      modelled.
-  # ------------------------------------------------------------ Fig. 8 (4.2), simulated counterpart
-  - id: fig8.all_stable
-    target: railway_fig8
-    quantity: "every loop of Fig. 8 (designs 30.2 / 50.2 kg, plants 30.2, 40.2, 50.2 kg) is stable"
-    value: true
-    source: "4.2: 「車体質量が増加する場合および減少する場合の両方において」 (all six conditions were run)"
-    kind: claim
-  - id: fig8.increase_peak_change_db
-    target: railway_fig8
-    quantity: "largest rise of the peak |x2/x_R| over 1-40 Hz when the mass increases (design 30.2 kg, plants 40.2, 50.2 kg) against the nominal plant [dB]"
-    value: 3.0
-    compare: le
-    tolerance_reason: "'no marked degradation' taken as a peak rise of at most 3 dB (factor √2); bound fixed before the responses were computed"
-    source: "4.2: 「顕著な制振効果の劣化は認められない」 (Fig. 8(a))"
-    kind: claim
-  - id: fig8.decrease_peak_change_db
-    target: railway_fig8
-    quantity: "the same when the mass decreases (design 50.2 kg, plants 40.2, 30.2 kg) [dB]"
-    value: 3.0
-    compare: le
-    tolerance_reason: "as fig8.increase_peak_change_db"
-    source: "4.2: 「顕著な制振効果の劣化は認められない」 (Fig. 8(b))"
-    kind: claim
-    expect: discrepancy
-    explanation: >-
-      The 50.2 kg design on the 30.2 kg body raises the peak |x2/x_R| from 4.14 to 6.38
-      (+3.77 dB, at the lower sway mode); 40.2 kg gives +1.0 dB. The loop stays stable
-      (fig8.all_stable) and the mass increase direction passes (+1.1 dB), so the
-      qualitative robustness holds but the decrease direction exceeds the 3 dB bound with
-      the assumed weights.
-  - id: fig8.heavy_design_less_effective
-    target: railway_fig8
-    quantity: "at the design mass, the 50.2 kg design reduces |x2/x_R| less than the 30.2 kg design (mean dB of controlled/uncontrolled on 1-40 Hz)"
-    value: true
-    source: "4.2: 「半車体質量が 50.2 kg のほうが 30.2 kg よりもノミナル条件での制振効果が小さい」"
-    kind: claim
-    expect: discrepancy
-    explanation: >-
-      In the model the heavier design reduces more (−1.45 dB mean against −0.60 dB). The
-      paper attributes its result to using the same weights and γ for both masses, which
-      is what is done here; the measured difference is not reproduced by the model.
-  - id: fig8.sampled_all_stable
-    target: railway_fig8
-    quantity: "every loop of Fig. 8 with the Riccati controller sampled at the experiment's 1 ms (Tustin + one-sample delay, ZOH vehicle) has spectral radius < 1"
-    value: true
-    source: "4.2: 「サンプリング周期は1 ms(γ=10)としている」; 「車体質量が増加する場合および減少する場合の両方において」 (all six conditions were run)"
-    kind: claim
-    note: "the spectral radius is the pinned pole e^{−T d_x2/√2} = 1 − 7.07e-7 in all six loops"
-  - id: fig8.sampled_increase_peak_change_db
-    target: railway_fig8
-    quantity: "as fig8.increase_peak_change_db with the Riccati controller in the sampled-data loop at 1 ms (Tustin + one-sample delay) [dB]"
-    value: 3.0
-    compare: le
-    tolerance_reason: "'no marked degradation' taken as a peak rise of at most 3 dB (factor √2); bound fixed before the responses were computed"
-    source: "4.2: 「顕著な制振効果の劣化は認められない」 (Fig. 8(a)), 「サンプリング周期は1 ms」"
-    kind: claim
-  - id: fig8.sampled_decrease_peak_change_db
-    target: railway_fig8
-    quantity: "as fig8.decrease_peak_change_db with the Riccati controller in the sampled-data loop at 1 ms (Tustin + one-sample delay) [dB]"
-    value: 3.0
-    compare: le
-    tolerance_reason: "as fig8.increase_peak_change_db"
-    source: "4.2: 「顕著な制振効果の劣化は認められない」 (Fig. 8(b)), 「サンプリング周期は1 ms」"
-    kind: claim
-    expect: discrepancy
-    explanation: >-
-      Sampled at 1 ms the 50.2 kg design on the 30.2 kg body raises the peak |x2/x_R| from
-      4.07 to 6.27 (+3.75 dB, at the lower sway mode), 40.2 kg gives +1.04 dB; the
-      continuous loop gives +3.77 dB (fig8.decrease_peak_change_db). Sampling at 1 ms
-      lowers every peak by 1.5-2.0 % and does not change the outcome.
-  # ------------------------------------------------------------ Fig. 9 (4.2)
-  - id: fig9.m30_2_flat_spread
-    target: railway_fig9
-    quantity: "relative spread (max−min)/|mean| of α_cm over mass ratio 0.6-1.66, design 30.2 kg"
-    value: 0.10
-    compare: le
-    tolerance_reason: "'ほぼ一定' taken as within ±5 % of the mean; bound fixed before computing"
-    source: "4.2: 「車体の質量比が約60%以上で安定性はほぼ一定に維持されている」"
-    kind: claim
-    note: >-
-      passes for a structural reason: α_cm is a closed-loop pole pinned at −d_x2/√2 by the
-      s = 0 zeros of the acceleration measurement (fig9.*_plateau), independent of m2; it
-      says nothing about the other poles.
-  - id: fig9.m50_2_flat_spread
-    target: railway_fig9
-    quantity: "the same for the 50.2 kg design"
-    value: 0.10
-    compare: le
-    tolerance_reason: "as fig9.m30_2_flat_spread"
-    source: "4.2: 「約60%以上で安定性はほぼ一定」"
-    kind: claim
-  - id: fig9.m30_2_plateau
-    target: railway_fig9
-    quantity: "median α_cm on 0.6-1.66 (design 30.2 kg) against the pinned pole −d_x2/√2 = −1e-3/√2"
-    value: -7.0710678e-4
-    tolerance: {rel: 1.0e-4}
-    tolerance_reason: "the closed form; the eigenvalue solver is accurate to ~1e-9 relative"
-    source: "spec 004 §Figures: 「the flat level is a pole pinned at −d/√2 by the s = 0 zeros of acceleration measurement」"
-    kind: derived
-  - id: fig9.m50_2_plateau
-    target: railway_fig9
-    quantity: "the same for the 50.2 kg design"
-    value: -7.0710678e-4
-    tolerance: {rel: 1.0e-4}
-    tolerance_reason: "the closed form"
-    source: "spec 004 §Figures"
-    kind: derived
-  - id: fig9.m30_2_lower_limit_ratio
-    target: railway_fig9
-    quantity: "mass ratio below which the 30.2 kg design loses stability ('rapidly unstable below about 60 %')"
-    value: 0.6
-    tolerance: {abs: 0.1}
-    tolerance_reason: "「約60%」 read to the nearest 10 %"
-    source: "4.2: 「それ以下では急激に不安定方向に変化する」"
-    kind: claim
-    expect: discrepancy
-    explanation: >-
-      The model loop stays stable down to a mass ratio of 0.288 (m2 = 8.69 kg) and the
-      flat α_cm is the pinned pole down to there. The loss at 8.69 kg does not depend on
-      the controller's tuning: every LQG tuning tried, designed at 30.2 kg, loses
-      stability at the same ratio 0.28778 (fig10.lower_limit_ratio), i.e. it is
-      structural (the spec: the roll node passes the actuator height). The 50.2 kg design
-      loses stability at 11.05 kg (ratio 0.220). The printed 60 % is not reproduced.
-  - id: fig9.m30_2_lower_limit_kg
-    target: railway_fig9
-    quantity: "body mass at the lower stability limit of the 30.2 kg design [kg]"
-    value: 8.69
-    tolerance: {abs: 0.005}
-    tolerance_reason: "half a unit of the spec's last digit"
-    source: "spec 004 §Figures: 「loss of stability near m2 = 8.69 kg is structural」"
-    kind: derived
-  - id: fig9.m30_2_upper_limit_ratio
-    target: railway_fig9
-    quantity: "upper mass-ratio stability limit of the 30.2 kg design (I fixed)"
-    value: 3.75
-    tolerance: {abs: 0.005}
-    tolerance_reason: "half a unit of the spec's last digit"
-    source: "spec 004 §Figures / Beyond the paper: 「0.29-3.75 with I fixed」, 「stable up to ~3.75x design mass」"
-    kind: derived
-  - id: fig9.m50_2_lower_limit_ratio
-    target: railway_fig9
-    quantity: "lower mass-ratio stability limit of the 50.2 kg design"
-    value: 0.6
-    compare: ge
-    tolerance_reason: "the claim read as a bound: unstable below about 60 %"
-    source: "4.2: 「それ以下では急激に不安定方向に変化する」 (both designs, Fig. 9)"
-    kind: claim
-    expect: discrepancy
-    explanation: "the 50.2 kg design is stable down to a ratio of 0.220 (11.05 kg); see fig9.m30_2_lower_limit_ratio"
-  - id: fig9.m50_2_lower_limit_kg
-    target: railway_fig9
-    quantity: "body mass at the lower stability limit of the 50.2 kg design [kg] (reported)"
-    value: 5.0
-    compare: ge
-    tolerance_reason: "reported value; the bound only excludes a degenerate search result"
-    source: "project: structural lower limit, compare fig9.m30_2_lower_limit_kg"
-    kind: derived
-  - id: fig9.m50_2_upper_limit_ratio
-    target: railway_fig9
-    quantity: "upper mass-ratio stability limit of the 50.2 kg design (reported; beyond the paper)"
-    value: 1.66
-    compare: ge
-    tolerance_reason: "must cover the experimental range (50.2/30.2 = 1.66) for the claim of robustness"
-    source: "4.2 / 5.(3): 「現実的な質量比の変動範囲で安定性が維持されており」"
-    kind: claim
-  # ------------------------------------------------------------ Fig. 10 (appendix, LQG)
-  - id: fig10.best_ratio
-    target: railway_fig10
-    quantity: "mass ratio (on 0.6-1.66) of the most negative α_max of the own LQG controller"
-    value: 1.0
-    tolerance: {abs: 0.2}
-    tolerance_reason: "'near 100 %' read as 80-120 %"
-    source: "4.2: 「LQG コントローラでは、質量比が100%付近のときが最も安定であり」"
-    kind: claim
-    expect: discrepancy
-    explanation: >-
-      Ref (4)'s LQG is not available. With pure acceleration measurements every LQG tuning
-      tried (ρ = 1e-8…1e-4, W = 1…1e6, V = 1e-8…1e-2, y2 and y3: 18 tunings) has a
-      closed-loop pole pinned at −√(V/W)/√2-like values near zero that dominates α_max
-      on the whole lower side, so α_max is flat for ratios ≤ 1 and the minimum is at the
-      lower end of the range (0.60 here); no tuning tried shows a minimum near 100 %.
-  - id: fig10.decrease_worse_than_increase
-    target: railway_fig10
-    quantity: "α_max at ratio 0.6 exceeds α_max at 1.66 (stability drops more for decreasing mass)"
-    value: true
-    source: "4.2: 「変動が生ずると安定性の低下が、特に質量比が減少する方向で著しい」"
-    kind: claim
-    expect: discrepancy
-    explanation: >-
-      The own LQG (ρ = 1e-6, y3) is flat at the pinned pole for decreasing mass and loses
-      stability for increasing mass (unstable above 1.19): the opposite direction.
-      Cheaper control (ρ = 1e-8) narrows the upper limit to 1.06; ρ ≥ 1e-4 keeps it
-      stable to 20x. The paper's direction is not reproduced by any tuning tried.
-  - id: fig10.lqg_range_narrower_than_hinf
-    target: railway_fig10
-    quantity: "the LQG stability range in mass ratio lies inside that of the H∞ type-4 design"
-    value: true
-    source: "abstract and 4.2: 「文献(4)で示された車体質量変動に対する LQG 制御の弱点が、H∞制御により改善できる」"
-    kind: claim
-  - id: fig10.lower_limit_ratio
-    target: railway_fig10
-    quantity: "lower mass-ratio stability limit of the LQG loop (same as H∞: structural)"
-    value: 0.2878
-    tolerance: {abs: 0.0005}
-    tolerance_reason: "the H∞ value of fig9 (0.28778) to 4 digits; the two limits agree if the loss is structural"
-    source: "project cross-check of the spec's 8.69 kg structural limit (8.69/30.2 = 0.2878)"
-    kind: derived
-  - id: table2.lmi_riccati_rel_diff
-    target: railway_table2
-    quantity: "max over types 1-4 of |γ_opt(LMI)/γ_opt(Riccati) − 1| at the Table 2 γ (optimal closed-loop levels)"
-    value: 1.0e-3
-    compare: le
-    tolerance_reason: "issue 7 'done when': the two syntheses agree on the railway plant to 1e-3 (bisection rtol 1e-4, LMI solver accuracy ~1e-6)"
-    source: "issue 7, part B / spec §Synthesis: 「Scaled: agrees with the checked Riccati bisection to 8e-5 relative」"
-    kind: derived
-  # ------------------------------------------------------------ weight study (beyond the paper)
-  - id: study.cu_scaling
-    target: railway_weight_study
-    quantity: "type-2 threshold with cu/2 divided by twice the threshold with cu (exact 1/cu scaling)"
-    value: 1.0
-    tolerance: {rel: 0.04}
-    tolerance_reason: "two Brent searches with xtol 2e-2 in log γ (each ±2 %)"
-    source: "spec 004 §Controller design: 「the type-2 instability threshold scales exactly as 1/cu」"
-    kind: derived
-  - id: study.min_advantage
-    target: railway_weight_study
-    quantity: "smallest ratio γ*(type 2)/γ*(type 4) over all weight variants (type 4's stability advantage)"
-    value: 1.0
-    compare: ge
-    tolerance_reason: "a bound: type 4 must reach a smaller γ than type 2 in every variant; independent of cu"
-    source: "5. 結言 (1): 「コントローラの安定性向上を図るために、車体のみでなく台車に関する状態量も観測することが望ましい」"
-    kind: claim
-  - id: study.wu_variant_type4_limit
-    target: railway_weight_study
-    quantity: "type-4 stability limit with W_u ∝ ((s + 2π·2)/(s + 2π·0.1))², cu recalibrated so type 2 stays at 95 (an upper bound when type 4 is stable on the whole grid)"
-    value: 1.0
-    compare: le
-    tolerance_reason: "the claim 'stable down to γ = 1' as a bound"
-    source: "spec 004 §Figures (fig5): 「reproduced with W_u variant (s + 2π2)/(s + 2π0.1)」; 4.1.1 「γを1まで小さくしても安定性は保たれる」"
-    kind: derived
+- id: table1.type3_measured
+  target: railway_table1
+  quantity: accelerations measured by type 3 (and 4)
+  value: x1_ddot x2_ddot phi_ddot
+  source:
+    where: Table 1, 'Measured acc.' for types 3, 4 (the code's own table read back)
+    line: 164
+    quote: Body lateral Body roll Bogie lateral
+  kind: derived
+- id: table1.type2_shape
+  target: railway_table1
+  quantity: body-weight shape of type 2
+  value: B
+  source:
+    where: Table 1, 'Weight func.' (OCR-garbled W_yBL, W_yBR for type 2; the code's own table read back)
+    line: 165
+    quote: Wyol Wyon
+  kind: derived
+- id: plant.a21
+  target: railway_table1
+  quantity: A0(2,1) of the model built from M, C, K vs the printed a21 = −(kL1 + kL2)/m1
+  value: -8266.6667
+  tolerance:
+    rel: 1.0e-07
+  tolerance_reason: the printed formula evaluated at the printed parameters, to 8 digits
+  source:
+    where: '2.2: the printed formula evaluated at the printed parameters (arithmetic, not agreement); A5 = A_s (correction
+      c2)'
+    line: 95
+    quote: a_{21} = -(k_{L1} + k_{L2})/m_{1}
+  kind: derived
+  note: checks that the model built from M, C, K reproduces the printed formula; true by construction of a correct
+    implementation
+- id: plant.a22
+  target: railway_table1
+  quantity: A0(2,2) vs the printed a22 = −r_P A_s²/m1
+  value: -66.145833
+  tolerance:
+    rel: 1.0e-07
+  tolerance_reason: the printed formula evaluated at the printed parameters, to 8 digits
+  source:
+    where: '2.2: the printed formula evaluated at the printed parameters (arithmetic, not agreement); A5 = A_s (correction
+      c2)'
+    line: 95
+    quote: a_{22} = -r_{P}A_{5}^{2}/m_{1}
+  kind: derived
+  note: checks that the model built from M, C, K reproduces the printed formula; true by construction of a correct
+    implementation
+- id: plant.a43
+  target: railway_table1
+  quantity: A0(4,3) vs the printed a43 = −kL2/m2
+  value: -596.02649
+  tolerance:
+    rel: 1.0e-07
+  tolerance_reason: the printed formula evaluated at the printed parameters, to 8 digits
+  source:
+    where: '2.2: the printed formula evaluated at the printed parameters (arithmetic, not agreement); A5 = A_s (correction
+      c2)'
+    line: 99
+    quote: a_{43} = -k_{L2}/m_{2}
+  kind: derived
+  note: checks that the model built from M, C, K reproduces the printed formula; true by construction of a correct
+    implementation
+- id: plant.a46
+  target: railway_table1
+  quantity: A0(4,6) vs the printed a46 = −r_P A_s² h2/m2
+  value: -13.141556
+  tolerance:
+    rel: 1.0e-07
+  tolerance_reason: the printed formula evaluated at the printed parameters, to 8 digits
+  source:
+    where: '2.2: the printed formula evaluated at the printed parameters (arithmetic, not agreement); A5 = A_s (correction
+      c2)'
+    line: 103
+    quote: a_{46} = -r_{P}A_{5}^{2}h_{2}/m_{2}
+  kind: derived
+  note: checks that the model built from M, C, K reproduces the printed formula; true by construction of a correct
+    implementation
+- id: plant.a65
+  target: railway_table1
+  quantity: A0(6,5) vs the printed a65 = −(kL2 h1² + kV2 b²)/I
+  value: -902.01731
+  tolerance:
+    rel: 1.0e-07
+  tolerance_reason: the printed formula evaluated at the printed parameters, to 8 digits
+  source:
+    where: '2.2: the printed formula evaluated at the printed parameters (arithmetic, not agreement); A5 = A_s (correction
+      c2)'
+    line: 107
+    quote: a_{65} = -(k_{L2}h_{1}^{2} + k_{V2}b^{2})/I
+  kind: derived
+  note: checks that the model built from M, C, K reproduces the printed formula; true by construction of a correct
+    implementation
+- id: plant.a66
+  target: railway_table1
+  quantity: A0(6,6) vs the printed a66 = −r_P A_s² h2²/I
+  value: -76.322115
+  tolerance:
+    rel: 1.0e-07
+  tolerance_reason: the printed formula evaluated at the printed parameters, to 8 digits
+  source:
+    where: '2.2: the printed formula evaluated at the printed parameters (arithmetic, not agreement); A5 = A_s (correction
+      c2)'
+    line: 107
+    quote: a_{66} = -r_{P}A_{5}^{2}h_{2}^{2}/I
+  kind: derived
+  note: checks that the model built from M, C, K reproduces the printed formula; true by construction of a correct
+    implementation
+- id: plant.b01_2
+  target: railway_table1
+  quantity: B01(2) vs the printed kL1/m1
+  value: 7666.6667
+  tolerance:
+    rel: 1.0e-07
+  tolerance_reason: the printed formula evaluated at the printed parameters, to 8 digits
+  source:
+    where: '2.2: the printed formula evaluated at the printed parameters (arithmetic, not agreement); A5 = A_s (correction
+      c2)'
+    line: 91
+    quote: B_{01} = \begin{bmatrix} 0 & k_{L1}/m_{1}
+  kind: derived
+  note: checks that the model built from M, C, K reproduces the printed formula; true by construction of a correct
+    implementation
+- id: plant.b02_6
+  target: railway_table1
+  quantity: B02(6) vs the printed h2/I
+  value: 0.19230769
+  tolerance:
+    rel: 1.0e-07
+  tolerance_reason: the printed formula evaluated at the printed parameters, to 8 digits
+  source:
+    where: '2.2: the printed formula evaluated at the printed parameters (arithmetic, not agreement); A5 = A_s (correction
+      c2)'
+    line: 93
+    quote: 0 & h_{2}/I \end{bmatrix}^{T}
+  kind: derived
+  note: checks that the model built from M, C, K reproduces the printed formula; true by construction of a correct
+    implementation
+- id: plant.f1_hz
+  target: railway_table1
+  quantity: first natural frequency (lower sway) of the uncontrolled vehicle [Hz]
+  value: 2.2
+  tolerance:
+    abs: 0.005
+  tolerance_reason: half a unit of the spec's last digit
+  source:
+    where: 'spec 004 §Plant: “−0.180 ± 13.81j (f1 = 2.20 Hz, zeta 0.013, lower sway)” (not printed in the paper)'
+  kind: derived
+- id: plant.zeta1
+  target: railway_table1
+  quantity: damping ratio of the lower-sway mode
+  value: 0.013
+  tolerance:
+    abs: 0.0005
+  tolerance_reason: half a unit of the spec's last digit
+  source:
+    where: 'spec 004 §Plant: “zeta 0.013”'
+  kind: derived
+- id: plant.f2_hz
+  target: railway_table1
+  quantity: second natural frequency (bogie lateral) [Hz]
+  value: 11.81
+  tolerance:
+    abs: 0.005
+  tolerance_reason: half a unit of the spec's last digit
+  source:
+    where: 'spec 004 §Plant: “−5.65 ± 73.98j (f2 = 11.81 Hz, bogie lateral)”'
+  kind: derived
+- id: plant.second_order_rel_error
+  target: railway_table1
+  quantity: max relative difference, velocity-acceleration form (5) vs the second-order model (poles, w→x2' vs x_R→x2,
+    u→x2' vs (p_v→x2)/A_s on 1-40 Hz)
+  value: 1.0e-09
+  compare: le
+  tolerance_reason: double-precision linear algebra on well-conditioned 6x6 systems (observed ~1e-14)
+  source:
+    where: 'spec 004 §Plant: “Cross-check the state-space model against a second-order model”'
+  kind: derived
+- id: fig4.w_bl_dc
+  target: railway_fig4
+  quantity: '|W_yBL(0)| at γ = 50'
+  value: 0.02
+  tolerance:
+    rel: 1.0e-09
+  tolerance_reason: 'exact: the 1/γ factor of the weights (spec)'
+  source:
+    where: '3.2'
+    line: 182
+    quote: ẍ2 に対する重み W_yAL, W_yBL は、γ = 50 のときのもの
+  kind: derived
+- id: fig4.acc_peak_hz
+  target: railway_fig4
+  quantity: frequency of the low-frequency peak of the uncontrolled |ẍ2/x_R| [Hz]
+  value: 2.2
+  tolerance:
+    abs: 0.03
+  tolerance_reason: grid step of the 600-point log grid on 0.1-100 Hz at 2.2 Hz (~0.025 Hz)
+  source:
+    where: '3.2: ; first natural frequency of the plant'
+    line: 182
+    quote: 車体左右加速度の応答特性についても、あわせて図中に示す
+  kind: derived
+- id: fig4.w_u_dc_over_hf
+  target: railway_fig4
+  quantity: '|W_u| at 0.1 Hz over |W_u| at 100 Hz (W_u penalises low frequencies)'
+  value: 1.0
+  compare: ge
+  tolerance_reason: 'qualitative: the weight must be larger at low frequency'
+  source:
+    where: '3.2: “制御入力 u に対する重み (W_u) については、低周波数領域での振動増大を抑制できるように設定する” (checks the assumed shape a2 against the
+      text; not agreement)'
+  kind: derived
+- id: fig5.type2_threshold
+  target: railway_fig5
+  quantity: γ below which the type-2 central controller has unstable poles (α_Km > 0)
+  value: 95.0
+  tolerance:
+    abs: 2.5
+  tolerance_reason: '「約95」: a value read to the nearest 5 in γ'
+  source:
+    where: 4.1.1
+    line: 196
+    quote: 車体の状態量のみ観測するタイプ2の場合,γを約95 より小さくすると,安定性は著しく劣化している
+  kind: calibration
+  note: used to fix the W_u gain cu (assumption a2); not agreement
+- id: fig5.type2_unstable_below_threshold
+  target: railway_fig5
+  quantity: every type-2 grid design below the threshold has α_Km > 0 (sharp degradation, no recovery)
+  value: true
+  source:
+    where: 4.1.1
+    line: 196
+    quote: γを約95 より小さくすると,安定性は著しく劣化している
+  kind: claim
+- id: fig5.type4_min_stable_gamma
+  target: railway_fig5
+  quantity: smallest grid γ above which every type-4 central controller is stable (α_Km < 0)
+  value: 1.0
+  compare: le
+  tolerance_reason: the claim is 'down to γ = 1', the lower end of the computed range
+  source:
+    where: 4.1.1
+    line: 196
+    quote: タイプ4では計 算上, γを1まで小さくしても安定性は保たれる
+  kind: claim
+  expect: discrepancy
+  explanation: 'As printed, type 4 has no fictitious noise on y3 (D21 = 0, singular) and is designed by the LMI
+    synthesis at 1.01 x its optimum (the Riccati central controller does not exist there). Its controller is unstable
+    at 18 of the 24 grid points (alpha_Km up to +1.3e4 1/s, e.g. +1.14e4 at gamma = 39.9); the smallest gamma above
+    which every grid design is stable is 126. The LMI controller is not unique: its poles follow the conditioning
+    of the reconstruction, not a property of the problem. The regularised Riccati variant (eps = 1e-3, assumption
+    a3) is stable down to 3.98 (fig5.variant_type4_min_stable_gamma) and to gamma = 0.1 with the spec''s W_u variant
+    (study.wu_variant_type4_limit). The printed ''stable down to gamma = 1'' is not reproduced by the as-printed
+    design.'
+- id: fig5.type4_alpha_km_larger
+  target: railway_fig5
+  quantity: α_Km of type 4 at γ = 40 (its 5 ms limit) exceeds α_Km of type 2 at γ = 95
+  value: true
+  source:
+    where: 4.1.1
+    line: 196
+    quote: 両者を安定な 制御が可能な ακm の最大値で比較するとタイプ4の ほうが大きく, 安定性の余裕が小さい
+  kind: claim
+  note: 'as printed (LMI) the type-4 alpha_Km at gamma = 39.9 is +1.14e4 1/s, an unstable controller, against -1.0
+    for type 2 at 95: the predicate holds, but through an unstable type-4 controller that could not run on a rig
+    (its 5 ms sampled loop is unstable, fig6.sampled_all_stable); with the old y3 noise it held by construction
+    (pinned pole -7.1e-4)'
+- id: fig5.variant_type4_min_stable_gamma
+  target: railway_fig5
+  quantity: smallest grid gamma above which every type-4 controller of the regularised Riccati variant (eps = 1e-3
+    on y3) is stable
+  value: 3.98
+  tolerance:
+    rel: 0.26
+  tolerance_reason: one step of the 24-point log grid (ratio 1.259)
+  source:
+    where: 'assumption variant a3 (spec 004 §Controller design: mildly unstable below 3.4-4.9 with the default W_u)'
+  kind: derived
+- id: fig5.type4_unstable_grid_designs
+  target: railway_fig5
+  quantity: number of the 24 grid gammas at which the as-printed (LMI) type-4 controller is unstable (alpha_Km >=
+    0); reported
+  value: 1
+  compare: ge
+  tolerance_reason: reported count (obtained 18); the bound says that at least one as-printed type-4 controller
+    is unstable
+  source:
+    where: 'project: the as-printed design of types 3/4 (assumption a9)'
+  kind: derived
+- id: fig6.type2_minus_type1_mid_db
+  target: railway_fig6
+  quantity: mean dB of |x2/x_R| on 3-10 Hz, type 2 (γ = 95) minus type 1 (γ = 150); 'hardly any improvement' = type
+    2 gains less than 1 dB
+  value: -1.0
+  compare: ge
+  tolerance_reason: '1 dB: the smallest difference readable on the paper''s dB-scale plots; band and bound fixed
+    before the responses were computed'
+  source:
+    where: 4.1.2
+    line: 215
+    quote: タイプ2ではほとんど制振効果の改善は見ら れない
+  kind: claim
+  note: 'as printed: type 2 is 2.57 dB worse than type 1 on 3-10 Hz (band means -5.98 vs -8.55 dB): no improvement,
+    as printed'
+- id: fig6.type4_minus_type3_mid_db
+  target: railway_fig6
+  quantity: mean dB of |x2/x_R| on 3-10 Hz, type 4 (γ = 40) minus type 3 (γ = 75); 'improvement' = type 4 at least
+    1 dB lower
+  value: -1.0
+  compare: le
+  tolerance_reason: 1 dB, as fig6.type2_minus_type1_mid_db; fixed before the responses were computed
+  source:
+    where: 4.1.2
+    line: 215
+    quote: タイプ4では中間周波数領域での制 振効果の改善が見られる
+  kind: claim
+  expect: discrepancy
+  explanation: As printed (LMI designs of types 3/4, no y3 noise) type 4 is 3.15 dB worse than type 3 on 3-10 Hz
+    (band means -7.87 vs -11.01 dB); the regularised Riccati variant gives +2.96 dB (fig6.variant_type4_minus_type3_mid_db).
+    The W_yB weight with its assumed 15 Hz corner spreads the effort over a wider band; the paper attributes its
+    improvement to controller stability on the rig (model error), which the simulated counterpart does not have.
+- id: fig6.bogie_observation_improves_damping
+  target: railway_fig6
+  quantity: 'headline: adding the bogie acceleration improves damping: the larger of (type 3 - type 1) and (type
+    4 - type 2) of the mean dB of |x2/x_R| on 3-10 Hz, continuous as-printed designs at the Table 2 gamma'
+  value: 0.0
+  compare: le
+  tolerance_reason: '''improves'' read as a lower band mean for both weight shapes; 0 dB because any reduction is
+    an improvement (the margin is reported: -1.88 dB, so the 1-dB readability bound of the other Fig. 6 entries
+    is met too)'
+  source:
+    where: 4.1.2 end and abstract
+    line: 233
+    quote: 車体,台車両方の状態量を観測す ることにより,安定性,制振効果ともに向上し
+    more:
+    - line: 15
+      quote: it is shown that the addition of a bogie-related state variable to body-related ones provides better
+        control performance
+  kind: claim
+  note: 'as printed: type 3 - type 1 = -2.46 dB, type 4 - type 2 = -1.88 dB. It passes only with the as-printed
+    (LMI) designs of types 3/4: with the regularised Riccati variant it is +0.33 / +0.72 dB (fig6.variant_bogie_observation_db).
+    The ''stability'' half of the claim is fig5.type4_min_stable_gamma (discrepancy).'
+- id: fig6.variant_bogie_observation_db
+  target: railway_fig6
+  quantity: as fig6.bogie_observation_improves_damping with the regularised Riccati variant (eps = 1e-3 on y3) for
+    types 3/4
+  value: 0.0
+  compare: le
+  tolerance_reason: as fig6.bogie_observation_improves_damping
+  source:
+    where: 'assumption variant a3; issue 17 audit: in the old model the 3-10 Hz band gets worse by 0.3-0.7 dB'
+  kind: derived
+  expect: discrepancy
+  explanation: 'with y3 noise eps = 1e-3 the bogie acceleration makes the band worse: type 3 - type 1 = +0.33 dB,
+    type 4 - type 2 = +0.72 dB (the audit finding); the outcome of the headline depends on the y3 noise'
+- id: fig6.variant_type4_minus_type3_mid_db
+  target: railway_fig6
+  quantity: type 4 minus type 3, mean dB on 3-10 Hz, with the regularised Riccati variant (reported)
+  value: 2.96
+  tolerance:
+    abs: 0.005
+  tolerance_reason: the value of the previous primary design, to its last digit
+  source:
+    where: assumption variant a3
+  kind: derived
+- id: fig6.sampled_type2_minus_type1_mid_db
+  target: railway_fig6
+  quantity: as fig6.type2_minus_type1_mid_db with the Riccati controllers in the sampled-data loop at the experiment's
+    5 ms (Tustin + one-sample delay); nan when a loop is unstable (no steady-state response)
+  value: -1.0
+  compare: ge
+  tolerance_reason: '1 dB: the smallest difference readable on the paper''s dB-scale plots; band and bound fixed
+    before the responses were computed'
+  source:
+    where: 4.1.2
+    line: 215
+    quote: タイプ2ではほとんど制振効果の改善は見ら れない
+    more:
+    - line: 215
+      quote: サンプリング周期は5msとし
+  kind: claim
+  expect: discrepancy
+  explanation: 'The type-2 loop at γ = 95 is unstable with its controller sampled at 5 ms (spectral radius 2.32
+    with Tustin + one-sample delay, unstable modes at 62.4 Hz; 2.3-4.8 over the four discretisations), so there
+    is no steady-state response to compare and the obtained value is nan. In the model the sampled type-2 loop is
+    stable only from γ ≈ 126-159 at 5 ms (fig7), above the Table 2 value 95 that ran on the rig. The other sampled
+    loops are stable (type 1: −8.60 dB sampled, −8.55 dB continuous).'
+- id: fig6.sampled_type4_minus_type3_mid_db
+  target: railway_fig6
+  quantity: as fig6.type4_minus_type3_mid_db with the as-printed controllers in the sampled-data loop at 5 ms (Tustin
+    + one-sample delay); nan when a loop is unstable
+  value: -1.0
+  compare: le
+  tolerance_reason: 1 dB, as fig6.type2_minus_type1_mid_db; fixed before the responses were computed
+  source:
+    where: 4.1.2
+    line: 215
+    quote: タイプ4では中間周波数領域での制 振効果の改善が見られる
+    more:
+    - line: 215
+      quote: サンプリング周期は5msとし
+  kind: claim
+  expect: discrepancy
+  explanation: The as-printed type-4 controller (LMI, gamma = 40) has alpha_Km = +1.1e4 1/s; sampled at 5 ms the
+    loop is unstable (spectral radius 2.13), so there is no steady-state response (nan). The type-3 sampled loop
+    is stable (1 - rho = 3.5e-8). With the regularised Riccati variant the old result was type 4 1.35 dB worse.
+- id: fig6.sampled_all_stable
+  target: railway_fig6
+  quantity: the sampled-data loop (5 ms, Tustin + one-sample delay, ZOH vehicle) of every as-printed type at its
+    Table 2 gamma has spectral radius < 1
+  value: true
+  source:
+    where: 4.1.2
+    line: 215
+    quote: サンプリング周期は5msとし、それぞれ実験上、 最良とみなせるものを用いた
+  kind: claim
+  expect: discrepancy
+  explanation: 'Types 1 and 3 are stable (0.99811, 1 - 3.5e-8); type 2 at gamma = 95 (Riccati central) is not (2.32,
+    modes at 62.4 Hz) and neither is type 4 at 40 (LMI, 2.13: its controller pole at +1.1e4 1/s). The printed gamma
+    values ran on the rig; the model does not reproduce that for types 2 and 4.'
+- id: table2.type1_loop_stable
+  target: railway_table2
+  quantity: closed loop of the as-printed type-1 design at gamma = 150 is stable (alpha_cm < 0)
+  value: true
+  source:
+    where: Table 2 and 4.1.2 (the Table 2 controllers ran on the rig, so their loops work)
+    line: 215
+    quote: ここでの検討で用いた コントローラについて、設計の際に与えた重み関数の 係数 γを表2に示す
+    more:
+    - line: 225
+      quote: "150\t95\t75\t40"
+  kind: claim
+- id: table2.type1_controller_stable
+  target: railway_table2
+  quantity: as-printed type-1 controller at its Table 2 gamma is stable (alpha_Km < 0); reported
+  value: true
+  source:
+    where: 'not printed: the paper states controller stability only for types 2 and 4 (4.1.1); reported'
+  kind: derived
+- id: table2.type2_loop_stable
+  target: railway_table2
+  quantity: closed loop of the as-printed type-2 design at gamma = 95 is stable (alpha_cm < 0)
+  value: true
+  source:
+    where: Table 2 and 4.1.2 (the Table 2 controllers ran on the rig, so their loops work)
+    line: 215
+    quote: ここでの検討で用いた コントローラについて、設計の際に与えた重み関数の 係数 γを表2に示す
+    more:
+    - line: 225
+      quote: "150\t95\t75\t40"
+  kind: claim
+  note: type 2's controller stability at γ = 95 is the calibration point (fig5.type2_threshold), not checked here
+- id: table2.type3_loop_stable
+  target: railway_table2
+  quantity: closed loop of the as-printed type-3 design at gamma = 75 is stable (alpha_cm < 0)
+  value: true
+  source:
+    where: Table 2 and 4.1.2 (the Table 2 controllers ran on the rig, so their loops work)
+    line: 215
+    quote: ここでの検討で用いた コントローラについて、設計の際に与えた重み関数の 係数 γを表2に示す
+    more:
+    - line: 225
+      quote: "150\t95\t75\t40"
+  kind: claim
+  note: 'as printed (LMI): alpha_cm = -7.1e-6 1/s, a pole next to the imaginary axis (eps -> 0 limit of the pinned
+    pole, fig. table2 eps study)'
+- id: table2.type3_controller_stable
+  target: railway_table2
+  quantity: as-printed type-3 controller at its Table 2 gamma is stable (alpha_Km < 0); reported
+  value: true
+  source:
+    where: 'not printed: the paper states controller stability only for types 2 and 4 (4.1.1); reported'
+  kind: derived
+- id: table2.type4_loop_stable
+  target: railway_table2
+  quantity: closed loop of the as-printed type-4 design at gamma = 40 is stable (alpha_cm < 0)
+  value: true
+  source:
+    where: Table 2 and 4.1.2 (the Table 2 controllers ran on the rig, so their loops work)
+    line: 215
+    quote: ここでの検討で用いた コントローラについて、設計の際に与えた重み関数の 係数 γを表2に示す
+    more:
+    - line: 225
+      quote: "150\t95\t75\t40"
+  kind: claim
+  note: 'as printed (LMI): alpha_cm = -5.4e-7 1/s, a pole next to the imaginary axis'
+- id: table2.type4_controller_stable
+  target: railway_table2
+  quantity: as-printed type-4 controller (LMI, no y3 noise) at gamma = 40 is stable (alpha_Km < 0)
+  value: true
+  source:
+    where: 4.1.1 (type 4 stable for every computed gamma >= 1)
+    line: 196
+    quote: タイプ4では計 算上, γを1まで小さくしても安定性は保たれる
+  kind: claim
+  expect: discrepancy
+  explanation: 'The as-printed type-4 controller at gamma = 40 (LMI at 1.01 x optimum) has alpha_Km = +1.10e4 1/s:
+    an unstable controller (flagged red in the Table 2 figure, column ''controller''). Its closed loop is stable
+    (alpha_cm = -5.4e-7). The regularised Riccati variant''s central controller is stable (-7.0e-4).'
+- id: table2.type4_alpha_km
+  target: railway_table2
+  quantity: alpha_Km of the as-printed type-4 controller at gamma = 40 [1/s] (reported; >= 0 flags an unstable controller)
+  value: 0.0
+  compare: ge
+  tolerance_reason: 'a flag: the obtained value (+1.1e4) is reported in the row; the bound only says unstable'
+  source:
+    where: 'issue 17: the unstable LMI type-4 controller in Table 2 must be flagged'
+  kind: derived
+- id: fig7.type4_5ms_min_gamma
+  target: railway_fig7
+  quantity: smallest γ (sweep grid) above which the type-4 loop with the controller discretised at 5 ms (Tustin
+    + one-sample delay) is stable
+  value: 200.0
+  tolerance_reason: 'reported: the model limit (as-printed design) lies on the sweep grid; the printed value is
+    an experimental rig limit (not_carried, experimental)'
+  source:
+    where: 4.1.2 (the printed 40 is an experimental limit, see not_carried)
+  kind: derived
+  compare: le
+  note: 'as printed (LMI type 4): 5 ms 126-159, 1 ms 126 over the four discretisations; the regularised Riccati
+    variant gave 5.0-8.0 (5 ms) and 1.0-4.0 (1 ms)'
+- id: fig7.type4_1ms_min_gamma
+  target: railway_fig7
+  quantity: the same at 1 ms
+  value: 200.0
+  tolerance_reason: 'reported: the model limit (as-printed design) lies on the sweep grid; the printed value is
+    an experimental rig limit (not_carried, experimental)'
+  source:
+    where: 4.1.2 (the printed 10 is an experimental limit, see not_carried)
+  kind: derived
+  compare: le
+  note: 'as printed (LMI type 4): 5 ms 126-159, 1 ms 126 over the four discretisations; the regularised Riccati
+    variant gave 5.0-8.0 (5 ms) and 1.0-4.0 (1 ms)'
+- id: fig7.type4_1ms_helps
+  target: railway_fig7
+  quantity: 'type 4: the smallest stable γ at 1 ms is below that at 5 ms'
+  value: true
+  source:
+    where: 4.1.1
+    line: 198
+    quote: タイプ4についてサンプリング 周期を1msまで短縮する制御では,γを下げても安 定な制御が可能であった
+  kind: claim
+  note: 'as printed: 126 (1 ms) < 158.8 (5 ms), one grid step'
+- id: fig7.type2_1ms_no_help
+  target: railway_fig7
+  quantity: 'type 2: the smallest stable γ at 1 ms is not below that at 5 ms'
+  value: true
+  source:
+    where: 4.1.1
+    line: 198
+    quote: タイプ2では,サンプ リング周期を短縮すると…1msでは5 msの場合よりもγ値を小さくすることができなかっ た
+  kind: claim
+  note: 'the model limits are ≈126-159 at both periods (spec: 130-200); the paper''s reason (a zero near z = 1)
+    is checked in fig7.type2_zero_closer_than_type4 and does not single out type 2 in the model'
+- id: fig7.1ms_better_response
+  target: railway_fig7
+  quantity: 'mean dB of |x2/x_R| on 3-10 Hz: 1 ms at gamma = 10 below 5 ms at gamma = 40 (as-printed type 4, Tustin
+    + delay; inf when the sampled loop is unstable)'
+  value: true
+  source:
+    where: 4.1.2
+    line: 231
+    quote: 車体、台車両方の状態量 を観測し、サンプリング周期を5msから1msに短縮 することにより、さらに大幅な制振性能の改善が可能 となる
+  kind: claim
+  expect: discrepancy
+  explanation: both sampled loops of the as-printed (LMI) type-4 controller are unstable (gamma = 40 at 5 ms and
+    gamma = 10 at 1 ms, smallest stable gamma 126-159), so neither has a steady-state response; with the regularised
+    Riccati variant the claim held
+- id: fig7.type2_zero_distance_1ms
+  target: railway_fig7
+  quantity: '|1 − z| of the real zero nearest to z = 1 over the channels of the type-2 Riccati controller (γ = 95)
+    discretised at 1 ms (Tustin + one-sample delay)'
+  value: 0.0008974
+  tolerance:
+    rel: 0.001
+  tolerance_reason: closed form from the continuous zero quoted to 4 digits; the central controller moves slightly
+    with the bisection's optimal level (rtol 1e-4)
+  source:
+    where: 'project cross-check: Tustin image |s|T/(1 + |s|T/2) of the continuous zero s = −0.8978 1/s of the ẍ2
+      channel (zeros of the continuous channel, control.zeros); the one-sample delay adds a pole only'
+  kind: derived
+- id: fig7.type2_zero_distance_5ms
+  target: railway_fig7
+  quantity: the same at 5 ms
+  value: 0.004479
+  tolerance:
+    rel: 0.001
+  tolerance_reason: as fig7.type2_zero_distance_1ms
+  source:
+    where: 'project cross-check: |s|T/(1 + |s|T/2) with s = −0.8978 1/s, T = 5 ms'
+  kind: derived
+- id: fig7.type4_zero_distance_1ms
+  target: railway_fig7
+  quantity: '|1 - z| of the real zero nearest to z = 1 over the channels of the as-printed type-4 controller (LMI,
+    gamma = 10) discretised at 1 ms (Tustin + one-sample delay)'
+  value: 6.642e-05
+  tolerance:
+    rel: 0.01
+  tolerance_reason: 'reported: the LMI controller is a solver output (not unique), no closed form'
+  source:
+    where: 'project: the as-printed design; the regularised Riccati variant gave 7.066e-7 (phi_ddot channel, s =
+      -7.066e-4 1/s)'
+  kind: derived
+- id: fig7.type2_zero_closer_than_type4
+  target: railway_fig7
+  quantity: 'at 1 ms the type-2 controller (gamma = 95) has a real zero closer to z = 1 than the as-printed type-4
+    controller (gamma = 10): nearest over the channels, Tustin + one-sample delay'
+  value: true
+  source:
+    where: 4.1.1
+    line: 198
+    quote: タイプ2では,サンプ リング周期を短縮すると実軸上の1に極めて近い位置 に零点が現れるため安定性に問題が生じ
+  kind: claim
+  expect: discrepancy
+  explanation: 'A slow continuous zero s0 maps to 1 - |s0|T/(1 + |s0|T/2) under Tustin, so zeros approach z = 1
+    in proportion to the sampling period for every type. Type 2''s nearest real zero is at 1 - 8.97e-4 at 1 ms (x2_ddot
+    channel, s0 = -0.898 1/s); the as-printed type-4 (LMI) controller''s is at 1 - 6.6e-5, closer (the old regularised
+    variant: 1 - 7.1e-7). A zero near 1 does not single out type 2 in the model.'
+- id: fig8.all_stable
+  target: railway_fig8
+  quantity: every continuous loop of Fig. 8 with the as-printed type-4 controller (designs 30.2 / 50.2 kg, plants
+    30.2, 40.2, 50.2 kg) is stable
+  value: true
+  source:
+    where: 4.2 (all six conditions were run)
+    line: 235
+    quote: 車体質量が増加する場合および減少する場 合の両方において
+  kind: claim
+  expect: discrepancy
+  explanation: 'With the as-printed (LMI) type-4 controllers 4 of the 6 loops are unstable: alpha_cm = +0.184 (30.2
+    -> 40.2 kg), +0.297 (30.2 -> 50.2), +0.256 (50.2 -> 30.2), +0.032 (50.2 -> 40.2); only the nominal loops are
+    stable (-3.8e-4, -4.5e-4). The regularised Riccati variant keeps all six stable (fig8.variant_all_stable), by
+    construction of its pinned pole -7.07e-4.'
+- id: fig8.unstable_loops
+  target: railway_fig8
+  quantity: number of the six continuous Fig. 8 loops with the as-printed (LMI) type-4 controller that are unstable
+    (reported)
+  value: 4
+  tolerance:
+    abs: 0.5
+  tolerance_reason: a count
+  source:
+    where: 'issue 17: the LMI loops of Figs 8/9 must be reported'
+  kind: derived
+- id: fig8.variant_all_stable
+  target: railway_fig8
+  quantity: every Fig. 8 loop with the regularised Riccati variant (eps = 1e-3 on y3) is stable
+  value: true
+  source:
+    where: assumption variant a3
+  kind: derived
+  note: 'alpha_cm = -7.07e-4 in all six loops: the pole pinned by the y3 noise (by construction)'
+- id: fig8.increase_peak_change_db
+  target: railway_fig8
+  quantity: largest rise of the peak |x2/x_R| over 1-40 Hz when the mass increases (design 30.2 kg, plants 40.2,
+    50.2 kg) against the nominal plant [dB]
+  value: 3.0
+  compare: le
+  tolerance_reason: '''no marked degradation'' taken as a peak rise of at most 3 dB (factor √2); bound fixed before
+    the responses were computed'
+  source:
+    where: 4.2 (Fig. 8(a))
+    line: 235
+    quote: 顕著な制振効果の劣化は認められ
+    more:
+    - line: 242
+      quote: ない.すなわち, ロバスト性が保たれており
+  kind: claim
+  expect: discrepancy
+  explanation: 'with the as-printed (LMI) controller the mass-varied loops are unstable (fig8.all_stable): no steady-state
+    response, obtained nan. With the regularised Riccati variant the old values were +1.1 dB (increase) and +3.77
+    dB (decrease).'
+- id: fig8.decrease_peak_change_db
+  target: railway_fig8
+  quantity: the same when the mass decreases (design 50.2 kg, plants 40.2, 30.2 kg) [dB]
+  value: 3.0
+  compare: le
+  tolerance_reason: as fig8.increase_peak_change_db
+  source:
+    where: 4.2 (Fig. 8(b))
+    line: 235
+    quote: 顕著な制振効果の劣化は認められ
+    more:
+    - line: 242
+      quote: ない.すなわち, ロバスト性が保たれており
+  kind: claim
+  expect: discrepancy
+  explanation: 'with the as-printed (LMI) controller the mass-varied loops are unstable (fig8.all_stable): no steady-state
+    response, obtained nan. With the regularised Riccati variant the old values were +1.1 dB (increase) and +3.77
+    dB (decrease).'
+- id: fig8.heavy_design_less_effective
+  target: railway_fig8
+  quantity: at the design mass, the 50.2 kg design reduces |x2/x_R| less than the 30.2 kg design (mean dB of controlled/uncontrolled
+    on 1-40 Hz)
+  value: true
+  source:
+    where: '4.2'
+    line: 242
+    quote: 半車 体質量が 50.2 kg のほうが 30.2 kg よりもノミナル条 件での制振効果が小さい
+  kind: claim
+  expect: discrepancy
+  explanation: as printed the heavier design reduces more at its design mass (-1.53 dB mean against -0.64 dB on
+    1-40 Hz); the paper attributes its result to the same weights and gamma for both masses, which is what is done
+    here
+- id: fig8.sampled_all_stable
+  target: railway_fig8
+  quantity: every loop of Fig. 8 with the as-printed controller sampled at 1 ms (Tustin + one-sample delay, ZOH
+    vehicle) has spectral radius < 1
+  value: true
+  source:
+    where: 4.2 (all six conditions were run)
+    line: 235
+    quote: サンプリング周期は1 ms(γ=10)としている
+    more:
+    - line: 235
+      quote: 車体質量が増加する場合および減少する場 合の両方において
+  kind: claim
+  expect: discrepancy
+  explanation: 'all six sampled loops of the as-printed (LMI) controller are unstable (spectral radius 2.3-2.7,
+    modes near 250 Hz: the controller has fast poles). With the regularised Riccati variant all six were stable,
+    through the pinned pole e^{-T d/sqrt2}.'
+- id: fig8.sampled_increase_peak_change_db
+  target: railway_fig8
+  quantity: as fig8.increase_peak_change_db with the as-printed controller in the sampled-data loop at 1 ms (Tustin
+    + one-sample delay) [dB]
+  value: 3.0
+  compare: le
+  tolerance_reason: '''no marked degradation'' taken as a peak rise of at most 3 dB (factor √2); bound fixed before
+    the responses were computed'
+  source:
+    where: '4.2'
+    line: 235
+    quote: サンプリング周期は1 ms
+    more:
+    - line: 235
+      quote: 顕著な制振効果の劣化は認められ
+  kind: claim
+  expect: discrepancy
+  explanation: 'every sampled loop of the as-printed controller is unstable (fig8.sampled_all_stable): obtained
+    nan. The regularised Riccati variant gave +1.04 dB (increase) and +3.75 dB (decrease).'
+- id: fig8.sampled_decrease_peak_change_db
+  target: railway_fig8
+  quantity: as fig8.decrease_peak_change_db with the as-printed controller in the sampled-data loop at 1 ms (Tustin
+    + one-sample delay) [dB]
+  value: 3.0
+  compare: le
+  tolerance_reason: as fig8.increase_peak_change_db
+  source:
+    where: '4.2'
+    line: 235
+    quote: サンプリング周期は1 ms
+    more:
+    - line: 235
+      quote: 顕著な制振効果の劣化は認められ
+  kind: claim
+  expect: discrepancy
+  explanation: 'every sampled loop of the as-printed controller is unstable (fig8.sampled_all_stable): obtained
+    nan. The regularised Riccati variant gave +1.04 dB (increase) and +3.75 dB (decrease).'
+- id: fig9.m30_2_flat_spread
+  target: railway_fig9
+  quantity: relative spread (max−min)/|mean| of α_cm over mass ratio 0.6-1.66, design 30.2 kg
+  value: 0.1
+  compare: le
+  tolerance_reason: '''ほぼ一定'' taken as within ±5 % of the mean; bound fixed before computing'
+  source:
+    where: '4.2'
+    line: 251
+    quote: 車体 の質量比が約 60%以上で安定性はほぼ一定に維持さ れているが
+  kind: claim
+  expect: discrepancy
+  explanation: 'With the as-printed (LMI) controller alpha_cm on mass ratio 0.6-1.66 runs from -3.8e-4 to +0.29
+    (30.2 kg design) and -4.5e-4 to +0.25 (50.2 kg): the loop is unstable over much of the range (fig8). The old
+    pass came from the pole pinned at -d_x2/sqrt(2) by the y3 noise (fig9.variant_m30_2_flat_spread).'
+- id: fig9.m50_2_flat_spread
+  target: railway_fig9
+  quantity: the same for the 50.2 kg design
+  value: 0.1
+  compare: le
+  tolerance_reason: as fig9.m30_2_flat_spread
+  source:
+    where: '4.2'
+    line: 251
+    quote: 車体 の質量比が約 60%以上で安定性はほぼ一定に維持さ れているが
+  kind: claim
+  expect: discrepancy
+  explanation: 'With the as-printed (LMI) controller alpha_cm on mass ratio 0.6-1.66 runs from -3.8e-4 to +0.29
+    (30.2 kg design) and -4.5e-4 to +0.25 (50.2 kg): the loop is unstable over much of the range (fig8). The old
+    pass came from the pole pinned at -d_x2/sqrt(2) by the y3 noise (fig9.variant_m30_2_flat_spread).'
+- id: fig9.m30_2_lower_limit_ratio
+  target: railway_fig9
+  quantity: mass ratio below which the 30.2 kg design loses stability ('rapidly unstable below about 60 %')
+  value: 0.6
+  tolerance:
+    abs: 0.1
+  tolerance_reason: 「約60%」 read to the nearest 10 %
+  source:
+    where: '4.2'
+    line: 251
+    quote: それ以下では急激に不安定方向に変化す る
+  kind: claim
+  expect: discrepancy
+  explanation: 'As printed the 30.2 kg design is stable on 0.288-1.065: its lower limit 0.288 (m2 = 8.69 kg) is
+    the structural one (the same for the Riccati variant and every LQG tuning, fig10.lower_limit_ratio), far below
+    the printed 60 %; it loses stability above 1.065 instead.'
+- id: fig9.m30_2_lower_limit_kg
+  target: railway_fig9
+  quantity: body mass at the lower stability limit of the 30.2 kg design [kg]
+  value: 8.69
+  tolerance:
+    abs: 0.005
+  tolerance_reason: half a unit of the spec's last digit
+  source:
+    where: 'spec 004 §Figures: loss of stability near m2 = 8.69 kg is structural'
+  kind: derived
+- id: fig9.m30_2_upper_limit_ratio
+  target: railway_fig9
+  quantity: 'upper mass-ratio stability limit of the as-printed 30.2 kg design (I fixed): must cover the experimental
+    range 1.66'
+  value: 1.66
+  tolerance_reason: the experimental range 50.2/30.2 = 1.66 over which the paper ran and found stability
+  source:
+    where: 5.(3)
+    line: 272
+    quote: 現実的な質量比の変動範囲 で安定性が維持されており
+  kind: claim
+  compare: ge
+  expect: discrepancy
+  explanation: 'the as-printed (LMI) 30.2 kg design loses stability at a mass ratio of 1.065 (32.2 kg): the loops
+    at 40.2 and 50.2 kg are unstable (fig8.all_stable). The regularised Riccati variant is stable to 3.75 (fig9.variant_m30_2_upper_limit_ratio).'
+- id: fig9.m50_2_lower_limit_ratio
+  target: railway_fig9
+  quantity: lower mass-ratio stability limit of the 50.2 kg design
+  value: 0.6
+  tolerance_reason: 「約60%」 read to the nearest 10 %, as fig9.m30_2_lower_limit_ratio (was a one-sided bound, which
+    would count a loop unstable above 60 % as a pass)
+  source:
+    where: 4.2 (both designs)
+    line: 251
+    quote: それ以下では急激に不安定方向に変化す る
+  kind: claim
+  expect: discrepancy
+  explanation: 'as printed the 50.2 kg design loses stability below a mass ratio of 0.851 (42.7 kg), so it is unstable
+    at 40.2 and 30.2 kg; the printed about 60 % is not reproduced (the regularised variant: 0.220)'
+  tolerance:
+    abs: 0.1
+- id: fig9.m50_2_lower_limit_kg
+  target: railway_fig9
+  quantity: body mass at the lower stability limit of the 50.2 kg design [kg] (reported)
+  value: 5.0
+  compare: ge
+  tolerance_reason: reported value; the bound only excludes a degenerate search result
+  source:
+    where: 'project: structural lower limit, compare fig9.m30_2_lower_limit_kg'
+  kind: derived
+  note: 'as printed: 42.7 kg'
+- id: fig9.m50_2_upper_limit_ratio
+  target: railway_fig9
+  quantity: upper mass-ratio stability limit of the 50.2 kg design (reported; beyond the paper)
+  value: 1.66
+  compare: ge
+  tolerance_reason: must cover the experimental range (50.2/30.2 = 1.66) for the claim of robustness
+  source:
+    where: 5.(3)
+    line: 272
+    quote: 現実的な質量比の変動範囲 で安定性が維持されており
+  kind: claim
+  note: as printed the 50.2 kg design stays stable upward to the search end (10x); its weak side is the decrease
+    (fig9.m50_2_lower_limit_ratio)
+- id: fig9.unstable_grid_points
+  target: railway_fig9
+  quantity: number of mass-ratio grid points on 0.6-1.66 (both designs) where the as-printed (LMI) loop is unstable
+    (reported)
+  value: 20
+  tolerance:
+    abs: 0.5
+  tolerance_reason: a count on the configured grid
+  source:
+    where: 'issue 17: the LMI loops of Figs 8/9 must be reported'
+  kind: derived
+- id: fig9.variant_m30_2_flat_spread
+  target: railway_fig9
+  quantity: relative spread of alpha_cm on 0.6-1.66 for the regularised Riccati variant, 30.2 kg design
+  value: 0.1
+  compare: le
+  tolerance_reason: the bound of fig9.m30_2_flat_spread
+  source:
+    where: assumption variant a3
+  kind: derived
+  note: '1e-9: alpha_cm is the pole pinned at -d_x2/sqrt(2), independent of m2 (by construction)'
+- id: fig9.variant_m30_2_plateau
+  target: railway_fig9
+  quantity: median alpha_cm on 0.6-1.66 of the regularised Riccati variant (30.2 kg design) against the pinned pole
+    -d_x2/sqrt(2) = -1e-3/sqrt(2)
+  value: -0.00070710678
+  tolerance:
+    rel: 0.0001
+  tolerance_reason: the closed form
+  source:
+    where: 'spec 004 §Figures: the pole pinned at -d/sqrt(2)'
+  kind: derived
+- id: fig9.variant_m50_2_plateau
+  target: railway_fig9
+  quantity: median alpha_cm on 0.6-1.66 of the regularised Riccati variant (50.2 kg design) against the pinned pole
+    -d_x2/sqrt(2) = -1e-3/sqrt(2)
+  value: -0.00070710678
+  tolerance:
+    rel: 0.0001
+  tolerance_reason: the closed form
+  source:
+    where: 'spec 004 §Figures: the pole pinned at -d/sqrt(2)'
+  kind: derived
+- id: fig9.variant_m30_2_lower_limit_kg
+  target: railway_fig9
+  quantity: lower stability limit of the regularised Riccati variant, 30.2 kg design [kg]
+  value: 8.69
+  tolerance:
+    abs: 0.005
+  tolerance_reason: half a unit of the spec's last digit
+  source:
+    where: spec 004 §Figures
+  kind: derived
+- id: fig9.variant_m30_2_upper_limit_ratio
+  target: railway_fig9
+  quantity: upper mass-ratio stability limit of the regularised Riccati variant, 30.2 kg design (I fixed)
+  value: 3.75
+  tolerance:
+    abs: 0.005
+  tolerance_reason: half a unit of the spec's last digit
+  source:
+    where: 'spec 004 §Figures / Beyond the paper: 0.29-3.75 with I fixed'
+  kind: derived
+- id: fig10.best_ratio
+  target: railway_fig10
+  quantity: mass ratio (on 0.6-1.66) of the most negative α_max of the own LQG controller
+  value: 1.0
+  tolerance:
+    abs: 0.2
+  tolerance_reason: '''near 100 %'' read as 80-120 %'
+  source:
+    where: 4.2 (printed for the LQG of ref (4), not available; our own tuning, see not_carried)
+  kind: derived
+  expect: discrepancy
+  explanation: 'Ref (4)''s LQG is not available. With pure acceleration measurements every LQG tuning tried (ρ =
+    1e-8…1e-4, W = 1…1e6, V = 1e-8…1e-2, y2 and y3: 18 tunings) has a closed-loop pole pinned at −√(V/W)/√2-like
+    values near zero that dominates α_max on the whole lower side, so α_max is flat for ratios ≤ 1 and the minimum
+    is at the lower end of the range (0.60 here); no tuning tried shows a minimum near 100 %.'
+- id: fig10.decrease_worse_than_increase
+  target: railway_fig10
+  quantity: α_max at ratio 0.6 exceeds α_max at 1.66 (stability drops more for decreasing mass)
+  value: true
+  source:
+    where: 4.2 (printed for the LQG of ref (4); our own tuning)
+  kind: derived
+  expect: discrepancy
+  explanation: 'The own LQG (ρ = 1e-6, y3) is flat at the pinned pole for decreasing mass and loses stability for
+    increasing mass (unstable above 1.19): the opposite direction. Cheaper control (ρ = 1e-8) narrows the upper
+    limit to 1.06; ρ ≥ 1e-4 keeps it stable to 20x. The paper''s direction is not reproduced by any tuning tried.'
+- id: fig10.lqg_range_narrower_than_hinf
+  target: railway_fig10
+  quantity: the stability range in mass ratio of our own LQG lies inside that of the as-printed H-infinity type-4
+    design
+  value: true
+  source:
+    where: abstract and 4.2 (ref (4) LQG not available; our own tuning against the as-printed H-infinity type 4)
+  kind: derived
+  expect: discrepancy
+  explanation: 'own LQG (rho = 1e-6, y3): stable on 0.288-1.188; as-printed H-infinity type 4 (LMI, 30.2 kg): 0.288-1.065,
+    so the H-infinity range is the narrower one upward; with the regularised Riccati variant (0.288-3.75) it held'
+- id: fig10.lower_limit_ratio
+  target: railway_fig10
+  quantity: 'lower mass-ratio stability limit of the LQG loop (same as H∞: structural)'
+  value: 0.2878
+  tolerance:
+    abs: 0.0005
+  tolerance_reason: the H∞ value of fig9 (0.28778) to 4 digits; the two limits agree if the loss is structural
+  source:
+    where: project cross-check of the spec's 8.69 kg structural limit (8.69/30.2 = 0.2878)
+  kind: derived
+- id: table2.lmi_riccati_rel_diff
+  target: railway_table2
+  quantity: 'max over types 1-2 of |gamma_opt(LMI)/gamma_opt(Riccati) - 1| at the Table 2 gamma (same problem: y2
+    with the printed noise)'
+  value: 0.001
+  compare: le
+  tolerance_reason: 'issue 7 ''done when'': the two syntheses agree on the railway plant to 1e-3 (bisection rtol
+    1e-4, LMI solver accuracy ~1e-6)'
+  source:
+    where: 'issue 7, part B / spec §Synthesis: “Scaled: agrees with the checked Riccati bisection to 8e-5 relative”'
+  kind: derived
+  note: 'types 3/4: the LMI solves the as-printed singular problem, the Riccati the regularised variant; compared
+    in table2.eps_type4_level_ratio'
+- id: table2.eps_type4_level_ratio
+  target: railway_table2
+  at:
+    eps: 0.0001
+    type: 4
+  quantity: optimal level of the regularised Riccati variant (d = eps (1, 1, 0.1) on y3) over the as-printed LMI
+    optimum, type 4, gamma = 40
+  value: 1.0
+  tolerance:
+    rel: 0.001
+  tolerance_reason: the agreement of the two syntheses on one problem (table2.lmi_riccati_rel_diff); the eps ->
+    0 limit of the level
+  source:
+    where: 'spec 004 §Controller design: the epsilon -> 0 behaviour of the regularised design'
+  kind: derived
+  note: 'eps = 0.1 ... 1e-4: level/LMI = 1.00002-1.00006 for types 3 and 4 (table2.csv, part eps study): the level
+    is continuous at eps = 0'
+- id: table2.eps_type4_alpha_cm
+  target: railway_table2
+  at:
+    eps: 0.0001
+    type: 4
+  quantity: alpha_cm of the regularised Riccati variant at eps, type 4, gamma = 40 [1/s], against the pinned pole
+    -eps d_x2/sqrt(2)
+  value: -7.0710678e-05
+  tolerance:
+    rel: 0.001
+  tolerance_reason: closed form -eps/sqrt(2) (d_x2 = eps); by construction of the fictitious noise
+  source:
+    where: 'spec 004 §Figures (fig9): the pole pinned at -d/sqrt(2); issue 17'
+  kind: derived
+  note: 'alpha_cm = -eps/sqrt(2) for eps = 0.1 ... 1e-4: it tends to 0 with eps, i.e. to the as-printed loop whose
+    slowest pole sits at -5e-7 (table2.type4_loop_stable)'
+- id: table2.eps_type4_breakdown_level_ratio
+  target: railway_table2
+  at:
+    eps: 1.0e-05
+    type: 4
+  quantity: the same level ratio at eps = 1e-5 (numerical breakdown of the Riccati bisection)
+  value: 1.01
+  compare: ge
+  tolerance_reason: 'reported: a ratio above the back-off means the bisection no longer finds the optimum (obtained
+    ~1680, with an unstable central controller)'
+  source:
+    where: 'project: Riccati synthesis near the singular limit'
+  kind: derived
+- id: table2.eps_smallest_solved
+  target: railway_table2
+  quantity: 'smallest eps of eps_study for which the Riccati synthesis of type 4 returns a controller (at 1e-6:
+    sb10ad finds no stabilising controller up to 1e6)'
+  value: 1.0e-05
+  tolerance:
+    rel: 1.0e-06
+  tolerance_reason: a grid value of config eps_study
+  source:
+    where: project
+  kind: derived
+- id: study.cu_scaling
+  target: railway_weight_study
+  quantity: type-2 threshold with cu/2 divided by twice the threshold with cu (exact 1/cu scaling)
+  value: 1.0
+  tolerance:
+    rel: 0.04
+  tolerance_reason: two Brent searches with xtol 2e-2 in log γ (each ±2 %)
+  source:
+    where: 'spec 004 §Controller design: “the type-2 instability threshold scales exactly as 1/cu”'
+  kind: derived
+- id: study.min_advantage
+  target: railway_weight_study
+  quantity: smallest ratio gamma*(type 2)/gamma*(type 4) over all weight variants (Riccati central controllers;
+    type 4 = regularised variant)
+  value: 1.0
+  compare: ge
+  tolerance_reason: 'a bound: type 4 must reach a smaller γ than type 2 in every variant; independent of cu'
+  source:
+    where: 5.(1), with the regularised Riccati variant for type 4 (the y3 noise decides the advantage, assumption
+      a3)
+  kind: derived
+- id: study.wu_variant_type4_limit
+  target: railway_weight_study
+  quantity: type-4 stability limit with W_u ∝ ((s + 2π·2)/(s + 2π·0.1))², cu recalibrated so type 2 stays at 95
+    (an upper bound when type 4 is stable on the whole grid)
+  value: 1.0
+  compare: le
+  tolerance_reason: the claim 'stable down to γ = 1' as a bound
+  source:
+    where: 'spec 004 §Figures (fig5): reproduced with W_u variant (s + 2 pi 2)/(s + 2 pi 0.1); Riccati, type 4 =
+      regularised variant'
+  kind: derived

@@ -17,7 +17,7 @@ import numpy as np
 
 from .analysis import measurement_matrix
 from .plant import STATE_NAMES, VehicleParameters, state_space_plant
-from .weights import Weights, generalized_plant
+from .weights import Weights, controller_type, generalized_plant
 
 
 @dataclass
@@ -42,10 +42,14 @@ def design_hinf(vehicle: VehicleParameters, ctype: int, gamma: float, weights: W
     controller at ``backoff`` times that level. ``method="lmi"``: the LMI synthesis with
     the same back-off (its controller is not the central one).
 
+    The Riccati method needs ``D21`` of full row rank: a measurement set without
+    fictitious disturbances (``weights.noise[...] == ()``, types 3/4 as printed) is
+    refused; design it by the LMI or give ``weights`` a regularising noise.
+
     Raises
     ------
     ValueError
-        For an unknown ``method`` or ``backoff < 1``.
+        For an unknown ``method``, ``backoff < 1`` or the Riccati method on ``D21 = 0``.
     servorepro.hinf.HinfSynthesisError
         When the solver fails (the message names the plant and the solver status).
     """
@@ -55,6 +59,11 @@ def design_hinf(vehicle: VehicleParameters, ctype: int, gamma: float, weights: W
         raise ValueError(f"method must be 'riccati' or 'lmi', got {method!r}")
     if not (math.isfinite(backoff) and backoff >= 1.0):
         raise ValueError(f"backoff must be >= 1, got {backoff}")
+    measured = controller_type(ctype).measured
+    if method == "riccati" and not weights.has_noise(measured):
+        raise ValueError(f"type {ctype} has no fictitious disturbance on {measured} "
+                         "(D21 = 0, singular): the Riccati synthesis needs D21 of full row "
+                         "rank; use method='lmi' or a regularising Weights.noise")
     gp = generalized_plant(vehicle, ctype, gamma, weights)
     if method == "riccati":
         opt = riccati_synthesis(gp.system, gp.nmeas, gp.ncon)

@@ -69,7 +69,9 @@ class Weights:
 
     ``corner_hz`` maps the shapes ``"A"``, ``"B"`` to the body-weight corner frequency;
     ``noise`` maps the measurement sets ``"y2"``, ``"y3"`` to the fictitious-disturbance
-    coefficients ``d`` of eq (9), one per measured acceleration.
+    coefficients ``d`` of eq (9), one per measured acceleration, or to ``()`` for none.
+    The paper adds them only for ``y2`` (section 3.1), so ``y3`` defaults to ``()``: the
+    as-printed types 3/4 have ``D21 = 0`` (a singular problem, LMI synthesis only).
     """
 
     corner_hz: dict[str, float] = field(default_factory=lambda: {"A": 3.0, "B": 15.0})
@@ -80,7 +82,7 @@ class Weights:
     wu_pole_hz: float = 0.5
     wu_order: int = 2
     noise: dict[str, tuple[float, ...]] = field(default_factory=lambda: {
-        "y2": (1.0, 0.1), "y3": (1.0e-3, 1.0e-3, 1.0e-4)})
+        "y2": (1.0, 0.1), "y3": ()})
 
     def __post_init__(self) -> None:
         for key in ("A", "B"):
@@ -95,9 +97,9 @@ class Weights:
             raise ValueError(f"Weights.wu_order must be 0, 1, 2 or 3, got {self.wu_order}")
         for key, names in MEASUREMENTS.items():
             d = self.noise.get(key)
-            if d is None or len(d) != len(names) or min(d) <= 0:
+            if d is None or (len(d) and (len(d) != len(names) or min(d) <= 0)):
                 raise ValueError(f"Weights.noise['{key}'] must hold {len(names)} positive "
-                                 f"coefficients (for {names}), got {d}")
+                                 f"coefficients (for {names}) or none, got {d}")
 
     @classmethod
     def from_config(cls, cfg: dict) -> Weights:
@@ -106,7 +108,11 @@ class Weights:
         return cls(corner_hz={"A": cfg["corner_hz"]["A"], "B": cfg["corner_hz"]["B"]},
                    roll_factor=cfg["roll_factor"], bogie=cfg["bogie"], wu_gain=wu["gain"],
                    wu_zero_hz=wu["zero_hz"], wu_pole_hz=wu["pole_hz"], wu_order=wu["order"],
-                   noise={k: tuple(v) for k, v in cfg["noise"].items()})
+                   noise={k: tuple(v or ()) for k, v in cfg["noise"].items()})
+
+    def has_noise(self, measured: str) -> bool:
+        """Whether the measurement set carries fictitious disturbances (``D21`` full rank)."""
+        return len(self.noise[measured]) > 0
 
     def body_lateral(self, shape: str, gamma: float) -> ct.TransferFunction:
         """``W_yL = (1/gamma) wc/(s + wc)`` of shape ``"A"`` or ``"B"``."""
@@ -161,7 +167,8 @@ def generalized_plant(vehicle: VehicleParameters, ctype: int, gamma: float,
     Returns
     -------
     GeneralizedPlant
-        ``system`` has inputs ``[w, delta_1..delta_ny, u]`` and outputs
+        ``system`` has inputs ``[w, delta_1..delta_ny, u]`` (no ``delta`` when
+        ``weights.noise`` is empty for the measurement set) and outputs
         ``[z_L, z_R, (z_T), z_u, y_1..y_ny]``; states: 6 vehicle, 2 body weights, the
         ``W_u`` states.
     """
@@ -187,7 +194,8 @@ def generalized_plant(vehicle: VehicleParameters, ctype: int, gamma: float,
     if nu:
         A[8:, 8:] = Au
     d = np.asarray(weights.noise[t.measured], dtype=float)
-    nw = 1 + ny
+    nd = d.size  # 0: no fictitious disturbance (as printed for y3), D21 = 0
+    nw = 1 + nd
     B1 = np.zeros((n, nw))
     B1[:6, 0] = B0[:, 0]
     B2 = np.zeros((n, 1))
@@ -214,12 +222,13 @@ def generalized_plant(vehicle: VehicleParameters, ctype: int, gamma: float,
     nz = C1.shape[0]
     C2 = np.zeros((ny, n))
     C2[:, :6] = _select(t.outputs)
-    D21 = np.hstack([np.zeros((ny, 1)), np.diag(d)])
+    D21 = np.hstack([np.zeros((ny, 1)), np.diag(d).reshape(ny, nd)])
     B = np.hstack([B1, B2])
     C = np.vstack([C1, C2])
     D = np.block([[np.zeros((nz, nw)), D12], [D21, np.zeros((ny, 1))]])
     zn = ["z_L", "z_R"] + (["z_T"] if t.measured == "y3" else []) + ["z_u"]
-    sys = ct.ss(A, B, C, D, inputs=["w"] + [f"delta_{k}" for k in t.outputs] + ["u"],
+    deltas = [f"delta_{k}" for k in t.outputs] if nd else []
+    sys = ct.ss(A, B, C, D, inputs=["w"] + deltas + ["u"],
                 outputs=zn + list(t.outputs), name=f"G_type{t.number}")
     return GeneralizedPlant(sys, ny, 1, t, float(gamma))
 

@@ -39,6 +39,41 @@ def _weights(settings: dict[str, Any]) -> rw.Weights:
     return rw.Weights.from_config(settings["weights"])
 
 
+def _variant_weights(settings: dict[str, Any], eps: float | None = None) -> rw.Weights:
+    """The regularised Riccati variant of types 3/4 (an assumption, not the paper's
+    design): fictitious disturbance ``d = eps * shape`` on y3 (default ``eps`` from config)."""
+    from dataclasses import replace
+
+    base = _weights(settings)
+    v = settings["weights"]["y3_variant"]
+    e = float(v["eps"] if eps is None else eps)
+    return replace(base, noise={**base.noise, "y3": tuple(e * x for x in v["shape"])})
+
+
+def _primary(settings: dict[str, Any], ctype: int) -> str:
+    """The as-printed design of ``ctype``: the Riccati central controller where y carries
+    the printed fictitious disturbance (types 1/2, eq 9), the LMI where it carries none
+    (types 3/4: ``D21 = 0``, which the Riccati synthesis cannot take)."""
+    return "riccati" if _weights(settings).has_noise(MEAS[ctype]) else "lmi"
+
+
+def _weights_for(settings: dict[str, Any], ctype: int, method: str) -> rw.Weights:
+    """Weights of a design: as printed, except the Riccati design of a type without
+    fictitious disturbance, which gets the regularised variant."""
+    W = _weights(settings)
+    if method == "riccati" and not W.has_noise(MEAS[ctype]):
+        return _variant_weights(settings)
+    return W
+
+
+def _design_label(settings: dict[str, Any], ctype: int, method: str) -> str:
+    if method == "lmi":
+        return "LMI, as printed" if _primary(settings, ctype) == "lmi" else "LMI"
+    if _primary(settings, ctype) == "riccati":
+        return "Riccati (central)"
+    return f"Riccati, ε = {settings['weights']['y3_variant']['eps']:g} on y3 (variant)"
+
+
 def _freq(settings: dict[str, Any]) -> np.ndarray:
     f = settings["frequency_hz"]
     return np.geomspace(f["min"], f["max"], f["num"])
@@ -51,7 +86,8 @@ def _weights_text(settings: dict[str, Any]) -> str:
             f"fB = {w['corner_hz']['B']:g} Hz; W_yR = {w['roll_factor']:g}·W_yL; "
             f"W_yT = {w['bogie']:g}; W_u = {wu['gain']:.4g}·((s+2π·{wu['zero_hz']:g})/"
             f"(s+2π·{wu['pole_hz']:g}))^{wu['order']}; d(y2) = {w['noise']['y2']}, "
-            f"d(y3) = {w['noise']['y3']}; back-off {settings['backoff']:g}")
+            f"d(y3) = {w['noise']['y3'] or 'none (as printed)'}; back-off "
+            f"{settings['backoff']:g}")
 
 
 def _sampling_variants(sampling: dict[str, Any]) -> list[tuple[float, str, bool]]:
@@ -82,7 +118,8 @@ def table1(settings: dict[str, Any]) -> TargetResult:
             "corner [Hz]": W.corner_hz[t.shape],
             "bogie weight": f"W_yT = {W.bogie:g}" if t.measured == "y3" else "",
             "control weight": "W_u",
-            "fictitious noise d": ", ".join(f"{d:g}" for d in W.noise[t.measured]),
+            "fictitious noise d": ", ".join(f"{d:g}" for d in W.noise[t.measured])
+            or "none (as printed)",
             "generalised plant states": gp.system.nstates,
             "w inputs (x_R' + noise)": gp.system.ninputs - 1,
             "z outputs": gp.system.noutputs - gp.nmeas,
@@ -177,7 +214,6 @@ def gamma_sweep(settings: dict[str, Any], outputs: dict[str, Path]) -> None:
     """Designs of the sweep types on the gamma grid: levels, alpha_Km, alpha_cm and the
     spectral radius of every sampled-data variant."""
     veh = _vehicle(settings)
-    W = _weights(settings)
     gs = settings["gamma_sweep"]
     gammas = np.geomspace(gs["min"], gs["max"], gs["num"])
     variants = _sampling_variants(settings["sampling"])
@@ -185,10 +221,12 @@ def gamma_sweep(settings: dict[str, Any], outputs: dict[str, Path]) -> None:
     for t in gs["types"]:
         for method in settings["methods"]:
             for g in gammas:
-                row: dict[str, Any] = {"type": t, "method": method, "gamma": g}
+                row: dict[str, Any] = {"type": t, "method": method, "gamma": g,
+                                       "as_printed": method == _primary(settings, t),
+                                       "design": _design_label(settings, t, method)}
                 try:
-                    d = rw.design_hinf(veh, t, float(g), W, method=method,
-                                       backoff=settings["backoff"])
+                    d = rw.design_hinf(veh, t, float(g), _weights_for(settings, t, method),
+                                       method=method, backoff=settings["backoff"])
                 except Exception as exc:  # a failed design is a data point, not a crash
                     row.update({"status": f"failed: {exc}"[:300]})
                     rows.append(row)
@@ -209,9 +247,10 @@ def gamma_sweep(settings: dict[str, Any], outputs: dict[str, Path]) -> None:
         pd.DataFrame(rows).to_csv(tmp, index=False)
 
 
-def _load_sweep(path: Path, method: str = "riccati") -> pd.DataFrame:
+def _load_sweep(path: Path, as_printed: bool = True) -> pd.DataFrame:
+    """The successful designs of the sweep: as printed (default) or the other method."""
     df = pd.read_csv(path)
-    return df[(df["method"] == method) & (df["status"] == "ok")]
+    return df[(df["as_printed"].astype(bool) == as_printed) & (df["status"] == "ok")]
 
 
 def _threshold_from_grid(g: np.ndarray, alpha: np.ndarray) -> float:
@@ -232,14 +271,15 @@ def fig5(settings: dict[str, Any], sweep: Path) -> TargetResult:
     W = _weights(settings)
     df_all = pd.read_csv(sweep)
     fig, ax = new_figure(1, 1, width=7.5, height=5.0)
-    for method, ls in (("riccati", "-o"), ("lmi", "--s")):
-        df = df_all[(df_all["method"] == method) & (df_all["status"] == "ok")]
+    for as_printed in (True, False):
+        df = _load_sweep(sweep, as_printed)
         for t in sorted(df["type"].unique()):
             d = df[df["type"] == t]
             a = d["alpha_Km [1/s]"].to_numpy()
             # Symmetric log scale: alpha_Km spans -1 ... 1e4 rad/s.
-            ax.plot(d["gamma"], a, ls, color=TYPE_COLORS[int(t)], ms=3,
-                    label=f"type {int(t)} ({method}{', central' if method == 'riccati' else ''})")
+            ax.plot(d["gamma"], a, "-o" if as_printed else "--s", color=TYPE_COLORS[int(t)],
+                    ms=3 if as_printed else 2, lw=1.4 if as_printed else 0.8,
+                    label=f"type {int(t)}: {d['design'].iloc[0]}")
     ax.set_xscale("log")
     ax.set_yscale("symlog", linthresh=1e-3)
     ax.axhline(0.0, color="k", lw=0.8)
@@ -269,18 +309,32 @@ def fig5(settings: dict[str, Any], sweep: Path) -> TargetResult:
     a2_at95 = float(t2.iloc[int(np.argmin(np.abs(t2["gamma"].to_numpy() - 95.0)))][
         "alpha_Km [1/s]"])
     min4 = rw.min_stable_level(t4["gamma"].to_numpy(), t4_stable)
+    var = _load_sweep(sweep, as_printed=False)
+    v4 = var[var["type"] == 4]
+    v4_min = rw.min_stable_level(v4["gamma"].to_numpy(), v4["alpha_Km [1/s]"].to_numpy() < 0)
+    unstable4 = t4[~t4_stable]["gamma"].to_numpy()
     obtained = {
         "fig5.type2_threshold": threshold,
         "fig5.type2_unstable_below_threshold": bool(below.size > 0 and np.all(below > 0)),
         "fig5.type4_min_stable_gamma": min4,
         "fig5.type4_alpha_km_larger": bool(a4_at40 > a2_at95),
+        "fig5.variant_type4_min_stable_gamma": v4_min,
+        "fig5.type4_unstable_grid_designs": int(unstable4.size),
     }
     notes = {
         "fig5.type4_min_stable_gamma":
             f"alpha_Km of type 4 at gamma = {t4['gamma'].min():g}: "
             f"{t4['alpha_Km [1/s]'].iloc[int(np.argmin(t4['gamma'].to_numpy()))]:.4g} 1/s",
         "fig5.type4_alpha_km_larger":
-            f"alpha_Km type 4 (gamma≈40) = {a4_at40:.4g}, type 2 (gamma≈95) = {a2_at95:.4g}",
+            f"alpha_Km type 4 (gamma≈40, {t4['design'].iloc[0]}) = {a4_at40:.4g}, type 2 "
+            f"(gamma≈95, Riccati central) = {a2_at95:.4g}",
+        "fig5.type4_unstable_grid_designs":
+            f"{t4['design'].iloc[0]}: unstable controllers at gamma = "
+            + ", ".join(f"{g:.3g}" for g in sorted(unstable4)) + "; alpha_Km on the grid: "
+            + ", ".join(f"{g:.3g}: {a:.3g}" for g, a in zip(
+                t4["gamma"], t4["alpha_Km [1/s]"], strict=True)),
+        "fig5.variant_type4_min_stable_gamma": f"{v4['design'].iloc[0]}; alpha_Km at gamma = "
+            f"{v4['gamma'].min():g}: {v4['alpha_Km [1/s]'].iloc[int(np.argmin(v4['gamma']))]:.4g}",
     }
     table = df_all
     return TargetResult(table, fig, obtained, notes, _weights_text(settings))
@@ -289,14 +343,15 @@ def fig5(settings: dict[str, Any], sweep: Path) -> TargetResult:
 # ------------------------------------------------------------------ designs at fixed gamma
 def _designs(settings: dict[str, Any], veh: rw.VehicleParameters, ctype: int,
              gamma: float) -> dict[str, rw.HinfDesign]:
-    """The design of every configured synthesis method at one gamma."""
-    W = _weights(settings)
+    """The as-printed design (first) and every other configured method at one gamma."""
     out = {}
-    for m in settings["methods"]:
+    prim = _primary(settings, ctype)
+    for m in dict.fromkeys([prim, *settings["methods"]]):
         try:
-            out[m] = rw.design_hinf(veh, ctype, gamma, W, method=m, backoff=settings["backoff"])
+            out[m] = rw.design_hinf(veh, ctype, gamma, _weights_for(settings, ctype, m),
+                                    method=m, backoff=settings["backoff"])
         except HinfSynthesisError:
-            if m == "riccati":  # the paper's method: its failure is an error
+            if m == prim:  # the as-printed design: its failure is an error
                 raise
             log.warning("%s synthesis failed for type %d at gamma %g", m, ctype, gamma)
     return out
@@ -353,9 +408,10 @@ def _sampled_loop(vehicle: rw.VehicleParameters, K: Any, measured: str, ts_ms: f
 
 def _loop_styles(settings: dict[str, Any], sampled_label: str) -> dict[str, dict[str, Any]]:
     styles = {"uncontrolled": {"ls": ":", "color": "k"},
-              "Riccati (central), continuous K": {"ls": METHOD_STYLE["riccati"], "color": "0.3"}}
-    if "lmi" in settings["methods"]:
-        styles["LMI, continuous K"] = {"ls": METHOD_STYLE["lmi"], "color": "0.3"}
+              "Riccati, continuous K (types 1/2: central, as printed; 3/4: ε-variant)":
+                  {"ls": METHOD_STYLE["riccati"], "color": "0.3"},
+              "LMI, continuous K (types 3/4: as printed)":
+                  {"ls": METHOD_STYLE["lmi"], "color": "0.3"}}
     styles[sampled_label] = {"ls": SAMPLED_STYLE, "color": "0.3", "lw": 1.4}
     return styles
 
@@ -410,7 +466,7 @@ def fig6(settings: dict[str, Any]) -> TargetResult:
                 rows += [{"f [Hz]": fi, "controller": f"type {t}", "method": m, "gamma": g,
                           "loop": "continuous", "|x2/x_R| [-]": v}
                          for fi, v in zip(f, x2, strict=True)]
-                if m != "riccati":
+                if m != _primary(settings, t):
                     continue
                 sl = _sampled_loop(veh, d.controller, MEAS[t], ts, method, delay, f, band)
                 sampled[t] = sl
@@ -425,12 +481,19 @@ def fig6(settings: dict[str, Any]) -> TargetResult:
         ax.set_xlim(f[0], f[-1])
         unstable = [f"type {t} {ts:g} ms sampled: UNSTABLE (ρ = {sampled[t].rho:.3g}), "
                     "not drawn" for t in pair if not sampled[t].stable]
-        _style_legend(ax, colors, _loop_styles(settings, f"Riccati, {loop_name}"), unstable,
-                      bbox_y=-0.14)
+        _style_legend(ax, colors, _loop_styles(settings, f"as-printed design, {loop_name}"),
+                      unstable, bbox_y=-0.14)
     axes[0].set_ylabel("|x2 / x_R|  (simulated counterpart)")
+    p = {t: mid[(t, _primary(settings, t))] for t in (1, 2, 3, 4)}
     obtained = {
-        "fig6.type2_minus_type1_mid_db": mid[(2, "riccati")] - mid[(1, "riccati")],
-        "fig6.type4_minus_type3_mid_db": mid[(4, "riccati")] - mid[(3, "riccati")],
+        "fig6.type2_minus_type1_mid_db": p[2] - p[1],
+        "fig6.type4_minus_type3_mid_db": p[4] - p[3],
+        # Headline (abstract, 4.1.2 end): adding the bogie acceleration (1 -> 3, 2 -> 4)
+        # improves damping: the worse of the two band-mean changes.
+        "fig6.bogie_observation_improves_damping": max(p[3] - p[1], p[4] - p[2]),
+        "fig6.variant_bogie_observation_db": max(mid[(3, "riccati")] - p[1],
+                                                 mid[(4, "riccati")] - p[2]),
+        "fig6.variant_type4_minus_type3_mid_db": mid[(4, "riccati")] - mid[(3, "riccati")],
         "fig6.sampled_type2_minus_type1_mid_db": sampled[2].mid_db - sampled[1].mid_db,
         "fig6.sampled_type4_minus_type3_mid_db": sampled[4].mid_db - sampled[3].mid_db,
         "fig6.sampled_all_stable": bool(all(sl.stable for sl in sampled.values())),
@@ -440,7 +503,14 @@ def fig6(settings: dict[str, Any]) -> TargetResult:
     samp_txt = (f"{loop_name}, band means [dB] (nan: unstable loop, no steady state): "
                 + ", ".join(f"type {t}: {sl.mid_db:.2f}" for t, sl in sorted(sampled.items())))
     notes = {k: cont_txt for k in ("fig6.type2_minus_type1_mid_db",
-                                   "fig6.type4_minus_type3_mid_db")}
+                                   "fig6.type4_minus_type3_mid_db",
+                                   "fig6.variant_type4_minus_type3_mid_db")}
+    notes["fig6.bogie_observation_improves_damping"] = (
+        f"as printed: type 3 − type 1 = {p[3] - p[1]:+.2f} dB, type 4 − type 2 = "
+        f"{p[4] - p[2]:+.2f} dB; " + cont_txt)
+    notes["fig6.variant_bogie_observation_db"] = (
+        f"ε-variant Riccati for 3/4: type 3 − type 1 = {mid[(3, 'riccati')] - p[1]:+.2f} dB, "
+        f"type 4 − type 2 = {mid[(4, 'riccati')] - p[2]:+.2f} dB")
     notes.update({k: samp_txt for k in ("fig6.sampled_type2_minus_type1_mid_db",
                                         "fig6.sampled_type4_minus_type3_mid_db")})
     notes["fig6.sampled_all_stable"] = f"{loop_name}, spectral radius: " + "; ".join(
@@ -453,45 +523,132 @@ def fig6(settings: dict[str, Any]) -> TargetResult:
 
 
 # ------------------------------------------------------------------ Table 2
-@target("railway_table2")
-def table2(settings: dict[str, Any]) -> TargetResult:
-    """Table 2 gammas with the synthesis results at those gammas."""
+@target("railway_table2", entries=True)
+def table2(settings: dict[str, Any], entries: dict[str, dict[str, Any]]) -> TargetResult:
+    """Table 2 gammas with the synthesis results at those gammas, and the regularised
+    Riccati variant of types 3/4 as its fictitious disturbance eps -> 0."""
     veh = _vehicle(settings)
     rows = []
     obtained: dict[str, Any] = {}
     levels: dict[tuple[int, str], float] = {}
+    stab: dict[tuple[int, str], tuple[float, float]] = {}
     for t in (1, 2, 3, 4):
         g = settings["design_gamma"][f"type{t}"]
         for m, d in _designs(settings, veh, t, g).items():
             a_km = rw.controller_alpha(d.controller)
             a_cm = rw.spectral_abscissa(rw.closed_loop(veh, d.controller, MEAS[t]))
             levels[(t, m)] = d.gamma_opt
-            rows.append({"type": t, "gamma (Table 2)": g, "method": m,
+            stab[(t, m)] = (a_km, a_cm)
+            rows.append({"part": "Table 2", "type": t, "gamma (Table 2)": g,
+                         "design": _design_label(settings, t, m),
+                         "as printed": m == _primary(settings, t),
                          "optimal level [-]": d.gamma_opt, "achieved norm [-]": d.gamma_achieved,
                          "alpha_Km [1/s]": a_km, "alpha_cm [1/s]": a_cm,
+                         "controller": "stable" if a_km < 0 else "UNSTABLE",
                          "controller states": d.controller.nstates,
                          "time [s]": sum(d.timings.values())})
-            if m == "riccati":
-                obtained[f"table2.type{t}_loop_stable"] = bool(a_cm < 0)
-                if t != 2:
-                    obtained[f"table2.type{t}_controller_stable"] = bool(a_km < 0)
+    p = {t: stab[(t, _primary(settings, t))] for t in (1, 2, 3, 4)}
+    obtained.update({
+        "table2.type1_loop_stable": bool(p[1][1] < 0),
+        "table2.type2_loop_stable": bool(p[2][1] < 0),
+        "table2.type3_loop_stable": bool(p[3][1] < 0),
+        "table2.type4_loop_stable": bool(p[4][1] < 0),
+        "table2.type1_controller_stable": bool(p[1][0] < 0),
+        "table2.type3_controller_stable": bool(p[3][0] < 0),
+        "table2.type4_controller_stable": bool(p[4][0] < 0),
+        "table2.type4_alpha_km": float(p[4][0]),
+    })
     if "lmi" in settings["methods"]:
-        diffs = [abs(levels[(t, "lmi")] / levels[(t, "riccati")] - 1) for t in (1, 2, 3, 4)
+        # Same problem for both methods only where y2 carries the printed noise (types 1/2).
+        diffs = [abs(levels[(t, "lmi")] / levels[(t, "riccati")] - 1) for t in (1, 2)
                  if (t, "lmi") in levels]
-        obtained["table2.lmi_riccati_rel_diff"] = max(diffs) if len(diffs) == 4 else np.nan
+        obtained["table2.lmi_riccati_rel_diff"] = max(diffs) if len(diffs) == 2 else np.nan
+    # eps -> 0: the regularised Riccati variant against the as-printed (LMI) optimum.
+    eps_list = sorted(settings["weights"]["y3_variant"]["eps_study"], reverse=True)
+    shape = settings["weights"]["y3_variant"]["shape"]
+    eps_rows = []
+    for t in (3, 4):
+        g = settings["design_gamma"][f"type{t}"]
+        lmi_opt = levels.get((t, "lmi"), np.nan)
+        for e in eps_list:
+            head = {"part": "eps study", "type": t, "gamma (Table 2)": g,
+                    "design": f"Riccati, ε = {e:g} on y3 (variant)", "eps": e,
+                    "as printed": False}
+            try:
+                d = rw.design_hinf(veh, t, g, _variant_weights(settings, e), method="riccati",
+                                   backoff=settings["backoff"])
+            except HinfSynthesisError as exc:  # ill-conditioned as eps -> 0: a data point
+                eps_rows.append({**head, "status": f"failed: {exc}"[:300]})
+                continue
+            eps_rows.append({**head, "status": "ok",
+                             "optimal level [-]": d.gamma_opt,
+                             "achieved norm [-]": d.gamma_achieved,
+                             "level / LMI optimum (as printed)": d.gamma_opt / lmi_opt,
+                             "alpha_Km [1/s]": rw.controller_alpha(d.controller),
+                             "alpha_cm [1/s]": rw.spectral_abscissa(
+                                 rw.closed_loop(veh, d.controller, MEAS[t])),
+                             "-eps*shape_x2/sqrt(2) [1/s]": -e * shape[1] / np.sqrt(2)})
+    eps_df = pd.DataFrame(eps_rows)
+    ok4 = eps_df[(eps_df["type"] == 4) & (eps_df["status"] == "ok")]
+
+    def at_eps(entry_id: str, column: str) -> float:
+        """``column`` of the type-4 row at the entry's ``at: {eps}`` (nan if it failed)."""
+        sel = ok4[np.isclose(ok4["eps"], entries[entry_id]["at"]["eps"], rtol=1e-9)]
+        return float(sel[column].iloc[0]) if len(sel) else float("nan")
+
+    obtained["table2.eps_type4_level_ratio"] = at_eps("table2.eps_type4_level_ratio",
+                                                      "level / LMI optimum (as printed)")
+    obtained["table2.eps_type4_alpha_cm"] = at_eps("table2.eps_type4_alpha_cm",
+                                                   "alpha_cm [1/s]")
+    obtained["table2.eps_type4_breakdown_level_ratio"] = at_eps(
+        "table2.eps_type4_breakdown_level_ratio", "level / LMI optimum (as printed)")
+    small = ok4.iloc[-1]  # the smallest eps the Riccati synthesis still solves
+    eps_txt = "; ".join(
+        f"type {int(r['type'])} ε = {r['eps']:g}: " + (
+            f"level/LMI {r['level / LMI optimum (as printed)']:.5f}, alpha_cm "
+            f"{r['alpha_cm [1/s]']:.3g}, alpha_Km {r['alpha_Km [1/s]']:.3g}"
+            if r["status"] == "ok" else str(r["status"])[:160])
+        for _, r in eps_df.iterrows())
+    obtained["table2.eps_smallest_solved"] = float(small["eps"])
+    notes = {"table2.eps_type4_level_ratio": eps_txt, "table2.eps_type4_alpha_cm": eps_txt,
+             "table2.eps_smallest_solved": eps_txt,
+             "table2.eps_type4_breakdown_level_ratio": eps_txt,
+             "table2.type4_alpha_km": "as printed (LMI): " + ", ".join(
+                 f"type {t}: alpha_Km {a:.4g}, alpha_cm {c:.3g}" for t, (a, c) in p.items()),
+             "table2.type4_controller_stable": "; ".join(
+                 f"type {t} {m}: alpha_Km {a:.4g}" for (t, m), (a, _) in sorted(stab.items()))}
     table = pd.DataFrame(rows)
-    fig, ax = new_figure(1, 1, width=10.0, height=2.8)
+    fig, (ax, ax2) = new_figure(2, 1, width=11.0, height=7.5,
+                                gridspec_kw={"height_ratios": [1.1, 1.0]})
     ax.axis("off")
-    shown = table.copy()
+    shown = table.drop(columns=["part", "as printed", "time [s]"]).copy()
     for c in shown.columns:
         if shown[c].dtype.kind == "f":
             shown[c] = shown[c].map(lambda v: f"{v:.5g}")
     tab = ax.table(cellText=shown.astype(str).values, colLabels=list(shown.columns),
                    loc="center", cellLoc="center")
     tab.auto_set_font_size(False)
-    tab.set_fontsize(7.5)
-    tab.scale(1.0, 1.4)
-    return TargetResult(table, fig, obtained, {}, _weights_text(settings))
+    tab.set_fontsize(7.0)
+    tab.scale(1.0, 1.3)
+    for k, ctrl in enumerate(shown["controller"], start=1):  # flag unstable controllers
+        if ctrl == "UNSTABLE":
+            for j in range(len(shown.columns)):
+                tab[k, j].set_facecolor("#f4c7c3")
+    ax.set_title("Table 2 designs (red: unstable controller); types 3/4 as printed = LMI "
+                 "(no y3 fictitious noise)", fontsize=9)
+    for t, mk in ((3, "o"), (4, "s")):
+        e = eps_df[(eps_df["type"] == t) & (eps_df["status"] == "ok")]
+        ax2.loglog(e["eps"], e["level / LMI optimum (as printed)"], mk + "-",
+                   color=TYPE_COLORS[t], label=f"type {t}: Riccati level / LMI optimum")
+        ax2.loglog(e["eps"], -e["alpha_cm [1/s]"], mk + "--", color=TYPE_COLORS[t], mfc="none",
+                   label=f"type {t}: −α_cm [1/s]")
+    ax2.loglog(eps_list, [e * shape[1] / np.sqrt(2) for e in eps_list], "k:", lw=1,
+               label="ε·d_x2/√2 (pinned pole)")
+    ax2.set_xlabel("ε (fictitious noise on y3 = ε·" + str(tuple(shape)) + ")")
+    ax2.set_title("regularised Riccati variant as ε → 0 (Table 2 γ)", fontsize=9)
+    ax2.legend(fontsize=7)
+    return TargetResult(pd.concat([table, eps_df], ignore_index=True), fig, obtained, notes,
+                        _weights_text(settings))
 
 
 # ------------------------------------------------------------------ Figs 8, 9 (mass)
@@ -521,6 +678,7 @@ def fig8(settings: dict[str, Any]) -> TargetResult:
     peaks_s: dict[tuple[float, float], float] = {}
     sampled: dict[tuple[float, float], _SampledLoop] = {}
     stable = True
+    prim = _primary(settings, t)
     reduction: dict[float, float] = {}
     alphas: dict[tuple[str, float, float], float] = {}
     for j, (m_design, by_method) in enumerate(designs.items()):
@@ -539,10 +697,11 @@ def fig8(settings: dict[str, Any]) -> TargetResult:
                 a_cm = rw.spectral_abscissa(cl)
                 alphas[(m, m_design, m_plant)] = a_cm
                 r = rw.displacement_responses(cl, f)
-                if m == "riccati":  # the claims are about the paper's (central) controller
+                if m == prim:  # the claims are about the as-printed design
                     stable &= a_cm < 0
-                    peaks[(m_design, m_plant)] = float(r["x2"].max())
-                    if m_plant == m_design:
+                    # An unstable loop has no steady-state response: nan, not a peak.
+                    peaks[(m_design, m_plant)] = float(r["x2"].max()) if a_cm < 0 else np.nan
+                    if m_plant == m_design and a_cm < 0:
                         reduction[m_design] = float(np.mean(_db(r["x2"] / un["x2"])))
                     sl = _sampled_loop(pv, d.controller, MEAS[t], ts, method, delay, f)
                     sampled[(m_design, m_plant)] = sl
@@ -571,7 +730,7 @@ def fig8(settings: dict[str, Any]) -> TargetResult:
         axes[0, j].set_title(f"({'ab'[j]}) design m2 = {m_design:g} kg, type {t}, "
                              f"γ = {ms['gamma']:g}", fontsize=9)
         axes[1, j].set_xlabel("Frequency (Hz)")
-        styles = _loop_styles(settings, f"Riccati, {loop_name}")
+        styles = _loop_styles(settings, f"as-printed design, {loop_name}")
         styles[f"uncontrolled, {m_design:g} kg"] = styles.pop("uncontrolled")
         _style_legend(axes[1, j], colors, styles, unstable, bbox_y=-0.16)
     axes[0, 0].set_ylabel("|x2 / x_R|")
@@ -587,16 +746,25 @@ def fig8(settings: dict[str, Any]) -> TargetResult:
         return "peaks |x2/x_R|: " + ", ".join(
             f"design {md:g}/plant {mp:g}: {v:.3f}" for (md, mp), v in sorted(pk.items()))
 
+    other = [(md, mp) for (m, md, mp) in alphas if m != prim]
     obtained = {"fig8.all_stable": bool(stable),
+                "fig8.unstable_loops": int(sum(a >= 0 for (m, _, _), a in alphas.items()
+                                               if m == prim)),
+                "fig8.variant_all_stable": bool(all(
+                    alphas[(m, md, mp)] < 0 for (m, md, mp) in alphas if m != prim))
+                if other else np.nan,
                 "fig8.increase_peak_change_db": worst(peaks, m_lo),
                 "fig8.decrease_peak_change_db": worst(peaks, m_hi),
-                "fig8.heavy_design_less_effective": bool(reduction[m_hi] > reduction[m_lo]),
+                "fig8.heavy_design_less_effective": bool(reduction[m_hi] > reduction[m_lo])
+                if len(reduction) == 2 else np.nan,
                 "fig8.sampled_all_stable": bool(all(sl.stable for sl in sampled.values())),
                 "fig8.sampled_increase_peak_change_db": worst(peaks_s, m_lo),
                 "fig8.sampled_decrease_peak_change_db": worst(peaks_s, m_hi)}
     sampled_peaks = f"{loop_name}, " + peak_text(peaks_s)
-    notes = {"fig8.all_stable": "alpha_cm [1/s]: " + ", ".join(
-        f"{m} {md:g}->{mp:g} kg: {a:.3g}" for (m, md, mp), a in sorted(alphas.items())),
+    alpha_txt = "alpha_cm [1/s] (as printed: " + prim + "): " + ", ".join(
+        f"{m} {md:g}->{mp:g} kg: {a:.3g}" for (m, md, mp), a in sorted(alphas.items()))
+    notes = {"fig8.all_stable": alpha_txt, "fig8.unstable_loops": alpha_txt,
+             "fig8.variant_all_stable": alpha_txt,
              "fig8.increase_peak_change_db": peak_text(peaks),
              "fig8.decrease_peak_change_db": peak_text(peaks),
              "fig8.heavy_design_less_effective":
@@ -607,9 +775,10 @@ def fig8(settings: dict[str, Any]) -> TargetResult:
                      sampled.items())),
              "fig8.sampled_increase_peak_change_db": sampled_peaks,
              "fig8.sampled_decrease_peak_change_db": sampled_peaks}
-    params = (f"type {t}, γ = {ms['gamma']:g}; continuous controllers and the Riccati "
-              f"controller {loop_name} (ZOH plant, stability by spectral radius, responses: "
-              f"fundamental component); roll inertia {ms['roll_inertia']} when m2 varies; "
+    params = (f"type {t}, γ = {ms['gamma']:g}; continuous controllers and the as-printed "
+              f"({prim}) controller {loop_name} (ZOH plant, stability by spectral radius, "
+              f"responses: fundamental component); roll inertia {ms['roll_inertia']} when m2 "
+              "varies; "
               + _weights_text(settings))
     return TargetResult(pd.DataFrame(rows), fig, obtained, notes, params)
 
@@ -632,46 +801,70 @@ def fig9(settings: dict[str, Any]) -> TargetResult:
     obtained: dict[str, Any] = {}
     notes: dict[str, str] = {}
     lo_claim, hi_claim = settings["fig9"]["flat_range"]
+    prim = _primary(settings, t)
+    res: dict[tuple[float, str], dict[str, float]] = {}
     for k, (m_design, by_method) in enumerate(designs.items()):
         dv = veh.with_body_mass(m_design, ms["roll_inertia"])
         for m, d in by_method.items():
             alpha = rw.mass_sweep(dv, d.controller, MEAS[t], ratios, ms["roll_inertia"])
-            ax.plot(ratios * 100, alpha, METHOD_STYLE[m], color=f"C{k}",
-                    label=f"design m2 = {m_design:g} kg ({m})")
-            rows += [{"design m2 [kg]": m_design, "method": m, "mass ratio [-]": r,
-                      "plant m2 [kg]": r * m_design, "alpha_cm [1/s]": a}
+            label = _design_label(settings, t, m)
+            ax.plot(ratios * 100, np.clip(alpha, -1e6, 1e6), METHOD_STYLE[m], color=f"C{k}",
+                    lw=1.4 if m == prim else 0.8, label=f"design m2 = {m_design:g} kg ({label})")
+            rows += [{"design m2 [kg]": m_design, "method": m, "design": label,
+                      "mass ratio [-]": r, "plant m2 [kg]": r * m_design, "alpha_cm [1/s]": a}
                      for r, a in zip(ratios, alpha, strict=True)]
-            if m != "riccati":
-                continue
             lo, hi = rw.stability_range(dv, d.controller, MEAS[t], ms["roll_inertia"],
                                         **settings["mass"]["range_search"])
             sel = (ratios >= lo_claim) & (ratios <= hi_claim)
             spread = float((alpha[sel].max() - alpha[sel].min()) / abs(alpha[sel].mean()))
-            key = f"m{m_design:g}".replace(".", "_")
-            obtained[f"fig9.{key}_flat_spread"] = spread
-            obtained[f"fig9.{key}_lower_limit_ratio"] = lo
-            obtained[f"fig9.{key}_lower_limit_kg"] = lo * m_design
-            obtained[f"fig9.{key}_upper_limit_ratio"] = hi
-            obtained[f"fig9.{key}_plateau"] = float(np.median(alpha[sel]))
+            res[(m_design, m)] = {"spread": spread, "lo": lo, "hi": hi,
+                                  "plateau": float(np.median(alpha[sel])),
+                                  "n_unstable": int(np.sum(alpha[sel] >= 0)),
+                                  "a_min": float(alpha[sel].min()),
+                                  "a_max": float(alpha[sel].max())}
             other = "scaled" if ms["roll_inertia"] == "fixed" else "fixed"
             lo_o, hi_o = rw.stability_range(dv, d.controller, MEAS[t], other,
                                             **settings["mass"]["range_search"])
-            notes[f"fig9.{key}_flat_spread"] = (
-                f"alpha_cm on [{lo_claim:g}, {hi_claim:g}]: {alpha[sel].min():.4g} … "
-                f"{alpha[sel].max():.4g} 1/s; stable for mass ratio {lo:.3f} … {hi:.3f} "
-                f"(roll inertia {ms['roll_inertia']}; with I {other}: {lo_o:.3f} … {hi_o:.3f})")
-            for r_mark, mk in ((1.0, "o"),):
-                ax.plot([r_mark * 100], [np.interp(r_mark, ratios, alpha)], mk, color=f"C{k}",
-                        mfc="none" if k == 0 else f"C{k}", ms=8)
-    d_x2 = settings["weights"]["noise"]["y3"][1]
-    ax.axhline(-d_x2 / np.sqrt(2), color="0.5", ls=":", lw=1,
-               label=f"−d_x2/√2 = {-d_x2 / np.sqrt(2):.2e} (pinned pole)")
+            notes[f"{m_design:g} kg {m}"] = (
+                f"design {m_design:g} kg, {label}: alpha_cm on [{lo_claim:g}, {hi_claim:g}]: "
+                f"{alpha[sel].min():.4g} … {alpha[sel].max():.4g} 1/s; stable for mass ratio "
+                f"{lo:.3f} … {hi:.3f} (nan: nominal loop unstable; roll inertia "
+                f"{ms['roll_inertia']}; with I {other}: {lo_o:.3f} … {hi_o:.3f})")
+            if m == prim:
+                ax.plot([100.0], [np.clip(np.interp(1.0, ratios, alpha), -1e6, 1e6)], "o",
+                        color=f"C{k}", mfc="none" if k == 0 else f"C{k}", ms=8)
+    m_lo, m_hi = min(designs), max(designs)
+    var = next((m for m in settings["methods"] if m != prim), None)
+    a, b = res[(m_lo, prim)], res[(m_hi, prim)]
+    obtained.update({
+        "fig9.m30_2_flat_spread": a["spread"], "fig9.m50_2_flat_spread": b["spread"],
+        "fig9.m30_2_lower_limit_ratio": a["lo"], "fig9.m50_2_lower_limit_ratio": b["lo"],
+        "fig9.m30_2_lower_limit_kg": a["lo"] * m_lo, "fig9.m50_2_lower_limit_kg": b["lo"] * m_hi,
+        "fig9.m30_2_upper_limit_ratio": a["hi"], "fig9.m50_2_upper_limit_ratio": b["hi"],
+        "fig9.unstable_grid_points": a["n_unstable"] + b["n_unstable"],
+    })
+    if var is not None:
+        va, vb = res[(m_lo, var)], res[(m_hi, var)]
+        obtained.update({
+            "fig9.variant_m30_2_plateau": va["plateau"],
+            "fig9.variant_m50_2_plateau": vb["plateau"],
+            "fig9.variant_m30_2_lower_limit_kg": va["lo"] * m_lo,
+            "fig9.variant_m30_2_upper_limit_ratio": va["hi"],
+            "fig9.variant_m30_2_flat_spread": va["spread"],
+        })
+    txt = "; ".join(notes.values())
+    notes = {k: txt for k in obtained}
+    if "lmi" in (prim, var) and var is not None:
+        d_x2 = settings["weights"]["y3_variant"]["eps"] * settings["weights"]["y3_variant"][
+            "shape"][1]
+        ax.axhline(-d_x2 / np.sqrt(2), color="0.5", ls=":", lw=1,
+                   label=f"−d_x2/√2 = {-d_x2 / np.sqrt(2):.2e} (pinned pole of the ε-variant)")
     ax.axhline(0.0, color="k", lw=0.8)
-    ax.set_yscale("symlog", linthresh=1e-4)
+    ax.set_yscale("symlog", linthresh=1e-6)
     ax.set_xscale("log")
     ax.set_xlabel("Mass ratio (controlled body mass / design mass)  (%)")
     ax.set_ylabel("α_cm  (max Re of closed-loop poles)  [1/s]")
-    ax.legend(fontsize=8)
+    ax.legend(fontsize=7)
     params = (f"type {t}, γ = {ms['gamma']:g}; roll inertia {ms['roll_inertia']}; "
               + _weights_text(settings))
     return TargetResult(pd.DataFrame(rows), fig, obtained, notes, params)
@@ -691,14 +884,15 @@ def fig10(settings: dict[str, Any]) -> TargetResult:
     alpha = rw.mass_sweep(veh, K, lq["measured"], ratios, ms["roll_inertia"])
     lo, hi = rw.stability_range(veh, K, lq["measured"], ms["roll_inertia"],
                                 **ms["range_search"])
-    hinf = _designs(settings, veh, ms["type"], ms["gamma"])["riccati"]
+    hinf = _designs(settings, veh, ms["type"], ms["gamma"])[_primary(settings, ms["type"])]
     alpha_h = rw.mass_sweep(veh, hinf.controller, MEAS[ms["type"]], ratios, ms["roll_inertia"])
     lo_h, hi_h = rw.stability_range(veh, hinf.controller, MEAS[ms["type"]], ms["roll_inertia"],
                                     **ms["range_search"])
     fig, ax = new_figure(1, 1, width=7.5, height=5.0)
     ax.plot(ratios * 100, alpha, "C4-", label=f"LQG ({lq['measured']}, own tuning)")
-    ax.plot(ratios * 100, alpha_h, "C1--", lw=1,
-            label=f"H∞ type {ms['type']}, γ = {ms['gamma']:g} (Fig. 9)")
+    ax.plot(ratios * 100, np.clip(alpha_h, -1e6, 1e6), "C1--", lw=1,
+            label=f"H∞ type {ms['type']}, γ = {ms['gamma']:g} (Fig. 9, "
+                  f"{_design_label(settings, ms['type'], _primary(settings, ms['type']))})")
     ax.axhline(0.0, color="k", lw=0.8)
     ax.set_xscale("log")
     ax.set_yscale("symlog", linthresh=1e-4)
@@ -813,12 +1007,15 @@ def fig7(settings: dict[str, Any], sweep: Path) -> TargetResult:
               label="uncontrolled")
     rows = []
     zero_rows: list[dict[str, Any]] = []
+    loops4: list[str] = []
     mid = {}
     band = tuple(settings["fig6"]["mid_band_hz"])
     g2 = settings["design_gamma"]["type2"]
-    K2 = _designs(settings, veh, 2, g2)["riccati"].controller
+    K2 = _designs(settings, veh, 2, g2)[_primary(settings, 2)].controller
     for ts, g, color in ((5.0, cfg7["gamma_5ms"], "C0"), (1.0, cfg7["gamma_1ms"], "C3")):
-        d = _designs(settings, veh, t, g)["riccati"]
+        d = _designs(settings, veh, t, g)[_primary(settings, t)]
+        loops4.append(f"{ts:g} ms, γ = {g:g}: " + _sampled_loop(
+            veh, d.controller, MEAS[t], ts, ref_m, ref_d, f, band).describe())
         zero_rows += _zero_rows(K2, 2, g2, MEAS[2], ts, ref_m, ref_d)
         zero_rows += _zero_rows(d.controller, t, g, MEAS[t], ts, ref_m, ref_d)
         cont = rw.displacement_responses(rw.closed_loop(veh, d.controller, MEAS[t]), f)["x2"]
@@ -903,10 +1100,13 @@ def fig7(settings: dict[str, Any], sweep: Path) -> TargetResult:
     loops2 = "; ".join(
         f"{ts:g} ms: {_sampled_loop(veh, K2, MEAS[2], ts, ref_m, ref_d, f, band).describe()}"
         for ts in (5.0, 1.0))
-    zero_note = (f"Riccati central controllers, {variant} (the delay adds a pole at z = 0 "
+    zero_note = (f"as-printed controllers (type 2: Riccati central; type {t}: "
+                 f"{_design_label(settings, t, _primary(settings, t))}), {variant} (the delay "
+                 "adds a pole at z = 0 "
                  "only); nearest real zero to z = 1 over the channels: "
                  + "; ".join(zero_txt(r) for r in (z2_5, z2_1, nearest(t, 5.0), z4_1))
-                 + f". Type-2 sampled loop at γ = {g2:g}, spectral radius: {loops2}")
+                 + f". Type-2 sampled loop at γ = {g2:g}, spectral radius: {loops2}"
+                 + f"; type-{t} sampled loops, spectral radius: " + "; ".join(loops4))
     for k in ("fig7.type2_zero_distance_1ms", "fig7.type2_zero_distance_5ms",
               "fig7.type4_zero_distance_1ms", "fig7.type2_zero_closer_than_type4"):
         notes[k] = zero_note
@@ -922,10 +1122,13 @@ def fig7(settings: dict[str, Any], sweep: Path) -> TargetResult:
 
 # ------------------------------------------------------------------ weight study (beyond)
 def _study_variants(settings: dict[str, Any]) -> list[tuple[str, str, rw.Weights, float]]:
-    """(factor, value label, weights, back-off): one factor at a time from the baseline."""
+    """(factor, value label, weights, back-off): one factor at a time from the baseline.
+
+    The study uses the Riccati central controller, so type 4 is the regularised variant
+    (y3 noise ``eps * shape``), not the as-printed LMI design."""
     from dataclasses import replace
 
-    base = _weights(settings)
+    base = _variant_weights(settings)
     st = settings["weight_study"]
     out = [("baseline", "—", base, settings["backoff"])]
     for r in st["roll_factor"]:
@@ -971,7 +1174,7 @@ def weight_study(settings: dict[str, Any]) -> TargetResult:
                      "gamma4 limit (cu recalibrated to type 2 = 95)": target_t2 * g4 / g2})
     table = pd.DataFrame(rows)
     # Exact 1/cu scaling, checked once with halved cu.
-    base = _weights(settings)
+    base = _variant_weights(settings)
     from dataclasses import replace
 
     half = rw.design.stability_threshold(veh, 2, replace(base, wu_gain=base.wu_gain / 2),
@@ -1004,6 +1207,9 @@ def weight_study(settings: dict[str, Any]) -> TargetResult:
     notes = {"study.min_advantage": "; ".join(
         f"{lab}: {a:.3g}" for lab, a in zip(labels, table["advantage gamma2/gamma4"],
                                             strict=True))}
-    params = (f"one factor at a time from the baseline; grid {grid.min():g}-{grid.max():g} "
+    params = (f"Riccati central controllers; type 4 = regularised variant (y3 noise ε = "
+              f"{settings['weights']['y3_variant']['eps']:g} × "
+              f"{settings['weights']['y3_variant']['shape']}); "
+              f"one factor at a time from the baseline; grid {grid.min():g}-{grid.max():g} "
               f"({grid.size} pts) + Brent (xtol {st['xtol']:g}); " + _weights_text(settings))
     return TargetResult(table, fig, obtained, notes, params)
