@@ -545,8 +545,10 @@ def table2(settings: dict[str, Any], entries: dict[str, dict[str, Any]]) -> Targ
                          "optimal level [-]": d.gamma_opt, "achieved norm [-]": d.gamma_achieved,
                          "alpha_Km [1/s]": a_km, "alpha_cm [1/s]": a_cm,
                          "controller": "stable" if a_km < 0 else "UNSTABLE",
-                         "controller states": d.controller.nstates,
-                         "time [s]": sum(d.timings.values())})
+                         "controller states": d.controller.nstates})
+            # Wall-clock time goes to the log (and the benchmarks), never into a result
+            # file: reruns must give byte-identical CSVs.
+            log.info("table 2 type %d %s: synthesis %.3f s", t, m, sum(d.timings.values()))
     p = {t: stab[(t, _primary(settings, t))] for t in (1, 2, 3, 4)}
     obtained.update({
         "table2.type1_loop_stable": bool(p[1][1] < 0),
@@ -621,7 +623,7 @@ def table2(settings: dict[str, Any], entries: dict[str, dict[str, Any]]) -> Targ
     fig, (ax, ax2) = new_figure(2, 1, width=11.0, height=7.5,
                                 gridspec_kw={"height_ratios": [1.1, 1.0]})
     ax.axis("off")
-    shown = table.drop(columns=["part", "as printed", "time [s]"]).copy()
+    shown = table.drop(columns=["part", "as printed"]).copy()
     for c in shown.columns:
         if shown[c].dtype.kind == "f":
             shown[c] = shown[c].map(lambda v: f"{v:.5g}")
