@@ -27,11 +27,12 @@ import pandas as pd
 import yaml
 from matplotlib.figure import Figure
 
-from .catalog import load_catalog
+from .catalog import Item, load_catalog
 from .figures import add_caption, save_figure
 from .fileio import InputError, atomic_path, load_yaml, validate, write_text
+from .ledger import basis_of, outcome_of
 from .paths import CATALOG_PATH, CONFIG_PATH, REFERENCE_DIR
-from .reference import evaluate, load_reference
+from .reference import AGREEMENT_KINDS, Reference, evaluate, load_reference
 
 log = logging.getLogger(__name__)
 
@@ -165,10 +166,10 @@ def build_target(name: str, settings: dict[str, Any], reference_path: str | Path
         kwargs["entries"] = {e["id"]: e for e in reference.for_target(name)}
     result = registry[name](settings, **kwargs)
     checks = evaluate(reference.for_target(name), result.obtained, result.notes)
-    hints = []
+    hints = [verdict(item, checks, reference)]
     if reference.corrections_for(name):
-        hints.append("Corrections applied: "
-                     + "; ".join(c["id"] for c in reference.corrections_for(name)))
+        hints.append("Corrections of the source applied: "
+                     + "; ".join(c["where"] for c in reference.corrections_for(name)))
     if reference.assumptions_for(name):
         hints.append("Assumed (not printed): "
                      + "; ".join(f"{a['parameter']} = {a['value']}"
@@ -191,6 +192,30 @@ def build_target(name: str, settings: dict[str, Any], reference_path: str | Path
         log.info("check %-40s %-16s expected %s obtained %s", row.id, row.status,
                  row.expected, row.obtained)
     return checks
+
+
+def verdict(item: Item, checks: pd.DataFrame, reference: Reference) -> str:
+    """One sentence for the caption: the ledger outcome and basis of this target, and the
+    discrepancies in words (the quantity, printed and obtained values)."""
+    outcome = outcome_of(item, checks)
+    basis = basis_of(item, checks, reference)
+    agreement = checks[checks["kind"].isin(AGREEMENT_KINDS)]
+    passed = int((agreement["status"] == "pass").sum())
+    text = f"Outcome: {outcome}" + (f" ({basis})" if basis else "")
+    if len(agreement):
+        text += f" — {passed} of {len(agreement)} printed values/claims agree"
+    quantities = {e["id"]: e["quantity"] for e in reference.for_target(item.target)}
+    off = agreement[agreement["status"] != "pass"]
+    if len(off):
+        shown = [f"{quantities[r.id]} (printed {r.expected}, obtained {r.obtained or '-'})"
+                 for r in off.head(3).itertuples()]
+        more = f"; and {len(off) - 3} more (see the check file)" if len(off) > 3 else ""
+        text += "; not reproduced: " + "; ".join(shown) + more
+    derived = checks[checks["kind"] == "derived"]
+    if len(derived):
+        text += (f". The project's cross-checks: {int((derived['status'] == 'pass').sum())} "
+                 f"of {len(derived)} pass")
+    return text + "."
 
 
 def build_from_repo(name: str, results_dir: str | Path = "results",
