@@ -14,6 +14,12 @@ if [ -f results/ledger.md ]; then
     snakemake --report results/report.html
     echo "Report: $root/results/report.html"
   fi
+  python - <<'PY'
+import pandas as pd
+ledger = pd.read_csv("results/ledger.csv")
+counts = ledger["outcome"].value_counts()
+print("Outcomes: " + ", ".join(f"{k} {v}" for k, v in counts.items()))
+PY
   echo "Ledger: $root/results/ledger.md"
 fi
 exit "$status"

@@ -10,10 +10,13 @@ if [ ! -x "$root/.venv/bin/python" ]; then
 fi
 stamp="$root/.venv/.servorepro-installed"
 if [ ! -f "$stamp" ] || [ "$root/constraints.txt" -nt "$stamp" ] || [ "$root/pyproject.toml" -nt "$stamp" ]; then
+  echo "setup: installing servorepro and the $(grep -c '==' "$root/constraints.txt") pinned" \
+       "packages of constraints.txt into $root/.venv (first time: a few minutes)" >&2
   "$root/.venv/bin/python" -m pip install --quiet --disable-pip-version-check --upgrade pip
   "$root/.venv/bin/python" -m pip install --quiet --disable-pip-version-check \
     -c "$root/constraints.txt" -e "$root[test]"
   touch "$stamp"
+  echo "setup: done" >&2
 fi
 export PATH="$root/.venv/bin:$PATH"
 # Matplotlib without a display; no user config leaking into figures.
