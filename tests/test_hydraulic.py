@@ -21,7 +21,16 @@ from servorepro.hydraulic import (
     solve_reference,
     to_nondimensional,
 )
-from servorepro.hydraulic.analysis import any_overshoot_rf, bracket_rf, critical_rf, sweep
+from servorepro.hydraulic.analysis import (
+    any_overshoot_rf,
+    bracket_rf,
+    critical_rf,
+    critical_tau,
+    cube,
+    monotone_violations,
+    sweep,
+    threshold_scan,
+)
 from servorepro.hydraulic.model import lock_crossing, rhs
 
 METHODS = ["BDF", "Radau", "LSODA", "DOP853", "RK45"]
@@ -219,6 +228,54 @@ def test_critical_rf_brackets_the_threshold():
     df = pd.DataFrame({"tau": 0.6, "C_L": 0.25, "R_f": [0.0, 0.2, 0.4],
                        "delta_Y": [0.13, 0.045, 0.003]})
     assert bracket_rf(df, 0.6, 0.25, 0.03) == (0.2, 0.4)
+
+
+def test_table2_cell_on_the_table1_grid_is_met_at_rf_01():
+    # Table 1 prints R_f in 0.1 steps up to 0.4: at tau 0.4, C_L 0.25 the criterion
+    # delta_Y <= 0.03 is already met at R_f = 0.1 (printed 0.2), and R_f = 0 misses it
+    dy = solve_fast(0.4, 0.25, [0.0, 0.1], **FAST)["delta_Y"]
+    assert dy[0] > 0.03 >= dy[1]
+    assert dy[1] == pytest.approx(0.0092, abs=2e-4)
+
+
+def test_monotone_violations_count_only_moves_beyond_the_tolerance():
+    v = np.array([[1.0, 0.99995, 0.9, 0.95]])  # a 5e-5 relative rise is noise, 0.05 is not
+    bad = monotone_violations(v, axis=1, increasing=False, tol_rel=1e-4)
+    assert bad.tolist() == [[False, False, True]]
+    dy = np.array([[0.0, 0.0, 0.02, 0.01]])
+    assert monotone_violations(dy, 1, True, tol_abs=1e-4, positive_only=True).tolist() == [
+        [False, False, True]]
+    # the mask keeps the axis order of the input (pair k along ``axis``)
+    c = np.zeros((2, 3, 4))
+    c[1, 2, 0] = 1.0
+    assert np.argwhere(monotone_violations(c, 0, True, positive_only=True)).size == 0
+    assert np.argwhere(monotone_violations(c, 0, False, positive_only=True)).tolist() == [
+        [0, 2, 0]]
+
+
+def test_cube_needs_the_full_product_grid():
+    df = pd.DataFrame({"tau": [0.3, 0.3, 0.4, 0.4], "C_L": 0.25, "R_f": [0.0, 0.1] * 2,
+                       "G": [1.0, 0.9, 0.8, 0.7]})
+    t, c, r, g = cube(df, "G")
+    assert g.shape == (2, 1, 2) and g[1, 0, 1] == 0.7
+    with pytest.raises(ValueError, match="product grid"):
+        cube(df.iloc[:3], "G")
+
+
+def test_threshold_scan_counts_the_cells_of_every_single_threshold():
+    rf = [0.0, 0.1, 0.2]
+    dy = np.array([[0.05, 0.02, 0.0],   # printed 0.1: needs 0.02 <= t < 0.05
+                   [0.01, 0.0, 0.0]])   # printed 0.0: needs t >= 0.01
+    scan = threshold_scan(dy, rf, np.array([0.1, 0.0]))
+    assert [(lo, m) for lo, _, m in scan] == [(0.0, 0), (0.01, 1), (0.02, 2), (0.05, 1)]
+
+
+def test_critical_tau_brackets_the_threshold():
+    t = critical_tau([0.25, 1.0], 0.0, 0.03, [0.3, 0.3], [0.4, 0.4], iterations=8, **FAST)
+    lo = solve_fast(t - 1e-3, [0.25, 1.0], 0.0, **FAST)["delta_Y"]
+    hi = solve_fast(t + 1e-3, [0.25, 1.0], 0.0, **FAST)["delta_Y"]
+    assert np.all(lo <= 0.03) and np.all(hi > 0.03)
+    assert t[1] < t[0]  # the larger load overshoots at a smaller tau
 
 
 # ------------------------------------------------------------------ conversion

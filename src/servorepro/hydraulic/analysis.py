@@ -119,3 +119,61 @@ def any_overshoot_rf(tau):
     ``(1 + R_f)^2 < 4 tau``.
     """
     return np.maximum(2.0 * np.sqrt(np.asarray(tau, dtype=float)) - 1.0, 0.0)
+
+
+def cube(df: pd.DataFrame, column: str) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """``(taus, C_Ls, R_fs, values)`` with ``values[i, j, k]`` the sweep's ``column`` at
+    ``taus[i], C_Ls[j], R_fs[k]`` (the sweep must be the full product grid)."""
+    taus, cls, rfs = (np.sort(df[k].unique()) for k in ("tau", "C_L", "R_f"))
+    piv = df.pivot_table(index=["tau", "C_L"], columns="R_f", values=column)
+    if piv.shape != (taus.size * cls.size, rfs.size) or piv.isna().to_numpy().any():
+        raise ValueError("cube: the sweep is not a full tau x C_L x R_f product grid")
+    return taus, cls, rfs, piv.to_numpy().reshape(taus.size, cls.size, rfs.size)
+
+
+def monotone_violations(values: np.ndarray, axis: int, increasing: bool,
+                        tol_abs: float = 0.0, tol_rel: float = 0.0,
+                        positive_only: bool = False) -> np.ndarray:
+    """Mask of neighbouring pairs along ``axis`` that go the wrong way by more than
+    ``tol_abs + tol_rel * |value|`` (the solver's accuracy: smaller moves are not real).
+
+    ``positive_only`` skips pairs where both values are zero (no overshoot at either).
+    """
+    v = np.moveaxis(np.asarray(values, dtype=float), axis, -1)
+    a, b = v[..., :-1], v[..., 1:]
+    step = (b - a) if increasing else (a - b)
+    bad = step < -(tol_abs + tol_rel * np.maximum(np.abs(a), np.abs(b)))
+    if positive_only:
+        bad &= (a > 0) | (b > 0)
+    return np.moveaxis(bad, -1, axis)  # pair k along ``axis`` = (k, k + 1)
+
+
+def threshold_scan(delta_y: np.ndarray, rf_grid, printed: np.ndarray
+                   ) -> list[tuple[float, float, int]]:
+    """Cells matched by every single threshold criterion ``delta_Y <= t`` on ``rf_grid``.
+
+    ``delta_y[c, k]`` is cell ``c`` at ``rf_grid[k]``; ``printed[c]`` the printed minimum
+    ``R_f``. The count is constant for ``t`` in ``[v_m, v_{m+1})`` between consecutive
+    distinct values ``v`` of ``delta_y`` (and 0); returns ``(lo, hi, matched)`` per interval.
+    """
+    rf = np.asarray(rf_grid, dtype=float)
+    levels = np.unique(np.concatenate([[0.0], np.asarray(delta_y).ravel()]))
+    out = []
+    for lo, hi in zip(levels, np.append(levels[1:], np.inf), strict=True):
+        ok = delta_y <= lo
+        first = np.where(ok.any(axis=1), rf[np.argmax(ok, axis=1)], np.nan)
+        out.append((float(lo), float(hi), int(np.sum(np.isclose(first, printed)))))
+    return out
+
+
+def critical_tau(C_L, R_f: float, threshold: float, lo, hi, iterations: int = 20,
+                 **fast_kwargs) -> np.ndarray:
+    """``tau`` in ``[lo, hi]`` at which ``delta_Y`` rises to ``threshold`` (bisection,
+    vectorised over ``C_L``); ``delta_Y(lo) <= threshold < delta_Y(hi)`` must hold."""
+    C_L, lo, hi = (np.asarray(a, dtype=float).ravel().copy()
+                   for a in np.broadcast_arrays(C_L, lo, hi))
+    for _ in range(iterations):
+        mid = 0.5 * (lo + hi)
+        over = solve_fast(mid, C_L, R_f, **fast_kwargs)["delta_Y"] > threshold
+        lo, hi = np.where(over, lo, mid), np.where(over, mid, hi)
+    return 0.5 * (lo + hi)

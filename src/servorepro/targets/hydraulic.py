@@ -20,10 +20,15 @@ from ..hydraulic.analysis import (
     any_overshoot_rf,
     bracket_rf,
     critical_rf,
+    critical_tau,
+    cube,
     lookup,
     min_rf_on_grid,
+    monotone_violations,
+    threshold_scan,
 )
 from ..pipeline import TargetResult, step, target
+from ..reference import agrees
 
 _LABEL = {"as_written": "model as written",
           "relief_clip": "relief-valve clip + valve saturation"}
@@ -146,8 +151,15 @@ def _monotone(values: np.ndarray, decreasing: bool) -> bool:
     return bool(np.all(d < 0) if decreasing else np.all(d > 0))
 
 
-@target("hydraulic_fig8", inputs=("sweep",))
-def fig8(settings: dict[str, Any], sweep: Path) -> TargetResult:
+def _at(entries: dict[str, dict[str, Any]], eid: str) -> dict[str, Any]:
+    if eid not in entries or "at" not in entries[eid]:
+        raise KeyError(f"reference entry {eid!r} with an 'at:' evaluation point is missing")
+    return entries[eid]["at"]
+
+
+@target("hydraulic_fig8", inputs=("sweep",), entries=True)
+def fig8(settings: dict[str, Any], sweep: Path, entries: dict[str, dict[str, Any]]
+         ) -> TargetResult:
     df = _read_sweep(sweep)
     f8 = settings["fig8"]
     rf = np.sort(df["R_f"].unique())
@@ -183,23 +195,44 @@ def fig8(settings: dict[str, Any], sweep: Path) -> TargetResult:
         axes[1, k].legend(fontsize=7)
     axes[0, 0].set_ylabel("G = |Ÿ|max")
     axes[1, 0].set_ylabel("G = |Ÿ|max")
+    # §5.1 "その低下傾向は次第に飽和しかける": the decrease of G per unit τ shrinks from one
+    # interval of the τ list to the next, at the point of the τ ratio.
+    sat = _at(entries, "fig8.g_tau_decrease_saturates")
+    ts = np.asarray(sat["tau"], dtype=float)
+    gt = np.array([lookup(df, "G", tau=t, C_L=sat["C_L"], R_f=sat["R_f"]) for t in ts])
+    slope = -np.diff(gt) / np.diff(ts)
+    saturates = bool(np.all(slope > 0) and np.all(np.diff(slope) < 0))
     taus = sorted(set(f8["tau_fixed"]) | set(f8["tau_family"]))
     cls = sorted(set(f8["C_L_family"]) | set(f8["C_L_fixed"]))
     table = df[df["tau"].round(9).isin(np.round(taus, 9)) & df["C_L"].round(9).isin(
         np.round(cls, 9))].reset_index(drop=True)
     obtained = {"fig8.g_decreases_with_rf": dec_rf, "fig8.g_decreases_with_tau": dec_tau,
-                "fig8.g_increases_with_cl": inc_cl}
+                "fig8.g_increases_with_cl": inc_cl,
+                "fig8.g_tau_decrease_saturates": saturates}
     params = (f"(a) τ ∈ {f8['tau_fixed']}, C_L ∈ {f8['C_L_family']}; (b) C_L ∈ "
               f"{f8['C_L_fixed']}, τ ∈ {f8['tau_family']}; R_f grid of 表1; "
               + _treatment_note(df))
     notes = {"fig8.g_decreases_with_tau": (f"not monotone in τ = {f8['tau_family']} at "
                                            + "; ".join(tau_violations)) if tau_violations
-             else f"monotone at every R_f, τ ∈ {f8['tau_family']}"}
+             else f"monotone at every R_f, τ ∈ {f8['tau_family']}",
+             "fig8.g_tau_decrease_saturates":
+                 f"-dG/dτ on τ = {[float(t) for t in ts]} at C_L = {sat['C_L']:g}, "
+                 f"R_f = {sat['R_f']:g}: "
+                 + ", ".join(f"{s:.4f}" for s in slope)}
     return TargetResult(table, fig, obtained, notes, params)
 
 
-@target("hydraulic_fig9", inputs=("sweep",))
-def fig9(settings: dict[str, Any], sweep: Path) -> TargetResult:
+def _max_dy(df: pd.DataFrame, tau: float, C_Ls: list[float]) -> tuple[float, str]:
+    """Largest ΔY over the sweep's R_f grid at ``tau`` and the ``C_Ls``, and where."""
+    rows = df[np.isclose(df["tau"], tau) & df["C_L"].round(9).isin(np.round(C_Ls, 9))]
+    k = rows["delta_Y"].idxmax()
+    where = f"C_L = {rows.loc[k, 'C_L']:g}, R_f = {rows.loc[k, 'R_f']:g}"
+    return float(rows.loc[k, "delta_Y"]), where
+
+
+@target("hydraulic_fig9", inputs=("sweep",), entries=True)
+def fig9(settings: dict[str, Any], sweep: Path, entries: dict[str, dict[str, Any]]
+         ) -> TargetResult:
     df = _read_sweep(sweep)
     f9 = settings["fig9"]
     nr, nc = len(f9["C_L"]), len(f9["tau"])
@@ -222,146 +255,246 @@ def fig9(settings: dict[str, Any], sweep: Path) -> TargetResult:
             ax.set_ylabel("Ẏ")
     axes[0, 0].legend(fontsize=7)
     thr = settings["table2"]["delta_y_max"]
-    c_small, t_small, t_large = min(f9["C_L"]), min(f9["tau"]), max(f9["tau"])
-    rf0 = min(f9["R_f"])
-    small = max(peak[(c_small, t_small, r)] for r in f9["R_f"])
-    dec = all(_monotone(np.array([peak[(c, t, r)] for r in sorted(f9["R_f"])
-                                  if peak[(c, t, r)] > 0] or [0.0]), decreasing=True)
-              or all(peak[(c, t, r)] == 0 for r in f9["R_f"])
-              for c in f9["C_L"] for t in f9["tau"])
-    obtained = {
-        "fig9.small_cl_tau_no_visible_overshoot": small,
-        "fig9.large_tau_overshoots": peak[(c_small, t_large, rf0)],
-        "fig9.overshoot_decreases_with_rf": bool(dec),
-        "fig9.fast_vs_reference_dy": max(abs(peak[k] - lookup(df, "delta_Y", tau=k[1],
-                                                               C_L=k[0], R_f=k[2]))
-                                         for k in peak),
-    }
-    notes = {"fig9.small_cl_tau_no_visible_overshoot":
-             f"largest ΔY over the R_f family at C_L = {c_small:g}, τ = {t_small:g} "
-             f"(visibility criterion ΔY <= {thr:g} of 表2)"}
+    obtained: dict[str, Any] = {}
+    notes: dict[str, str] = {}
+    for eid in ("fig9.small_cl_tau_no_visible_overshoot", "fig9.larger_cl_no_visible_overshoot"):
+        at = _at(entries, eid)
+        obtained[eid], where = _max_dy(df, at["tau"], at["C_L"])
+        notes[eid] = (f"largest ΔY over the 表1 R_f grid at τ = {at['tau']:g}, C_L ∈ "
+                      f"{at['C_L']} ({where}); criterion ΔY <= {thr:g} (assumption "
+                      "table2_criterion); exactly zero overshoot would fail here")
+    at = _at(entries, "fig9.large_tau_overshoots")
+    obtained["fig9.large_tau_overshoots"] = lookup(df, "delta_Y", **at)
+    # "R_f を大きくすればダンピングが利いて…": ΔY falls strictly with R_f until it is zero
+    # (and stays zero), on panels with enough positive values to test it at all.
+    at = _at(entries, "fig9.overshoot_decreases_with_rf")
+    dec, parts = True, []
+    for c, tau in at["panels"]:
+        sub = df[np.isclose(df["tau"], tau) & np.isclose(df["C_L"], c)].sort_values("R_f")
+        dy = sub["delta_Y"].to_numpy()
+        npos = int(np.sum(dy > 0))
+        ok = (npos >= at["min_positive"] and np.all(np.diff(dy[:npos]) < 0)
+              and np.all(dy[npos:] == 0))
+        dec &= bool(ok)
+        parts.append(f"C_L = {c:g}, τ = {tau:g}: {npos} positive ΔY "
+                     + ", ".join(f"{v:.4f}" for v in dy[:npos + 1]))
+    obtained["fig9.overshoot_decreases_with_rf"] = bool(dec)
+    notes["fig9.overshoot_decreases_with_rf"] = ("on the 表1 R_f grid; " + "; ".join(parts))
+    at = _at(entries, "fig9.overshoot_grows_with_cl_tau")
+    lo = lookup(df, "delta_Y", R_f=at["R_f"], **at["from"])
+    hi = lookup(df, "delta_Y", R_f=at["R_f"], **at["to"])
+    obtained["fig9.overshoot_grows_with_cl_tau"] = hi - lo
+    notes["fig9.overshoot_grows_with_cl_tau"] = (f"ΔY {lo:.4f} at {at['from']} -> {hi:.4f} at "
+                                                 f"{at['to']} (R_f = {at['R_f']:g})")
+    obtained["fig9.fast_vs_reference_dy"] = max(
+        abs(peak[k] - lookup(df, "delta_Y", tau=k[1], C_L=k[0], R_f=k[2])) for k in peak)
     params = (f"C_L ∈ {f9['C_L']}, τ ∈ {f9['tau']}, R_f ∈ {f9['R_f']}; start Y = -1-R_f, "
               "Ẏ = 1; " + _treatment_note(df))
     return TargetResult(pd.concat(rows, ignore_index=True), fig, obtained, notes, params)
 
 
-# Printed Table 2 (rows tau, columns C_L): the minimum R_f without overshoot.
-_TABLE2 = {0.3: [0.0, 0.0, 0.0, 0.0], 0.4: [0.2, 0.2, 0.2, 0.2],
-           0.6: [0.2, 0.4, 0.4, 0.4], 0.8: [0.4, 0.6, 0.6, 0.6]}
-
-
-def _cell_id(tau: float, c: float) -> str:
-    return f"table2.tau{tau:g}_cl{c:g}".replace("0.", "0")
-
-
-@target("hydraulic_table2", inputs=("sweep",))
-def table2(settings: dict[str, Any], sweep: Path) -> TargetResult:
+@target("hydraulic_table2", inputs=("sweep",), entries=True)
+def table2(settings: dict[str, Any], sweep: Path, entries: dict[str, dict[str, Any]]
+           ) -> TargetResult:
     df = _read_sweep(sweep)
-    t2 = settings["table2"]
-    thr = t2["delta_y_max"]
-    rf_grid = np.round(np.arange(0.0, t2["R_f_max"] + 1e-9, t2["R_f_step"]), 10)
-    T, C = np.meshgrid(t2["tau"], t2["C_L"], indexing="ij")
-    brackets = np.array([bracket_rf(df, t, c, thr) for t, c in zip(T.ravel(), C.ravel(),
-                                                                    strict=True)])
-    exact = critical_rf(T.ravel(), C.ravel(), thr, brackets[:, 0], brackets[:, 1],
-                        **_fast_kwargs(settings)).reshape(T.shape)
+    thr = settings["table2"]["delta_y_max"]
+    # Table 2 is read on the computation grid that 表1 prints (0.1 steps to 0.4, then 0.2).
+    rf_grid = np.sort(df["R_f"].unique())
+    cells = [(eid, e) for eid, e in entries.items()
+             if e["kind"] == "table" and set(e.get("at", {})) == {"tau", "C_L"}]
+    taus = np.array([e["at"]["tau"] for _, e in cells], dtype=float)
+    cls = np.array([e["at"]["C_L"] for _, e in cells], dtype=float)
+    printed = np.array([e["value"] for _, e in cells], dtype=float)
+    brackets = np.array([bracket_rf(df, t, c, thr) for t, c in zip(taus, cls, strict=True)])
+    exact = critical_rf(taus, cls, thr, brackets[:, 0], brackets[:, 1],
+                        **_fast_kwargs(settings))
+    dy_grid = np.array([[lookup(df, "delta_Y", tau=t, C_L=c, R_f=r) for r in rf_grid]
+                        for t, c in zip(taus, cls, strict=True)])
     rows, obtained, notes = [], {}, {}
-    for i, tau in enumerate(t2["tau"]):
-        for j, c in enumerate(t2["C_L"]):
-            got = min_rf_on_grid(df, tau, c, rf_grid, thr)
-            printed = _TABLE2.get(round(tau, 9), [np.nan] * 4)[j] if j < 4 else np.nan
-            dy_printed = (lookup(df, "delta_Y", tau=tau, C_L=c, R_f=printed)
-                          if np.isfinite(printed) else np.nan)
-            rows.append({"tau": tau, "C_L": c, "R_f_min_grid": got,
-                         "R_f_critical_exact": float(exact[i, j]),
-                         "R_f_any_overshoot": float(any_overshoot_rf(tau)),
-                         "R_f_printed": printed, "delta_Y_at_printed_R_f": dy_printed,
-                         "delta_Y_at_R_f0": lookup(df, "delta_Y", tau=tau, C_L=c, R_f=0.0),
-                         "criterion": f"delta_Y <= {thr:g}, R_f grid step {t2['R_f_step']:g}"})
-            cid = _cell_id(tau, c)
-            obtained[cid] = got
-            notes[cid] = (f"exact critical R_f (ΔY = {thr:g}) = {exact[i, j]:.4f}; ΔY at the "
-                          f"printed R_f = {dy_printed:.4f}; any-overshoot bound "
-                          f"2√τ-1 = {float(any_overshoot_rf(tau)):.4f}")
+    for n, (eid, _) in enumerate(cells):
+        got = min_rf_on_grid(df, taus[n], cls[n], rf_grid, thr)
+        dy_printed = lookup(df, "delta_Y", tau=taus[n], C_L=cls[n], R_f=printed[n])
+        rows.append({"tau": taus[n], "C_L": cls[n], "R_f_min_grid": got,
+                     "R_f_critical_exact": float(exact[n]),
+                     "R_f_any_overshoot": float(any_overshoot_rf(taus[n])),
+                     "R_f_printed": printed[n], "delta_Y_at_printed_R_f": dy_printed,
+                     "delta_Y_at_R_f0": dy_grid[n, 0],
+                     "criterion": f"delta_Y <= {thr:g} on the 表1 R_f grid"})
+        obtained[eid] = got
+        notes[eid] = (f"exact critical R_f (ΔY = {thr:g}) = {exact[n]:.4f}; ΔY at the printed "
+                      f"R_f = {dy_printed:.4f}; any-overshoot bound 2√τ-1 = "
+                      f"{float(any_overshoot_rf(taus[n])):.4f}")
     table = pd.DataFrame(rows)
+    match = int(np.sum(np.isclose(table["R_f_min_grid"], printed)))
+    scan = threshold_scan(dy_grid, rf_grid, printed)
+    best = max(m for _, _, m in scan)
+    best_at = [f"[{lo:.4f}, {hi:.4f})" for lo, hi, m in scan if m == best]
+    zero = next(m for lo, _, m in scan if lo == 0.0)
+    obtained["table2.cells_matching"] = match
+    obtained["table2.best_threshold_cells"] = best
+    obtained["table2.any_overshoot_cells"] = zero
+    notes["table2.cells_matching"] = (f"criterion ΔY <= {thr:g} on R_f ∈ "
+                                      f"{[float(r) for r in rf_grid]}")
+    notes["table2.best_threshold_cells"] = ("best single criterion ΔY <= t on the 表1 grid "
+                                            "(a derived scan, not the report's): t in "
+                                            + ", ".join(best_at))
+    # §5.2 "γ がある値よりも大きければ必ず ΔY を生ずる" (R_f = 0, depending on C_L).
+    at = _at(entries, "table2.hard_servo_tau_threshold")
+    tgrid = np.sort(df["tau"].unique())
+    upper, lo_t, hi_t = True, [], []
+    for c in at["C_L"]:
+        over = np.array([lookup(df, "delta_Y", tau=t, C_L=c, R_f=at["R_f"]) > thr
+                         for t in tgrid])
+        k = int(np.argmax(over))
+        upper &= bool(over.any() and not over[0] and np.all(over[k:]))
+        lo_t.append(tgrid[k - 1] if k > 0 else tgrid[0])
+        hi_t.append(tgrid[k])
+    tstar = critical_tau(at["C_L"], at["R_f"], thr, lo_t, hi_t, **_fast_kwargs(settings))
+    spread = float(np.max(tstar) - np.min(tstar))
+    obtained["table2.hard_servo_tau_threshold"] = bool(upper and spread > at["min_spread"])
+    notes["table2.hard_servo_tau_threshold"] = (
+        f"τ* (ΔY = {thr:g} at R_f = {at['R_f']:g}) = "
+        + ", ".join(f"{t:.4f} (C_L {c:g})" for t, c in zip(tstar, at["C_L"], strict=True))
+        + f"; ΔY > {thr:g} on every grid τ above τ*: {upper}; without a threshold (any "
+        "overshoot) τ* = 0.25 for every C_L")
     fig, ax = new_figure(1, 1, width=7.5, height=4.8)
-    for c in t2["C_L"]:
+    for c in np.unique(cls):
         sub = table[np.isclose(table["C_L"], c)]
         ax.plot(sub["tau"], sub["R_f_critical_exact"], "o-", label=f"exact, C_L = {c:g}")
-    ax.plot(t2["tau"], [float(any_overshoot_rf(t)) for t in t2["tau"]], "k--",
+    tt = np.unique(taus)
+    ax.plot(tt, [float(any_overshoot_rf(t)) for t in tt], "k--",
             label="no overshoot at all: 2√τ - 1")
-    for tau, vals in _TABLE2.items():
-        ax.plot([tau] * len(vals), vals, "rs", mfc="none", ms=9)
-    ax.plot([], [], "rs", mfc="none", label="表2 printed")
+    ax.plot(taus, printed, "rs", mfc="none", ms=9, label="表2 printed")
+    ax.plot(taus, table["R_f_min_grid"], "b+", ms=9, label=f"表1 grid, ΔY <= {thr:g}")
     ax.set_xlabel("τ")
     ax.set_ylabel(f"minimum R_f (ΔY <= {thr:g})")
     ax.legend(fontsize=7)
-    params = (f"criterion ΔY <= {thr:g} on an R_f grid of step {t2['R_f_step']:g}; τ ∈ "
-              f"{t2['tau']}, C_L ∈ {t2['C_L']}; " + _treatment_note(df))
+    params = (f"criterion ΔY <= {thr:g} on the 表1 R_f grid {[float(r) for r in rf_grid]}; "
+              f"{match} of {len(cells)} cells as printed; " + _treatment_note(df))
     return TargetResult(table, fig, obtained, notes, params)
 
 
-@target("hydraulic_text_values", inputs=("sweep",))
-def text_values(settings: dict[str, Any], sweep: Path) -> TargetResult:
+# Accuracy of the sweep (fast solver against the reference, tests): moves smaller than this
+# are not resolved, so a monotonicity claim counts only larger moves against it.
+_G_REL, _DY_ABS = 1e-4, 1e-4
+
+
+@target("hydraulic_text_values", inputs=("sweep",), entries=True)
+def text_values(settings: dict[str, Any], sweep: Path, entries: dict[str, dict[str, Any]]
+                ) -> TargetResult:
     df = _read_sweep(sweep)
-    tv = settings["text_values"]
-    base = {"tau": tv["tau"], "C_L": tv["C_L"], "R_f": tv["R_f"]}
-
-    def ratio(key: str, pair: list[float], **fixed: float) -> float:
-        p = {**base, **fixed}
-        lo, hi = ({**p, key: v} for v in pair)
-        return lookup(df, "G", **hi) / lookup(df, "G", **lo)
-
-    def spread(key: str, pair: list[float], over: str) -> str:
-        vals = {v: ratio(key, pair, **{over: v}) for v in np.sort(df[over].unique())}
-        lo = min(vals, key=vals.get)
-        hi = max(vals, key=vals.get)
-        return (f"at {base}; spread over {over} in the sweep: {vals[lo]:.3f} ({over}={lo:g}) "
-                f"to {vals[hi]:.3f} ({over}={hi:g})")
-
-    sub = {k: v for k, v in base.items()}
-    obtained = {
-        "text.ratio_rf": ratio("R_f", tv["R_f_pair"]),
-        "text.ratio_tau": ratio("tau", tv["tau_pair"]),
-        "text.ratio_cl": ratio("C_L", tv["C_L_pair"]),
-    }
-    notes = {
-        "text.ratio_rf": spread("R_f", tv["R_f_pair"], "tau"),
-        "text.ratio_tau": spread("tau", tv["tau_pair"], "R_f"),
-        "text.ratio_cl": spread("C_L", tv["C_L_pair"], "tau"),
-    }
-    rows = [{"quantity": k, "value": v, **sub} for k, v in obtained.items()]
+    obtained: dict[str, Any] = {}
+    notes: dict[str, str] = {}
+    rows = []
     ref_diff = 0.0
-    for tau, tag in ((tv["overshoot_tau"], "tau06"), (tv["caption_tau"], "tau08")):
-        for c in tv["overshoot_C_L"]:
-            eid = f"text.overshoot_cl{c:g}_{tag}".replace("0.", "0")
-            dy = lookup(df, "delta_Y", tau=tau, C_L=c, R_f=0.0)
-            out, _ = solve_reference(SoftServo(tau, c, 0.0, settings["treatment"]),
-                                     **settings["reference"])
+    cubes = {q: cube(df, q) for q in ("G", "delta_Y")}
+    axis_of = {"tau": 0, "C_L": 1, "R_f": 2}
+    for eid, e in entries.items():
+        at = e.get("at")
+        if at is None:
+            continue
+        check = at["check"]
+        if check == "ratio":
+            fixed = {k: at[k] for k in ("tau", "C_L", "R_f") if k in at}
+            lo, hi = (lookup(df, "G", **fixed, **{at["vary"]: v}) for v in at["pair"])
+            obtained[eid] = hi / lo
+            over = at["spread_over"]
+            vals = {v: lookup(df, "G", **{**fixed, over: v, at["vary"]: at["pair"][1]})
+                    / lookup(df, "G", **{**fixed, over: v, at["vary"]: at["pair"][0]})
+                    for v in np.sort(df[over].unique())}
+            vmin, vmax = min(vals, key=vals.get), max(vals, key=vals.get)
+            notes[eid] = (f"at {fixed}; spread over {over}: {vals[vmin]:.3f} ({over}={vmin:g}) "
+                          f"to {vals[vmax]:.3f} ({over}={vmax:g})")
+            rows.append({"quantity": eid, "value": hi / lo, **fixed})
+        elif check == "overshoot":
+            p = {k: at[k] for k in ("tau", "C_L", "R_f")}
+            dy = lookup(df, "delta_Y", **p)
+            out, _ = solve_reference(SoftServo(p["tau"], p["C_L"], p["R_f"],
+                                               settings["treatment"]), **settings["reference"])
             ref_diff = max(ref_diff, abs(dy - out.delta_Y))
             obtained[eid] = dy
-            rows.append({"quantity": eid, "value": dy, "tau": tau, "C_L": c, "R_f": 0.0})
+            rows.append({"quantity": eid, "value": dy, **p})
+        elif check == "monotone":
+            _, _, _, vals = cubes[at["quantity"]]
+            is_g = at["quantity"] == "G"
+            bad = monotone_violations(vals, axis_of[at["along"]],
+                                      at["direction"] == "increasing",
+                                      tol_abs=0.0 if is_g else _DY_ABS,
+                                      tol_rel=_G_REL if is_g else 0.0,
+                                      positive_only=not is_g)
+            obtained[eid] = int(bad.sum())
+            notes[eid] = _violation_note(cubes[at["quantity"]], bad, axis_of[at["along"]])
+            rows.append({"quantity": eid, "value": int(bad.sum())})
+    for eid, e in entries.items():
+        at = e.get("at", {})
+        if at.get("check") != "ratio_consistency":
+            continue
+        # grid points (τ, C_L, R_f) at which every listed ratio meets its own tolerance
+        ratios = [entries[r] for r in at["ratios"]]
+        hits = []
+        for t, c, r in df[["tau", "C_L", "R_f"]].itertuples(index=False):
+            point = {"tau": t, "C_L": c, "R_f": r}
+            try:
+                ok = all(agrees(q, lookup(df, "G", **{**point, q["at"]["vary"]: q["at"]["pair"][1]})
+                                / lookup(df, "G", **{**point, q["at"]["vary"]: q["at"]["pair"][0]}))
+                         for q in ratios)
+            except ValueError:  # a pair value missing from the sweep
+                ok = False
+            if ok:
+                hits.append(point)
+        hits = [dict(h) for h in {tuple(sorted(h.items())) for h in hits}]
+        obtained[eid] = len(hits)
+        notes[eid] = "; ".join(
+            f"τ {h['tau']:g}, C_L {h['C_L']:g}, R_f {h['R_f']:g}"
+            for h in sorted(hits, key=lambda h: (h["tau"], h["C_L"], h["R_f"])))
     obtained["text.fast_vs_reference_dy"] = ref_diff
     table = pd.DataFrame(rows)
     fig, (ax1, ax2) = new_figure(1, 2, width=10.0, height=4.2)
-    ids = list(obtained)[:3]
-    printed = [0.6, 0.83, 1.25]
-    ax1.bar(np.arange(3) - 0.2, printed, 0.4, label="printed (§5.1)")
-    ax1.bar(np.arange(3) + 0.2, [obtained[i] for i in ids], 0.4, label="computed")
-    ax1.set_xticks(np.arange(3), ["G(R_f=1)/G(0)", "G(τ=0.8)/G(0.3)", "G(C_L=1)/G(0.25)"],
+    ratio_ids = [k for k in obtained if entries.get(k, {}).get("at", {}).get("check") == "ratio"]
+    ax1.bar(np.arange(len(ratio_ids)) - 0.2, [entries[k]["value"] for k in ratio_ids], 0.4,
+            label="printed (§5.1)")
+    ax1.bar(np.arange(len(ratio_ids)) + 0.2, [obtained[k] for k in ratio_ids], 0.4,
+            label="computed")
+    ax1.set_xticks(np.arange(len(ratio_ids)), [k.replace("text.", "") for k in ratio_ids],
                    fontsize=8)
     ax1.legend(fontsize=7)
     ax1.set_title("§5.1 ratios of G", fontsize=9)
-    os_ids = [k for k in obtained if k.startswith("text.overshoot")]
-    ax2.bar(np.arange(len(os_ids)), [obtained[k] for k in os_ids], 0.6)
-    ax2.axhline(0.13, color="r", ls="--", lw=0.8, label="printed 0.13")
-    ax2.axhline(0.19, color="m", ls="--", lw=0.8, label="printed 0.19")
+    os_ids = [k for k in obtained
+              if entries.get(k, {}).get("at", {}).get("check") == "overshoot"]
+    ax2.bar(np.arange(len(os_ids)), [obtained[k] for k in os_ids], 0.6, label="computed")
+    ax2.plot(np.arange(len(os_ids)), [entries[k]["value"] for k in os_ids], "r_", ms=20,
+             label="printed")
     ax2.set_xticks(np.arange(len(os_ids)), [k.replace("text.overshoot_", "") for k in os_ids],
                    fontsize=7)
-    ax2.set_ylabel("ΔY at R_f = 0")
+    ax2.set_ylabel("ΔY")
     ax2.legend(fontsize=7)
     ax2.set_title("§5.2 overshoots", fontsize=9)
-    params = (f"ratios at τ = {tv['tau']:g}, C_L = {tv['C_L']:g}, R_f = {tv['R_f']:g} (the "
-              f"parameter not varied); overshoots at R_f = 0, τ = {tv['overshoot_tau']:g} "
-              f"and {tv['caption_tau']:g}; " + _treatment_note(df))
+    params = ("every value at the 'at:' point of its reference entry; monotonicity over the "
+              f"whole 表1 grid, moves below {_G_REL:g} (G, relative) / {_DY_ABS:g} (ΔY) not "
+              "counted; " + _treatment_note(df))
     return TargetResult(table, fig, obtained, notes, params)
+
+
+def _violation_note(c: tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray], bad: np.ndarray,
+                    axis: int) -> str:
+    taus, cls, rfs, vals = c
+    idx = np.argwhere(bad)
+    if idx.size == 0:
+        return f"no violation in {bad.size} neighbouring pairs"
+    moves = []
+    for i, j, k in idx:
+        a = vals[i, j, k]
+        nxt = [i, j, k]
+        nxt[axis] += 1
+        b = vals[tuple(nxt)]
+        moves.append((abs(b - a) / max(abs(a), 1e-300), abs(b - a), i, j, k))
+    rel = max(moves)
+    absolute = max(moves, key=lambda m: m[1])
+    t_list = sorted({float(taus[m[2]]) for m in moves})
+
+    def at(m: tuple) -> str:
+        return f"τ = {taus[m[2]]:g}, C_L = {cls[m[3]]:g}, R_f = {rfs[m[4]]:g}"
+
+    return (f"{len(idx)} of {bad.size} neighbouring pairs; at τ ∈ {t_list}; largest move "
+            f"{absolute[1]:.4g} at {at(absolute)}; largest relative {100 * rel[0]:.2g} % "
+            f"({rel[1]:.4g}) at {at(rel)}")
