@@ -13,7 +13,13 @@ on the original plant.
 - :func:`balance_solution`: the same balancing with two positive definite matrices of a
   solved LMI (``R``, ``S`` of the projection LMI) in place of the Gramians: in the new
   coordinates both become the same diagonal matrix, which is what an interior-point solver
-  handles best (unstable plants have no Gramians, but every solved LMI has ``R``, ``S``).
+  handles best (unstable plants have no Gramians, but every solved LMI has ``R``, ``S``);
+- :func:`schur_coordinates`: the orthogonal change to the real Schur form of ``A``
+  (quasi-triangular ``A``, largely independent of the coordinates the plant came in);
+- :func:`rotate_states`: a seeded random orthogonal change of state coordinates (same
+  transfer function, same conditioning): a different numerical path through a solver, used
+  by :func:`~servorepro.hinf.lmi_synthesis` as a retry and by the robustness tests as a
+  stand-in for another CPU's rounding.
 """
 
 from __future__ import annotations
@@ -28,7 +34,8 @@ from scipy import linalg
 
 from servorepro.hinf.plant import partition
 
-__all__ = ["balance", "balance_solution", "normalise_io", "scale_plant", "time_scale",
+__all__ = ["balance", "balance_solution", "normalise_io", "orthogonal_matrix",
+           "rotate_states", "scale_plant", "schur_coordinates", "time_scale",
            "typical_frequency"]
 
 Unscale = Callable[[ct.StateSpace], ct.StateSpace]
@@ -202,6 +209,61 @@ def balance_solution(plant: ct.StateSpace, r: NDArray, s: NDArray
         raise ValueError(f"r and s must be positive definite ({exc})") from None
     return _transform(plant, t, ti), _identity, {"T": t, "sigma": sigma,
                                                  "cond_T": float(np.linalg.cond(t))}
+
+
+def orthogonal_matrix(n: int, seed: int) -> NDArray:
+    """Haar-distributed random orthogonal ``n x n`` matrix from ``numpy.random.default_rng``.
+
+    QR factorisation of a Gaussian matrix with the signs of ``R``'s diagonal moved into
+    ``Q`` (so the distribution is uniform); the same ``seed`` gives the same matrix on every
+    machine up to the rounding of the QR factorisation.
+    """
+    if n == 0:
+        return np.zeros((0, 0))
+    g = np.random.default_rng(seed).standard_normal((n, n))
+    q, r = np.linalg.qr(g)
+    return q * np.where(np.diag(r) < 0, -1.0, 1.0)[None, :]
+
+
+def rotate_states(plant: ct.StateSpace, seed: int
+                  ) -> tuple[ct.StateSpace, Unscale, dict]:
+    """Orthogonal change of state coordinates ``x~ = Q x`` by :func:`orthogonal_matrix`.
+
+    Returns
+    -------
+    rotated : control.StateSpace
+        ``(Q A Q^T, Q B, C Q^T, D)``: the same transfer function and, ``Q`` being
+        orthogonal, the same conditioning of every matrix; only the rounding differs.
+    unscale : callable
+        The identity (a state transformation does not change the controller).
+    info : dict
+        ``{"rotation_seed": seed}``.
+    """
+    q = orthogonal_matrix(plant.nstates, seed)
+    return _transform(plant, q, q.T), _identity, {"rotation_seed": seed}
+
+
+def schur_coordinates(plant: ct.StateSpace) -> tuple[ct.StateSpace, Unscale, dict]:
+    """Orthogonal change of state coordinates to the real Schur form of ``A``.
+
+    ``A = U T U^T`` with ``T`` quasi-upper-triangular (eigenvalues ordered as LAPACK's
+    ``dgees`` returns them); whatever orthogonal coordinates the plant was given in, the
+    realisation ``(T, U^T B, C U, D)`` is the same up to rounding, the signs of ``U``'s
+    columns and a rotation within each 2 x 2 block of a complex pair.
+
+    Returns
+    -------
+    transformed : control.StateSpace
+    unscale : callable
+        The identity.
+    info : dict
+        ``{"coordinates": "schur"}``.
+    """
+    a = np.asarray(plant.A, float)
+    if a.size == 0:
+        return plant, _identity, {"coordinates": "schur"}
+    _, u = linalg.schur(a, output="real")
+    return _transform(plant, u.T, u), _identity, {"coordinates": "schur"}
 
 
 def scale_plant(plant: ct.StateSpace, nmeas: int, ncon: int, *, io: bool = True,
