@@ -233,3 +233,27 @@ def test_compleib_loader_dimensions() -> None:
         cl.load_compleib("NOPE")
     with pytest.raises(ValueError, match="unknown case"):
         cl.load_misc_case("NOPE")
+
+
+def test_riccati_inconsistent_rejections_are_not_bounds(monkeypatch) -> None:
+    # sb10ad can fail at levels above the optimum (it does just above it in some state
+    # coordinates). A rejection above a norm that a checked controller achieves is such a
+    # failure, not a lower bound: the reported bracket stays consistent and certified.
+    from servorepro.hinf import riccati as ric_mod
+
+    g0 = riccati_synthesis(simple_plant(), 1, 1, rtol=1e-7).gamma
+    real = ric_mod._solve_level
+
+    def failing(plant, p, nmeas, ncon, gamma, norm_rtol):
+        if g0 * 1.001 < gamma < g0 * 1.3:
+            return ric_mod._Trial(gamma, False, "sb10ad: simulated failure")
+        return real(plant, p, nmeas, ncon, gamma, norm_rtol)
+
+    monkeypatch.setattr(ric_mod, "_solve_level", failing)
+    res = riccati_synthesis(simple_plant(), 1, 1)
+    assert res.certified and is_stable(res.closed_loop)
+    assert res.info["inconsistent_rejections"]
+    assert all(r > res.gamma for r in res.info["inconsistent_rejections"])
+    assert g0 * (1 - 1e-6) <= res.info["gamma_lower"] <= res.gamma * (1 + 2e-8)
+    assert res.gamma <= res.gamma_certified * (1 + 2e-8)
+    assert res.gamma_certified <= g0 * 1.3

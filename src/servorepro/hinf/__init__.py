@@ -4,7 +4,10 @@ Every routine takes a generalised plant as a ``control.StateSpace`` with inputs 
 and outputs ``[z; y]`` (python-control's convention, the last ``ncon`` inputs and ``nmeas``
 outputs are the control channels) and returns a controller ``K: y -> u`` for positive
 feedback ``u = K y``. The achieved closed-loop norm is always recomputed by
-:func:`hinf_norm`, never taken from a solver.
+:func:`hinf_norm`, never taken from a solver, and both syntheses return only *certified*
+results (``HinfResult.certified``): every level they report is checked against that norm
+(and, for the LMI, against the level its own solution certifies,
+:mod:`servorepro.hinf.certificate`); otherwise they raise :class:`HinfSynthesisError`.
 """
 
 from servorepro.hinf.lmi import lmi_synthesis

@@ -52,14 +52,21 @@ class HinfResult:
     gamma : float
         The achieved closed-loop H∞ norm, recomputed by :func:`~servorepro.hinf.hinf_norm`.
     gamma_certified : float
-        The level the solver accepted (``gamma <= gamma_certified`` up to the norm tolerance
-        for a successful design).
+        The level accepted: ``gamma <= gamma_certified`` within the method's stated
+        tolerance (Riccati: ``2 norm_rtol``; LMI: ``cert_rtol``, ``cert_atol``).
     closed_loop : control.StateSpace
         ``w -> z`` with the controller.
     method : str
         ``"riccati"`` or ``"lmi"``.
     status : str
-        Solver status text.
+        Solver status text (every solve, and what certified the result).
+    certified : bool
+        Whether the levels reported were checked against the recomputed closed-loop norm
+        ``gamma`` of this controller and found consistent (see the synthesis functions for
+        the exact conditions and tolerances). :func:`~servorepro.hinf.riccati_synthesis`
+        and :func:`~servorepro.hinf.lmi_synthesis` return only certified results (they
+        raise :class:`HinfSynthesisError` otherwise); the default ``False`` is for results
+        assembled elsewhere without that check.
     timings : dict of str to float
         Seconds spent in ``"synthesis"``, ``"check"`` and, where applicable, other phases.
     info : dict
@@ -72,6 +79,7 @@ class HinfResult:
     closed_loop: ct.StateSpace
     method: str
     status: str
+    certified: bool = False
     timings: dict[str, float] = field(default_factory=dict)
     info: dict = field(default_factory=dict)
 

@@ -10,7 +10,9 @@ recomputed independently by :func:`~servorepro.hinf.hinf_norm`, does not exceed 
 optimal level is bracketed geometrically and bisected on these checked answers; an accepted
 controller's achieved norm is tried as the next level when it lies below the midpoint
 (on plants where a channel the controller cannot affect sets the optimum, e.g. the railway
-plant at s = 0, every admissible controller achieves the same norm).
+plant at s = 0, every admissible controller achieves the same norm). A rejection above a
+norm that an accepted controller achieves contradicts that controller, so it is recorded
+as a numerical failure and never reported as the lower end of the bracket.
 """
 
 from __future__ import annotations
@@ -93,10 +95,12 @@ def _solve_level(plant: ct.StateSpace, p: Partition, nmeas: int, ncon: int, gamm
     return _Trial(gamma, status == "accepted", status, achieved, k, cl, t1 - t0, t2 - t1)
 
 
-def _result(t: _Trial, history: list[_Trial], t_total: float, extra: dict) -> HinfResult:
+def _result(t: _Trial, history: list[_Trial], t_total: float, extra: dict,
+            level: float | None = None) -> HinfResult:
     return HinfResult(
-        controller=t.controller, gamma=t.achieved, gamma_certified=t.gamma,
-        closed_loop=t.closed_loop, method="riccati", status=t.status,
+        controller=t.controller, gamma=t.achieved,
+        gamma_certified=t.gamma if level is None else level,
+        closed_loop=t.closed_loop, method="riccati", status=t.status, certified=True,
         timings={"synthesis": sum(h.t_solve for h in history),
                  "check": sum(h.t_check for h in history), "total": t_total},
         info={"history": [(h.gamma, h.accepted, h.status, h.achieved) for h in history],
@@ -162,11 +166,21 @@ def riccati_synthesis(plant: ct.StateSpace, nmeas: int, ncon: int, *,
     Returns
     -------
     HinfResult
+        Certified (``certified`` is True): a level is accepted only when its central
+        controller stabilises the plant and the recomputed closed-loop norm ``gamma`` does
+        not exceed it by more than ``2 norm_rtol`` relative (the accuracy of the norm).
         ``controller`` is the central controller at ``gamma_certified`` (the smallest
         accepted level), ``gamma`` its recomputed closed-loop norm;
-        ``info["gamma_lower"]`` is the largest rejected level (not a rigorous bound:
-        the fixed-level solver can also fail numerically just above the optimum) and
-        ``info["history"]`` lists ``(level, accepted, status, achieved)`` per solve.
+        ``info["gamma_lower"]`` is the largest rejected level *below the smallest achieved
+        norm* (never above what is achieved; still not a rigorous bound: the fixed-level
+        solver can also fail numerically just above the optimum, by up to 8e-4 relative
+        on COMPleib HE6/HE7 in rotated coordinates). Rejections at levels that an accepted
+        controller already beats are numerical failures of ``sb10ad``; they are listed in
+        ``info["inconsistent_rejections"]`` and only cap the bisection interval, and if
+        they keep it from closing, ``gamma_certified`` is the smallest achieved norm
+        (times ``1 + 2 norm_rtol``) of an accepted controller, which that controller
+        certifies. ``info["history"]`` lists ``(level, accepted, status, achieved)`` per
+        solve.
 
     Raises
     ------
@@ -216,40 +230,64 @@ def riccati_synthesis(plant: ct.StateSpace, nmeas: int, ncon: int, *,
 
     # Bracket: grow by 10 until accepted, then shrink by 10 until rejected.
     g = gamma_start if gamma_start is not None else max(1.0, float(np.linalg.norm(p.D11, 2)))
+    rejected: list[float] = []
+    lo_floor = 0.0  # a level below which the search stopped without a rejection
     best = solve(g)
-    lo = 0.0
     while not best.accepted:
-        lo = g
+        rejected.append(g)
         g *= 10.0
         if g > gamma_max:
             raise HinfSynthesisError(
                 f"riccati_synthesis: no level up to gamma_max={gamma_max:.3g} accepted for "
                 f"plant ({p.describe()}); last status: {best.status}")
         best = solve(g)
-    if lo == 0.0:
-        floor = max(float(np.linalg.norm(p.D11, 2)) * 1e-3, 1e-12 * g)
+    floor = max(float(np.linalg.norm(p.D11, 2)) * 1e-3, 1e-12 * g)
+    if not rejected:
         while True:
             # The achieved norm is a valid upper level: jump to it before shrinking further.
             g = min(g / 10.0, best.achieved)
             if g < floor:
-                lo = g
+                lo_floor = g
                 break
             t = solve(g)
             if not t.accepted:
-                lo = g
+                rejected.append(g)
                 break
             best = t
     hi = best.gamma
-    while hi / lo - 1.0 > rtol:
-        mid = math.sqrt(lo * hi) if lo > 0 else hi / 2
-        if lo < best.achieved < mid:
+    slack = 1.0 + 2.0 * norm_rtol
+    while True:
+        # A rejection above a norm some accepted controller achieves is a numerical failure
+        # of sb10ad (every level above the optimum is feasible), not a bound: only the
+        # rejections below it bound the optimum from below; the others only cap the
+        # bisection interval.
+        achieved = min(h.achieved for h in history if h.accepted)
+        lo = max([r for r in rejected if r < achieved * slack], default=lo_floor)
+        top = min([hi] + [r for r in rejected if r >= achieved * slack])
+        if lo > 0 and (hi / lo - 1.0 <= rtol or top / lo - 1.0 <= rtol):
+            break
+        if lo == 0.0 and top / 2 < floor:
+            lo_floor = top / 2
+            continue
+        mid = math.sqrt(lo * top) if lo > 0 else top / 2
+        jump = achieved * slack
+        if lo < achieved < mid and all(h.gamma != jump for h in history):
             # The accepted controller achieves less than the next midpoint: try that level
             # first (decisive when a channel the controller cannot affect sets the optimum).
-            mid = best.achieved * (1.0 + 2.0 * norm_rtol)
+            mid = jump
         t = solve(mid)
         if t.accepted:
-            best, hi = t, mid
+            if mid < hi:
+                best, hi = t, mid
         else:
-            lo = mid
-    return _result(best, history, time.perf_counter() - t_start,
-                   {"mode": "bisection", "gamma_lower": lo, "rtol": rtol})
+            rejected.append(mid)
+    inconsistent = sorted(r for r in rejected if r >= achieved * slack)
+    extra = {"mode": "bisection", "gamma_lower": lo, "rtol": rtol,
+             "inconsistent_rejections": inconsistent}
+    if hi / lo - 1.0 > rtol:
+        # sb10ad failed at levels a checked controller beats, and no accepted level came
+        # closer: the controller with the smallest achieved norm certifies that norm.
+        t_best = min((h for h in history if h.accepted), key=lambda h: h.achieved)
+        return _result(t_best, history, time.perf_counter() - t_start, extra,
+                       level=min(t_best.gamma, t_best.achieved * slack))
+    return _result(best, history, time.perf_counter() - t_start, extra)
