@@ -1,8 +1,8 @@
 """Tests of the scaled cvxpy LMI synthesis and the plant scalings (servorepro.hinf).
 
 CI subset by default; ``pytest -m slow`` runs every other COMPleib plant with a reference.
-Plants where the LMI is known not to reach the reference are strict xfails with the
-observed result, so a change in behaviour is noticed either way.
+Every result must be certified (``HinfResult.certified``) and within the benchmark
+tolerance; there are no expected failures.
 """
 
 from __future__ import annotations
@@ -11,6 +11,7 @@ import math
 import warnings
 
 import control as ct
+import cvxpy as cp
 import numpy as np
 import pytest
 import slycot
@@ -23,12 +24,16 @@ from servorepro.hinf import (
     riccati_synthesis,
 )
 from servorepro.hinf import compleib as cl
+from servorepro.hinf.certificate import projection_data, verified_level
 from servorepro.hinf.plant import partition
 from servorepro.hinf.scaling import (
     balance,
     balance_solution,
     normalise_io,
+    orthogonal_matrix,
+    rotate_states,
     scale_plant,
+    schur_coordinates,
     time_scale,
 )
 
@@ -71,7 +76,8 @@ def test_scalings_preserve_closed_loop() -> None:
     for f in (lambda p: normalise_io(p, 1, 1), lambda p: time_scale(p, 7.0),
               lambda p: time_scale(p, 7.0, symmetric=True), balance,
               lambda p: scale_plant(p, 1, 1),
-              lambda p: scale_plant(p, 1, 1, gramian=False, symmetric_time=True)):
+              lambda p: scale_plant(p, 1, 1, gramian=False, symmetric_time=True),
+              lambda p: rotate_states(p, 3), schur_coordinates):
         scaled, unscale, _ = f(plant)
         res = riccati_synthesis(scaled, 1, 1, gamma=2.0 * riccati_synthesis(scaled, 1, 1).gamma)
         on_original = plant.lft(unscale(res.controller), nu=1, ny=1)
@@ -99,6 +105,20 @@ def test_balance_solution_equalises_r_and_s() -> None:
         balance_solution(plant, r[:3, :3], s)
     with pytest.raises(ValueError, match="positive definite"):
         balance_solution(plant, -r, s)
+
+
+def test_orthogonal_coordinates() -> None:
+    # The rotation is orthogonal and seeded (same matrix every call); Schur coordinates
+    # make A quasi-triangular whatever orthogonal coordinates the plant came in.
+    q = orthogonal_matrix(5, 7)
+    assert np.allclose(q.T @ q, np.eye(5), atol=1e-14)
+    assert np.array_equal(q, orthogonal_matrix(5, 7))
+    plant = random_regular_plant(4)
+    for p in (plant, rotate_states(plant, 2)[0]):
+        t = np.asarray(schur_coordinates(p)[0].A)
+        assert np.allclose(np.tril(t, -2), 0.0, atol=1e-12)
+        assert np.allclose(np.sort_complex(np.linalg.eigvals(t)),
+                           np.sort_complex(np.linalg.eigvals(plant.A)), atol=1e-10)
 
 
 def test_time_scale_rejects_bad_w0() -> None:
@@ -183,15 +203,11 @@ def test_singular_d21_zero_only_lmi() -> None:
 # ------------------------------------------------------------------ COMPleib
 # Hard for interior-point LMI solvers (benchmarks README): tolerance 1e-2 instead of 1e-3.
 HARD = {"AC4", "AC7", "HE1", "HE5"}
-# CI subset: the original spread plus the plants that needed the solution-balanced re-solve
-# (REA3, NN15: the first solve ends 59 % low / 5.7e-3 high) or the symmetric time-scale
-# fallback (WEC1: the first solve fails), as regression tests of both.
+# CI subset: the original spread plus the plants whose first solve goes wrong on some
+# machine (REA3: 59 % low and inconsistent on this AMD EPYC; NN15: inaccurate, 5.7e-3 high;
+# WEC1: fails), as regression tests of the verification, refinement and retries.
 LMI_CI = {"AC1", "AC2", "AC4", "HE1", "REA2", "REA3", "DIS4", "NN2", "NN15", "EB2", "ROC9",
           "WEC1", "SGC97_ex7_p907", "BBMX07_example", "ROCjl_Gsyn3"}
-# Observed failures of this formulation (Clarabel 0.11.1), kept as strict xfails so that a
-# change in behaviour is noticed. None at present: REA3, JE3, NN15 and WEC1 failed before
-# the refinement and the fallback.
-KNOWN_FAIL: dict[str, str] = {}
 
 
 def _lmi_params() -> list:
@@ -202,8 +218,6 @@ def _lmi_params() -> list:
         marks = []
         if name not in LMI_CI:
             marks.append(pytest.mark.slow)
-        if name in KNOWN_FAIL:
-            marks.append(pytest.mark.xfail(reason=KNOWN_FAIL[name], strict=True))
         out.append(pytest.param(name, marks=marks))
     return out
 
@@ -216,6 +230,7 @@ def test_lmi_compleib_reference(name: str) -> None:
         warnings.simplefilter("ignore")
         res = lmi_synthesis(b.plant, b.nmeas, b.ncon)
     tol = 1e-2 if name in HARD else 1e-3
+    assert res.certified
     loop = b.plant.lft(res.controller, nu=b.ncon, ny=b.nmeas)
     assert np.max(np.linalg.eigvals(loop.A).real) < 0
     assert ab13dd(loop) == pytest.approx(res.gamma, rel=1e-6, abs=1e-12)
@@ -231,34 +246,149 @@ def test_lmi_compleib_reference(name: str) -> None:
     # The optimal level: within the issue's tolerance of the cross-checked reference.
     assert res.info["gamma_opt"] == pytest.approx(b.gamma_ref, rel=tol)
     # The controller: stabilising (independent LFT + eigenvalues), norm confirmed by slycot,
-    # honest certificate, and no better than the optimum.
-    # (An inaccurate solve may overshoot its level slightly: DIS3 by 7.7e-5.)
-    assert res.gamma <= res.gamma_certified * (1 + tol)
+    # certificate within its stated tolerance (cert_rtol 1e-4), and no better than the
+    # optimum.
+    assert res.gamma <= res.gamma_certified * (1 + 1e-4)
     assert b.gamma_ref * (1 - tol) <= res.gamma
     assert res.gamma <= b.gamma_ref * res.gamma_certified / res.info["gamma_opt"] * (1 + tol)
 
 
+# ------------------------------------------------------------------ certification
+# The failure of issue 15 (REA3 on an AMD EPYC machine: Clarabel's first projection solve
+# ends "optimal_inaccurate" 59 % below the optimum, the refinement fails) depends on the
+# CPU, so the mechanisms are tested here by making the solver wrong on purpose; the real
+# plants under perturbed numerical paths are in test_hinf_robustness.py.
+def _tamper_levels(monkeypatch, calls: int, factor: float) -> list[int]:
+    """Make the first ``calls`` projection minimisations claim ``factor`` x their level."""
+    from servorepro.hinf import lmi as lmi_mod
+
+    real, seen = lmi_mod._solve, [0]
+
+    def solve(prob, solver, options):
+        status, t = real(prob, solver, options)
+        scalars = [v for v in prob.variables() if v.size == 1]
+        if isinstance(prob.objective, cp.Minimize) and scalars and seen[0] < calls:
+            seen[0] += 1
+            scalars[0].value = factor * scalars[0].value
+            return "optimal_inaccurate", t
+        return status, t
+
+    monkeypatch.setattr(lmi_mod, "_solve", solve)
+    return seen
+
+
+def test_verified_level_bounds_the_optimum() -> None:
+    # The level certified by any positive definite R, S is an upper bound on the optimum
+    # (Riccati, accurate to 1e-6 here); at the LMI's own solution it is the optimum.
+    plant = random_regular_plant(10)
+    g_opt = riccati_synthesis(plant, 1, 1, rtol=1e-7).gamma
+    data = projection_data(partition(plant, 1, 1))
+    rng = np.random.default_rng(1)
+    for _ in range(20):
+        m1, m2 = rng.standard_normal((2, 4, 4))
+        r, s = m1 @ m1.T + 0.1 * np.eye(4), m2 @ m2.T + 0.1 * np.eye(4)
+        level, info = verified_level(data, r, s)
+        assert level >= g_opt * (1 - 1e-6)
+        assert info["repaired"] in ("R", "S", "none")
+    res = lmi_synthesis(plant, 1, 1)
+    assert res.certified
+    assert g_opt * (1 - 1e-6) <= res.info["gamma_opt"] <= g_opt * (1 + 1e-4)
+    for a in res.info["level_attempts"]:
+        assert a["gamma_verified"] >= g_opt * (1 - 1e-6)
+    assert verified_level(data, -np.eye(4), np.eye(4))[0] == math.inf
+
+
+def test_wrong_minimiser_is_not_returned(monkeypatch) -> None:
+    # Issue 15 in miniature: both solves of the first path claim 40 % of their level as
+    # "optimal_inaccurate". The verified level exposes them; the next path certifies.
+    plant = random_regular_plant(11)
+    g_opt = riccati_synthesis(plant, 1, 1, rtol=1e-7).gamma
+    _tamper_levels(monkeypatch, calls=2, factor=0.4)
+    res = lmi_synthesis(plant, 1, 1)
+    first = res.info["level_attempts"][0]
+    assert first["status"] == "optimal_inaccurate" and not first["consistent"]
+    assert first["gamma_verified"] > 2.0 * first["gamma"]
+    assert res.info["variant"] == "symmetric time"
+    assert "no consistent level" in res.info["failed_variants"][0]
+    assert res.certified and res.info["gamma_opt"] == pytest.approx(g_opt, rel=1e-4)
+    assert res.gamma <= res.gamma_certified * (1 + 1e-4)
+    # Without retries the same failure raises, naming the plant, the level and statuses.
+    _tamper_levels(monkeypatch, calls=2, factor=0.4)
+    with pytest.raises(HinfSynthesisError, match=r"n=4, nw=2, nz=2, nu=1, ny=1.*gamma="
+                       r"minimised.*no consistent level.*optimal_inaccurate"):
+        lmi_synthesis(plant, 1, 1, retries=False)
+
+
+def test_controller_above_its_level_is_not_returned(monkeypatch) -> None:
+    # The first fixed-level solve returns a solution of a level 3x higher than asked: its
+    # controller misses the level, so the design is repeated on the next numerical path at
+    # the same level (larger back-offs only come after every path).
+    from servorepro.hinf import lmi as lmi_mod
+
+    real, seen = lmi_mod._fixed_level, [0]
+
+    def fixed(p, variables, coupling, level, *args):
+        seen[0] += 1
+        return real(p, variables, coupling, 3.0 * level if seen[0] == 1 else level, *args)
+
+    monkeypatch.setattr(lmi_mod, "_fixed_level", fixed)
+    plant = random_regular_plant(12)
+    res = lmi_synthesis(plant, 1, 1, backoff=1.001)
+    assert len(res.info["levels_tried"]) == 2 and "exceeds the level" in res.status
+    assert "exceeds the level" in res.info["failed_variants"][0]
+    assert res.info["variant"] == "symmetric time"
+    assert res.certified and res.gamma <= res.gamma_certified * (1 + 1e-4)
+    assert res.gamma_certified == pytest.approx(1.001 * res.info["gamma_opt"], rel=1e-12)
+
+
+def test_stalled_level_is_not_returned(monkeypatch) -> None:
+    # A level search that ends 50 % above the optimum is caught by its own controller
+    # (which achieves less); the next path's lower level is used.
+    from servorepro.hinf import lmi as lmi_mod
+
+    real, seen = lmi_mod._level_search, [0]
+
+    def search(*args):
+        lvl, coords, recs, sol = real(*args)
+        seen[0] += 1
+        return (1.5 * lvl if seen[0] == 1 else lvl), coords, recs, sol
+
+    monkeypatch.setattr(lmi_mod, "_level_search", search)
+    plant = random_regular_plant(13)
+    g_opt = riccati_synthesis(plant, 1, 1, rtol=1e-7).gamma
+    res = lmi_synthesis(plant, 1, 1)
+    assert "stalled" in res.info["failed_variants"][0]
+    assert res.certified and res.info["gamma_opt"] == pytest.approx(g_opt, rel=1e-4)
+
+
+def test_riccati_level_on_regular_plants(monkeypatch) -> None:
+    # Every LMI minimisation wrong: on a regular plant the checked Riccati bisection gives
+    # the level, and the LMI controller is designed at it.
+    plant = random_regular_plant(14)
+    g_opt = riccati_synthesis(plant, 1, 1, rtol=1e-7).gamma
+    _tamper_levels(monkeypatch, calls=10**6, factor=0.4)
+    res = lmi_synthesis(plant, 1, 1)
+    assert res.info["gamma_opt_source"] == "riccati" and res.certified
+    assert res.info["gamma_opt"] == pytest.approx(g_opt, rel=1e-4)
+    assert res.info["gamma_lower"] <= res.gamma
+    assert res.gamma <= res.gamma_certified * (1 + 1e-4)
+
+
 @needs_bench
-def test_refinement_and_fallback_are_recorded() -> None:
-    # REA3: the first projection solve is inaccurate and 59 % low; the re-solve in the
-    # solution-balanced coordinates is clean and is the one kept.
+def test_rea3_is_certified_and_its_attempts_recorded() -> None:
+    # REA3, the plant of issue 15: whatever this machine's solver does on the first path,
+    # the result is certified, and every attempt records its claimed and verified level.
     b = cl.load_compleib("REA3")
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
         res = lmi_synthesis(b.plant, b.nmeas, b.ncon)
-        plain = lmi_synthesis(b.plant, b.nmeas, b.ncon, refinements=0)
-    first, refined = res.info["level_attempts"]
-    assert first["stage"] == "minimise" and refined["stage"] == "minimise[refined 1]"
-    assert refined["status"] == "optimal" and first["status"] != "optimal"
-    assert res.info["gamma_opt"] == refined["gamma"]
-    assert plain.info["gamma_opt"] < 0.5 * b.gamma_ref       # the unrefined level is wrong
-    assert plain.info["level_exceeded"] and not res.info["level_exceeded"]
-    # WEC1: the first solve fails; the symmetric time split is tried and recorded.
-    b = cl.load_compleib("WEC1")
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore")
-        res = lmi_synthesis(b.plant, b.nmeas, b.ncon)
-    stages = [a["stage"] for a in res.info["level_attempts"]]
-    assert stages[0] == "minimise" and "failed" in res.info["level_attempts"][0]["status"]
-    assert stages[1] == "minimise[symmetric time]"
-    assert res.info["scaling"]["time_split"] == "symmetric"
+    assert res.certified and res.info["gamma_opt"] == pytest.approx(b.gamma_ref, rel=1e-3)
+    assert res.info["gamma_opt"] <= res.gamma * (1 + 1e-4)
+    for a in res.info["level_attempts"]:
+        assert {"variant", "stage", "status", "gamma", "gamma_verified",
+                "consistent"} <= set(a)
+        if a["consistent"]:
+            assert a["gamma_verified"] <= a["gamma"] * (1 + 1e-4) + 1e-6
+            assert a["gamma_verified"] >= b.gamma_ref * (1 - 1e-3)
+    kept = [a for a in res.info["level_attempts"] if a["consistent"]]
+    assert res.info["gamma_opt"] == min(a["gamma_verified"] for a in kept)

@@ -9,19 +9,26 @@ Two stages: (1) minimise ``gamma`` (the LMI optimum ``gamma_opt``), by default i
 projection LMI of Gahinet & Apkarian (1994), which has fewer variables and stays within
 1e-3 of the COMPleib optima where the change-of-variables minimiser stalls higher. The
 interior-point solve depends on the state coordinates: it is repeated in the coordinates
-that make the first solution's ``R`` and ``S`` equal and diagonal (``refinements``), and
-the better solve is kept (a clean status first, then the lower level). Without this REA3
-ends inaccurate and 59 % low, JE3 and NN15 stall 6.7e-3 and 5.7e-3 high; with it all 47
-COMPleib and literature cases of ``../shared/benchmarks`` are within their tolerance. If
-the solve fails altogether, it is retried with the time scale split symmetrically
-between ``B`` and ``C`` (WEC1). (2) at
-the design level ``backoff * gamma_opt`` (or a given ``gamma``), maximise ``beta`` in
+that make the previous solution's ``R`` and ``S`` equal and diagonal (``refinements``;
+JE3 and NN15 stall 6.7e-3 and 5.7e-3 high without it). (2) at the design level
+``backoff * gamma_opt`` (or a given ``gamma``), maximise ``beta`` in
 ``[[X, beta I], [beta I, Y]] >= 0``, which keeps ``I - X Y`` away from singular so the
 controller reconstruction is well conditioned (at the optimum it is not: controllers with
 poles up to 1e5 rad/s). If Clarabel fails there, a plain feasibility solve is tried, then
 larger back-offs (``escalations``). Strict inequalities use an absolute ``margin``. The
 controller is rebuilt, mapped back to the original plant and its closed-loop norm is
 recomputed by :func:`~servorepro.hinf.hinf_norm`.
+
+No solver status is taken at its word (issue 15: on an AMD EPYC machine Clarabel ends
+REA3's first solve ``optimal_inaccurate`` at 30.30, 59 % below what any controller
+achieves, and the refinement fails, while on another machine both are fine). Every
+minimiser is checked by :func:`~servorepro.hinf.certificate.verified_level` (the level its
+``R``, ``S`` certify in plain numpy) and every controller by its recomputed norm; a result
+is returned only when both are consistent with the levels claimed (``certified``). When a
+check fails, the synthesis is repeated along other numerical paths (other scalings, an
+orthogonal state rotation, a larger margin, solver regularisation; on regular plants the
+checked Riccati bisection for the level) and otherwise raises
+:class:`~servorepro.hinf.HinfSynthesisError`.
 
 Unlike the Riccati method this also solves singular problems (``D12`` or ``D21`` rank
 deficient), whose optimum is an infimum; there a back-off is essential.
@@ -32,12 +39,14 @@ from __future__ import annotations
 import math
 import time
 import warnings
+from dataclasses import dataclass
 
 import control as ct
 import cvxpy as cp
 import numpy as np
 from scipy import linalg
 
+from servorepro.hinf.certificate import projection_data, verified_level
 from servorepro.hinf.norms import hinf_norm
 from servorepro.hinf.plant import (
     HinfResult,
@@ -47,7 +56,13 @@ from servorepro.hinf.plant import (
     partition,
     undo_loop_shift,
 )
-from servorepro.hinf.scaling import balance_solution, scale_plant
+from servorepro.hinf.riccati import is_regular, riccati_synthesis
+from servorepro.hinf.scaling import (
+    balance_solution,
+    rotate_states,
+    scale_plant,
+    schur_coordinates,
+)
 
 __all__ = ["lmi_synthesis"]
 
@@ -111,50 +126,6 @@ def _projection_problem(p: Partition, margin: float):
     return cp.Problem(cp.Minimize(g), cons), g, r, s
 
 
-def _rank(status: str) -> int:
-    """0 for a clean solve, 1 for an inaccurate one, 2 for a failure."""
-    return 0 if status == "optimal" else 1 if status == "optimal_inaccurate" else 2
-
-
-def _projection_level(plant: ct.StateSpace, nmeas: int, ncon: int, margin: float,
-                      solver: str, options: dict, refinements: int, statuses: dict,
-                      timings: dict, tag: str = "") -> tuple[float, ct.StateSpace, list[dict]]:
-    """Optimal level by the projection LMI, refined by re-solving in balanced coordinates.
-
-    After each solve the plant is transformed so that the solution's ``R`` and ``S`` become
-    equal and diagonal (:func:`~servorepro.hinf.scaling.balance_solution`) and the LMI is
-    solved again. Of all solves the best is kept: a clean (``optimal``) status beats an
-    inaccurate one (an inaccurate minimiser may sit far *below* the optimum: REA3, 59 %),
-    and among equal statuses the lower level (a stalled solve ends above the optimum:
-    JE3 +6.7e-3, NN15 +5.7e-3 before refinement, 2e-5 and 1e-6 after).
-
-    Returns the level, the plant in the coordinates of the kept solve (same transfer
-    function) and one record per solve; ``gamma_opt`` is ``nan`` if every solve failed.
-    """
-    cur, best, best_plant, attempts = plant, None, plant, []
-    for i in range(refinements + 1):
-        prob, g, r, s = _projection_problem(partition(cur, nmeas, ncon), margin)
-        key = ("minimise" if i == 0 else f"minimise[refined {i}]") + tag
-        statuses[key], timings[key] = _solve(prob, solver, options)
-        ok = statuses[key] in _OK and g.value is not None
-        rec = {"stage": key, "status": statuses[key],
-               "gamma": float(g.value) if ok else math.nan}
-        attempts.append(rec)
-        if not ok:
-            break
-        if best is None or (_rank(rec["status"]), rec["gamma"]) < (_rank(best["status"]),
-                                                                   best["gamma"]):
-            best, best_plant = rec, cur
-        if i == refinements:
-            break
-        try:
-            cur, _, binfo = balance_solution(cur, r.value, s.value)
-        except ValueError:  # R or S numerically singular: no refinement possible
-            break
-        rec["cond_T_next"] = binfo["cond_T"]
-    return (best["gamma"] if best else math.nan), best_plant, attempts
-
-
 def _variables(p: Partition, feedthrough: bool):
     d = p.dims
     n, nu, ny = d["n"], d["nu"], d["ny"]
@@ -198,13 +169,161 @@ def _reconstruct(p: Partition, xv, yv, ahv, bhv, chv, dhv) -> tuple[ct.StateSpac
     return ct.ss(ak, bk, ck, dk), cond
 
 
+@dataclass(frozen=True)
+class _Variant:
+    """One numerical path: how the plant is prepared and the LMI posed for the solver."""
+
+    label: str
+    scale: dict | None            # keywords of scale_plant; None: the plant as given
+    rotation: int | None = None   # seed of an orthogonal state rotation after scaling
+    schur: bool = False           # real Schur coordinates of A after scaling
+    margin_factor: float = 1.0
+    options: tuple = ()           # extra solver options, (key, value) pairs
+
+
+# Tried in this order until one gives a certified result (``retries=True``). Each changes
+# the solver's numerical path; which one rescues a plant depends on the CPU (OpenBLAS
+# kernels) and the coordinates, e.g. REA3 on this AMD EPYC machine needs the symmetric time
+# split, JE3 with the Sandy Bridge kernels the unnormalised inputs, ROC.jl's Gsyn3 in
+# rotated coordinates the Schur coordinates for its fixed-level solve.
+_SCALED_VARIANTS = (
+    _Variant("scaled", {}),
+    _Variant("symmetric time", {"symmetric_time": True}),
+    _Variant("Schur coordinates", {}, schur=True),
+    _Variant("no time scaling", {"time": False}),
+    _Variant("no I/O normalisation", {"io": False}),
+    _Variant("rotated", {}, rotation=1),
+    _Variant("margin x100", {}, margin_factor=100.0),
+    _Variant("regularised", {}, options=(("static_regularization_constant", 1e-7),)),
+)
+_UNSCALED_VARIANTS = (
+    _Variant("unscaled", None),
+    _Variant("Schur coordinates", None, schur=True),
+    _Variant("rotated", None, rotation=1),
+    _Variant("margin x100", None, margin_factor=100.0),
+)
+
+
+def _consistent(verified: float, claimed: float, rtol: float, atol: float) -> bool:
+    """Whether the level certified by the solution is the level the solver claimed."""
+    return math.isfinite(verified) and verified <= claimed * (1.0 + rtol) + atol
+
+
+def _level_search(cur: ct.StateSpace, nmeas: int, ncon: int, method: str, margin: float,
+                  feedthrough: bool, solver: str, options: dict, refinements: int,
+                  level_rtol: float, atol: float, statuses: dict, timings: dict,
+                  tag: str) -> tuple[float, ct.StateSpace, list[dict], tuple | None]:
+    """Optimal level in one variant, every solve checked by :func:`verified_level`.
+
+    Projection method: solve, then re-solve ``refinements`` times in the coordinates that
+    balance the last solution's ``R`` and ``S`` (also after an inconsistent solve: REA3's
+    wrong first solve still gives good coordinates). ``cov``/``cov_min``: one minimisation
+    of the change-of-variables LMI, checked with its ``X``, ``Y``.
+
+    Returns the smallest verified level among the *consistent* solves (``nan`` if none),
+    the plant in that solve's coordinates, one record per solve and, for the
+    change-of-variables methods, the solution values (for ``cov_min``).
+    """
+    records: list[dict] = []
+    best: tuple[float, ct.StateSpace, tuple | None] | None = None
+    if method == "projection":
+        for i in range(refinements + 1):
+            p = partition(cur, nmeas, ncon)
+            prob, g, r, s = _projection_problem(p, margin)
+            key = ("minimise" if i == 0 else f"minimise[refined {i}]") + tag
+            statuses[key], timings[key] = _solve(prob, solver, options)
+            rec = {"stage": key, "status": statuses[key], "gamma": math.nan,
+                   "gamma_verified": math.nan, "consistent": False}
+            records.append(rec)
+            if statuses[key] not in _OK or g.value is None or r.value is None:
+                break
+            rec["gamma"] = float(g.value)
+            rec["gamma_verified"], _ = verified_level(projection_data(p), r.value, s.value,
+                                                      start=rec["gamma"])
+            rec["consistent"] = _consistent(rec["gamma_verified"], rec["gamma"], level_rtol,
+                                            atol)
+            if rec["consistent"] and (best is None or rec["gamma_verified"] < best[0]):
+                best = (rec["gamma_verified"], cur, None)
+            if i == refinements:
+                break
+            try:
+                cur, _, binfo = balance_solution(cur, r.value, s.value)
+            except ValueError:  # R or S numerically singular: no refinement possible
+                break
+            rec["cond_T_next"] = binfo["cond_T"]
+    else:
+        p = partition(cur, nmeas, ncon)
+        n = p.A.shape[0]
+        x, y, ah, bh, ch, dh = _variables(p, feedthrough)
+        coupling = cp.bmat([[x, np.eye(n)], [np.eye(n), y]])
+        g = cp.Variable(nonneg=True)
+        cons = [_lmi(p, x, y, ah, bh, ch, dh, g) << -margin * np.eye(_size(p)),
+                (coupling + coupling.T) / 2 >> margin * np.eye(2 * n)]
+        key = "minimise" + tag
+        statuses[key], timings[key] = _solve(cp.Problem(cp.Minimize(g), cons), solver,
+                                             options)
+        rec = {"stage": key, "status": statuses[key], "gamma": math.nan,
+               "gamma_verified": math.nan, "consistent": False}
+        records.append(rec)
+        if statuses[key] in _OK and g.value is not None and x.value is not None:
+            rec["gamma"] = float(g.value)
+            rec["gamma_verified"], _ = verified_level(projection_data(p), x.value, y.value,
+                                                      start=rec["gamma"])
+            rec["consistent"] = _consistent(rec["gamma_verified"], rec["gamma"], level_rtol,
+                                            atol)
+            if rec["consistent"]:
+                best = (rec["gamma_verified"], cur, _values(x, y, ah, bh, ch, dh))
+    if best is None:
+        return math.nan, cur, records, None
+    return best[0], best[1], records, best[2]
+
+
 def lmi_synthesis(plant: ct.StateSpace, nmeas: int, ncon: int, *,
                   gamma: float | None = None, backoff: float = 1.01, solver: str = "CLARABEL",
                   scaling: bool = True, margin: float = 1e-8, feedthrough: bool = False,
                   solver_options: dict | None = None, norm_rtol: float = 1e-8,
                   level_method: str = "projection", escalations: int = 2,
-                  refinements: int = 1) -> HinfResult:
-    """H∞ synthesis by the scaled change-of-variables LMI, solved with cvxpy.
+                  refinements: int = 1, retries: bool = True, cert_rtol: float = 1e-4,
+                  cert_atol: float | None = None, level_rtol: float = 1e-4) -> HinfResult:
+    """H∞ synthesis by the scaled change-of-variables LMI, solved with cvxpy; certified.
+
+    A result is returned only when it is **certified**: its controller, rebuilt and mapped
+    back to the original plant, stabilises it and its closed-loop norm ``gamma`` (recomputed
+    by :func:`~servorepro.hinf.hinf_norm`) is consistent with the levels claimed, within
+    the tolerance ``tol(v) = cert_rtol * v + cert_atol``:
+
+    - ``gamma <= gamma_certified + tol(gamma_certified)`` (the design level holds), and
+    - ``gamma_opt <= gamma + tol(gamma)`` (the reported optimum is not above what the
+      controller achieves; a level-search that stalled above the optimum is caught here).
+
+    The optimal level ``gamma_opt`` itself must be *consistent*: the smallest level that
+    the solver's ``R`` and ``S`` (or ``X``, ``Y``) certify on their own
+    (:func:`~servorepro.hinf.certificate.verified_level`, a plain-numpy eigenvalue test, an
+    upper bound on the optimum) may exceed the solver's level by at most ``level_rtol``
+    relative (plus ``cert_atol``); ``gamma_opt`` is that verified level. So an inaccurate or
+    wrong minimiser -- COMPleib REA3 ends at 30.30 on this AMD EPYC machine while no
+    controller achieves less than 74.25 -- is never returned, whatever its status says.
+
+    When a step fails (solver error, inconsistent level, controller not stabilising or
+    above its level), it is repeated along other numerical paths (``retries``): the
+    symmetric time split, real Schur coordinates, no time scaling, no I/O normalisation, an
+    orthogonal state rotation, a 100x larger margin, Clarabel's static regularisation. A
+    path searches the level only while no consistent level is known (or after a stalled
+    one); otherwise it only redesigns at ``backoff * gamma_opt``. Larger back-offs
+    (``escalations``) come after every path has failed at the first one; on regular plants
+    the checked Riccati bisection (:func:`~servorepro.hinf.riccati_synthesis`) finally
+    supplies the level when no LMI level was consistent or lower
+    (``info["gamma_opt_source"] == "riccati"``). If nothing certifies,
+    :class:`HinfSynthesisError` is raised, naming the plant dimensions, the level, why each
+    path failed and every solver status.
+
+    Within one path: (1) minimise ``gamma`` (by default in the projection LMI of
+    Gahinet & Apkarian 1994, fewer variables and within 1e-3 of the COMPleib optima where
+    the change-of-variables minimiser stalls higher), re-solved ``refinements`` times in the
+    coordinates that balance the last solution's ``R``, ``S``; the smallest consistent
+    verified level is kept. (2) at ``backoff * gamma_opt`` (or a given ``gamma``) maximise
+    ``beta`` in ``[[X, beta I], [beta I, Y]] >= 0`` (a well-conditioned reconstruction), or
+    if that fails solve for plain feasibility.
 
     Parameters
     ----------
@@ -217,7 +336,7 @@ def lmi_synthesis(plant: ct.StateSpace, nmeas: int, ncon: int, *,
         Design level; default ``backoff`` times the LMI optimum.
     backoff : float, optional
         Factor >= 1 above the optimum at which the controller is built (ignored when
-        ``gamma`` is given). ``1`` builds it from the optimal solution itself.
+        ``gamma`` is given). ``1`` builds it from the minimiser itself (``"cov_min"``).
     solver : str, optional
         An installed cvxpy SDP solver (``"CLARABEL"``, ``"SCS"``, ...).
     scaling : bool, optional
@@ -231,47 +350,57 @@ def lmi_synthesis(plant: ct.StateSpace, nmeas: int, ncon: int, *,
     norm_rtol : float, optional
         Accuracy of the recomputed closed-loop norm.
     level_method : {"projection", "cov", "cov_min"}, optional
-        How the optimal level is found: the projection LMI in ``(R, S, gamma)``
-        (Gahinet–Apkarian 1994; fewer variables, closer to the optimum on ill-conditioned
-        plants), or minimising ``gamma`` in the change-of-variables LMI itself. With
-        ``"cov_min"`` the controller is rebuilt from that minimiser (no second solve, so
-        ``backoff`` is not applied and the reconstruction is ill-conditioned); ``backoff=1``
-        implies it.
-
+        How the optimal level is found: the projection LMI in ``(R, S, gamma)``, or
+        minimising ``gamma`` in the change-of-variables LMI itself. With ``"cov_min"`` the
+        controller is rebuilt from that minimiser (no second solve, so ``backoff`` is not
+        applied and the reconstruction is ill-conditioned); ``backoff=1`` implies it.
     refinements : int, optional
-        With the projection method: after the first solve, re-solve this many times in
-        the coordinates that balance the solution's ``R`` and ``S`` and keep the best solve
-        (clean status first, then the lower level; records in ``info["level_attempts"]``).
-        The controller is designed in the kept solve's coordinates. ``0`` disables it.
+        With the projection method: re-solves in solution-balanced coordinates after the
+        first solve (records in ``info["level_attempts"]``). ``0`` disables them.
     escalations : int, optional
-        When the fixed-level solve fails or the rebuilt controller is unstable, retry up to
-        this many times at back-offs ``1 + 10**j (backoff - 1)`` (only when ``gamma`` is not
-        given; the levels tried are in ``info["levels_tried"]``).
+        When no path certifies a controller at ``backoff``, retry in every path at
+        back-offs ``1 + 10**j (backoff - 1)``, ``j = 1 .. escalations`` (only when ``gamma``
+        is not given; every level tried is in ``info["levels_tried"]``).
+    retries : bool, optional
+        Try the other numerical paths (and the Riccati level on regular plants) when the
+        first does not certify. ``False``: raise instead.
+    cert_rtol : float, optional
+        Relative tolerance of the certificate (default 1e-4, a tenth of the COMPleib
+        benchmark tolerance and 1/100 of the default back-off).
+    cert_atol : float, optional
+        Absolute tolerance of the certificate; default ``100 * margin`` (the LMI's own
+        resolution: it holds its strict inequalities by ``margin``), so that a zero optimum
+        (COMPleib AC1) can be certified.
+    level_rtol : float, optional
+        How far the level verified from ``R``, ``S`` may exceed the solver's level.
 
     Returns
     -------
     HinfResult
-        ``gamma_certified`` is the design level, ``gamma`` the recomputed achieved norm;
-        ``info`` holds ``gamma_opt`` (the LMI optimum, ``nan`` for a given ``gamma``),
-        ``level_attempts`` (stage, status and level of every projection solve),
-        ``levels_tried``, ``beta``, ``cond_I_minus_XY``, ``scaling`` and the solver
-        statuses.
+        ``certified`` is True; ``gamma_certified`` the design level, ``gamma`` the
+        recomputed achieved norm. ``info`` holds ``gamma_opt`` (the verified LMI optimum,
+        or Riccati's smallest accepted level; ``nan`` for a given ``gamma``),
+        ``gamma_opt_source``, ``level_attempts`` (variant, stage, status, solver level,
+        verified level, consistency of every minimisation), ``variant`` (the path that
+        certified), ``failed_variants`` (why the others did not), ``levels_tried``,
+        ``beta``, ``cond_I_minus_XY``, ``certificate`` (the tolerances and ratios
+        checked), ``scaling`` and the solver settings.
 
     Raises
     ------
     ValueError
         For bad arguments (e.g. a solver that is not installed).
     HinfSynthesisError
-        If a solve fails (the message names the plant dimensions, the level and the solver
-        status) or the reconstructed controller does not stabilise the plant.
+        If no numerical path gives a certified result (the message names the plant
+        dimensions, the level, why each path failed and every solver status).
 
     Examples
     --------
     >>> import control as ct
     >>> P = ct.ss([[-1.0]], [[1.0, 1.0]], [[1.0], [0.0], [1.0]], [[0, 0], [0, 1], [1, 0]])
     >>> res = lmi_synthesis(P, 1, 1)
-    >>> bool(res.gamma <= res.gamma_certified * 1.001)
-    True
+    >>> res.certified, bool(res.gamma <= res.gamma_certified * 1.0001)
+    (True, True)
     """
     t_start = time.perf_counter()
     p0 = partition(plant, nmeas, ncon)
@@ -291,8 +420,17 @@ def lmi_synthesis(plant: ct.StateSpace, nmeas: int, ncon: int, *,
         raise ValueError(f"margin must be finite and >= 0, got {margin}")
     if gamma is not None and not (math.isfinite(gamma) and gamma > 0):
         raise ValueError(f"gamma must be None or finite and > 0, got {gamma}")
+    for name, val in (("cert_rtol", cert_rtol), ("level_rtol", level_rtol)):
+        if not (math.isfinite(val) and val >= 0.0):
+            raise ValueError(f"{name} must be finite and >= 0, got {val}")
+    atol = 100.0 * margin if cert_atol is None else float(cert_atol)
+    if not (math.isfinite(atol) and atol >= 0.0):
+        raise ValueError(f"cert_atol must be None or finite and >= 0, got {cert_atol}")
     options = dict(solver_options or {})
     dims = p0.describe()
+    need_level = gamma is None
+    method = "cov_min" if need_level and (backoff == 1.0 or level_method == "cov_min") \
+        else level_method
 
     # Loop shifting: design for D22 = 0, then K = K0 (I + D22 K0)^{-1}.
     d = np.asarray(plant.D, float).copy()
@@ -300,112 +438,180 @@ def lmi_synthesis(plant: ct.StateSpace, nmeas: int, ncon: int, *,
     plant0 = ct.ss(plant.A, plant.B, plant.C, d)
     statuses: dict[str, str] = {}
     timings: dict[str, float] = {}
+    t_check = [0.0]
 
-    def fail(stage: str, level: float | None, status: str) -> HinfSynthesisError:
-        lvl = "minimised" if level is None else f"{level:.8g}"
-        return HinfSynthesisError(f"lmi_synthesis ({stage}): plant ({dims}), gamma={lvl}, "
-                                  f"solver {solver} status: {status}")
+    def tol(v: float) -> float:
+        return cert_rtol * v + atol
 
-    # The scaled plant; if the projection solve fails on it altogether, the same scaling
-    # with the time scale split symmetrically between B and C is tried (WEC1).
-    projection = gamma is None and level_method == "projection" and backoff > 1.0
-    variants = ({}, {"symmetric_time": True}) if scaling and projection else ({},)
-    gamma_opt, level_attempts = math.nan, []
-    for j, variant in enumerate(variants):
-        if scaling:
-            scaled, unscale, scale_info = scale_plant(plant0, nmeas, ncon, **variant)
-        else:
-            scaled, unscale, scale_info = plant0, (lambda k: k), {}
-        if not projection:
-            break
-        tag = "" if j == 0 else "[symmetric time]"
-        gamma_opt, scaled, attempts = _projection_level(
-            scaled, nmeas, ncon, margin, solver, options, refinements, statuses, timings, tag)
-        level_attempts += attempts
-        if math.isfinite(gamma_opt):
-            break
-    p = partition(scaled, nmeas, ncon)
-    n = p.A.shape[0]
-    x, y, ah, bh, ch, dh = _variables(p, feedthrough)
-    coupling = cp.bmat([[x, np.eye(n)], [np.eye(n), y]])
-    if projection:
-        if not math.isfinite(gamma_opt):
-            raise fail("minimise, projection", None, _join(statuses))
-        level = backoff * gamma_opt
-    elif gamma is None:
-        g = cp.Variable(nonneg=True)
-        cons = [_lmi(p, x, y, ah, bh, ch, dh, g) << -margin * np.eye(_size(p)),
-                (coupling + coupling.T) / 2 >> margin * np.eye(2 * n)]
-        prob = cp.Problem(cp.Minimize(g), cons)
-        statuses["minimise"], timings["minimise"] = _solve(prob, solver, options)
-        if statuses["minimise"] not in _OK or g.value is None:
-            raise fail("minimise", None, statuses["minimise"])
-        gamma_opt = float(g.value)
-        level = backoff * gamma_opt
-    else:
-        level = float(gamma)
-
-    def finish(sol, level: float) -> tuple[ct.StateSpace, ct.StateSpace, float, float]:
-        k_scaled, cond = _reconstruct(p, *sol)
+    def finish(coords: ct.StateSpace, unscale, sol) -> tuple:
+        t0 = time.perf_counter()
+        k_scaled, cond = _reconstruct(partition(coords, nmeas, ncon), *sol)
         k0 = unscale(k_scaled)
         k = undo_loop_shift(k0, p0.D22) if np.any(p0.D22) else k0
         loop = closed_loop(plant, k, nmeas, ncon)
-        return k, loop, hinf_norm(loop, rtol=norm_rtol), cond
+        achieved = hinf_norm(loop, rtol=norm_rtol)
+        t_check[0] += time.perf_counter() - t0
+        return k, loop, achieved, cond
 
-    t_check = 0.0
-    if gamma is None and (backoff == 1.0 or level_method == "cov_min"):
-        level = gamma_opt  # the controller comes from the minimiser itself
-        beta, tried = 1.0, [level]
-        t0 = time.perf_counter()
-        k, loop, achieved, cond = finish(_values(x, y, ah, bh, ch, dh), level)
-        t_check += time.perf_counter() - t0
+    def why_not(achieved: float, level: float, gamma_opt: float) -> str | None:
+        """None if certified, else the reason."""
         if not math.isfinite(achieved):
-            raise fail("check", level, f"{_join(statuses)}; the controller rebuilt from the "
-                       f"minimiser does not stabilise the plant (cond(I - XY) = {cond:.3g})")
-    else:
-        # The design level; when the fixed-level solve fails or the rebuilt controller does
-        # not stabilise, retry at a larger back-off (1 + 10 (backoff - 1), ...), reported in
-        # info["levels_tried"] -- only when the level was not given.
-        tried = []
-        levels = [level]
-        if gamma is None:
-            levels += [gamma_opt * (1.0 + (backoff - 1.0) * 10.0**j)
-                       for j in range(1, escalations + 1)]
-        for i, lev in enumerate(levels):
-            tried.append(lev)
-            tag = "" if i == 0 else f"[{lev / gamma_opt:.4g}x]"
-            sol, beta = _fixed_level(p, (x, y, ah, bh, ch, dh), coupling, lev, margin,
-                                     solver, options, statuses, timings, tag)
-            if sol is None:
-                if i == len(levels) - 1:
-                    raise fail("fixed level", lev, _join(statuses))
+            return "the rebuilt controller does not stabilise the plant"
+        if achieved > level + tol(level):
+            return f"achieved norm {achieved:.8g} exceeds the level {level:.8g}"
+        if math.isfinite(gamma_opt) and gamma_opt > achieved + tol(achieved):
+            return (f"the optimal level {gamma_opt:.8g} exceeds the achieved norm "
+                    f"{achieved:.8g} (the level search stalled)")
+        return None
+
+    tried: list[float] = []
+
+    def design(coords, unscale, lev, gamma_opt, mrg, opts, tag) -> dict:
+        """Fixed-level solve at ``lev`` in ``coords``; the controller if it certifies."""
+        p = partition(coords, nmeas, ncon)
+        n = p.A.shape[0]
+        variables = _variables(p, feedthrough)
+        x, y = variables[:2]
+        coupling = cp.bmat([[x, np.eye(n)], [np.eye(n), y]])
+        tried.append(lev)
+        sol, beta = _fixed_level(p, variables, coupling, lev, mrg, solver, opts, statuses,
+                                 timings, tag)
+        if sol is None:
+            return {"reason": f"fixed-level solve failed at {lev:.8g}"}
+        k, loop, achieved, cond = finish(coords, unscale, sol)
+        reason = why_not(achieved, lev, gamma_opt)
+        if reason is not None:
+            statuses[f"check{tag}"] = reason
+            return {"reason": reason}
+        return {"k": k, "loop": loop, "achieved": achieved, "cond": cond, "beta": beta,
+                "level": lev, "tried": tried}
+
+    variants = _SCALED_VARIANTS if scaling else _UNSCALED_VARIANTS
+    if solver != "CLARABEL":
+        variants = tuple(v for v in variants if not v.options)
+    if not retries:
+        variants = variants[:1]
+    known, source, gamma_lower = math.nan, None, math.nan
+    level_attempts: list[dict] = []
+    failed: list[str] = []
+    prepared: list[tuple] = []
+
+    def result(out: dict, var: _Variant, sinfo: dict, gamma_opt: float, mrg: float
+               ) -> HinfResult:
+        timings.update(check=t_check[0], total=time.perf_counter() - t_start)
+        timings["synthesis"] = timings["total"] - t_check[0]
+        achieved, level = out["achieved"], out["level"]
+        cert = {"cert_rtol": cert_rtol, "cert_atol": atol, "level_rtol": level_rtol,
+                "achieved_over_level": achieved / level,
+                "opt_over_achieved": gamma_opt / achieved if achieved > 0 else math.nan}
+        status = (f"{_join(statuses)}; certified ({var.label}): achieved {achieved:.8g} "
+                  f"<= level {level:.8g}")
+        info = {"gamma_opt": gamma_opt, "gamma_opt_source": source,
+                "level_method": level_method, "level_attempts": level_attempts,
+                "variant": var.label, "failed_variants": failed,
+                "backoff": backoff if need_level else math.nan,
+                "levels_tried": out["tried"], "beta": out["beta"],
+                "cond_I_minus_XY": out["cond"], "level_exceeded": False,
+                "certificate": cert, "scaling": sinfo, "solver": solver, "margin": mrg,
+                "feedthrough": feedthrough}
+        if source == "riccati":
+            info["gamma_lower"] = gamma_lower
+        return HinfResult(controller=out["k"], gamma=achieved, gamma_certified=level,
+                          closed_loop=out["loop"], method="lmi", status=status,
+                          certified=True, timings=timings, info=info)
+
+    search = need_level  # a level search in the next variant (else only a new design)
+    for j, var in enumerate(variants):
+        tag = "" if j == 0 else f"[{var.label}]"
+        if var.scale is None:
+            scaled, unscale, sinfo = plant0, (lambda k: k), {}
+        else:
+            scaled, unscale, sinfo = scale_plant(plant0, nmeas, ncon, **var.scale)
+        if var.rotation is not None:
+            scaled, _, rinfo = rotate_states(scaled, var.rotation)
+            sinfo = {**sinfo, **rinfo}
+        if var.schur:
+            scaled, _, cinfo = schur_coordinates(scaled)
+            sinfo = {**sinfo, **cinfo}
+        mrg = margin * var.margin_factor
+        opts = {**options, **{k: v for k, v in var.options if k not in options}}
+        coords = scaled
+        if search or method == "cov_min":
+            lvl, coords_v, recs, sol = _level_search(
+                scaled, nmeas, ncon, method, mrg, feedthrough, solver, opts, refinements,
+                level_rtol, atol, statuses, timings, tag)
+            level_attempts += [{"variant": var.label, **r} for r in recs]
+            if math.isfinite(lvl):
+                coords = coords_v
+                if not lvl >= known:
+                    known, source = lvl, "lmi"
+            if method == "cov_min":
+                if sol is None:
+                    failed.append(f"{var.label}: no consistent level")
+                    continue
+                k, loop, achieved, cond = finish(coords_v, unscale, sol)
+                reason = why_not(achieved, lvl, lvl)
+                if reason is None:
+                    return result({"k": k, "loop": loop, "achieved": achieved,
+                                   "cond": cond, "beta": 1.0, "level": lvl, "tried": [lvl]},
+                                  var, sinfo, lvl, mrg)
+                failed.append(f"{var.label}: {reason}")
                 continue
-            t0 = time.perf_counter()
-            k, loop, achieved, cond = finish(sol, lev)
-            t_check += time.perf_counter() - t0
-            if math.isfinite(achieved):
-                level = lev
-                break
-            statuses[f"check{tag}"] = f"unstable (cond(I - XY) = {cond:.3g})"
-            if i == len(levels) - 1:
-                raise fail("check", lev, f"{_join(statuses)}; reconstructed controller does "
-                           "not stabilise the plant")
-    timings.update(check=t_check, total=time.perf_counter() - t_start)
-    timings["synthesis"] = timings["total"] - t_check
-    status = _join(statuses)
-    exceeded = achieved > level * (1.0 + 1e-6)
-    if exceeded:
-        # The solver's certificate was wrong (inaccurate solve); the recomputed norm rules.
-        status += f"; achieved norm {achieved:.8g} exceeds the level {level:.8g}"
-    return HinfResult(
-        controller=k, gamma=achieved, gamma_certified=level, closed_loop=loop, method="lmi",
-        status=status, timings=timings,
-        info={"gamma_opt": gamma_opt, "level_method": level_method,
-              "level_attempts": level_attempts,
-              "backoff": backoff if gamma is None else math.nan, "levels_tried": tried,
-              "beta": beta, "cond_I_minus_XY": cond,
-              "level_exceeded": exceeded, "scaling": scale_info,
-              "solver": solver, "margin": margin, "feedthrough": feedthrough})
+        prepared.append((var, coords, unscale, sinfo, mrg, opts, tag))
+        if need_level and not math.isfinite(known):
+            failed.append(f"{var.label}: no consistent level")
+            continue
+        out = design(coords, unscale, backoff * known if need_level else float(gamma),
+                     known, mrg, opts, tag)
+        if "reason" not in out:
+            return result(out, var, sinfo, known, mrg)
+        failed.append(f"{var.label}: {out['reason']}")
+        # A stalled level needs a new search; otherwise the next path only redesigns.
+        search = need_level and "stalled" in out["reason"]
+
+    def escalate(label: str) -> HinfResult | None:
+        """Larger back-offs ``1 + 10**j (backoff - 1)`` in every prepared path."""
+        for i in range(1, escalations + 1):
+            lev = known * (1.0 + (backoff - 1.0) * 10.0**i)
+            for var, coords, unscale, sinfo, mrg, opts, tag in prepared:
+                out = design(coords, unscale, lev, known, mrg, opts,
+                             f"{label}[{lev / known:.4g}x]{tag}")
+                if "reason" not in out:
+                    return result(out, var, sinfo, known, mrg)
+                failed.append(f"{var.label}{label} at {lev / known:.4g}x: {out['reason']}")
+                if "stalled" in out["reason"]:
+                    return None
+        return None
+
+    if need_level and method != "cov_min" and math.isfinite(known):
+        res = escalate("")
+        if res is not None:
+            return res
+    if need_level and method != "cov_min" and retries and is_regular(p0):
+        # The checked Riccati bisection as an independent level (regular plants only).
+        try:
+            ric = riccati_synthesis(plant, nmeas, ncon, rtol=1e-5, norm_rtol=norm_rtol)
+        except HinfSynthesisError as exc:
+            failed.append(f"riccati: {exc}")
+        else:
+            statuses["riccati level"] = f"{ric.gamma_certified:.8g} ({ric.status})"
+            if not ric.gamma_certified >= known:
+                known, source = ric.gamma_certified, "riccati"
+                gamma_lower = ric.info.get("gamma_lower", math.nan)
+                for var, coords, unscale, sinfo, mrg, opts, tag in prepared:
+                    out = design(coords, unscale, backoff * known, known, mrg, opts,
+                                 f"[riccati level]{tag}")
+                    if "reason" not in out:
+                        return result(out, var, sinfo, known, mrg)
+                    failed.append(f"{var.label} at the Riccati level: {out['reason']}")
+                res = escalate("[riccati level]")
+                if res is not None:
+                    return res
+    lvl = f"{gamma:.8g}" if gamma is not None else (
+        f"{known:.8g} (optimal level, {source})" if math.isfinite(known) else "minimised")
+    raise HinfSynthesisError(
+        f"lmi_synthesis: no certified result for plant ({dims}), gamma={lvl}, solver "
+        f"{solver}: {'; '.join(failed)}; statuses: {_join(statuses)}")
 
 
 def _join(statuses: dict[str, str]) -> str:
