@@ -254,6 +254,11 @@ def test_riccati_inconsistent_rejections_are_not_bounds(monkeypatch) -> None:
     assert res.certified and is_stable(res.closed_loop)
     assert res.info["inconsistent_rejections"]
     assert all(r > res.gamma for r in res.info["inconsistent_rejections"])
-    assert g0 * (1 - 1e-6) <= res.info["gamma_lower"] <= res.gamma * (1 + 2e-8)
+    assert res.info["gamma_lower"] <= res.gamma * (1 + 2e-8)
     assert res.gamma <= res.gamma_certified * (1 + 2e-8)
-    assert res.gamma_certified <= g0 * 1.3
+    assert not res.info["bracket_closed"]
+    # Without failures the bracket closes to rtol around the optimum.
+    monkeypatch.setattr(ric_mod, "_solve_level", real)
+    res = riccati_synthesis(simple_plant(), 1, 1)
+    assert res.info["bracket_closed"] and not res.info["inconsistent_rejections"]
+    assert res.info["gamma_lower"] <= g0 <= res.gamma_certified

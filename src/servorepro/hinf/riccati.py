@@ -95,11 +95,9 @@ def _solve_level(plant: ct.StateSpace, p: Partition, nmeas: int, ncon: int, gamm
     return _Trial(gamma, status == "accepted", status, achieved, k, cl, t1 - t0, t2 - t1)
 
 
-def _result(t: _Trial, history: list[_Trial], t_total: float, extra: dict,
-            level: float | None = None) -> HinfResult:
+def _result(t: _Trial, history: list[_Trial], t_total: float, extra: dict) -> HinfResult:
     return HinfResult(
-        controller=t.controller, gamma=t.achieved,
-        gamma_certified=t.gamma if level is None else level,
+        controller=t.controller, gamma=t.achieved, gamma_certified=t.gamma,
         closed_loop=t.closed_loop, method="riccati", status=t.status, certified=True,
         timings={"synthesis": sum(h.t_solve for h in history),
                  "check": sum(h.t_check for h in history), "total": t_total},
@@ -175,12 +173,13 @@ def riccati_synthesis(plant: ct.StateSpace, nmeas: int, ncon: int, *,
         norm* (never above what is achieved; still not a rigorous bound: the fixed-level
         solver can also fail numerically just above the optimum, by up to 8e-4 relative
         on COMPleib HE6/HE7 in rotated coordinates). Rejections at levels that an accepted
-        controller already beats are numerical failures of ``sb10ad``; they are listed in
-        ``info["inconsistent_rejections"]`` and only cap the bisection interval, and if
-        they keep it from closing, ``gamma_certified`` is the smallest achieved norm
-        (times ``1 + 2 norm_rtol``) of an accepted controller, which that controller
-        certifies. ``info["history"]`` lists ``(level, accepted, status, achieved)`` per
-        solve.
+        controller already beats are numerical failures of ``sb10ad``, listed in
+        ``info["inconsistent_rejections"]``; where they occur the bisection may close
+        between failures far above the optimum (the railway type-4 plant with
+        ``eps = 1e-5``: level 3.6e5, achieved 1.0e4), and then ``[gamma_lower,
+        gamma_certified]`` is wider than ``rtol`` (``info["bracket_closed"]`` is False);
+        ``gamma_certified`` is still certified by its controller. ``info["history"]``
+        lists ``(level, accepted, status, achieved)`` per solve.
 
     Raises
     ------
@@ -230,64 +229,50 @@ def riccati_synthesis(plant: ct.StateSpace, nmeas: int, ncon: int, *,
 
     # Bracket: grow by 10 until accepted, then shrink by 10 until rejected.
     g = gamma_start if gamma_start is not None else max(1.0, float(np.linalg.norm(p.D11, 2)))
-    rejected: list[float] = []
-    lo_floor = 0.0  # a level below which the search stopped without a rejection
     best = solve(g)
+    lo = 0.0
     while not best.accepted:
-        rejected.append(g)
+        lo = g
         g *= 10.0
         if g > gamma_max:
             raise HinfSynthesisError(
                 f"riccati_synthesis: no level up to gamma_max={gamma_max:.3g} accepted for "
                 f"plant ({p.describe()}); last status: {best.status}")
         best = solve(g)
-    floor = max(float(np.linalg.norm(p.D11, 2)) * 1e-3, 1e-12 * g)
-    if not rejected:
+    if lo == 0.0:
+        floor = max(float(np.linalg.norm(p.D11, 2)) * 1e-3, 1e-12 * g)
         while True:
             # The achieved norm is a valid upper level: jump to it before shrinking further.
             g = min(g / 10.0, best.achieved)
             if g < floor:
-                lo_floor = g
+                lo = g
                 break
             t = solve(g)
             if not t.accepted:
-                rejected.append(g)
+                lo = g
                 break
             best = t
     hi = best.gamma
-    slack = 1.0 + 2.0 * norm_rtol
-    while True:
-        # A rejection above a norm some accepted controller achieves is a numerical failure
-        # of sb10ad (every level above the optimum is feasible), not a bound: only the
-        # rejections below it bound the optimum from below; the others only cap the
-        # bisection interval.
-        achieved = min(h.achieved for h in history if h.accepted)
-        lo = max([r for r in rejected if r < achieved * slack], default=lo_floor)
-        top = min([hi] + [r for r in rejected if r >= achieved * slack])
-        if lo > 0 and (hi / lo - 1.0 <= rtol or top / lo - 1.0 <= rtol):
-            break
-        if lo == 0.0 and top / 2 < floor:
-            lo_floor = top / 2
-            continue
-        mid = math.sqrt(lo * top) if lo > 0 else top / 2
-        jump = achieved * slack
-        if lo < achieved < mid and all(h.gamma != jump for h in history):
+    while hi / lo - 1.0 > rtol:
+        mid = math.sqrt(lo * hi) if lo > 0 else hi / 2
+        if lo < best.achieved < mid:
             # The accepted controller achieves less than the next midpoint: try that level
             # first (decisive when a channel the controller cannot affect sets the optimum).
-            mid = jump
+            mid = best.achieved * (1.0 + 2.0 * norm_rtol)
         t = solve(mid)
         if t.accepted:
-            if mid < hi:
-                best, hi = t, mid
+            best, hi = t, mid
         else:
-            rejected.append(mid)
-    inconsistent = sorted(r for r in rejected if r >= achieved * slack)
-    extra = {"mode": "bisection", "gamma_lower": lo, "rtol": rtol,
-             "inconsistent_rejections": inconsistent}
-    if hi / lo - 1.0 > rtol:
-        # sb10ad failed at levels a checked controller beats, and no accepted level came
-        # closer: the controller with the smallest achieved norm certifies that norm.
-        t_best = min((h for h in history if h.accepted), key=lambda h: h.achieved)
-        return _result(t_best, history, time.perf_counter() - t_start, extra,
-                       level=min(t_best.gamma, t_best.achieved * slack))
-    return _result(best, history, time.perf_counter() - t_start, extra)
+            lo = mid
+    # A rejection above a norm that some accepted controller achieves is a numerical failure
+    # of sb10ad (every level above the optimum is feasible), not a bound: the lower end
+    # reported is the largest rejection below the smallest achieved norm.
+    achieved = min(h.achieved for h in history if h.accepted) * (1.0 + 2.0 * norm_rtol)
+    rejected = [h.gamma for h in history if not h.accepted]
+    below = [r for r in rejected if r < achieved]
+    lower = max(below) if below else min(lo, achieved)
+    inconsistent = sorted(r for r in rejected if r >= achieved)
+    return _result(best, history, time.perf_counter() - t_start,
+                   {"mode": "bisection", "gamma_lower": lower, "rtol": rtol,
+                    "bracket_closed": hi / lower - 1.0 <= rtol,
+                    "inconsistent_rejections": inconsistent})
