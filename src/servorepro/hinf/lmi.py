@@ -478,7 +478,11 @@ def lmi_synthesis(plant: ct.StateSpace, nmeas: int, ncon: int, *,
                                  timings, tag)
         if sol is None:
             return {"reason": f"fixed-level solve failed at {lev:.8g}"}
-        k, loop, achieved, cond = finish(coords, unscale, sol)
+        try:
+            k, loop, achieved, cond = finish(coords, unscale, sol)
+        except (ValueError, np.linalg.LinAlgError, RuntimeError) as exc:
+            statuses[f"check{tag}"] = f"no controller ({exc})"
+            return {"reason": f"the controller could not be rebuilt or checked ({exc})"}
         reason = why_not(achieved, lev, gamma_opt)
         if reason is not None:
             statuses[f"check{tag}"] = reason
@@ -504,8 +508,8 @@ def lmi_synthesis(plant: ct.StateSpace, nmeas: int, ncon: int, *,
         cert = {"cert_rtol": cert_rtol, "cert_atol": atol, "level_rtol": level_rtol,
                 "achieved_over_level": achieved / level,
                 "opt_over_achieved": gamma_opt / achieved if achieved > 0 else math.nan}
-        status = (f"{_join(statuses)}; certified ({var.label}): achieved {achieved:.8g} "
-                  f"<= level {level:.8g}")
+        status = (f"{_join(statuses)}; certified ({var.label}): achieved {achieved:.8g}, "
+                  f"level {level:.8g}")
         info = {"gamma_opt": gamma_opt, "gamma_opt_source": source,
                 "level_method": level_method, "level_attempts": level_attempts,
                 "variant": var.label, "failed_variants": failed,
@@ -549,7 +553,11 @@ def lmi_synthesis(plant: ct.StateSpace, nmeas: int, ncon: int, *,
                 if sol is None:
                     failed.append(f"{var.label}: no consistent level")
                     continue
-                k, loop, achieved, cond = finish(coords_v, unscale, sol)
+                try:
+                    k, loop, achieved, cond = finish(coords_v, unscale, sol)
+                except (ValueError, np.linalg.LinAlgError, RuntimeError) as exc:
+                    failed.append(f"{var.label}: the controller could not be rebuilt ({exc})")
+                    continue
                 reason = why_not(achieved, lvl, lvl)
                 if reason is None:
                     return result({"k": k, "loop": loop, "achieved": achieved,
