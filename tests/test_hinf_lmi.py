@@ -7,6 +7,7 @@ tolerance; there are no expected failures.
 
 from __future__ import annotations
 
+import functools
 import math
 import warnings
 
@@ -222,13 +223,19 @@ def _lmi_params() -> list:
     return out
 
 
-@needs_bench
-@pytest.mark.parametrize("name", _lmi_params())
-def test_lmi_compleib_reference(name: str) -> None:
+@functools.cache
+def _compleib_lmi(name: str):
+    """The default LMI design of a benchmark plant (computed once per session)."""
     b = (cl.load_compleib(name) if name in cl.reference_gammas() else cl.load_misc_case(name))
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
-        res = lmi_synthesis(b.plant, b.nmeas, b.ncon)
+        return b, lmi_synthesis(b.plant, b.nmeas, b.ncon)
+
+
+@needs_bench
+@pytest.mark.parametrize("name", _lmi_params())
+def test_lmi_compleib_reference(name: str) -> None:
+    b, res = _compleib_lmi(name)
     tol = 1e-2 if name in HARD else 1e-3
     assert res.certified
     loop = b.plant.lft(res.controller, nu=b.ncon, ny=b.nmeas)
@@ -378,10 +385,7 @@ def test_riccati_level_on_regular_plants(monkeypatch) -> None:
 def test_rea3_is_certified_and_its_attempts_recorded() -> None:
     # REA3, the plant of issue 15: whatever this machine's solver does on the first path,
     # the result is certified, and every attempt records its claimed and verified level.
-    b = cl.load_compleib("REA3")
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore")
-        res = lmi_synthesis(b.plant, b.nmeas, b.ncon)
+    b, res = _compleib_lmi("REA3")
     assert res.certified and res.info["gamma_opt"] == pytest.approx(b.gamma_ref, rel=1e-3)
     assert res.info["gamma_opt"] <= res.gamma * (1 + 1e-4)
     for a in res.info["level_attempts"]:
