@@ -8,7 +8,8 @@ weights) this measures, in the same run,
 - ``riccati``: :func:`servorepro.hinf.riccati_synthesis` (checked bisection, default rtol);
 - ``central``: one checked central controller at 1.01 x the optimum (what a sweep costs);
 - ``lmi``: :func:`servorepro.hinf.lmi_synthesis` (scaled, projection level + conditioned
-  fixed-level solve, default back-off 1.01);
+  fixed-level solve, default back-off 1.01; certified, with its retries: ``lmi_variant`` is
+  the numerical path that certified, ``lmi_solves`` the number of level minimisations);
 - ``hinfsyn``: ``control.hinfsyn`` (slycot sb10ad job 3), with its achieved norm recomputed.
 
 Each time is the minimum over ``--repeats`` runs (the machine is shared: the minimum is the
@@ -91,8 +92,9 @@ def main() -> None:
     warnings.simplefilter("ignore")
 
     cols = ("plant", "n", "gamma_ref", "ric_gamma", "lmi_gamma_opt", "lmi_gamma",
-            "hinfsyn_claim", "hinfsyn_achieved", "t_riccati_s", "t_central_s", "t_lmi_s",
-            "t_hinfsyn_s", "lmi/riccati", "central/riccati", "hinfsyn/riccati")
+            "lmi_certified", "lmi_variant", "lmi_solves", "hinfsyn_claim",
+            "hinfsyn_achieved", "t_riccati_s", "t_central_s", "t_lmi_s", "t_hinfsyn_s",
+            "lmi/riccati", "central/riccati", "hinfsyn/riccati")
     print(",".join(cols))
     ratios = []
     for name, plant, nmeas, ncon, ref in _plants(args.plants.split(","), not args.no_railway):
@@ -112,8 +114,10 @@ def main() -> None:
         lmi_ok = not isinstance(lmi, Exception)
         row = (name, plant.nstates, ref if ref is not None else "",
                ric.gamma if ok else "error", lmi.info["gamma_opt"] if lmi_ok else "error",
-               lmi.gamma if lmi_ok else "error", h_claim, h_ach, t_r, t_c, t_l, t_h,
-               t_l / t_r, t_c / t_r, t_h / t_r)
+               lmi.gamma if lmi_ok else "error", lmi.certified if lmi_ok else False,
+               f'"{lmi.info["variant"]}"' if lmi_ok else "error",
+               len(lmi.info["level_attempts"]) if lmi_ok else "", h_claim, h_ach,
+               t_r, t_c, t_l, t_h, t_l / t_r, t_c / t_r, t_h / t_r)
         ratios.append(t_l / t_r)
         print(",".join(_fmt(x) if isinstance(x, float) else str(x) for x in row))
     if ratios:
