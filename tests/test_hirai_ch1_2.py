@@ -41,8 +41,8 @@ def test_reference_ids_are_chapter_prefixed_and_corrections_cover_targets() -> N
     for entry in ref.entries:
         if entry["target"] in TARGETS:
             assert entry["id"].startswith(("ch1_", "ch2_", "app_")), entry["id"]
-            if entry["kind"] == "claim":
-                assert "L" in entry["source"] or "「" in entry["source"]
+            if entry["kind"] in ("claim", "text", "table"):
+                assert entry["source"]["line"] and entry["source"]["quote"], entry["id"]
     targets_with_corr = {t for c in ref.corrections for t in c["targets"]}
     assert {"hirai_fig1_7", "hirai_fig1_9", "hirai_fig1_14",
             "hirai_text_ch2_stability"} <= targets_with_corr

@@ -270,3 +270,24 @@ def test_stagnating_self_oscillation_at_the_corrected_branch_zero():
 @pytest.mark.parametrize("name", ["hirai_fig3_4", "hirai_text_ch3_s0", "hirai_text_ch3_s1"])
 def test_verdict_targets_meet_their_reference_entries(target_ok, name):
     target_ok(name)
+
+
+def test_zero_dead_time_limit_is_the_chapter2_curve():
+    """L -> 0: the minimum amplitude (3.28) tends to the ideal-relay curve of Fig 2.9
+    (spec 001_ch1_2.md: A_min(omega = 10, F/M = 0) = 3.268), against which L1328 compares;
+    with L = 0.05 it lies below it (the printed 'region shrinks' fails pointwise)."""
+    a0 = float(dt.RelayDeadTime(50, 0.1, 1e-6, 0.0).minimum_amplitude([10.0])[0])
+    assert a0 == pytest.approx(3.268, abs=5e-4)
+    assert float(dt.RelayDeadTime(50, 0.1, 0.05, 0.0).minimum_amplitude([10.0])[0]) < a0
+
+
+def test_boundary_of_fig3_21_bounds_only_the_no_stagnation_oscillation():
+    """Just above alpha*(0.05) (3.41) has no root, yet the relay servo (A = 0) keeps a
+    stagnating self-oscillation with dwells (spec B7, entry ch3_fig3_21_above_no_selfosc)."""
+    a = 1.1 * dt.self_oscillation_limit_alpha(0.05, 0.1)
+    s = dt.RelayDeadTime(50, 0.1, 0.05, a)
+    assert s.self_oscillation() is None
+    traj, _ = _steady(s, 0.0, 1.0, [0.1, 0.0], 6.0)
+    v = traj.evaluate(np.linspace(5.0, 6.0, 2001))[1]
+    assert np.max(np.abs(v)) > 5.0
+    assert any(m.s == 0 and t1 - t0 > 1e-6 and t0 > 4.0 for t0, t1, _, m in traj.segments)

@@ -38,8 +38,39 @@ def test_every_chapter_4_5_computed_item_has_a_builder_and_entries() -> None:
         for e in entries:
             if e.get("expect") == "discrepancy":
                 assert len(e["explanation"]) > 40
-            if e["kind"] in ("claim", "text"):
-                assert "L" in e["source"] or "「" in e["source"], e["id"]
+            if e["kind"] in ("claim", "text", "table", "calibration"):
+                assert e["source"].get("line") and e["source"].get("quote"), e["id"]
+            # method comparisons and by-construction values are never expected discrepancies
+            if e["kind"] == "derived":
+                assert e.get("expect", "pass") == "pass", e["id"]
+
+
+def test_builder_ids_are_literal_and_region_entries_carry_their_evaluation_point() -> None:
+    """Contract v2: ids are never assembled in code; the at:-driven figures dispatch on
+    at.what, so every one of their entries has it."""
+    import re
+    from pathlib import Path
+
+    import servorepro.targets.hirai_ch4_5 as mod
+
+    src = Path(mod.__file__).read_text()
+    assert not re.search(r"f[\"']ch[45]_", src), "an id is assembled with an f-string"
+    ref = load_reference(REF)
+    for name in ("hirai_fig4_6", "hirai_fig4_7", "hirai_fig4_11", "hirai_fig4_12",
+                 "hirai_fig4_13", "hirai_fig4_14", "hirai_fig4_15", "hirai_fig4_16",
+                 "hirai_fig4_8", "hirai_fig4_17", "hirai_fig4_18"):
+        for e in ref.for_target(name):
+            assert "what" in e.get("at", {}), e["id"]
+
+
+def test_region_boundary_is_tested_near_the_printed_curve() -> None:
+    """Issue 17: every region figure has simulated points within ±10 % of the DF curve."""
+    ref = load_reference(REF)
+    for name in ("hirai_fig4_6", "hirai_fig4_7", "hirai_fig4_11", "hirai_fig4_12",
+                 "hirai_fig4_13", "hirai_fig4_14", "hirai_fig4_15", "hirai_fig4_16"):
+        near = [e["at"]["A_over_Ac"] for e in ref.for_target(name)
+                if "A_over_Ac" in e.get("at", {})]
+        assert any(1 < x <= 1.1 for x in near) and any(0.9 <= x < 1 for x in near), name
 
 
 @pytest.mark.parametrize("path, value, match", [

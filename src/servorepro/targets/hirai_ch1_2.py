@@ -106,8 +106,16 @@ def fig1_6(settings: dict[str, Any]) -> TargetResult:
                         parameters=f"ω = {w}, ζ = {z}, F/KA = {f} (printed)")
 
 
-@target("hirai_fig1_7")
-def fig1_7(settings: dict[str, Any]) -> TargetResult:
+def _stuck_at(entry: dict[str, Any]) -> list[float]:
+    """Stuck-time fractions of (1.4) at ``factor`` x the sticking limit, one per
+    ``points: [[omega, zeta], ...]`` of the entry's ``at:``."""
+    at = entry["at"]
+    return [stuck_fraction(*_stuck_run(w, z, at["factor"] * float(fr.sticking_limit(w, z))))
+            for w, z in at["points"]]
+
+
+@target("hirai_fig1_7", entries=True)
+def fig1_7(settings: dict[str, Any], entries: dict[str, dict[str, Any]]) -> TargetResult:
     settings = settings["ch1_2"]  # the rule passes {"ch1_2": {only the keys used}}
     p = settings["fig1_7"]
     w = _geom(p["omega"])
@@ -132,8 +140,10 @@ def fig1_7(settings: dict[str, Any]) -> TargetResult:
     ax.text(0.15, 0.45, "sticking above the curves", fontsize=8)
     ax.legend(fontsize=8, loc="lower right")
     zs = np.array(p["zeta"])
-    at = {x: np.array([float(fr.sticking_limit(x, z)) for z in zs]) for x in (0.5, 10.0)}
-    spread = float(np.ptp(at[10.0]) / np.mean(at[10.0]))
+    w_hi = entries["ch1_fig1_7_claim_high_freq_zeta_independent"]["at"]["omega"]
+    w_lo = entries["ch1_fig1_7_claim_low_freq_smaller_zeta_wider"]["at"]["omega"]
+    at = {x: np.array([float(fr.sticking_limit(x, z)) for z in zs]) for x in (w_lo, w_hi)}
+    spread = float(np.ptp(at[w_hi]) / np.mean(at[w_hi]))
     # validity of the non-sticking solution on the limit (A8): velocity > 0 on (0, T)
     valid = True
     for z in zs:
@@ -143,7 +153,9 @@ def fig1_7(settings: dict[str, Any]) -> TargetResult:
             tt = np.linspace(0, r.half_period, 402)[1:-1]
             valid &= bool(np.all(r.velocity(tt) > -1e-12))
     lim62 = float(fr.sticking_limit(2.0, 0.6))
-    stuck = {k: stuck_fraction(*_stuck_run(2.0, 0.6, k * lim62)) for k in (0.97, 1.03)}
+    # L314-L320: sticking above the curves, none below (simulated within +-3 % of them)
+    below = _stuck_at(entries["ch1_fig1_7_sim_below_no_stick"])
+    above = _stuck_at(entries["ch1_fig1_7_sim_above_sticks"])
     obtained = {
         "ch1_fig1_7_lim_z06_w05": float(fr.sticking_limit(0.5, 0.6)),
         "ch1_fig1_7_lim_z06_w1": float(fr.sticking_limit(1.0, 0.6)),
@@ -153,15 +165,17 @@ def fig1_7(settings: dict[str, Any]) -> TargetResult:
         "ch1_fig1_7_high_freq_asymptote": float(fr.sticking_limit(1e4, 0.6)),
         "ch1_fig1_7_low_freq_asymptote": float(fr.sticking_limit(0.01, 0.6) / (0.01**2 / 2)),
         "ch1_fig1_7_claim_high_freq_zeta_independent": spread,
-        "ch1_fig1_7_claim_low_freq_smaller_zeta_wider": bool(np.all(np.diff(at[0.5]) < 0)),
+        "ch1_fig1_7_claim_low_freq_smaller_zeta_wider": bool(np.all(np.diff(at[w_lo]) < 0)),
         "ch1_fig1_7_printed_c7_w2": float(fr.sticking_limit_printed_c7(2.0, 0.6)),
         "ch1_fig1_7_valid_nonsticking": valid,
-        "ch1_fig1_7_sim_below_no_stick": stuck[0.97],
-        "ch1_fig1_7_sim_above_sticks": stuck[1.03],
+        "ch1_fig1_7_sim_below_no_stick": max(below),
+        "ch1_fig1_7_sim_above_sticks": min(above),
     }
     notes = {"ch1_fig1_7_claim_high_freq_zeta_independent":
-             f"(max-min)/mean over ζ ∈ {list(zs)} at ω = 10; at ω = 0.5 it is "
-             f"{np.ptp(at[0.5]) / np.mean(at[0.5]):.3f}"}
+             f"(max-min)/mean over ζ ∈ {list(zs)} at ω = {w_hi:g}; at ω = {w_lo:g} it is "
+             f"{np.ptp(at[w_lo]) / np.mean(at[w_lo]):.3f}",
+             "ch1_fig1_7_sim_below_no_stick": f"stuck fractions {[round(x, 5) for x in below]}",
+             "ch1_fig1_7_sim_above_sticks": f"stuck fractions {[round(x, 5) for x in above]}"}
     return TargetResult(pd.concat(rows, ignore_index=True), fig, obtained, notes,
                         parameters=f"ζ = {', '.join(f'{z:g}' for z in zs)} (assumed); "
                                    f"dotted: (1.18) as printed (C7) at ζ = {z_pr:g}")
@@ -182,8 +196,8 @@ def _family_1_8_9(p: dict[str, Any]) -> tuple[np.ndarray, dict[float, np.ndarray
     return w, gain, xi
 
 
-@target("hirai_fig1_8")
-def fig1_8(settings: dict[str, Any]) -> TargetResult:
+@target("hirai_fig1_8", entries=True)
+def fig1_8(settings: dict[str, Any], entries: dict[str, dict[str, Any]]) -> TargetResult:
     settings = settings["ch1_2"]  # the rule passes {"ch1_2": {only the keys used}}
     p = settings["fig1_8_9"]
     z = p["zeta"]
@@ -207,7 +221,8 @@ def fig1_8(settings: dict[str, Any]) -> TargetResult:
                               "curve": "sticking-limit boundary"}))
     table = pd.concat(rows, ignore_index=True)
     # claim L347: gain maximal near the natural frequency; drops as F/KA grows
-    peaks = [float(w[np.nanargmax(g)]) for f, g in gain.items() if f <= 0.2]
+    peaks = {f: float(w[np.nanargmax(g)]) for f, g in gain.items()}
+    f_narrow = entries["ch1_fig1_8_peak_near_natural_narrowed"]["at"]["F_over_KA_max"]
     stacked = np.vstack([gain[f] for f in sorted(gain)])
     both = ~np.isnan(stacked[1:]) & ~np.isnan(stacked[:-1])
     drops = bool(np.all(np.diff(stacked, axis=0)[both] < 0))
@@ -221,19 +236,31 @@ def fig1_8(settings: dict[str, Any]) -> TargetResult:
         "ch1_fig1_8_f04_w2": float(fr.max_velocity(2.0, z, 0.4)),
         "ch1_fig1_8_onset_f03": fr.sticking_onset(0.3, z),
         "ch1_fig1_8_boundary_w1": float(fr.max_velocity(1.0, z, float(fr.sticking_limit(1, z)))),
-        "ch1_fig1_8_claim_peak_near_natural": float(np.max(np.abs(np.log(peaks)))),
+        "ch1_fig1_8_claim_peak_near_natural":
+            float(np.max(np.abs(np.log(list(peaks.values()))))),
+        "ch1_fig1_8_peak_near_natural_narrowed":
+            float(max(abs(np.log(x)) for f, x in peaks.items() if f <= f_narrow)),
         "ch1_fig1_8_claim_gain_drops_with_friction": drops,
         "ch1_fig1_8_sim_vmax": abs(vmax_sim - float(fr.max_velocity(1.0, z, 0.2))),
     }
     notes = {"ch1_fig1_8_claim_peak_near_natural":
-             f"max |ln ω_peak| over F/KA ≤ 0.2; peaks at ω = {[round(x, 3) for x in peaks]}"}
+             "max |ln ω_peak| over the family; peaks at ω = "
+             + ", ".join(f"{x:.3f} (F/KA = {f:g})" for f, x in peaks.items())}
     return TargetResult(table, fig, obtained, notes,
                         parameters=f"ζ = {z:g}, F/KA = {', '.join(f'{f:g}' for f in p['f'])} "
                                    "(assumed); hatched: output sticks")
 
 
-@target("hirai_fig1_9")
-def fig1_9(settings: dict[str, Any]) -> TargetResult:
+def _stuck_near_circle(entry: dict[str, Any], zeta: float) -> list[float]:
+    """Stuck fractions at ``factor`` x the sticking-onset frequency (the circle of
+    Fig 1.9) of each ``F_over_KA`` of the entry's ``at:``."""
+    at = entry["at"]
+    return [stuck_fraction(*_stuck_run(at["factor"] * fr.sticking_onset(f, zeta), zeta, f))
+            for f in at["F_over_KA"]]
+
+
+@target("hirai_fig1_9", entries=True)
+def fig1_9(settings: dict[str, Any], entries: dict[str, dict[str, Any]]) -> TargetResult:
     settings = settings["ch1_2"]  # the rule passes {"ch1_2": {only the keys used}}
     p = settings["fig1_8_9"]
     z = p["zeta"]
@@ -267,7 +294,10 @@ def fig1_9(settings: dict[str, Any]) -> TargetResult:
     beta = np.sqrt(1 - z**2) if z < 1 else np.nan
     at_beta = [float(np.degrees(fr.phase(beta, z, f))) for f in p["f"]
                if f <= float(fr.sticking_limit(beta, z))]
-    hi = [float(np.degrees(fr.phase(5.0, z, f))) for f in sorted(p["f"])]
+    hi = [[float(np.degrees(fr.phase(x, z, f))) for f in sorted(p["f"])]
+          for x in entries["ch1_fig1_9_claim_friction_leads_high_freq"]["at"]["omega"]]
+    below = _stuck_near_circle(entries["ch1_fig1_9_claim_sticks_below_circle"], z)
+    above = _stuck_near_circle(entries["ch1_fig1_9_no_stick_above_circle"], z)
     traj, t_up = _simulate_second_order(3.0, z, 0.3)
     obtained = {
         "ch1_fig1_9_f02_w2": float(np.degrees(fr.phase(2.0, z, 0.2))),
@@ -277,12 +307,17 @@ def fig1_9(settings: dict[str, Any]) -> TargetResult:
         "ch1_fig1_9_dashed_w20": float(np.degrees(fr.sticking_limit_phase(20.0, z))),
         "ch1_fig1_9_dashed_asymptote": float(np.degrees(fr.sticking_limit_phase(1e5, z))),
         "ch1_fig1_9_curves_cross_at_beta": float(np.ptp(at_beta)),
-        "ch1_fig1_9_claim_friction_leads_high_freq": bool(np.all(np.diff(hi) < 0)),
+        "ch1_fig1_9_claim_friction_leads_high_freq": bool(np.all(np.diff(hi, axis=1) < 0)),
+        "ch1_fig1_9_claim_sticks_below_circle": min(below),
+        "ch1_fig1_9_no_stick_above_circle": max(above),
         "ch1_fig1_9_sim_xi": abs(_wrap(3.0 * t_up) - float(fr.phase(3.0, z, 0.3))),
         "ch1_fig1_9_printed_c8_w2": float(np.degrees(fr.phase_printed_c8(2.0, z, 0.2))),
     }
     obtained = {k: v for k, v in obtained.items() if v is not None}
-    return TargetResult(pd.concat(rows, ignore_index=True), fig, obtained,
+    notes = {"ch1_fig1_9_claim_sticks_below_circle":
+             f"stuck fractions {[round(x, 5) for x in below]}",
+             "ch1_fig1_9_no_stick_above_circle": f"stuck fractions {[round(x, 5) for x in above]}"}
+    return TargetResult(pd.concat(rows, ignore_index=True), fig, obtained, notes,
                         parameters=f"ζ = {z:g}, F/KA = {', '.join(f'{f:g}' for f in p['f'])} "
                                    "(assumed); ξ plotted as defined (A4); circles: sticking "
                                    "onset; dashed: sticking-limit locus; dotted: (1.20) as "
@@ -329,8 +364,20 @@ def fig1_11(settings: dict[str, Any]) -> TargetResult:
     return _theory_overlay(settings, "xi_deg")
 
 
-@target("hirai_fig1_14")
-def fig1_14(settings: dict[str, Any]) -> TargetResult:
+def _stuck_third_order(entry: dict[str, Any]) -> list[float]:
+    """Stuck fractions of the third-order loop at ``factor`` x its sticking limit, one per
+    ``points: [[zeta1, zeta2, omega], ...]`` of the entry's ``at:``."""
+    at, out = entry["at"], []
+    for z1, z2, w in at["points"]:
+        f = at["factor"] * float(fr.third_order_sticking_limit(w, z1, z2))
+        traj = third_order_loop(z1, z2, f, w).simulate(
+            [0.0, 0.0, 0.0], 30 * 2 * np.pi / w, max_step=np.pi / w / 25, **SIM)
+        out.append(stuck_fraction(traj, traj.t_end - 10 * 2 * np.pi / w))
+    return out
+
+
+@target("hirai_fig1_14", entries=True)
+def fig1_14(settings: dict[str, Any], entries: dict[str, dict[str, Any]]) -> TargetResult:
     settings = settings["ch1_2"]  # the rule passes {"ch1_2": {only the keys used}}
     p = settings["fig1_14"]
     w = _geom(p["omega"])
@@ -349,11 +396,9 @@ def fig1_14(settings: dict[str, Any]) -> TargetResult:
     ax.legend(fontsize=8)
     fac = fr.third_order_factors(0.4, 0.5)
     lim1 = float(fr.third_order_sticking_limit(1.0, 0.4, 1.5))
-    stuck = {}
-    for k in (0.97, 1.03):
-        traj = third_order_loop(0.4, 1.5, k * lim1, 1.0).simulate(
-            [0.0, 0.0, 0.0], 60 * np.pi, max_step=np.pi / 25, **SIM)
-        stuck[k] = stuck_fraction(traj, traj.t_end - 20 * np.pi)
+    # L470: sticking above the curves, none below (simulated within +-3 % of them)
+    below = _stuck_third_order(entries["ch1_fig1_14_sim_below_no_stick"])
+    above = _stuck_third_order(entries["ch1_fig1_14_sim_above_sticks"])
     obtained = {
         "ch1_fig1_14_a_case1": fac.a,
         "ch1_fig1_14_h1_equals_d_over_a": abs(fac.h1 - fac.d / fac.a),
@@ -367,10 +412,12 @@ def fig1_14(settings: dict[str, Any]) -> TargetResult:
             float(fr.third_order_sticking_limit(1.0, 0.4, 200.0)),
         "ch1_fig1_14_printed_h1_w1": float(fr.third_order_sticking_limit(1.0, 0.4, 0.5,
                                                                         "printed")),
-        "ch1_fig1_14_sim_below_no_stick": stuck[0.97],
-        "ch1_fig1_14_sim_above_sticks": stuck[1.03],
+        "ch1_fig1_14_sim_below_no_stick": max(below),
+        "ch1_fig1_14_sim_above_sticks": min(above),
     }
-    return TargetResult(pd.concat(rows, ignore_index=True), fig, obtained,
+    notes = {"ch1_fig1_14_sim_below_no_stick": f"stuck fractions {[round(x, 5) for x in below]}",
+             "ch1_fig1_14_sim_above_sticks": f"stuck fractions {[round(x, 5) for x in above]}"}
+    return TargetResult(pd.concat(rows, ignore_index=True), fig, obtained, notes,
                         parameters="(ζ₁, ζ₂) = " + ", ".join(f"({a:g}, {b:g})"
                                                             for a, b in p["cases"])
                         + " (printed); dotted: printed h′ = h/√c")
@@ -425,7 +472,7 @@ def fig2_5(settings: dict[str, Any]) -> TargetResult:
         "ch2_fig2_5_claim_omega0_decreasing_accelerating":
             bool(np.all(dw < 0) and np.all(np.diff(dw) < 0)),
         "ch2_fig2_5_claim_phi2_decreasing_fastest_at_small":
-            bool(np.all(dp < 0) and abs(dp[0]) > abs(dp[-1])),
+            bool(np.all(dp < 0) and np.all(np.diff(np.abs(dp)) < 0)),
         "ch2_fig2_5_generic_relay_solver_a0": abs(lc.frequency - at[0.0].omega0),
         "ch2_fig2_5_sim_omega0_a02": abs(sim02[0] - at[0.2].omega0),
         "ch2_fig2_5_sim_phi2_a02": abs(sim02[1] - at[0.2].phi2),
@@ -510,20 +557,20 @@ def _region(settings: dict[str, Any], key: str, log_y: bool
     return w, amin, fig, ax
 
 
-@target("hirai_fig2_8")
-def fig2_8(settings: dict[str, Any]) -> TargetResult:
+@target("hirai_fig2_8", entries=True)
+def fig2_8(settings: dict[str, Any], entries: dict[str, dict[str, Any]]) -> TargetResult:
     settings = settings["ch1_2"]  # the rule passes {"ch1_2": {only the keys used}}
     p = settings["fig2_8"]
     w, amin, fig, ax = _region(settings, "fig2_8", log_y=False)
     table = pd.concat([pd.DataFrame({"F_over_M": a, "omega_rad_s": w, "A_min": y})
                        for a, y in amin.items()], ignore_index=True)
-    notch_err, notch_val = 0.0, 0.0
-    for a, y in amin.items():
-        w0 = _servo(settings, p["h"], a).self_oscillation().omega0
-        k = int(np.argmin(y))
-        step = np.log(w[1] / w[0])
-        notch_err = max(notch_err, abs(np.log(w[k] / w0)) / step)
-        notch_val = max(notch_val, float(_servo(settings, p["h"], a).A_min(w0)))
+    notch_val = max(float(_servo(settings, p["h"], a).A_min(
+        _servo(settings, p["h"], a).self_oscillation().omega0)) for a in amin)
+    # L690-L697: the A = 0 frequency of (2.20) (the root of KM Φ(π/ω) = h/2) against the
+    # self-oscillation frequency read off an event-driven simulation of the autonomous loop
+    notch_err = max(abs(_servo(settings, p["h"], a).self_oscillation().omega0
+                        - _simulate_self(settings, p["h"], a)[0])
+                    for a in entries["ch2_fig2_8_claim_notch_at_omega0"]["at"]["F_over_M"])
     s02 = _servo(settings, p["h"], 0.2)
     # L731: with hysteresis an amplitude A < h/2 gives a fundamental only in a finite band
     A_band = 0.8 * p["h"] / 2
@@ -539,17 +586,73 @@ def fig2_8(settings: dict[str, Any]) -> TargetResult:
         "ch2_fig2_8_claim_notch_at_omega0": notch_err,
         "ch2_fig2_8_notch_zero": notch_val,
         "ch2_fig2_8_high_freq_h_over_2": float(s02.A_min(1e4)),
-        "ch2_fig2_8_sim_fundamental": _forced_sim_check(s02, 1.5 * float(s02.A_min(20.0)),
-                                                        20.0),
+        "ch2_fig2_8_sim_fundamental": _forced_sim_at(settings, p["h"],
+                                                     entries["ch2_fig2_8_sim_fundamental"]),
+        "ch2_fig2_8_claim_no_fundamental_below":
+            _below_boundary_sim(settings, p["h"], entries["ch2_fig2_8_claim_no_fundamental_below"]),
+        "ch2_fig2_8_claim_conditions_2_3_automatic":
+            _conditions_2_3(settings, entries["ch2_fig2_8_claim_conditions_2_3_automatic"]),
+        "ch2_fig2_8_conditions_2_3_away_from_boundary":
+            _conditions_2_3(settings, entries["ch2_fig2_8_conditions_2_3_away_from_boundary"]),
     }
     notes = {"ch2_fig2_8_claim_notch_at_omega0":
-             "max over F/M of |ln(ω_argmin/ω₀)| in units of the grid step",
+             "max over F/M of |ω(A_min = 0) − ω₀ simulated| [rad/s]",
              "ch2_fig2_8_claim_finite_band_with_hysteresis":
              f"F/M = 0.2, A = {A_band:g}: fundamental for ω in "
              f"[{w[edges[0] + 1]:.3f}, {w[edges[-1]]:.3f}] rad/s" if edges.size else ""}
     return TargetResult(table, fig, obtained, notes,
                         parameters=f"h = {p['h']:g} (printed); {_relay_params(settings)}, "
                                    f"F/M = {', '.join(f'{a:g}' for a in p['alpha'])} (assumed)")
+
+
+def _forced_sim_at(settings: dict[str, Any], h: float, entry: dict[str, Any]) -> float:
+    """:func:`_forced_sim_check` at every ``A_over_Amin`` of the entry's ``at:``."""
+    at = entry["at"]
+    servo = _servo(settings, h, at["F_over_M"])
+    return max(_forced_sim_check(servo, k * float(servo.A_min(at["omega"])), at["omega"])
+               for k in at["A_over_Amin"])
+
+
+def _below_boundary_sim(settings: dict[str, Any], h: float, entry: dict[str, Any]) -> float:
+    """Input amplitude ``A_over_Amin`` x the (2.20) boundary: :func:`_period_deviation`."""
+    at = entry["at"]
+    servo = _servo(settings, h, at["F_over_M"])
+    return _period_deviation(servo, at["A_over_Amin"] * float(servo.A_min(at["omega"])),
+                             at["omega"])
+
+
+def _period_deviation(servo: RelayServo, A: float, w: float) -> float:
+    """Forced loop simulated from rest for 60 input periods: the largest deviation
+    |ω Δt − 2π| of the relay's +switching intervals (second half) from the input period
+    (a fundamental-harmonic oscillation gives ~1e-9; inf: no periodic switching)."""
+    loop = relay_servo_loop(servo, A, w, 0.0)
+    traj = loop.simulate([0.0, 0.0], 60 * 2 * np.pi / w, relay0=1, max_step=np.pi / w / 25,
+                         **SIM)
+    sw = traj.event_times("relay+")
+    sw = sw[sw > traj.t_end / 2]
+    if sw.size < 2:   # no periodic switching at all in the second half
+        return float(np.inf)
+    return float(np.max(np.abs(w * np.diff(sw) - 2 * np.pi)))
+
+
+def _conditions_2_3(settings: dict[str, Any], entry: dict[str, Any]) -> bool:
+    """L688: wherever (2.20) admits φ1, the 2nd and 3rd conditions of (2.15) hold:
+    x'(π/ω) < 0 and x(t) > −h/2 on (0, π/ω), on the grid of the entry's ``at:``."""
+    at, ok = entry["at"], True
+    for h in at["h"]:
+        for a in at["F_over_M"]:
+            servo = _servo(settings, h, a)
+            for w in at["omega"]:
+                for k in at["A_over_Amin"]:
+                    A = k * float(servo.A_min(w))
+                    if A <= 0:
+                        continue
+                    fo = servo.forced(A, w)
+                    t = np.linspace(0, fo.T, 2001)[1:-1]
+                    x = fo.input(t) - fo.theta(t)
+                    dx_T = A * w * np.cos(np.pi + fo.phi1) - float(fo.velocity(fo.T * (1 - 1e-12)))
+                    ok &= bool(dx_T < 0 and np.all(x > -h / 2))
+    return ok
 
 
 def _forced_sim_check(servo: RelayServo, A: float, omega: float) -> float:
@@ -565,8 +668,8 @@ def _forced_sim_check(servo: RelayServo, A: float, omega: float) -> float:
     return float(max(phase_err, period_err))
 
 
-@target("hirai_fig2_9")
-def fig2_9(settings: dict[str, Any]) -> TargetResult:
+@target("hirai_fig2_9", entries=True)
+def fig2_9(settings: dict[str, Any], entries: dict[str, dict[str, Any]]) -> TargetResult:
     settings = settings["ch1_2"]  # the rule passes {"ch1_2": {only the keys used}}
     p = settings["fig2_9"]
     w, amin, fig, ax = _region(settings, "fig2_9", log_y=True)
@@ -588,10 +691,8 @@ def fig2_9(settings: dict[str, Any]) -> TargetResult:
         "ch2_fig2_9_no_notch_monotone": mono,
         "ch2_fig2_9_high_freq_to_zero": float(s0.A_min(1e4)),
         "ch2_fig2_9_low_freq_asymptote": float(_servo(settings, p["h"], a).A_min(wl)) / asym,
-        "ch2_fig2_9_sim_fundamental": _forced_sim_check(_servo(settings, p["h"], 0.4),
-                                                        1.5 * float(_servo(settings, p["h"],
-                                                                           0.4).A_min(8.0)),
-                                                        8.0),
+        "ch2_fig2_9_sim_fundamental": _forced_sim_at(settings, p["h"],
+                                                     entries["ch2_fig2_9_sim_fundamental"]),
     }
     return TargetResult(table, fig, obtained,
                         parameters=f"h = {p['h']:g} (printed); {_relay_params(settings)}, "
@@ -667,6 +768,12 @@ def fig2_11(settings: dict[str, Any]) -> TargetResult:
           for a in sorted(p["alpha"])]
     circle_on_boundary = max(abs(float(_servo(settings, p["h"], a).A_min(c[0])) - A)
                              for a, c in circ.items())
+    # L729: the linear 2nd-order servo KM/(s(1+T1 s)) in unity feedback: the velocity's
+    # phase lead over the input runs from +90° to −90°
+    r = settings["relay"]
+    wl = np.geomspace(1e-3, 1e4, 400)
+    g = r["KM"] / (1j * wl * (1 + 1j * r["T1"] * wl))
+    lin = np.degrees(np.unwrap(np.angle(1j * wl * g / (1 + g))))
     obtained = {
         "ch2_fig2_11_circle_a0_omega": circ[0.0][0],
         "ch2_fig2_11_circle_a0_phi": circ[0.0][1],
@@ -677,9 +784,13 @@ def fig2_11(settings: dict[str, Any]) -> TargetResult:
                                                  .forced_phase(A, 100))),
         "ch2_fig2_11_claim_asymptote_above_minus90_increasing":
             bool(all(x > -90 for x in hi[1:]) and np.all(np.diff(hi) > 0)),
-        "ch2_fig2_11_claim_circles_on_fig2_9_boundary": circle_on_boundary,
+        "ch2_fig2_11_circles_on_fig2_9_boundary": circle_on_boundary,
+        "ch2_fig2_11_claim_linear_servo_90_to_minus90":
+            bool(abs(lin[0] - 90) < 1 and abs(lin[-1] + 90) < 1 and np.all(np.diff(lin) < 0)),
     }
-    return TargetResult(table, fig, obtained,
+    notes = {"ch2_fig2_11_claim_linear_servo_90_to_minus90":
+             f"phase {lin[0]:.2f}° at ω = 1e-3, {lin[-1]:.2f}° at ω = 1e4 rad/s"}
+    return TargetResult(table, fig, obtained, notes,
                         parameters=f"h = {p['h']:g} (printed); A = {A:g}, "
                                    f"{_relay_params(settings)}, F/M = "
                                    f"{', '.join(f'{a:g}' for a in p['alpha'])} (assumed); "
@@ -867,15 +978,28 @@ def table_appendix(settings: dict[str, Any]) -> TargetResult:
                  fontsize=8)
     table = pd.concat(rows, ignore_index=True)
     z0 = {row: float(table1(row, 0.0, T, T1, w0, z)) for row in TABLE1_ROWS}
+    # App. 1 (iv), running text L2618: the same result as row 5 printed without the factor
+    # exp(-alpha tau) (spec C27); its error against the exact periodic solution
+    a, b = z * w0, w0 * np.sqrt(1 - z**2)
+    ea = np.exp(-a * T)
+    iv_text = (2 / b) * (np.sin(b * tau) - np.sin(b * (T - tau)) * ea) / (
+        1 + 2 * ea * np.cos(b * T) + ea**2)
+    iv_exact = periodic_response(table1_plant(TABLE1_ROWS[4], T1, w0, z), tau, T)
     obtained = {
-        "app_table1_max_error": max(errs.values()),
+        "app_table1_row1_formula": errs[TABLE1_ROWS[0]],
+        "app_table1_row2_formula": errs[TABLE1_ROWS[1]],
+        "app_table1_row3_formula": errs[TABLE1_ROWS[2]],
+        "app_table1_row4_formula": errs[TABLE1_ROWS[3]],
+        "app_table1_row5_formula": errs[TABLE1_ROWS[4]],
+        "app_table1_row6_formula": errs[TABLE1_ROWS[5]],
+        "app_text_iv_printed_error": float(np.max(np.abs(iv_text - iv_exact))),
         "app_table1_row1_tau0": z0[TABLE1_ROWS[0]],
         "app_table1_row5_tau0": z0[TABLE1_ROWS[4]],
         "app_table1_row6_tau0": z0[TABLE1_ROWS[5]],
         "app_table1_antiperiodic": float(max(abs(float(table1(r, T, T, T1, w0, z)) + z0[r])
                                              for r in TABLE1_ROWS)),
     }
-    notes = {"app_table1_max_error": "; ".join(f"{k}: {v:.2g}" for k, v in errs.items())}
+    notes: dict[str, str] = {}
     return TargetResult(table, fig, obtained, notes,
                         parameters=f"test point ω₀ = {w0}, ζ = {z}, T = {T}, T₁ = {T1} "
                                    "(spec 5.1)")

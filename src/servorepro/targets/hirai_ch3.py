@@ -39,13 +39,9 @@ def _s(settings: dict[str, Any]) -> dict[str, Any]:
     return settings["ch3"]  # the rule passes {"ch3": {only the keys used}}
 
 
-def _zeta_tag(z: float) -> str:
-    return f"{z:g}".replace(".", "")
-
-
 # ---------------------------------------------------------------------------- Part A
-@target("hirai_fig3_2")
-def fig3_2(settings: dict[str, Any]) -> TargetResult:
+@target("hirai_fig3_2", entries=True)
+def fig3_2(settings: dict[str, Any], entries: dict[str, Any]) -> TargetResult:
     s = _s(settings)
     w = _grid(s["omega"])
     L = dt.df_delay(w)
@@ -57,9 +53,10 @@ def fig3_2(settings: dict[str, Any]) -> TargetResult:
     ax.set_xlabel("L = ω₀L′")
     ax.set_ylabel("ω (normalised by ω₀)")
     ax.legend(fontsize=8)
-    probe = {"w04": 0.4, "w07": 0.7, "w09": 0.9}
-    obtained = {f"ch3_fig3_2_l_{k}": float(dt.df_delay(v)) for k, v in probe.items()}
-    obtained["ch3_fig3_2_l1_omega"] = float(np.interp(1.0, L[::-1], w[::-1]))
+    # at: {omega} -> L on the curve; at: {L} -> ω interpolated on the grid
+    obtained = {eid: float(dt.df_delay(e["at"]["omega"])) if "omega" in e["at"]
+                else float(np.interp(e["at"]["L"], L[::-1], w[::-1]))
+                for eid, e in entries.items()}
     return TargetResult(table, fig, obtained, parameters="independent of ζ and F (3.8)")
 
 
@@ -73,8 +70,8 @@ def _df_curve(w: np.ndarray, zeta: float) -> pd.DataFrame:
                          "criterion": dt.limit_cycle_criterion(w[ok], 1.0, 1.0)})
 
 
-@target("hirai_fig3_3")
-def fig3_3(settings: dict[str, Any]) -> TargetResult:
+@target("hirai_fig3_3", entries=True)
+def fig3_3(settings: dict[str, Any], entries: dict[str, Any]) -> TargetResult:
     s = _s(settings)
     w = _grid(s["omega"])
     rows = []
@@ -88,15 +85,24 @@ def fig3_3(settings: dict[str, Any]) -> TargetResult:
     ax.set_xlabel("ω (normalised)")
     ax.set_ylabel("F/(Ka)")
     ax.legend(fontsize=8)
-    obtained = {f"ch3_fig3_3_z{_zeta_tag(z)}_w{_zeta_tag(x)}": float(dt.df_friction_ratio(x, z))
-                for z in (0.2, 0.4) for x in (0.3, 0.5, 0.7, 0.8)}
-    obtained["ch3_fig3_3_omega_c_z04"] = dt.critical_frequency(0.4)
+    # at: {zeta, omega} -> F/(Ka) (3.9); at: {zeta} alone -> its zero crossing ω_c
+    obtained = {eid: float(dt.df_friction_ratio(e["at"]["omega"], e["at"]["zeta"]))
+                if "omega" in e["at"] else dt.critical_frequency(e["at"]["zeta"])
+                for eid, e in entries.items()}
     return TargetResult(pd.concat(rows), fig, obtained,
                         parameters=f"ζ = {s['zeta']} (assumed, A4); √(1−ω⁴) form (3.9) corrected")
 
 
-@target("hirai_fig3_4")
-def fig3_4(settings: dict[str, Any]) -> TargetResult:
+def _dde_grows(zeta: float, L: float, fk: float, eps0: float, tau_end: float) -> bool:
+    """Whether the stick-slip response (3.3) from the step ``eps0`` grows: the largest
+    |ε| over the last third of the run exceeds the largest over the first third."""
+    r = simulate_friction_dde(zeta, L, fk, eps0, tau_end, 1e-3, record_every=10)
+    tau, x = r["tau_rec"], np.abs(r["eps_rec"])
+    return bool(np.max(x[tau > 2 * tau_end / 3]) > np.max(x[tau < tau_end / 3]))
+
+
+@target("hirai_fig3_4", entries=True)
+def fig3_4(settings: dict[str, Any], entries: dict[str, Any]) -> TargetResult:
     s = _s(settings)
     w = _grid(s["omega"])
     rows = []
@@ -130,6 +136,13 @@ def fig3_4(settings: dict[str, Any]) -> TargetResult:
         "ch3_fig3_4_lc_z10": dt.critical_delay(1.0),
         "ch3_fig3_4_phase_at_lc_z04": float(dt.critical_frequency(0.4) * dt.critical_delay(0.4)),
     }
+    # L1102: right of the F = 0 intercept unstable, left stable; tested at ±10 % of L_c
+    at = entries["ch3_fig3_4_right_unstable"]["at"]
+    Lc = dt.critical_delay(at["zeta"])
+    lo, hi = at["L_over_Lc"]
+    obtained["ch3_fig3_4_right_unstable"] = bool(
+        not _dde_grows(at["zeta"], lo * Lc, 0.0, at["eps0"], at["tau_end"])
+        and _dde_grows(at["zeta"], hi * Lc, 0.0, at["eps0"], at["tau_end"]))
     return TargetResult(table, fig, obtained,
                         parameters=f"ζ = {s['zeta']} (assumed, A4); F = 0 intercepts L_c(ζ)")
 
@@ -149,6 +162,13 @@ def _thresholds(s: dict[str, Any], cases: list[tuple[float, float, float]]) -> l
 def _df_at(L0: float, zeta: float, eps0: float, w: np.ndarray) -> float:
     L, fk = _limit_curves(w, zeta, eps0)
     return float(np.interp(L0, L[::-1], fk[::-1]))
+
+
+# the ○ points of Fig 3.5 (config fig3_5.sim, assumption ch3_a_sim_points): (ζ, L) -> ids
+FIG3_5_IDS = {(0.4, 1.0): ("ch3_fig3_5_df_z04_l1", "ch3_fig3_5_sim_z04_l1"),
+              (0.4, 1.5): ("ch3_fig3_5_df_z04_l15", "ch3_fig3_5_sim_z04_l15"),
+              (0.4, 2.0): ("ch3_fig3_5_df_z04_l2", "ch3_fig3_5_sim_z04_l2"),
+              (0.2, 1.0): ("ch3_fig3_5_df_z02_l1", "ch3_fig3_5_sim_z02_l1")}
 
 
 @target("hirai_fig3_5")
@@ -175,18 +195,21 @@ def fig3_5(settings: dict[str, Any]) -> TargetResult:
     ax.set_ylabel("F/K")
     ax.text(0.2, 0.9 * eps0 / 2, "above: settles (stable)", fontsize=8)
     ax.legend(fontsize=7, loc="upper right")
-    obtained = {}
+    obtained: dict[str, Any] = {}
+    # L1151: the stable region grows with friction: the simulated limit F/K rises with L
+    z04 = [fk for (z, _, _), fk in zip(cases, sims, strict=True) if z == 0.4]
+    obtained["ch3_fig3_5_stable_region_grows"] = bool(np.all(np.diff(z04) > 0))
     for (z, L0, e), fk in zip(cases, sims, strict=True):
-        tag = f"z{_zeta_tag(z)}_l{_zeta_tag(L0)}"
+        id_df, id_sim = FIG3_5_IDS[(z, L0)]
         df = _df_at(L0, z, e, w)
-        obtained[f"ch3_fig3_5_df_{tag}"] = df
-        obtained[f"ch3_fig3_5_sim_{tag}"] = abs(fk - df) / df
+        obtained[id_df] = df
+        obtained[id_sim] = abs(fk - df) / df
     return TargetResult(pd.concat(rows), fig, obtained,
                         parameters=f"ε0 = {eps0}, ζ = {s['zeta']} (assumed, A4); a = ε0ω (A2)")
 
 
-@target("hirai_fig3_6")
-def fig3_6(settings: dict[str, Any]) -> TargetResult:
+@target("hirai_fig3_6", entries=True)
+def fig3_6(settings: dict[str, Any], entries: dict[str, Any]) -> TargetResult:
     s = _s(settings)
     w = _grid(s["omega"])
     p = s["fig3_6"]
@@ -208,8 +231,8 @@ def fig3_6(settings: dict[str, Any]) -> TargetResult:
     ax.set_xlabel("L = ω₀L′")
     ax.set_ylabel("F/K")
     ax.legend(fontsize=8, loc="upper left")
-    obtained = {f"ch3_fig3_6_df_e1_l{_zeta_tag(L0)}": _df_at(L0, z, 1.0, w)
-                for L0 in (1.0, 1.5, 2.0, 3.0)}
+    obtained = {eid: _df_at(e["at"]["L"], e["at"]["zeta"], e["at"]["eps0"], w)
+                for eid, e in entries.items() if "at" in e}
     (_, L0, e), fk = cases[0], sims[0]
     obtained["ch3_fig3_6_sim_e1_l1"] = abs(fk - _df_at(L0, z, e, w)) / _df_at(L0, z, e, w)
     # homogeneity (3.3): the simulated threshold scales with eps0 (spec 6.1 property)
@@ -244,17 +267,30 @@ def _delay_runs(p: dict[str, Any]) -> dict[float, dict[str, np.ndarray]]:
     return out
 
 
+# the ids of Figs 3.10 and 3.12 (the same runs) per dead time L (config fig3_10.L)
+DELAY_IDS = {
+    "fig3_10": {0.4: ("ch3_fig3_10_l04_x1", "ch3_fig3_10_l04_tau1", "ch3_fig3_10_l04_x2",
+                      "ch3_fig3_10_l04_delta_x1", "ch3_fig3_10_l04_grows"),
+                1.0: ("ch3_fig3_10_l1_x1", "ch3_fig3_10_l1_tau1", "ch3_fig3_10_l1_x2",
+                      "ch3_fig3_10_l1_delta_x1", "ch3_fig3_10_l1_grows")},
+    "fig3_12": {0.4: ("ch3_fig3_12_l04_x1", "ch3_fig3_12_l04_tau1", "ch3_fig3_12_l04_x2",
+                      "ch3_fig3_12_l04_delta_x1", "ch3_fig3_12_l04_grows"),
+                1.0: ("ch3_fig3_12_l1_x1", "ch3_fig3_12_l1_tau1", "ch3_fig3_12_l1_x2",
+                      "ch3_fig3_12_l1_delta_x1", "ch3_fig3_12_l1_grows")},
+}
+
+
 def _delay_obtained(runs: dict[float, dict[str, np.ndarray]], fig_id: str) -> dict[str, Any]:
     obtained = {}
     for L, r in runs.items():
-        tag = _zeta_tag(L)
+        id_x1, id_tau1, id_x2, id_dx1, id_grows = DELAY_IDS[fig_id][L]
         ex = _extrema(r["tau"], r["x"], r["v"])
         exd = _extrema(r["delta"]["tau"], r["delta"]["x"], r["delta"]["v"])
-        obtained[f"ch3_{fig_id}_l{tag}_x1"] = ex[0][1]
-        obtained[f"ch3_{fig_id}_l{tag}_tau1"] = ex[0][0]
-        obtained[f"ch3_{fig_id}_l{tag}_x2"] = ex[1][1]
-        obtained[f"ch3_{fig_id}_l{tag}_delta_x1"] = abs(exd[0][1] - ex[0][1]) / abs(ex[0][1])
-        obtained[f"ch3_{fig_id}_l{tag}_grows"] = bool(abs(ex[2][1]) > abs(ex[0][1]))
+        obtained[id_x1] = ex[0][1]
+        obtained[id_tau1] = ex[0][0]
+        obtained[id_x2] = ex[1][1]
+        obtained[id_dx1] = abs(exd[0][1] - ex[0][1]) / abs(ex[0][1])
+        obtained[id_grows] = bool(abs(ex[2][1]) > abs(ex[0][1]))
     return obtained
 
 
@@ -301,8 +337,27 @@ def fig3_12(settings: dict[str, Any]) -> TargetResult:
     ax.set_xlabel("τ = ω₀t")
     ax.set_ylabel("x(τ)")
     ax.legend(fontsize=8)
-    return TargetResult(pd.concat(rows), fig, _delay_obtained(runs, "fig3_12"),
+    obtained = _delay_obtained(runs, "fig3_12")
+    obtained["ch3_fig3_12_delta_agrees"] = max(_delta_deviation(r, p["x0"])
+                                               for r in runs.values())
+    return TargetResult(pd.concat(rows), fig, obtained,
                         parameters=f"ζ = {p['zeta']}, L = {p['L']}, x = {p['x0']} on [−L, 0]")
+
+
+def _delta_deviation(r: dict[str, Any], scale: float) -> float:
+    """max |x_δ(τ_k) − x_exact(τ_k)| / scale over the δ-method points: how far the
+    graphical solution strays from the exact one on a plot scaled to the step."""
+    d = r["delta"]
+    return float(np.max(np.abs(d["x"] - np.interp(d["tau"], r["tau"], r["x"]))) / scale)
+
+
+# the ids of Figs 3.11 and 3.13 (the same run), in the order of _friction_obtained
+FRICTION_IDS = {
+    "fig3_11": ("ch3_fig3_11_eps_final", "ch3_fig3_11_tau_stop", "ch3_fig3_11_first_reversal",
+                "ch3_fig3_11_delta_eps_final", "ch3_fig3_11_within_band"),
+    "fig3_13": ("ch3_fig3_13_eps_final", "ch3_fig3_13_tau_stop", "ch3_fig3_13_first_reversal",
+                "ch3_fig3_13_delta_eps_final", "ch3_fig3_13_within_band"),
+}
 
 
 def _friction_run(p: dict[str, Any]) -> tuple[dict[str, np.ndarray], dict[str, np.ndarray]]:
@@ -314,11 +369,9 @@ def _friction_run(p: dict[str, Any]) -> tuple[dict[str, np.ndarray], dict[str, n
 
 def _friction_obtained(r, d, fig_id: str) -> dict[str, Any]:
     ex = _extrema(r["tau_rec"], r["eps_rec"], r["v_rec"])
-    return {f"ch3_{fig_id}_eps_final": float(r["eps"]),
-            f"ch3_{fig_id}_tau_stop": float(r["tau_stick"]),
-            f"ch3_{fig_id}_first_reversal": ex[0][1],
-            f"ch3_{fig_id}_delta_eps_final": float(d["x"][-1]),
-            f"ch3_{fig_id}_within_band": bool(abs(float(r["eps"])) <= 0.5)}
+    values = (float(r["eps"]), float(r["tau_stick"]), ex[0][1], float(d["x"][-1]),
+              bool(abs(float(r["eps"])) <= 0.5))
+    return dict(zip(FRICTION_IDS[fig_id], values, strict=True))
 
 
 @target("hirai_fig3_11")
@@ -337,7 +390,11 @@ def fig3_11(settings: dict[str, Any]) -> TargetResult:
                                      "eps_dot": r["v_rec"]}),
                        pd.DataFrame({"method": "delta", "tau": d["tau"], "eps": d["x"],
                                      "eps_dot": d["v"]})])
-    return TargetResult(table, fig, _friction_obtained(r, d, "fig3_11"),
+    obtained = _friction_obtained(r, d, "fig3_11")
+    # L1104/L1214: at L = 1.0 > L_c(0.4) the friction makes the step response come to rest
+    obtained["ch3_fig3_11_settles"] = bool(r["stuck"] and not r["grown"]
+                                           and np.isfinite(r["tau_stick"]))
+    return TargetResult(table, fig, obtained,
                         parameters=f"ζ = {p['zeta']}, F/K = {p['fk']}, L = {p['L']}, "
                                    f"ε = {p['eps0']} on [−L, 0], Δτ = {p['dtau']} (printed)")
 
@@ -355,7 +412,10 @@ def fig3_13(settings: dict[str, Any]) -> TargetResult:
     ax.set_ylabel("ε(τ)")
     ax.legend(fontsize=8)
     table = pd.DataFrame({"tau": r["tau_rec"], "eps": r["eps_rec"], "eps_dot": r["v_rec"]})
-    return TargetResult(table, fig, _friction_obtained(r, d, "fig3_13"),
+    obtained = _friction_obtained(r, d, "fig3_13")
+    obtained["ch3_fig3_13_delta_agrees"] = _delta_deviation(
+        {"tau": r["tau_rec"], "x": r["eps_rec"], "delta": d}, p["eps0"])
+    return TargetResult(table, fig, obtained,
                         parameters=f"ζ = {p['zeta']}, F/K = {p['fk']}, L = {p['L']}, "
                                    f"ε = {p['eps0']} on [−L, 0] (printed)")
 
@@ -378,8 +438,17 @@ def _locks(servo: dt.RelayDeadTime, A: float, omega: float, t_end: float = 10.0)
     return bool(np.all(np.abs(np.diff(sw[-6:]) * omega / (2 * np.pi) - 1) < 1e-4))
 
 
-@target("hirai_fig3_16")
-def fig3_16(settings: dict[str, Any]) -> TargetResult:
+def _sustained(servo: dt.RelayDeadTime, at: dict[str, Any]) -> bool:
+    """Whether the relay servo with A = 0, started at θ = ``at["theta0"]``, still
+    oscillates after ``at["t_end"]``: max |θ′| over the last second ≥ ``at["v_min"]``
+    (a decaying motion sticks: θ′ → 0)."""
+    traj, _ = _sim_period(servo, 0.0, 1.0, [at["theta0"], 0.0], at["t_end"])
+    v = traj.evaluate(np.linspace(at["t_end"] - 1.0, at["t_end"], 2001))[1]
+    return bool(np.max(np.abs(v)) >= at["v_min"])
+
+
+@target("hirai_fig3_16", entries=True)
+def fig3_16(settings: dict[str, Any], entries: dict[str, Any]) -> TargetResult:
     s = _s(settings)
     w = _grid(s["fig3_16"]["omega"])
     fig, ax = new_figure()
@@ -408,30 +477,53 @@ def fig3_16(settings: dict[str, Any]) -> TargetResult:
     ax.text(3, 0.002, "fundamental harmonic above the curves; ○ stagnation limit", fontsize=7)
     ax.legend(fontsize=7, loc="upper right")
     obtained: dict[str, Any] = {}
-    for a in (0.1, 0.2, 0.4):
+    for a, (id_pub, id_cor) in ((0.1, ("ch3_fig3_16_jump_published_a01",
+                                       "ch3_fig3_16_jump_corrected_a01")),
+                                (0.2, ("ch3_fig3_16_jump_published_a02",
+                                       "ch3_fig3_16_jump_corrected_a02")),
+                                (0.4, ("ch3_fig3_16_jump_published_a04",
+                                       "ch3_fig3_16_jump_corrected_a04"))):
         sv = _servo(s, a)
         ws = sv.omega_stag()
-        tag = _zeta_tag(a)
         low = float(sv.minimum_amplitude([ws * (1 - 1e-9)])[0])
-        obtained[f"ch3_fig3_16_jump_published_a{tag}"] = float(
-            sv.minimum_amplitude([ws * (1 + 1e-9)], "published")[0]) / low
-        obtained[f"ch3_fig3_16_jump_corrected_a{tag}"] = abs(float(
+        obtained[id_pub] = float(sv.minimum_amplitude([ws * (1 + 1e-9)], "published")[0]) / low
+        obtained[id_cor] = abs(float(
             sv.minimum_amplitude([ws * (1 + 1e-9)], "corrected")[0]) / low - 1)
     obtained["ch3_fig3_16_low_a01_w10"] = float(_servo(s, 0.1).minimum_amplitude([10.0])[0])
     obtained["ch3_fig3_16_low_a0_w5"] = float(_servo(s, 0.0).minimum_amplitude([5.0])[0])
-    obtained["ch3_fig3_16_a04_no_touch"] = _servo(s, 0.4).self_oscillation() is None
+    # L1443 as printed: no self-oscillation of any kind at F/M = 0.4 (relay simulation,
+    # A = 0); the narrowed statement (no root of (3.41): no no-stagnation one) separately
+    at = entries["ch3_fig3_16_a04_no_touch"]["at"]
+    obtained["ch3_fig3_16_a04_no_touch"] = not _sustained(_servo(s, at["alpha"]), at)
+    at = entries["ch3_fig3_16_a04_no_touch_no_stagnation"]["at"]
+    obtained["ch3_fig3_16_a04_no_touch_no_stagnation"] = (
+        _servo(s, at["alpha"]).self_oscillation() is None)
     obtained["ch3_fig3_16_a03_touch"] = float(_servo(s, 0.3).self_oscillation()[0])
     # simulation decides the branches: low branch at 0.97/1.03 A_min, high branch below
     # the published bound
-    sv = _servo(s, 0.1)
-    A10 = float(sv.minimum_amplitude([10.0])[0])
-    obtained["ch3_fig3_16_sim_low_locked"] = _locks(sv, 1.10 * A10, 10.0)
-    obtained["ch3_fig3_16_sim_low_unlocked"] = not _locks(sv, 0.97 * A10, 10.0)
+    for eid in ("ch3_fig3_16_sim_low_locked", "ch3_fig3_16_sim_low_unlocked"):
+        at = entries[eid]["at"]
+        sv = _servo(s, at["alpha"])
+        A_min = float(sv.minimum_amplitude([at["omega"]])[0])
+        locked = _locks(sv, at["A_over_Amin"] * A_min, at["omega"], at["t_end"])
+        obtained[eid] = locked if eid == "ch3_fig3_16_sim_low_locked" else not locked
     sv = _servo(s, 0.4)
     A_pub = float(sv.minimum_amplitude([35.0], "published")[0])
     A_cor = float(sv.minimum_amplitude([35.0], "corrected")[0])
     A_test = np.sqrt(A_pub * A_cor)  # geometric middle between the two bounds
     obtained["ch3_fig3_16_sim_high_locks_below_published"] = _locks(sv, A_test, 35.0)
+    # L1410 as printed: below the published stagnation bound (3.38) no fundamental
+    # harmonic; tested at 0.9 of that bound
+    at = entries["ch3_fig3_16_high_branch_as_printed"]["at"]
+    sv_h = _servo(s, at["alpha"])
+    A_h = at["A_over_Apub"] * float(sv_h.minimum_amplitude([at["omega"]], "published")[0])
+    obtained["ch3_fig3_16_high_branch_as_printed"] = not _locks(sv_h, A_h, at["omega"],
+                                                                at["t_end"])
+    # L1328: dead time shrinks the region against Fig 2.9 (L = 0): A_min is raised by L?
+    at = entries["ch3_fig3_16_region_reduced_by_l"]["at"]
+    A_L = float(_servo(s, at["alpha"]).minimum_amplitude([at["omega"]])[0])
+    A_0 = float(_servo(s, at["alpha"], at["L_ref"]).minimum_amplitude([at["omega"]])[0])
+    obtained["ch3_fig3_16_region_reduced_by_l"] = A_L > A_0
     # the corrected branch reaches A = 0 where theta_s = 0: a stagnating self-oscillation
     # (spec B7), which the relay simulation with A = 0 finds as well
     w_b7 = brentq(lambda x: sv.stagnation(x)["theta_s"], sv.omega_stag() * 1.001,
@@ -442,7 +534,9 @@ def fig3_16(settings: dict[str, Any]) -> TargetResult:
         2 * np.pi / float(np.mean(np.diff(sw[-4:]))) / w_b7 - 1)
     notes = {"ch3_fig3_16_sim_high_locks_below_published":
              f"ω = 35, F/M = 0.4: simulated at A = {A_test:.4g} (published bound "
-             f"{A_pub:.4g}, corrected {A_cor:.4g})"}
+             f"{A_pub:.4g}, corrected {A_cor:.4g})",
+             "ch3_fig3_16_region_reduced_by_l":
+             f"A_min = {A_L:.4g} with L = {s['relay']['L']} against {A_0:.4g} without dead time"}
     return TargetResult(pd.concat(rows), fig, obtained, notes,
                         parameters=f"KM = {s['relay']['KM']}, T1 = {s['relay']['T1']}, "
                                    f"L = {s['relay']['L']}, F/M = {s['fig3_16']['alpha']} "
@@ -456,6 +550,17 @@ def _sim_period(servo: dt.RelayDeadTime, A: float, omega: float, x0, t_end: floa
     traj = loop.simulate(x0, t_end, **SIM)
     sw = switching_times(traj, upward=True)
     return traj, sw
+
+
+# the ids of Fig 3.17 (a), (b) (config fig3_17.alpha = 0.1, 0.4), in the order of the builder
+FIG3_17_IDS = {
+    "a": ("ch3_fig3_17a_t0", "ch3_fig3_17a_phi2_deg", "ch3_fig3_17a_phi1_deg", "ch3_fig3_17a_v0",
+          "ch3_fig3_17a_vl", "ch3_fig3_17a_vt2", "ch3_fig3_17a_max_theta",
+          "ch3_fig3_17a_sim_waveform", "ch3_fig3_17a_no_stagnation"),
+    "b": ("ch3_fig3_17b_t0", "ch3_fig3_17b_phi2_deg", "ch3_fig3_17b_phi1_deg", "ch3_fig3_17b_v0",
+          "ch3_fig3_17b_vl", "ch3_fig3_17b_vt2", "ch3_fig3_17b_max_theta",
+          "ch3_fig3_17b_sim_waveform", "ch3_fig3_17b_no_stagnation"),
+}
 
 
 @target("hirai_fig3_17")
@@ -484,14 +589,10 @@ def fig3_17(settings: dict[str, Any]) -> TargetResult:
         t0 = float(sv.t0(w))
         phi1 = float(np.degrees(np.arcsin(sv.KM * float(sv.Q(w)) / A)))
         vv = sv.waveform(np.array([0.0, sv.L, T / 2]), w)[1]
-        obtained.update({
-            f"ch3_fig3_17{lab}_t0": t0, f"ch3_fig3_17{lab}_phi2_deg": np.degrees(w * t0),
-            f"ch3_fig3_17{lab}_phi1_deg": phi1, f"ch3_fig3_17{lab}_v0": float(vv[0]),
-            f"ch3_fig3_17{lab}_vl": float(vv[1]), f"ch3_fig3_17{lab}_vt2": float(vv[2]),
-            f"ch3_fig3_17{lab}_max_theta": float(np.max(np.abs(th))),
-            f"ch3_fig3_17{lab}_sim_waveform": float(np.max(np.abs(v_sim - v[:-1]))),
-            f"ch3_fig3_17{lab}_no_stagnation": bool(t0 >= sv.L and w < sv.omega_stag()),
-        })
+        values = (t0, float(np.degrees(w * t0)), phi1, float(vv[0]), float(vv[1]), float(vv[2]),
+                  float(np.max(np.abs(th))), float(np.max(np.abs(v_sim - v[:-1]))),
+                  bool(t0 >= sv.L and w < sv.omega_stag()))
+        obtained.update(zip(FIG3_17_IDS[lab], values, strict=True))
     return TargetResult(pd.concat(rows), fig, obtained,
                         parameters=f"KM = {s['relay']['KM']}, T1 = {s['relay']['T1']}, "
                                    f"L = {s['relay']['L']}, A = {A}, ω = {w} (printed)")
@@ -527,15 +628,19 @@ def fig3_19(settings: dict[str, Any]) -> TargetResult:
                 "ch3_fig3_19_t_stop": st["T_stop"],
                 "ch3_fig3_19_theta0": st["theta0"], "ch3_fig3_19_theta_s": st["theta_s"],
                 "ch3_fig3_19_v_013": float(sv.stagnation_waveform(0.13, w)[1]),
-                "ch3_fig3_19_stagnates": bool(w > sv.omega_stag() and st["T_stop"] <= sv.L),
+                # L1414/L1418: the simulated steady response dwells (θ′ ≡ 0 segments)
+                "ch3_fig3_19_stagnates": any(m.s == 0 and t1 - t0 > 1e-9 and t0 > 10.0
+                                             for t0, t1, _, m in traj.segments),
+                "ch3_fig3_19_stagnation_formulas_apply": bool(w > sv.omega_stag()
+                                                              and st["T_stop"] <= sv.L),
                 "ch3_fig3_19_sim_waveform": float(np.max(np.abs(v_sim - v[:-1])))}
     return TargetResult(table, fig, obtained,
                         parameters=f"KM = {s['relay']['KM']}, T1 = {s['relay']['T1']}, "
                                    f"L = {s['relay']['L']}, A = {A}, ω = {w}, F/M = {a} (printed)")
 
 
-@target("hirai_fig3_20")
-def fig3_20(settings: dict[str, Any]) -> TargetResult:
+@target("hirai_fig3_20", entries=True)
+def fig3_20(settings: dict[str, Any], entries: dict[str, Any]) -> TargetResult:
     s = _s(settings)
     T1 = s["relay"]["T1"]
     fig, ax = new_figure()
@@ -553,8 +658,9 @@ def fig3_20(settings: dict[str, Any]) -> TargetResult:
     ax.set_ylabel("ω [rad/s]")
     ax.text(0.05, 2, "stagnation above the curves", fontsize=8)
     ax.legend(fontsize=8)
-    obtained = {f"ch3_fig3_20_l{_zeta_tag(L)}_a{_zeta_tag(a)}": _servo(s, a, L).omega_stag()
-                for L, a in ((0.05, 0.1), (0.05, 0.4), (0.01, 0.5), (0.1, 0.3))}
+    obtained: dict[str, Any] = {
+        eid: _servo(s, e["at"]["alpha"], e["at"]["L"]).omega_stag()
+        for eid, e in entries.items() if "at" in e}
     obtained["ch3_fig3_20_l005_a0"] = _servo(s, 0.0).omega_stag() * s["relay"]["L"] / np.pi
     # simulation just below/above the curve (α = 0.4, L = 0.05): dwell with θ' ≡ 0?
     sv = _servo(s, 0.4)
@@ -571,8 +677,8 @@ def _dwells(sv: dt.RelayDeadTime, A: float, omega: float) -> bool:
     return any(m.s == 0 and t1 - t0 > 1e-9 and t0 > 4.0 for t0, t1, _, m in traj.segments)
 
 
-@target("hirai_fig3_21")
-def fig3_21(settings: dict[str, Any]) -> TargetResult:
+@target("hirai_fig3_21", entries=True)
+def fig3_21(settings: dict[str, Any], entries: dict[str, Any]) -> TargetResult:
     s = _s(settings)
     T1 = s["relay"]["T1"]
     Ls = _grid(s["fig3_21"]["L"])
@@ -586,14 +692,31 @@ def fig3_21(settings: dict[str, Any]) -> TargetResult:
     ax.set_xlim(0, Ls[-1])
     ax.set_ylim(0, 0.5)
     table = pd.DataFrame({"L": Ls, "alpha_star": astar})
-    obtained = {f"ch3_fig3_21_astar_l{_zeta_tag(L)}": dt.self_oscillation_limit_alpha(L, T1)
-                for L in (0.01, 0.05, 0.1, 0.2)}
+    obtained: dict[str, Any] = {
+        eid: dt.self_oscillation_limit_alpha(e["at"]["L"], T1)
+        for eid, e in entries.items() if e.get("at", {}).keys() == {"L"}}
     obtained["ch3_fig3_21_monotone"] = bool(np.all(np.diff(astar) < 0))
     obtained["ch3_fig3_21_grows_then_shrinks"] = bool(np.argmax(astar) not in (0,))
     # α* at L = 0.05 vs Fig 3.16 and the relay simulation (A = 0): α = 0.3 oscillates
     sv = _servo(s, 0.3)
     traj, sw = _sim_period(sv, 0.0, 1.0, [0.3, 0.0], 4.0)
     obtained["ch3_fig3_21_sim_a03_omega"] = float(2 * np.pi / np.mean(np.diff(sw[-4:])))
+    # L1476 as printed, at ±10 % of the boundary α*(L): below it the servo (A = 0)
+    # self-oscillates, above it not; the narrowed statement: no root of (3.41) above
+    for eid in ("ch3_fig3_21_below_selfosc", "ch3_fig3_21_above_no_selfosc",
+                "ch3_fig3_21_above_no_selfosc_no_stagnation"):
+        at = entries[eid]["at"]
+        a = at["alpha_over_astar"] * dt.self_oscillation_limit_alpha(at["L"], T1)
+        sv = _servo(s, a, at["L"])
+        if eid == "ch3_fig3_21_below_selfosc":
+            obtained[eid] = _sustained(sv, at)
+        elif eid == "ch3_fig3_21_above_no_selfosc":
+            obtained[eid] = not _sustained(sv, at)
+        else:
+            obtained[eid] = sv.self_oscillation() is None
+    # L1484: without friction the dead time always brings a self-oscillation
+    obtained["ch3_fig3_21_f0_always_selfosc"] = all(
+        _servo(s, 0.0, float(L)).self_oscillation() is not None for L in Ls)
     return TargetResult(table, fig, obtained,
                         parameters=f"T1 = {T1} (assumed as in all examples); α* depends on L/T1")
 
@@ -635,15 +758,15 @@ def _plot_family(table: pd.DataFrame, col: str, ylabel: str):
     return fig, ax
 
 
-@target("hirai_fig3_22")
-def fig3_22(settings: dict[str, Any]) -> TargetResult:
+@target("hirai_fig3_22", entries=True)
+def fig3_22(settings: dict[str, Any], entries: dict[str, Any]) -> TargetResult:
     s = _s(settings)
     table = _self_osc_family(s)
     fig, ax = _plot_family(table, "omega", "ω [rad/s]")
     ax.set_yscale("log")
-    obtained = {f"ch3_fig3_22_l{_zeta_tag(L)}_a{_zeta_tag(a)}":
-                _servo(s, a, L).self_oscillation()[0]
-                for L, a in ((0.05, 0.1), (0.05, 0.3), (0.01, 0.4), (0.1, 0.2))}
+    obtained: dict[str, Any] = {
+        eid: _servo(s, e["at"]["alpha"], e["at"]["L"]).self_oscillation()[0]
+        for eid, e in entries.items() if "at" in e}
     sv = _servo(s, 0.3)
     traj, sw = _sim_period(sv, 0.0, 1.0, [0.3, 0.0], 4.0)
     w_sim = float(2 * np.pi / np.mean(np.diff(sw[-4:])))
@@ -654,17 +777,20 @@ def fig3_22(settings: dict[str, Any]) -> TargetResult:
                         parameters=f"T1 = {s['relay']['T1']}, L = {s['L_family']} (assumed, B3)")
 
 
-@target("hirai_fig3_23")
-def fig3_23(settings: dict[str, Any]) -> TargetResult:
+@target("hirai_fig3_23", entries=True)
+def fig3_23(settings: dict[str, Any], entries: dict[str, Any]) -> TargetResult:
     s = _s(settings)
     table = _self_osc_family(s)
     fig, ax = _plot_family(table, "phi2_deg", "φ2 = ω t0 [deg]")
     obtained = {}
-    for L, a in ((0.05, 0.1), (0.01, 0.3), (0.1, 0.2)):
-        w, t0 = _servo(s, a, L).self_oscillation()
-        obtained[f"ch3_fig3_23_l{_zeta_tag(L)}_a{_zeta_tag(a)}"] = float(np.degrees(w * t0))
-    lim = table[(table.curve == "limit") & np.isclose(table.L, 0.05)]
-    obtained["ch3_fig3_23_limit_l005"] = float(lim.phi2_deg.iloc[0])
+    for eid, e in entries.items():
+        at = e["at"]
+        if "alpha" in at:  # φ2 = ω t0 of the self-oscillation at (L, F/M)
+            w, t0 = _servo(s, at["alpha"], at["L"]).self_oscillation()
+            obtained[eid] = float(np.degrees(w * t0))
+        else:  # φ2 = ω_s L at the existence limit α*(L)
+            lim = table[(table.curve == "limit") & np.isclose(table.L, at["L"])]
+            obtained[eid] = float(lim.phi2_deg.iloc[0])
     return TargetResult(table, fig, obtained,
                         parameters=f"T1 = {s['relay']['T1']}, L = {s['L_family']} (assumed, B3); "
                                    "φ2 in degrees (unit not printed)")
@@ -701,24 +827,47 @@ def fig3_24(settings: dict[str, Any]) -> TargetResult:
                                    f"L = {s['relay']['L']}, F/M = {a} (printed); ω = {w:.4f}")
 
 
-def _s1_obtained(case: sampled.PeriodicCase, prefix: str) -> dict[str, Any]:
-    """S-1 (sec. 3.3) verdicts of one periodic oscillation, for the reference entries."""
+# the S-1 ids per case (Fig 3.17(a), (b), Fig 3.24): quantity -> literal id
+S1_IDS: dict[str, dict[str, str]] = {
+    "a": {"k_x": "ch3_s1_a_k_x", "k_l": "ch3_s1_a_k_l", "author_stable": "ch3_s1_a_author_stable",
+          "author_max_modulus": "ch3_s1_a_author_max_modulus",
+          "sigma_minus_stable": "ch3_s1_a_sigma_minus_stable",
+          "corrected_stable": "ch3_s1_a_corrected_stable",
+          "corrected_max_modulus": "ch3_s1_a_corrected_max_modulus",
+          "sim_floquet": "ch3_s1_a_sim_floquet"},
+    "b": {"k_x": "ch3_s1_b_k_x", "k_l": "ch3_s1_b_k_l", "author_stable": "ch3_s1_b_author_stable",
+          "author_max_modulus": "ch3_s1_b_author_max_modulus",
+          "sigma_minus_stable": "ch3_s1_b_sigma_minus_stable",
+          "corrected_stable": "ch3_s1_b_corrected_stable",
+          "corrected_max_modulus": "ch3_s1_b_corrected_max_modulus",
+          "sim_floquet": "ch3_s1_b_sim_floquet"},
+    "24": {"k_x": "ch3_s1_24_k_x", "k_l": "ch3_s1_24_k_l",
+           "author_stable": "ch3_s1_24_author_stable",
+           "author_max_modulus": "ch3_s1_24_author_max_modulus",
+           "sigma_minus_stable": "ch3_s1_24_sigma_minus_stable",
+           "corrected_stable": "ch3_s1_24_corrected_stable",
+           "corrected_max_modulus": "ch3_s1_24_corrected_max_modulus",
+           "kf_after_neutral": "ch3_s1_24_kf_after_neutral",
+           "kf_after_stable": "ch3_s1_24_kf_after_stable"},
+}
+
+
+def _s1_obtained(case: sampled.PeriodicCase) -> dict[str, Any]:
+    """S-1 (sec. 3.3) verdicts of one periodic oscillation, keyed by quantity."""
     v = sampled.verdicts(case)
-    out = {f"{prefix}_k_x": v["k_x"], f"{prefix}_k_l": v["k_L"],
-           f"{prefix}_author_stable": v["author"]["stable"],
-           f"{prefix}_author_max_modulus": v["author"]["max_modulus"],
-           f"{prefix}_sigma_minus_stable": v["author_sigma_minus"]["stable"],
-           f"{prefix}_corrected_stable": v["corrected"]["stable"],
-           f"{prefix}_corrected_max_modulus": v["corrected"]["max_modulus"]}
+    out = {"k_x": v["k_x"], "k_l": v["k_L"], "author_stable": v["author"]["stable"],
+           "author_max_modulus": v["author"]["max_modulus"],
+           "sigma_minus_stable": v["author_sigma_minus"]["stable"],
+           "corrected_stable": v["corrected"]["stable"],
+           "corrected_max_modulus": v["corrected"]["max_modulus"]}
     if case.A == 0:
-        out[f"{prefix}_kf_after_neutral"] = float(np.min(np.abs(
-            v["author_kf_after"]["neutral"] + 1)))
-        out[f"{prefix}_kf_after_stable"] = v["author_kf_after"]["stable"]
+        out["kf_after_neutral"] = float(np.min(np.abs(v["author_kf_after"]["neutral"] + 1)))
+        out["kf_after_stable"] = v["author_kf_after"]["stable"]
     return out
 
 
-@target("hirai_text_ch3_s0")
-def text_ch3_s0(settings: dict[str, Any]) -> TargetResult:
+@target("hirai_text_ch3_s0", entries=True)
+def text_ch3_s0(settings: dict[str, Any], entries: dict[str, Any]) -> TargetResult:
     """S-0 (sec. 2.2): sign of the limit-cycle stability criterion (3.10)/(3.11) along the
     describing-function curves of Fig 3.4; negative everywhere means 'unstable'."""
     s = _s(settings)
@@ -737,7 +886,14 @@ def text_ch3_s0(settings: dict[str, Any]) -> TargetResult:
             fontsize=8, va="top")
     ax.legend(fontsize=7)
     table = pd.concat(rows)
-    obtained = {"ch3_s0_criterion_negative": bool(np.all(table["criterion"] < 0))}
+    obtained: dict[str, Any] = {"ch3_s0_criterion_negative": bool(np.all(table["criterion"] < 0))}
+    # L1130-L1132 by simulation: on the DF curve (F/K of amplitude ε0) a step slightly
+    # larger than ε0 grows, a slightly smaller one comes to rest (the cycle is unstable)
+    at = entries["ch3_s0_sim_unstable"]["at"]
+    fk = _df_at(at["L"], at["zeta"], at["eps0"], w)
+    lo, hi = (simulate_friction_dde(at["zeta"], at["L"], fk, f * at["eps0"], at["tau_end"],
+                                    2e-3) for f in at["eps0_factor"])
+    obtained["ch3_s0_sim_unstable"] = bool(lo["stuck"] and not lo["grown"] and hi["grown"])
     return TargetResult(table, fig, obtained,
                         parameters=f"ζ = {s['zeta']} (assumed, A4); ω grid of Fig 3.4")
 
@@ -754,28 +910,27 @@ def _s1_rows(s: dict[str, Any]) -> tuple[pd.DataFrame, dict[str, Any]]:
         sv = _servo(s, a)
         t0 = float(sv.t0(w))
         traj, sw = _sim_period(sv, A, w, [0.0, 0.0], 8.0)
-        values = _s1_obtained(sampled.PeriodicCase(sv, A, w), f"ch3_s1_{lab}")
+        values = _s1_obtained(sampled.PeriodicCase(sv, A, w))
         # sampled where the output is +M and theta' > 0 (no transfer pending)
         t_mid = sw[-2] + (t0 + T) / 2
         loop = relay_delay_loop(sv.KM, sv.T1, sv.L, a, lambda x: A * np.sin(w * x))
         J = half_period_jacobian(loop, traj.evaluate(t_mid)[:, 0], LoopMode(1, 1, 1), t_mid, T,
                                  rtol=1e-11, atol=1e-13)
         z_sim = float(np.max(np.abs(np.linalg.eigvals(J))))
-        values[f"ch3_s1_{lab}_sim_floquet"] = abs(
-            z_sim - values[f"ch3_s1_{lab}_corrected_max_modulus"])
-        obtained.update(values)
+        values["sim_floquet"] = abs(z_sim - values["corrected_max_modulus"])
+        obtained.update({S1_IDS[lab][k]: x for k, x in values.items()})
         rows.append({"case": f"Fig 3.17({lab})", "alpha": a, "A": A, "omega": w,
-                     "author_max_modulus": values[f"ch3_s1_{lab}_author_max_modulus"],
-                     "corrected_max_modulus": values[f"ch3_s1_{lab}_corrected_max_modulus"],
+                     "author_max_modulus": values["author_max_modulus"],
+                     "corrected_max_modulus": values["corrected_max_modulus"],
                      "simulated_max_modulus": z_sim})
     a = s["fig3_24"]["alpha"]
     sv = _servo(s, a)
     w24, _ = sv.self_oscillation()
-    values = _s1_obtained(sampled.PeriodicCase(sv, 0.0, w24), "ch3_s1_24")
-    obtained.update(values)
+    values = _s1_obtained(sampled.PeriodicCase(sv, 0.0, w24))
+    obtained.update({S1_IDS["24"][k]: x for k, x in values.items()})
     rows.append({"case": "Fig 3.24", "alpha": a, "A": 0.0, "omega": w24,
-                 "author_max_modulus": values["ch3_s1_24_author_max_modulus"],
-                 "corrected_max_modulus": values["ch3_s1_24_corrected_max_modulus"],
+                 "author_max_modulus": values["author_max_modulus"],
+                 "corrected_max_modulus": values["corrected_max_modulus"],
                  "simulated_max_modulus": np.nan})
     return pd.DataFrame(rows), obtained
 

@@ -43,8 +43,17 @@ def _decreasing(values: list[float]) -> bool:
 
 
 # ---------------------------------------------------------------- chapter 4: Fig 4.4
-@target("hirai_fig4_4")
-def fig4_4(settings: dict[str, Any]) -> TargetResult:
+def _distortion(w: float, KM: float, T1: float) -> float:
+    """max |z - z1| / max |z| over a period: how far (4.4) is from the exact (4.3)."""
+    t = np.linspace(0, 2 * np.pi / w, 4001)
+    z = bl.motor_waveform(t, w, KM, T1)
+    P = bl.motor_fundamental(w, KM, T1)
+    return float(np.max(np.abs(z - np.abs(P) * np.sin(w * t + np.angle(P))))
+                 / np.max(np.abs(z)))
+
+
+@target("hirai_fig4_4", entries=True)
+def fig4_4(settings: dict[str, Any], entries: dict[str, dict]) -> TargetResult:
     motor, p = _part(settings, "fig4_4")
     KM, T1, w = motor["KM"], motor["T1"], p["omega"]
     T = np.pi / w
@@ -75,20 +84,62 @@ def fig4_4(settings: dict[str, Any]) -> TargetResult:
         "ch4_fig4_4_fourier": abs(fourier - P) / abs(P),
         "ch4_fig4_4_sim": float(np.max(np.abs(z_sim - bl.motor_waveform(t_sim, w, KM, T1)))),
     }
+    # L1736 "small ω": the distortion of the fundamental approximation, at the at: points
+    for eid, e in entries.items():
+        if e.get("at", {}).get("what") == "distortion":
+            obtained[eid] = _distortion(e["at"]["omega"], KM, T1)
     return TargetResult(table, fig, obtained, parameters=f"KM = {KM}, T1 = {T1} s, "
                         f"ω = {w} rad/s (printed)")
 
 
 # ---------------------------------------------------------------- Figs 4.6, 4.7, 4.11-4.16
-def _region(settings: dict[str, Any], key: str, fig_id: str) -> TargetResult:
+def _bhl(at: dict[str, Any]) -> tuple[float, float, float]:
+    return float(at.get("b", 0.0)), float(at.get("h", 0.0)), float(at.get("L", 0.0))
+
+
+def _region_value(eid: str, at: dict[str, Any], KM: float, T1: float
+                  ) -> tuple[Any, str | None]:
+    """One region entry, evaluated at its ``at:`` point (dispatch on ``at.what``)."""
+    what = at.get("what")
+    family = what in ("limit_decreasing", "area_decreasing")
+    b, h, L = (0.0, 0.0, 0.0) if family else _bhl(at)
+    if what == "omega_dash":
+        return bl.no_output_frequency(b, KM, T1, L), None
+    if what == "ac_zero":
+        return bl.self_oscillation_df(b, h, KM, T1, L)[0], None
+    if what == "A_c":
+        return float(bl.forced_boundary(at["omega"], b, h, KM, T1, L)), None
+    if what == "period_one":
+        w = at["omega"]
+        ac = float(bl.forced_boundary(w, b, h, KM, T1, L))
+        A = at["A"] if "A" in at else at["A_over_Ac"] * ac
+        semi = float(bl.semi_exact_bound(w, b, h, KM, T1, L))
+        return sim.is_period_one(KM, T1, b, h, L, A, w), (
+            f"A = {A:.4f} = {A / ac:.3f} x A_c(DF) {ac:.4f}; semi-exact bound {semi:.4f}")
+    if what in ("limit_decreasing", "area_decreasing"):
+        fam = at["family"]
+        vals = []
+        for x in at[fam]:
+            bb, hh, LL = _bhl({**at, fam: x})
+            wd = bl.no_output_frequency(bb, KM, T1, LL)
+            if what == "limit_decreasing":
+                vals.append(wd)
+                continue
+            w = _lin(at["omega"])
+            ac = np.where(w < wd, bl.forced_boundary(w, bb, hh, KM, T1, LL), 0.0)
+            vals.append(float(np.trapezoid(np.nan_to_num(ac), w)))
+        return _decreasing(vals), f"{fam} = {at[fam]}: " + ", ".join(f"{v:.4g}" for v in vals)
+    raise ValueError(f"entry {eid}: unknown at.what = {what!r} for a region figure")
+
+
+def _region(settings: dict[str, Any], key: str, entries: dict[str, dict]) -> TargetResult:
     motor, p = _part(settings, key)
     KM, T1 = motor["KM"], motor["T1"]
     family = "b" if isinstance(p["b"], list) else "L"
-    curves = _curves(p, family)
     w = _lin(p["omega"])
     fig, ax = new_figure(width=7.5, height=5.0)
-    rows, obtained, dashes, areas = [], {}, [], []
-    for i, c in enumerate(curves):
+    rows = []
+    for i, c in enumerate(_curves(p, family)):
         b, h, L = c["b"], c["h"], c["L"]
         w_dash = bl.no_output_frequency(b, KM, T1, L)
         ok = w < w_dash
@@ -101,26 +152,21 @@ def _region(settings: dict[str, Any], key: str, fig_id: str) -> TargetResult:
         ax.plot(w, semi, ":", color=f"C{i}", lw=1)
         if np.isfinite(w_dash) and w_dash <= w[-1]:
             ax.axvline(w_dash, color=f"C{i}", ls="--", lw=1)
-        dashes.append(w_dash)
-        areas.append(float(np.trapezoid(np.nan_to_num(ac), w)))
-        if c[family] not in p.get("check_curves", p[family]):
-            continue
-        # the zero of A_c is the DF self-oscillation (Fig 4.8); none for b = h = L = 0
-        w0 = bl.self_oscillation_df(b, h, KM, T1, L)[0]
-        tag = f"{family}{c[family]:g}".replace(".", "p").lower()
-        if np.isfinite(w_dash):
-            obtained[f"ch4_{fig_id}_wdash_{tag}"] = w_dash
-        if np.isfinite(w0):
-            obtained[f"ch4_{fig_id}_zero_{tag}"] = w0
-        for wp in p["check_omega"]:
-            obtained[f"ch4_{fig_id}_ac_{tag}_w{wp:g}".replace(".", "p")] = float(
-                bl.forced_boundary(wp, b, h, KM, T1, L))
     ax.plot([], [], "k:", lw=1, label="semi-exact bound |z(T) − b − h/2| (check)")
     ax.plot([], [], "k--", lw=1, label="no-output limit (dashed)")
-    for name, (b, h, L, A, wp) in (("above", p["sim_above"]), ("below", p["sim_below"])):
-        period1 = sim.is_period_one(KM, T1, b, h, L, A, wp)
-        obtained[f"ch4_{fig_id}_sim_{name}"] = period1
-        ax.plot(wp, A, "o" if period1 else "x", color="k", ms=7, mfc="none")
+    obtained: dict[str, Any] = {}
+    notes: dict[str, str] = {}
+    for eid, e in entries.items():
+        at = e.get("at", {})
+        obtained[eid], note = _region_value(eid, at, KM, T1)
+        if note:
+            notes[eid] = note
+        if at.get("what") == "period_one":  # draw the simulated points
+            b, h, L = _bhl(at)
+            A = at.get("A", at.get("A_over_Ac", 1.0)
+                       * float(bl.forced_boundary(at["omega"], b, h, KM, T1, L)))
+            ax.plot(at["omega"], A, "o" if obtained[eid] else "x", color="k", ms=7,
+                    mfc="none")
     ax.plot([], [], "ko", mfc="none", label="simulation: period-1")
     ax.plot([], [], "kx", label="simulation: not period-1")
     ax.set_yscale("log")
@@ -129,85 +175,157 @@ def _region(settings: dict[str, Any], key: str, fig_id: str) -> TargetResult:
     ax.set_xlabel("input angular frequency ω [rad/s]")
     ax.set_ylabel("input amplitude A")
     ax.legend(fontsize=7, ncol=2, loc="lower left")
-    obtained[f"ch4_{fig_id}_dash_shrinks"] = _decreasing(dashes)
-    if family == "b":  # L1813: the region below the curve shrinks as b grows
-        obtained[f"ch4_{fig_id}_area_shrinks"] = _decreasing(areas)
     fixed = {k: p[k] for k in ("b", "h", "L") if k != family}
     params = (f"KM = {KM}, T1 = {T1} s, " + ", ".join(f"{k} = {v}" for k, v in fixed.items())
               + f"; family {family} = {p[family]}; fundamental harmonic above the curve and "
               "left of the dashed line")
-    return TargetResult(pd.concat(rows, ignore_index=True), fig, obtained, parameters=params)
+    return TargetResult(pd.concat(rows, ignore_index=True), fig, obtained, notes,
+                        parameters=params)
 
 
-def _register_region(fig_id: str) -> None:
-    @target(f"hirai_{fig_id}")
-    def build(settings: dict[str, Any]) -> TargetResult:
-        return _region(settings, fig_id, fig_id)
-    build.__name__ = fig_id
+@target("hirai_fig4_6", entries=True)
+def fig4_6(settings: dict[str, Any], entries: dict[str, dict]) -> TargetResult:
+    return _region(settings, "fig4_6", entries)
 
 
-for _fig in ("fig4_6", "fig4_7", "fig4_11", "fig4_12", "fig4_13", "fig4_14", "fig4_15",
-             "fig4_16"):
-    _register_region(_fig)
+@target("hirai_fig4_7", entries=True)
+def fig4_7(settings: dict[str, Any], entries: dict[str, dict]) -> TargetResult:
+    return _region(settings, "fig4_7", entries)
+
+
+@target("hirai_fig4_11", entries=True)
+def fig4_11(settings: dict[str, Any], entries: dict[str, dict]) -> TargetResult:
+    return _region(settings, "fig4_11", entries)
+
+
+@target("hirai_fig4_12", entries=True)
+def fig4_12(settings: dict[str, Any], entries: dict[str, dict]) -> TargetResult:
+    return _region(settings, "fig4_12", entries)
+
+
+@target("hirai_fig4_13", entries=True)
+def fig4_13(settings: dict[str, Any], entries: dict[str, dict]) -> TargetResult:
+    return _region(settings, "fig4_13", entries)
+
+
+@target("hirai_fig4_14", entries=True)
+def fig4_14(settings: dict[str, Any], entries: dict[str, dict]) -> TargetResult:
+    return _region(settings, "fig4_14", entries)
+
+
+@target("hirai_fig4_15", entries=True)
+def fig4_15(settings: dict[str, Any], entries: dict[str, dict]) -> TargetResult:
+    return _region(settings, "fig4_15", entries)
+
+
+@target("hirai_fig4_16", entries=True)
+def fig4_16(settings: dict[str, Any], entries: dict[str, dict]) -> TargetResult:
+    return _region(settings, "fig4_16", entries)
 
 
 # ---------------------------------------------------------------- Figs 4.8, 4.17, 4.18
-def _self_oscillation(settings: dict[str, Any], key: str, fig_id: str) -> TargetResult:
+def _df_on_grid(b_grid: np.ndarray, h: float, L: float, KM: float, T1: float) -> np.ndarray:
+    return np.array([bl.self_oscillation_df(b, h, KM, T1, L)[0] for b in b_grid])
+
+
+def _sim_frequency(b: float, h: float, L: float, KM: float, T1: float) -> float:
+    """Self-oscillation frequency of the simulated loop (spec 8.1 start z = 3, θ = 3 − b)."""
+    traj = sim.RelayBacklashLoop(KM, T1, b, h, L).simulate(3.0, 3.0 - b, 4.0)
+    return sim.switch_frequency(traj, "relay+", 2.0)
+
+
+def _self_value(eid: str, at: dict[str, Any], KM: float, T1: float
+                ) -> tuple[Any, str | None]:
+    """One self-oscillation entry, evaluated at its ``at:`` point (dispatch on ``at.what``)."""
+    what = at.get("what")
+    b, h, L = (0.0, 0.0, 0.0) if isinstance(at.get("b"), dict) else _bhl(at)
+    if what == "omega0_df":
+        return bl.self_oscillation_df(b, h, KM, T1, L)[0], None
+    if what == "omega0_exact":
+        return bl.self_oscillation_exact(b, h, KM, T1, L), None
+    if what == "sim_vs_exact":
+        w_ex = bl.self_oscillation_exact(b, h, KM, T1, L)
+        w_sim = _sim_frequency(b, h, L, KM, T1)
+        return abs(w_sim - w_ex) / w_ex, f"simulated {w_sim:.5f}, exact {w_ex:.5f}"
+    if what == "sim_hysteresis_equivalent":
+        # L1857: backlash b (relay hysteresis h) against no backlash, hysteresis h + 2b
+        h2 = h + 2 * b
+        w1, w2 = _sim_frequency(b, h, L, KM, T1), _sim_frequency(0.0, h2, L, KM, T1)
+        d1 = bl.self_oscillation_df(b, h, KM, T1, L)[0]
+        d2 = bl.self_oscillation_df(0.0, h2, KM, T1, L)[0]
+        return abs(w1 - w2) / w2, (f"simulated ω0: b = {b:g}, h = {h:g}: {w1:.5f}; b = 0, "
+                                   f"h = {h2:g}: {w2:.5f} (DF {d1:.3f} / {d2:.3f})")
+    if what == "exists":
+        w0 = bl.self_oscillation_df(b, h, KM, T1, L)[0]
+        return bool(np.isfinite(w0)), f"DF ω0 = {w0:.4f}"
+    grid = _lin(at["b"])
+    pos = grid > 0
+    hs = at["h"] if isinstance(at["h"], list) else [at["h"]]
+    Ls = at["L"] if isinstance(at["L"], list) else [at["L"]]
+    curves = np.array([_df_on_grid(grid, hh, LL, KM, T1) for hh in hs for LL in Ls])
+    if what == "decreasing_in_b":
+        ok = all(_decreasing(list(c[pos][np.isfinite(c[pos])])) for c in curves)
+        return ok, f"{curves.shape[0]} curves, {int(pos.sum())} b > 0 grid points"
+    if what == "decreasing_in_family":
+        ok = bool(np.all(np.diff(curves[:, pos], axis=0) < 0))
+        return ok, f"family {at['family']} = {at[at['family']]} at every grid b > 0"
+    if what == "needs_backlash":
+        c = curves[0]
+        return bool(np.isnan(c[0]) and np.all(np.isfinite(c[pos]))), (
+            f"b = 0: {c[0]}; smallest grid b = {grid[pos][0]:g}: {c[pos][0]:.3f}")
+    raise ValueError(f"entry {eid}: unknown at.what = {what!r} for a self-oscillation figure")
+
+
+def _self_oscillation(settings: dict[str, Any], key: str, entries: dict[str, dict]
+                      ) -> TargetResult:
     motor, p = _part(settings, key)
     KM, T1 = motor["KM"], motor["T1"]
     family = "h" if isinstance(p["h"], list) else "L"
     b_grid = _lin(p["b"])
     fig, ax = new_figure()
-    rows, obtained, by_curve = [], {}, {}
+    rows = []
     for i, c in enumerate(_curves(p, family)):
         h, L = c["h"], c["L"]
-        df = np.array([bl.self_oscillation_df(b, h, KM, T1, L)[0] for b in b_grid])
+        df = _df_on_grid(b_grid, h, L, KM, T1)
         ex = np.array([bl.self_oscillation_exact(b, h, KM, T1, L) for b in b_grid])
         rows.append(pd.DataFrame({"h": h, "L_s": L, "b": b_grid, "omega0_df": df,
                                   "omega0_exact": ex}))
         lab = f"h = {h}" if family == "h" else f"L = {L} s"
         ax.plot(b_grid, df, "-", color=f"C{i}", label=f"{lab} (DF, author's method)")
         ax.plot(b_grid, np.where(np.isfinite(ex), ex, np.nan), "--", color=f"C{i}", lw=1)
-        by_curve[c[family]] = df
     ax.plot([], [], "k--", lw=1, label="exact periodic solution (check)")
     b_s, h_s, L_s = p["sim"]
-    traj = sim.RelayBacklashLoop(KM, T1, b_s, h_s, L_s).simulate(3.0, 3.0 - b_s, 4.0)
-    w_sim = sim.switch_frequency(traj, "relay+", 2.0)
-    w_ex = bl.self_oscillation_exact(b_s, h_s, KM, T1, L_s)
-    ax.plot(b_s, w_sim, "k*", ms=10, label=f"simulation (b={b_s}, h={h_s}, L={L_s})")
-    for label, (b, h, L) in p["check"].items():
-        obtained[f"ch4_{fig_id}_{label}_df"] = bl.self_oscillation_df(b, h, KM, T1, L)[0]
-        obtained[f"ch4_{fig_id}_{label}_exact"] = bl.self_oscillation_exact(b, h, KM, T1, L)
-    obtained[f"ch4_{fig_id}_sim_vs_exact"] = abs(w_sim - w_ex) / w_ex
-    pos = b_grid > 0
-    obtained[f"ch4_{fig_id}_decreasing_b"] = all(
-        _decreasing(list(v[pos][np.isfinite(v[pos])])) for v in by_curve.values())
-    grid_vals = np.array(list(by_curve.values()))
-    obtained[f"ch4_{fig_id}_decreasing_{family.lower()}"] = bool(
-        np.all(np.diff(grid_vals[:, pos], axis=0) < 0))
-    if fig_id == "fig4_8":
-        h0 = by_curve.get(0.0)
-        obtained["ch4_fig4_8_h0_needs_b"] = bool(np.isnan(h0[0]) and np.all(np.isfinite(h0[pos])))
-    if fig_id == "fig4_17":
-        obtained["ch4_fig4_17_deadtime_alone"] = bool(np.isfinite(by_curve[0.0][0]))
+    ax.plot(b_s, _sim_frequency(b_s, h_s, L_s, KM, T1), "k*", ms=10,
+            label=f"simulation (b={b_s}, h={h_s}, L={L_s})")
+    obtained: dict[str, Any] = {}
+    notes: dict[str, str] = {}
+    for eid, e in entries.items():
+        obtained[eid], note = _self_value(eid, e.get("at", {}), KM, T1)
+        if note:
+            notes[eid] = note
     ax.set_xlabel("backlash half-width b")
     ax.set_ylabel("self-oscillation angular frequency ω₀ [rad/s]")
     ax.set_ylim(0, p["omega_max"])
     ax.legend(fontsize=7)
     fixed = "h" if family == "L" else "L"
     params = (f"KM = {KM}, T1 = {T1} s, {fixed} = {p[fixed]}; family {family} = {p[family]}")
-    return TargetResult(pd.concat(rows, ignore_index=True), fig, obtained, parameters=params)
+    return TargetResult(pd.concat(rows, ignore_index=True), fig, obtained, notes,
+                        parameters=params)
 
 
-def _register_self(fig_id: str) -> None:
-    @target(f"hirai_{fig_id}")
-    def build(settings: dict[str, Any]) -> TargetResult:
-        return _self_oscillation(settings, fig_id, fig_id)
-    build.__name__ = fig_id
+@target("hirai_fig4_8", entries=True)
+def fig4_8(settings: dict[str, Any], entries: dict[str, dict]) -> TargetResult:
+    return _self_oscillation(settings, "fig4_8", entries)
 
 
-for _fig in ("fig4_8", "fig4_17", "fig4_18"):
-    _register_self(_fig)
+@target("hirai_fig4_17", entries=True)
+def fig4_17(settings: dict[str, Any], entries: dict[str, dict]) -> TargetResult:
+    return _self_oscillation(settings, "fig4_17", entries)
+
+
+@target("hirai_fig4_18", entries=True)
+def fig4_18(settings: dict[str, Any], entries: dict[str, dict]) -> TargetResult:
+    return _self_oscillation(settings, "fig4_18", entries)
 
 
 # ---------------------------------------------------------------- Figs 4.20, 4.21
@@ -355,7 +473,7 @@ def _draw_family(ax, cases: pd.DataFrame, KM: float, T1: float, L: float,
     return pd.concat(rows, ignore_index=True)
 
 
-def _loci_with_family(settings: dict[str, Any], key: str, prefix: str) -> TargetResult:
+def _loci_with_family(settings: dict[str, Any], key: str) -> TargetResult:
     """Figs 4.20, 4.21: the printed case (left) and the assumed b, h family (right)."""
     motor, p = _part(settings, key)
     KM, T1, L, fam = motor["KM"], motor["T1"], p.get("L", 0.0), p["family"]
@@ -366,16 +484,16 @@ def _loci_with_family(settings: dict[str, Any], key: str, prefix: str) -> Target
     no_h, with_h = cases[cases.h == 0], cases[cases.h > 0]
     loeb_b, sim_b = _family_notes(no_h, fam["n_probe"])
     loeb_h, sim_h = _family_notes(with_h, fam["n_probe"])
+    # generic keys; fig4_20 / fig4_21 map them to their literal entry ids
     obtained = {
-        f"{prefix}_stable_all_b": bool(no_h.loeb_stable.all()),
-        f"{prefix}_sim_attracting_all_b": bool(no_h.sim_attracting.all()),
-        f"{prefix}_stable_hysteresis": bool(with_h.loeb_stable.all()),
-        f"{prefix}_sim_attracting_hysteresis": bool(with_h.sim_attracting.all()),
-        f"{prefix}_family_gap": float(cases.gap_P.max()),
+        "stable_all_b": bool(no_h.loeb_stable.all()),
+        "sim_attracting_all_b": bool(no_h.sim_attracting.all()),
+        "stable_hysteresis": bool(with_h.loeb_stable.all()),
+        "sim_attracting_hysteresis": bool(with_h.sim_attracting.all()),
+        "family_gap": float(cases.gap_P.max()),
     }
-    notes = {f"{prefix}_stable_all_b": loeb_b, f"{prefix}_sim_attracting_all_b": sim_b,
-             f"{prefix}_stable_hysteresis": loeb_h,
-             f"{prefix}_sim_attracting_hysteresis": sim_h}
+    notes = {"stable_all_b": loeb_b, "sim_attracting_all_b": sim_b,
+             "stable_hysteresis": loeb_h, "sim_attracting_hysteresis": sim_h}
     verdicts = cases.assign(locus="P family", parameter=cases.a_P, re=cases.re_P,
                             im=cases.im_P)
     table = pd.concat([res.table, drawn, verdicts], ignore_index=True)
@@ -387,7 +505,7 @@ def _loci_with_family(settings: dict[str, Any], key: str, prefix: str) -> Target
 
 @target("hirai_fig4_20")
 def fig4_20(settings: dict[str, Any]) -> TargetResult:
-    res = _loci_with_family(settings, "fig4_20", "ch4_fig4_20")
+    res = _loci_with_family(settings, "fig4_20")
     o = res.obtained
     motor, p = _part(settings, "fig4_20")
     res.obtained = {"ch4_fig4_20_omega_df": o["omega"], "ch4_fig4_20_omega_exact":
@@ -395,20 +513,41 @@ def fig4_20(settings: dict[str, Any]) -> TargetResult:
                     "ch4_fig4_20_a_df": o["a"], "ch4_fig4_20_a_of_printed_omega":
                     o["a_formula"], "ch4_fig4_20_stable": o["stable"],
                     "ch4_fig4_20_intersection_gap": o["gap"],
-                    **{k: v for k, v in o.items() if k.startswith("ch4_")}}
+                    # L2060: 交点は唯1個 (every DF intersection in (0, omega_dash))
+                    "ch4_fig4_20_one_intersection": len(bl.df_intersections(
+                        p["b"], 0.0, motor["KM"], motor["T1"])),
+                    "ch4_fig4_20_stable_all_b": o["stable_all_b"],
+                    "ch4_fig4_20_sim_attracting_all_b": o["sim_attracting_all_b"],
+                    "ch4_fig4_20_stable_hysteresis": o["stable_hysteresis"],
+                    "ch4_fig4_20_sim_attracting_hysteresis": o["sim_attracting_hysteresis"],
+                    "ch4_fig4_20_family_gap": o["family_gap"]}
+    n = res.notes
+    res.notes = {"ch4_fig4_20_stable_all_b": n["stable_all_b"],
+                 "ch4_fig4_20_sim_attracting_all_b": n["sim_attracting_all_b"],
+                 "ch4_fig4_20_stable_hysteresis": n["stable_hysteresis"],
+                 "ch4_fig4_20_sim_attracting_hysteresis": n["sim_attracting_hysteresis"]}
     return res
 
 
 @target("hirai_fig4_21")
 def fig4_21(settings: dict[str, Any]) -> TargetResult:
-    res = _loci_with_family(settings, "fig4_21", "ch4_fig4_21")
+    res = _loci_with_family(settings, "fig4_21")
     o = res.obtained
     motor, p = _part(settings, "fig4_21")
     res.obtained = {"ch4_fig4_21_omega_df": o["omega"], "ch4_fig4_21_omega_exact":
                     bl.self_oscillation_exact(p["b"], 0.0, motor["KM"], motor["T1"], p["L"]),
                     "ch4_fig4_21_a_df": o["a"], "ch4_fig4_21_stable": o["stable"],
                     "ch4_fig4_21_intersection_gap": o["gap"],
-                    **{k: v for k, v in o.items() if k.startswith("ch4_")}}
+                    "ch4_fig4_21_stable_all_b": o["stable_all_b"],
+                    "ch4_fig4_21_sim_attracting_all_b": o["sim_attracting_all_b"],
+                    "ch4_fig4_21_stable_hysteresis": o["stable_hysteresis"],
+                    "ch4_fig4_21_sim_attracting_hysteresis": o["sim_attracting_hysteresis"],
+                    "ch4_fig4_21_family_gap": o["family_gap"]}
+    n = res.notes
+    res.notes = {"ch4_fig4_21_stable_all_b": n["stable_all_b"],
+                 "ch4_fig4_21_sim_attracting_all_b": n["sim_attracting_all_b"],
+                 "ch4_fig4_21_stable_hysteresis": n["stable_hysteresis"],
+                 "ch4_fig4_21_sim_attracting_hysteresis": n["sim_attracting_hysteresis"]}
     return res
 
 
@@ -561,16 +700,24 @@ def fig5_7(settings: dict[str, Any]) -> TargetResult:
     res = _complex_plane(p, stability=False)
     P1, P2 = res.obtained["pts"]
     at = fb.gain_curve(np.array(p["printed_u"]), p["F_over_KA"])
-    obtained = {"ch5_fig5_7_n_intersections": len(res.obtained["pts"])}
-    for name, s in (("p1", P1), ("p2", P2)):
-        for q in ("u", "delta", "zp_over_a", "a_over_b"):
-            obtained[f"ch5_fig5_7_{name}_{q}"] = s[q]
-    for i, name in enumerate(("p1", "p2")):
-        obtained[f"ch5_fig5_7_{name}_at_u_delta"] = float(at.delta[i])
-        obtained[f"ch5_fig5_7_{name}_at_u_zp_over_a"] = float(at.zp_over_a[i])
-        obtained[f"ch5_fig5_7_{name}_at_u_a_over_b"] = float(at.a_over_b[i])
-    obtained["ch5_fig5_7_printed_arithmetic_p1"] = 1 / (0.745 * 3.14)
-    obtained["ch5_fig5_7_printed_arithmetic_p2"] = 1 / (0.908 * 8.57)
+    obtained = {
+        "ch5_fig5_7_n_intersections": len(res.obtained["pts"]),
+        "ch5_fig5_7_p1_u": P1["u"], "ch5_fig5_7_p1_delta": P1["delta"],
+        "ch5_fig5_7_p1_zp_over_a": P1["zp_over_a"], "ch5_fig5_7_p1_a_over_b": P1["a_over_b"],
+        "ch5_fig5_7_p2_u": P2["u"], "ch5_fig5_7_p2_delta": P2["delta"],
+        "ch5_fig5_7_p2_zp_over_a": P2["zp_over_a"], "ch5_fig5_7_p2_a_over_b": P2["a_over_b"],
+        # the loci equation solved at the printed ωT1 (printed_u = [P1, P2])
+        "ch5_fig5_7_p1_at_u_delta": float(at.delta[0]),
+        "ch5_fig5_7_p1_at_u_zp_over_a": float(at.zp_over_a[0]),
+        "ch5_fig5_7_p1_at_u_a_over_b": float(at.a_over_b[0]),
+        "ch5_fig5_7_p1_at_u_k": float(at.k[0]),
+        "ch5_fig5_7_p2_at_u_delta": float(at.delta[1]),
+        "ch5_fig5_7_p2_at_u_zp_over_a": float(at.zp_over_a[1]),
+        "ch5_fig5_7_p2_at_u_a_over_b": float(at.a_over_b[1]),
+        # the author's arithmetic of L2437-2439 on the printed values
+        "ch5_fig5_7_printed_arithmetic_p1": 1 / (0.745 * 3.14),
+        "ch5_fig5_7_printed_arithmetic_p2": 1 / (0.908 * 8.57),
+    }
     res.obtained = obtained
     return res
 
@@ -642,17 +789,17 @@ def fig5_8(settings: dict[str, Any]) -> TargetResult:
         "ch5_fig5_8_sim_sustains_below_df": bool(np.ptp(late) > 0.1 and
                                                 p["sim_k"] < dots[0.0]["k"]),
     }
-    for f in p["F_over_KA"]:
-        if dots[f]:
-            obtained[f"ch5_fig5_8_dot_k_f{f:g}".replace(".", "p")] = dots[f]["k"]
+    obtained["ch5_fig5_8_dot_k_f0"] = dots[0.0]["k"]
+    obtained["ch5_fig5_8_dot_k_f0p1"] = dots[0.1]["k"]
+    obtained["ch5_fig5_8_dot_k_f0p2"] = dots[0.2]["k"]
     return TargetResult(pd.concat(rows, ignore_index=True), fig, obtained,
                         parameters=f"family F/KA = {p['F_over_KA']} (assumed); T1 = b = 1 "
                         "normalisation; simulation check at F = 0, "
                         f"KK1T1 = {p['sim_k']}")
 
 
-@target("hirai_fig5_10")
-def fig5_10(settings: dict[str, Any]) -> TargetResult:
+@target("hirai_fig5_10", entries=True)
+def fig5_10(settings: dict[str, Any], entries: dict[str, dict]) -> TargetResult:
     p = settings["ch4_5"]["fig5_10"]
     u = np.geomspace(p["u"]["start"], p["u"]["stop"], p["u"]["num"])
     f = fb.stop_limit(u)
@@ -660,20 +807,23 @@ def fig5_10(settings: dict[str, Any]) -> TargetResult:
     ax.plot(u, f, "k-", label="(5.37)")
     ax.axhline(1 / np.sqrt(1 + np.pi**2 / 4), color="0.5", ls=":", lw=1,
                label="ωT1 → ∞: 1/√(1+π²/4)")
-    obtained, notes = {}, {}
-    for uc in p["check_u"]:
-        obtained[f"ch5_fig5_10_u{uc:g}".replace(".", "p")] = float(fb.stop_limit(uc))
+    obtained: dict[str, Any] = {}
+    notes: dict[str, str] = {}
     brackets = []
-    for us in p["sim_u"]:
-        f0 = float(fb.stop_limit(us))
-        # asymmetric start bracket, so that (5.37) is not a bisection point itself
-        lo, hi = sim.stop_onset(us, 0.93 * f0, 1.05 * f0)
-        brackets.append((us, lo, hi))
-        ax.errorbar(us, 0.5 * (lo + hi), yerr=0.5 * (hi - lo), fmt="o", color="C3",
-                    mfc="none")
-        key = f"ch5_fig5_10_sim_u{us:g}".replace(".", "p")
-        obtained[key] = bool(lo <= f0 <= hi)
-        notes[key] = f"simulated onset in [{lo:.5f}, {hi:.5f}], (5.37) {f0:.5f}"
+    for eid, e in entries.items():
+        at = e.get("at", {})
+        if at.get("what") == "stop_limit":
+            obtained[eid] = float(fb.stop_limit(at["u"]))
+        elif at.get("what") == "sim_stop_onset":
+            us = at["u"]
+            f0 = float(fb.stop_limit(us))
+            # asymmetric start bracket, so that (5.37) is not a bisection point itself
+            lo, hi = sim.stop_onset(us, 0.93 * f0, 1.05 * f0)
+            brackets.append((us, lo, hi))
+            ax.errorbar(us, 0.5 * (lo + hi), yerr=0.5 * (hi - lo), fmt="o", color="C3",
+                        mfc="none")
+            obtained[eid] = bool(lo <= f0 <= hi)
+            notes[eid] = f"simulated onset in [{lo:.5f}, {hi:.5f}], (5.37) {f0:.5f}"
     ax.plot([], [], "o", color="C3", mfc="none", label="simulation: sticking onset")
     ax.fill_between(u, f, 0.6, color="0.9", label="stop region")
     ax.set_xscale("log")
