@@ -23,15 +23,12 @@ hydraulic:
   fig8: {tau_fixed: [0.3, 0.4, 0.8], C_L_family: [0.25, 0.5, 0.75, 1.0],
          C_L_fixed: [0.25, 0.5, 1.0], tau_family: [0.3, 0.4, 0.6, 0.8]}
   fig9: {C_L: [0.25, 0.5, 1.0], tau: [0.3, 0.4, 0.8], R_f: [0.0, 0.2, 0.4, 0.6, 1.0]}
-  # Table 2 overshoot criterion: delta_Y <= delta_y_max on the R_f grid of step R_f_step.
-  table2: {tau: [0.3, 0.4, 0.6, 0.8], C_L: [0.25, 0.5, 0.75, 1.0], R_f_step: 0.2,
-           R_f_max: 2.0, delta_y_max: 0.03}
-  # Section 5 values: fixed parameters of the three ratios (not stated in the report) and
-  # the tau of the two overshoots (0.6: identified from the 0.13 overshoot; 0.8: the
-  # nearby captions).
-  text_values: {tau: 0.3, C_L: 0.25, R_f: 0.0, R_f_pair: [0.0, 1.0], tau_pair: [0.3, 0.8],
-                C_L_pair: [0.25, 1.0], overshoot_tau: 0.6, caption_tau: 0.8,
-                overshoot_C_L: [0.25, 1.0]}
+  # Overshoot criterion of Table 2 and of "no ΔY" in §5.2 (assumption table2_criterion):
+  # delta_Y <= delta_y_max, read on the R_f grid that Table 1 prints (= grid.R_f). The
+  # cells (tau, C_L) are the at: of the table2.* entries in config/reference/hydraulic.yaml.
+  table2: {delta_y_max: 0.03}
+  # Section 5 values: every evaluation point is the at: of its reference entry.
+  text_values: {}
 
 # 001 平井「非線形要素を持つサーボ機構の振動現象に関する研究」 (1962), chapters 1-5
 hirai:
@@ -110,8 +107,8 @@ hirai:
   ch4_5:
     # Chapter 4, relay + backlash servo (rad/s). KM, T1 printed for Figs 4.4, 4.11, 4.12,
     # 4.20, 4.21 (L1730, L1928, L2060); used for every ch. 4 figure (spec A-2). Families of
-    # b, h, L not printed: spec A-2 proposal. sim_above/below: [b, h, L, A, omega] points of
-    # the period-1 simulation check (spec 8.1), chosen from the spec's simulated brackets.
+    # b, h, L not printed: spec A-2 proposal. The reference entries are evaluated at their own
+    # at: points (config/reference/hirai.yaml).
     motor: {KM: 50.0, T1: 0.1}
     fig4_4: {omega: 5.0, n_points: 401}                           # printed (L1730)
     fig4_6:
@@ -120,95 +117,66 @@ hirai:
       b: [0.0, 0.5, 1.0, 2.0]                                     # assumed (A-2)
       omega: {start: 1.0, stop: 40.0, num: 2000}
       A_range: [0.01, 50.0]
-      check_omega: [5.0, 10.0]
-      sim_above: [1.0, 0.0, 0.0, 2.6, 10.0]
-      sim_below: [1.0, 0.0, 0.0, 1.5, 10.0]
     fig4_7:
       h: 2.0                                                      # printed (L1830)
       L: 0.0
       b: [0.0, 0.5, 1.0, 2.0]                                     # assumed (A-2)
       omega: {start: 1.0, stop: 40.0, num: 2000}
       A_range: [0.01, 50.0]
-      check_omega: [5.0, 10.0]
-      sim_above: [1.0, 2.0, 0.0, 9.5, 5.0]
-      sim_below: [1.0, 2.0, 0.0, 7.5, 5.0]
     fig4_11:
       h: 0.0
       L: 0.2                                                      # printed (L1928)
       b: [0.0, 0.5, 1.0, 2.0]                                     # assumed (A-2)
       omega: {start: 1.0, stop: 16.0, num: 2000}
       A_range: [0.01, 50.0]
-      check_omega: [5.0, 8.0]
-      sim_above: [1.0, 0.0, 0.2, 1.5, 8.0]
-      sim_below: [1.0, 0.0, 0.2, 0.3, 8.0]
     fig4_12:
       h: 0.0
       L: 0.1                                                      # printed (L1928)
       b: [0.0, 0.5, 1.0, 2.0]                                     # assumed (A-2)
       omega: {start: 1.0, stop: 32.0, num: 2000}
       A_range: [0.01, 50.0]
-      check_omega: [5.0, 10.0]
-      sim_above: [1.0, 0.0, 0.1, 2.0, 12.0]
-      sim_below: [1.0, 0.0, 0.1, 0.3, 12.0]
     fig4_13:
       h: 0.0
       b: 1.0                                                      # assumed (A-2)
       L: [0.0, 0.05, 0.1, 0.2]                                    # assumed (A-2)
       omega: {start: 1.0, stop: 30.0, num: 2000}
       A_range: [0.01, 50.0]
-      check_curves: [0.0, 0.1, 0.2]                               # spec tabulates these
-      check_omega: [5.0]
-      sim_above: [1.0, 0.0, 0.05, 10.0, 5.0]
-      sim_below: [1.0, 0.0, 0.05, 5.0, 5.0]
     fig4_14:
       h: 2.0                                                      # assumed (A-2)
       L: 0.1                                                      # printed (L1963)
       b: [0.0, 0.5, 1.0, 2.0]                                     # assumed (A-2)
       omega: {start: 1.0, stop: 32.0, num: 2000}
       A_range: [0.01, 50.0]
-      check_omega: [5.0, 8.0]
-      sim_above: [1.0, 2.0, 0.1, 8.0, 5.0]
-      sim_below: [1.0, 2.0, 0.1, 4.0, 5.0]
     fig4_15:
       h: 2.0                                                      # assumed (A-2)
       L: 0.2                                                      # printed (L1963)
       b: [0.0, 0.5, 1.0, 2.0]                                     # assumed (A-2)
       omega: {start: 1.0, stop: 16.0, num: 2000}
       A_range: [0.01, 50.0]
-      check_omega: [5.0, 8.0]
-      sim_above: [1.0, 2.0, 0.2, 5.0, 5.0]
-      sim_below: [1.0, 2.0, 0.2, 2.0, 5.0]
     fig4_16:
       h: 2.0                                                      # assumed (A-2)
       b: 1.0                                                      # assumed (A-2)
       L: [0.0, 0.05, 0.1, 0.2]                                    # assumed (A-2)
       omega: {start: 1.0, stop: 30.0, num: 2000}
       A_range: [0.01, 50.0]
-      check_curves: [0.0, 0.1, 0.2]                               # spec tabulates these
-      check_omega: [5.0]
-      sim_above: [1.0, 2.0, 0.05, 9.0, 5.0]
-      sim_below: [1.0, 2.0, 0.05, 4.0, 5.0]
     # self-oscillation frequency; check: {label: [b, h, L]}; sim: [b, h, L]
     fig4_8:
       L: 0.0
       h: [0.0, 1.0, 2.0, 5.0]                                     # assumed (A-2)
       b: {start: 0.0, stop: 3.0, num: 61}
       omega_max: 40.0
-      check: {b1h0: [1.0, 0.0, 0.0], b2h0: [2.0, 0.0, 0.0], b1h2: [1.0, 2.0, 0.0]}
       sim: [1.0, 0.0, 0.0]
     fig4_17:
       L: 0.1                                                      # assumed (A-2)
       h: [0.0, 1.0, 2.0, 5.0]                                     # assumed (A-2)
       b: {start: 0.0, stop: 3.0, num: 61}
       omega_max: 16.0
-      check: {b1h0: [1.0, 0.0, 0.1], b0h0: [0.0, 0.0, 0.1]}
       sim: [1.0, 0.0, 0.1]
     fig4_18:
       h: 2.0                                                      # assumed (A-2)
       L: [0.0, 0.05, 0.1, 0.2]                                    # assumed (A-2)
       b: {start: 0.0, stop: 3.0, num: 61}
       omega_max: 20.0
-      check: {b1l005: [1.0, 2.0, 0.05], b1l02: [1.0, 2.0, 0.2]}
       sim: [1.0, 2.0, 0.05]
     fig4_20:
       b: 1.0                                                      # printed (L2060)
@@ -280,8 +248,6 @@ hirai:
       sim_t: 300.0
     fig5_10:
       u: {start: 0.05, stop: 20.0, num: 400}
-      check_u: [0.5, 1.0, 2.0, 5.0]
-      sim_u: [1.0, 2.0]
 
 # 002 檜崎「安定制御のための一計算法」 (NAL TM-80, 1966), section 3.
 rootshift:
@@ -291,7 +257,6 @@ rootshift:
     D: [[-0.26, 1.0], [-0.26, 0.5], [0.0013, 0.0]]
     K0: [0.6]
     shifted_root: 3        # alpha_3 is pushed (1-based root number)
-    region: [0.12, 0.133]  # desired region of alpha_3 printed for case (a)
     cases:
       a: {alpha0: [0.10, 0.11, 0.12], increments: [1.0e-2, 1.0e-3, 1.0e-4, 1.0e-4, 0, 0, 0, 0]}
       b: {alpha0: [0.25, 0.24, 0.23], increments: [1.0e-2, 1.0e-3, 1.0e-4, 1.0e-4, 0, 0, 0, 0]}
@@ -334,19 +299,16 @@ sensitivity:
     log10_max: 3.0
     num: 4000
   fig4:
-    KVN: [0.6, 0.8, 1.0, 1.2, 1.4]             # "KVN = 1.2 内外": family not printed (assumed)
+    # "KVN = 1.2 内外": family not printed (assumed), with 0.9/1.1 next to the boundary 1.
+    # The claim predicates (KVN, P' range, thresholds) are the at: of the fig4.* entries.
+    KVN: [0.6, 0.8, 0.9, 1.0, 1.1, 1.2, 1.4]
     P_prime_grid: {start: 0.01, stop: 2.0, num: 200}
-    claim_range: [0.0, 1.0]  # P' interval (P < omega_0, the examples' regime) of the predicate
-    flat_max_spread: 0.10    # "nearly constant": (max-min)/mean <= 10 % (within +-5 % of mean)
-    strong_min_spread: 0.20  # "varies strongly": (max-min)/mean >= 20 % (twice the flat bound)
   transient:
-    P_factors: [0.9, 1.0, 1.1]   # plant pole P -> factor * P, compensator fixed (assumed +-10 %)
-    claim_factor: 1.1            # perturbation the printed claim is evaluated at
+    P_factors: [0.9, 1.0, 1.1]   # drawn: plant pole P -> factor * P, compensator fixed (assumed)
     t_end: 30.0                  # normalised time t' = omega_0 t
     num: 3001
     rise_levels: [0.1, 0.9]
-    settling_band: 0.02
-    settling_max_rel_change: 0.10  # "hardly changes": |dt_s|/t_s <= |dP|/P (= 10 %)
+    settling_band: 0.02          # drawn; the entries carry their own band and bound in at:
 
 # 004 谷藤・永江「鉄道車両のアクティブ制振 … H∞制御則」 (JSME C 62-602, 1996)
 railway:
@@ -362,7 +324,13 @@ railway:
     roll_factor: 20.0
     bogie: 1.0e-8
     W_u: {gain: 1.661e-4, zero_hz: 8.0, pole_hz: 0.5, order: 2}
-    noise: {y2: [1.0, 0.1], y3: [1.0e-3, 1.0e-3, 1.0e-4]}   # y2 printed (eq 9); y3 assumed
+    # Fictitious measurement disturbance (eq 9): printed for y2 only (section 3.1), so the
+    # as-printed types 3/4 have none (D21 = 0, singular: designed by the LMI synthesis).
+    noise: {y2: [1.0, 0.1], y3: []}
+    # Assumption variant: the regularised Riccati design of types 3/4 with d = eps * shape
+    # on y3 (eps = 1e-3 was the old primary design); eps_study shows eps -> 0 (Table 2).
+    y3_variant: {shape: [1.0, 1.0, 0.1], eps: 1.0e-3,
+                 eps_study: [1.0e-1, 1.0e-2, 1.0e-3, 1.0e-4, 1.0e-5, 1.0e-6]}
   backoff: 1.01              # central controller at 1.01 x the optimal level (assumed)
   design_gamma: {type1: 150.0, type2: 95.0, type3: 75.0, type4: 40.0}   # Table 2
   frequency_hz: {min: 1.0, max: 40.0, num: 600}   # Figs 6-8 axis (1-40 Hz)

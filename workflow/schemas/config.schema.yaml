@@ -29,7 +29,13 @@ $defs:
       stop: {type: number}
       num: {type: integer, minimum: 2, maximum: 2000}
 properties:
-  results_dir: {type: string}
+  results_dir:
+    description: >-
+      where outputs go: a relative path inside the working directory (no leading /, no
+      . or .. components, not one of the project's own folders)
+    type: string
+    pattern: "^[A-Za-z0-9_][A-Za-z0-9_.-]*(/[A-Za-z0-9_][A-Za-z0-9_.-]*)*/?$"
+    not: {enum: [config, src, workflow, tests, scripts, benchmarks, logs]}
   hydraulic:
     type: object
     required: [treatment, grid, sweep_chunks, fast, reference, fig7, fig8, fig9, table2,
@@ -94,30 +100,16 @@ properties:
           tau: {type: array, items: {type: number, exclusiveMinimum: 0}, minItems: 1}
           R_f: {type: array, items: {type: number, minimum: 0}, minItems: 2}
       table2:
+        description: "the Table 2 cells are the at: points of the table2.* reference entries, read on grid.R_f"
         type: object
-        required: [tau, C_L, R_f_step, R_f_max, delta_y_max]
+        required: [delta_y_max]
         additionalProperties: false
         properties:
-          tau: {type: array, items: {type: number, exclusiveMinimum: 0}, minItems: 1}
-          C_L: {type: array, items: {type: number, exclusiveMinimum: 0}, minItems: 1}
-          R_f_step: {type: number, exclusiveMinimum: 0}
-          R_f_max: {type: number, exclusiveMinimum: 0}
           delta_y_max: {type: number, minimum: 0}
       text_values:
+        description: "empty; the evaluation points are the at: points of the reference entries"
         type: object
-        required: [tau, C_L, R_f, R_f_pair, tau_pair, C_L_pair, overshoot_tau, caption_tau,
-                   overshoot_C_L]
         additionalProperties: false
-        properties:
-          tau: {type: number, exclusiveMinimum: 0}
-          C_L: {type: number, exclusiveMinimum: 0}
-          R_f: {type: number, minimum: 0}
-          R_f_pair: {type: array, items: {type: number, minimum: 0}, minItems: 2, maxItems: 2}
-          tau_pair: {type: array, items: {type: number, exclusiveMinimum: 0}, minItems: 2, maxItems: 2}
-          C_L_pair: {type: array, items: {type: number, exclusiveMinimum: 0}, minItems: 2, maxItems: 2}
-          overshoot_tau: {type: number, exclusiveMinimum: 0}
-          caption_tau: {type: number, exclusiveMinimum: 0}
-          overshoot_C_L: {type: array, items: {type: number, exclusiveMinimum: 0}, minItems: 2, maxItems: 2}
   hirai:
     type: object
     description: "001 Hirai dissertation; one sub-block per chapter group (ch3, ch4_5 to follow)"
@@ -417,12 +409,6 @@ properties:
               stop: {type: number, exclusiveMinimum: 0}
               num: {type: integer, minimum: 2, maximum: 20000}
           range: {type: array, items: {type: number}, minItems: 2, maxItems: 2}
-          sim_point:
-            description: "[b, h, L, A, omega] of a period-1 simulation check"
-            type: array
-            items: {type: number, minimum: 0}
-            minItems: 5
-            maxItems: 5
           bhl:
             description: "[b, h, L]"
             type: array
@@ -432,7 +418,7 @@ properties:
           region:
             description: "forced-oscillation region; exactly one of b, L is a list (the family)"
             type: object
-            required: [h, L, b, omega, A_range, check_omega, sim_above, sim_below]
+            required: [h, L, b, omega, A_range]
             additionalProperties: false
             properties:
               h: {$ref: "#/properties/hirai/properties/ch4_5/$defs/nonneg"}
@@ -443,17 +429,10 @@ properties:
                   - {type: array, items: {type: number, minimum: 0, maximum: 1}, minItems: 1}
               omega: {$ref: "#/properties/hirai/properties/ch4_5/$defs/pos_grid"}
               A_range: {$ref: "#/properties/hirai/properties/ch4_5/$defs/range"}
-              check_omega: {type: array, items: {type: number, exclusiveMinimum: 0}}
-              check_curves:
-                description: "family values whose curve values are checked (default: all)"
-                type: array
-                items: {type: number, minimum: 0}
-              sim_above: {$ref: "#/properties/hirai/properties/ch4_5/$defs/sim_point"}
-              sim_below: {$ref: "#/properties/hirai/properties/ch4_5/$defs/sim_point"}
           self_osc:
             description: "self-oscillation frequency vs b; exactly one of h, L is a list"
             type: object
-            required: [h, L, b, omega_max, check, sim]
+            required: [h, L, b, omega_max, sim]
             additionalProperties: false
             properties:
               h: {oneOf: [{$ref: "#/properties/hirai/properties/ch4_5/$defs/nonneg"}, {$ref: "#/properties/hirai/properties/ch4_5/$defs/nonneg_list"}]}
@@ -470,7 +449,6 @@ properties:
                   stop: {type: number, exclusiveMinimum: 0}
                   num: {type: integer, minimum: 2, maximum: 2000}
               omega_max: {$ref: "#/properties/hirai/properties/ch4_5/$defs/positive"}
-              check: {type: object, additionalProperties: {$ref: "#/properties/hirai/properties/ch4_5/$defs/bhl"}}
               sim: {$ref: "#/properties/hirai/properties/ch4_5/$defs/bhl"}
           loci:
             type: object
@@ -599,12 +577,10 @@ properties:
               sim_t: {type: number, minimum: 10, maximum: 5000}
           fig5_10:
             type: object
-            required: [u, check_u, sim_u]
+            required: [u]
             additionalProperties: false
             properties:
               u: {$ref: "#/properties/hirai/properties/ch4_5/$defs/pos_grid"}
-              check_u: {type: array, items: {type: number, exclusiveMinimum: 0}}
-              sim_u: {type: array, items: {type: number, exclusiveMinimum: 0}}
   railway:
     type: object
     required: [vehicle, weights, backoff, design_gamma, frequency_hz, fig4, fig6, fig9,
@@ -629,7 +605,7 @@ properties:
           rP: {type: number, exclusiveMinimum: 0}
       weights:
         type: object
-        required: [corner_hz, roll_factor, bogie, W_u, noise]
+        required: [corner_hz, roll_factor, bogie, W_u, noise, y3_variant]
         additionalProperties: false
         properties:
           corner_hz:
@@ -656,7 +632,17 @@ properties:
             additionalProperties: false
             properties:
               y2: {type: array, items: {type: number, exclusiveMinimum: 0}, minItems: 2, maxItems: 2}
-              y3: {type: array, items: {type: number, exclusiveMinimum: 0}, minItems: 3, maxItems: 3}
+              # [] = no fictitious disturbance (as printed for y3: D21 = 0, LMI only)
+              y3: {type: array, items: {type: number, exclusiveMinimum: 0}, maxItems: 3}
+          # Regularised Riccati variant of types 3/4 (assumption): d = eps * y3_shape.
+          y3_variant:
+            type: object
+            required: [shape, eps, eps_study]
+            additionalProperties: false
+            properties:
+              shape: {type: array, items: {type: number, exclusiveMinimum: 0}, minItems: 3, maxItems: 3}
+              eps: {type: number, exclusiveMinimum: 0}
+              eps_study: {type: array, items: {type: number, exclusiveMinimum: 0}, minItems: 2}
       backoff: {type: number, minimum: 1.0, maximum: 2.0}
       design_gamma:
         type: object
@@ -800,13 +786,12 @@ properties:
     properties:
       example1:
         type: object
-        required: [D, K0, shifted_root, region, cases]
+        required: [D, K0, shifted_root, cases]
         additionalProperties: false
         properties:
           D: {type: array, items: {$ref: "#/$defs/number_list"}, minItems: 1}
           K0: {$ref: "#/$defs/number_list"}
           shifted_root: {type: integer, minimum: 1}
-          region: {type: array, items: {type: number}, minItems: 2, maxItems: 2}
           cases:
             type: object
             required: [a, b, c, d, e, f]
@@ -860,7 +845,7 @@ properties:
           num: {type: integer, minimum: 10, maximum: 1000000}
       fig4:
         type: object
-        required: [KVN, P_prime_grid, claim_range, flat_max_spread, strong_min_spread]
+        required: [KVN, P_prime_grid]
         additionalProperties: false
         properties:
           KVN:
@@ -875,24 +860,15 @@ properties:
               start: {type: number, exclusiveMinimum: 0}
               stop: {type: number, exclusiveMinimum: 0}
               num: {type: integer, minimum: 2, maximum: 100000}
-          claim_range:
-            type: array
-            items: {type: number, minimum: 0}
-            minItems: 2
-            maxItems: 2
-          flat_max_spread: {type: number, exclusiveMinimum: 0}
-          strong_min_spread: {type: number, exclusiveMinimum: 0}
       transient:
         type: object
-        required: [P_factors, claim_factor, t_end, num, rise_levels, settling_band,
-                   settling_max_rel_change]
+        required: [P_factors, t_end, num, rise_levels, settling_band]
         additionalProperties: false
         properties:
           P_factors:
             type: array
             items: {type: number, exclusiveMinimum: 0}
             minItems: 1
-          claim_factor: {type: number, exclusiveMinimum: 0}
           t_end: {type: number, exclusiveMinimum: 0}
           num: {type: integer, minimum: 10, maximum: 1000000}
           rise_levels:
@@ -901,4 +877,3 @@ properties:
             minItems: 2
             maxItems: 2
           settling_band: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
-          settling_max_rel_change: {type: number, exclusiveMinimum: 0}
