@@ -4,7 +4,7 @@
 #   snakemake rootshift_fig1         one figure (its csv, png, svg and check.csv)
 #   snakemake -n                     list every target
 #
-# One rule per figure or table lives in workflow/rules/<doc>.smk.
+# One rule per figure or table, generated from config/catalog.yaml (workflow/rules/targets.smk).
 
 import sys
 
@@ -30,11 +30,8 @@ report: f"{config['results_dir']}/report/workflow.rst"
 
 
 include: "workflow/rules/common.smk"
-include: "workflow/rules/hydraulic.smk"
-include: "workflow/rules/hirai.smk"
-include: "workflow/rules/rootshift.smk"
-include: "workflow/rules/sensitivity.smk"
-include: "workflow/rules/railway.smk"
+include: "workflow/rules/steps.smk"
+include: "workflow/rules/targets.smk"
 include: "workflow/rules/ledger.smk"
 
 

@@ -8,26 +8,48 @@ documents:
     title_ja: "油圧式ソフトサーボ機構非線形モデルの数値解析"
     title_en: "Non-Linear Simulation Study of a Hydraulic Soft Servomechanism with Velocity-Feedback Loop"
     spec: [000_hydraulic.md]
+    library: [hydraulic]   # the library code its targets run (rule inputs)
   hirai:
     seed: 001_3fcc3fa02757ccf6.txt
     title_ja: "非線形要素を持つサーボ機構の振動現象に関する研究"
     title_en: "A Study of Oscillation Phenomena in Servomechanisms with Nonlinear Elements"
     spec: [001_ch1_2.md, 001_ch3.md, 001_ch4_5.md]
+    library: [nonlinear]   # the library code its targets run (rule inputs)
   rootshift:
     seed: 002_5351b88547f337a4.txt
     title_ja: "安定制御のための一計算法"
     title_en: "A Computational Method for Stabilizing Control"
     spec: [002_rootshift.md]
+    library: [rootshift.py]   # the library code its targets run (rule inputs)
   sensitivity:
     seed: 003_a6117e3e3841e478.txt
     title_ja: "サーボ機構の Sensitivity 設計法 (第1報)"
     title_en: "Sensitivity Design Method for Servomechanisms (Report 1)"
     spec: [003_sensitivity.md]
+    library: [sensitivity.py]   # the library code its targets run (rule inputs)
   railway:
     seed: 004_e4219aca1ce8778e.txt
     title_ja: "鉄道車両のアクティブ制振における制振性能の改善 (H∞制御則を適用した模型実験装置による検討)"
     title_en: "Improvement of Control Performance for Active Vibration Control of Railway Vehicle (Adoption of H∞ Control Law to a Scaled Model on a Test Apparatus)"
     spec: [004_railway_hinf.md]
+    library: [railway, hinf]   # the library code its targets run (rule inputs)
+# Shared steps: expensive work several items consume (an item's `build: steps:` names them).
+# `output` is relative to results_dir; `scatter` names the config key that splits the step
+# over that many jobs (gathered in order; servorepro build runs it as one chunk).
+steps:
+  hydraulic_sweep:
+    doc: hydraulic
+    config: [treatment, fast, reference, grid]
+    output: hydraulic/hydraulic_sweep.csv
+    scatter: sweep_chunks
+    mem_mb: 2000
+    runtime: 30
+  railway_gamma_sweep:
+    doc: railway
+    config: [vehicle, weights, backoff, methods, gamma_sweep, sampling]
+    output: railway/steps/gamma_sweep.csv
+    mem_mb: 2000
+    runtime: 20
 items:
   # ------------------------------------------------------------------ hydraulic (000)
   - target: hydraulic_fig1
@@ -82,6 +104,7 @@ items:
     doc: hydraulic
     original: "図7"
     kind: computed
+    build: {config: [treatment, fast, reference, fig7], steps: {sweep: hydraulic_sweep}, mem_mb: 1000, runtime: 10}
     caption_ja: "サーボ弁とシリンダの挙動 (パラメータ R_f)"
     caption_en: "Behaviour of the servo valve and the cylinder (parameter R_f)"
     source: "seed lines ~505–515 (panels (a) C_L = 0.25, τ = 0.3; (b) C_L = 0.25, τ = 0.8; continued page); text line ~440; spec 000_hydraulic.md §Figures"
@@ -90,6 +113,7 @@ items:
     doc: hydraulic
     original: "図8"
     kind: computed
+    build: {config: [treatment, fast, reference, fig8], steps: {sweep: hydraulic_sweep}, mem_mb: 1000, runtime: 5}
     caption_ja: "最大衝撃加速度の変化傾向 (パラメータ τ, C_L)"
     caption_en: "Trend of the maximum shock acceleration (parameters τ, C_L)"
     source: "seed lines ~522–555 (panels (a, i–iii) τ = 0.3, 0.4, 0.8 family C_L; (b, i–iii) C_L = 0.25, 0.5, 1.0 family τ); text lines ~440, ~455; spec 000_hydraulic.md §Figures"
@@ -98,6 +122,7 @@ items:
     doc: hydraulic
     original: "図9"
     kind: computed
+    build: {config: [treatment, fast, reference, fig9, table2], steps: {sweep: hydraulic_sweep}, mem_mb: 1000, runtime: 15}
     caption_ja: "シリンダの挙動 (パラメータ R_f)"
     caption_en: "Behaviour of the cylinder (parameter R_f): Y–Ẏ phase plane of the braking region"
     source: "seed lines ~557–612 (panels (a) C_L = 0.25; (b) C_L = 0.5; (c) C_L = 1.0; τ = 0.3, 0.4, 0.8); text lines ~461–463; spec 000_hydraulic.md §Figures"
@@ -106,6 +131,7 @@ items:
     doc: hydraulic
     original: "表1"
     kind: table
+    build: {config: [treatment, fast, reference, grid], steps: {sweep: hydraulic_sweep}, mem_mb: 1000, runtime: 5}
     caption_ja: "計算項目"
     caption_en: "Calculation items (parameter grid of the simulations)"
     source: "seed lines ~442–449; spec 000_hydraulic.md §Reference numbers, §Figures"
@@ -114,18 +140,20 @@ items:
     doc: hydraulic
     original: "表2"
     kind: table
+    build: {config: [treatment, fast, reference, table2], steps: {sweep: hydraulic_sweep}, mem_mb: 1000, runtime: 10}
     caption_ja: "オーバシュート (ΔY) を生じない位置、速度フィードバック比 (R_f) の最低値 (例)"
     caption_en: "Minimum position/velocity feedback ratio R_f giving no overshoot ΔY (examples)"
     source: "seed lines ~471–478; spec 000_hydraulic.md §Reference numbers"
-    note: "rows τ 0.3–0.8, columns C_L 0.25–1.0; spec: no single overshoot criterion reproduces all 16 cells, so mismatching cells are expected discrepancies"
+    note: "rows τ 0.3–0.8, columns C_L 0.25–1.0; read on the R_f grid 表1 prints (0.1 steps to 0.4) with ΔY <= 0.03: 8 of 16 cells; the best single threshold gives 12, none all 16, so mismatching cells are expected discrepancies"
   - target: hydraulic_text_values
     doc: hydraulic
     original: "§5.1, §5.2 (本文中の数値)"
     kind: text
+    build: {config: [treatment, fast, reference, text_values], steps: {sweep: hydraulic_sweep}, mem_mb: 1000, runtime: 5}
     caption_ja: "最大衝撃加速度の比とオーバシュート量 (本文)"
     caption_en: "Shock-acceleration ratios (≈0.6, ≈0.83, 1.25) and overshoots (ΔY = 0.13, 0.19) quoted in the text"
     source: "seed lines ~455–463; spec 000_hydraulic.md §Reference numbers"
-    note: "fixed values of the other parameters not stated in the report; spec: overshoots match at τ = 0.6, not 0.8"
+    note: "fixed values of the other parameters not stated in the report (underdetermined); overshoots match at τ = 0.6, not at the Fig. 9 panel τ 0.8; also the §5.3 monotonicity statements, tested over the whole 表1 grid"
   # ------------------------------------------------------------------ hirai (001), chapter 1
   - target: hirai_fig_overview
     doc: hirai
@@ -176,6 +204,7 @@ items:
     doc: hirai
     original: "第1.6図"
     kind: computed
+    build: {config: [ch1_2.fig1_6], mem_mb: 1000, runtime: 5}
     caption_ja: "出力速度波形(計算値)"
     caption_en: "Output velocity waveform (calculated)"
     source: "seed line ~271 (parameters line ~265); spec 001_ch1_2.md §2.4"
@@ -184,6 +213,7 @@ items:
     doc: hirai
     original: "第1.7図"
     kind: computed
+    build: {config: [ch1_2.fig1_7], mem_mb: 1000, runtime: 5}
     caption_ja: "出力に停滯を生ずる限界"
     caption_en: "Limit for the occurrence of output sticking"
     source: "seed line ~318; spec 001_ch1_2.md §2.4"
@@ -192,6 +222,7 @@ items:
     doc: hirai
     original: "第1.8図"
     kind: computed
+    build: {config: [ch1_2.fig1_8_9], mem_mb: 1000, runtime: 5}
     caption_ja: "クーロン摩擦を持つサーボ機構の振幅特性 (出力速度の最大振幅と入力信号の振幅の比)"
     caption_en: "Amplitude characteristic of the servomechanism with Coulomb friction (ratio of the maximum output-velocity amplitude to the input amplitude)"
     source: "seed lines ~340–341 (text line ~343); spec 001_ch1_2.md §2.4"
@@ -200,6 +231,7 @@ items:
     doc: hirai
     original: "第1.9図"
     kind: computed
+    build: {config: [ch1_2.fig1_8_9], mem_mb: 1000, runtime: 5}
     caption_ja: "クーロン摩擦をもつサーボ機構の位相特性"
     caption_en: "Phase characteristic of the servomechanism with Coulomb friction"
     source: "seed line ~351 (eq. (1.20) line ~354); spec 001_ch1_2.md §2.4"
@@ -208,6 +240,7 @@ items:
     doc: hirai
     original: "第1.10図"
     kind: experimental
+    build: {config: [ch1_2.fig1_10_11], mem_mb: 1000, runtime: 5}
     caption_ja: "振幅特性 (実験値: ω0 = 18.8)"
     caption_en: "Amplitude characteristic (experimental, ω0 = 18.8)"
     source: "seed line ~367; spec 001_ch1_2.md §2.4, A12"
@@ -216,6 +249,7 @@ items:
     doc: hirai
     original: "第1.11図"
     kind: experimental
+    build: {config: [ch1_2.fig1_10_11], mem_mb: 1000, runtime: 5}
     caption_ja: "位相特性 (実験値: ω0 = 18.8)"
     caption_en: "Phase characteristic (experimental, ω0 = 18.8)"
     source: "seed line ~371; spec 001_ch1_2.md §2.4, A12"
@@ -239,6 +273,7 @@ items:
     doc: hirai
     original: "第1.14図"
     kind: computed
+    build: {config: [ch1_2.fig1_14], mem_mb: 1000, runtime: 5}
     caption_ja: "出力に停滞現象を生ずる限界 (三次系の場合)"
     caption_en: "Limit for the occurrence of output sticking (third-order system)"
     source: "seed line ~468 (parameters line ~470); spec 001_ch1_2.md §3.4"
@@ -278,6 +313,7 @@ items:
     doc: hirai
     original: "第2.5図"
     kind: computed
+    build: {config: [ch1_2.relay, ch1_2.fig2_5], mem_mb: 1000, runtime: 5}
     caption_ja: "自励振動の角周波数と位相差"
     caption_en: "Angular frequency and phase difference of the self-oscillation"
     source: "seed line ~616 (parameters line ~610); spec 001_ch1_2.md §4.2"
@@ -286,6 +322,7 @@ items:
     doc: hirai
     original: "第2.6図"
     kind: computed
+    build: {config: [ch1_2.relay, ch1_2.fig2_6], mem_mb: 1000, runtime: 5}
     caption_ja: "自励振動の出力波形 (KM=50, h=10, T1=0.1, F/M=0.2)"
     caption_en: "Output waveform of the self-oscillation (KM = 50, h = 10, T1 = 0.1, F/M = 0.2)"
     source: "seed lines ~620–621 (text line ~623); spec 001_ch1_2.md §4.2"
@@ -301,6 +338,7 @@ items:
     doc: hirai
     original: "第2.8図"
     kind: computed
+    build: {config: [ch1_2.relay, ch1_2.fig2_8], mem_mb: 1000, runtime: 5}
     caption_ja: "基本調波振動の発生領域(1)"
     caption_en: "Region where the fundamental-harmonic oscillation occurs (1)"
     source: "seed line ~684 (h = 10 at line ~690); spec 001_ch1_2.md §4.3"
@@ -309,6 +347,7 @@ items:
     doc: hirai
     original: "第2.9図"
     kind: computed
+    build: {config: [ch1_2.relay, ch1_2.fig2_9], mem_mb: 1000, runtime: 5}
     caption_ja: "基本調波振動の発生領域(2)"
     caption_en: "Region where the fundamental-harmonic oscillation occurs (2)"
     source: "seed line ~695 (h = 0 at line ~697, OCR k=0); spec 001_ch1_2.md §4.3"
@@ -317,6 +356,7 @@ items:
     doc: hirai
     original: "第2.10図"
     kind: computed
+    build: {config: [ch1_2.relay, ch1_2.fig2_10], mem_mb: 1000, runtime: 5}
     caption_ja: "強制入力に対する出力速度波形 (KM=50, T1=0.1, F/M=0.1, A=10, ω=20)"
     caption_en: "Output-velocity waveform for a forced input (KM = 50, T1 = 0.1, F/M = 0.1, A = 10, ω = 20)"
     source: "seed lines ~707–708 (text line ~715); spec 001_ch1_2.md §4.3"
@@ -324,6 +364,7 @@ items:
     doc: hirai
     original: "第2.11図"
     kind: computed
+    build: {config: [ch1_2.relay, ch1_2.fig2_11], mem_mb: 1000, runtime: 5}
     caption_ja: "リレーヒステリシスのない場合の位相特性"
     caption_en: "Phase characteristic without relay hysteresis"
     source: "seed line ~727 (text lines ~719–731); spec 001_ch1_2.md §4.3"
@@ -339,6 +380,7 @@ items:
     doc: hirai
     original: "第2.13図"
     kind: computed
+    build: {config: [ch1_2.relay, ch1_2.fig2_13], mem_mb: 1000, runtime: 5}
     caption_ja: "自励振動の図式解"
     caption_en: "Graphical solution of the self-oscillation"
     source: "seed line ~1005 (OCR 第2・13 図; parameters line ~999); spec 001_ch1_2.md §4.5"
@@ -347,6 +389,7 @@ items:
     doc: hirai
     original: "第2.14図"
     kind: computed
+    build: {config: [ch1_2.relay, ch1_2.fig2_14], mem_mb: 1000, runtime: 5}
     caption_ja: "自励振動角周波数と位相差 (点線：図式解；実線：正確な計算)"
     caption_en: "Self-oscillation angular frequency and phase difference (dotted: graphical solution; solid: exact calculation)"
     source: "seed lines ~1009–1010 (text line ~1011 with struck-through 図2.4.4 / 図2.5.4, correction C25); spec 001_ch1_2.md §4.5"
@@ -363,6 +406,7 @@ items:
     doc: hirai
     original: "第3.2図"
     kind: computed
+    build: {config: [ch3.omega], mem_mb: 1000, runtime: 5}
     caption_ja: "ω と L の関係"
     caption_en: "Relation between ω and L"
     source: "seed line ~1088; spec 001_ch3.md §3"
@@ -371,6 +415,7 @@ items:
     doc: hirai
     original: "第3.3図"
     kind: computed
+    build: {config: [ch3.zeta, ch3.omega], mem_mb: 1000, runtime: 5}
     caption_ja: "ω と F/Ka の関係"
     caption_en: "Relation between ω and F/Ka"
     source: "seed line ~1094; spec 001_ch3.md §3"
@@ -379,6 +424,7 @@ items:
     doc: hirai
     original: "第3.4図"
     kind: computed
+    build: {config: [ch3.zeta, ch3.omega], mem_mb: 1000, runtime: 5}
     caption_ja: "L と F/Ka の関係"
     caption_en: "Relation between L and F/Ka"
     source: "seed line ~1100 (claim line ~1104); spec 001_ch3.md §3, A3"
@@ -387,6 +433,7 @@ items:
     doc: hirai
     original: "第3.5図"
     kind: computed
+    build: {config: [ch3.zeta, ch3.omega, ch3.dde, ch3.fig3_5], mem_mb: 1000, runtime: 10}
     caption_ja: "安定限界曲線 (ε0: 一定)"
     caption_en: "Stability-limit curves (ε0 constant)"
     source: "seed line ~1139; spec 001_ch3.md §3"
@@ -395,6 +442,7 @@ items:
     doc: hirai
     original: "第3.6図"
     kind: computed
+    build: {config: [ch3.omega, ch3.dde, ch3.fig3_6], mem_mb: 1000, runtime: 10}
     caption_ja: "安定限界曲線 (ζ: 一定)"
     caption_en: "Stability-limit curves (ζ constant)"
     source: "seed line ~1143; spec 001_ch3.md §3"
@@ -426,6 +474,7 @@ items:
     doc: hirai
     original: "第3.10図"
     kind: computed
+    build: {config: [ch3.fig3_10], mem_mb: 1000, runtime: 10}
     caption_ja: "むだ時間のある系の位相面軌道"
     caption_en: "Phase-plane trajectories of the system with dead time"
     source: "seed line ~1192 (parameters line ~1188); spec 001_ch3.md §3, A5"
@@ -434,6 +483,7 @@ items:
     doc: hirai
     original: "第3.11図"
     kind: computed
+    build: {config: [ch3.fig3_11], mem_mb: 1000, runtime: 5}
     caption_ja: "クーロン摩擦とむだ時間のある系の位相面軌道"
     caption_en: "Phase-plane trajectory of the system with Coulomb friction and dead time"
     source: "seed lines ~1226–1227 (OCR オ3.11図; parameters lines ~1207–1214); spec 001_ch3.md §3"
@@ -442,6 +492,7 @@ items:
     doc: hirai
     original: "第3.12図"
     kind: computed
+    build: {config: [ch3.fig3_10], mem_mb: 1000, runtime: 10}
     caption_ja: "(3.12)式の過渡応答 (ζ=0.4)"
     caption_en: "Transient response of Eq. (3.12) (ζ = 0.4)"
     source: "seed line ~1231 (OCR オ3.12図; text lines ~1221–1238); spec 001_ch3.md §3"
@@ -450,6 +501,7 @@ items:
     doc: hirai
     original: "第3.13図"
     kind: computed
+    build: {config: [ch3.fig3_11], mem_mb: 1000, runtime: 5}
     caption_ja: "(3.3)式の過渡応答 (ζ=0.4, F/K=0.5, L=1.0)"
     caption_en: "Transient response of Eq. (3.3) (ζ = 0.4, F/K = 0.5, L = 1.0)"
     source: "seed line ~1236; spec 001_ch3.md §3"
@@ -473,6 +525,7 @@ items:
     doc: hirai
     original: "第3.16図"
     kind: computed
+    build: {config: [ch3.relay, ch3.fig3_16], mem_mb: 1000, runtime: 5}
     caption_ja: "リレーの切りかえにむだ時間のある場合の基本調波振動の発生領域"
     caption_en: "Region where the fundamental-harmonic oscillation occurs with dead time in relay switching"
     source: "seed lines ~1336–1337; spec 001_ch3.md §3, B1, B2"
@@ -481,6 +534,7 @@ items:
     doc: hirai
     original: "第3.17図"
     kind: computed
+    build: {config: [ch3.relay, ch3.fig3_17], mem_mb: 1000, runtime: 5}
     caption_ja: "強制入力に対する出力速度波形 (KM=50, T1=0.1, L=0.05, A=10, ω=20)"
     caption_en: "Output-velocity waveform for a forced input (KM = 50, T1 = 0.1, L = 0.05, A = 10, ω = 20)"
     source: "seed lines ~1350–1351 (OCR T_i; sub-figures (a) F/M = 0.1, (b) F/M = 0.4 at line ~1346); spec 001_ch3.md §3"
@@ -497,6 +551,7 @@ items:
     doc: hirai
     original: "第3.19図"
     kind: computed
+    build: {config: [ch3.relay, ch3.fig3_19], mem_mb: 1000, runtime: 5}
     caption_ja: "出力速度波形(停滞のあるとき) (KM=50, T1=0.1, L=0.05, A=10, ω=20)"
     caption_en: "Output-velocity waveform with stagnation (KM = 50, T1 = 0.1, L = 0.05, A = 10, ω = 20)"
     source: "seed lines ~1418–1420 (F/M = 0.6 at line ~1414); spec 001_ch3.md §3"
@@ -504,6 +559,7 @@ items:
     doc: hirai
     original: "第3.20図"
     kind: computed
+    build: {config: [ch3.relay, ch3.L_family, ch3.fig3_20], mem_mb: 1000, runtime: 5}
     caption_ja: "出力に停滞現象を生ずる限界 (T1 = 0.1)"
     caption_en: "Limit for the occurrence of output stagnation (T1 = 0.1)"
     source: "seed line ~1437 (text line ~1433); spec 001_ch3.md §3"
@@ -512,6 +568,7 @@ items:
     doc: hirai
     original: "第3.21図"
     kind: computed
+    build: {config: [ch3.relay, ch3.fig3_21], mem_mb: 1000, runtime: 5}
     caption_ja: "自励振動の発生領域"
     caption_en: "Region where self-oscillation occurs"
     source: "seed line ~1481 (text line ~1484); spec 001_ch3.md §3"
@@ -520,6 +577,7 @@ items:
     doc: hirai
     original: "第3.22図"
     kind: computed
+    build: {config: [ch3.relay, ch3.L_family, ch3.fig3_22_23], mem_mb: 1000, runtime: 5}
     caption_ja: "自励振動角周波数"
     caption_en: "Self-oscillation angular frequency"
     source: "seed line ~1492; spec 001_ch3.md §3, B3"
@@ -528,6 +586,7 @@ items:
     doc: hirai
     original: "第3.23図"
     kind: computed
+    build: {config: [ch3.relay, ch3.L_family, ch3.fig3_22_23], mem_mb: 1000, runtime: 5}
     caption_ja: "自励振動の出力速度と誤差信号の位相差"
     caption_en: "Phase difference between output velocity and error signal in self-oscillation"
     source: "seed line ~1497; spec 001_ch3.md §3"
@@ -536,6 +595,7 @@ items:
     doc: hirai
     original: "第3.24図"
     kind: computed
+    build: {config: [ch3.relay, ch3.fig3_24], mem_mb: 1000, runtime: 5}
     caption_ja: "自励振動波形 (KM = 50, T1 = 0.1, L = 0.05, F/M = 0.1)"
     caption_en: "Self-oscillation waveform (KM = 50, T1 = 0.1, L = 0.05, F/M = 0.1)"
     source: "seed line ~1507 (OCR T_f); spec 001_ch3.md §3"
@@ -573,6 +633,7 @@ items:
     doc: hirai
     original: "第4.4図"
     kind: computed
+    build: {config: [ch4_5.motor, ch4_5.fig4_4], mem_mb: 1000, runtime: 5}
     caption_ja: "Z(t) と Z1(t) の計算値 (KM=50, T1=0.1, ω=5)"
     caption_en: "Computed Z(t) and Z1(t) (KM = 50, T1 = 0.1, ω = 5)"
     source: "seed line ~1734 (text line ~1730); spec 001_ch4_5.md §3"
@@ -588,6 +649,7 @@ items:
     doc: hirai
     original: "第4.6図"
     kind: computed
+    build: {config: [ch4_5.motor, ch4_5.fig4_6], mem_mb: 1000, runtime: 5}
     caption_ja: "基本調波振動の発生領域 - (1)"
     caption_en: "Region where the fundamental-harmonic oscillation occurs (1)"
     source: "seed line ~1799 (text lines ~1795–1813); spec 001_ch4_5.md §3"
@@ -596,6 +658,7 @@ items:
     doc: hirai
     original: "第4.7図"
     kind: computed
+    build: {config: [ch4_5.motor, ch4_5.fig4_7], mem_mb: 1000, runtime: 5}
     caption_ja: "基本調波振動の発生領域-(2)"
     caption_en: "Region where the fundamental-harmonic oscillation occurs (2)"
     source: "seed line ~1834 (h = 2 at line ~1830); spec 001_ch4_5.md §3"
@@ -604,6 +667,7 @@ items:
     doc: hirai
     original: "第4.8図"
     kind: computed
+    build: {config: [ch4_5.motor, ch4_5.fig4_8], mem_mb: 1000, runtime: 5}
     caption_ja: "自励振動角周波数"
     caption_en: "Self-oscillation angular frequency"
     source: "seed line ~1862 (OCR オ4.8図; text line ~1855); spec 001_ch4_5.md §3"
@@ -628,6 +692,7 @@ items:
     doc: hirai
     original: "第4.11図"
     kind: computed
+    build: {config: [ch4_5.motor, ch4_5.fig4_11], mem_mb: 1000, runtime: 5}
     caption_ja: "基本調波振動の発生領域(1) (リレーの切りかえにむだ時間のある場合)"
     caption_en: "Region where the fundamental-harmonic oscillation occurs (1) (dead time in relay switching)"
     source: "seed lines ~1925–1926 (L = 0.2 s at line ~1928); spec 001_ch4_5.md §3"
@@ -636,6 +701,7 @@ items:
     doc: hirai
     original: "第4.12図"
     kind: computed
+    build: {config: [ch4_5.motor, ch4_5.fig4_12], mem_mb: 1000, runtime: 5}
     caption_ja: "基本調波振動の発生領域(2) (リレーの切りかえにむだ時間のある場合)"
     caption_en: "Region where the fundamental-harmonic oscillation occurs (2) (dead time in relay switching)"
     source: "seed lines ~1932–1935 (L = 0.1 s at line ~1928); spec 001_ch4_5.md §3"
@@ -644,6 +710,7 @@ items:
     doc: hirai
     original: "第4.13図"
     kind: computed
+    build: {config: [ch4_5.motor, ch4_5.fig4_13], mem_mb: 1000, runtime: 5}
     caption_ja: "基本調波振動発生領域とむだ時間の関係"
     caption_en: "Relation between the fundamental-harmonic region and the dead time"
     source: "seed line ~1947; spec 001_ch4_5.md §3"
@@ -652,6 +719,7 @@ items:
     doc: hirai
     original: "第4.14図"
     kind: computed
+    build: {config: [ch4_5.motor, ch4_5.fig4_14], mem_mb: 1000, runtime: 5}
     caption_ja: "基本調波振動の発生領域(1) (リレーにヒステリシスとむだ時間のある場合)"
     caption_en: "Region where the fundamental-harmonic oscillation occurs (1) (relay with hysteresis and dead time)"
     source: "seed lines ~1968–1970 (L = 0.1 at line ~1963); spec 001_ch4_5.md §3"
@@ -660,6 +728,7 @@ items:
     doc: hirai
     original: "第4.15図"
     kind: computed
+    build: {config: [ch4_5.motor, ch4_5.fig4_15], mem_mb: 1000, runtime: 5}
     caption_ja: "基本調波振動の発生領域 (2)"
     caption_en: "Region where the fundamental-harmonic oscillation occurs (2) (relay with hysteresis and dead time)"
     source: "seed line ~1974 (L = 0.2 at line ~1963); spec 001_ch4_5.md §3"
@@ -668,6 +737,7 @@ items:
     doc: hirai
     original: "第4.16図"
     kind: computed
+    build: {config: [ch4_5.motor, ch4_5.fig4_16], mem_mb: 1000, runtime: 5}
     caption_ja: "基本調波振動の発生領域とむだ時間の関係 (リレーにヒステリシスとむだ時間がある場合)"
     caption_en: "Relation between the fundamental-harmonic region and the dead time (relay with hysteresis and dead time)"
     source: "seed lines ~1978–1979 (text line ~1981); spec 001_ch4_5.md §3"
@@ -676,6 +746,7 @@ items:
     doc: hirai
     original: "第4.17図"
     kind: computed
+    build: {config: [ch4_5.motor, ch4_5.fig4_17], mem_mb: 1000, runtime: 5}
     caption_ja: "自励振動角周波数 (むだ時間：一定)"
     caption_en: "Self-oscillation angular frequency (dead time constant)"
     source: "seed lines ~2003–2004; spec 001_ch4_5.md §3"
@@ -684,6 +755,7 @@ items:
     doc: hirai
     original: "第4.18図"
     kind: computed
+    build: {config: [ch4_5.motor, ch4_5.fig4_18], mem_mb: 1000, runtime: 5}
     caption_ja: "自励振動角周波数(リレーのヒステリシスの幅：一定)"
     caption_en: "Self-oscillation angular frequency (relay hysteresis width constant)"
     source: "seed line ~2015 (caption displaced after the §4 heading in the OCR); spec 001_ch4_5.md §3"
@@ -699,6 +771,7 @@ items:
     doc: hirai
     original: "第4.20図"
     kind: computed
+    build: {config: [ch4_5.motor, ch4_5.fig4_20], mem_mb: 1000, runtime: 5}
     caption_ja: "(4.22')式の複素平面表示"
     caption_en: "Complex-plane representation of Eq. (4.22')"
     source: "seed line ~2064 (text lines ~2060–2070); spec 001_ch4_5.md §3"
@@ -707,6 +780,7 @@ items:
     doc: hirai
     original: "第4.21図"
     kind: computed
+    build: {config: [ch4_5.motor, ch4_5.fig4_21], mem_mb: 1000, runtime: 5}
     caption_ja: "(4.26')式の複素平面表示"
     caption_en: "Complex-plane representation of Eq. (4.26')"
     source: "seed line ~2121 (text line ~2113); spec 001_ch4_5.md §3"
@@ -737,6 +811,7 @@ items:
     doc: hirai
     original: "第5.4図"
     kind: computed
+    build: {config: [ch4_5.inertial, ch4_5.fig5_4], mem_mb: 1000, runtime: 5}
     caption_ja: "位相面軌道 (1) (θB : 0.5)"
     caption_en: "Phase-plane trajectories (1) (θB = 0.5)"
     source: "seed line ~2340 (text lines ~2334–2338); spec 001_ch4_5.md §5, A-9"
@@ -745,6 +820,7 @@ items:
     doc: hirai
     original: "第5.5図"
     kind: computed
+    build: {config: [ch4_5.inertial, ch4_5.fig5_5], mem_mb: 1000, runtime: 5}
     caption_ja: "位相面軌道 (2) (θB: 2.5)"
     caption_en: "Phase-plane trajectories (2) (θB = 2.5)"
     source: "seed line ~2344 (text lines ~2348–2351); spec 001_ch4_5.md §5, A-9"
@@ -760,6 +836,7 @@ items:
     doc: hirai
     original: "第5.7図"
     kind: computed
+    build: {config: [ch4_5.fig5_7], mem_mb: 1000, runtime: 5}
     caption_ja: "(5.31)式の複素平面表示 (F/KA=0.2, KK1T1=7)"
     caption_en: "Complex-plane representation of Eq. (5.31) (F/KA = 0.2, KK1T1 = 7)"
     source: "seed lines ~2458–2459 (OCR KK, T_i; values lines ~2435–2439); spec 001_ch4_5.md §7"
@@ -768,6 +845,7 @@ items:
     doc: hirai
     original: "第5.8図"
     kind: computed
+    build: {config: [ch4_5.fig5_8], mem_mb: 1000, runtime: 5}
     caption_ja: "クーロン摩擦とバックラッシュ要素をもつサーボ機構の自励振動の限界"
     caption_en: "Self-oscillation limits of the servomechanism with Coulomb friction and a backlash element"
     source: "seed line ~2463 (text lines ~2441–2473, ~2516); spec 001_ch4_5.md §7, A-16"
@@ -776,6 +854,7 @@ items:
     doc: hirai
     original: "第5.9図"
     kind: computed
+    build: {config: [ch4_5.fig5_7], mem_mb: 1000, runtime: 5}
     caption_ja: "複素平面による安定判別"
     caption_en: "Stability determination on the complex plane"
     source: "seed line ~2471 (text lines ~2449–2467); spec 001_ch4_5.md §7"
@@ -784,6 +863,7 @@ items:
     doc: hirai
     original: "第5.10図"
     kind: computed
+    build: {config: [ch4_5.fig5_10], mem_mb: 1000, runtime: 10}
     caption_ja: "モータの停止限界"
     caption_en: "Motor stop limit"
     source: "seed line ~2512; spec 001_ch4_5.md §7"
@@ -825,6 +905,7 @@ items:
     doc: hirai
     original: "付第1表"
     kind: table
+    build: {config: [ch1_2.appendix], mem_mb: 1000, runtime: 5}
     caption_ja: ""
     caption_en: "Appendix Table 1: steady-state responses z(τ), 0 ≤ τ ≤ T, of six transfer functions G(s) to a unit square wave"
     source: "seed lines ~2632–2642; spec 001_ch1_2.md §5.1"
@@ -834,6 +915,7 @@ items:
     doc: hirai
     original: "第2章 §4 (2.55), (2.56)式 (図なし)"
     kind: text
+    build: {config: [ch1_2.relay, ch1_2.stability], mem_mb: 1000, runtime: 5}
     caption_ja: "同期振動の安定問題"
     caption_en: "Stability of the synchronous oscillations (verdict 「stable」 from Eq. (2.56))"
     source: "seed lines ~735–927 (verdict line ~927); spec 001_ch1_2.md §0 (row 「Ch. 2 §4 stability result」), §4.4, A7"
@@ -842,6 +924,7 @@ items:
     doc: hirai
     original: "第3章 §2.2 (3.10), (3.11)式 (図なし)"
     kind: text
+    build: {config: [ch3.zeta, ch3.omega], mem_mb: 1000, runtime: 10}
     caption_ja: "自励振動の安定問題"
     caption_en: "Stability of the self-oscillation with dead time in the electrical part (verdict 「unstable」)"
     source: "seed lines ~1106–1133; spec 001_ch3.md §1 (S-0), §4"
@@ -850,6 +933,7 @@ items:
     doc: hirai
     original: "第3章 §3.3 (3.45)–(3.67)式 (図なし)"
     kind: text
+    build: {config: [ch3.relay, ch3.fig3_17, ch3.fig3_24], mem_mb: 1000, runtime: 10}
     caption_ja: "周期振動の安定問題"
     caption_en: "Stability of the periodic oscillations with relay switching dead time (verdict 「stable」)"
     source: "seed lines ~1509–1665 (verdict line ~1663); spec 001_ch3.md §1 (S-1), §4"
@@ -859,6 +943,7 @@ items:
     doc: rootshift
     original: "図1"
     kind: computed
+    build: {config: [example1], mem_mb: 1000, runtime: 5}
     caption_ja: ""
     caption_en: "Example 1, cases (a)–(c): |α_i|, |δ_i|, |δK|, |K| and errors |g_i| against the iteration count j"
     source: "seed line ~408 (label only); text lines ~351–375 (図1(a), 1(b), 1(c)); spec 002_rootshift.md §Examples"
@@ -867,6 +952,7 @@ items:
     doc: rootshift
     original: "図2"
     kind: computed
+    build: {config: [example1], mem_mb: 1000, runtime: 5}
     caption_ja: ""
     caption_en: "Example 1, cases (d)–(f) with the sign of δ3 chosen per step: iteration histories against j"
     source: "seed line ~413 (label only); text lines ~377–397 (図2(a), 2(b), 2(c)); spec 002_rootshift.md §Examples"
@@ -875,6 +961,7 @@ items:
     doc: rootshift
     original: "図3"
     kind: computed
+    build: {config: [example2], mem_mb: 1000, runtime: 5}
     caption_ja: ""
     caption_en: "Example 2 (complex roots, two parameters): |g| (real and imaginary parts) against the iteration count j"
     source: "seed line ~468 (label only); text lines ~403–466; spec 002_rootshift.md §Examples"
@@ -883,6 +970,7 @@ items:
     doc: rootshift
     original: "— (beyond the paper)"
     kind: extra
+    build: {config: [example1, basin], mem_mb: 2000, runtime: 10}
     caption_ja: ""
     caption_en: "Convergence basin of the iterative method (case (a) schedule) against least squares on the full root-placement system, over initial guesses (α1_0, α2_0)"
     source: "spec 002_rootshift.md §Beyond the paper"
@@ -914,6 +1002,7 @@ items:
     doc: sensitivity
     original: "図4"
     kind: computed
+    build: {config: [xi0, examples, fd_rel_step, frequency, fig4, transient], mem_mb: 1000, runtime: 5}
     caption_ja: "Sensitivity-P' Curve"
     caption_en: "Sensitivity versus P′ curve"
     source: "seed line ~291 (text lines ~284–288, claim line ~317); spec 003_sensitivity.md §Figures"
@@ -922,6 +1011,7 @@ items:
     doc: sensitivity
     original: "図 (無番号)"
     kind: computed
+    build: {config: [xi0, examples, fd_rel_step, frequency, fig4, transient], mem_mb: 1000, runtime: 5}
     caption_ja: "アナコンによる過渡応答の比較"
     caption_en: "Comparison of transient responses on the analog computer"
     source: "seed line ~309 (text lines ~307, ~315); spec 003_sensitivity.md §Figures"
@@ -930,6 +1020,7 @@ items:
     doc: sensitivity
     original: "§4 例題 (本文中の数値)"
     kind: table
+    build: {config: [xi0, examples, fd_rel_step, frequency, fig4, transient], mem_mb: 1000, runtime: 5}
     caption_ja: "例題"
     caption_en: "Worked examples: G = 100/(s(s+10)) and 100/(s(s+20)) design values and |ds_j/dP|"
     source: "seed lines ~293–305; spec 003_sensitivity.md §Reference numbers"
@@ -963,6 +1054,7 @@ items:
     doc: railway
     original: "Fig. 4"
     kind: computed
+    build: {config: [vehicle, weights, backoff, methods, fig4], mem_mb: 1000, runtime: 5}
     caption_ja: ""
     caption_en: "Shape of weighting function"
     source: "seed line ~174 (text line ~182); spec 004_railway_hinf.md §Figures and tables"
@@ -971,14 +1063,16 @@ items:
     doc: railway
     original: "Fig. 5"
     kind: computed
+    build: {config: [vehicle, weights, backoff, methods, gamma_sweep], steps: {sweep: railway_gamma_sweep}, mem_mb: 1000, runtime: 10}
     caption_ja: ""
     caption_en: "Effect of measured states on α_Km"
     source: "seed line ~194 (text lines ~188–200); spec 004_railway_hinf.md §Figures and tables"
-    note: "computed α_Km vs γ for types 2 and 4, with experimental stability-limit marks; type-2 threshold ≈95 is a calibration point"
+    note: "computed α_Km vs γ for types 2 and 4, with experimental stability-limit marks; type-2 threshold ≈95 is a calibration point; type 4 as printed (no y3 noise) by the LMI, the regularised Riccati design drawn as a variant"
   - target: railway_fig6
     doc: railway
     original: "Fig. 6"
     kind: experimental
+    build: {config: [vehicle, weights, backoff, methods, design_gamma, frequency_hz, fig6, sampling], mem_mb: 1000, runtime: 10}
     caption_ja: ""
     caption_en: "Effect of weighting function ((a) types 1 and 2, (b) types 3 and 4)"
     source: "seed line ~206 (text lines ~202, ~215); spec 004_railway_hinf.md §Figures and tables"
@@ -987,6 +1081,7 @@ items:
     doc: railway
     original: "Fig. 7"
     kind: experimental
+    build: {config: [vehicle, weights, backoff, methods, design_gamma, frequency_hz, fig6, sampling], steps: {sweep: railway_gamma_sweep}, mem_mb: 1000, runtime: 10}
     caption_ja: ""
     caption_en: "Effect of the sampling period on the control performance (type 4)"
     source: "not captioned in seed; described in text lines ~218, ~231–233; spec 004_railway_hinf.md §Figures and tables"
@@ -995,6 +1090,7 @@ items:
     doc: railway
     original: "Fig. 8"
     kind: experimental
+    build: {config: [vehicle, weights, backoff, methods, frequency_hz, mass, sampling], mem_mb: 1000, runtime: 10}
     caption_ja: ""
     caption_en: "Effect of sprung mass variation"
     source: "seed line ~240 (text lines ~235–238); spec 004_railway_hinf.md §Figures and tables"
@@ -1003,14 +1099,16 @@ items:
     doc: railway
     original: "Fig. 9"
     kind: computed
+    build: {config: [vehicle, weights, backoff, methods, mass, fig9], mem_mb: 1000, runtime: 10}
     caption_ja: ""
     caption_en: "Relation between mass ratio and α_cm"
     source: "seed line ~249 (text lines ~244–252); spec 004_railway_hinf.md §Figures and tables"
-    note: "computed closed-loop α_cm vs mass ratio; ○/● mark the experimental conditions of Fig 8"
+    note: "computed closed-loop α_cm vs mass ratio; ○/● mark the experimental conditions of Fig 8; as-printed type 4 = LMI (unstable over part of the range), regularised Riccati variant beside it"
   - target: railway_fig10
     doc: railway
     original: "Fig. 10"
     kind: computed
+    build: {config: [vehicle, weights, backoff, methods, mass, fig9, lqg], mem_mb: 1000, runtime: 10}
     caption_ja: ""
     caption_en: "Relation between mass ratio and α_max"
     source: "seed line ~266 (appendix text line ~282); spec 004_railway_hinf.md §Figures and tables"
@@ -1019,6 +1117,7 @@ items:
     doc: railway
     original: "Table 1"
     kind: table
+    build: {config: [vehicle, weights, backoff, methods, frequency_hz], mem_mb: 1000, runtime: 5}
     caption_ja: ""
     caption_en: "Types of controller"
     source: "seed lines ~161–170 (text line ~157); spec 004_railway_hinf.md §Figures and tables"
@@ -1027,14 +1126,16 @@ items:
     doc: railway
     original: "Table 2"
     kind: table
+    build: {config: [vehicle, weights, backoff, methods, design_gamma], mem_mb: 1000, runtime: 10}
     caption_ja: ""
     caption_en: "Value of γ for designing controller"
     source: "seed lines ~222–224; spec 004_railway_hinf.md §Figures and tables"
-    note: "type 1: 150, type 2: 95, type 3: 75, type 4: 40; spec adds the synthesis results at those γ"
+    note: "type 1: 150, type 2: 95, type 3: 75, type 4: 40; spec adds the synthesis results at those γ (types 3/4 as printed by the LMI; unstable controllers flagged) and the ε → 0 study of the regularised Riccati variant"
   - target: railway_weight_study
     doc: railway
     original: "— (beyond the paper)"
     kind: extra
+    build: {config: [vehicle, weights, backoff, methods, design_gamma, weight_study], mem_mb: 1000, runtime: 20}
     caption_ja: ""
     caption_en: "Weight sensitivity: type-2 instability threshold and type-4 stability limit against the roll-weight factor, the W_yB corner, the W_u shape, the fictitious noise and the back-off"
     source: "issue 7 item 5; spec 004_railway_hinf.md §Controller design"

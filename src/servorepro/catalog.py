@@ -2,8 +2,9 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any
 
 from .fileio import InputError, load_yaml, validate
 from .paths import CATALOG_PATH
@@ -13,6 +14,11 @@ DOCS = ("hydraulic", "hirai", "rootshift", "sensitivity", "railway")
 
 @dataclass(frozen=True)
 class Item:
+    """One figure or table of a document (one ledger row). ``build`` is how a computed item
+    is built: ``config`` (the keys of the document's config section its builder reads,
+    dotted for nested keys), ``steps`` (builder input name -> shared step), ``mem_mb`` and
+    ``runtime`` (minutes); empty for schematics and items without a builder."""
+
     target: str
     doc: str
     original: str
@@ -21,6 +27,7 @@ class Item:
     caption_en: str
     source: str = ""
     note: str = ""
+    build: dict[str, Any] = field(default_factory=dict)
 
     @property
     def caption(self) -> str:
@@ -36,17 +43,49 @@ def load_documents(path: str | Path = CATALOG_PATH) -> dict[str, dict]:
     return data["documents"]
 
 
+def load_steps(path: str | Path = CATALOG_PATH) -> dict[str, dict[str, Any]]:
+    """The catalog's shared steps: name -> doc, config keys, output (relative to
+    results_dir), optional scatter key, resources."""
+    data = load_yaml(path)
+    validate(data, "catalog.schema.yaml", f"catalog {path}")
+    return data.get("steps", {})
+
+
 def load_catalog(path: str | Path = CATALOG_PATH) -> dict[str, Item]:
     """Return the catalog items keyed by target name, in document order."""
     data = load_yaml(path)
     validate(data, "catalog.schema.yaml", f"catalog {path}")
     items: dict[str, Item] = {}
     for raw in data["items"]:
-        item = Item(**{k: raw.get(k, "") for k in Item.__dataclass_fields__})
+        item = Item(**{k: raw.get(k, {} if k == "build" else "")
+                       for k in Item.__dataclass_fields__})
         if item.target in items:
             raise InputError(f"{path}: duplicate target '{item.target}'")
         if not item.target.startswith(item.doc + "_"):
             raise InputError(f"{path}: target '{item.target}' does not start with its doc "
                              f"'{item.doc}_'")
+        unknown = sorted(set(item.build.get("steps", {}).values()) - set(data.get("steps", {})))
+        if unknown:
+            raise InputError(f"{path}: item '{item.target}' uses unknown steps {unknown}; "
+                             f"steps: {sorted(data.get('steps', {}))}")
         items[item.target] = item
     return items
+
+
+def config_slice(section: dict[str, Any], keys: list[str]) -> dict[str, Any]:
+    """The part of a document's config section named by ``keys`` (dotted for nested keys,
+    ``"ch1_2.fig1_7"``), nested as in the section: what a builder receives, identically
+    from Snakemake and from ``servorepro build``."""
+    out: dict[str, Any] = {}
+    for key in keys:
+        *parents, leaf = key.split(".")
+        src, dst = section, out
+        for name in parents:
+            if not isinstance(src.get(name), dict):
+                raise InputError(f"config key '{key}': '{name}' is not a section")
+            src = src[name]
+            dst = dst.setdefault(name, {})
+        if leaf not in src:
+            raise InputError(f"config key '{key}' not found (keys there: {sorted(src)})")
+        dst[leaf] = src[leaf]
+    return out

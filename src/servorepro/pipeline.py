@@ -18,6 +18,7 @@ from __future__ import annotations
 import importlib
 import logging
 import pkgutil
+import tempfile
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -27,7 +28,7 @@ import pandas as pd
 import yaml
 from matplotlib.figure import Figure
 
-from .catalog import Item, load_catalog
+from .catalog import Item, config_slice, load_catalog, load_steps
 from .figures import add_caption, save_figure
 from .fileio import InputError, atomic_path, load_yaml, validate, write_text
 from .ledger import basis_of, outcome_of
@@ -154,7 +155,8 @@ def build_target(name: str, settings: dict[str, Any], reference_path: str | Path
     missing = [k for k in BUILDER_INPUTS[name] if k not in inputs]
     if missing:
         raise InputError(f"target '{name}' needs the inputs {list(BUILDER_INPUTS[name])}; "
-                         f"missing {missing} (build it with snakemake, which runs the steps)")
+                         f"missing {missing} (the outputs of the steps its catalog entry "
+                         "names)")
     catalog = load_catalog(catalog_path)
     if name not in catalog:
         raise InputError(f"target '{name}' has no row in the catalog {catalog_path}")
@@ -222,12 +224,27 @@ def build_from_repo(name: str, results_dir: str | Path = "results",
                     config_path: str | Path = CONFIG_PATH) -> pd.DataFrame:
     """Build one target outside Snakemake, from the repository's config and reference.
 
-    The builder gets the whole document section of the config (a superset of what its
-    rule passes); targets that consume step outputs need Snakemake.
+    The builder gets exactly the config slice its rule passes (the catalog's ``build:``
+    block), so the outputs are the same as Snakemake's. The shared steps it consumes are
+    run first, into a temporary folder (a step output of a Snakemake run is never
+    touched, and never taken without knowing whether it is up to date).
     """
-    doc = name.split("_", 1)[0]
     config = load_config(config_path)
-    if doc not in config:
-        raise InputError(f"config {config_path}: no section '{doc}' for target '{name}'")
-    return build_target(name, config[doc], REFERENCE_DIR / f"{doc}.yaml",
-                        output_paths(name, results_dir))
+    catalog = load_catalog()
+    if name not in catalog:
+        raise InputError(f"unknown target '{name}'; see `servorepro list`")
+    item = catalog[name]
+    if not item.build:
+        raise InputError(f"target '{name}' ({item.original}, {item.kind}) has no builder")
+    steps = load_steps()
+    with tempfile.TemporaryDirectory(prefix="servorepro-steps-") as tmp:
+        inputs = {}
+        for input_name, step_name in item.build.get("steps", {}).items():
+            step = steps[step_name]
+            out = Path(tmp) / Path(step["output"]).name
+            run_step(step_name, config_slice(config[step["doc"]], step["config"]),
+                     {"sweep": out})
+            inputs[input_name] = out
+        return build_target(name, config_slice(config[item.doc], item.build["config"]),
+                            REFERENCE_DIR / f"{item.doc}.yaml", output_paths(name, results_dir),
+                            inputs=inputs)

@@ -2,13 +2,13 @@
 
 from pathlib import Path
 
-from servorepro.catalog import load_catalog, load_documents
+from servorepro.catalog import config_slice, load_catalog, load_documents, load_steps
 from servorepro.pipeline import output_paths
 from servorepro.reference import load_reference
 
 CATALOG = load_catalog("config/catalog.yaml")
-DOC_TITLES = {doc: meta["title_en"]
-              for doc, meta in load_documents("config/catalog.yaml").items()}
+DOCUMENTS = load_documents("config/catalog.yaml")
+DOC_TITLES = {doc: meta["title_en"] for doc, meta in DOCUMENTS.items()}
 RESULTS = config["results_dir"]
 
 # Every reference file is validated when the workflow is parsed, so a malformed file
@@ -46,13 +46,7 @@ def reference_file(target):
 
 
 # The library code each document's targets run (beside the framework modules).
-LIBRARIES = {
-    "hydraulic": ["hydraulic"],
-    "hirai": ["nonlinear"],
-    "rootshift": ["rootshift.py"],
-    "sensitivity": ["sensitivity.py"],
-    "railway": ["railway", "hinf"],
-}
+LIBRARIES = {doc: meta["library"] for doc, meta in DOCUMENTS.items()}
 
 
 def code_files(doc):

@@ -13,6 +13,26 @@ properties:
         title_ja: {type: string}
         title_en: {type: string}
         spec: {type: array, items: {type: string}}
+        library:
+          description: >-
+            the modules or packages of src/servorepro the document's targets run; listed
+            as rule inputs so that a code change reruns exactly the documents that use it
+          type: array
+          items: {type: string}
+          minItems: 1
+  steps:
+    type: object
+    additionalProperties:
+      type: object
+      required: [doc, config, output, mem_mb, runtime]
+      additionalProperties: false
+      properties:
+        doc: {enum: [hydraulic, hirai, rootshift, sensitivity, railway]}
+        config: {type: array, items: {type: string, pattern: "^[A-Za-z0-9_.]+$"}, minItems: 1}
+        output: {type: string, pattern: "^[A-Za-z0-9_][A-Za-z0-9_./-]*$"}
+        scatter: {type: string}
+        mem_mb: {type: integer, minimum: 100, maximum: 64000}
+        runtime: {type: integer, minimum: 1, maximum: 1440}
   items:
     type: array
     items:
@@ -27,3 +47,19 @@ properties:
         caption_en: {type: string}
         source: {type: string}
         note: {type: string}
+        build:
+          description: >-
+            how the item is built (one rule per item is generated from this): the config
+            keys of the document's section its builder reads (dotted for nested keys), the
+            shared steps whose outputs it takes (builder input name -> step), its memory
+            (MB) and runtime (minutes)
+          type: object
+          required: [config, mem_mb, runtime]
+          additionalProperties: false
+          properties:
+            config: {type: array, items: {type: string, pattern: "^[A-Za-z0-9_.]+$"}, minItems: 1}
+            steps:
+              type: object
+              additionalProperties: {type: string}
+            mem_mb: {type: integer, minimum: 100, maximum: 64000}
+            runtime: {type: integer, minimum: 1, maximum: 1440}

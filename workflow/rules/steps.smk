@@ -1,0 +1,62 @@
+# Shared steps (config/catalog.yaml `steps:`): expensive work several targets consume.
+# A step with `scatter: <key>` is split into config[doc][key] jobs (cases i::n) and the
+# chunks are gathered in order, so a finer sweep spreads over a cluster; one chunk (the
+# default) is the same computation in one job.
+
+STEPS = load_steps("config/catalog.yaml")
+STEP_OUTPUTS = {name: f"{RESULTS}/{step['output']}" for name, step in STEPS.items()}
+
+
+def step_chunks(name):
+    step = STEPS[name]
+    return range(config[step["doc"]][step["scatter"]]) if "scatter" in step else None
+
+
+for _name, _step in STEPS.items():
+    _chunks = step_chunks(_name)
+    _settings = config_slice(config[_step["doc"]], _step["config"])
+    _chunk_file = (f"{RESULTS}/{_step['doc']}/{_name.removeprefix(_step['doc'] + '_')}_chunks/"
+                   "chunk{chunk}.csv")
+
+    rule:
+        name:
+            _name
+        input:
+            code=code_files(_step["doc"]),
+        output:
+            sweep=_chunk_file if _chunks is not None else STEP_OUTPUTS[_name],
+        params:
+            settings=(lambda w, s=_settings, n=_chunks: {
+                **s, "chunk": {"index": int(w.chunk), "count": len(n)}})
+            if _chunks is not None else _settings,
+        wildcard_constraints:
+            chunk=r"\d+",
+        log:
+            f"logs/{_step['doc']}/{_name}" + ("_{chunk}" if _chunks is not None else "") + ".log",
+        benchmark:
+            f"logs/benchmark/{_name}" + ("_{chunk}" if _chunks is not None else "") + ".tsv"
+        threads: 1
+        resources:
+            mem_mb=_step["mem_mb"],
+            runtime=_step["runtime"],
+        script:
+            "../scripts/run_step.py"
+
+    if _chunks is not None:
+
+        rule:
+            name:
+                f"{_name}_gather"
+            input:
+                chunks=expand(_chunk_file, chunk=_chunks),
+            output:
+                STEP_OUTPUTS[_name],
+            params:
+                sort_by="case",
+            log:
+                f"logs/{_step['doc']}/{_name}_gather.log",
+            resources:
+                mem_mb=1000,
+                runtime=5,
+            script:
+                "../scripts/gather_csv.py"
