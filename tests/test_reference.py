@@ -61,7 +61,8 @@ def test_discrepancy_requires_an_explanation(tmp_path):
 
 
 @pytest.mark.parametrize("change, message", [
-    ({"tolerance": {"abs": float("inf")}}, "maximum"),
+    ({"tolerance": {"abs": float("inf")}}, "finite"),
+    ({"tolerance": {"abs": 1.0e301}}, "maximum"),
     ({"tolerance": {"abs": float("nan")}}, "finite"),
     ({"value": float("nan")}, "finite"),
     ({"tolerance": {"abs": 0.0}}, "minimum"),

@@ -62,7 +62,8 @@ def test_single_target_builds_alone(workdir):
 def test_single_target_with_a_failing_check_exits_non_zero_and_keeps_outputs(workdir):
     def break_first_entry(ref):
         entry = next(e for e in ref["entries"] if e["target"] == "rootshift_fig1"
-                     and isinstance(e["value"], float))
+                     and isinstance(e["value"], float) and "tolerance" in e
+                     and e.get("expect", "pass") == "pass")
         entry["value"] = entry["value"] * 2 + 1.0
     _edit_yaml(workdir / "config" / "reference" / "rootshift.yaml", break_first_entry)
     proc = run(workdir, "rootshift_fig1", "-c1")
