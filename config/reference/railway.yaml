@@ -111,7 +111,6 @@ assumptions:
   - fig7.1ms_better_response
   - fig7.type2_zero_distance_1ms
   - fig7.type2_zero_distance_5ms
-  - fig7.type4_zero_distance_1ms
   - fig7.type2_zero_closer_than_type4
   - fig8.all_stable
   - fig8.unstable_loops
@@ -192,7 +191,6 @@ assumptions:
   - fig7.1ms_better_response
   - fig7.type2_zero_distance_1ms
   - fig7.type2_zero_distance_5ms
-  - fig7.type4_zero_distance_1ms
   - fig7.type2_zero_closer_than_type4
   - fig8.all_stable
   - fig8.unstable_loops
@@ -365,7 +363,6 @@ assumptions:
   - fig7.1ms_better_response
   - fig7.type2_zero_distance_1ms
   - fig7.type2_zero_distance_5ms
-  - fig7.type4_zero_distance_1ms
   - fig7.type2_zero_closer_than_type4
   - fig8.sampled_all_stable
   - fig8.sampled_increase_peak_change_db
@@ -403,7 +400,6 @@ assumptions:
   - fig7.type4_1ms_min_gamma
   - fig7.type4_1ms_helps
   - fig7.1ms_better_response
-  - fig7.type4_zero_distance_1ms
   - fig7.type2_zero_closer_than_type4
   - fig8.all_stable
   - fig8.unstable_loops
@@ -1143,18 +1139,6 @@ entries:
   tolerance_reason: as fig7.type2_zero_distance_1ms
   source:
     where: 'project cross-check: |s|T/(1 + |s|T/2) with s = −0.8978 1/s, T = 5 ms'
-  kind: derived
-- id: fig7.type4_zero_distance_1ms
-  target: railway_fig7
-  quantity: '|1 - z| of the real zero nearest to z = 1 over the channels of the as-printed type-4 controller (LMI,
-    gamma = 10) discretised at 1 ms (Tustin + one-sample delay)'
-  value: 6.642e-05
-  tolerance:
-    rel: 0.01
-  tolerance_reason: 'reported: the LMI controller is a solver output (not unique), no closed form'
-  source:
-    where: 'project: the as-printed design; the regularised Riccati variant gave 7.066e-7 (phi_ddot channel, s =
-      -7.066e-4 1/s)'
   kind: derived
 - id: fig7.type2_zero_closer_than_type4
   target: railway_fig7

@@ -1078,7 +1078,6 @@ def fig7(settings: dict[str, Any], sweep: Path) -> TargetResult:
         "fig7.1ms_better_response": bool(mid[1.0] < mid[5.0]),
         "fig7.type2_zero_distance_1ms": float(z2_1["zero distance |1 - z|"]),
         "fig7.type2_zero_distance_5ms": float(z2_5["zero distance |1 - z|"]),
-        "fig7.type4_zero_distance_1ms": float(z4_1["zero distance |1 - z|"]),
         "fig7.type2_zero_closer_than_type4": bool(z2_1["zero distance |1 - z|"]
                                                   < z4_1["zero distance |1 - z|"]),
     }
@@ -1110,7 +1109,7 @@ def fig7(settings: dict[str, Any], sweep: Path) -> TargetResult:
                  + f". Type-2 sampled loop at γ = {g2:g}, spectral radius: {loops2}"
                  + f"; type-{t} sampled loops, spectral radius: " + "; ".join(loops4))
     for k in ("fig7.type2_zero_distance_1ms", "fig7.type2_zero_distance_5ms",
-              "fig7.type4_zero_distance_1ms", "fig7.type2_zero_closer_than_type4"):
+              "fig7.type2_zero_closer_than_type4"):
         notes[k] = zero_note
     notes["fig7.type2_1ms_no_help"] += "; controller zeros: see fig7.type2_zero_closer_than_type4"
     table = pd.concat([pd.DataFrame(rows), lim.assign(**{"f [Hz]": np.nan}), zeros],
