@@ -37,10 +37,11 @@ include: "workflow/rules/ledger.smk"
 
 rule all:
     default_target: True
+    # Every target is built through the check files the ledger and check rules read; its
+    # figures are not listed here, so the report names the rule that made each one.
     input:
         f"{RESULTS}/ledger.md",
         f"{RESULTS}/checks.ok",
-        [target_outputs(t).values() for t in implemented_targets()],
 
 
 # A run that builds targets without the check rule (`snakemake rootshift_fig1`) still
