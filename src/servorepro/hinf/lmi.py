@@ -359,8 +359,9 @@ def lmi_synthesis(plant: ct.StateSpace, nmeas: int, ncon: int, *,
         first solve (records in ``info["level_attempts"]``). ``0`` disables them.
     escalations : int, optional
         When no path certifies a controller at ``backoff``, retry in every path at
-        back-offs ``1 + 10**j (backoff - 1)``, ``j = 1 .. escalations`` (only when ``gamma``
-        is not given; every level tried is in ``info["levels_tried"]``).
+        back-offs ``1 + 10**j (backoff - 1)``, ``j = 1 .. escalations``, but at least
+        ``10**j cert_atol`` above the optimum (only when ``gamma`` is not given; every level
+        tried is in ``info["levels_tried"]``).
     retries : bool, optional
         Try the other numerical paths (and the Riccati level on regular plants) when the
         first does not certify. ``False``: raise instead.
@@ -580,13 +581,16 @@ def lmi_synthesis(plant: ct.StateSpace, nmeas: int, ncon: int, *,
     def escalate(label: str) -> HinfResult | None:
         """Larger back-offs ``1 + 10**j (backoff - 1)`` in every prepared path."""
         for i in range(1, escalations + 1):
-            lev = known * (1.0 + (backoff - 1.0) * 10.0**i)
+            # Relative back-offs, and at least 10**i times the certificate's absolute
+            # tolerance above the optimum: near a zero optimum (COMPleib AC1) a relative
+            # back-off leaves the level within the LMI's own resolution.
+            lev = max(known * (1.0 + (backoff - 1.0) * 10.0**i), known + atol * 10.0**i)
             for var, coords, unscale, sinfo, mrg, opts, tag in prepared:
-                out = design(coords, unscale, lev, known, mrg, opts,
-                             f"{label}[{lev / known:.4g}x]{tag}")
+                ratio = f"{lev / known:.4g}x" if known > 0 else f"{lev:.3g}"
+                out = design(coords, unscale, lev, known, mrg, opts, f"{label}[{ratio}]{tag}")
                 if "reason" not in out:
                     return result(out, var, sinfo, known, mrg)
-                failed.append(f"{var.label}{label} at {lev / known:.4g}x: {out['reason']}")
+                failed.append(f"{var.label}{label} at {ratio}: {out['reason']}")
                 if "stalled" in out["reason"]:
                     return None
         return None
