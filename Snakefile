@@ -2,7 +2,7 @@
 #
 #   snakemake --cores all            full reproduction, ends with results/ledger.md
 #   snakemake rootshift_fig1         one figure (its csv, png, svg and check.csv)
-#   snakemake -n                     list every target
+#   snakemake --list-rules           list every rule (one per figure or table)
 #
 # One rule per figure or table, generated from config/catalog.yaml (workflow/rules/targets.smk).
 
