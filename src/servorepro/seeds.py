@@ -119,13 +119,6 @@ class Seed:
     text: str
     line_of: tuple[int, ...]  # 1-based line number of every character of ``text``
 
-    def span(self, line: int) -> tuple[int, int]:
-        """Character range of 1-based ``line`` in :attr:`text`."""
-        import bisect
-        lo = bisect.bisect_left(self.line_of, line)
-        hi = bisect.bisect_right(self.line_of, line)
-        return lo, hi
-
     def find_all(self, quote: str) -> list[int]:
         """1-based lines where ``quote`` (each piece of an elided quote in order) begins."""
         pieces = _pieces(quote)
