@@ -9,30 +9,35 @@ documents:
     title_en: "Non-Linear Simulation Study of a Hydraulic Soft Servomechanism with Velocity-Feedback Loop"
     spec: [000_hydraulic.md]
     library: [hydraulic]   # the library code its targets run (rule inputs)
+    builders: [hydraulic]   # the modules of servorepro.targets that register its builders
   hirai:
     seed: 001_3fcc3fa02757ccf6.txt
     title_ja: "非線形要素を持つサーボ機構の振動現象に関する研究"
     title_en: "A Study of Oscillation Phenomena in Servomechanisms with Nonlinear Elements"
     spec: [001_ch1_2.md, 001_ch3.md, 001_ch4_5.md]
     library: [nonlinear]   # the library code its targets run (rule inputs)
+    builders: [hirai_ch1_2, hirai_ch3, hirai_ch4_5]   # the modules of servorepro.targets that register its builders
   rootshift:
     seed: 002_5351b88547f337a4.txt
     title_ja: "安定制御のための一計算法"
     title_en: "A Computational Method for Stabilizing Control"
     spec: [002_rootshift.md]
     library: [rootshift.py]   # the library code its targets run (rule inputs)
+    builders: [rootshift]   # the modules of servorepro.targets that register its builders
   sensitivity:
     seed: 003_a6117e3e3841e478.txt
     title_ja: "サーボ機構の Sensitivity 設計法 (第1報)"
     title_en: "Sensitivity Design Method for Servomechanisms (Report 1)"
     spec: [003_sensitivity.md]
     library: [sensitivity.py]   # the library code its targets run (rule inputs)
+    builders: [sensitivity]   # the modules of servorepro.targets that register its builders
   railway:
     seed: 004_e4219aca1ce8778e.txt
     title_ja: "鉄道車両のアクティブ制振における制振性能の改善 (H∞制御則を適用した模型実験装置による検討)"
     title_en: "Improvement of Control Performance for Active Vibration Control of Railway Vehicle (Adoption of H∞ Control Law to a Scaled Model on a Test Apparatus)"
     spec: [004_railway_hinf.md]
     library: [railway, hinf]   # the library code its targets run (rule inputs)
+    builders: [railway]   # the modules of servorepro.targets that register its builders
 # Shared steps: expensive work several items consume (an item's `build: steps:` names them).
 # `output` is relative to results_dir; `scatter` names the config key that splits the step
 # over that many jobs (gathered in order; servorepro build runs it as one chunk).

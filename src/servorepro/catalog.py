@@ -9,8 +9,6 @@ from typing import Any
 from .fileio import InputError, load_yaml, validate
 from .paths import CATALOG_PATH
 
-DOCS = ("hydraulic", "hirai", "rootshift", "sensitivity", "railway")
-
 
 @dataclass(frozen=True)
 class Item:
@@ -56,9 +54,17 @@ def load_catalog(path: str | Path = CATALOG_PATH) -> dict[str, Item]:
     data = load_yaml(path)
     validate(data, "catalog.schema.yaml", f"catalog {path}")
     items: dict[str, Item] = {}
+    documents = data["documents"]
+    for name, step in data.get("steps", {}).items():
+        if step["doc"] not in documents:
+            raise InputError(f"{path}: step '{name}': doc '{step['doc']}' is not one of the "
+                             f"documents {sorted(documents)}")
     for raw in data["items"]:
         item = Item(**{k: raw.get(k, {} if k == "build" else "")
                        for k in Item.__dataclass_fields__})
+        if item.doc not in documents:
+            raise InputError(f"{path}: item '{item.target}': doc '{item.doc}' is not one of "
+                             f"the documents {sorted(documents)}")
         if item.target in items:
             raise InputError(f"{path}: duplicate target '{item.target}'")
         if not item.target.startswith(item.doc + "_"):

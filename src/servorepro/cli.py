@@ -68,7 +68,7 @@ def snakemake_lock(outputs: list[Path]) -> Iterator[None]:
 
 def _ledger(results: Path) -> int:
     catalog = load_catalog()
-    checks = {t: output_paths(t, results)["check.csv"] for t in catalog}
+    checks = {t: output_paths(t, results, item.doc)["check.csv"] for t, item in catalog.items()}
     checks = {t: p for t, p in checks.items() if p.exists()}
     refs = {p.stem: load_reference(p) for p in sorted(REFERENCE_DIR.glob("*.yaml"))}
     ledger = build_ledger(catalog, checks, refs)

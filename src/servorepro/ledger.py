@@ -23,7 +23,7 @@ from pathlib import Path
 
 import pandas as pd
 
-from .catalog import DOCS, Item
+from .catalog import Item
 from .fileio import atomic_path, write_text
 from .reference import AGREEMENT_KINDS, CHECK_COLUMNS, OK_STATUSES, Reference
 
@@ -193,7 +193,7 @@ def render_markdown(ledger: pd.DataFrame, catalog: dict[str, Item],
     """The human-readable ledger: summary, one table per document, then the notes."""
     out = ["# Reproduction ledger", "", EXPLANATION, "", "All documents: " + summary_line(ledger),
            ""]
-    for doc in DOCS:
+    for doc in dict.fromkeys(ledger["doc"]):  # catalog order
         part = ledger[ledger["doc"] == doc].copy()
         if part.empty:
             continue

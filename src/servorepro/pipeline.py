@@ -1,122 +1,59 @@
 """Building one target: run its builder, check it against the reference, write outputs.
 
-A builder is a function ``settings -> TargetResult`` registered under the target name with
-:func:`target`. ``settings`` is what its rule passes (the document's section of
-``config/config.yaml``, or the part of it the target depends on, so that changing a value
-reruns only the targets that use it). The builder computes; this module owns everything
-around it (caption, checks, files), so the figure modules stay thin.
-
-Expensive work shared by several targets (a parameter sweep) is a *step*: a function
-``(settings, outputs) -> None`` registered with :func:`step`, run by its own rule, that
-writes its output files (atomically, see :mod:`servorepro.fileio`). A target that consumes
-step outputs declares them, ``@target("doc_fig7", inputs=("sweep",))``, and receives them
-as keyword arguments (``Path``), ``fn(settings, sweep=path)``.
+The builders and steps are registered in :mod:`servorepro.registry` (the contract); this
+module owns everything around a builder (config slice, caption, checks, files), so that
+Snakemake's rules and ``servorepro build`` build a target in the same way.
 """
 
 from __future__ import annotations
 
-import importlib
 import logging
-import pkgutil
 import tempfile
-from collections.abc import Callable
-from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
 import pandas as pd
 import yaml
-from matplotlib.figure import Figure
 
-from .catalog import Item, config_slice, load_catalog, load_steps
+from .catalog import Item, config_slice, load_catalog, load_documents, load_steps
 from .figures import add_caption, save_figure
 from .fileio import InputError, atomic_path, load_yaml, validate, write_text
 from .ledger import basis_of, outcome_of
 from .paths import CATALOG_PATH, CONFIG_PATH, REFERENCE_DIR
 from .reference import AGREEMENT_KINDS, Reference, evaluate, load_reference
+from .registry import BUILDERS, STEPS, Registration, TargetResult, load_builders
+
+__all__ = ["OUTPUT_EXTENSIONS", "TargetResult", "build_from_repo", "build_target", "builders",
+           "load_config", "output_paths", "run_step"]
 
 log = logging.getLogger(__name__)
-
-
-@dataclass
-class TargetResult:
-    """What a builder returns.
-
-    ``table`` is written to ``<target>.csv`` (tidy, units in the column names),
-    ``figure`` gets the caption and is saved as PNG and SVG, ``obtained`` maps reference
-    entry ids to the values computed for them, ``notes`` adds a remark per entry id and
-    ``parameters`` is the one-line parameter summary printed under the figure.
-    """
-
-    table: pd.DataFrame
-    figure: Figure
-    obtained: dict[str, Any]
-    notes: dict[str, str] = field(default_factory=dict)
-    parameters: str = ""
 
 
 # What every target writes; the check file last (its presence means the target is complete).
 OUTPUT_EXTENSIONS = ("csv", "png", "svg", "meta.yaml", "check.csv")
 
-Builder = Callable[..., TargetResult]
-Step = Callable[[dict[str, Any], dict[str, Path]], None]
-BUILDERS: dict[str, Builder] = {}
-BUILDER_INPUTS: dict[str, tuple[str, ...]] = {}
-BUILDER_TAKES_ENTRIES: set[str] = set()
-STEPS: dict[str, Step] = {}
 
-
-def target(name: str, inputs: tuple[str, ...] = (),
-           entries: bool = False) -> Callable[[Builder], Builder]:
-    """Register ``fn`` as the builder of target ``name``; ``inputs`` names the upstream
-    files (step outputs) it receives as keyword arguments. With ``entries=True`` it also
-    receives ``entries``: its reference entries keyed by id, so that it evaluates each at
-    the entry's ``at:`` point (PIPELINE.md: never at values written only in code)."""
-
-    def register(fn: Builder) -> Builder:
-        if name in BUILDERS:
-            raise ValueError(f"target '{name}' registered twice")
-        BUILDERS[name] = fn
-        BUILDER_INPUTS[name] = tuple(inputs)
-        if entries:
-            BUILDER_TAKES_ENTRIES.add(name)
-        return fn
-
-    return register
-
-
-def step(name: str) -> Callable[[Step], Step]:
-    """Register ``fn(settings, outputs)`` as the shared step ``name``."""
-
-    def register(fn: Step) -> Step:
-        if name in STEPS:
-            raise ValueError(f"step '{name}' registered twice")
-        STEPS[name] = fn
-        return fn
-
-    return register
-
-
-def builders(doc: str | None = None) -> dict[str, Builder]:
-    """Registered builders, of one document or of all (importing the modules of
-    ``servorepro.targets`` registers them: adding a document means adding a module there).
-    With ``doc`` only that document's modules (``<doc>.py`` or ``<doc>_<part>.py``) are
-    imported, so one broken document does not stop the others."""
-    from . import targets
-
-    names = [m.name for m in pkgutil.iter_modules(targets.__path__)]
-    if doc is not None:
-        names = [n for n in names if n == doc or n.startswith(doc + "_")]
-    for name in names:
-        importlib.import_module(f"{targets.__name__}.{name}")
-    if doc is None:
-        return BUILDERS
-    return {k: v for k, v in BUILDERS.items() if k.startswith(doc + "_")}
+def builders(doc: str | None = None,
+             catalog_path: str | Path = CATALOG_PATH) -> dict[str, Registration]:
+    """Registered builders of one document or of all, importing the builder modules the
+    catalog lists for it (``documents: <doc>: builders:``)."""
+    documents = load_documents(catalog_path)
+    if doc is not None and doc not in documents:
+        raise InputError(f"unknown document '{doc}'; documents: {sorted(documents)}")
+    for name, meta in documents.items():
+        if doc is None or name == doc:
+            load_builders(meta["builders"])
+    catalog = load_catalog(catalog_path)
+    return {k: v for k, v in BUILDERS.items()
+            if doc is None or (k in catalog and catalog[k].doc == doc)}
 
 
 def run_step(name: str, settings: dict[str, Any], outputs: dict[str, Path]) -> None:
     """Run shared step ``name``; it must write every file of ``outputs``."""
-    builders(name.split("_", 1)[0])  # the document's target module registers its steps
+    steps = load_steps()
+    if name not in steps:
+        raise InputError(f"unknown step '{name}'; catalog steps: {sorted(steps)}")
+    builders(steps[name]["doc"])  # the document's builder modules register its steps
     if name not in STEPS:
         raise InputError(f"unknown step '{name}'; registered steps: {sorted(STEPS)}")
     log.info("running step %s", name)
@@ -126,8 +63,15 @@ def run_step(name: str, settings: dict[str, Any], outputs: dict[str, Path]) -> N
         raise RuntimeError(f"step '{name}' did not write {missing}")
 
 
-def output_paths(target_name: str, results_dir: str | Path = "results") -> dict[str, Path]:
-    doc = target_name.split("_", 1)[0]
+def output_paths(target_name: str, results_dir: str | Path = "results",
+                 doc: str | None = None) -> dict[str, Path]:
+    """The files target ``target_name`` writes, keyed by extension, in
+    ``<results_dir>/<doc>/`` (``doc`` looked up in the catalog when not given)."""
+    if doc is None:
+        catalog = load_catalog()
+        if target_name not in catalog:
+            raise InputError(f"unknown target '{target_name}'; see `servorepro list`")
+        doc = catalog[target_name].doc
     stem = Path(results_dir) / doc / target_name
     return {ext: Path(f"{stem}.{ext}") for ext in OUTPUT_EXTENSIONS}
 
@@ -148,25 +92,26 @@ def build_target(name: str, settings: dict[str, Any], reference_path: str | Path
 
     ``inputs`` holds the upstream files the builder declared (see :func:`target`).
     """
-    registry = builders(name.split("_", 1)[0])
-    if name not in registry:
-        raise InputError(f"unknown target '{name}'; implemented targets: {sorted(registry)}")
-    inputs = inputs or {}
-    missing = [k for k in BUILDER_INPUTS[name] if k not in inputs]
-    if missing:
-        raise InputError(f"target '{name}' needs the inputs {list(BUILDER_INPUTS[name])}; "
-                         f"missing {missing} (the outputs of the steps its catalog entry "
-                         "names)")
     catalog = load_catalog(catalog_path)
     if name not in catalog:
         raise InputError(f"target '{name}' has no row in the catalog {catalog_path}")
+    registry = builders(catalog[name].doc, catalog_path)
+    if name not in registry:
+        raise InputError(f"unknown target '{name}'; implemented targets: {sorted(registry)}")
+    builder = registry[name]
+    inputs = inputs or {}
+    missing = [k for k in builder.inputs if k not in inputs]
+    if missing:
+        raise InputError(f"target '{name}' needs the inputs {list(builder.inputs)}; "
+                         f"missing {missing} (the outputs of the steps its catalog entry "
+                         "names)")
     reference = load_reference(reference_path, targets=catalog)
     item = catalog[name]
     log.info("building %s (%s)", name, item.original)
-    kwargs: dict[str, Any] = {k: Path(inputs[k]) for k in BUILDER_INPUTS[name]}
-    if name in BUILDER_TAKES_ENTRIES:
+    kwargs: dict[str, Any] = {k: Path(inputs[k]) for k in builder.inputs}
+    if builder.takes_entries:
         kwargs["entries"] = {e["id"]: e for e in reference.for_target(name)}
-    result = registry[name](settings, **kwargs)
+    result = builder.fn(settings, **kwargs)
     checks = evaluate(reference.for_target(name), result.obtained, result.notes)
     hints = [verdict(item, checks, reference)]
     if reference.corrections_for(name):
@@ -246,5 +191,6 @@ def build_from_repo(name: str, results_dir: str | Path = "results",
                      {"sweep": out})
             inputs[input_name] = out
         return build_target(name, config_slice(config[item.doc], item.build["config"]),
-                            REFERENCE_DIR / f"{item.doc}.yaml", output_paths(name, results_dir),
+                            REFERENCE_DIR / f"{item.doc}.yaml",
+                            output_paths(name, results_dir, item.doc),
                             inputs=inputs)

@@ -86,6 +86,10 @@ def load_reference(path: str | Path, targets: Iterable[str] | None = None) -> Re
                              "for numeric values (allowed: {abs: x} or {rel: x})")
     if targets is not None:
         known = set(targets)
+        docs = {getattr(item, "doc", None) for item in getattr(targets, "values", list)()}
+        if docs - {None} and data["doc"] not in docs:
+            raise InputError(f"{path}: field 'doc' is '{data['doc']}'; the catalog's "
+                             f"documents are {sorted(docs - {None})}")
         named = [(f"entry '{e['id']}'", [e["target"]]) for e in entries] + [
             (f"{section[:-1]} '{x['id']}'", x["targets"])
             for section in ("corrections", "assumptions") for x in data.get(section, [])]

@@ -12,7 +12,7 @@ from pathlib import Path
 
 import pandas as pd
 
-from .catalog import DOCS, Item
+from .catalog import Item
 from .fileio import load_yaml, write_text
 from .ledger import EXPLANATION
 
@@ -76,7 +76,7 @@ def front_page_rst(ledger: pd.DataFrame, catalog: dict[str, Item],
            "parameters used and its outcome.", "",
            rst_escape(EXPLANATION.replace("**", "").replace("`", "")), "",
            "Outcome counts: " + ", ".join(f"{k} {v}" for k, v in counts.items()), ""]
-    for doc in DOCS:
+    for doc in dict.fromkeys(ledger["doc"]):  # catalog order
         part = ledger[ledger["doc"] == doc]
         if part.empty:
             continue

@@ -23,7 +23,7 @@ REFERENCES = {
 def target_outputs(target):
     """Output files of a figure/table target, keyed by extension; the PNG goes into the
     HTML report (snakemake --report), captioned by the file the ledger rule writes."""
-    outputs = {ext.replace(".", "_"): str(p) for ext, p in output_paths(target, RESULTS).items()}
+    outputs = {ext.replace(".", "_"): str(p) for ext, p in output_paths(target, RESULTS, CATALOG[target].doc).items()}
     item = CATALOG[target]
     outputs["png"] = report(outputs["png"], caption=str(Path(caption_file(target)).resolve()),
                             category=f"{item.doc}: {DOC_TITLES[item.doc]}",

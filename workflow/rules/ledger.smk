@@ -15,6 +15,8 @@ rule ledger:
         # Snakemake would delete recursively with whatever a user put there).
         front=f"{RESULTS}/report/workflow.rst",
         captions=[caption_file(t) for t in implemented_targets()],
+    params:
+        targets=implemented_targets(),
     log:
         "logs/ledger.log",
     resources:
@@ -31,6 +33,8 @@ rule check:
         references=[f"config/reference/{doc}.yaml" for doc in REFERENCES],
     output:
         touch(f"{RESULTS}/checks.ok"),
+    params:
+        targets=implemented_targets(),
     log:
         "logs/check.log",
     resources:

@@ -7,7 +7,7 @@ properties:
     type: object
     additionalProperties:
       type: object
-      required: [seed, title_ja, title_en, spec]
+      required: [seed, title_ja, title_en, spec, library, builders]
       properties:
         seed: {type: string}
         title_ja: {type: string}
@@ -20,6 +20,11 @@ properties:
           type: array
           items: {type: string}
           minItems: 1
+        builders:
+          description: the modules of servorepro.targets that register the document's builders
+          type: array
+          items: {type: string, pattern: "^[a-z0-9_]+$"}
+          minItems: 1
   steps:
     type: object
     additionalProperties:
@@ -27,7 +32,7 @@ properties:
       required: [doc, config, output, mem_mb, runtime]
       additionalProperties: false
       properties:
-        doc: {enum: [hydraulic, hirai, rootshift, sensitivity, railway]}
+        doc: {type: string, description: a key of documents}
         config: {type: array, items: {type: string, pattern: "^[A-Za-z0-9_.]+$"}, minItems: 1}
         output: {type: string, pattern: "^[A-Za-z0-9_][A-Za-z0-9_./-]*$"}
         scatter: {type: string}
@@ -40,7 +45,7 @@ properties:
       required: [target, doc, original, kind, caption_ja, caption_en]
       properties:
         target: {type: string, pattern: "^(hydraulic|hirai|rootshift|sensitivity|railway)_[a-z0-9_]+$"}
-        doc: {enum: [hydraulic, hirai, rootshift, sensitivity, railway]}
+        doc: {type: string, description: a key of documents}
         original: {type: string}
         kind: {enum: [computed, table, schematic, experimental, text, extra]}
         caption_ja: {type: string}

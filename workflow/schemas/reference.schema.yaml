@@ -7,7 +7,9 @@ required: [doc, seed, entries]
 additionalProperties: false
 properties:
   doc:
-    enum: [hydraulic, hirai, rootshift, sensitivity, railway]
+    description: a document of the catalog (checked against it when the file is loaded)
+    type: string
+    pattern: "^[a-z0-9]+$"
   seed:
     type: string
     description: seed file name in shared/seeds
@@ -75,7 +77,7 @@ properties:
       additionalProperties: false
       properties:
         id: {type: string, pattern: "^[a-z0-9_.]+$"}
-        target: {type: string, pattern: "^(hydraulic|hirai|rootshift|sensitivity|railway)_[a-z0-9_]+$"}
+        target: {type: string, pattern: "^[a-z0-9]+_[a-z0-9_]+$"}
         quantity: {type: string}
         at:
           description: >-

@@ -3,14 +3,12 @@
 import sys
 from pathlib import Path
 
-from servorepro.catalog import DOCS
 from servorepro.ledger import mismatches
 from servorepro.reference import load_reference
 
 snakemake = globals()["snakemake"]
 
-checks = {name: Path(path) for name, path in snakemake.input.items()
-          if name.split("_", 1)[0] in DOCS}
+checks = {name: Path(snakemake.input[name]) for name in snakemake.params.targets}
 references = {}
 for path in snakemake.input.references:
     ref = load_reference(path)

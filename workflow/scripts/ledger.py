@@ -2,7 +2,7 @@
 
 from pathlib import Path
 
-from servorepro.catalog import DOCS, load_catalog, load_documents
+from servorepro.catalog import load_catalog, load_documents
 from servorepro.ledger import build_ledger, render_markdown, write_ledger
 from servorepro.reference import load_reference
 from servorepro.report import write_report_pages
@@ -10,8 +10,7 @@ from servorepro.report import write_report_pages
 snakemake = globals()["snakemake"]
 
 catalog = load_catalog(snakemake.input.catalog)
-checks = {name: Path(path) for name, path in snakemake.input.items()
-          if name.split("_", 1)[0] in DOCS}
+checks = {name: Path(snakemake.input[name]) for name in snakemake.params.targets}
 references = {}
 for path in snakemake.input.references:
     ref = load_reference(path)

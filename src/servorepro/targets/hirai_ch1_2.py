@@ -38,7 +38,7 @@ from ..nonlinear.relay_servo import (
 )
 from ..nonlinear.simulate import LoopMode
 from ..nonlinear.squarewave import TABLE1_ROWS, periodic_response, table1, table1_plant
-from ..pipeline import TargetResult, target
+from ..registry import TargetResult, target
 
 # Simulation settings of every cross-check (spec 2.5): tolerances 1e-10/1e-12, steady state
 # after many periods; the closed forms then agree to ~1e-10, so 1e-6 bounds are safe.

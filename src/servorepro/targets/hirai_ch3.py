@@ -26,7 +26,7 @@ from ..nonlinear.delay_sim import (
 )
 from ..nonlinear.loops import half_period_jacobian
 from ..nonlinear.simulate import LoopMode
-from ..pipeline import TargetResult, target
+from ..registry import TargetResult, target
 
 SIM = {"rtol": 1e-10, "atol": 1e-12}
 

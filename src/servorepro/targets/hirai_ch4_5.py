@@ -19,7 +19,7 @@ from ..figures import new_figure
 from ..nonlinear import backlash as bl
 from ..nonlinear import backlash_sim as sim
 from ..nonlinear import friction_backlash as fb
-from ..pipeline import TargetResult, target
+from ..registry import TargetResult, target
 
 
 def _lin(grid: dict[str, Any]) -> np.ndarray:

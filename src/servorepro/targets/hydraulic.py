@@ -27,8 +27,8 @@ from ..hydraulic.analysis import (
     monotone_violations,
     threshold_scan,
 )
-from ..pipeline import TargetResult, step, target
 from ..reference import agrees
+from ..registry import TargetResult, step, target
 
 _LABEL = {"as_written": "model as written",
           "relief_clip": "relief-valve clip + valve saturation"}

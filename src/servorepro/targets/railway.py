@@ -20,8 +20,8 @@ from .. import railway as rw
 from ..figures import new_figure
 from ..fileio import atomic_path
 from ..hinf import HinfSynthesisError
-from ..pipeline import TargetResult, step, target
 from ..railway.design import controller_instability_threshold
+from ..registry import TargetResult, step, target
 
 log = logging.getLogger(__name__)
 MEAS = {1: "y2", 2: "y2", 3: "y3", 4: "y3"}

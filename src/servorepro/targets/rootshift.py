@@ -10,7 +10,7 @@ import pandas as pd
 from scipy.optimize import linear_sum_assignment
 
 from ..figures import new_figure
-from ..pipeline import TargetResult, target
+from ..registry import TargetResult, target
 from ..rootshift import (
     AffinePolynomial,
     RootShiftError,

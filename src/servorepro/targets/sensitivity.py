@@ -14,7 +14,7 @@ import pandas as pd
 
 from .. import sensitivity as sens
 from ..figures import new_figure
-from ..pipeline import TargetResult, target
+from ..registry import TargetResult, target
 
 # Printed example values marked on Fig. 4 (section 4: |ds_j/dP| at P' = 0.4 and 0.8).
 _PRINTED_FIG4_POINTS = {"ex1": 0.722, "ex2": 0.603}
