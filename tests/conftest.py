@@ -7,6 +7,7 @@ from pathlib import Path
 import pandas as pd
 import pytest
 
+from servorepro.catalog import config_slice, load_catalog
 from servorepro.paths import CATALOG_PATH, REFERENCE_DIR
 from servorepro.pipeline import build_target, load_config, output_paths
 from servorepro.reference import OK_STATUSES, load_reference
@@ -24,14 +25,17 @@ def results_dir(tmp_path_factory) -> Path:
 
 @pytest.fixture(scope="session")
 def built(config, results_dir):
-    """Build a target once per session (in-process) and return its check table."""
+    """Build a target once per session (in-process, with the config slice its rule passes)
+    and return its check table."""
     cache: dict[str, pd.DataFrame] = {}
+    catalog = load_catalog()
 
     def build(name: str) -> pd.DataFrame:
         if name not in cache:
-            doc = name.split("_", 1)[0]
-            cache[name] = build_target(name, config[doc], REFERENCE_DIR / f"{doc}.yaml",
-                                       output_paths(name, results_dir), CATALOG_PATH)
+            item = catalog[name]
+            settings = config_slice(config[item.doc], item.build["config"])
+            cache[name] = build_target(name, settings, REFERENCE_DIR / f"{item.doc}.yaml",
+                                       output_paths(name, results_dir, item.doc), CATALOG_PATH)
         return cache[name]
 
     return build
@@ -44,15 +48,28 @@ def target_ok(built, results_dir):
 
     def check(name: str) -> pd.DataFrame:
         checks = built(name)
-        doc = name.split("_", 1)[0]
+        doc = load_catalog()[name].doc
         ids = {e["id"] for e in load_reference(REFERENCE_DIR / f"{doc}.yaml").for_target(name)}
         assert ids and set(checks["id"]) == ids
         bad = checks[~checks["status"].isin(OK_STATUSES)]
         assert bad.empty, bad.to_string()
-        outputs = output_paths(name, results_dir)
+        outputs = output_paths(name, results_dir, doc)
         for path in outputs.values():
             assert path.exists() and path.stat().st_size > 0, path
         assert len(pd.read_csv(outputs["csv"])) > 0
         return checks
 
     return check
+
+
+# The production tier: tests that run Snakemake, the full reproduction, a real SLURM or a
+# wheel install (minutes each). `pytest -m "not slow and not production"` is the fast tier
+# (`bash scripts/test.sh --fast`); CI runs both tiers.
+PRODUCTION_MODULES = {"test_production", "test_slurm", "test_workflow", "test_packaging",
+                      "test_browser"}
+
+
+def pytest_collection_modifyitems(config, items):
+    for item in items:
+        if item.module.__name__.rsplit(".", 1)[-1] in PRODUCTION_MODULES:
+            item.add_marker(pytest.mark.production)
