@@ -45,6 +45,68 @@ def test_bad_config_is_refused_naming_the_place(tmp_path, text, message):
         load_config(_config_with(tmp_path, text))
 
 
+def _edited(edit) -> str:
+    data = yaml.safe_load(CONFIG_TEXT)
+    edit(data)
+    return yaml.safe_dump(data, allow_unicode=True)
+
+
+def _set(path: str, value):
+    """An edit setting the dotted config field ``path`` (list indices as numbers)."""
+    *parents, last = path.split(".")
+
+    def edit(data):
+        node = data
+        for key in parents:
+            node = node[int(key)] if isinstance(node, list) else node[key]
+        node[int(last) if isinstance(node, list) else last] = value
+
+    return edit
+
+
+# Values the schema allows one by one but that cannot mean what they say, or that ask for
+# hours of work: refused by servorepro.config_checks before anything is computed.
+@pytest.mark.parametrize("edit, message", [
+    (_set("hirai.ch1_2.fig1_7.omega.start", 10.0), r"'hirai.ch1_2.fig1_7.omega': a grid "
+     r"must increase; got start = 10.0 and stop = 10.0"),
+    (_set("hirai.ch3.omega.stop", 0.01), r"'hirai.ch3.omega': a grid must increase"),
+    (_set("sensitivity.frequency.log10_max", -3.0), r"'sensitivity.frequency': a grid "
+     r"must increase; got log10_min = -3.0 and log10_max = -3.0"),
+    (_set("railway.mass.ratio.max", 0.1), r"'railway.mass.ratio': a grid must increase"),
+    (_set("hydraulic.grid.tau", [0.3, 0.1, 0.2]), r"'hydraulic.grid.tau': the values of a "
+     r"grid must increase strictly"),
+    (_set("hydraulic.grid.R_f", [0.0, 0.5, 0.5]), r"'hydraulic.grid.R_f'"),
+    (_set("hydraulic.sweep_chunks", 10000), r"'hydraulic.sweep_chunks': 10000 chunks for "
+     r"2340 cases; allowed: 1 to 2340"),
+    (_set("hydraulic.grid.tau", [0.1 * i for i in range(1, 300)]), r"'hydraulic.grid.tau': "
+     r"299 values exceed limits.max_items = 200"),
+    (lambda d: (d["rootshift"]["basin"]["alpha1"].update(num=2000),
+                d["rootshift"]["basin"]["alpha2"].update(num=2000)),
+     r"'rootshift.basin': alpha1 2000 x alpha2 2000 = 4,000,000 cases exceed "
+     r"limits.max_points = 500,000"),
+    (_set("limits", {"max_pointz": 10}), r"field 'limits': Additional properties"),
+])
+def test_config_that_cannot_mean_what_it_says_is_refused(tmp_path, edit, message):
+    with pytest.raises(InputError, match=message):
+        load_config(_config_with(tmp_path, _edited(edit)))
+
+
+def test_a_deliberate_large_run_raises_the_limits(tmp_path):
+    def edit(data):
+        data["rootshift"]["basin"]["alpha1"]["num"] = 2000
+        data["rootshift"]["basin"]["alpha2"]["num"] = 2000
+        data["limits"] = {"max_points": 4_000_000}
+
+    assert load_config(_config_with(tmp_path, _edited(edit)))["limits"]["max_points"]
+
+
+def test_schema_messages_do_not_embed_huge_values(tmp_path):
+    text = _edited(_set("rootshift.example1.K0", "x" * 100_000))
+    with pytest.raises(InputError) as exc:
+        load_config(_config_with(tmp_path, text))
+    assert "rootshift/example1/K0" in str(exc.value) and len(str(exc.value)) < 2000
+
+
 @pytest.mark.parametrize("value", [".nan", ".inf", "-.inf"])
 def test_non_finite_numbers_are_refused_in_any_field(tmp_path, value):
     data = yaml.safe_load(CONFIG_TEXT)
@@ -113,3 +175,18 @@ def test_outputs_get_the_umask_mode_not_0600(tmp_path):
     finally:
         os.umask(old)
     assert (tmp_path / "x.txt").stat().st_mode & 0o777 == 0o644
+
+
+def test_temporaries_of_a_killed_writer_are_removed_and_user_files_kept(tmp_path):
+    from servorepro.fileio import atomic_path
+
+    target = tmp_path / "doc_fig1.check.csv"
+    stale = tmp_path / ".doc_fig1.check.csv.k1ll3d_x.csv"  # what mkstemp names them
+    mine = tmp_path / ".doc_fig1.check.csv.my-notes.csv"
+    stale.write_text("half a file")
+    mine.write_text("a user's file")
+    with atomic_path(target) as tmp:
+        tmp.write_text("id,status\n")
+    assert target.read_text() == "id,status\n"
+    assert not stale.exists() and mine.exists()
+    assert sorted(p.name for p in tmp_path.iterdir()) == [mine.name, target.name]

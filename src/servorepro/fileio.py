@@ -8,8 +8,10 @@ looks finished.
 from __future__ import annotations
 
 import contextlib
+import glob
 import math
 import os
+import re
 import tempfile
 from collections.abc import Iterator
 from pathlib import Path
@@ -101,8 +103,14 @@ def validate(data: Any, schema_name: str, what: str) -> None:
         lines = []
         for err in errors[:10]:
             field = "/".join(str(p) for p in err.absolute_path) or "<top level>"
-            lines.append(f"  field '{field}': {err.message}")
+            lines.append(f"  field '{field}': {_shorten(err.message)}")
         raise InputError(f"{what} does not match {schema_name}:\n" + "\n".join(lines))
+
+
+def _shorten(text: str, limit: int = 300) -> str:
+    """``text`` cut to ``limit`` characters: a schema message embeds the offending value,
+    which may be huge."""
+    return text if len(text) <= limit else f"{text[:limit]}... ({len(text)} characters)"
 
 
 def _umask() -> int:
@@ -111,11 +119,25 @@ def _umask() -> int:
     return mask
 
 
+def _temporaries(path: Path) -> list[Path]:
+    """Temporary files :func:`atomic_path` made for ``path`` (``.<name>.<8 chars><ext>``)."""
+    pattern = re.compile(rf"\.{re.escape(path.name)}\.[A-Za-z0-9_]{{8}}{re.escape(path.suffix)}")
+    return [p for p in path.parent.glob(f".{glob.escape(path.name)}.*")
+            if pattern.fullmatch(p.name)]
+
+
 @contextlib.contextmanager
 def atomic_path(path: str | Path) -> Iterator[Path]:
-    """Yield a temporary path beside ``path``; move it onto ``path`` on success."""
+    """Yield a temporary path beside ``path``; move it onto ``path`` on success.
+
+    Temporary files of ``path`` left by a killed writer are removed first (a failure
+    removes its own): one writer per output is guaranteed by the lock that Snakemake and
+    the CLI take, so such a file belongs to no running process.
+    """
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
+    for stale in _temporaries(path):
+        stale.unlink(missing_ok=True)
     fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=path.suffix)
     # mkstemp creates the file 0600; results are meant to be read by colleagues and
     # cluster users, so give it the mode a plain open() would (0666 minus the umask).

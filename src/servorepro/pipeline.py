@@ -16,6 +16,7 @@ import pandas as pd
 import yaml
 
 from .catalog import Item, config_slice, load_catalog, load_documents, load_steps
+from .config_checks import check_config
 from .figures import add_caption, save_figure
 from .fileio import InputError, atomic_path, load_yaml, validate, write_text
 from .ledger import basis_of, outcome_of
@@ -77,9 +78,11 @@ def output_paths(target_name: str, results_dir: str | Path = "results",
 
 
 def load_config(path: str | Path = CONFIG_PATH) -> dict[str, Any]:
-    """Load ``config/config.yaml`` and validate it (as Snakemake's ``validate`` does)."""
+    """Load ``config/config.yaml`` and validate it: the schema, then
+    :func:`servorepro.config_checks.check_config` (as the Snakefile does)."""
     config = load_yaml(path)
     validate(config, "config.schema.yaml", f"config {path}")
+    check_config(config)
     return config
 
 

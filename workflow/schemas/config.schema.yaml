@@ -29,6 +29,15 @@ $defs:
       stop: {type: number}
       num: {type: integer, minimum: 2, maximum: 2000}
 properties:
+  limits:
+    description: >-
+      bounds of the work one config may ask for (checked before computing, see
+      servorepro.config_checks); raise them for a deliberate large run
+    type: object
+    additionalProperties: false
+    properties:
+      max_points: {type: integer, minimum: 1, description: "cases of one computation (the product of its grids); default 500000"}
+      max_items: {type: integer, minimum: 1, description: "values of one list; default 200"}
   results_dir:
     description: >-
       where outputs go: a relative path inside the working directory (no leading /, no
