@@ -1,8 +1,8 @@
 """Tests of the H∞ norm and the checked Riccati synthesis (servorepro.hinf).
 
-The COMPleib and literature benchmarks live in ``../shared/benchmarks``; those tests skip
-when it is absent. A CI-sized subset runs by default; ``pytest -m slow`` runs every
-regular COMPleib plant.
+The COMPleib and literature benchmarks are the repository copy in ``tests/data/compleib``
+(read by :mod:`servorepro.hinf.compleib`). A CI-sized subset runs by default;
+``pytest -m slow`` runs every regular COMPleib plant.
 """
 
 from __future__ import annotations
@@ -12,7 +12,7 @@ import math
 import control as ct
 import numpy as np
 import pytest
-import slycot
+from hinf_helpers import ab13dd
 
 from servorepro.hinf import (
     HinfSynthesisError,
@@ -24,18 +24,6 @@ from servorepro.hinf import (
     sigma_max_grid,
 )
 from servorepro.hinf import compleib as cl
-
-HAVE_BENCH = cl.benchmark_dir().is_dir()
-needs_bench = pytest.mark.skipif(not HAVE_BENCH, reason="../shared/benchmarks not present")
-
-
-def ab13dd(sys: ct.StateSpace) -> float:
-    """slycot's L∞ norm (an independent implementation) of a stable system."""
-    n = sys.nstates
-    dico = "D" if sys.isdtime(strict=True) else "C"
-    return float(slycot.ab13dd(dico, "I", "N", "D", n, sys.ninputs, sys.noutputs,
-                               np.asarray(sys.A), np.eye(n), np.asarray(sys.B),
-                               np.asarray(sys.C), np.asarray(sys.D))[0])
 
 
 def random_stable(rng: np.random.Generator, n: int, m: int, p: int,
@@ -73,7 +61,7 @@ def test_norm_matches_ab13dd_and_grid(seed: int) -> None:
 
 
 @pytest.mark.parametrize("seed", range(4))
-def test_norm_discrete_matches_ab13dd(seed: int) -> None:
+def test_norm_discrete_matchesab13dd(seed: int) -> None:
     rng = np.random.default_rng(100 + seed)
     sys = random_stable(rng, 5, 2, 2, dt=0.01)
     norm, w_peak = hinf_norm_peak(sys)
@@ -161,8 +149,6 @@ def test_riccati_rejects_singular_and_bad_input() -> None:
 
 
 def _regular_compleib() -> list[str]:
-    if not HAVE_BENCH:
-        return []
     return [n for n, r in cl.reference_gammas().items() if r["regular"]]
 
 
@@ -190,7 +176,6 @@ def _check_design(plant: ct.StateSpace, nmeas: int, ncon: int, res,
     assert grid.max() <= res.gamma * (1 + 1e-6)
 
 
-@needs_bench
 @pytest.mark.parametrize("name", _riccati_params())
 def test_riccati_compleib_reference(name: str) -> None:
     b = cl.load_compleib(name)
@@ -200,7 +185,6 @@ def test_riccati_compleib_reference(name: str) -> None:
     assert res.gamma == pytest.approx(b.gamma_ref, rel=1e-3)
 
 
-@needs_bench
 @pytest.mark.parametrize("name, rel", [("SGC97_ex7_p907", 1e-4), ("BBMX07_example", 1e-5),
                                        ("ROCjl_Gsyn3", 1e-2)])
 def test_riccati_literature_cases(name: str, rel: float) -> None:
@@ -218,7 +202,6 @@ def test_riccati_literature_cases(name: str, rel: float) -> None:
         assert res.gamma == pytest.approx(math.sqrt(0.65), rel=1e-5)
 
 
-@needs_bench
 def test_compleib_loader_dimensions() -> None:
     names = cl.compleib_names(with_reference=False)
     assert len(names) == 111

@@ -1,13 +1,14 @@
-"""Loaders for the H∞ benchmark data in ``../shared/benchmarks/`` (COMPleib and three cases).
+"""Loaders for the H∞ benchmark data: COMPleib plants, their reference norms, three cases.
 
-The directory can be moved with the environment variable ``SERVOREPRO_BENCHMARKS``.
+The data live in the repository, ``tests/data/compleib/`` (``plants/<name>.json``,
+``compleib_reference_gammas.json``, ``hinf_misc_cases.json``; its README gives the source
+and provenance). Every loader takes ``root`` to read another folder of the same layout.
 """
 
 from __future__ import annotations
 
 import functools
 import json
-import os
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -16,14 +17,44 @@ import numpy as np
 
 from servorepro.paths import REPO_ROOT
 
-__all__ = ["BenchmarkPlant", "benchmark_dir", "compleib_names", "load_compleib",
-           "load_misc_case", "misc_case_names", "reference_gammas"]
+__all__ = ["DATA_DIR", "BenchmarkPlant", "benchmark_dir", "compleib_names", "has_data",
+           "load_compleib", "load_misc_case", "misc_case_names", "reference_gammas"]
 
 
-def benchmark_dir() -> Path:
-    """The benchmark folder (``$SERVOREPRO_BENCHMARKS`` or ``<repo>/../shared/benchmarks``)."""
-    env = os.environ.get("SERVOREPRO_BENCHMARKS")
-    return Path(env) if env else REPO_ROOT.parent / "shared" / "benchmarks"
+DATA_DIR = REPO_ROOT / "tests" / "data" / "compleib"
+
+
+def benchmark_dir(root: str | Path | None = None) -> Path:
+    """The benchmark data folder.
+
+    Parameters
+    ----------
+    root : str or Path, optional
+        A folder of the same layout; default the repository copy ``tests/data/compleib``.
+
+    Returns
+    -------
+    Path
+        The folder (not checked for existence; see :func:`has_data`).
+    """
+    return DATA_DIR if root is None else Path(root)
+
+
+def has_data(root: str | Path | None = None) -> bool:
+    """Whether the benchmark folder holds the plants and both reference files.
+
+    Parameters
+    ----------
+    root : str or Path, optional
+        As in :func:`benchmark_dir`.
+
+    Returns
+    -------
+    bool
+    """
+    d = benchmark_dir(root)
+    return ((d / "plants").is_dir() and (d / "compleib_reference_gammas.json").is_file()
+            and (d / "hinf_misc_cases.json").is_file())
 
 
 @dataclass(frozen=True)
@@ -64,55 +95,119 @@ def _assemble(m: dict) -> tuple[ct.StateSpace, int, int]:
 
 
 @functools.cache
-def reference_gammas() -> dict[str, dict]:
-    """The per-plant records of ``compleib_reference_gammas.json``."""
-    with open(benchmark_dir() / "compleib_reference_gammas.json") as fh:
+def _reference_file(folder: Path) -> dict[str, dict]:
+    with open(folder / "compleib_reference_gammas.json") as fh:
         return json.load(fh)["plants"]
 
 
-def compleib_names(with_reference: bool = True) -> list[str]:
-    """COMPleib plant names (only those with a reference gamma by default)."""
+def reference_gammas(root: str | Path | None = None) -> dict[str, dict]:
+    """The per-plant records of ``compleib_reference_gammas.json``.
+
+    Parameters
+    ----------
+    root : str or Path, optional
+        The data folder (default the repository copy, :func:`benchmark_dir`).
+
+    Returns
+    -------
+    dict of str to dict
+        Plant name -> its record (``gamma_opt_estimate``, the method values, ``regular``).
+    """
+    return _reference_file(benchmark_dir(root))
+
+
+def compleib_names(with_reference: bool = True, root: str | Path | None = None) -> list[str]:
+    """COMPleib plant names.
+
+    Parameters
+    ----------
+    with_reference : bool, optional
+        Only the plants with a reference norm (default), else every plant of ``plants/``.
+    root : str or Path, optional
+        The data folder (default the repository copy).
+
+    Returns
+    -------
+    list of str
+    """
     if with_reference:
-        return list(reference_gammas())
-    return sorted(p.stem for p in (benchmark_dir() / "compleib").glob("*.json"))
+        return list(reference_gammas(root))
+    return sorted(p.stem for p in (benchmark_dir(root) / "plants").glob("*.json"))
 
 
-def load_compleib(name: str) -> BenchmarkPlant:
+def load_compleib(name: str, root: str | Path | None = None) -> BenchmarkPlant:
     """Load one COMPleib plant by name (e.g. ``"AC4"``).
+
+    Parameters
+    ----------
+    name : str
+        The plant's COMPleib name.
+    root : str or Path, optional
+        The data folder (default the repository copy).
+
+    Returns
+    -------
+    BenchmarkPlant
+        The plant with its reference norm (``None`` without one) and record.
 
     Raises
     ------
     ValueError
-        If no such plant exists in the benchmark folder.
+        If no such plant exists in the data folder.
     """
-    path = benchmark_dir() / "compleib" / f"{name}.json"
+    path = benchmark_dir(root) / "plants" / f"{name}.json"
     if not path.is_file():
         raise ValueError(f"unknown COMPleib plant {name!r}; allowed: "
-                         f"{', '.join(compleib_names(with_reference=False))}")
+                         f"{', '.join(compleib_names(with_reference=False, root=root))}")
     with open(path) as fh:
         m = json.load(fh)
     plant, ny, nu = _assemble(m)
-    ref = reference_gammas().get(name)
+    ref = reference_gammas(root).get(name)
     return BenchmarkPlant(name, plant, ny, nu, ref["gamma_opt_estimate"] if ref else None,
                           ref or {k: m[k] for k in ("source_comment", "provenance") if k in m})
 
 
-def misc_case_names() -> list[str]:
-    """Names of the literature cases in ``hinf_misc_cases.json``."""
-    with open(benchmark_dir() / "hinf_misc_cases.json") as fh:
-        return list(json.load(fh))
+def _misc_cases(root: str | Path | None) -> dict:
+    with open(benchmark_dir(root) / "hinf_misc_cases.json") as fh:
+        return json.load(fh)
 
 
-def load_misc_case(name: str) -> BenchmarkPlant:
+def misc_case_names(root: str | Path | None = None) -> list[str]:
+    """Names of the literature cases in ``hinf_misc_cases.json``.
+
+    Parameters
+    ----------
+    root : str or Path, optional
+        The data folder (default the repository copy).
+
+    Returns
+    -------
+    list of str
+    """
+    return list(_misc_cases(root))
+
+
+def load_misc_case(name: str, root: str | Path | None = None) -> BenchmarkPlant:
     """Load one literature case (e.g. ``"BBMX07_example"``).
+
+    Parameters
+    ----------
+    name : str
+        The case's key in ``hinf_misc_cases.json``.
+    root : str or Path, optional
+        The data folder (default the repository copy).
+
+    Returns
+    -------
+    BenchmarkPlant
+        The plant, its reference norm and the case's notes and source.
 
     Raises
     ------
     ValueError
         If the name is not in ``hinf_misc_cases.json``.
     """
-    with open(benchmark_dir() / "hinf_misc_cases.json") as fh:
-        cases = json.load(fh)
+    cases = _misc_cases(root)
     if name not in cases:
         raise ValueError(f"unknown case {name!r}; allowed: {', '.join(cases)}")
     rec = cases[name]
