@@ -7,16 +7,15 @@ import unicodedata
 from pathlib import Path
 
 import matplotlib
+import matplotlib_fontja  # noqa: F401  (registers IPAexGothic for the Japanese captions)
+from matplotlib.figure import Figure
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import matplotlib_fontja  # noqa: E402,F401  (registers IPAexGothic for the Japanese captions)
-from matplotlib.figure import Figure  # noqa: E402
+from .catalog import Item
+from .fileio import atomic_path
 
-from .catalog import Item  # noqa: E402
-from .fileio import atomic_path  # noqa: E402
-
-plt.rcParams.update({
+# Figures are made with matplotlib.figure.Figure directly (no pyplot: no GUI backend, no
+# global figure manager, and a shorter start-up of every job); savefig renders with Agg.
+matplotlib.rcParams.update({
     "font.family": ["IPAexGothic", "DejaVu Sans"],
     "svg.hashsalt": "servorepro",  # deterministic SVG ids
     "svg.fonttype": "none",
@@ -31,7 +30,8 @@ _METADATA = {"png": {"Software": None}, "svg": {"Date": None, "Creator": None}}
 def new_figure(nrows: int = 1, ncols: int = 1, width: float = 7.0, height: float = 4.5,
                **kwargs) -> tuple[Figure, object]:
     """A figure with ``nrows x ncols`` axes (returned as ``plt.subplots`` does)."""
-    fig, axes = plt.subplots(nrows, ncols, figsize=(width, height), squeeze=True, **kwargs)
+    fig = Figure(figsize=(width, height))
+    axes = fig.subplots(nrows, ncols, squeeze=True, **kwargs)
     return fig, axes
 
 
@@ -77,4 +77,3 @@ def save_figure(fig: Figure, png: str | Path, svg: str | Path) -> None:
         fig.savefig(tmp, format="png", dpi=130, metadata=_METADATA["png"])
     with atomic_path(svg) as tmp:
         fig.savefig(tmp, format="svg", metadata=_METADATA["svg"])
-    plt.close(fig)
