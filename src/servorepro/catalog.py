@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import copy
+import functools
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -34,25 +36,36 @@ class Item:
         return f"{self.original}{ja} — {self.caption_en}"
 
 
-def load_documents(path: str | Path = CATALOG_PATH) -> dict[str, dict]:
-    """The catalog's ``documents`` section: seed, Japanese/English titles, spec files."""
+def _read(path: str | Path) -> dict[str, Any]:
+    """The validated catalog file, read once per process while it is unchanged (a build
+    asks for it several times); callers get copies."""
+    path = Path(path).resolve()
+    stat = path.stat() if path.exists() else None
+    return _read_cached(path, stat.st_mtime_ns if stat else 0, stat.st_size if stat else 0)
+
+
+@functools.lru_cache(maxsize=4)
+def _read_cached(path: Path, mtime_ns: int, size: int) -> dict[str, Any]:
     data = load_yaml(path)
     validate(data, "catalog.schema.yaml", f"catalog {path}")
-    return data["documents"]
+    return data
+
+
+def load_documents(path: str | Path = CATALOG_PATH) -> dict[str, dict]:
+    """The catalog's ``documents`` section: seed, Japanese/English titles, spec files,
+    library code and builder modules."""
+    return copy.deepcopy(_read(path)["documents"])
 
 
 def load_steps(path: str | Path = CATALOG_PATH) -> dict[str, dict[str, Any]]:
     """The catalog's shared steps: name -> doc, config keys, output (relative to
     results_dir), optional scatter key, resources."""
-    data = load_yaml(path)
-    validate(data, "catalog.schema.yaml", f"catalog {path}")
-    return data.get("steps", {})
+    return copy.deepcopy(_read(path).get("steps", {}))
 
 
 def load_catalog(path: str | Path = CATALOG_PATH) -> dict[str, Item]:
     """Return the catalog items keyed by target name, in document order."""
-    data = load_yaml(path)
-    validate(data, "catalog.schema.yaml", f"catalog {path}")
+    data = copy.deepcopy(_read(path))
     items: dict[str, Item] = {}
     documents = data["documents"]
     for name, step in data.get("steps", {}).items():

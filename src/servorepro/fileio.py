@@ -8,6 +8,7 @@ looks finished.
 from __future__ import annotations
 
 import contextlib
+import functools
 import glob
 import math
 import os
@@ -27,30 +28,57 @@ class InputError(ValueError):
     """A configuration, reference or catalog file is malformed."""
 
 
-class _StrictLoader(yaml.SafeLoader):
-    """SafeLoader that refuses what our input files never need and a typo can produce:
-    a key given twice in one mapping (PyYAML silently keeps the last) and aliases (an
-    alias bomb expands to gigabytes; no config, reference or catalog file uses them)."""
+# libyaml's parser when PyYAML has it (about 6x faster on the 350 kB reference files that
+# every job reads); the pure-Python one otherwise. Both construct with SafeConstructor.
+_SafeBase = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
 
-    def compose_node(self, parent: Any, index: Any) -> Any:
-        if self.check_event(yaml.AliasEvent):
-            event = self.peek_event()
+
+class _StrictLoader(_SafeBase):  # type: ignore[misc,valid-type]
+    """Safe loader that refuses what our input files never need and a typo can produce:
+    a key given twice in one mapping (PyYAML silently keeps the last) and aliases (an
+    alias bomb expands to gigabytes; no config, reference or catalog file uses them).
+
+    An alias is a second reference to an already composed node: it is refused when the
+    constructor meets a node for the second time, before anything is expanded."""
+
+    def construct_document(self, node: yaml.Node) -> Any:
+        self._visited: set[int] = set()
+        return super().construct_document(node)
+
+    def construct_object(self, node: yaml.Node, deep: bool = False) -> Any:
+        if id(node) in self._visited:
+            anchor = f"*{node.anchor} " if getattr(node, "anchor", None) else ""
             raise yaml.constructor.ConstructorError(
-                None, None, f"alias *{event.anchor} is not allowed (write the value out)",
-                event.start_mark)
-        return super().compose_node(parent, index)
+                None, None, f"alias {anchor}is not allowed (write the value out)",
+                node.start_mark)
+        self._visited.add(id(node))
+        return super().construct_object(node, deep=deep)
 
     def construct_mapping(self, node: yaml.MappingNode, deep: bool = False) -> dict:
         seen: dict[Any, yaml.Mark] = {}
         for key_node, _ in node.value:
-            key = self.construct_object(key_node, deep=True)
+            key = ((key_node.tag, key_node.value) if isinstance(key_node, yaml.ScalarNode)
+                   else id(key_node))
             if key in seen:
                 first = seen[key]
                 raise yaml.constructor.ConstructorError(
-                    None, None, f"key {key!r} given twice (first on line {first.line + 1})",
+                    None, None, f"key {key_node.value!r} given twice (first on line "
+                    f"{first.line + 1})",
                     key_node.start_mark)
             seen[key] = key_node.start_mark
         return super().construct_mapping(node, deep=deep)
+
+
+def _first_alias(path: Path) -> yaml.MarkedYAMLError | None:
+    """An error naming the first alias of ``path`` and where it is used (libyaml's
+    composer keeps neither once it has resolved the alias)."""
+    with path.open(encoding="utf-8") as fh:
+        for token in yaml.scan(fh, Loader=_SafeBase):
+            if isinstance(token, yaml.AliasToken):
+                return yaml.constructor.ConstructorError(
+                    None, None, f"alias *{token.value} is not allowed (write the value out)",
+                    token.start_mark)
+    return None
 
 
 def non_finite_numbers(data: Any, where: str = "") -> list[str]:
@@ -72,11 +100,13 @@ def load_yaml(path: str | Path, strict: bool = True) -> Any:
     default, for every user-edited input) refuses duplicate keys, aliases and non-finite
     numbers; the project's own schemas are read with the plain safe loader."""
     path = Path(path)
-    loader = _StrictLoader if strict else yaml.SafeLoader
+    loader = _StrictLoader if strict else _SafeBase
     try:
         with path.open(encoding="utf-8") as fh:
             data = yaml.load(fh, Loader=loader)  # noqa: S506 (both are SafeLoaders)
     except yaml.MarkedYAMLError as exc:
+        if "alias" in str(exc.problem):
+            exc = _first_alias(path) or exc  # name the alias and where it is used
         mark = exc.problem_mark or exc.context_mark
         where = f"{path}:{mark.line + 1}:{mark.column + 1}" if mark else str(path)
         raise InputError(f"{where}: not valid YAML: {exc.problem or exc}") from exc
@@ -91,14 +121,18 @@ def load_yaml(path: str | Path, strict: bool = True) -> Any:
     return data
 
 
+@functools.cache
+def _validator(schema_name: str) -> jsonschema.Draft202012Validator:
+    return jsonschema.Draft202012Validator(load_yaml(SCHEMA_DIR / schema_name, strict=False))
+
+
 def validate(data: Any, schema_name: str, what: str) -> None:
     """Validate ``data`` against ``workflow/schemas/<schema_name>``.
 
     The error names the offending field (as a path) and what the schema allows.
     """
-    schema = load_yaml(SCHEMA_DIR / schema_name, strict=False)
-    validator = jsonschema.Draft202012Validator(schema)
-    errors = sorted(validator.iter_errors(data), key=lambda e: list(e.absolute_path))
+    errors = sorted(_validator(schema_name).iter_errors(data),
+                    key=lambda e: list(e.absolute_path))
     if errors:
         lines = []
         for err in errors[:10]:
