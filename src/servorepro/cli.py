@@ -82,6 +82,7 @@ def _ledger(results: Path) -> int:
 
 
 def main(argv: list[str] | None = None) -> int:
+    """Run the command line (``argv`` without the program name); return the exit status."""
     parser = argparse.ArgumentParser(prog="servorepro", description=__doc__,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--version", action="version",

@@ -44,10 +44,14 @@ calibrations are checked but never counted as agreement."""
 
 
 def read_checks(path: Path) -> pd.DataFrame:
+    """A check file as strings (empty cells stay empty, not NaN)."""
     return pd.read_csv(path, dtype=str, keep_default_na=False)
 
 
 def outcome_of(item: Item, checks: pd.DataFrame | None) -> str:
+    """The ledger outcome of an item from its checks alone: schematic, failing, pending,
+    reproduced, partly-reproduced, discrepancy, computed or not-reproducible (see
+    :data:`EXPLANATION`)."""
     if item.kind == "schematic":
         return "schematic"
     # A failing entry shows even on an experimental item whose simulated counterpart is
@@ -68,6 +72,9 @@ def outcome_of(item: Item, checks: pd.DataFrame | None) -> str:
 
 
 def basis_of(item: Item, checks: pd.DataFrame | None, reference: Reference | None) -> str:
+    """The basis of an item's outcome: ``with-assumptions`` (a calibration or an assumed
+    value), ``with-corrections`` (a corrected equation of the source) or ``as-printed``;
+    empty for schematics and items without checks."""
     if item.kind == "schematic" or checks is None:
         return ""
     if (checks["kind"] == "calibration").any() or (
@@ -181,6 +188,8 @@ def summary_line(part: pd.DataFrame) -> str:
 
 
 def coverage_line(reference: Reference) -> str:
+    """One line of a document's coverage: checkable items, carried, not carried (by
+    category)."""
     cov = coverage(reference)
     reasons = Counter(item["category"] for item in reference.not_carried)
     why = ", ".join(f"{k} {v}" for k, v in sorted(reasons.items()))
@@ -232,6 +241,7 @@ def render_markdown(ledger: pd.DataFrame, catalog: dict[str, Item],
 
 
 def write_ledger(ledger: pd.DataFrame, markdown: str, csv_path: Path, md_path: Path) -> None:
+    """Write the ledger table and its Markdown rendering atomically."""
     with atomic_path(csv_path) as tmp:
         ledger.to_csv(tmp, index=False)
     write_text(md_path, markdown)

@@ -121,6 +121,8 @@ def _looks_numeric(text: str) -> bool:
 
 
 def comparison_of(entry: dict[str, Any]) -> str:
+    """How an entry is compared: its ``compare`` field, else ``close`` for a number and
+    ``eq`` for anything else."""
     if "compare" in entry:
         return entry["compare"]
     value = entry["value"]
@@ -151,6 +153,7 @@ def agrees(entry: dict[str, Any], obtained: Any) -> bool:
 
 
 def describe_tolerance(entry: dict[str, Any]) -> str:
+    """The tolerance of an entry in words, as the check file shows it."""
     compare = comparison_of(entry)
     if compare == "eq":
         return "exact"
@@ -163,6 +166,8 @@ def describe_tolerance(entry: dict[str, Any]) -> str:
 
 
 def status_of(entry: dict[str, Any], obtained: Any, present: bool) -> str:
+    """Status of one entry: ``missing`` (not obtained), ``pass``/``fail`` for an entry
+    expected to pass, ``discrepancy``/``unexpected-pass`` for one expected not to."""
     if not present:
         return "missing"
     ok = agrees(entry, obtained)

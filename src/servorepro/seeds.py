@@ -174,6 +174,8 @@ def load_seed(doc: str, seed_dir: Path = SEED_DIR) -> Seed:
 
 
 def main(argv: list[str]) -> int:
+    """``python -m servorepro.seeds find <doc> <text>`` | ``show <doc> <line>``; returns the
+    exit status."""
     if len(argv) >= 3 and argv[0] == "find":
         seed = load_seed(argv[1])
         lines = seed.find_all(" ".join(argv[2:]))
