@@ -1,16 +1,25 @@
 #!/usr/bin/env bash
-# Set up, then run the linter and the test suite (what CI runs): both tiers, the fast one
-# (library and builder unit tests) and the production one (Snakemake runs, the full
-# reproduction, SLURM, wheel install). `--fast` runs only the fast tier (a few minutes);
-# other arguments go to pytest.
+# Set up, then run the linter and the test suite (what CI runs) in two tiers: the fast one
+# (library and builder unit tests, on 2 processes) and the production one (Snakemake runs,
+# the full reproduction, SLURM, wheel install; one at a time, each uses the cores itself).
+#   bash scripts/test.sh            both tiers
+#   bash scripts/test.sh --fast     the fast tier only (the edit-test loop)
+# Further arguments go to pytest.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 source "$root/scripts/setup.sh"
 cd "$root"
 ruff check src tests workflow/scripts benchmarks
-if [[ "${1:-}" == "--fast" ]]; then
-  shift
-  python -m pytest -m "not slow and not production" "$@"
-else
-  python -m pytest "$@"
+fast=0
+if [[ "${1:-}" == "--fast" ]]; then fast=1; shift; fi
+tier() {  # pytest's status 5 ("no tests collected", e.g. a file of the other tier) is fine
+  local rc=0
+  python -m pytest "$@" || rc=$?
+  [[ $rc == 0 || $rc == 5 ]] || exit $rc
+}
+echo "tests: fast tier" >&2
+tier -m "not slow and not production" -n 2 --dist loadfile "$@"
+if [[ $fast == 0 ]]; then
+  echo "tests: production tier" >&2
+  tier -m "production and not slow" "$@"
 fi
