@@ -2,19 +2,26 @@
 
 from __future__ import annotations
 
+import copy
+
 import numpy as np
 import pytest
 
+from servorepro.fileio import InputError
 from servorepro.rootshift import (
     AffinePolynomial,
     Increment,
+    RootShiftDivergence,
     RootShiftError,
+    basin_of_convergence,
     elementary_symmetric,
     elementary_symmetric_jacobian,
+    match_roots,
     place_root_least_squares,
     shift_roots,
+    shift_roots_batch,
 )
-from servorepro.targets.rootshift import example1_history, example2_history
+from servorepro.targets.rootshift import basin, example1_history, example2_history, fig1, fig3
 
 EX1 = AffinePolynomial([[-0.26, 1.0], [-0.26, 0.5], [0.0013, 0.0]])
 EX2 = AffinePolynomial([[2.0, 0.5, 0.5], [3.0, 0.5, 1.0], [0.021, 0.0, 0.0]])
@@ -148,3 +155,149 @@ def test_bad_arguments_name_the_problem(kwargs, message):
 @pytest.mark.parametrize("name", ["rootshift_fig1", "rootshift_fig2", "rootshift_fig3"])
 def test_targets_meet_their_reference_entries(target_ok, name):
     target_ok(name)
+
+
+def test_elementary_symmetric_is_numpy_poly_to_the_last_bit_for_stacks():
+    rng = np.random.default_rng(1)
+    a = rng.normal(size=(500, 4)) * rng.choice([1e-3, 1.0, 1e3], size=(500, 4))
+    stacked = elementary_symmetric(a)
+    assert stacked.shape == (500, 4)
+    np.testing.assert_array_equal(stacked, [np.poly(-row)[1:] for row in a])
+    J = elementary_symmetric_jacobian(a[:3])
+    for row, Jrow in zip(a[:3], J, strict=True):
+        for k in range(4):
+            np.testing.assert_array_equal(Jrow[1:, k], np.poly(-np.delete(row, k))[1:])
+        np.testing.assert_array_equal(Jrow[0], 1.0)
+    c = np.array([[0.1 + 0.2j, 0.1 - 0.2j, 0.5]])
+    np.testing.assert_array_equal(elementary_symmetric(c)[0], np.poly(-c[0])[1:])
+
+
+def test_batch_run_equals_one_run_per_guess_bit_for_bit(config):
+    """Stacked iterations give shift_roots's final roots exactly, singular guesses marked."""
+    ex1 = config["rootshift"]["example1"]
+    inc = ex1["cases"]["a"]["increments"]
+    grid = np.linspace(0.0, 0.3, 7)
+    guesses = np.array([[x, y, 0.12] for x in grid for y in grid])
+    batch = shift_roots_batch(EX1, guesses, ex1["K0"], 3, [0, 1, 2], inc)
+    assert batch.singular.sum() == grid.size  # alpha1_0 = alpha2_0: a double root
+    for guess, alpha, K, res, singular in zip(guesses, batch.alpha, batch.K,
+                                              batch.max_residual, batch.singular, strict=True):
+        try:
+            h = shift_roots(EX1, guess, ex1["K0"], 3, [0, 1, 2], inc, check_divergence=False)
+        except RootShiftError:
+            assert singular and np.all(np.isnan(alpha))
+            continue
+        assert not singular
+        np.testing.assert_array_equal(alpha, h.alpha[-1])
+        np.testing.assert_array_equal(K, h.K[-1])
+        assert res == h.max_residual() or (np.isnan(res) and np.isnan(h.max_residual()))
+
+
+def test_batch_run_refuses_the_sign_choice_variant():
+    with pytest.raises(ValueError, match="fixed-sign increments only"):
+        shift_roots_batch(EX1, [[0.1, 0.11, 0.12]], [0.6], 3, [0, 1, 2], ["±1e-2"])
+
+
+def test_basin_of_convergence_contains_case_a_and_least_squares_agrees(config):
+    ex1 = config["rootshift"]["example1"]
+    guesses = [[0.10, 0.11, 0.12], [0.25, 0.24, 0.12], [0.1, 0.1, 0.12]]
+    b = basin_of_convergence(EX1, guesses, ex1["K0"], 2, ex1["cases"]["a"]["increments"],
+                             1e-10)
+    assert b.method_converged.tolist() == [True, False, False]
+    assert b.method.singular.tolist() == [False, False, True]
+    assert b.lsq[0].converged
+    np.testing.assert_allclose(np.sort(b.lsq[0].alpha), np.sort(b.method.alpha[0]), atol=1e-9)
+    with pytest.raises(ValueError, match="shifted root must start at one value"):
+        basin_of_convergence(EX1, [[0.1, 0.11, 0.12], [0.1, 0.11, 0.13]], [0.6], 2, [0.01],
+                             1e-10)
+
+
+def test_match_roots_pairs_one_to_one():
+    roots = np.array([1.0 + 1.0j, 1.0 - 1.0j, -2.0])
+    assert match_roots([-2.0, 1.0 - 1.0j, 1.0 + 1.0j], roots) == 0.0
+    # The nearest root of both 0.9 and 1.1 is 1: one of them must take 3 instead.
+    assert match_roots([0.9, 1.1], [1.0, 3.0]) == pytest.approx(1.9)
+    with pytest.raises(ValueError, match="as many approximate roots"):
+        match_roots([1.0], roots)
+
+
+def test_history_analyses_of_case_a(config):
+    h = example1_history(config["rootshift"]["example1"], "a")
+    assert h.first_constant_iteration(5e-10) == 6
+    assert h.first_constant_iteration(1.0) == 0
+    factor, rises = h.max_rise_factor(1e-14)
+    assert rises == 0 and factor < 1.0  # (a) falls at every step above the float floor
+    assert h.root_mismatch() < 1e-12
+
+
+def test_diverging_schedule_raises_naming_its_parameters():
+    inc = [10.0, 100.0, 1e3, 1e4]
+    with pytest.raises(RootShiftDivergence) as info:
+        shift_roots(EX1, [0.10, 0.11, 0.12], [0.6], 3, [0, 1, 2], inc)
+    message = str(info.value)
+    assert info.value.step == 1
+    for part in ("rose at every step from step 1 to step 4", "alpha0=[0.1, 0.11, 0.12]",
+                 "K0=[0.6]", "increments=[10.0, 100.0, 1000.0, 10000.0]", "11110.1"):
+        assert part in message
+    h = shift_roots(EX1, [0.10, 0.11, 0.12], [0.6], 3, [0, 1, 2], inc, check_divergence=False)
+    assert h.divergence_step() == 1 and h.alpha[-1, 2] == pytest.approx(11110.12)
+
+
+def test_overflowing_schedule_raises_at_the_first_non_finite_step():
+    with np.errstate(all="ignore"), pytest.raises(RootShiftDivergence,
+                                                  match="iterate of step 2 is not finite"):
+        shift_roots(EX1, [0.10, 0.11, 0.12], [0.6], 3, [0, 1, 2], [1e200] * 3)
+
+
+@pytest.mark.parametrize("case", list("abcdef"))
+def test_documented_cases_do_not_diverge(config, case):
+    """(b) and (c) do not converge within their steps but are not diverging at the end."""
+    h = example1_history(config["rootshift"]["example1"], case)
+    assert h.divergence_step() is None
+
+
+def test_residual_at_the_rounding_floor_is_not_a_divergence():
+    """An exact initial guess with zero increments: residuals are rounding noise only."""
+    K = [0.5926873551663934]
+    alpha0 = np.sort(-EX1.roots(K).real)
+    h = shift_roots(EX1, alpha0, K, 3, [0, 1, 2], [0.0, 0.0, 0.0])
+    assert np.all(np.max(np.abs(h.g), axis=1) <= h.residual_floor())
+
+
+def _edit(section: dict, path: str, value):
+    node = section
+    *parents, last = path.split(".")
+    for key in parents:
+        node = node[int(key)] if isinstance(node, list) else node[key]
+    if isinstance(node, list):
+        node[int(last)] = value
+    else:
+        node[last] = value
+
+
+@pytest.mark.parametrize("builder, path, value, message", [
+    (fig1, "example1.D.2", [0.0013], r"'rootshift\.example1\.D\[2\]': every row needs the same"),
+    (fig1, "example1.D.1", [-0.26, "x"], r"'rootshift\.example1\.D\[1\]\[1\]': a number"),
+    (fig1, "example1.D", [[1.0], [2.0], [3.0]], r"'rootshift\.example1\.D': rows need at least"),
+    (fig1, "example1.K0", [0.6, 0.1], r"'rootshift\.example1\.K0': 1 numbers"),
+    (fig1, "example1.shifted_root", 4,
+     r"'rootshift\.example1\.shifted_root': a root number 1\.\.3"),
+    (fig1, "example1.shifted_root", 0, r"'rootshift\.example1\.shifted_root'"),
+    (fig1, "example1.cases.b.alpha0", [0.25, 0.24], r"'rootshift\.example1\.cases\.b\.alpha0': 3"),
+    (fig1, "example1.cases.d.increments.0", "±1e-2e", r"cases\.d\.increments\[0\]': '±1e-2e' is"),
+    (fig1, "example1.cases.a.increments.1", "±", r"cases\.a\.increments\[1\]'.*'±<number>'"),
+    (fig1, "example1.cases.a.increments.2", "1e-4.5", r"cases\.a\.increments\[2\]'"),
+    (fig1, "example1.cases.a.increments.3", None, r"cases\.a\.increments\[3\]'"),
+    (fig1, "example1.cases.c.increments", [], r"cases\.c\.increments': a non-empty list"),
+    (fig3, "example2.D.2", [0.021, 0.0], r"'rootshift\.example2\.D\[2\]': every row"),
+    (fig3, "example2.K0", [-0.88], r"'rootshift\.example2\.K0': 2 numbers"),
+    (fig3, "example2.alpha0_imag", [0.103, -0.104], r"'rootshift\.example2\.alpha0_imag': 3"),
+    (basin, "example1.cases.a.increments.0", "±1e-2",
+     r"'rootshift\.example1\.cases\.a\.increments\[0\]': the basin map runs"),
+    (basin, "example1.shifted_root", 2, r"'rootshift\.basin': the basin maps"),
+])
+def test_bad_config_is_refused_before_computing(config, builder, path, value, message):
+    settings = copy.deepcopy(config["rootshift"])
+    _edit(settings, path, value)
+    with pytest.raises(InputError, match=message):
+        builder(settings, {})

@@ -24,18 +24,23 @@ full nonlinear root-placement system) used to compare basins of convergence.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
 from numpy.typing import ArrayLike
-from scipy.optimize import least_squares
+from scipy.optimize import least_squares, linear_sum_assignment
 
 
 class RootShiftError(RuntimeError):
     """The linearised system of a step is singular; ``step`` is the failing step."""
 
     step: int | None = None
+
+
+class RootShiftDivergence(RootShiftError):
+    """The iteration moves away from every root set (see :meth:`RootShiftHistory.divergence_step`);
+    ``step`` is the step from which it diverges."""
 
 
 @dataclass(frozen=True)
@@ -75,17 +80,56 @@ class AffinePolynomial:
 
 
 def elementary_symmetric(alpha: ArrayLike) -> np.ndarray:
-    """``[e_1, ..., e_n]`` of ``alpha``: the coefficients of ``prod(x + alpha_i)``."""
-    return np.poly(-np.asarray(alpha))[1:]
+    """Elementary symmetric polynomials of the roots, for one set or a stack of sets.
+
+    Parameters
+    ----------
+    alpha : array_like, shape (..., n)
+        Root magnitudes in the paper's sign convention (roots are ``-alpha``); real or
+        complex, any unit.
+
+    Returns
+    -------
+    numpy.ndarray, shape (..., n)
+        ``[e_1, ..., e_n]``: the coefficients of ``prod(x + alpha_i)`` below the leading 1
+        (``e_i`` in the unit of ``alpha`` to the power ``i``).
+    """
+    alpha = np.asarray(alpha)
+    if np.iscomplexobj(alpha) and alpha.shape[-1] > 0:
+        # numpy.poly's complex convolution; the iterations of a complex-root problem reach
+        # exactly singular steps (example 2), so their rounding is kept as it is.
+        flat = alpha.reshape(-1, alpha.shape[-1])
+        return np.array([np.poly(-a)[1:] for a in flat]).reshape(alpha.shape)
+    n = alpha.shape[-1]
+    e = np.zeros((*alpha.shape[:-1], n + 1))
+    e[..., 0] = 1.0
+    # Multiply by (x + alpha_k) one factor at a time: the operations of numpy.poly, so the
+    # result is the same to the last bit, for a whole stack of root sets at once.
+    for k in range(n):
+        e[..., 1:k + 2] = e[..., 1:k + 2] + e[..., 0:k + 1] * alpha[..., k:k + 1]
+    return e[..., 1:]
 
 
 def elementary_symmetric_jacobian(alpha: ArrayLike) -> np.ndarray:
-    """``J[i, k] = d e_{i+1} / d alpha_k = e_i(alpha without alpha_k)`` (``e_0 = 1``)."""
+    """Derivatives of the elementary symmetric polynomials with respect to the roots.
+
+    Parameters
+    ----------
+    alpha : array_like, shape (..., n)
+        Root magnitudes (roots are ``-alpha``), real or complex.
+
+    Returns
+    -------
+    numpy.ndarray, shape (..., n, n)
+        ``J[..., i, k] = d e_{i+1} / d alpha_k = e_i(alpha without alpha_k)``
+        (``e_0 = 1``).
+    """
     alpha = np.asarray(alpha)
-    n = alpha.size
-    J = np.zeros((n, n), dtype=alpha.dtype)
+    n = alpha.shape[-1]
+    J = np.zeros((*alpha.shape, n), dtype=np.result_type(alpha, float))
+    J[..., 0, :] = 1.0
     for k in range(n):
-        J[:, k] = np.concatenate(([1.0], elementary_symmetric(np.delete(alpha, k))))
+        J[..., 1:, k] = elementary_symmetric(np.delete(alpha, k, axis=-1))
     return J
 
 
@@ -158,6 +202,71 @@ class RootShiftHistory:
     def polynomial_roots(self, j: int = -1) -> np.ndarray:
         """Roots of ``f(x; K[j])`` by ``numpy.roots`` (the independent cross-check)."""
         return self.poly.roots(self.K[j])
+
+    def root_mismatch(self, j: int = -1) -> float:
+        """Max distance between the iterate's roots ``-alpha[j]`` and ``numpy.roots`` of
+        ``f(x; K[j])``, both sorted (unit of ``x``)."""
+        ours = np.sort_complex(-np.asarray(self.alpha[j], dtype=complex))
+        ref = np.sort_complex(self.polynomial_roots(j).astype(complex))
+        return float(np.max(np.abs(ours - ref)))
+
+    def first_constant_iteration(self, tol: float) -> int:
+        """First ``j`` from which every later iterate stays within ``tol`` (unit of
+        ``alpha``, max over the roots) of the final one."""
+        dev = np.max(np.abs(self.alpha - self.alpha[-1]), axis=1)
+        later_max = np.maximum.accumulate(dev[::-1])[::-1]
+        return int(np.argmax(later_max <= tol))
+
+    def max_rise_factor(self, floor: float) -> tuple[float, int]:
+        """Largest step-to-step ratio ``max|g|_(j+1) / max|g|_j`` and the number of rises.
+
+        Steps that end at or below ``floor`` (unit of ``g``; e.g. the float64 noise level)
+        are left out. Returns ``(0.0, 0)`` when no step is above the floor.
+        """
+        g = np.max(np.abs(self.g), axis=1)
+        ratios = [g[k + 1] / g[k] for k in range(g.size - 1) if g[k + 1] > floor]
+        rises = sum(r > 1.0 for r in ratios)
+        return (max(ratios) if ratios else 0.0), rises
+
+    def residual_floor(self) -> np.ndarray:
+        """Rounding bound of ``max_i |g_i|`` at each iterate (same unit as ``g``).
+
+        ``8 n eps max_i sum_k |C_k| |alpha_i|^(n-k)``: a residual below it is the rounding
+        of evaluating ``f(-alpha_i; K)`` itself, not a distance from a root.
+        """
+        n = self.poly.degree
+        floor = [np.max(np.polyval(np.abs(self.poly.coefficients(K)), np.abs(a)))
+                 for K, a in zip(self.K, self.alpha, strict=True)]
+        return 8.0 * n * np.finfo(float).eps * np.array(floor)
+
+    def divergence_step(self) -> int | None:
+        """First step of a divergence of the iteration, or None when it does not diverge.
+
+        The iteration diverges at the first step whose iterate is not finite; and it ends
+        diverging when its last step raised ``max_i |g_i|`` above the previous step's and
+        above the initial guess's value (beyond :meth:`residual_floor`): each step is a
+        Newton step on ``C(K) = e(alpha)``, which reduces the residual inside its region
+        of contraction (eq. 2.9), so a run that ends above its start and still rising is
+        moving away from every root set. The step returned is then the first of that
+        final uninterrupted rise. Runs that do not converge within their steps but are
+        still approaching a root set (cases (b), (c) of example 1) do not diverge.
+
+        Returns
+        -------
+        int or None
+            Step index ``j`` (1-based, as in :attr:`iterations`).
+        """
+        finite = np.all(np.isfinite(self.alpha), axis=1) & np.all(np.isfinite(self.K), axis=1)
+        if not np.all(finite):
+            return int(np.argmin(finite))
+        g = np.max(np.abs(self.g), axis=1)
+        floor = self.residual_floor()
+        if g.size < 2 or not (g[-1] > g[-2] and g[-1] > g[0] and g[-1] > floor[-1]):
+            return None
+        first = g.size - 1
+        while first > 1 and g[first - 1] > g[first - 2]:
+            first -= 1
+        return first
 
 
 def component_labels(n_params: int, degree: int) -> list[str]:
@@ -243,10 +352,29 @@ def _step(poly: AffinePolynomial, K: np.ndarray, alpha: np.ndarray, shifted: int
             (trial[+1.0][0], trial[-1.0][0]))
 
 
+def _check_components(P: int, n: int, shifted: int, unknowns: Sequence[int],
+                      complex_roots: bool) -> list[int]:
+    """The unknown component indices as ints, after checking them against ``theta``."""
+    n_theta = P + 2 * n if complex_roots else P + n
+    n_eq = 2 * n if complex_roots else n
+    unknowns = [int(u) for u in unknowns]
+    if len(unknowns) != n_eq or len(set(unknowns)) != n_eq:
+        raise ValueError(f"need {n_eq} distinct unknown components, got {unknowns}")
+    if not 0 <= shifted < n_theta or shifted in unknowns \
+            or any(not 0 <= u < n_theta for u in unknowns):
+        raise ValueError(f"component indices must be in 0..{n_theta - 1} and the shifted "
+                         f"component ({shifted}) must not be an unknown")
+    return unknowns
+
+
+def _increments(increments: Sequence[float | str | Increment]) -> list[Increment]:
+    return [inc if isinstance(inc, Increment) else Increment.parse(inc) for inc in increments]
+
+
 def shift_roots(poly: AffinePolynomial, alpha0: ArrayLike, K0: ArrayLike, shifted: int,
                 unknowns: Sequence[int], increments: Sequence[float | str | Increment],
-                complex_roots: bool | None = None, solver: str = "solve"
-                ) -> RootShiftHistory:
+                complex_roots: bool | None = None, solver: str = "solve",
+                check_divergence: bool = True) -> RootShiftHistory:
     """Run the iterative root-shifting method.
 
     Parameters
@@ -255,9 +383,9 @@ def shift_roots(poly: AffinePolynomial, alpha0: ArrayLike, K0: ArrayLike, shifte
         The polynomial ``f(x; K)`` of degree ``n`` with ``P`` parameters.
     alpha0 : array_like, length n
         Initial root guesses in the paper's sign convention (roots are ``-alpha``); real or
-        complex.
+        complex, in the unit of ``x``.
     K0 : array_like, length P
-        Initial parameter values.
+        Initial parameter values (the unit of each ``K_t`` is set by ``D``).
     shifted : int
         Index into ``theta = [K, Re alpha, Im alpha]`` of the component pushed by the
         increments (e.g. ``P + 2`` is ``Re alpha_3``).
@@ -266,15 +394,34 @@ def shift_roots(poly: AffinePolynomial, alpha0: ArrayLike, K0: ArrayLike, shifte
         equal the number of real equations (``n`` for real roots, ``2n`` for complex).
         Every other component is held fixed.
     increments : sequence
-        One prescribed increment per step (its length is the number of steps): numbers, or
-        strings ``"±1e-2"`` for the sign-selection variant (d)-(f), which tries both signs
-        and keeps the one whose following correction term (second term of eq. 2.8) has the
-        smaller maximum magnitude over the unknown root components.
+        One prescribed increment per step (its length is the number of steps), in the unit
+        of the shifted component: numbers, or strings ``"±1e-2"`` for the sign-selection
+        variant (d)-(f), which tries both signs and keeps the one whose following
+        correction term (second term of eq. 2.8) has the smaller maximum magnitude over
+        the unknown root components.
     complex_roots : bool, optional
         Treat roots as complex (2n real equations). Default: True if ``alpha0`` is complex.
     solver : {"solve", "lstsq"}
         ``"solve"`` (the paper's Cramer's rule, by LU) raises :class:`RootShiftError` on a
         singular step; ``"lstsq"`` takes the minimum-norm least-squares step.
+    check_divergence : bool, optional
+        Raise :class:`RootShiftDivergence` when the run diverges
+        (:meth:`RootShiftHistory.divergence_step`); default True. With False the history
+        is returned as computed (used to map basins of convergence).
+
+    Returns
+    -------
+    RootShiftHistory
+        Every iterate, increment, correction and residual, from the initial guess on.
+
+    Raises
+    ------
+    ValueError
+        For inconsistent shapes, component indices or increments.
+    RootShiftError
+        On a singular step system with ``solver="solve"``.
+    RootShiftDivergence
+        When the iteration diverges (with ``check_divergence``).
     """
     if solver not in ("solve", "lstsq"):
         raise ValueError(f"solver={solver!r}: allowed values are 'solve', 'lstsq'")
@@ -287,19 +434,11 @@ def shift_roots(poly: AffinePolynomial, alpha0: ArrayLike, K0: ArrayLike, shifte
     if complex_roots is None:
         complex_roots = bool(np.any(np.asarray(alpha0).imag != 0)) \
             if np.iscomplexobj(alpha0) else False
-    n_theta = P + 2 * n if complex_roots else P + n
-    n_eq = 2 * n if complex_roots else n
-    unknowns = [int(u) for u in unknowns]
-    if len(unknowns) != n_eq or len(set(unknowns)) != n_eq:
-        raise ValueError(f"need {n_eq} distinct unknown components, got {unknowns}")
-    if not 0 <= shifted < n_theta or shifted in unknowns \
-            or any(not 0 <= u < n_theta for u in unknowns):
-        raise ValueError(f"component indices must be in 0..{n_theta - 1} and the shifted "
-                         f"component ({shifted}) must not be an unknown")
-    steps = [inc if isinstance(inc, Increment) else Increment.parse(inc) for inc in increments]
+    unknowns = _check_components(P, n, shifted, unknowns, complex_roots)
+    steps = _increments(increments)
 
     alphas, Ks, deltas, corrections, scores = [alpha], [K], [np.nan], [], [(np.nan, np.nan)]
-    corrections.append(np.full(n_eq, np.nan))
+    corrections.append(np.full(len(unknowns), np.nan))
     for step, inc in enumerate(steps, start=1):
         try:
             K_new, alpha_new, delta, dtheta, score = _step(
@@ -315,13 +454,154 @@ def shift_roots(poly: AffinePolynomial, alpha0: ArrayLike, K0: ArrayLike, shifte
         scores.append(score)
     alpha_arr = np.array(alphas)
     K_arr = np.array(Ks)
-    g = np.array([poly(-a, k) for a, k in zip(alpha_arr, K_arr, strict=True)])
-    return RootShiftHistory(
+    with np.errstate(over="ignore", invalid="ignore"):
+        g = np.array([poly(-a, k) for a, k in zip(alpha_arr, K_arr, strict=True)])
+    history = RootShiftHistory(
         poly=poly, shifted=shifted, unknowns=unknowns, complex_roots=complex_roots,
         alpha=alpha_arr if complex_roots else alpha_arr.real, K=K_arr,
         delta=np.array(deltas), correction=np.array(corrections), g=g,
         sign_scores=np.array(scores),
         labels=component_labels(P, n))
+    if check_divergence:
+        _raise_if_diverging(history, alpha0, K0, increments)
+    return history
+
+
+def _raise_if_diverging(history: RootShiftHistory, alpha0: ArrayLike, K0: ArrayLike,
+                        increments: Sequence[float | str | Increment]) -> None:
+    step = history.divergence_step()
+    if step is None:
+        return
+    g = np.max(np.abs(history.g), axis=1)
+    J = g.size - 1
+    if np.all(np.isfinite(history.alpha[step])) and np.all(np.isfinite(history.K[step])):
+        how = (f"max |g_i| rose at every step from step {step} to step {J}, to {g[-1]:.3g} "
+               f"(initial guess {g[0]:.3g})")
+    else:
+        how = f"the iterate of step {step} is not finite"
+    shown = [inc if isinstance(inc, str | Increment) else float(inc) for inc in increments]
+    exc = RootShiftDivergence(
+        f"root shifting diverges ({J} steps): {how}; alpha0={np.asarray(alpha0).tolist()}, "
+        f"K0={np.asarray(K0).tolist()}, increments={shown}; last iterate "
+        f"alpha={history.alpha[-1].tolist()}, K={history.K[-1].tolist()}. Smaller increments "
+        "or an initial guess nearer a root set (smaller |g_i| at the guess) may converge")
+    exc.step = step
+    raise exc
+
+
+@dataclass(frozen=True)
+class BatchShiftResult:
+    """Final iterates of :func:`shift_roots_batch`, one row per initial guess.
+
+    Attributes
+    ----------
+    alpha : numpy.ndarray, shape (N, n)
+        Final root magnitudes (roots ``-alpha``); NaN where a step system was singular.
+    K : numpy.ndarray, shape (N, P)
+        Final parameters; NaN where singular.
+    max_residual : numpy.ndarray, shape (N,)
+        ``max_i |f(-alpha_i; K)|`` at the final iterate; NaN where singular.
+    singular : numpy.ndarray of bool, shape (N,)
+        A step system was exactly singular (the run stopped there).
+    """
+
+    alpha: np.ndarray
+    K: np.ndarray
+    max_residual: np.ndarray
+    singular: np.ndarray
+
+
+def shift_roots_batch(poly: AffinePolynomial, alpha0: ArrayLike, K0: ArrayLike, shifted: int,
+                      unknowns: Sequence[int], increments: Sequence[float | str | Increment]
+                      ) -> BatchShiftResult:
+    """Run the real-root method from many initial guesses at once (basins of convergence).
+
+    Every guess takes the steps of :func:`shift_roots` (``solver="solve"``, fixed-sign
+    increments, ``check_divergence=False``), all guesses advanced together with stacked
+    numpy operations; a guess whose step system is singular is stopped and marked. The
+    final iterates equal :func:`shift_roots`'s row by row (to the last bit for ``P = 1``;
+    for ``P > 1`` up to the summation order of ``D K``).
+
+    Parameters
+    ----------
+    poly : AffinePolynomial
+        Degree ``n``, ``P`` parameters.
+    alpha0 : array_like, shape (N, n)
+        Real initial root guesses (roots ``-alpha``), one row per run.
+    K0 : array_like, length P
+        Initial parameters, common to every run.
+    shifted, unknowns : int, sequence of int
+        Components of ``theta = [K, alpha]`` as in :func:`shift_roots` (real roots).
+    increments : sequence of float
+        The prescribed increments of the shifted component, one per step; the ``±``
+        sign-selection variant is not supported here.
+
+    Returns
+    -------
+    BatchShiftResult
+    """
+    P, n = poly.n_params, poly.degree
+    alpha0 = np.asarray(alpha0, dtype=float)
+    K0 = np.asarray(K0, dtype=float)
+    if alpha0.ndim != 2 or alpha0.shape[1] != n or K0.shape != (P,):
+        raise ValueError(f"alpha0 must have shape (N, n={n}) and K0 length P={P}; got "
+                         f"{alpha0.shape} and {K0.shape}")
+    unknowns = _check_components(P, n, shifted, unknowns, complex_roots=False)
+    steps = _increments(increments)
+    if any(inc.choose_sign for inc in steps):
+        raise ValueError("shift_roots_batch takes fixed-sign increments only; "
+                         "use shift_roots for the ± variant")
+    theta = np.hstack((np.broadcast_to(K0, (alpha0.shape[0], P)), alpha0))
+    singular = np.zeros(alpha0.shape[0], dtype=bool)
+    with np.errstate(over="ignore", invalid="ignore"):
+        for inc in steps:
+            rows = np.flatnonzero(~singular)
+            r, J = _linear_system_batch(poly, theta[rows])
+            x, solved = _solve_batch(J[:, :, unknowns], -r - J[:, :, shifted] * inc.magnitude)
+            dtheta = np.zeros((rows.size, P + n))
+            dtheta[:, unknowns] = x
+            dtheta[:, shifted] += inc.magnitude
+            theta[rows[solved]] += dtheta[solved]
+            singular[rows[~solved]] = True
+        theta[singular] = np.nan
+        K, alpha = theta[:, :P], theta[:, P:]
+        coefficients = np.hstack((np.ones((theta.shape[0], 1)), _coefficients_batch(poly, K)))
+        g = np.zeros_like(alpha)
+        for c in coefficients.T:   # Horner, as numpy.polyval
+            g = g * -alpha + c[:, None]
+    return BatchShiftResult(alpha=alpha, K=K, max_residual=np.max(np.abs(g), axis=1),
+                            singular=singular)
+
+
+def _coefficients_batch(poly: AffinePolynomial, K: np.ndarray) -> np.ndarray:
+    """``C(K)`` for a stack of parameter rows ``K`` (N, P): shape (N, n)."""
+    return poly.D[:, 0] + K @ poly.D[:, 1:].T
+
+
+def _linear_system_batch(poly: AffinePolynomial, theta: np.ndarray
+                         ) -> tuple[np.ndarray, np.ndarray]:
+    """Real-root :func:`_linear_system` for stacked ``theta = [K, alpha]`` rows."""
+    P = poly.n_params
+    K, alpha = theta[:, :P], theta[:, P:]
+    r = _coefficients_batch(poly, K) - elementary_symmetric(alpha)
+    D = np.broadcast_to(poly.D[:, 1:], (theta.shape[0], *poly.D[:, 1:].shape))
+    return r, np.concatenate((D, -elementary_symmetric_jacobian(alpha)), axis=2)
+
+
+def _solve_batch(A: np.ndarray, b: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Solve stacked systems ``A x = b``; ``solved`` is False where ``A`` is singular."""
+    try:
+        return np.linalg.solve(A, b[..., None])[..., 0], np.ones(b.shape[0], dtype=bool)
+    except np.linalg.LinAlgError:
+        pass
+    x = np.full(b.shape, np.nan)
+    solved = np.ones(b.shape[0], dtype=bool)
+    for i in range(b.shape[0]):
+        try:
+            x[i] = np.linalg.solve(A[i], b[i])
+        except np.linalg.LinAlgError:
+            solved[i] = False
+    return x, solved
 
 
 @dataclass(frozen=True)
@@ -366,3 +646,107 @@ def place_root_least_squares(poly: AffinePolynomial, alpha_target: float, target
     res = float(np.max(np.abs(residual(sol.x))))
     return PlacementResult(K=K, alpha=alpha, converged=bool(res < residual_tol),
                            nfev=int(sol.nfev), cost=res, status=int(sol.status))
+
+
+def match_roots(approx: ArrayLike, roots: ArrayLike) -> float:
+    """Largest distance between approximate and exact roots paired one to one.
+
+    The pairing minimises the total distance (Hungarian assignment,
+    ``scipy.optimize.linear_sum_assignment``), so a root is never used twice.
+
+    Parameters
+    ----------
+    approx, roots : array_like, length m
+        Approximate and exact roots (real or complex, same unit).
+
+    Returns
+    -------
+    float
+        ``max_k |approx_k - roots_pi(k)|`` for the optimal pairing ``pi``.
+    """
+    approx = np.asarray(approx, dtype=complex).ravel()
+    roots = np.asarray(roots, dtype=complex).ravel()
+    if approx.size != roots.size:
+        raise ValueError(f"match_roots needs as many approximate roots as roots, got "
+                         f"{approx.size} and {roots.size}")
+    cost = np.abs(approx[:, None] - roots[None, :])
+    rows, cols = linear_sum_assignment(cost)
+    return float(cost[rows, cols].max())
+
+
+@dataclass(frozen=True)
+class BasinMap:
+    """Outcome of both methods from each initial guess of :func:`basin_of_convergence`.
+
+    Attributes
+    ----------
+    alpha0 : numpy.ndarray, shape (N, n)
+        The initial guesses.
+    method : BatchShiftResult
+        Final iterates of the iterative method.
+    method_converged : numpy.ndarray of bool, shape (N,)
+        Finite final roots with ``max_i |g_i| <= residual_tol``.
+    lsq : list of PlacementResult
+        Least-squares placement from the same guesses.
+    """
+
+    alpha0: np.ndarray
+    method: BatchShiftResult
+    method_converged: np.ndarray
+    lsq: list[PlacementResult]
+
+
+def basin_of_convergence(poly: AffinePolynomial, alpha0: ArrayLike, K0: ArrayLike,
+                         shifted: int, increments: Sequence[float | str | Increment],
+                         residual_tol: float, progress: Callable[[], None] | None = None
+                         ) -> BasinMap:
+    """Which initial guesses the iterative method and least squares converge from.
+
+    The real root ``shifted`` (0-based root index) is pushed by ``increments``; ``K`` and
+    the other roots are the unknowns. The iterative method runs for every guess at once
+    (:func:`shift_roots_batch`); :func:`place_root_least_squares` places the same root at
+    its final position ``alpha0[:, shifted] + sum(increments)`` from each guess.
+
+    Parameters
+    ----------
+    poly : AffinePolynomial
+        Degree ``n``, ``P`` parameters, real roots.
+    alpha0 : array_like, shape (N, n)
+        Initial root guesses (roots ``-alpha``, unit of ``x``); the shifted root must
+        start at the same value in every row.
+    K0 : array_like, length P
+        Initial parameters.
+    shifted : int
+        Root index (0-based) of the pushed root.
+    increments : sequence of float
+        Fixed-sign increments of the pushed root (unit of ``alpha``).
+    residual_tol : float
+        Largest ``max_i |g_i|`` (and coefficient residual of least squares) counted as
+        converged, in the unit of the coefficients.
+    progress : callable, optional
+        Called once per least-squares run (a progress counter).
+
+    Returns
+    -------
+    BasinMap
+    """
+    alpha0 = np.asarray(alpha0, dtype=float)
+    start = np.unique(alpha0[:, shifted])
+    if start.size != 1:
+        raise ValueError("the shifted root must start at one value in every guess, got "
+                         f"{start.tolist()}")
+    P, n = poly.n_params, poly.degree
+    theta_shifted = P + shifted
+    unknowns = [i for i in range(P + n) if i != theta_shifted]
+    method = shift_roots_batch(poly, alpha0, K0, theta_shifted, unknowns, increments)
+    converged = (method.max_residual <= residual_tol) & np.all(np.isfinite(method.alpha),
+                                                                axis=1)
+    target_alpha = float(start[0]) + float(np.sum([i.magnitude for i in
+                                                   _increments(increments)]))
+    lsq = []
+    for guess in alpha0:
+        lsq.append(place_root_least_squares(poly, target_alpha, shifted, guess, K0,
+                                            residual_tol=residual_tol))
+        if progress is not None:
+            progress()
+    return BasinMap(alpha0=alpha0, method=method, method_converged=converged, lsq=lsq)

@@ -1,0 +1,128 @@
+"""Benchmark: the rootshift_basin grid, one initial guess at a time vs all guesses at once.
+
+Both run in this process on this machine, alternating (``--repeat`` pairs). The per-guess
+reference is the loop the target ran before: :func:`shift_roots` and
+:func:`place_root_least_squares` for each guess of the ``rootshift.basin`` grid. The new
+code is :func:`servorepro.targets.rootshift.basin_table` (the iterative method for every
+guess in stacked numpy operations, least squares per guess). Prints wall and CPU time of
+each part, their ratios, and whether the two tables are identical.
+
+    python benchmarks/rootshift_basin.py [--repeat N]
+"""
+
+from __future__ import annotations
+
+import argparse
+import time
+from typing import Any
+
+import numpy as np
+import pandas as pd
+
+from servorepro import grids
+from servorepro.pipeline import load_config
+from servorepro.rootshift import (
+    AffinePolynomial,
+    RootShiftError,
+    place_root_least_squares,
+    shift_roots,
+    shift_roots_batch,
+)
+from servorepro.targets.rootshift import basin_table
+
+
+def _problem(settings: dict[str, Any]):
+    ex1, spec = settings["example1"], settings["basin"]
+    poly = AffinePolynomial(ex1["D"])
+    P, n = poly.n_params, poly.degree
+    shifted = P + ex1["shifted_root"] - 1
+    unknowns = [i for i in range(P + n) if i != shifted]
+    guesses = [[a1, a2, spec["alpha3_0"]] for a1 in grids.linear(spec["alpha1"])
+               for a2 in grids.linear(spec["alpha2"])]
+    return poly, shifted, unknowns, ex1["cases"]["a"]["increments"], guesses
+
+
+def method_per_guess(settings: dict[str, Any]) -> list[tuple[bool, np.ndarray]]:
+    """The iterative method, one :func:`shift_roots` run per guess (the reference)."""
+    poly, shifted, unknowns, increments, guesses = _problem(settings)
+    tol = settings["basin"]["residual_tol"]
+    out = []
+    for alpha0 in guesses:
+        try:
+            h = shift_roots(poly, alpha0, settings["example1"]["K0"], shifted, unknowns,
+                            increments, check_divergence=False)
+            ok = bool(h.max_residual() <= tol and np.all(np.isfinite(h.alpha[-1])))
+            out.append((ok, np.sort(h.alpha[-1])))
+        except RootShiftError:
+            out.append((False, np.full(poly.degree, np.nan)))
+    return out
+
+
+def method_batch(settings: dict[str, Any]):
+    poly, shifted, unknowns, increments, guesses = _problem(settings)
+    return shift_roots_batch(poly, guesses, settings["example1"]["K0"], shifted, unknowns,
+                             increments)
+
+
+def basin_per_guess(settings: dict[str, Any]) -> pd.DataFrame:
+    """The whole table as the target built it before, one guess at a time."""
+    poly, shifted, _, increments, guesses = _problem(settings)
+    spec = settings["basin"]
+    target_alpha = spec["alpha3_0"] + float(np.sum(increments))
+    rows = []
+    for alpha0, (ok, method_alpha) in zip(guesses, method_per_guess(settings), strict=True):
+        ls = place_root_least_squares(poly, target_alpha, shifted - poly.n_params, alpha0,
+                                      settings["example1"]["K0"],
+                                      residual_tol=spec["residual_tol"])
+        rows.append({
+            "alpha1_0": alpha0[0], "alpha2_0": alpha0[1], "alpha3_0": spec["alpha3_0"],
+            "method_converged": ok,
+            "method_alpha_min": method_alpha[0], "method_alpha_max": method_alpha[-1],
+            "lsq_converged": ls.converged, "lsq_nfev": ls.nfev,
+            "lsq_alpha_min": float(np.min(ls.alpha)), "lsq_alpha_max": float(np.max(ls.alpha)),
+        })
+    return pd.DataFrame(rows)
+
+
+def _timed(fn, *args):
+    wall, cpu = time.perf_counter(), time.process_time()
+    result = fn(*args)
+    return result, time.perf_counter() - wall, time.process_time() - cpu
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--repeat", type=int, default=1, help="alternating old/new pairs")
+    args = ap.parse_args()
+    settings = load_config()["rootshift"]
+    times: dict[str, list[tuple[float, float]]] = {k: [] for k in
+                                                   ("method old", "method new", "table old",
+                                                    "table new")}
+    for _ in range(args.repeat):
+        old_m, *t = _timed(method_per_guess, settings)
+        times["method old"].append(tuple(t))
+        new_m, *t = _timed(method_batch, settings)
+        times["method new"].append(tuple(t))
+        old_t, *t = _timed(basin_per_guess, settings)
+        times["table old"].append(tuple(t))
+        new_t, *t = _timed(basin_table, settings)
+        times["table new"].append(tuple(t))
+    n = len(old_t)
+    print(f"grid: {n} initial guesses, {args.repeat} alternating pair(s); best of the pairs")
+    best = {k: (min(w for w, _ in v), min(c for _, c in v)) for k, v in times.items()}
+    for k, (w, c) in best.items():
+        print(f"  {k:<11} wall {w:7.2f} s   cpu {c:7.2f} s")
+    for part in ("method", "table"):
+        (wo, co), (wn, cn) = best[f"{part} old"], best[f"{part} new"]
+        print(f"ratio old/new, {part:<6}: wall {wo / wn:6.1f}   cpu {co / cn:6.1f}")
+    same_method = all(
+        ok == bool(c) and np.array_equal(a, b, equal_nan=True)
+        for (ok, a), c, b in zip(old_m, (new_m.max_residual <= settings["basin"]["residual_tol"])
+                                 & np.all(np.isfinite(new_m.alpha), axis=1),
+                                 np.sort(new_m.alpha, axis=1), strict=True))
+    print(f"method classification and final roots identical: {same_method}")
+    print(f"tables identical (old loop vs basin_table): {old_t.equals(new_t)}")
+
+
+if __name__ == "__main__":
+    main()
