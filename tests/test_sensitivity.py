@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import copy
 import math
 
 import control as ct
@@ -10,9 +11,11 @@ import pandas as pd
 import pytest
 
 from servorepro import sensitivity as sens
+from servorepro.fileio import InputError
 from servorepro.paths import CATALOG_PATH, REFERENCE_DIR
 from servorepro.pipeline import build_target, load_config, output_paths
 from servorepro.reference import OK_STATUSES, load_reference
+from servorepro.targets.sensitivity import fig4, table_examples, transient
 
 XI0 = 0.5
 KVN = 1.2
@@ -259,3 +262,58 @@ def test_fig4_spread_grows_with_kvn_below_p1() -> None:
                 if d is not None and d.realisable]
         spreads.append(sens.relative_spread(vals))
     assert np.all(np.diff(spreads) > 0)
+
+
+# ------------------------------------------------------------------ library helpers of the figures
+def test_sensitivity_curve_is_nan_exactly_where_unrealisable() -> None:
+    P = np.array([0.2, 0.4, 1.0, 1.5, 1.9])  # P' = 2 xi0: P3' = 0, unrealisable
+    curve = sens.sensitivity_curve(P, K1_PRINTED, XI0, KVN)
+    assert curve[1] == pytest.approx(abs(sens.pole_sensitivity(
+        sens.design_lag_lead(0.4, K1_PRINTED, XI0, KVN))), rel=1e-15)
+    assert np.isnan(curve[2])
+    designs = sens.sensitivity_sweep(P, K1_PRINTED, XI0, KVN)
+    for d, v in zip(designs, curve, strict=True):
+        assert np.isfinite(v) == (d is not None and d.realisable)
+    # K1' only scales K2: the curve is the same for any K1'.
+    np.testing.assert_array_equal(sens.sensitivity_curve(P, 1.0, XI0, KVN), curve)
+
+
+def test_spread_on_uses_the_half_open_range() -> None:
+    P = np.array([0.5, 1.0, 1.5, 2.0])
+    v = np.array([1.0, 2.0, np.nan, 4.0])
+    assert sens.spread_on(P, v, [0.5, 2.0]) == pytest.approx((4 - 2) / 3)  # 0.5 excluded
+    assert sens.spread_on(P, v, [0.0, 1.0]) == pytest.approx(1 / 1.5)
+    with pytest.raises(ValueError, match="P_range must be increasing"):
+        sens.spread_on(P, v, [1.0, 1.0])
+
+
+def test_closed_loop_root_error_and_root_path() -> None:
+    d = sens.design_lag_lead(0.8, K1_PRINTED, XI0, KVN)
+    assert sens.closed_loop_root_error(d) < 1e-12
+    path = sens.dominant_root_path(d, [0.999, 1.0, 1.001])
+    assert path[1] == pytest.approx(d.dominant_root, abs=1e-12)
+    slope = (path[2] - path[0]) / (0.002 * d.P)
+    assert slope == pytest.approx(sens.pole_sensitivity(d), rel=1e-5)
+    # Another design's loop does not have the designed roots.
+    off = sens.LagLeadDesign(d.P, d.K1, d.xi0, d.KVN, d.P3, d.q3, d.alpha, 1.1 * d.gain)
+    assert sens.closed_loop_root_error(off) > 1e-3
+
+
+@pytest.mark.parametrize("name, edit, message", [
+    ("sensitivity_transient", lambda s: s["transient"].update(rise_levels=[0.9, 0.1]),
+     r"'sensitivity\.transient\.rise_levels': the lower level"),
+    ("sensitivity_table_examples", lambda s: s["examples"]["ex2"].update(P_prime=1.0),
+     r"'sensitivity\.examples\.ex2': unrealisable design"),
+    ("sensitivity_fig4", lambda s: s["examples"]["ex1"].update(KVN=2.5),
+     r"'sensitivity\.examples\.ex1': eq\. 3-1 is singular"),
+    ("sensitivity_transient", lambda s: s["examples"]["ex1"].update(P_prime=0.95),
+     r"'sensitivity\.examples\.ex1': unrealisable design"),
+])
+def test_bad_settings_are_refused_before_computing(settings: dict, name: str, edit,
+                                                   message: str) -> None:
+    builders = {"sensitivity_transient": transient, "sensitivity_fig4": fig4,
+                "sensitivity_table_examples": table_examples}
+    bad = copy.deepcopy(settings)
+    edit(bad)
+    with pytest.raises(InputError, match=message):
+        builders[name](bad, {})

@@ -165,7 +165,21 @@ def design_lag_lead(P: float, K1: float, xi0: float, KVN: float,
 
 
 def closed_loop_polynomial(P: float, P3: float, alpha: float, gain: float) -> NDArray:
-    """Coefficients (highest power first) of ``s (s+P) (s+P3) + gain (s+alpha)``."""
+    """Characteristic polynomial of the normalised closed loop.
+
+    Parameters
+    ----------
+    P, P3, alpha : float
+        Normalised plant pole ``P'``, compensator pole ``P3'`` and zero ``alpha'``
+        (frequencies divided by ``omega_0``).
+    gain : float
+        Normalised loop gain ``K1' K2``.
+
+    Returns
+    -------
+    numpy.ndarray
+        Coefficients (highest power first) of ``s (s+P) (s+P3) + gain (s+alpha)``.
+    """
     _require_finite(P=P, P3=P3, alpha=alpha, gain=gain)
     return np.array([1.0, P + P3, P * P3 + gain, gain * alpha])
 
@@ -174,6 +188,17 @@ def closed_loop_roots(design: LagLeadDesign, P_factor: float = 1.0) -> NDArray:
     """Roots of the closed loop with the plant pole scaled to ``P_factor * P'``.
 
     The compensator (``P3', alpha', K1'K2``) stays as designed for the nominal ``P'``.
+
+    Parameters
+    ----------
+    design : LagLeadDesign
+    P_factor : float, optional
+        Dimensionless factor on the plant pole (> 0; 1 is the nominal plant).
+
+    Returns
+    -------
+    numpy.ndarray of complex
+        The three normalised roots ``s'`` (``s/omega_0``).
     """
     _require_positive(P_factor=P_factor)
     return np.roots(closed_loop_polynomial(design.P * P_factor, design.P3, design.alpha,
@@ -250,19 +275,57 @@ def finite_difference_sensitivity(design: LagLeadDesign, rel_step: float,
 
 
 def loop_transfer(design: LagLeadDesign, P_factor: float = 1.0) -> ct.TransferFunction:
-    """Normalised open loop ``K1'K2 (s'+alpha') / (s' (s'+P_factor P') (s'+P3'))``."""
+    """Normalised open loop ``K1'K2 (s'+alpha') / (s' (s'+P_factor P') (s'+P3'))``.
+
+    Parameters
+    ----------
+    design : LagLeadDesign
+    P_factor : float, optional
+        Dimensionless factor on the plant pole (> 0).
+
+    Returns
+    -------
+    control.TransferFunction
+        In the normalised variable ``s' = s/omega_0``.
+    """
     _require_positive(P_factor=P_factor)
     den = np.polymul([1.0, design.P * P_factor, 0.0], [1.0, design.P3])
     return ct.tf([design.gain, design.gain * design.alpha], den)
 
 
 def closed_loop(design: LagLeadDesign, P_factor: float = 1.0) -> ct.TransferFunction:
-    """Unity-feedback closed loop ``e_o/e_i`` with the plant pole scaled by ``P_factor``."""
+    """Unity-feedback closed loop ``e_o/e_i`` with the plant pole scaled by ``P_factor``.
+
+    Parameters
+    ----------
+    design : LagLeadDesign
+    P_factor : float, optional
+        Dimensionless factor on the plant pole (> 0).
+
+    Returns
+    -------
+    control.TransferFunction
+        Dimensionless ``e_o/e_i`` in ``s' = s/omega_0``.
+    """
     return ct.feedback(loop_transfer(design, P_factor), 1)
 
 
 def step_response(design: LagLeadDesign, t: ArrayLike, P_factor: float = 1.0) -> NDArray:
-    """Unit-step response of the closed loop on the normalised time grid ``t' = omega_0 t``."""
+    """Unit-step response of the closed loop.
+
+    Parameters
+    ----------
+    design : LagLeadDesign
+    t : array_like
+        Normalised time grid ``t' = omega_0 t`` (dimensionless), increasing.
+    P_factor : float, optional
+        Dimensionless factor on the plant pole (> 0).
+
+    Returns
+    -------
+    numpy.ndarray
+        ``e_o/e_i`` at ``t`` (dimensionless; final value 1).
+    """
     t = np.asarray(t, dtype=float)
     return np.asarray(ct.step_response(closed_loop(design, P_factor), T=t).outputs)
 
@@ -321,6 +384,11 @@ def step_metrics(t: ArrayLike, y: ArrayLike, final_value: float = 1.0, band: flo
     rise_levels : (float, float)
         Lower and upper rise levels relative to ``final_value``.
 
+    Returns
+    -------
+    StepMetrics
+        Times in the unit of ``t``, overshoot in percent.
+
     Raises
     ------
     ValueError
@@ -362,7 +430,21 @@ def step_metrics(t: ArrayLike, y: ArrayLike, final_value: float = 1.0, band: flo
 
 def sensitivity_function(design: LagLeadDesign, w: ArrayLike, P_factor: float = 1.0
                          ) -> NDArray:
-    """``S(jw') = 1 / (1 + G H1 (jw'))`` on the normalised frequency grid ``w'``."""
+    """Sensitivity function ``S(jw') = 1 / (1 + G H1 (jw'))``.
+
+    Parameters
+    ----------
+    design : LagLeadDesign
+    w : array_like
+        Normalised frequencies ``w' = w/omega_0`` (dimensionless).
+    P_factor : float, optional
+        Dimensionless factor on the plant pole (> 0).
+
+    Returns
+    -------
+    numpy.ndarray of complex
+        ``S(jw')`` (dimensionless).
+    """
     w = np.asarray(w, dtype=float)
     s = 1j * w
     P, P3, alpha, K = design.P * P_factor, design.P3, design.alpha, design.gain
@@ -376,6 +458,19 @@ def sensitivity_peak(design: LagLeadDesign, w: ArrayLike, P_factor: float = 1.0
 
     The maximum on the grid ``w`` (strictly positive, increasing) is refined by a bounded
     scalar search between its grid neighbours, so the grid only has to bracket the peak.
+
+    Parameters
+    ----------
+    design : LagLeadDesign
+    w : array_like
+        Normalised frequency grid ``w' = w/omega_0``, positive and strictly increasing.
+    P_factor : float, optional
+        Dimensionless factor on the plant pole (> 0).
+
+    Returns
+    -------
+    (float, float)
+        ``Ms`` (dimensionless) and its normalised frequency ``w'``.
     """
     w = np.asarray(w, dtype=float)
     if w.ndim != 1 or w.size < 3 or np.any(w <= 0) or np.any(np.diff(w) <= 0):
@@ -392,7 +487,21 @@ def sensitivity_peak(design: LagLeadDesign, w: ArrayLike, P_factor: float = 1.0
 
 def sensitivity_sweep(P_grid: ArrayLike, K1: float, xi0: float, KVN: float
                       ) -> list[LagLeadDesign | None]:
-    """Designs over a ``P'`` grid; ``None`` where the chain is singular (eq. 3-1/3-3)."""
+    """Designs of the chain over a grid of plant poles.
+
+    Parameters
+    ----------
+    P_grid : array_like
+        Normalised plant poles ``P'`` (> 0).
+    K1, xi0, KVN : float
+        As in :func:`design_lag_lead` (``K1'``, damping, normalised velocity constant).
+
+    Returns
+    -------
+    list of LagLeadDesign or None
+        One per ``P'``, unrealisable designs included; ``None`` where the chain is
+        singular (eq. 3-1/3-3).
+    """
     designs: list[LagLeadDesign | None] = []
     for P in np.asarray(P_grid, dtype=float):
         try:
@@ -403,7 +512,18 @@ def sensitivity_sweep(P_grid: ArrayLike, K1: float, xi0: float, KVN: float
 
 
 def relative_spread(values: ArrayLike) -> float:
-    """``(max - min) / mean`` of positive values (NaNs ignored): how far from constant."""
+    """How far positive values are from constant.
+
+    Parameters
+    ----------
+    values : array_like
+        Positive values, any unit; NaNs are ignored.
+
+    Returns
+    -------
+    float
+        ``(max - min) / mean`` (dimensionless).
+    """
     v = np.asarray(values, dtype=float)
     v = v[np.isfinite(v)]
     if v.size == 0:
@@ -411,3 +531,91 @@ def relative_spread(values: ArrayLike) -> float:
     if np.any(v <= 0):
         raise ValueError("relative_spread needs positive values")
     return float((v.max() - v.min()) / v.mean())
+
+
+def sensitivity_curve(P_grid: ArrayLike, K1: float, xi0: float, KVN: float) -> NDArray:
+    """``|ds_j/dP|`` of the design chain over a grid of plant poles (Fig. 4's curves).
+
+    Parameters
+    ----------
+    P_grid : array_like
+        Normalised plant poles ``P' = P/omega_0`` (> 0).
+    K1, xi0, KVN : float
+        As in :func:`design_lag_lead`; the curve does not depend on ``K1'``.
+
+    Returns
+    -------
+    numpy.ndarray
+        ``|ds_j/dP|`` (dimensionless) at each ``P'``; NaN where the chain is singular or
+        the design unrealisable (``P3' <= 0`` or ``alpha' <= 0``).
+    """
+    P_grid = np.asarray(P_grid, dtype=float)
+    values = np.full(P_grid.size, np.nan)
+    for i, d in enumerate(sensitivity_sweep(P_grid, K1, xi0, KVN)):
+        if d is not None and d.realisable:
+            values[i] = abs(pole_sensitivity(d))
+    return values
+
+
+def spread_on(P_grid: ArrayLike, values: ArrayLike, P_range: Sequence[float]) -> float:
+    """:func:`relative_spread` of ``values`` at the grid points with ``lo < P' <= hi``.
+
+    Parameters
+    ----------
+    P_grid, values : array_like
+        Normalised plant poles ``P'`` and the values there (NaN where not defined).
+    P_range : (float, float)
+        ``(lo, hi)`` in the unit of ``P'``, ``lo < hi``.
+
+    Returns
+    -------
+    float
+        ``(max - min) / mean`` over the finite values inside the range (dimensionless).
+    """
+    lo, hi = P_range
+    if not lo < hi:
+        raise ValueError(f"P_range must be increasing, got {list(P_range)}")
+    P_grid = np.asarray(P_grid, dtype=float)
+    inside = (P_grid > lo) & (P_grid <= hi)
+    return relative_spread(np.asarray(values, dtype=float)[inside])
+
+
+def closed_loop_root_error(design: LagLeadDesign) -> float:
+    """Distance of the closed-loop roots from the designed set ``{s_j, conj s_j, -q3'}``.
+
+    Parameters
+    ----------
+    design : LagLeadDesign
+
+    Returns
+    -------
+    float
+        Largest distance (normalised frequency) from a root to the nearest designed root
+        or from a designed root to the nearest root.
+    """
+    sj = design.dominant_root
+    roots = closed_loop_roots(design)
+    expected = np.array([sj, sj.conjugate(), -design.q3])
+    dist = np.abs(roots[:, None] - expected[None, :])
+    return float(max(dist.min(axis=0).max(), dist.min(axis=1).max()))
+
+
+def dominant_root_path(design: LagLeadDesign, P_factors: ArrayLike) -> NDArray:
+    """The exact closed-loop root nearest the designed ``s_j'`` as the plant pole moves.
+
+    Parameters
+    ----------
+    design : LagLeadDesign
+        Its compensator is held fixed.
+    P_factors : array_like
+        Dimensionless factors on the plant pole (> 0).
+
+    Returns
+    -------
+    numpy.ndarray of complex
+        The normalised root ``s'`` nearest ``s_j'`` for each factor.
+    """
+    factors = np.asarray(P_factors, dtype=float)
+    sj = design.dominant_root
+    path = np.array([closed_loop_roots(design, f) for f in factors])
+    return path[np.arange(factors.size), np.argmin(np.abs(path - sj), axis=1)]
