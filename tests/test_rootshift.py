@@ -6,8 +6,11 @@ import copy
 
 import numpy as np
 import pytest
+import yaml
 
 from servorepro.fileio import InputError
+from servorepro.paths import CONFIG_PATH
+from servorepro.pipeline import load_config
 from servorepro.rootshift import (
     AffinePolynomial,
     Increment,
@@ -21,7 +24,14 @@ from servorepro.rootshift import (
     shift_roots,
     shift_roots_batch,
 )
-from servorepro.targets.rootshift import basin, example1_history, example2_history, fig1, fig3
+from servorepro.targets.rootshift import (
+    basin,
+    example1_history,
+    example2_history,
+    fig1,
+    fig2,
+    fig3,
+)
 
 EX1 = AffinePolynomial([[-0.26, 1.0], [-0.26, 0.5], [0.0013, 0.0]])
 EX2 = AffinePolynomial([[2.0, 0.5, 0.5], [3.0, 0.5, 1.0], [0.021, 0.0, 0.0]])
@@ -301,3 +311,17 @@ def test_bad_config_is_refused_before_computing(config, builder, path, value, me
     _edit(settings, path, value)
     with pytest.raises(InputError, match=message):
         builder(settings, {})
+
+
+@pytest.mark.parametrize("value, message", [
+    ("abc", r"field 'rootshift/example1/cases/d/increments/0': 'abc' is not valid"),
+    ("±1e-2e", r"'rootshift\.example1\.cases\.d\.increments\[0\]': '±1e-2e' is not an"),
+])
+def test_malformed_increment_in_the_config_file_is_refused(tmp_path, value, message):
+    """The schema refuses what is not a number or '±...'; the builder what does not parse."""
+    data = yaml.safe_load(CONFIG_PATH.read_text(encoding="utf-8"))
+    data["rootshift"]["example1"]["cases"]["d"]["increments"][0] = value
+    path = tmp_path / "config.yaml"
+    path.write_text(yaml.safe_dump(data, allow_unicode=True), encoding="utf-8")
+    with pytest.raises(InputError, match=message):
+        fig2(load_config(path)["rootshift"], {})
