@@ -68,7 +68,19 @@ class AffinePolynomial:
         return self.D.shape[1] - 1
 
     def coefficients(self, K: ArrayLike) -> np.ndarray:
-        """``[1, C_1, ..., C_n]`` (highest power first, as ``numpy.roots`` expects)."""
+        """Coefficients of ``f(x; K)``.
+
+        Parameters
+        ----------
+        K : array_like, length P
+            Parameter values (their units are set by the columns of ``D``).
+
+        Returns
+        -------
+        numpy.ndarray, length n + 1
+            ``[1, C_1, ..., C_n]`` (highest power first, as ``numpy.roots`` expects);
+            ``C_i`` in the unit of ``x`` to the power ``i``.
+        """
         K = np.asarray(K, dtype=float)
         return np.concatenate(([1.0], self.D[:, 0] + self.D[:, 1:] @ K))
 
@@ -76,6 +88,17 @@ class AffinePolynomial:
         return np.polyval(self.coefficients(K), x)
 
     def roots(self, K: ArrayLike) -> np.ndarray:
+        """Roots of ``f(x; K)`` by ``numpy.roots`` (complex where needed; unit of ``x``).
+
+        Parameters
+        ----------
+        K : array_like, length P
+            Parameter values.
+
+        Returns
+        -------
+        numpy.ndarray, length n
+        """
         return np.roots(self.coefficients(K))
 
 
@@ -142,7 +165,23 @@ class Increment:
 
     @classmethod
     def parse(cls, value: float | str) -> Increment:
-        """``0.01`` / ``"1e-2"`` (fixed sign) or ``"±1e-2"`` / ``"+-1e-2"`` (sign chosen)."""
+        """Read one increment of a schedule.
+
+        Parameters
+        ----------
+        value : float or str
+            ``0.01`` / ``"1e-2"`` (fixed sign) or ``"±1e-2"`` / ``"+-1e-2"`` /
+            ``"+/-1e-2"`` (sign chosen per step), in the unit of the shifted component.
+
+        Returns
+        -------
+        Increment
+
+        Raises
+        ------
+        ValueError
+            When ``value`` is neither a number nor ``±<number>``.
+        """
         if isinstance(value, int | float):
             return cls(float(value))
         text = str(value).strip().replace(" ", "")
@@ -188,9 +227,12 @@ class RootShiftHistory:
         return -self.alpha[-1]
 
     def max_residual(self, j: int = -1) -> float:
+        """``max_i |g_i|`` at iterate ``j`` (unit of the coefficient ``C_n``)."""
         return float(np.max(np.abs(self.g[j])))
 
     def max_correction(self, j: int = -1) -> float:
+        """Largest magnitude of the solved corrections of step ``j`` (units of the
+        unknown components)."""
         return float(np.max(np.abs(self.correction[j])))
 
     def step_condition_numbers(self) -> np.ndarray:
@@ -270,6 +312,7 @@ class RootShiftHistory:
 
 
 def component_labels(n_params: int, degree: int) -> list[str]:
+    """Names of the components of ``theta``: ``K1..KP, Re a1..Re an, Im a1..Im an``."""
     return ([f"K{t + 1}" for t in range(n_params)]
             + [f"Re a{i + 1}" for i in range(degree)] + [f"Im a{i + 1}" for i in range(degree)])
 
@@ -606,6 +649,8 @@ def _solve_batch(A: np.ndarray, b: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
 
 @dataclass(frozen=True)
 class PlacementResult:
+    """Outcome of :func:`place_root_least_squares` (``cost``: max coefficient residual)."""
+
     K: np.ndarray
     alpha: np.ndarray
     converged: bool
@@ -621,8 +666,30 @@ def place_root_least_squares(poly: AffinePolynomial, alpha_target: float, target
 
     Unknowns are ``K`` and the other real roots; the equations ``C(K) = e(alpha)`` are
     solved by ``scipy.optimize.least_squares`` (trust region reflective) from the same
-    initial guess the iterative method uses. ``converged`` requires a coefficient residual
-    below ``residual_tol``.
+    initial guess the iterative method uses.
+
+    Parameters
+    ----------
+    poly : AffinePolynomial
+    alpha_target : float
+        Required magnitude of the placed root (unit of ``x``).
+    target : int
+        Root index (0-based) of the placed root.
+    alpha0 : array_like, length n
+        Initial real root guesses (the entry ``target`` is ignored).
+    K0 : array_like, length P
+        Initial parameters.
+    tol : float, optional
+        ``xtol``, ``ftol`` and ``gtol`` of ``least_squares`` (relative).
+    residual_tol : float, optional
+        ``converged`` requires ``max_i |C_i(K) - e_i(alpha)|`` below it (unit of the
+        coefficients).
+
+    Returns
+    -------
+    PlacementResult
+        Final ``K`` and roots, the verdict, function evaluations, the max coefficient
+        residual (``cost``) and the solver status.
     """
     P, n = poly.n_params, poly.degree
     others = [i for i in range(n) if i != target]
