@@ -203,6 +203,27 @@ def test_batch_run_equals_one_run_per_guess_bit_for_bit(config):
         assert res == h.max_residual() or (np.isnan(res) and np.isnan(h.max_residual()))
 
 
+@pytest.mark.parametrize("increments", [[1e-2, 1e-3, 1e-4, 1e-4, 0, 0, 0, 0],
+                                        [10.0, 100.0, 1e3, 1e4], [0.05, 0.05, 0.05]])
+def test_batch_divergence_mask_is_the_error_of_one_run(increments):
+    """A guess is marked diverged exactly when shift_roots raises RootShiftDivergence."""
+    grid = np.linspace(0.01, 0.4, 6)
+    guesses = np.array([[x, y, 0.12] for x in grid for y in grid])
+    with np.errstate(all="ignore"):
+        batch = shift_roots_batch(EX1, guesses, [0.6], 3, [0, 1, 2], increments)
+        raised = []
+        for guess in guesses:
+            try:
+                shift_roots(EX1, guess, [0.6], 3, [0, 1, 2], increments)
+                raised.append(False)
+            except RootShiftDivergence:
+                raised.append(True)
+            except RootShiftError:
+                raised.append(False)
+    np.testing.assert_array_equal(batch.diverged, raised)
+    assert not np.any(batch.diverged & batch.singular)
+
+
 def test_batch_run_refuses_the_sign_choice_variant():
     with pytest.raises(ValueError, match="fixed-sign increments only"):
         shift_roots_batch(EX1, [[0.1, 0.11, 0.12]], [0.6], 3, [0, 1, 2], ["±1e-2"])

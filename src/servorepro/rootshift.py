@@ -546,12 +546,17 @@ class BatchShiftResult:
         ``max_i |f(-alpha_i; K)|`` at the final iterate; NaN where singular.
     singular : numpy.ndarray of bool, shape (N,)
         A step system was exactly singular (the run stopped there).
+    diverged : numpy.ndarray of bool, shape (N,)
+        The run diverges by the rule of :meth:`RootShiftHistory.divergence_step` (an
+        iterate not finite, or the last step raising ``max_i |g_i|`` above the previous
+        and the initial value beyond the rounding floor).
     """
 
     alpha: np.ndarray
     K: np.ndarray
     max_residual: np.ndarray
     singular: np.ndarray
+    diverged: np.ndarray
 
 
 def shift_roots_batch(poly: AffinePolynomial, alpha0: ArrayLike, K0: ArrayLike, shifted: int,
@@ -582,6 +587,7 @@ def shift_roots_batch(poly: AffinePolynomial, alpha0: ArrayLike, K0: ArrayLike, 
     Returns
     -------
     BatchShiftResult
+        Final iterates, residuals, and the singular and diverged runs (not raised).
     """
     P, n = poly.n_params, poly.degree
     alpha0 = np.asarray(alpha0, dtype=float)
@@ -597,6 +603,8 @@ def shift_roots_batch(poly: AffinePolynomial, alpha0: ArrayLike, K0: ArrayLike, 
     theta = np.hstack((np.broadcast_to(K0, (alpha0.shape[0], P)), alpha0))
     singular = np.zeros(alpha0.shape[0], dtype=bool)
     with np.errstate(over="ignore", invalid="ignore"):
+        g = [_max_residual_batch(poly, theta)]
+        not_finite = ~np.all(np.isfinite(theta), axis=1)
         for inc in steps:
             rows = np.flatnonzero(~singular)
             r, J = _linear_system_batch(poly, theta[rows])
@@ -606,14 +614,33 @@ def shift_roots_batch(poly: AffinePolynomial, alpha0: ArrayLike, K0: ArrayLike, 
             dtheta[:, shifted] += inc.magnitude
             theta[rows[solved]] += dtheta[solved]
             singular[rows[~solved]] = True
+            not_finite |= ~np.all(np.isfinite(theta), axis=1)
+            g.append(_max_residual_batch(poly, theta))
         theta[singular] = np.nan
+        g[-1][singular] = np.nan
         K, alpha = theta[:, :P], theta[:, P:]
-        coefficients = np.hstack((np.ones((theta.shape[0], 1)), _coefficients_batch(poly, K)))
-        g = np.zeros_like(alpha)
-        for c in coefficients.T:   # Horner, as numpy.polyval
-            g = g * -alpha + c[:, None]
-    return BatchShiftResult(alpha=alpha, K=K, max_residual=np.max(np.abs(g), axis=1),
-                            singular=singular)
+        floor = 8.0 * n * np.finfo(float).eps * np.max(_horner(
+            np.abs(np.hstack((np.ones((K.shape[0], 1)), _coefficients_batch(poly, K)))),
+            np.abs(alpha)), axis=1)
+        rising = (g[-1] > g[-2]) & (g[-1] > g[0]) & (g[-1] > floor) if steps else False
+    return BatchShiftResult(alpha=alpha, K=K, max_residual=g[-1], singular=singular,
+                            diverged=~singular & (not_finite | rising))
+
+
+def _horner(coefficients: np.ndarray, x: np.ndarray) -> np.ndarray:
+    """Row-wise ``numpy.polyval``: ``coefficients`` (N, n+1) at points ``x`` (N, m)."""
+    y = np.zeros_like(x)
+    for c in coefficients.T:
+        y = y * x + c[:, None]
+    return y
+
+
+def _max_residual_batch(poly: AffinePolynomial, theta: np.ndarray) -> np.ndarray:
+    """``max_i |f(-alpha_i; K)|`` for stacked ``theta = [K, alpha]`` rows."""
+    P = poly.n_params
+    K, alpha = theta[:, :P], theta[:, P:]
+    coefficients = np.hstack((np.ones((theta.shape[0], 1)), _coefficients_batch(poly, K)))
+    return np.max(np.abs(_horner(coefficients, -alpha)), axis=1)
 
 
 def _coefficients_batch(poly: AffinePolynomial, K: np.ndarray) -> np.ndarray:
