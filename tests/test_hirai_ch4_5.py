@@ -15,6 +15,8 @@ import pytest
 
 from servorepro.nonlinear import backlash as bl
 from servorepro.nonlinear import backlash_sim as sim
+from servorepro.nonlinear import backlash_stability as bs
+from servorepro.nonlinear import fourier
 from servorepro.nonlinear import friction_backlash as fb
 from servorepro.nonlinear.relay import relay_limit_cycle
 
@@ -53,6 +55,51 @@ def test_motor_fundamental_is_the_fourier_coefficient_of_the_exact_waveform():
         # z ~ Im(phasor e^{jwt}) -> phasor = j * (2/P) int z e^{-jwt}
         c = 1j * 2 / P * np.trapezoid(z * np.exp(-1j * w * t), t)
         assert abs(c - bl.motor_fundamental(w, KM, T1, L)) < 1e-6 * abs(c)
+
+
+# ---------------------------------------------------------------- Fourier analysis
+def test_fourier_coefficients_of_a_trigonometric_polynomial_are_exact():
+    w = 7.0
+    t = fourier.period_grid(0.3, 2 * 2 * np.pi / w, 64)
+    assert t.size == 64 and t[0] == 0.3 and t[-1] < 0.3 + 4 * np.pi / w
+    y = 2.0 + 3.0 * np.cos(w * (t - 0.3) + 0.4) + 0.5 * np.sin(3 * w * t)
+    assert abs(fourier.fundamental_coefficient(y, t, w, 0.3) - 3 * np.exp(0.4j)) < 1e-12
+    P = fourier.sine_phasor(lambda t: 2 * np.sin(w * t + 0.3) + np.cos(2 * w * t), w, n=32)
+    assert abs(P - 2 * np.exp(0.3j)) < 1e-12
+    with pytest.raises(ValueError, match="span"):
+        fourier.period_grid(0.0, 0.0, 10)
+    with pytest.raises(ValueError, match="omega"):
+        fourier.fundamental_coefficient(y, t, 0.0)
+    with pytest.raises(ValueError, match="differ"):
+        fourier.fundamental_coefficient(y[:-1], t, w)
+    with pytest.raises(ValueError, match="n_periods"):
+        fourier.sine_phasor(np.sin, w, n_periods=0)
+
+
+def test_sine_phasor_of_the_exact_waveform_is_the_motor_fundamental():
+    for w, L in ((5.0, 0.0), (12.0, 0.2)):
+        P = fourier.sine_phasor(lambda t, w=w, L=L: bl.motor_waveform(t, w, KM, T1, L), w,
+                                n_periods=2, n=40000)
+        assert abs(P - bl.motor_fundamental(w, KM, T1, L)) < 1e-6 * abs(P)
+        t = np.linspace(0, 1, 50)
+        z1 = bl.motor_fundamental_waveform(t, w, KM, T1, L)
+        assert np.allclose(z1, np.imag(P * np.exp(1j * w * t)), rtol=0, atol=1e-6 * abs(P))
+
+
+def test_fundamental_distortion_limits():
+    """Slow square wave: z is a triangle wave (distortion 1 - 8/pi^2, at the peaks); fast:
+    the antiperiodic parabola th (pi - th), whose distortion is computed here directly."""
+    assert bl.fundamental_distortion(0.01, KM, T1) == pytest.approx(1 - 8 / np.pi**2,
+                                                                     abs=2e-3)
+    th = np.linspace(0, 2 * np.pi, 200001)
+    y = np.where(th < np.pi, th * (np.pi - th), -(th - np.pi) * (2 * np.pi - th))
+    c = np.trapezoid(y * np.exp(-1j * th), th) / np.pi
+    assert abs(c) / y.max() == pytest.approx(32 / np.pi**3, rel=1e-9)
+    parabola = np.max(np.abs(y - np.real(c * np.exp(1j * th)))) / y.max()
+    assert bl.fundamental_distortion(1e4, KM, T1) == pytest.approx(parabola, abs=1e-4)
+    assert bl.fundamental_distortion(20.0, KM, T1) < bl.fundamental_distortion(5.0, KM, T1)
+    with pytest.raises(ValueError, match="omega"):
+        bl.fundamental_distortion(0.0, KM, T1)
 
 
 def test_dead_time_waveform_is_continuous_and_antiperiodic():
@@ -233,6 +280,37 @@ def test_self_oscillation_peak_against_the_waveform_and_simulation(b, h, L):
         assert run.deviation(2, w0, peak) < SIM_TOL
         assert run.deviation(2, 1.01 * w0, peak) > 5e-3  # a wrong cycle is detected
         assert run.peaks[0] == pytest.approx(max(start, b + h / 2), rel=1e-6)
+
+
+def test_cycle_approach_evaluator_is_the_trajectory_evaluation():
+    traj = sim.RelayBacklashLoop(KM, T1, 1.0, 0.5, 0.05).simulate(2.0, 2.0, 1.5)
+    t = np.concatenate([np.random.default_rng(1).uniform(-0.1, 1.6, 500),
+                        [s[0] for s in traj.segments]])
+    assert np.array_equal(sim._evaluator(traj)(t), traj.evaluate(t))
+    assert np.array_equal(sim._evaluator(traj)(0.7), traj.evaluate(0.7))
+
+
+def test_stability_case_both_verdicts_for_the_printed_case():
+    probes = bs.StabilityProbes(0.1, 5, (0.1, 3.0), 10, 2, 1e-4)
+    c = bs.stability_case(1.0, 0.0, KM, T1, 0.0, probes)
+    w_df, a_df = bl.self_oscillation_df(1.0, 0.0, KM, T1)
+    assert c["n_intersections"] == 1 and c["omega_P"] == w_df and c["a_P"] == a_df
+    assert c["loeb_stable"] and c["loeb_below_enclosed"] == c["loeb_above_free"] == 5
+    assert c["omega_exact"] == bl.self_oscillation_exact(1.0, 0.0, KM, T1)
+    assert c["first_peak_below"] < 1 < c["first_peak_above"]
+    assert c["sim_attracting"] and c["sim_deviation"] < 1e-4 and c["gap_P"] < 1e-9
+    fam = bs.stability_family(KM, T1, 0.0, [1.0], [2.0], probes)
+    assert list(zip(fam.b, fam.h, strict=True)) == [(1.0, 0.0), (1.0, 2.0)]
+
+
+@pytest.mark.parametrize("change, match", [({"sim_start": (2.0, 3.0)}, "sim_start"),
+                                           ({"sim_start": (0.1,)}, "sim_start"),
+                                           ({"sim_last": 10}, "sim_last")])
+def test_stability_probes_reject_inconsistent_settings(change, match):
+    good = {"probe": 0.1, "n_probe": 5, "sim_start": (0.1, 3.0), "sim_periods": 10,
+            "sim_last": 2, "sim_rtol": 1e-4}
+    with pytest.raises(ValueError, match=match):
+        bs.StabilityProbes(**{**good, **change})
 
 
 def test_cycle_approach_bad_arguments():

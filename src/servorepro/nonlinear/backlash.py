@@ -38,8 +38,10 @@ __all__ = [
     "enclosed",
     "forced_boundary",
     "frequency_locus",
+    "fundamental_distortion",
     "loeb_stability",
     "motor_fundamental",
+    "motor_fundamental_waveform",
     "motor_waveform",
     "no_output_frequency",
     "self_oscillation_df",
@@ -58,16 +60,43 @@ def _check(KM: float, T1: float, b: float = 0.0, h: float = 0.0, L: float = 0.0)
 
 
 def backlash_df(delta: ArrayLike) -> np.ndarray:
-    """Backlash describing function ``N_B = g1 + j g2`` of (4.5) against ``delta = b/a``
-    (zero for ``delta >= 1``: the output never moves)."""
+    """Backlash describing function ``N_B = g1 + j g2`` of (4.5).
+
+    Parameters
+    ----------
+    delta : array_like
+        ``b/a``, backlash half-width over input amplitude (dimensionless, >= 0).
+
+    Returns
+    -------
+    numpy.ndarray
+        Complex ``N_B`` (dimensionless); zero for ``delta >= 1`` (the output never moves).
+    """
     d = np.clip(np.asarray(delta, dtype=float), 0.0, 1.0)
     return DESCRIBING_FUNCTIONS["backlash"](1.0 / np.maximum(d, 1e-300), b=1.0) * (d < 1.0)
 
 
 def motor_fundamental(omega: ArrayLike, KM: float, T1: float, L: float = 0.0) -> np.ndarray:
     """Phasor ``a_L e^{j phi_L}`` of the motor's fundamental ``z1`` for the relay square
-    wave of angular frequency ``omega`` ((4.4); with dead time (4.14) in the closed form
-    ``-pi/2 - atan(omega T1) - omega L/2``, which has no branch jump, spec C5)."""
+    wave ((4.4); with dead time (4.14) in the closed form ``-pi/2 - atan(omega T1) -
+    omega L/2``, which has no branch jump, spec C5).
+
+    Parameters
+    ----------
+    omega : array_like
+        Angular frequency of the relay square wave [rad/s] (> 0).
+    KM : float
+        Motor gain times relay level [rad/s] (> 0).
+    T1 : float
+        Motor time constant [s] (> 0).
+    L : float
+        Switching dead time [s] (>= 0; output zero during it, Fig 4.10).
+
+    Returns
+    -------
+    numpy.ndarray
+        Complex phasor [rad], ``z1(t) = Im(phasor e^{j omega t})``.
+    """
     _check(KM, T1, L=L)
     w = np.asarray(omega, dtype=float)
     return (4 * KM / np.pi * np.cos(w * L / 2) * np.exp(-0.5j * w * L)
@@ -77,7 +106,26 @@ def motor_fundamental(omega: ArrayLike, KM: float, T1: float, L: float = 0.0) ->
 def tsypkin_j(omega: ArrayLike, b: float, KM: float, T1: float, L: float = 0.0
               ) -> np.ndarray:
     """Tsypkin hodograph ``J(omega)``: the phasor of the backlash output's fundamental,
-    ``J = a_L N_B(b/a_L) e^{j phi_L}`` ((4.9), (4.17)); independent of ``h``."""
+    ``J = a_L N_B(b/a_L) e^{j phi_L}`` ((4.9), (4.17)); independent of ``h``.
+
+    Parameters
+    ----------
+    omega : array_like
+        Angular frequency of the relay square wave [rad/s] (> 0).
+    b : float
+        Backlash half-width [rad] (>= 0; total play 2b).
+    KM : float
+        Motor gain times relay level [rad/s] (> 0).
+    T1 : float
+        Motor time constant [s] (> 0).
+    L : float
+        Switching dead time [s] (>= 0; output zero during it, Fig 4.10).
+
+    Returns
+    -------
+    numpy.ndarray
+        Complex ``J`` [rad].
+    """
     _check(KM, T1, b=b, L=L)
     P = motor_fundamental(omega, KM, T1, L)
     return P * backlash_df(b / np.abs(P))
@@ -90,6 +138,26 @@ def forced_boundary(omega: ArrayLike, b: float, h: float, KM: float, T1: float,
     The distance from ``J`` to the half-line ``{Im w = -h/2, Re w < 0}`` ((4.8), (4.11),
     (4.16), (4.18) with ``Re < 0``, spec 2.3): the circle ``|F| = A`` about ``J`` must
     reach it. Only meaningful left of :func:`no_output_frequency`.
+
+    Parameters
+    ----------
+    omega : array_like
+        Angular frequency of the relay square wave [rad/s] (> 0).
+    b : float
+        Backlash half-width [rad] (>= 0; total play 2b).
+    h : float
+        Relay hysteresis width [rad] (>= 0; switching at ``x = +-h/2``).
+    KM : float
+        Motor gain times relay level [rad/s] (> 0).
+    T1 : float
+        Motor time constant [s] (> 0).
+    L : float
+        Switching dead time [s] (>= 0; output zero during it, Fig 4.10).
+
+    Returns
+    -------
+    numpy.ndarray
+        ``A_c`` [rad], the shape of ``omega``.
     """
     _check(KM, T1, b, h, L)
     J = tsypkin_j(omega, b, KM, T1, L)
@@ -98,8 +166,25 @@ def forced_boundary(omega: ArrayLike, b: float, h: float, KM: float, T1: float,
 
 def no_output_frequency(b: float, KM: float, T1: float, L: float = 0.0) -> float:
     """``omega_dash`` where the motor's fundamental amplitude equals ``b`` (dashed lines of
-    Figs 4.6-4.16; no output to the right). ``pi/L`` for ``b = 0`` with dead time (the
-    fundamental vanishes there), ``inf`` for ``b = 0`` without."""
+    Figs 4.6-4.16; no output to the right).
+
+    Parameters
+    ----------
+    b : float
+        Backlash half-width [rad] (>= 0; total play 2b).
+    KM : float
+        Motor gain times relay level [rad/s] (> 0).
+    T1 : float
+        Motor time constant [s] (> 0).
+    L : float
+        Switching dead time [s] (>= 0; output zero during it, Fig 4.10).
+
+    Returns
+    -------
+    float
+        ``omega_dash`` [rad/s]: ``pi/L`` for ``b = 0`` with dead time (the fundamental
+        vanishes there), ``inf`` for ``b = 0`` without.
+    """
     _check(KM, T1, b=b, L=L)
     if L == 0:
         if b == 0:
@@ -117,12 +202,34 @@ def no_output_frequency(b: float, KM: float, T1: float, L: float = 0.0) -> float
 
 def self_oscillation_df(b: float, h: float, KM: float, T1: float, L: float = 0.0,
                         n_scan: int = 4000) -> tuple[float, float]:
-    """Describing-function self-oscillation ``(omega0, a)``: ``Im J = -h/2`` with
-    ``Re J < 0`` (spec 2.5, 2.6; the intersection P of Figs 4.20, 4.21).
+    """Describing-function self-oscillation: ``Im J = -h/2`` with ``Re J < 0`` (spec 2.5,
+    2.6; the intersection P of Figs 4.20, 4.21).
 
-    ``a`` is the motor's fundamental amplitude ``a_L(omega0)``. The lowest root in
-    ``(0, omega_dash)`` is returned (scan of ``n_scan`` log-spaced points, then
-    ``brentq``); ``(nan, nan)`` when there is none (ideal relay, no backlash, no dead time).
+    The lowest root in ``(0, omega_dash)`` is returned (scan of ``n_scan`` log-spaced
+    points, then ``brentq``).
+
+    Parameters
+    ----------
+    b : float
+        Backlash half-width [rad] (>= 0; total play 2b).
+    h : float
+        Relay hysteresis width [rad] (>= 0; switching at ``x = +-h/2``).
+    KM : float
+        Motor gain times relay level [rad/s] (> 0).
+    T1 : float
+        Motor time constant [s] (> 0).
+    L : float
+        Switching dead time [s] (>= 0; output zero during it, Fig 4.10).
+    n_scan : int
+        Scan points.
+
+    Returns
+    -------
+    omega0 : float
+        Angular frequency [rad/s]; nan when there is none (ideal relay, no backlash, no
+        dead time).
+    a : float
+        The motor's fundamental amplitude ``a_L(omega0)`` [rad]; nan likewise.
     """
     w, J, g = _scan_j(b, h, KM, T1, L, n_scan)
     idx = np.flatnonzero((g[:-1] < 0) & (g[1:] >= 0) & (J.real[:-1] < 0))
@@ -159,8 +266,27 @@ def _zL(t: np.ndarray, T: float, KM: float, T1: float, L: float) -> np.ndarray:
 def motor_waveform(t: ArrayLike, omega: float, KM: float, T1: float, L: float = 0.0
                    ) -> np.ndarray:
     """Exact steady-state motor position ``z(t)`` for the relay square wave (output 0 on
-    ``[0, L)``, ``+M`` on ``[L, T)``, then antisymmetric, ``T = pi/omega``), any ``t``;
-    (4.3) and (4.13) extended by ``z(t + T) = -z(t)``."""
+    ``[0, L)``, ``+M`` on ``[L, T)``, then antisymmetric, ``T = pi/omega``); (4.3) and (4.13)
+    extended by ``z(t + T) = -z(t)``.
+
+    Parameters
+    ----------
+    t : array_like
+        Instants [s], any.
+    omega : float
+        Angular frequency of the square wave [rad/s] (> 0).
+    KM : float
+        Motor gain times relay level [rad/s] (> 0).
+    T1 : float
+        Motor time constant [s] (> 0).
+    L : float
+        Switching dead time [s] (>= 0; output zero during it, Fig 4.10).
+
+    Returns
+    -------
+    numpy.ndarray
+        ``z(t)`` [rad].
+    """
     _check(KM, T1, L=L)
     T = np.pi / omega
     if L >= T:
@@ -169,10 +295,89 @@ def motor_waveform(t: ArrayLike, omega: float, KM: float, T1: float, L: float = 
     return sign * _zL(s, T, KM, T1, L)
 
 
+def motor_fundamental_waveform(t: ArrayLike, omega: float, KM: float, T1: float,
+                               L: float = 0.0) -> np.ndarray:
+    """The fundamental ``z1(t) = a_L sin(omega t + phi_L)`` of (4.4), (4.14).
+
+    Parameters
+    ----------
+    t : array_like
+        Instants [s].
+    omega : float
+        Relay square-wave angular frequency [rad/s] (> 0).
+    KM : float
+        Motor gain times relay level [rad/s] (> 0).
+    T1 : float
+        Motor time constant [s] (> 0).
+    L : float
+        Switching dead time [s] (>= 0).
+
+    Returns
+    -------
+    numpy.ndarray
+        ``z1(t)`` [rad], the shape of ``t``.
+    """
+    P = motor_fundamental(omega, KM, T1, L)
+    return np.abs(P) * np.sin(omega * np.asarray(t, dtype=float) + np.angle(P))
+
+
+def fundamental_distortion(omega: float, KM: float, T1: float, L: float = 0.0,
+                           n: int = 4001) -> float:
+    """How far the fundamental (4.4) is from the exact waveform (4.3):
+    ``max |z - z1| / max |z|`` over one period (L1736, "small omega").
+
+    Parameters
+    ----------
+    omega : float
+        Relay square-wave angular frequency [rad/s] (> 0).
+    KM : float
+        Motor gain times relay level [rad/s] (> 0).
+    T1 : float
+        Motor time constant [s] (> 0).
+    L : float
+        Switching dead time [s] (>= 0, shorter than the half period).
+    n : int
+        Samples over the period, both ends included (>= 2).
+
+    Returns
+    -------
+    float
+        The relative distortion (dimensionless).
+    """
+    if not omega > 0 or n < 2:
+        raise ValueError(f"fundamental_distortion: need omega > 0 and n >= 2; got "
+                         f"omega={omega}, n={n}")
+    t = np.linspace(0, 2 * np.pi / omega, n)
+    z = motor_waveform(t, omega, KM, T1, L)
+    return float(np.max(np.abs(z - motor_fundamental_waveform(t, omega, KM, T1, L)))
+                 / np.max(np.abs(z)))
+
+
 def semi_exact_bound(omega: ArrayLike, b: float, h: float, KM: float, T1: float,
                      L: float = 0.0) -> np.ndarray:
     """Necessary input amplitude ``|z(T) - b - h/2|`` of the exact forced-oscillation
-    conditions (spec 2.8; a cross-check, not the author's method)."""
+    conditions (spec 2.8; a cross-check, not the author's method).
+
+    Parameters
+    ----------
+    omega : array_like
+        Angular frequency of the relay square wave [rad/s] (> 0).
+    b : float
+        Backlash half-width [rad] (>= 0; total play 2b).
+    h : float
+        Relay hysteresis width [rad] (>= 0; switching at ``x = +-h/2``).
+    KM : float
+        Motor gain times relay level [rad/s] (> 0).
+    T1 : float
+        Motor time constant [s] (> 0).
+    L : float
+        Switching dead time [s] (>= 0; output zero during it, Fig 4.10).
+
+    Returns
+    -------
+    numpy.ndarray
+        The bound [rad], the shape of ``omega``.
+    """
     _check(KM, T1, b, h, L)
     w = np.asarray(omega, dtype=float)
     T = np.pi / w
@@ -185,7 +390,29 @@ def self_oscillation_exact(b: float, h: float, KM: float, T1: float, L: float = 
 
     At the switching instant the backlash is engaged (``theta = z - b``), so the loop is
     exactly a backlash-free relay servo with hysteresis ``h + 2b`` (spec 2.8).
-    ``inf`` for ``b = h = L = 0`` (infinitely fast chattering).
+
+    Parameters
+    ----------
+    b : float
+        Backlash half-width [rad] (>= 0; total play 2b).
+    h : float
+        Relay hysteresis width [rad] (>= 0; switching at ``x = +-h/2``).
+    KM : float
+        Motor gain times relay level [rad/s] (> 0).
+    T1 : float
+        Motor time constant [s] (> 0).
+    L : float
+        Switching dead time [s] (>= 0; output zero during it, Fig 4.10).
+
+    Returns
+    -------
+    float
+        ``omega0`` [rad/s]; ``inf`` for ``b = h = L = 0`` (infinitely fast chattering).
+
+    Raises
+    ------
+    RuntimeError
+        When no root is bracketed, naming the parameters.
     """
     _check(KM, T1, b, h, L)
     level = b + h / 2
@@ -213,6 +440,24 @@ def self_oscillation_peak(b: float, h: float, KM: float, T1: float, L: float = 0
     On the half period ``[0, T]`` of (4.13) the velocity is negative up to
     ``t* = L + T1 ln((1 + e^{-L/T1}) / (1 + e^{-T/T1}))`` and positive after, so the peak
     is ``-z_L(t*)`` with ``T = pi / omega0`` of :func:`self_oscillation_exact`.
+
+    Parameters
+    ----------
+    b : float
+        Backlash half-width [rad] (>= 0; total play 2b).
+    h : float
+        Relay hysteresis width [rad] (>= 0; switching at ``x = +-h/2``).
+    KM : float
+        Motor gain times relay level [rad/s] (> 0).
+    T1 : float
+        Motor time constant [s] (> 0).
+    L : float
+        Switching dead time [s] (>= 0; output zero during it, Fig 4.10).
+
+    Returns
+    -------
+    float
+        The peak [rad]; 0 when ``omega0`` is infinite.
     """
     w0 = self_oscillation_exact(b, h, KM, T1, L)
     if not np.isfinite(w0):
@@ -223,7 +468,20 @@ def self_oscillation_peak(b: float, h: float, KM: float, T1: float, L: float = 0
 
 
 def frequency_locus(omega: ArrayLike, T1: float) -> np.ndarray:
-    """``G(j omega) = 1/(j omega (1 + j omega T1))`` (Figs 4.20, 4.21)."""
+    """``G(j omega) = 1/(j omega (1 + j omega T1))`` (Figs 4.20, 4.21).
+
+    Parameters
+    ----------
+    omega : array_like
+        Angular frequency [rad/s] (> 0).
+    T1 : float
+        Motor time constant [s].
+
+    Returns
+    -------
+    numpy.ndarray
+        Complex ``G`` [s], the gain K taken out.
+    """
     w = np.asarray(omega, dtype=float)
     return 1.0 / (1j * w * (1 + 1j * w * T1))
 
@@ -235,8 +493,29 @@ def amplitude_locus(a: ArrayLike, b: float, KM: float, L: float = 0.0,
 
     ``pi a / (4KM cos(omega_p L/2)) e^{j(pi - psi(b/a) + omega_p L/2 + alpha)}``,
     ``alpha = asin(h / (2 a rho(b/a)))``: the relay's input is the backlash fundamental of
-    amplitude ``a rho`` and its DF lags by ``alpha`` (nan where ``a rho < h/2``: the relay
-    never switches). ``h = 0`` is the author's (4.22'), (4.26').
+    amplitude ``a rho`` and its DF lags by ``alpha``. ``h = 0`` is the author's (4.22'),
+    (4.26').
+
+    Parameters
+    ----------
+    a : array_like
+        Motor fundamental amplitude [rad] (> 0).
+    b : float
+        Backlash half-width [rad] (>= 0; total play 2b).
+    KM : float
+        Motor gain times relay level [rad/s] (> 0).
+    L : float
+        Switching dead time [s] (>= 0; output zero during it, Fig 4.10).
+    omega_p : float
+        Frequency of the dead-time phase lag [rad/s].
+    h : float
+        Relay hysteresis width [rad] (>= 0; switching at ``x = +-h/2``).
+
+    Returns
+    -------
+    numpy.ndarray
+        Complex locus points [s] (same scale as :func:`frequency_locus`); nan where
+        ``a rho < h/2`` (the relay never switches).
     """
     if not KM > 0 or b < 0 or L < 0 or h < 0:
         raise ValueError(f"need KM > 0, b >= 0, L >= 0, h >= 0; got KM={KM}, b={b}, L={L}, "
@@ -256,12 +535,33 @@ def amplitude_locus(a: ArrayLike, b: float, KM: float, L: float = 0.0,
 
 def df_intersections(b: float, h: float, KM: float, T1: float, L: float = 0.0,
                      n_scan: int = 4000) -> list[tuple[float, float]]:
-    """Every describing-function self-oscillation ``(omega, a)``: the roots of
-    ``Im J = -h/2`` with ``Re J < 0`` in ``(0, omega_dash)`` (both crossing directions;
-    :func:`self_oscillation_df` returns the lowest upward one), ``a = a_L(omega)``.
+    """Every describing-function self-oscillation: the roots of ``Im J = -h/2`` with
+    ``Re J < 0`` in ``(0, omega_dash)`` (both crossing directions; :func:`self_oscillation_df`
+    returns the lowest upward one).
 
     Each is an intersection of ``G(j omega)`` with the ``omega_p = omega`` amplitude locus
-    (:func:`amplitude_locus`, spec 2.7). Scan of ``n_scan`` log-spaced points, then ``brentq``.
+    (:func:`amplitude_locus`, spec 2.7). Scan of ``n_scan`` log-spaced points, then
+    ``brentq``.
+
+    Parameters
+    ----------
+    b : float
+        Backlash half-width [rad] (>= 0; total play 2b).
+    h : float
+        Relay hysteresis width [rad] (>= 0; switching at ``x = +-h/2``).
+    KM : float
+        Motor gain times relay level [rad/s] (> 0).
+    T1 : float
+        Motor time constant [s] (> 0).
+    L : float
+        Switching dead time [s] (>= 0; output zero during it, Fig 4.10).
+    n_scan : int
+        Scan points.
+
+    Returns
+    -------
+    list of (float, float)
+        ``(omega [rad/s], a [rad])`` per intersection, ``a = a_L(omega)``.
     """
     w, J, g = _scan_j(b, h, KM, T1, L, n_scan)
     idx = np.flatnonzero((np.sign(g[:-1]) != np.sign(g[1:])) & (J.real[:-1] < 0)
@@ -293,7 +593,29 @@ def loeb_stability(b: float, h: float, KM: float, T1: float, L: float = 0.0,
     amplitude locus is probed at ``a_P (1 -+ probe k/n_probe)``, ``k = 1..n_probe``:
     enclosed by the Nyquist contour of ``G`` (:func:`enclosed`) means a growing
     amplitude. A probe on an undefined part of the locus (``a rho < h/2``) or outside the
-    sampled contour counts as failing. Empty list: no self-oscillation.
+    sampled contour counts as failing.
+
+    Parameters
+    ----------
+    b : float
+        Backlash half-width [rad] (>= 0; total play 2b).
+    h : float
+        Relay hysteresis width [rad] (>= 0; switching at ``x = +-h/2``).
+    KM : float
+        Motor gain times relay level [rad/s] (> 0).
+    T1 : float
+        Motor time constant [s] (> 0).
+    L : float
+        Switching dead time [s] (>= 0; output zero during it, Fig 4.10).
+    probe : float
+        Largest relative probe offset (0 < probe < 1).
+    n_probe : int
+        Probes on each side (>= 1).
+
+    Returns
+    -------
+    list of LoebVerdict
+        One per intersection; empty: no self-oscillation.
     """
     if not 0 < probe < 1 or n_probe < 1:
         raise ValueError(f"loeb_stability: need 0 < probe < 1, n_probe >= 1; got "
@@ -314,7 +636,20 @@ def enclosed(points: ArrayLike, locus: ArrayLike) -> np.ndarray:
     third-quadrant frequency locus (Nyquist contour closed to the right)?
 
     The locus is a dense sample whose real part is monotone; a point is enclosed when it
-    lies below the locus at the same real part (nan outside the sampled range).
+    lies below the locus at the same real part.
+
+    Parameters
+    ----------
+    points : array_like
+        Complex points of an amplitude locus (the unit of ``locus``).
+    locus : array_like
+        Complex dense sample of the frequency locus, strictly monotone real part after
+        sorting (non-finite points dropped).
+
+    Returns
+    -------
+    numpy.ndarray
+        1.0 enclosed, 0.0 not, nan outside the sampled real range.
     """
     pts = np.asarray(points, dtype=complex)
     loc = np.asarray(locus, dtype=complex)

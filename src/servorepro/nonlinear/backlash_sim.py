@@ -22,6 +22,7 @@ from typing import Any
 
 import numpy as np
 
+from .fourier import fundamental_coefficient, period_grid
 from .simulate import Guard, Trajectory, simulate_hybrid
 
 __all__ = ["CycleApproach", "FrictionBacklashLoop", "InertialBacklashLoop",
@@ -61,12 +62,12 @@ class RelayBacklashLoop:
     Parameters
     ----------
     KM, T1 : float
-        Motor gain times relay level, and motor time constant (> 0).
+        Motor gain times relay level [rad/s], and motor time constant [s] (> 0).
     b, h, L : float
-        Backlash half-width, relay hysteresis (switching at ``x = +-h/2``) and switching
-        dead time (output 0 for ``L`` after each switching), all >= 0.
+        Backlash half-width [rad], relay hysteresis [rad] (switching at ``x = +-h/2``)
+        and switching dead time [s] (output 0 for ``L`` after each switching), all >= 0.
     r : callable, optional
-        Input ``r(t)`` (default 0: self-oscillation).
+        Input ``r(t)`` [rad] of ``t`` [s] (default 0: self-oscillation).
     """
 
     def __init__(self, KM: float, T1: float, b: float = 0.0, h: float = 0.0,
@@ -107,8 +108,26 @@ class RelayBacklashLoop:
 
     def simulate(self, z0: float, theta0: float, t_end: float, v0: float = 0.0,
                  **kwargs: Any) -> Trajectory:
-        """From ``z0, z'0 = v0, theta0`` (``|z0 - theta0| <= b``); the relay state
-        follows the initial error, the backlash starts free unless ``b = 0``."""
+        """Simulate from ``z0, z'0 = v0, theta0``; the relay state follows the initial
+        error, the backlash starts free unless ``b = 0``.
+
+        Parameters
+        ----------
+        z0, theta0 : float
+            Initial motor and load positions [rad], ``|z0 - theta0| <= b``.
+        t_end : float
+            End time [s].
+        v0 : float
+            Initial motor velocity [rad/s].
+        **kwargs
+            Passed to :func:`~servorepro.nonlinear.simulate.simulate_hybrid` (tolerances
+            default to rtol 1e-10, atol 1e-12, max_step ``min(T1, 0.05)`` s).
+
+        Returns
+        -------
+        Trajectory
+            States ``[z, z', theta]`` and the events (``relay+``, ``relay-``, contact).
+        """
         if abs(z0 - theta0) > self.b + 1e-12:
             raise ValueError(f"|z0 - theta0| = {abs(z0 - theta0)} exceeds the play b={self.b}")
         s = 1 if self.error(0.0, np.array([z0, v0, theta0])) > 0 else -1
@@ -123,6 +142,15 @@ class FrictionBacklashLoop:
 
     ``z'' + z' = k (x - c s)`` with ``s = sgn z'``; at ``z' = 0`` the motor sticks while
     ``|x| <= c`` (static = Coulomb friction) and breaks away when ``|x| = c``.
+
+    Parameters
+    ----------
+    k : float
+        Loop gain ``K K1 T1`` (dimensionless, > 0).
+    c : float
+        Friction ``F/(K b)`` (dimensionless, >= 0).
+    r : callable, optional
+        Input ``r(t)`` in units of ``b`` (default 0: self-oscillation).
     """
 
     def __init__(self, k: float, c: float, r: Callable[[float], float] | None = None):
@@ -167,7 +195,22 @@ class FrictionBacklashLoop:
         return x, mode
 
     def simulate(self, z0: float, theta0: float, t_end: float, **kwargs: Any) -> Trajectory:
-        """From rest at ``z0`` with the backlash free at ``theta0``."""
+        """Simulate from rest at ``z0`` with the backlash free at ``theta0``.
+
+        Parameters
+        ----------
+        z0, theta0 : float
+            Initial motor and load positions (units of ``b = 1``).
+        t_end : float
+            End time (units of ``T1 = 1``).
+        **kwargs
+            Passed to :func:`~servorepro.nonlinear.simulate.simulate_hybrid`.
+
+        Returns
+        -------
+        Trajectory
+            States ``[z, z', theta]`` and the events.
+        """
         x0 = np.array([z0, 0.0, theta0])
         mode = _Mode(self._slip(0.0, x0), 0, 0)
         opts = {**SIM, "max_step": 0.2, **kwargs}
@@ -179,7 +222,11 @@ class InertialBacklashLoop:
     ``[theta_M, theta_M', theta_L, theta_L']``. Mode ``relay`` = motion direction
     (0 at rest), ``contact`` = engaged (+-1, the face) or separated (0).
 
-    Takes an :class:`~servorepro.nonlinear.friction_backlash.InertialBacklash`.
+    Parameters
+    ----------
+    p : InertialBacklash
+        The dimensionless parameters
+        (:class:`~servorepro.nonlinear.friction_backlash.InertialBacklash`).
     """
 
     def __init__(self, p):
@@ -223,7 +270,23 @@ class InertialBacklashLoop:
         return x, mode
 
     def simulate(self, theta_L0: float, t_end: float, **kwargs: Any) -> Trajectory:
-        """From rest, load at ``theta_L0``, motor on the face it has just pushed."""
+        """Simulate from rest, load at ``theta_L0``, motor on the face it has just pushed.
+
+        Parameters
+        ----------
+        theta_L0 : float
+            Initial load angle (dimensionless, as ``theta_B``).
+        t_end : float
+            End of the dimensionless time ``tau``.
+        **kwargs
+            Passed to :func:`~servorepro.nonlinear.simulate.simulate_hybrid`.
+
+        Returns
+        -------
+        Trajectory
+            States ``[theta_M, theta_M', theta_L, theta_L']`` and the events (``impact``,
+            ``stop``).
+        """
         p = self.p
         x0 = [theta_L0 + np.sign(theta_L0) * p.theta_B / 2, 0.0, theta_L0, 0.0]
         moving = abs(theta_L0) > p.FM_over_K
@@ -233,7 +296,27 @@ class InertialBacklashLoop:
 
 
 def switch_frequency(traj: Trajectory, name: str, t_from: float) -> float:
-    """Angular frequency from the mean interval between events ``name`` after ``t_from``."""
+    """Angular frequency from the mean interval between events ``name`` after ``t_from``.
+
+    Parameters
+    ----------
+    traj : Trajectory
+        A simulated trajectory.
+    name : str
+        Event name (e.g. ``"relay+"``).
+    t_from : float
+        Events before this time are discarded (the transient) [s].
+
+    Returns
+    -------
+    float
+        ``2 pi / mean interval`` [rad/s].
+
+    Raises
+    ------
+    RuntimeError
+        With fewer than 3 such events (no sustained oscillation).
+    """
     t = traj.event_times(name)
     t = t[t >= t_from]
     if t.size < 3:
@@ -246,11 +329,30 @@ def fundamental(traj: Trajectory, index: int, t0: float, period: float,
                 n_periods: int = 1, n: int = 4096) -> complex:
     """Complex amplitude ``c`` of the fundamental of state ``index`` over whole periods
     from ``t0`` (signal ``~ Re(c e^{j w (t - t0)})``), by the trapezoidal rule on the
-    dense output."""
-    t = t0 + np.linspace(0, n_periods * period, n * n_periods, endpoint=False)
-    y = traj.evaluate(t)[index]
-    w = 2 * np.pi / period
-    return complex(2 * np.mean(y * np.exp(-1j * w * (t - t0))))
+    dense output (:func:`servorepro.nonlinear.fourier.fundamental_coefficient`).
+
+    Parameters
+    ----------
+    traj : Trajectory
+        A simulated trajectory covering ``[t0, t0 + n_periods period]``.
+    index : int
+        State index.
+    t0 : float
+        Start and phase origin [s].
+    period : float
+        Period [s] (> 0).
+    n_periods : int
+        Whole periods analysed.
+    n : int
+        Samples per period.
+
+    Returns
+    -------
+    complex
+        ``c`` in the unit of the state.
+    """
+    t = period_grid(t0, n_periods * period, n * n_periods)
+    return fundamental_coefficient(traj.evaluate(t)[index], t, 2 * np.pi / period, t0)
 
 
 def is_period_one(KM: float, T1: float, b: float, h: float, L: float, A: float,
@@ -260,6 +362,32 @@ def is_period_one(KM: float, T1: float, b: float, h: float, L: float, A: float,
     Simulates :class:`RelayBacklashLoop` from rest for ``n_transient`` input periods and
     tests the next ``n_check``: exactly two relay switchings per period, their phases
     modulo the period in two clusters of spread < 0.01 period (spec 8.1).
+
+    Parameters
+    ----------
+    KM : float
+        Motor gain times relay level [rad/s] (> 0).
+    T1 : float
+        Motor time constant [s] (> 0).
+    b : float
+        Backlash half-width [rad] (>= 0).
+    h : float
+        Relay hysteresis width [rad] (>= 0).
+    L : float
+        Switching dead time [s] (>= 0).
+    A : float
+        Input amplitude [rad].
+    omega : float
+        Input angular frequency [rad/s] (> 0).
+    n_transient : int
+        Input periods discarded.
+    n_check : int
+        Input periods tested.
+
+    Returns
+    -------
+    bool
+        True for a period-1 response.
     """
     P = 2 * np.pi / omega
     loop = RelayBacklashLoop(KM, T1, b, h, L, r=lambda t: A * np.sin(omega * t))
@@ -291,7 +419,18 @@ class CycleApproach:
     periods: np.ndarray
 
     def settled(self, n_last: int) -> tuple[float, float]:
-        """Mean ``(omega, peak)`` over the last ``n_last`` periods."""
+        """Mean ``(omega, peak)`` over the last ``n_last`` periods.
+
+        Parameters
+        ----------
+        n_last : int
+            Periods averaged.
+
+        Returns
+        -------
+        tuple of float
+            ``omega`` [rad/s] and ``peak`` [rad]; nan if fewer periods were simulated.
+        """
         if self.periods.size < n_last or self.peaks.size < 2 * n_last + 1:
             return float("nan"), float("nan")
         return (float(2 * np.pi / np.mean(self.periods[-n_last:])),
@@ -299,7 +438,22 @@ class CycleApproach:
 
     def deviation(self, n_last: int, omega: float, peak: float) -> float:
         """Largest relative deviation of the last ``n_last`` periods (and their ``2 n_last``
-        half-cycle peaks) from a cycle ``(omega, peak)``; ``inf`` if not sustained."""
+        half-cycle peaks) from a cycle ``(omega, peak)``.
+
+        Parameters
+        ----------
+        n_last : int
+            Periods compared.
+        omega : float
+            Angular frequency of the cycle [rad/s].
+        peak : float
+            Peak ``max |z|`` of the cycle [rad].
+
+        Returns
+        -------
+        float
+            Dimensionless deviation; ``inf`` if not sustained.
+        """
         if self.periods.size < n_last or self.peaks.size < 2 * n_last + 1:
             return float("inf")
         dw = np.abs(2 * np.pi / self.periods[-n_last:] - omega) / omega
@@ -307,13 +461,58 @@ class CycleApproach:
         return float(max(dw.max(), dp.max()))
 
 
+def _evaluator(traj: Trajectory) -> Callable[[np.ndarray | float], np.ndarray]:
+    """``traj.evaluate`` with the segment starts and the state size found once (the same
+    values: one dense-output call per segment touched, on the clipped times)."""
+    segments = traj.segments
+    starts = np.array([s[0] for s in segments])
+    n = segments[0][2](segments[0][0]).shape[0]
+
+    def evaluate(t: np.ndarray | float) -> np.ndarray:
+        t = np.atleast_1d(np.asarray(t, dtype=float))
+        idx = np.clip(np.searchsorted(starts, t, side="right") - 1, 0, len(starts) - 1)
+        out = np.empty((n, t.size))
+        for k in np.unique(idx):
+            sel = idx == k
+            t0, t1, dense, _ = segments[k]
+            out[:, sel] = dense(np.clip(t[sel], t0, t1)).reshape(n, -1)
+        return out
+
+    return evaluate
+
+
 def cycle_approach(KM: float, T1: float, b: float, h: float, L: float, start: float,
                    t_end: float, n_grid: int = 200) -> CycleApproach:
     """Simulate the self-oscillating loop (``r = 0``) from rest at ``z = theta = start``
-    (backlash centred) to ``t_end`` and record the swing peaks and periods
-    (:class:`CycleApproach`); each peak is the maximum of ``|z|`` on ``n_grid`` points of
-    the dense output per half cycle, refined by a bounded scalar search. Spec 8.1: the
-    simulated limit cycles are attracting.
+    (backlash centred) to ``t_end`` and record the swing peaks and periods.
+
+    Each peak is the maximum of ``|z|`` on ``n_grid`` points of the dense output per half
+    cycle, refined by a bounded scalar search. Spec 8.1: the simulated limit cycles are
+    attracting.
+
+    Parameters
+    ----------
+    KM : float
+        Motor gain times relay level [rad/s] (> 0).
+    T1 : float
+        Motor time constant [s] (> 0).
+    b : float
+        Backlash half-width [rad] (>= 0).
+    h : float
+        Relay hysteresis width [rad] (>= 0).
+    L : float
+        Switching dead time [s] (>= 0).
+    start : float
+        Initial position of motor and load [rad].
+    t_end : float
+        Simulated time [s] (> 0).
+    n_grid : int
+        Grid points per half cycle (>= 10).
+
+    Returns
+    -------
+    CycleApproach
+        The peaks [rad] and periods [s].
     """
     if not t_end > 0 or n_grid < 10:
         raise ValueError(f"cycle_approach: need t_end > 0, n_grid >= 10; got t_end={t_end}, "
@@ -323,14 +522,15 @@ def cycle_approach(KM: float, T1: float, b: float, h: float, L: float, start: fl
     traj = RelayBacklashLoop(KM, T1, b, h, L).simulate(start, start, t_end)
     t_sw = np.array([t for t, name, _, _ in traj.events if name.startswith("relay")])
     edges = np.concatenate([[0.0], t_sw, [traj.t_end]])
+    evaluate = _evaluator(traj)
 
     def absz(t: float) -> float:
-        return float(abs(traj.evaluate(t)[0, 0]))
+        return float(abs(evaluate(t)[0, 0]))
 
     peaks = []
     for t0, t1 in zip(edges[:-2], edges[1:-1], strict=True):
         tg = np.linspace(t0, t1, n_grid)
-        zg = np.abs(traj.evaluate(tg)[0])
+        zg = np.abs(evaluate(tg)[0])
         i = int(np.argmax(zg))
         if 0 < i < n_grid - 1:  # refine the interior maximum on the dense output
             opt = minimize_scalar(lambda t: -absz(t), bounds=(tg[i - 1], tg[i + 1]),
@@ -347,7 +547,28 @@ def square_wave_motor(KM: float, T1: float, omega: float, n_periods: int = 20,
                       n: int = 201) -> tuple[np.ndarray, np.ndarray]:
     """Motor position ``T1 z'' + z' = KM u`` driven from rest by the square wave
     ``u = +1`` on ``[0, T)``, ``-1`` on ``[T, 2T)``; the last period, by ``solve_ivp``
-    half-period by half-period. Returns ``(t, z)`` with ``t`` in ``[0, 2T]``."""
+    half-period by half-period.
+
+    Parameters
+    ----------
+    KM : float
+        Motor gain times relay level [rad/s] (> 0).
+    T1 : float
+        Motor time constant [s] (> 0).
+    omega : float
+        Square-wave angular frequency [rad/s], ``T = pi/omega``.
+    n_periods : int
+        Periods simulated from rest.
+    n : int
+        Output samples per half period.
+
+    Returns
+    -------
+    t : numpy.ndarray
+        Instants in ``[0, 2T]`` [s].
+    z : numpy.ndarray
+        Position [rad], made zero-mean (the start-up leaves a constant offset).
+    """
     from scipy.integrate import solve_ivp
 
     T = np.pi / omega
@@ -372,7 +593,30 @@ def square_wave_motor(KM: float, T1: float, omega: float, n_periods: int = 20,
 def stop_onset(u: float, f_lo: float, f_hi: float, n_bisect: int = 8,
                n_periods: int = 30) -> tuple[float, float]:
     """Bracket of the friction ``F/KA`` at which the motor alone, ``z'' + z' = sin(u t) -
-    f sgn z'`` (``T1 = 1``, stiction), starts to stick in steady state (spec 8.4)."""
+    f sgn z'`` (``T1 = 1``, stiction), starts to stick in steady state (spec 8.4).
+
+    Parameters
+    ----------
+    u : float
+        Normalised angular frequency ``omega T1`` (dimensionless, > 0).
+    f_lo, f_hi : float
+        Initial bracket of ``F/KA`` (dimensionless): no sticking at ``f_lo``, sticking at
+        ``f_hi``.
+    n_bisect : int
+        Bisection steps.
+    n_periods : int
+        Simulated input periods per trial (the last 4 are inspected).
+
+    Returns
+    -------
+    tuple of float
+        The final bracket ``(f_lo, f_hi)``.
+
+    Raises
+    ------
+    RuntimeError
+        When the initial bracket does not bracket the onset.
+    """
     from .loops import stuck_fraction
     from .simulate import ServoLoop
 

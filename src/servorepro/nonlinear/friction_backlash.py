@@ -49,9 +49,20 @@ __all__ = [
 class InertialBacklash:
     """Parameters of the chapter 5 section 2 servo (dimensionless, (5.3)).
 
-    ``zeta`` damping ratio of the engaged system, ``m = J_L/J_M``, ``n = B_L/B_M``,
-    ``F_over_K`` engaged friction ``(F_M + F_L)/K``, ``FM_over_K`` motor friction,
-    ``theta_B`` total backlash angle.
+    Parameters
+    ----------
+    zeta : float
+        Damping ratio of the engaged system (0 < zeta < 1).
+    m : float
+        Inertia ratio ``J_L/J_M`` (>= 0).
+    n : float
+        Viscous-friction ratio ``B_L/B_M`` (>= 0).
+    F_over_K : float
+        Engaged Coulomb friction ``(F_M + F_L)/K`` (angle).
+    FM_over_K : float
+        Motor Coulomb friction ``F_M/K`` (angle, ``0 <= FM_over_K <= F_over_K``).
+    theta_B : float
+        Total backlash angle (>= 0; the load sits at the centre, ``+-theta_B/2``).
     """
 
     zeta: float
@@ -78,12 +89,33 @@ class InertialBacklash:
         return self.zeta * (1 + self.m) / (1 + self.n)
 
     def focus(self, direction: int) -> float:
-        """Singular point of the engaged motion for ``sgn theta_M' = direction`` ((5.22a))."""
+        """Singular point of the engaged motion ((5.22a)).
+
+        Parameters
+        ----------
+        direction : int
+            ``sgn theta_M'`` (+1 or -1).
+
+        Returns
+        -------
+        float
+            ``direction (theta_B/2 - F/K)`` (dimensionless angle).
+        """
         return direction * (self.theta_B / 2 - self.F_over_K)
 
     def separated_force(self, theta_L0: float) -> float:
-        """Constant forcing ``c`` of the separated motor, ``-sgn(theta_L0)(1+m)(|theta_L0| -
-        F_M/K)`` ((5.4))."""
+        """Constant forcing of the separated motor ((5.4)).
+
+        Parameters
+        ----------
+        theta_L0 : float
+            Load rest angle (dimensionless).
+
+        Returns
+        -------
+        float
+            ``-sgn(theta_L0)(1+m)(|theta_L0| - F_M/K)`` (dimensionless).
+        """
         return -np.sign(theta_L0) * (1 + self.m) * (abs(theta_L0) - self.FM_over_K)
 
 
@@ -127,11 +159,24 @@ def phase_plane_trajectory(p: InertialBacklash, theta_L0: float, tau_max: float 
     separated phase. The motor separates only when the restoring torque exceeds its own
     friction, ``|theta_L0| > F_M/K`` (spec A-10); otherwise the system rests for good.
 
+    Parameters
+    ----------
+    p : InertialBacklash
+        The dimensionless parameters.
+    theta_L0 : float
+        Initial load angle (dimensionless, nonzero).
+    tau_max : float
+        End of the dimensionless time ``tau = omega0 t``.
+    n_per_segment : int
+        Samples per separated or engaged segment.
+    max_segments : int
+        Bound on the segments (a RuntimeError beyond).
+
     Returns
     -------
     samples : DataFrame
-        ``tau, mode, theta_M, dtheta_M, theta_L, dtheta_L`` (an impact appears as two rows
-        at the same ``tau``).
+        ``tau, mode, theta_M, dtheta_M, theta_L, dtheta_L`` (dimensionless; an impact
+        appears as two rows at the same ``tau``).
     events : DataFrame
         ``tau, event ('impact' | 'stop' | 'rest'), theta_M, dtheta_M_before,
         dtheta_M_after, theta_L``.
@@ -189,9 +234,22 @@ def phase_plane_trajectory(p: InertialBacklash, theta_L0: float, tau_max: float 
 def separation_boundary(p: InertialBacklash, theta_L0: ArrayLike, exact: bool = True
                         ) -> tuple[np.ndarray, np.ndarray]:
     """Separated -> engaged boundary: the re-engagement point ``(theta_MP, dtheta_MP)``
-    over the load rest position ``theta_L0`` (``|theta_L0| > F_M/K``).
+    over the load rest position ``theta_L0``.
 
-    ``exact=False`` gives the parabolic approximation (5.9)-(5.10), valid when (5.8) holds.
+    Parameters
+    ----------
+    p : InertialBacklash
+        The dimensionless parameters.
+    theta_L0 : array_like
+        Load rest angles (dimensionless), ``|theta_L0| > F_M/K``.
+    exact : bool
+        The exact (5.6); False gives the parabolic approximation (5.9)-(5.10), valid when
+        (5.8) holds.
+
+    Returns
+    -------
+    theta_MP, dtheta_MP : numpy.ndarray
+        Motor angle and velocity at re-engagement (dimensionless, ``d/dtau``).
     """
     thL = np.atleast_1d(np.asarray(theta_L0, dtype=float))
     if np.any(np.abs(thL) <= p.FM_over_K):
@@ -216,8 +274,20 @@ def _check_u(u: np.ndarray) -> None:
 
 def phi_527(u: ArrayLike, f: float) -> np.ndarray:
     """Phase ``phi`` of the error at the motor's velocity reversal, (5.27) with ``sin^-1``
-    (spec C20): ``atan(u) - asin(f sqrt(1+u^2) tanh(pi/(2u)))``; nan where no such phase
-    exists."""
+    (spec C20): ``atan(u) - asin(f sqrt(1+u^2) tanh(pi/(2u)))``.
+
+    Parameters
+    ----------
+    u : array_like
+        Normalised angular frequency ``omega T1`` (dimensionless, > 0).
+    f : float
+        Friction ratio ``F/KA`` (dimensionless, >= 0).
+
+    Returns
+    -------
+    numpy.ndarray
+        ``phi`` [rad]; nan where no such phase exists.
+    """
     u = np.asarray(u, dtype=float)
     _check_u(u)
     if f < 0:
@@ -228,15 +298,40 @@ def phi_527(u: ArrayLike, f: float) -> np.ndarray:
 
 
 def g_df(u: ArrayLike, k: float, f: float) -> np.ndarray:
-    """Frequency locus ``G_DF = k/(ju(1+ju)) (1 - (4/pi) f e^{-j phi})`` ((5.29), spec
-    C22; ``u = omega T1``, ``k = K K1 T1``, ``f = F/KA``)."""
+    """Frequency locus ``G_DF = k/(ju(1+ju)) (1 - (4/pi) f e^{-j phi})`` ((5.29), spec C22).
+
+    Parameters
+    ----------
+    u : array_like
+        Normalised angular frequency ``omega T1`` (dimensionless, > 0).
+    k : float
+        Loop gain ``K K1 T1`` (dimensionless).
+    f : float
+        Friction ratio ``F/KA`` (dimensionless, >= 0).
+
+    Returns
+    -------
+    numpy.ndarray
+        Complex ``G_DF`` (dimensionless, ``Z_p/A`` in magnitude).
+    """
     u = np.asarray(u, dtype=float)
     phi = phi_527(u, f)
     return k / (1j * u * (1 + 1j * u)) * (1 - 4 / np.pi * f * np.exp(-1j * phi))
 
 
 def minus_inv_gdb(delta: ArrayLike) -> np.ndarray:
-    """Amplitude locus ``-1/G_DB(b/Z_p)`` ((5.30), same describing function as (4.5))."""
+    """Amplitude locus ``-1/G_DB(b/Z_p)`` ((5.30), same describing function as (4.5)).
+
+    Parameters
+    ----------
+    delta : array_like
+        ``b/Z_p`` (dimensionless, in ``[0, 1)``).
+
+    Returns
+    -------
+    numpy.ndarray
+        Complex locus points (dimensionless).
+    """
     d = np.asarray(delta, dtype=float)
     if np.any((d < 0) | (d >= 1)):
         raise ValueError("b/Z_p (delta) must be in [0, 1)")
@@ -260,8 +355,22 @@ def _delta_for_phase(target: np.ndarray, n_iter: int = 60) -> np.ndarray:
 
 @dataclass(frozen=True)
 class GainCurve:
-    """Self-oscillation solutions of (5.31) at fixed ``F/KA`` along ``u = omega T1``:
-    gain ``k``, ``delta = b/Z_p``, ``Z_p/A`` and ``A/b`` (nan where there is none)."""
+    """Self-oscillation solutions of (5.31) at fixed ``F/KA`` along ``u = omega T1``
+    (all dimensionless; nan where there is none).
+
+    Attributes
+    ----------
+    u : numpy.ndarray
+        ``omega T1``.
+    k : numpy.ndarray
+        Gain ``K K1 T1``.
+    delta : numpy.ndarray
+        ``b/Z_p``.
+    zp_over_a : numpy.ndarray
+        ``Z_p/A``.
+    a_over_b : numpy.ndarray
+        ``A/b``.
+    """
 
     u: np.ndarray
     k: np.ndarray
@@ -272,7 +381,21 @@ class GainCurve:
 
 def gain_curve(u: ArrayLike, f: float) -> GainCurve:
     """Solid line of Fig 5.8: for each ``u`` the phase balance of (5.31) fixes ``delta``,
-    the magnitude balance the gain ``k = |1/N_B(delta)| / |G_DF(u)/k|``."""
+    the magnitude balance the gain ``k = |1/N_B(delta)| / |G_DF(u)/k|``.
+
+    Parameters
+    ----------
+    u : array_like
+        Normalised angular frequency ``omega T1`` (dimensionless, > 0).
+    f : float
+        Friction ratio ``F/KA`` (dimensionless, >= 0).
+
+    Returns
+    -------
+    GainCurve
+        ``k``, ``delta``, ``Z_p/A``, ``A/b`` per ``u`` (dimensionless; nan where there is no
+        solution).
+    """
     u = np.atleast_1d(np.asarray(u, dtype=float))
     g1 = g_df(u, 1.0, f)
     ang = np.angle(g1)
@@ -285,7 +408,18 @@ def gain_curve(u: ArrayLike, f: float) -> GainCurve:
 
 def stop_limit(u: ArrayLike) -> np.ndarray:
     """Motor stop limit ``F/KA`` against ``u = omega T1``, (5.37); the motor sticks for
-    larger friction (Fig 5.10)."""
+    larger friction (Fig 5.10).
+
+    Parameters
+    ----------
+    u : array_like
+        Normalised angular frequency ``omega T1`` (dimensionless, > 0).
+
+    Returns
+    -------
+    numpy.ndarray
+        ``F/KA`` (dimensionless).
+    """
     u = np.asarray(u, dtype=float)
     _check_u(u)
     th = np.tanh(np.pi / (2 * u))
@@ -294,7 +428,18 @@ def stop_limit(u: ArrayLike) -> np.ndarray:
 
 def stop_frequency(f: float) -> float:
     """``u_stop`` with ``stop_limit(u_stop) = f`` (the stop mark on a Fig 5.8 line);
-    (5.37) rises monotonically from 0 to ``1/sqrt(1 + pi^2/4)``."""
+    (5.37) rises monotonically from 0 to ``1/sqrt(1 + pi^2/4)``.
+
+    Parameters
+    ----------
+    f : float
+        Friction ratio ``F/KA`` (dimensionless, in ``(0, 1/sqrt(1 + pi^2/4))``).
+
+    Returns
+    -------
+    float
+        ``u_stop = omega T1`` (dimensionless).
+    """
     f_max = 1 / np.sqrt(1 + np.pi**2 / 4)
     if not 0 < f < f_max:
         raise ValueError(f"F/KA must be in (0, {f_max:.4f}); got {f}")
@@ -303,8 +448,24 @@ def stop_frequency(f: float) -> float:
 
 def intersections(k: float, f: float, u_grid: ArrayLike | None = None
                   ) -> list[dict[str, float]]:
-    """Intersections of ``G_DF`` with ``-1/G_DB`` at gain ``k`` (P1, P2 of Fig 5.7),
-    largest ``u`` first: roots of ``gain_curve(u).k = k`` above the stop limit."""
+    """Intersections of ``G_DF`` with ``-1/G_DB`` at gain ``k`` (P1, P2 of Fig 5.7): roots
+    of ``gain_curve(u).k = k`` above the stop limit.
+
+    Parameters
+    ----------
+    k : float
+        Loop gain ``K K1 T1`` (dimensionless).
+    f : float
+        Friction ratio ``F/KA`` (dimensionless, >= 0).
+    u_grid : array_like, optional
+        Scan grid of ``u = omega T1`` (default 4000 log-spaced points on [0.05, 20]).
+
+    Returns
+    -------
+    list of dict
+        ``u``, ``delta = b/Z_p``, ``zp_over_a``, ``a_over_b`` (dimensionless) per
+        intersection, largest ``u`` first.
+    """
     u = np.geomspace(0.05, 20, 4000) if u_grid is None else np.asarray(u_grid, dtype=float)
     u_min = stop_frequency(f) if f > 0 else 0.0
     u = u[u > u_min]
@@ -321,7 +482,21 @@ def intersections(k: float, f: float, u_grid: ArrayLike | None = None
 
 def stability_boundary(f: float, u_max: float = 5.0) -> dict[str, float] | None:
     """Black dot of Fig 5.8: the minimum of ``k(u)`` above the stop limit (tangency of the
-    loci; larger ``u`` stable, smaller unstable). None when ``k(u)`` is monotone there."""
+    loci; larger ``u`` stable, smaller unstable).
+
+    Parameters
+    ----------
+    f : float
+        Friction ratio ``F/KA`` (dimensionless, >= 0).
+    u_max : float
+        Upper end of the search in ``u = omega T1``.
+
+    Returns
+    -------
+    dict or None
+        ``u``, ``k``, ``delta``, ``a_over_b`` (dimensionless) at the minimum; None when
+        ``k(u)`` is monotone there.
+    """
     u_min = stop_frequency(f) if f > 0 else 1e-3
     u = np.geomspace(u_min * (1 + 1e-9), u_max, 2000)
     k = gain_curve(u, f).k
