@@ -136,12 +136,9 @@ def example1_history(ex1: dict[str, Any], case: str) -> RootShiftHistory:
     return shift_roots(poly, spec["alpha0"], ex1["K0"], shifted, unknowns, spec["increments"])
 
 
-def root_mismatch(history: RootShiftHistory, j: int = -1) -> float:
-    """Max distance between the iterate's roots ``-alpha`` and ``numpy.roots`` of f(x; K)."""
-    return history.root_mismatch(j)
-
-
 def is_converged(history: RootShiftHistory) -> bool:
+    """The figures' verdict: residual at case (a)'s printed level and roots that match
+    ``numpy.roots`` of the final polynomial."""
     return (history.max_residual() <= CONVERGED_RESIDUAL
             and history.root_mismatch() <= ROOT_MATCH)
 
@@ -219,11 +216,6 @@ def plot_example1(histories: dict[str, RootShiftHistory], labels: dict[str, str]
 
 def example1_table(histories: dict[str, RootShiftHistory]) -> pd.DataFrame:
     return pd.concat([history_table(h, c) for c, h in histories.items()], ignore_index=True)
-
-
-def first_constant_iteration(history: RootShiftHistory, tol: float) -> int:
-    """First j from which every later iterate stays within ``tol`` of the final one."""
-    return history.first_constant_iteration(tol)
 
 
 def _initial_residual(ex1: dict[str, Any], case: str) -> float:
