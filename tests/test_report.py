@@ -1,14 +1,29 @@
 """The report pages: data strings stay data (Snakemake renders captions with Jinja, then
-reStructuredText), and the caption states the ledger outcome."""
+reStructuredText), the caption states the ledger outcome, the front page counts outcomes
+per document, subcategory names sort in the document's order and the document ledger page
+is self-contained."""
 
 from __future__ import annotations
+
+import re
 
 import docutils.core
 import jinja2
 import pandas as pd
+import pytest
 
-from servorepro.catalog import Item
-from servorepro.report import caption_rst, front_page_rst
+from servorepro.catalog import Item, load_catalog
+from servorepro.report import (
+    BASIS_ORDER,
+    LEDGER_SUBCATEGORY,
+    OUTCOME_ORDER,
+    caption_rst,
+    count_table,
+    document_ledger_rst,
+    front_page_rst,
+    rst_to_html,
+    subcategory,
+)
 
 INJECTIONS = ["{{ 7*191 }}", "{% for x in range(3) %}loop{% endfor %}", "{# hidden #}",
               "<script>alert(1)</script>"]
@@ -40,9 +55,74 @@ def test_caption_and_assumption_strings_are_not_templates():
 
 
 def test_front_page_strings_are_not_templates():
+    ledger = pd.DataFrame([_row("rootshift_fig1")]).assign(doc=INJECTIONS[0])
+    html = _as_snakemake_renders(front_page_rst(ledger))
+    assert INJECTIONS[0] in html and "1337" not in html
+
+
+def test_front_page_counts_per_document():
+    rows = [_row("rootshift_fig1"), _row("rootshift_fig2").replace("reproduced", "pending"),
+            _row("hirai_fig1_6")]
+    ledger = pd.DataFrame(rows)
+    ledger.loc[2, "doc"] = "hirai"
+    ledger.loc[1, "basis"] = ""
+    table = count_table(ledger, "outcome", OUTCOME_ORDER, always=("failing",))
+    assert list(table.columns) == ["document", "reproduced", "pending", "failing"]
+    assert table.set_index("document").to_dict("index") == {
+        "rootshift": {"reproduced": 1, "pending": 1, "failing": 0},
+        "hirai": {"reproduced": 1, "pending": 0, "failing": 0},
+        "all": {"reproduced": 2, "pending": 1, "failing": 0}}
+    basis = count_table(ledger, "basis", BASIS_ORDER).set_index("document")
+    assert basis.loc["all", "as-printed"] == 2 and list(basis.columns) == ["as-printed"]
+    html = _as_snakemake_renders(front_page_rst(ledger))
+    assert "How to read it" in html and html.count("<tr>") == 2 * (1 + 3)
+
+
+def _item(target: str, kind: str = "computed") -> Item:
+    return Item(target=target, doc=target.split("_", 1)[0], original="", kind=kind,
+                caption_ja="", caption_en="")
+
+
+@pytest.mark.parametrize("target, kind, expected", [
+    ("hirai_fig1_6", "computed", "Fig 01.06"),
+    ("hirai_fig1_10", "experimental", "Fig 01.10"),
+    ("rootshift_fig3", "computed", "Fig 03"),
+    ("railway_table2", "table", "Table 02"),
+    ("hirai_table_appendix", "table", "Table appendix"),
+    ("hydraulic_text_values", "text", "Text values"),
+    ("rootshift_basin", "extra", "Extra basin"),
+    ("sensitivity_transient", "computed", "Fig transient"),
+])
+def test_subcategory_names_are_short(target, kind, expected):
+    assert subcategory(_item(target, kind)) == expected
+
+
+def test_report_order_is_the_document_order_and_the_ledger_comes_first():
+    """The report sorts subcategory names as text: the catalog's numbered figures of each
+    document keep their numeric order, and the document ledger precedes them all."""
+    catalog = load_catalog()
+    for doc in {item.doc for item in catalog.values()}:
+        items = [i for i in catalog.values() if i.doc == doc and i.build]
+        names = [subcategory(i) for i in items]
+        assert len(set(names)) == len(names), names
+        numbered = [i for i in items if re.fullmatch(rf"{doc}_(fig|table)\d+(_\d+)*", i.target)]
+        as_text = sorted(numbered, key=lambda i: subcategory(i).casefold())
+        as_numbers = sorted(numbered, key=lambda i: (subcategory(i).split()[0],
+                                                     [int(n) for n in re.findall(r"\d+",
+                                                                                 i.target)]))
+        assert as_text == as_numbers
+        assert min([LEDGER_SUBCATEGORY, *names], key=str.casefold) == LEDGER_SUBCATEGORY
+
+
+def test_document_ledger_page_is_literal_and_self_contained():
     item = Item(target="rootshift_fig1", doc="rootshift", original="図1", kind="computed",
-                caption_ja="", caption_en=INJECTIONS[0])
+                caption_ja="", caption_en=INJECTIONS[3] + " {{ x }} *a* `b`")
     ledger = pd.DataFrame([_row(item.target)])
-    titles = {"rootshift": {"title_ja": INJECTIONS[1], "title_en": "t"}}
-    html = _as_snakemake_renders(front_page_rst(ledger, {item.target: item}, titles))
-    assert INJECTIONS[0] in html and "1337" not in html and "looploop" not in html
+    rst = document_ledger_rst("rootshift", ledger, {item.target: item},
+                              {"rootshift": {"title_en": "Root shifting", "title_ja": "根"}},
+                              {}, None)
+    html = rst_to_html(rst)
+    assert "<script>" not in html and "&lt;script&gt;alert(1)&lt;/script&gt;" in html
+    assert "{{ x }} *a* `b`" in html and "Root shifting" in html and "reproduced" in html
+    assert not re.search(r"""(src|href)=["']?(https?:)?//""", html)
+    assert "<link" not in html

@@ -104,3 +104,37 @@ def test_unknown_target_is_refused(workdir):
     proc = run(workdir, "-n", "rootshift_fig99")
     assert proc.returncode != 0
     assert "rootshift_fig99" in proc.stdout + proc.stderr
+
+
+def test_code_fingerprint_reruns_exactly_what_a_code_change_affects(workdir):
+    """A document's rules take one code input, results/.code/<doc>.sha256: a new mtime on
+    unchanged code reruns nothing, an edit of a document's builder reruns that document."""
+    shutil.copytree(REPO_ROOT / "src", workdir / "src",
+                    ignore=shutil.ignore_patterns("__pycache__", "*.egg-info"))
+    proc = run(workdir, "rootshift_fig1", "-c1")
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    assert "input: " in proc.stdout + proc.stderr
+    assert "src/servorepro" not in proc.stdout + proc.stderr  # no list of code files
+    fingerprint = workdir / "results" / ".code" / "rootshift.sha256"
+    listed = [line.split("  ", 1)[1] for line in fingerprint.read_text().splitlines()]
+    assert "src/servorepro/targets/rootshift.py" in listed
+    assert not any("hirai" in name for name in listed)
+    stamp = fingerprint.stat().st_mtime_ns
+
+    for path in (workdir / "src").rglob("*.py"):
+        path.touch()
+    proc = run(workdir, "-n", "rootshift_fig1")
+    assert "Nothing to be done" in proc.stdout + proc.stderr, proc.stdout + proc.stderr
+    assert fingerprint.stat().st_mtime_ns == stamp
+
+    hirai_module = workdir / "src" / "servorepro" / "targets" / "hirai_ch1_2.py"
+    hirai_module.write_text(hirai_module.read_text() + "\n# an edit\n")
+    proc = run(workdir, "-n", "rootshift_fig1")
+    assert "Nothing to be done" in proc.stdout + proc.stderr, proc.stdout + proc.stderr
+
+    builder = workdir / "src" / "servorepro" / "targets" / "rootshift.py"
+    builder.write_text(builder.read_text() + "\n# an edit\n")
+    proc = run(workdir, "-n", "rootshift_fig1")
+    assert proc.returncode == 0 and "rootshift_fig1" in proc.stdout
+    assert "Nothing to be done" not in proc.stdout + proc.stderr
+    assert fingerprint.stat().st_mtime_ns != stamp

@@ -5,7 +5,7 @@
 rule ledger:
     input:
         unpack(check_inputs),
-        metas=[target_outputs(t)["meta_yaml"] for t in implemented_targets()],
+        metas=[output_files(t)["meta_yaml"] for t in implemented_targets()],
         catalog="config/catalog.yaml",
         references=[f"config/reference/{doc}.yaml" for doc in REFERENCES],
     output:
@@ -15,13 +15,23 @@ rule ledger:
         # Snakemake would delete recursively with whatever a user put there).
         front=f"{RESULTS}/report/workflow.rst",
         captions=[caption_file(t) for t in implemented_targets()],
-    params:
-        targets=implemented_targets(),
+        # One report item per document: its ledger, first in the document's category.
+        ledgers=[
+            report(
+                f"{RESULTS}/report/{doc}.ledger.html",
+                category=doc,
+                subcategory=LEDGER_SUBCATEGORY,
+                labels={"file": "ledger"},
+            )
+            for doc in DOCUMENTS
+        ],
     log:
         "logs/ledger.log",
     resources:
         mem_mb=500,
         runtime=5,
+    params:
+        targets=implemented_targets(),
     script:
         "../scripts/ledger.py"
 
@@ -33,12 +43,12 @@ rule check:
         references=[f"config/reference/{doc}.yaml" for doc in REFERENCES],
     output:
         touch(f"{RESULTS}/checks.ok"),
-    params:
-        targets=implemented_targets(),
     log:
         "logs/check.log",
     resources:
         mem_mb=500,
         runtime=5,
+    params:
+        targets=implemented_targets(),
     script:
         "../scripts/check.py"

@@ -15,30 +15,43 @@ def step_chunks(name):
 for _name, _step in STEPS.items():
     _chunks = step_chunks(_name)
     _settings = config_slice(config[_step["doc"]], _step["config"])
-    _chunk_file = (f"{RESULTS}/{_step['doc']}/{_name.removeprefix(_step['doc'] + '_')}_chunks/"
-                   "chunk{chunk}.csv")
+    _chunk_file = (
+        f"{RESULTS}/{_step['doc']}/{_name.removeprefix(_step['doc'] + '_')}_chunks/"
+        "chunk{chunk}.csv"
+    )
 
     rule:
         name:
             _name
         input:
-            code=code_files(_step["doc"]),
+            code=code_fingerprint(_step["doc"]),
         output:
             sweep=_chunk_file if _chunks is not None else STEP_OUTPUTS[_name],
-        params:
-            settings=(lambda w, s=_settings, n=_chunks: {
-                **s, "chunk": {"index": int(w.chunk), "count": len(n)}})
-            if _chunks is not None else _settings,
+        log:
+            f"logs/{_step['doc']}/{_name}"
+            + ("_{chunk}" if _chunks is not None else "")
+            + ".log",
+        benchmark:
+            f"logs/benchmark/{_name}"
+            + ("_{chunk}" if _chunks is not None else "")
+            + ".tsv"
         wildcard_constraints:
             chunk=r"\d+",
-        log:
-            f"logs/{_step['doc']}/{_name}" + ("_{chunk}" if _chunks is not None else "") + ".log",
-        benchmark:
-            f"logs/benchmark/{_name}" + ("_{chunk}" if _chunks is not None else "") + ".tsv"
         threads: 1
         resources:
             mem_mb=_step["mem_mb"],
             runtime=_step["runtime"],
+        params:
+            settings=(
+                (
+                    lambda w, s=_settings, n=_chunks: {
+                        **s,
+                        "chunk": {"index": int(w.chunk), "count": len(n)},
+                    }
+                )
+                if _chunks is not None
+                else _settings
+            ),
         script:
             "../scripts/run_step.py"
 
@@ -51,12 +64,12 @@ for _name, _step in STEPS.items():
                 chunks=expand(_chunk_file, chunk=_chunks),
             output:
                 STEP_OUTPUTS[_name],
-            params:
-                sort_by="case",
             log:
                 f"logs/{_step['doc']}/{_name}_gather.log",
             resources:
                 mem_mb=1000,
                 runtime=5,
+            params:
+                sort_by="case",
             script:
                 "../scripts/gather_csv.py"

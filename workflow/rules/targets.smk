@@ -11,14 +11,15 @@ for _item in CATALOG.values():
         name:
             _item.target
         input:
+            **{
+                name: STEP_OUTPUTS[step]
+                for name, step in _item.build.get("steps", {}).items()
+            },
             reference=f"config/reference/{_item.doc}.yaml",
             catalog="config/catalog.yaml",
-            code=code_files(_item.doc),
-            **{name: STEP_OUTPUTS[step] for name, step in _item.build.get("steps", {}).items()},
+            code=code_fingerprint(_item.doc),
         output:
             **target_outputs(_item.target),
-        params:
-            settings=config_slice(config[_item.doc], _item.build["config"]),
         log:
             f"logs/{_item.doc}/{_item.target}.log",
         benchmark:
@@ -27,5 +28,7 @@ for _item in CATALOG.values():
         resources:
             mem_mb=_item.build["mem_mb"],
             runtime=_item.build["runtime"],
+        params:
+            settings=config_slice(config[_item.doc], _item.build["config"]),
         script:
             "../scripts/build_target.py"

@@ -19,5 +19,5 @@ ledger = build_ledger(catalog, checks, references)
 write_ledger(ledger, render_markdown(ledger, catalog, checks, references),
              Path(snakemake.output.csv), Path(snakemake.output.md))
 write_report_pages(ledger, catalog, load_documents(snakemake.input.catalog), checks,
-                   Path(snakemake.output.front).parent)
+                   references, Path(snakemake.output.front).parent)
 Path(snakemake.log[0]).write_text(ledger["outcome"].value_counts().to_string() + "\n")
