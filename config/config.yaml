@@ -184,8 +184,6 @@ hirai:
       a: {start: 1.0005, stop: 8.0, num: 600}
       omega_marks: [10.0, 12.0, 15.8, 20.0, 25.0, 40.0]
       a_marks: [1.5, 2.0, 3.0, 5.0]
-      printed_omega: 15.8                                         # printed (L2066)
-      probe: 0.3
       re_range: [-0.08, 0.0]
       im_range: [-0.06, 0.0]
       # A-18 (L2070, L2123): stability asserted for every b and with hysteresis, no other
@@ -207,8 +205,6 @@ hirai:
       a: {start: 1.0005, stop: 8.0, num: 600}
       omega_marks: [8.0, 9.6, 12.0, 15.0, 20.0]
       a_marks: [2.0, 3.0, 5.0]
-      printed_omega: 9.6                                          # printed (L2113)
-      probe: 0.3
       re_range: [-0.12, 0.0]
       im_range: [-0.1, 0.0]
       # A-18 (L2115, L2123): the same ASSUMED families with the printed L = 0.1, fixed
@@ -236,7 +232,6 @@ hirai:
       delta: {start: 0.0, stop: 0.95, num: 400}
       u_marks: [0.5, 0.75, 1.0, 1.23, 1.5, 2.0, 3.0]
       delta_marks: [0.3, 0.5, 0.745, 0.9]
-      printed_u: [1.23, 0.55]                                     # printed (L2435-2437)
       re_range: [-5.0, 0.0]
       im_range: [-16.0, 0.0]
     fig5_8:
@@ -244,8 +239,6 @@ hirai:
       u: {start: 0.05, stop: 4.0, num: 1500}
       k_max: 20.0
       a_max: 2.5
-      sim_k: 3.3
-      sim_t: 300.0
     fig5_10:
       u: {start: 0.05, stop: 20.0, num: 400}
 

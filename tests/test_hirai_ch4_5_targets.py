@@ -102,7 +102,7 @@ def test_stability_family_rejects_inconsistent_settings(config, key, value, matc
     s = copy.deepcopy(config["hirai"])
     s["ch4_5"]["fig4_20"]["family"][key] = value
     with pytest.raises(ValueError, match=match):
-        builders("hirai")["hirai_fig4_20"].fn(s)
+        builders("hirai")["hirai_fig4_20"].fn(s, {})
 
 
 def test_stability_family_table_lists_every_case(built, results_dir, config) -> None:

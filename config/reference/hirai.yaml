@@ -3600,11 +3600,8 @@ entries:
   # ---- chapters 4-5 (spec 001_ch4_5.md; ids ch4_/ch5_)
   - id: ch4_fig4_4_z0
     target: hirai_fig4_4
+    at: {what: z, t: 0.0, omega: 5.0}
     quantity: z(0) from the exact waveform (4.3)
-    at:
-      KM: 50
-      T1: 0.1
-      omega: 5
     value: -10.7266
     tolerance:
       abs: 5.0e-05
@@ -3614,6 +3611,7 @@ entries:
     kind: derived
   - id: ch4_fig4_4_a
     target: hirai_fig4_4
+    at: {what: amplitude, omega: 5.0}
     quantity: fundamental amplitude a of (4.4)
     value: 11.3882
     tolerance:
@@ -3624,6 +3622,7 @@ entries:
     kind: derived
   - id: ch4_fig4_4_phi
     target: hirai_fig4_4
+    at: {what: phase, omega: 5.0}
     quantity: fundamental phase φ of (4.4) [rad]
     value: -2.03444
     tolerance:
@@ -3634,6 +3633,7 @@ entries:
     kind: derived
   - id: ch4_fig4_4_fourier
     target: hirai_fig4_4
+    at: {what: fourier, omega: 5.0, n: 20000}
     quantity: '|numerical Fourier coefficient of the exact z(t) − a e^{jφ}| / a'
     value: 1.0e-06
     compare: le
@@ -3643,6 +3643,7 @@ entries:
     kind: derived
   - id: ch4_fig4_4_sim
     target: hirai_fig4_4
+    at: {what: sim, omega: 5.0}
     quantity: max |z_sim − z_(4.3)| over the last period (ODE from rest, 20 periods, zero-mean)
     value: 1.0e-06
     compare: le
@@ -5519,6 +5520,7 @@ entries:
     kind: claim
   - id: ch4_fig4_20_omega_df
     target: hirai_fig4_20
+    at: {what: omega0_df, b: 1.0, h: 0.0, L: 0.0}
     quantity: 'intersection P: ω'
     value: 15.8
     tolerance: {abs: 0.05}
@@ -5533,6 +5535,7 @@ entries:
     note: DF intersection 16.246
   - id: ch4_fig4_20_a_df
     target: hirai_fig4_20
+    at: {what: a_df, b: 1.0, h: 0.0, L: 0.0}
     quantity: 'intersection P: a'
     value: 2.15
     tolerance: {abs: 0.005}
@@ -5547,6 +5550,7 @@ entries:
     note: DF intersection 2.054
   - id: ch4_fig4_20_omega_exact
     target: hirai_fig4_20
+    at: {what: omega0_exact, b: 1.0, h: 0.0, L: 0.0}
     quantity: exact periodic-solution ω0 at b = 1 (method comparison with the DF 16.246 and the printed 15.8)
     value: 16.87
     tolerance: {abs: 0.005}
@@ -5556,6 +5560,7 @@ entries:
     kind: derived
   - id: ch4_fig4_20_a_of_printed_omega
     target: hirai_fig4_20
+    at: {what: a_of_omega, omega: 15.8, L: 0.0}
     quantity: a from (4.4) at the printed ω = 15.8 (the author's arithmetic, L2066)
     value: 2.15
     tolerance: {abs: 0.005}
@@ -5568,6 +5573,7 @@ entries:
     note: 'derived: the arithmetic of the printed formula (4.4) at a printed input, it checks the author''s arithmetic, not the model'
   - id: ch4_fig4_20_stable
     target: hirai_fig4_20
+    at: {what: loeb_stable, b: 1.0, L: 0.0, probe: 0.3}
     quantity: 'Loeb test: −1/KN0 at a_P − 0.3 enclosed by G(jω), at a_P + 0.3 not (stable P)'
     value: true
     source:
@@ -5578,6 +5584,7 @@ entries:
     note: probe ±0.3 in a fixed before computing; enclosed = below G at the same real part
   - id: ch4_fig4_20_one_intersection
     target: hirai_fig4_20
+    at: {what: n_intersections, b: 1.0, h: 0.0, L: 0.0}
     quantity: number of DF intersections of G(jω) and −1/KN0(a) at b = 1 (roots of Im J = 0 with Re J < 0 in (0, ω_dash))
     value: 1
     compare: eq
@@ -5588,6 +5595,7 @@ entries:
     kind: claim
   - id: ch4_fig4_20_intersection_gap
     target: hirai_fig4_20
+    at: {what: intersection_gap, b: 1.0, h: 0.0, L: 0.0}
     quantity: '|G(jω_P) − (−1/KN0(a_P))| (the DF root is the loci intersection)'
     value: 1.0e-09
     compare: le
@@ -5597,6 +5605,7 @@ entries:
     kind: derived
   - id: ch4_fig4_20_stable_all_b
     target: hirai_fig4_20
+    at: {what: family_loeb_stable, hysteresis: false}
     quantity: 'Loeb test at every DF intersection, every b of the assumed family (h = 0): −1/KN0 at a_P(1 − 0.02k), k = 1..5, enclosed by G(jω), at a_P(1 + 0.02k) not'
     value: true
     source:
@@ -5608,6 +5617,7 @@ entries:
     note: 'family ASSUMED (spec A-18; the document prints only b = 1), fixed in config before computing: b in [0.25, 0.5, 1, 2, 4]; relative probes ±2..10 % (the printed-b entry keeps ±0.3)'
   - id: ch4_fig4_20_sim_attracting_all_b
     target: hirai_fig4_20
+    at: {what: family_sim_attracting, hysteresis: false}
     quantity: 'simulation (h = 0), every b of the family: from rest at z = θ = 0.1 and 3 × the exact cycle peak, the last 2 of 10 periods (frequency and |z| peaks) within 1e-4 of the exact cycle'
     value: true
     source:
@@ -5616,6 +5626,7 @@ entries:
     note: 'derived: the author''s verdict is by the DF (Loeb) argument, carried by the claim entries; the simulation is the exact method'
   - id: ch4_fig4_20_stable_hysteresis
     target: hirai_fig4_20
+    at: {what: family_loeb_stable, hysteresis: true}
     quantity: Loeb test as above with relay hysteresis (DF lag asin(h/2aρ)), grid b x h, h in [0.5, 1, 2]
     value: true
     source:
@@ -5626,6 +5637,7 @@ entries:
     note: 'family ASSUMED (spec A-18; the document prints only b = 1), fixed in config before computing: b in [0.25, 0.5, 1, 2, 4], h in [0.5, 1, 2] (grid of 15 cases)'
   - id: ch4_fig4_20_sim_attracting_hysteresis
     target: hirai_fig4_20
+    at: {what: family_sim_attracting, hysteresis: true}
     quantity: simulation as above on the grid b x h, h in [0.5, 1, 2]
     value: true
     source:
@@ -5634,6 +5646,7 @@ entries:
     note: 'derived: the author''s verdict is by the DF (Loeb) argument, carried by the claim entries; the simulation is the exact method'
   - id: ch4_fig4_20_family_gap
     target: hirai_fig4_20
+    at: {what: family_gap}
     quantity: 'max over the family of |G(jω_P) − (−1/KN0(a_P, ω_P; h))|: the Tsypkin root Im J = −h/2 is the loci intersection'
     value: 1.0e-09
     compare: le
@@ -5643,6 +5656,7 @@ entries:
     kind: derived
   - id: ch4_fig4_21_omega_df
     target: hirai_fig4_21
+    at: {what: omega0_df, b: 1.0, h: 0.0, L: 0.1}
     quantity: 'matching intersection: ω'
     value: 9.6
     tolerance: {abs: 0.05}
@@ -5657,6 +5671,7 @@ entries:
     note: DF 9.956
   - id: ch4_fig4_21_omega_exact
     target: hirai_fig4_21
+    at: {what: omega0_exact, b: 1.0, h: 0.0, L: 0.1}
     quantity: exact periodic-solution ω0 at b = 1, L = 0.1 (method comparison with the DF 9.956 and the printed 9.6)
     value: 10.23
     tolerance: {abs: 0.005}
@@ -5666,6 +5681,7 @@ entries:
     kind: derived
   - id: ch4_fig4_21_a_df
     target: hirai_fig4_21
+    at: {what: a_df, b: 1.0, h: 0.0, L: 0.1}
     quantity: 'matching intersection: a'
     value: 3.981
     tolerance:
@@ -5676,6 +5692,7 @@ entries:
     kind: derived
   - id: ch4_fig4_21_stable
     target: hirai_fig4_21
+    at: {what: loeb_stable, b: 1.0, L: 0.1, probe: 0.3}
     quantity: 'Loeb test on the ω_p = ω0 locus (a_P ∓ 0.3): stable'
     value: true
     source:
@@ -5685,6 +5702,7 @@ entries:
     kind: claim
   - id: ch4_fig4_21_intersection_gap
     target: hirai_fig4_21
+    at: {what: intersection_gap, b: 1.0, h: 0.0, L: 0.1}
     quantity: '|G(jω0) − (−1/KN0L(a_P, ω0))|'
     value: 1.0e-09
     compare: le
@@ -5694,6 +5712,7 @@ entries:
     kind: derived
   - id: ch4_fig4_21_stable_all_b
     target: hirai_fig4_21
+    at: {what: family_loeb_stable, hysteresis: false}
     quantity: 'Loeb test at every DF intersection, every b of the assumed family (h = 0, L = 0.1): −1/KN0L at a_P(1 − 0.02k), k = 1..5, enclosed by G(jω), at a_P(1 + 0.02k) not'
     value: true
     source:
@@ -5705,6 +5724,7 @@ entries:
     note: 'family ASSUMED (spec A-18; the document prints only b = 1), fixed in config before computing: b in [0.25, 0.5, 1, 2, 4]; relative probes ±2..10 % (the printed-b entry keeps ±0.3)'
   - id: ch4_fig4_21_sim_attracting_all_b
     target: hirai_fig4_21
+    at: {what: family_sim_attracting, hysteresis: false}
     quantity: 'simulation (h = 0, L = 0.1), every b of the family: from rest at z = θ = 0.1 and 3 × the exact cycle peak, the last 2 of 10 periods (frequency and |z| peaks) within 1e-4 of the exact cycle'
     value: true
     source:
@@ -5713,6 +5733,7 @@ entries:
     note: 'derived: the author''s verdict is by the DF (Loeb) argument, carried by the claim entries; the simulation is the exact method'
   - id: ch4_fig4_21_stable_hysteresis
     target: hirai_fig4_21
+    at: {what: family_loeb_stable, hysteresis: true}
     quantity: Loeb test as above with relay hysteresis (DF lag asin(h/2aρ)), grid b x h, h in [0.5, 1, 2], L = 0.1
     value: true
     source:
@@ -5723,6 +5744,7 @@ entries:
     note: 'family ASSUMED (spec A-18; the document prints only b = 1), fixed in config before computing: b in [0.25, 0.5, 1, 2, 4], h in [0.5, 1, 2] (grid of 15 cases)'
   - id: ch4_fig4_21_sim_attracting_hysteresis
     target: hirai_fig4_21
+    at: {what: family_sim_attracting, hysteresis: true}
     quantity: simulation as above on the grid b x h, h in [0.5, 1, 2], L = 0.1
     value: true
     source:
@@ -5731,6 +5753,7 @@ entries:
     note: 'derived: the author''s verdict is by the DF (Loeb) argument, carried by the claim entries; the simulation is the exact method'
   - id: ch4_fig4_21_family_gap
     target: hirai_fig4_21
+    at: {what: family_gap}
     quantity: 'max over the family of |G(jω_P) − (−1/KN0L(a_P, ω_P; h))|: the Tsypkin root Im J = −h/2 is the loci intersection'
     value: 1.0e-09
     compare: le
@@ -5840,6 +5863,7 @@ entries:
     kind: derived
   - id: ch5_fig5_7_p2_u
     target: hirai_fig5_7
+    at: {what: intersection, point: 2, quantity: u}
     quantity: 'P2 at KK1T1 = 7, F/KA = 0.2: u'
     value: 0.55
     tolerance: {abs: 0.005}
@@ -5854,6 +5878,7 @@ entries:
     explanation: 'the DF intersection is ωT1 = 0.5621, b/Z_p = 0.9036, Z_p/A = 8.236, A/b = 0.1344; the printed values deviate by 2 % (ωT1), 0.5 % (b/Z_p), 4 % (Z_p/A) and 4.6 % (A/b), each beyond half a unit of its last printed digit. Likely cause: graphical reading of the two loci, which cross at a shallow angle near b/Z_p → 1 where −1/G_DB runs off steeply'
   - id: ch5_fig5_7_p2_delta
     target: hirai_fig5_7
+    at: {what: intersection, point: 2, quantity: delta}
     quantity: 'P2 at KK1T1 = 7, F/KA = 0.2: delta'
     value: 0.908
     tolerance: {abs: 0.0005}
@@ -5868,6 +5893,7 @@ entries:
     explanation: 'the DF intersection is ωT1 = 0.5621, b/Z_p = 0.9036, Z_p/A = 8.236, A/b = 0.1344; the printed values deviate by 2 % (ωT1), 0.5 % (b/Z_p), 4 % (Z_p/A) and 4.6 % (A/b), each beyond half a unit of its last printed digit. Likely cause: graphical reading of the two loci, which cross at a shallow angle near b/Z_p → 1 where −1/G_DB runs off steeply'
   - id: ch5_fig5_7_p2_zp_over_a
     target: hirai_fig5_7
+    at: {what: intersection, point: 2, quantity: zp_over_a}
     quantity: 'P2 at KK1T1 = 7, F/KA = 0.2: zp_over_a'
     value: 8.57
     tolerance: {abs: 0.005}
@@ -5882,6 +5908,7 @@ entries:
     explanation: 'the DF intersection is ωT1 = 0.5621, b/Z_p = 0.9036, Z_p/A = 8.236, A/b = 0.1344; the printed values deviate by 2 % (ωT1), 0.5 % (b/Z_p), 4 % (Z_p/A) and 4.6 % (A/b), each beyond half a unit of its last printed digit. Likely cause: graphical reading of the two loci, which cross at a shallow angle near b/Z_p → 1 where −1/G_DB runs off steeply'
   - id: ch5_fig5_7_p2_a_over_b
     target: hirai_fig5_7
+    at: {what: intersection, point: 2, quantity: a_over_b}
     quantity: 'P2 at KK1T1 = 7, F/KA = 0.2: a_over_b'
     value: 0.1285
     tolerance: {abs: 5.0e-05}
@@ -5896,6 +5923,7 @@ entries:
     explanation: 'the DF intersection is ωT1 = 0.5621, b/Z_p = 0.9036, Z_p/A = 8.236, A/b = 0.1344; the printed values deviate by 2 % (ωT1), 0.5 % (b/Z_p), 4 % (Z_p/A) and 4.6 % (A/b), each beyond half a unit of its last printed digit. Likely cause: graphical reading of the two loci, which cross at a shallow angle near b/Z_p → 1 where −1/G_DB runs off steeply'
   - id: ch5_fig5_7_p1_u
     target: hirai_fig5_7
+    at: {what: intersection, point: 1, quantity: u}
     quantity: 'P1 at KK1T1 = 7, F/KA = 0.2: u'
     value: 1.23
     tolerance: {abs: 0.005}
@@ -5910,6 +5938,7 @@ entries:
     explanation: 'at KK1T1 = 7, F/KA = 0.2 the loci are nearly tangent near P1 (the minimum gain on this F/KA curve is 6.712 at ωT1 = 0.78), so a small reading error moves P1 far: the DF intersection is ωT1 = 1.0447, b/Z_p = 0.7804, Z_p/A = 3.673, A/b = 0.3489. At the printed ωT1 = 1.23 the loci equation gives b/Z_p = 0.737, Z_p/A = 3.085, A/b = 0.440 (derived *_at_u entries), reached at KK1T1 = 7.47: the printed P1 corresponds to a gain about 7 % higher than the printed 7'
   - id: ch5_fig5_7_p1_zp_over_a
     target: hirai_fig5_7
+    at: {what: intersection, point: 1, quantity: zp_over_a}
     quantity: 'P1 at KK1T1 = 7, F/KA = 0.2: zp_over_a'
     value: 3.14
     tolerance: {abs: 0.005}
@@ -5924,6 +5953,7 @@ entries:
     explanation: 'at KK1T1 = 7, F/KA = 0.2 the loci are nearly tangent near P1 (the minimum gain on this F/KA curve is 6.712 at ωT1 = 0.78), so a small reading error moves P1 far: the DF intersection is ωT1 = 1.0447, b/Z_p = 0.7804, Z_p/A = 3.673, A/b = 0.3489. At the printed ωT1 = 1.23 the loci equation gives b/Z_p = 0.737, Z_p/A = 3.085, A/b = 0.440 (derived *_at_u entries), reached at KK1T1 = 7.47: the printed P1 corresponds to a gain about 7 % higher than the printed 7'
   - id: ch5_fig5_7_p1_a_over_b
     target: hirai_fig5_7
+    at: {what: intersection, point: 1, quantity: a_over_b}
     quantity: 'P1 at KK1T1 = 7, F/KA = 0.2: a_over_b'
     value: 0.427
     tolerance: {abs: 0.0005}
@@ -5938,6 +5968,7 @@ entries:
     explanation: 'at KK1T1 = 7, F/KA = 0.2 the loci are nearly tangent near P1 (the minimum gain on this F/KA curve is 6.712 at ωT1 = 0.78), so a small reading error moves P1 far: the DF intersection is ωT1 = 1.0447, b/Z_p = 0.7804, Z_p/A = 3.673, A/b = 0.3489. At the printed ωT1 = 1.23 the loci equation gives b/Z_p = 0.737, Z_p/A = 3.085, A/b = 0.440 (derived *_at_u entries), reached at KK1T1 = 7.47: the printed P1 corresponds to a gain about 7 % higher than the printed 7'
   - id: ch5_fig5_7_p1_delta
     target: hirai_fig5_7
+    at: {what: intersection, point: 1, quantity: delta}
     quantity: 'P1 at KK1T1 = 7, F/KA = 0.2: b/Z_p'
     value: 0.745
     tolerance: {abs: 0.0005}
@@ -5952,8 +5983,8 @@ entries:
     explanation: 'at KK1T1 = 7, F/KA = 0.2 the loci are nearly tangent near P1 (the minimum gain on this F/KA curve is 6.712 at ωT1 = 0.78), so a small reading error moves P1 far: the DF intersection is ωT1 = 1.0447, b/Z_p = 0.7804, Z_p/A = 3.673, A/b = 0.3489. At the printed ωT1 = 1.23 the loci equation gives b/Z_p = 0.737, Z_p/A = 3.085, A/b = 0.440 (derived *_at_u entries), reached at KK1T1 = 7.47: the printed P1 corresponds to a gain about 7 % higher than the printed 7'
   - id: ch5_fig5_7_p1_at_u_delta
     target: hirai_fig5_7
+    at: {what: loci_at_u, quantity: delta, omega_T1: 1.23, F_over_KA: 0.2}
     quantity: 'solution of (5.31) at the printed ωT1 = 1.23 (F/KA = 0.2): delta'
-    at: {omega_T1: 1.23, F_over_KA: 0.2}
     value: 0.737
     tolerance: {abs: 0.0005}
     tolerance_reason: half a unit of the last digit the spec tabulates (ours)
@@ -5963,8 +5994,8 @@ entries:
     note: 'derived: uses a printed output (ωT1) as input; the printed values are carried once, by the text entries ch5_fig5_7_p*_*'
   - id: ch5_fig5_7_p1_at_u_zp_over_a
     target: hirai_fig5_7
+    at: {what: loci_at_u, quantity: zp_over_a, omega_T1: 1.23, F_over_KA: 0.2}
     quantity: 'solution of (5.31) at the printed ωT1 = 1.23 (F/KA = 0.2): zp_over_a'
-    at: {omega_T1: 1.23, F_over_KA: 0.2}
     value: 3.085
     tolerance: {abs: 0.0005}
     tolerance_reason: half a unit of the last digit the spec tabulates (ours)
@@ -5974,8 +6005,8 @@ entries:
     note: 'derived: uses a printed output (ωT1) as input; the printed values are carried once, by the text entries ch5_fig5_7_p*_*'
   - id: ch5_fig5_7_p1_at_u_a_over_b
     target: hirai_fig5_7
+    at: {what: loci_at_u, quantity: a_over_b, omega_T1: 1.23, F_over_KA: 0.2}
     quantity: 'solution of (5.31) at the printed ωT1 = 1.23 (F/KA = 0.2): a_over_b'
-    at: {omega_T1: 1.23, F_over_KA: 0.2}
     value: 0.44
     tolerance: {abs: 0.0005}
     tolerance_reason: half a unit of the last digit the spec tabulates (ours)
@@ -5985,8 +6016,8 @@ entries:
     note: 'derived: uses a printed output (ωT1) as input; the printed values are carried once, by the text entries ch5_fig5_7_p*_*'
   - id: ch5_fig5_7_p1_at_u_k
     target: hirai_fig5_7
+    at: {what: loci_at_u, quantity: k, omega_T1: 1.23, F_over_KA: 0.2}
     quantity: KK1T1 at which the printed ωT1 = 1.23 is a DF intersection (F/KA = 0.2)
-    at: {omega_T1: 1.23, F_over_KA: 0.2}
     value: 7.47
     tolerance: {abs: 0.005}
     tolerance_reason: half a unit of the 2nd decimal the spec tabulates (7.47)
@@ -5995,8 +6026,8 @@ entries:
     kind: derived
   - id: ch5_fig5_7_p2_at_u_delta
     target: hirai_fig5_7
+    at: {what: loci_at_u, quantity: delta, omega_T1: 0.55, F_over_KA: 0.2}
     quantity: 'solution of (5.31) at the printed ωT1 = 0.55: delta'
-    at: {omega_T1: 0.55, F_over_KA: 0.2}
     value: 0.9066
     tolerance: {abs: 5.0e-05}
     tolerance_reason: half a unit of the last digit the spec tabulates (ours)
@@ -6006,8 +6037,8 @@ entries:
     note: 'derived: uses a printed output (ωT1) as input; the printed values are carried once, by the text entries ch5_fig5_7_p*_*'
   - id: ch5_fig5_7_p2_at_u_zp_over_a
     target: hirai_fig5_7
+    at: {what: loci_at_u, quantity: zp_over_a, omega_T1: 0.55, F_over_KA: 0.2}
     quantity: 'solution of (5.31) at the printed ωT1 = 0.55: zp_over_a'
-    at: {omega_T1: 0.55, F_over_KA: 0.2}
     value: 8.497
     tolerance: {abs: 0.0005}
     tolerance_reason: half a unit of the last digit the spec tabulates (ours)
@@ -6017,8 +6048,8 @@ entries:
     note: 'derived: uses a printed output (ωT1) as input; the printed values are carried once, by the text entries ch5_fig5_7_p*_*'
   - id: ch5_fig5_7_p2_at_u_a_over_b
     target: hirai_fig5_7
+    at: {what: loci_at_u, quantity: a_over_b, omega_T1: 0.55, F_over_KA: 0.2}
     quantity: 'solution of (5.31) at the printed ωT1 = 0.55: a_over_b'
-    at: {omega_T1: 0.55, F_over_KA: 0.2}
     value: 0.1298
     tolerance: {abs: 5.0e-05}
     tolerance_reason: half a unit of the last digit the spec tabulates (ours)
@@ -6028,6 +6059,7 @@ entries:
     note: 'derived: uses a printed output (ωT1) as input; the printed values are carried once, by the text entries ch5_fig5_7_p*_*'
   - id: ch5_fig5_7_n_intersections
     target: hirai_fig5_7
+    at: {what: n_intersections}
     quantity: number of intersections of G_DF and −1/G_DB
     value: 2
     compare: eq
@@ -6038,6 +6070,7 @@ entries:
     kind: claim
   - id: ch5_fig5_7_printed_arithmetic_p1
     target: hirai_fig5_7
+    at: {what: printed_arithmetic, b_over_Zp: 0.745, Zp_over_A: 3.14}
     quantity: 1/((b/Z_p)(Z_p/A)) from the printed P1 values
     value: 0.427
     tolerance:
@@ -6048,6 +6081,7 @@ entries:
     kind: derived
   - id: ch5_fig5_7_printed_arithmetic_p2
     target: hirai_fig5_7
+    at: {what: printed_arithmetic, b_over_Zp: 0.908, Zp_over_A: 8.57}
     quantity: 1/((b/Z_p)(Z_p/A)) from the printed P2 values
     value: 0.1285
     tolerance:
@@ -6058,6 +6092,7 @@ entries:
     kind: derived
   - id: ch5_fig5_9_p1_stable
     target: hirai_fig5_9
+    at: {what: p1_stable, margin: 0.001, width: 0.1}
     quantity: 'Loeb test: the −1/G_DB segment between P1 and P2 is enclosed by G_DF, larger amplitudes beyond P1 are not (P1 stable)'
     value: true
     source:
@@ -6071,6 +6106,7 @@ entries:
     note: probe ranges (δ_P1 − 0.1, δ_P1) and (δ_P2, δ_P2 + 0.03) fixed before computing
   - id: ch5_fig5_9_p2_unstable
     target: hirai_fig5_9
+    at: {what: p2_unstable, margin: 0.001, width: 0.03}
     quantity: 'Loeb test: smaller amplitudes beyond P2 are not enclosed, the segment towards P1 is (P2 unstable)'
     value: true
     source:
@@ -6081,6 +6117,7 @@ entries:
     note: beyond the stop limit (ωT1 < 0.449) G_DF does not exist; those points are left out
   - id: ch5_fig5_8_threshold_f0
     target: hirai_fig5_8
+    at: {what: dot, F_over_KA: 0.0, quantity: k}
     quantity: 'F = 0: smallest self-oscillating gain KK1T1 (DF)'
     value: 3.5
     tolerance: {abs: 0.05}
@@ -6095,6 +6132,7 @@ entries:
     explanation: 'the describing-function minimum of KK1T1 on the F/KA = 0 curve is 3.417 (ωT1 = 0.757, A/b = 0.359), 0.083 below the printed 3.5; a fixed-step reading of the author''s Fig 5.8 or a rounding up to a safe design value would explain 3.5. The true (simulated) threshold is lower still: the F = 0 loop sustains oscillation at KK1T1 = 3.3 (entry ch5_fig5_8_sim_sustains_below_df; spec: k = 3.2 sustains, 3.0 decays slowly)'
   - id: ch5_fig5_8_dot_f0_u
     target: hirai_fig5_8
+    at: {what: dot, F_over_KA: 0.0, quantity: u}
     quantity: F = 0 stability boundary ● at ωT1
     value: 0.757
     tolerance:
@@ -6105,6 +6143,7 @@ entries:
     kind: derived
   - id: ch5_fig5_8_dot_k_f0
     target: hirai_fig5_8
+    at: {what: dot, F_over_KA: 0.0, quantity: k}
     quantity: ● KK1T1 at F/KA = 0
     value: 3.417
     tolerance:
@@ -6115,6 +6154,7 @@ entries:
     kind: derived
   - id: ch5_fig5_8_dot_k_f0p1
     target: hirai_fig5_8
+    at: {what: dot, F_over_KA: 0.1, quantity: k}
     quantity: ● KK1T1 at F/KA = 0.1
     value: 4.753
     tolerance:
@@ -6125,6 +6165,7 @@ entries:
     kind: derived
   - id: ch5_fig5_8_dot_k_f0p2
     target: hirai_fig5_8
+    at: {what: dot, F_over_KA: 0.2, quantity: k}
     quantity: ● KK1T1 at F/KA = 0.2
     value: 6.712
     tolerance:
@@ -6135,6 +6176,7 @@ entries:
     kind: derived
   - id: ch5_fig5_8_friction_raises_gain
     target: hirai_fig5_8
+    at: {what: friction_raises_gain}
     quantity: the smallest self-oscillating KK1T1 grows with F/KA
     value: true
     source:
@@ -6145,6 +6187,7 @@ entries:
     note: F/KA = 0.3 has no ● above the stop limit (treated as +∞)
   - id: ch5_fig5_8_sim_sustains_below_df
     target: hirai_fig5_8
+    at: {what: sim_sustains_below_df, k: 3.3, t_end: 300.0}
     quantity: F = 0 simulation at KK1T1 = 3.3 (< DF 3.417) still oscillates after t = 225 (x peak-to-peak > 0.1)
     value: true
     source:

@@ -461,8 +461,7 @@ properties:
               sim: {$ref: "#/properties/hirai/properties/ch4_5/$defs/bhl"}
           loci:
             type: object
-            required: [b, omega, a, omega_marks, a_marks, printed_omega, probe, re_range,
-                       im_range]
+            required: [b, omega, a, omega_marks, a_marks, re_range, im_range]
             additionalProperties: false
             properties:
               b: {$ref: "#/properties/hirai/properties/ch4_5/$defs/positive"}
@@ -472,8 +471,6 @@ properties:
               a: {$ref: "#/properties/hirai/properties/ch4_5/$defs/pos_grid"}
               omega_marks: {type: array, items: {type: number, exclusiveMinimum: 0}}
               a_marks: {type: array, items: {type: number, exclusiveMinimum: 0}}
-              printed_omega: {$ref: "#/properties/hirai/properties/ch4_5/$defs/positive"}
-              probe: {type: number, exclusiveMinimum: 0, maximum: 1}
               re_range: {$ref: "#/properties/hirai/properties/ch4_5/$defs/range"}
               im_range: {$ref: "#/properties/hirai/properties/ch4_5/$defs/range"}
               family:
@@ -548,8 +545,7 @@ properties:
           fig5_5: {$ref: "#/properties/hirai/properties/ch4_5/$defs/phase_plane"}
           fig5_7:
             type: object
-            required: [k, F_over_KA, u, delta, u_marks, delta_marks, printed_u, re_range,
-                       im_range]
+            required: [k, F_over_KA, u, delta, u_marks, delta_marks, re_range, im_range]
             additionalProperties: false
             properties:
               k: {$ref: "#/properties/hirai/properties/ch4_5/$defs/positive"}
@@ -565,16 +561,15 @@ properties:
                   num: {type: integer, minimum: 2, maximum: 20000}
               u_marks: {type: array, items: {type: number, exclusiveMinimum: 0}}
               delta_marks: {type: array, items: {type: number, minimum: 0, exclusiveMaximum: 1}}
-              printed_u: {type: array, items: {type: number, exclusiveMinimum: 0}, minItems: 2, maxItems: 2}
               re_range: {$ref: "#/properties/hirai/properties/ch4_5/$defs/range"}
               im_range: {$ref: "#/properties/hirai/properties/ch4_5/$defs/range"}
           fig5_8:
             type: object
-            required: [F_over_KA, u, k_max, a_max, sim_k, sim_t]
+            required: [F_over_KA, u, k_max, a_max]
             additionalProperties: false
             properties:
               F_over_KA:
-                description: "family; must contain 0 (the F = 0 threshold is checked)"
+                description: "family; must contain 0 (the friction-free curve)"
                 type: array
                 items: {type: number, minimum: 0, maximum: 0.53}
                 minItems: 1
@@ -582,8 +577,6 @@ properties:
               u: {$ref: "#/properties/hirai/properties/ch4_5/$defs/pos_grid"}
               k_max: {$ref: "#/properties/hirai/properties/ch4_5/$defs/positive"}
               a_max: {$ref: "#/properties/hirai/properties/ch4_5/$defs/positive"}
-              sim_k: {$ref: "#/properties/hirai/properties/ch4_5/$defs/positive"}
-              sim_t: {type: number, minimum: 10, maximum: 5000}
           fig5_10:
             type: object
             required: [u]
