@@ -138,3 +138,23 @@ def test_code_fingerprint_reruns_exactly_what_a_code_change_affects(workdir):
     assert proc.returncode == 0 and "rootshift_fig1" in proc.stdout
     assert "Nothing to be done" not in proc.stdout + proc.stderr
     assert fingerprint.stat().st_mtime_ns != stamp
+
+
+def test_config_readme_lists_every_key_and_is_up_to_date():
+    """config/README.md is generated from the schema and config.yaml (scripts/config_readme.py):
+    a key added or changed without regenerating it fails here."""
+    proc = subprocess.run([sys.executable, str(REPO_ROOT / "scripts" / "config_readme.py"),
+                           "--check"], capture_output=True, text=True)
+    assert proc.returncode == 0, proc.stderr
+    readme = (REPO_ROOT / "config" / "README.md").read_text(encoding="utf-8")
+    config = yaml.safe_load((REPO_ROOT / "config" / "config.yaml").read_text(encoding="utf-8"))
+
+    def paths(node, prefix=()):
+        for key, value in node.items():
+            yield (*prefix, key)
+            if isinstance(value, dict):
+                yield from paths(value, (*prefix, key))
+
+    for path in paths(config):
+        name = ".".join(path[1:]) if len(path) > 1 else path[0]
+        assert f"`{name}`" in readme, name
