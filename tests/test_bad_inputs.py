@@ -190,3 +190,14 @@ def test_temporaries_of_a_killed_writer_are_removed_and_user_files_kept(tmp_path
     assert target.read_text() == "id,status\n"
     assert not stale.exists() and mine.exists()
     assert sorted(p.name for p in tmp_path.iterdir()) == [mine.name, target.name]
+
+
+def test_snakemake_path_runs_the_config_checks_before_any_job(tmp_path):
+    """What the schema cannot say is refused at parse time too, with the CLI's message."""
+    override = tmp_path / "override.yaml"
+    override.write_text("hydraulic:\n  sweep_chunks: 9999\n", encoding="utf-8")
+    proc = subprocess.run([sys.executable, "-m", "snakemake", "-n", "--configfile",
+                           str(override)], cwd=REPO_ROOT, capture_output=True, text=True,
+                          timeout=600)
+    assert proc.returncode != 0
+    assert "'hydraulic.sweep_chunks': 9999 chunks for 2340 cases" in proc.stderr + proc.stdout
