@@ -12,10 +12,9 @@ import math
 import warnings
 
 import control as ct
-import cvxpy as cp
 import numpy as np
 import pytest
-import slycot
+from hinf_helpers import ab13dd, load_benchmark
 
 from servorepro.hinf import (
     HinfSynthesisError,
@@ -38,17 +37,7 @@ from servorepro.hinf.scaling import (
     time_scale,
 )
 
-HAVE_BENCH = cl.benchmark_dir().is_dir()
-needs_bench = pytest.mark.skipif(not HAVE_BENCH, reason="../shared/benchmarks not present")
-
 pytestmark = pytest.mark.filterwarnings("ignore:Solution may be inaccurate")
-
-
-def ab13dd(sys: ct.StateSpace) -> float:
-    n = sys.nstates
-    return float(slycot.ab13dd("C", "I", "N", "D", n, sys.ninputs, sys.noutputs,
-                               np.asarray(sys.A), np.eye(n), np.asarray(sys.B),
-                               np.asarray(sys.C), np.asarray(sys.D))[0])
 
 
 def random_regular_plant(seed: int, n: int = 4, nw: int = 2, nz: int = 2,
@@ -67,6 +56,60 @@ def random_regular_plant(seed: int, n: int = 4, nw: int = 2, nz: int = 2,
     if d22:
         d[nz:, nw:] = 0.5
     return ct.ss(a, b, c, d)
+
+
+# ------------------------------------------------------------------ conic data
+def test_sdp_matches_closed_form_and_cvxpy() -> None:
+    # min t s.t. A^T X + X A << -Q, X << t I and [[X, I], [I, X]] >= 0 (X >= I): with the
+    # Lyapunov solution X_L >= I, X = X_L is optimal and t = max eig(X_L). Clarabel
+    # directly and SCS through cvxpy solve the same conic data.
+    from scipy import linalg
+
+    from servorepro.hinf.sdp import SDP, bmat, tr
+
+    rng = np.random.default_rng(5)
+    n = 4
+    a = rng.standard_normal((n, n))
+    a -= (max(np.linalg.eigvals(a).real) + 0.2) * np.eye(n)
+    q = 50.0 * np.eye(n)
+    x_lyap = linalg.solve_continuous_lyapunov(a.T, -q)
+    assert np.linalg.eigvalsh(x_lyap).min() > 1.0
+    values = {}
+    for solver in ("CLARABEL", "SCS"):
+        prog = SDP()
+        prog.symmetric("X", n)
+        prog.scalar("t")
+        v = prog.probes()
+        x, one = v["X"], prog.one
+        prog.lmi(tr(a) @ x + x @ a + one * q, "<<")
+        prog.lmi(x - v["t"][:, None, None] * np.eye(n), "<<")
+        prog.lmi(bmat([[x, one * np.eye(n)], [one * np.eye(n), x]]), ">>")
+        prog.minimise("t")
+        status, sol, _ = prog.solve(solver, {"eps_abs": 1e-9, "eps_rel": 1e-9}
+                                    if solver == "SCS" else {})
+        assert status == "optimal"
+        values[solver] = prog.value(sol, "t")
+        xs = prog.value(sol, "X")
+        assert np.allclose(xs, xs.T) and np.linalg.eigvalsh(xs).min() >= 1 - 1e-6
+    expect = float(np.linalg.eigvalsh(x_lyap).max())
+    assert values["CLARABEL"] == pytest.approx(expect, rel=1e-6)
+    assert values["SCS"] == pytest.approx(expect, rel=1e-4)
+
+
+def test_sdp_rejects_bad_declarations() -> None:
+    from servorepro.hinf.sdp import SDP
+
+    prog = SDP()
+    prog.scalar("g")
+    with pytest.raises(ValueError, match="declared twice"):
+        prog.scalar("g")
+    prog.probes()
+    with pytest.raises(ValueError, match="after probes"):
+        prog.scalar("h")
+    with pytest.raises(ValueError, match="sense"):
+        prog.lmi(np.zeros((2, 1, 1)), "<")
+    with pytest.raises(ValueError, match="unknown Clarabel setting"):
+        prog.solve("CLARABEL", {"no_such_setting": 1})
 
 
 # ------------------------------------------------------------------ scalings
@@ -212,8 +255,6 @@ LMI_CI = {"AC1", "AC2", "AC4", "HE1", "REA2", "REA3", "DIS4", "NN2", "NN15", "EB
 
 
 def _lmi_params() -> list:
-    if not HAVE_BENCH:
-        return []
     out = []
     for name in cl.compleib_names() + cl.misc_case_names():
         marks = []
@@ -226,13 +267,12 @@ def _lmi_params() -> list:
 @functools.cache
 def _compleib_lmi(name: str):
     """The default LMI design of a benchmark plant (computed once per session)."""
-    b = (cl.load_compleib(name) if name in cl.reference_gammas() else cl.load_misc_case(name))
+    b = load_benchmark(name)
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
         return b, lmi_synthesis(b.plant, b.nmeas, b.ncon)
 
 
-@needs_bench
 @pytest.mark.parametrize("name", _lmi_params())
 def test_lmi_compleib_reference(name: str) -> None:
     b, res = _compleib_lmi(name)
@@ -272,13 +312,13 @@ def _tamper_levels(monkeypatch, calls: int, factor: float) -> list[int]:
     real, seen = lmi_mod._solve, [0]
 
     def solve(prob, solver, options):
-        status, t = real(prob, solver, options)
-        scalars = [v for v in prob.variables() if v.size == 1]
-        if isinstance(prob.objective, cp.Minimize) and scalars and seen[0] < calls:
+        status, x, t = real(prob, solver, options)
+        if prob.minimises is not None and x is not None and seen[0] < calls:
             seen[0] += 1
-            scalars[0].value = factor * scalars[0].value
-            return "optimal_inaccurate", t
-        return status, t
+            x = x.copy()
+            x[prob.blocks[prob.minimises].start] *= factor
+            return "optimal_inaccurate", x, t
+        return status, x, t
 
     monkeypatch.setattr(lmi_mod, "_solve", solve)
     return seen
@@ -334,9 +374,9 @@ def test_controller_above_its_level_is_not_returned(monkeypatch) -> None:
 
     real, seen = lmi_mod._fixed_level, [0]
 
-    def fixed(p, variables, coupling, level, *args):
+    def fixed(p, level, *args):
         seen[0] += 1
-        return real(p, variables, coupling, 3.0 * level if seen[0] == 1 else level, *args)
+        return real(p, 3.0 * level if seen[0] == 1 else level, *args)
 
     monkeypatch.setattr(lmi_mod, "_fixed_level", fixed)
     plant = random_regular_plant(12)
@@ -381,7 +421,6 @@ def test_riccati_level_on_regular_plants(monkeypatch) -> None:
     assert res.gamma <= res.gamma_certified * (1 + 1e-4)
 
 
-@needs_bench
 def test_rea3_is_certified_and_its_attempts_recorded() -> None:
     # REA3, the plant of issue 15: whatever this machine's solver does on the first path,
     # the result is certified, and every attempt records its claimed and verified level.

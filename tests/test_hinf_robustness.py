@@ -39,7 +39,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-import slycot
+from hinf_helpers import ab13dd, load_benchmark
 
 from servorepro.hinf import (
     HinfSynthesisError,
@@ -52,8 +52,6 @@ from servorepro.hinf.plant import partition
 from servorepro.hinf.riccati import is_regular
 from servorepro.hinf.scaling import rotate_states
 
-HAVE_BENCH = cl.benchmark_dir().is_dir()
-needs_bench = pytest.mark.skipif(not HAVE_BENCH, reason="../shared/benchmarks not present")
 pytestmark = pytest.mark.filterwarnings("ignore:Solution may be inaccurate")
 
 # Hard for interior-point LMI solvers (benchmarks README): tolerance 1e-2 instead of 1e-3.
@@ -83,28 +81,17 @@ CI_BLAS = ("threads2", "sandybridge-threads1")
 
 
 def _names() -> list[str]:
-    return cl.compleib_names() + cl.misc_case_names() if HAVE_BENCH else []
-
-
-def _load(name: str) -> cl.BenchmarkPlant:
-    return cl.load_compleib(name) if name in cl.reference_gammas() else cl.load_misc_case(name)
-
-
-def _ab13dd(sys_) -> float:
-    n = sys_.nstates
-    return float(slycot.ab13dd("C", "I", "N", "D", n, sys_.ninputs, sys_.noutputs,
-                               np.asarray(sys_.A), np.eye(n), np.asarray(sys_.B),
-                               np.asarray(sys_.C), np.asarray(sys_.D))[0])
+    return cl.compleib_names() + cl.misc_case_names()
 
 
 def _methods(name: str) -> list[str]:
-    b = _load(name)
+    b = load_benchmark(name)
     return ["lmi", "riccati"] if is_regular(partition(b.plant, b.nmeas, b.ncon)) else ["lmi"]
 
 
 def _problems(name: str, method: str, res) -> list[str]:
     """Why a returned result is not certified or not within the benchmark tolerance."""
-    b = _load(name)
+    b = load_benchmark(name)
     tol = 1e-2 if name in HARD else 1e-3
     if method == "riccati" and name == "ROCjl_Gsyn3":
         # 1e-2 as in test_hinf.py: sb10ad rejects feasible levels near the optimum (the LMI
@@ -124,7 +111,7 @@ def _problems(name: str, method: str, res) -> list[str]:
     # low-frequency peak by 1e-5 (see test_hinf.py) and is 3e-3 off on a rotated AC1 loop
     # with poles up to 6e8 rad/s, where the grid agrees with our norm to 1e-6.
     rel = 2e-5 if name == "ROCjl_Gsyn3" else 1e-6
-    ab = _ab13dd(loop)
+    ab = ab13dd(loop)
     if not math.isclose(ab, res.gamma, rel_tol=rel, abs_tol=1e-12):
         w = np.concatenate([[0.0], np.logspace(-8, 10, 40000)])
         grid = float(np.nanmax(sigma_max_grid(loop, w)))
@@ -164,7 +151,7 @@ def _problems(name: str, method: str, res) -> list[str]:
 def run_case(name: str, method: str, rotation: int | None = None,
              solver_options: dict | None = None) -> dict:
     """One synthesis under one perturbation: ``{"outcome": passed|raised|failed, ...}``."""
-    b = _load(name)
+    b = load_benchmark(name)
     plant = b.plant if rotation is None else rotate_states(b.plant, rotation)[0]
     rec = {"plant": name, "method": method, "rotation": rotation,
            "solver_options": solver_options}
@@ -220,13 +207,11 @@ def _params(perturbations, ci: dict[str, tuple], methods=("lmi", "riccati")) -> 
     return out
 
 
-@needs_bench
 @pytest.mark.parametrize("name, method, rotation", _params(ROTATIONS, CI_ROTATIONS))
 def test_rotated_coordinates(name: str, method: str, rotation: int) -> None:
     _judge([run_case(name, method, rotation=rotation)])
 
 
-@needs_bench
 @pytest.mark.parametrize("name, method, tolerance",
                          _params(TOLERANCES, CI_TOLERANCES, methods=("lmi",)))
 def test_solver_tolerances(name: str, method: str, tolerance: str) -> None:
@@ -250,7 +235,6 @@ def _run_env(env_name: str, names: list[str]) -> list[dict]:
     return [{**r, "env": env_name} for r in recs]
 
 
-@needs_bench
 def test_blas_environments_ci() -> None:
     # Two subprocesses at a time (the machine has two cores).
     with ThreadPoolExecutor(max_workers=2) as ex:
@@ -258,7 +242,6 @@ def test_blas_environments_ci() -> None:
     _judge(recs)
 
 
-@needs_bench
 @pytest.mark.slow
 @pytest.mark.parametrize("env_name", list(BLAS))
 def test_blas_environments_all(env_name: str) -> None:

@@ -59,7 +59,21 @@ class ProjectionData:
 
 
 def projection_data(p: Partition) -> ProjectionData:
-    """Kernel bases and constant blocks of the projection LMI of a plant (``D22 = 0``)."""
+    """Kernel bases and constant blocks of the projection LMI of a plant (``D22 = 0``).
+
+    Parameters
+    ----------
+    p : Partition
+        Plant blocks from :func:`~servorepro.hinf.partition` (``n`` states, ``nw``
+        disturbances, ``nz`` performance outputs).
+
+    Returns
+    -------
+    ProjectionData
+        ``t_r``: ``(n + nz + nw, k_r + nw)``, ``t_s``: ``(n + nw + nz, k_s + nz)`` (``k_r``,
+        ``k_s`` the kernel dimensions) or ``None``; ``k_r``, ``j_r``: ``(n + nz + nw)``
+        square; ``k_s``, ``j_s``: ``(n + nw + nz)`` square.
+    """
     n, nw, nz = p.A.shape[0], p.B1.shape[1], p.C1.shape[0]
     nr = linalg.null_space(np.hstack([p.B2.T, p.D12.T]))
     ns = linalg.null_space(np.hstack([p.C2, p.D21]))

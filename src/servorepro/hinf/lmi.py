@@ -1,9 +1,11 @@
-"""H∞ synthesis by our own cvxpy LMI formulation (change of variables, SGC 1997).
+"""H∞ synthesis by our own LMI formulation (change of variables, SGC 1997), solved by Clarabel.
 
 Bounded-real-lemma LMI of the closed loop, linearised by the change of variables of
 Scherer, Gahinet & Chilali (1997, IEEE TAC 42(7)); the plant is first rescaled
 (:func:`~servorepro.hinf.scaling.scale_plant`: without it Clarabel ends 1.5–54 % above
-the optimum or fails on the railway plant) and ``D22`` is removed by loop shifting.
+the optimum or fails on the railway plant) and ``D22`` is removed by loop shifting. The
+LMIs are handed to Clarabel as conic data built in numpy (:mod:`servorepro.hinf.sdp`):
+through cvxpy, canonicalising them cost as much as solving them.
 
 Two stages: (1) minimise ``gamma`` (the LMI optimum ``gamma_opt``), by default in the
 projection LMI of Gahinet & Apkarian (1994), which has fewer variables and stays within
@@ -38,7 +40,6 @@ from __future__ import annotations
 
 import math
 import time
-import warnings
 from dataclasses import dataclass
 
 import control as ct
@@ -63,6 +64,7 @@ from servorepro.hinf.scaling import (
     scale_plant,
     schur_coordinates,
 )
+from servorepro.hinf.sdp import SDP, bmat, tr
 
 __all__ = ["lmi_synthesis"]
 
@@ -72,28 +74,32 @@ _OK = ("optimal", "optimal_inaccurate")
 _BETA_MAX = 10.0
 
 
-def _lmi(p: Partition, x, y, ah, bh, ch, dh, gamma) -> cp.Expression:
-    """The SGC97 bounded-real LMI (``D22 = 0``), symmetric by construction."""
+def _lmi(prog: SDP, p: Partition, v: dict, gamma) -> np.ndarray:
+    """The SGC97 bounded-real LMI (``D22 = 0``) on the probes ``v`` of ``prog``.
+
+    ``gamma`` is the probe of a scalar unknown or a fixed level (float).
+    """
     nw, nz = p.B1.shape[1], p.C1.shape[0]
-    a_dc = p.A + p.B2 @ dh @ p.C2
-    m11 = p.A @ x + x @ p.A.T + p.B2 @ ch + ch.T @ p.B2.T
-    m21 = ah + a_dc.T
-    m22 = p.A.T @ y + y @ p.A + bh @ p.C2 + p.C2.T @ bh.T
-    m31 = (p.B1 + p.B2 @ dh @ p.D21).T
-    m32 = (y @ p.B1 + bh @ p.D21).T
+    one = prog.one
+    x, y, ah, bh, ch, dh = (v[k] for k in ("X", "Y", "Ah", "Bh", "Ch", "Dh"))
+    g = gamma[:, None, None] if isinstance(gamma, np.ndarray) else gamma * one
+    a_dc = one * p.A + p.B2 @ dh @ p.C2
+    m11 = p.A @ x + x @ p.A.T + p.B2 @ ch + tr(ch) @ p.B2.T
+    m21 = ah + tr(a_dc)
+    m22 = p.A.T @ y + y @ p.A + bh @ p.C2 + p.C2.T @ tr(bh)
+    m31 = tr(one * p.B1 + p.B2 @ dh @ p.D21)
+    m32 = tr(y @ p.B1 + bh @ p.D21)
     m41 = p.C1 @ x + p.D12 @ ch
-    m42 = p.C1 + p.D12 @ dh @ p.C2
-    m43 = p.D11 + p.D12 @ dh @ p.D21
-    gi_w, gi_z = gamma * np.eye(nw), gamma * np.eye(nz)
-    m = cp.bmat([[m11, m21.T, m31.T, m41.T],
-                 [m21, m22, m32.T, m42.T],
-                 [m31, m32, -gi_w, m43.T],
-                 [m41, m42, m43, -gi_z]])
-    return (m + m.T) / 2
+    m42 = one * p.C1 + p.D12 @ dh @ p.C2
+    m43 = one * p.D11 + p.D12 @ dh @ p.D21
+    return bmat([[m11, tr(m21), tr(m31), tr(m41)],
+                 [m21, m22, tr(m32), tr(m42)],
+                 [m31, m32, -g * np.eye(nw), tr(m43)],
+                 [m41, m42, m43, -g * np.eye(nz)]])
 
 
-def _projection_problem(p: Partition, margin: float):
-    """Gahinet–Apkarian (1994) projection LMI in ``(R, S, gamma)`` for the optimal level.
+def _projection_problem(p: Partition, margin: float) -> SDP:
+    """Gahinet–Apkarian (1994) projection LMI in ``(R, S, g)`` for the optimal level.
 
     ``N_R``, ``N_S`` are orthonormal bases of the kernels of ``[B2^T D12^T]`` and
     ``[C2 D21]``; ``R``, ``S`` play the roles of ``X``, ``Y`` of the change of variables.
@@ -101,55 +107,67 @@ def _projection_problem(p: Partition, margin: float):
     n, nw, nz = p.A.shape[0], p.B1.shape[1], p.C1.shape[0]
     nr = linalg.null_space(np.hstack([p.B2.T, p.D12.T]))
     ns = linalg.null_space(np.hstack([p.C2, p.D21]))
-    r = cp.Variable((n, n), symmetric=True)
-    s = cp.Variable((n, n), symmetric=True)
-    g = cp.Variable(nonneg=True)
-    cons = []
+    prog = SDP()
+    prog.symmetric("R", n)
+    prog.symmetric("S", n)
+    prog.scalar("g")
+    v = prog.probes()
+    r, s, one = v["R"], v["S"], prog.one
+    g = v["g"][:, None, None]
     if nr.shape[1]:
         # Outer factor diag(N_R, I_w) applied to [[A R + R A^T, B1, R C1^T], [., -g I, D11^T],
         # [., ., -g I]] with the kernel taken over the (x, z) block rows.
-        big = cp.bmat([[p.A @ r + r @ p.A.T, r @ p.C1.T, p.B1],
-                       [p.C1 @ r, -g * np.eye(nz), p.D11],
-                       [p.B1.T, p.D11.T, -g * np.eye(nw)]])
+        big = bmat([[p.A @ r + r @ p.A.T, r @ p.C1.T, one * p.B1],
+                    [p.C1 @ r, -g * np.eye(nz), one * p.D11],
+                    [one * p.B1.T, one * p.D11.T, -g * np.eye(nw)]])
         t = linalg.block_diag(nr, np.eye(nw))
-        m = t.T @ big @ t
-        cons.append((m + m.T) / 2 << -margin * np.eye(m.shape[0]))
+        prog.lmi(t.T @ big @ t, "<<", -margin)
     if ns.shape[1]:
-        big = cp.bmat([[p.A.T @ s + s @ p.A, s @ p.B1, p.C1.T],
-                       [p.B1.T @ s, -g * np.eye(nw), p.D11.T],
-                       [p.C1, p.D11, -g * np.eye(nz)]])
+        big = bmat([[p.A.T @ s + s @ p.A, s @ p.B1, one * p.C1.T],
+                    [p.B1.T @ s, -g * np.eye(nw), one * p.D11.T],
+                    [one * p.C1, one * p.D11, -g * np.eye(nz)]])
         t = linalg.block_diag(ns, np.eye(nz))
-        m = t.T @ big @ t
-        cons.append((m + m.T) / 2 << -margin * np.eye(m.shape[0]))
-    cpl = cp.bmat([[r, np.eye(n)], [np.eye(n), s]])
-    cons.append((cpl + cpl.T) / 2 >> 0)
-    return cp.Problem(cp.Minimize(g), cons), g, r, s
+        prog.lmi(t.T @ big @ t, "<<", -margin)
+    prog.lmi(bmat([[r, one * np.eye(n)], [one * np.eye(n), s]]), ">>")
+    prog.bound("g", lower=0.0)
+    prog.minimise("g")
+    return prog
 
 
-def _variables(p: Partition, feedthrough: bool):
+def _cov_problem(p: Partition, feedthrough: bool, scalar: str | None = None
+                 ) -> tuple[SDP, dict]:
+    """The unknowns of the change-of-variables LMI (and a scalar) with their probes.
+
+    Without ``feedthrough`` the probe ``Dh`` is a constant zero.
+    """
     d = p.dims
     n, nu, ny = d["n"], d["nu"], d["ny"]
-    x = cp.Variable((n, n), symmetric=True)
-    y = cp.Variable((n, n), symmetric=True)
-    ah = cp.Variable((n, n))
-    bh = cp.Variable((n, ny))
-    ch = cp.Variable((nu, n))
-    dh = cp.Variable((nu, ny)) if feedthrough else np.zeros((nu, ny))
-    return x, y, ah, bh, ch, dh
+    prog = SDP()
+    prog.symmetric("X", n)
+    prog.symmetric("Y", n)
+    prog.matrix("Ah", n, n)
+    prog.matrix("Bh", n, ny)
+    prog.matrix("Ch", nu, n)
+    if feedthrough:
+        prog.matrix("Dh", nu, ny)
+    if scalar is not None:
+        prog.scalar(scalar)
+    v = prog.probes()
+    if not feedthrough:
+        v = {**v, "Dh": np.zeros((prog.size + 1, nu, ny))}
+    return prog, v
 
 
-def _solve(prob: cp.Problem, solver: str, options: dict) -> tuple[str, float]:
-    t0 = time.perf_counter()
-    try:
-        with warnings.catch_warnings():
-            # An inaccurate solve is not hidden: its status is recorded and acted on
-            # (ranked below clean solves, flagged in the result's status).
-            warnings.filterwarnings("ignore", message="Solution may be inaccurate")
-            prob.solve(solver=solver, **options)
-        status = str(prob.status)
-    except cp.error.SolverError as exc:
-        status = f"solver error ({str(exc).split('.')[0]})"
-    return status, time.perf_counter() - t0
+def _values(prog: SDP, x: np.ndarray, p: Partition) -> tuple:
+    """``(X, Y, Ah, Bh, Ch, Dh)`` of a change-of-variables solution."""
+    d = p.dims
+    dh = prog.value(x, "Dh") if "Dh" in prog.blocks else np.zeros((d["nu"], d["ny"]))
+    return tuple(prog.value(x, k) for k in ("X", "Y", "Ah", "Bh", "Ch")) + (dh,)
+
+
+def _solve(prob: SDP, solver: str, options: dict) -> tuple[str, np.ndarray | None, float]:
+    """Solve one program: ``(status, solution vector or None, wall-clock seconds)``."""
+    return prob.solve(solver, options)
 
 
 def _reconstruct(p: Partition, xv, yv, ahv, bhv, chv, dhv) -> tuple[ct.StateSpace, float]:
@@ -229,16 +247,17 @@ def _level_search(cur: ct.StateSpace, nmeas: int, ncon: int, method: str, margin
     if method == "projection":
         for i in range(refinements + 1):
             p = partition(cur, nmeas, ncon)
-            prob, g, r, s = _projection_problem(p, margin)
+            prob = _projection_problem(p, margin)
             key = ("minimise" if i == 0 else f"minimise[refined {i}]") + tag
-            statuses[key], timings[key] = _solve(prob, solver, options)
+            statuses[key], sol, timings[key] = _solve(prob, solver, options)
             rec = {"stage": key, "status": statuses[key], "gamma": math.nan,
                    "gamma_verified": math.nan, "consistent": False}
             records.append(rec)
-            if statuses[key] not in _OK or g.value is None or r.value is None:
+            if statuses[key] not in _OK or sol is None:
                 break
-            rec["gamma"] = float(g.value)
-            rec["gamma_verified"], _ = verified_level(projection_data(p), r.value, s.value,
+            rv, sv = prob.value(sol, "R"), prob.value(sol, "S")
+            rec["gamma"] = prob.value(sol, "g")
+            rec["gamma_verified"], _ = verified_level(projection_data(p), rv, sv,
                                                       start=rec["gamma"])
             rec["consistent"] = _consistent(rec["gamma_verified"], rec["gamma"], level_rtol,
                                             atol)
@@ -247,32 +266,33 @@ def _level_search(cur: ct.StateSpace, nmeas: int, ncon: int, method: str, margin
             if i == refinements:
                 break
             try:
-                cur, _, binfo = balance_solution(cur, r.value, s.value)
+                cur, _, binfo = balance_solution(cur, rv, sv)
             except ValueError:  # R or S numerically singular: no refinement possible
                 break
             rec["cond_T_next"] = binfo["cond_T"]
     else:
         p = partition(cur, nmeas, ncon)
         n = p.A.shape[0]
-        x, y, ah, bh, ch, dh = _variables(p, feedthrough)
-        coupling = cp.bmat([[x, np.eye(n)], [np.eye(n), y]])
-        g = cp.Variable(nonneg=True)
-        cons = [_lmi(p, x, y, ah, bh, ch, dh, g) << -margin * np.eye(_size(p)),
-                (coupling + coupling.T) / 2 >> margin * np.eye(2 * n)]
+        prob, v = _cov_problem(p, feedthrough, "g")
+        one = prob.one
+        prob.lmi(_lmi(prob, p, v, v["g"]), "<<", -margin)
+        prob.lmi(bmat([[v["X"], one * np.eye(n)], [one * np.eye(n), v["Y"]]]), ">>", margin)
+        prob.bound("g", lower=0.0)
+        prob.minimise("g")
         key = "minimise" + tag
-        statuses[key], timings[key] = _solve(cp.Problem(cp.Minimize(g), cons), solver,
-                                             options)
+        statuses[key], sol, timings[key] = _solve(prob, solver, options)
         rec = {"stage": key, "status": statuses[key], "gamma": math.nan,
                "gamma_verified": math.nan, "consistent": False}
         records.append(rec)
-        if statuses[key] in _OK and g.value is not None and x.value is not None:
-            rec["gamma"] = float(g.value)
-            rec["gamma_verified"], _ = verified_level(projection_data(p), x.value, y.value,
+        if statuses[key] in _OK and sol is not None:
+            vals = _values(prob, sol, p)
+            rec["gamma"] = prob.value(sol, "g")
+            rec["gamma_verified"], _ = verified_level(projection_data(p), vals[0], vals[1],
                                                       start=rec["gamma"])
             rec["consistent"] = _consistent(rec["gamma_verified"], rec["gamma"], level_rtol,
                                             atol)
             if rec["consistent"]:
-                best = (rec["gamma_verified"], cur, _values(x, y, ah, bh, ch, dh))
+                best = (rec["gamma_verified"], cur, vals)
     if best is None:
         return math.nan, cur, records, None
     return best[0], best[1], records, best[2]
@@ -285,7 +305,7 @@ def lmi_synthesis(plant: ct.StateSpace, nmeas: int, ncon: int, *,
                   level_method: str = "projection", escalations: int = 2,
                   refinements: int = 1, retries: bool = True, cert_rtol: float = 1e-4,
                   cert_atol: float | None = None, level_rtol: float = 1e-4) -> HinfResult:
-    """H∞ synthesis by the scaled change-of-variables LMI, solved with cvxpy; certified.
+    """H∞ synthesis by the scaled change-of-variables LMI (Clarabel); certified.
 
     A result is returned only when it is **certified**: its controller, rebuilt and mapped
     back to the original plant, stabilises it and its closed-loop norm ``gamma`` (recomputed
@@ -338,7 +358,10 @@ def lmi_synthesis(plant: ct.StateSpace, nmeas: int, ncon: int, *,
         Factor >= 1 above the optimum at which the controller is built (ignored when
         ``gamma`` is given). ``1`` builds it from the minimiser itself (``"cov_min"``).
     solver : str, optional
-        An installed cvxpy SDP solver (``"CLARABEL"``, ``"SCS"``, ...).
+        ``"CLARABEL"`` (called directly with the conic data of
+        :class:`~servorepro.hinf.sdp.SDP`, one thread unless ``solver_options`` says
+        ``max_threads``) or another installed cvxpy SDP solver (``"SCS"``, ...; the same
+        data through cvxpy).
     scaling : bool, optional
         Rescale the plant first (I/O normalisation, time scaling, balancing).
     margin : float, optional
@@ -346,7 +369,8 @@ def lmi_synthesis(plant: ct.StateSpace, nmeas: int, ncon: int, *,
     feedthrough : bool, optional
         Allow a controller feedthrough ``Dk`` (default: strictly proper, ``Dk = 0``).
     solver_options : dict, optional
-        Passed to ``cvxpy.Problem.solve``.
+        Clarabel settings (``DefaultSettings`` attributes) or, for another solver, options
+        of ``cvxpy.Problem.solve``.
     norm_rtol : float, optional
         Accuracy of the recomputed closed-loop norm.
     level_method : {"projection", "cov", "cov_min"}, optional
@@ -470,13 +494,9 @@ def lmi_synthesis(plant: ct.StateSpace, nmeas: int, ncon: int, *,
     def design(coords, unscale, lev, gamma_opt, mrg, opts, tag) -> dict:
         """Fixed-level solve at ``lev`` in ``coords``; the controller if it certifies."""
         p = partition(coords, nmeas, ncon)
-        n = p.A.shape[0]
-        variables = _variables(p, feedthrough)
-        x, y = variables[:2]
-        coupling = cp.bmat([[x, np.eye(n)], [np.eye(n), y]])
         tried.append(lev)
-        sol, beta = _fixed_level(p, variables, coupling, lev, mrg, solver, opts, statuses,
-                                 timings, tag)
+        sol, beta = _fixed_level(p, lev, mrg, feedthrough, solver, opts, statuses, timings,
+                                 tag)
         if sol is None:
             return {"reason": f"fixed-level solve failed at {lev:.8g}"}
         try:
@@ -630,37 +650,30 @@ def _join(statuses: dict[str, str]) -> str:
     return "; ".join(f"{k}: {v}" for k, v in statuses.items())
 
 
-def _values(x, y, ah, bh, ch, dh) -> tuple:
-    return (x.value, y.value, ah.value, bh.value, ch.value,
-            dh.value if isinstance(dh, cp.Variable) else dh)
-
-
-def _fixed_level(p: Partition, variables: tuple, coupling, level: float, margin: float,
-                 solver: str, options: dict, statuses: dict, timings: dict,
+def _fixed_level(p: Partition, level: float, margin: float, feedthrough: bool, solver: str,
+                 options: dict, statuses: dict, timings: dict,
                  tag: str) -> tuple[tuple | None, float]:
     """Solve the change-of-variables LMI at a fixed level, maximising the conditioning."""
-    x, y, ah, bh, ch, dh = variables
     n = p.A.shape[0]
-    b = cp.Variable()
-    cpl = cp.bmat([[x, b * np.eye(n)], [b * np.eye(n), y]])
-    lmi_level = _lmi(p, x, y, ah, bh, ch, dh, level) << -margin * np.eye(_size(p))
-    prob = cp.Problem(cp.Maximize(b), [lmi_level, (cpl + cpl.T) / 2 >> 0, b >= 1.0,
-                                       b <= _BETA_MAX])
+    prob, v = _cov_problem(p, feedthrough, "b")
+    lmi_level = _lmi(prob, p, v, level)
+    b_eye = v["b"][:, None, None] * np.eye(n)
+    prob.lmi(lmi_level, "<<", -margin)
+    prob.lmi(bmat([[v["X"], b_eye], [b_eye, v["Y"]]]), ">>")
+    prob.bound("b", lower=1.0, upper=_BETA_MAX)
+    prob.maximise("b")
     key = f"condition{tag}"
-    statuses[key], timings[key] = _solve(prob, solver, options)
-    if statuses[key] in _OK and b.value is not None:
-        return _values(*variables), float(b.value)
+    statuses[key], sol, timings[key] = _solve(prob, solver, options)
+    if statuses[key] in _OK and sol is not None:
+        return _values(prob, sol, p), prob.value(sol, "b")
     # Clarabel sometimes stalls on the conditioning objective; a plain feasibility problem
     # at the same level still gives a valid (less well-conditioned) design.
-    prob = cp.Problem(cp.Minimize(0), [
-        lmi_level, (coupling + coupling.T) / 2 >> margin * np.eye(2 * n)])
+    prob, v = _cov_problem(p, feedthrough)
+    one = prob.one
+    prob.lmi(_lmi(prob, p, v, level), "<<", -margin)
+    prob.lmi(bmat([[v["X"], one * np.eye(n)], [one * np.eye(n), v["Y"]]]), ">>", margin)
     key = f"feasibility{tag}"
-    statuses[key], timings[key] = _solve(prob, solver, options)
-    if statuses[key] in _OK and x.value is not None:
-        return _values(*variables), 1.0
+    statuses[key], sol, timings[key] = _solve(prob, solver, options)
+    if statuses[key] in _OK and sol is not None:
+        return _values(prob, sol, p), 1.0
     return None, math.nan
-
-
-def _size(p: Partition) -> int:
-    d = p.dims
-    return 2 * d["n"] + d["nw"] + d["nz"]

@@ -32,7 +32,18 @@ def _abcd(sys: ct.StateSpace) -> tuple[NDArray, NDArray, NDArray, NDArray]:
 
 
 def spectral_abscissa(sys: ct.StateSpace) -> float:
-    """Largest real part of the poles (``-inf`` for a static gain); continuous time only."""
+    """Largest real part of the poles (``-inf`` for a static gain); continuous time only.
+
+    Parameters
+    ----------
+    sys : control.StateSpace
+        A continuous-time system.
+
+    Returns
+    -------
+    float
+        ``max Re(eig(A))`` [1/s, in the system's time unit].
+    """
     a = np.asarray(sys.A, float)
     return float(np.max(np.linalg.eigvals(a).real)) if a.size else -np.inf
 

@@ -32,12 +32,25 @@ class Partition(NamedTuple):
 
     @property
     def dims(self) -> dict[str, int]:
-        """``n, nw, nz, nu, ny``."""
+        """The channel sizes.
+
+        Returns
+        -------
+        dict of str to int
+            ``n`` states, ``nw`` disturbances, ``nz`` performance outputs, ``nu`` controls,
+            ``ny`` measurements.
+        """
         return {"n": self.A.shape[0], "nw": self.B1.shape[1], "nz": self.C1.shape[0],
                 "nu": self.B2.shape[1], "ny": self.C2.shape[0]}
 
     def describe(self) -> str:
-        """The dimensions as text, for error messages."""
+        """The dimensions as text, for error messages.
+
+        Returns
+        -------
+        str
+            E.g. ``"n=4, nw=2, nz=2, nu=1, ny=1"``.
+        """
         return ", ".join(f"{k}={v}" for k, v in self.dims.items())
 
 
@@ -173,6 +186,19 @@ def undo_loop_shift(k0: ct.StateSpace, d22: NDArray) -> ct.StateSpace:
     """Controller for a plant with ``D22`` from one designed with ``D22 = 0``.
 
     ``u = K0 (y - D22 u)``, i.e. ``K = (I + K0 D22)^{-1} K0``.
+
+    Parameters
+    ----------
+    k0 : control.StateSpace
+        Controller ``y -> u`` designed for the plant with ``D22 = 0`` (``nu`` outputs,
+        ``ny`` inputs).
+    d22 : ndarray, shape (ny, nu)
+        The plant's feedthrough from ``u`` to ``y``.
+
+    Returns
+    -------
+    control.StateSpace
+        The controller for the plant with ``D22`` (same order as ``k0``).
 
     Raises
     ------

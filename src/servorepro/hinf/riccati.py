@@ -43,6 +43,10 @@ def is_regular(p: Partition, tol: float | None = None) -> bool:
     tol : float, optional
         Rank tolerance relative to the largest singular value; default ``sqrt(eps)``
         (the tolerance slycot uses).
+
+    Returns
+    -------
+    bool
     """
     tol = math.sqrt(np.finfo(float).eps) if tol is None else tol
 

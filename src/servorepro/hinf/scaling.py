@@ -49,6 +49,13 @@ def normalise_io(plant: ct.StateSpace, nmeas: int,
                  ncon: int) -> tuple[ct.StateSpace, Unscale, dict]:
     """Scale controls and measurements so that ``B2`` has unit columns, ``C2`` unit rows.
 
+    Parameters
+    ----------
+    plant : control.StateSpace
+        Generalised plant, inputs ``[w; u]``, outputs ``[z; y]``.
+    nmeas, ncon : int
+        Number of measurements ``y`` and controls ``u`` (the last outputs and inputs).
+
     Returns
     -------
     scaled : control.StateSpace
@@ -77,7 +84,15 @@ def normalise_io(plant: ct.StateSpace, nmeas: int,
 def typical_frequency(a: NDArray) -> float:
     """Geometric mean of the eigenvalue magnitudes of ``a`` within 1/100 of the largest.
 
-    Returns 1 for a zero or empty matrix.
+    Parameters
+    ----------
+    a : ndarray, shape (n, n)
+        A state matrix.
+
+    Returns
+    -------
+    float
+        The typical frequency [rad per time unit of ``a``]; 1 for a zero or empty matrix.
     """
     if a.size == 0:
         return 1.0
@@ -101,6 +116,15 @@ def time_scale(plant: ct.StateSpace, w0: float | None = None, *, symmetric: bool
         ``(A/w0, B/w0, C, D)``: the same transfer function in states scaled by
         ``sqrt(w0)``, which changes the relative size of the LMI variables and so how an
         interior-point solver fares on plants that cannot be Gramian-balanced.
+
+    Returns
+    -------
+    scaled : control.StateSpace
+        The plant in the time unit ``1/w0``.
+    unscale : callable
+        Maps a controller of ``scaled`` to one of ``plant``.
+    info : dict
+        ``{"w0": w0, "time_split": "symmetric" | "B"}`` (where the time scale went).
 
     Raises
     ------
@@ -151,6 +175,13 @@ def balance(plant: ct.StateSpace, max_cond: float = 1e4
     or unobservable modes, where balancing makes the LMI worse: ROC.jl's Gsyn3 case). Diagonal
     balancing is not used: it moved the LMI optimum of COMPleib AC4 47 % up.
 
+    Parameters
+    ----------
+    plant : control.StateSpace
+        Generalised plant (any channel partition: only the states change).
+    max_cond : float, optional
+        Largest accepted condition number of the balancing transformation.
+
     Returns
     -------
     scaled : control.StateSpace
@@ -185,6 +216,13 @@ def balance_solution(plant: ct.StateSpace, r: NDArray, s: NDArray
     ``diag(sigma)``, so a re-solve in the new coordinates starts from a well-scaled
     solution (the conditioning of ``R`` and ``S`` drops to ``cond(R S)^(1/2)``).
 
+    Parameters
+    ----------
+    plant : control.StateSpace
+        The plant (``n`` states) in the coordinates ``r`` and ``s`` were solved for.
+    r, s : ndarray, shape (n, n)
+        Symmetric positive definite LMI solution matrices.
+
     Returns
     -------
     balanced : control.StateSpace
@@ -217,6 +255,17 @@ def orthogonal_matrix(n: int, seed: int) -> NDArray:
     QR factorisation of a Gaussian matrix with the signs of ``R``'s diagonal moved into
     ``Q`` (so the distribution is uniform); the same ``seed`` gives the same matrix on every
     machine up to the rounding of the QR factorisation.
+
+    Parameters
+    ----------
+    n : int
+        Dimension.
+    seed : int
+        Seed of ``numpy.random.default_rng``.
+
+    Returns
+    -------
+    ndarray, shape (n, n)
     """
     if n == 0:
         return np.zeros((0, 0))
@@ -228,6 +277,12 @@ def orthogonal_matrix(n: int, seed: int) -> NDArray:
 def rotate_states(plant: ct.StateSpace, seed: int
                   ) -> tuple[ct.StateSpace, Unscale, dict]:
     """Orthogonal change of state coordinates ``x~ = Q x`` by :func:`orthogonal_matrix`.
+
+    Parameters
+    ----------
+    plant : control.StateSpace
+    seed : int
+        Seed of the rotation.
 
     Returns
     -------
@@ -250,6 +305,10 @@ def schur_coordinates(plant: ct.StateSpace) -> tuple[ct.StateSpace, Unscale, dic
     ``dgees`` returns them); whatever orthogonal coordinates the plant was given in, the
     realisation ``(T, U^T B, C U, D)`` is the same up to rounding, the signs of ``U``'s
     columns and a rotation within each 2 x 2 block of a complex pair.
+
+    Parameters
+    ----------
+    plant : control.StateSpace
 
     Returns
     -------
