@@ -835,6 +835,12 @@ class GainFamily:
     stops: dict[float, tuple[float, float]]
 
 
+@lru_cache(maxsize=32)
+def _dot(f: float) -> dict[str, float] | None:
+    """The black dot of the F/KA = ``f`` line (computed once per process; read only)."""
+    return fb.stability_boundary(f)
+
+
 def compute_fig5_8(p: dict[str, Any]) -> GainFamily:
     u = grids.geometric(p["u"])
     curves, dots, stops = [], {}, {}
@@ -843,7 +849,7 @@ def compute_fig5_8(p: dict[str, Any]) -> GainFamily:
         c = fb.gain_curve(uu, f)
         curves.append(pd.DataFrame({"F_over_KA": f, "omega_T1": uu, "KK1T1": c.k,
                                     "A_over_b": c.a_over_b, "b_over_Zp": c.delta}))
-        dots[f] = fb.stability_boundary(f)
+        dots[f] = _dot(f)
         if f > 0:
             s = fb.gain_curve(fb.stop_frequency(f) * (1 + 1e-9), f)
             stops[f] = (float(s.k[0]), float(s.a_over_b[0]))
@@ -885,13 +891,13 @@ def _sim_sustains(k: float, t_end: float) -> bool:
 def _fig5_8_value(eid: str, at: dict[str, Any], d: GainFamily) -> tuple[Any, str | None]:
     what = at.get("what")
     if what == "dot":
-        return fb.stability_boundary(at["F_over_KA"])[at["quantity"]], None
+        return _dot(at["F_over_KA"])[at["quantity"]], None
     if what == "friction_raises_gain":  # over the plotted family
         k_min = [dot["k"] if dot else np.inf for dot in d.dots.values()]
         return _decreasing(k_min[::-1]), None
     if what == "sim_sustains_below_df":
         # the DF is slightly optimistic (spec Fig 5.8): oscillation below its threshold
-        threshold = fb.stability_boundary(0.0)["k"]
+        threshold = _dot(0.0)["k"]
         return _sim_sustains(at["k"], at["t_end"]) and at["k"] < threshold, None
     raise _unknown(eid, what, "dot, friction_raises_gain, sim_sustains_below_df")
 
