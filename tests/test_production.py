@@ -60,11 +60,14 @@ def test_report_has_every_target_and_the_ledger(local_run):
     html = (local_run / "results" / "report.html").read_text(encoding="utf-8")
     for name in builders():
         assert f"results/{name.split('_', 1)[0]}/{name}.png" in html, name
-    assert "Outcome counts" in html  # the ledger front page
+    assert "How to read it" in html  # the front page
     ledger = pd.read_csv(local_run / "results" / "ledger.csv")
     assert set(load_catalog()) == set(ledger["target"])
-    for name in ledger.loc[ledger["outcome"] == "pending", "target"]:
-        assert name in html  # pending rows are listed on the front page too
+    for doc, part in ledger.groupby("doc"):
+        assert f"results/report/{doc}.ledger.html" in html  # a ledger page per document
+        page = (local_run / "results" / "report" / f"{doc}.ledger.html").read_text("utf-8")
+        for name in part["target"]:
+            assert name in page  # every row, pending ones too
 
 
 def test_cluster_generic_submission_matches_local_run(tmp_path, local_run):
