@@ -9,7 +9,15 @@ set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 source "$root/scripts/setup.sh"
 cd "$root"
-ruff check src tests workflow/scripts benchmarks
+ruff check src tests workflow/scripts benchmarks scripts
+snakefmt --check Snakefile workflow/Snakefile workflow/rules
+# snakemake --lint: every lint fails except "Specify a conda environment or container"
+# (all rules run in the one pinned environment of pyproject.toml; see workflow/Snakefile).
+lints="$(snakemake --lint 2>&1 || true)"
+grep -q "^Lints for rule" <<<"$lints" || { echo "$lints" >&2; exit 1; }
+if grep -E '^ +\* ' <<<"$lints" | grep -v "Specify a conda environment or container"; then
+  echo "snakemake --lint found the lints above" >&2; exit 1
+fi
 fast=0
 if [[ "${1:-}" == "--fast" ]]; then fast=1; shift; fi
 tier() {  # pytest's status 5 ("no tests collected", e.g. a file of the other tier) is fine
