@@ -16,9 +16,17 @@ from scipy.optimize import brentq, fsolve
 
 from servorepro.nonlinear import deadtime as dt
 from servorepro.nonlinear.delay_sim import (
+    dde_grows,
+    dwells_after,
     friction_threshold,
+    friction_thresholds,
+    locks_to_input,
     relay_delay_loop,
+    relay_delay_response,
+    reversal_extrema,
     simulate_friction_dde,
+    sustains_oscillation,
+    switching_frequency,
     switching_times,
 )
 
@@ -112,6 +120,57 @@ def test_simulated_threshold_near_df_limit():
     assert abs(sim - df) / df < 0.10
 
 
+def test_columns_with_different_delays_equal_single_runs():
+    """Delays 1.0 and 1.5 share the step 2e-3: one call integrates both, column by column
+    exactly as the separate runs (recorded: no early end; unrecorded: the same verdicts,
+    a run ending only once all its columns are final)."""
+    cols = [(0.4, 1.0, 0.3), (0.2, 1.5, 0.1), (0.4, 2.0, 0.0)]
+    z, L, f = (np.array(c) for c in zip(*cols, strict=True))
+    r = simulate_friction_dde(z, L, f, 2.0, 20.0, dt=2e-3, record_every=50)
+    v = simulate_friction_dde(z, L, f, 2.0, 20.0, dt=2e-3)
+    for k, c in enumerate(cols):
+        s = simulate_friction_dde(*c, 2.0, 20.0, dt=2e-3, record_every=50)
+        assert np.array_equal(s["eps_rec"], r["eps_rec"][:, k])
+        assert s["tau_stick"] == r["tau_stick"][k] or np.isnan(s["tau_stick"])
+        u = simulate_friction_dde(*c, 2.0, 20.0, dt=2e-3)
+        assert (u["stuck"], u["grown"]) == (v["stuck"][k], v["grown"][k])
+    assert v["stuck"].tolist() == [True, False, False]
+
+
+def test_delays_without_a_common_step_raise():
+    with pytest.raises(ValueError, match="different steps"):
+        simulate_friction_dde(0.4, [1.0, 1.0005], 0.1, 2.0, 1.0, dt=2e-3)
+
+
+def test_batched_thresholds_equal_single_searches():
+    """All cases searched together give the thresholds of the one-case searches (also
+    with a case whose step differs, run in its own group)."""
+    cases = [(0.4, 1.0, 2.0), (0.2, 1.5, 1.0), (0.4, 1.0005, 2.0)]
+    kw = {"n_grid": 8, "n_pass": 2, "tau_end": 40.0}
+    batched = friction_thresholds(cases, [1.5 * e for _, _, e in cases], **kw)
+    single = [friction_threshold(z, L, e, fk_max=1.5 * e, **kw) for z, L, e in cases]
+    assert batched == single
+    assert all(0 < x < 1.5 * e for x, (_, _, e) in zip(batched, cases, strict=True))
+
+
+def test_threshold_without_bracket_names_the_case():
+    with pytest.raises(RuntimeError, match="zeta=0.4, L=1.0"):
+        friction_thresholds([(0.4, 1.0, 2.0)], 0.01, n_grid=4, n_pass=1, tau_end=20.0)
+
+
+def test_dde_grows_either_side_of_the_critical_delay():
+    Lc = dt.critical_delay(0.4)
+    assert not dde_grows(0.4, 0.9 * Lc, 0.0, 2.0, 60.0)
+    assert dde_grows(0.4, 1.1 * Lc, 0.0, 2.0, 60.0)
+
+
+def test_reversal_extrema_of_a_sampled_cosine():
+    tau = np.linspace(0, 7, 7001)
+    ex = reversal_extrema(tau, np.cos(tau), -np.sin(tau))
+    assert [round(t, 6) for t, _ in ex] == [round(np.pi, 6), round(2 * np.pi, 6)]
+    assert [x for _, x in ex] == pytest.approx([-1.0, 1.0], abs=1e-9)
+
+
 @pytest.mark.parametrize("L", [0.4, 1.0])
 def test_delta_method_follows_the_exact_solution(L):
     d = dt.delta_method(0.4, L, 2.0, 0.2, 8.0)
@@ -196,6 +255,30 @@ def test_existence_limit_consistent_with_self_oscillation():
     assert below[0] == pytest.approx(dt.RelayDeadTime(50, 0.1, 0.05, a_star).omega_s_limit(),
                                      rel=1e-3)
     assert dt.RelayDeadTime(50, 0.1, 0.05, a_star + 1e-3).self_oscillation() is None
+
+
+def test_stagnating_self_oscillation_is_simulated():
+    """The zero of the corrected stagnation branch (theta_s = 0) is the frequency of the
+    autonomous relay servo's stagnating oscillation (F/M = 0.4)."""
+    sv = dt.RelayDeadTime(50.0, 0.1, 0.05, 0.4)
+    w = sv.stagnating_self_oscillation()
+    assert sv.omega_stag() < w < np.pi / sv.L
+    assert abs(sv.stagnation(w)["theta_s"]) < 1e-9
+    traj, sw = relay_delay_response(sv, 0.0, 1.0, [0.1, 0.0], 6.0)
+    assert switching_frequency(sw) == pytest.approx(w, rel=1e-6)
+    assert dwells_after(traj, 4.0)
+    with pytest.raises(RuntimeError, match="no sign change"):
+        dt.RelayDeadTime(50.0, 0.1, 0.05, 0.7).stagnating_self_oscillation()
+
+
+def test_locking_and_sustained_oscillation_read_outs():
+    sv = dt.RelayDeadTime(50.0, 0.1, 0.05, 0.1)
+    A_min = float(sv.minimum_amplitude([10.0])[0])
+    assert locks_to_input(sv, 1.1 * A_min, 10.0)
+    assert not locks_to_input(sv, 0.5 * A_min, 10.0)
+    assert sustains_oscillation(sv, 0.3, 4.0, 1.0)                  # self-oscillates
+    # F/M > 1/2: the motion comes to rest (no stagnating oscillation either, spec B7)
+    assert not sustains_oscillation(dt.RelayDeadTime(50.0, 0.1, 0.05, 0.6), 0.3, 4.0, 1.0)
 
 
 def test_invalid_parameters_name_the_parameter():

@@ -8,6 +8,8 @@ leave margin for the decay of the transient over the simulated periods.
 
 from __future__ import annotations
 
+import dataclasses
+
 import control
 import numpy as np
 import pytest
@@ -18,12 +20,20 @@ from servorepro.nonlinear import describing_function, relay_limit_cycle
 from servorepro.nonlinear import friction as fr
 from servorepro.nonlinear.loops import (
     coulomb_servo_loop,
+    coulomb_steady_state,
+    coulomb_stuck_fraction,
     half_period_jacobian,
     relay_feedback_loop,
+    relay_floquet_jacobian,
+    relay_forced_deviation,
+    relay_period_deviation,
     relay_servo_loop,
+    simulated_self_oscillation,
     stuck_fraction,
     third_order_loop,
+    third_order_stuck_fraction,
     upward_crossings,
+    wrap_angle,
 )
 from servorepro.nonlinear.periodic import fold_antiperiodic
 from servorepro.nonlinear.relay import relay_limit_cycles
@@ -473,3 +483,62 @@ def test_delayed_switch_motor(L: float) -> None:
     sol = solve_ivp(lambda t, y: [y[1], ((0.0 if t < L else 1.0) - y[1]) / T1], (0.0, T),
                     [p0[0], v0[0]], max_step=1e-4, rtol=1e-10, atol=1e-12, t_eval=s)
     assert np.allclose(sol.y[0], pos, atol=1e-8) and np.allclose(sol.y[1], vel, atol=1e-7)
+
+
+# ------------------------------------------------------------ read-outs of simulated runs
+def test_region_entry_is_on_the_boundary():
+    servo = RelayServo(50.0, 0.1, 10.0, 0.2)
+    w = np.geomspace(0.5, 100, 200)
+    wc = servo.region_entry(10.0, w)
+    assert float(servo.A_min(wc)) == pytest.approx(10.0, abs=1e-9)
+    assert float(servo.A_min(0.99 * wc)) > 10.0 > float(servo.A_min(1.01 * wc))
+    with pytest.raises(ValueError, match="does not fall through"):
+        servo.region_entry(1e-6, w)
+
+
+def test_limit_solution_valid_and_its_failure():
+    w = np.geomspace(0.05, 20, 30)
+    assert fr.limit_solution_valid(w, 0.6)
+    assert not fr.limit_solution_valid(w, 0.6, tol=-1.0)  # asks for velocity > 1 throughout
+
+
+@pytest.mark.parametrize("factor, stuck", [(0.97, False), (1.03, True)])
+def test_stuck_fractions_either_side_of_the_limits(factor, stuck):
+    f2 = factor * float(fr.sticking_limit(1.0, 0.6))
+    f3 = factor * float(fr.third_order_sticking_limit(1.0, 0.4, 0.5))
+    assert (coulomb_stuck_fraction(1.0, 0.6, f2) > 1e-3) is stuck
+    assert (third_order_stuck_fraction(0.4, 0.5, f3, 1.0) > 1e-3) is stuck
+
+
+def test_coulomb_steady_state_phase():
+    traj, t_up = coulomb_steady_state(3.0, 0.6, 0.3)
+    assert t_up <= traj.t_end - 2 * np.pi / 3.0
+    assert abs(wrap_angle(3.0 * t_up) - float(fr.phase(3.0, 0.6, 0.3))) < 1e-6
+    assert wrap_angle(3 * np.pi) == pytest.approx(np.pi)
+
+
+def test_relay_read_outs_match_the_closed_forms():
+    servo = RelayServo(50.0, 0.1, 10.0, 0.2)
+    so = servo.self_oscillation()
+    w0, phi2 = simulated_self_oscillation(servo)
+    assert w0 == pytest.approx(so.omega0, rel=1e-7)
+    assert phi2 == pytest.approx(so.phi2, abs=1e-6)
+    A = 1.1 * float(servo.A_min(10.0))
+    assert relay_forced_deviation(servo, A, 10.0) < 1e-6
+    assert relay_period_deviation(servo, A, 10.0) < 1e-6
+    assert relay_period_deviation(servo, 0.7 * float(servo.A_min(20.0)), 20.0) > 1e-3
+    servo = RelayServo(50, 0.1, 0.0, 0.1)
+    fo = servo.forced(10.0, 20.0)
+    z = np.sort_complex(np.linalg.eigvals(relay_floquet_jacobian(servo, fo, 10.0, 20.0,
+                                                                 fo.phi1)))
+    z_ex = np.sort_complex(floquet_roots(servo, fo.T, "exact", A=10.0, omega=20.0,
+                                         phi1=fo.phi1))
+    np.testing.assert_allclose(z, z_ex, atol=1e-5)
+
+
+def test_switching_conditions_hold_on_the_solution_only():
+    servo = RelayServo(50.0, 0.1, 10.0, 0.2)
+    fo = servo.forced(1.3 * float(servo.A_min(10.0)), 10.0)
+    assert fo.switching_conditions_hold()
+    # the same waveform with the input phase shifted by 1 rad switches elsewhere
+    assert not dataclasses.replace(fo, phi1=fo.phi1 + 1.0).switching_conditions_hold()

@@ -62,6 +62,18 @@ def df_delay(omega: ArrayLike, form: str = "corrected") -> np.ndarray:
     Corrected: ``cos(omega L) = omega^2`` on the principal branch, i.e.
     ``L = arccos(omega^2)/omega``. ``form="printed"`` evaluates the OCR'd (3.8),
     ``tan(omega L) = sqrt(1 - omega^2)/omega^2``.
+
+    Parameters
+    ----------
+    omega : array_like
+        Oscillation frequency over ``omega0`` (dimensionless), in (0, 1).
+    form : str
+        ``"corrected"`` or ``"printed"``.
+
+    Returns
+    -------
+    ndarray
+        Normalised dead time ``L = omega0 L'`` (dimensionless).
     """
     w = _unit_omega(omega)
     if _form(form) == "corrected":
@@ -74,6 +86,20 @@ def df_friction_ratio(omega: ArrayLike, zeta: float, form: str = "corrected") ->
 
     Corrected ``pi/4 (sqrt(1 - omega^4)/omega - 2 zeta)``; ``form="printed"`` uses the
     OCR'd ``sqrt(1 - omega^2)``. Negative values mean no oscillation exists.
+
+    Parameters
+    ----------
+    omega : array_like
+        Oscillation frequency over ``omega0`` (dimensionless), in (0, 1).
+    zeta : float
+        Damping ratio (dimensionless).
+    form : str
+        ``"corrected"`` or ``"printed"``.
+
+    Returns
+    -------
+    ndarray
+        ``F/(K a)`` (dimensionless).
     """
     w = _unit_omega(omega)
     if zeta < 0:
@@ -84,20 +110,57 @@ def df_friction_ratio(omega: ArrayLike, zeta: float, form: str = "corrected") ->
 
 def critical_frequency(zeta: float) -> float:
     """Frequency where ``F/(Ka)`` of (3.9) vanishes: ``omega_c^2 = -2 zeta^2 +
-    sqrt(4 zeta^4 + 1)`` (the Hopf frequency of the friction-free delay loop)."""
+    sqrt(4 zeta^4 + 1)`` (the Hopf frequency of the friction-free delay loop).
+
+    Parameters
+    ----------
+    zeta : float
+        Damping ratio (dimensionless).
+
+    Returns
+    -------
+    float
+        ``omega_c`` over ``omega0`` (dimensionless).
+    """
     if zeta < 0:
         raise ValueError(f"zeta must be >= 0, got {zeta}")
     return float(np.sqrt(-2 * zeta**2 + np.sqrt(4 * zeta**4 + 1)))
 
 
 def critical_delay(zeta: float) -> float:
-    """Stability limit ``L_c(zeta)`` of ``x'' + 2 zeta x' + x(tau - L) = 0`` (F = 0)."""
+    """Stability limit ``L_c(zeta)`` of ``x'' + 2 zeta x' + x(tau - L) = 0`` (F = 0).
+
+    Parameters
+    ----------
+    zeta : float
+        Damping ratio (dimensionless).
+
+    Returns
+    -------
+    float
+        Normalised critical dead time ``L_c = omega0 L'_c`` (dimensionless).
+    """
     return float(df_delay(critical_frequency(zeta)))
 
 
 def stability_limit(omega: ArrayLike, zeta: float, eps0: float) -> np.ndarray:
     """``F/K`` on the stability limit for a step ``eps0``: ``(F/Ka) eps0 omega``
-    (``a = eps0 omega``, correction A2); parametric in ``omega`` with ``L = df_delay``."""
+    (``a = eps0 omega``, correction A2); parametric in ``omega`` with ``L = df_delay``.
+
+    Parameters
+    ----------
+    omega : array_like
+        Oscillation frequency over ``omega0`` (dimensionless), in (0, 1).
+    zeta : float
+        Damping ratio (dimensionless).
+    eps0 : float
+        Step of the error (units of ``eps``).
+
+    Returns
+    -------
+    ndarray
+        ``F/K`` on the limit (units of ``eps``).
+    """
     if eps0 <= 0:
         raise ValueError(f"eps0 must be > 0, got {eps0}")
     w = _unit_omega(omega)
@@ -107,7 +170,22 @@ def stability_limit(omega: ArrayLike, zeta: float, eps0: float) -> np.ndarray:
 def limit_cycle_criterion(omega: ArrayLike, fk: float, a: float) -> np.ndarray:
     """Value of the DF stability criterion (3.10)-(3.11) corrected,
     ``-(2 omega + L sin(omega L)) (4/pi) (F/K) omega / a^2``; > 0 would mean a stable
-    limit cycle."""
+    limit cycle.
+
+    Parameters
+    ----------
+    omega : array_like
+        Oscillation frequency over ``omega0`` (dimensionless), in (0, 1).
+    fk : float
+        Friction over gain ``F/K`` (units of ``eps``).
+    a : float
+        Amplitude of ``eps'`` (units of ``eps`` per normalised time).
+
+    Returns
+    -------
+    ndarray
+        The criterion (its sign is the verdict).
+    """
     w = _unit_omega(omega)
     L = df_delay(w)
     return -(2 * w + L * np.sin(w * L)) * 4 / np.pi * fk * w / a**2
@@ -123,6 +201,23 @@ def delta_method(zeta: float, L: float, x0: float, h: float, tau_end: float,
     The delayed value is interpolated in the points drawn so far (history ``x0`` on
     ``[-L, 0]``). With friction a step is cut where ``v = 0``; the motion then sticks if
     ``|x(tau - L)| <= fk`` (L1215) and restarts when the delayed value leaves the band.
+
+    Parameters
+    ----------
+    zeta : float
+        Damping ratio (dimensionless).
+    L : float
+        Normalised dead time ``omega0 L'`` (dimensionless), > 0.
+    x0 : float
+        Constant history of ``x`` on ``[-L, 0]`` (units of ``x``).
+    h : float
+        Arc step ``Delta tau`` (normalised time).
+    tau_end : float
+        End of the construction (normalised time).
+    fk : float
+        Friction over gain ``F/K`` (units of ``x``), >= 0.
+    n_iter : int
+        Refinements of ``delta`` per step.
 
     Returns
     -------
@@ -306,6 +401,28 @@ class RelayDeadTime:
         w = brentq(lambda x: float(self.Q(x)), grid[idx[0]], grid[idx[0] + 1], xtol=1e-13)
         return float(w), float(self.t0(w))
 
+    def stagnating_self_oscillation(self) -> float:
+        """Frequency [rad/s] where the corrected stagnation branch reaches ``A = 0``
+        (``theta_s = 0``, spec B7): a self-oscillation with stagnation. Searched on
+        ``(1.001 omega_stag, 0.999 pi/L)``.
+
+        Returns
+        -------
+        float
+            The root ``omega`` [rad/s] of ``theta_s(omega) = 0``.
+
+        Raises
+        ------
+        RuntimeError
+            If ``theta_s`` does not change sign on that interval, naming the servo.
+        """
+        lo, hi = self.omega_stag() * 1.001, np.pi / self.L * 0.999
+        if not 0 < lo < hi or (np.sign(self.stagnation(lo)["theta_s"])
+                               == np.sign(self.stagnation(hi)["theta_s"])):
+            raise RuntimeError(f"stagnating_self_oscillation: theta_s has no sign change on "
+                               f"[{lo:.6g}, {hi:.6g}] rad/s for {self}")
+        return float(brentq(lambda x: self.stagnation(x)["theta_s"], lo, hi))
+
     def omega_s_limit(self) -> float:
         """Self-oscillation frequency at its existence limit (3.44)."""
         a, L, T1 = self.alpha, self.L, self.T1
@@ -315,7 +432,27 @@ class RelayDeadTime:
 def self_oscillation_limit_alpha(L: float, T1: float, n_scan: int = 2000) -> float:
     """Existence limit ``alpha*(L)`` of the self-oscillation (Fig 3.21): the non-trivial
     root of ``omega_stag(alpha) = omega_s(alpha)``, (3.43) = (3.44). ``alpha = 0`` is a
-    trivial root (both are ``pi/L``), so the scan starts away from it."""
+    trivial root (both are ``pi/L``), so the scan starts away from it.
+
+    Parameters
+    ----------
+    L : float
+        Relay transfer dead time [s], > 0.
+    T1 : float
+        Motor time constant [s], > 0.
+    n_scan : int
+        Points of the sign-change scan on ``(0, exp(-L/T1))``.
+
+    Returns
+    -------
+    float
+        ``alpha* = F/M`` at the limit (dimensionless).
+
+    Raises
+    ------
+    RuntimeError
+        If no sign change is found, naming ``L`` and ``T1``.
+    """
     if L <= 0 or T1 <= 0:
         raise ValueError(f"L and T1 must be > 0, got L={L}, T1={T1}")
     e = np.exp(-L / T1)

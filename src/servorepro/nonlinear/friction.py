@@ -25,6 +25,7 @@ from .periodic import fold_antiperiodic
 __all__ = [
     "SecondOrderResponse",
     "ThirdOrderFactors",
+    "limit_solution_valid",
     "max_velocity",
     "phase",
     "phase_printed_c8",
@@ -90,6 +91,11 @@ def sticking_limit(omega: ArrayLike, zeta: float) -> np.ndarray:
         Normalised input frequency ``omega_a/omega_0`` (> 0).
     zeta : float
         Damping ratio (> 0).
+
+    Returns
+    -------
+    ndarray
+        ``F/(KA)`` at the limit (dimensionless).
     """
     zeta = _check_zeta(zeta)
     w = np.asarray(omega, dtype=float)
@@ -99,7 +105,20 @@ def sticking_limit(omega: ArrayLike, zeta: float) -> np.ndarray:
 
 def sticking_limit_printed_c7(omega: ArrayLike, zeta: float) -> np.ndarray:
     """The sticking limit with (1.18) *as printed* (``E sin(beta T)`` without the factor
-    zeta, correction C7), for drawing beside the corrected curve; ``zeta < 1`` only."""
+    zeta, correction C7), for drawing beside the corrected curve; ``zeta < 1`` only.
+
+    Parameters
+    ----------
+    omega : array_like
+        Input frequency over the natural frequency, ``omega_a/omega0`` (dimensionless), > 0.
+    zeta : float
+        Damping ratio (dimensionless), > 0.
+
+    Returns
+    -------
+    ndarray
+        ``F/(KA)`` (dimensionless).
+    """
     zeta = _check_zeta(zeta)
     if zeta >= 1:
         raise ValueError(f"sticking_limit_printed_c7: needs zeta < 1, got {zeta}")
@@ -116,7 +135,20 @@ def sticking_limit_printed_c7(omega: ArrayLike, zeta: float) -> np.ndarray:
 
 
 def sticking_limit_phase(omega: ArrayLike, zeta: float) -> np.ndarray:
-    """Input phase ``xi`` (rad) at the sticking limit (dashed locus of Fig 1.9)."""
+    """Input phase ``xi`` (rad) at the sticking limit (dashed locus of Fig 1.9).
+
+    Parameters
+    ----------
+    omega : array_like
+        Input frequency over the natural frequency, ``omega_a/omega0`` (dimensionless), > 0.
+    zeta : float
+        Damping ratio (dimensionless), > 0.
+
+    Returns
+    -------
+    ndarray
+        ``xi`` [rad].
+    """
     zeta = _check_zeta(zeta)
     w = np.asarray(omega, dtype=float)
     _, _, _, _, psi, ns, nc = _limit_parts(w, zeta)
@@ -128,6 +160,20 @@ def phase(omega: ArrayLike, zeta: float, f: float) -> np.ndarray:
 
     ``xi = -psi + arcsin(-f 2 E S(T) / (B1 R^2))`` (principal branch); ``nan`` where the
     output sticks (``f > sticking_limit``). ``f = 0`` gives the linear phase ``-psi``.
+
+    Parameters
+    ----------
+    omega : array_like
+        Input frequency over the natural frequency, ``omega_a/omega0`` (dimensionless), > 0.
+    zeta : float
+        Damping ratio (dimensionless), > 0.
+    f : float
+        Friction ratio ``F/(KA)`` (dimensionless), >= 0.
+
+    Returns
+    -------
+    ndarray
+        ``xi`` [rad], nan where the output sticks.
     """
     zeta = _check_zeta(zeta)
     if f < 0:
@@ -141,7 +187,22 @@ def phase(omega: ArrayLike, zeta: float, f: float) -> np.ndarray:
 def phase_printed_c8(omega: ArrayLike, zeta: float, f: float) -> np.ndarray:
     """xi (rad) from (1.20) *as printed*, with ``B1`` instead of ``1/B1`` in the arcsin
     (correction C8), for drawing beside the corrected curve; ``zeta < 1``; nan where the
-    arcsin argument leaves [-1, 1] or the output sticks."""
+    arcsin argument leaves [-1, 1] or the output sticks.
+
+    Parameters
+    ----------
+    omega : array_like
+        Input frequency over the natural frequency, ``omega_a/omega0`` (dimensionless), > 0.
+    zeta : float
+        Damping ratio (dimensionless), > 0.
+    f : float
+        Friction ratio ``F/(KA)`` (dimensionless), >= 0.
+
+    Returns
+    -------
+    ndarray
+        ``xi`` [rad].
+    """
     zeta = _check_zeta(zeta)
     if zeta >= 1:
         raise ValueError(f"phase_printed_c8: needs zeta < 1, got {zeta}")
@@ -180,11 +241,33 @@ class SecondOrderResponse:
         return k * (S - E * Sm), k * (C - zeta * S + E * (Cm + zeta * Sm))
 
     def velocity(self, tau: ArrayLike) -> np.ndarray:
-        """``theta_dot/A`` at any tau (antiperiodic extension of eq. 1.9)."""
+        """``theta_dot/A`` at any tau (antiperiodic extension of eq. 1.9).
+
+        Parameters
+        ----------
+        tau : array_like
+            Normalised time ``tau = omega0 t`` (any real value).
+
+        Returns
+        -------
+        ndarray
+            ``theta_dot/A`` (per normalised time).
+        """
         return self._both(tau)[0]
 
     def acceleration(self, tau: ArrayLike) -> np.ndarray:
-        """``theta_ddot/A`` (eq. 1.11 corrected, C5)."""
+        """``theta_ddot/A`` (eq. 1.11 corrected, C5).
+
+        Parameters
+        ----------
+        tau : array_like
+            Normalised time ``tau = omega0 t`` (any real value).
+
+        Returns
+        -------
+        ndarray
+            ``theta_ddot/A`` (per normalised time squared).
+        """
         return self._both(tau)[1]
 
     def _both(self, tau: ArrayLike) -> tuple[np.ndarray, np.ndarray]:
@@ -196,12 +279,67 @@ class SecondOrderResponse:
                 sign * (b1 * self.omega * np.cos(ph) - zd))
 
     def input(self, tau: ArrayLike) -> np.ndarray:
-        """``r/A = sin(omega tau + xi)``."""
+        """``r/A = sin(omega tau + xi)``.
+
+        Parameters
+        ----------
+        tau : array_like
+            Normalised time ``tau = omega0 t`` (any real value).
+
+        Returns
+        -------
+        ndarray
+            ``r/A`` (dimensionless).
+        """
         return np.sin(self.omega * np.asarray(tau, dtype=float) + self.xi)
+
+
+def limit_solution_valid(omega: ArrayLike, zeta: float, n_points: int = 400,
+                         tol: float = 1e-12) -> bool:
+    """Whether the non-sticking solution on the sticking limit is consistent (A8): its
+    velocity stays positive (above ``-tol``) inside the half period at every ``omega``.
+
+    Parameters
+    ----------
+    omega : array_like
+        Input frequencies over the natural frequency, ``omega_a/omega0`` (dimensionless).
+    zeta : float
+        Damping ratio (dimensionless).
+    n_points : int
+        Interior sample points of the half period ``(0, pi/omega)``.
+    tol : float
+        Allowed undershoot of the normalised velocity ``theta_dot/A``.
+
+    Returns
+    -------
+    bool
+        True when the velocity is positive at every sample of every ``omega``.
+    """
+    for x in np.atleast_1d(np.asarray(omega, dtype=float)):
+        r = SecondOrderResponse(float(x), float(zeta), float(sticking_limit(x, zeta)),
+                                float(sticking_limit_phase(x, zeta)))
+        tt = np.linspace(0, r.half_period, n_points + 2)[1:-1]
+        if not np.all(r.velocity(tt) > -tol):
+            return False
+    return True
 
 
 def velocity_waveform(omega: float, zeta: float, f: float) -> SecondOrderResponse:
     """The closed-form steady state (eqs. 1.8-1.10) at one operating point.
+
+    Parameters
+    ----------
+    omega : float
+        Input frequency over the natural frequency, ``omega_a/omega0`` (dimensionless), > 0.
+    zeta : float
+        Damping ratio (dimensionless), > 0.
+    f : float
+        Friction ratio ``F/(KA)`` (dimensionless), >= 0.
+
+    Returns
+    -------
+    SecondOrderResponse
+        The steady state, phase ``xi`` [rad] included.
 
     Raises
     ------
@@ -218,7 +356,24 @@ def velocity_waveform(omega: float, zeta: float, f: float) -> SecondOrderRespons
 
 def max_velocity(omega: ArrayLike, zeta: float, f: float, n_grid: int = 801) -> np.ndarray:
     """``|theta_dot_max/A|`` (Fig 1.8): global max of eq. (1.9) over the half-period,
-    refined on (1.19) (``theta_ddot = 0``); ``nan`` where the output sticks."""
+    refined on (1.19) (``theta_ddot = 0``); ``nan`` where the output sticks.
+
+    Parameters
+    ----------
+    omega : array_like
+        Input frequency over the natural frequency, ``omega_a/omega0`` (dimensionless), > 0.
+    zeta : float
+        Damping ratio (dimensionless), > 0.
+    f : float
+        Friction ratio ``F/(KA)`` (dimensionless), >= 0.
+    n_grid : int
+        Samples of the half period before the refinement.
+
+    Returns
+    -------
+    ndarray
+        ``|theta_dot_max/A|`` (per normalised time).
+    """
     out = []
     for w in np.atleast_1d(np.asarray(omega, dtype=float)):
         xi = float(phase(w, zeta, f))
@@ -244,7 +399,24 @@ def max_velocity(omega: ArrayLike, zeta: float, f: float, n_grid: int = 801) -> 
 def sticking_onset(f: float, zeta: float, omega_min: float = 1e-3, omega_max: float = 1e4,
                    n_grid: int = 4000) -> float:
     """Lowest omega above which ``sticking_limit(omega) >= f`` starts (Fig 1.9 circles):
-    the first upward crossing on a log grid, refined with ``brentq``; ``nan`` if none."""
+    the first upward crossing on a log grid, refined with ``brentq``; ``nan`` if none.
+
+    Parameters
+    ----------
+    f : float
+        Friction ratio ``F/(KA)`` (dimensionless), >= 0.
+    zeta : float
+        Damping ratio (dimensionless), > 0.
+    omega_min, omega_max : float
+        Normalised frequency range of the search.
+    n_grid : int
+        Points of the log grid.
+
+    Returns
+    -------
+    float
+        The normalised onset frequency ``omega_a/omega0``, nan if none.
+    """
     w = np.geomspace(omega_min, omega_max, n_grid)
     d = sticking_limit(w, zeta) - f
     idx = np.nonzero((d[:-1] < 0) & (d[1:] >= 0))[0]
@@ -285,6 +457,18 @@ class ThirdOrderFactors:
 def third_order_factors(zeta1: float, zeta2: float, h1_rule: str = "corrected"
                         ) -> ThirdOrderFactors:
     """Factor the characteristic cubic of (1.23) (real root ``-a`` and a complex pair).
+
+    Parameters
+    ----------
+    zeta1, zeta2 : float
+        Damping parameters of (1.21) (dimensionless).
+    h1_rule : str
+        ``"corrected"`` or ``"printed"`` (``h' = h/sqrt(c)``, C11).
+
+    Returns
+    -------
+    ThirdOrderFactors
+        The real root and the quadratic factor (dimensionless).
 
     Raises
     ------
@@ -329,7 +513,22 @@ def third_order_sticking_limit(omega: ArrayLike, zeta1: float, zeta2: float,
                                h1_rule: str = "corrected") -> np.ndarray:
     """Largest ``F/(K2 A)`` without sticking, third-order servo (eqs. 1.28-1.29 corr.,
     C11-C13): ``M / sqrt(U^2 + V^2/omega^2)``. ``h1_rule="printed"`` uses the printed
-    ``h' = h/sqrt(c)`` (to show the effect of C11)."""
+    ``h' = h/sqrt(c)`` (to show the effect of C11).
+
+    Parameters
+    ----------
+    omega : array_like
+        Input frequency over the natural frequency, ``omega_a/omega0`` (dimensionless), > 0.
+    zeta1, zeta2 : float
+        Damping parameters of (1.21) (dimensionless).
+    h1_rule : str
+        ``"corrected"`` or ``"printed"``.
+
+    Returns
+    -------
+    ndarray
+        ``F/(K2 A)`` at the limit (dimensionless).
+    """
     fac = third_order_factors(zeta1, zeta2, h1_rule)
     w = np.asarray(omega, dtype=float)
     *_, U, V, Mg, _ = _third_parts(w, fac)
@@ -337,7 +536,22 @@ def third_order_sticking_limit(omega: ArrayLike, zeta1: float, zeta2: float,
 
 
 def third_order_phase(omega: ArrayLike, zeta1: float, zeta2: float, f: float) -> np.ndarray:
-    """``xi = -phi + arcsin(f U / M)`` (rad); ``nan`` where the output sticks."""
+    """``xi = -phi + arcsin(f U / M)`` (rad); ``nan`` where the output sticks.
+
+    Parameters
+    ----------
+    omega : array_like
+        Input frequency over the natural frequency, ``omega_a/omega0`` (dimensionless), > 0.
+    zeta1, zeta2 : float
+        Damping parameters of (1.21) (dimensionless).
+    f : float
+        Friction ratio ``F/(K2 A)`` (dimensionless), >= 0.
+
+    Returns
+    -------
+    ndarray
+        ``xi`` [rad].
+    """
     fac = third_order_factors(zeta1, zeta2)
     w = np.asarray(omega, dtype=float)
     *_, U, V, Mg, phi = _third_parts(w, fac)
@@ -349,7 +563,24 @@ def third_order_phase(omega: ArrayLike, zeta1: float, zeta2: float, f: float) ->
 def third_order_max_velocity(omega: ArrayLike, zeta1: float, zeta2: float, f: float,
                              n_grid: int = 801) -> np.ndarray:
     """``|theta_dot_max/A|`` of the third-order servo (grid maximum of (1.27) refined by a
-    bounded scalar search); ``nan`` where the output sticks."""
+    bounded scalar search); ``nan`` where the output sticks.
+
+    Parameters
+    ----------
+    omega : array_like
+        Input frequency over the natural frequency, ``omega_a/omega0`` (dimensionless), > 0.
+    zeta1, zeta2 : float
+        Damping parameters of (1.21) (dimensionless).
+    f : float
+        Friction ratio ``F/(K2 A)`` (dimensionless), >= 0.
+    n_grid : int
+        Samples of the half period before the refinement.
+
+    Returns
+    -------
+    ndarray
+        ``|theta_dot_max/A|`` (per normalised time).
+    """
     from scipy.optimize import minimize_scalar
 
     out = []
@@ -371,7 +602,24 @@ def third_order_max_velocity(omega: ArrayLike, zeta1: float, zeta2: float, f: fl
 
 def third_order_velocity(tau: ArrayLike, omega: float, zeta1: float, zeta2: float,
                          f: float) -> np.ndarray:
-    """``theta_dot/A`` of the third-order servo (eq. 1.27 corrected, C12), any tau."""
+    """``theta_dot/A`` of the third-order servo (eq. 1.27 corrected, C12), any tau.
+
+    Parameters
+    ----------
+    tau : array_like
+        Normalised time ``tau = omega0 t`` (any real value).
+    omega : float
+        Input frequency over the natural frequency, ``omega_a/omega0`` (dimensionless), > 0.
+    zeta1, zeta2 : float
+        Damping parameters of (1.21) (dimensionless).
+    f : float
+        Friction ratio ``F/(K2 A)`` (dimensionless), >= 0.
+
+    Returns
+    -------
+    ndarray
+        ``theta_dot/A`` (per normalised time).
+    """
     fac = third_order_factors(zeta1, zeta2)
     xi = float(third_order_phase(omega, zeta1, zeta2, f))
     if np.isnan(xi):

@@ -57,17 +57,50 @@ class RelayServo:
 
     # -- half-period quantities ---------------------------------------------------------
     def C(self, T: ArrayLike) -> np.ndarray:
-        """``1 + tanh(T/(2 T1))``."""
+        """``1 + tanh(T/(2 T1))``.
+
+        Parameters
+        ----------
+        T : array_like
+            Half period [s].
+
+        Returns
+        -------
+        ndarray
+            Dimensionless.
+        """
         return 2.0 / (1.0 + np.exp(-np.asarray(T, dtype=float) / self.T1))
 
     def t2(self, T: ArrayLike) -> np.ndarray:
-        """Delay of the velocity's upward zero crossing after the relay switch (2.11)."""
+        """Delay of the velocity's upward zero crossing after the relay switch (2.11).
+
+        Parameters
+        ----------
+        T : array_like
+            Half period [s].
+
+        Returns
+        -------
+        ndarray
+            ``t2`` [s].
+        """
         T = np.asarray(T, dtype=float)
         th = np.tanh(T / (2 * self.T1))
         return self.T1 * np.log((1 + th) / (1 + self.alpha * th))
 
     def Phi(self, T: ArrayLike) -> np.ndarray:
-        """``theta(T)/KM`` of the antiperiodic solution (frequency equation, = (2.19))."""
+        """``theta(T)/KM`` of the antiperiodic solution (frequency equation, = (2.19)).
+
+        Parameters
+        ----------
+        T : array_like
+            Half period [s].
+
+        Returns
+        -------
+        ndarray
+            ``theta(T)/KM`` [s].
+        """
         T = np.asarray(T, dtype=float)
         a, T1 = self.alpha, self.T1
         t2 = self.t2(T)
@@ -75,11 +108,37 @@ class RelayServo:
                 + T1 * self.C(T) * np.exp(-T / T1) * (1 - a * np.exp(t2 / T1)))
 
     def theta(self, t: ArrayLike, T: float) -> np.ndarray:
-        """Output ``theta(t)`` for half-period ``T`` (2.7)/(2.8), antiperiodic extension."""
+        """Output ``theta(t)`` for half-period ``T`` (2.7)/(2.8), antiperiodic extension.
+
+        Parameters
+        ----------
+        t : array_like
+            Time after the relay switch [s].
+        T : float
+            Half period [s].
+
+        Returns
+        -------
+        ndarray
+            ``theta`` [rad].
+        """
         return self._waveform(t, T)[0]
 
     def velocity(self, t: ArrayLike, T: float) -> np.ndarray:
-        """Output velocity ``theta'(t)`` (2.9)/(2.21)."""
+        """Output velocity ``theta'(t)`` (2.9)/(2.21).
+
+        Parameters
+        ----------
+        t : array_like
+            Time after the relay switch [s].
+        T : float
+            Half period [s].
+
+        Returns
+        -------
+        ndarray
+            ``theta'`` [rad/s].
+        """
         return self._waveform(t, T)[1]
 
     def _waveform(self, t: ArrayLike, T: float) -> tuple[np.ndarray, np.ndarray]:
@@ -98,6 +157,16 @@ class RelayServo:
     # -- solutions ---------------------------------------------------------------------
     def self_oscillation(self, T_max: float = 100.0) -> SelfOscillation:
         """Solve ``Phi(T) = h/(2KM)`` (exact, Fig 2.5).
+
+        Parameters
+        ----------
+        T_max : float
+            Upper end of the half-period search [s].
+
+        Returns
+        -------
+        SelfOscillation
+            The exact self-oscillation (half period ``T`` [s]).
 
         Raises
         ------
@@ -123,6 +192,18 @@ class RelayServo:
     def forced(self, A: float, omega: float) -> ForcedOscillation:
         """Fundamental-harmonic forced oscillation at input ``A sin(omega t + phi1)``.
 
+        Parameters
+        ----------
+        A : float
+            Input amplitude [rad].
+        omega : float
+            Input frequency [rad/s].
+
+        Returns
+        -------
+        ForcedOscillation
+            The solution, input phase ``phi1`` [rad].
+
         Raises
         ------
         ValueError
@@ -136,13 +217,55 @@ class RelayServo:
         return ForcedOscillation(self, T, A, omega, float(np.arcsin(s)))
 
     def A_min(self, omega: ArrayLike) -> np.ndarray:
-        """Input amplitude above which the fundamental oscillation exists (2.20)."""
+        """Input amplitude above which the fundamental oscillation exists (2.20).
+
+        Parameters
+        ----------
+        omega : array_like
+            Input frequency [rad/s], > 0.
+
+        Returns
+        -------
+        ndarray
+            ``A_min`` [rad].
+        """
         T = np.pi / np.asarray(omega, dtype=float)
         return np.abs(self.KM * self.Phi(T) - self.h / 2)
 
+    def region_entry(self, A: float, omega: ArrayLike) -> float:
+        """Frequency [rad/s] where ``A_min`` first falls through the input amplitude ``A``
+        [rad] on the increasing grid ``omega`` [rad/s] (the fundamental harmonic exists
+        above it): bracketed on the grid, refined by Brent's method to 1e-13.
+
+        Raises
+        ------
+        ValueError
+            If ``A_min - A`` does not change sign from + to - on the grid.
+        """
+        w = np.asarray(omega, dtype=float)
+        d = self.A_min(w) - A
+        k = np.nonzero((d[:-1] > 0) & (d[1:] <= 0))[0]
+        if k.size == 0:
+            raise ValueError(f"region_entry: A_min(omega) does not fall through A={A} on "
+                             f"omega in [{w[0]:.6g}, {w[-1]:.6g}] for {self}")
+        return brentq(lambda x: float(self.A_min(x)) - A, w[k[0]], w[k[0] + 1], xtol=1e-13)
+
     def forced_phase(self, A: float, omega: ArrayLike) -> np.ndarray:
         """Velocity phase lead ``-(phi1 + phi2)`` (rad, reading A6 of (2.22)); nan below
-        the existence boundary."""
+        the existence boundary.
+
+        Parameters
+        ----------
+        A : float
+            Input amplitude [rad].
+        omega : array_like
+            Input frequency [rad/s].
+
+        Returns
+        -------
+        ndarray
+            Phase lead [rad].
+        """
         w = np.asarray(omega, dtype=float)
         T = np.pi / w
         s = (self.h / 2 - self.KM * self.Phi(T)) / A
@@ -196,6 +319,17 @@ class ForcedOscillation:
     def phi2(self) -> float:
         return self.omega * self.t2
 
+    def switching_conditions_hold(self, n_points: int = 2001) -> bool:
+        """The 2nd and 3rd conditions of (2.15) for this solution: the error
+        ``x = r - theta`` [rad] decreases at the half period, ``x'(pi/omega) < 0``, and
+        stays above ``-h/2`` on ``(0, pi/omega)`` (sampled at ``n_points - 2`` interior
+        points), so the relay switches only where assumed."""
+        t = np.linspace(0, self.T, n_points)[1:-1]
+        x = self.input(t) - self.theta(t)
+        dx_T = (self.A * self.omega * np.cos(np.pi + self.phi1)
+                - float(self.velocity(self.T * (1 - 1e-12))))
+        return bool(dx_T < 0 and np.all(x > -self.servo.h / 2))
+
     def theta(self, t: ArrayLike) -> np.ndarray:
         return self.servo.theta(t, self.T)
 
@@ -222,6 +356,26 @@ def characteristic_cubic(servo: RelayServo, T: float, rule: str = "printed",
 
     ``k1 = 2KM/|x'(T)|`` with ``|x'(T)|`` from (2.52) (``A = 0`` for the
     self-oscillation); ``k2/T1`` from :data:`FRICTION_GAIN_RULES`.
+
+    Parameters
+    ----------
+    servo : RelayServo
+        ``KM`` [rad/s], ``T1`` [s], ``h`` [rad], ``alpha``.
+    T : float
+        Half period [s].
+    rule : str
+        A key of :data:`FRICTION_GAIN_RULES`.
+    A : float
+        Input amplitude [rad] (0: self-oscillation).
+    omega : float or None
+        Input frequency [rad/s] (None: self-oscillation).
+    phi1 : float
+        Input phase [rad].
+
+    Returns
+    -------
+    ndarray
+        ``[a0, a1, a2, a3]`` (dimensionless).
     """
     if rule not in FRICTION_GAIN_RULES:
         raise ValueError(f"characteristic_cubic: rule must be one of "
@@ -241,7 +395,24 @@ def characteristic_cubic(servo: RelayServo, T: float, rule: str = "printed",
 
 
 def floquet_roots(servo: RelayServo, T: float, rule: str = "exact", **kwargs) -> np.ndarray:
-    """Physical roots of (2.55): the cubic without its spurious root ``Z = d``."""
+    """Physical roots of (2.55): the cubic without its spurious root ``Z = d``.
+
+    Parameters
+    ----------
+    servo : RelayServo
+        ``KM`` [rad/s], ``T1`` [s], ``h`` [rad], ``alpha``.
+    T : float
+        Half period [s].
+    rule : str
+        A key of :data:`FRICTION_GAIN_RULES`.
+    **kwargs
+        ``A``, ``omega``, ``phi1`` as in :func:`characteristic_cubic`.
+
+    Returns
+    -------
+    ndarray
+        The two physical roots ``Z`` (complex, dimensionless).
+    """
     coeffs = characteristic_cubic(servo, T, rule, **kwargs)
     d = np.exp(-T / servo.T1)
     quad, rem = np.polydiv(coeffs, [1.0, -d])
@@ -254,7 +425,26 @@ def floquet_roots(servo: RelayServo, T: float, rule: str = "exact", **kwargs) ->
 def j_functions(servo: RelayServo, omega0: ArrayLike, phi2: ArrayLike, G=None,
                 K: float | None = None) -> tuple[np.ndarray, np.ndarray]:
     """First-harmonic J1, J2 of (2.69) for the plant ``K G(s)`` (default
-    ``G = 1/(s(1+T1 s))``, ``K M = servo.KM``, M = 1)."""
+    ``G = 1/(s(1+T1 s))``, ``K M = servo.KM``, M = 1).
+
+    Parameters
+    ----------
+    servo : RelayServo
+        ``KM`` [rad/s], ``T1`` [s], ``h`` [rad], ``alpha``.
+    omega0 : array_like
+        Oscillation frequency [rad/s].
+    phi2 : array_like
+        Phase of the velocity reversal [rad].
+    G : callable, optional
+        Plant frequency response ``G(j omega)`` (default ``1/(s(1+T1 s))``).
+    K : float, optional
+        Plant gain [rad/s per unit relay output] (default ``servo.KM``).
+
+    Returns
+    -------
+    (ndarray, ndarray)
+        ``J1``, ``J2`` (complex) [rad].
+    """
     w = np.asarray(omega0, dtype=float)
     p = np.asarray(phi2, dtype=float)
     if G is None:
@@ -271,14 +461,40 @@ def j_functions(servo: RelayServo, omega0: ArrayLike, phi2: ArrayLike, G=None,
 
 
 def graphical_j2_phase(servo: RelayServo, omega0: ArrayLike) -> np.ndarray:
-    """phi2 on the J2 locus (Im J2 = 0, Re J2 < 0) for ``G = 1/(s(1+T1 s))``."""
+    """phi2 on the J2 locus (Im J2 = 0, Re J2 < 0) for ``G = 1/(s(1+T1 s))``.
+
+    Parameters
+    ----------
+    servo : RelayServo
+        ``KM`` [rad/s], ``T1`` [s], ``h`` [rad], ``alpha``.
+    omega0 : array_like
+        Oscillation frequency [rad/s].
+
+    Returns
+    -------
+    ndarray
+        ``phi2`` [rad].
+    """
     th = np.arctan(np.asarray(omega0, dtype=float) * servo.T1)
     return th - np.pi / 2 + np.arccos(servo.alpha * np.sin(th))
 
 
 def graphical_j1_phase(servo: RelayServo, omega0: ArrayLike) -> np.ndarray:
     """phi2 on the J1 locus (Im J1 = -h/2); nan where it does not exist (and for
-    alpha = 0, where the locus is the vertical line omega0 (1 + omega0^2 T1^2) = 8KM/(h pi))."""
+    alpha = 0, where the locus is the vertical line omega0 (1 + omega0^2 T1^2) = 8KM/(h pi)).
+
+    Parameters
+    ----------
+    servo : RelayServo
+        ``KM`` [rad/s], ``T1`` [s], ``h`` [rad], ``alpha``.
+    omega0 : array_like
+        Oscillation frequency [rad/s].
+
+    Returns
+    -------
+    ndarray
+        ``phi2`` [rad], nan where the locus does not exist.
+    """
     w = np.asarray(omega0, dtype=float)
     th = np.arctan(w * servo.T1)
     if servo.alpha == 0:
@@ -291,7 +507,20 @@ def graphical_j1_phase(servo: RelayServo, omega0: ArrayLike) -> np.ndarray:
 def graphical_self_oscillation(servo: RelayServo, omega_max: float = 100.0
                                ) -> tuple[float, float]:
     """Intersection ``(omega0, phi2)`` of the J1 and J2 loci (the n = 1 graphical solution,
-    Fig 2.14 dotted)."""
+    Fig 2.14 dotted).
+
+    Parameters
+    ----------
+    servo : RelayServo
+        ``KM`` [rad/s], ``T1`` [s], ``h`` [rad], ``alpha``.
+    omega_max : float
+        Upper end of the search [rad/s].
+
+    Returns
+    -------
+    (float, float)
+        ``omega0`` [rad/s] and ``phi2`` [rad].
+    """
     if servo.alpha == 0:
         # vertical J1 line: omega0 (1 + omega0^2 T1^2) = 8 KM / (h pi)
         rhs = 8 * servo.KM / (servo.h * np.pi)

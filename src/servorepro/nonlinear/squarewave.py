@@ -24,7 +24,24 @@ TABLE1_ROWS = ("1/(1+T1 s)", "1/s", "1/s^2", "1/(s(1+T1 s))",
 
 def table1(row: str, tau: ArrayLike, T: float, T1: float = 1.0, omega0: float = 1.0,
            zeta: float = 0.5) -> np.ndarray:
-    """z(tau), 0 <= tau <= T, of 付第1表 row ``row`` (one of :data:`TABLE1_ROWS`)."""
+    """z(tau), 0 <= tau <= T, of 付第1表 row ``row`` (one of :data:`TABLE1_ROWS`).
+
+    Parameters
+    ----------
+    row : str
+        One of :data:`TABLE1_ROWS`.
+    tau : array_like
+        Time in the half period, ``0 <= tau <= T`` (time unit of the plant).
+    T : float
+        Half period of the square wave, > 0.
+    T1, omega0, zeta : float
+        Time constant, natural frequency and damping ratio of the rows that use them.
+
+    Returns
+    -------
+    ndarray
+        ``z(tau)`` (output per unit square-wave amplitude).
+    """
     t = np.asarray(tau, dtype=float)
     th = np.tanh(T / (2 * T1))
     a, b = zeta * omega0, omega0 * np.sqrt(1 - zeta**2)
@@ -49,7 +66,20 @@ def table1(row: str, tau: ArrayLike, T: float, T1: float = 1.0, omega0: float = 
 
 def table1_plant(row: str, T1: float = 1.0, omega0: float = 1.0, zeta: float = 0.5
                  ) -> tuple[list[float], list[float]]:
-    """``(num, den)`` of the transfer function of a 付第1表 row."""
+    """``(num, den)`` of the transfer function of a 付第1表 row.
+
+    Parameters
+    ----------
+    row : str
+        One of :data:`TABLE1_ROWS`.
+    T1, omega0, zeta : float
+        Time constant, natural frequency and damping ratio of the rows that use them.
+
+    Returns
+    -------
+    (list of float, list of float)
+        Numerator and denominator coefficients, highest power first.
+    """
     plants = {
         TABLE1_ROWS[0]: ([1.0], [T1, 1.0]),
         TABLE1_ROWS[1]: ([1.0], [1.0, 0.0]),
@@ -71,6 +101,23 @@ def delayed_switch_motor(s: ArrayLike, T: float, T1: float, L: float
 
     Hirai (3.19)-(3.20) (chapter 3, friction-free part) and (4.13) (chapter 4); ``L = 0``
     is row ``1/(s(1+T1 s))`` of 付第1表.
+
+    Parameters
+    ----------
+    s : array_like
+        Time in the half period, ``0 <= s <= T`` [s].
+    T : float
+        Half period [s], > ``L``.
+    T1 : float
+        Motor time constant [s], > 0.
+    L : float
+        Switching dead time [s], >= 0.
+
+    Returns
+    -------
+    (ndarray, ndarray)
+        Position [s] and velocity (dimensionless) of the unit-gain motor per unit
+    relay output (multiply by the gain ``KM`` [rad/s] for rad and rad/s).
     """
     s = np.asarray(s, dtype=float)
     D = 1 + np.exp(-T / T1)
@@ -86,7 +133,22 @@ def delayed_switch_motor(s: ArrayLike, T: float, T1: float, L: float
 
 def periodic_response(plant, tau: ArrayLike, T: float) -> np.ndarray:
     """Antiperiodic steady-state output of a strictly proper plant driven by the unit
-    square wave, at ``0 <= tau <= T`` (exact, via the periodic state ``x(0)``)."""
+    square wave, at ``0 <= tau <= T`` (exact, via the periodic state ``x(0)``).
+
+    Parameters
+    ----------
+    plant
+        Any form :func:`~.relay.as_state_space` accepts.
+    tau : array_like
+        Time in the half period, ``0 <= tau <= T``.
+    T : float
+        Half period, > 0 (time unit of the plant).
+
+    Returns
+    -------
+    ndarray
+        The output at ``tau``.
+    """
     A, B, C = as_state_space(plant)
     x0 = _x0(A, B, 1.0, T)[0]
     Phi, Gam = _flow(A, B, np.atleast_1d(np.asarray(tau, dtype=float)))
