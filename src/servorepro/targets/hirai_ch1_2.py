@@ -6,6 +6,9 @@ The builders are thin: the closed forms live in :mod:`servorepro.nonlinear.frict
 :mod:`~servorepro.nonlinear.relay_servo` and :mod:`~servorepro.nonlinear.squarewave`; the
 event-driven simulations of :mod:`~servorepro.nonlinear.loops` give the independent
 values that some reference entries compare with (kind ``derived``).
+
+Every builder receives the ``{"ch1_2": {...}}`` slice of the config (only the keys it
+uses) and passes the inner mapping to the helpers.
 """
 
 from __future__ import annotations
@@ -15,15 +18,20 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
+from .. import grids
 from ..figures import new_figure
 from ..nonlinear import friction as fr
 from ..nonlinear.loops import (
-    coulomb_servo_loop,
-    half_period_jacobian,
+    SIM_TOL,
+    coulomb_steady_state,
+    coulomb_stuck_fraction,
+    relay_floquet_jacobian,
+    relay_forced_deviation,
+    relay_period_deviation,
     relay_servo_loop,
-    stuck_fraction,
-    third_order_loop,
-    upward_crossings,
+    simulated_self_oscillation,
+    third_order_stuck_fraction,
+    wrap_angle,
 )
 from ..nonlinear.relay import relay_limit_cycle
 from ..nonlinear.relay_servo import (
@@ -36,52 +44,25 @@ from ..nonlinear.relay_servo import (
     graphical_self_oscillation,
     j_functions,
 )
-from ..nonlinear.simulate import LoopMode
 from ..nonlinear.squarewave import TABLE1_ROWS, periodic_response, table1, table1_plant
 from ..registry import TargetResult, target
 
-# Simulation settings of every cross-check (spec 2.5): tolerances 1e-10/1e-12, steady state
-# after many periods; the closed forms then agree to ~1e-10, so 1e-6 bounds are safe.
-SIM = {"rtol": 1e-10, "atol": 1e-12}
-N_PERIODS = 40
-
-
-def _geom(grid: dict[str, Any]) -> np.ndarray:
-    return np.geomspace(grid["start"], grid["stop"], grid["num"])
-
-
-def _lin(grid: dict[str, Any]) -> np.ndarray:
-    return np.linspace(grid["start"], grid["stop"], grid["num"])
-
-
-def _value_at(x: np.ndarray, y: np.ndarray, x0: float) -> float:
-    """Value of a sampled curve at ``x0`` (log-linear interpolation)."""
-    return float(np.interp(np.log(x0), np.log(x), y))
-
-
-def _simulate_second_order(omega: float, zeta: float, f: float):
-    """Steady state of (1.4) from rest: trajectory and the last full-period start."""
-    traj = coulomb_servo_loop(zeta, f, omega).simulate(
-        [0.0, 0.0], N_PERIODS * 2 * np.pi / omega, max_step=np.pi / omega / 25, **SIM)
-    up = upward_crossings(traj)
-    return traj, up[up <= traj.t_end - 2 * np.pi / omega][-1]
-
-
-def _wrap(angle: float) -> float:
-    return float(np.angle(np.exp(1j * angle)))
+# Every cross-check simulates with tolerances 1e-10/1e-12 (SIM_TOL of
+# :mod:`~servorepro.nonlinear.loops`) to a steady state after many periods; the closed
+# forms then agree to ~1e-10, so 1e-6 bounds are safe.
 
 
 # ---------------------------------------------------------------------------- chapter 1
 @target("hirai_fig1_6")
 def fig1_6(settings: dict[str, Any]) -> TargetResult:
-    settings = settings["ch1_2"]  # the rule passes {"ch1_2": {only the keys used}}
+    settings = settings["ch1_2"]
     p = settings["fig1_6"]
     w, z, f = p["omega"], p["zeta"], p["f"]
     resp = fr.velocity_waveform(w, z, f)
     T = resp.half_period
     tau = np.linspace(0, 2 * T, p["n_points"])
     v = resp.velocity(tau)
-    traj, t_up = _simulate_second_order(w, z, f)
+    traj, t_up = coulomb_steady_state(w, z, f)
     v_sim = traj.evaluate(t_up + tau)[1]
     table = pd.DataFrame({"tau": tau, "theta_dot_over_A": v, "theta_dot_over_A_sim": v_sim,
                           "r_over_A": resp.input(tau)})
@@ -100,68 +81,75 @@ def fig1_6(settings: dict[str, Any]) -> TargetResult:
         "ch1_fig1_6_vmax": float(fr.max_velocity(w, z, f)),
         "ch1_fig1_6_not_sticking": bool(f < float(fr.sticking_limit(w, z))),
         "ch1_fig1_6_sim_waveform": float(np.max(np.abs(v_sim - v))),
-        "ch1_fig1_6_sim_xi": abs(_wrap(w * t_up) - resp.xi),
+        "ch1_fig1_6_sim_xi": abs(wrap_angle(w * t_up) - resp.xi),
     }
     return TargetResult(table, fig, obtained,
                         parameters=f"ω = {w}, ζ = {z}, F/KA = {f} (printed)")
+
+
+def _points(entries: dict[str, dict[str, Any]], prefix: str) -> dict[str, dict[str, Any]]:
+    """The ``at:`` points of the entries whose id starts with ``prefix``."""
+    return {eid: e["at"] for eid, e in entries.items() if eid.startswith(prefix)}
 
 
 def _stuck_at(entry: dict[str, Any]) -> list[float]:
     """Stuck-time fractions of (1.4) at ``factor`` x the sticking limit, one per
     ``points: [[omega, zeta], ...]`` of the entry's ``at:``."""
     at = entry["at"]
-    return [stuck_fraction(*_stuck_run(w, z, at["factor"] * float(fr.sticking_limit(w, z))))
+    return [coulomb_stuck_fraction(w, z, at["factor"] * float(fr.sticking_limit(w, z)))
             for w, z in at["points"]]
 
 
-@target("hirai_fig1_7", entries=True)
-def fig1_7(settings: dict[str, Any], entries: dict[str, dict[str, Any]]) -> TargetResult:
-    settings = settings["ch1_2"]  # the rule passes {"ch1_2": {only the keys used}}
-    p = settings["fig1_7"]
-    w = _geom(p["omega"])
-    fig, ax = new_figure()
-    rows, lims = [], {}
-    for z in p["zeta"]:
-        lim = fr.sticking_limit(w, z)
-        lims[z] = lim
-        rows.append(pd.DataFrame({"zeta": z, "omega": w, "F_over_KA_limit": lim,
-                                  "form": "corrected (1.18)"}))
-        ax.semilogx(w, lim, label=f"ζ = {z:g}")
+def compute_fig1_7(p: dict[str, Any]) -> tuple[pd.DataFrame, float]:
+    """Sticking limits (1.18) of every ζ, and (1.18) as printed at ``z_pr`` (returned)."""
+    w = grids.geometric(p["omega"])
+    rows = [pd.DataFrame({"zeta": z, "omega": w, "F_over_KA_limit": fr.sticking_limit(w, z),
+                          "form": "corrected (1.18)"}) for z in p["zeta"]]
     z_pr = 0.6 if 0.6 in p["zeta"] else p["zeta"][0]
-    printed = fr.sticking_limit_printed_c7(w, z_pr) if z_pr < 1 else None
-    if printed is not None:
-        rows.append(pd.DataFrame({"zeta": z_pr, "omega": w, "F_over_KA_limit": printed,
+    if z_pr < 1:
+        rows.append(pd.DataFrame({"zeta": z_pr, "omega": w,
+                                  "F_over_KA_limit": fr.sticking_limit_printed_c7(w, z_pr),
                                   "form": "printed (1.18)"}))
-        ax.semilogx(w, printed, ":", color="0.3", label=f"ζ = {z_pr:g}, (1.18) as printed")
+    return pd.concat(rows, ignore_index=True), z_pr
+
+
+def plot_fig1_7(table: pd.DataFrame, z_pr: float):
+    fig, ax = new_figure()
+    for (z, form), g in table.groupby(["zeta", "form"], sort=False):
+        if form.startswith("corrected"):
+            ax.semilogx(g.omega, g.F_over_KA_limit, label=f"ζ = {z:g}")
+        else:
+            ax.semilogx(g.omega, g.F_over_KA_limit, ":", color="0.3",
+                        label=f"ζ = {z_pr:g}, (1.18) as printed")
+    w = table.omega.to_numpy()
     ax.axhline(2 / np.sqrt(4 + np.pi**2), color="0.5", lw=0.8, ls="--")
     ax.text(w[0], 2 / np.sqrt(4 + np.pi**2) + 0.01, "2/√(4+π²) (ω→∞)", fontsize=7)
     ax.set_xlabel("ω = ω_a/ω₀")
     ax.set_ylabel("(F/KA) at the sticking limit")
     ax.text(0.15, 0.45, "sticking above the curves", fontsize=8)
     ax.legend(fontsize=8, loc="lower right")
+    return fig
+
+
+@target("hirai_fig1_7", entries=True)
+def fig1_7(settings: dict[str, Any], entries: dict[str, dict[str, Any]]) -> TargetResult:
+    p = settings["ch1_2"]["fig1_7"]
+    table, z_pr = compute_fig1_7(p)
+    fig = plot_fig1_7(table, z_pr)
+    w = grids.geometric(p["omega"])
     zs = np.array(p["zeta"])
     w_hi = entries["ch1_fig1_7_claim_high_freq_zeta_independent"]["at"]["omega"]
     w_lo = entries["ch1_fig1_7_claim_low_freq_smaller_zeta_wider"]["at"]["omega"]
     at = {x: np.array([float(fr.sticking_limit(x, z)) for z in zs]) for x in (w_lo, w_hi)}
     spread = float(np.ptp(at[w_hi]) / np.mean(at[w_hi]))
     # validity of the non-sticking solution on the limit (A8): velocity > 0 on (0, T)
-    valid = True
-    for z in zs:
-        for x in w[:: max(1, w.size // 200)]:
-            r = fr.SecondOrderResponse(float(x), float(z), float(fr.sticking_limit(x, z)),
-                                       float(fr.sticking_limit_phase(x, z)))
-            tt = np.linspace(0, r.half_period, 402)[1:-1]
-            valid &= bool(np.all(r.velocity(tt) > -1e-12))
-    lim62 = float(fr.sticking_limit(2.0, 0.6))
+    valid = all(fr.limit_solution_valid(w[:: max(1, w.size // 200)], float(z)) for z in zs)
     # L314-L320: sticking above the curves, none below (simulated within +-3 % of them)
     below = _stuck_at(entries["ch1_fig1_7_sim_below_no_stick"])
     above = _stuck_at(entries["ch1_fig1_7_sim_above_sticks"])
     obtained = {
-        "ch1_fig1_7_lim_z06_w05": float(fr.sticking_limit(0.5, 0.6)),
-        "ch1_fig1_7_lim_z06_w1": float(fr.sticking_limit(1.0, 0.6)),
-        "ch1_fig1_7_lim_z06_w2": lim62,
-        "ch1_fig1_7_lim_z02_w1": float(fr.sticking_limit(1.0, 0.2)),
-        "ch1_fig1_7_lim_z10_w5": float(fr.sticking_limit(5.0, 1.0)),
+        **{eid: float(fr.sticking_limit(at["omega"], at["zeta"]))
+           for eid, at in _points(entries, "ch1_fig1_7_lim_").items()},
         "ch1_fig1_7_high_freq_asymptote": float(fr.sticking_limit(1e4, 0.6)),
         "ch1_fig1_7_low_freq_asymptote": float(fr.sticking_limit(0.01, 0.6) / (0.01**2 / 2)),
         "ch1_fig1_7_claim_high_freq_zeta_independent": spread,
@@ -176,20 +164,14 @@ def fig1_7(settings: dict[str, Any], entries: dict[str, dict[str, Any]]) -> Targ
              f"{np.ptp(at[w_lo]) / np.mean(at[w_lo]):.3f}",
              "ch1_fig1_7_sim_below_no_stick": f"stuck fractions {[round(x, 5) for x in below]}",
              "ch1_fig1_7_sim_above_sticks": f"stuck fractions {[round(x, 5) for x in above]}"}
-    return TargetResult(pd.concat(rows, ignore_index=True), fig, obtained, notes,
+    return TargetResult(table, fig, obtained, notes,
                         parameters=f"ζ = {', '.join(f'{z:g}' for z in zs)} (assumed); "
                                    f"dotted: (1.18) as printed (C7) at ζ = {z_pr:g}")
 
 
-def _stuck_run(omega: float, zeta: float, f: float):
-    traj = coulomb_servo_loop(zeta, f, omega).simulate(
-        [0.0, 0.0], N_PERIODS * 2 * np.pi / omega, max_step=np.pi / omega / 25, **SIM)
-    return traj, traj.t_end - 10 * 2 * np.pi / omega
-
-
 def _family_1_8_9(p: dict[str, Any]) -> tuple[np.ndarray, dict[float, np.ndarray],
                                              dict[float, np.ndarray]]:
-    w = _geom(p["omega"])
+    w = grids.geometric(p["omega"])
     z = p["zeta"]
     gain = {f: fr.max_velocity(w, z, f) for f in p["f"]}
     xi = {f: np.degrees(fr.phase(w, z, f)) for f in p["f"]}
@@ -198,7 +180,7 @@ def _family_1_8_9(p: dict[str, Any]) -> tuple[np.ndarray, dict[float, np.ndarray
 
 @target("hirai_fig1_8", entries=True)
 def fig1_8(settings: dict[str, Any], entries: dict[str, dict[str, Any]]) -> TargetResult:
-    settings = settings["ch1_2"]  # the rule passes {"ch1_2": {only the keys used}}
+    settings = settings["ch1_2"]
     p = settings["fig1_8_9"]
     z = p["zeta"]
     w, gain, _ = _family_1_8_9(p)
@@ -226,14 +208,14 @@ def fig1_8(settings: dict[str, Any], entries: dict[str, dict[str, Any]]) -> Targ
     stacked = np.vstack([gain[f] for f in sorted(gain)])
     both = ~np.isnan(stacked[1:]) & ~np.isnan(stacked[:-1])
     drops = bool(np.all(np.diff(stacked, axis=0)[both] < 0))
-    traj, t_up = _simulate_second_order(1.0, z, 0.2)
+    traj, t_up = coulomb_steady_state(1.0, z, 0.2)
     tt = np.linspace(0, np.pi, 2001)
     vmax_sim = float(np.max(traj.evaluate(t_up + tt)[1]))
     obtained = {
-        "ch1_fig1_8_linear_peak": float(fr.max_velocity(1.0, z, 0.0)),
-        "ch1_fig1_8_f01_w1": float(fr.max_velocity(1.0, z, 0.1)),
-        "ch1_fig1_8_f02_w08": float(fr.max_velocity(0.8, z, 0.2)),
-        "ch1_fig1_8_f04_w2": float(fr.max_velocity(2.0, z, 0.4)),
+        **{eid: float(fr.max_velocity(entries[eid]["at"]["omega"], entries[eid]["at"]["zeta"],
+                                      entries[eid]["at"]["F_over_KA"]))
+           for eid in ("ch1_fig1_8_linear_peak", "ch1_fig1_8_f01_w1", "ch1_fig1_8_f02_w08",
+                       "ch1_fig1_8_f04_w2")},
         "ch1_fig1_8_onset_f03": fr.sticking_onset(0.3, z),
         "ch1_fig1_8_boundary_w1": float(fr.max_velocity(1.0, z, float(fr.sticking_limit(1, z)))),
         "ch1_fig1_8_claim_peak_near_natural":
@@ -255,42 +237,59 @@ def _stuck_near_circle(entry: dict[str, Any], zeta: float) -> list[float]:
     """Stuck fractions at ``factor`` x the sticking-onset frequency (the circle of
     Fig 1.9) of each ``F_over_KA`` of the entry's ``at:``."""
     at = entry["at"]
-    return [stuck_fraction(*_stuck_run(at["factor"] * fr.sticking_onset(f, zeta), zeta, f))
+    return [coulomb_stuck_fraction(at["factor"] * fr.sticking_onset(f, zeta), zeta, f)
             for f in at["F_over_KA"]]
 
 
-@target("hirai_fig1_9", entries=True)
-def fig1_9(settings: dict[str, Any], entries: dict[str, dict[str, Any]]) -> TargetResult:
-    settings = settings["ch1_2"]  # the rule passes {"ch1_2": {only the keys used}}
-    p = settings["fig1_8_9"]
+def compute_fig1_9(p: dict[str, Any]) -> tuple[pd.DataFrame, dict[float, tuple[float, float]]]:
+    """Phase ξ (1.20) of the family, the sticking-limit locus, (1.20) as printed and the
+    sticking-onset circles ``{F/KA: (ω, ξ [deg])}``."""
     z = p["zeta"]
     w, _, xi = _family_1_8_9(p)
-    xi_lim = np.degrees(fr.sticking_limit_phase(w, z))
-    fig, ax = new_figure()
     circles = {}
-    for f, x in xi.items():
-        (line,) = ax.semilogx(w, x, label=f"F/KA = {f:g}")
+    for f in xi:
         if f > 0:
             wc = fr.sticking_onset(f, z)
             circles[f] = (wc, float(np.degrees(fr.phase(wc * (1 + 1e-12), z, f))))
-            ax.plot(*circles[f], "o", mfc="none", color=line.get_color(), ms=7)
-    ax.semilogx(w, xi_lim, "k--", lw=1, label="sticking limit")
     f_pr = 0.2 if 0.2 in xi else max(xi)
     xi_pr = np.degrees(fr.phase_printed_c8(w, z, f_pr)) if z < 1 else np.full_like(w, np.nan)
-    ax.semilogx(w, xi_pr, ":", color="0.3", label=f"F/KA = {f_pr:g}, (1.20) as printed (C8)")
-    ax.set_xlabel("ω = ω_a/ω₀")
-    ax.set_ylabel("ξ [deg]")
-    ax.set_title("ξ: input phase at the upward zero crossing of the output velocity",
-                 fontsize=8)
-    ax.legend(fontsize=8)
     rows = [pd.DataFrame({"F_over_KA": f, "omega": w, "xi_deg": x}) for f, x in xi.items()]
     rows.append(pd.DataFrame({"F_over_KA": fr.sticking_limit(w, z), "omega": w,
-                              "xi_deg": xi_lim, "curve": "sticking-limit locus"}))
+                              "xi_deg": np.degrees(fr.sticking_limit_phase(w, z)),
+                              "curve": "sticking-limit locus"}))
     rows.append(pd.DataFrame({"F_over_KA": f_pr, "omega": w, "xi_deg": xi_pr,
                               "curve": "(1.20) as printed"}))
     rows.append(pd.DataFrame({"F_over_KA": list(circles), "omega": [c[0] for c in circles.values()],
                               "xi_deg": [c[1] for c in circles.values()],
                               "curve": "sticking onset (circle)"}))
+    return pd.concat(rows, ignore_index=True), circles
+
+
+def plot_fig1_9(table: pd.DataFrame, circles: dict[float, tuple[float, float]]):
+    fig, ax = new_figure()
+    for f, g in table[table.curve.isna()].groupby("F_over_KA", sort=False):
+        (line,) = ax.semilogx(g.omega, g.xi_deg, label=f"F/KA = {f:g}")
+        if f in circles:
+            ax.plot(*circles[f], "o", mfc="none", color=line.get_color(), ms=7)
+    lim = table[table.curve == "sticking-limit locus"]
+    ax.semilogx(lim.omega, lim.xi_deg, "k--", lw=1, label="sticking limit")
+    pr = table[table.curve == "(1.20) as printed"]
+    ax.semilogx(pr.omega, pr.xi_deg, ":", color="0.3",
+                label=f"F/KA = {pr.F_over_KA.iloc[0]:g}, (1.20) as printed (C8)")
+    ax.set_xlabel("ω = ω_a/ω₀")
+    ax.set_ylabel("ξ [deg]")
+    ax.set_title("ξ: input phase at the upward zero crossing of the output velocity",
+                 fontsize=8)
+    ax.legend(fontsize=8)
+    return fig
+
+
+@target("hirai_fig1_9", entries=True)
+def fig1_9(settings: dict[str, Any], entries: dict[str, dict[str, Any]]) -> TargetResult:
+    p = settings["ch1_2"]["fig1_8_9"]
+    z = p["zeta"]
+    table, circles = compute_fig1_9(p)
+    fig = plot_fig1_9(table, circles)
     beta = np.sqrt(1 - z**2) if z < 1 else np.nan
     at_beta = [float(np.degrees(fr.phase(beta, z, f))) for f in p["f"]
                if f <= float(fr.sticking_limit(beta, z))]
@@ -298,7 +297,7 @@ def fig1_9(settings: dict[str, Any], entries: dict[str, dict[str, Any]]) -> Targ
           for x in entries["ch1_fig1_9_claim_friction_leads_high_freq"]["at"]["omega"]]
     below = _stuck_near_circle(entries["ch1_fig1_9_claim_sticks_below_circle"], z)
     above = _stuck_near_circle(entries["ch1_fig1_9_no_stick_above_circle"], z)
-    traj, t_up = _simulate_second_order(3.0, z, 0.3)
+    traj, t_up = coulomb_steady_state(3.0, z, 0.3)
     obtained = {
         "ch1_fig1_9_f02_w2": float(np.degrees(fr.phase(2.0, z, 0.2))),
         "ch1_fig1_9_f04_w5": float(np.degrees(fr.phase(5.0, z, 0.4))),
@@ -310,14 +309,14 @@ def fig1_9(settings: dict[str, Any], entries: dict[str, dict[str, Any]]) -> Targ
         "ch1_fig1_9_claim_friction_leads_high_freq": bool(np.all(np.diff(hi, axis=1) < 0)),
         "ch1_fig1_9_claim_sticks_below_circle": min(below),
         "ch1_fig1_9_no_stick_above_circle": max(above),
-        "ch1_fig1_9_sim_xi": abs(_wrap(3.0 * t_up) - float(fr.phase(3.0, z, 0.3))),
+        "ch1_fig1_9_sim_xi": abs(wrap_angle(3.0 * t_up) - float(fr.phase(3.0, z, 0.3))),
         "ch1_fig1_9_printed_c8_w2": float(np.degrees(fr.phase_printed_c8(2.0, z, 0.2))),
     }
     obtained = {k: v for k, v in obtained.items() if v is not None}
     notes = {"ch1_fig1_9_claim_sticks_below_circle":
              f"stuck fractions {[round(x, 5) for x in below]}",
              "ch1_fig1_9_no_stick_above_circle": f"stuck fractions {[round(x, 5) for x in above]}"}
-    return TargetResult(pd.concat(rows, ignore_index=True), fig, obtained, notes,
+    return TargetResult(table, fig, obtained, notes,
                         parameters=f"ζ = {z:g}, F/KA = {', '.join(f'{f:g}' for f in p['f'])} "
                                    "(assumed); ξ plotted as defined (A4); circles: sticking "
                                    "onset; dashed: sticking-limit locus; dotted: (1.20) as "
@@ -326,7 +325,7 @@ def fig1_9(settings: dict[str, Any], entries: dict[str, dict[str, Any]]) -> Targ
 
 def _theory_overlay(settings: dict[str, Any], quantity: str) -> TargetResult:
     p = settings["fig1_10_11"]
-    w = _geom(p["omega"])
+    w = grids.geometric(p["omega"])
     wa = w * p["omega0"]
     fig, ax = new_figure()
     rows = []
@@ -354,33 +353,30 @@ def _theory_overlay(settings: dict[str, Any], quantity: str) -> TargetResult:
 
 @target("hirai_fig1_10")
 def fig1_10(settings: dict[str, Any]) -> TargetResult:
-    settings = settings["ch1_2"]  # the rule passes {"ch1_2": {only the keys used}}
+    settings = settings["ch1_2"]
     return _theory_overlay(settings, "gain")
 
 
 @target("hirai_fig1_11")
 def fig1_11(settings: dict[str, Any]) -> TargetResult:
-    settings = settings["ch1_2"]  # the rule passes {"ch1_2": {only the keys used}}
+    settings = settings["ch1_2"]
     return _theory_overlay(settings, "xi_deg")
 
 
 def _stuck_third_order(entry: dict[str, Any]) -> list[float]:
     """Stuck fractions of the third-order loop at ``factor`` x its sticking limit, one per
     ``points: [[zeta1, zeta2, omega], ...]`` of the entry's ``at:``."""
-    at, out = entry["at"], []
-    for z1, z2, w in at["points"]:
-        f = at["factor"] * float(fr.third_order_sticking_limit(w, z1, z2))
-        traj = third_order_loop(z1, z2, f, w).simulate(
-            [0.0, 0.0, 0.0], 30 * 2 * np.pi / w, max_step=np.pi / w / 25, **SIM)
-        out.append(stuck_fraction(traj, traj.t_end - 10 * 2 * np.pi / w))
-    return out
+    at = entry["at"]
+    return [third_order_stuck_fraction(
+        z1, z2, at["factor"] * float(fr.third_order_sticking_limit(w, z1, z2)), w)
+        for z1, z2, w in at["points"]]
 
 
 @target("hirai_fig1_14", entries=True)
 def fig1_14(settings: dict[str, Any], entries: dict[str, dict[str, Any]]) -> TargetResult:
-    settings = settings["ch1_2"]  # the rule passes {"ch1_2": {only the keys used}}
+    settings = settings["ch1_2"]
     p = settings["fig1_14"]
-    w = _geom(p["omega"])
+    w = grids.geometric(p["omega"])
     fig, ax = new_figure()
     rows = []
     for z1, z2 in p["cases"]:
@@ -395,17 +391,14 @@ def fig1_14(settings: dict[str, Any], entries: dict[str, dict[str, Any]]) -> Tar
     ax.set_ylabel("F/(K₂A) at the sticking limit")
     ax.legend(fontsize=8)
     fac = fr.third_order_factors(0.4, 0.5)
-    lim1 = float(fr.third_order_sticking_limit(1.0, 0.4, 1.5))
     # L470: sticking above the curves, none below (simulated within +-3 % of them)
     below = _stuck_third_order(entries["ch1_fig1_14_sim_below_no_stick"])
     above = _stuck_third_order(entries["ch1_fig1_14_sim_above_sticks"])
     obtained = {
         "ch1_fig1_14_a_case1": fac.a,
         "ch1_fig1_14_h1_equals_d_over_a": abs(fac.h1 - fac.d / fac.a),
-        "ch1_fig1_14_case1_w07": float(fr.third_order_sticking_limit(0.7, 0.4, 0.5)),
-        "ch1_fig1_14_case1_w1": float(fr.third_order_sticking_limit(1.0, 0.4, 0.5)),
-        "ch1_fig1_14_case2_w1": lim1,
-        "ch1_fig1_14_case2_w2": float(fr.third_order_sticking_limit(2.0, 0.4, 1.5)),
+        **{eid: float(fr.third_order_sticking_limit(at["omega"], at["zeta1"], at["zeta2"]))
+           for eid, at in _points(entries, "ch1_fig1_14_case").items()},
         "ch1_fig1_14_low_freq_asymptote":
             float(fr.third_order_sticking_limit(0.02, 0.4, 0.5) / (0.02**2 / 2)),
         "ch1_fig1_14_large_zeta2_recovers_2nd_order":
@@ -436,9 +429,9 @@ def _relay_params(settings: dict[str, Any]) -> str:
 
 @target("hirai_fig2_5")
 def fig2_5(settings: dict[str, Any]) -> TargetResult:
-    settings = settings["ch1_2"]  # the rule passes {"ch1_2": {only the keys used}}
+    settings = settings["ch1_2"]
     p = settings["fig2_5"]
-    alphas = _lin(p["alpha"])
+    alphas = grids.linear(p["alpha"])
     sols = [_servo(settings, p["h"], a).self_oscillation() for a in alphas]
     w0 = np.array([s.omega0 for s in sols])
     phi2 = np.degrees([s.phi2 for s in sols])
@@ -484,27 +477,19 @@ def fig2_5(settings: dict[str, Any]) -> TargetResult:
 
 def _simulate_self(settings: dict[str, Any], h: float, alpha: float) -> tuple[float, float]:
     """Self-oscillation (omega0, phi2) read off an event-driven simulation."""
-    servo = _servo(settings, h, alpha)
-    guess = servo.self_oscillation()
-    traj = relay_servo_loop(servo).simulate([-h / 2, 0.0], 12 * 2 * guess.T, relay0=1,
-                                            max_step=guess.T / 25, **SIM)
-    sw = traj.event_times("relay+")
-    up = upward_crossings(traj)
-    t_up = up[up > sw[-2]][0]
-    w0 = 2 * np.pi / (sw[-1] - sw[-2])
-    return float(w0), float(w0 * (t_up - sw[-2]))
+    return simulated_self_oscillation(_servo(settings, h, alpha))
 
 
 @target("hirai_fig2_6")
 def fig2_6(settings: dict[str, Any]) -> TargetResult:
-    settings = settings["ch1_2"]  # the rule passes {"ch1_2": {only the keys used}}
+    settings = settings["ch1_2"]
     p = settings["fig2_6"]
     servo = _servo(settings, p["h"], p["alpha"])
     so = servo.self_oscillation()
     t = np.linspace(0, 2 * so.T, 801)
     th, v = so.theta(t), so.velocity(t)
     traj = relay_servo_loop(servo).simulate([float(so.theta(0.0)), float(so.velocity(0.0))],
-                                            20 * so.T, relay0=1, max_step=so.T / 25, **SIM)
+                                            20 * so.T, relay0=1, max_step=so.T / 25, **SIM_TOL)
     sw = traj.event_times("relay+")
     th_sim = traj.evaluate(sw[-2] + t)[0]
     fig, ax = new_figure()
@@ -540,7 +525,7 @@ def fig2_6(settings: dict[str, Any]) -> TargetResult:
 def _region(settings: dict[str, Any], key: str, log_y: bool
             ) -> tuple[np.ndarray, dict[float, np.ndarray], Any, Any]:
     p = settings[key]
-    w = _geom(p["omega"])
+    w = grids.geometric(p["omega"])
     amin = {a: _servo(settings, p["h"], a).A_min(w) for a in p["alpha"]}
     fig, ax = new_figure()
     for a, y in amin.items():
@@ -559,7 +544,7 @@ def _region(settings: dict[str, Any], key: str, log_y: bool
 
 @target("hirai_fig2_8", entries=True)
 def fig2_8(settings: dict[str, Any], entries: dict[str, dict[str, Any]]) -> TargetResult:
-    settings = settings["ch1_2"]  # the rule passes {"ch1_2": {only the keys used}}
+    settings = settings["ch1_2"]
     p = settings["fig2_8"]
     w, amin, fig, ax = _region(settings, "fig2_8", log_y=False)
     table = pd.concat([pd.DataFrame({"F_over_M": a, "omega_rad_s": w, "A_min": y})
@@ -579,10 +564,7 @@ def fig2_8(settings: dict[str, Any], entries: dict[str, dict[str, Any]]) -> Targ
     finite_band = bool(inside.any() and not inside[0] and not inside[-1] and edges.size == 2)
     obtained = {
         "ch2_fig2_8_claim_finite_band_with_hysteresis": finite_band,
-        "ch2_fig2_8_a0_w2": float(_servo(settings, p["h"], 0.0).A_min(2.0)),
-        "ch2_fig2_8_a02_w10": float(s02.A_min(10.0)),
-        "ch2_fig2_8_a06_w20": float(_servo(settings, p["h"], 0.6).A_min(20.0)),
-        "ch2_fig2_8_a08_w4": float(_servo(settings, p["h"], 0.8).A_min(4.0)),
+        **_A_min_at(settings, p["h"], entries, "ch2_fig2_8_a0"),
         "ch2_fig2_8_claim_notch_at_omega0": notch_err,
         "ch2_fig2_8_notch_zero": notch_val,
         "ch2_fig2_8_high_freq_h_over_2": float(s02.A_min(1e4)),
@@ -605,34 +587,30 @@ def fig2_8(settings: dict[str, Any], entries: dict[str, dict[str, Any]]) -> Targ
                                    f"F/M = {', '.join(f'{a:g}' for a in p['alpha'])} (assumed)")
 
 
+def _A_min_at(settings: dict[str, Any], h: float, entries: dict[str, dict[str, Any]],
+              prefix: str) -> dict[str, float]:
+    """(2.20) ``A_min`` at the ``{F_over_M, omega}`` of each entry whose id starts with
+    ``prefix``."""
+    return {eid: float(_servo(settings, h, at["F_over_M"]).A_min(at["omega"]))
+            for eid, at in _points(entries, prefix).items()}
+
+
 def _forced_sim_at(settings: dict[str, Any], h: float, entry: dict[str, Any]) -> float:
-    """:func:`_forced_sim_check` at every ``A_over_Amin`` of the entry's ``at:``."""
+    """:func:`~servorepro.nonlinear.loops.relay_forced_deviation` at every
+    ``A_over_Amin`` of the entry's ``at:``."""
     at = entry["at"]
     servo = _servo(settings, h, at["F_over_M"])
-    return max(_forced_sim_check(servo, k * float(servo.A_min(at["omega"])), at["omega"])
+    return max(relay_forced_deviation(servo, k * float(servo.A_min(at["omega"])), at["omega"])
                for k in at["A_over_Amin"])
 
 
 def _below_boundary_sim(settings: dict[str, Any], h: float, entry: dict[str, Any]) -> float:
-    """Input amplitude ``A_over_Amin`` x the (2.20) boundary: :func:`_period_deviation`."""
+    """:func:`~servorepro.nonlinear.loops.relay_period_deviation` at the input amplitude
+    ``A_over_Amin`` x the (2.20) boundary."""
     at = entry["at"]
     servo = _servo(settings, h, at["F_over_M"])
-    return _period_deviation(servo, at["A_over_Amin"] * float(servo.A_min(at["omega"])),
+    return relay_period_deviation(servo, at["A_over_Amin"] * float(servo.A_min(at["omega"])),
                              at["omega"])
-
-
-def _period_deviation(servo: RelayServo, A: float, w: float) -> float:
-    """Forced loop simulated from rest for 60 input periods: the largest deviation
-    |ω Δt − 2π| of the relay's +switching intervals (second half) from the input period
-    (a fundamental-harmonic oscillation gives ~1e-9; inf: no periodic switching)."""
-    loop = relay_servo_loop(servo, A, w, 0.0)
-    traj = loop.simulate([0.0, 0.0], 60 * 2 * np.pi / w, relay0=1, max_step=np.pi / w / 25,
-                         **SIM)
-    sw = traj.event_times("relay+")
-    sw = sw[sw > traj.t_end / 2]
-    if sw.size < 2:   # no periodic switching at all in the second half
-        return float(np.inf)
-    return float(np.max(np.abs(w * np.diff(sw) - 2 * np.pi)))
 
 
 def _conditions_2_3(settings: dict[str, Any], entry: dict[str, Any]) -> bool:
@@ -647,30 +625,13 @@ def _conditions_2_3(settings: dict[str, Any], entry: dict[str, Any]) -> bool:
                     A = k * float(servo.A_min(w))
                     if A <= 0:
                         continue
-                    fo = servo.forced(A, w)
-                    t = np.linspace(0, fo.T, 2001)[1:-1]
-                    x = fo.input(t) - fo.theta(t)
-                    dx_T = A * w * np.cos(np.pi + fo.phi1) - float(fo.velocity(fo.T * (1 - 1e-12)))
-                    ok &= bool(dx_T < 0 and np.all(x > -h / 2))
+                    ok &= servo.forced(A, w).switching_conditions_hold()
     return ok
-
-
-def _forced_sim_check(servo: RelayServo, A: float, omega: float) -> float:
-    """Simulate the forced loop from the analytic state; return the largest deviation of
-    the relay switching phase and period from the fundamental-harmonic solution (rad)."""
-    fo = servo.forced(A, omega)
-    loop = relay_servo_loop(servo, A, omega, fo.phi1)
-    x0 = [float(fo.theta(0.0)) * 1.02, float(fo.velocity(0.0))]  # perturbed start
-    traj = loop.simulate(x0, 30 * fo.T, relay0=1, max_step=fo.T / 25, **SIM)
-    sw = traj.event_times("relay+")
-    phase_err = abs(_wrap(omega * sw[-1]))
-    period_err = abs(omega * (sw[-1] - sw[-2]) - 2 * np.pi)
-    return float(max(phase_err, period_err))
 
 
 @target("hirai_fig2_9", entries=True)
 def fig2_9(settings: dict[str, Any], entries: dict[str, dict[str, Any]]) -> TargetResult:
-    settings = settings["ch1_2"]  # the rule passes {"ch1_2": {only the keys used}}
+    settings = settings["ch1_2"]
     p = settings["fig2_9"]
     w, amin, fig, ax = _region(settings, "fig2_9", log_y=True)
     r = settings["relay"]
@@ -685,9 +646,7 @@ def fig2_9(settings: dict[str, Any], entries: dict[str, dict[str, Any]]) -> Targ
     a, wl = 0.4, 0.3
     asym = r["KM"] * ((1 - a) * (np.pi / (2 * wl) - r["T1"]) + a * r["T1"] * np.log(2 / (1 + a)))
     obtained = {
-        "ch2_fig2_9_a0_w10": float(s0.A_min(10.0)),
-        "ch2_fig2_9_a02_w20": float(_servo(settings, p["h"], 0.2).A_min(20.0)),
-        "ch2_fig2_9_a08_w2": float(_servo(settings, p["h"], 0.8).A_min(2.0)),
+        **_A_min_at(settings, p["h"], entries, "ch2_fig2_9_a0"),
         "ch2_fig2_9_no_notch_monotone": mono,
         "ch2_fig2_9_high_freq_to_zero": float(s0.A_min(1e4)),
         "ch2_fig2_9_low_freq_asymptote": float(_servo(settings, p["h"], a).A_min(wl)) / asym,
@@ -702,14 +661,14 @@ def fig2_9(settings: dict[str, Any], entries: dict[str, dict[str, Any]]) -> Targ
 
 @target("hirai_fig2_10")
 def fig2_10(settings: dict[str, Any]) -> TargetResult:
-    settings = settings["ch1_2"]  # the rule passes {"ch1_2": {only the keys used}}
+    settings = settings["ch1_2"]
     p = settings["fig2_10"]
     servo = _servo(settings, p["h"], p["alpha"])
     fo = servo.forced(p["A"], p["omega"])
     t = np.linspace(0, 2 * fo.T, 801)
     v = fo.velocity(t)
     loop = relay_servo_loop(servo, p["A"], p["omega"], fo.phi1)
-    traj = loop.simulate([0.0, 0.0], 40 * fo.T, relay0=1, max_step=fo.T / 25, **SIM)
+    traj = loop.simulate([0.0, 0.0], 40 * fo.T, relay0=1, max_step=fo.T / 25, **SIM_TOL)
     sw = traj.event_times("relay+")
     t0 = sw[-2]
     v_sim = traj.evaluate(t0 + t)[1]
@@ -731,7 +690,7 @@ def fig2_10(settings: dict[str, Any]) -> TargetResult:
         "ch2_fig2_10_velocity_end": float(fo.velocity(fo.T * (1 - 1e-12))),
         "ch2_fig2_10_phi1_deg": float(np.degrees(fo.phi1)),
         "ch2_fig2_10_sim_waveform": float(np.max(np.abs(v_sim - v))),
-        "ch2_fig2_10_sim_phase": abs(_wrap(p["omega"] * t0)),
+        "ch2_fig2_10_sim_phase": abs(wrap_angle(p["omega"] * t0)),
     }
     return TargetResult(table, fig, obtained,
                         parameters=f"{_relay_params(settings)}, F/M = {p['alpha']:g}, "
@@ -741,11 +700,9 @@ def fig2_10(settings: dict[str, Any]) -> TargetResult:
 
 @target("hirai_fig2_11")
 def fig2_11(settings: dict[str, Any]) -> TargetResult:
-    settings = settings["ch1_2"]  # the rule passes {"ch1_2": {only the keys used}}
-    from scipy.optimize import brentq
-
+    settings = settings["ch1_2"]
     p = settings["fig2_11"]
-    w = _geom(p["omega"])
+    w = grids.geometric(p["omega"])
     A = p["A"]
     fig, ax = new_figure()
     rows, circ = [], {}
@@ -753,9 +710,7 @@ def fig2_11(settings: dict[str, Any]) -> TargetResult:
         servo = _servo(settings, p["h"], a)
         phi = np.degrees(servo.forced_phase(A, w))
         (line,) = ax.semilogx(w, phi, label=f"F/M = {a:g}")
-        d = servo.A_min(w) - A
-        k = int(np.nonzero((d[:-1] > 0) & (d[1:] <= 0))[0][0])
-        wc = brentq(lambda x, s=servo: float(s.A_min(x)) - A, w[k], w[k + 1], xtol=1e-13)
+        wc = servo.region_entry(A, w)
         circ[a] = (wc, float(np.degrees(servo.forced_phase(A, wc * (1 + 1e-12)))))
         ax.plot(*circ[a], "o", mfc="none", ms=7, color=line.get_color())
         ax.axhline(-90 * (1 - a), color=line.get_color(), lw=0.6, ls=":")
@@ -797,42 +752,44 @@ def fig2_11(settings: dict[str, Any]) -> TargetResult:
                                    "dotted: −90°(1−F/M) asymptotes")
 
 
-@target("hirai_text_ch2_stability")
-def text_ch2_stability(settings: dict[str, Any]) -> TargetResult:
-    settings = settings["ch1_2"]  # the rule passes {"ch1_2": {only the keys used}}
+def _roots_text(z: np.ndarray) -> str:
+    return " ".join(f"{c.real:.6f}{c.imag:+.6f}j" for c in z)
+
+
+def _stability_row(servo: RelayServo, kind: str, A: float, w: float | None) -> dict[str, Any]:
+    """Roots of (2.55) under every friction-gain rule, the Jury third condition on the
+    exact cubic and the simulated Floquet roots of one periodic oscillation."""
+    sol = servo.self_oscillation() if kind == "self" else servo.forced(A, w)
+    T = sol.T
+    kw = {} if kind == "self" else {"A": A, "omega": w, "phi1": sol.phi1}
+    phi1 = 0.0 if kind == "self" else sol.phi1
+    row = {"case": kind, "A": A, "omega": w if w else np.pi / T, "F_over_M": servo.alpha,
+           "h": servo.h}
+    for rule in FRICTION_GAIN_RULES:
+        z = np.sort_complex(floquet_roots(servo, T, rule, **kw))
+        row[f"max_abs_Z_{rule}"] = float(np.max(np.abs(z)))
+        row[f"min_abs_Z_{rule}"] = float(np.min(np.abs(z)))
+        row[f"roots_{rule}"] = _roots_text(z)
+    a0, a1, a2, a3 = characteristic_cubic(servo, T, "exact", **kw)
+    row["jury_printed_3rd_exact_cubic"] = a0 * (a2 - a0) + (a3 - a0) * a3
+    row["jury_corrected_3rd_exact_cubic"] = a0 * (a0 - a2) + a3 * (a1 - a3)
+    zf = np.sort_complex(np.linalg.eigvals(relay_floquet_jacobian(servo, sol, A, w or 1.0,
+                                                                  phi1)))
+    row["roots_simulated_floquet"] = _roots_text(zf)
+    row["max_abs_Z_simulated"] = float(np.max(np.abs(zf)))
+    return row
+
+
+def compute_stability(settings: dict[str, Any]) -> pd.DataFrame:
+    """One :func:`_stability_row` per self-oscillation and forced case of the config."""
     p = settings["stability"]
-    rows = []
     cases = [("self", 0.0, None, a, p["self_h"]) for a in p["self_alpha"]]
     cases += [("forced", A, w, a, h) for A, w, a, h in p["forced"]]
-    for kind, A, w, a, h in cases:
-        servo = _servo(settings, h, a)
-        if kind == "self":
-            sol = servo.self_oscillation()
-            T, kw, phi1 = sol.T, {}, 0.0
-            x_at = sol
-        else:
-            sol = servo.forced(A, w)
-            T, kw, phi1 = sol.T, {"A": A, "omega": w, "phi1": sol.phi1}, sol.phi1
-            x_at = sol
-        row = {"case": kind, "A": A, "omega": w if w else np.pi / T, "F_over_M": a, "h": h}
-        for rule in FRICTION_GAIN_RULES:
-            z = np.sort_complex(floquet_roots(servo, T, rule, **kw))
-            row[f"max_abs_Z_{rule}"] = float(np.max(np.abs(z)))
-            row[f"min_abs_Z_{rule}"] = float(np.min(np.abs(z)))
-            row[f"roots_{rule}"] = " ".join(f"{c.real:.6f}{c.imag:+.6f}j" for c in z)
-        a0, a1, a2, a3 = characteristic_cubic(servo, T, "exact", **kw)
-        row["jury_printed_3rd_exact_cubic"] = a0 * (a2 - a0) + (a3 - a0) * a3
-        row["jury_corrected_3rd_exact_cubic"] = a0 * (a0 - a2) + a3 * (a1 - a3)
-        ts = (sol.t2 + T) / 2    # sample away from both switching instants
-        loop = relay_servo_loop(servo, A, w or 1.0, phi1)
-        J = half_period_jacobian(loop, [float(x_at.theta(ts)), float(x_at.velocity(ts))],
-                                 LoopMode(1, 1, 1), ts, T, max_step=T / 25, **SIM)
-        zf = np.sort_complex(np.linalg.eigvals(J))
-        row["roots_simulated_floquet"] = " ".join(f"{c.real:.6f}{c.imag:+.6f}j" for c in zf)
-        row["max_abs_Z_simulated"] = float(np.max(np.abs(zf)))
-        rows.append(row)
-    table = pd.DataFrame(rows)
-    self_rows, forced_rows = table[table.case == "self"], table[table.case == "forced"]
+    return pd.DataFrame([_stability_row(_servo(settings, h, a), kind, A, w)
+                         for kind, A, w, a, h in cases])
+
+
+def plot_stability(table: pd.DataFrame):
     fig, ax = new_figure()
     x = np.arange(len(table))
     for k, rule in enumerate(FRICTION_GAIN_RULES):
@@ -843,6 +800,16 @@ def text_ch2_stability(settings: dict[str, Any]) -> TargetResult:
                   fontsize=6)
     ax.set_ylabel("max |Z| of (2.55) (physical roots)")
     ax.legend(fontsize=7)
+    return fig
+
+
+@target("hirai_text_ch2_stability")
+def text_ch2_stability(settings: dict[str, Any]) -> TargetResult:
+    settings = settings["ch1_2"]
+    p = settings["stability"]
+    table = compute_stability(settings)
+    fig = plot_stability(table)
+    self_rows, forced_rows = table[table.case == "self"], table[table.case == "forced"]
     f1 = forced_rows.iloc[0]
     z_sim = np.sort(np.abs(np.array([complex(s) for s in
                                      f1["roots_simulated_floquet"].split()])))
@@ -876,9 +843,9 @@ def text_ch2_stability(settings: dict[str, Any]) -> TargetResult:
 
 @target("hirai_fig2_13")
 def fig2_13(settings: dict[str, Any]) -> TargetResult:
-    settings = settings["ch1_2"]  # the rule passes {"ch1_2": {only the keys used}}
+    settings = settings["ch1_2"]
     p = settings["fig2_13"]
-    w = _geom(p["omega"])
+    w = grids.geometric(p["omega"])
     fig, ax = new_figure()
     rows = []
     for a in p["alpha"]:
@@ -919,9 +886,9 @@ def fig2_13(settings: dict[str, Any]) -> TargetResult:
 
 @target("hirai_fig2_14")
 def fig2_14(settings: dict[str, Any]) -> TargetResult:
-    settings = settings["ch1_2"]  # the rule passes {"ch1_2": {only the keys used}}
+    settings = settings["ch1_2"]
     p = settings["fig2_14"]
-    alphas = _lin(p["alpha"])
+    alphas = grids.linear(p["alpha"])
     ex = [_servo(settings, p["h"], a).self_oscillation() for a in alphas]
     gr = [graphical_self_oscillation(_servo(settings, p["h"], a)) for a in alphas]
     w_ex, w_gr = np.array([s.omega0 for s in ex]), np.array([g[0] for g in gr])
@@ -956,7 +923,7 @@ def fig2_14(settings: dict[str, Any]) -> TargetResult:
 # ---------------------------------------------------------------------------- appendix
 @target("hirai_table_appendix")
 def table_appendix(settings: dict[str, Any]) -> TargetResult:
-    settings = settings["ch1_2"]  # the rule passes {"ch1_2": {only the keys used}}
+    settings = settings["ch1_2"]
     p = settings["appendix"]
     T, T1, w0, z = p["T"], p["T1"], p["omega0"], p["zeta"]
     tau = np.linspace(0, T, p["n_points"])

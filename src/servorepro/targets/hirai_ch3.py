@@ -5,6 +5,9 @@ Part A (Figs 3.2-3.6, 3.10-3.13): dead time in the electrical part, closed forms
 simulation of :mod:`servorepro.nonlinear.delay_sim`. Part B (Figs 3.16-3.24): relay with
 switching dead time, closed forms checked against the exact event-driven relay simulation
 (:class:`~servorepro.nonlinear.delay_sim.TransitRelayLoop`).
+
+Every builder receives the ``{"ch3": {...}}`` slice of the config; the helpers take the
+inner mapping.
 """
 
 from __future__ import annotations
@@ -13,37 +16,32 @@ from typing import Any
 
 import numpy as np
 import pandas as pd
-from scipy.optimize import brentq
 
+from .. import grids
 from ..figures import new_figure
 from ..nonlinear import deadtime as dt
 from ..nonlinear import sampled
 from ..nonlinear.delay_sim import (
-    friction_threshold,
+    dde_grows,
+    dwells_after,
+    friction_thresholds,
+    locks_to_input,
     relay_delay_loop,
+    relay_delay_response,
+    reversal_extrema,
     simulate_friction_dde,
-    switching_times,
+    sustains_oscillation,
+    switching_frequency,
 )
 from ..nonlinear.loops import half_period_jacobian
 from ..nonlinear.simulate import LoopMode
 from ..registry import TargetResult, target
 
-SIM = {"rtol": 1e-10, "atol": 1e-12}
-
-
-def _grid(g: dict[str, Any]) -> np.ndarray:
-    return np.linspace(g["start"], g["stop"], g["num"])
-
-
-def _s(settings: dict[str, Any]) -> dict[str, Any]:
-    return settings["ch3"]  # the rule passes {"ch3": {only the keys used}}
-
 
 # ---------------------------------------------------------------------------- Part A
 @target("hirai_fig3_2", entries=True)
 def fig3_2(settings: dict[str, Any], entries: dict[str, Any]) -> TargetResult:
-    s = _s(settings)
-    w = _grid(s["omega"])
+    w = grids.linear(settings["ch3"]["omega"])
     L = dt.df_delay(w)
     table = pd.DataFrame({"omega": w, "L": L})
     fig, ax = new_figure()
@@ -72,8 +70,8 @@ def _df_curve(w: np.ndarray, zeta: float) -> pd.DataFrame:
 
 @target("hirai_fig3_3", entries=True)
 def fig3_3(settings: dict[str, Any], entries: dict[str, Any]) -> TargetResult:
-    s = _s(settings)
-    w = _grid(s["omega"])
+    s = settings["ch3"]
+    w = grids.linear(s["omega"])
     rows = []
     fig, ax = new_figure()
     for z in s["zeta"]:
@@ -93,23 +91,19 @@ def fig3_3(settings: dict[str, Any], entries: dict[str, Any]) -> TargetResult:
                         parameters=f"ζ = {s['zeta']} (assumed, A4); √(1−ω⁴) form (3.9) corrected")
 
 
-def _dde_grows(zeta: float, L: float, fk: float, eps0: float, tau_end: float) -> bool:
-    """Whether the stick-slip response (3.3) from the step ``eps0`` grows: the largest
-    |ε| over the last third of the run exceeds the largest over the first third."""
-    r = simulate_friction_dde(zeta, L, fk, eps0, tau_end, 1e-3, record_every=10)
-    tau, x = r["tau_rec"], np.abs(r["eps_rec"])
-    return bool(np.max(x[tau > 2 * tau_end / 3]) > np.max(x[tau < tau_end / 3]))
-
-
-@target("hirai_fig3_4", entries=True)
-def fig3_4(settings: dict[str, Any], entries: dict[str, Any]) -> TargetResult:
-    s = _s(settings)
-    w = _grid(s["omega"])
+def compute_fig3_4(s: dict[str, Any]) -> pd.DataFrame:
+    """The DF curves of Fig 3.4 with the sign of the stability criterion along them."""
+    w = grids.linear(s["omega"])
     rows = []
-    fig, ax = new_figure()
     for z in s["zeta"]:
         curve = _df_curve(w, z)
         rows.append(curve.assign(criterion_sign=np.sign(curve.pop("criterion"))))
+    return pd.concat(rows)
+
+
+def plot_fig3_4(table: pd.DataFrame, w: np.ndarray):
+    fig, ax = new_figure()
+    for z, curve in table.groupby("zeta", sort=False):
         ax.plot(curve["L"], curve["F_over_Ka"],
                 label=f"ζ = {z:g}  (L_c = {dt.critical_delay(z):.3f})")
     # the printed (OCR'd) formulas for ζ = 0.4, for comparison
@@ -126,7 +120,22 @@ def fig3_4(settings: dict[str, Any], entries: dict[str, Any]) -> TargetResult:
     ax.set_ylabel("F/(Ka)")
     ax.text(2.9, 0.1, "right of / below: unstable", fontsize=8)
     ax.legend(fontsize=7, loc="upper right")
-    table = pd.concat(rows)
+    return fig
+
+
+def _right_unstable(at: dict[str, Any]) -> bool:
+    """L1102: right of the F = 0 intercept unstable, left stable (at ``L_over_Lc`` x L_c)."""
+    Lc = dt.critical_delay(at["zeta"])
+    lo, hi = at["L_over_Lc"]
+    return bool(not dde_grows(at["zeta"], lo * Lc, 0.0, at["eps0"], at["tau_end"])
+                and dde_grows(at["zeta"], hi * Lc, 0.0, at["eps0"], at["tau_end"]))
+
+
+@target("hirai_fig3_4", entries=True)
+def fig3_4(settings: dict[str, Any], entries: dict[str, Any]) -> TargetResult:
+    s = settings["ch3"]
+    table = compute_fig3_4(s)
+    fig = plot_fig3_4(table, grids.linear(s["omega"]))
     lc_printed = float(dt.df_delay(np.sqrt(1 / (1 + 4 * 0.4**2)), form="printed"))
     obtained = {
         "ch3_fig3_4_lc_z04_printed": dt.critical_delay(0.4),
@@ -135,14 +144,8 @@ def fig3_4(settings: dict[str, Any], entries: dict[str, Any]) -> TargetResult:
         "ch3_fig3_4_lc_z02": dt.critical_delay(0.2),
         "ch3_fig3_4_lc_z10": dt.critical_delay(1.0),
         "ch3_fig3_4_phase_at_lc_z04": float(dt.critical_frequency(0.4) * dt.critical_delay(0.4)),
+        "ch3_fig3_4_right_unstable": _right_unstable(entries["ch3_fig3_4_right_unstable"]["at"]),
     }
-    # L1102: right of the F = 0 intercept unstable, left stable; tested at ±10 % of L_c
-    at = entries["ch3_fig3_4_right_unstable"]["at"]
-    Lc = dt.critical_delay(at["zeta"])
-    lo, hi = at["L_over_Lc"]
-    obtained["ch3_fig3_4_right_unstable"] = bool(
-        not _dde_grows(at["zeta"], lo * Lc, 0.0, at["eps0"], at["tau_end"])
-        and _dde_grows(at["zeta"], hi * Lc, 0.0, at["eps0"], at["tau_end"]))
     return TargetResult(table, fig, obtained,
                         parameters=f"ζ = {s['zeta']} (assumed, A4); F = 0 intercepts L_c(ζ)")
 
@@ -154,14 +157,45 @@ def _limit_curves(w: np.ndarray, zeta: float, eps0: float) -> tuple[np.ndarray, 
 
 
 def _thresholds(s: dict[str, Any], cases: list[tuple[float, float, float]]) -> list[float]:
+    """Simulated thresholds of all ``(zeta, L, eps0)`` cases, searched on [0, 1.5 eps0]."""
     d = s["dde"]
-    return [friction_threshold(z, L, e, fk_max=1.5 * e, n_grid=d["n_grid"], n_pass=d["n_pass"],
-                               tau_end=d["tau_end"], dt=d["dt"]) for z, L, e in cases]
+    return friction_thresholds(cases, [1.5 * e for _, _, e in cases], n_grid=d["n_grid"],
+                               n_pass=d["n_pass"], tau_end=d["tau_end"], dt=d["dt"])
 
 
 def _df_at(L0: float, zeta: float, eps0: float, w: np.ndarray) -> float:
     L, fk = _limit_curves(w, zeta, eps0)
     return float(np.interp(L0, L[::-1], fk[::-1]))
+
+
+def compute_limit_family(w: np.ndarray, family: list[tuple[Any, float, float]],
+                         cases: list[tuple[float, float, float]], key: str,
+                         s: dict[str, Any]) -> tuple[pd.DataFrame, list[float]]:
+    """DF stability-limit curves ``(label, zeta, eps0)`` of Figs 3.5/3.6 (column ``key``
+    = label) and the simulated thresholds of ``cases`` (rows with source 'DDE
+    simulation', labelled by ``key`` of the case: zeta or eps0)."""
+    rows = []
+    for label, z, e in family:
+        L, fk = _limit_curves(w, z, e)
+        rows.append(pd.DataFrame({key: label, "L": L, "F_over_K": fk, "source": "DF"}))
+    sims = _thresholds(s, cases)
+    for (z, L0, e), fk in zip(cases, sims, strict=True):
+        rows.append(pd.DataFrame({key: [z if key == "zeta" else e], "L": [L0], "F_over_K": [fk],
+                                  "source": "DDE simulation"}))
+    return pd.concat(rows), sims
+
+
+def plot_limit_family(table: pd.DataFrame, key: str, sim_label: str):
+    fig, ax = new_figure()
+    sym = "ζ" if key == "zeta" else "ε0"
+    for label, g in table[table.source == "DF"].groupby(key, sort=False):
+        ax.plot(g["L"], g["F_over_K"], label=f"{sym} = {label:g}")
+    sim = table[table.source == "DDE simulation"]
+    ax.plot(list(sim["L"]), list(sim["F_over_K"]), "o", mfc="none", color="k", label=sim_label)
+    ax.set_xlim(0, 4)
+    ax.set_xlabel("L = ω₀L′")
+    ax.set_ylabel("F/K")
+    return fig, ax
 
 
 # the ○ points of Fig 3.5 (config fig3_5.sim, assumption ch3_a_sim_points): (ζ, L) -> ids
@@ -173,88 +207,49 @@ FIG3_5_IDS = {(0.4, 1.0): ("ch3_fig3_5_df_z04_l1", "ch3_fig3_5_sim_z04_l1"),
 
 @target("hirai_fig3_5")
 def fig3_5(settings: dict[str, Any]) -> TargetResult:
-    s = _s(settings)
-    w = _grid(s["omega"])
+    s = settings["ch3"]
+    w = grids.linear(s["omega"])
     eps0 = s["fig3_5"]["eps0"]
-    fig, ax = new_figure()
-    rows = []
-    for z in s["zeta"]:
-        L, fk = _limit_curves(w, z, eps0)
-        rows.append(pd.DataFrame({"zeta": z, "L": L, "F_over_K": fk, "source": "DF"}))
-        ax.plot(L, fk, label=f"ζ = {z:g}")
     cases = [(z, L0, eps0) for z, L0 in s["fig3_5"]["sim"]]
-    sims = _thresholds(s, cases)
-    for (z, L0, _), fk in zip(cases, sims, strict=True):
-        rows.append(pd.DataFrame({"zeta": [z], "L": [L0], "F_over_K": [fk],
-                                  "source": "DDE simulation"}))
-    ax.plot([c[1] for c in cases], sims, "o", mfc="none", color="k",
-            label="○ stick-slip DDE simulation (replaces the analog computer)")
-    ax.set_xlim(0, 4)
+    table, sims = compute_limit_family(w, [(z, z, eps0) for z in s["zeta"]], cases, "zeta", s)
+    fig, ax = plot_limit_family(table, "zeta",
+                                "○ stick-slip DDE simulation (replaces the analog computer)")
     ax.set_ylim(0, 2.0 * eps0 / 2)
-    ax.set_xlabel("L = ω₀L′")
-    ax.set_ylabel("F/K")
     ax.text(0.2, 0.9 * eps0 / 2, "above: settles (stable)", fontsize=8)
     ax.legend(fontsize=7, loc="upper right")
-    obtained: dict[str, Any] = {}
     # L1151: the stable region grows with friction: the simulated limit F/K rises with L
     z04 = [fk for (z, _, _), fk in zip(cases, sims, strict=True) if z == 0.4]
-    obtained["ch3_fig3_5_stable_region_grows"] = bool(np.all(np.diff(z04) > 0))
+    obtained: dict[str, Any] = {"ch3_fig3_5_stable_region_grows": bool(np.all(np.diff(z04) > 0))}
     for (z, L0, e), fk in zip(cases, sims, strict=True):
         id_df, id_sim = FIG3_5_IDS[(z, L0)]
         df = _df_at(L0, z, e, w)
         obtained[id_df] = df
         obtained[id_sim] = abs(fk - df) / df
-    return TargetResult(pd.concat(rows), fig, obtained,
+    return TargetResult(table, fig, obtained,
                         parameters=f"ε0 = {eps0}, ζ = {s['zeta']} (assumed, A4); a = ε0ω (A2)")
 
 
 @target("hirai_fig3_6", entries=True)
 def fig3_6(settings: dict[str, Any], entries: dict[str, Any]) -> TargetResult:
-    s = _s(settings)
-    w = _grid(s["omega"])
+    s = settings["ch3"]
+    w = grids.linear(s["omega"])
     p = s["fig3_6"]
     z = p["zeta"]
-    fig, ax = new_figure()
-    rows = []
-    for e in p["eps0"]:
-        L, fk = _limit_curves(w, z, e)
-        rows.append(pd.DataFrame({"eps0": e, "L": L, "F_over_K": fk, "source": "DF"}))
-        ax.plot(L, fk, label=f"ε0 = {e:g}")
     cases = [(z, L0, e) for e, L0 in p["sim"]]
-    sims = _thresholds(s, cases)
-    for (_, L0, e), fk in zip(cases, sims, strict=True):
-        rows.append(pd.DataFrame({"eps0": [e], "L": [L0], "F_over_K": [fk],
-                                  "source": "DDE simulation"}))
-    ax.plot([c[1] for c in cases], sims, "o", mfc="none", color="k",
-            label="○ stick-slip DDE simulation")
-    ax.set_xlim(0, 4)
-    ax.set_xlabel("L = ω₀L′")
-    ax.set_ylabel("F/K")
+    # homogeneity (3.3): the threshold of the first case at 2 eps0 (simulated with the rest)
+    (_, L0, e) = cases[0]
+    table, sims = compute_limit_family(w, [(e, z, e) for e in p["eps0"]],
+                                       cases + [(z, L0, 2 * e)], "eps0", s)
+    table = table.iloc[:-1]  # the scaling run is a check, not a point of the figure
+    fig, ax = plot_limit_family(table, "eps0", "○ stick-slip DDE simulation")
     ax.legend(fontsize=8, loc="upper left")
     obtained = {eid: _df_at(e["at"]["L"], e["at"]["zeta"], e["at"]["eps0"], w)
                 for eid, e in entries.items() if "at" in e}
-    (_, L0, e), fk = cases[0], sims[0]
+    fk, fk2 = sims[0], sims[-1]
     obtained["ch3_fig3_6_sim_e1_l1"] = abs(fk - _df_at(L0, z, e, w)) / _df_at(L0, z, e, w)
-    # homogeneity (3.3): the simulated threshold scales with eps0 (spec 6.1 property)
-    fk2 = _thresholds(s, [(z, L0, 2 * e)])[0]
     obtained["ch3_fig3_6_sim_scaling"] = abs(fk2 / fk - 2.0)
-    return TargetResult(pd.concat(rows), fig, obtained,
+    return TargetResult(table, fig, obtained,
                         parameters=f"ζ = {z}, ε0 = {p['eps0']} (assumed, A4)")
-
-
-def _extrema(tau: np.ndarray, x: np.ndarray, v: np.ndarray) -> list[tuple[float, float]]:
-    """(τ, x) where the velocity changes sign (the first, trivial start point excluded),
-    located by linear interpolation of v between the recorded points (x by the parabola
-    through the extremum: x changes by O(h²) there)."""
-    i = np.nonzero((np.sign(v[:-1]) != np.sign(v[1:])) & (v[1:] != 0) & (tau[1:] > 0.5))[0]
-    out = []
-    for k in i:
-        f = v[k] / (v[k] - v[k + 1]) if v[k] != v[k + 1] else 0.0
-        h = tau[k + 1] - tau[k]
-        # x(τ) ≈ x_k + v_k s + a s²/2 with a = (v_{k+1} - v_k)/h, extremum at s = f h
-        a = (v[k + 1] - v[k]) / h
-        out.append((float(tau[k] + f * h), float(x[k] + v[k] * f * h + 0.5 * a * (f * h) ** 2)))
-    return out
 
 
 def _delay_runs(p: dict[str, Any]) -> dict[float, dict[str, np.ndarray]]:
@@ -284,8 +279,8 @@ def _delay_obtained(runs: dict[float, dict[str, np.ndarray]], fig_id: str) -> di
     obtained = {}
     for L, r in runs.items():
         id_x1, id_tau1, id_x2, id_dx1, id_grows = DELAY_IDS[fig_id][L]
-        ex = _extrema(r["tau"], r["x"], r["v"])
-        exd = _extrema(r["delta"]["tau"], r["delta"]["x"], r["delta"]["v"])
+        ex = reversal_extrema(r["tau"], r["x"], r["v"])
+        exd = reversal_extrema(r["delta"]["tau"], r["delta"]["x"], r["delta"]["v"])
         obtained[id_x1] = ex[0][1]
         obtained[id_tau1] = ex[0][0]
         obtained[id_x2] = ex[1][1]
@@ -294,12 +289,8 @@ def _delay_obtained(runs: dict[float, dict[str, np.ndarray]], fig_id: str) -> di
     return obtained
 
 
-@target("hirai_fig3_10")
-def fig3_10(settings: dict[str, Any]) -> TargetResult:
-    p = _s(settings)["fig3_10"]
-    runs = _delay_runs(p)
+def plot_fig3_10(runs: dict[float, dict[str, np.ndarray]], p: dict[str, Any]):
     fig, axes = new_figure(1, len(runs), width=9.0, height=4.6)
-    rows = []
     for ax, (L, r) in zip(np.atleast_1d(axes), runs.items(), strict=True):
         d = r["delta"]
         ax.plot(r["x"], r["v"], "k-", lw=0.9, label="exact DDE integration")
@@ -311,18 +302,28 @@ def fig3_10(settings: dict[str, Any]) -> TargetResult:
         ax.set_title(f"L = {L:g} ({'stable' if L < dt.critical_delay(p['zeta']) else 'unstable'})",
                      fontsize=9)
         ax.legend(fontsize=7, loc="lower right")
+    return fig
+
+
+@target("hirai_fig3_10")
+def fig3_10(settings: dict[str, Any]) -> TargetResult:
+    p = settings["ch3"]["fig3_10"]
+    runs = _delay_runs(p)
+    rows = []
+    for L, r in runs.items():
+        d = r["delta"]
         rows.append(pd.DataFrame({"L": L, "method": "DDE", "tau": r["tau"], "x": r["x"],
                                   "x_dot": r["v"]}))
         rows.append(pd.DataFrame({"L": L, "method": "delta", "tau": d["tau"], "x": d["x"],
                                   "x_dot": d["v"]}))
-    return TargetResult(pd.concat(rows), fig, _delay_obtained(runs, "fig3_10"),
+    return TargetResult(pd.concat(rows), plot_fig3_10(runs, p), _delay_obtained(runs, "fig3_10"),
                         parameters=f"ζ = {p['zeta']}, L = {p['L']}, x = {p['x0']} on [−L, 0], "
                                    f"Δτ = {p['dtau']} (printed, A5)")
 
 
 @target("hirai_fig3_12")
 def fig3_12(settings: dict[str, Any]) -> TargetResult:
-    p = _s(settings)["fig3_10"]
+    p = settings["ch3"]["fig3_10"]
     runs = _delay_runs(p)
     fig, ax = new_figure()
     rows = []
@@ -368,7 +369,7 @@ def _friction_run(p: dict[str, Any]) -> tuple[dict[str, np.ndarray], dict[str, n
 
 
 def _friction_obtained(r, d, fig_id: str) -> dict[str, Any]:
-    ex = _extrema(r["tau_rec"], r["eps_rec"], r["v_rec"])
+    ex = reversal_extrema(r["tau_rec"], r["eps_rec"], r["v_rec"])
     values = (float(r["eps"]), float(r["tau_stick"]), ex[0][1], float(d["x"][-1]),
               bool(abs(float(r["eps"])) <= 0.5))
     return dict(zip(FRICTION_IDS[fig_id], values, strict=True))
@@ -376,7 +377,7 @@ def _friction_obtained(r, d, fig_id: str) -> dict[str, Any]:
 
 @target("hirai_fig3_11")
 def fig3_11(settings: dict[str, Any]) -> TargetResult:
-    p = _s(settings)["fig3_11"]
+    p = settings["ch3"]["fig3_11"]
     r, d = _friction_run(p)
     fig, ax = new_figure(width=6.0, height=5.0)
     ax.plot(r["eps_rec"], r["v_rec"], "k-", lw=0.9, label="exact stick-slip DDE")
@@ -401,7 +402,7 @@ def fig3_11(settings: dict[str, Any]) -> TargetResult:
 
 @target("hirai_fig3_13")
 def fig3_13(settings: dict[str, Any]) -> TargetResult:
-    p = _s(settings)["fig3_11"]
+    p = settings["ch3"]["fig3_11"]
     r, d = _friction_run(p)
     fig, ax = new_figure()
     ax.plot(np.r_[-p["L"], r["tau_rec"]], np.r_[p["eps0"], r["eps_rec"]], "k-",
@@ -426,46 +427,44 @@ def _servo(s: dict[str, Any], alpha: float, L: float | None = None) -> dt.RelayD
     return dt.RelayDeadTime(r["KM"], r["T1"], r["L"] if L is None else L, alpha)
 
 
-def _locks(servo: dt.RelayDeadTime, A: float, omega: float, t_end: float = 10.0) -> bool:
-    """Whether the simulated response from rest locks to the input period (the last five
-    upward switching intervals equal 2π/ω to 1e-4 relative; unlocked responses deviate
-    by 1e-2 or more, locked ones converge geometrically, 1e-5 after 10 s at 1.1 A_min)."""
-    loop = relay_delay_loop(servo.KM, servo.T1, servo.L, servo.alpha,
-                            lambda t: A * np.sin(omega * t))
-    sw = switching_times(loop.simulate([0.0, 0.0], t_end, **SIM), upward=True)
-    if sw.size < 7:
-        return False
-    return bool(np.all(np.abs(np.diff(sw[-6:]) * omega / (2 * np.pi) - 1) < 1e-4))
+def _relay_params(s: dict[str, Any]) -> str:
+    r = s["relay"]
+    return f"KM = {r['KM']}, T1 = {r['T1']}, L = {r['L']}"
 
 
 def _sustained(servo: dt.RelayDeadTime, at: dict[str, Any]) -> bool:
-    """Whether the relay servo with A = 0, started at θ = ``at["theta0"]``, still
-    oscillates after ``at["t_end"]``: max |θ′| over the last second ≥ ``at["v_min"]``
-    (a decaying motion sticks: θ′ → 0)."""
-    traj, _ = _sim_period(servo, 0.0, 1.0, [at["theta0"], 0.0], at["t_end"])
-    v = traj.evaluate(np.linspace(at["t_end"] - 1.0, at["t_end"], 2001))[1]
-    return bool(np.max(np.abs(v)) >= at["v_min"])
+    """:func:`sustains_oscillation` from ``at["theta0"]`` over ``at["t_end"]`` with
+    threshold ``at["v_min"]``."""
+    return sustains_oscillation(servo, at["theta0"], at["t_end"], at["v_min"])
 
 
-@target("hirai_fig3_16", entries=True)
-def fig3_16(settings: dict[str, Any], entries: dict[str, Any]) -> TargetResult:
-    s = _s(settings)
-    w = _grid(s["fig3_16"]["omega"])
-    fig, ax = new_figure()
+def compute_fig3_16(s: dict[str, Any]) -> pd.DataFrame:
+    """A_min of both stagnation branches over the ω grid, one block per F/M."""
+    w = grids.linear(s["fig3_16"]["omega"])
     rows = []
-    for k, a in enumerate(s["fig3_16"]["alpha"]):
+    for a in s["fig3_16"]["alpha"]:
         sv = _servo(s, a)
         ws = sv.omega_stag()
-        for branch, ls in (("published", "-"), ("corrected", "--")):
+        for branch in ("published", "corrected"):
             A = sv.minimum_amplitude(w, branch)
             rows.append(pd.DataFrame({"alpha": a, "omega": w, "A_min": A, "branch": branch,
                                       "stagnation": w > ws}))
-            sel = w > ws if branch == "corrected" else np.ones_like(w, bool)
+    return pd.concat(rows)
+
+
+def plot_fig3_16(table: pd.DataFrame, s: dict[str, Any]):
+    fig, ax = new_figure()
+    for k, (a, g) in enumerate(table.groupby("alpha", sort=False)):
+        for branch, ls in (("published", "-"), ("corrected", "--")):
+            b = g[g.branch == branch]
+            sel = b.stagnation if branch == "corrected" else np.ones(len(b), bool)
             if branch == "corrected" and not sel.any():
                 continue
-            ax.semilogy(w[sel], np.maximum(A[sel], 1e-4), ls, color=f"C{k}", lw=1.1,
-                        label=f"F/M = {a:g}" if branch == "published" else None)
-        if ws < w[-1]:
+            ax.semilogy(b.omega[sel], np.maximum(b.A_min[sel], 1e-4), ls, color=f"C{k}",
+                        lw=1.1, label=f"F/M = {a:g}" if branch == "published" else None)
+        sv = _servo(s, a)
+        ws = sv.omega_stag()
+        if ws < g.omega.iloc[-1]:
             ax.semilogy([ws], [float(sv.minimum_amplitude([ws * (1 - 1e-9)])[0])], "o",
                         mfc="none", color=f"C{k}")
     ax.plot([], [], "k-", label="(3.28) / (3.38) as published")
@@ -476,13 +475,20 @@ def fig3_16(settings: dict[str, Any], entries: dict[str, Any]) -> TargetResult:
     ax.set_ylabel("A_min [rad]")
     ax.text(3, 0.002, "fundamental harmonic above the curves; ○ stagnation limit", fontsize=7)
     ax.legend(fontsize=7, loc="upper right")
+    return fig
+
+
+# Fig 3.16: F/M -> ids of the published / corrected jump of A_min at ω_stag
+FIG3_16_JUMP_IDS = {0.1: ("ch3_fig3_16_jump_published_a01", "ch3_fig3_16_jump_corrected_a01"),
+                    0.2: ("ch3_fig3_16_jump_published_a02", "ch3_fig3_16_jump_corrected_a02"),
+                    0.4: ("ch3_fig3_16_jump_published_a04", "ch3_fig3_16_jump_corrected_a04")}
+
+
+def _fig3_16_closed_form(s: dict[str, Any], entries: dict[str, Any]
+                         ) -> tuple[dict[str, Any], dict[str, str]]:
+    """The jumps at ω_stag, printed values and the no-root statement of Fig 3.16."""
     obtained: dict[str, Any] = {}
-    for a, (id_pub, id_cor) in ((0.1, ("ch3_fig3_16_jump_published_a01",
-                                       "ch3_fig3_16_jump_corrected_a01")),
-                                (0.2, ("ch3_fig3_16_jump_published_a02",
-                                       "ch3_fig3_16_jump_corrected_a02")),
-                                (0.4, ("ch3_fig3_16_jump_published_a04",
-                                       "ch3_fig3_16_jump_corrected_a04"))):
+    for a, (id_pub, id_cor) in FIG3_16_JUMP_IDS.items():
         sv = _servo(s, a)
         ws = sv.omega_stag()
         low = float(sv.minimum_amplitude([ws * (1 - 1e-9)])[0])
@@ -491,65 +497,67 @@ def fig3_16(settings: dict[str, Any], entries: dict[str, Any]) -> TargetResult:
             sv.minimum_amplitude([ws * (1 + 1e-9)], "corrected")[0]) / low - 1)
     obtained["ch3_fig3_16_low_a01_w10"] = float(_servo(s, 0.1).minimum_amplitude([10.0])[0])
     obtained["ch3_fig3_16_low_a0_w5"] = float(_servo(s, 0.0).minimum_amplitude([5.0])[0])
-    # L1443 as printed: no self-oscillation of any kind at F/M = 0.4 (relay simulation,
-    # A = 0); the narrowed statement (no root of (3.41): no no-stagnation one) separately
-    at = entries["ch3_fig3_16_a04_no_touch"]["at"]
-    obtained["ch3_fig3_16_a04_no_touch"] = not _sustained(_servo(s, at["alpha"]), at)
     at = entries["ch3_fig3_16_a04_no_touch_no_stagnation"]["at"]
     obtained["ch3_fig3_16_a04_no_touch_no_stagnation"] = (
         _servo(s, at["alpha"]).self_oscillation() is None)
     obtained["ch3_fig3_16_a03_touch"] = float(_servo(s, 0.3).self_oscillation()[0])
-    # simulation decides the branches: low branch at 0.97/1.03 A_min, high branch below
-    # the published bound
-    for eid in ("ch3_fig3_16_sim_low_locked", "ch3_fig3_16_sim_low_unlocked"):
-        at = entries[eid]["at"]
-        sv = _servo(s, at["alpha"])
-        A_min = float(sv.minimum_amplitude([at["omega"]])[0])
-        locked = _locks(sv, at["A_over_Amin"] * A_min, at["omega"], at["t_end"])
-        obtained[eid] = locked if eid == "ch3_fig3_16_sim_low_locked" else not locked
-    sv = _servo(s, 0.4)
-    A_pub = float(sv.minimum_amplitude([35.0], "published")[0])
-    A_cor = float(sv.minimum_amplitude([35.0], "corrected")[0])
-    A_test = np.sqrt(A_pub * A_cor)  # geometric middle between the two bounds
-    obtained["ch3_fig3_16_sim_high_locks_below_published"] = _locks(sv, A_test, 35.0)
-    # L1410 as printed: below the published stagnation bound (3.38) no fundamental
-    # harmonic; tested at 0.9 of that bound
-    at = entries["ch3_fig3_16_high_branch_as_printed"]["at"]
-    sv_h = _servo(s, at["alpha"])
-    A_h = at["A_over_Apub"] * float(sv_h.minimum_amplitude([at["omega"]], "published")[0])
-    obtained["ch3_fig3_16_high_branch_as_printed"] = not _locks(sv_h, A_h, at["omega"],
-                                                                at["t_end"])
     # L1328: dead time shrinks the region against Fig 2.9 (L = 0): A_min is raised by L?
     at = entries["ch3_fig3_16_region_reduced_by_l"]["at"]
     A_L = float(_servo(s, at["alpha"]).minimum_amplitude([at["omega"]])[0])
     A_0 = float(_servo(s, at["alpha"], at["L_ref"]).minimum_amplitude([at["omega"]])[0])
     obtained["ch3_fig3_16_region_reduced_by_l"] = A_L > A_0
+    note = (f"A_min = {A_L:.4g} with L = {s['relay']['L']} against {A_0:.4g} without "
+            "dead time")
+    return obtained, {"ch3_fig3_16_region_reduced_by_l": note}
+
+
+def _fig3_16_simulated(s: dict[str, Any], entries: dict[str, Any]
+                       ) -> tuple[dict[str, Any], dict[str, str]]:
+    """The relay simulations that decide the branches of Fig 3.16."""
+    obtained: dict[str, Any] = {}
+    # L1443 as printed: no self-oscillation of any kind at F/M = 0.4 (relay simulation, A = 0)
+    at = entries["ch3_fig3_16_a04_no_touch"]["at"]
+    obtained["ch3_fig3_16_a04_no_touch"] = not _sustained(_servo(s, at["alpha"]), at)
+    # low branch at 0.97/1.03 A_min, high branch below the published bound
+    for eid in ("ch3_fig3_16_sim_low_locked", "ch3_fig3_16_sim_low_unlocked"):
+        at = entries[eid]["at"]
+        sv = _servo(s, at["alpha"])
+        A_min = float(sv.minimum_amplitude([at["omega"]])[0])
+        locked = locks_to_input(sv, at["A_over_Amin"] * A_min, at["omega"], at["t_end"])
+        obtained[eid] = locked if eid == "ch3_fig3_16_sim_low_locked" else not locked
+    sv = _servo(s, 0.4)
+    A_pub = float(sv.minimum_amplitude([35.0], "published")[0])
+    A_cor = float(sv.minimum_amplitude([35.0], "corrected")[0])
+    A_test = np.sqrt(A_pub * A_cor)  # geometric middle between the two bounds
+    obtained["ch3_fig3_16_sim_high_locks_below_published"] = locks_to_input(sv, A_test, 35.0)
+    note = (f"ω = 35, F/M = 0.4: simulated at A = {A_test:.4g} (published bound "
+            f"{A_pub:.4g}, corrected {A_cor:.4g})")
+    # L1410 as printed: below the published stagnation bound (3.38) no fundamental
+    # harmonic; tested at 0.9 of that bound
+    at = entries["ch3_fig3_16_high_branch_as_printed"]["at"]
+    sv_h = _servo(s, at["alpha"])
+    A_h = at["A_over_Apub"] * float(sv_h.minimum_amplitude([at["omega"]], "published")[0])
+    obtained["ch3_fig3_16_high_branch_as_printed"] = not locks_to_input(sv_h, A_h, at["omega"],
+                                                                        at["t_end"])
     # the corrected branch reaches A = 0 where theta_s = 0: a stagnating self-oscillation
     # (spec B7), which the relay simulation with A = 0 finds as well
-    w_b7 = brentq(lambda x: sv.stagnation(x)["theta_s"], sv.omega_stag() * 1.001,
-                  np.pi / sv.L * 0.999)
-    obtained["ch3_fig3_16_corrected_zero_a04"] = float(w_b7)
-    _, sw = _sim_period(sv, 0.0, 1.0, [0.1, 0.0], 6.0)
-    obtained["ch3_fig3_16_sim_stagnating_selfosc_a04"] = abs(
-        2 * np.pi / float(np.mean(np.diff(sw[-4:]))) / w_b7 - 1)
-    notes = {"ch3_fig3_16_sim_high_locks_below_published":
-             f"ω = 35, F/M = 0.4: simulated at A = {A_test:.4g} (published bound "
-             f"{A_pub:.4g}, corrected {A_cor:.4g})",
-             "ch3_fig3_16_region_reduced_by_l":
-             f"A_min = {A_L:.4g} with L = {s['relay']['L']} against {A_0:.4g} without dead time"}
-    return TargetResult(pd.concat(rows), fig, obtained, notes,
-                        parameters=f"KM = {s['relay']['KM']}, T1 = {s['relay']['T1']}, "
-                                   f"L = {s['relay']['L']}, F/M = {s['fig3_16']['alpha']} "
+    w_b7 = sv.stagnating_self_oscillation()
+    obtained["ch3_fig3_16_corrected_zero_a04"] = w_b7
+    _, sw = relay_delay_response(sv, 0.0, 1.0, [0.1, 0.0], 6.0)
+    obtained["ch3_fig3_16_sim_stagnating_selfosc_a04"] = abs(switching_frequency(sw) / w_b7 - 1)
+    return obtained, {"ch3_fig3_16_sim_high_locks_below_published": note}
+
+
+@target("hirai_fig3_16", entries=True)
+def fig3_16(settings: dict[str, Any], entries: dict[str, Any]) -> TargetResult:
+    s = settings["ch3"]
+    table = compute_fig3_16(s)
+    closed, notes = _fig3_16_closed_form(s, entries)
+    simulated, sim_notes = _fig3_16_simulated(s, entries)
+    obtained, notes = {**closed, **simulated}, {**sim_notes, **notes}
+    return TargetResult(table, plot_fig3_16(table, s), obtained, notes,
+                        parameters=f"{_relay_params(s)}, F/M = {s['fig3_16']['alpha']} "
                                    "(assumed, B2)")
-
-
-def _sim_period(servo: dt.RelayDeadTime, A: float, omega: float, x0, t_end: float):
-    """Simulated trajectory and the start of its last full frame-A period."""
-    loop = relay_delay_loop(servo.KM, servo.T1, servo.L, servo.alpha,
-                            lambda t: A * np.sin(omega * t))
-    traj = loop.simulate(x0, t_end, **SIM)
-    sw = switching_times(traj, upward=True)
-    return traj, sw
 
 
 # the ids of Fig 3.17 (a), (b) (config fig3_17.alpha = 0.1, 0.4), in the order of the builder
@@ -565,7 +573,7 @@ FIG3_17_IDS = {
 
 @target("hirai_fig3_17")
 def fig3_17(settings: dict[str, Any]) -> TargetResult:
-    s = _s(settings)
+    s = settings["ch3"]
     p = s["fig3_17"]
     A, w = p["A"], p["omega"]
     T = np.pi / w
@@ -575,7 +583,7 @@ def fig3_17(settings: dict[str, Any]) -> TargetResult:
     for ax, a, lab in zip(np.atleast_1d(axes), p["alpha"], "ab", strict=False):
         sv = _servo(s, a)
         th, v = sv.waveform(t, w)
-        traj, sw = _sim_period(sv, A, w, [0.0, 0.0], 8.0)
+        traj, sw = relay_delay_response(sv, A, w, [0.0, 0.0], 8.0)
         v_sim = traj.evaluate(sw[-2] + t[:-1])[1]
         ax.plot(t, v, "k-", label="closed form (3.22)-(3.24)")
         ax.plot(t[:-1:20], v_sim[::20], "o", ms=3, mfc="none", color="C3",
@@ -600,7 +608,7 @@ def fig3_17(settings: dict[str, Any]) -> TargetResult:
 
 @target("hirai_fig3_19")
 def fig3_19(settings: dict[str, Any]) -> TargetResult:
-    s = _s(settings)
+    s = settings["ch3"]
     p = s["fig3_19"]
     A, w, a = p["A"], p["omega"], p["alpha"]
     sv = _servo(s, a)
@@ -608,7 +616,7 @@ def fig3_19(settings: dict[str, Any]) -> TargetResult:
     T = st["half_period"]
     t = np.linspace(0, 2 * T, 801)
     th, v = sv.stagnation_waveform(t, w)
-    traj, sw = _sim_period(sv, A, w, [0.0, 0.0], 20.0)  # the dwell value converges slowly
+    traj, sw = relay_delay_response(sv, A, w, [0.0, 0.0], 20.0)  # the dwell value converges slowly
     # frame B starts when the output reaches +M: L after an upward switching
     v_sim = traj.evaluate(sw[-2] + sv.L + t[:-1])[1]
     fig, ax = new_figure()
@@ -629,8 +637,7 @@ def fig3_19(settings: dict[str, Any]) -> TargetResult:
                 "ch3_fig3_19_theta0": st["theta0"], "ch3_fig3_19_theta_s": st["theta_s"],
                 "ch3_fig3_19_v_013": float(sv.stagnation_waveform(0.13, w)[1]),
                 # L1414/L1418: the simulated steady response dwells (θ′ ≡ 0 segments)
-                "ch3_fig3_19_stagnates": any(m.s == 0 and t1 - t0 > 1e-9 and t0 > 10.0
-                                             for t0, t1, _, m in traj.segments),
+                "ch3_fig3_19_stagnates": dwells_after(traj, 10.0),
                 "ch3_fig3_19_stagnation_formulas_apply": bool(w > sv.omega_stag()
                                                               and st["T_stop"] <= sv.L),
                 "ch3_fig3_19_sim_waveform": float(np.max(np.abs(v_sim - v[:-1])))}
@@ -641,7 +648,7 @@ def fig3_19(settings: dict[str, Any]) -> TargetResult:
 
 @target("hirai_fig3_20", entries=True)
 def fig3_20(settings: dict[str, Any], entries: dict[str, Any]) -> TargetResult:
-    s = _s(settings)
+    s = settings["ch3"]
     T1 = s["relay"]["T1"]
     fig, ax = new_figure()
     rows = []
@@ -672,16 +679,15 @@ def fig3_20(settings: dict[str, Any], entries: dict[str, Any]) -> TargetResult:
 
 
 def _dwells(sv: dt.RelayDeadTime, A: float, omega: float) -> bool:
-    """Whether the simulated steady response has a dwell (friction-stuck segment)."""
-    traj, _ = _sim_period(sv, A, omega, [0.0, 0.0], 6.0)
-    return any(m.s == 0 and t1 - t0 > 1e-9 and t0 > 4.0 for t0, t1, _, m in traj.segments)
+    """Whether the simulated response from rest dwells (friction-stuck) after 4 s of 6."""
+    return dwells_after(relay_delay_response(sv, A, omega, [0.0, 0.0], 6.0)[0], 4.0)
 
 
 @target("hirai_fig3_21", entries=True)
 def fig3_21(settings: dict[str, Any], entries: dict[str, Any]) -> TargetResult:
-    s = _s(settings)
+    s = settings["ch3"]
     T1 = s["relay"]["T1"]
-    Ls = _grid(s["fig3_21"]["L"])
+    Ls = grids.linear(s["fig3_21"]["L"])
     astar = np.array([dt.self_oscillation_limit_alpha(L, T1) for L in Ls])
     fig, ax = new_figure()
     ax.plot(Ls, astar, "k-")
@@ -699,8 +705,8 @@ def fig3_21(settings: dict[str, Any], entries: dict[str, Any]) -> TargetResult:
     obtained["ch3_fig3_21_grows_then_shrinks"] = bool(np.argmax(astar) not in (0,))
     # α* at L = 0.05 vs Fig 3.16 and the relay simulation (A = 0): α = 0.3 oscillates
     sv = _servo(s, 0.3)
-    traj, sw = _sim_period(sv, 0.0, 1.0, [0.3, 0.0], 4.0)
-    obtained["ch3_fig3_21_sim_a03_omega"] = float(2 * np.pi / np.mean(np.diff(sw[-4:])))
+    _, sw = relay_delay_response(sv, 0.0, 1.0, [0.3, 0.0], 4.0)
+    obtained["ch3_fig3_21_sim_a03_omega"] = switching_frequency(sw)
     # L1476 as printed, at ±10 % of the boundary α*(L): below it the servo (A = 0)
     # self-oscillates, above it not; the narrowed statement: no root of (3.41) above
     for eid in ("ch3_fig3_21_below_selfosc", "ch3_fig3_21_above_no_selfosc",
@@ -760,7 +766,7 @@ def _plot_family(table: pd.DataFrame, col: str, ylabel: str):
 
 @target("hirai_fig3_22", entries=True)
 def fig3_22(settings: dict[str, Any], entries: dict[str, Any]) -> TargetResult:
-    s = _s(settings)
+    s = settings["ch3"]
     table = _self_osc_family(s)
     fig, ax = _plot_family(table, "omega", "ω [rad/s]")
     ax.set_yscale("log")
@@ -768,8 +774,8 @@ def fig3_22(settings: dict[str, Any], entries: dict[str, Any]) -> TargetResult:
         eid: _servo(s, e["at"]["alpha"], e["at"]["L"]).self_oscillation()[0]
         for eid, e in entries.items() if "at" in e}
     sv = _servo(s, 0.3)
-    traj, sw = _sim_period(sv, 0.0, 1.0, [0.3, 0.0], 4.0)
-    w_sim = float(2 * np.pi / np.mean(np.diff(sw[-4:])))
+    _, sw = relay_delay_response(sv, 0.0, 1.0, [0.3, 0.0], 4.0)
+    w_sim = switching_frequency(sw)
     obtained["ch3_fig3_22_sim_a03"] = abs(w_sim / sv.self_oscillation()[0] - 1)
     obtained["ch3_fig3_22_increasing"] = bool(all(
         np.all(np.diff(g.omega) > 0) for _, g in table[table.curve == "solid"].groupby("L")))
@@ -779,7 +785,7 @@ def fig3_22(settings: dict[str, Any], entries: dict[str, Any]) -> TargetResult:
 
 @target("hirai_fig3_23", entries=True)
 def fig3_23(settings: dict[str, Any], entries: dict[str, Any]) -> TargetResult:
-    s = _s(settings)
+    s = settings["ch3"]
     table = _self_osc_family(s)
     fig, ax = _plot_family(table, "phi2_deg", "φ2 = ω t0 [deg]")
     obtained = {}
@@ -798,14 +804,14 @@ def fig3_23(settings: dict[str, Any], entries: dict[str, Any]) -> TargetResult:
 
 @target("hirai_fig3_24")
 def fig3_24(settings: dict[str, Any]) -> TargetResult:
-    s = _s(settings)
+    s = settings["ch3"]
     a = s["fig3_24"]["alpha"]
     sv = _servo(s, a)
     w, t0 = sv.self_oscillation()
     T = np.pi / w
     t = np.linspace(0, 2 * T, 801)
     th, v = sv.waveform(t, w)
-    traj, sw = _sim_period(sv, 0.0, 1.0, [0.3, 0.0], 4.0)
+    traj, sw = relay_delay_response(sv, 0.0, 1.0, [0.3, 0.0], 4.0)
     v_sim = traj.evaluate(sw[-2] + t[:-1])[1]
     fig, ax = new_figure()
     ax.plot(t, v, "k-", label="closed form, Q(ω) = 0 (3.41)")
@@ -870,8 +876,8 @@ def _s1_obtained(case: sampled.PeriodicCase) -> dict[str, Any]:
 def text_ch3_s0(settings: dict[str, Any], entries: dict[str, Any]) -> TargetResult:
     """S-0 (sec. 2.2): sign of the limit-cycle stability criterion (3.10)/(3.11) along the
     describing-function curves of Fig 3.4; negative everywhere means 'unstable'."""
-    s = _s(settings)
-    w = _grid(s["omega"])
+    s = settings["ch3"]
+    w = grids.linear(s["omega"])
     rows = []
     fig, ax = new_figure()
     for z in s["zeta"]:
@@ -909,7 +915,7 @@ def _s1_rows(s: dict[str, Any]) -> tuple[pd.DataFrame, dict[str, Any]]:
     for a, lab in zip(p["alpha"], "ab", strict=False):
         sv = _servo(s, a)
         t0 = float(sv.t0(w))
-        traj, sw = _sim_period(sv, A, w, [0.0, 0.0], 8.0)
+        traj, sw = relay_delay_response(sv, A, w, [0.0, 0.0], 8.0)
         values = _s1_obtained(sampled.PeriodicCase(sv, A, w))
         # sampled where the output is +M and theta' > 0 (no transfer pending)
         t_mid = sw[-2] + (t0 + T) / 2
@@ -937,7 +943,7 @@ def _s1_rows(s: dict[str, Any]) -> tuple[pd.DataFrame, dict[str, Any]]:
 
 @target("hirai_text_ch3_s1")
 def text_ch3_s1(settings: dict[str, Any]) -> TargetResult:
-    s = _s(settings)
+    s = settings["ch3"]
     table, obtained = _s1_rows(s)
     fig, ax = new_figure()
     x = np.arange(len(table))
