@@ -7,7 +7,8 @@ COMPleib plants of ``--compleib`` are designed, in the same run, by
 
 - ``riccati``: the checked Riccati bisection :func:`servorepro.hinf.riccati_synthesis`
   (regular plants only), and
-- ``lmi``: the certified LMI synthesis :func:`servorepro.hinf.lmi_synthesis`.
+- ``lmi``: the certified LMI synthesis :func:`servorepro.hinf.lmi_synthesis`
+  (``--backend``: its default ``cvxpy`` or ``direct``).
 
 Printed: per plant the CPU time (``time.process_time``) of each method, their ratio, the
 levels found; then per method the exponent ``k`` of ``time ~ n**k`` fitted by least
@@ -17,7 +18,8 @@ machine; ``--quick`` for n = 5, 10, 20 only.
 
 Usage::
 
-    python benchmarks/hinf_scaling.py [--quick] [--sizes 5,10,20,40] [--compleib HE6,JE3]
+    python benchmarks/hinf_scaling.py [--quick] [--sizes 5,10,20,40] [--compleib HE6,CM1]
+        [--backend cvxpy|direct]
 """
 
 from __future__ import annotations
@@ -90,6 +92,8 @@ def main() -> None:
     ap.add_argument("--quick", action="store_true", help="n = 5, 10, 20 and no COMPleib")
     ap.add_argument("--sizes", default="5,10,20,40")
     ap.add_argument("--compleib", default="HE6,CM1")
+    ap.add_argument("--backend", default="cvxpy", choices=("cvxpy", "direct"),
+                    help="how lmi_synthesis hands its LMIs to Clarabel")
     args = ap.parse_args()
     warnings.simplefilter("ignore")
     sizes = [5, 10, 20] if args.quick else [int(s) for s in args.sizes.split(",")]
@@ -105,7 +109,8 @@ def main() -> None:
         regular = is_regular(partition(plant, nmeas, ncon))
         t_r, ric = _time(lambda p=plant, a=nmeas, b=ncon: riccati_synthesis(p, a, b)) \
             if regular else (math.nan, None)
-        t_l, lmi = _time(lambda p=plant, a=nmeas, b=ncon: lmi_synthesis(p, a, b))
+        t_l, lmi = _time(lambda p=plant, a=nmeas, b=ncon: lmi_synthesis(
+            p, a, b, backend=args.backend))
         if label.startswith("random"):
             for key, t in (("riccati", t_r), ("lmi", t_l)):
                 fit[key][0].append(n)
@@ -115,7 +120,8 @@ def main() -> None:
               f"{_level(ric) if ric is not None else 'singular':>13} {lmi_level:>11}",
               flush=True)
     for key, (ns, ts) in fit.items():
-        print(f"# {key}: time ~ n^{_exponent(ns, ts):.2f} (log-log least squares over "
+        name = key if key == "riccati" else f"lmi ({args.backend})"
+        print(f"# {name}: time ~ n^{_exponent(ns, ts):.2f} (log-log least squares over "
               f"n = {', '.join(map(str, ns))}; CPU seconds)")
 
 

@@ -5,16 +5,18 @@ at their Table 2 gammas, type 4 at the 1 ms gamma of Fig. 7 and at the mass-stud
 and, with ``--sweep``, every LMI design of the gamma sweep (Fig. 5), this times in the same
 run, alternating the two methods:
 
-- ``lmi``: :func:`servorepro.hinf.lmi_synthesis` at the configured back-off (what
-  ``design_hinf(method="lmi")`` calls);
+- ``lmi``: :func:`servorepro.hinf.lmi_synthesis` at the configured back-off, with its
+  default ``backend="cvxpy"`` (what ``design_hinf(method="lmi")`` calls) and with
+  ``backend="direct"`` (conic data handed to Clarabel directly);
 - ``riccati``: the checked Riccati bisection :func:`servorepro.hinf.riccati_synthesis` of
   the same plant -- for types 3/4 (``D21 = 0``, singular) of the regularised variant the
   pipeline designs beside it (fictitious disturbance ``eps * shape`` on y3).
 
 It prints per design the CPU time (``time.process_time``, the whole process) and the
 least wall-clock time over ``--repeats`` runs of each method, their ratio, the LMI optimum
-against the Riccati level and the achieved norm against the design level. ``--profile``
-adds a cProfile of one LMI design per plant (the 15 most expensive functions).
+against the Riccati level, the achieved norm against the design level and the two
+backends against each other. ``--profile`` adds a cProfile of one LMI design per plant and
+backend (the 15 most expensive functions).
 
 Usage::
 
@@ -81,10 +83,10 @@ def _variant(cfg: dict, weights: rw.Weights) -> rw.Weights:
                                    "y3": tuple(v["eps"] * x for x in v["shape"])})
 
 
-def _profile(plant, nmeas: int, ncon: int, backoff: float) -> str:
+def _profile(plant, nmeas: int, ncon: int, backoff: float, backend: str) -> str:
     prof = cProfile.Profile(time.process_time)
     prof.enable()
-    lmi_synthesis(plant, nmeas, ncon, backoff=backoff)
+    lmi_synthesis(plant, nmeas, ncon, backoff=backoff, backend=backend)
     prof.disable()
     buf = io.StringIO()
     pstats.Stats(prof, stream=buf).sort_stats("tottime").print_stats(15)
@@ -104,33 +106,42 @@ def main() -> None:
     veh = rw.VehicleParameters(**cfg["vehicle"])
     weights = rw.Weights.from_config(cfg["weights"])
     backoff = float(cfg["backoff"])
-    print(f"{'design':>14} {'gamma':>8} {'lmi cpu':>8} {'ric cpu':>8} {'cpu x':>6} "
-          f"{'lmi wall':>8} {'ric wall':>8} {'wall x':>6} {'lmi opt':>12} {'opt/ric-1':>10} "
-          f"{'achieved':>12} {'ach/level':>9}  lmi path")
-    ratios, worst = [], 0.0
+    print(f"{'design':>14} {'gamma':>6} {'backend':>7} {'lmi cpu':>8} {'ric cpu':>8} "
+          f"{'cpu x':>6} {'lmi wall':>8} {'ric wall':>8} {'wall x':>6} {'lmi opt':>12} "
+          f"{'opt/ric-1':>10} {'achieved':>12} {'ach/level':>9}  lmi path")
+    ratios: dict[str, list[float]] = {"cvxpy": [], "direct": []}
+    worst = dict.fromkeys(ratios, 0.0)
     for label, ctype, g in _designs(cfg, args.sweep):
         gp = rw.generalized_plant(veh, ctype, g, weights)
         ric_w = weights if weights.has_noise(rw.controller_type(ctype).measured) else \
             _variant(cfg, weights)
         gr = rw.generalized_plant(veh, ctype, g, ric_w)
-        lmi_c, lmi_w, ric_c, ric_w_t = [], [], [], []
-        res = ric = None
-        for _ in range(args.repeats):  # alternate: the two methods see the same load
-            c, w, res = _timed(lambda p=gp: lmi_synthesis(p.system, p.nmeas, p.ncon,
-                                                          backoff=backoff), 1)
-            lmi_c.append(c)
-            lmi_w.append(w)
-            c, w, ric = _timed(lambda p=gr: riccati_synthesis(p.system, p.nmeas, p.ncon), 1)
-            ric_c.append(c)
-            ric_w_t.append(w)
-        lc, lw, rc, rwt = min(lmi_c), min(lmi_w), min(ric_c), min(ric_w_t)
-        ratios.append(lc / rc)
-        worst = max(worst, lc)
-        opt = res.info["gamma_opt"]
-        print(f"{label:>14} {g:8.4g} {lc:8.3f} {rc:8.3f} {lc / rc:6.2f} {lw:8.3f} {rwt:8.3f} "
-              f"{lw / rwt:6.2f} {opt:12.9g} {opt / ric.gamma_certified - 1:+10.2e} "
-              f"{res.gamma:12.9g} {res.gamma / res.gamma_certified:9.6f}  "
-              f"{res.info['variant']}, {len(res.info['level_attempts'])} level solves")
+        times: dict[str, list[tuple[float, float]]] = {"riccati": [], **{k: [] for k in ratios}}
+        out: dict[str, object] = {}
+        for _ in range(args.repeats):  # alternate: the methods see the same load
+            c, w, out["riccati"] = _timed(
+                lambda p=gr: riccati_synthesis(p.system, p.nmeas, p.ncon), 1)
+            times["riccati"].append((c, w))
+            for be in ratios:
+                c, w, out[be] = _timed(lambda p=gp, be=be: lmi_synthesis(
+                    p.system, p.nmeas, p.ncon, backoff=backoff, backend=be), 1)
+                times[be].append((c, w))
+        rc, rwt = (min(t[i] for t in times["riccati"]) for i in (0, 1))
+        ric = out["riccati"]
+        for be in ratios:
+            lc, lw = (min(t[i] for t in times[be]) for i in (0, 1))
+            res = out[be]
+            ratios[be].append(lc / rc)
+            worst[be] = max(worst[be], lc)
+            opt = res.info["gamma_opt"]
+            print(f"{label:>14} {g:6.4g} {be:>7} {lc:8.3f} {rc:8.3f} {lc / rc:6.2f} {lw:8.3f} "
+                  f"{rwt:8.3f} {lw / rwt:6.2f} {opt:12.9g} "
+                  f"{opt / ric.gamma_certified - 1:+10.2e} {res.gamma:12.9g} "
+                  f"{res.gamma / res.gamma_certified:9.6f}  {res.info['variant']}, "
+                  f"{len(res.info['level_attempts'])} level solves")
+        dev = (out["direct"].info["gamma_opt"] / out["cvxpy"].info["gamma_opt"] - 1,
+               out["direct"].gamma / out["cvxpy"].gamma - 1)
+        print(f"{'':>14} direct vs cvxpy: optimum {dev[0]:+.2e}, achieved norm {dev[1]:+.2e}")
         if args.hinfsyn:
             t0 = time.process_time()
             try:
@@ -141,11 +152,14 @@ def main() -> None:
             except Exception as exc:  # noqa: BLE001 - reported, benchmark goes on
                 print(f"{'':>14} hinfsyn: {type(exc).__name__}: {str(exc)[:80]}")
         if args.profile:
-            print(_profile(gp.system, gp.nmeas, gp.ncon, backoff))
-    gm = math.exp(sum(math.log(r) for r in ratios) / len(ratios))
-    print(f"# CPU time LMI / checked Riccati: geometric mean {gm:.3g}, max {max(ratios):.3g} "
-          f"over {len(ratios)} designs; slowest LMI design {worst:.3f} s CPU "
-          f"(least of {args.repeats} runs each)")
+            for be in ratios:
+                print(f"--- profile, backend {be}")
+                print(_profile(gp.system, gp.nmeas, gp.ncon, backoff, be))
+    for be, rs in ratios.items():
+        gm = math.exp(sum(math.log(r) for r in rs) / len(rs))
+        print(f"# backend {be}: CPU time LMI / checked Riccati: geometric mean {gm:.3g}, "
+              f"max {max(rs):.3g} over {len(rs)} designs; slowest LMI design "
+              f"{worst[be]:.3f} s CPU (least of {args.repeats} runs each)")
 
 
 if __name__ == "__main__":

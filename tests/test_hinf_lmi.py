@@ -315,9 +315,8 @@ def _tamper_levels(monkeypatch, calls: int, factor: float) -> list[int]:
         status, x, t = real(prob, solver, options)
         if prob.minimises is not None and x is not None and seen[0] < calls:
             seen[0] += 1
-            x = x.copy()
-            x[prob.blocks[prob.minimises].start] *= factor
-            return "optimal_inaccurate", x, t
+            name = prob.minimises
+            return "optimal_inaccurate", prob.with_value(x, name, factor * prob.value(x, name)), t
         return status, x, t
 
     monkeypatch.setattr(lmi_mod, "_solve", solve)
@@ -419,6 +418,20 @@ def test_riccati_level_on_regular_plants(monkeypatch) -> None:
     assert res.info["gamma_opt"] == pytest.approx(g_opt, rel=1e-4)
     assert res.info["gamma_lower"] <= res.gamma
     assert res.gamma <= res.gamma_certified * (1 + 1e-4)
+
+
+@pytest.mark.parametrize("name", ["REA3", "AC4", "BBMX07_example"])
+def test_direct_backend_is_certified(name: str) -> None:
+    # The conic data handed to Clarabel directly: another numerical path, the same checks.
+    b = load_benchmark(name)
+    res = lmi_synthesis(b.plant, b.nmeas, b.ncon, backend="direct")
+    tol = 1e-2 if name == "AC4" else 1e-3
+    assert res.certified and res.info["gamma_opt"] == pytest.approx(b.gamma_ref, rel=tol)
+    assert res.gamma <= res.gamma_certified * (1 + 1e-4)
+    assert ab13dd(closed_loop(b.plant, res.controller, b.nmeas, b.ncon)) == pytest.approx(
+        res.gamma, rel=1e-6)
+    with pytest.raises(ValueError, match="backend"):
+        lmi_synthesis(b.plant, b.nmeas, b.ncon, backend="nope")
 
 
 def test_rea3_is_certified_and_its_attempts_recorded() -> None:

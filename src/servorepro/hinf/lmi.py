@@ -4,8 +4,10 @@ Bounded-real-lemma LMI of the closed loop, linearised by the change of variables
 Scherer, Gahinet & Chilali (1997, IEEE TAC 42(7)); the plant is first rescaled
 (:func:`~servorepro.hinf.scaling.scale_plant`: without it Clarabel ends 1.5–54 % above
 the optimum or fails on the railway plant) and ``D22`` is removed by loop shifting. The
-LMIs are handed to Clarabel as conic data built in numpy (:mod:`servorepro.hinf.sdp`):
-through cvxpy, canonicalising them cost as much as solving them.
+LMIs reach Clarabel as cvxpy expressions (:mod:`servorepro.hinf.lmi_cvxpy`, default) or,
+with ``backend="direct"``, as conic data built in numpy (:mod:`servorepro.hinf.sdp`),
+which skips cvxpy's canonicalisation (as costly as the solve) but follows another numerical
+path.
 
 Two stages: (1) minimise ``gamma`` (the LMI optimum ``gamma_opt``), by default in the
 projection LMI of Gahinet & Apkarian (1994), which has fewer variables and stays within
@@ -47,6 +49,7 @@ import cvxpy as cp
 import numpy as np
 from scipy import linalg
 
+from servorepro.hinf import lmi_cvxpy
 from servorepro.hinf.certificate import projection_data, verified_level
 from servorepro.hinf.norms import hinf_norm
 from servorepro.hinf.plant import (
@@ -158,15 +161,45 @@ def _cov_problem(p: Partition, feedthrough: bool, scalar: str | None = None
     return prog, v
 
 
-def _values(prog: SDP, x: np.ndarray, p: Partition) -> tuple:
+def _cov_min_problem(p: Partition, margin: float, feedthrough: bool) -> SDP:
+    """The change-of-variables LMI minimising its level ``g``."""
+    n = p.A.shape[0]
+    prob, v = _cov_problem(p, feedthrough, "g")
+    one = prob.one
+    prob.lmi(_lmi(prob, p, v, v["g"]), "<<", -margin)
+    prob.lmi(bmat([[v["X"], one * np.eye(n)], [one * np.eye(n), v["Y"]]]), ">>", margin)
+    prob.bound("g", lower=0.0)
+    prob.minimise("g")
+    return prob
+
+
+def _fixed_level_problems(p: Partition, level: float, margin: float, feedthrough: bool
+                          ) -> tuple[SDP, SDP]:
+    """The fixed-level design (maximise the conditioning ``b``) and plain feasibility."""
+    n = p.A.shape[0]
+    prob, v = _cov_problem(p, feedthrough, "b")
+    b_eye = v["b"][:, None, None] * np.eye(n)
+    prob.lmi(_lmi(prob, p, v, level), "<<", -margin)
+    prob.lmi(bmat([[v["X"], b_eye], [b_eye, v["Y"]]]), ">>")
+    prob.bound("b", lower=1.0, upper=_BETA_MAX)
+    prob.maximise("b")
+    feas, v = _cov_problem(p, feedthrough)
+    one = feas.one
+    feas.lmi(_lmi(feas, p, v, level), "<<", -margin)
+    feas.lmi(bmat([[v["X"], one * np.eye(n)], [one * np.eye(n), v["Y"]]]), ">>", margin)
+    return prob, feas
+
+
+def _values(prog, x, p: Partition) -> tuple:
     """``(X, Y, Ah, Bh, Ch, Dh)`` of a change-of-variables solution."""
     d = p.dims
-    dh = prog.value(x, "Dh") if "Dh" in prog.blocks else np.zeros((d["nu"], d["ny"]))
+    dh = prog.value(x, "Dh") if prog.has("Dh") else np.zeros((d["nu"], d["ny"]))
     return tuple(prog.value(x, k) for k in ("X", "Y", "Ah", "Bh", "Ch")) + (dh,)
 
 
-def _solve(prob: SDP, solver: str, options: dict) -> tuple[str, np.ndarray | None, float]:
-    """Solve one program: ``(status, solution vector or None, wall-clock seconds)``."""
+def _solve(prob, solver: str, options: dict) -> tuple[str, object, float]:
+    """Solve one program (an :class:`SDP` or a :class:`~.lmi_cvxpy.CvxpyProgram`):
+    ``(status, solution or None, wall-clock seconds)``."""
     return prob.solve(solver, options)
 
 
@@ -230,7 +263,8 @@ def _consistent(verified: float, claimed: float, rtol: float, atol: float) -> bo
 def _level_search(cur: ct.StateSpace, nmeas: int, ncon: int, method: str, margin: float,
                   feedthrough: bool, solver: str, options: dict, refinements: int,
                   level_rtol: float, atol: float, statuses: dict, timings: dict,
-                  tag: str) -> tuple[float, ct.StateSpace, list[dict], tuple | None]:
+                  tag: str, backend: str = "cvxpy"
+                  ) -> tuple[float, ct.StateSpace, list[dict], tuple | None]:
     """Optimal level in one variant, every solve checked by :func:`verified_level`.
 
     Projection method: solve, then re-solve ``refinements`` times in the coordinates that
@@ -247,7 +281,8 @@ def _level_search(cur: ct.StateSpace, nmeas: int, ncon: int, method: str, margin
     if method == "projection":
         for i in range(refinements + 1):
             p = partition(cur, nmeas, ncon)
-            prob = _projection_problem(p, margin)
+            prob = (_projection_problem(p, margin) if backend == "direct"
+                    else lmi_cvxpy.projection_problem(p, margin))
             key = ("minimise" if i == 0 else f"minimise[refined {i}]") + tag
             statuses[key], sol, timings[key] = _solve(prob, solver, options)
             rec = {"stage": key, "status": statuses[key], "gamma": math.nan,
@@ -272,13 +307,8 @@ def _level_search(cur: ct.StateSpace, nmeas: int, ncon: int, method: str, margin
             rec["cond_T_next"] = binfo["cond_T"]
     else:
         p = partition(cur, nmeas, ncon)
-        n = p.A.shape[0]
-        prob, v = _cov_problem(p, feedthrough, "g")
-        one = prob.one
-        prob.lmi(_lmi(prob, p, v, v["g"]), "<<", -margin)
-        prob.lmi(bmat([[v["X"], one * np.eye(n)], [one * np.eye(n), v["Y"]]]), ">>", margin)
-        prob.bound("g", lower=0.0)
-        prob.minimise("g")
+        prob = (_cov_min_problem(p, margin, feedthrough) if backend == "direct"
+                else lmi_cvxpy.cov_min_problem(p, margin, feedthrough))
         key = "minimise" + tag
         statuses[key], sol, timings[key] = _solve(prob, solver, options)
         rec = {"stage": key, "status": statuses[key], "gamma": math.nan,
@@ -304,7 +334,8 @@ def lmi_synthesis(plant: ct.StateSpace, nmeas: int, ncon: int, *,
                   solver_options: dict | None = None, norm_rtol: float = 1e-8,
                   level_method: str = "projection", escalations: int = 2,
                   refinements: int = 1, retries: bool = True, cert_rtol: float = 1e-4,
-                  cert_atol: float | None = None, level_rtol: float = 1e-4) -> HinfResult:
+                  cert_atol: float | None = None, level_rtol: float = 1e-4,
+                  backend: str = "cvxpy") -> HinfResult:
     """H∞ synthesis by the scaled change-of-variables LMI (Clarabel); certified.
 
     A result is returned only when it is **certified**: its controller, rebuilt and mapped
@@ -358,10 +389,8 @@ def lmi_synthesis(plant: ct.StateSpace, nmeas: int, ncon: int, *,
         Factor >= 1 above the optimum at which the controller is built (ignored when
         ``gamma`` is given). ``1`` builds it from the minimiser itself (``"cov_min"``).
     solver : str, optional
-        ``"CLARABEL"`` (called directly with the conic data of
-        :class:`~servorepro.hinf.sdp.SDP`, one thread unless ``solver_options`` says
-        ``max_threads``) or another installed cvxpy SDP solver (``"SCS"``, ...; the same
-        data through cvxpy).
+        ``"CLARABEL"`` or another installed cvxpy SDP solver (``"SCS"``, ...; with
+        ``backend="direct"`` it gets the conic data through cvxpy).
     scaling : bool, optional
         Rescale the plant first (I/O normalisation, time scaling, balancing).
     margin : float, optional
@@ -369,8 +398,8 @@ def lmi_synthesis(plant: ct.StateSpace, nmeas: int, ncon: int, *,
     feedthrough : bool, optional
         Allow a controller feedthrough ``Dk`` (default: strictly proper, ``Dk = 0``).
     solver_options : dict, optional
-        Clarabel settings (``DefaultSettings`` attributes) or, for another solver, options
-        of ``cvxpy.Problem.solve``.
+        Clarabel settings (``DefaultSettings`` attributes; ``max_threads`` defaults to 1)
+        or, for another solver, options of ``cvxpy.Problem.solve``.
     norm_rtol : float, optional
         Accuracy of the recomputed closed-loop norm.
     level_method : {"projection", "cov", "cov_min"}, optional
@@ -398,6 +427,15 @@ def lmi_synthesis(plant: ct.StateSpace, nmeas: int, ncon: int, *,
         (COMPleib AC1) can be certified.
     level_rtol : float, optional
         How far the level verified from ``R``, ``S`` may exceed the solver's level.
+    backend : {"cvxpy", "direct"}, optional
+        How the LMIs reach the solver. ``"cvxpy"`` (default): cvxpy expressions
+        (:mod:`~servorepro.hinf.lmi_cvxpy`), canonicalised by cvxpy for every solve -- the
+        numerical path of the published results. ``"direct"``: conic data built in numpy
+        (:mod:`~servorepro.hinf.sdp`) handed to Clarabel: about half the CPU
+        time on the railway plants, the same optimal levels within 2e-7 and achieved norms
+        within 3e-5 there, but a different interior-point solution, so a different
+        near-optimal controller; quantities that depend on the controller beyond its norm
+        (fast poles, robustness to plant changes) can differ widely.
 
     Returns
     -------
@@ -429,10 +467,13 @@ def lmi_synthesis(plant: ct.StateSpace, nmeas: int, ncon: int, *,
     """
     t_start = time.perf_counter()
     p0 = partition(plant, nmeas, ncon)
-    installed = cp.installed_solvers()
-    if solver not in installed:
-        raise ValueError(f"solver must be one of the installed cvxpy solvers "
-                         f"{', '.join(installed)}; got {solver!r}")
+    if solver != "CLARABEL":  # Clarabel is a dependency; asking cvxpy costs 30 ms
+        installed = cp.installed_solvers()
+        if solver not in installed:
+            raise ValueError(f"solver must be one of the installed cvxpy solvers "
+                             f"{', '.join(installed)}; got {solver!r}")
+    if backend not in ("cvxpy", "direct"):
+        raise ValueError(f"backend must be 'cvxpy' or 'direct', got {backend!r}")
     methods = ("projection", "cov", "cov_min")
     if level_method not in methods:
         raise ValueError(f"level_method must be one of {', '.join(methods)}; "
@@ -452,6 +493,10 @@ def lmi_synthesis(plant: ct.StateSpace, nmeas: int, ncon: int, *,
     if not (math.isfinite(atol) and atol >= 0.0):
         raise ValueError(f"cert_atol must be None or finite and >= 0, got {cert_atol}")
     options = dict(solver_options or {})
+    if solver == "CLARABEL":
+        # One thread: the problems are small, and on a shared machine a second thread only
+        # contends (the railway designs are bit-identical with one or two threads).
+        options.setdefault("max_threads", 1)
     dims = p0.describe()
     need_level = gamma is None
     method = "cov_min" if need_level and (backoff == 1.0 or level_method == "cov_min") \
@@ -496,7 +541,7 @@ def lmi_synthesis(plant: ct.StateSpace, nmeas: int, ncon: int, *,
         p = partition(coords, nmeas, ncon)
         tried.append(lev)
         sol, beta = _fixed_level(p, lev, mrg, feedthrough, solver, opts, statuses, timings,
-                                 tag)
+                                 tag, backend)
         if sol is None:
             return {"reason": f"fixed-level solve failed at {lev:.8g}"}
         try:
@@ -564,7 +609,7 @@ def lmi_synthesis(plant: ct.StateSpace, nmeas: int, ncon: int, *,
         if search or method == "cov_min":
             lvl, coords_v, recs, sol = _level_search(
                 scaled, nmeas, ncon, method, mrg, feedthrough, solver, opts, refinements,
-                level_rtol, atol, statuses, timings, tag)
+                level_rtol, atol, statuses, timings, tag, backend)
             level_attempts += [{"variant": var.label, **r} for r in recs]
             if math.isfinite(lvl):
                 coords = coords_v
@@ -651,29 +696,21 @@ def _join(statuses: dict[str, str]) -> str:
 
 
 def _fixed_level(p: Partition, level: float, margin: float, feedthrough: bool, solver: str,
-                 options: dict, statuses: dict, timings: dict,
-                 tag: str) -> tuple[tuple | None, float]:
+                 options: dict, statuses: dict, timings: dict, tag: str,
+                 backend: str = "cvxpy") -> tuple[tuple | None, float]:
     """Solve the change-of-variables LMI at a fixed level, maximising the conditioning."""
-    n = p.A.shape[0]
-    prob, v = _cov_problem(p, feedthrough, "b")
-    lmi_level = _lmi(prob, p, v, level)
-    b_eye = v["b"][:, None, None] * np.eye(n)
-    prob.lmi(lmi_level, "<<", -margin)
-    prob.lmi(bmat([[v["X"], b_eye], [b_eye, v["Y"]]]), ">>")
-    prob.bound("b", lower=1.0, upper=_BETA_MAX)
-    prob.maximise("b")
+    if backend == "direct":
+        prob, feas = _fixed_level_problems(p, level, margin, feedthrough)
+    else:
+        prob, feas = lmi_cvxpy.fixed_level_problems(p, level, margin, _BETA_MAX, feedthrough)
     key = f"condition{tag}"
     statuses[key], sol, timings[key] = _solve(prob, solver, options)
     if statuses[key] in _OK and sol is not None:
         return _values(prob, sol, p), prob.value(sol, "b")
     # Clarabel sometimes stalls on the conditioning objective; a plain feasibility problem
     # at the same level still gives a valid (less well-conditioned) design.
-    prob, v = _cov_problem(p, feedthrough)
-    one = prob.one
-    prob.lmi(_lmi(prob, p, v, level), "<<", -margin)
-    prob.lmi(bmat([[v["X"], one * np.eye(n)], [one * np.eye(n), v["Y"]]]), ">>", margin)
     key = f"feasibility{tag}"
-    statuses[key], sol, timings[key] = _solve(prob, solver, options)
+    statuses[key], sol, timings[key] = _solve(feas, solver, options)
     if statuses[key] in _OK and sol is not None:
-        return _values(prob, sol, p), 1.0
+        return _values(feas, sol, p), 1.0
     return None, math.nan

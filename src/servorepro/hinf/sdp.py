@@ -300,6 +300,36 @@ class SDP:
             status, x = _cvxpy(q, a, b, cones, solver, dict(options or {}))
         return status, x, time.perf_counter() - t0
 
+    def has(self, name: str) -> bool:
+        """Whether ``name`` is one of the unknowns.
+
+        Parameters
+        ----------
+        name : str
+
+        Returns
+        -------
+        bool
+        """
+        return name in self.blocks
+
+    def with_value(self, x: NDArray, name: str, value: float) -> NDArray:
+        """A copy of the solution ``x`` with the scalar unknown ``name`` set to ``value``.
+
+        Parameters
+        ----------
+        x : ndarray, shape (size,)
+        name : str
+        value : float
+
+        Returns
+        -------
+        ndarray, shape (size,)
+        """
+        out = np.array(x, float)
+        out[self.blocks[name].start] = value
+        return out
+
     def value(self, x: NDArray, name: str) -> NDArray | float:
         """The unknown ``name`` from a solution vector.
 

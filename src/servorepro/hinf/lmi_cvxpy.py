@@ -1,0 +1,255 @@
+"""The LMIs of :mod:`servorepro.hinf.lmi` in cvxpy (``backend="cvxpy"``, the default).
+
+The same three problems as the direct conic data of :mod:`servorepro.hinf.sdp` -- the
+projection LMI for the optimal level, the change-of-variables minimiser and the
+fixed-level design (conditioning objective, then plain feasibility) -- written as cvxpy
+expressions. cvxpy re-canonicalises every problem (about as costly as Clarabel's solve on
+the railway plants), but this is the numerical path of every published result so far: the
+interior-point solution, and with it the controller of a near-optimal design, depends on
+how the problem is handed to the solver (see the ``backend`` notes of
+:func:`~servorepro.hinf.lmi_synthesis`).
+
+Each builder returns a :class:`CvxpyProgram`, which :func:`servorepro.hinf.lmi` uses like
+an :class:`~servorepro.hinf.sdp.SDP`: ``solve``, ``value``, ``has``, ``minimises``.
+"""
+
+from __future__ import annotations
+
+import time
+import warnings
+
+import cvxpy as cp
+import numpy as np
+from scipy import linalg
+
+from servorepro.hinf.plant import Partition
+
+__all__ = ["CvxpyProgram", "cov_min_problem", "fixed_level_problems", "projection_problem"]
+
+
+class CvxpyProgram:
+    """A cvxpy problem with its named unknowns, solved like an :class:`~.sdp.SDP`.
+
+    Parameters
+    ----------
+    prob : cvxpy.Problem
+    unknowns : dict of str to cvxpy.Variable or ndarray
+        Named unknowns (constants, e.g. a zero ``Dh``, are returned as they are).
+    minimises : str, optional
+        The scalar unknown the objective minimises.
+    """
+
+    def __init__(self, prob: cp.Problem, unknowns: dict, minimises: str | None = None):
+        self.prob = prob
+        self.unknowns = unknowns
+        self.minimises = minimises
+
+    def solve(self, solver: str, options: dict) -> tuple[str, dict | None, float]:
+        """Solve; never raises for a solver failure.
+
+        Parameters
+        ----------
+        solver : str
+            An installed cvxpy solver.
+        options : dict
+            Passed to ``cvxpy.Problem.solve``.
+
+        Returns
+        -------
+        status : str
+        values : dict of str to ndarray or float, or None
+            The unknowns' values (``None`` when the solver returned none).
+        seconds : float
+            Wall-clock time [s].
+        """
+        t0 = time.perf_counter()
+        try:
+            with warnings.catch_warnings():
+                # An inaccurate solve is not hidden: its status is recorded and acted on
+                # (ranked below clean solves, flagged in the result's status).
+                warnings.filterwarnings("ignore", message="Solution may be inaccurate")
+                self.prob.solve(solver=solver, **options)
+            status = str(self.prob.status)
+        except cp.error.SolverError as exc:
+            status = f"solver error ({str(exc).split('.')[0]})"
+        values = {k: (v.value if isinstance(v, cp.Variable) else v)
+                  for k, v in self.unknowns.items()}
+        if any(v is None for v in values.values()):
+            values = None
+        return status, values, time.perf_counter() - t0
+
+    def value(self, x: dict, name: str):
+        """The value of unknown ``name`` (float for a scalar).
+
+        Parameters
+        ----------
+        x : dict
+            From :meth:`solve`.
+        name : str
+
+        Returns
+        -------
+        ndarray or float
+        """
+        v = x[name]
+        return float(v) if np.ndim(v) == 0 else v
+
+    def has(self, name: str) -> bool:
+        """Whether ``name`` is one of the unknowns.
+
+        Parameters
+        ----------
+        name : str
+
+        Returns
+        -------
+        bool
+        """
+        return name in self.unknowns
+
+    def with_value(self, x: dict, name: str, value) -> dict:
+        """A copy of the solution ``x`` with ``name`` set to ``value``.
+
+        Parameters
+        ----------
+        x : dict
+        name : str
+        value : float or ndarray
+
+        Returns
+        -------
+        dict
+        """
+        return {**x, name: value}
+
+
+def _lmi(p: Partition, x, y, ah, bh, ch, dh, gamma) -> cp.Expression:
+    """The SGC97 bounded-real LMI (``D22 = 0``), symmetric by construction."""
+    nw, nz = p.B1.shape[1], p.C1.shape[0]
+    a_dc = p.A + p.B2 @ dh @ p.C2
+    m11 = p.A @ x + x @ p.A.T + p.B2 @ ch + ch.T @ p.B2.T
+    m21 = ah + a_dc.T
+    m22 = p.A.T @ y + y @ p.A + bh @ p.C2 + p.C2.T @ bh.T
+    m31 = (p.B1 + p.B2 @ dh @ p.D21).T
+    m32 = (y @ p.B1 + bh @ p.D21).T
+    m41 = p.C1 @ x + p.D12 @ ch
+    m42 = p.C1 + p.D12 @ dh @ p.C2
+    m43 = p.D11 + p.D12 @ dh @ p.D21
+    gi_w, gi_z = gamma * np.eye(nw), gamma * np.eye(nz)
+    m = cp.bmat([[m11, m21.T, m31.T, m41.T],
+                 [m21, m22, m32.T, m42.T],
+                 [m31, m32, -gi_w, m43.T],
+                 [m41, m42, m43, -gi_z]])
+    return (m + m.T) / 2
+
+
+def projection_problem(p: Partition, margin: float) -> CvxpyProgram:
+    """Gahinet–Apkarian (1994) projection LMI in ``(R, S, g)``, minimising ``g``.
+
+    Parameters
+    ----------
+    p : Partition
+        Plant blocks (``D22 = 0``), ``n`` states.
+    margin : float
+        Strictness of the inequalities (absolute).
+
+    Returns
+    -------
+    CvxpyProgram
+        Unknowns ``R``, ``S`` (``n x n``), ``g`` (the level).
+    """
+    n, nw, nz = p.A.shape[0], p.B1.shape[1], p.C1.shape[0]
+    nr = linalg.null_space(np.hstack([p.B2.T, p.D12.T]))
+    ns = linalg.null_space(np.hstack([p.C2, p.D21]))
+    r = cp.Variable((n, n), symmetric=True)
+    s = cp.Variable((n, n), symmetric=True)
+    g = cp.Variable(nonneg=True)
+    cons = []
+    if nr.shape[1]:
+        big = cp.bmat([[p.A @ r + r @ p.A.T, r @ p.C1.T, p.B1],
+                       [p.C1 @ r, -g * np.eye(nz), p.D11],
+                       [p.B1.T, p.D11.T, -g * np.eye(nw)]])
+        t = linalg.block_diag(nr, np.eye(nw))
+        m = t.T @ big @ t
+        cons.append((m + m.T) / 2 << -margin * np.eye(m.shape[0]))
+    if ns.shape[1]:
+        big = cp.bmat([[p.A.T @ s + s @ p.A, s @ p.B1, p.C1.T],
+                       [p.B1.T @ s, -g * np.eye(nw), p.D11.T],
+                       [p.C1, p.D11, -g * np.eye(nz)]])
+        t = linalg.block_diag(ns, np.eye(nz))
+        m = t.T @ big @ t
+        cons.append((m + m.T) / 2 << -margin * np.eye(m.shape[0]))
+    cpl = cp.bmat([[r, np.eye(n)], [np.eye(n), s]])
+    cons.append((cpl + cpl.T) / 2 >> 0)
+    return CvxpyProgram(cp.Problem(cp.Minimize(g), cons), {"R": r, "S": s, "g": g}, "g")
+
+
+def _variables(p: Partition, feedthrough: bool) -> dict:
+    d = p.dims
+    n, nu, ny = d["n"], d["nu"], d["ny"]
+    return {"X": cp.Variable((n, n), symmetric=True), "Y": cp.Variable((n, n), symmetric=True),
+            "Ah": cp.Variable((n, n)), "Bh": cp.Variable((n, ny)), "Ch": cp.Variable((nu, n)),
+            "Dh": cp.Variable((nu, ny)) if feedthrough else np.zeros((nu, ny))}
+
+
+def _size(p: Partition) -> int:
+    d = p.dims
+    return 2 * d["n"] + d["nw"] + d["nz"]
+
+
+def cov_min_problem(p: Partition, margin: float, feedthrough: bool) -> CvxpyProgram:
+    """The change-of-variables LMI minimising its level ``g``.
+
+    Parameters
+    ----------
+    p : Partition
+    margin : float
+    feedthrough : bool
+        Whether ``Dh`` is an unknown (else zero).
+
+    Returns
+    -------
+    CvxpyProgram
+        Unknowns ``X``, ``Y``, ``Ah``, ``Bh``, ``Ch``, ``Dh``, ``g``.
+    """
+    n = p.A.shape[0]
+    v = _variables(p, feedthrough)
+    coupling = cp.bmat([[v["X"], np.eye(n)], [np.eye(n), v["Y"]]])
+    g = cp.Variable(nonneg=True)
+    cons = [_lmi(p, *v.values(), g) << -margin * np.eye(_size(p)),
+            (coupling + coupling.T) / 2 >> margin * np.eye(2 * n)]
+    return CvxpyProgram(cp.Problem(cp.Minimize(g), cons), {**v, "g": g}, "g")
+
+
+def fixed_level_problems(p: Partition, level: float, margin: float, beta_max: float,
+                         feedthrough: bool) -> tuple[CvxpyProgram, CvxpyProgram]:
+    """The fixed-level design: maximise ``b`` in ``[[X, b I], [b I, Y]] >= 0``, and the
+    plain feasibility problem at the same level (sharing the unknowns).
+
+    Parameters
+    ----------
+    p : Partition
+    level : float
+        The design level (closed-loop H∞ bound).
+    margin : float
+    beta_max : float
+        Upper bound of ``b`` (``1 <= b``).
+    feedthrough : bool
+
+    Returns
+    -------
+    condition, feasibility : CvxpyProgram
+        Unknowns ``X``, ``Y``, ``Ah``, ``Bh``, ``Ch``, ``Dh`` (and ``b`` in the first).
+    """
+    n = p.A.shape[0]
+    v = _variables(p, feedthrough)
+    x, y = v["X"], v["Y"]
+    coupling = cp.bmat([[x, np.eye(n)], [np.eye(n), y]])
+    b = cp.Variable()
+    cpl = cp.bmat([[x, b * np.eye(n)], [b * np.eye(n), y]])
+    lmi_level = _lmi(p, *v.values(), level) << -margin * np.eye(_size(p))
+    cond = cp.Problem(cp.Maximize(b), [lmi_level, (cpl + cpl.T) / 2 >> 0, b >= 1.0,
+                                       b <= beta_max])
+    feas = cp.Problem(cp.Minimize(0), [
+        lmi_level, (coupling + coupling.T) / 2 >> margin * np.eye(2 * n)])
+    return CvxpyProgram(cond, {**v, "b": b}), CvxpyProgram(feas, v)
