@@ -413,7 +413,7 @@ def test_hinf_design_type4_loop_and_pinned_pole():
     W = rw.Weights(wu_gain=1.661e-4, noise=VARIANT_NOISE)
     d = rw.design_hinf(P, 4, 40.0, W)
     gp = rw.generalized_plant(P, 4, 40.0, W)
-    lft = closed_loop(gp.system, d.controller, gp.nmeas, gp.ncon)  # part A's LFT
+    lft = closed_loop(gp.system, d.controller, gp.nmeas, gp.ncon)  # servorepro.hinf's LFT
     # The achieved norm is below the level and recomputed independently here.
     assert hinf_norm(lft) == pytest.approx(d.gamma_achieved, rel=1e-5)
     assert d.gamma_achieved <= 1.01 * d.gamma_opt * (1 + 1e-6)
@@ -486,3 +486,151 @@ def test_as_printed_type4_is_singular_riccati_refuses_lmi_solves():
     v = rw.design_hinf(P, 4, 40.0, rw.Weights(wu_gain=1.661e-4, noise={
         "y2": (1.0, 0.1), "y3": (1e-4, 1e-4, 1e-5)}))
     assert v.gamma_opt == pytest.approx(d.gamma_opt, rel=1e-3)
+
+
+# ------------------------------------------------------------------ levels of nearby designs
+W_CAL = rw.Weights(wu_gain=1.661e-4)
+
+
+@needs_hinf
+def test_check_level_accepts_above_and_rejects_below_the_optimum():
+    from servorepro.hinf import riccati_synthesis
+
+    gp = rw.generalized_plant(P, 2, 95.0, W_CAL)
+    opt = riccati_synthesis(gp.system, gp.nmeas, gp.ncon).gamma_certified
+    above = rw.check_level(gp, 1.05 * opt)
+    assert above.accepted and above.achieved <= 1.05 * opt
+    assert np.isfinite(above.omega_peak)
+    for level in (0.999 * opt, 0.9 * opt, 0.3 * opt):
+        t = rw.check_level(gp, level, probes=(0.0, above.omega_peak))
+        assert not t.accepted, t
+
+
+@needs_hinf
+@pytest.mark.parametrize("factor", [1 / 3, 0.999, 1.0, 1.3, 5.0])
+def test_bracketed_level_agrees_with_the_full_bisection(factor):
+    """From any guess, good or far off, the bracketed bisection ends within its rtol of
+    the full bisection's level, at a level the full check accepts."""
+    from servorepro.hinf import riccati_synthesis
+
+    gp = rw.generalized_plant(P, 2, 95.0, W_CAL)
+    opt = riccati_synthesis(gp.system, gp.nmeas, gp.ncon, rtol=1e-4).gamma_certified
+    level, trials = rw.bracketed_level(gp, factor * opt, rtol=1e-4)
+    assert level == pytest.approx(opt, rel=2e-4)
+    assert rw.check_level(gp, level).accepted
+    if abs(factor - 1.0) < 1e-2:  # a good guess: a short bracket, not a full bisection
+        assert len(trials) < 12
+
+
+@needs_hinf
+def test_bracketed_level_rejects_bad_arguments():
+    gp = rw.generalized_plant(P, 2, 95.0, W_CAL)
+    with pytest.raises(ValueError, match="guess"):
+        rw.bracketed_level(gp, -1.0)
+    with pytest.raises(ValueError, match="spread"):
+        rw.bracketed_level(gp, 100.0, spread=2.0)
+
+
+@needs_hinf
+def test_design_family_first_design_is_design_hinf_and_later_ones_agree():
+    fam = rw.DesignFamily(P, 2, W_CAL, backoff=1.01)
+    first = fam.design(95.0)
+    ref = rw.design_hinf(P, 2, 95.0, W_CAL)
+    assert first.gamma_opt == ref.gamma_opt  # the same bisection from scratch
+    np.testing.assert_array_equal(first.controller.A, ref.controller.A)
+    for g in (80.0, 120.0, 101.0):
+        d = fam.design(g)
+        assert d.n_solves < 15  # bracketed, not bisected from scratch
+        assert d.gamma_opt == pytest.approx(rw.design_hinf(P, 2, g, W_CAL).gamma_opt,
+                                            rel=2e-4)
+        assert d.gamma_achieved <= 1.01 * d.gamma_opt * (1 + 1e-6)
+    assert fam.design(101.0) is fam.design(101.0)
+    # Another back-off reuses the level and builds its own controller.
+    d2 = fam.design(101.0, backoff=1.1)
+    assert d2.n_solves == 0 and d2.gamma_opt == fam.design(101.0).gamma_opt
+    assert d2.gamma_achieved > fam.design(101.0).gamma_achieved
+
+
+def test_family_key_and_refusals():
+    noisy = rw.Weights(wu_gain=1.661e-4, noise=VARIANT_NOISE)
+    other = rw.Weights(wu_gain=1.661e-4, noise={"y2": (1.0, 0.1), "y3": (1.0, 1.0, 0.1)})
+    assert rw.family_key(2, noisy) == rw.family_key(2, other)  # y3 noise: not in type 2
+    assert rw.family_key(4, noisy) != rw.family_key(4, other)
+    assert rw.family_key(2, noisy) != rw.family_key(1, noisy)
+    with pytest.raises(ValueError, match="D21"):
+        rw.DesignFamily(P, 4, W_CAL)
+    with pytest.raises(ValueError, match="backoff"):
+        rw.DesignFamily(P, 2, W_CAL, backoff=0.9)
+
+
+@needs_hinf
+def test_stability_threshold_with_a_family_agrees_with_full_bisections():
+    grid = np.array([50.0, 200.0])
+    full = rw.design.stability_threshold(P, 2, W_CAL, grid, 1.01, xtol=0.01)
+    fam = rw.DesignFamily(P, 2, W_CAL, backoff=1.01)
+    warm = rw.design.stability_threshold(P, 2, W_CAL, grid, 1.01, xtol=0.01, family=fam)
+    assert warm == pytest.approx(full, rel=0.03)
+    assert 80.0 < warm < 110.0  # the calibrated type-2 threshold (about 95)
+    with pytest.raises(ValueError, match="family"):
+        rw.design.stability_threshold(P, 4, VARIANT_W, grid, 1.01, family=fam)
+
+
+VARIANT_W = rw.Weights(wu_gain=1.661e-4, noise=VARIANT_NOISE)
+
+
+def test_zoh_vehicle_is_the_sampled_plant_and_shared():
+    from servorepro.railway.analysis import zoh_vehicle
+
+    A, B = zoh_vehicle(P, 1e-3)
+    ref = ct.sample_system(rw.state_space_plant(P), 1e-3, method="zoh")
+    np.testing.assert_array_equal(A, ref.A)
+    np.testing.assert_array_equal(B, ref.B)
+    assert zoh_vehicle(P, 1e-3)[0] is A and not A.flags.writeable
+
+
+# ------------------------------------------------------------------ sampled-loop analysis
+def test_band_mean_db():
+    f = np.geomspace(1.0, 40.0, 50)
+    assert rw.band_mean_db(f, np.full_like(f, 10.0), (3.0, 10.0)) == pytest.approx(20.0)
+    mag = np.where(f < 5.0, 1.0, 100.0)
+    sel = (f >= 3.0) & (f <= 10.0)
+    expected = 40.0 * np.count_nonzero(sel & (f >= 5.0)) / np.count_nonzero(sel)
+    assert rw.band_mean_db(f, mag, (3.0, 10.0)) == pytest.approx(expected)
+    with pytest.raises(ValueError, match="band"):
+        rw.band_mean_db(f, mag, (50.0, 60.0))
+
+
+def test_sampled_loop_stable_lqg_matches_its_parts():
+    tuning = rw.LQGTuning(1e-6, 20.0, 1.0, (1e-4, 1e-4, 1e-4))
+    Kd = rw.discretize(rw.lqg_controller(P, "y3", tuning), 2e-4, "tustin", True)
+    f = np.geomspace(1.0, 40.0, 30)
+    sl = rw.sampled_loop(P, Kd, "y3", f)
+    assert sl.stable and sl.unstable_hz == ()
+    assert sl.rho == rw.spectral_radius(rw.sampled_closed_loop(P, Kd, "y3"))
+    np.testing.assert_array_equal(sl.x2, rw.sampled_response(P, Kd, "y3", f)["x2"])
+    assert sl.band_mean_db((3.0, 10.0)) == rw.band_mean_db(f, sl.x2, (3.0, 10.0))
+    assert sl.describe().startswith(f"{sl.rho:.7f}")
+
+
+def test_sampled_loop_unstable_has_no_response_and_names_its_modes():
+    Ts = 1e-3
+    Kd = ct.ss([[0.5]], [[1.0, 0.0]], [[5e4]], [[0.0, 0.0]], Ts)  # large positive feedback
+    f = np.geomspace(1.0, 40.0, 10)
+    sl = rw.sampled_loop(P, Kd, "y2", f)
+    ev = np.linalg.eigvals(rw.sampled_closed_loop(P, Kd, "y2").A)
+    assert not sl.stable and sl.rho == pytest.approx(np.abs(ev).max())
+    expected = sorted({round(abs(np.angle(e)) / (2 * np.pi * Ts), 1) for e in ev
+                       if abs(e) >= 1})
+    assert list(sl.unstable_hz) == expected and expected
+    assert np.isnan(sl.x2).all() and np.isnan(sl.phi).all()
+    assert np.isnan(sl.band_mean_db((3.0, 10.0)))
+    assert "UNSTABLE" in sl.describe()
+
+
+def test_design_family_prediction_is_exact_on_a_power_law():
+    fam = rw.DesignFamily(P, 2, W_CAL)
+    fam.levels.update({g: 50.0 * g**-0.8 for g in (10.0, 20.0, 40.0)})
+    guess, spread = fam.predict(30.0)
+    assert guess == pytest.approx(50.0 * 30.0**-0.8, rel=1e-12)
+    assert spread == 2 * fam.rtol
+    assert rw.DesignFamily(P, 2, W_CAL).predict(30.0) is None

@@ -12,6 +12,7 @@ from __future__ import annotations
 
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
+from functools import lru_cache
 
 import control as ct
 import numpy as np
@@ -128,6 +129,29 @@ def _first_crossing(fn: Callable[[float], float], grid: NDArray, end: float) -> 
 # ---------------------------------------------------------------------- sampled data
 
 
+@lru_cache(maxsize=64)
+def zoh_vehicle(vehicle: VehicleParameters, Ts: float) -> tuple[NDArray, NDArray]:
+    """The vehicle sampled with a zero-order hold on ``[w, u]`` (computed once per vehicle
+    and period, shared by every controller closed around it).
+
+    Parameters
+    ----------
+    vehicle : VehicleParameters
+        The vehicle.
+    Ts : float
+        Sampling period [s].
+
+    Returns
+    -------
+    A, B : ndarray
+        Discrete state matrix (6, 6) and input matrix (6, 2), read-only.
+    """
+    veh = ct.sample_system(state_space_plant(vehicle), Ts, method="zoh")
+    A, B = np.array(veh.A, dtype=float), np.array(veh.B, dtype=float)
+    A.flags.writeable = B.flags.writeable = False
+    return A, B
+
+
 def sampled_closed_loop(vehicle: VehicleParameters, Kd: ct.StateSpace,
                         measured: str) -> ct.StateSpace:
     """Discrete loop at the sampling instants: vehicle with zero-order hold on ``u``
@@ -135,9 +159,8 @@ def sampled_closed_loop(vehicle: VehicleParameters, Kd: ct.StateSpace,
     if not Kd.isdtime(strict=True):
         raise ValueError("Kd must be a discrete-time controller (control.StateSpace with dt)")
     Ts = float(Kd.dt)
-    veh = ct.sample_system(state_space_plant(vehicle), Ts, method="zoh")
+    A, B = zoh_vehicle(vehicle, Ts)
     Cy = measurement_matrix(measured)
-    A, B = np.asarray(veh.A), np.asarray(veh.B)
     B1, B2 = B[:, :1], B[:, 1:]
     Ak, Bk, Ck, Dk = _abcd(Kd)
     nk = Ak.shape[0]
@@ -181,6 +204,101 @@ def sampled_response(vehicle: VehicleParameters, Kd: ct.StateSpace, measured: st
     X = P[:, 0, :] + P[:, 1, :] * u[None, :]
     i2, ip = STATE_NAMES.index("x2_dot"), STATE_NAMES.index("phi_dot")
     return {"x2": np.abs(X[i2]), "phi": np.abs(X[ip])}
+
+
+def band_mean_db(f_hz: ArrayLike, magnitude: ArrayLike, band: tuple[float, float]) -> float:
+    """Mean of ``20 log10(magnitude)`` [dB] over the samples with ``band[0] <= f <= band[1]``.
+
+    Parameters
+    ----------
+    f_hz : array_like
+        Frequencies [Hz] of the samples.
+    magnitude : array_like
+        Magnitudes [-] at ``f_hz``.
+    band : tuple of float
+        Lower and upper band edge [Hz].
+
+    Returns
+    -------
+    float
+        The band mean [dB]; ``nan`` when a magnitude in the band is ``nan``.
+
+    Raises
+    ------
+    ValueError
+        When no sample lies in the band.
+    """
+    f = np.asarray(f_hz, dtype=float)
+    sel = (f >= band[0]) & (f <= band[1])
+    if not sel.any():
+        raise ValueError(f"no frequency sample in the band {band} Hz")
+    return float(np.mean(20 * np.log10(np.asarray(magnitude, dtype=float)[sel])))
+
+
+@dataclass(frozen=True)
+class SampledLoop:
+    """A discrete controller closed around the ZOH-sampled vehicle (:func:`sampled_loop`).
+
+    ``rho`` is the spectral radius of the loop, ``unstable_hz`` the frequencies [Hz] of
+    its modes with ``|z| >= 1`` (rounded to 0.1 Hz), ``f_hz`` the frequency grid [Hz] and
+    ``x2``, ``phi`` the responses ``|x2/x_R|`` [-], ``|phi/x_R|`` [rad/m] there
+    (fundamental component; ``nan`` when the loop is unstable: no steady state).
+    """
+
+    rho: float
+    unstable_hz: tuple[float, ...]
+    f_hz: NDArray
+    x2: NDArray
+    phi: NDArray
+
+    @property
+    def stable(self) -> bool:
+        """Whether every pole of the sampled loop lies inside the unit circle."""
+        return self.rho < 1.0
+
+    def band_mean_db(self, band: tuple[float, float]) -> float:
+        """Band mean of ``x2`` [dB] (:func:`band_mean_db`); ``nan`` when unstable."""
+        return band_mean_db(self.f_hz, self.x2, band) if self.stable else float("nan")
+
+    def describe(self) -> str:
+        """The spectral radius as text (with the unstable modes' frequencies)."""
+        if self.stable:
+            return f"{self.rho:.7f} (1 − ρ = {1 - self.rho:.3g})"
+        return (f"{self.rho:.3g}, UNSTABLE (modes with |z| ≥ 1 at "
+                + ", ".join(f"{h:.1f}" for h in self.unstable_hz) + " Hz)")
+
+
+def sampled_loop(vehicle: VehicleParameters, Kd: ct.StateSpace, measured: str,
+                 f_hz: ArrayLike) -> SampledLoop:
+    """Eigen-analysis and frequency response of the sampled-data loop with ``Kd``.
+
+    Parameters
+    ----------
+    vehicle : VehicleParameters
+        The vehicle (continuous; sampled with a zero-order hold at ``Kd.dt``).
+    Kd : control.StateSpace
+        Discrete controller ``y -> u`` (``u = +Kd y``), sampling period ``Kd.dt`` [s].
+    measured : str
+        ``"y2"`` or ``"y3"``.
+    f_hz : array_like
+        Frequencies [Hz] of the responses.
+
+    Returns
+    -------
+    SampledLoop
+        Spectral radius, unstable-mode frequencies [Hz] and, when stable, the responses.
+    """
+    Ts = float(Kd.dt)
+    f = np.asarray(f_hz, dtype=float)
+    ev = np.linalg.eigvals(np.asarray(sampled_closed_loop(vehicle, Kd, measured).A))
+    rho = float(np.abs(ev).max())
+    hz = sorted({round(float(abs(np.angle(e))) / (2 * np.pi * Ts), 1) for e in ev
+                 if abs(e) >= 1.0})
+    if rho >= 1.0:  # no steady-state response
+        nan = np.full_like(f, np.nan)
+        return SampledLoop(rho, tuple(hz), f, nan, nan)
+    r = sampled_response(vehicle, Kd, measured, f)
+    return SampledLoop(rho, (), f, r["x2"], r["phi"])
 
 
 def min_stable_level(levels: Sequence[float], stable: Sequence[bool]) -> float:

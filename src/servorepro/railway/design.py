@@ -16,6 +16,7 @@ import control as ct
 import numpy as np
 
 from .analysis import measurement_matrix
+from .levels import DesignFamily, family_key
 from .plant import STATE_NAMES, VehicleParameters, state_space_plant
 from .weights import Weights, controller_type, generalized_plant
 
@@ -53,7 +54,7 @@ def design_hinf(vehicle: VehicleParameters, ctype: int, gamma: float, weights: W
     servorepro.hinf.HinfSynthesisError
         When the solver fails (the message names the plant and the solver status).
     """
-    from ..hinf import riccati_synthesis  # the toolkit of issue 7, part A
+    from ..hinf import riccati_synthesis
 
     if method not in ("riccati", "lmi"):
         raise ValueError(f"method must be 'riccati' or 'lmi', got {method!r}")
@@ -177,23 +178,53 @@ def controller_instability_threshold(vehicle: VehicleParameters, ctype: int, wei
 
 
 def stability_threshold(vehicle: VehicleParameters, ctype: int, weights: Weights,
-                        grid: np.ndarray, backoff: float = 1.01,
-                        xtol: float = 1e-3) -> float:
+                        grid: np.ndarray, backoff: float = 1.01, xtol: float = 1e-3,
+                        family: DesignFamily | None = None) -> float:
     """Smallest weight gain ``gamma`` above which the central controller of type ``ctype``
     is stable: scanned on ``grid`` from the top, then refined by Brent's method.
 
-    Returns ``grid.min()`` when every grid design is stable and ``nan`` when the largest
-    is unstable. Because scaling every performance output by ``gamma`` leaves the
-    H-infinity controller unchanged, the threshold is exactly proportional to
-    ``1/weights.wu_gain`` (used to calibrate that gain).
+    Parameters
+    ----------
+    vehicle : VehicleParameters
+        The vehicle the controllers are designed for.
+    ctype : int
+        Table 1 type (1-4).
+    weights : Weights
+        Weights (their measurement set must carry a fictitious disturbance).
+    grid : ndarray
+        Weight gains [-] scanned from the largest.
+    backoff : float
+        Factor >= 1 above the optimal level at which the controllers are built.
+    xtol : float
+        Absolute tolerance of Brent's method on ``log(gamma)``.
+    family : DesignFamily, optional
+        Designs of ``ctype`` with ``weights`` made so far: each level is bracketed from
+        its neighbours (:class:`~servorepro.railway.levels.DesignFamily`, the same
+        ``rtol`` as the full bisection) and kept for later calls. Without it, every
+        design bisects its level from scratch (:func:`design_hinf`).
+
+    Returns
+    -------
+    float
+        The threshold [-]; ``grid.min()`` when every grid design is stable, ``nan`` when
+        the largest is unstable. Because scaling every performance output by ``gamma``
+        leaves the H-infinity controller unchanged, the threshold is exactly
+        proportional to ``1/weights.wu_gain`` (used to calibrate that gain).
     """
     from scipy.optimize import brentq
 
+    if family is not None and (family.key != family_key(ctype, weights)
+                               or family.vehicle != vehicle):
+        raise ValueError("family must hold designs of the same vehicle, type and weights")
     g = np.sort(np.asarray(grid, dtype=float))[::-1]
 
     def alpha(log_gamma: float) -> float:
-        d = design_hinf(vehicle, ctype, float(np.exp(log_gamma)), weights, backoff=backoff)
-        return float(np.linalg.eigvals(d.controller.A).real.max())
+        gamma = float(np.exp(log_gamma))
+        if family is not None:
+            K = family.design(gamma, backoff).controller
+        else:
+            K = design_hinf(vehicle, ctype, gamma, weights, backoff=backoff).controller
+        return float(np.linalg.eigvals(K.A).real.max())
 
     if alpha(np.log(g[0])) >= 0:
         return float("nan")
