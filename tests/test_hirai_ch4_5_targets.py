@@ -94,6 +94,13 @@ def test_config_schema_rejects_bad_values(config, path, value, match) -> None:
         validate(bad, "config.schema.yaml", "config")
 
 
+def test_unknown_evaluation_point_kind_is_named_with_the_allowed_ones(config) -> None:
+    bad = {"ch5_fig5_9_p1_stable": {"at": {"what": "p1_stabel", "margin": 1e-3}}}
+    with pytest.raises(InputError, match="ch5_fig5_9_p1_stable.*p1_stabel.*p1_stable, "
+                                         "p2_unstable"):
+        builders("hirai")["hirai_fig5_9"].fn(config["hirai"], bad)
+
+
 @pytest.mark.parametrize("key, value, match", [
     ("sim_start", [2.0, 3.0], "sim_start"),
     ("sim_last", 10, "sim_last"),
