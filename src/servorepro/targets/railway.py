@@ -18,8 +18,9 @@ import pandas as pd
 
 from .. import railway as rw
 from ..figures import new_figure
-from ..fileio import atomic_path
+from ..fileio import InputError, atomic_path
 from ..hinf import HinfSynthesisError
+from ..progress import Progress
 from ..railway.design import controller_instability_threshold
 from ..registry import TargetResult, step, target
 
@@ -205,46 +206,67 @@ def fig4(settings: dict[str, Any]) -> TargetResult:
 
 
 # ------------------------------------------------------------------ shared gamma sweep
-def _sweep_settings_keys() -> tuple[str, ...]:
-    return ("vehicle", "weights", "backoff", "gamma_sweep", "sampling")
+def _sweep_row(settings: dict[str, Any], veh: rw.VehicleParameters, t: int, method: str,
+               g: float, family: rw.DesignFamily | None) -> dict[str, Any]:
+    """One design of the sweep: levels, alpha_Km, alpha_cm, sampled spectral radii."""
+    row: dict[str, Any] = {"type": t, "method": method, "gamma": g,
+                           "as_printed": method == _primary(settings, t),
+                           "design": _design_label(settings, t, method)}
+    try:
+        if family is not None:
+            d = family.design(g)
+        else:
+            d = rw.design_hinf(veh, t, g, _weights_for(settings, t, method), method=method,
+                               backoff=settings["backoff"])
+    except Exception as exc:  # a failed design is a data point, not a crash
+        row.update({"status": f"failed: {exc}"[:300]})
+        return row
+    K = d.controller
+    row.update({"status": "ok", "gamma_opt": d.gamma_opt, "gamma_achieved": d.gamma_achieved,
+                "alpha_Km [1/s]": rw.controller_alpha(K),
+                "alpha_cm [1/s]": rw.spectral_abscissa(rw.closed_loop(veh, K, MEAS[t])),
+                "controller_states": K.nstates,
+                "controller stable": bool(rw.controller_alpha(K) < 0)})
+    for ts, m, delay in _sampling_variants(settings["sampling"]):
+        Kd = rw.discretize(K, ts * 1e-3, m, delay)
+        row[_variant_column(ts, m, delay)] = rw.spectral_radius(
+            rw.sampled_closed_loop(veh, Kd, MEAS[t]))
+    return row
+
+
+def compute_gamma_sweep(settings: dict[str, Any], warm: bool = True) -> pd.DataFrame:
+    """Designs of the sweep types and methods on the gamma grid, one row each.
+
+    ``warm``: the Riccati designs of one type share a
+    :class:`~servorepro.railway.levels.DesignFamily` (each optimal level bracketed from
+    the previous designs); ``False`` bisects every level from scratch.
+    """
+    veh = _vehicle(settings)
+    gs = settings["gamma_sweep"]
+    gammas = np.geomspace(gs["min"], gs["max"], gs["num"])
+    progress = Progress("railway gamma sweep",
+                        len(gs["types"]) * len(settings["methods"]) * gammas.size, log)
+    rows = []
+    for t in gs["types"]:
+        for method in settings["methods"]:
+            family = None
+            if warm and method == "riccati":
+                family = rw.DesignFamily(veh, t, _weights_for(settings, t, method),
+                                         settings["backoff"])
+            for g in gammas:
+                rows.append(_sweep_row(settings, veh, t, method, float(g), family))
+                progress.advance()
+    progress.done()
+    return pd.DataFrame(rows)
 
 
 @step("railway_gamma_sweep")
 def gamma_sweep(settings: dict[str, Any], outputs: dict[str, Path]) -> None:
     """Designs of the sweep types on the gamma grid: levels, alpha_Km, alpha_cm and the
     spectral radius of every sampled-data variant."""
-    veh = _vehicle(settings)
-    gs = settings["gamma_sweep"]
-    gammas = np.geomspace(gs["min"], gs["max"], gs["num"])
-    variants = _sampling_variants(settings["sampling"])
-    rows = []
-    for t in gs["types"]:
-        for method in settings["methods"]:
-            for g in gammas:
-                row: dict[str, Any] = {"type": t, "method": method, "gamma": g,
-                                       "as_printed": method == _primary(settings, t),
-                                       "design": _design_label(settings, t, method)}
-                try:
-                    d = rw.design_hinf(veh, t, float(g), _weights_for(settings, t, method),
-                                       method=method, backoff=settings["backoff"])
-                except Exception as exc:  # a failed design is a data point, not a crash
-                    row.update({"status": f"failed: {exc}"[:300]})
-                    rows.append(row)
-                    continue
-                K = d.controller
-                row.update({"status": "ok", "gamma_opt": d.gamma_opt,
-                            "gamma_achieved": d.gamma_achieved,
-                            "alpha_Km [1/s]": rw.controller_alpha(K),
-                            "alpha_cm [1/s]": rw.spectral_abscissa(
-                                rw.closed_loop(veh, K, MEAS[t])),
-                            "controller_states": K.nstates})
-                for ts, m, delay in variants:
-                    Kd = rw.discretize(K, ts * 1e-3, m, delay)
-                    row[_variant_column(ts, m, delay)] = rw.spectral_radius(
-                        rw.sampled_closed_loop(veh, Kd, MEAS[t]))
-                rows.append(row)
+    table = compute_gamma_sweep(settings)
     with atomic_path(outputs["sweep"]) as tmp:
-        pd.DataFrame(rows).to_csv(tmp, index=False)
+        table.to_csv(tmp, index=False)
 
 
 def _load_sweep(path: Path, as_printed: bool = True) -> pd.DataFrame:
@@ -283,6 +305,8 @@ def fig5(settings: dict[str, Any], sweep: Path) -> TargetResult:
     ax.set_xscale("log")
     ax.set_yscale("symlog", linthresh=1e-3)
     ax.axhline(0.0, color="k", lw=0.8)
+    ax.axhspan(0.0, ax.get_ylim()[1], color="#f4c7c3", alpha=0.35, zorder=0,
+               label="α_Km > 0: unstable controller")
     ax.set_xlabel("γ (inverse gain of W_yBL, W_yBR)")
     ax.set_ylabel("α_Km  (max Re of controller poles)  [1/s]")
     # Calibration: the type-2 threshold by Brent's method between the grid points.
@@ -367,43 +391,10 @@ def _variant_text(method: str, delay: bool) -> str:
     return f"{method.capitalize()}{' + one-sample delay' if delay else ''}"
 
 
-@dataclass(frozen=True)
-class _SampledLoop:
-    """A controller discretised and closed around the ZOH-sampled vehicle."""
-
-    rho: float                  # spectral radius of the sampled loop
-    unstable_hz: tuple[float, ...]  # frequencies of the modes with |z| >= 1
-    x2: np.ndarray              # |x2/x_R| (fundamental component; nan when unstable)
-    phi: np.ndarray
-    mid_db: float               # band mean of x2 in dB (nan when unstable)
-
-    @property
-    def stable(self) -> bool:
-        return self.rho < 1.0
-
-    def describe(self) -> str:
-        if self.stable:
-            return f"{self.rho:.7f} (1 − ρ = {1 - self.rho:.3g})"
-        return (f"{self.rho:.3g}, UNSTABLE (modes with |z| ≥ 1 at "
-                + ", ".join(f"{h:.1f}" for h in self.unstable_hz) + " Hz)")
-
-
 def _sampled_loop(vehicle: rw.VehicleParameters, K: Any, measured: str, ts_ms: float,
-                  method: str, delay: bool, f: np.ndarray,
-                  band: tuple[float, float] | None = None) -> _SampledLoop:
-    """``mid_db`` is the band mean of ``x2`` over ``band`` (``nan`` without a band)."""
-    Ts = ts_ms * 1e-3
-    Kd = rw.discretize(K, Ts, method, delay)
-    ev = np.linalg.eigvals(np.asarray(rw.sampled_closed_loop(vehicle, Kd, measured).A))
-    rho = float(np.abs(ev).max())
-    hz = sorted({round(float(abs(np.angle(e))) / (2 * np.pi * Ts), 1) for e in ev
-                 if abs(e) >= 1.0})
-    if rho >= 1.0:  # no steady-state response
-        nan = np.full_like(f, np.nan)
-        return _SampledLoop(rho, tuple(hz), nan, nan, float("nan"))
-    r = rw.sampled_response(vehicle, Kd, measured, f)
-    mid = _band_mean_db(f, r["x2"], band) if band is not None else float("nan")
-    return _SampledLoop(rho, (), r["x2"], r["phi"], mid)
+                  method: str, delay: bool, f: np.ndarray) -> rw.SampledLoop:
+    """``K`` discretised at ``ts_ms`` [ms] and closed around the sampled vehicle."""
+    return rw.sampled_loop(vehicle, rw.discretize(K, ts_ms * 1e-3, method, delay), measured, f)
 
 
 def _loop_styles(settings: dict[str, Any], sampled_label: str) -> dict[str, dict[str, Any]]:
@@ -429,11 +420,6 @@ def _style_legend(ax: Any, colors: dict[str, str], styles: dict[str, dict[str, A
               bbox_to_anchor=(0.5, bbox_y), frameon=False)
 
 
-def _band_mean_db(f: np.ndarray, mag: np.ndarray, band: tuple[float, float]) -> float:
-    sel = (f >= band[0]) & (f <= band[1])
-    return float(np.mean(_db(mag[sel])))
-
-
 # ------------------------------------------------------------------ Fig. 6
 @target("railway_fig6")
 def fig6(settings: dict[str, Any]) -> TargetResult:
@@ -450,41 +436,52 @@ def fig6(settings: dict[str, Any]) -> TargetResult:
              "loop": "open", "|x2/x_R| [-]": v} for fi, v in zip(f, ol, strict=True)]
     fig, axes = new_figure(1, 2, width=11.0, height=6.4, sharey=True)
     mid: dict[tuple[int, str], float] = {}
-    sampled: dict[int, _SampledLoop] = {}
+    sampled: dict[int, rw.SampledLoop] = {}
     for ax, pair, label in zip(axes, ((1, 2), (3, 4)), ("(a) Type 1 and 2", "(b) Type 3 and 4"),
                                strict=True):
         ax.loglog(f, ol, "k:")
         colors = {}
+        unstable_k: list[str] = []  # designs with an unstable controller (marked ×)
         for t in pair:
             g = settings["design_gamma"][f"type{t}"]
             colors[f"type {t}, γ = {g:g}"] = TYPE_COLORS[t]
             for m, d in _designs(settings, veh, t, g).items():
                 cl = rw.closed_loop(veh, d.controller, MEAS[t])
                 x2 = rw.displacement_responses(cl, f)["x2"]
-                mid[(t, m)] = _band_mean_db(f, x2, band)
+                mid[(t, m)] = rw.band_mean_db(f, x2, band)
+                a_km = rw.controller_alpha(d.controller)
                 ax.loglog(f, x2, METHOD_STYLE[m], color=TYPE_COLORS[t])
+                if a_km >= 0:  # a stable loop around an unstable controller: say so
+                    unstable_k.append(f"type {t} {m}: UNSTABLE controller "
+                                      f"(α_Km = {a_km:+.4g} 1/s), loop stable")
+                    k = int(np.argmax(x2))
+                    ax.plot([f[k]], [x2[k]], "x", color=TYPE_COLORS[t], ms=9, mew=2)
                 rows += [{"f [Hz]": fi, "controller": f"type {t}", "method": m, "gamma": g,
-                          "loop": "continuous", "|x2/x_R| [-]": v}
+                          "loop": "continuous", "|x2/x_R| [-]": v,
+                          "controller stable": bool(a_km < 0)}
                          for fi, v in zip(f, x2, strict=True)]
                 if m != _primary(settings, t):
                     continue
-                sl = _sampled_loop(veh, d.controller, MEAS[t], ts, method, delay, f, band)
+                sl = _sampled_loop(veh, d.controller, MEAS[t], ts, method, delay, f)
                 sampled[t] = sl
                 if sl.stable:
                     ax.loglog(f, sl.x2, SAMPLED_STYLE, color=TYPE_COLORS[t], lw=1.4)
                     rows += [{"f [Hz]": fi, "controller": f"type {t}", "method": m,
                               "gamma": g, "loop": loop_name, "spectral radius": sl.rho,
-                              "|x2/x_R| [-]": v} for fi, v in zip(f, sl.x2, strict=True)]
+                              "|x2/x_R| [-]": v, "controller stable": bool(a_km < 0)}
+                             for fi, v in zip(f, sl.x2, strict=True)]
         ax.axvspan(*band, color="0.9", zorder=0)
         ax.set_xlabel("Frequency (Hz)")
         ax.set_title(label, fontsize=9)
         ax.set_xlim(f[0], f[-1])
         unstable = [f"type {t} {ts:g} ms sampled: UNSTABLE (ρ = {sampled[t].rho:.3g}), "
                     "not drawn" for t in pair if not sampled[t].stable]
+        unstable += [f"× {u}" for u in unstable_k]
         _style_legend(ax, colors, _loop_styles(settings, f"as-printed design, {loop_name}"),
                       unstable, bbox_y=-0.14)
     axes[0].set_ylabel("|x2 / x_R|  (simulated counterpart)")
     p = {t: mid[(t, _primary(settings, t))] for t in (1, 2, 3, 4)}
+    smid = {t: sl.band_mean_db(band) for t, sl in sampled.items()}
     obtained = {
         "fig6.type2_minus_type1_mid_db": p[2] - p[1],
         "fig6.type4_minus_type3_mid_db": p[4] - p[3],
@@ -494,14 +491,14 @@ def fig6(settings: dict[str, Any]) -> TargetResult:
         "fig6.variant_bogie_observation_db": max(mid[(3, "riccati")] - p[1],
                                                  mid[(4, "riccati")] - p[2]),
         "fig6.variant_type4_minus_type3_mid_db": mid[(4, "riccati")] - mid[(3, "riccati")],
-        "fig6.sampled_type2_minus_type1_mid_db": sampled[2].mid_db - sampled[1].mid_db,
-        "fig6.sampled_type4_minus_type3_mid_db": sampled[4].mid_db - sampled[3].mid_db,
+        "fig6.sampled_type2_minus_type1_mid_db": smid[2] - smid[1],
+        "fig6.sampled_type4_minus_type3_mid_db": smid[4] - smid[3],
         "fig6.sampled_all_stable": bool(all(sl.stable for sl in sampled.values())),
     }
     cont_txt = "band means [dB]: " + ", ".join(f"type {t} {m}: {v:.2f}"
                                                for (t, m), v in sorted(mid.items()))
     samp_txt = (f"{loop_name}, band means [dB] (nan: unstable loop, no steady state): "
-                + ", ".join(f"type {t}: {sl.mid_db:.2f}" for t, sl in sorted(sampled.items())))
+                + ", ".join(f"type {t}: {v:.2f}" for t, v in sorted(smid.items())))
     notes = {k: cont_txt for k in ("fig6.type2_minus_type1_mid_db",
                                    "fig6.type4_minus_type3_mid_db",
                                    "fig6.variant_type4_minus_type3_mid_db")}
@@ -678,7 +675,7 @@ def fig8(settings: dict[str, Any]) -> TargetResult:
     rows = []
     peaks: dict[tuple[float, float], float] = {}
     peaks_s: dict[tuple[float, float], float] = {}
-    sampled: dict[tuple[float, float], _SampledLoop] = {}
+    sampled: dict[tuple[float, float], rw.SampledLoop] = {}
     stable = True
     prim = _primary(settings, t)
     reduction: dict[float, float] = {}
@@ -977,23 +974,28 @@ def _plot_zero_distances(ax: Any, zeros: pd.DataFrame) -> None:
               bbox_to_anchor=(0.5, -0.17), frameon=False)
 
 
-@target("railway_fig7", inputs=("sweep",))
-def fig7(settings: dict[str, Any], sweep: Path) -> TargetResult:
-    """Type 4 discretised at 5 ms (gamma = 40) and 1 ms (gamma = 10): sampled-data
-    |x2/x_R| (fundamental component), the smallest stable gamma per variant, and the
-    zeros near z = 1 of the discretised type-2 (Table 2 gamma) and type-4 controllers."""
-    veh = _vehicle(settings)
-    sp = settings["sampling"]
-    cfg7 = sp["fig7"]
-    t = cfg7["type"]
-    ref_m, ref_d = _reference_variant(settings)
-    if ref_m not in sp["methods"] or ref_d not in sp["delays"]:
-        raise ValueError(f"railway.sampling.reference ({ref_m}, delay {ref_d}) must be one "
-                         f"of sampling.methods {sp['methods']} x sampling.delays "
-                         f"{sp['delays']}")
-    f = _freq(settings)
-    ric = _load_sweep(sweep)
-    variants = _sampling_variants(sp)
+@dataclass
+class Fig7Data:
+    """What Fig. 7 draws and checks (computed by :func:`compute_fig7`)."""
+
+    f: np.ndarray                 # frequency grid [Hz]
+    uncontrolled: np.ndarray      # |x2/x_R| of the open loop
+    continuous: list[tuple[float, float, np.ndarray]]  # (Ts [ms], gamma, |x2/x_R|)
+    responses: pd.DataFrame       # sampled-data responses of every variant ("response")
+    limits: pd.DataFrame          # smallest stable gamma per type and variant
+    zeros: pd.DataFrame           # nearest real controller zeros to z = 1
+    mid: dict[float, float]       # band mean [dB] of the reference variant per Ts [ms]
+    loops_type: list[str]         # spectral radius of the type-t sampled loops, as text
+    loops_type2: str              # the same for the type-2 controller
+
+
+FIG7_COLORS = {5.0: "C0", 1.0: "C3"}
+FIG7_STYLES = {("tustin", False): "-", ("tustin", True): "--", ("zoh", False): "-.",
+               ("zoh", True): ":"}
+
+
+def _fig7_limits(ric: pd.DataFrame, variants: list[tuple[float, str, bool]]) -> pd.DataFrame:
+    """Smallest stable gamma on the sweep grid per type and sampled-data variant."""
     limits = []
     for ctype in sorted(ric["type"].unique()):
         d = ric[ric["type"] == ctype]
@@ -1003,48 +1005,72 @@ def fig7(settings: dict[str, Any], sweep: Path) -> TargetResult:
                            "method": m, "delay": delay,
                            "min stable gamma": rw.min_stable_level(d["gamma"].to_numpy(),
                                                                    rho < 1.0)})
-    lim = pd.DataFrame(limits)
-    fig, (ax, ax2, ax3) = new_figure(1, 3, width=15.5, height=6.0)
-    ax.loglog(f, rw.displacement_responses(rw.open_loop(veh), f)["x2"], "k:",
-              label="uncontrolled")
-    rows = []
-    zero_rows: list[dict[str, Any]] = []
-    loops4: list[str] = []
-    mid = {}
+    return pd.DataFrame(limits)
+
+
+def compute_fig7(settings: dict[str, Any], sweep: Path) -> Fig7Data:
+    """Sampled-data responses of type ``fig7.type`` at 5 ms and 1 ms, the stability limits
+    of the sweep, and the controller zeros near z = 1 of type 2 and that type."""
+    veh = _vehicle(settings)
+    sp = settings["sampling"]
+    cfg7 = sp["fig7"]
+    t = cfg7["type"]
+    ref_m, ref_d = _reference_variant(settings)
+    f = _freq(settings)
+    lim = _fig7_limits(_load_sweep(sweep), _sampling_variants(sp))
     band = tuple(settings["fig6"]["mid_band_hz"])
     g2 = settings["design_gamma"]["type2"]
     K2 = _designs(settings, veh, 2, g2)[_primary(settings, 2)].controller
-    for ts, g, color in ((5.0, cfg7["gamma_5ms"], "C0"), (1.0, cfg7["gamma_1ms"], "C3")):
+    rows: list[dict[str, Any]] = []
+    zero_rows: list[dict[str, Any]] = []
+    continuous, loops4, mid = [], [], {}
+    for ts, g in ((5.0, cfg7["gamma_5ms"]), (1.0, cfg7["gamma_1ms"])):
         d = _designs(settings, veh, t, g)[_primary(settings, t)]
         loops4.append(f"{ts:g} ms, γ = {g:g}: " + _sampled_loop(
-            veh, d.controller, MEAS[t], ts, ref_m, ref_d, f, band).describe())
+            veh, d.controller, MEAS[t], ts, ref_m, ref_d, f).describe())
         zero_rows += _zero_rows(K2, 2, g2, MEAS[2], ts, ref_m, ref_d)
         zero_rows += _zero_rows(d.controller, t, g, MEAS[t], ts, ref_m, ref_d)
-        cont = rw.displacement_responses(rw.closed_loop(veh, d.controller, MEAS[t]), f)["x2"]
-        ax.loglog(f, cont, color=color, lw=0.8, alpha=0.5, label=f"γ = {g:g}, continuous K")
+        continuous.append((ts, g, rw.displacement_responses(
+            rw.closed_loop(veh, d.controller, MEAS[t]), f)["x2"]))
         for m in sp["methods"]:
             for delay in sp["delays"]:
                 Kd = rw.discretize(d.controller, ts * 1e-3, m, delay)
                 rho = rw.spectral_radius(rw.sampled_closed_loop(veh, Kd, MEAS[t]))
                 x2 = rw.sampled_response(veh, Kd, MEAS[t], f)["x2"]
-                ls = {("tustin", False): "-", ("tustin", True): "--", ("zoh", False): "-.",
-                      ("zoh", True): ":"}[(m, delay)]
-                ok = rho < 1
-                if ok:
-                    ax.loglog(f, x2, ls, color=color,
-                              label=f"{ts:g} ms, γ = {g:g}, {m}{' + delay' if delay else ''}")
                 if (m, delay) == (ref_m, ref_d):
-                    mid[ts] = _band_mean_db(f, x2, band) if ok else np.inf
+                    mid[ts] = rw.band_mean_db(f, x2, band) if rho < 1 else np.inf
                 rows += [{"part": "response", "Ts [ms]": ts, "gamma": g, "method": m,
                           "delay": delay, "spectral radius": rho, "f [Hz]": fi,
                           "|x2/x_R| [-]": v} for fi, v in zip(f, x2, strict=True)]
+    loops2 = "; ".join(
+        f"{ts:g} ms: {_sampled_loop(veh, K2, MEAS[2], ts, ref_m, ref_d, f).describe()}"
+        for ts in (5.0, 1.0))
+    return Fig7Data(f, rw.displacement_responses(rw.open_loop(veh), f)["x2"], continuous,
+                    pd.DataFrame(rows), lim, pd.DataFrame(zero_rows), mid, loops4, loops2)
+
+
+def plot_fig7(data: Fig7Data) -> Any:
+    """(a) sampled-data responses, (b) smallest stable gamma, (c) controller zeros."""
+    f = data.f
+    fig, (ax, ax2, ax3) = new_figure(1, 3, width=15.5, height=6.0)
+    ax.loglog(f, data.uncontrolled, "k:", label="uncontrolled")
+    resp = data.responses
+    for ts, g, cont in data.continuous:
+        color = FIG7_COLORS[ts]
+        ax.loglog(f, cont, color=color, lw=0.8, alpha=0.5, label=f"γ = {g:g}, continuous K")
+        sel = resp[(resp["Ts [ms]"] == ts) & (resp["gamma"] == g)]
+        for (m, delay), grp in sel.groupby(["method", "delay"], sort=False):
+            if grp["spectral radius"].iloc[0] < 1:
+                ax.loglog(f, grp["|x2/x_R| [-]"].to_numpy(), FIG7_STYLES[(m, delay)],
+                          color=color,
+                          label=f"{ts:g} ms, γ = {g:g}, {m}{' + delay' if delay else ''}")
     ax.set_xlabel("Frequency (Hz)")
     ax.set_ylabel("|x2 / x_R|  (sampled-data, fundamental)")
     ax.set_xlim(f[0], f[-1])
     ax.set_title("(a) type 4, sampled-data responses", fontsize=9)
     ax.legend(fontsize=6.5, ncol=2, loc="upper center", bbox_to_anchor=(0.5, -0.17),
               frameon=False)
-    for (ctype, ts), grp in lim.groupby(["type", "Ts [ms]"]):
+    for (ctype, ts), grp in data.limits.groupby(["type", "Ts [ms]"]):
         labels = [f"{m}{'+d' if dl else ''}" for m, dl in zip(grp["method"], grp["delay"],
                                                                strict=True)]
         ax2.plot(labels, grp["min stable gamma"], "o-" if ts == 1.0 else "s--",
@@ -1055,14 +1081,21 @@ def fig7(settings: dict[str, Any], sweep: Path) -> TargetResult:
     ax2.set_title("(b) smallest stable γ", fontsize=9)
     ax2.legend(fontsize=7.5, ncol=2, loc="upper center", bbox_to_anchor=(0.5, -0.17),
                frameon=False)
+    _plot_zero_distances(ax3, data.zeros)
+    return fig
+
+
+def _fig7_checks(settings: dict[str, Any], data: Fig7Data) -> tuple[dict[str, Any],
+                                                                    dict[str, str]]:
+    """Obtained values and notes of the Fig. 7 entries."""
+    t = settings["sampling"]["fig7"]["type"]
+    ref_m, ref_d = _reference_variant(settings)
+    lim, zeros, mid = data.limits, data.zeros, data.mid
 
     def limit(ctype: int, ts: float, m: str = ref_m, delay: bool = ref_d) -> float:
         sel = lim[(lim["type"] == ctype) & (lim["Ts [ms]"] == ts) & (lim["method"] == m)
                   & (lim["delay"] == delay)]
         return float(sel["min stable gamma"].iloc[0])
-
-    zeros = pd.DataFrame(zero_rows)
-    _plot_zero_distances(ax3, zeros)
 
     def nearest(ctype: int, ts: float) -> pd.Series:
         """The channel row with the real zero nearest to z = 1."""
@@ -1098,27 +1131,42 @@ def fig7(settings: dict[str, Any], sweep: Path) -> TargetResult:
                 f"(s = {r['equivalent s [1/s]']:.4g} 1/s; nearest controller pole at "
                 f"1 − {r['|1 - p|, pole nearest the zero']:.3g}, gap {r['zero-pole gap']:.3g})")
 
-    loops2 = "; ".join(
-        f"{ts:g} ms: {_sampled_loop(veh, K2, MEAS[2], ts, ref_m, ref_d, f, band).describe()}"
-        for ts in (5.0, 1.0))
+    g2 = settings["design_gamma"]["type2"]
     zero_note = (f"as-printed controllers (type 2: Riccati central; type {t}: "
                  f"{_design_label(settings, t, _primary(settings, t))}), {variant} (the delay "
                  "adds a pole at z = 0 "
                  "only); nearest real zero to z = 1 over the channels: "
                  + "; ".join(zero_txt(r) for r in (z2_5, z2_1, nearest(t, 5.0), z4_1))
-                 + f". Type-2 sampled loop at γ = {g2:g}, spectral radius: {loops2}"
-                 + f"; type-{t} sampled loops, spectral radius: " + "; ".join(loops4))
+                 + f". Type-2 sampled loop at γ = {g2:g}, spectral radius: {data.loops_type2}"
+                 + f"; type-{t} sampled loops, spectral radius: " + "; ".join(data.loops_type))
     for k in ("fig7.type2_zero_distance_1ms", "fig7.type2_zero_distance_5ms",
               "fig7.type2_zero_closer_than_type4"):
         notes[k] = zero_note
     notes["fig7.type2_1ms_no_help"] += "; controller zeros: see fig7.type2_zero_closer_than_type4"
-    table = pd.concat([pd.DataFrame(rows), lim.assign(**{"f [Hz]": np.nan}), zeros],
+    return obtained, notes
+
+
+@target("railway_fig7", inputs=("sweep",))
+def fig7(settings: dict[str, Any], sweep: Path) -> TargetResult:
+    """Type 4 discretised at 5 ms (gamma = 40) and 1 ms (gamma = 10): sampled-data
+    |x2/x_R| (fundamental component), the smallest stable gamma per variant, and the
+    zeros near z = 1 of the discretised type-2 (Table 2 gamma) and type-4 controllers."""
+    sp = settings["sampling"]
+    ref_m, ref_d = _reference_variant(settings)
+    if ref_m not in sp["methods"] or ref_d not in sp["delays"]:
+        raise InputError(f"railway.sampling.reference ({ref_m}, delay {ref_d}) must be one "
+                         f"of sampling.methods {sp['methods']} x sampling.delays "
+                         f"{sp['delays']}")
+    data = compute_fig7(settings, sweep)
+    obtained, notes = _fig7_checks(settings, data)
+    table = pd.concat([data.responses, data.limits.assign(**{"f [Hz]": np.nan}), data.zeros],
                       ignore_index=True)
-    params = (f"type {t}; reference variant {variant} (sampling.reference); sampled loop: "
-              "ZOH plant, stability by spectral radius; responses: fundamental component; "
-              f"controller zeros of type 2 (γ = {g2:g}) and type {t} at both periods; "
-              + _weights_text(settings))
-    return TargetResult(table, fig, obtained, notes, params)
+    t = sp["fig7"]["type"]
+    params = (f"type {t}; reference variant {_variant_text(ref_m, ref_d)} (sampling.reference);"
+              " sampled loop: ZOH plant, stability by spectral radius; responses: fundamental "
+              f"component; controller zeros of type 2 (γ = {settings['design_gamma']['type2']:g})"
+              f" and type {t} at both periods; " + _weights_text(settings))
+    return TargetResult(table, plot_fig7(data), obtained, notes, params)
 
 
 # ------------------------------------------------------------------ weight study (beyond)
@@ -1152,41 +1200,71 @@ def _study_variants(settings: dict[str, Any]) -> list[tuple[str, str, rw.Weights
     return out
 
 
-@target("railway_weight_study")
-def weight_study(settings: dict[str, Any]) -> TargetResult:
-    """How the type-2 threshold and the type-4 stability limit move with the weights.
+@dataclass
+class WeightStudy:
+    """The thresholds of every weight variant and the ``1/cu`` scaling check."""
 
-    Both thresholds scale exactly as ``1/cu``, so their ratio (the type-4 advantage) does
-    not depend on the calibration, and after recalibrating cu so that type 2 stays at 95
-    the type-4 limit is ``95 * gamma4 / gamma2``.
+    table: pd.DataFrame
+    cu_scaling: float       # threshold(cu / 2) / (2 threshold(cu)), exactly 1 in theory
+    grid: np.ndarray
+
+
+def compute_weight_study(settings: dict[str, Any], warm: bool = True) -> WeightStudy:
+    """Type-2 threshold and type-4 limit of every variant of ``_study_variants``.
+
+    ``warm``: the designs of one type and weights share a
+    :class:`~servorepro.railway.levels.DesignFamily` (levels bracketed from the
+    neighbouring designs, reused across back-offs and across variants that give the same
+    generalised plant); ``False`` bisects every level from scratch.
     """
+    from dataclasses import replace
+
     veh = _vehicle(settings)
     st = settings["weight_study"]
     grid = np.geomspace(st["grid"]["min"], st["grid"]["max"], st["grid"]["num"])
     target_t2 = settings["design_gamma"]["type2"]
+    families: dict[str, rw.DesignFamily] = {}
+
+    def threshold(ctype: int, W: rw.Weights, b: float) -> float:
+        fam = None
+        if warm:
+            fam = families.setdefault(rw.family_key(ctype, W),
+                                      rw.DesignFamily(veh, ctype, W, b))
+        return rw.design.stability_threshold(veh, ctype, W, grid, b, xtol=st["xtol"],
+                                             family=fam)
+
+    variants = _study_variants(settings)
+    progress = Progress("railway weight study", len(variants) + 1, log)
     rows = []
-    for factor, label, W, b in _study_variants(settings):
-        g2 = rw.design.stability_threshold(veh, 2, W, grid, b, xtol=st["xtol"])
-        g4 = rw.design.stability_threshold(veh, 4, W, grid, b, xtol=st["xtol"])
+    for factor, label, W, b in variants:
+        g2, g4 = threshold(2, W, b), threshold(4, W, b)
         rows.append({"factor": factor, "value": label, "backoff": b,
                      "gamma2 threshold (cu fixed)": g2, "gamma4 limit (cu fixed)": g4,
                      "type 4 stable on the whole grid": bool(g4 <= grid.min()),
                      "advantage gamma2/gamma4": g2 / g4,
                      "gamma4 limit (cu recalibrated to type 2 = 95)": target_t2 * g4 / g2})
+        progress.advance()
     table = pd.DataFrame(rows)
     # Exact 1/cu scaling, checked once with halved cu.
     base = _variant_weights(settings)
-    from dataclasses import replace
+    half = threshold(2, replace(base, wu_gain=base.wu_gain / 2), settings["backoff"])
+    progress.advance()
+    progress.done()
+    return WeightStudy(table, half / (2 * table["gamma2 threshold (cu fixed)"].iloc[0]), grid)
 
-    half = rw.design.stability_threshold(veh, 2, replace(base, wu_gain=base.wu_gain / 2),
-                                         grid, settings["backoff"], xtol=st["xtol"])
-    scaling = half / (2 * table["gamma2 threshold (cu fixed)"].iloc[0])
+
+def _study_labels(table: pd.DataFrame) -> list[str]:
+    return [f"{f}: {v}" if f != "baseline" else "baseline"
+            for f, v in zip(table["factor"], table["value"], strict=True)]
+
+
+def plot_weight_study(study: WeightStudy, target_t2: float) -> Any:
+    """Bars of the type-2 threshold and the recalibrated type-4 limit per variant."""
+    table, grid = study.table, study.grid
     fig, (ax1, ax2) = new_figure(1, 2, width=12.0, height=5.2)
-    labels = [f"{f}: {v}" if f != "baseline" else "baseline" for f, v in
-              zip(table["factor"], table["value"], strict=True)]
-    y = np.arange(len(labels))
+    y = np.arange(len(table))
     ax1.barh(y, table["gamma2 threshold (cu fixed)"], color="C3")
-    ax1.set_yticks(y, labels, fontsize=7)
+    ax1.set_yticks(y, _study_labels(table), fontsize=7)
     ax1.invert_yaxis()
     ax1.set_xscale("log")
     ax1.axvline(target_t2, color="k", ls=":", lw=1)
@@ -1198,16 +1276,31 @@ def weight_study(settings: dict[str, Any]) -> TargetResult:
     ax2.axvline(1.0, color="k", ls=":", lw=1)
     ax2.set_xlabel(f"type-4 stability limit γ, cu recalibrated (type 2 at {target_t2:g})\n"
                    f"(bar at {grid.min():g} = stable on the whole grid)")
+    return fig
+
+
+@target("railway_weight_study")
+def weight_study(settings: dict[str, Any]) -> TargetResult:
+    """How the type-2 threshold and the type-4 stability limit move with the weights.
+
+    Both thresholds scale exactly as ``1/cu``, so their ratio (the type-4 advantage) does
+    not depend on the calibration, and after recalibrating cu so that type 2 stays at 95
+    the type-4 limit is ``95 * gamma4 / gamma2``.
+    """
+    st = settings["weight_study"]
+    study = compute_weight_study(settings)
+    table, grid = study.table, study.grid
+    fig = plot_weight_study(study, settings["design_gamma"]["type2"])
     wu_var = table[(table["factor"] == "W_u shape (zero, pole) [Hz]")]
     obtained = {
-        "study.cu_scaling": float(scaling),
+        "study.cu_scaling": float(study.cu_scaling),
         "study.min_advantage": float(table["advantage gamma2/gamma4"].min()),
         "study.wu_variant_type4_limit": float(
             wu_var["gamma4 limit (cu recalibrated to type 2 = 95)"].min()),
     }
     notes = {"study.min_advantage": "; ".join(
-        f"{lab}: {a:.3g}" for lab, a in zip(labels, table["advantage gamma2/gamma4"],
-                                            strict=True))}
+        f"{lab}: {a:.3g}" for lab, a in zip(_study_labels(table),
+                                            table["advantage gamma2/gamma4"], strict=True))}
     params = (f"Riccati central controllers; type 4 = regularised variant (y3 noise ε = "
               f"{settings['weights']['y3_variant']['eps']:g} × "
               f"{settings['weights']['y3_variant']['shape']}); "
