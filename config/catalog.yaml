@@ -109,7 +109,7 @@ items:
     doc: hydraulic
     original: "図7"
     kind: computed
-    build: {config: [treatment, fast, reference, fig7], steps: {sweep: hydraulic_sweep}, mem_mb: 1000, runtime: 10}
+    build: {config: [treatment, fast, reference, grid, fig7], steps: {sweep: hydraulic_sweep}, mem_mb: 1000, runtime: 10}
     caption_ja: "サーボ弁とシリンダの挙動 (パラメータ R_f)"
     caption_en: "Behaviour of the servo valve and the cylinder (parameter R_f)"
     source: "seed lines ~505–515 (panels (a) C_L = 0.25, τ = 0.3; (b) C_L = 0.25, τ = 0.8; continued page); text line ~440; spec 000_hydraulic.md §Figures"
@@ -118,7 +118,7 @@ items:
     doc: hydraulic
     original: "図8"
     kind: computed
-    build: {config: [treatment, fast, reference, fig8], steps: {sweep: hydraulic_sweep}, mem_mb: 1000, runtime: 5}
+    build: {config: [treatment, fast, reference, grid, fig8], steps: {sweep: hydraulic_sweep}, mem_mb: 1000, runtime: 5}
     caption_ja: "最大衝撃加速度の変化傾向 (パラメータ τ, C_L)"
     caption_en: "Trend of the maximum shock acceleration (parameters τ, C_L)"
     source: "seed lines ~522–555 (panels (a, i–iii) τ = 0.3, 0.4, 0.8 family C_L; (b, i–iii) C_L = 0.25, 0.5, 1.0 family τ); text lines ~440, ~455; spec 000_hydraulic.md §Figures"
@@ -127,7 +127,7 @@ items:
     doc: hydraulic
     original: "図9"
     kind: computed
-    build: {config: [treatment, fast, reference, fig9, table2], steps: {sweep: hydraulic_sweep}, mem_mb: 1000, runtime: 15}
+    build: {config: [treatment, fast, reference, grid, fig9, table2], steps: {sweep: hydraulic_sweep}, mem_mb: 1000, runtime: 15}
     caption_ja: "シリンダの挙動 (パラメータ R_f)"
     caption_en: "Behaviour of the cylinder (parameter R_f): Y–Ẏ phase plane of the braking region"
     source: "seed lines ~557–612 (panels (a) C_L = 0.25; (b) C_L = 0.5; (c) C_L = 1.0; τ = 0.3, 0.4, 0.8); text lines ~461–463; spec 000_hydraulic.md §Figures"
@@ -145,7 +145,7 @@ items:
     doc: hydraulic
     original: "表2"
     kind: table
-    build: {config: [treatment, fast, reference, table2], steps: {sweep: hydraulic_sweep}, mem_mb: 1000, runtime: 10}
+    build: {config: [treatment, fast, reference, grid, table2], steps: {sweep: hydraulic_sweep}, mem_mb: 1000, runtime: 10}
     caption_ja: "オーバシュート (ΔY) を生じない位置、速度フィードバック比 (R_f) の最低値 (例)"
     caption_en: "Minimum position/velocity feedback ratio R_f giving no overshoot ΔY (examples)"
     source: "seed lines ~471–478; spec 000_hydraulic.md §Reference numbers"
@@ -154,7 +154,7 @@ items:
     doc: hydraulic
     original: "§5.1, §5.2 (本文中の数値)"
     kind: text
-    build: {config: [treatment, fast, reference, text_values], steps: {sweep: hydraulic_sweep}, mem_mb: 1000, runtime: 5}
+    build: {config: [treatment, fast, reference, grid, text_values], steps: {sweep: hydraulic_sweep}, mem_mb: 1000, runtime: 5}
     caption_ja: "最大衝撃加速度の比とオーバシュート量 (本文)"
     caption_en: "Shock-acceleration ratios (≈0.6, ≈0.83, 1.25) and overshoots (ΔY = 0.13, 0.19) quoted in the text"
     source: "seed lines ~455–463; spec 000_hydraulic.md §Reference numbers"

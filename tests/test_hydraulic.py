@@ -11,6 +11,7 @@ import pandas as pd
 import pytest
 from scipy.integrate import solve_ivp
 
+from servorepro.fileio import InputError
 from servorepro.hydraulic import (
     DimensionalServo,
     SoftServo,
@@ -22,12 +23,17 @@ from servorepro.hydraulic import (
     to_nondimensional,
 )
 from servorepro.hydraulic.analysis import (
+    OUTCOME_COLUMNS,
+    _bisection_tree,
+    _walk_tree,
     any_overshoot_rf,
     bracket_rf,
     critical_rf,
     critical_tau,
     cube,
     monotone_violations,
+    pair_ratio,
+    read_sweep,
     sweep,
     threshold_scan,
 )
@@ -59,8 +65,8 @@ def test_parameters_are_validated_with_names():
         SoftServo(tau=1.0, C_L=1.0, R_f=-0.1)
     with pytest.raises(ValueError, match="treatment.*as_written"):
         SoftServo(tau=1.0, C_L=1.0, R_f=0.0, treatment="squared")
-    with pytest.raises(ValueError, match="relief_clip"):
-        solve_fast(1.0, 1.0, 0.0, treatment="relief_clip")
+    with pytest.raises(ValueError, match="treatment.*relief_clip"):
+        solve_fast(1.0, 1.0, 0.0, treatment="squared")
 
 
 def test_initial_state_is_the_saturation_equilibrium():
@@ -201,10 +207,41 @@ def test_relief_clip_keeps_pressure_within_supply():
     assert o.max_abs_P <= 1.0 + 1e-9 and o.valid and o.settled
 
 
+# cavitating as written (|P| clipped at once), re-saturating valve, overshoot with locks
+CLIP_SAMPLE = [(0.3, 4.0, 0.0), (0.8, 0.25, 0.0), (0.6, 1.0, 0.0), (2.0, 4.0, 0.4),
+               (1.5, 3.0, 0.6), (0.3, 1.0, 1.0)]
+
+
+def test_fast_relief_clip_meets_the_error_bound_against_the_reference():
+    tau, C_L, R_f = (np.array(c) for c in zip(*CLIP_SAMPLE, strict=True))
+    fast = solve_fast(tau, C_L, R_f, treatment="relief_clip", **FAST)
+    ref = [solve_reference(SoftServo(*c, treatment="relief_clip"))[0] for c in CLIP_SAMPLE]
+    g_ref = np.array([o.G for o in ref])
+    assert np.max(np.abs(fast["G"] / g_ref - 1.0)) <= 1e-4
+    assert np.max(np.abs(fast["delta_Y"] - np.array([o.delta_Y for o in ref]))) <= 1e-4
+    assert np.all(fast["max_abs_P"] <= 1.0) and np.all(fast["valid"]) and np.all(fast["settled"])
+    np.testing.assert_allclose(fast["max_abs_Z"], [o.max_abs_Z for o in ref], rtol=1e-4)
+    assert fast["max_abs_Z"][0] > 1.0  # the valve re-saturates: the Z clip is exercised
+
+
 def test_sweep_labels_treatment_and_solver():
     df = sweep([0.3], [0.25], [0.0, 1.0], fast=FAST)
     assert set(df["treatment"]) == {"as_written"} and set(df["solver"]) == {"fast"}
     assert len(df) == 2
+    clip = sweep([0.3], [4.0], [0.0], "relief_clip", fast=FAST)
+    assert list(clip["solver"]) == ["fast"] and clip["max_abs_P"].iloc[0] <= 1.0
+    ref = sweep([0.3], [4.0], [0.0], "relief_clip", reference={"amp_stop": 1e-5},
+                solver="reference")
+    assert list(ref["solver"]) == ["reference"]
+    with pytest.raises(ValueError, match="solver.*'fast', 'reference'"):
+        sweep([0.3], [4.0], [0.0], solver="exact")
+
+
+def test_sweep_reports_progress(caplog):
+    with caplog.at_level("INFO", logger="servorepro.hydraulic.analysis"):
+        sweep([0.3], [0.25], [0.0, 1.0], fast=FAST)
+    text = caplog.text
+    assert "hydraulic sweep (as_written): 2 cases" in text and "2/2 cases in" in text
 
 
 # ------------------------------------------------------------------ table 2 helpers
@@ -276,6 +313,85 @@ def test_critical_tau_brackets_the_threshold():
     hi = solve_fast(t + 1e-3, [0.25, 1.0], 0.0, **FAST)["delta_Y"]
     assert np.all(lo <= 0.03) and np.all(hi > 0.03)
     assert t[1] < t[0]  # the larger load overshoots at a smaller tau
+
+
+@pytest.mark.parametrize("levels", [1, 2, 3, 5])
+def test_bisection_tree_walk_is_sequential_bisection(levels):
+    # the tree of midpoints walked level by level gives the very floats of halving one at a
+    # time (mid = (lo + hi) / 2), whatever the number of levels per round
+    roots = np.array([0.1234567, 0.5, 0.999, 0.0001])
+    lo0, hi0 = np.array([0.0, 0.2, 0.3, 0.0]), np.array([0.3, 0.9, 1.0, 0.1])
+    lo, hi = lo0.copy(), hi0.copy()
+    for _ in range(11):
+        mid = 0.5 * (lo + hi)
+        up = roots > mid
+        lo, hi = np.where(up, mid, lo), np.where(up, hi, mid)
+    a, b, left = lo0.copy(), hi0.copy(), 11
+    while left:
+        mids, depth = _bisection_tree(a, b, min(levels, left))
+        a, b = _walk_tree(mids, roots[:, None] > mids, a, b, depth)
+        left -= depth
+    assert np.array_equal(a, lo) and np.array_equal(b, hi)
+
+
+def test_pair_ratio_is_the_ratio_at_every_point():
+    taus, cls, rfs = np.array([0.3, 0.8]), np.array([0.25, 1.0]), np.array([0.0, 0.5, 1.0])
+    vals = np.arange(1.0, 13.0).reshape(2, 2, 3)
+    r = pair_ratio((taus, cls, rfs, vals), 2, (0.0, 1.0))
+    assert r.shape == vals.shape
+    assert r[1, 0, 1] == vals[1, 0, 2] / vals[1, 0, 0]
+    assert pair_ratio((taus, cls, rfs, vals), 0, (0.3, 0.7)) is None  # 0.7 not on the grid
+
+
+# ------------------------------------------------------------------ complete inputs
+GRID_SMALL = {"tau": [0.3, 0.8], "C_L": [0.25], "R_f": [0.0, 0.5]}
+
+
+def _sweep_csv(path, n_rows=None):
+    rows = [{"case": i, "treatment": "as_written", "solver": "fast", "tau": t, "C_L": c,
+             "R_f": r, **dict.fromkeys(OUTCOME_COLUMNS, 1.0)}
+            for i, (t, c, r) in enumerate((t, c, r) for t in GRID_SMALL["tau"]
+                                          for c in GRID_SMALL["C_L"] for r in GRID_SMALL["R_f"])]
+    pd.DataFrame(rows[:n_rows]).to_csv(path, index=False)
+    return path
+
+
+def test_complete_sweep_is_read(tmp_path):
+    df = read_sweep(_sweep_csv(tmp_path / "s.csv"), GRID_SMALL)
+    assert len(df) == 4
+
+
+def test_truncated_sweep_is_refused_with_the_counts(tmp_path):
+    path = _sweep_csv(tmp_path / "s.csv", n_rows=3)
+    with pytest.raises(InputError, match=r"s\.csv.*expected 4 rows.*found 3"):
+        read_sweep(path, GRID_SMALL)
+
+
+def test_sweep_cut_within_its_last_row_is_refused(tmp_path):
+    path = _sweep_csv(tmp_path / "s.csv")
+    text = path.read_text()
+    path.write_text(text[:text.rstrip().rfind(",") - 3])  # last row cut mid-line: NaNs
+    assert len(pd.read_csv(path)) == 4
+    with pytest.raises(InputError, match=r"expected 4 rows.*found 3 complete of 4"):
+        read_sweep(path, GRID_SMALL)
+
+
+@pytest.mark.parametrize("name", ["table1", "table2", "fig7", "fig8", "fig9", "text_values"])
+def test_every_sweep_consumer_refuses_a_truncated_sweep(config, tmp_path, name):
+    from servorepro.targets import hydraulic as targets
+
+    settings = config["hydraulic"]
+    n = len(settings["grid"]["tau"]) * len(settings["grid"]["C_L"]) * len(settings["grid"]["R_f"])
+    path = tmp_path / "hydraulic_sweep.csv"
+    cases = [(t, c, r) for t in settings["grid"]["tau"] for c in settings["grid"]["C_L"]
+             for r in settings["grid"]["R_f"]][: n - 7]
+    pd.DataFrame([{"case": i, "treatment": "as_written", "solver": "fast", "tau": t,
+                   "C_L": c, "R_f": r, **dict.fromkeys(OUTCOME_COLUMNS, 0.5)}
+                  for i, (t, c, r) in enumerate(cases)]).to_csv(path, index=False)
+    builder = getattr(targets, name)
+    kwargs = {"entries": {}} if name not in ("table1", "fig7") else {}
+    with pytest.raises(InputError, match=f"hydraulic_sweep.csv.*expected {n} rows.*found {n - 7}"):
+        builder(settings, path, **kwargs)
 
 
 # ------------------------------------------------------------------ conversion

@@ -7,9 +7,9 @@ saturation (eq 19):
 
 - :func:`solve_reference`: per case, scipy ``solve_ivp`` (stiff methods) with a signed
   event at the hydraulic lock and the exact local solution across it;
-- :func:`solve_fast`: the whole parameter grid at once (Strang splitting into exactly
-  solvable parts, a step per lane, exact one-sided limits at the lock), checked against
-  the reference in the tests.
+- :func:`solve_fast`: the whole parameter grid at once, either treatment (Strang
+  splitting into exactly solvable parts, a step per lane, exact one-sided limits at the
+  lock), checked against the reference in the tests.
 """
 
 from .conversion import DimensionalServo, Scales, from_nondimensional, to_nondimensional

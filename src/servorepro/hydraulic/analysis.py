@@ -3,14 +3,22 @@
 from __future__ import annotations
 
 import itertools
+import logging
+from collections.abc import Callable
+from dataclasses import dataclass
+from pathlib import Path
 from typing import Any
 
 import numpy as np
 import pandas as pd
 
+from ..fileio import InputError
+from ..progress import Progress
 from .fast import solve_fast
 from .model import SoftServo
 from .solve import solve_reference
+
+log = logging.getLogger(__name__)
 
 OUTCOME_COLUMNS = ["G", "delta_Y", "T_G", "max_abs_P", "valid", "max_abs_Z", "n_locks",
                    "T_end", "settled"]
@@ -19,17 +27,32 @@ OUTCOME_COLUMNS = ["G", "delta_Y", "T_G", "max_abs_P", "valid", "max_abs_Z", "n_
 def sweep(tau, C_L, R_f, treatment: str = "as_written",
           fast: dict[str, Any] | None = None,
           reference: dict[str, Any] | None = None,
-          chunk: tuple[int, int] = (0, 1)) -> pd.DataFrame:
+          chunk: tuple[int, int] = (0, 1), solver: str = "fast") -> pd.DataFrame:
     """Solve every combination of the ``tau``, ``C_L``, ``R_f`` lists.
 
-    The fast solver does ``"as_written"``; ``"relief_clip"`` runs the reference solver
-    case by case (minutes for the full grid). ``fast`` / ``reference`` are keyword
-    arguments of :func:`.fast.solve_fast` / :func:`.solve.solve_reference`.
-    ``chunk = (index, count)`` solves only the cases ``index::count`` of the grid, so a
-    sweep can be scattered over jobs and gathered by sorting on ``case``.
-    Columns: ``case`` (index in the full grid), ``treatment, solver, tau, C_L, R_f`` and
-    the :class:`.solve.Outcome` fields.
+    Parameters
+    ----------
+    tau, C_L, R_f : list of float
+        Grid values (non-dimensional valve time constant, load coefficient, velocity
+        feedback ratio).
+    treatment : str
+        ``"as_written"`` or ``"relief_clip"``.
+    fast, reference : dict, optional
+        Keyword arguments of :func:`.fast.solve_fast` / :func:`.solve.solve_reference`.
+    chunk : (int, int)
+        ``(index, count)``: solve only the cases ``index::count`` of the grid, so a sweep
+        can be scattered over jobs and gathered by sorting on ``case``.
+    solver : str
+        ``"fast"`` (the whole chunk at once) or ``"reference"`` (case by case, minutes).
+
+    Returns
+    -------
+    DataFrame
+        Columns ``case`` (index in the full grid), ``treatment, solver, tau, C_L, R_f``
+        and the :class:`.solve.Outcome` fields.
     """
+    if solver not in ("fast", "reference"):
+        raise ValueError(f"parameter solver={solver!r} invalid; allowed: 'fast', 'reference'")
     index, count = chunk
     if not (isinstance(count, int) and count >= 1 and isinstance(index, int)
             and 0 <= index < count):
@@ -37,21 +60,63 @@ def sweep(tau, C_L, R_f, treatment: str = "as_written",
     grid = np.array(list(itertools.product(tau, C_L, R_f)), dtype=float).reshape(-1, 3)
     cases = np.arange(len(grid))[index::count]
     grid = grid[cases]
-    if treatment == "as_written":
-        out = solve_fast(grid[:, 0], grid[:, 1], grid[:, 2], treatment, **(fast or {}))
+    progress = Progress(f"hydraulic sweep ({treatment})", max(len(grid), 1), log)
+    if solver == "fast":
+        out = solve_fast(grid[:, 0], grid[:, 1], grid[:, 2], treatment, **(fast or {}),
+                         progress=progress)
         df = pd.DataFrame({k: out[k] for k in ("tau", "C_L", "R_f", *OUTCOME_COLUMNS)})
-        solver = "fast"
     else:
         rows = []
         for t, c, r in grid:
             o, _ = solve_reference(SoftServo(t, c, r, treatment), **(reference or {}))
             rows.append({"tau": t, "C_L": c, "R_f": r,
                          **{k: getattr(o, k) for k in OUTCOME_COLUMNS}})
+            progress.advance()
         df = pd.DataFrame(rows)
-        solver = "reference"
+    progress.done()
     df.insert(0, "solver", solver)
     df.insert(0, "treatment", treatment)
     df.insert(0, "case", cases)
+    return df
+
+
+def read_sweep(path: str | Path, grid: dict[str, list[float]]) -> pd.DataFrame:
+    """The sweep CSV at ``path``, refused unless complete for ``grid``.
+
+    Parameters
+    ----------
+    path : str or Path
+        CSV written by the sweep step (columns of :func:`sweep`).
+    grid : dict
+        ``{"tau": [...], "C_L": [...], "R_f": [...]}``, the grid the config asks for.
+
+    Returns
+    -------
+    DataFrame
+        One row per grid case, in case order.
+
+    Raises
+    ------
+    InputError
+        When the file has another number of complete rows than the grid has cases (a
+        truncated or partly written file: a cut-off last row reads as missing values), or
+        its cases are not ``0 .. n-1``; the message names the file and both counts.
+    """
+    df = pd.read_csv(path)
+    expected = len(grid["tau"]) * len(grid["C_L"]) * len(grid["R_f"])
+    needed = ["case", "tau", "C_L", "R_f", *OUTCOME_COLUMNS]
+    missing = [c for c in needed if c not in df.columns]
+    if missing:
+        raise InputError(f"sweep file {path}: columns {missing} missing; expected "
+                         f"{expected} rows with columns {needed}")
+    complete = int(df[needed].notna().all(axis=1).sum())
+    if complete != expected or len(df) != expected:
+        raise InputError(f"sweep file {path} is incomplete: expected {expected} rows (grid "
+                         f"{len(grid['tau'])} tau x {len(grid['C_L'])} C_L x "
+                         f"{len(grid['R_f'])} R_f), found {complete} complete of {len(df)}")
+    if not np.array_equal(df["case"].to_numpy(), np.arange(expected)):
+        raise InputError(f"sweep file {path}: cases are not 0..{expected - 1} in order "
+                         f"(expected {expected} rows, found {len(df)})")
     return df
 
 
@@ -80,19 +145,146 @@ def critical_rf(tau, C_L, threshold: float, lo, hi, iterations: int = 14,
                 **fast_kwargs) -> np.ndarray:
     """``R_f`` in ``[lo, hi]`` at which ``delta_Y`` falls to ``threshold`` (bisection).
 
-    Vectorised over the cells; ``delta_Y(lo) > threshold >= delta_Y(hi)`` must hold (a
-    bracket from the sweep grid) and ``delta_Y`` decreases with ``R_f`` (checked on the
-    grid in the tests). Cells with ``lo == hi`` return ``lo``.
+    Parameters
+    ----------
+    tau, C_L : array_like
+        Cells (non-dimensional valve time constant and load coefficient), broadcast
+        together with ``lo`` and ``hi``.
+    threshold : float
+        Overshoot level ``delta_Y`` (non-dimensional length).
+    lo, hi : array_like
+        Bracket of ``R_f`` per cell: ``delta_Y(lo) > threshold >= delta_Y(hi)`` must hold
+        (a bracket from the sweep grid); cells with ``lo == hi`` return ``lo``.
+    iterations : int
+        Halvings of the bracket.
+    **fast_kwargs
+        Keyword arguments of :func:`.fast.solve_fast`.
+
+    Returns
+    -------
+    ndarray
+        The midpoint of the last bracket per cell (``delta_Y`` decreases with ``R_f``,
+        checked on the grid in the tests).
     """
+    return bisect_delta_y([rf_bisection(tau, C_L, threshold, lo, hi, iterations)],
+                          **fast_kwargs)[0]
+
+
+@dataclass(frozen=True)
+class Bisection:
+    """One vectorised bisection on a parameter of :func:`.fast.solve_fast`.
+
+    ``lanes(mid)`` gives the ``(tau, C_L, R_f)`` arrays to solve for the trial points
+    ``mid`` (shape ``(cells, m)``); ``goes_up(delta_y)`` says, from the ``delta_Y`` there,
+    whether the root lies above the trial point.
+    """
+
+    lo: np.ndarray
+    hi: np.ndarray
+    iterations: int
+    lanes: Callable[[np.ndarray], tuple[np.ndarray, np.ndarray, np.ndarray]]
+    goes_up: Callable[[np.ndarray], np.ndarray]
+
+
+def rf_bisection(tau, C_L, threshold: float, lo, hi, iterations: int) -> Bisection:
+    """The :class:`Bisection` of :func:`critical_rf` (``delta_Y`` falls with ``R_f``)."""
     tau, C_L, lo, hi = (np.asarray(a, dtype=float).ravel().copy()
                         for a in np.broadcast_arrays(tau, C_L, lo, hi))
     if np.any(lo > hi):
         raise ValueError("critical_rf: need lo <= hi for every cell")
-    for _ in range(iterations):
-        mid = 0.5 * (lo + hi)
-        over = solve_fast(tau, C_L, mid, **fast_kwargs)["delta_Y"] > threshold
-        lo, hi = np.where(over, mid, lo), np.where(over, hi, mid)
-    return 0.5 * (lo + hi)
+    return Bisection(lo, hi, iterations,
+                     lambda mid: (np.broadcast_to(tau[:, None], mid.shape),
+                                  np.broadcast_to(C_L[:, None], mid.shape), mid),
+                     lambda dy: dy > threshold)
+
+
+def tau_bisection(C_L, R_f: float, threshold: float, lo, hi, iterations: int) -> Bisection:
+    """The :class:`Bisection` of :func:`critical_tau` (``delta_Y`` grows with ``tau``)."""
+    C_L, lo, hi = (np.asarray(a, dtype=float).ravel().copy()
+                   for a in np.broadcast_arrays(C_L, lo, hi))
+    return Bisection(lo, hi, iterations,
+                     lambda mid: (mid, np.broadcast_to(C_L[:, None], mid.shape),
+                                  np.full(mid.shape, float(R_f))),
+                     lambda dy: dy <= threshold)
+
+
+def bisect_delta_y(problems: list[Bisection], levels: int = 5,
+                   **fast_kwargs) -> list[np.ndarray]:
+    """Run several :class:`Bisection` problems together, ``levels`` halvings per solve.
+
+    Each round solves, in one :func:`.fast.solve_fast` call for all problems and cells,
+    the ``2**levels - 1`` midpoints of the bisection tree below the current bracket, then
+    walks down the tree: the result is exactly that of ``iterations`` sequential halvings
+    (``mid = (lo + hi) / 2``), at ``ceil(iterations / levels)`` solves instead of
+    ``iterations``.
+
+    Parameters
+    ----------
+    problems : list of Bisection
+        The bisections (brackets, iteration counts, lanes, direction).
+    levels : int
+        Halvings resolved per solve (>= 1).
+    **fast_kwargs
+        Keyword arguments of :func:`.fast.solve_fast`.
+
+    Returns
+    -------
+    list of ndarray
+        Per problem, the midpoint of its final bracket per cell.
+    """
+    if levels < 1:
+        raise ValueError(f"bisect_delta_y: levels={levels!r} invalid; allowed: >= 1")
+    lo = [p.lo.copy() for p in problems]
+    hi = [p.hi.copy() for p in problems]
+    left = [p.iterations for p in problems]
+    rounds = -(-max(left, default=0) // levels)
+    progress = Progress("bisection rounds (fast solver)", max(rounds, 1), log)
+    while any(n > 0 for n in left):
+        trees = [_bisection_tree(lo[k], hi[k], min(levels, left[k])) if left[k] > 0 else None
+                 for k in range(len(problems))]
+        lanes = [p.lanes(t[0]) for p, t in zip(problems, trees, strict=True) if t is not None]
+        cat = [np.concatenate([np.ravel(a[i]) for a in lanes]) for i in range(3)]
+        dy = solve_fast(*cat, **fast_kwargs)["delta_Y"]
+        start = 0
+        for k, t in enumerate(trees):
+            if t is None:
+                continue
+            mids, depth = t
+            up = problems[k].goes_up(dy[start:start + mids.size].reshape(mids.shape))
+            start += mids.size
+            lo[k], hi[k] = _walk_tree(mids, up, lo[k], hi[k], depth)
+            left[k] -= depth
+        progress.advance()
+    progress.done()
+    return [0.5 * (a + b) for a, b in zip(lo, hi, strict=True)]
+
+
+def _bisection_tree(lo: np.ndarray, hi: np.ndarray, depth: int) -> tuple[np.ndarray, int]:
+    """Midpoints of the bisection tree of ``depth`` levels below ``[lo, hi]`` per cell.
+
+    Heap order: node ``j`` has children ``2j + 1`` (lower half) and ``2j + 2`` (upper).
+    """
+    n = 2 ** depth - 1
+    mids = np.empty((lo.size, n))
+    bounds = {0: (lo, hi)}
+    for j in range(n):
+        a, b = bounds.pop(j)
+        mids[:, j] = m = 0.5 * (a + b)
+        bounds[2 * j + 1], bounds[2 * j + 2] = (a, m), (m, b)
+    return mids, depth
+
+
+def _walk_tree(mids: np.ndarray, up: np.ndarray, lo: np.ndarray, hi: np.ndarray,
+               depth: int) -> tuple[np.ndarray, np.ndarray]:
+    """Brackets after ``depth`` halvings, taking at each node the half ``up`` selects."""
+    rows = np.arange(mids.shape[0])
+    node = np.zeros(mids.shape[0], dtype=int)
+    lo, hi = lo.copy(), hi.copy()
+    for _ in range(depth):
+        m, u = mids[rows, node], up[rows, node]
+        lo, hi = np.where(u, m, lo), np.where(u, hi, m)
+        node = 2 * node + np.where(u, 2, 1)
+    return lo, hi
 
 
 def bracket_rf(df: pd.DataFrame, tau: float, C_L: float, threshold: float
@@ -129,6 +321,37 @@ def cube(df: pd.DataFrame, column: str) -> tuple[np.ndarray, np.ndarray, np.ndar
     if piv.shape != (taus.size * cls.size, rfs.size) or piv.isna().to_numpy().any():
         raise ValueError("cube: the sweep is not a full tau x C_L x R_f product grid")
     return taus, cls, rfs, piv.to_numpy().reshape(taus.size, cls.size, rfs.size)
+
+
+def pair_ratio(c: tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray], axis: int,
+               pair) -> np.ndarray | None:
+    """Ratio ``value(at pair[1]) / value(at pair[0])`` along ``axis`` at every grid point.
+
+    Parameters
+    ----------
+    c : tuple
+        ``(taus, C_Ls, R_fs, values)`` as :func:`cube` returns it.
+    axis : int
+        0, 1, 2 for ``tau``, ``C_L``, ``R_f``: the parameter the ratio varies.
+    pair : (float, float)
+        The two values of that parameter (denominator first), on the grid.
+
+    Returns
+    -------
+    ndarray or None
+        Shape of ``values``: at each point the ratio with the point's other two
+        parameters (its own value along ``axis`` does not enter); None when a value of
+        ``pair`` is not on the grid.
+    """
+    values = c[3]
+    index = []
+    for v in pair:
+        hit = np.flatnonzero(np.isclose(c[axis], v, rtol=0, atol=1e-9))
+        if hit.size != 1:
+            return None
+        index.append(hit)
+    num, den = (np.take(values, i, axis=axis) for i in (index[1], index[0]))
+    return np.broadcast_to(num / den, values.shape)
 
 
 def monotone_violations(values: np.ndarray, axis: int, increasing: bool,
@@ -168,12 +391,27 @@ def threshold_scan(delta_y: np.ndarray, rf_grid, printed: np.ndarray
 
 def critical_tau(C_L, R_f: float, threshold: float, lo, hi, iterations: int = 20,
                  **fast_kwargs) -> np.ndarray:
-    """``tau`` in ``[lo, hi]`` at which ``delta_Y`` rises to ``threshold`` (bisection,
-    vectorised over ``C_L``); ``delta_Y(lo) <= threshold < delta_Y(hi)`` must hold."""
-    C_L, lo, hi = (np.asarray(a, dtype=float).ravel().copy()
-                   for a in np.broadcast_arrays(C_L, lo, hi))
-    for _ in range(iterations):
-        mid = 0.5 * (lo + hi)
-        over = solve_fast(mid, C_L, R_f, **fast_kwargs)["delta_Y"] > threshold
-        lo, hi = np.where(over, lo, mid), np.where(over, mid, hi)
-    return 0.5 * (lo + hi)
+    """``tau`` in ``[lo, hi]`` at which ``delta_Y`` rises to ``threshold`` (bisection).
+
+    Parameters
+    ----------
+    C_L : array_like
+        Load coefficients (non-dimensional), broadcast with ``lo`` and ``hi``.
+    R_f : float
+        Velocity feedback ratio (non-dimensional) of every cell.
+    threshold : float
+        Overshoot level ``delta_Y`` (non-dimensional length).
+    lo, hi : array_like
+        Bracket of ``tau``: ``delta_Y(lo) <= threshold < delta_Y(hi)`` must hold.
+    iterations : int
+        Halvings of the bracket.
+    **fast_kwargs
+        Keyword arguments of :func:`.fast.solve_fast`.
+
+    Returns
+    -------
+    ndarray
+        The midpoint of the last bracket per ``C_L``.
+    """
+    return bisect_delta_y([tau_bisection(C_L, R_f, threshold, lo, hi, iterations)],
+                          **fast_kwargs)[0]

@@ -30,14 +30,37 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..progress import Progress
 from .model import check_parameters, initial_state, lock_ratio, pressure_rate
 from .solve import SolverError
+
+# Relief clip: once |P| = 1 has set G, steps that may still set Delta Y are at most this
+# many times the fine step (the state error of longer ones shows in Delta Y).
+_CLIP_STEP_CAP = 3.0
 
 
 def _hermite(f0, f1, m0, m1, th):
     t2, t3 = th * th, th * th * th
     return ((2 * t3 - 3 * t2 + 1) * f0 + (t3 - 2 * t2 + th) * m0
             + (-2 * t3 + 3 * t2) * f1 + (t3 - t2) * m1)
+
+
+def _hermite_top(f0, f1, d0, d1, h):
+    """Largest (signed) value of the cubic Hermite interpolant on each step."""
+    m0, m1 = h * d0, h * d1
+    A = 6 * f0 + 3 * m0 - 6 * f1 + 3 * m1
+    B = -6 * f0 - 4 * m0 + 6 * f1 - 2 * m1
+    best = np.maximum(f0, f1)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        disc = np.sqrt(np.maximum(B * B - 4 * A * m0, 0.0))
+        quad = np.abs(A) > 1e-14 * (np.abs(B) + np.abs(m0) + 1e-300)
+        roots = (np.where(quad, (-B + disc) / (2 * A), -m0 / B),
+                 np.where(quad, (-B - disc) / (2 * A), np.nan))
+    for th in roots:
+        ok = np.isfinite(th) & (th > 0) & (th < 1)
+        val = _hermite(f0, f1, m0, m1, np.where(ok, th, 0.0))
+        best = np.where(ok & (val > best), val, best)
+    return best
 
 
 def _hermite_max(f0, f1, d0, d1, h):
@@ -91,6 +114,49 @@ def _position_step(y, v, x, tau, R_f, h):
     return y + v * h, c0 + c1 * (h - tau) + (x - xp0) * e
 
 
+def _velocity_step_clipped(v, x, C_L, dt):
+    """Exact solution of ``C_L dV/dT = clip(s - V|V|/X^2, -1, 1)`` with ``X`` frozen.
+
+    In ``w = sV``, ``k = |X|`` the pressure is ``1 - w|w|/k^2``: clipped to 1 for ``w < 0``
+    (``w`` rises linearly to 0) and to -1 for ``w > sqrt(2) k`` (falls linearly to
+    ``sqrt(2) k``); from there on the unclipped ``tanh`` addition formula holds.
+    """
+    s = np.sign(x)
+    k = np.abs(x)
+    w0 = s * v
+    w_top = np.sqrt(2.0) * k
+    t_lin = np.where(w0 < 0, -w0, np.maximum(w0 - w_top, 0.0)) * C_L
+    lin = dt <= t_lin
+    w_lin = np.where(w0 < 0, w0 + dt / C_L, w0 - dt / C_L)
+    start = np.where(w0 < 0, 0.0, np.minimum(w0, w_top))
+    with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
+        r = start / k
+        t = np.tanh((dt - t_lin) / (C_L * k))
+        w_rel = k * (r + t) / (1.0 + r * t)
+    return s * np.where(lin, w_lin, w_rel)
+
+
+def _position_step_clipped(y, v, x, tau, R_f, h):
+    """Exact step of ``Y' = V, tau X' = clip(-Y - R_f V, -1, 1) - X`` with ``V`` frozen.
+
+    ``Z = c0 + c1 t`` is linear in time, so the clipped input is linear or constant on at
+    most three pieces, split where ``Z`` crosses -1 and 1; each piece is the exact lag.
+    """
+    c0, c1 = -y - R_f * v, -v
+    with np.errstate(divide="ignore", invalid="ignore"):
+        cross = [np.where(c1 != 0, (b - c0) / c1, np.inf) for b in (-1.0, 1.0)]
+    cuts = [np.clip(np.where(np.isfinite(c), c, h), 0.0, h) for c in cross]
+    b1, b2 = np.minimum(*cuts), np.maximum(*cuts)
+    for ta, tb in ((0.0, b1), (b1, b2), (b2, h)):
+        dt = tb - ta
+        z_mid = c0 + c1 * (0.5 * (ta + tb))
+        clipped = np.abs(z_mid) > 1.0
+        a = np.where(clipped, np.sign(z_mid), c0 + c1 * ta)
+        b = np.where(clipped, 0.0, c1)
+        x = a + b * (dt - tau) + (x - a + b * tau) * np.exp(-dt / tau)
+    return y + v * h, x
+
+
 def _ratio_step(y, u, x, tau, C_L, R_f, dt):
     """Exact flow of ``u = V/X`` with ``Y, X`` frozen: ``C_L|X| u' = 1 - b0 u - k u^2``.
 
@@ -123,6 +189,21 @@ def _linear_step(y, x, u, tau, R_f, h):
             e * (-sh / tau * y + (c + sh * (-(1.0 + R_f * u) / tau - m)) * x))
 
 
+def _pressure_rate(y, v, x, p, s, tau, C_L, R_f, clip: bool):
+    """``dP/dT`` at the state ``(Y, V, X)`` with load pressure ``p`` on branch ``s``."""
+    z = -y - R_f * v
+    if clip:
+        z = np.clip(z, -1.0, 1.0)
+    return pressure_rate(v, x, p / C_L, (z - x) / tau, s, clip)
+
+
+def _v_split_clipped(y, v, x, tau, C_L, R_f, h):
+    """:func:`_v_split` of the ``"relief_clip"`` model (clipped sub-flows)."""
+    vh = _velocity_step_clipped(v, x, C_L, 0.5 * h)
+    y1, x1 = _position_step_clipped(y, vh, x, tau, R_f, h)
+    return vh, y1, x1, _velocity_step_clipped(vh, x1, C_L, 0.5 * h)
+
+
 def _v_split(y, v, x, tau, C_L, R_f, h):
     """Strang step in (V | Y, X): returns V at the half step and the new Y, X, V."""
     vh = _velocity_step(v, x, C_L, 0.5 * h)
@@ -141,7 +222,8 @@ def _u_split(y, v, x, tau, C_L, R_f, h):
 def solve_fast(tau, C_L, R_f, treatment: str = "as_written", h_rel: float = 2.5e-3,
                eta: float = 5e-2, lock_resolution: float = 0.05, amp_stop: float = 1e-6,
                tail_amplitude: float = 1e-2, t_max: float = 2000.0,
-               max_iter: int = 1_000_000, initial=None) -> dict[str, np.ndarray]:
+               max_iter: int = 1_000_000, initial=None,
+               progress: Progress | None = None) -> dict[str, np.ndarray]:
     """Solve the braking transient of eq (19) for every parameter set at once.
 
     Parameters
@@ -149,8 +231,9 @@ def solve_fast(tau, C_L, R_f, treatment: str = "as_written", h_rel: float = 2.5e
     tau, C_L, R_f : array_like
         Parameter sets (broadcast together), constraints as :class:`.model.SoftServo`.
     treatment : str
-        Only ``"as_written"`` (the clipped velocity equation has no closed form here; use
-        :func:`.solve.solve_reference` for ``"relief_clip"``).
+        ``"as_written"`` or ``"relief_clip"`` (P and Z clipped to [-1, 1]: the sub-flows
+        of the splitting are the clipped ones, still exact; near a lock the splitting in
+        ``u = V/X`` is used only where neither clip is active).
     h_rel : float
         Step wherever G may be set, ``h_rel * min(1, tau) * max(1, tau)**0.5``; the error
         is second order in it.
@@ -171,6 +254,8 @@ def solve_fast(tau, C_L, R_f, treatment: str = "as_written", h_rel: float = 2.5e
     initial : (Y, V, X) array_like, optional
         Initial states (broadcast against the parameters); default eq (19). ``X`` must not
         be 0 and ``V`` must not have the opposite sign of ``X``.
+    progress : Progress, optional
+        Advanced by the number of lanes as they finish (a progress line every ~10 s).
 
     Returns
     -------
@@ -178,9 +263,7 @@ def solve_fast(tau, C_L, R_f, treatment: str = "as_written", h_rel: float = 2.5e
         ``tau, C_L, R_f, G, delta_Y, T_G, max_abs_P, valid, max_abs_Z, n_locks, T_end,
         settled, n_steps`` per lane (fields as :class:`.solve.Outcome`).
     """
-    if treatment != "as_written":
-        raise ValueError(f"solve_fast: treatment={treatment!r} not supported; allowed: "
-                         "'as_written' (use solve_reference for 'relief_clip')")
+    clip = treatment == "relief_clip"
     tau, C_L, R_f = (np.array(a, dtype=float).ravel() for a in np.broadcast_arrays(tau, C_L, R_f))
     check_parameters(tau, C_L, R_f, treatment)
     n = tau.size
@@ -213,20 +296,35 @@ def solve_fast(tau, C_L, R_f, treatment: str = "as_written", h_rel: float = 2.5e
         with np.errstate(divide="ignore", invalid="ignore"):
             pc = np.sign(x) - v * np.abs(v) / (x * x)
             xd = (-y - rf * v - x) / ta
+            if clip:
+                unclipped = (np.abs(pc) < 1.0) & (np.abs(-y - rf * v) < 1.0)
+                pc = np.clip(pc, -1.0, 1.0)
+                xd = (np.clip(-y - rf * v, -1.0, 1.0) - x) / ta
             rate = np.sqrt(v * v + (pc / cl) ** 2 + xd * xd)
             # Quiet: |P| and the limit at a coming lock are well below the largest |P| so
             # far, so no step can set G; there the step follows the solution's own rate.
             rho = lock_ratio(cl, np.abs(xd))
             p_lock = rho * rho - 1.0
+            if clip:  # the relief valve opens at a lock whose limit exceeds 1
+                unclipped &= p_lock < 1.0
+                p_lock = np.minimum(p_lock, 1.0)
             # ... and no lock is coming with a new largest Y (a Delta Y candidate).
             overshoot = (np.sign(x) * xd < 0) & (y > 0) & (y > 0.5 * my)
             quiet = (((np.abs(pc) < 0.5 * bp) & (p_lock < 0.5 * bp) & ~overshoot)
                      | (amp < tail_amplitude))
+            if clip:  # |P| = 1 reached: G = 1/C_L is final, only Delta Y still to find
+                g_final = bp >= 1.0
+                quiet_g = quiet | (amp < tail_amplitude)
+                quiet |= g_final & ~overshoot
             h = np.where(quiet, np.maximum(h0, eta * amp / rate), h0)
+            if clip:  # Delta Y still to find: steps of at most _CLIP_STEP_CAP h0
+                h = np.where(g_final & ~quiet_g, np.minimum(h, _CLIP_STEP_CAP * h0), h)
             # Resolve the |P| peak just before a lock that may set G.
             # (the velocity relaxes at the rate 2 rho / (C_L |X|) there)
             h_lock = lock_resolution * cl * np.abs(x) / rho
             near = (p_lock > 0.5 * bp) & (h_lock < h)
+            if clip:
+                near &= ~g_final
             h = np.where(near, np.maximum(h_lock, 1e-4 * h0), h)
         h = np.where(live & np.isfinite(h), h, 0.0)
         h = np.minimum(h, np.maximum(t_max - t, 0.0))
@@ -234,43 +332,62 @@ def solve_fast(tau, C_L, R_f, treatment: str = "as_written", h_rel: float = 2.5e
             # The splitting in u = V/X keeps the slow manifold of the lock exact; it needs
             # k = 1 - C_L R_f |X| / tau > 0 (else its Riccati part is unstable), so lanes
             # far from the lock with strong velocity feedback use the splitting in V.
+            # Under the relief clip the u-splitting (unclipped model) only where no clip acts.
             ulane = (cl * rf * np.abs(x) < 0.5 * ta) & (x != 0)
+            if clip:
+                ulane &= unclipped
+            split = _v_split_clipped if clip else _v_split
             if np.all(ulane):
                 vh, y1, x1, v1 = _u_split(y, v, x, ta, cl, rf, h)
-            else:
-                vh, y1, x1, v1 = _v_split(y, v, x, ta, cl, rf, h)
-                if np.any(ulane):
-                    j = ulane
-                    vh[j], y1[j], x1[j], v1[j] = _u_split(y[j], v[j], x[j], ta[j], cl[j],
-                                                          rf[j], h[j])
+            elif not np.any(ulane):
+                vh, y1, x1, v1 = split(y, v, x, ta, cl, rf, h)
+            else:  # each lane through its own splitting only
+                vh, y1, x1, v1 = (np.empty_like(y) for _ in range(4))
+                for j, step in ((ulane, _u_split), (~ulane, split)):
+                    vh[j], y1[j], x1[j], v1[j] = step(y[j], v[j], x[j], ta[j], cl[j], rf[j],
+                                                      h[j])
             crossed = live & (np.sign(x1) != np.sign(x))
-            # |P| at the step points with dP/dT for the Hermite refinement.
+            # |P| at the step points (dP/dT below, for the Hermite refinement).
             s0, s1 = np.sign(x), np.sign(x1)
             p0 = s0 - v * np.abs(v) / (x * x)
             p1 = s1 - v1 * np.abs(v1) / (x1 * x1)
-            d0 = pressure_rate(v, x, p0 / cl, (-y - rf * v - x) / ta, s0, False)
-            d1 = pressure_rate(v1, x1, p1 / cl, (-y1 - rf * v1 - x1) / ta, s1, False)
+            if clip:
+                p0, p1 = np.clip(p0, -1.0, 1.0), np.clip(p1, -1.0, 1.0)
         # Refine only where the step resolves the velocity relaxation (C_L|X| >> h).
         far = ~crossed & (cl * np.minimum(np.abs(x), np.abs(x1)) > 5.0 * h)
+        pm = np.maximum(np.abs(p0), np.abs(p1))
+        th = np.where(np.abs(p1) >= np.abs(p0), 1.0, 0.0)
         if np.any(far & ~quiet):  # in a quiet step no interior peak can set G
-            pm, th = _hermite_max(p0, p1, d0, d1, h)
-            pm = np.where(far, pm, np.maximum(np.abs(p0), np.abs(p1)))
-            th = np.where(far, th, np.where(np.abs(p1) >= np.abs(p0), 1.0, 0.0))
-        else:
-            pm = np.maximum(np.abs(p0), np.abs(p1))
-            th = np.where(np.abs(p1) >= np.abs(p0), 1.0, 0.0)
-        # V has the sign of X, so Y has interior maxima only at the crossings (added below).
+            j = far
+            with np.errstate(divide="ignore", invalid="ignore"):
+                d0 = _pressure_rate(y[j], v[j], x[j], p0[j], s0[j], ta[j], cl[j], rf[j], clip)
+                d1 = _pressure_rate(y1[j], v1[j], x1[j], p1[j], s1[j], ta[j], cl[j], rf[j],
+                                    clip)
+            pm[j], th[j] = _hermite_max(p0[j], p1[j], d0, d1, h[j])
+        if clip:
+            pm = np.minimum(pm, 1.0)
+        # V has the sign of X, so Y has interior maxima only at the crossings (added below);
+        # with the relief valve open V keeps its sign through a crossing: maxima at V = 0.
         ym = np.maximum(y, y1)
+        if clip:
+            turn = live & (v > 0) & (v1 <= 0)
+            if np.any(turn):
+                ym[turn] = np.maximum(ym[turn], _hermite_top(y[turn], y1[turn], v[turn],
+                                                             v1[turn], h[turn]))
         if np.any(crossed):
             c = crossed
             frac = x[c] / (x[c] - x1[c])
             yc = _hermite(y[c], y1[c], h[c] * v[c], h[c] * v1[c], frac)
             rho = lock_ratio(cl[c], np.abs(yc) / ta[c])
             p_lim = rho * rho - 1.0
+            if clip:  # a lock only where the relief valve stays shut
+                nl[c] += p_lim <= 1.0
+                p_lim = np.minimum(p_lim, 1.0)
+            else:
+                nl[c] += 1
             th[c] = np.where(p_lim >= pm[c], frac, th[c])
             pm[c] = np.maximum(pm[c], p_lim)
             ym[c] = np.maximum(ym[c], yc)
-            nl[c] += 1
         better = live & (pm > bp)
         bp = np.where(better, pm, bp)
         tb = np.where(better, t + th * h, tb)
@@ -287,6 +404,8 @@ def solve_fast(tau, C_L, R_f, treatment: str = "as_written", h_rel: float = 2.5e
         done = live & (amp1 < amp_stop)
         finished = done | (live & (t >= t_max))
         if np.any(finished) or it % 64 == 63:
+            if progress is not None and np.any(finished):
+                progress.advance(int(np.count_nonzero(finished)))
             settled[idx[done]] = True
             live = live & ~finished
             active[idx] = live

@@ -33,6 +33,7 @@ class SolverError(RuntimeError):
     """A solver did not finish; the message names the parameters and the solver status."""
 
 
+
 @dataclass
 class Outcome:
     """Result of one braking transient (non-dimensional).
@@ -137,11 +138,13 @@ def solve_reference(servo: SoftServo, method: str = "BDF", rtol: float = 1e-10,
         return np.sign(u[2]) if not lock_handling else s
 
     def fun(_t, u):
-        dy, dv, dx, _ = rhs(u[0], u[1], u[2], branch(u), tau, C_L, R_f, clip)
-        return np.array([dy, dv, dx])
+        if not lock_handling:
+            dy, dv, dx, _ = rhs(u[0], u[1], u[2], branch(u), tau, C_L, R_f, clip)
+            return np.array([dy, dv, dx])
+        return np.array(_rhs_scalar(*u.tolist(), s, tau, C_L, R_f, clip))
 
     def jac(_t, u):
-        return jacobian(u[0], u[1], u[2], branch(u), tau, C_L, R_f, clip)
+        return jacobian(*u.tolist(), branch(u), tau, C_L, R_f, clip)
 
     # Threshold well above atol: below it V/X (hence P) is not resolved by the solver.
     x_floor = 1e3 * atol
@@ -221,6 +224,17 @@ def solve_reference(servo: SoftServo, method: str = "BDF", rtol: float = 1e-10,
                       valid=bool(best_p <= 1.0), max_abs_Z=max_z, n_locks=n_locks,
                       T_end=t, settled=settled)
     return outcome, traj
+
+
+def _rhs_scalar(y: float, v: float, x: float, s: float, tau: float, C_L: float, R_f: float,
+                clip: bool) -> tuple[float, float, float]:
+    """:func:`.model.rhs` for one state in Python floats (the same arithmetic, fewer
+    array round trips: the solver calls it for every stage of every step)."""
+    p = s - v * abs(v) / (x * x)
+    z = -y - R_f * v
+    if clip:
+        p, z = min(max(p, -1.0), 1.0), min(max(z, -1.0), 1.0)
+    return v, p / C_L, (z - x) / tau
 
 
 def _peak_steps(p: np.ndarray, keep: float = 0.5) -> np.ndarray:

@@ -2,33 +2,43 @@
 
 ``settings`` is (part of) the ``hydraulic`` section of ``config/config.yaml``. The model
 and solvers live in :mod:`servorepro.hydraulic`; the shared step ``hydraulic_sweep`` runs
-the grid once, and these functions only assemble tables, figures and checked values.
+the grid once, and every target reads it (refused unless complete for ``settings["grid"]``).
+A figure is ``compute_<fig>`` (numerics through the library), ``plot_<fig>`` and
+``<fig>_checks`` (the entries' values at their ``at:`` points), composed by the builder.
 """
 
 from __future__ import annotations
 
+import logging
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 import pandas as pd
+from matplotlib.figure import Figure
 
 from ..figures import new_figure
 from ..fileio import atomic_path
 from ..hydraulic import SoftServo, analysis, solve_reference
 from ..hydraulic.analysis import (
     any_overshoot_rf,
+    bisect_delta_y,
     bracket_rf,
-    critical_rf,
-    critical_tau,
     cube,
     lookup,
     min_rf_on_grid,
     monotone_violations,
+    pair_ratio,
+    rf_bisection,
+    tau_bisection,
     threshold_scan,
 )
+from ..progress import Progress
 from ..reference import agrees
 from ..registry import TargetResult, step, target
+
+log = logging.getLogger(__name__)
 
 _LABEL = {"as_written": "model as written",
           "relief_clip": "relief-valve clip + valve saturation"}
@@ -38,8 +48,8 @@ def _fast_kwargs(settings: dict[str, Any]) -> dict[str, Any]:
     return dict(settings["fast"])
 
 
-def _read_sweep(path: Path) -> pd.DataFrame:
-    return pd.read_csv(path)
+def _read_sweep(path: Path, settings: dict[str, Any]) -> pd.DataFrame:
+    return analysis.read_sweep(path, settings["grid"])
 
 
 @step("hydraulic_sweep")
@@ -62,7 +72,7 @@ def _treatment_note(df: pd.DataFrame) -> str:
 
 @target("hydraulic_table1", inputs=("sweep",))
 def table1(settings: dict[str, Any], sweep: Path) -> TargetResult:
-    df = _read_sweep(sweep)
+    df = _read_sweep(sweep, settings)
     g = settings["grid"]
     fig, axes = new_figure(1, 2, width=11.0, height=4.6)
     r0 = df[np.isclose(df["R_f"], 0.0)]
@@ -109,7 +119,7 @@ def _trajectory(settings: dict[str, Any], tau: float, C_L: float, R_f: float, n:
 
 @target("hydraulic_fig7", inputs=("sweep",))
 def fig7(settings: dict[str, Any], sweep: Path) -> TargetResult:
-    df = _read_sweep(sweep)
+    df = _read_sweep(sweep, settings)
     f7 = settings["fig7"]
     quantities = [("Z", "Z (valve input)"), ("X", "X (spool)"), ("Y", "Y (cylinder)"),
                   ("V", "Ẏ = V"), ("A", "Ÿ (acceleration)")]
@@ -157,61 +167,69 @@ def _at(entries: dict[str, dict[str, Any]], eid: str) -> dict[str, Any]:
     return entries[eid]["at"]
 
 
-@target("hydraulic_fig8", inputs=("sweep",), entries=True)
-def fig8(settings: dict[str, Any], sweep: Path, entries: dict[str, dict[str, Any]]
-         ) -> TargetResult:
-    df = _read_sweep(sweep)
-    f8 = settings["fig8"]
+@dataclass
+class Fig8Data:
+    """G against R_f: ``curves[(tau, C_L)]`` on the sweep's ``rf`` grid."""
+
+    rf: np.ndarray
+    curves: dict[tuple[float, float], np.ndarray]
+
+
+def compute_fig8(f8: dict[str, Any], df: pd.DataFrame) -> Fig8Data:
+    """The G(R_f) curves of both Fig 8 rows, read from the sweep."""
     rf = np.sort(df["R_f"].unique())
+    pairs = ([(t, c) for t in f8["tau_fixed"] for c in f8["C_L_family"]]
+             + [(t, c) for c in f8["C_L_fixed"] for t in f8["tau_family"]])
+    return Fig8Data(rf, {(t, c): np.array([lookup(df, "G", tau=t, C_L=c, R_f=r) for r in rf])
+                         for t, c in dict.fromkeys(pairs)})
+
+
+def plot_fig8(data: Fig8Data, f8: dict[str, Any]) -> Figure:
+    """(a) G(R_f) per C_L at fixed tau; (b) per tau at fixed C_L."""
     ncol = max(len(f8["tau_fixed"]), len(f8["C_L_fixed"]))
     fig, axes = new_figure(2, ncol, width=4.0 * ncol, height=7.6, sharey="row")
     axes = np.asarray(axes).reshape(2, ncol)
-    dec_rf, dec_tau, inc_cl = True, True, True
-    tau_violations: list[str] = []
     for k, tau in enumerate(f8["tau_fixed"]):
         for c in f8["C_L_family"]:
-            g = np.array([lookup(df, "G", tau=tau, C_L=c, R_f=r) for r in rf])
-            dec_rf &= _monotone(g, decreasing=True)
-            axes[0, k].plot(rf, g, "o-", ms=3, label=f"C_L = {c:g}")
-        gs = np.array([[lookup(df, "G", tau=tau, C_L=c, R_f=r) for c in f8["C_L_family"]]
-                       for r in rf])
-        inc_cl &= all(_monotone(row, decreasing=False) for row in gs)
+            axes[0, k].plot(data.rf, data.curves[(tau, c)], "o-", ms=3, label=f"C_L = {c:g}")
         axes[0, k].set_title(f"図8(a, {'i' * (k + 1) if k < 3 else k}) τ = {tau:g}", fontsize=9)
-        axes[0, k].set_xlabel("R_f")
-        axes[0, k].legend(fontsize=7)
     for k, c in enumerate(f8["C_L_fixed"]):
         for tau in f8["tau_family"]:
-            g = np.array([lookup(df, "G", tau=tau, C_L=c, R_f=r) for r in rf])
-            axes[1, k].plot(rf, g, "o-", ms=3, label=f"τ = {tau:g}")
-        gs = np.array([[lookup(df, "G", tau=t, C_L=c, R_f=r) for t in f8["tau_family"]]
-                       for r in rf])
-        for r, row in zip(rf, gs, strict=True):
+            axes[1, k].plot(data.rf, data.curves[(tau, c)], "o-", ms=3, label=f"τ = {tau:g}")
+        axes[1, k].set_title(f"図8(b, {'i' * (k + 1) if k < 3 else k}) C_L = {c:g}", fontsize=9)
+    for row, n in ((0, len(f8["tau_fixed"])), (1, len(f8["C_L_fixed"]))):
+        for k in range(n):
+            axes[row, k].set_xlabel("R_f")
+            axes[row, k].legend(fontsize=7)
+        axes[row, 0].set_ylabel("G = |Ÿ|max")
+    return fig
+
+
+def fig8_checks(data: Fig8Data, f8: dict[str, Any], df: pd.DataFrame,
+                entries: dict[str, dict[str, Any]]) -> tuple[dict[str, Any], dict[str, str]]:
+    """Monotonicity of G in R_f, C_L and tau on the Fig 8 curves, and the §5.1 saturation."""
+    dec_rf = all(_monotone(data.curves[(t, c)], decreasing=True)
+                 for t in f8["tau_fixed"] for c in f8["C_L_family"])
+    inc_cl = all(_monotone(row, decreasing=False) for t in f8["tau_fixed"]
+                 for row in np.array([data.curves[(t, c)] for c in f8["C_L_family"]]).T)
+    tau_violations = []
+    for c in f8["C_L_fixed"]:
+        gs = np.array([data.curves[(t, c)] for t in f8["tau_family"]]).T
+        for r, row in zip(data.rf, gs, strict=True):
             if not _monotone(row, decreasing=True):
-                dec_tau = False
                 tau_violations.append(f"C_L={c:g}, R_f={r:g}: G = "
                                       + ", ".join(f"{g:.5f}" for g in row))
-        axes[1, k].set_title(f"図8(b, {'i' * (k + 1) if k < 3 else k}) C_L = {c:g}", fontsize=9)
-        axes[1, k].set_xlabel("R_f")
-        axes[1, k].legend(fontsize=7)
-    axes[0, 0].set_ylabel("G = |Ÿ|max")
-    axes[1, 0].set_ylabel("G = |Ÿ|max")
     # §5.1 "その低下傾向は次第に飽和しかける": the decrease of G per unit τ shrinks from one
     # interval of the τ list to the next, at the point of the τ ratio.
     sat = _at(entries, "fig8.g_tau_decrease_saturates")
     ts = np.asarray(sat["tau"], dtype=float)
     gt = np.array([lookup(df, "G", tau=t, C_L=sat["C_L"], R_f=sat["R_f"]) for t in ts])
     slope = -np.diff(gt) / np.diff(ts)
-    saturates = bool(np.all(slope > 0) and np.all(np.diff(slope) < 0))
-    taus = sorted(set(f8["tau_fixed"]) | set(f8["tau_family"]))
-    cls = sorted(set(f8["C_L_family"]) | set(f8["C_L_fixed"]))
-    table = df[df["tau"].round(9).isin(np.round(taus, 9)) & df["C_L"].round(9).isin(
-        np.round(cls, 9))].reset_index(drop=True)
-    obtained = {"fig8.g_decreases_with_rf": dec_rf, "fig8.g_decreases_with_tau": dec_tau,
+    obtained = {"fig8.g_decreases_with_rf": dec_rf,
+                "fig8.g_decreases_with_tau": not tau_violations,
                 "fig8.g_increases_with_cl": inc_cl,
-                "fig8.g_tau_decrease_saturates": saturates}
-    params = (f"(a) τ ∈ {f8['tau_fixed']}, C_L ∈ {f8['C_L_family']}; (b) C_L ∈ "
-              f"{f8['C_L_fixed']}, τ ∈ {f8['tau_family']}; R_f grid of 表1; "
-              + _treatment_note(df))
+                "fig8.g_tau_decrease_saturates": bool(np.all(slope > 0)
+                                                      and np.all(np.diff(slope) < 0))}
     notes = {"fig8.g_decreases_with_tau": (f"not monotone in τ = {f8['tau_family']} at "
                                            + "; ".join(tau_violations)) if tau_violations
              else f"monotone at every R_f, τ ∈ {f8['tau_family']}",
@@ -219,7 +237,24 @@ def fig8(settings: dict[str, Any], sweep: Path, entries: dict[str, dict[str, Any
                  f"-dG/dτ on τ = {[float(t) for t in ts]} at C_L = {sat['C_L']:g}, "
                  f"R_f = {sat['R_f']:g}: "
                  + ", ".join(f"{s:.4f}" for s in slope)}
-    return TargetResult(table, fig, obtained, notes, params)
+    return obtained, notes
+
+
+@target("hydraulic_fig8", inputs=("sweep",), entries=True)
+def fig8(settings: dict[str, Any], sweep: Path, entries: dict[str, dict[str, Any]]
+         ) -> TargetResult:
+    df = _read_sweep(sweep, settings)
+    f8 = settings["fig8"]
+    data = compute_fig8(f8, df)
+    obtained, notes = fig8_checks(data, f8, df, entries)
+    taus = sorted(set(f8["tau_fixed"]) | set(f8["tau_family"]))
+    cls = sorted(set(f8["C_L_family"]) | set(f8["C_L_fixed"]))
+    table = df[df["tau"].round(9).isin(np.round(taus, 9)) & df["C_L"].round(9).isin(
+        np.round(cls, 9))].reset_index(drop=True)
+    params = (f"(a) τ ∈ {f8['tau_fixed']}, C_L ∈ {f8['C_L_family']}; (b) C_L ∈ "
+              f"{f8['C_L_fixed']}, τ ∈ {f8['tau_family']}; R_f grid of 表1; "
+              + _treatment_note(df))
+    return TargetResult(table, plot_fig8(data, f8), obtained, notes, params)
 
 
 def _max_dy(df: pd.DataFrame, tau: float, C_Ls: list[float]) -> tuple[float, str]:
@@ -230,44 +265,56 @@ def _max_dy(df: pd.DataFrame, tau: float, C_Ls: list[float]) -> tuple[float, str
     return float(rows.loc[k, "delta_Y"]), where
 
 
-@target("hydraulic_fig9", inputs=("sweep",), entries=True)
-def fig9(settings: dict[str, Any], sweep: Path, entries: dict[str, dict[str, Any]]
-         ) -> TargetResult:
-    df = _read_sweep(sweep)
+@dataclass
+class Fig9Data:
+    """Reference trajectories of the Fig 9 panels and their overshoots."""
+
+    trajectories: dict[tuple[float, float, float], dict[str, np.ndarray]]
+    peak: dict[tuple[float, float, float], float]  # reference Delta Y per (C_L, tau, R_f)
+
+    def table(self) -> pd.DataFrame:
+        return pd.concat([pd.DataFrame({"C_L": c, "tau": tau, "R_f": r, "T": a["T"],
+                                        "Y": a["Y"], "V": a["V"]})
+                          for (c, tau, r), a in self.trajectories.items()], ignore_index=True)
+
+
+def compute_fig9(settings: dict[str, Any]) -> Fig9Data:
+    """Reference trajectories (exact lock crossing) of every C_L x tau x R_f of Fig 9."""
     f9 = settings["fig9"]
+    cases = [(c, tau, r) for c in f9["C_L"] for tau in f9["tau"] for r in f9["R_f"]]
+    progress = Progress("Fig 9 trajectories (reference solver)", len(cases), log)
+    trajectories, peak = {}, {}
+    for c, tau, r in cases:
+        out, trajectories[(c, tau, r)] = _trajectory(settings, tau, c, r)
+        peak[(c, tau, r)] = out.delta_Y
+        progress.advance()
+    progress.done()
+    return Fig9Data(trajectories, peak)
+
+
+def plot_fig9(data: Fig9Data, f9: dict[str, Any]) -> Figure:
+    """Y-Ẏ phase planes, one panel per (C_L, tau), one curve per R_f."""
     nr, nc = len(f9["C_L"]), len(f9["tau"])
     fig, axes = new_figure(nr, nc, width=4.0 * nc, height=3.4 * nr)
     axes = np.asarray(axes).reshape(nr, nc)
-    rows, peak = [], {}
     for i, c in enumerate(f9["C_L"]):
         for j, tau in enumerate(f9["tau"]):
             ax = axes[i, j]
             for r in f9["R_f"]:
-                out, a = _trajectory(settings, tau, c, r)
+                a = data.trajectories[(c, tau, r)]
                 ax.plot(a["Y"], a["V"], lw=1, label=f"R_f = {r:g}")
-                peak[(c, tau, r)] = out.delta_Y
-                rows.append(pd.DataFrame({"C_L": c, "tau": tau, "R_f": r, "T": a["T"],
-                                          "Y": a["Y"], "V": a["V"]}))
             ax.axvline(0.0, color="k", lw=0.6)
             ax.set_title(f"図9({'abc'[i] if i < 3 else i}, {'i' * (j + 1) if j < 3 else j}) "
                          f"C_L = {c:g}, τ = {tau:g}", fontsize=9)
             ax.set_xlabel("Y")
             ax.set_ylabel("Ẏ")
     axes[0, 0].legend(fontsize=7)
-    thr = settings["table2"]["delta_y_max"]
-    obtained: dict[str, Any] = {}
-    notes: dict[str, str] = {}
-    for eid in ("fig9.small_cl_tau_no_visible_overshoot", "fig9.larger_cl_no_visible_overshoot"):
-        at = _at(entries, eid)
-        obtained[eid], where = _max_dy(df, at["tau"], at["C_L"])
-        notes[eid] = (f"largest ΔY over the 表1 R_f grid at τ = {at['tau']:g}, C_L ∈ "
-                      f"{at['C_L']} ({where}); criterion ΔY <= {thr:g} (assumption "
-                      "table2_criterion); exactly zero overshoot would fail here")
-    at = _at(entries, "fig9.large_tau_overshoots")
-    obtained["fig9.large_tau_overshoots"] = lookup(df, "delta_Y", **at)
-    # "R_f を大きくすればダンピングが利いて…": ΔY falls strictly with R_f until it is zero
-    # (and stays zero), on panels with enough positive values to test it at all.
-    at = _at(entries, "fig9.overshoot_decreases_with_rf")
+    return fig
+
+
+def _overshoot_falls_with_rf(df: pd.DataFrame, at: dict[str, Any]) -> tuple[bool, str]:
+    """ΔY falls strictly with R_f until it is zero (and stays zero), on panels with at
+    least ``at["min_positive"]`` positive values (Fig 9 "R_f を大きくすれば…")."""
     dec, parts = True, []
     for c, tau in at["panels"]:
         sub = df[np.isclose(df["tau"], tau) & np.isclose(df["C_L"], c)].sort_values("R_f")
@@ -278,8 +325,24 @@ def fig9(settings: dict[str, Any], sweep: Path, entries: dict[str, dict[str, Any
         dec &= bool(ok)
         parts.append(f"C_L = {c:g}, τ = {tau:g}: {npos} positive ΔY "
                      + ", ".join(f"{v:.4f}" for v in dy[:npos + 1]))
-    obtained["fig9.overshoot_decreases_with_rf"] = bool(dec)
-    notes["fig9.overshoot_decreases_with_rf"] = ("on the 表1 R_f grid; " + "; ".join(parts))
+    return bool(dec), "on the 表1 R_f grid; " + "; ".join(parts)
+
+
+def fig9_checks(data: Fig9Data, df: pd.DataFrame, entries: dict[str, dict[str, Any]],
+                thr: float) -> tuple[dict[str, Any], dict[str, str]]:
+    """Obtained values and notes of the Fig 9 entries (sweep values at their ``at:``)."""
+    obtained: dict[str, Any] = {}
+    notes: dict[str, str] = {}
+    for eid in ("fig9.small_cl_tau_no_visible_overshoot", "fig9.larger_cl_no_visible_overshoot"):
+        at = _at(entries, eid)
+        obtained[eid], where = _max_dy(df, at["tau"], at["C_L"])
+        notes[eid] = (f"largest ΔY over the 表1 R_f grid at τ = {at['tau']:g}, C_L ∈ "
+                      f"{at['C_L']} ({where}); criterion ΔY <= {thr:g} (assumption "
+                      "table2_criterion); exactly zero overshoot would fail here")
+    at = _at(entries, "fig9.large_tau_overshoots")
+    obtained["fig9.large_tau_overshoots"] = lookup(df, "delta_Y", **at)
+    eid = "fig9.overshoot_decreases_with_rf"
+    obtained[eid], notes[eid] = _overshoot_falls_with_rf(df, _at(entries, eid))
     at = _at(entries, "fig9.overshoot_grows_with_cl_tau")
     lo = lookup(df, "delta_Y", R_f=at["R_f"], **at["from"])
     hi = lookup(df, "delta_Y", R_f=at["R_f"], **at["to"])
@@ -287,59 +350,43 @@ def fig9(settings: dict[str, Any], sweep: Path, entries: dict[str, dict[str, Any
     notes["fig9.overshoot_grows_with_cl_tau"] = (f"ΔY {lo:.4f} at {at['from']} -> {hi:.4f} at "
                                                  f"{at['to']} (R_f = {at['R_f']:g})")
     obtained["fig9.fast_vs_reference_dy"] = max(
-        abs(peak[k] - lookup(df, "delta_Y", tau=k[1], C_L=k[0], R_f=k[2])) for k in peak)
+        abs(v - lookup(df, "delta_Y", tau=k[1], C_L=k[0], R_f=k[2]))
+        for k, v in data.peak.items())
+    return obtained, notes
+
+
+@target("hydraulic_fig9", inputs=("sweep",), entries=True)
+def fig9(settings: dict[str, Any], sweep: Path, entries: dict[str, dict[str, Any]]
+         ) -> TargetResult:
+    df = _read_sweep(sweep, settings)
+    f9 = settings["fig9"]
+    data = compute_fig9(settings)
+    obtained, notes = fig9_checks(data, df, entries, settings["table2"]["delta_y_max"])
     params = (f"C_L ∈ {f9['C_L']}, τ ∈ {f9['tau']}, R_f ∈ {f9['R_f']}; start Y = -1-R_f, "
               "Ẏ = 1; " + _treatment_note(df))
-    return TargetResult(pd.concat(rows, ignore_index=True), fig, obtained, notes, params)
+    return TargetResult(data.table(), plot_fig9(data, f9), obtained, notes, params)
 
 
-@target("hydraulic_table2", inputs=("sweep",), entries=True)
-def table2(settings: dict[str, Any], sweep: Path, entries: dict[str, dict[str, Any]]
-           ) -> TargetResult:
-    df = _read_sweep(sweep)
-    thr = settings["table2"]["delta_y_max"]
-    # Table 2 is read on the computation grid that 表1 prints (0.1 steps to 0.4, then 0.2).
-    rf_grid = np.sort(df["R_f"].unique())
-    cells = [(eid, e) for eid, e in entries.items()
-             if e["kind"] == "table" and set(e.get("at", {})) == {"tau", "C_L"}]
-    taus = np.array([e["at"]["tau"] for _, e in cells], dtype=float)
-    cls = np.array([e["at"]["C_L"] for _, e in cells], dtype=float)
-    printed = np.array([e["value"] for _, e in cells], dtype=float)
-    brackets = np.array([bracket_rf(df, t, c, thr) for t, c in zip(taus, cls, strict=True)])
-    exact = critical_rf(taus, cls, thr, brackets[:, 0], brackets[:, 1],
-                        **_fast_kwargs(settings))
-    dy_grid = np.array([[lookup(df, "delta_Y", tau=t, C_L=c, R_f=r) for r in rf_grid]
-                        for t, c in zip(taus, cls, strict=True)])
-    rows, obtained, notes = [], {}, {}
-    for n, (eid, _) in enumerate(cells):
-        got = min_rf_on_grid(df, taus[n], cls[n], rf_grid, thr)
-        dy_printed = lookup(df, "delta_Y", tau=taus[n], C_L=cls[n], R_f=printed[n])
-        rows.append({"tau": taus[n], "C_L": cls[n], "R_f_min_grid": got,
-                     "R_f_critical_exact": float(exact[n]),
-                     "R_f_any_overshoot": float(any_overshoot_rf(taus[n])),
-                     "R_f_printed": printed[n], "delta_Y_at_printed_R_f": dy_printed,
-                     "delta_Y_at_R_f0": dy_grid[n, 0],
-                     "criterion": f"delta_Y <= {thr:g} on the 表1 R_f grid"})
-        obtained[eid] = got
-        notes[eid] = (f"exact critical R_f (ΔY = {thr:g}) = {exact[n]:.4f}; ΔY at the printed "
-                      f"R_f = {dy_printed:.4f}; any-overshoot bound 2√τ-1 = "
-                      f"{float(any_overshoot_rf(taus[n])):.4f}")
-    table = pd.DataFrame(rows)
-    match = int(np.sum(np.isclose(table["R_f_min_grid"], printed)))
-    scan = threshold_scan(dy_grid, rf_grid, printed)
-    best = max(m for _, _, m in scan)
-    best_at = [f"[{lo:.4f}, {hi:.4f})" for lo, hi, m in scan if m == best]
-    zero = next(m for lo, _, m in scan if lo == 0.0)
-    obtained["table2.cells_matching"] = match
-    obtained["table2.best_threshold_cells"] = best
-    obtained["table2.any_overshoot_cells"] = zero
-    notes["table2.cells_matching"] = (f"criterion ΔY <= {thr:g} on R_f ∈ "
-                                      f"{[float(r) for r in rf_grid]}")
-    notes["table2.best_threshold_cells"] = ("best single criterion ΔY <= t on the 表1 grid "
-                                            "(a derived scan, not the report's): t in "
-                                            + ", ".join(best_at))
-    # §5.2 "γ がある値よりも大きければ必ず ΔY を生ずる" (R_f = 0, depending on C_L).
-    at = _at(entries, "table2.hard_servo_tau_threshold")
+@dataclass
+class Table2Data:
+    """Table 2 evaluated on the sweep: one row per printed cell, and the derived scans."""
+
+    table: pd.DataFrame
+    ids: list[str]
+    rf_grid: np.ndarray
+    threshold: float
+    scan: list[tuple[float, float, int]]
+    tau_star: np.ndarray
+    tau_star_cl: list[float]
+    tau_star_rf: float
+    tau_upper: bool
+    tau_min_spread: float
+
+
+def _tau_brackets(df: pd.DataFrame, at: dict[str, Any], thr: float
+                  ) -> tuple[bool, list[float], list[float]]:
+    """Grid brackets of the ``tau`` at which ``delta_Y`` first exceeds ``thr`` per C_L, and
+    whether it stays above on every larger grid ``tau``."""
     tgrid = np.sort(df["tau"].unique())
     upper, lo_t, hi_t = True, [], []
     for c in at["C_L"]:
@@ -349,29 +396,111 @@ def table2(settings: dict[str, Any], sweep: Path, entries: dict[str, dict[str, A
         upper &= bool(over.any() and not over[0] and np.all(over[k:]))
         lo_t.append(tgrid[k - 1] if k > 0 else tgrid[0])
         hi_t.append(tgrid[k])
-    tstar = critical_tau(at["C_L"], at["R_f"], thr, lo_t, hi_t, **_fast_kwargs(settings))
-    spread = float(np.max(tstar) - np.min(tstar))
-    obtained["table2.hard_servo_tau_threshold"] = bool(upper and spread > at["min_spread"])
+    return upper, lo_t, hi_t
+
+
+def compute_table2(settings: dict[str, Any], df: pd.DataFrame,
+                   entries: dict[str, dict[str, Any]]) -> Table2Data:
+    """Minimum R_f per printed cell on the sweep grid, the exact critical R_f and the
+    critical tau of the hard servo (both bisections share each fast-solver run)."""
+    thr = settings["table2"]["delta_y_max"]
+    # Table 2 is read on the computation grid that 表1 prints (0.1 steps to 0.4, then 0.2).
+    rf_grid = np.sort(df["R_f"].unique())
+    cells = [(eid, e) for eid, e in entries.items()
+             if e["kind"] == "table" and set(e.get("at", {})) == {"tau", "C_L"}]
+    taus = np.array([e["at"]["tau"] for _, e in cells], dtype=float)
+    cls = np.array([e["at"]["C_L"] for _, e in cells], dtype=float)
+    printed = np.array([e["value"] for _, e in cells], dtype=float)
+    brackets = np.array([bracket_rf(df, t, c, thr) for t, c in zip(taus, cls, strict=True)])
+    # §5.2 "γ がある値よりも大きければ必ず ΔY を生ずる" (R_f = 0, depending on C_L).
+    at = _at(entries, "table2.hard_servo_tau_threshold")
+    upper, lo_t, hi_t = _tau_brackets(df, at, thr)
+    exact, tstar = bisect_delta_y(
+        [rf_bisection(taus, cls, thr, brackets[:, 0], brackets[:, 1], iterations=14),
+         tau_bisection(at["C_L"], at["R_f"], thr, lo_t, hi_t, iterations=20)],
+        **_fast_kwargs(settings))
+    dy_grid = np.array([[lookup(df, "delta_Y", tau=t, C_L=c, R_f=r) for r in rf_grid]
+                        for t, c in zip(taus, cls, strict=True)])
+    rows = []
+    for n in range(len(cells)):
+        rows.append({"tau": taus[n], "C_L": cls[n],
+                     "R_f_min_grid": min_rf_on_grid(df, taus[n], cls[n], rf_grid, thr),
+                     "R_f_critical_exact": float(exact[n]),
+                     "R_f_any_overshoot": float(any_overshoot_rf(taus[n])),
+                     "R_f_printed": printed[n],
+                     "delta_Y_at_printed_R_f": lookup(df, "delta_Y", tau=taus[n], C_L=cls[n],
+                                                      R_f=printed[n]),
+                     "delta_Y_at_R_f0": dy_grid[n, 0],
+                     "criterion": f"delta_Y <= {thr:g} on the 表1 R_f grid"})
+    return Table2Data(pd.DataFrame(rows), [eid for eid, _ in cells], rf_grid, thr,
+                      threshold_scan(dy_grid, rf_grid, printed), tstar, list(at["C_L"]),
+                      at["R_f"], upper, at["min_spread"])
+
+
+def table2_checks(data: Table2Data) -> tuple[dict[str, Any], dict[str, str]]:
+    """Obtained values and notes of the Table 2 entries from :func:`compute_table2`."""
+    table, thr = data.table, data.threshold
+    obtained: dict[str, Any] = {}
+    notes: dict[str, str] = {}
+    for eid, row in zip(data.ids, table.itertuples(index=False), strict=True):
+        obtained[eid] = float(row.R_f_min_grid)
+        notes[eid] = (f"exact critical R_f (ΔY = {thr:g}) = {row.R_f_critical_exact:.4f}; ΔY "
+                      f"at the printed R_f = {row.delta_Y_at_printed_R_f:.4f}; any-overshoot "
+                      f"bound 2√τ-1 = {row.R_f_any_overshoot:.4f}")
+    best = max(m for _, _, m in data.scan)
+    best_at = [f"[{lo:.4f}, {hi:.4f})" for lo, hi, m in data.scan if m == best]
+    obtained["table2.cells_matching"] = _cells_matching(table)
+    obtained["table2.best_threshold_cells"] = best
+    obtained["table2.any_overshoot_cells"] = next(m for lo, _, m in data.scan if lo == 0.0)
+    notes["table2.cells_matching"] = (f"criterion ΔY <= {thr:g} on R_f ∈ "
+                                      f"{[float(r) for r in data.rf_grid]}")
+    notes["table2.best_threshold_cells"] = ("best single criterion ΔY <= t on the 表1 grid "
+                                            "(a derived scan, not the report's): t in "
+                                            + ", ".join(best_at))
+    spread = float(np.max(data.tau_star) - np.min(data.tau_star))
+    obtained["table2.hard_servo_tau_threshold"] = bool(data.tau_upper
+                                                       and spread > data.tau_min_spread)
     notes["table2.hard_servo_tau_threshold"] = (
-        f"τ* (ΔY = {thr:g} at R_f = {at['R_f']:g}) = "
-        + ", ".join(f"{t:.4f} (C_L {c:g})" for t, c in zip(tstar, at["C_L"], strict=True))
-        + f"; ΔY > {thr:g} on every grid τ above τ*: {upper}; without a threshold (any "
-        "overshoot) τ* = 0.25 for every C_L")
+        f"τ* (ΔY = {thr:g} at R_f = {data.tau_star_rf:g}) = "
+        + ", ".join(f"{t:.4f} (C_L {c:g})"
+                    for t, c in zip(data.tau_star, data.tau_star_cl, strict=True))
+        + f"; ΔY > {thr:g} on every grid τ above τ*: {data.tau_upper}; without a threshold "
+        "(any overshoot) τ* = 0.25 for every C_L")
+    return obtained, notes
+
+
+def _cells_matching(table: pd.DataFrame) -> int:
+    return int(np.sum(np.isclose(table["R_f_min_grid"], table["R_f_printed"])))
+
+
+def plot_table2(data: Table2Data) -> Figure:
+    """Critical R_f against tau per C_L, the printed cells and the grid reading."""
+    table, thr = data.table, data.threshold
     fig, ax = new_figure(1, 1, width=7.5, height=4.8)
-    for c in np.unique(cls):
+    for c in np.unique(table["C_L"]):
         sub = table[np.isclose(table["C_L"], c)]
         ax.plot(sub["tau"], sub["R_f_critical_exact"], "o-", label=f"exact, C_L = {c:g}")
-    tt = np.unique(taus)
+    tt = np.unique(table["tau"])
     ax.plot(tt, [float(any_overshoot_rf(t)) for t in tt], "k--",
             label="no overshoot at all: 2√τ - 1")
-    ax.plot(taus, printed, "rs", mfc="none", ms=9, label="表2 printed")
-    ax.plot(taus, table["R_f_min_grid"], "b+", ms=9, label=f"表1 grid, ΔY <= {thr:g}")
+    ax.plot(table["tau"], table["R_f_printed"], "rs", mfc="none", ms=9, label="表2 printed")
+    ax.plot(table["tau"], table["R_f_min_grid"], "b+", ms=9, label=f"表1 grid, ΔY <= {thr:g}")
     ax.set_xlabel("τ")
     ax.set_ylabel(f"minimum R_f (ΔY <= {thr:g})")
     ax.legend(fontsize=7)
-    params = (f"criterion ΔY <= {thr:g} on the 表1 R_f grid {[float(r) for r in rf_grid]}; "
-              f"{match} of {len(cells)} cells as printed; " + _treatment_note(df))
-    return TargetResult(table, fig, obtained, notes, params)
+    return fig
+
+
+@target("hydraulic_table2", inputs=("sweep",), entries=True)
+def table2(settings: dict[str, Any], sweep: Path, entries: dict[str, dict[str, Any]]
+           ) -> TargetResult:
+    df = _read_sweep(sweep, settings)
+    data = compute_table2(settings, df, entries)
+    obtained, notes = table2_checks(data)
+    params = (f"criterion ΔY <= {data.threshold:g} on the 表1 R_f grid "
+              f"{[float(r) for r in data.rf_grid]}; {_cells_matching(data.table)} of "
+              f"{len(data.table)} cells as printed; " + _treatment_note(df))
+    return TargetResult(data.table, plot_table2(data), obtained, notes, params)
 
 
 # Accuracy of the sweep (fast solver against the reference, tests): moves smaller than this
@@ -379,33 +508,59 @@ def table2(settings: dict[str, Any], sweep: Path, entries: dict[str, dict[str, A
 _G_REL, _DY_ABS = 1e-4, 1e-4
 
 
-@target("hydraulic_text_values", inputs=("sweep",), entries=True)
-def text_values(settings: dict[str, Any], sweep: Path, entries: dict[str, dict[str, Any]]
-                ) -> TargetResult:
-    df = _read_sweep(sweep)
+def _ratio_check(df: pd.DataFrame, at: dict[str, Any]) -> tuple[float, str, dict[str, Any]]:
+    """A §5.1 ratio of G at its point, and its spread over ``at["spread_over"]``."""
+    fixed = {k: at[k] for k in ("tau", "C_L", "R_f") if k in at}
+    lo, hi = (lookup(df, "G", **fixed, **{at["vary"]: v}) for v in at["pair"])
+    over = at["spread_over"]
+    vals = {v: lookup(df, "G", **{**fixed, over: v, at["vary"]: at["pair"][1]})
+            / lookup(df, "G", **{**fixed, over: v, at["vary"]: at["pair"][0]})
+            for v in np.sort(df[over].unique())}
+    vmin, vmax = min(vals, key=vals.get), max(vals, key=vals.get)
+    note = (f"at {fixed}; spread over {over}: {vals[vmin]:.3f} ({over}={vmin:g}) "
+            f"to {vals[vmax]:.3f} ({over}={vmax:g})")
+    return hi / lo, note, fixed
+
+
+def _consistent_points(g_cube: tuple, ratios: list[dict[str, Any]]) -> list[tuple]:
+    """Grid points (τ, C_L, R_f) at which every listed ratio meets its own tolerance."""
+    ok = np.ones(g_cube[3].shape, dtype=bool)
+    for q in ratios:
+        r = pair_ratio(g_cube, _AXIS[q["at"]["vary"]], q["at"]["pair"])
+        ok &= (np.zeros(ok.shape, dtype=bool) if r is None
+               else np.vectorize(lambda v, q=q: agrees(q, float(v)), otypes=[bool])(r))
+    return [(g_cube[0][i], g_cube[1][j], g_cube[2][k]) for i, j, k in np.argwhere(ok)]
+
+
+_AXIS = {"tau": 0, "C_L": 1, "R_f": 2}
+
+
+@dataclass
+class TextValues:
+    """The §5 values at their entries' points: table rows, obtained values and notes."""
+
+    table: pd.DataFrame
+    obtained: dict[str, Any]
+    notes: dict[str, str]
+
+
+def compute_text_values(settings: dict[str, Any], df: pd.DataFrame,
+                        entries: dict[str, dict[str, Any]]) -> TextValues:
+    """Every §5 value at the ``at:`` point of its entry (ratios, overshoots checked against
+    the reference solver, monotonicity over the grid, consistency of the ratios)."""
     obtained: dict[str, Any] = {}
     notes: dict[str, str] = {}
     rows = []
     ref_diff = 0.0
     cubes = {q: cube(df, q) for q in ("G", "delta_Y")}
-    axis_of = {"tau": 0, "C_L": 1, "R_f": 2}
     for eid, e in entries.items():
         at = e.get("at")
         if at is None:
             continue
         check = at["check"]
         if check == "ratio":
-            fixed = {k: at[k] for k in ("tau", "C_L", "R_f") if k in at}
-            lo, hi = (lookup(df, "G", **fixed, **{at["vary"]: v}) for v in at["pair"])
-            obtained[eid] = hi / lo
-            over = at["spread_over"]
-            vals = {v: lookup(df, "G", **{**fixed, over: v, at["vary"]: at["pair"][1]})
-                    / lookup(df, "G", **{**fixed, over: v, at["vary"]: at["pair"][0]})
-                    for v in np.sort(df[over].unique())}
-            vmin, vmax = min(vals, key=vals.get), max(vals, key=vals.get)
-            notes[eid] = (f"at {fixed}; spread over {over}: {vals[vmin]:.3f} ({over}={vmin:g}) "
-                          f"to {vals[vmax]:.3f} ({over}={vmax:g})")
-            rows.append({"quantity": eid, "value": hi / lo, **fixed})
+            obtained[eid], notes[eid], fixed = _ratio_check(df, at)
+            rows.append({"quantity": eid, "value": obtained[eid], **fixed})
         elif check == "overshoot":
             p = {k: at[k] for k in ("tau", "C_L", "R_f")}
             dy = lookup(df, "delta_Y", **p)
@@ -415,40 +570,28 @@ def text_values(settings: dict[str, Any], sweep: Path, entries: dict[str, dict[s
             obtained[eid] = dy
             rows.append({"quantity": eid, "value": dy, **p})
         elif check == "monotone":
-            _, _, _, vals = cubes[at["quantity"]]
             is_g = at["quantity"] == "G"
-            bad = monotone_violations(vals, axis_of[at["along"]],
+            bad = monotone_violations(cubes[at["quantity"]][3], _AXIS[at["along"]],
                                       at["direction"] == "increasing",
                                       tol_abs=0.0 if is_g else _DY_ABS,
                                       tol_rel=_G_REL if is_g else 0.0,
                                       positive_only=not is_g)
             obtained[eid] = int(bad.sum())
-            notes[eid] = _violation_note(cubes[at["quantity"]], bad, axis_of[at["along"]])
+            notes[eid] = _violation_note(cubes[at["quantity"]], bad, _AXIS[at["along"]])
             rows.append({"quantity": eid, "value": int(bad.sum())})
     for eid, e in entries.items():
         at = e.get("at", {})
-        if at.get("check") != "ratio_consistency":
-            continue
-        # grid points (τ, C_L, R_f) at which every listed ratio meets its own tolerance
-        ratios = [entries[r] for r in at["ratios"]]
-        hits = []
-        for t, c, r in df[["tau", "C_L", "R_f"]].itertuples(index=False):
-            point = {"tau": t, "C_L": c, "R_f": r}
-            try:
-                ok = all(agrees(q, lookup(df, "G", **{**point, q["at"]["vary"]: q["at"]["pair"][1]})
-                                / lookup(df, "G", **{**point, q["at"]["vary"]: q["at"]["pair"][0]}))
-                         for q in ratios)
-            except ValueError:  # a pair value missing from the sweep
-                ok = False
-            if ok:
-                hits.append(point)
-        hits = [dict(h) for h in {tuple(sorted(h.items())) for h in hits}]
-        obtained[eid] = len(hits)
-        notes[eid] = "; ".join(
-            f"τ {h['tau']:g}, C_L {h['C_L']:g}, R_f {h['R_f']:g}"
-            for h in sorted(hits, key=lambda h: (h["tau"], h["C_L"], h["R_f"])))
+        if at.get("check") == "ratio_consistency":
+            hits = _consistent_points(cubes["G"], [entries[r] for r in at["ratios"]])
+            obtained[eid] = len(hits)
+            notes[eid] = "; ".join(f"τ {t:g}, C_L {c:g}, R_f {r:g}" for t, c, r in hits)
     obtained["text.fast_vs_reference_dy"] = ref_diff
-    table = pd.DataFrame(rows)
+    return TextValues(pd.DataFrame(rows), obtained, notes)
+
+
+def plot_text_values(data: TextValues, entries: dict[str, dict[str, Any]]) -> Figure:
+    """Printed against computed §5.1 ratios and §5.2 overshoots."""
+    obtained = data.obtained
     fig, (ax1, ax2) = new_figure(1, 2, width=10.0, height=4.2)
     ratio_ids = [k for k in obtained if entries.get(k, {}).get("at", {}).get("check") == "ratio"]
     ax1.bar(np.arange(len(ratio_ids)) - 0.2, [entries[k]["value"] for k in ratio_ids], 0.4,
@@ -469,10 +612,19 @@ def text_values(settings: dict[str, Any], sweep: Path, entries: dict[str, dict[s
     ax2.set_ylabel("ΔY")
     ax2.legend(fontsize=7)
     ax2.set_title("§5.2 overshoots", fontsize=9)
+    return fig
+
+
+@target("hydraulic_text_values", inputs=("sweep",), entries=True)
+def text_values(settings: dict[str, Any], sweep: Path, entries: dict[str, dict[str, Any]]
+                ) -> TargetResult:
+    df = _read_sweep(sweep, settings)
+    data = compute_text_values(settings, df, entries)
     params = ("every value at the 'at:' point of its reference entry; monotonicity over the "
               f"whole 表1 grid, moves below {_G_REL:g} (G, relative) / {_DY_ABS:g} (ΔY) not "
               "counted; " + _treatment_note(df))
-    return TargetResult(table, fig, obtained, notes, params)
+    return TargetResult(data.table, plot_text_values(data, entries), data.obtained,
+                        data.notes, params)
 
 
 def _violation_note(c: tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray], bad: np.ndarray,
