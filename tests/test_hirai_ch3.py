@@ -142,14 +142,23 @@ def test_delays_without_a_common_step_raise():
         simulate_friction_dde(0.4, [1.0, 1.0005], 0.1, 2.0, 1.0, dt=2e-3)
 
 
-def test_batched_thresholds_equal_single_searches():
-    """All cases searched together give the thresholds of the one-case searches (also
-    with a case whose step differs, run in its own group)."""
+def test_thresholds_equal_vectorised_grid_runs():
+    """The per-value runs (each stopping once its verdict is final) give the thresholds
+    of one vectorised run over each grid, for several cases at once and one by one."""
     cases = [(0.4, 1.0, 2.0), (0.2, 1.5, 1.0), (0.4, 1.0005, 2.0)]
     kw = {"n_grid": 8, "n_pass": 2, "tau_end": 40.0}
     batched = friction_thresholds(cases, [1.5 * e for _, _, e in cases], **kw)
     single = [friction_threshold(z, L, e, fk_max=1.5 * e, **kw) for z, L, e in cases]
-    assert batched == single
+    vectorised = []
+    for z, L, e in cases:
+        lo, hi = 0.0, 1.5 * e
+        for _ in range(2):
+            grid = np.linspace(lo, hi, 8)
+            r = simulate_friction_dde(z, L, grid, e, 40.0, dt=2e-3)
+            i = int(np.argmax(r["stuck"] & ~r["grown"]))
+            lo, hi = grid[i - 1], grid[i]
+        vectorised.append(0.5 * (lo + hi))
+    assert batched == single == vectorised
     assert all(0 < x < 1.5 * e for x, (_, _, e) in zip(batched, cases, strict=True))
 
 

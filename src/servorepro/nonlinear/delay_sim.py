@@ -4,7 +4,8 @@
   ``eps'' + 2 zeta eps' + eps(tau - L) + fk sgn eps' = 0``, by fixed-step trapezoidal
   integration with a history (ring) buffer of ``L/dt`` samples. :mod:`.simulate` cannot
   carry a history, hence this module. It is vectorised over parameter sets (one column per
-  set), so a threshold search runs a whole grid of ``fk`` in one pass.
+  set); one set runs the same steps on Python floats, much faster, and stops as soon as
+  its verdict is final, which is how :func:`friction_thresholds` runs its grids.
 * :class:`TransitRelayLoop`: the relay of Part B, whose output drops to 0 at the switching
   instant and reaches the new level a dead time later. It extends
   :class:`~.simulate.ServoLoop` (whose ``delay`` keeps the old output during the transfer)
@@ -100,6 +101,9 @@ def simulate_friction_dde(zeta: ArrayLike, L: ArrayLike, fk: ArrayLike, eps0: Ar
     if np.any(f < 0):
         raise ValueError("simulate_friction_dde: fk must be >= 0")
     n, h = _delay_steps(L_b, dt)
+    if z.shape == ():   # one parameter set: the same steps on Python floats (faster)
+        return _simulate_one(float(z), float(L_b), float(f), float(e0), int(n), h, tau_end,
+                             record_every, grow_factor)
     ring = _Ring(n, -e0)   # holds -eps: the drive -eps(tau - L) is read directly
     shape = z.shape
     # loop constants (the same values the step formulas would form each step)
@@ -151,6 +155,62 @@ def simulate_friction_dde(zeta: ArrayLike, L: ArrayLike, fk: ArrayLike, eps0: Ar
     return out
 
 
+def _sign(x: float) -> float:
+    """``np.sign`` of one float (0.0 for either zero, nan for nan)."""
+    return 1.0 if x > 0 else -1.0 if x < 0 else 0.0 if x == 0 else x
+
+
+def _simulate_one(z: float, L: float, f: float, e0: float, n: int, h: float, tau_end: float,
+                  record_every: int, grow_factor: float) -> dict[str, np.ndarray]:
+    """:func:`simulate_friction_dde` of one parameter set: every step as in the
+    vectorised loop (the same IEEE operations in the same order, so the same numbers),
+    on Python floats."""
+    ring = [-e0] * (n + 1)   # -eps at tau - L .. tau
+    size = n + 1
+    damp_old, damp_new, hf = 1 - z * h, 1 + z * h, h * f
+    two_hf, grow_at = 2 * h * f, grow_factor * abs(e0)
+    e, v = e0, 0.0
+    stuck = abs(e0) <= f
+    grown = False
+    tau_stick = 0.0 if stuck else float("nan")
+    recs: tuple[list, list, list] = ([0.0], [e], [v])
+    u1 = ring[1 % size]
+    for k in range(int(np.ceil(tau_end / h))):
+        u0, u1 = u1, ring[(k + 2) % size]
+        moving, sv = v != 0, _sign(v)
+        s = sv if moving else _sign(u0)
+        v1 = (v * damp_old + h / 2 * (u0 + u1) - hf * s) / damp_new
+        au1 = abs(u1)
+        start = stuck and au1 > f
+        reverse = (not stuck) and moving and _sign(v1) != sv
+        th = v / (v - v1) if reverse else 1.0
+        holds = reverse and au1 <= f
+        v1 = 0.0 if holds else v1 + two_hf * s * (1 - th) if reverse else v1
+        stays = stuck and not start
+        stuck_now = stays or holds
+        if stays:
+            v1 = 0.0
+        if stuck_now and not stuck:
+            tau_stick = (k + 1) * h
+        e = e + h / 2 * (v + v1)
+        v, stuck = v1, stuck_now
+        grown = grown or abs(e) > grow_at
+        ring[(k + 1) % size] = -e
+        if record_every and (k + 1) % record_every == 0:
+            recs[0].append((k + 1) * h)
+            recs[1].append(e)
+            recs[2].append(v)
+        elif not record_every and k % 500 == 0 and (grown or (stuck and (k + 1) * h
+                                                              - tau_stick > L)):
+            break
+    out = {"eps": np.asarray(e), "v": np.asarray(v), "stuck": np.asarray(stuck),
+           "grown": np.asarray(grown), "tau_stick": np.asarray(tau_stick), "dt": np.float64(h)}
+    if record_every:
+        out.update(tau_rec=np.asarray(recs[0]), eps_rec=np.asarray(recs[1]),
+                   v_rec=np.asarray(recs[2]))
+    return out
+
+
 class _Ring:
     """History of the last ``n + 1`` samples (``tau - L .. tau``), one ring per column
     (one shared ring index when every column has the same ``n``), initially ``e0``."""
@@ -182,7 +242,9 @@ def friction_thresholds(cases: Sequence[tuple[float, float, float]], fk_max: Arr
     """Smallest ``F/K`` for which the step response (3.3) sticks for good, for each case
     ``(zeta, L, eps0)`` (the ○ points of Figs 3.5, 3.6): successive grids of ``n_grid``
     values on ``[0, fk_max]``, each refining the bracket between the last growing and
-    first settling value. Every pass integrates all cases (that share one step) together.
+    first settling value. Every grid value is integrated on its own (the one-set path of
+    :func:`simulate_friction_dde`), so each run stops as soon as its verdict is final;
+    the verdicts are those of one vectorised run over the grid.
 
     Parameters
     ----------
@@ -206,18 +268,13 @@ def friction_thresholds(cases: Sequence[tuple[float, float, float]], fk_max: Arr
         If a response does not settle at ``fk_max`` or already settles at the lower
         bracket end 0, naming the parameters.
     """
-    z, L, e0 = (np.array([c[i] for c in cases], dtype=float)[:, None] for i in range(3))
     hi = np.broadcast_to(np.asarray(fk_max, dtype=float), (len(cases),)).astype(float)
     lo = np.zeros(len(cases))
-    groups: dict[float, list[int]] = {}
-    for j, Lj in enumerate(L[:, 0]):
-        groups.setdefault(_delay_steps(np.array([Lj]), dt)[1], []).append(j)
+    rows = np.arange(len(cases))
     for _ in range(n_pass):
         grid = np.linspace(lo, hi, n_grid, axis=1)
-        settled = np.zeros(grid.shape, bool)
-        for idx in groups.values():
-            res = simulate_friction_dde(z[idx], L[idx], grid[idx], e0[idx], tau_end, dt)
-            settled[idx] = res["stuck"] & ~res["grown"]
+        settled = np.array([[_settles(z, L, fk, e0, tau_end, dt) for fk in row]
+                            for (z, L, e0), row in zip(cases, grid, strict=True)])
         for j, c in enumerate(cases):
             if not settled[j, -1] or settled[j, 0]:
                 raise RuntimeError(
@@ -225,8 +282,15 @@ def friction_thresholds(cases: Sequence[tuple[float, float, float]], fk_max: Arr
                     f"L={c[1]}, eps0={c[2]} (settled at ends: {settled[j, 0]}, "
                     f"{settled[j, -1]})")
         i = np.argmax(settled, axis=1)
-        lo, hi = grid[np.arange(len(cases)), i - 1], grid[np.arange(len(cases)), i]
+        lo, hi = grid[rows, i - 1], grid[rows, i]
     return list(0.5 * (lo + hi))
+
+
+def _settles(zeta: float, L: float, fk: float, eps0: float, tau_end: float, dt: float
+             ) -> bool:
+    """Whether the response (3.3) sticks for good without having grown."""
+    r = simulate_friction_dde(zeta, L, fk, eps0, tau_end, dt)
+    return bool(r["stuck"] and not r["grown"])
 
 
 def friction_threshold(zeta: float, L: float, eps0: float, fk_max: float = 1.0,
