@@ -286,22 +286,31 @@ def _threshold_from_grid(g: np.ndarray, alpha: np.ndarray) -> float:
 
 
 # ------------------------------------------------------------------ Fig. 5
-@target("railway_fig5", inputs=("sweep",))
-def fig5(settings: dict[str, Any], sweep: Path) -> TargetResult:
-    """alpha_Km vs gamma for types 2 and 4 (Riccati central controller; LMI beside it)."""
-    veh = _vehicle(settings)
-    W = _weights(settings)
-    df_all = pd.read_csv(sweep)
+def _nearest_row(d: pd.DataFrame, gamma: float) -> pd.Series:
+    """The sweep row whose gamma is nearest to ``gamma``."""
+    return d.iloc[int(np.argmin(np.abs(d["gamma"].to_numpy() - gamma)))]
+
+
+def _fig5_threshold(settings: dict[str, Any], ric: pd.DataFrame) -> float:
+    """Calibration: the type-2 threshold by Brent's method between the grid points."""
+    t2 = ric[ric["type"] == 2]
+    g_grid = _threshold_from_grid(t2["gamma"].to_numpy(), t2["alpha_Km [1/s]"].to_numpy())
+    hi = float(t2["gamma"][t2["gamma"] > g_grid].min())
+    return controller_instability_threshold(_vehicle(settings), 2, _weights(settings), g_grid,
+                                            hi, backoff=settings["backoff"], xtol=1e-4)
+
+
+def plot_fig5(sweep: Path, threshold: float) -> Any:
+    """alpha_Km against gamma of every sweep design, the unstable region shaded."""
     fig, ax = new_figure(1, 1, width=7.5, height=5.0)
     for as_printed in (True, False):
         df = _load_sweep(sweep, as_printed)
         for t in sorted(df["type"].unique()):
             d = df[df["type"] == t]
-            a = d["alpha_Km [1/s]"].to_numpy()
             # Symmetric log scale: alpha_Km spans -1 ... 1e4 rad/s.
-            ax.plot(d["gamma"], a, "-o" if as_printed else "--s", color=TYPE_COLORS[int(t)],
-                    ms=3 if as_printed else 2, lw=1.4 if as_printed else 0.8,
-                    label=f"type {int(t)}: {d['design'].iloc[0]}")
+            ax.plot(d["gamma"], d["alpha_Km [1/s]"].to_numpy(), "-o" if as_printed else "--s",
+                    color=TYPE_COLORS[int(t)], ms=3 if as_printed else 2,
+                    lw=1.4 if as_printed else 0.8, label=f"type {int(t)}: {d['design'].iloc[0]}")
     ax.set_xscale("log")
     ax.set_yscale("symlog", linthresh=1e-3)
     ax.axhline(0.0, color="k", lw=0.8)
@@ -309,40 +318,37 @@ def fig5(settings: dict[str, Any], sweep: Path) -> TargetResult:
                label="α_Km > 0: unstable controller")
     ax.set_xlabel("γ (inverse gain of W_yBL, W_yBR)")
     ax.set_ylabel("α_Km  (max Re of controller poles)  [1/s]")
-    # Calibration: the type-2 threshold by Brent's method between the grid points.
-    ric = _load_sweep(sweep)
-    t2, t4 = ric[ric["type"] == 2], ric[ric["type"] == 4]
-    g_grid = _threshold_from_grid(t2["gamma"].to_numpy(), t2["alpha_Km [1/s]"].to_numpy())
-    hi = float(t2["gamma"][t2["gamma"] > g_grid].min())
-    threshold = controller_instability_threshold(veh, 2, W, g_grid, hi,
-                                                 backoff=settings["backoff"], xtol=1e-4)
     ax.axvline(threshold, color="C3", ls=":", lw=1)
     ax.annotate(f"type 2 threshold γ = {threshold:.1f}", (threshold, 1e-2), fontsize=8,
                 color="C3", xytext=(5, 0), textcoords="offset points")
     # Experimental limits of the paper (5 ms: type 4 at 40; 1 ms: type 4 at 10).
+    ric = _load_sweep(sweep)
+    t4 = ric[ric["type"] == 4]
     for g, mk, lab in ((40.0, "^", "type 4, 5 ms experimental limit (▲)"),
                        (10.0, "v", "type 4, 1 ms experimental limit (△)")):
-        ax.plot([g], [ric.loc[(ric["type"] == 4), "alpha_Km [1/s]"].iloc[
-            int(np.argmin(np.abs(t4["gamma"].to_numpy() - g)))]], mk, color="k", mfc="none",
-            ms=8, label=lab)
+        ax.plot([g], [_nearest_row(t4, g)["alpha_Km [1/s]"]], mk, color="k", mfc="none",
+                ms=8, label=lab)
     ax.legend(fontsize=7.5, loc="upper right")
+    return fig
+
+
+def _fig5_checks(ric: pd.DataFrame, var: pd.DataFrame,
+                 threshold: float) -> tuple[dict[str, Any], dict[str, str]]:
+    """Obtained values and notes of the Fig. 5 entries."""
+    t2, t4 = ric[ric["type"] == 2], ric[ric["type"] == 4]
     t4_stable = t4["alpha_Km [1/s]"].to_numpy() < 0
     below = t2[t2["gamma"] < threshold]["alpha_Km [1/s]"].to_numpy()
-    a4_at40 = float(t4.iloc[int(np.argmin(np.abs(t4["gamma"].to_numpy() - 40.0)))][
-        "alpha_Km [1/s]"])
-    a2_at95 = float(t2.iloc[int(np.argmin(np.abs(t2["gamma"].to_numpy() - 95.0)))][
-        "alpha_Km [1/s]"])
-    min4 = rw.min_stable_level(t4["gamma"].to_numpy(), t4_stable)
-    var = _load_sweep(sweep, as_printed=False)
+    a4_at40 = float(_nearest_row(t4, 40.0)["alpha_Km [1/s]"])
+    a2_at95 = float(_nearest_row(t2, 95.0)["alpha_Km [1/s]"])
     v4 = var[var["type"] == 4]
-    v4_min = rw.min_stable_level(v4["gamma"].to_numpy(), v4["alpha_Km [1/s]"].to_numpy() < 0)
     unstable4 = t4[~t4_stable]["gamma"].to_numpy()
     obtained = {
         "fig5.type2_threshold": threshold,
         "fig5.type2_unstable_below_threshold": bool(below.size > 0 and np.all(below > 0)),
-        "fig5.type4_min_stable_gamma": min4,
+        "fig5.type4_min_stable_gamma": rw.min_stable_level(t4["gamma"].to_numpy(), t4_stable),
         "fig5.type4_alpha_km_larger": bool(a4_at40 > a2_at95),
-        "fig5.variant_type4_min_stable_gamma": v4_min,
+        "fig5.variant_type4_min_stable_gamma": rw.min_stable_level(
+            v4["gamma"].to_numpy(), v4["alpha_Km [1/s]"].to_numpy() < 0),
         "fig5.type4_unstable_grid_designs": int(unstable4.size),
     }
     notes = {
@@ -360,8 +366,17 @@ def fig5(settings: dict[str, Any], sweep: Path) -> TargetResult:
         "fig5.variant_type4_min_stable_gamma": f"{v4['design'].iloc[0]}; alpha_Km at gamma = "
             f"{v4['gamma'].min():g}: {v4['alpha_Km [1/s]'].iloc[int(np.argmin(v4['gamma']))]:.4g}",
     }
-    table = df_all
-    return TargetResult(table, fig, obtained, notes, _weights_text(settings))
+    return obtained, notes
+
+
+@target("railway_fig5", inputs=("sweep",))
+def fig5(settings: dict[str, Any], sweep: Path) -> TargetResult:
+    """alpha_Km vs gamma for types 2 and 4 (Riccati central controller; LMI beside it)."""
+    ric = _load_sweep(sweep)
+    threshold = _fig5_threshold(settings, ric)
+    obtained, notes = _fig5_checks(ric, _load_sweep(sweep, as_printed=False), threshold)
+    return TargetResult(pd.read_csv(sweep), plot_fig5(sweep, threshold), obtained, notes,
+                        _weights_text(settings))
 
 
 # ------------------------------------------------------------------ designs at fixed gamma
