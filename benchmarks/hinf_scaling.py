@@ -13,12 +13,14 @@ COMPleib plants of ``--compleib`` are designed, in the same run, by
 Printed: per plant the CPU time (``time.process_time``) of each method, their ratio, the
 levels found; then per method the exponent ``k`` of ``time ~ n**k`` fitted by least
 squares in log-log coordinates over the random plants (the COMPleib plants are shown but
-not fitted: their structure differs). Default run about 3 minutes on the project's 2-core
-machine; ``--quick`` for n = 5, 10, 20 only.
+not fitted: their structure differs). The default run (n = 5, 10, 20 and COMPleib HE6,
+CM1) takes about 1-2 minutes of CPU; ``--full`` adds n = 40 (its LMI design alone took
+257 s of CPU with ``--backend direct``: the LMI time grows about as n^3.8 here, the
+Riccati time as n^1); ``--quick``: n = 5, 10 only.
 
 Usage::
 
-    python benchmarks/hinf_scaling.py [--quick] [--sizes 5,10,20,40] [--compleib HE6,CM1]
+    python benchmarks/hinf_scaling.py [--quick | --full] [--sizes 5,10,20] [--compleib HE6,CM1]
         [--backend cvxpy|direct]
 """
 
@@ -89,14 +91,16 @@ def _exponent(ns: list[int], ts: list[float]) -> float:
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--quick", action="store_true", help="n = 5, 10, 20 and no COMPleib")
-    ap.add_argument("--sizes", default="5,10,20,40")
+    ap.add_argument("--quick", action="store_true", help="n = 5, 10 and no COMPleib")
+    ap.add_argument("--full", action="store_true", help="n = 5, 10, 20, 40")
+    ap.add_argument("--sizes", default="5,10,20")
     ap.add_argument("--compleib", default="HE6,CM1")
     ap.add_argument("--backend", default="cvxpy", choices=("cvxpy", "direct"),
                     help="how lmi_synthesis hands its LMIs to Clarabel")
     args = ap.parse_args()
     warnings.simplefilter("ignore")
-    sizes = [5, 10, 20] if args.quick else [int(s) for s in args.sizes.split(",")]
+    sizes = [5, 10] if args.quick else [5, 10, 20, 40] if args.full else [
+        int(s) for s in args.sizes.split(",")]
     plants = [(f"random n={n}", n, random_plant(n), 2, 2) for n in sizes]
     if not args.quick and args.compleib:
         for name in args.compleib.split(","):
