@@ -77,7 +77,7 @@ def run_size(settings: dict, chunks: int, tmp: Path) -> dict[str, float]:
     work.mkdir()
     out = scratch_workflow(work, settings, chunks)
     t0 = time.perf_counter()
-    proc = subprocess.run([sys.executable, "-m", "snakemake", "--profile", PROFILE, "--quiet",
+    proc = subprocess.run([sys.executable, "-m", "snakemake", "--profile", PROFILE,
                            str(out.relative_to(work))], cwd=work, capture_output=True,
                           text=True, check=False)
     t_smk = time.perf_counter() - t0

@@ -378,7 +378,9 @@ def solve_fast(tau, C_L, R_f, treatment: str = "as_written", h_rel: float = 2.5e
             c = crossed
             frac = x[c] / (x[c] - x1[c])
             yc = _hermite(y[c], y1[c], h[c] * v[c], h[c] * v1[c], frac)
-            rho = lock_ratio(cl[c], np.abs(yc) / ta[c])
+            # at X = V = 0 the spool moves at |Z|/tau = |Y|/tau (clipped at 1/tau)
+            rho = lock_ratio(cl[c], (np.minimum(np.abs(yc), 1.0) if clip else np.abs(yc))
+                             / ta[c])
             p_lim = rho * rho - 1.0
             if clip:  # a lock only where the relief valve stays shut
                 nl[c] += p_lim <= 1.0
