@@ -7,22 +7,29 @@
 
 from __future__ import annotations
 
-import argparse
-import contextlib
-import importlib.metadata
-import itertools
-import logging
 import os
-import sys
-from collections.abc import Iterator
-from pathlib import Path
 
-from .catalog import load_catalog
-from .fileio import InputError
-from .ledger import build_ledger, mismatches, render_markdown, write_ledger
-from .paths import REFERENCE_DIR
-from .pipeline import build_from_repo, builders, output_paths
-from .reference import load_reference
+# One BLAS thread unless the user says otherwise (set before numpy is imported): the
+# matrices are small, and a multi-threaded BLAS made each fixed-level H-inf solve about
+# 45x slower in CPU; scripts/setup.sh sets the same for Snakemake runs.
+for _var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
+    os.environ.setdefault(_var, "1")
+
+import argparse  # noqa: E402
+import contextlib  # noqa: E402
+import importlib.metadata  # noqa: E402
+import itertools  # noqa: E402
+import logging  # noqa: E402
+import sys  # noqa: E402
+from collections.abc import Iterator  # noqa: E402
+from pathlib import Path  # noqa: E402
+
+from .catalog import load_catalog  # noqa: E402
+from .fileio import InputError  # noqa: E402
+from .ledger import build_ledger, mismatches, render_markdown, write_ledger  # noqa: E402
+from .paths import REFERENCE_DIR  # noqa: E402
+from .pipeline import build_from_repo, builders, output_paths  # noqa: E402
+from .reference import load_reference  # noqa: E402
 
 LOCK_DIR = Path(".snakemake") / "locks"
 
