@@ -228,11 +228,10 @@ def test_sweep_labels_treatment_and_solver():
     df = sweep([0.3], [0.25], [0.0, 1.0], fast=FAST)
     assert set(df["treatment"]) == {"as_written"} and set(df["solver"]) == {"fast"}
     assert len(df) == 2
-    clip = sweep([0.3], [4.0], [0.0], "relief_clip", fast=FAST)
+    clip = sweep([0.3], [4.0], [0.0], "relief_clip", fast=FAST, solver="fast")
     assert list(clip["solver"]) == ["fast"] and clip["max_abs_P"].iloc[0] <= 1.0
-    ref = sweep([0.3], [4.0], [0.0], "relief_clip", reference={"amp_stop": 1e-5},
-                solver="reference")
-    assert list(ref["solver"]) == ["reference"]
+    ref = sweep([0.3], [4.0], [0.0], "relief_clip", reference={"amp_stop": 1e-5})
+    assert list(ref["solver"]) == ["reference"]  # the default for relief_clip
     with pytest.raises(ValueError, match="solver.*'fast', 'reference'"):
         sweep([0.3], [4.0], [0.0], solver="exact")
 

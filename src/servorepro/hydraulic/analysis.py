@@ -27,7 +27,7 @@ OUTCOME_COLUMNS = ["G", "delta_Y", "T_G", "max_abs_P", "valid", "max_abs_Z", "n_
 def sweep(tau, C_L, R_f, treatment: str = "as_written",
           fast: dict[str, Any] | None = None,
           reference: dict[str, Any] | None = None,
-          chunk: tuple[int, int] = (0, 1), solver: str = "fast") -> pd.DataFrame:
+          chunk: tuple[int, int] = (0, 1), solver: str | None = None) -> pd.DataFrame:
     """Solve every combination of the ``tau``, ``C_L``, ``R_f`` lists.
 
     Parameters
@@ -42,8 +42,11 @@ def sweep(tau, C_L, R_f, treatment: str = "as_written",
     chunk : (int, int)
         ``(index, count)``: solve only the cases ``index::count`` of the grid, so a sweep
         can be scattered over jobs and gathered by sorting on ``case``.
-    solver : str
+    solver : str, optional
         ``"fast"`` (the whole chunk at once) or ``"reference"`` (case by case, minutes).
+        Default: fast for ``"as_written"``; reference for ``"relief_clip"``, whose fast
+        path is not yet within the fast solver's 1e-4 everywhere (``delta_Y`` off by up to
+        4e-2 where the valve is saturated at a lock, see benchmarks/hydraulic_sweep.py).
 
     Returns
     -------
@@ -51,6 +54,8 @@ def sweep(tau, C_L, R_f, treatment: str = "as_written",
         Columns ``case`` (index in the full grid), ``treatment, solver, tau, C_L, R_f``
         and the :class:`.solve.Outcome` fields.
     """
+    if solver is None:
+        solver = "fast" if treatment == "as_written" else "reference"
     if solver not in ("fast", "reference"):
         raise ValueError(f"parameter solver={solver!r} invalid; allowed: 'fast', 'reference'")
     index, count = chunk

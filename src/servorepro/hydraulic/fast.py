@@ -233,7 +233,9 @@ def solve_fast(tau, C_L, R_f, treatment: str = "as_written", h_rel: float = 2.5e
     treatment : str
         ``"as_written"`` or ``"relief_clip"`` (P and Z clipped to [-1, 1]: the sub-flows
         of the splitting are the clipped ones, still exact; near a lock the splitting in
-        ``u = V/X`` is used only where neither clip is active).
+        ``u = V/X`` is used only where neither clip is active). Under ``"relief_clip"`` G
+        is within 1e-4 of the reference on the benchmark's sample, ``delta_Y`` not yet
+        everywhere (up to 4e-2 where Z is clipped at a lock: the u-splitting is off there).
     h_rel : float
         Step wherever G may be set, ``h_rel * min(1, tau) * max(1, tau)**0.5``; the error
         is second order in it.
