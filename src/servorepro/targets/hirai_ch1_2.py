@@ -67,13 +67,14 @@ def fig1_6(settings: dict[str, Any]) -> TargetResult:
     table = pd.DataFrame({"tau": tau, "theta_dot_over_A": v, "theta_dot_over_A_sim": v_sim,
                           "r_over_A": resp.input(tau)})
     fig, ax = new_figure()
-    ax.plot(tau, v, "k-", label="θ̇/A, closed form (1.9)")
+    ax.plot(tau, v, "k-", label=r"$\dot{\theta}/A$, closed form (1.9)")
     ax.plot(tau[::25], v_sim[::25], "o", mfc="none", color="C3", ms=5,
             label="event-driven simulation")
-    ax.plot(tau, resp.input(tau), "--", color="C0", lw=1, label="input r/A = sin(ωτ+ξ)")
+    ax.plot(tau, resp.input(tau), "--", color="C0", lw=1,
+            label=r"input $r/A = \sin(\omega\tau+\xi)$")
     ax.axvline(T, color="0.6", lw=0.8)
-    ax.set_xlabel("τ = ω₀t")
-    ax.set_ylabel("θ̇/A")
+    ax.set_xlabel(r"$\tau = \omega_0 t$")
+    ax.set_ylabel(r"$\dot{\theta}/A$")
     ax.set_xlim(0, 2 * T)
     ax.legend(fontsize=8, loc="lower left")
     obtained = {
@@ -123,8 +124,9 @@ def plot_fig1_7(table: pd.DataFrame, z_pr: float):
                         label=f"ζ = {z_pr:g}, (1.18) as printed")
     w = table.omega.to_numpy()
     ax.axhline(2 / np.sqrt(4 + np.pi**2), color="0.5", lw=0.8, ls="--")
-    ax.text(w[0], 2 / np.sqrt(4 + np.pi**2) + 0.01, "2/√(4+π²) (ω→∞)", fontsize=7)
-    ax.set_xlabel("ω = ω_a/ω₀")
+    ax.text(w[0], 2 / np.sqrt(4 + np.pi**2) + 0.01, r"$2/\sqrt{4+\pi^2}$ ($\omega \to \infty$)",
+            fontsize=7)
+    ax.set_xlabel(r"$\omega = \omega_a/\omega_0$")
     ax.set_ylabel("(F/KA) at the sticking limit")
     ax.text(0.15, 0.45, "sticking above the curves", fontsize=8)
     ax.legend(fontsize=8, loc="lower right")
@@ -166,7 +168,8 @@ def fig1_7(settings: dict[str, Any], entries: dict[str, dict[str, Any]]) -> Targ
              "ch1_fig1_7_sim_above_sticks": f"stuck fractions {[round(x, 5) for x in above]}"}
     return TargetResult(table, fig, obtained, notes,
                         parameters=f"ζ = {', '.join(f'{z:g}' for z in zs)} (assumed); "
-                                   f"dotted: (1.18) as printed (C7) at ζ = {z_pr:g}")
+                                   f"dotted: (1.18) as printed (ζ missing in one term) at "
+                                   f"ζ = {z_pr:g}")
 
 
 def _family_1_8_9(p: dict[str, Any]) -> tuple[np.ndarray, dict[float, np.ndarray],
@@ -194,8 +197,8 @@ def fig1_8(settings: dict[str, Any], entries: dict[str, dict[str, Any]]) -> Targ
     # below the boundary the friction ratio exceeds the limit: the output sticks
     ax.fill_between(w, 0, boundary, hatch="///", facecolor="none", edgecolor="0.6", lw=0)
     ax.set_ylim(0, None)
-    ax.set_xlabel("ω = ω_a/ω₀")
-    ax.set_ylabel("|θ̇max / A|")
+    ax.set_xlabel(r"$\omega = \omega_a/\omega_0$")
+    ax.set_ylabel(r"$|\dot{\theta}_{\max}/A|$")
     ax.legend(fontsize=8)
     rows = [pd.DataFrame({"F_over_KA": f, "omega": w, "theta_dot_max_over_A": g})
             for f, g in gain.items()]
@@ -275,8 +278,8 @@ def plot_fig1_9(table: pd.DataFrame, circles: dict[float, tuple[float, float]]):
     ax.semilogx(lim.omega, lim.xi_deg, "k--", lw=1, label="sticking limit")
     pr = table[table.curve == "(1.20) as printed"]
     ax.semilogx(pr.omega, pr.xi_deg, ":", color="0.3",
-                label=f"F/KA = {pr.F_over_KA.iloc[0]:g}, (1.20) as printed (C8)")
-    ax.set_xlabel("ω = ω_a/ω₀")
+                label=f"F/KA = {pr.F_over_KA.iloc[0]:g}, (1.20) as printed")
+    ax.set_xlabel(r"$\omega = \omega_a/\omega_0$")
     ax.set_ylabel("ξ [deg]")
     ax.set_title("ξ: input phase at the upward zero crossing of the output velocity",
                  fontsize=8)
@@ -318,9 +321,9 @@ def fig1_9(settings: dict[str, Any], entries: dict[str, dict[str, Any]]) -> Targ
              "ch1_fig1_9_no_stick_above_circle": f"stuck fractions {[round(x, 5) for x in above]}"}
     return TargetResult(table, fig, obtained, notes,
                         parameters=f"ζ = {z:g}, F/KA = {', '.join(f'{f:g}' for f in p['f'])} "
-                                   "(assumed); ξ plotted as defined (A4); circles: sticking "
+                                   "(assumed); ξ plotted as defined; circles: sticking "
                                    "onset; dashed: sticking-limit locus; dotted: (1.20) as "
-                                   "printed (C8)")
+                                   "printed (factor B₁ instead of 1/B₁)")
 
 
 def _theory_overlay(settings: dict[str, Any], quantity: str) -> TargetResult:
@@ -335,8 +338,8 @@ def _theory_overlay(settings: dict[str, Any], quantity: str) -> TargetResult:
         ax.semilogx(wa, y, label=f"theory, F/KA = {f:g}")
         rows.append(pd.DataFrame({"F_over_KA": f, "omega_a_rad_s": wa, "omega": w,
                                   quantity: y}))
-    ax.set_xlabel("ω_a [rad/s]  (ω = ω_a/18.8)")
-    ax.set_ylabel("|θ̇max/A|" if quantity == "gain" else "ξ [deg]")
+    ax.set_xlabel(r"$\omega_a$ [rad/s]  ($\omega = \omega_a/18.8$)")
+    ax.set_ylabel(r"$|\dot{\theta}_{\max}/A|$" if quantity == "gain" else r"$\xi$ [deg]")
     ax.set_title("THEORY OVERLAY ONLY — the measured points are not available", fontsize=9,
                  color="C3")
     ax.legend(fontsize=8)
@@ -382,13 +385,13 @@ def fig1_14(settings: dict[str, Any], entries: dict[str, dict[str, Any]]) -> Tar
     for z1, z2 in p["cases"]:
         lim = fr.third_order_sticking_limit(w, z1, z2)
         pr = fr.third_order_sticking_limit(w, z1, z2, h1_rule="printed")
-        (line,) = ax.semilogx(w, lim, label=f"ζ₁ = {z1:g}, ζ₂ = {z2:g}")
+        (line,) = ax.semilogx(w, lim, label=rf"$\zeta_1 = {z1:g}$, $\zeta_2 = {z2:g}$")
         ax.semilogx(w, pr, ":", color=line.get_color(), lw=1,
-                    label="  same with printed h′ = h/√c (C11)")
+                    label=r"  same with printed $h' = h/\sqrt{c}$ (instead of $h/c$)")
         rows.append(pd.DataFrame({"zeta1": z1, "zeta2": z2, "omega": w,
                                   "F_over_K2A_limit": lim, "F_over_K2A_limit_printed_h1": pr}))
-    ax.set_xlabel("ω = ω_a/ω₀")
-    ax.set_ylabel("F/(K₂A) at the sticking limit")
+    ax.set_xlabel(r"$\omega = \omega_a/\omega_0$")
+    ax.set_ylabel(r"$F/(K_2 A)$ at the sticking limit")
     ax.legend(fontsize=8)
     fac = fr.third_order_factors(0.4, 0.5)
     # L470: sticking above the curves, none below (simulated within +-3 % of them)
@@ -436,12 +439,12 @@ def fig2_5(settings: dict[str, Any]) -> TargetResult:
     w0 = np.array([s.omega0 for s in sols])
     phi2 = np.degrees([s.phi2 for s in sols])
     fig, ax = new_figure()
-    ax.plot(alphas, w0, "k-", label="ω₀ (left axis)")
+    ax.plot(alphas, w0, "k-", label=r"$\omega_0$ (left axis)")
     ax.set_xlabel("F/M")
-    ax.set_ylabel("ω₀ [rad/s]")
+    ax.set_ylabel(r"$\omega_0$ [rad/s]")
     ax2 = ax.twinx()
-    ax2.plot(alphas, phi2, "C3--", label="φ₂ (right axis)")
-    ax2.set_ylabel("φ₂ [deg]")
+    ax2.plot(alphas, phi2, "C3--", label=r"$\varphi_2$ (right axis)")
+    ax2.set_ylabel(r"$\varphi_2$ [deg]")
     ax2.grid(False)
     # simulated points: period of the relay switching, delay to the velocity reversal
     sim_a = alphas[:: max(1, alphas.size // 8)]
@@ -498,7 +501,7 @@ def fig2_6(settings: dict[str, Any]) -> TargetResult:
     ax.axhline(p["h"] / 2, color="0.6", lw=0.8, ls=":")
     ax.axhline(-p["h"] / 2, color="0.6", lw=0.8, ls=":")
     ax.axvline(so.t2, color="C0", lw=0.8, ls="--")
-    ax.text(so.t2, ax.get_ylim()[0], " t₂", color="C0", fontsize=8, va="bottom")
+    ax.text(so.t2, ax.get_ylim()[0], r" $t_2$", color="C0", fontsize=8, va="bottom")
     ax.set_xlabel("t [s]")
     ax.set_ylabel("θ [rad]")
     ax.legend(fontsize=8)
@@ -535,7 +538,7 @@ def _region(settings: dict[str, Any], key: str, log_y: bool
     else:  # linear: the notch at the self-oscillation frequency shows as a V
         ax.set_ylim(0, 4 * p["h"] if p["h"] > 0 else None)
     ax.set_xlabel("ω [rad/s]")
-    ax.set_ylabel("A_min [rad]")
+    ax.set_ylabel(r"$A_{\min}$ [rad]")
     ax.text(0.6, 0.9, "fundamental harmonic above the curves", transform=ax.transAxes,
             fontsize=8, ha="center")
     ax.legend(fontsize=8, loc="lower left")
@@ -716,7 +719,7 @@ def fig2_11(settings: dict[str, Any]) -> TargetResult:
         ax.axhline(-90 * (1 - a), color=line.get_color(), lw=0.6, ls=":")
         rows.append(pd.DataFrame({"F_over_M": a, "omega_rad_s": w, "phi_deg": phi}))
     ax.set_xlabel("ω [rad/s]")
-    ax.set_ylabel("φ = −(φ₁+φ₂) [deg] (velocity phase lead, A6)")
+    ax.set_ylabel(r"$\varphi = -(\varphi_1+\varphi_2)$ [deg] (velocity phase lead)")
     ax.legend(fontsize=8)
     table = pd.concat(rows, ignore_index=True)
     hi = [float(np.degrees(_servo(settings, p["h"], a).forced_phase(A, 1e5)))
@@ -789,11 +792,17 @@ def compute_stability(settings: dict[str, Any]) -> pd.DataFrame:
                          for kind, A, w, a, h in cases])
 
 
+# legend words for the friction-gain rules of (2.53)
+RULE_LABELS = {"exact": "exact switching-time linearisation",
+               "harmonic_mean": "(2.53) corrected (harmonic mean)",
+               "printed": "(2.53) as printed"}
+
+
 def plot_stability(table: pd.DataFrame):
     fig, ax = new_figure()
     x = np.arange(len(table))
     for k, rule in enumerate(FRICTION_GAIN_RULES):
-        ax.bar(x + 0.2 * (k - 1.5), table[f"max_abs_Z_{rule}"], 0.2, label=rule)
+        ax.bar(x + 0.2 * (k - 1.5), table[f"max_abs_Z_{rule}"], 0.2, label=RULE_LABELS[rule])
     ax.bar(x + 0.3, table["max_abs_Z_simulated"], 0.2, label="simulated Floquet", color="k")
     ax.axhline(1.0, color="C3", lw=1)
     ax.set_xticks(x, [f"{r.case}\nF/M={r.F_over_M:g}\nh={r.h:g}" for r in table.itertuples()],
@@ -852,7 +861,7 @@ def fig2_13(settings: dict[str, Any]) -> TargetResult:
         servo = _servo(settings, p["h"], a)
         j2 = graphical_j2_phase(servo, w)
         j1 = graphical_j1_phase(servo, w)
-        (line,) = ax.plot(w, np.degrees(j2), "-", label=f"J₂, F/M = {a:g}")
+        (line,) = ax.plot(w, np.degrees(j2), "-", label=f"$J_2$, F/M = {a:g}")
         if a == 0:
             wv, _ = graphical_self_oscillation(servo)
             ax.axvline(wv, color=line.get_color(), ls="--", lw=1)
@@ -862,10 +871,10 @@ def fig2_13(settings: dict[str, Any]) -> TargetResult:
         ax.plot(wx, np.degrees(px), "o", color=line.get_color(), ms=4)
         rows.append(pd.DataFrame({"F_over_M": a, "omega0_rad_s": w, "phi2_J2_deg": np.degrees(j2),
                                   "phi2_J1_deg": np.degrees(j1)}))
-    ax.set_xlabel("ω₀ [rad/s]")
-    ax.set_ylabel("φ₂ [deg]")
+    ax.set_xlabel(r"$\omega_0$ [rad/s]")
+    ax.set_ylabel(r"$\varphi_2$ [deg]")
     ax.set_ylim(-10, 90)
-    ax.legend(fontsize=7, title="solid: J₂ locus, dashed: J₁ locus", title_fontsize=7)
+    ax.legend(fontsize=7, title="solid: $J_2$ locus, dashed: $J_1$ locus", title_fontsize=7)
     s02, s05 = _servo(settings, p["h"], 0.2), _servo(settings, p["h"], 0.5)
     # generic (2.69) evaluation on the explicit loci: Im J2 = 0 and Im J1 = -h/2
     j1v, _ = j_functions(s02, 7.5, graphical_j1_phase(s02, 7.5))
@@ -894,14 +903,14 @@ def fig2_14(settings: dict[str, Any]) -> TargetResult:
     w_ex, w_gr = np.array([s.omega0 for s in ex]), np.array([g[0] for g in gr])
     p_ex, p_gr = np.degrees([s.phi2 for s in ex]), np.degrees([g[1] for g in gr])
     fig, ax = new_figure()
-    ax.plot(alphas, w_ex, "k-", label="ω₀ exact (Fig 2.5)")
-    ax.plot(alphas, w_gr, "k:", label="ω₀ graphical (n = 1)")
+    ax.plot(alphas, w_ex, "k-", label=r"$\omega_0$ exact (Fig 2.5)")
+    ax.plot(alphas, w_gr, "k:", label=r"$\omega_0$ graphical (n = 1)")
     ax.set_xlabel("F/M")
-    ax.set_ylabel("ω₀ [rad/s]")
+    ax.set_ylabel(r"$\omega_0$ [rad/s]")
     ax2 = ax.twinx()
-    ax2.plot(alphas, p_ex, "C3-", label="φ₂ exact")
-    ax2.plot(alphas, p_gr, "C3:", label="φ₂ graphical")
-    ax2.set_ylabel("φ₂ [deg]", color="C3")
+    ax2.plot(alphas, p_ex, "C3-", label=r"$\varphi_2$ exact")
+    ax2.plot(alphas, p_gr, "C3:", label=r"$\varphi_2$ graphical")
+    ax2.set_ylabel(r"$\varphi_2$ [deg]", color="C3")
     ax2.grid(False)
     fig.legend(fontsize=8, loc="upper right", bbox_to_anchor=(0.88, 0.88))
     table = pd.DataFrame({"F_over_M": alphas, "omega0_exact": w_ex, "omega0_graphical": w_gr,
@@ -917,7 +926,7 @@ def fig2_14(settings: dict[str, Any]) -> TargetResult:
     }
     return TargetResult(table, fig, obtained,
                         parameters=f"{_relay_params(settings)}, n = 1 (printed); h = "
-                                   f"{p['h']:g} (assumed, A3)")
+                                   f"{p['h']:g} (assumed)")
 
 
 # ---------------------------------------------------------------------------- appendix
@@ -938,7 +947,7 @@ def table_appendix(settings: dict[str, Any]) -> TargetResult:
                                   "z_periodic_state_space": exact}))
         (line,) = ax.plot(tau, closed, label=f"G = {row}")
         ax.plot(tau[::20], exact[::20], "o", mfc="none", color=line.get_color(), ms=4)
-    ax.set_xlabel("τ (0 ≤ τ ≤ T)")
+    ax.set_xlabel(r"$\tau$ ($0 \leq \tau \leq T$)")
     ax.set_ylabel("z(τ)")
     ax.legend(fontsize=7)
     ax.set_title("lines: 付第1表 closed forms; circles: exact periodic solution (state space)",
@@ -969,4 +978,4 @@ def table_appendix(settings: dict[str, Any]) -> TargetResult:
     notes: dict[str, str] = {}
     return TargetResult(table, fig, obtained, notes,
                         parameters=f"test point ω₀ = {w0}, ζ = {z}, T = {T}, T₁ = {T1} "
-                                   "(spec 5.1)")
+                                   "(chosen for the check; the table is symbolic)")

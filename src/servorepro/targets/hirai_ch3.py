@@ -45,11 +45,11 @@ def fig3_2(settings: dict[str, Any], entries: dict[str, Any]) -> TargetResult:
     L = dt.df_delay(w)
     table = pd.DataFrame({"omega": w, "L": L})
     fig, ax = new_figure()
-    ax.plot(L, w, "k-", label="cos ωL = ω² (3.7), principal branch")
+    ax.plot(L, w, "k-", label=r"$\cos\omega L = \omega^2$ (3.7), principal branch")
     ax.set_xlim(0, 4)
     ax.set_ylim(0, 1)
-    ax.set_xlabel("L = ω₀L′")
-    ax.set_ylabel("ω (normalised by ω₀)")
+    ax.set_xlabel(r"$L = \omega_0 L'$")
+    ax.set_ylabel(r"$\omega$ (normalised by $\omega_0$)")
     ax.legend(fontsize=8)
     # at: {omega} -> L on the curve; at: {L} -> ω interpolated on the grid
     obtained = {eid: float(dt.df_delay(e["at"]["omega"])) if "omega" in e["at"]
@@ -88,7 +88,7 @@ def fig3_3(settings: dict[str, Any], entries: dict[str, Any]) -> TargetResult:
                 if "omega" in e["at"] else dt.critical_frequency(e["at"]["zeta"])
                 for eid, e in entries.items()}
     return TargetResult(pd.concat(rows), fig, obtained,
-                        parameters=f"ζ = {s['zeta']} (assumed, A4); √(1−ω⁴) form (3.9) corrected")
+                        parameters=f"ζ = {s['zeta']} (assumed); √(1−ω⁴) form (3.9) corrected")
 
 
 def compute_fig3_4(s: dict[str, Any]) -> pd.DataFrame:
@@ -105,18 +105,18 @@ def plot_fig3_4(table: pd.DataFrame, w: np.ndarray):
     fig, ax = new_figure()
     for z, curve in table.groupby("zeta", sort=False):
         ax.plot(curve["L"], curve["F_over_Ka"],
-                label=f"ζ = {z:g}  (L_c = {dt.critical_delay(z):.3f})")
+                label=f"ζ = {z:g}  ($L_c$ = {dt.critical_delay(z):.3f})")
     # the printed (OCR'd) formulas for ζ = 0.4, for comparison
     fp = dt.df_friction_ratio(w, 0.4, form="printed")
     okp = fp >= 0
     ax.plot(dt.df_delay(w[okp], form="printed"), fp[okp], ":", color="0.3",
             label="ζ = 0.4, (3.8)/(3.9) as printed (√(1−ω²))")
     ax.axvline(0.75, color="C3", lw=0.8, ls="--")
-    ax.text(0.05, 2.05, "printed (L1104): ζ = 0.4, F = 0\nunstable for L > 0.75", fontsize=7,
+    ax.text(0.05, 2.05, "printed claim: ζ = 0.4, F = 0\nunstable for L > 0.75", fontsize=7,
             color="C3")
     ax.set_xlim(0, 4)
     ax.set_ylim(0, 3)
-    ax.set_xlabel("L = ω₀L′")
+    ax.set_xlabel(r"$L = \omega_0 L'$")
     ax.set_ylabel("F/(Ka)")
     ax.text(2.9, 0.1, "right of / below: unstable", fontsize=8)
     ax.legend(fontsize=7, loc="upper right")
@@ -147,7 +147,7 @@ def fig3_4(settings: dict[str, Any], entries: dict[str, Any]) -> TargetResult:
         "ch3_fig3_4_right_unstable": _right_unstable(entries["ch3_fig3_4_right_unstable"]["at"]),
     }
     return TargetResult(table, fig, obtained,
-                        parameters=f"ζ = {s['zeta']} (assumed, A4); F = 0 intercepts L_c(ζ)")
+                        parameters=f"ζ = {s['zeta']} (assumed); F = 0 intercepts L_c(ζ)")
 
 
 def _limit_curves(w: np.ndarray, zeta: float, eps0: float) -> tuple[np.ndarray, np.ndarray]:
@@ -187,13 +187,13 @@ def compute_limit_family(w: np.ndarray, family: list[tuple[Any, float, float]],
 
 def plot_limit_family(table: pd.DataFrame, key: str, sim_label: str):
     fig, ax = new_figure()
-    sym = "ζ" if key == "zeta" else "ε0"
+    sym = r"$\zeta$" if key == "zeta" else r"$\varepsilon_0$"
     for label, g in table[table.source == "DF"].groupby(key, sort=False):
         ax.plot(g["L"], g["F_over_K"], label=f"{sym} = {label:g}")
     sim = table[table.source == "DDE simulation"]
     ax.plot(list(sim["L"]), list(sim["F_over_K"]), "o", mfc="none", color="k", label=sim_label)
     ax.set_xlim(0, 4)
-    ax.set_xlabel("L = ω₀L′")
+    ax.set_xlabel(r"$L = \omega_0 L'$")
     ax.set_ylabel("F/K")
     return fig, ax
 
@@ -226,7 +226,8 @@ def fig3_5(settings: dict[str, Any]) -> TargetResult:
         obtained[id_df] = df
         obtained[id_sim] = abs(fk - df) / df
     return TargetResult(table, fig, obtained,
-                        parameters=f"ε0 = {eps0}, ζ = {s['zeta']} (assumed, A4); a = ε0ω (A2)")
+                        parameters=f"ε0 = {eps0}, ζ = {s['zeta']} (assumed); "
+                                   "a = ε0ω (printed ε0 = aω read as ε0 = a/ω)")
 
 
 @target("hirai_fig3_6", entries=True)
@@ -249,7 +250,7 @@ def fig3_6(settings: dict[str, Any], entries: dict[str, Any]) -> TargetResult:
     obtained["ch3_fig3_6_sim_e1_l1"] = abs(fk - _df_at(L0, z, e, w)) / _df_at(L0, z, e, w)
     obtained["ch3_fig3_6_sim_scaling"] = abs(fk2 / fk - 2.0)
     return TargetResult(table, fig, obtained,
-                        parameters=f"ζ = {z}, ε0 = {p['eps0']} (assumed, A4)")
+                        parameters=f"ζ = {z}, ε0 = {p['eps0']} (assumed)")
 
 
 def _delay_runs(p: dict[str, Any]) -> dict[float, dict[str, np.ndarray]]:
@@ -298,7 +299,7 @@ def plot_fig3_10(runs: dict[float, dict[str, np.ndarray]], p: dict[str, Any]):
                 label=f"δ method, Δτ = {p['dtau']}")
         ax.set_aspect("equal", adjustable="datalim")
         ax.set_xlabel("x")
-        ax.set_ylabel("ẋ")
+        ax.set_ylabel(r"$\dot{x}$")
         ax.set_title(f"L = {L:g} ({'stable' if L < dt.critical_delay(p['zeta']) else 'unstable'})",
                      fontsize=9)
         ax.legend(fontsize=7, loc="lower right")
@@ -318,7 +319,7 @@ def fig3_10(settings: dict[str, Any]) -> TargetResult:
                                   "x_dot": d["v"]}))
     return TargetResult(pd.concat(rows), plot_fig3_10(runs, p), _delay_obtained(runs, "fig3_10"),
                         parameters=f"ζ = {p['zeta']}, L = {p['L']}, x = {p['x0']} on [−L, 0], "
-                                   f"Δτ = {p['dtau']} (printed, A5)")
+                                   f"Δτ = {p['dtau']} (printed)")
 
 
 @target("hirai_fig3_12")
@@ -335,7 +336,7 @@ def fig3_12(settings: dict[str, Any]) -> TargetResult:
                 label=f"L = {L:g}, δ method")
         rows.append(pd.DataFrame({"L": L, "tau": r["tau"], "x": r["x"]}))
     ax.axhline(0, color="0.6", lw=0.6)
-    ax.set_xlabel("τ = ω₀t")
+    ax.set_xlabel(r"$\tau = \omega_0 t$")
     ax.set_ylabel("x(τ)")
     ax.legend(fontsize=8)
     obtained = _delay_obtained(runs, "fig3_12")
@@ -382,10 +383,10 @@ def fig3_11(settings: dict[str, Any]) -> TargetResult:
     fig, ax = new_figure(width=6.0, height=5.0)
     ax.plot(r["eps_rec"], r["v_rec"], "k-", lw=0.9, label="exact stick-slip DDE")
     ax.plot(d["x"], d["v"], "o-", ms=2.5, lw=0.6, color="C3", label=f"δ method, Δτ = {p['dtau']}")
-    ax.axvspan(-p["fk"], p["fk"], color="0.9", zorder=0, label="|ε| ≤ F/K")
+    ax.axvspan(-p["fk"], p["fk"], color="0.9", zorder=0, label=r"$|\varepsilon| \leq F/K$")
     ax.set_aspect("equal", adjustable="datalim")
-    ax.set_xlabel("ε")
-    ax.set_ylabel("ε̇")
+    ax.set_xlabel(r"$\varepsilon$")
+    ax.set_ylabel(r"$\dot{\varepsilon}$")
     ax.legend(fontsize=7, loc="lower right")
     table = pd.concat([pd.DataFrame({"method": "DDE", "tau": r["tau_rec"], "eps": r["eps_rec"],
                                      "eps_dot": r["v_rec"]}),
@@ -409,8 +410,8 @@ def fig3_13(settings: dict[str, Any]) -> TargetResult:
             label="exact stick-slip DDE")
     ax.plot(d["tau"], d["x"], "o", ms=2.5, mfc="none", color="C3", label="δ method")
     ax.axhspan(-p["fk"], p["fk"], color="0.92", zorder=0)
-    ax.set_xlabel("τ = ω₀t")
-    ax.set_ylabel("ε(τ)")
+    ax.set_xlabel(r"$\tau = \omega_0 t$")
+    ax.set_ylabel(r"$\varepsilon(\tau)$")
     ax.legend(fontsize=8)
     table = pd.DataFrame({"tau": r["tau_rec"], "eps": r["eps_rec"], "eps_dot": r["v_rec"]})
     obtained = _friction_obtained(r, d, "fig3_13")
@@ -468,11 +469,11 @@ def plot_fig3_16(table: pd.DataFrame, s: dict[str, Any]):
             ax.semilogy([ws], [float(sv.minimum_amplitude([ws * (1 - 1e-9)])[0])], "o",
                         mfc="none", color=f"C{k}")
     ax.plot([], [], "k-", label="(3.28) / (3.38) as published")
-    ax.plot([], [], "k--", label="stagnation branch corrected (A ≥ |θ_s|, B1)")
+    ax.plot([], [], "k--", label=r"stagnation branch corrected ($A \geq |\theta_s|$)")
     ax.set_ylim(1e-3, 50)
     ax.set_xlim(0, np.pi / s["relay"]["L"])
     ax.set_xlabel("ω [rad/s]")
-    ax.set_ylabel("A_min [rad]")
+    ax.set_ylabel(r"$A_{\min}$ [rad]")
     ax.text(3, 0.002, "fundamental harmonic above the curves; ○ stagnation limit", fontsize=7)
     ax.legend(fontsize=7, loc="upper right")
     return fig
@@ -557,7 +558,7 @@ def fig3_16(settings: dict[str, Any], entries: dict[str, Any]) -> TargetResult:
     obtained, notes = {**closed, **simulated}, {**sim_notes, **notes}
     return TargetResult(table, plot_fig3_16(table, s), obtained, notes,
                         parameters=f"{_relay_params(s)}, F/M = {s['fig3_16']['alpha']} "
-                                   "(assumed, B2)")
+                                   "(assumed)")
 
 
 # the ids of Fig 3.17 (a), (b) (config fig3_17.alpha = 0.1, 0.4), in the order of the builder
@@ -675,7 +676,7 @@ def fig3_20(settings: dict[str, Any], entries: dict[str, Any]) -> TargetResult:
     obtained["ch3_fig3_20_sim_below_no_dwell"] = not _dwells(sv, 10.0, 0.95 * w_st)
     obtained["ch3_fig3_20_sim_above_dwell"] = _dwells(sv, 10.0, 1.05 * w_st)
     return TargetResult(pd.concat(rows), fig, obtained,
-                        parameters=f"T1 = {T1} (printed), L = {s['L_family']} (assumed, B3)")
+                        parameters=f"T1 = {T1} (printed), L = {s['L_family']} (assumed)")
 
 
 def _dwells(sv: dt.RelayDeadTime, A: float, omega: float) -> bool:
@@ -755,9 +756,10 @@ def _plot_family(table: pd.DataFrame, col: str, ylabel: str):
         g = g.sort_values("alpha")  # the curve ends at its limit point (t0 = L)
         ax.plot(g.alpha, g[col], color=f"C{k}", label=f"L = {L:g} s")
     loc = table[table.curve == "locus"].sort_values("alpha")
-    ax.plot(loc.alpha, loc[col], "k--", lw=1, label="limit: locus (α*(L), ω_s(L)) over L")
+    ax.plot(loc.alpha, loc[col], "k--", lw=1,
+            label=r"limit: locus ($\alpha^*(L)$, $\omega_s(L)$) over $L$")
     lim = table[table.curve == "limit"]
-    ax.plot(lim.alpha, lim[col], "o", mfc="none", color="k", label="end points α*(L)")
+    ax.plot(lim.alpha, lim[col], "o", mfc="none", color="k", label=r"end points $\alpha^*(L)$")
     ax.set_xlabel("F/M")
     ax.set_ylabel(ylabel)
     ax.legend(fontsize=7, loc="best")
@@ -780,14 +782,14 @@ def fig3_22(settings: dict[str, Any], entries: dict[str, Any]) -> TargetResult:
     obtained["ch3_fig3_22_increasing"] = bool(all(
         np.all(np.diff(g.omega) > 0) for _, g in table[table.curve == "solid"].groupby("L")))
     return TargetResult(table, fig, obtained,
-                        parameters=f"T1 = {s['relay']['T1']}, L = {s['L_family']} (assumed, B3)")
+                        parameters=f"T1 = {s['relay']['T1']}, L = {s['L_family']} (assumed)")
 
 
 @target("hirai_fig3_23", entries=True)
 def fig3_23(settings: dict[str, Any], entries: dict[str, Any]) -> TargetResult:
     s = settings["ch3"]
     table = _self_osc_family(s)
-    fig, ax = _plot_family(table, "phi2_deg", "φ2 = ω t0 [deg]")
+    fig, ax = _plot_family(table, "phi2_deg", r"$\varphi_2 = \omega t_0$ [deg]")
     obtained = {}
     for eid, e in entries.items():
         at = e["at"]
@@ -798,7 +800,7 @@ def fig3_23(settings: dict[str, Any], entries: dict[str, Any]) -> TargetResult:
             lim = table[(table.curve == "limit") & np.isclose(table.L, at["L"])]
             obtained[eid] = float(lim.phi2_deg.iloc[0])
     return TargetResult(table, fig, obtained,
-                        parameters=f"T1 = {s['relay']['T1']}, L = {s['L_family']} (assumed, B3); "
+                        parameters=f"T1 = {s['relay']['T1']}, L = {s['L_family']} (assumed); "
                                    "φ2 in degrees (unit not printed)")
 
 
@@ -886,7 +888,7 @@ def text_ch3_s0(settings: dict[str, Any], entries: dict[str, Any]) -> TargetResu
         ax.plot(curve["L"], curve["criterion"], label=f"ζ = {z:g}")
     ax.axhline(0, color="0.3", lw=0.8)
     ax.set_xlim(0, 4)
-    ax.set_xlabel("L = ω₀L′ along the Fig 3.4 curve")
+    ax.set_xlabel(r"$L = \omega_0 L'$ along the Fig 3.4 curve")
     ax.set_ylabel("stability criterion (3.10)/(3.11), F/K = a = 1")
     ax.text(0.05, 0.95, "< 0: the limit cycle is unstable", transform=ax.transAxes,
             fontsize=8, va="top")
@@ -901,7 +903,7 @@ def text_ch3_s0(settings: dict[str, Any], entries: dict[str, Any]) -> TargetResu
                                     2e-3) for f in at["eps0_factor"])
     obtained["ch3_s0_sim_unstable"] = bool(lo["stuck"] and not lo["grown"] and hi["grown"])
     return TargetResult(table, fig, obtained,
-                        parameters=f"ζ = {s['zeta']} (assumed, A4); ω grid of Fig 3.4")
+                        parameters=f"ζ = {s['zeta']} (assumed); ω grid of Fig 3.4")
 
 
 def _s1_rows(s: dict[str, Any]) -> tuple[pd.DataFrame, dict[str, Any]]:

@@ -185,7 +185,7 @@ def plot_region(d: Region, simulated: list[tuple[float, float, bool]],
     for i, c in enumerate(d.curves):
         x = c.iloc[0]
         lab = f"b = {x.b}" if d.family == "b" else f"L = {x.L_s} s"
-        ax.plot(w, c.A_c, "-", color=f"C{i}", label=f"{lab}: A_c (DF)")
+        ax.plot(w, c.A_c, "-", color=f"C{i}", label=f"{lab}: $A_c$ (DF)")
         ax.plot(w, c.A_semi_exact, ":", color=f"C{i}", lw=1)
         if np.isfinite(x.omega_dash) and x.omega_dash <= w[-1]:
             ax.axvline(x.omega_dash, color=f"C{i}", ls="--", lw=1)
@@ -343,7 +343,7 @@ def plot_self_oscillation(d: SelfOscillation, omega_max: float) -> Figure:
     b_s, h_s, L_s, w_s = d.sim_point
     ax.plot(b_s, w_s, "k*", ms=10, label=f"simulation (b={b_s}, h={h_s}, L={L_s})")
     ax.set_xlabel("backlash half-width b")
-    ax.set_ylabel("self-oscillation angular frequency ω₀ [rad/s]")
+    ax.set_ylabel(r"self-oscillation angular frequency $\omega_0$ [rad/s]")
     ax.set_ylim(0, omega_max)
     ax.legend(fontsize=7)
     return fig
@@ -466,7 +466,7 @@ def plot_loci(ax, d: Loci, KM: float, T1: float, p: dict[str, Any]) -> None:
         ax.annotate(f"ω={wm:g}", (g.real, g.imag), fontsize=7, xytext=(3, 3),
                     textcoords="offset points")
     for i, (wp, N) in enumerate(zip(d.omega_p, d.N, strict=True)):
-        lab = "−1/KN₀(a)" if d.L == 0 else f"−1/KN₀L(a, ω={wp:g})"
+        lab = r"$-1/KN_0(a)$" if d.L == 0 else rf"$-1/KN_{{0L}}(a, \omega={wp:g})$"
         ax.plot(N.real, N.imag, "-", color=f"C{i}", lw=1, label=lab)
     for am in p["a_marks"]:
         N = bl.amplitude_locus(am, d.b, KM, d.L, d.w0 if d.L > 0 else 0.0)
@@ -475,7 +475,7 @@ def plot_loci(ax, d: Loci, KM: float, T1: float, p: dict[str, Any]) -> None:
                     textcoords="offset points", color="C3")
     if d.L > 0:
         Nw0 = bl.amplitude_locus(d.a, d.b, KM, d.L, d.w0)
-        ax.plot(Nw0.real, Nw0.imag, "C3-", lw=1.5, label=f"matching locus ω_p = {d.w0:.2f}")
+        ax.plot(Nw0.real, Nw0.imag, "C3-", lw=1.5, label=rf"matching locus $\omega_p$ = {d.w0:.2f}")
     P = bl.amplitude_locus(d.a0, d.b, KM, d.L, d.w0)
     ax.plot(P.real, P.imag, "ro", ms=7, label=f"P: ω = {d.w0:.2f}, a = {d.a0:.3f}")
     ax.set_xlim(p["re_range"])
@@ -513,7 +513,8 @@ def plot_family(ax, cases: pd.DataFrame, KM: float, T1: float, L: float,
         a = b + (a_grid - 1.0) * max(1.0, b)  # a_grid starts just above 1
         N = bl.amplitude_locus(a, b, KM, L, c0.omega_P if L > 0 else 0.0)
         ax.plot(N.real, N.imag, "-", color=f"C{i}", lw=0.8, alpha=0.6,
-                label=f"b = {b:g}: " + ("−1/KN₀L(a, ω_P) (h = 0)" if L else "−1/KN₀ (h = 0)"))
+                label=f"b = {b:g}: "
+                + (r"$-1/KN_{0L}(a, \omega_P)$ (h = 0)" if L else r"$-1/KN_0$ (h = 0)"))
         rows.append(pd.DataFrame({"locus": f"family b={b:g} h=0", "parameter": a,
                                   "re": N.real, "im": N.imag}))
         for c in cases[cases.b == b].itertuples():
@@ -527,7 +528,7 @@ def plot_family(ax, cases: pd.DataFrame, KM: float, T1: float, L: float,
     ax.set_ylim(float(np.nanmin(cases.im_P)) * 1.15, 0.0)
     ax.set_xlabel("Re")
     ax.set_ylabel("Im")
-    ax.set_title("assumed family (A-18): filled = Loeb stable and simulation attracting",
+    ax.set_title("assumed family: filled = Loeb stable and simulation attracting",
                  fontsize=8)
     ax.legend(fontsize=6, loc="lower right")
     return pd.concat(rows, ignore_index=True)
@@ -617,8 +618,8 @@ def plot_phase_plane(prm: fb.InertialBacklash, samples: pd.DataFrame, events: pd
                      ) -> Figure:
     """Motor (solid) and load (dashed) trajectories, the foci and the boundary (5.6)."""
     fig, ax = new_figure(width=7.5, height=5.0)
-    ax.plot(samples.theta_M, samples.dtheta_M, "k-", lw=1.2, label="motor θ_M (solid)")
-    ax.plot(samples.theta_L, samples.dtheta_L, "C0--", lw=1.0, label="load θ_L (dashed)")
+    ax.plot(samples.theta_M, samples.dtheta_M, "k-", lw=1.2, label=r"motor $\theta_M$ (solid)")
+    ax.plot(samples.theta_L, samples.dtheta_L, "C0--", lw=1.0, label=r"load $\theta_L$ (dashed)")
     imp = events[events.event == "impact"]
     ax.plot(imp.theta_M, imp.dtheta_M_after, "k.", ms=4)
     for d, sym in ((1, "⊕"), (-1, "⊖")):
@@ -633,8 +634,8 @@ def plot_phase_plane(prm: fb.InertialBacklash, samples: pd.DataFrame, events: pd
         ax.plot(x, v, ":", color="0.5", lw=0.8, label="parabolic approximation (5.10)"
                 if sgn == 1 else None)
     ax.axhline(0, color="0.3", lw=0.6)
-    ax.set_xlabel("θ_M, θ_L")
-    ax.set_ylabel("dθ/dτ")
+    ax.set_xlabel(r"$\theta_M$, $\theta_L$")
+    ax.set_ylabel(r"$d\theta/d\tau$")
     vmax = 1.15 * float(np.abs(samples.dtheta_M).max())
     ax.set_ylim(-vmax, vmax)
     ax.set_xlim(-lim, lim)
@@ -749,17 +750,18 @@ def _mark(ax, z: complex, style: str, text: str, offset: tuple[float, float], **
 
 def plot_complex_plane(d: ComplexPlane, p: dict[str, Any], stability: bool) -> Figure:
     fig, ax = new_figure(width=6.5, height=6.0)
-    ax.plot(d.G.real, d.G.imag, "k-", lw=1.8, label=f"G_DF(ωT1), KK1T1 = {d.k}, F/KA = {d.f}")
-    ax.plot(d.N.real, d.N.imag, "C0-", lw=1.3, label="−1/G_DB(b/Z_p) (amplitude locus)")
+    ax.plot(d.G.real, d.G.imag, "k-", lw=1.8,
+            label=rf"$G_{{DF}}(\omega T_1)$, $KK_1T_1$ = {d.k}, F/KA = {d.f}")
+    ax.plot(d.N.real, d.N.imag, "C0-", lw=1.3, label=r"$-1/G_{DB}(b/Z_p)$ (amplitude locus)")
     for um in p["u_marks"]:
-        _mark(ax, complex(fb.g_df(um, d.k, d.f)), "k.", f"ωT1={um:g}", (4, 0), fontsize=7)
+        _mark(ax, complex(fb.g_df(um, d.k, d.f)), "k.", rf"$\omega T_1$={um:g}", (4, 0), fontsize=7)
     for dm in p["delta_marks"]:
-        _mark(ax, complex(fb.minus_inv_gdb(dm)), "C0.", f"b/Zp={dm:g}", (-48, -2),
+        _mark(ax, complex(fb.minus_inv_gdb(dm)), "C0.", f"$b/Z_p$={dm:g}", (-48, -2),
               fontsize=7, color="C0")
     for name, s in zip(("P1", "P2"), d.pts, strict=False):
         _mark(ax, complex(fb.minus_inv_gdb(s["delta"])), "ro",
-              f"{name}: ωT1={s['u']:.3f}, b/Zp={s['delta']:.3f}", (8, -4), ms=6, fontsize=8,
-              color="r")
+              rf"{name}: $\omega T_1$={s['u']:.3f}, $b/Z_p$={s['delta']:.3f}", (8, -4), ms=6,
+              fontsize=8, color="r")
     if stability and len(d.pts) == 2:
         d1, d2 = d.pts[0]["delta"], d.pts[1]["delta"]
         seg = (d.delta > d1) & (d.delta < d2)
@@ -872,10 +874,10 @@ def plot_fig5_8(d: GainFamily, p: dict[str, Any]) -> Figure:
     c0 = fb.gain_curve(d.u[[i_arrow, i_arrow + 20]], 0.0)
     ax.annotate("", xy=(c0.k[1], c0.a_over_b[1]), xytext=(c0.k[0], c0.a_over_b[0]),
                 arrowprops={"arrowstyle": "->", "color": "C0"})
-    ax.plot([], [], "ko", label="● stable/unstable boundary (min KK1T1)")
+    ax.plot([], [], "ko", label=r"● stable/unstable boundary (min $KK_1T_1$)")
     ax.set_xlim(0, p["k_max"])
     ax.set_ylim(0, p["a_max"])
-    ax.set_xlabel("KK1T1")
+    ax.set_xlabel(r"$KK_1T_1$")
     ax.set_ylabel("A/b")
     ax.legend(fontsize=7, loc="upper left")
     return fig
@@ -920,14 +922,14 @@ def plot_fig5_10(u: np.ndarray, f: np.ndarray, onsets: list[tuple[float, float, 
     fig, ax = new_figure()
     ax.plot(u, f, "k-", label="(5.37)")
     ax.axhline(1 / np.sqrt(1 + np.pi**2 / 4), color="0.5", ls=":", lw=1,
-               label="ωT1 → ∞: 1/√(1+π²/4)")
+               label=r"$\omega T_1 \to \infty$: $1/\sqrt{1+\pi^2/4}$")
     for us, lo, hi in onsets:
         ax.errorbar(us, 0.5 * (lo + hi), yerr=0.5 * (hi - lo), fmt="o", color="C3", mfc="none")
     ax.plot([], [], "o", color="C3", mfc="none", label="simulation: sticking onset")
     ax.fill_between(u, f, 0.6, color="0.9", label="stop region")
     ax.set_xscale("log")
     ax.set_ylim(0, 0.6)
-    ax.set_xlabel("ωT1")
+    ax.set_xlabel(r"$\omega T_1$")
     ax.set_ylabel("F/KA")
     ax.legend(fontsize=8, loc="upper left")
     return fig

@@ -181,16 +181,18 @@ def _plot_history(ax_top, ax_bottom, history: RootShiftHistory, title: str) -> N
     j = history.iterations
     P = history.poly.n_params
     for i in range(history.poly.degree):
-        ax_top.semilogy(j, _positive(history.alpha[:, i]), "o-", ms=3, label=f"|α{i + 1}|")
+        ax_top.semilogy(j, _positive(history.alpha[:, i]), "o-", ms=3,
+                        label=rf"$|\alpha_{{{i + 1}}}|$")
     for t in range(P):
-        ax_top.semilogy(j, _positive(history.K[:, t]), "s--", ms=3, label=f"|K{t + 1}|")
+        ax_top.semilogy(j, _positive(history.K[:, t]), "s--", ms=3, label=rf"$|K_{{{t + 1}}}|$")
     ax_top.set_title(title, fontsize=9)
     ax_top.legend(fontsize=6, ncol=2)
     for k, comp in enumerate(history.unknowns):
-        label = f"|δ{history.labels[comp]}|" if comp < P else f"|δ{comp - P + 1}|"
+        label = (rf"$|\delta K_{{{comp + 1}}}|$" if comp < P
+                 else rf"$|\delta_{{{comp - P + 1}}}|$")
         ax_bottom.semilogy(j, _positive(history.correction[:, k]), "^-", ms=3, label=label)
     for i in range(history.poly.degree):
-        ax_bottom.semilogy(j, _positive(history.g[:, i]), "x:", ms=4, label=f"|g{i + 1}|")
+        ax_bottom.semilogy(j, _positive(history.g[:, i]), "x:", ms=4, label=rf"$|g_{{{i + 1}}}|$")
     ax_bottom.set_xlabel("iteration j")
     ax_bottom.legend(fontsize=6, ncol=2)
 
@@ -209,8 +211,8 @@ def plot_example1(histories: dict[str, RootShiftHistory], labels: dict[str, str]
         h = histories[case]
         verdict = "converges" if is_converged(h) else "does not converge"
         _plot_history(axes[0, col], axes[1, col], h, f"{labels[case]} case ({case}): {verdict}")
-    axes[0, 0].set_ylabel("|α_i|, |K|")
-    axes[1, 0].set_ylabel("|corrections|, |g_i|")
+    axes[0, 0].set_ylabel(r"$|\alpha_i|$, $|K|$")
+    axes[1, 0].set_ylabel(r"|corrections|, $|g_i|$")
     return fig
 
 
@@ -402,14 +404,14 @@ def plot_fig3(data: Example2) -> Figure:
     fig, (ax_g, ax_k) = new_figure(1, 2, width=10.0, height=4.6)
     j = h.iterations
     for i, name in enumerate("ABC"):
-        ax_g.semilogy(j, _positive(h.g[:, i].real), "o-", ms=3, label=f"|g_{name}R|")
-        ax_g.semilogy(j, _positive(h.g[:, i].imag), "x--", ms=4, label=f"|g_{name}I|")
+        ax_g.semilogy(j, _positive(h.g[:, i].real), "o-", ms=3, label=f"$|g_{{{name}R}}|$")
+        ax_g.semilogy(j, _positive(h.g[:, i].imag), "x--", ms=4, label=f"$|g_{{{name}I}}|$")
     ax_g.set_xlabel("iteration j")
     ax_g.set_ylabel("|g|")
-    ax_g.set_title("図3: residuals f(-α) (real and imaginary parts)", fontsize=9)
+    ax_g.set_title(r"図3: residuals $f(-\alpha)$ (real and imaginary parts)", fontsize=9)
     ax_g.legend(fontsize=7, ncol=2)
     for t in range(h.poly.n_params):
-        ax_k.plot(j, h.K[:, t], "s-", ms=3, label=f"K{t + 1}")
+        ax_k.plot(j, h.K[:, t], "s-", ms=3, label=f"$K_{{{t + 1}}}$")
     ax_k.set_xlabel("iteration j")
     ax_k.set_ylabel("K")
     ax_k2 = ax_k.twinx()
@@ -503,9 +505,9 @@ def plot_basin(table: pd.DataFrame, settings: dict[str, Any]) -> Figure:
         ax.pcolormesh(a1, a2, grid, cmap="Greens", vmin=-0.2, vmax=1.2, shading="nearest")
         ax.plot(*ex1["cases"]["a"]["alpha0"][:2], "r*", ms=10, label="case (a) guess")
         ax.set_title(f"{title}: {table[col].mean():.0%} converge", fontsize=9)
-        ax.set_xlabel("α1_0")
+        ax.set_xlabel(r"initial $\alpha_{1,0}$")
         ax.legend(fontsize=7, loc="upper left")
-    axes[0].set_ylabel("α2_0")
+    axes[0].set_ylabel(r"initial $\alpha_{2,0}$")
     return fig
 
 
@@ -527,7 +529,7 @@ def basin(settings: dict[str, Any], entries: dict[str, dict[str, Any]]) -> Targe
     ex1, spec = settings["example1"], settings["basin"]
     table = basin_table(settings)
     obtained, notes = _basin_checks(table, entries)
-    params = (f"case (a) schedule, α3_0 = {spec['alpha3_0']}, K0 = {ex1['K0'][0]}; grid "
+    params = (f"case (a) schedule, initial α3 = {spec['alpha3_0']}, K0 = {ex1['K0'][0]}; grid "
               f"{spec['alpha1']['num']}x{spec['alpha2']['num']}; converged: max |g_i| <= "
               f"{spec['residual_tol']:g}")
     return TargetResult(table, plot_basin(table, settings), obtained, notes, params)

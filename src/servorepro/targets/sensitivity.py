@@ -154,7 +154,7 @@ def table_examples(settings: dict[str, Any], entries: dict[str, dict[str, Any]]
     obtained, notes = _table_checks(settings, entries, w)
     table = pd.DataFrame([row for key, (ex, d) in designs.items()
                           for row in _example_rows(key, ex, d, h, w)])
-    parameters = (f"xi0 = {settings['xi0']:g}; " + "; ".join(
+    parameters = (f"ξ0 = {settings['xi0']:g}; " + "; ".join(
         f"{k}: P' = {ex['P_prime']:g}, K1' = {ex['K1_prime']:g} (printed), KVN = {ex['KVN']:g}"
         for k, (ex, _) in designs.items()) + f"; finite-difference step dP'/P' = {h:g}")
     return TargetResult(table, _examples_figure(designs, w), obtained, notes, parameters)
@@ -174,7 +174,7 @@ def _examples_figure(designs: dict[str, tuple[dict[str, float], sens.LagLeadDesi
         ax_s.plot(exact.real, exact.imag, "-", color=color,
                   label=f"{key}: {_plant_label(ex)}, P′ = {d.P:g} — exact root")
         ax_s.plot(linear.real, linear.imag, "--", color=color, lw=1,
-                  label=f"first order, |ds_j/dP| = {abs(dsdp):.3f}")
+                  label=f"first order, $|ds_j/dP|$ = {abs(dsdp):.3f}")
         for f, marker in ((0.7, "<"), (1.3, ">")):
             k = int(np.argmin(np.abs(factors - f)))
             ax_s.plot(exact[k].real, exact[k].imag, marker, color=color, ms=6)
@@ -182,18 +182,18 @@ def _examples_figure(designs: dict[str, tuple[dict[str, float], sens.LagLeadDesi
                       label=f"{key} (P′ = {d.P:g})")
         ms, w_ms = sens.sensitivity_peak(d, w)
         ax_w.plot([w_ms], [ms], "o", color=color)
-        ax_w.annotate(f"Ms = {ms:.3f}", (w_ms, ms), textcoords="offset points",
+        ax_w.annotate(f"$M_s$ = {ms:.3f}", (w_ms, ms), textcoords="offset points",
                       xytext=(8, 4 if key == "ex1" else -12), color=color, fontsize=8)
     sj = next(iter(designs.values()))[1].dominant_root
-    ax_s.plot(sj.real, sj.imag, "k*", ms=11, label=f"s_j′ = {sj.real:g} + j{sj.imag:.3f}")
-    ax_s.set_xlabel("Re s′  (s′ = s/ω0)")
-    ax_s.set_ylabel("Im s′")
+    ax_s.plot(sj.real, sj.imag, "k*", ms=11, label=f"$s_j'$ = {sj.real:g} + j{sj.imag:.3f}")
+    ax_s.set_xlabel(r"Re $s'$  ($s' = s/\omega_0$)")
+    ax_s.set_ylabel(r"Im $s'$")
     ax_s.set_title("Dominant root as P → f·P, f = 0.7 (◀) … 1.3 (▶), compensator fixed",
                    fontsize=9)
     ax_s.set_aspect("equal", adjustable="datalim")
     ax_s.legend(fontsize=7, loc="best")
-    ax_w.set_xlabel("ω′ = ω/ω0")
-    ax_w.set_ylabel("|S(jω′)| = |1/(1 + G H1)|")
+    ax_w.set_xlabel(r"$\omega' = \omega/\omega_0$")
+    ax_w.set_ylabel(r"$|S(j\omega')| = |1/(1 + G H_1)|$")
     ax_w.set_title("Sensitivity function (modern comparison)", fontsize=9)
     ax_w.set_xlim(1e-2, 1e2)
     ax_w.legend(fontsize=8)
@@ -263,8 +263,8 @@ def plot_fig4(data: Fig4Data, settings: dict[str, Any]) -> Figure:
         if key in _PRINTED_FIG4_POINTS:
             ax.plot(ex["P_prime"], _PRINTED_FIG4_POINTS[key], "k*", ms=10,
                     label="printed §4 example" if key == "ex1" else None)
-    ax.set_xlabel("P′ = P/ω0")
-    ax.set_ylabel("|ds_j/dP|  (s_j′ = −ξ0 + j√(1−ξ0²))")
+    ax.set_xlabel(r"$P' = P/\omega_0$")
+    ax.set_ylabel(r"$|ds_j/dP|$  ($s_j' = -\xi_0 + j\sqrt{1-\xi_0^2}$)")
     ax.set_xlim(0, P_grid.max())
     ax.legend(fontsize=7, loc="lower left")
     return fig
@@ -313,7 +313,7 @@ def fig4(settings: dict[str, Any], entries: dict[str, dict[str, Any]]) -> Target
     data = compute_fig4(settings, entries)
     obtained, notes = _fig4_checks(data, entries)
     grid = settings["fig4"]["P_prime_grid"]
-    parameters = (f"xi0 = {data.xi0:g}; KVN family = {', '.join(f'{k:g}' for k in data.family)} "
+    parameters = (f"ξ0 = {data.xi0:g}; KVN family = {', '.join(f'{k:g}' for k in data.family)} "
                   f"(assumed); P' grid {grid['start']:g}..{grid['stop']:g} ({grid['num']} pts); "
                   f"gaps: P3' <= 0 or alpha' <= 0 (unrealisable) or singular at P' = 2 xi0/KVN; "
                   f"|ds_j/dP| depends on K1'K2 only (K1' irrelevant)")
@@ -382,16 +382,17 @@ def plot_transient(data: TransientData, settings: dict[str, Any]) -> Figure:
             name = "nominal P" if f == 1.0 else f"P × {f:g}"
             ax.plot(data.t, data.response(key, f), lw=1.8 if f == 1.0 else 1.2,
                     ls="-" if f == 1.0 else "--",
-                    label=(f"{name} (P′ = {d.P * f:.3g}): t_r = {m.rise_time:.3f}, "
-                           f"OS = {m.overshoot_pct:.1f} %, t_s = {m.settling_time:.2f}"))
+                    label=(f"{name} (P′ = {d.P * f:.3g}): $t_r$ = {m.rise_time:.3f}, "
+                           f"OS = {m.overshoot_pct:.1f} %, $t_s$ = {m.settling_time:.2f}"))
         for level in (1 - band, 1 + band):
             ax.axhline(level, color="0.5", lw=0.6, ls=":")
-        ax.set_title(f"{key}: {_plant_label(ex)}, P′ = {d.P:g} (ω0 = {_omega0(ex):g} rad/s)",
+        ax.set_title(f"{key}: {_plant_label(ex)}, P′ = {d.P:g} "
+                     rf"($\omega_0$ = {_omega0(ex):g} rad/s)",
                      fontsize=9)
-        ax.set_xlabel("t′ = ω0 t")
+        ax.set_xlabel(r"$t' = \omega_0 t$")
         ax.set_xlim(0, min(cfg["t_end"], 20.0))
         ax.legend(fontsize=7, loc="lower right")
-    axes[0].set_ylabel("e_o / e_i  (unit step)")
+    axes[0].set_ylabel(r"$e_o/e_i$  (unit step)")
     return fig
 
 
@@ -430,7 +431,7 @@ def transient(settings: dict[str, Any], entries: dict[str, dict[str, Any]]) -> T
     data = compute_transient(settings)
     obtained, notes = _transient_checks(data, band, entries)
     omegas = ", ".join(f"{k}: {_omega0(ex):g} rad/s" for k, (ex, _) in data.designs.items())
-    parameters = (f"xi0 = {settings['xi0']:g}; compensators of §4 designed for the nominal P; "
+    parameters = (f"ξ0 = {settings['xi0']:g}; compensators of §4 designed for the nominal P; "
                   f"P factors {', '.join(f'{f:g}' for f in data.factors)} (assumed); t_r 10–90 "
                   f"%, t_s ±{100 * band:g} % (dotted band); time t′ = ω0 t, t = t′/ω0 with "
                   f"ω0 = P/P′ ({omegas})")
