@@ -634,3 +634,35 @@ def test_design_family_prediction_is_exact_on_a_power_law():
     assert guess == pytest.approx(50.0 * 30.0**-0.8, rel=1e-12)
     assert spread == 2 * fam.rtol
     assert rw.DesignFamily(P, 2, W_CAL).predict(30.0) is None
+
+
+# ------------------------------------------------------------------ figure labels
+def test_math_label_writes_symbols_in_mathtext():
+    from servorepro.targets.railway import _math_label
+
+    assert _math_label("Riccati, ε = 0.001 on y3 (variant)") == (
+        "Riccati, ε = 0.001 on $y_3$ (variant)")
+    assert _math_label("W_u shape (zero, pole) [Hz]: (1, 2)") == (
+        "$W_{u}$ shape (zero, pole) [Hz]: (1, 2)")
+    assert _math_label("W_yBL, W_yBR = 1·W_yBL") == "$W_{yBL}$, $W_{yBR}$ = 1·$W_{yBL}$"
+    assert _math_label("x1_ddot x2_ddot phi_ddot") == (
+        r"$\ddot{x}_1$ $\ddot{x}_2$ $\ddot{\varphi}$")
+    assert _math_label("corner fB [Hz]: 3") == "corner $f_B$ [Hz]: 3"
+    assert _math_label("type 3, y23x") == "type 3, y23x"
+
+
+def test_plot_fig9_renders_its_mathtext():
+    """The plot is a thin use of its data: synthetic data, every label parsed on drawing."""
+    from servorepro.targets.railway import Fig9Curve, Fig9Data, plot_fig9
+
+    ratios = np.geomspace(0.5, 2.0, 9)
+    curves = [Fig9Curve(30.2, "lmi", "LMI, as printed", "C0", -1e-3 * ratios, (0.4, 2.5),
+                        (0.4, 2.4)),
+              Fig9Curve(30.2, "riccati", "Riccati, ε = 0.001 on y3 (variant)", "C0",
+                        -7e-4 * np.ones_like(ratios), (0.4, 3.0), (0.4, 2.9))]
+    fig = plot_fig9(Fig9Data(ratios, "lmi", curves, -7.07e-4))
+    fig.canvas.draw()  # a mathtext parse error raises here
+    texts = [t.get_text() for t in fig.axes[0].get_legend().get_texts()]
+    assert texts[1] == "design $m_2$ = 30.2 kg (Riccati, ε = 0.001 on $y_3$ (variant))"
+    assert texts[2].startswith(r"$-d_{x_2}/\sqrt{2}$ = -7.07e-04")
+    assert fig.axes[0].get_ylabel().startswith(r"$\alpha_{cm}$")

@@ -9,6 +9,7 @@ Figs 6-8 are measurements in the paper; the builders draw their simulated counte
 from __future__ import annotations
 
 import logging
+import re
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -104,6 +105,17 @@ def _db(x: np.ndarray) -> np.ndarray:
     return 20 * np.log10(x)
 
 
+def _math_label(text: str) -> str:
+    """``text`` (a label or cell from the data) with its symbols in mathtext, for drawing
+    only: ``W_yBL`` -> $W_{yBL}$, ``y3`` -> $y_3$, ``x2_ddot`` -> $\\ddot{x}_2$, ``fB`` ->
+    $f_B$."""
+    for pattern, math in ((r"\bW_(y[A-Z]+|u)\b", r"$W_{\1}$"), (r"\by([0-9])\b", r"$y_\1$"),
+                          (r"\bx([0-9])_ddot\b", r"$\\ddot{x}_\1$"),
+                          (r"\bphi_ddot\b", r"$\\ddot{\\varphi}$"), (r"\bfB\b", r"$f_B$")):
+        text = re.sub(pattern, math, text)
+    return text
+
+
 # ------------------------------------------------------------------ Table 1
 @target("railway_table1")
 def table1(settings: dict[str, Any]) -> TargetResult:
@@ -154,18 +166,23 @@ def table1(settings: dict[str, Any]) -> TargetResult:
              "plant.second_order_rel_error":
                  f"w->x2' vs x_R->x2 {err_w:.2e}, u->x2' vs (p_v->x2)/A_s {err_u:.2e}, "
                  f"poles {pole_err:.2e}"}
+    params = ("vehicle as printed (section 2.2); " + _weights_text(settings)
+              + f"; open-loop modes {', '.join(f'{m.frequency_hz:.2f} Hz' for m in osc)}")
+    return TargetResult(table, plot_table1(table), obtained, notes, params)
+
+
+def plot_table1(table: pd.DataFrame) -> Any:
+    """The design columns of Table 1 as a drawn table."""
     fig, ax = new_figure(1, 1, width=10.0, height=3.2)
     ax.axis("off")
     shown = table[["type", "measured", "body weights", "corner [Hz]", "bogie weight",
                    "control weight", "fictitious noise d", "generalised plant states"]]
-    tab = ax.table(cellText=shown.astype(str).values, colLabels=list(shown.columns),
-                   loc="center", cellLoc="center")
+    tab = ax.table(cellText=[[_math_label(str(v)) for v in row] for row in shown.values],
+                   colLabels=list(shown.columns), loc="center", cellLoc="center")
     tab.auto_set_font_size(False)
     tab.set_fontsize(7.5)
     tab.scale(1.0, 1.5)
-    params = ("vehicle as printed (section 2.2); " + _weights_text(settings)
-              + f"; open-loop modes {', '.join(f'{m.frequency_hz:.2f} Hz' for m in osc)}")
-    return TargetResult(table, fig, obtained, notes, params)
+    return fig
 
 
 # ------------------------------------------------------------------ Fig. 4
@@ -186,15 +203,15 @@ def fig4(settings: dict[str, Any]) -> TargetResult:
                           "|W_yT| [-]": W.bogie, "|W_u| [-]": w_u,
                           "|x2''/x_R| uncontrolled [1/s^2]": acc, "gamma [-]": gamma})
     fig, ax = new_figure(1, 1, width=7.5, height=5.0)
-    ax.loglog(f, w_AL, "C0", label=f"W_yAL (γ = {gamma:g})")
-    ax.loglog(f, w_BL, "C3", label=f"W_yBL (γ = {gamma:g})")
-    ax.loglog(f, w_u, "C2", label="W_u")
-    ax.loglog(f, np.full_like(f, W.bogie), "C7", ls=":", label="W_yT")
+    ax.loglog(f, w_AL, "C0", label=r"$W_{yAL}$" + f" (γ = {gamma:g})")
+    ax.loglog(f, w_BL, "C3", label=r"$W_{yBL}$" + f" (γ = {gamma:g})")
+    ax.loglog(f, w_u, "C2", label=r"$W_u$")
+    ax.loglog(f, np.full_like(f, W.bogie), "C7", ls=":", label=r"$W_{yT}$")
     ax.set_xlabel("Frequency (Hz)")
     ax.set_ylabel("Gain of weighting function")
     ax2 = ax.twinx()
-    ax2.loglog(f, acc, "k--", lw=1, label="|ẍ2/x_R| uncontrolled (right axis)")
-    ax2.set_ylabel("|ẍ2 / x_R|  (1/s²)")
+    ax2.loglog(f, acc, "k--", lw=1, label=r"$|\ddot{x}_2/x_R|$ uncontrolled (right axis)")
+    ax2.set_ylabel(r"$|\ddot{x}_2/x_R|$  (1/s²)")
     ax2.grid(False)
     lines = ax.get_lines() + ax2.get_lines()
     ax.legend(lines, [ln.get_label() for ln in lines], fontsize=8, loc="lower left")
@@ -310,14 +327,15 @@ def plot_fig5(sweep: Path, threshold: float) -> Any:
             # Symmetric log scale: alpha_Km spans -1 ... 1e4 rad/s.
             ax.plot(d["gamma"], d["alpha_Km [1/s]"].to_numpy(), "-o" if as_printed else "--s",
                     color=TYPE_COLORS[int(t)], ms=3 if as_printed else 2,
-                    lw=1.4 if as_printed else 0.8, label=f"type {int(t)}: {d['design'].iloc[0]}")
+                    lw=1.4 if as_printed else 0.8,
+                    label=f"type {int(t)}: {_math_label(d['design'].iloc[0])}")
     ax.set_xscale("log")
     ax.set_yscale("symlog", linthresh=1e-3)
     ax.axhline(0.0, color="k", lw=0.8)
     ax.axhspan(0.0, ax.get_ylim()[1], color="#f4c7c3", alpha=0.35, zorder=0,
-               label="α_Km > 0: unstable controller")
-    ax.set_xlabel("γ (inverse gain of W_yBL, W_yBR)")
-    ax.set_ylabel("α_Km  (max Re of controller poles)  [1/s]")
+               label=r"$\alpha_{Km} > 0$: unstable controller")
+    ax.set_xlabel(r"γ (inverse gain of $W_{yBL}$, $W_{yBR}$)")
+    ax.set_ylabel(r"$\alpha_{Km}$  (max Re of controller poles)  [1/s]")
     ax.axvline(threshold, color="C3", ls=":", lw=1)
     ax.annotate(f"type 2 threshold γ = {threshold:.1f}", (threshold, 1e-2), fontsize=8,
                 color="C3", xytext=(5, 0), textcoords="offset points")
@@ -412,7 +430,7 @@ def _sampled_loop(vehicle: rw.VehicleParameters, K: Any, measured: str, ts_ms: f
     return rw.sampled_loop(vehicle, rw.discretize(K, ts_ms * 1e-3, method, delay), measured, f)
 
 
-def _loop_styles(settings: dict[str, Any], sampled_label: str) -> dict[str, dict[str, Any]]:
+def _loop_styles(sampled_label: str) -> dict[str, dict[str, Any]]:
     styles = {"uncontrolled": {"ls": ":", "color": "k"},
               "Riccati, continuous K (types 1/2: central, as printed; 3/4: ε-variant)":
                   {"ls": METHOD_STYLE["riccati"], "color": "0.3"},
@@ -436,10 +454,36 @@ def _style_legend(ax: Any, colors: dict[str, str], styles: dict[str, dict[str, A
 
 
 # ------------------------------------------------------------------ Fig. 6
-@target("railway_fig6")
-def fig6(settings: dict[str, Any]) -> TargetResult:
-    """|x2/x_R| of types 1-4 at their Table 2 gamma vs uncontrolled: continuous controllers
-    and the Riccati controllers discretised at the experiment's sampling period."""
+@dataclass
+class Fig6Curve:
+    """The continuous closed loop of one design at its Table 2 gamma."""
+
+    ctype: int
+    method: str
+    gamma: float
+    as_printed: bool
+    x2: np.ndarray                # |x2/x_R| [-]
+    alpha_km: float               # max Re of the controller poles [1/s]
+
+
+@dataclass
+class Fig6Data:
+    """What Fig. 6 draws and checks (computed by :func:`compute_fig6`)."""
+
+    f: np.ndarray                 # frequency grid [Hz]
+    band: tuple[float, float]     # mid band [Hz]
+    ts_ms: float                  # sampling period of the sampled loops [ms]
+    loop_name: str                # the sampled-data variant, as text
+    uncontrolled: np.ndarray      # |x2/x_R| of the open loop
+    curves: list[Fig6Curve]
+    sampled: dict[int, rw.SampledLoop]    # as-printed design of each type, sampled
+    mid: dict[tuple[int, str], float]     # band mean [dB] per (type, method)
+    table: pd.DataFrame
+
+
+def compute_fig6(settings: dict[str, Any]) -> Fig6Data:
+    """Continuous loops of every design of types 1-4 at the Table 2 gamma and the
+    as-printed designs in the sampled-data loop."""
     veh = _vehicle(settings)
     f = _freq(settings)
     band = tuple(settings["fig6"]["mid_band_hz"])
@@ -449,54 +493,72 @@ def fig6(settings: dict[str, Any]) -> TargetResult:
     ol = rw.displacement_responses(rw.open_loop(veh), f)["x2"]
     rows = [{"f [Hz]": fi, "controller": "uncontrolled", "method": "", "gamma": np.nan,
              "loop": "open", "|x2/x_R| [-]": v} for fi, v in zip(f, ol, strict=True)]
-    fig, axes = new_figure(1, 2, width=11.0, height=6.4, sharey=True)
-    mid: dict[tuple[int, str], float] = {}
+    curves: list[Fig6Curve] = []
     sampled: dict[int, rw.SampledLoop] = {}
+    for t in (1, 2, 3, 4):
+        g = settings["design_gamma"][f"type{t}"]
+        for m, d in _designs(settings, veh, t, g).items():
+            cl = rw.closed_loop(veh, d.controller, MEAS[t])
+            c = Fig6Curve(t, m, g, m == _primary(settings, t),
+                          rw.displacement_responses(cl, f)["x2"],
+                          rw.controller_alpha(d.controller))
+            curves.append(c)
+            head = {"controller": f"type {t}", "method": m, "gamma": g}
+            rows += [{"f [Hz]": fi, **head, "loop": "continuous", "|x2/x_R| [-]": v,
+                      "controller stable": bool(c.alpha_km < 0)}
+                     for fi, v in zip(f, c.x2, strict=True)]
+            if not c.as_printed:
+                continue
+            sl = _sampled_loop(veh, d.controller, MEAS[t], ts, method, delay, f)
+            sampled[t] = sl
+            if sl.stable:
+                rows += [{"f [Hz]": fi, **head, "loop": loop_name, "spectral radius": sl.rho,
+                          "|x2/x_R| [-]": v, "controller stable": bool(c.alpha_km < 0)}
+                         for fi, v in zip(f, sl.x2, strict=True)]
+    mid = {(c.ctype, c.method): rw.band_mean_db(f, c.x2, band) for c in curves}
+    return Fig6Data(f, band, ts, loop_name, ol, curves, sampled, mid, pd.DataFrame(rows))
+
+
+def plot_fig6(data: Fig6Data) -> Any:
+    """|x2/x_R| of (a) types 1/2 and (b) types 3/4 against the uncontrolled vehicle."""
+    f = data.f
+    fig, axes = new_figure(1, 2, width=11.0, height=6.4, sharey=True)
     for ax, pair, label in zip(axes, ((1, 2), (3, 4)), ("(a) Type 1 and 2", "(b) Type 3 and 4"),
                                strict=True):
-        ax.loglog(f, ol, "k:")
+        ax.loglog(f, data.uncontrolled, "k:")
         colors = {}
         unstable_k: list[str] = []  # designs with an unstable controller (marked ×)
-        for t in pair:
-            g = settings["design_gamma"][f"type{t}"]
-            colors[f"type {t}, γ = {g:g}"] = TYPE_COLORS[t]
-            for m, d in _designs(settings, veh, t, g).items():
-                cl = rw.closed_loop(veh, d.controller, MEAS[t])
-                x2 = rw.displacement_responses(cl, f)["x2"]
-                mid[(t, m)] = rw.band_mean_db(f, x2, band)
-                a_km = rw.controller_alpha(d.controller)
-                ax.loglog(f, x2, METHOD_STYLE[m], color=TYPE_COLORS[t])
-                if a_km >= 0:  # a stable loop around an unstable controller: say so
-                    unstable_k.append(f"type {t} {m}: UNSTABLE controller "
-                                      f"(α_Km = {a_km:+.4g} 1/s), loop stable")
-                    k = int(np.argmax(x2))
-                    ax.plot([f[k]], [x2[k]], "x", color=TYPE_COLORS[t], ms=9, mew=2)
-                rows += [{"f [Hz]": fi, "controller": f"type {t}", "method": m, "gamma": g,
-                          "loop": "continuous", "|x2/x_R| [-]": v,
-                          "controller stable": bool(a_km < 0)}
-                         for fi, v in zip(f, x2, strict=True)]
-                if m != _primary(settings, t):
-                    continue
-                sl = _sampled_loop(veh, d.controller, MEAS[t], ts, method, delay, f)
-                sampled[t] = sl
-                if sl.stable:
-                    ax.loglog(f, sl.x2, SAMPLED_STYLE, color=TYPE_COLORS[t], lw=1.4)
-                    rows += [{"f [Hz]": fi, "controller": f"type {t}", "method": m,
-                              "gamma": g, "loop": loop_name, "spectral radius": sl.rho,
-                              "|x2/x_R| [-]": v, "controller stable": bool(a_km < 0)}
-                             for fi, v in zip(f, sl.x2, strict=True)]
-        ax.axvspan(*band, color="0.9", zorder=0)
+        for c in (c for c in data.curves if c.ctype in pair):
+            color = TYPE_COLORS[c.ctype]
+            colors[f"type {c.ctype}, γ = {c.gamma:g}"] = color
+            ax.loglog(f, c.x2, METHOD_STYLE[c.method], color=color)
+            if c.alpha_km >= 0:  # a stable loop around an unstable controller: say so
+                unstable_k.append(f"type {c.ctype} {c.method}: UNSTABLE controller "
+                                  rf"($\alpha_{{Km}}$ = {c.alpha_km:+.4g} 1/s), loop stable")
+                k = int(np.argmax(c.x2))
+                ax.plot([f[k]], [c.x2[k]], "x", color=color, ms=9, mew=2)
+            if c.as_printed and data.sampled[c.ctype].stable:
+                ax.loglog(f, data.sampled[c.ctype].x2, SAMPLED_STYLE, color=color, lw=1.4)
+        ax.axvspan(*data.band, color="0.9", zorder=0)
         ax.set_xlabel("Frequency (Hz)")
         ax.set_title(label, fontsize=9)
         ax.set_xlim(f[0], f[-1])
-        unstable = [f"type {t} {ts:g} ms sampled: UNSTABLE (ρ = {sampled[t].rho:.3g}), "
-                    "not drawn" for t in pair if not sampled[t].stable]
+        unstable = [f"type {t} {data.ts_ms:g} ms sampled: UNSTABLE "
+                    f"(ρ = {data.sampled[t].rho:.3g}), not drawn"
+                    for t in pair if not data.sampled[t].stable]
         unstable += [f"× {u}" for u in unstable_k]
-        _style_legend(ax, colors, _loop_styles(settings, f"as-printed design, {loop_name}"),
+        _style_legend(ax, colors, _loop_styles(f"as-printed design, {data.loop_name}"),
                       unstable, bbox_y=-0.14)
-    axes[0].set_ylabel("|x2 / x_R|  (simulated counterpart)")
+    axes[0].set_ylabel(r"$|x_2/x_R|$  (simulated counterpart)")
+    return fig
+
+
+def _fig6_checks(settings: dict[str, Any], data: Fig6Data) -> tuple[dict[str, Any],
+                                                                    dict[str, str]]:
+    """Obtained values and notes of the Fig. 6 entries."""
+    mid, sampled, loop_name = data.mid, data.sampled, data.loop_name
     p = {t: mid[(t, _primary(settings, t))] for t in (1, 2, 3, 4)}
-    smid = {t: sl.band_mean_db(band) for t, sl in sampled.items()}
+    smid = {t: sl.band_mean_db(data.band) for t, sl in sampled.items()}
     obtained = {
         "fig6.type2_minus_type1_mid_db": p[2] - p[1],
         "fig6.type4_minus_type3_mid_db": p[4] - p[3],
@@ -527,21 +589,40 @@ def fig6(settings: dict[str, Any]) -> TargetResult:
                                         "fig6.sampled_type4_minus_type3_mid_db")})
     notes["fig6.sampled_all_stable"] = f"{loop_name}, spectral radius: " + "; ".join(
         f"type {t}: {sl.describe()}" for t, sl in sorted(sampled.items()))
-    return TargetResult(pd.DataFrame(rows), fig, obtained, notes,
-                        f"Table 2 γ; mid band {band[0]:g}-{band[1]:g} Hz shaded; continuous "
-                        f"controllers and the Riccati controllers {loop_name} (ZOH plant, "
-                        "stability by spectral radius, response: fundamental component); "
-                        + _weights_text(settings))
+    return obtained, notes
+
+
+@target("railway_fig6")
+def fig6(settings: dict[str, Any]) -> TargetResult:
+    """|x2/x_R| of types 1-4 at their Table 2 gamma vs uncontrolled: continuous controllers
+    and the Riccati controllers discretised at the experiment's sampling period."""
+    data = compute_fig6(settings)
+    obtained, notes = _fig6_checks(settings, data)
+    band = data.band
+    params = (f"Table 2 γ; mid band {band[0]:g}-{band[1]:g} Hz shaded; continuous "
+              f"controllers and the Riccati controllers {data.loop_name} (ZOH plant, "
+              "stability by spectral radius, response: fundamental component); "
+              + _weights_text(settings))
+    return TargetResult(data.table, plot_fig6(data), obtained, notes, params)
 
 
 # ------------------------------------------------------------------ Table 2
-@target("railway_table2", entries=True)
-def table2(settings: dict[str, Any], entries: dict[str, dict[str, Any]]) -> TargetResult:
-    """Table 2 gammas with the synthesis results at those gammas, and the regularised
-    Riccati variant of types 3/4 as its fictitious disturbance eps -> 0."""
-    veh = _vehicle(settings)
+@dataclass
+class Table2Data:
+    """What Table 2 shows and checks (computed by :func:`compute_table2`)."""
+
+    designs: pd.DataFrame                           # one row per design at the Table 2 gamma
+    eps: pd.DataFrame                               # the eps study of types 3/4
+    levels: dict[tuple[int, str], float]            # optimal level per (type, method)
+    stab: dict[tuple[int, str], tuple[float, float]]  # (alpha_Km, alpha_cm) [1/s]
+    eps_list: list[float]                           # the eps studied, decreasing
+    shape: list[float]                              # y3 noise shape of the variant
+
+
+def _table2_designs(settings: dict[str, Any], veh: rw.VehicleParameters) -> tuple[
+        pd.DataFrame, dict[tuple[int, str], float], dict[tuple[int, str], tuple[float, float]]]:
+    """Every design of types 1-4 at the Table 2 gamma: table rows, levels, stabilities."""
     rows = []
-    obtained: dict[str, Any] = {}
     levels: dict[tuple[int, str], float] = {}
     stab: dict[tuple[int, str], tuple[float, float]] = {}
     for t in (1, 2, 3, 4):
@@ -561,24 +642,13 @@ def table2(settings: dict[str, Any], entries: dict[str, dict[str, Any]]) -> Targ
             # Wall-clock time goes to the log (and the benchmarks), never into a result
             # file: reruns must give byte-identical CSVs.
             log.info("table 2 type %d %s: synthesis %.3f s", t, m, sum(d.timings.values()))
-    p = {t: stab[(t, _primary(settings, t))] for t in (1, 2, 3, 4)}
-    obtained.update({
-        "table2.type1_loop_stable": bool(p[1][1] < 0),
-        "table2.type2_loop_stable": bool(p[2][1] < 0),
-        "table2.type3_loop_stable": bool(p[3][1] < 0),
-        "table2.type4_loop_stable": bool(p[4][1] < 0),
-        "table2.type1_controller_stable": bool(p[1][0] < 0),
-        "table2.type3_controller_stable": bool(p[3][0] < 0),
-        "table2.type4_controller_stable": bool(p[4][0] < 0),
-        "table2.type4_alpha_km": float(p[4][0]),
-    })
-    if "lmi" in settings["methods"]:
-        # Same problem for both methods only where y2 carries the printed noise (types 1/2).
-        diffs = [abs(levels[(t, "lmi")] / levels[(t, "riccati")] - 1) for t in (1, 2)
-                 if (t, "lmi") in levels]
-        obtained["table2.lmi_riccati_rel_diff"] = max(diffs) if len(diffs) == 2 else np.nan
-    # eps -> 0: the regularised Riccati variant against the as-printed (LMI) optimum.
-    eps_list = sorted(settings["weights"]["y3_variant"]["eps_study"], reverse=True)
+    return pd.DataFrame(rows), levels, stab
+
+
+def _eps_study(settings: dict[str, Any], veh: rw.VehicleParameters, eps_list: list[float],
+               levels: dict[tuple[int, str], float]) -> pd.DataFrame:
+    """The regularised Riccati variant of types 3/4 at each eps against the as-printed (LMI)
+    optimum; a failed synthesis is a row with its status."""
     shape = settings["weights"]["y3_variant"]["shape"]
     eps_rows = []
     for t in (3, 4):
@@ -602,28 +672,58 @@ def table2(settings: dict[str, Any], entries: dict[str, dict[str, Any]]) -> Targ
                              "alpha_cm [1/s]": rw.spectral_abscissa(
                                  rw.closed_loop(veh, d.controller, MEAS[t])),
                              "-eps*shape_x2/sqrt(2) [1/s]": -e * shape[1] / np.sqrt(2)})
-    eps_df = pd.DataFrame(eps_rows)
-    ok4 = eps_df[(eps_df["type"] == 4) & (eps_df["status"] == "ok")]
+    return pd.DataFrame(eps_rows)
+
+
+def compute_table2(settings: dict[str, Any]) -> Table2Data:
+    """The Table 2 designs and the eps -> 0 study of the regularised variant."""
+    veh = _vehicle(settings)
+    designs, levels, stab = _table2_designs(settings, veh)
+    eps_list = sorted(settings["weights"]["y3_variant"]["eps_study"], reverse=True)
+    return Table2Data(designs, _eps_study(settings, veh, eps_list, levels), levels, stab,
+                      eps_list, settings["weights"]["y3_variant"]["shape"])
+
+
+def _table2_checks(settings: dict[str, Any], entries: dict[str, dict[str, Any]],
+                   data: Table2Data) -> tuple[dict[str, Any], dict[str, str]]:
+    """Obtained values and notes of the Table 2 entries (eps study at the entries' ``at:``)."""
+    levels, stab, eps_df = data.levels, data.stab, data.eps
+    p = {t: stab[(t, _primary(settings, t))] for t in (1, 2, 3, 4)}
+    obtained: dict[str, Any] = {
+        "table2.type1_loop_stable": bool(p[1][1] < 0),
+        "table2.type2_loop_stable": bool(p[2][1] < 0),
+        "table2.type3_loop_stable": bool(p[3][1] < 0),
+        "table2.type4_loop_stable": bool(p[4][1] < 0),
+        "table2.type1_controller_stable": bool(p[1][0] < 0),
+        "table2.type3_controller_stable": bool(p[3][0] < 0),
+        "table2.type4_controller_stable": bool(p[4][0] < 0),
+        "table2.type4_alpha_km": float(p[4][0]),
+    }
+    if "lmi" in settings["methods"]:
+        # Same problem for both methods only where y2 carries the printed noise (types 1/2).
+        diffs = [abs(levels[(t, "lmi")] / levels[(t, "riccati")] - 1) for t in (1, 2)
+                 if (t, "lmi") in levels]
+        obtained["table2.lmi_riccati_rel_diff"] = max(diffs) if len(diffs) == 2 else np.nan
+    ok = eps_df[eps_df["status"] == "ok"]
 
     def at_eps(entry_id: str, column: str) -> float:
-        """``column`` of the type-4 row at the entry's ``at: {eps}`` (nan if it failed)."""
-        sel = ok4[np.isclose(ok4["eps"], entries[entry_id]["at"]["eps"], rtol=1e-9)]
+        """``column`` of the row at the entry's ``at: {eps, type}`` (nan if it failed)."""
+        at = entries[entry_id]["at"]
+        sel = ok[(ok["type"] == at["type"]) & np.isclose(ok["eps"], at["eps"], rtol=1e-9)]
         return float(sel[column].iloc[0]) if len(sel) else float("nan")
 
-    obtained["table2.eps_type4_level_ratio"] = at_eps("table2.eps_type4_level_ratio",
-                                                      "level / LMI optimum (as printed)")
-    obtained["table2.eps_type4_alpha_cm"] = at_eps("table2.eps_type4_alpha_cm",
-                                                   "alpha_cm [1/s]")
-    obtained["table2.eps_type4_breakdown_level_ratio"] = at_eps(
-        "table2.eps_type4_breakdown_level_ratio", "level / LMI optimum (as printed)")
-    small = ok4.iloc[-1]  # the smallest eps the Riccati synthesis still solves
+    for key, column in (("eps_type4_level_ratio", "level / LMI optimum (as printed)"),
+                        ("eps_type4_alpha_cm", "alpha_cm [1/s]"),
+                        ("eps_type4_breakdown_level_ratio", "level / LMI optimum (as printed)")):
+        obtained[f"table2.{key}"] = at_eps(f"table2.{key}", column)
+    # The smallest eps the Riccati synthesis still solves for type 4.
+    obtained["table2.eps_smallest_solved"] = float(ok[ok["type"] == 4].iloc[-1]["eps"])
     eps_txt = "; ".join(
         f"type {int(r['type'])} ε = {r['eps']:g}: " + (
             f"level/LMI {r['level / LMI optimum (as printed)']:.5f}, alpha_cm "
             f"{r['alpha_cm [1/s]']:.3g}, alpha_Km {r['alpha_Km [1/s]']:.3g}"
             if r["status"] == "ok" else str(r["status"])[:160])
         for _, r in eps_df.iterrows())
-    obtained["table2.eps_smallest_solved"] = float(small["eps"])
     notes = {"table2.eps_type4_level_ratio": eps_txt, "table2.eps_type4_alpha_cm": eps_txt,
              "table2.eps_smallest_solved": eps_txt,
              "table2.eps_type4_breakdown_level_ratio": eps_txt,
@@ -631,15 +731,21 @@ def table2(settings: dict[str, Any], entries: dict[str, dict[str, Any]]) -> Targ
                  f"type {t}: alpha_Km {a:.4g}, alpha_cm {c:.3g}" for t, (a, c) in p.items()),
              "table2.type4_controller_stable": "; ".join(
                  f"type {t} {m}: alpha_Km {a:.4g}" for (t, m), (a, _) in sorted(stab.items()))}
-    table = pd.DataFrame(rows)
-    fig, (ax, ax2) = new_figure(2, 1, width=11.0, height=7.5,
-                                gridspec_kw={"height_ratios": [1.1, 1.0]})
+    return obtained, notes
+
+
+TABLE2_SHOWN = {"alpha_Km [1/s]": r"$\alpha_{Km}$ [1/s]", "alpha_cm [1/s]": r"$\alpha_{cm}$ [1/s]"}
+
+
+def _table2_axes_table(ax: Any, designs: pd.DataFrame) -> None:
+    """The Table 2 designs as a drawn table, unstable controllers in red."""
     ax.axis("off")
-    shown = table.drop(columns=["part", "as printed"]).copy()
+    shown = designs.drop(columns=["part", "as printed"]).copy()
     for c in shown.columns:
         if shown[c].dtype.kind == "f":
             shown[c] = shown[c].map(lambda v: f"{v:.5g}")
-    tab = ax.table(cellText=shown.astype(str).values, colLabels=list(shown.columns),
+    tab = ax.table(cellText=shown.astype(str).values,
+                   colLabels=[TABLE2_SHOWN.get(c, c) for c in shown.columns],
                    loc="center", cellLoc="center")
     tab.auto_set_font_size(False)
     tab.set_fontsize(7.0)
@@ -649,20 +755,38 @@ def table2(settings: dict[str, Any], entries: dict[str, dict[str, Any]]) -> Targ
             for j in range(len(shown.columns)):
                 tab[k, j].set_facecolor("#f4c7c3")
     ax.set_title("Table 2 designs (red: unstable controller); types 3/4 as printed = LMI "
-                 "(no y3 fictitious noise)", fontsize=9)
+                 "(no fictitious noise on $y_3$)", fontsize=9)
+
+
+def plot_table2(data: Table2Data) -> Any:
+    """The Table 2 designs (top) and the eps study (bottom)."""
+    fig, (ax, ax2) = new_figure(2, 1, width=11.0, height=7.5,
+                                gridspec_kw={"height_ratios": [1.1, 1.0]})
+    _table2_axes_table(ax, data.designs)
+    eps_df, shape = data.eps, data.shape
     for t, mk in ((3, "o"), (4, "s")):
         e = eps_df[(eps_df["type"] == t) & (eps_df["status"] == "ok")]
         ax2.loglog(e["eps"], e["level / LMI optimum (as printed)"], mk + "-",
                    color=TYPE_COLORS[t], label=f"type {t}: Riccati level / LMI optimum")
         ax2.loglog(e["eps"], -e["alpha_cm [1/s]"], mk + "--", color=TYPE_COLORS[t], mfc="none",
-                   label=f"type {t}: −α_cm [1/s]")
-    ax2.loglog(eps_list, [e * shape[1] / np.sqrt(2) for e in eps_list], "k:", lw=1,
-               label="ε·d_x2/√2 (pinned pole)")
-    ax2.set_xlabel("ε (fictitious noise on y3 = ε·" + str(tuple(shape)) + ")")
-    ax2.set_title("regularised Riccati variant as ε → 0 (Table 2 γ)", fontsize=9)
+                   label=f"type {t}: " + r"$-\alpha_{cm}$ [1/s]")
+    ax2.loglog(data.eps_list, [e * shape[1] / np.sqrt(2) for e in data.eps_list], "k:", lw=1,
+               label=r"$\varepsilon\, d_{x_2}/\sqrt{2}$ (pinned pole)")
+    ax2.set_xlabel(r"$\varepsilon$ (fictitious noise on $y_3$ = $\varepsilon\cdot$"
+                   + str(tuple(shape)) + ")")
+    ax2.set_title(r"regularised Riccati variant as $\varepsilon \to 0$ (Table 2 γ)", fontsize=9)
     ax2.legend(fontsize=7)
-    return TargetResult(pd.concat([table, eps_df], ignore_index=True), fig, obtained, notes,
-                        _weights_text(settings))
+    return fig
+
+
+@target("railway_table2", entries=True)
+def table2(settings: dict[str, Any], entries: dict[str, dict[str, Any]]) -> TargetResult:
+    """Table 2 gammas with the synthesis results at those gammas, and the regularised
+    Riccati variant of types 3/4 as its fictitious disturbance eps -> 0."""
+    data = compute_table2(settings)
+    obtained, notes = _table2_checks(settings, entries, data)
+    return TargetResult(pd.concat([data.designs, data.eps], ignore_index=True),
+                        plot_table2(data), obtained, notes, _weights_text(settings))
 
 
 # ------------------------------------------------------------------ Figs 8, 9 (mass)
@@ -673,114 +797,167 @@ def _mass_designs(settings: dict[str, Any]) -> dict[float, dict[str, rw.HinfDesi
                          ms["gamma"]) for m2 in ms["design_m2"]}
 
 
-@target("railway_fig8")
-def fig8(settings: dict[str, Any]) -> TargetResult:
-    """|x2/x_R|, |phi/x_R| under body-mass variation, designs at 30.2 and 50.2 kg:
-    continuous controllers and the Riccati controller in the sampled-data loop."""
+@dataclass
+class Fig8Loop:
+    """One design controlling one plant mass."""
+
+    design_m2: float              # [kg]
+    plant_m2: float               # [kg]
+    color: str
+    method: str
+    alpha_cm: float               # max Re of the closed-loop poles [1/s]
+    response: dict[str, np.ndarray]   # continuous loop: |x2/x_R| [-], |phi/x_R| [rad/m]
+    sampled: rw.SampledLoop | None    # the sampled-data loop (as-printed design only)
+
+
+@dataclass
+class Fig8Data:
+    """What Fig. 8 draws and checks (computed by :func:`compute_fig8`)."""
+
+    f: np.ndarray                 # frequency grid [Hz]
+    primary: str                  # the as-printed method
+    ts_ms: float                  # sampling period [ms]
+    loop_name: str                # the sampled-data variant, as text
+    uncontrolled: dict[float, dict[str, np.ndarray]]  # per design mass [kg]
+    loops: list[Fig8Loop]
+    table: pd.DataFrame
+
+
+def _fig8_rows(lp: Fig8Loop, f: np.ndarray, loop_name: str) -> list[dict[str, Any]]:
+    """Table rows of one loop: sampled (if stable), then continuous (if stable)."""
+    head = {"design m2 [kg]": lp.design_m2, "plant m2 [kg]": lp.plant_m2, "method": lp.method}
+    rows = []
+    if lp.sampled is not None and lp.sampled.stable:
+        sl = lp.sampled
+        rows += [{**head, "loop": loop_name, "spectral radius": sl.rho, "f [Hz]": fi,
+                  "|x2/x_R| [-]": a, "|phi/x_R| [rad/m]": b}
+                 for fi, a, b in zip(f, sl.x2, sl.phi, strict=True)]
+    if lp.alpha_cm < 0:  # an unstable loop has no steady-state response
+        rows += [{**head, "loop": "continuous", "f [Hz]": fi, "|x2/x_R| [-]": a,
+                  "|phi/x_R| [rad/m]": b}
+                 for fi, a, b in zip(f, lp.response["x2"], lp.response["phi"], strict=True)]
+    return rows
+
+
+def compute_fig8(settings: dict[str, Any]) -> Fig8Data:
+    """Every design mass's designs controlling every plant mass of ``mass.fig8_m2``:
+    continuous loops, and the as-printed design in the sampled-data loop."""
     veh = _vehicle(settings)
     ms = settings["mass"]
-    t = ms["type"]
-    ts = ms["sampling_ms"]
+    t, ts = ms["type"], ms["sampling_ms"]
     method, delay = _reference_variant(settings)
     loop_name = f"sampled {ts:g} ms, {_variant_text(method, delay)}"
     f = _freq(settings)
-    designs = _mass_designs(settings)
-    fig, axes = new_figure(2, len(designs), width=11.0, height=8.6, sharex=True)
-    axes = np.atleast_2d(axes).reshape(2, len(designs))
-    rows = []
-    peaks: dict[tuple[float, float], float] = {}
-    peaks_s: dict[tuple[float, float], float] = {}
-    sampled: dict[tuple[float, float], rw.SampledLoop] = {}
-    stable = True
     prim = _primary(settings, t)
-    reduction: dict[float, float] = {}
-    alphas: dict[tuple[str, float, float], float] = {}
-    for j, (m_design, by_method) in enumerate(designs.items()):
-        design_veh = veh.with_body_mass(m_design, ms["roll_inertia"])
-        un = rw.displacement_responses(rw.open_loop(design_veh), f)
-        for i, q in enumerate(("x2", "phi")):
-            axes[i, j].loglog(f, un[q], "k:")
-        plants = sorted(ms["fig8_m2"], reverse=m_design > veh.m2)
-        colors: dict[str, str] = {}
-        unstable: list[str] = []
-        for k, m_plant in enumerate(plants):
-            colors[f"plant m2 = {m_plant:g} kg"] = f"C{k}"
+    uncontrolled: dict[float, dict[str, np.ndarray]] = {}
+    loops: list[Fig8Loop] = []
+    rows: list[dict[str, Any]] = []
+    for m_design, by_method in _mass_designs(settings).items():
+        uncontrolled[m_design] = rw.displacement_responses(
+            rw.open_loop(veh.with_body_mass(m_design, ms["roll_inertia"])), f)
+        for k, m_plant in enumerate(sorted(ms["fig8_m2"], reverse=m_design > veh.m2)):
             pv = veh.with_body_mass(m_plant, ms["roll_inertia"])
             for m, d in by_method.items():
                 cl = rw.closed_loop(pv, d.controller, MEAS[t])
-                a_cm = rw.spectral_abscissa(cl)
-                alphas[(m, m_design, m_plant)] = a_cm
-                r = rw.displacement_responses(cl, f)
-                if m == prim:  # the claims are about the as-printed design
-                    stable &= a_cm < 0
-                    # An unstable loop has no steady-state response: nan, not a peak.
-                    peaks[(m_design, m_plant)] = float(r["x2"].max()) if a_cm < 0 else np.nan
-                    if m_plant == m_design and a_cm < 0:
-                        reduction[m_design] = float(np.mean(_db(r["x2"] / un["x2"])))
-                    sl = _sampled_loop(pv, d.controller, MEAS[t], ts, method, delay, f)
-                    sampled[(m_design, m_plant)] = sl
-                    peaks_s[(m_design, m_plant)] = float(sl.x2.max())  # nan when unstable
-                    if sl.stable:
-                        for i, q in enumerate(("x2", "phi")):
-                            axes[i, j].loglog(f, getattr(sl, q), SAMPLED_STYLE,
-                                              color=f"C{k}", lw=1.4)
-                        rows += [{"design m2 [kg]": m_design, "plant m2 [kg]": m_plant,
-                                  "method": m, "loop": loop_name, "spectral radius": sl.rho,
-                                  "f [Hz]": fi, "|x2/x_R| [-]": a, "|phi/x_R| [rad/m]": b}
-                                 for fi, a, b in zip(f, sl.x2, sl.phi, strict=True)]
-                    else:
-                        unstable.append(f"m2 = {m_plant:g} kg ({m}, {ts:g} ms sampled): "
-                                        f"UNSTABLE (ρ = {sl.rho:.3g}), not drawn")
-                if a_cm >= 0:  # no steady-state response: say so instead of drawing it
-                    unstable.append(f"m2 = {m_plant:g} kg ({m}, continuous): UNSTABLE, "
-                                    "not drawn")
-                    continue
-                for i, q in enumerate(("x2", "phi")):
-                    axes[i, j].loglog(f, r[q], METHOD_STYLE[m], color=f"C{k}")
-                rows += [{"design m2 [kg]": m_design, "plant m2 [kg]": m_plant, "method": m,
-                          "loop": "continuous", "f [Hz]": fi, "|x2/x_R| [-]": a,
-                          "|phi/x_R| [rad/m]": b}
-                         for fi, a, b in zip(f, r["x2"], r["phi"], strict=True)]
-        axes[0, j].set_title(f"({'ab'[j]}) design m2 = {m_design:g} kg, type {t}, "
-                             f"γ = {ms['gamma']:g}", fontsize=9)
+                sl = (_sampled_loop(pv, d.controller, MEAS[t], ts, method, delay, f)
+                      if m == prim else None)
+                lp = Fig8Loop(m_design, m_plant, f"C{k}", m, rw.spectral_abscissa(cl),
+                              rw.displacement_responses(cl, f), sl)
+                loops.append(lp)
+                rows += _fig8_rows(lp, f, loop_name)
+    return Fig8Data(f, prim, ts, loop_name, uncontrolled, loops, pd.DataFrame(rows))
+
+
+def _draw_fig8_loop(axes: Any, f: np.ndarray, lp: Fig8Loop, ts_ms: float) -> list[str]:
+    """Draw one loop into the (x2, phi) ``axes``; returns the texts of undrawn loops."""
+    unstable = []
+    if lp.sampled is not None:
+        if lp.sampled.stable:
+            for ax, q in zip(axes, ("x2", "phi"), strict=True):
+                ax.loglog(f, getattr(lp.sampled, q), SAMPLED_STYLE, color=lp.color, lw=1.4)
+        else:
+            unstable.append(f"$m_2$ = {lp.plant_m2:g} kg ({lp.method}, {ts_ms:g} ms sampled): "
+                            f"UNSTABLE (ρ = {lp.sampled.rho:.3g}), not drawn")
+    if lp.alpha_cm >= 0:  # no steady-state response: say so instead of drawing it
+        unstable.append(f"$m_2$ = {lp.plant_m2:g} kg ({lp.method}, continuous): UNSTABLE, "
+                        "not drawn")
+    else:
+        for ax, q in zip(axes, ("x2", "phi"), strict=True):
+            ax.loglog(f, lp.response[q], METHOD_STYLE[lp.method], color=lp.color)
+    return unstable
+
+
+def plot_fig8(data: Fig8Data, ctype: int, gamma: float) -> Any:
+    """|x2/x_R| (top) and |phi/x_R| (bottom) per design mass (columns)."""
+    f = data.f
+    designs = list(data.uncontrolled)
+    fig, axes = new_figure(2, len(designs), width=11.0, height=8.6, sharex=True)
+    axes = np.atleast_2d(axes).reshape(2, len(designs))
+    for j, m_design in enumerate(designs):
+        for i, q in enumerate(("x2", "phi")):
+            axes[i, j].loglog(f, data.uncontrolled[m_design][q], "k:")
+        colors: dict[str, str] = {}
+        unstable: list[str] = []
+        for lp in (lp for lp in data.loops if lp.design_m2 == m_design):
+            colors[f"plant $m_2$ = {lp.plant_m2:g} kg"] = lp.color
+            unstable += _draw_fig8_loop(axes[:, j], f, lp, data.ts_ms)
+        axes[0, j].set_title(f"({'ab'[j]}) design $m_2$ = {m_design:g} kg, type {ctype}, "
+                             f"γ = {gamma:g}", fontsize=9)
         axes[1, j].set_xlabel("Frequency (Hz)")
-        styles = _loop_styles(settings, f"as-printed design, {loop_name}")
+        styles = _loop_styles(f"as-printed design, {data.loop_name}")
         styles[f"uncontrolled, {m_design:g} kg"] = styles.pop("uncontrolled")
         _style_legend(axes[1, j], colors, styles, unstable, bbox_y=-0.16)
-    axes[0, 0].set_ylabel("|x2 / x_R|")
-    axes[1, 0].set_ylabel("|φ / x_R|  (rad/m)")
-    m_lo, m_hi = min(designs), max(designs)
+    axes[0, 0].set_ylabel(r"$|x_2/x_R|$")
+    axes[1, 0].set_ylabel(r"$|\varphi/x_R|$  (rad/m)")
+    return fig
 
-    def worst(pk: dict[tuple[float, float], float], md: float) -> float:
-        """Largest peak rise [dB] against the nominal plant (nan if a loop is unstable)."""
-        vals = [float(_db(np.array(pk[(md, mp)] / pk[(md, md)]))) for d_, mp in pk if d_ == md]
-        return float("nan") if np.isnan(vals).any() else max(vals)
 
-    def peak_text(pk: dict[tuple[float, float], float]) -> str:
-        return "peaks |x2/x_R|: " + ", ".join(
-            f"design {md:g}/plant {mp:g}: {v:.3f}" for (md, mp), v in sorted(pk.items()))
+def _peak_rise_db(pk: dict[tuple[float, float], float], md: float) -> float:
+    """Largest peak rise [dB] of design ``md`` against its nominal plant (nan if a loop is
+    unstable)."""
+    vals = [float(_db(np.array(pk[(md, mp)] / pk[(md, md)]))) for d_, mp in pk if d_ == md]
+    return float("nan") if np.isnan(vals).any() else max(vals)
 
+
+def _peak_text(pk: dict[tuple[float, float], float]) -> str:
+    return "peaks |x2/x_R|: " + ", ".join(
+        f"design {md:g}/plant {mp:g}: {v:.3f}" for (md, mp), v in sorted(pk.items()))
+
+
+def _fig8_checks(data: Fig8Data) -> tuple[dict[str, Any], dict[str, str]]:
+    """Obtained values and notes of the Fig. 8 entries (the claims are about the as-printed
+    design; the other method is reported beside it)."""
+    prim, loop_name = data.primary, data.loop_name
+    alphas = {(lp.method, lp.design_m2, lp.plant_m2): lp.alpha_cm for lp in data.loops}
+    ps = [lp for lp in data.loops if lp.method == prim]
+    un = data.uncontrolled
+    peaks = {(lp.design_m2, lp.plant_m2): float(lp.response["x2"].max()) if lp.alpha_cm < 0
+             else np.nan for lp in ps}
+    reduction = {lp.design_m2: float(np.mean(_db(lp.response["x2"] / un[lp.design_m2]["x2"])))
+                 for lp in ps if lp.plant_m2 == lp.design_m2 and lp.alpha_cm < 0}
+    sampled = {(lp.design_m2, lp.plant_m2): lp.sampled for lp in ps}
+    peaks_s = {k: float(sl.x2.max()) for k, sl in sampled.items()}  # nan when unstable
+    m_lo, m_hi = min(un), max(un)
     other = [(md, mp) for (m, md, mp) in alphas if m != prim]
-    obtained = {"fig8.all_stable": bool(stable),
-                "fig8.unstable_loops": int(sum(a >= 0 for (m, _, _), a in alphas.items()
-                                               if m == prim)),
+    obtained = {"fig8.all_stable": bool(all(lp.alpha_cm < 0 for lp in ps)),
+                "fig8.unstable_loops": int(sum(lp.alpha_cm >= 0 for lp in ps)),
                 "fig8.variant_all_stable": bool(all(
                     alphas[(m, md, mp)] < 0 for (m, md, mp) in alphas if m != prim))
                 if other else np.nan,
-                "fig8.increase_peak_change_db": worst(peaks, m_lo),
-                "fig8.decrease_peak_change_db": worst(peaks, m_hi),
+                "fig8.increase_peak_change_db": _peak_rise_db(peaks, m_lo),
+                "fig8.decrease_peak_change_db": _peak_rise_db(peaks, m_hi),
                 "fig8.heavy_design_less_effective": bool(reduction[m_hi] > reduction[m_lo])
                 if len(reduction) == 2 else np.nan,
                 "fig8.sampled_all_stable": bool(all(sl.stable for sl in sampled.values())),
-                "fig8.sampled_increase_peak_change_db": worst(peaks_s, m_lo),
-                "fig8.sampled_decrease_peak_change_db": worst(peaks_s, m_hi)}
-    sampled_peaks = f"{loop_name}, " + peak_text(peaks_s)
+                "fig8.sampled_increase_peak_change_db": _peak_rise_db(peaks_s, m_lo),
+                "fig8.sampled_decrease_peak_change_db": _peak_rise_db(peaks_s, m_hi)}
+    sampled_peaks = f"{loop_name}, " + _peak_text(peaks_s)
     alpha_txt = "alpha_cm [1/s] (as printed: " + prim + "): " + ", ".join(
         f"{m} {md:g}->{mp:g} kg: {a:.3g}" for (m, md, mp), a in sorted(alphas.items()))
     notes = {"fig8.all_stable": alpha_txt, "fig8.unstable_loops": alpha_txt,
              "fig8.variant_all_stable": alpha_txt,
-             "fig8.increase_peak_change_db": peak_text(peaks),
-             "fig8.decrease_peak_change_db": peak_text(peaks),
+             "fig8.increase_peak_change_db": _peak_text(peaks),
+             "fig8.decrease_peak_change_db": _peak_text(peaks),
              "fig8.heavy_design_less_effective":
                  "mean dB(controlled/uncontrolled) on 1-40 Hz at the design mass: " + ", ".join(
                      f"{k:g} kg: {v:.2f}" for k, v in reduction.items()),
@@ -789,12 +966,22 @@ def fig8(settings: dict[str, Any]) -> TargetResult:
                      sampled.items())),
              "fig8.sampled_increase_peak_change_db": sampled_peaks,
              "fig8.sampled_decrease_peak_change_db": sampled_peaks}
-    params = (f"type {t}, γ = {ms['gamma']:g}; continuous controllers and the as-printed "
-              f"({prim}) controller {loop_name} (ZOH plant, stability by spectral radius, "
-              f"responses: fundamental component); roll inertia {ms['roll_inertia']} when m2 "
-              "varies; "
-              + _weights_text(settings))
-    return TargetResult(pd.DataFrame(rows), fig, obtained, notes, params)
+    return obtained, notes
+
+
+@target("railway_fig8")
+def fig8(settings: dict[str, Any]) -> TargetResult:
+    """|x2/x_R|, |phi/x_R| under body-mass variation, designs at 30.2 and 50.2 kg:
+    continuous controllers and the Riccati controller in the sampled-data loop."""
+    ms = settings["mass"]
+    data = compute_fig8(settings)
+    obtained, notes = _fig8_checks(data)
+    params = (f"type {ms['type']}, γ = {ms['gamma']:g}; continuous controllers and the "
+              f"as-printed ({data.primary}) controller {data.loop_name} (ZOH plant, stability by "
+              f"spectral radius, responses: fundamental component); roll inertia "
+              f"{ms['roll_inertia']} when m2 varies; " + _weights_text(settings))
+    return TargetResult(data.table, plot_fig8(data, ms["type"], ms["gamma"]), obtained, notes,
+                        params)
 
 
 def _ratio_grid(settings: dict[str, Any]) -> np.ndarray:
@@ -802,61 +989,120 @@ def _ratio_grid(settings: dict[str, Any]) -> np.ndarray:
     return np.geomspace(r["min"], r["max"], r["num"])
 
 
-@target("railway_fig9")
-def fig9(settings: dict[str, Any]) -> TargetResult:
-    """alpha_cm vs mass ratio for the 30.2 and 50.2 kg designs (type 4, gamma = 10)."""
+@dataclass
+class Fig9Curve:
+    """alpha_cm over the mass-ratio grid of one design, with its stability ranges."""
+
+    design_m2: float              # [kg]
+    method: str
+    label: str                    # the design, as text
+    color: str
+    alpha: np.ndarray             # alpha_cm per mass ratio [1/s]
+    limits: tuple[float, float]   # stable mass-ratio range, configured roll inertia
+    limits_other: tuple[float, float]  # the same with the other roll-inertia choice
+
+
+@dataclass
+class Fig9Data:
+    """What Fig. 9 draws and checks (computed by :func:`compute_fig9`)."""
+
+    ratios: np.ndarray            # mass ratio grid [-]
+    primary: str                  # the as-printed method
+    curves: list[Fig9Curve]
+    pinned_pole: float | None     # -d_x2/sqrt(2) of the eps-variant [1/s], if it is drawn
+
+
+def compute_fig9(settings: dict[str, Any]) -> Fig9Data:
+    """alpha_cm over the mass-ratio grid and the stability ranges of every mass design."""
     veh = _vehicle(settings)
     ms = settings["mass"]
     t = ms["type"]
     ratios = _ratio_grid(settings)
-    designs = _mass_designs(settings)
-    fig, ax = new_figure(1, 1, width=7.5, height=5.0)
-    rows = []
-    obtained: dict[str, Any] = {}
-    notes: dict[str, str] = {}
-    lo_claim, hi_claim = settings["fig9"]["flat_range"]
-    prim = _primary(settings, t)
-    res: dict[tuple[float, str], dict[str, float]] = {}
-    for k, (m_design, by_method) in enumerate(designs.items()):
+    other = "scaled" if ms["roll_inertia"] == "fixed" else "fixed"
+    curves = []
+    for k, (m_design, by_method) in enumerate(_mass_designs(settings).items()):
         dv = veh.with_body_mass(m_design, ms["roll_inertia"])
         for m, d in by_method.items():
-            alpha = rw.mass_sweep(dv, d.controller, MEAS[t], ratios, ms["roll_inertia"])
-            label = _design_label(settings, t, m)
-            ax.plot(ratios * 100, np.clip(alpha, -1e6, 1e6), METHOD_STYLE[m], color=f"C{k}",
-                    lw=1.4 if m == prim else 0.8, label=f"design m2 = {m_design:g} kg ({label})")
-            rows += [{"design m2 [kg]": m_design, "method": m, "design": label,
-                      "mass ratio [-]": r, "plant m2 [kg]": r * m_design, "alpha_cm [1/s]": a}
-                     for r, a in zip(ratios, alpha, strict=True)]
-            lo, hi = rw.stability_range(dv, d.controller, MEAS[t], ms["roll_inertia"],
-                                        **settings["mass"]["range_search"])
-            sel = (ratios >= lo_claim) & (ratios <= hi_claim)
-            spread = float((alpha[sel].max() - alpha[sel].min()) / abs(alpha[sel].mean()))
-            res[(m_design, m)] = {"spread": spread, "lo": lo, "hi": hi,
-                                  "plateau": float(np.median(alpha[sel])),
-                                  "n_unstable": int(np.sum(alpha[sel] >= 0)),
-                                  "a_min": float(alpha[sel].min()),
-                                  "a_max": float(alpha[sel].max())}
-            other = "scaled" if ms["roll_inertia"] == "fixed" else "fixed"
-            lo_o, hi_o = rw.stability_range(dv, d.controller, MEAS[t], other,
-                                            **settings["mass"]["range_search"])
-            notes[f"{m_design:g} kg {m}"] = (
-                f"design {m_design:g} kg, {label}: alpha_cm on [{lo_claim:g}, {hi_claim:g}]: "
-                f"{alpha[sel].min():.4g} … {alpha[sel].max():.4g} 1/s; stable for mass ratio "
-                f"{lo:.3f} … {hi:.3f} (nan: nominal loop unstable; roll inertia "
-                f"{ms['roll_inertia']}; with I {other}: {lo_o:.3f} … {hi_o:.3f})")
-            if m == prim:
-                ax.plot([100.0], [np.clip(np.interp(1.0, ratios, alpha), -1e6, 1e6)], "o",
-                        color=f"C{k}", mfc="none" if k == 0 else f"C{k}", ms=8)
-    m_lo, m_hi = min(designs), max(designs)
+            K = d.controller
+            curves.append(Fig9Curve(
+                m_design, m, _design_label(settings, t, m), f"C{k}",
+                rw.mass_sweep(dv, K, MEAS[t], ratios, ms["roll_inertia"]),
+                rw.stability_range(dv, K, MEAS[t], ms["roll_inertia"], **ms["range_search"]),
+                rw.stability_range(dv, K, MEAS[t], other, **ms["range_search"])))
+    prim = _primary(settings, t)
+    var = next((m for m in settings["methods"] if m != prim), None)
+    pinned = None
+    if "lmi" in (prim, var) and var is not None:
+        y3v = settings["weights"]["y3_variant"]
+        pinned = -y3v["eps"] * y3v["shape"][1] / np.sqrt(2)
+    return Fig9Data(ratios, prim, curves, pinned)
+
+
+def fig9_table(data: Fig9Data) -> pd.DataFrame:
+    """One row per design and mass ratio."""
+    return pd.DataFrame([{"design m2 [kg]": c.design_m2, "method": c.method, "design": c.label,
+                          "mass ratio [-]": r, "plant m2 [kg]": r * c.design_m2,
+                          "alpha_cm [1/s]": a}
+                         for c in data.curves for r, a in zip(data.ratios, c.alpha, strict=True)])
+
+
+def plot_fig9(data: Fig9Data) -> Any:
+    """alpha_cm against the mass ratio, the design masses marked at 100 %."""
+    ratios = data.ratios
+    fig, ax = new_figure(1, 1, width=7.5, height=5.0)
+    for c in data.curves:
+        prim = c.method == data.primary
+        ax.plot(ratios * 100, np.clip(c.alpha, -1e6, 1e6), METHOD_STYLE[c.method],
+                color=c.color, lw=1.4 if prim else 0.8,
+                label=f"design $m_2$ = {c.design_m2:g} kg ({_math_label(c.label)})")
+        if prim:
+            ax.plot([100.0], [np.clip(np.interp(1.0, ratios, c.alpha), -1e6, 1e6)], "o",
+                    color=c.color, mfc="none" if c.color == "C0" else c.color, ms=8)
+    if data.pinned_pole is not None:
+        ax.axhline(data.pinned_pole, color="0.5", ls=":", lw=1,
+                   label=r"$-d_{x_2}/\sqrt{2}$" + f" = {data.pinned_pole:.2e} "
+                         r"(pinned pole of the $\varepsilon$-variant)")
+    ax.axhline(0.0, color="k", lw=0.8)
+    ax.set_yscale("symlog", linthresh=1e-6)
+    ax.set_xscale("log")
+    ax.set_xlabel("Mass ratio (controlled body mass / design mass)  (%)")
+    ax.set_ylabel(r"$\alpha_{cm}$  (max Re of closed-loop poles)  [1/s]")
+    ax.legend(fontsize=7)
+    return fig
+
+
+def _plateau(c: Fig9Curve, sel: np.ndarray) -> dict[str, float]:
+    """Spread, median and unstable points of alpha_cm on the ratios ``sel``, the limits."""
+    a = c.alpha[sel]
+    return {"spread": float((a.max() - a.min()) / abs(a.mean())), "lo": c.limits[0],
+            "hi": c.limits[1], "plateau": float(np.median(a)), "n_unstable": int(np.sum(a >= 0))}
+
+
+def _fig9_checks(settings: dict[str, Any], data: Fig9Data) -> tuple[dict[str, Any],
+                                                                    dict[str, str]]:
+    """Obtained values and notes of the Fig. 9 entries."""
+    ms = settings["mass"]
+    lo_claim, hi_claim = settings["fig9"]["flat_range"]
+    sel = (data.ratios >= lo_claim) & (data.ratios <= hi_claim)
+    res = {(c.design_m2, c.method): _plateau(c, sel) for c in data.curves}
+    other = "scaled" if ms["roll_inertia"] == "fixed" else "fixed"
+    txt = "; ".join(
+        f"design {c.design_m2:g} kg, {c.label}: alpha_cm on [{lo_claim:g}, {hi_claim:g}]: "
+        f"{c.alpha[sel].min():.4g} … {c.alpha[sel].max():.4g} 1/s; stable for mass ratio "
+        f"{c.limits[0]:.3f} … {c.limits[1]:.3f} (nan: nominal loop unstable; roll inertia "
+        f"{ms['roll_inertia']}; with I {other}: {c.limits_other[0]:.3f} … "
+        f"{c.limits_other[1]:.3f})" for c in data.curves)
+    prim = data.primary
+    m_lo, m_hi = min(c.design_m2 for c in data.curves), max(c.design_m2 for c in data.curves)
     var = next((m for m in settings["methods"] if m != prim), None)
     a, b = res[(m_lo, prim)], res[(m_hi, prim)]
-    obtained.update({
+    obtained = {
         "fig9.m30_2_flat_spread": a["spread"], "fig9.m50_2_flat_spread": b["spread"],
         "fig9.m30_2_lower_limit_ratio": a["lo"], "fig9.m50_2_lower_limit_ratio": b["lo"],
         "fig9.m30_2_lower_limit_kg": a["lo"] * m_lo, "fig9.m50_2_lower_limit_kg": b["lo"] * m_hi,
         "fig9.m30_2_upper_limit_ratio": a["hi"], "fig9.m50_2_upper_limit_ratio": b["hi"],
         "fig9.unstable_grid_points": a["n_unstable"] + b["n_unstable"],
-    })
+    }
     if var is not None:
         va, vb = res[(m_lo, var)], res[(m_hi, var)]
         obtained.update({
@@ -866,22 +1112,18 @@ def fig9(settings: dict[str, Any]) -> TargetResult:
             "fig9.variant_m30_2_upper_limit_ratio": va["hi"],
             "fig9.variant_m30_2_flat_spread": va["spread"],
         })
-    txt = "; ".join(notes.values())
-    notes = {k: txt for k in obtained}
-    if "lmi" in (prim, var) and var is not None:
-        d_x2 = settings["weights"]["y3_variant"]["eps"] * settings["weights"]["y3_variant"][
-            "shape"][1]
-        ax.axhline(-d_x2 / np.sqrt(2), color="0.5", ls=":", lw=1,
-                   label=f"−d_x2/√2 = {-d_x2 / np.sqrt(2):.2e} (pinned pole of the ε-variant)")
-    ax.axhline(0.0, color="k", lw=0.8)
-    ax.set_yscale("symlog", linthresh=1e-6)
-    ax.set_xscale("log")
-    ax.set_xlabel("Mass ratio (controlled body mass / design mass)  (%)")
-    ax.set_ylabel("α_cm  (max Re of closed-loop poles)  [1/s]")
-    ax.legend(fontsize=7)
-    params = (f"type {t}, γ = {ms['gamma']:g}; roll inertia {ms['roll_inertia']}; "
+    return obtained, {k: txt for k in obtained}
+
+
+@target("railway_fig9")
+def fig9(settings: dict[str, Any]) -> TargetResult:
+    """alpha_cm vs mass ratio for the 30.2 and 50.2 kg designs (type 4, gamma = 10)."""
+    ms = settings["mass"]
+    data = compute_fig9(settings)
+    obtained, notes = _fig9_checks(settings, data)
+    params = (f"type {ms['type']}, γ = {ms['gamma']:g}; roll inertia {ms['roll_inertia']}; "
               + _weights_text(settings))
-    return TargetResult(pd.DataFrame(rows), fig, obtained, notes, params)
+    return TargetResult(fig9_table(data), plot_fig9(data), obtained, notes, params)
 
 
 # ------------------------------------------------------------------ Fig. 10 (LQG)
@@ -898,20 +1140,22 @@ def fig10(settings: dict[str, Any]) -> TargetResult:
     alpha = rw.mass_sweep(veh, K, lq["measured"], ratios, ms["roll_inertia"])
     lo, hi = rw.stability_range(veh, K, lq["measured"], ms["roll_inertia"],
                                 **ms["range_search"])
-    hinf = _designs(settings, veh, ms["type"], ms["gamma"])[_primary(settings, ms["type"])]
+    prim_h = _primary(settings, ms["type"])
+    hinf = _designs(settings, veh, ms["type"], ms["gamma"])[prim_h]
     alpha_h = rw.mass_sweep(veh, hinf.controller, MEAS[ms["type"]], ratios, ms["roll_inertia"])
     lo_h, hi_h = rw.stability_range(veh, hinf.controller, MEAS[ms["type"]], ms["roll_inertia"],
                                     **ms["range_search"])
     fig, ax = new_figure(1, 1, width=7.5, height=5.0)
-    ax.plot(ratios * 100, alpha, "C4-", label=f"LQG ({lq['measured']}, own tuning)")
+    ax.plot(ratios * 100, alpha, "C4-",
+            label=f"LQG ({_math_label(lq['measured'])}, own tuning)")
     ax.plot(ratios * 100, np.clip(alpha_h, -1e6, 1e6), "C1--", lw=1,
             label=f"H∞ type {ms['type']}, γ = {ms['gamma']:g} (Fig. 9, "
-                  f"{_design_label(settings, ms['type'], _primary(settings, ms['type']))})")
+                  f"{_math_label(_design_label(settings, ms['type'], prim_h))})")
     ax.axhline(0.0, color="k", lw=0.8)
     ax.set_xscale("log")
     ax.set_yscale("symlog", linthresh=1e-4)
     ax.set_xlabel("Mass ratio (controlled body mass / design mass)  (%)")
-    ax.set_ylabel("α_max  (max Re of closed-loop poles)  [1/s]")
+    ax.set_ylabel(r"$\alpha_\mathrm{max}$  (max Re of closed-loop poles)  [1/s]")
     ax.legend(fontsize=8)
     lo_c, hi_c = settings["fig9"]["flat_range"]
     sel = (ratios >= lo_c) & (ratios <= hi_c)
@@ -1080,7 +1324,7 @@ def plot_fig7(data: Fig7Data) -> Any:
                           color=color,
                           label=f"{ts:g} ms, γ = {g:g}, {m}{' + delay' if delay else ''}")
     ax.set_xlabel("Frequency (Hz)")
-    ax.set_ylabel("|x2 / x_R|  (sampled-data, fundamental)")
+    ax.set_ylabel(r"$|x_2/x_R|$  (sampled-data, fundamental)")
     ax.set_xlim(f[0], f[-1])
     ax.set_title("(a) type 4, sampled-data responses", fontsize=9)
     ax.legend(fontsize=6.5, ncol=2, loc="upper center", bbox_to_anchor=(0.5, -0.17),
@@ -1279,17 +1523,17 @@ def plot_weight_study(study: WeightStudy, target_t2: float) -> Any:
     fig, (ax1, ax2) = new_figure(1, 2, width=12.0, height=5.2)
     y = np.arange(len(table))
     ax1.barh(y, table["gamma2 threshold (cu fixed)"], color="C3")
-    ax1.set_yticks(y, _study_labels(table), fontsize=7)
+    ax1.set_yticks(y, [_math_label(lab) for lab in _study_labels(table)], fontsize=7)
     ax1.invert_yaxis()
     ax1.set_xscale("log")
     ax1.axvline(target_t2, color="k", ls=":", lw=1)
-    ax1.set_xlabel("type-2 threshold γ (cu fixed at the calibrated value)")
+    ax1.set_xlabel("type-2 threshold γ ($c_u$ fixed at the calibrated value)")
     ax2.barh(y, table["gamma4 limit (cu recalibrated to type 2 = 95)"], color="C1")
     ax2.set_yticks(y, [""] * len(y))
     ax2.invert_yaxis()
     ax2.set_xscale("log")
     ax2.axvline(1.0, color="k", ls=":", lw=1)
-    ax2.set_xlabel(f"type-4 stability limit γ, cu recalibrated (type 2 at {target_t2:g})\n"
+    ax2.set_xlabel(f"type-4 stability limit γ, $c_u$ recalibrated (type 2 at {target_t2:g})\n"
                    f"(bar at {grid.min():g} = stable on the whole grid)")
     return fig
 
