@@ -744,7 +744,7 @@ def _table2_axes_table(ax: Any, designs: pd.DataFrame) -> None:
     for c in shown.columns:
         if shown[c].dtype.kind == "f":
             shown[c] = shown[c].map(lambda v: f"{v:.5g}")
-    tab = ax.table(cellText=shown.astype(str).values,
+    tab = ax.table(cellText=[[_math_label(str(v)) for v in row] for row in shown.values],
                    colLabels=[TABLE2_SHOWN.get(c, c) for c in shown.columns],
                    loc="center", cellLoc="center")
     tab.auto_set_font_size(False)
