@@ -40,6 +40,8 @@ from ..registry import TargetResult, step, target
 
 log = logging.getLogger(__name__)
 
+# Drawn names of the sweep columns shown as colour maps (the CSV keeps the column names).
+_COLOUR_LABEL = {"G": "$G$", "max_abs_P": r"$\max|P|$"}
 _LABEL = {"as_written": "model as written",
           "relief_clip": "relief-valve clip + valve saturation"}
 
@@ -76,16 +78,17 @@ def table1(settings: dict[str, Any], sweep: Path) -> TargetResult:
     g = settings["grid"]
     fig, axes = new_figure(1, 2, width=11.0, height=4.6)
     r0 = df[np.isclose(df["R_f"], 0.0)]
-    for ax, col, title in ((axes[0], "G", "G = max|d²Y/dT²| at R_f = 0"),
-                           (axes[1], "max_abs_P", "max|P| = C_L G at R_f = 0 (>1: cavitation)")):
+    for ax, col, title in ((axes[0], "G", r"$G = \max|d^2Y/dT^2|$ at $R_f = 0$"),
+                           (axes[1], "max_abs_P",
+                            r"$\max|P| = C_L G$ at $R_f = 0$ (>1: cavitation)")):
         piv = r0.pivot(index="C_L", columns="tau", values=col)
         im = ax.pcolormesh(np.arange(piv.shape[1]), np.arange(piv.shape[0]),
                            np.log10(piv.to_numpy()), shading="nearest", cmap="viridis")
-        fig.colorbar(im, ax=ax, label=f"log10 {col}")
+        fig.colorbar(im, ax=ax, label=f"log10 {_COLOUR_LABEL.get(col, col)}")
         ax.set_xticks(np.arange(piv.shape[1]), [f"{t:g}" for t in piv.columns], fontsize=7)
         ax.set_yticks(np.arange(piv.shape[0]), [f"{c:g}" for c in piv.index], fontsize=7)
         ax.set_xlabel("τ")
-        ax.set_ylabel("C_L")
+        ax.set_ylabel(r"$C_L$")
         ax.set_title(title, fontsize=9)
         ax.grid(False)
     invalid = r0.pivot(index="C_L", columns="tau", values="valid").to_numpy() == 0
@@ -122,7 +125,7 @@ def fig7(settings: dict[str, Any], sweep: Path) -> TargetResult:
     df = _read_sweep(sweep, settings)
     f7 = settings["fig7"]
     quantities = [("Z", "Z (valve input)"), ("X", "X (spool)"), ("Y", "Y (cylinder)"),
-                  ("V", "Ẏ = V"), ("A", "Ÿ (acceleration)")]
+                  ("V", r"$\dot{Y} = V$"), ("A", r"$\ddot{Y}$ (acceleration)")]
     fig, axes = new_figure(len(quantities), len(f7["tau"]), width=5.2 * len(f7["tau"]),
                            height=10.5, sharex=True)
     axes = np.asarray(axes).reshape(len(quantities), len(f7["tau"]))
@@ -132,7 +135,7 @@ def fig7(settings: dict[str, Any], sweep: Path) -> TargetResult:
             out, a = _trajectory(settings, tau, f7["C_L"], r)
             keep = a["T"] <= f7["t_end"]
             for q, (key, label) in enumerate(quantities):
-                axes[q, col].plot(a["T"][keep], a[key][keep], lw=1, label=f"R_f = {r:g}")
+                axes[q, col].plot(a["T"][keep], a[key][keep], lw=1, label=rf"$R_f$ = {r:g}")
                 axes[q, col].set_ylabel(label, fontsize=8)
             g_fast = lookup(df, "G", tau=tau, C_L=f7["C_L"], R_f=r)
             worst = max(worst, abs(g_fast / out.G - 1.0))
@@ -142,7 +145,7 @@ def fig7(settings: dict[str, Any], sweep: Path) -> TargetResult:
             rows.append(pd.DataFrame({"tau": tau, "C_L": f7["C_L"], "R_f": r,
                                       "T": a["T"], "Z": a["Z"], "X": a["X"], "Y": a["Y"],
                                       "V": a["V"], "dV_dT": a["A"]}))
-        axes[0, col].set_title(f"図7({'ab'[col] if col < 2 else col}) C_L = {f7['C_L']:g}, "
+        axes[0, col].set_title(f"図7({'ab'[col] if col < 2 else col}) $C_L$ = {f7['C_L']:g}, "
                                f"τ = {tau:g}", fontsize=9)
         axes[-1, col].set_xlabel("T")
     axes[2, 0].legend(fontsize=7)
@@ -191,17 +194,17 @@ def plot_fig8(data: Fig8Data, f8: dict[str, Any]) -> Figure:
     axes = np.asarray(axes).reshape(2, ncol)
     for k, tau in enumerate(f8["tau_fixed"]):
         for c in f8["C_L_family"]:
-            axes[0, k].plot(data.rf, data.curves[(tau, c)], "o-", ms=3, label=f"C_L = {c:g}")
+            axes[0, k].plot(data.rf, data.curves[(tau, c)], "o-", ms=3, label=f"$C_L$ = {c:g}")
         axes[0, k].set_title(f"図8(a, {'i' * (k + 1) if k < 3 else k}) τ = {tau:g}", fontsize=9)
     for k, c in enumerate(f8["C_L_fixed"]):
         for tau in f8["tau_family"]:
             axes[1, k].plot(data.rf, data.curves[(tau, c)], "o-", ms=3, label=f"τ = {tau:g}")
-        axes[1, k].set_title(f"図8(b, {'i' * (k + 1) if k < 3 else k}) C_L = {c:g}", fontsize=9)
+        axes[1, k].set_title(f"図8(b, {'i' * (k + 1) if k < 3 else k}) $C_L$ = {c:g}", fontsize=9)
     for row, n in ((0, len(f8["tau_fixed"])), (1, len(f8["C_L_fixed"]))):
         for k in range(n):
-            axes[row, k].set_xlabel("R_f")
+            axes[row, k].set_xlabel(r"$R_f$")
             axes[row, k].legend(fontsize=7)
-        axes[row, 0].set_ylabel("G = |Ÿ|max")
+        axes[row, 0].set_ylabel(r"$G = |\ddot{Y}|_{\max}$")
     return fig
 
 
@@ -302,12 +305,12 @@ def plot_fig9(data: Fig9Data, f9: dict[str, Any]) -> Figure:
             ax = axes[i, j]
             for r in f9["R_f"]:
                 a = data.trajectories[(c, tau, r)]
-                ax.plot(a["Y"], a["V"], lw=1, label=f"R_f = {r:g}")
+                ax.plot(a["Y"], a["V"], lw=1, label=rf"$R_f$ = {r:g}")
             ax.axvline(0.0, color="k", lw=0.6)
             ax.set_title(f"図9({'abc'[i] if i < 3 else i}, {'i' * (j + 1) if j < 3 else j}) "
-                         f"C_L = {c:g}, τ = {tau:g}", fontsize=9)
+                         f"$C_L$ = {c:g}, τ = {tau:g}", fontsize=9)
             ax.set_xlabel("Y")
-            ax.set_ylabel("Ẏ")
+            ax.set_ylabel(r"$\dot{Y}$")
     axes[0, 0].legend(fontsize=7)
     return fig
 
@@ -479,14 +482,14 @@ def plot_table2(data: Table2Data) -> Figure:
     fig, ax = new_figure(1, 1, width=7.5, height=4.8)
     for c in np.unique(table["C_L"]):
         sub = table[np.isclose(table["C_L"], c)]
-        ax.plot(sub["tau"], sub["R_f_critical_exact"], "o-", label=f"exact, C_L = {c:g}")
+        ax.plot(sub["tau"], sub["R_f_critical_exact"], "o-", label=f"exact, $C_L$ = {c:g}")
     tt = np.unique(table["tau"])
     ax.plot(tt, [float(any_overshoot_rf(t)) for t in tt], "k--",
             label="no overshoot at all: 2√τ - 1")
     ax.plot(table["tau"], table["R_f_printed"], "rs", mfc="none", ms=9, label="表2 printed")
-    ax.plot(table["tau"], table["R_f_min_grid"], "b+", ms=9, label=f"表1 grid, ΔY <= {thr:g}")
+    ax.plot(table["tau"], table["R_f_min_grid"], "b+", ms=9, label=f"表1 grid, ΔY ≤ {thr:g}")
     ax.set_xlabel("τ")
-    ax.set_ylabel(f"minimum R_f (ΔY <= {thr:g})")
+    ax.set_ylabel(rf"minimum $R_f$ (ΔY ≤ {thr:g})")
     ax.legend(fontsize=7)
     return fig
 
