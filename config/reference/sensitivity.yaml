@@ -426,7 +426,10 @@ entries:
       The spread grows smoothly with KVN on either range (no change of behaviour at KVN = 1).
   - id: fig4.kvn_le08_flat_below_p1
     target: sensitivity_fig4
-    quantity: "narrowed form: KVN 0.6 and 0.8 have spread <= 0.10 on 0 < P' < 1"
+    quantity: >-
+      narrowed form, chosen after the spreads were computed (it keeps the KVN values that
+      pass, 0.6 and 0.8, and leaves out 0.9 at 10.7 %): KVN 0.6 and 0.8 have spread <= 0.10
+      on 0 < P' < 1 (a regression check of the curves, not evidence for the claim)
     at: {KVN: [0.6, 0.8], xi0: 0.5, P_range: [0.0, 1.0], max_spread: 0.10}
     value: true
     source:
