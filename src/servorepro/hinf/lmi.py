@@ -23,7 +23,7 @@ larger back-offs (``escalations``). Strict inequalities use an absolute ``margin
 controller is rebuilt, mapped back to the original plant and its closed-loop norm is
 recomputed by :func:`~servorepro.hinf.hinf_norm`.
 
-No solver status is taken at its word (issue 15: on an AMD EPYC machine Clarabel ends
+No solver status is taken at its word (on an AMD EPYC machine Clarabel ends
 REA3's first solve ``optimal_inaccurate`` at 30.30, 59 % below what any controller
 achieves, and the refinement fails, while on another machine both are fine). Every
 minimiser is checked by :func:`~servorepro.hinf.certificate.verified_level` (the level its
