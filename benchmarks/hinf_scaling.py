@@ -38,6 +38,7 @@ import warnings  # noqa: E402
 
 import control as ct  # noqa: E402
 import numpy as np  # noqa: E402
+from record import record  # noqa: E402  (benchmarks/record.py, this folder)
 
 from servorepro.hinf import (  # noqa: E402
     HinfSynthesisError,
@@ -125,6 +126,7 @@ def main() -> None:
               flush=True)
     for key, (ns, ts) in fit.items():
         name = key if key == "riccati" else f"lmi ({args.backend})"
+        record(f"{name}: fitted exponent of CPU time against n", _exponent(ns, ts), unit="")
         print(f"# {name}: time ~ n^{_exponent(ns, ts):.2f} (log-log least squares over "
               f"n = {', '.join(map(str, ns))}; CPU seconds)")
 

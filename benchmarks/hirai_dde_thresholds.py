@@ -18,6 +18,7 @@ import argparse
 import time
 
 import numpy as np
+from record import record  # benchmarks/record.py (this script's folder)
 
 from servorepro.nonlinear.delay_sim import friction_thresholds, simulate_friction_dde
 
@@ -66,6 +67,8 @@ def main() -> None:
             new.append(t)
         tb, tn = min(base), min(new)
         print(f"{name:10s} {tb:15.2f} {tn:14.2f} {tb / tn:7.2f} {a == b}")
+        record(f"{name} stick-slip thresholds: per value (CPU), against one vectorised run",
+               tn, tb)
 
 
 if __name__ == "__main__":

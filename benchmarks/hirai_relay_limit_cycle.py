@@ -15,6 +15,7 @@ import argparse
 import time
 
 import numpy as np
+from record import record  # benchmarks/record.py (this script's folder)
 
 from servorepro.nonlinear import relay_limit_cycle
 from servorepro.nonlinear.loops import relay_feedback_loop
@@ -61,6 +62,8 @@ def main() -> None:
         print(f"{name:40s} {t_exact:10.4f} {t_sim:15.3f} {t_sim / t_exact:8.1f} "
               f"{abs(cyc.frequency - w_sim) / w_sim:16.2e}")
     print(f"geometric-mean speed-up of the exact solver: {np.exp(np.mean(np.log(ratios))):.1f}x")
+    record("exact relay limit cycle vs simulation (geometric-mean ratio)",
+           float(np.exp(np.mean(np.log(ratios)))), unit="x")
 
 
 if __name__ == "__main__":

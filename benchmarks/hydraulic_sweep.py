@@ -18,6 +18,7 @@ import argparse
 import time
 
 import numpy as np
+from record import record  # benchmarks/record.py (this script's folder)
 
 from servorepro.hydraulic import TREATMENTS, SoftServo, solve_fast, solve_reference
 from servorepro.pipeline import load_config
@@ -43,6 +44,8 @@ def bench(cfg: dict, grid: np.ndarray, treatment: str, idx: np.ndarray) -> None:
     print(f"reference solver, {'whole grid' if idx.size == n else 'extrapolated'}:"
           f" {t_ref:8.2f} s ({idx.size} cases timed)")
     print(f"ratio reference/fast:           {t_ref / t_fast:8.1f}")
+    record(f"{treatment}: fast solver, Table 1 grid ({n} runs)", t_fast, t_ref)
+    record(f"{treatment}: worst relative G error of the fast solver", float(g_err[k]), unit="")
     print(f"worst relative G error on {idx.size} cases: {g_err[k]:.2e} at (tau, C_L, R_f) = "
           f"{tuple(float(v) for v in grid[:, idx[k]])}; median {np.median(g_err):.1e}")
     print(f"worst Delta Y error: {np.max(dy_err):.2e}; within {TOLERANCE:g}: "

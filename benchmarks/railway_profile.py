@@ -45,6 +45,7 @@ import time  # noqa: E402
 
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
+from record import record  # noqa: E402  (benchmarks/record.py, this folder)
 
 from servorepro.pipeline import load_config  # noqa: E402
 from servorepro.targets import railway as targets  # noqa: E402
@@ -109,6 +110,8 @@ def main() -> None:
         print(f"{'':6} {'CPU [s]':>9} {'wall [s]':>9}")
         for label in ("old", "new"):
             print(f"{label:6} {best[label][0]:9.2f} {best[label][1]:9.2f}")
+        record(f"{name}: bracketed levels (CPU), against bisections from scratch",
+               best["new"][0], best["old"][0])
         print(f"{'ratio':6} {best['old'][0] / best['new'][0]:9.2f} "
               f"{best['old'][1] / best['new'][1]:9.2f}   (old / new)")
         dev = _deviations(tables["old"], tables["new"])

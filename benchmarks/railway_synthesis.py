@@ -42,6 +42,7 @@ from dataclasses import replace  # noqa: E402
 
 import control as ct  # noqa: E402
 import numpy as np  # noqa: E402
+from record import record  # noqa: E402  (benchmarks/record.py, this folder)
 
 from servorepro import railway as rw  # noqa: E402
 from servorepro.hinf import (  # noqa: E402
@@ -134,6 +135,7 @@ def main() -> None:
             ratios[be].append(lc / rc)
             worst[be] = max(worst[be], lc)
             opt = res.info["gamma_opt"]
+            record(f"{label} (gamma {g:.4g}): LMI {be} (CPU), against the checked Riccati", lc, rc)
             print(f"{label:>14} {g:6.4g} {be:>7} {lc:8.3f} {rc:8.3f} {lc / rc:6.2f} {lw:8.3f} "
                   f"{rwt:8.3f} {lw / rwt:6.2f} {opt:12.9g} "
                   f"{opt / ric.gamma_certified - 1:+10.2e} {res.gamma:12.9g} "

@@ -18,6 +18,7 @@ from typing import Any
 
 import numpy as np
 import pandas as pd
+from record import record  # benchmarks/record.py (this script's folder)
 
 from servorepro import grids
 from servorepro.pipeline import load_config
@@ -115,6 +116,7 @@ def main() -> None:
     for part in ("method", "table"):
         (wo, co), (wn, cn) = best[f"{part} old"], best[f"{part} new"]
         print(f"ratio old/new, {part:<6}: wall {wo / wn:6.1f}   cpu {co / cn:6.1f}")
+        record(f"basin {part}: vectorised (CPU), against the per-guess loop", cn, co)
     same_method = all(
         ok == bool(c) and np.array_equal(a, b, equal_nan=True)
         for (ok, a), c, b in zip(old_m, (new_m.max_residual <= settings["basin"]["residual_tol"])
