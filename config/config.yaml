@@ -3,6 +3,11 @@
 
 results_dir: results
 
+# Bounds of the work this config may ask for, checked before anything runs: the values of
+# one list, and the cases of one computation (the product of its grids). Raise them for a
+# deliberate large run.
+limits: {max_points: 500000, max_items: 200}
+
 # 000 池谷・梶井「油圧式ソフトサーボ機構非線形モデルの数値解析」 (NAL TR-462, 1976)
 hydraulic:
   # Model treatment used by every target: as_written (the report's model) or relief_clip
