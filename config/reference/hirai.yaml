@@ -1348,6 +1348,7 @@ entries:
   - id: ch2_fig2_5_phi2_deg_a0
     target: hirai_fig2_5
     quantity: φ2 [deg], F/M = 0
+    at: {F_over_M: 0.0}
     value: 30.91
     tolerance: {abs: 0.005}
     tolerance_reason: half a unit of the 2nd decimal
@@ -1357,6 +1358,7 @@ entries:
   - id: ch2_fig2_5_phi2_deg_a02
     target: hirai_fig2_5
     quantity: φ2 [deg], F/M = 0.2
+    at: {F_over_M: 0.2}
     value: 21.47
     tolerance: {abs: 0.005}
     tolerance_reason: half a unit of the 2nd decimal
@@ -1365,9 +1367,9 @@ entries:
     kind: derived
   - {id: ch2_fig2_5_claim_omega0_decreasing_accelerating, target: hirai_fig2_5, quantity: 'ω0 decreases with F/M, with a slope whose magnitude grows', value: true, source: {where: L610, line: 610, quote: 自励振動の角周波 ω0 は減少し、その変化の割合はクーロン摩擦トルクが小さいところでは比較的小さく、…大きくなるほど大きくなる}, kind: claim}
   - {id: ch2_fig2_5_claim_phi2_decreasing_fastest_at_small, target: hirai_fig2_5, quantity: 'φ2 decreases with F/M and |Δφ2| between neighbouring grid points decreases strictly along the whole grid F/M = 0…0.95 (the rate is larger the smaller F/M)', value: true, source: {where: L610, line: 610, quote: 位相差 φ2 もクーロン摩擦トルクの増加と共に減少し、その変化の割合はクーロン摩擦トルクが小さいほど大きい}, kind: claim}
-  - {id: ch2_fig2_5_generic_relay_solver_a0, target: hirai_fig2_5, quantity: '|ω0 of relay_limit_cycle(50/(s(0.1s+1)), h=10) − ω0 of Φ(T) = h/2KM| (F/M = 0)', value: 1.0e-09, compare: le, tolerance_reason: both are exact; brentq tolerance 1e-14 in T, source: {where: "independent: the general Tsypkin/periodic-solution solver vs the paper's frequency equation (2.8), (2.12)"}, kind: derived}
-  - {id: ch2_fig2_5_sim_omega0_a02, target: hirai_fig2_5, quantity: '|ω0_sim − ω0| [rad/s], F/M = 0.2', value: 1.0e-06, compare: le, tolerance_reason: 'simulation (DOP853, rtol 1e-10, atol 1e-12, events located on the dense output) vs closed form: errors are ~1e-10 or below, bound 1e-6 (spec 8)', source: {where: 'spec 4.6 “done: 7.4799/0.3747 at F/M=0.2, to 1e-4”'}, kind: derived}
-  - {id: ch2_fig2_5_sim_phi2_a02, target: hirai_fig2_5, quantity: '|φ2_sim − φ2| [rad], F/M = 0.2', value: 1.0e-06, compare: le, tolerance_reason: 'simulation (DOP853, rtol 1e-10, atol 1e-12, events located on the dense output) vs closed form: errors are ~1e-10 or below, bound 1e-6 (spec 8)', source: {where: spec 4.6}, kind: derived}
+  - {id: ch2_fig2_5_generic_relay_solver_a0, target: hirai_fig2_5, quantity: '|ω0 of relay_limit_cycle(50/(s(0.1s+1)), h=10) − ω0 of Φ(T) = h/2KM| (F/M = 0)', at: {F_over_M: 0.0}, value: 1.0e-09, compare: le, tolerance_reason: both are exact; brentq tolerance 1e-14 in T, source: {where: "independent: the general Tsypkin/periodic-solution solver vs the paper's frequency equation (2.8), (2.12)"}, kind: derived}
+  - {id: ch2_fig2_5_sim_omega0_a02, target: hirai_fig2_5, quantity: '|ω0_sim − ω0| [rad/s], F/M = 0.2', at: {F_over_M: 0.2}, value: 1.0e-06, compare: le, tolerance_reason: 'simulation (DOP853, rtol 1e-10, atol 1e-12, events located on the dense output) vs closed form: errors are ~1e-10 or below, bound 1e-6 (spec 8)', source: {where: 'spec 4.6 “done: 7.4799/0.3747 at F/M=0.2, to 1e-4”'}, kind: derived}
+  - {id: ch2_fig2_5_sim_phi2_a02, target: hirai_fig2_5, quantity: '|φ2_sim − φ2| [rad], F/M = 0.2', at: {F_over_M: 0.2}, value: 1.0e-06, compare: le, tolerance_reason: 'simulation (DOP853, rtol 1e-10, atol 1e-12, events located on the dense output) vs closed form: errors are ~1e-10 or below, bound 1e-6 (spec 8)', source: {where: spec 4.6}, kind: derived}
   - id: ch2_fig2_6_omega0
     target: hirai_fig2_6
     quantity: ω0 [rad/s]
@@ -1706,8 +1708,8 @@ entries:
     source:
       where: spec 4.5 Fig 2.13 check values [DER] (F/M=0.5, ω0=6; T1=0.1, KM=50, n=1 printed L999)
     kind: derived
-  - {id: ch2_fig2_13_j1_a02_none_below_6, target: hirai_fig2_13, quantity: no J₁ locus point at ω0 = 6 for F/M = 0.2, value: true, source: {where: spec 4.5 “J₁ at F/M=0.2 … (no real solution for ω₀ ≤ 6)”}, kind: derived}
-  - {id: ch2_fig2_13_loci_satisfy_2_69, target: hirai_fig2_13, quantity: residual of Im J1 = −h/2 and Im J2 = 0 of the generic (2.69) on the explicit loci, value: 1.0e-09, compare: le, tolerance_reason: 'exact identities, rounding only', source: {where: '(2.61), (2.62), (2.69); independent evaluation of the complex first-harmonic J functions'}, kind: derived}
+  - {id: ch2_fig2_13_j1_a02_none_below_6, target: hirai_fig2_13, quantity: no J₁ locus point at ω0 = 6 for F/M = 0.2, at: {F_over_M: 0.2, omega0: 6.0}, value: true, source: {where: spec 4.5 “J₁ at F/M=0.2 … (no real solution for ω₀ ≤ 6)”}, kind: derived}
+  - {id: ch2_fig2_13_loci_satisfy_2_69, target: hirai_fig2_13, quantity: residual of Im J1 = −h/2 and Im J2 = 0 of the generic (2.69) on the explicit loci, at: {F_over_M: 0.2, omega0_J1: 7.5, omega0_J2: 4.0}, value: 1.0e-09, compare: le, tolerance_reason: 'exact identities, rounding only', source: {where: '(2.61), (2.62), (2.69); independent evaluation of the complex first-harmonic J functions'}, kind: derived}
   - id: ch2_fig2_14_graphical_omega0_a0
     target: hirai_fig2_14
     quantity: graphical (n = 1) ω0 at F/M = 0

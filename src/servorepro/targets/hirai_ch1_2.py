@@ -20,6 +20,7 @@ import pandas as pd
 
 from .. import grids
 from ..figures import new_figure
+from ..fileio import InputError
 from ..nonlinear import friction as fr
 from ..nonlinear.loops import (
     SIM_TOL,
@@ -430,8 +431,8 @@ def _relay_params(settings: dict[str, Any]) -> str:
     return f"KM = {r['KM']:g}, T₁ = {r['T1']:g}"
 
 
-@target("hirai_fig2_5")
-def fig2_5(settings: dict[str, Any]) -> TargetResult:
+@target("hirai_fig2_5", entries=True)
+def fig2_5(settings: dict[str, Any], entries: dict[str, dict[str, Any]]) -> TargetResult:
     settings = settings["ch1_2"]
     p = settings["fig2_5"]
     alphas = grids.linear(p["alpha"])
@@ -453,29 +454,51 @@ def fig2_5(settings: dict[str, Any]) -> TargetResult:
     ax2.plot(sim_a, np.degrees([s[1] for s in sim]), "s", mfc="none", color="C3")
     fig.legend(fontsize=8, loc="upper right", bbox_to_anchor=(0.88, 0.88))
     table = pd.DataFrame({"F_over_M": alphas, "omega0_rad_s": w0, "phi2_deg": phi2})
-    at = {a: _servo(settings, p["h"], a).self_oscillation() for a in (0.0, 0.2, 0.5, 0.9)}
-    r = settings["relay"]
-    lc = relay_limit_cycle(([r["KM"]], [r["T1"], 1.0, 0.0]), M=1.0, h=p["h"])
     dw, dp = np.diff(w0), np.diff(phi2)
-    sim02 = _simulate_self(settings, p["h"], 0.2)
-    obtained = {
-        "ch2_fig2_5_omega0_a0": at[0.0].omega0,
-        "ch2_fig2_5_omega0_a02": at[0.2].omega0,
-        "ch2_fig2_5_omega0_a05": at[0.5].omega0,
-        "ch2_fig2_5_omega0_a09": at[0.9].omega0,
-        "ch2_fig2_5_phi2_deg_a0": float(np.degrees(at[0.0].phi2)),
-        "ch2_fig2_5_phi2_deg_a02": float(np.degrees(at[0.2].phi2)),
+    obtained: dict[str, Any] = {
         "ch2_fig2_5_claim_omega0_decreasing_accelerating":
             bool(np.all(dw < 0) and np.all(np.diff(dw) < 0)),
         "ch2_fig2_5_claim_phi2_decreasing_fastest_at_small":
             bool(np.all(dp < 0) and np.all(np.diff(np.abs(dp)) < 0)),
-        "ch2_fig2_5_generic_relay_solver_a0": abs(lc.frequency - at[0.0].omega0),
-        "ch2_fig2_5_sim_omega0_a02": abs(sim02[0] - at[0.2].omega0),
-        "ch2_fig2_5_sim_phi2_a02": abs(sim02[1] - at[0.2].phi2),
     }
+    simulated: dict[float, tuple[float, float]] = {}
+    for eid, e in entries.items():
+        if "at" in e:
+            obtained[eid] = _fig2_5_value(eid, e["at"], settings, p["h"], simulated)
     return TargetResult(table, fig, obtained,
                         parameters=f"{_relay_params(settings)}, h = {p['h']:g} (printed); "
                                    "markers: event-driven simulation")
+
+
+def _fig2_5_value(eid: str, at: dict[str, Any], settings: dict[str, Any], h: float,
+                  simulated: dict[float, tuple[float, float]]) -> float:
+    """The value of the Fig 2.5 entry ``eid`` at ``at.F_over_M``; ``simulated`` caches the
+    simulated ``(omega0, phi2)`` per F/M."""
+    alpha = at["F_over_M"]
+    so = _servo(settings, h, alpha).self_oscillation()
+    if eid.startswith("ch2_fig2_5_omega0_"):
+        return so.omega0
+    if eid.startswith("ch2_fig2_5_phi2_deg_"):
+        return float(np.degrees(so.phi2))
+    if eid.startswith("ch2_fig2_5_generic_relay_solver_"):
+        if alpha != 0:
+            raise InputError(f"reference entry {eid}: at.F_over_M = {alpha!r}; the generic "
+                             "relay solver has no Coulomb friction, allowed: 0")
+        r = settings["relay"]
+        lc = relay_limit_cycle(([r["KM"]], [r["T1"], 1.0, 0.0]), M=1.0, h=h)
+        return abs(lc.frequency - so.omega0)
+    if eid.startswith("ch2_fig2_5_sim_"):
+        if alpha not in simulated:
+            simulated[alpha] = _simulate_self(settings, h, alpha)
+        w_sim, phi_sim = simulated[alpha]
+        if eid.startswith("ch2_fig2_5_sim_omega0_"):
+            return abs(w_sim - so.omega0)
+        if eid.startswith("ch2_fig2_5_sim_phi2_"):
+            return abs(phi_sim - so.phi2)
+    raise InputError(f"reference entry {eid}: no evaluation for this id with an at: point "
+                     "(allowed prefixes: ch2_fig2_5_omega0_, ch2_fig2_5_phi2_deg_, "
+                     "ch2_fig2_5_generic_relay_solver_, ch2_fig2_5_sim_omega0_, "
+                     "ch2_fig2_5_sim_phi2_)")
 
 
 def _simulate_self(settings: dict[str, Any], h: float, alpha: float) -> tuple[float, float]:
@@ -850,8 +873,8 @@ def text_ch2_stability(settings: dict[str, Any]) -> TargetResult:
                                    f"{p['forced']}")
 
 
-@target("hirai_fig2_13")
-def fig2_13(settings: dict[str, Any]) -> TargetResult:
+@target("hirai_fig2_13", entries=True)
+def fig2_13(settings: dict[str, Any], entries: dict[str, dict[str, Any]]) -> TargetResult:
     settings = settings["ch1_2"]
     p = settings["fig2_13"]
     w = grids.geometric(p["omega"])
@@ -875,22 +898,32 @@ def fig2_13(settings: dict[str, Any]) -> TargetResult:
     ax.set_ylabel(r"$\varphi_2$ [deg]")
     ax.set_ylim(-10, 90)
     ax.legend(fontsize=7, title="solid: $J_2$ locus, dashed: $J_1$ locus", title_fontsize=7)
-    s02, s05 = _servo(settings, p["h"], 0.2), _servo(settings, p["h"], 0.5)
-    # generic (2.69) evaluation on the explicit loci: Im J2 = 0 and Im J1 = -h/2
-    j1v, _ = j_functions(s02, 7.5, graphical_j1_phase(s02, 7.5))
-    _, j2v = j_functions(s02, 4.0, graphical_j2_phase(s02, 4.0))
-    obtained = {
-        "ch2_fig2_13_j2_a02_w2": float(graphical_j2_phase(s02, 2.0)),
-        "ch2_fig2_13_j2_a02_w10": float(graphical_j2_phase(s02, 10.0)),
-        "ch2_fig2_13_j1_a02_w75": float(graphical_j1_phase(s02, 7.5)),
-        "ch2_fig2_13_j1_a05_w6": float(graphical_j1_phase(s05, 6.0)),
-        "ch2_fig2_13_j1_a02_none_below_6": bool(np.isnan(graphical_j1_phase(s02, 6.0))),
-        "ch2_fig2_13_loci_satisfy_2_69": float(max(abs(j1v.imag + p["h"] / 2), abs(j2v.imag))),
-    }
+    obtained = {eid: _fig2_13_value(eid, e["at"], _servo(settings, p["h"], e["at"]["F_over_M"]))
+                for eid, e in entries.items()}
     return TargetResult(pd.concat(rows, ignore_index=True), fig, obtained,
                         parameters=f"{_relay_params(settings)}, n = 1 (printed); h = "
                                    f"{p['h']:g}, F/M = {', '.join(f'{a:g}' for a in p['alpha'])}"
                                    " (assumed); dots: intersections")
+
+
+def _fig2_13_value(eid: str, at: dict[str, Any], servo: RelayServo) -> Any:
+    """The value of the Fig 2.13 entry ``eid`` at its ``at:`` point (``omega0`` on one
+    locus; ``omega0_J1``, ``omega0_J2`` for the residual of (2.69) on both loci)."""
+    if eid.startswith("ch2_fig2_13_loci_satisfy_"):
+        # generic (2.69) evaluation on the explicit loci: Im J1 = -h/2 and Im J2 = 0
+        w1, w2 = float(at["omega0_J1"]), float(at["omega0_J2"])
+        j1v, _ = j_functions(servo, w1, graphical_j1_phase(servo, w1))
+        _, j2v = j_functions(servo, w2, graphical_j2_phase(servo, w2))
+        return float(max(abs(j1v.imag + servo.h / 2), abs(j2v.imag)))
+    w = float(at["omega0"])
+    if eid.startswith("ch2_fig2_13_j2_"):
+        return float(graphical_j2_phase(servo, w))
+    if eid.endswith("_none_below_6"):
+        return bool(np.isnan(graphical_j1_phase(servo, w)))
+    if eid.startswith("ch2_fig2_13_j1_"):
+        return float(graphical_j1_phase(servo, w))
+    raise InputError(f"reference entry {eid}: no evaluation for this id (allowed prefixes: "
+                     "ch2_fig2_13_j1_, ch2_fig2_13_j2_, ch2_fig2_13_loci_satisfy_)")
 
 
 @target("hirai_fig2_14")
