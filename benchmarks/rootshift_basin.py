@@ -1,8 +1,8 @@
 """Benchmark: the rootshift_basin grid, one initial guess at a time vs all guesses at once.
 
 Both run in this process on this machine, alternating (``--repeat`` pairs). The per-guess
-reference is the loop the target ran before: :func:`shift_roots` and
-:func:`place_root_least_squares` for each guess of the ``rootshift.basin`` grid. The new
+reference is the straightforward loop: :func:`shift_roots` and
+:func:`place_root_least_squares` for each guess of the ``rootshift.basin`` grid. The batched
 code is :func:`servorepro.targets.rootshift.basin_table` (the iterative method for every
 guess in stacked numpy operations, least squares per guess). Prints wall and CPU time of
 each part, their ratios, and whether the two tables are identical.
@@ -66,7 +66,7 @@ def method_batch(settings: dict[str, Any]):
 
 
 def basin_per_guess(settings: dict[str, Any]) -> pd.DataFrame:
-    """The whole table as the target built it before, one guess at a time."""
+    """The whole table by the straightforward loop, one guess at a time."""
     poly, shifted, _, increments, guesses = _problem(settings)
     spec = settings["basin"]
     target_alpha = spec["alpha3_0"] + float(np.sum(increments))

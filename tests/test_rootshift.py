@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import copy
+import dataclasses
 
 import numpy as np
 import pytest
@@ -259,6 +260,24 @@ def test_history_analyses_of_case_a(config):
     factor, rises = h.max_rise_factor(1e-14)
     assert rises == 0 and factor < 1.0  # (a) falls at every step above the float floor
     assert h.root_mismatch() < 1e-12
+
+
+def test_rises_not_undone_follows_each_residual(config):
+    h = example1_history(config["rootshift"]["example1"], "a")
+    assert h.rises() == [] and h.rises_not_undone() == []  # (a) falls at every step
+    n = h.g.shape[0]
+    g = np.repeat(1e-3 * 10.0 ** -np.arange(n, dtype=float)[:, None], 3, axis=1)
+    g[2, 0] = 2e-4  # rise at step 2, step 3 (1e-6) is below the level before it: undone
+    g[2, 1] = 2e-4
+    g[3, 1] = 1.5e-4  # rise at step 2, step 3 falls but stays above 1e-4: left standing
+    g[-1, 2] = 10.0 * g[-2, 2]  # rise at the last step: nothing can undo it
+    h = dataclasses.replace(h, g=g)
+    assert [(i, j) for i, j, _ in h.rises()] == [(0, 2), (1, 2), (2, n - 1)]
+    assert h.rises()[0][2] == pytest.approx(2.0)
+    assert h.rises_not_undone() == [(1, 2), (2, n - 1)]
+    g[-1, 2] = 0.5 * h.residual_floor()[-1]  # a rise that ends at the rounding bound
+    g[-2, 2] = 0.1 * g[-1, 2]
+    assert (2, n - 1) not in h.rises_not_undone()
 
 
 def test_diverging_schedule_raises_naming_its_parameters():

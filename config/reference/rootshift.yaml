@@ -32,17 +32,25 @@ assumptions:
               ex1f_alpha3_change_larger, ex1def_g_decreasing]
   - id: g_trend_reading
     targets: [rootshift_fig2]
-    parameter: "reading of 「g_i が常に減少の傾向」 (cases d-f)"
-    value: "a trend on the log plots: no step-to-step rise of max |g_i| by half a decade (factor √10) or more"
+    parameter: "reading of 「g_i が常に減少の傾向になる」 (cases d-f)"
+    value: >-
+      every rise of a residual |g_i| is undone by the next step: after a step that raises
+      |g_i|, the following step takes it below its level before the rise; each g_i
+      followed separately; rises ending at or below the rounding bound of evaluating f
+      (RootShiftHistory.residual_floor) are not counted
     reason: >-
-      常に (always) alone would ask for a fall at every step, 傾向 (tendency) for a trend;
-      the paper's plots are on a log scale. The bound √10 was chosen after the strict
-      reading had been seen to fail, so the pass of ex1def_g_decreasing rests on this
-      reading, not on the printed words alone.
+      Fixed from the wording, without a threshold. 常に (always) makes the statement hold at
+      every step, so no rise may be left standing; 減少の傾向 (a tendency to decrease), not
+      減少する (decreases), allows a single step up inside a falling course, and the shortest
+      span over which a tendency is visible is the rise and the step after it. The subject
+      is g_i, each residual, as 図2 plots |g_1|, |g_2|, |g_3|; the sentence names (d), (e)
+      and (f). A residual at the rounding bound of f is no longer a residual of the
+      iteration, so rises ending there are noise.
     readings: >-
-      strict (a fall at every step): fails, max |g_i| rises at 1 step of (d), 2 of (e) and 2
-      of (f) by factors 1.02-1.41 while falling 8-14 decades overall; trend within half a
-      decade (used): passes with the largest rise 1.41.
+      strict (a fall of every |g_i| at every step): not used, 傾向 is printed. A bound on the
+      rise factor (e.g. half a decade): not used, the seed gives no number and any bound
+      would be set from the computed rises. The reading used counts the rises left
+      standing; the note lists every rise with its factor.
     decides: [ex1def_g_decreasing]
   - id: g_index_reading
     targets: [rootshift_fig1]
@@ -224,9 +232,9 @@ entries:
     at: {case: a}
     value: 0.5926873552
     tolerance: {abs: 1.0e-9}
-    tolerance_reason: "value computed for the spec to 10 digits (not printed in the paper)"
+    tolerance_reason: "exact converged value of case (a), computed to 10 digits (not printed in the paper)"
     source:
-      where: spec 002_rootshift.md (exact converged roots of case (a)); not printed
+      where: project cross-check (exact converged solution of case (a)); not printed
     kind: derived
   - id: ex1a_roots_numpy
     target: rootshift_fig1
@@ -238,7 +246,7 @@ entries:
       independent cross-check; a residual |g| ~ 1e-18 with |f'| ~ 1e-3 at the roots bounds
       the root error near 1e-15, so 1e-10 leaves room for any BLAS
     source:
-      where: spec 002_rootshift.md §Beyond the paper (cross-check with numpy.roots)
+      where: project cross-check with numpy.roots of the final polynomial
     kind: derived
   - id: ex1b_g0_larger
     target: rootshift_fig1
@@ -252,26 +260,30 @@ entries:
     kind: claim
   - id: ex1b_residual_not_small
     target: rootshift_fig1
-    quantity: "max |g_i| after the last step of case (b) exceeds 1e-6"
-    at: {case: b, residual_floor: 1.0e-6}
+    quantity: "max |g_i| after the last step of case (b) exceeds 1e-10"
+    at: {case: b, residual_floor: 1.0e-10}
     value: true
     source:
       where: §3.1(b)
       line: 365
       quote: j とともに jg_i は十分小さな値にならず
     kind: claim
-    note: "1e-6 is four orders above case (a)'s printed residual level; obtained 1.2e-3"
+    note: >-
+      "not sufficiently small" as the complement of the level the paper reports for the
+      converged case (a), 10^-10 ~ 10^-11 (line 353; its upper end, as in ex1d_converged)
   - id: ex1b_alpha_not_converged
     target: rootshift_fig1
-    quantity: "α_i still change by more than 1e-3 in the last step of case (b)"
-    at: {case: b, step_floor: 1.0e-3}
+    quantity: "α_i still change by more than 5e-10 in the last step of case (b)"
+    at: {case: b, step_floor: 5.0e-10}
     value: true
     source:
       where: §3.1(b)
       line: 365
       quote: jα_i は一定値に収束しない
     kind: claim
-    note: "1e-3 is 1 % of the roots' size (~0.1); a converging case moves by < 1e-8"
+    note: >-
+      "does not converge to a constant" as the complement of the constancy of case (a)
+      (ex1a_constant_from_j: unchanged within half a unit of the finest printed digit, 5e-10)
   - id: ex1c_g0_larger
     target: rootshift_fig1
     quantity: "max |0g_i| of case (c) exceeds that of case (a) (0g_i = f at the iterate j = 1, the paper's index rule)"
@@ -300,8 +312,8 @@ entries:
       after the first step, ex1c_g0_larger) it is larger, as printed.
   - id: ex1c_g12_not_small
     target: rootshift_fig1
-    quantity: "max(|g_1|, |g_2|) after the last step of case (c) exceeds 1e-6"
-    at: {case: c, residual_floor: 1.0e-6}
+    quantity: "max(|g_1|, |g_2|) after the last step of case (c) exceeds 1e-10"
+    at: {case: c, residual_floor: 1.0e-10}
     value: true
     source:
       where: §3.1(c)
@@ -311,8 +323,8 @@ entries:
     note: "threshold as ex1b_residual_not_small"
   - id: ex1c_alpha_not_converged
     target: rootshift_fig1
-    quantity: "α_i still change by more than 1e-3 in the last step of case (c)"
-    at: {case: c, step_floor: 1.0e-3}
+    quantity: "α_i still change by more than 5e-10 in the last step of case (c)"
+    at: {case: c, step_floor: 5.0e-10}
     value: true
     source:
       where: §3.1(c)
@@ -384,24 +396,28 @@ entries:
   - id: ex1def_g_decreasing
     target: rootshift_fig2
     quantity: >-
-      largest step-to-step rise factor of max_i |g_i| over cases (d), (e), (f), counting
-      steps whose residual is above the float64 floor 1e-14
-    at: {cases: [d, e, f], float_floor: 1.0e-14}
-    value: 3.1623
-    compare: le
-    tolerance_reason: >-
-      '減少の傾向' (a decreasing tendency) on the paper's log-scale plots: no rise by half a
-      decade (factor √10) or more between two steps; noise below 1e-14 is float64 rounding
+      number of rises of a residual |g_i| (each i separately, cases (d), (e), (f)) that the
+      next step does not undo, i.e. does not take below the level before the rise (reading
+      g_trend_reading); rises ending at or below the rounding bound of evaluating f are not
+      counted
+    at: {cases: [d, e, f]}
+    value: 0
+    compare: eq
     source:
       where: §3.1 conclusions
       line: 401
       quote: 土の両符号について計算し、g_i が常に減少の傾向になる計算をすることができる
       reading: "土 is the OCR of ±"
     kind: claim
-    note: >-
-      the strict reading (no rise at all) fails: max |g_i| rises at 1 step of (d), 2 of (e)
-      and 2 of (f) by factors 1.02-1.41 while falling 8-14 decades overall (the word 傾向
-      supports the trend reading used); the unsigned case (a) falls at every step
+    expect: discrepancy
+    explanation: >-
+      Not reproduced as printed for case (f): three rises are left standing. g_1 rises at
+      step 5 (×4.23) and again at step 6 (×1.00), so the step after the rise does not undo
+      it; g_2 and g_3 rise at the last step 10 (×1.03, ×1.08), which nothing follows,
+      because (f)'s schedule ends with two ±1e-5 steps instead of zeros. In (d) and (e)
+      every rise (up to ×4.23, g_3 at step 2) is undone by the next step. Overall every
+      |g_i| falls by 8-14 decades; the outcome rests on the sign reading
+      (sign_selection_reading), since the paper's own signs are lost with 図2.
   - id: ex1d_stable
     target: rootshift_fig2
     quantity: "all final roots -α_i of case (d) in the left half plane"
@@ -484,7 +500,7 @@ entries:
     quantity: "least squares on the full system converges from at least as many initial guesses"
     value: true
     source:
-      where: spec 002_rootshift.md §Beyond the paper (the method's basin is small)
+      where: project comparison with a modern method (cases (b), (c) show the method's basin is small)
     kind: derived
 
 not_carried:

@@ -61,10 +61,12 @@ class AffinePolynomial:
 
     @property
     def degree(self) -> int:
+        """Degree ``n`` of the polynomial (number of roots)."""
         return self.D.shape[0]
 
     @property
     def n_params(self) -> int:
+        """Number ``P`` of affine parameters ``K``."""
         return self.D.shape[1] - 1
 
     def coefficients(self, K: ArrayLike) -> np.ndarray:
@@ -85,6 +87,20 @@ class AffinePolynomial:
         return np.concatenate(([1.0], self.D[:, 0] + self.D[:, 1:] @ K))
 
     def __call__(self, x: ArrayLike, K: ArrayLike) -> np.ndarray:
+        """Value of ``f(x; K)``.
+
+        Parameters
+        ----------
+        x : array_like
+            Points of evaluation, real or complex (unit of the roots).
+        K : array_like, length P
+            Parameter values.
+
+        Returns
+        -------
+        numpy.ndarray, shape of ``x``
+            ``f(x; K)`` in the unit of the constant coefficient ``C_n`` (``x`` to the n).
+        """
         return np.polyval(self.coefficients(K), x)
 
     def roots(self, K: ArrayLike) -> np.ndarray:
@@ -219,62 +235,181 @@ class RootShiftHistory:
 
     @property
     def iterations(self) -> np.ndarray:
+        """Iteration numbers ``j = 0..`` (0: the initial guess), one per iterate."""
         return np.arange(self.alpha.shape[0])
 
     @property
     def final_roots(self) -> np.ndarray:
-        """Roots ``x = -alpha`` of the last iterate."""
+        """Roots ``x = -alpha`` of the last iterate (unit of the roots), length n."""
         return -self.alpha[-1]
 
     def max_residual(self, j: int = -1) -> float:
-        """``max_i |g_i|`` at iterate ``j`` (unit of the coefficient ``C_n``)."""
+        """Largest residual of iterate ``j``.
+
+        Parameters
+        ----------
+        j : int
+            Iterate index (0: the initial guess; -1: the last).
+
+        Returns
+        -------
+        float
+            ``max_i |g_i|`` in the unit of the coefficient ``C_n``.
+        """
         return float(np.max(np.abs(self.g[j])))
 
     def max_correction(self, j: int = -1) -> float:
-        """Largest magnitude of the solved corrections of step ``j`` (units of the
-        unknown components)."""
+        """Largest solved correction of step ``j``.
+
+        Parameters
+        ----------
+        j : int
+            Step index (1-based; -1: the last step; 0 gives NaN, no step).
+
+        Returns
+        -------
+        float
+            Largest magnitude of the corrections of the unknown components (their units:
+            those of ``K`` and of the roots).
+        """
         return float(np.max(np.abs(self.correction[j])))
 
     def step_condition_numbers(self) -> np.ndarray:
-        """Condition number of the step system at each iterate (near-singular steps)."""
+        """Condition number of the step system at each iterate.
+
+        Returns
+        -------
+        numpy.ndarray, one per iterate
+            2-norm condition number (dimensionless) of the linearised system in the
+            unknown components; a very large value marks a near-singular step.
+        """
         return np.array([
             np.linalg.cond(_linear_system(self.poly, K, a, self.complex_roots)[1][:, self.unknowns])
             for K, a in zip(self.K, self.alpha, strict=True)])
 
     def polynomial_roots(self, j: int = -1) -> np.ndarray:
-        """Roots of ``f(x; K[j])`` by ``numpy.roots`` (the independent cross-check)."""
+        """Roots of ``f(x; K[j])`` by ``numpy.roots`` (the independent cross-check).
+
+        Parameters
+        ----------
+        j : int
+            Iterate index (-1: the last).
+
+        Returns
+        -------
+        numpy.ndarray, length n
+            Roots ``x`` (unit of the roots), complex where needed.
+        """
         return self.poly.roots(self.K[j])
 
     def root_mismatch(self, j: int = -1) -> float:
-        """Max distance between the iterate's roots ``-alpha[j]`` and ``numpy.roots`` of
-        ``f(x; K[j])``, both sorted (unit of ``x``)."""
+        """Distance between the iterate's roots and those of its polynomial.
+
+        Parameters
+        ----------
+        j : int
+            Iterate index (-1: the last).
+
+        Returns
+        -------
+        float
+            Max distance between ``-alpha[j]`` and ``numpy.roots`` of ``f(x; K[j])``,
+            both sorted (unit of ``x``).
+        """
         ours = np.sort_complex(-np.asarray(self.alpha[j], dtype=complex))
         ref = np.sort_complex(self.polynomial_roots(j).astype(complex))
         return float(np.max(np.abs(ours - ref)))
 
     def first_constant_iteration(self, tol: float) -> int:
-        """First ``j`` from which every later iterate stays within ``tol`` (unit of
-        ``alpha``, max over the roots) of the final one."""
+        """First iterate from which the roots stay at their final values.
+
+        Parameters
+        ----------
+        tol : float
+            Largest allowed distance from the final iterate, max over the roots (unit of
+            ``alpha``).
+
+        Returns
+        -------
+        int
+            First ``j`` from which every later iterate stays within ``tol``.
+        """
         dev = np.max(np.abs(self.alpha - self.alpha[-1]), axis=1)
         later_max = np.maximum.accumulate(dev[::-1])[::-1]
         return int(np.argmax(later_max <= tol))
 
     def max_rise_factor(self, floor: float) -> tuple[float, int]:
-        """Largest step-to-step ratio ``max|g|_(j+1) / max|g|_j`` and the number of rises.
+        """Largest step-to-step ratio of ``max_i |g_i|`` and the number of rises.
 
-        Steps that end at or below ``floor`` (unit of ``g``; e.g. the float64 noise level)
-        are left out. Returns ``(0.0, 0)`` when no step is above the floor.
+        Parameters
+        ----------
+        floor : float
+            Steps that end at or below it are left out (unit of ``g``; e.g. the float64
+            noise level).
+
+        Returns
+        -------
+        (float, int)
+            The largest ratio ``max|g|_(j+1) / max|g|_j`` (dimensionless) and the number of
+            ratios above 1; ``(0.0, 0)`` when no step ends above the floor.
         """
         g = np.max(np.abs(self.g), axis=1)
         ratios = [g[k + 1] / g[k] for k in range(g.size - 1) if g[k + 1] > floor]
         rises = sum(r > 1.0 for r in ratios)
         return (max(ratios) if ratios else 0.0), rises
 
+    def rises_not_undone(self) -> list[tuple[int, int]]:
+        """Rises of a residual ``|g_i|`` that the following step does not undo.
+
+        A rise at step ``j`` (``|g_i|_j > |g_i|_(j-1)``) is undone when the next step takes
+        ``|g_i|`` below its level before the rise (``|g_i|_(j+1) < |g_i|_(j-1)``); a rise at
+        the last step is left standing. Rises that end at or below
+        :meth:`residual_floor` (rounding of evaluating ``f`` itself) are not counted.
+        Each residual ``g_i`` is followed separately.
+
+        Returns
+        -------
+        list of (int, int)
+            ``(i, j)`` for each rise left standing: residual index ``i`` (0-based) and the
+            step ``j`` of the rise (1-based, as in :attr:`iterations`).
+        """
+        g = np.abs(self.g)
+        floor = self.residual_floor()
+        standing = []
+        last = g.shape[0] - 1
+        for i in range(g.shape[1]):
+            for j in range(1, last + 1):
+                if g[j, i] <= g[j - 1, i] or g[j, i] <= floor[j]:
+                    continue
+                if j == last or not g[j + 1, i] < g[j - 1, i]:
+                    standing.append((i, j))
+        return standing
+
+    def rises(self) -> list[tuple[int, int, float]]:
+        """Every rise of a residual ``|g_i|`` above :meth:`residual_floor`.
+
+        Returns
+        -------
+        list of (int, int, float)
+            ``(i, j, factor)``: residual index ``i`` (0-based), step ``j`` (1-based) and
+            the rise factor ``|g_i|_j / |g_i|_(j-1)`` (dimensionless, > 1).
+        """
+        g = np.abs(self.g)
+        floor = self.residual_floor()
+        return [(i, j, float(g[j, i] / g[j - 1, i]) if g[j - 1, i] > 0 else np.inf)
+                for i in range(g.shape[1]) for j in range(1, g.shape[0])
+                if g[j, i] > g[j - 1, i] and g[j, i] > floor[j]]
+
     def residual_floor(self) -> np.ndarray:
         """Rounding bound of ``max_i |g_i|`` at each iterate (same unit as ``g``).
 
         ``8 n eps max_i sum_k |C_k| |alpha_i|^(n-k)``: a residual below it is the rounding
         of evaluating ``f(-alpha_i; K)`` itself, not a distance from a root.
+
+        Returns
+        -------
+        numpy.ndarray, one per iterate
+            The bound, in the unit of ``g`` (that of ``C_n``).
         """
         n = self.poly.degree
         floor = [np.max(np.polyval(np.abs(self.poly.coefficients(K)), np.abs(a)))
@@ -312,7 +447,20 @@ class RootShiftHistory:
 
 
 def component_labels(n_params: int, degree: int) -> list[str]:
-    """Names of the components of ``theta``: ``K1..KP, Re a1..Re an, Im a1..Im an``."""
+    """Names of the components of ``theta``.
+
+    Parameters
+    ----------
+    n_params : int
+        Number ``P`` of parameters.
+    degree : int
+        Degree ``n`` of the polynomial.
+
+    Returns
+    -------
+    list of str
+        ``K1..KP, Re a1..Re an, Im a1..Im an`` (length ``P + 2n``).
+    """
     return ([f"K{t + 1}" for t in range(n_params)]
             + [f"Re a{i + 1}" for i in range(degree)] + [f"Im a{i + 1}" for i in range(degree)])
 

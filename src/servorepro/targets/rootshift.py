@@ -318,6 +318,14 @@ def fig1(settings: dict[str, Any], entries: dict[str, dict[str, Any]]) -> Target
     return TargetResult(example1_table(hs), fig, obtained, notes, params)
 
 
+def _rises_note(rises: list[tuple[int, int, float]], standing: list[tuple[int, int]]) -> str:
+    """``g2 j3 ×1.40 (undone)``-style list of the rises of one case."""
+    if not rises:
+        return "no rise"
+    return ", ".join(f"g{i + 1} j{j} ×{f:.2f} ({'standing' if (i, j) in standing else 'undone'})"
+                     for i, j, f in rises)
+
+
 def _fig2_checks(ex1: dict[str, Any], hs: dict[str, RootShiftHistory],
                  entries: dict[str, dict[str, Any]]) -> tuple[dict[str, Any], dict[str, str]]:
     """Entries of cases (d)-(f): convergence, larger change of α3, decreasing g, stability."""
@@ -342,10 +350,10 @@ def _fig2_checks(ex1: dict[str, Any], hs: dict[str, RootShiftHistory],
         notes[eid] = (f"|Δα3|: ({at['case']}) {change(at['case']):.5f}, "
                       f"({at['compare_to']}) {change(at['compare_to']):.5f}")
     at = entries["ex1def_g_decreasing"]["at"]
-    rises = {c: hs[c].max_rise_factor(at["float_floor"]) for c in at["cases"]}
-    obtained["ex1def_g_decreasing"] = max(r[0] for r in rises.values())
+    standing = {c: hs[c].rises_not_undone() for c in at["cases"]}
+    obtained["ex1def_g_decreasing"] = sum(len(s) for s in standing.values())
     notes["ex1def_g_decreasing"] = "; ".join(
-        f"({c}) largest rise ×{r:.3g}, {n} rising steps" for c, (r, n) in rises.items())
+        f"({c}) " + _rises_note(hs[c].rises(), standing[c]) for c in at["cases"])
     for eid in ("ex1d_stable", "ex1e_stable", "ex1f_stable"):
         obtained[eid] = bool(np.all(hs[entries[eid]["at"]["case"]].alpha[-1].real > 0))
     return obtained, notes
