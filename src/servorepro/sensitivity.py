@@ -91,20 +91,36 @@ class LagLeadDesign:
 
     @property
     def K2(self) -> float:
-        """Compensator gain ``K2 = (K1' K2) / K1'`` for the given ``K1'``."""
+        """Compensator gain ``K2 = (K1' K2) / K1'`` for the given ``K1'`` (dimensionless,
+        as the normalised ``K1' = K1 / omega0^2`` and ``K1' K2``)."""
         return self.gain / self.K1
 
     @property
     def realisable(self) -> bool:
-        """True for a stable compensator pole and a left-half-plane zero."""
+        """True for a stable compensator pole and a left-half-plane zero
+        (``P3' > 0`` and ``alpha' > 0``)."""
         return bool(self.P3 > 0 and self.alpha > 0)
 
     @property
     def dominant_root(self) -> complex:
+        """Normalised dominant closed-loop root ``s_j' = -xi0 + j sqrt(1 - xi0^2)``
+        (unit ``omega0``)."""
         return dominant_root(self.xi0)
 
     def with_K1(self, K1: float) -> LagLeadDesign:
-        """The same loop for another ``K1'``: only ``K2`` changes (the chain fixes K1'K2)."""
+        """The same loop for another ``K1'``: only ``K2`` changes (the chain fixes K1'K2).
+
+        Parameters
+        ----------
+        K1 : float
+            Normalised plant gain ``K1' = K1 / omega0^2`` (dimensionless), > 0.
+
+        Returns
+        -------
+        LagLeadDesign
+            The design with ``K1`` replaced; every normalised pole, zero and ``K1'K2``
+            unchanged.
+        """
         _require_positive(K1=K1)
         return LagLeadDesign(self.P, K1, self.xi0, self.KVN, self.P3, self.q3, self.alpha,
                              self.gain)
