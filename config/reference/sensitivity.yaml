@@ -46,10 +46,11 @@ assumptions:
       and 1.1, the points within ±10 % of the printed boundary KVN = 1 that the test of an
       above/below-a-boundary claim requires; the claim entry uses every member below 1
       (0.6, 0.8, 0.9) and every member above 1 (1.1, 1.2, 1.4), none left out.
-    decides: [fig4.kvn_gt1_spread_exceeds_kvn_lt1]
+    decides: [fig4.kvn_gt1_varies_strongly, fig4.kvn_lt1_nearly_constant,
+              fig4.kvn_gt1_spread_exceeds_kvn_lt1]
   - id: a2_p_grid
     targets: [sensitivity_fig4]
-    parameter: "P' range of Fig. 4 and of its claim predicate"
+    parameter: "P' range of Fig. 4 and of its claim predicates"
     value: "0.01..2.0, 200 points; the claim is evaluated on every realisable point (P3' > 0 and α' > 0)"
     reason: >-
       The range of the lost figure is not printed, and the text restricts P' in no way
@@ -57,11 +58,33 @@ assumptions:
       grid's end 2.0 = 2 (2ξ0) includes the second (lag) branch P' > 1 of the design.
     readings: >-
       (A) whole realisable grid 0 < P' <= 2 (used); (B) only 0 < P' < 1 (plant pole below
-      ω0, the regime of both examples). The claim entry is evaluated on both and holds on
-      both. Spreads (max-min)/mean, KVN 0.6/0.8/0.9/1.0/1.1/1.2/1.4:
+      ω0, the regime of both examples). The contrast entry is evaluated on both and holds
+      on both. Spreads (max-min)/mean, KVN 0.6/0.8/0.9/1.0/1.1/1.2/1.4:
       (A) 0.062/0.478/0.565/0.620/0.659/0.687/0.712, (B) 0.062/0.083/0.107/0.136/0.183/
-      0.228/0.289 (KVN 0.6 is realisable only below P' = 1).
-    decides: [fig4.kvn_gt1_spread_exceeds_kvn_lt1]
+      0.228/0.289 (KVN 0.6 is realisable only below P' = 1). The reading decides
+      fig4.kvn_gt1_varies_strongly (A pass, B fails at KVN 1.1) and, with the boundary
+      point 0.9, fig4.kvn_lt1_nearly_constant fails on both: underdetermined for the first
+      (both shown in the notes).
+    decides: [fig4.kvn_gt1_varies_strongly, fig4.kvn_lt1_nearly_constant,
+              fig4.kvn_gt1_spread_exceeds_kvn_lt1]
+  - id: a3_fig4_thresholds
+    targets: [sensitivity_fig4]
+    parameter: "thresholds of 「変化が激しく」/「ほぼ一定」"
+    value: "nearly constant: spread (max-min)/mean <= 0.10; varies strongly: spread >= 0.20"
+    reason: >-
+      The seed prints no threshold, and the project's tolerance rule for "nearly constant"
+      asks for one stated with its reason: 0.10 = every value within ±5 % of the mean, the
+      customary engineering reading of 'practically constant'; 0.20 = twice that, so that
+      the two predicates do not touch (a curve between 10 % and 20 % is neither). They were
+      first set after the curves had been computed, so the outcomes are reported for every
+      threshold: on the whole realisable range (a2_p_grid, used) the spreads are 0.062,
+      0.478, 0.565 below KVN = 1 and 0.659, 0.687, 0.712 above it, so "nearly constant"
+      fails for every threshold below 0.565 and "varies strongly" passes for every
+      threshold up to 0.659; the thresholds pick no outcome there. On 0 < P' < 1 only
+      (0.062, 0.083, 0.107 and 0.183, 0.228, 0.289) both verdicts would hinge on the
+      thresholds (0.107 and 0.183 lie next to them): this reading is not used, and the
+      notes show it.
+    decides: [fig4.kvn_gt1_varies_strongly, fig4.kvn_lt1_nearly_constant]
   - id: a4_perturbation
     targets: [sensitivity_transient]
     parameter: "perturbation of the open-loop pole P"
@@ -378,6 +401,42 @@ entries:
       where: project cross-check (python-control pole computation)
     kind: derived
   # ---------------------------------------------------------- Fig. 4 claims (5. 結言)
+  - id: fig4.kvn_gt1_varies_strongly
+    target: sensitivity_fig4
+    quantity: >-
+      every KVN > 1 curve (1.1, 1.2, 1.4) has relative spread (max−min)/mean of |ds_j/dP|
+      >= 0.20 over its realisable points with 0 < P' <= 2
+    at: {KVN: [1.1, 1.2, 1.4], xi0: 0.5, P_range: [0.0, 2.0], min_spread: 0.20}
+    value: true
+    source:
+      where: 5. 結言
+      line: 317
+      quote: K_VN > 1 (K_V > ω0) の場合は Sensitivity の変化が激しく
+    kind: claim
+    note: >-
+      underdetermined between P' readings (assumption a2_p_grid): on 0 < P' < 1 only, the
+      boundary curve KVN = 1.1 has spread 0.183 < 0.20 and the entry would fail
+  - id: fig4.kvn_lt1_nearly_constant
+    target: sensitivity_fig4
+    quantity: >-
+      every KVN < 1 curve (0.6, 0.8, 0.9) has relative spread (max−min)/mean of |ds_j/dP|
+      <= 0.10 over its realisable points with 0 < P' <= 2
+    at: {KVN: [0.6, 0.8, 0.9], xi0: 0.5, P_range: [0.0, 2.0], max_spread: 0.10}
+    value: true
+    source:
+      where: 5. 結言
+      line: 317
+      quote: 一方 K_VN < 1 (K_V < ω0) の場合は変化が少なくほぼ一定になっている
+    kind: claim
+    expect: discrepancy
+    explanation: >-
+      Not reproduced as printed. On the whole realisable P' range the KVN = 0.8 and 0.9
+      curves vary by 48 % and 57 % (their lag branch P' > 1.39 resp. 1.13 falls to
+      |ds_j/dP| ≈ 0.34-0.36); only KVN = 0.6, realisable only below P' = 1, stays within
+      6 %. Restricted to 0 < P' < 1 (the other reading, a2_p_grid) the boundary curve
+      KVN = 0.9 still exceeds the 10 % bound (10.7 %, by a margin the threshold decides)
+      while 0.6 and 0.8 pass (6.2 %, 8.3 %). The spread grows smoothly with KVN on either
+      range (no change of behaviour at KVN = 1).
   - id: fig4.kvn_gt1_spread_exceeds_kvn_lt1
     target: sensitivity_fig4
     quantity: >-
@@ -394,7 +453,8 @@ entries:
     note: >-
       The seed prints no threshold for 「変化が激しく」 or 「ほぼ一定」, so the claim is tested
       as the contrast it states, without one: each curve above KVN = 1 varies more than each
-      curve below it. The absolute halves are not carried (not_carried, line 317). The
+      curve below it. The absolute halves are carried with the thresholds of assumption
+      a3_fig4_thresholds (fig4.kvn_gt1_varies_strongly, fig4.kvn_lt1_nearly_constant). The
       margin at the boundary is small on the whole range (0.659 at KVN 1.1 against 0.565 at
       0.9) and the spread grows smoothly with KVN on either range (no change of behaviour at
       KVN = 1); on the whole range the KVN 0.8 and 0.9 curves vary by 48 % and 57 %.
@@ -520,11 +580,5 @@ not_carried:
      reason: "introduces the lost analog-computer traces (size and sign of the change not printed: a4_perturbation)"}
   - {line: 311, quote: '0.016K の K に K1/100 を代入し', target: sensitivity_table_examples, category: duplicate,
      reason: "the rule K1' = 0.016 K1/100 repeats the K1' inconsistency carried by ex1.k1_prime_consistency / ex2.k1_prime_consistency"}
-  - {line: 317, quote: 'K_VN > 1 (K_V > ω0) の場合は Sensitivity の変化が激しく', target: sensitivity_fig4,
-     category: not-checkable,
-     reason: "the absolute half 'varies strongly' for KVN > 1: no threshold is printed and any number chosen now would be chosen after the spreads (0.659-0.712 on 0 < P' <= 2, 0.183-0.289 on 0 < P' < 1) are known; the contrast with KVN < 1 is carried threshold-free by fig4.kvn_gt1_spread_exceeds_kvn_lt1"}
-  - {line: 317, quote: '一方 K_VN < 1 (K_V < ω0) の場合は変化が少なくほぼ一定になっている', target: sensitivity_fig4,
-     category: not-checkable,
-     reason: "the absolute half 'little change, nearly constant' for KVN < 1: no threshold is printed (spreads 0.062/0.478/0.565 for KVN 0.6/0.8/0.9 on 0 < P' <= 2, 0.062/0.083/0.107 on 0 < P' < 1, known before any threshold could be set); the contrast with KVN > 1 is carried threshold-free by fig4.kvn_gt1_spread_exceeds_kvn_lt1"}
   - {line: 317, quote: 'Sensitivity による補償回路の設計は第2報でもって報告することにする', category: not-checkable,
      reason: "refers to a second report"}

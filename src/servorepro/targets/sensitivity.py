@@ -223,7 +223,7 @@ def compute_fig4(settings: dict[str, Any], entries: dict[str, dict[str, Any]]) -
     wanted = [(k, xi0) for k in cfg["KVN"]]
     for e in entries.values():
         at = e["at"]
-        for key in ("KVN_high", "KVN_low"):
+        for key in ("KVN", "KVN_high", "KVN_low"):
             wanted += [(k, at["xi0"]) for k in at.get(key, [])]
     curves = {}
     for KVN, xi in wanted:
@@ -272,20 +272,38 @@ def plot_fig4(data: Fig4Data, settings: dict[str, Any]) -> Figure:
 
 def _fig4_checks(data: Fig4Data, entries: dict[str, dict[str, Any]]
                  ) -> tuple[dict[str, Any], dict[str, str]]:
-    """Threshold-free comparison: on every P' range, the smallest spread among ``KVN_high``
-    exceeds the largest among ``KVN_low``."""
+    """Threshold entries (min_spread / max_spread) and the threshold-free comparison."""
+    full, below1 = [0.0, float(data.P_grid.max())], [0.0, 1.0]
+
+    def spreads_note(kvns: list[float], xi: float) -> str:
+        return "; ".join(f"{k:g}: all P' {data.spread(k, xi, full):.3f}, P'<1 "
+                         f"{data.spread(k, xi, below1):.3f}" for k in kvns)
+
     obtained: dict[str, Any] = {}
     notes: dict[str, str] = {}
     for eid, e in entries.items():
         at = e["at"]
-        verdicts = []
-        for P_range in at["P_ranges"]:
-            high = min(data.spread(k, at["xi0"], P_range) for k in at["KVN_high"])
-            low = max(data.spread(k, at["xi0"], P_range) for k in at["KVN_low"])
-            verdicts.append((P_range, high, low))
-        obtained[eid] = all(high > low for _, high, low in verdicts)
-        notes[eid] = "; ".join(f"{r[0]:g}<P'<={r[1]:g}: min high {hi:.3f} vs max low "
-                               f"{lo:.3f} (ratio {hi / lo:.2f})" for r, hi, lo in verdicts)
+        if "min_spread" in at or "max_spread" in at:
+            s = {k: data.spread(k, at["xi0"], at["P_range"]) for k in at["KVN"]}
+            if "min_spread" in at:
+                obtained[eid] = all(v >= at["min_spread"] for v in s.values())
+                margin = min(s.values()) - at["min_spread"]
+            else:
+                obtained[eid] = all(v <= at["max_spread"] for v in s.values())
+                margin = at["max_spread"] - max(s.values())
+            notes[eid] = (f"spread on {at['P_range'][0]:g} < P' <= {at['P_range'][1]:g}: "
+                          + ", ".join(f"{k:g}: {v:.3f}" for k, v in s.items())
+                          + f"; margin {margin:+.3f}; both readings: "
+                          + spreads_note(at["KVN"], at["xi0"]))
+        else:
+            verdicts = []
+            for P_range in at["P_ranges"]:
+                high = min(data.spread(k, at["xi0"], P_range) for k in at["KVN_high"])
+                low = max(data.spread(k, at["xi0"], P_range) for k in at["KVN_low"])
+                verdicts.append((P_range, high, low))
+            obtained[eid] = all(high > low for _, high, low in verdicts)
+            notes[eid] = "; ".join(f"{r[0]:g}<P'<={r[1]:g}: min high {hi:.3f} vs max low "
+                                   f"{lo:.3f} (ratio {hi / lo:.2f})" for r, hi, lo in verdicts)
     return obtained, notes
 
 
