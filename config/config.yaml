@@ -3,6 +3,11 @@
 
 results_dir: results
 
+# A local run starts one pre-imported job server (servorepro.jobserver) that forks a child
+# per job, so no job pays the 1-2.5 s of imports; false runs every job in its own process.
+# Cluster runs never use it.
+job_server: true
+
 # Bounds of the work this config may ask for, checked before anything runs: the values of
 # one list, and the cases of one computation (the product of its grids). Raise them for a
 # deliberate large run.

@@ -2,13 +2,11 @@
 
 from __future__ import annotations
 
-import copy
-import functools
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from .fileio import InputError, load_yaml, validate
+from .fileio import InputError, load_validated
 from .paths import CATALOG_PATH
 
 
@@ -31,41 +29,87 @@ class Item:
 
     @property
     def caption(self) -> str:
-        """Caption line for a figure: original number, Japanese caption, translation."""
+        """Caption line for a figure: original number, Japanese caption, translation.
+
+        Returns
+        -------
+        str
+            ``"<original> <caption_ja> — <caption_en>"``.
+        """
         ja = f" {self.caption_ja}" if self.caption_ja else ""
         return f"{self.original}{ja} — {self.caption_en}"
 
 
 def _read(path: str | Path) -> dict[str, Any]:
-    """The validated catalog file, read once per process while it is unchanged (a build
-    asks for it several times); callers get copies."""
-    path = Path(path).resolve()
-    stat = path.stat() if path.exists() else None
-    return _read_cached(path, stat.st_mtime_ns if stat else 0, stat.st_size if stat else 0)
-
-
-@functools.lru_cache(maxsize=4)
-def _read_cached(path: Path, mtime_ns: int, size: int) -> dict[str, Any]:
-    data = load_yaml(path)
-    validate(data, "catalog.schema.yaml", f"catalog {path}")
-    return data
+    """The validated catalog file (read once per process while it is unchanged)."""
+    return load_validated(path, "catalog.schema.yaml", f"catalog {path}")
 
 
 def load_documents(path: str | Path = CATALOG_PATH) -> dict[str, dict]:
-    """The catalog's ``documents`` section: seed, Japanese/English titles, spec files,
-    library code and builder modules."""
-    return copy.deepcopy(_read(path)["documents"])
+    """The catalog's ``documents`` section: seed, Japanese/English titles, specification files,
+    library code and builder modules.
+
+    Parameters
+    ----------
+    path : str or Path
+        The catalog file.
+
+    Returns
+    -------
+    dict
+        Document id -> its mapping.
+
+    Raises
+    ------
+    InputError
+        When the file is missing, not valid YAML or does not match the catalog schema.
+    """
+    return _read(path)["documents"]
 
 
 def load_steps(path: str | Path = CATALOG_PATH) -> dict[str, dict[str, Any]]:
     """The catalog's shared steps: name -> doc, config keys, output (relative to
-    results_dir), optional scatter key, resources."""
-    return copy.deepcopy(_read(path).get("steps", {}))
+    results_dir), optional scatter key, resources.
+
+    Parameters
+    ----------
+    path : str or Path
+        The catalog file.
+
+    Returns
+    -------
+    dict
+        Step name -> its mapping (empty when the catalog has no steps).
+
+    Raises
+    ------
+    InputError
+        When the file is missing, not valid YAML or does not match the catalog schema.
+    """
+    return _read(path).get("steps", {})
 
 
 def load_catalog(path: str | Path = CATALOG_PATH) -> dict[str, Item]:
-    """Return the catalog items keyed by target name, in document order."""
-    data = copy.deepcopy(_read(path))
+    """The catalog items keyed by target name, in document order.
+
+    Parameters
+    ----------
+    path : str or Path
+        The catalog file.
+
+    Returns
+    -------
+    dict of str to Item
+        Target name -> item.
+
+    Raises
+    ------
+    InputError
+        When the file does not match the schema, a step or item names an unknown document,
+        a target is given twice or does not start with ``<doc>_``, or an item uses an
+        unknown step.
+    """
+    data = _read(path)
     items: dict[str, Item] = {}
     documents = data["documents"]
     for name, step in data.get("steps", {}).items():
@@ -92,9 +136,27 @@ def load_catalog(path: str | Path = CATALOG_PATH) -> dict[str, Item]:
 
 
 def config_slice(section: dict[str, Any], keys: list[str]) -> dict[str, Any]:
-    """The part of a document's config section named by ``keys`` (dotted for nested keys,
-    ``"ch1_2.fig1_7"``), nested as in the section: what a builder receives, identically
-    from Snakemake and from ``servorepro build``."""
+    """The part of a document's config section named by ``keys``, nested as in the
+    section: what a builder receives, identically from Snakemake and from
+    ``servorepro build``.
+
+    Parameters
+    ----------
+    section : dict
+        The document's config section.
+    keys : list of str
+        Keys to keep, dotted for nested keys (``"ch1_2.fig1_7"``).
+
+    Returns
+    -------
+    dict
+        The selected keys with their parent mappings.
+
+    Raises
+    ------
+    InputError
+        When a key is not found or one of its parents is not a mapping.
+    """
     out: dict[str, Any] = {}
     for key in keys:
         *parents, leaf = key.split(".")

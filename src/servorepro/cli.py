@@ -9,11 +9,9 @@ from __future__ import annotations
 
 import os
 
-# One BLAS thread unless the user says otherwise (set before numpy is imported): the
-# matrices are small, and a multi-threaded BLAS made each fixed-level H-inf solve about
-# 45x slower in CPU; scripts/setup.sh sets the same for Snakemake runs.
-for _var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
-    os.environ.setdefault(_var, "1")
+from .jobs import one_blas_thread
+
+one_blas_thread()  # before numpy is imported; the Snakefile does the same for its jobs
 
 import argparse  # noqa: E402
 import contextlib  # noqa: E402

@@ -8,6 +8,7 @@ looks finished.
 from __future__ import annotations
 
 import contextlib
+import copy
 import functools
 import glob
 import math
@@ -82,7 +83,20 @@ def _first_alias(path: Path) -> yaml.MarkedYAMLError | None:
 
 
 def non_finite_numbers(data: Any, where: str = "") -> list[str]:
-    """Field paths of NaN/inf numbers in a parsed file (schema bounds are true for NaN)."""
+    """Field paths of NaN/inf numbers in a parsed file (schema bounds are true for NaN).
+
+    Parameters
+    ----------
+    data : Any
+        Parsed YAML (mappings, lists, scalars).
+    where : str
+        Path of ``data`` itself (``""`` at the top level).
+
+    Returns
+    -------
+    list of str
+        ``/``-separated field paths, in document order.
+    """
     if isinstance(data, float):
         return [] if math.isfinite(data) else [where or "<top level>"]
     if isinstance(data, dict):
@@ -96,9 +110,27 @@ def non_finite_numbers(data: Any, where: str = "") -> list[str]:
 
 
 def load_yaml(path: str | Path, strict: bool = True) -> Any:
-    """Read a YAML file, naming the file, line and column in the error. ``strict`` (the
-    default, for every user-edited input) refuses duplicate keys, aliases and non-finite
-    numbers; the project's own schemas are read with the plain safe loader."""
+    """Read a YAML file, naming the file, line and column in the error.
+
+    Parameters
+    ----------
+    path : str or Path
+        The file.
+    strict : bool
+        Refuse duplicate keys, aliases and non-finite numbers (the default, for every
+        user-edited input); the project's own schemas are read with the plain safe loader.
+
+    Returns
+    -------
+    Any
+        The parsed data.
+
+    Raises
+    ------
+    InputError
+        When the file is missing or not valid YAML, or (strict) has a duplicate key, an alias
+        or a NaN/infinite number.
+    """
     path = Path(path)
     loader = _StrictLoader if strict else _SafeBase
     try:
@@ -129,7 +161,19 @@ def _validator(schema_name: str) -> jsonschema.Draft202012Validator:
 def validate(data: Any, schema_name: str, what: str) -> None:
     """Validate ``data`` against ``workflow/schemas/<schema_name>``.
 
-    The error names the offending field (as a path) and what the schema allows.
+    Parameters
+    ----------
+    data : Any
+        Parsed data.
+    schema_name : str
+        Schema file in ``workflow/schemas/``.
+    what : str
+        How the error names the data (``"config config/config.yaml"``).
+
+    Raises
+    ------
+    InputError
+        Naming the offending fields (as paths, at most 10) and what the schema allows.
     """
     errors = sorted(_validator(schema_name).iter_errors(data),
                     key=lambda e: list(e.absolute_path))
@@ -139,6 +183,44 @@ def validate(data: Any, schema_name: str, what: str) -> None:
             field = "/".join(str(p) for p in err.absolute_path) or "<top level>"
             lines.append(f"  field '{field}': {_shorten(err.message)}")
         raise InputError(f"{what} does not match {schema_name}:\n" + "\n".join(lines))
+
+
+def load_validated(path: str | Path, schema_name: str, what: str) -> Any:
+    """A strict-loaded YAML file validated against ``schema_name``, read once per process
+    while the file is unchanged (same modification time and size); each call returns its
+    own copy.
+
+    Parameters
+    ----------
+    path : str or Path
+        The YAML file.
+    schema_name : str
+        Schema file in ``workflow/schemas/``.
+    what : str
+        How an error names the file (``"catalog config/catalog.yaml"``).
+
+    Returns
+    -------
+    Any
+        The parsed data (a fresh deep copy).
+
+    Raises
+    ------
+    InputError
+        When the file is missing, is not valid YAML or does not match the schema.
+    """
+    path = Path(path).resolve()
+    stat = path.stat() if path.exists() else None
+    key = (stat.st_mtime_ns, stat.st_size) if stat else (0, 0)
+    return copy.deepcopy(_validated_cached(path, *key, schema_name, what))
+
+
+@functools.lru_cache(maxsize=16)
+def _validated_cached(path: Path, mtime_ns: int, size: int, schema_name: str,
+                      what: str) -> Any:
+    data = load_yaml(path)
+    validate(data, schema_name, what)
+    return data
 
 
 def _shorten(text: str, limit: int = 300) -> str:
@@ -167,6 +249,16 @@ def atomic_path(path: str | Path) -> Iterator[Path]:
     Temporary files of ``path`` left by a killed writer are removed first (a failure
     removes its own): one writer per output is guaranteed by the lock that Snakemake and
     the CLI take, so such a file belongs to no running process.
+
+    Parameters
+    ----------
+    path : str or Path
+        The final file (its folder is created).
+
+    Yields
+    ------
+    Path
+        The temporary file to write (mode 0666 minus the umask).
     """
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
@@ -186,6 +278,14 @@ def atomic_path(path: str | Path) -> Iterator[Path]:
 
 
 def write_text(path: str | Path, text: str) -> None:
-    """Write ``text`` (UTF-8) to ``path`` atomically."""
+    """Write ``text`` (UTF-8) to ``path`` atomically.
+
+    Parameters
+    ----------
+    path : str or Path
+        The file.
+    text : str
+        Its content.
+    """
     with atomic_path(path) as tmp:
         tmp.write_text(text, encoding="utf-8")

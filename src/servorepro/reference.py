@@ -24,7 +24,7 @@ from typing import Any
 
 import pandas as pd
 
-from .fileio import InputError, load_yaml, validate
+from .fileio import InputError, load_validated
 
 OK_STATUSES = frozenset({"pass", "discrepancy"})
 AGREEMENT_KINDS = frozenset({"table", "text", "claim"})
@@ -44,22 +44,78 @@ class Reference:
     not_carried: list[dict[str, Any]] = field(default_factory=list)
 
     def for_target(self, target: str) -> list[dict[str, Any]]:
+        """The entries of one target, in file order.
+
+        Parameters
+        ----------
+        target : str
+            Target name.
+
+        Returns
+        -------
+        list of dict
+            Its reference entries.
+        """
         return [e for e in self.entries if e["target"] == target]
 
     def corrections_for(self, target: str) -> list[dict[str, Any]]:
+        """The corrections of the source that apply to one target.
+
+        Parameters
+        ----------
+        target : str
+            Target name.
+
+        Returns
+        -------
+        list of dict
+            The corrections naming ``target``.
+        """
         return [c for c in self.corrections if target in c["targets"]]
 
     def assumptions_for(self, target: str) -> list[dict[str, Any]]:
+        """The assumptions (values not printed) that apply to one target.
+
+        Parameters
+        ----------
+        target : str
+            Target name.
+
+        Returns
+        -------
+        list of dict
+            The assumptions naming ``target``.
+        """
         return [a for a in self.assumptions if target in a["targets"]]
 
 
 def load_reference(path: str | Path, targets: Iterable[str] | None = None) -> Reference:
-    """Load and validate a reference file (schema plus cross-field rules). With
-    ``targets`` (the catalog's), an entry, correction or assumption naming any other
-    target is refused: it would never be evaluated."""
+    """Load and validate a reference file (schema plus cross-field rules).
+
+    Parameters
+    ----------
+    path : str or Path
+        The reference file.
+    targets : iterable of str, optional
+        The catalog's targets (a catalog mapping also checks the document): an entry,
+        correction or assumption naming any other target is refused, as it would never be
+        evaluated.
+
+    Returns
+    -------
+    Reference
+        The parsed file.
+
+    Raises
+    ------
+    InputError
+        When the file does not match the schema, an id is given twice, a value or tolerance
+        is not finite, a numeric value is written as a string, a comparison does not fit its
+        value or lacks its tolerance, a target or the document is not in the catalog, or an
+        assumption decides unknown entries.
+    """
     path = Path(path)
-    data = load_yaml(path)
-    validate(data, "reference.schema.yaml", f"reference file {path}")
+    data = load_validated(path, "reference.schema.yaml", f"reference file {path}")
     entries = data["entries"]
     seen: set[str] = set()
     for entry in entries:
@@ -122,7 +178,18 @@ def _looks_numeric(text: str) -> bool:
 
 def comparison_of(entry: dict[str, Any]) -> str:
     """How an entry is compared: its ``compare`` field, else ``close`` for a number and
-    ``eq`` for anything else."""
+    ``eq`` for anything else.
+
+    Parameters
+    ----------
+    entry : dict
+        A reference entry.
+
+    Returns
+    -------
+    str
+        ``close``, ``le``, ``ge`` or ``eq``.
+    """
     if "compare" in entry:
         return entry["compare"]
     value = entry["value"]
@@ -130,7 +197,21 @@ def comparison_of(entry: dict[str, Any]) -> str:
 
 
 def agrees(entry: dict[str, Any], obtained: Any) -> bool:
-    """True when ``obtained`` satisfies the entry's comparison."""
+    """True when ``obtained`` satisfies the entry's comparison (never for NaN or a
+    non-number against a numeric comparison).
+
+    Parameters
+    ----------
+    entry : dict
+        A reference entry.
+    obtained : Any
+        The builder's value.
+
+    Returns
+    -------
+    bool
+        Agreement.
+    """
     compare = comparison_of(entry)
     expected = entry["value"]
     if compare == "eq":
@@ -153,7 +234,18 @@ def agrees(entry: dict[str, Any], obtained: Any) -> bool:
 
 
 def describe_tolerance(entry: dict[str, Any]) -> str:
-    """The tolerance of an entry in words, as the check file shows it."""
+    """The tolerance of an entry in words, as the check file shows it.
+
+    Parameters
+    ----------
+    entry : dict
+        A reference entry.
+
+    Returns
+    -------
+    str
+        ``exact``, ``<= x``, ``>= x``, ``abs x`` or ``rel x``.
+    """
     compare = comparison_of(entry)
     if compare == "eq":
         return "exact"
@@ -166,8 +258,23 @@ def describe_tolerance(entry: dict[str, Any]) -> str:
 
 
 def status_of(entry: dict[str, Any], obtained: Any, present: bool) -> str:
-    """Status of one entry: ``missing`` (not obtained), ``pass``/``fail`` for an entry
-    expected to pass, ``discrepancy``/``unexpected-pass`` for one expected not to."""
+    """Status of one entry.
+
+    Parameters
+    ----------
+    entry : dict
+        A reference entry.
+    obtained : Any
+        The builder's value (ignored when not ``present``).
+    present : bool
+        Whether the builder produced a value.
+
+    Returns
+    -------
+    str
+        ``missing`` (not obtained), ``pass``/``fail`` for an entry expected to pass,
+        ``discrepancy``/``unexpected-pass`` for one expected not to.
+    """
     if not present:
         return "missing"
     ok = agrees(entry, obtained)
@@ -178,7 +285,21 @@ def status_of(entry: dict[str, Any], obtained: Any, present: bool) -> str:
 
 def deviation(entry: dict[str, Any], obtained: Any) -> tuple[str, str]:
     """(obtained - expected, (obtained - expected)/|expected|) for numeric entries, so a
-    reader sees how close a pass or a discrepancy is; empty strings where not numeric."""
+    reader sees how close a pass or a discrepancy is.
+
+    Parameters
+    ----------
+    entry : dict
+        A reference entry.
+    obtained : Any
+        The builder's value.
+
+    Returns
+    -------
+    tuple of str
+        Both deviations formatted to 10 significant digits; empty strings where not
+        numeric (or the relative one when the expected value is 0).
+    """
     expected = entry["value"]
     if isinstance(expected, bool) or not isinstance(expected, int | float):
         return "", ""
@@ -205,8 +326,25 @@ def evaluate(entries: list[dict[str, Any]], obtained: dict[str, Any],
              notes: dict[str, str] | None = None) -> pd.DataFrame:
     """Compare obtained values with the reference entries of one target.
 
-    ``obtained`` must not hold ids that have no entry: a value computed for a check that
-    nobody declared is a bug in the builder (or a missing reference entry).
+    Parameters
+    ----------
+    entries : list of dict
+        The target's reference entries.
+    obtained : dict
+        Entry id -> the builder's value.
+    notes : dict of str to str, optional
+        Entry id -> a note of the builder, shown with the entry's explanation.
+
+    Returns
+    -------
+    pandas.DataFrame
+        One check row per entry, columns :data:`CHECK_COLUMNS`.
+
+    Raises
+    ------
+    InputError
+        When ``obtained`` holds ids that have no entry: a value computed for a check that
+        nobody declared is a bug in the builder (or a missing reference entry).
     """
     notes = notes or {}
     known = {e["id"] for e in entries}

@@ -38,6 +38,13 @@ properties:
     properties:
       max_points: {type: integer, minimum: 1, description: "cases of one computation (the product of its grids); default 500000"}
       max_items: {type: integer, minimum: 1, description: "values of one list; default 200"}
+  job_server:
+    description: >-
+      a local run forks each job from one pre-imported server process
+      (servorepro.jobserver) instead of starting a fresh interpreter per job; outputs are
+      the same either way
+    type: boolean
+    default: true
   results_dir:
     description: >-
       where outputs go: a relative path inside the working directory (no leading /, no
