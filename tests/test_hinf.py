@@ -94,6 +94,60 @@ def test_norm_rejects_bad_input() -> None:
         hinf_norm(ct.tf([1], [1, 1]))
 
 
+# ------------------------------------------------------------------ frequency response
+def sigma_per_frequency(sys: ct.StateSpace, s: np.ndarray) -> np.ndarray:
+    """``sigma_max(C (s I - A)^{-1} B + D)`` solved one point at a time (the reference)."""
+    a, b, c, d = (np.asarray(m, float) for m in (sys.A, sys.B, sys.C, sys.D))
+    n = a.shape[0]
+    return np.array([np.linalg.norm(d + c @ np.linalg.solve(si * np.eye(n) - a, b), 2)
+                     for si in s])
+
+
+def sigma_python_control(sys: ct.StateSpace, s: np.ndarray) -> np.ndarray:
+    """The same by python-control's evaluation (Laub's Hessenberg method, slycot tb05ad)."""
+    g = np.moveaxis(sys(s, squeeze=False), -1, 0)
+    return np.linalg.svd(g, compute_uv=False)[:, 0]
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_sigma_grid_batched_equals_per_frequency_and_python_control(seed: int) -> None:
+    rng = np.random.default_rng(300 + seed)
+    sys = random_stable(rng, int(rng.integers(2, 25)), int(rng.integers(1, 4)),
+                        int(rng.integers(1, 4)))
+    # More points than one batch (256) and a last, partial batch.
+    w = np.concatenate([[0.0], np.logspace(-3, 3, 600)])
+    grid = sigma_max_grid(sys, w)
+    np.testing.assert_allclose(grid, sigma_per_frequency(sys, 1j * w), rtol=1e-13, atol=0)
+    np.testing.assert_allclose(grid, sigma_python_control(sys, 1j * w), rtol=1e-9, atol=0)
+
+
+def test_sigma_grid_discrete_matches_python_control() -> None:
+    rng = np.random.default_rng(17)
+    sys = random_stable(rng, 6, 2, 3, dt=0.01)
+    w = np.linspace(0.0, np.pi / 0.01, 300)
+    z = np.exp(1j * w * 0.01)
+    grid = sigma_max_grid(sys, w)
+    np.testing.assert_allclose(grid, sigma_per_frequency(sys, z), rtol=1e-13, atol=0)
+    np.testing.assert_allclose(grid, sigma_python_control(sys, z), rtol=1e-9, atol=0)
+
+
+def test_sigma_grid_nan_only_at_a_pole() -> None:
+    # Integrator and a resonance: jw I - A is singular at w = 0 and w = 2 exactly; the
+    # other points of the same batch are still evaluated (|G| = |1/(jw) + 1/(4 - w^2)|).
+    g = ct.ss([[0.0, 0.0, 0.0], [0.0, 0.0, 1.0], [0.0, -4.0, 0.0]], [[1.0], [0.0], [1.0]],
+              [[1.0, 1.0, 0.0]], [[0.0]])
+    w = np.array([0.0, 0.5, 2.0, 3.0])
+    grid = sigma_max_grid(g, w)
+    assert np.isnan(grid[0]) and np.isnan(grid[2])
+    expect = np.abs(1.0 / (1j * w[[1, 3]]) + 1.0 / (4.0 - w[[1, 3]] ** 2))
+    np.testing.assert_allclose(grid[[1, 3]], expect, rtol=1e-12)
+
+
+def test_sigma_grid_static_gain() -> None:
+    g = ct.ss([], [], [], [[3.0, 4.0]])
+    np.testing.assert_allclose(sigma_max_grid(g, [0.0, 1.0, 1e3]), 5.0, rtol=1e-15)
+
+
 # ------------------------------------------------------------------ closed loop
 def test_closed_loop_matches_python_control_lft() -> None:
     rng = np.random.default_rng(7)

@@ -59,6 +59,7 @@ def is_stable(sys: ct.StateSpace) -> bool:
     Returns
     -------
     bool
+        True if every pole is strictly inside the stability region.
     """
     a = np.asarray(sys.A, float)
     if a.size == 0:
@@ -81,21 +82,110 @@ def _to_continuous(a, b, c, d):
     return ac, bc, cc, dc
 
 
-def _freqresp_sigma(a, b, c, d, omegas: NDArray) -> NDArray:
-    """Largest singular value of ``C (jw I - A)^{-1} B + D`` at each ``w``.
+# Frequencies per batched solve: bounds the temporary (chunk, n, n) complex stack.
+_CHUNK = 256
 
-    ``nan`` where ``jw I - A`` is numerically singular (a stable pole within rounding of
-    the axis, e.g. a near-integrator next to a pole at -1e9); callers skip those points.
+
+def _response(a: NDArray, b: NDArray, c: NDArray, d: NDArray, s: NDArray) -> NDArray:
+    """``C (s I - A)^{-1} B + D`` at every complex point of ``s``, one batched solve.
+
+    Parameters
+    ----------
+    a, b, c, d : ndarray
+        State-space matrices, shapes ``(n, n)``, ``(n, m)``, ``(p, n)``, ``(p, m)``.
+    s : ndarray, shape (k,)
+        Complex evaluation points (``j w`` in rad/s, or ``e^{j w dt}``).
+
+    Returns
+    -------
+    ndarray, shape (k, p, m)
+        The complex frequency response.
+
+    Raises
+    ------
+    numpy.linalg.LinAlgError
+        If ``s I - A`` is numerically singular at one of the points.
     """
     n = a.shape[0]
-    out = np.empty(len(omegas))
-    for i, w in enumerate(omegas):
+    if n == 0:
+        return np.broadcast_to(d.astype(complex), (len(s), *d.shape))
+    # The same elementwise operations and the same LAPACK solve per point as a loop over
+    # the points: the stacked results are identical to the per-point ones.
+    m = s[:, None, None] * np.eye(n) - a
+    return d + c @ np.linalg.solve(m, b)
+
+
+def _singular_values(a: NDArray, b: NDArray, c: NDArray, d: NDArray, s: NDArray) -> NDArray:
+    """Singular values of the response at each point of ``s``, in decreasing order.
+
+    Parameters
+    ----------
+    a, b, c, d : ndarray
+        State-space matrices, shapes ``(n, n)``, ``(n, m)``, ``(p, n)``, ``(p, m)``.
+    s : ndarray, shape (k,)
+        Complex evaluation points.
+
+    Returns
+    -------
+    ndarray, shape (k, min(p, m))
+        A row of ``nan`` where ``s I - A`` is numerically singular.
+    """
+    out = np.empty((len(s), min(d.shape)))
+    for lo in range(0, len(s), _CHUNK):
+        chunk = s[lo:lo + _CHUNK]
         try:
-            g = d + c @ np.linalg.solve(1j * w * np.eye(n) - a, b) if n else d
-            out[i] = np.linalg.norm(g, 2)
+            out[lo:lo + len(chunk)] = np.linalg.svd(_response(a, b, c, d, chunk),
+                                                    compute_uv=False)
         except np.linalg.LinAlgError:
-            out[i] = np.nan
+            # One singular point fails the whole batch: evaluate this chunk point by point.
+            for i, si in enumerate(chunk, start=lo):
+                try:
+                    out[i] = np.linalg.svd(_response(a, b, c, d, np.array([si]))[0],
+                                           compute_uv=False)
+                except np.linalg.LinAlgError:
+                    out[i] = np.nan
     return out
+
+
+def _sigma_at(a: NDArray, b: NDArray, c: NDArray, d: NDArray, s: NDArray) -> NDArray:
+    """Largest singular value of the response at each point of ``s``.
+
+    Parameters
+    ----------
+    a, b, c, d : ndarray
+        State-space matrices.
+    s : ndarray, shape (k,)
+        Complex evaluation points.
+
+    Returns
+    -------
+    ndarray, shape (k,)
+        ``sigma_max`` at each point (0 for an empty response); ``nan`` where ``s I - A``
+        is numerically singular.
+    """
+    sv = _singular_values(a, b, c, d, s)
+    return sv[:, 0] if sv.shape[1] else np.zeros(len(s))
+
+
+def _freqresp_sigma(a: NDArray, b: NDArray, c: NDArray, d: NDArray,
+                    omegas: NDArray) -> NDArray:
+    """Largest singular value of ``C (jw I - A)^{-1} B + D`` at each ``w``.
+
+    Parameters
+    ----------
+    a, b, c, d : ndarray
+        State-space matrices of a continuous-time system.
+    omegas : ndarray, shape (k,)
+        Frequencies [rad/s].
+
+    Returns
+    -------
+    ndarray, shape (k,)
+        ``sigma_max(G(jw))``; ``nan`` where ``jw I - A`` is numerically singular (a stable
+        pole within rounding of the axis, e.g. a near-integrator next to a pole at -1e9);
+        callers skip those points.
+    """
+    return _sigma_at(a, b, c, d, 1j * np.asarray(omegas, float))
 
 
 def sigma_max_grid(sys: ct.StateSpace, omega: ArrayLike) -> NDArray:
@@ -110,16 +200,14 @@ def sigma_max_grid(sys: ct.StateSpace, omega: ArrayLike) -> NDArray:
 
     Returns
     -------
-    ndarray
-        The largest singular value at each frequency.
+    ndarray, shape (len(omega),)
+        The largest singular value at each frequency; ``nan`` where the frequency is
+        numerically a pole (``jw I - A`` or ``e^{jw dt} I - A`` singular).
     """
     a, b, c, d = _abcd(sys)
     omega = np.atleast_1d(np.asarray(omega, float))
-    if sys.isdtime():
-        z = np.exp(1j * omega * sys.dt)
-        n = a.shape[0]
-        return np.array([np.linalg.norm(d + c @ np.linalg.solve(zi * np.eye(n) - a, b), 2)
-                         for zi in z])
+    if sys.isdtime(strict=True):
+        return _sigma_at(a, b, c, d, np.exp(1j * omega * sys.dt))
     return _freqresp_sigma(a, b, c, d, omega)
 
 
@@ -141,18 +229,12 @@ def _hamiltonian_crossings(a, b, c, d, gamma: float, tol: float) -> NDArray:
     if len(w) == 0:
         return w
     # Keep only frequencies where gamma really is a singular value (rejects stable or
-    # unstable poles of H that the floor let through, e.g. near s = 0).
-    keep = []
-    n = a.shape[0]
-    for wi in w:
-        try:
-            g = d + c @ np.linalg.solve(1j * wi * np.eye(n) - a, b)
-        except np.linalg.LinAlgError:
-            keep.append(False)
-            continue
-        sv = np.linalg.svd(g, compute_uv=False)
-        keep.append(np.min(np.abs(sv - gamma)) <= 1e-6 * gamma)
-    return w[np.asarray(keep)]
+    # unstable poles of H that the floor let through, e.g. near s = 0); a singular
+    # jw I - A (nan row) is no crossing.
+    sv = _singular_values(a, b, c, d, 1j * w)
+    with np.errstate(invalid="ignore"):
+        keep = np.min(np.abs(sv - gamma), axis=1) <= 1e-6 * gamma
+    return w[keep]
 
 
 def hinf_norm_peak(sys: ct.StateSpace, rtol: float = 1e-8,
@@ -256,6 +338,7 @@ def hinf_norm(sys: ct.StateSpace, rtol: float = 1e-8) -> float:
     Returns
     -------
     float
+        The H∞ norm (peak gain, in the system's units); ``inf`` if unstable.
 
     Examples
     --------
