@@ -1,20 +1,23 @@
-"""Benchmark: time per H∞ design, LMI vs checked Riccati (and python-control's hinfsyn).
+"""Benchmark: CPU time per H∞ design, LMI vs checked Riccati (and python-control's hinfsyn).
 
 For each plant (regular COMPleib plants, the literature cases and, when
 ``servorepro.railway`` is importable, the railway generalised plants of the four controller
 types at their Table 2 gammas and type 4 at the 1 ms gamma, with the configured vehicle and
-weights) this measures, in the same run,
+weights) this measures, in the same run and alternating the methods,
 
 - ``riccati``: :func:`servorepro.hinf.riccati_synthesis` (checked bisection, default rtol);
+  for the railway types 3/4 (``D21 = 0``, singular) on the regularised plant the pipeline
+  designs beside it (fictitious disturbance ``eps * shape`` on y3);
 - ``central``: one checked central controller at 1.01 x the optimum (what a sweep costs);
 - ``lmi``: :func:`servorepro.hinf.lmi_synthesis` (scaled, projection level + conditioned
   fixed-level solve, default back-off 1.01; certified, with its retries: ``lmi_variant`` is
   the numerical path that certified, ``lmi_solves`` the number of level minimisations);
 - ``hinfsyn``: ``control.hinfsyn`` (slycot sb10ad job 3), with its achieved norm recomputed.
 
-Each time is the minimum over ``--repeats`` runs (the machine is shared: the minimum is the
-least disturbed measurement). Ratios are against the checked Riccati bisection of the same
-plant in the same run. Usage::
+Each time is CPU time (``time.process_time``), the minimum over ``--repeats`` runs (the
+machine is shared: the minimum is the least disturbed measurement). Ratios are against the
+checked Riccati bisection of the same plant in the same run; every LMI time is recorded
+with its Riccati baseline through ``benchmarks/record.py``. Usage::
 
     python benchmarks/hinf_synthesis.py [--repeats 3] [--plants AC4,EB2] [--no-railway]
 """
@@ -33,8 +36,10 @@ import argparse  # noqa: E402
 import math  # noqa: E402
 import time  # noqa: E402
 import warnings  # noqa: E402
+from dataclasses import replace  # noqa: E402
 
 import control as ct  # noqa: E402
+from record import record  # noqa: E402  (benchmarks/record.py, this folder)
 
 from servorepro.hinf import closed_loop, hinf_norm, lmi_synthesis, riccati_synthesis  # noqa: E402
 from servorepro.hinf import compleib as cl  # noqa: E402
@@ -43,22 +48,31 @@ DEFAULT_PLANTS = ["AC4", "HE5", "NN13", "NN14", "EB1", "EB2", "EB3", "AC8",
                   "SGC97_ex7_p907", "BBMX07_example", "ROCjl_Gsyn3"]
 
 
-def _timed(fn, repeats: int):
-    best, out = math.inf, None
-    for _ in range(repeats):
-        t0 = time.perf_counter()
-        try:
-            out = fn()
-        except Exception as exc:  # report the failure in the table, keep benchmarking
-            out = exc
-        best = min(best, time.perf_counter() - t0)
+def _timed(fn):
+    """(CPU seconds, result or the exception raised) of one call."""
+    t0 = time.process_time()
+    try:
+        out = fn()
+    except Exception as exc:  # report the failure in the table, keep benchmarking
+        out = exc
+    return time.process_time() - t0, out
+
+
+def _alternating(fns: dict, repeats: int) -> tuple[dict, dict]:
+    """Least CPU time and last result of each function, the functions run in turn."""
+    best = dict.fromkeys(fns, math.inf)
+    out: dict = {}
+    for _ in range(repeats):  # alternate: every method sees the same load
+        for key, fn in fns.items():
+            t, out[key] = _timed(fn)
+            best[key] = min(best[key], t)
     return best, out
 
 
 def _plants(names: list[str], railway: bool):
     for name in names:
         b = cl.load_compleib(name) if name in cl.reference_gammas() else cl.load_misc_case(name)
-        yield name, b.plant, b.nmeas, b.ncon, b.gamma_ref
+        yield name, b.plant, b.nmeas, b.ncon, b.gamma_ref, b.plant
     if not railway:
         return
     try:
@@ -72,11 +86,17 @@ def _plants(names: list[str], railway: bool):
     cfg = load_config()["railway"]
     veh = rw.VehicleParameters(**cfg["vehicle"])
     weights = rw.Weights.from_config(cfg["weights"])
+    v = cfg["weights"]["y3_variant"]
+    regularised = replace(weights, noise={**weights.noise,
+                                          "y3": tuple(v["eps"] * x for x in v["shape"])})
     cases = [(t, cfg["design_gamma"][f"type{t}"]) for t in (1, 2, 3, 4)]
     cases.append((cfg["sampling"]["fig7"]["type"], cfg["sampling"]["fig7"]["gamma_1ms"]))
     for ctype, gamma in cases:
         gp = rw.generalized_plant(veh, ctype, gamma, weights)
-        yield f"railway_t{ctype}_g{gamma:g}", gp.system, gp.nmeas, gp.ncon, None
+        ric_w = weights if weights.has_noise(rw.controller_type(ctype).measured) \
+            else regularised
+        yield (f"railway_t{ctype}_g{gamma:g}", gp.system, gp.nmeas, gp.ncon, None,
+               rw.generalized_plant(veh, ctype, gamma, ric_w).system)
 
 
 def _fmt(x) -> str:
@@ -93,19 +113,24 @@ def main() -> None:
 
     cols = ("plant", "n", "gamma_ref", "ric_gamma", "lmi_gamma_opt", "lmi_gamma",
             "lmi_certified", "lmi_variant", "lmi_solves", "hinfsyn_claim",
-            "hinfsyn_achieved", "t_riccati_s", "t_central_s", "t_lmi_s", "t_hinfsyn_s",
+            "hinfsyn_achieved", "cpu_riccati_s", "cpu_central_s", "cpu_lmi_s", "cpu_hinfsyn_s",
             "lmi/riccati", "central/riccati", "hinfsyn/riccati")
     print(",".join(cols))
     ratios = []
-    for name, plant, nmeas, ncon, ref in _plants(args.plants.split(","), not args.no_railway):
-        t_r, ric = _timed(lambda p=plant, a=nmeas, b=ncon: riccati_synthesis(p, a, b),
-                          args.repeats)
+    for name, plant, nmeas, ncon, ref, ric_plant in _plants(args.plants.split(","),
+                                                            not args.no_railway):
+        t, out = _alternating({
+            "riccati": lambda p=ric_plant, a=nmeas, b=ncon: riccati_synthesis(p, a, b),
+            "lmi": lambda p=plant, a=nmeas, b=ncon: lmi_synthesis(p, a, b)}, args.repeats)
+        ric, lmi = out["riccati"], out["lmi"]
         ok = not isinstance(ric, Exception)
-        t_c, _ = _timed(lambda p=plant, a=nmeas, b=ncon, g=(1.01 * ric.gamma_certified
-                        if ok else 1.0): riccati_synthesis(p, a, b, gamma=g), args.repeats)
-        t_l, lmi = _timed(lambda p=plant, a=nmeas, b=ncon: lmi_synthesis(p, a, b),
-                          args.repeats)
-        t_h, hs = _timed(lambda p=plant, a=nmeas, b=ncon: ct.hinfsyn(p, a, b), args.repeats)
+        g_central = 1.01 * ric.gamma_certified if ok else 1.0
+        extra, hs_out = _alternating({
+            "central": lambda p=ric_plant, a=nmeas, b=ncon, g=g_central:
+                riccati_synthesis(p, a, b, gamma=g),
+            "hinfsyn": lambda p=plant, a=nmeas, b=ncon: ct.hinfsyn(p, a, b)}, args.repeats)
+        t.update(extra)
+        hs = hs_out["hinfsyn"]
         if isinstance(hs, Exception):
             h_claim = h_ach = "error"
         else:
@@ -117,13 +142,17 @@ def main() -> None:
                lmi.gamma if lmi_ok else "error", lmi.certified if lmi_ok else False,
                f'"{lmi.info["variant"]}"' if lmi_ok else "error",
                len(lmi.info["level_attempts"]) if lmi_ok else "", h_claim, h_ach,
-               t_r, t_c, t_l, t_h, t_l / t_r, t_c / t_r, t_h / t_r)
-        ratios.append(t_l / t_r)
-        print(",".join(_fmt(x) if isinstance(x, float) else str(x) for x in row))
+               t["riccati"], t["central"], t["lmi"], t["hinfsyn"], t["lmi"] / t["riccati"],
+               t["central"] / t["riccati"], t["hinfsyn"] / t["riccati"])
+        ratios.append(t["lmi"] / t["riccati"])
+        record(f"{name}: LMI design (CPU), against the checked Riccati bisection",
+               t["lmi"], t["riccati"])
+        print(",".join(_fmt(x) if isinstance(x, float) else str(x) for x in row), flush=True)
     if ratios:
         gm = math.exp(sum(math.log(r) for r in ratios) / len(ratios))
-        print(f"# geometric-mean time ratio LMI / checked Riccati: {gm:.3g} "
-              f"over {len(ratios)} plants (min of {args.repeats} runs each)")
+        record("geometric-mean CPU time ratio LMI / checked Riccati", gm, unit="")
+        print(f"# geometric-mean CPU time ratio LMI / checked Riccati: {gm:.3g}, max "
+              f"{max(ratios):.3g} over {len(ratios)} plants (least of {args.repeats} runs each)")
 
 
 if __name__ == "__main__":
