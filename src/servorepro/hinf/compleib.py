@@ -51,6 +51,7 @@ def has_data(root: str | Path | None = None) -> bool:
     Returns
     -------
     bool
+        True when ``plants/`` and both JSON reference files exist.
     """
     d = benchmark_dir(root)
     return ((d / "plants").is_dir() and (d / "compleib_reference_gammas.json").is_file()
@@ -129,6 +130,7 @@ def compleib_names(with_reference: bool = True, root: str | Path | None = None) 
     Returns
     -------
     list of str
+        Plant names (e.g. ``"AC4"``): in the reference file's order, else sorted.
     """
     if with_reference:
         return list(reference_gammas(root))
@@ -183,6 +185,7 @@ def misc_case_names(root: str | Path | None = None) -> list[str]:
     Returns
     -------
     list of str
+        The case names, in file order.
     """
     return list(_misc_cases(root))
 

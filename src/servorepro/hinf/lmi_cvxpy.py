@@ -33,6 +33,7 @@ class CvxpyProgram:
     Parameters
     ----------
     prob : cvxpy.Problem
+        The problem (objective and constraints).
     unknowns : dict of str to cvxpy.Variable or ndarray
         Named unknowns (constants, e.g. a zero ``Dh``, are returned as they are).
     minimises : str, optional
@@ -57,6 +58,8 @@ class CvxpyProgram:
         Returns
         -------
         status : str
+            cvxpy's status (``"optimal"``, ``"optimal_inaccurate"``, ...) or
+            ``"solver error (...)"``.
         values : dict of str to ndarray or float, or None
             The unknowns' values (``None`` when the solver returned none).
         seconds : float
@@ -86,10 +89,12 @@ class CvxpyProgram:
         x : dict
             From :meth:`solve`.
         name : str
+            An unknown's name (``"X"``, ``"g"``, ...).
 
         Returns
         -------
         ndarray or float
+            Its value: an array of the unknown's shape, a float for a scalar.
         """
         v = x[name]
         return float(v) if np.ndim(v) == 0 else v
@@ -100,10 +105,12 @@ class CvxpyProgram:
         Parameters
         ----------
         name : str
+            An unknown's name.
 
         Returns
         -------
         bool
+            True if the program has that unknown.
         """
         return name in self.unknowns
 
@@ -113,12 +120,16 @@ class CvxpyProgram:
         Parameters
         ----------
         x : dict
+            A solution from :meth:`solve`.
         name : str
+            An unknown's name.
         value : float or ndarray
+            Its new value (the unknown's shape).
 
         Returns
         -------
         dict
+            The modified copy (``x`` is unchanged).
         """
         return {**x, name: value}
 
@@ -203,7 +214,9 @@ def cov_min_problem(p: Partition, margin: float, feedthrough: bool) -> CvxpyProg
     Parameters
     ----------
     p : Partition
+        Plant blocks (``D22 = 0``), ``n`` states.
     margin : float
+        Strictness of the inequalities (absolute, in the LMI's units).
     feedthrough : bool
         Whether ``Dh`` is an unknown (else zero).
 
@@ -229,12 +242,15 @@ def fixed_level_problems(p: Partition, level: float, margin: float, beta_max: fl
     Parameters
     ----------
     p : Partition
+        Plant blocks (``D22 = 0``), ``n`` states.
     level : float
         The design level (closed-loop H∞ bound).
     margin : float
+        Strictness of the inequalities (absolute, in the LMI's units).
     beta_max : float
         Upper bound of ``b`` (``1 <= b``).
     feedthrough : bool
+        Whether ``Dh`` is an unknown (else zero).
 
     Returns
     -------

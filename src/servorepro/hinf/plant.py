@@ -110,6 +110,7 @@ def partition(plant: ct.StateSpace, nmeas: int, ncon: int) -> Partition:
     Returns
     -------
     Partition
+        The blocks ``A, B1, B2, C1, C2, D11, D12, D21, D22``.
 
     Raises
     ------

@@ -47,6 +47,7 @@ def is_regular(p: Partition, tol: float | None = None) -> bool:
     Returns
     -------
     bool
+        True if the Riccati (Glover–Doyle) formulae apply.
     """
     tol = math.sqrt(np.finfo(float).eps) if tol is None else tol
 
@@ -127,6 +128,8 @@ def central_controller(plant: ct.StateSpace, nmeas: int, ncon: int, gamma: float
     Returns
     -------
     HinfResult
+        The checked central controller; ``gamma_certified`` is the level ``gamma``,
+        ``gamma`` (the attribute) the recomputed closed-loop norm.
 
     Raises
     ------

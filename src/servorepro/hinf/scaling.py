@@ -59,6 +59,7 @@ def normalise_io(plant: ct.StateSpace, nmeas: int,
     Returns
     -------
     scaled : control.StateSpace
+        The plant with normalised control and measurement channels.
     unscale : callable
         Maps a controller of ``scaled`` to one of ``plant``.
     info : dict
@@ -109,6 +110,7 @@ def time_scale(plant: ct.StateSpace, w0: float | None = None, *, symmetric: bool
     Parameters
     ----------
     plant : control.StateSpace
+        Continuous-time generalised plant.
     w0 : float, optional
         Default :func:`typical_frequency` of ``A``.
     symmetric : bool, optional
@@ -185,6 +187,7 @@ def balance(plant: ct.StateSpace, max_cond: float = 1e4
     Returns
     -------
     scaled : control.StateSpace
+        The plant in the balancing state coordinates.
     unscale : callable
         The identity (state transformations do not change the controller).
     info : dict
@@ -266,6 +269,7 @@ def orthogonal_matrix(n: int, seed: int) -> NDArray:
     Returns
     -------
     ndarray, shape (n, n)
+        An orthogonal matrix (``Q Q^T = I``), the same for the same ``seed``.
     """
     if n == 0:
         return np.zeros((0, 0))
@@ -281,6 +285,7 @@ def rotate_states(plant: ct.StateSpace, seed: int
     Parameters
     ----------
     plant : control.StateSpace
+        Generalised plant.
     seed : int
         Seed of the rotation.
 
@@ -309,10 +314,12 @@ def schur_coordinates(plant: ct.StateSpace) -> tuple[ct.StateSpace, Unscale, dic
     Parameters
     ----------
     plant : control.StateSpace
+        Generalised plant.
 
     Returns
     -------
     transformed : control.StateSpace
+        ``(U^T A U, U^T B, C U, D)`` with ``U^T A U`` in real Schur form.
     unscale : callable
         The identity.
     info : dict
@@ -344,6 +351,7 @@ def scale_plant(plant: ct.StateSpace, nmeas: int, ncon: int, *, io: bool = True,
     Returns
     -------
     scaled : control.StateSpace
+        The scaled plant (same channel partition).
     unscale : callable
         Maps a controller designed for ``scaled`` to one for ``plant``.
     info : dict

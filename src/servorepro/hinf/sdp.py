@@ -42,10 +42,12 @@ def tr(x: NDArray) -> NDArray:
     Parameters
     ----------
     x : ndarray, shape (..., m, k)
+        A probe stack or a plain matrix.
 
     Returns
     -------
     ndarray, shape (..., k, m)
+        The transposed view.
     """
     return np.swapaxes(x, -1, -2)
 
@@ -61,6 +63,7 @@ def bmat(rows: list[list[NDArray]]) -> NDArray:
     Returns
     -------
     ndarray, shape (N, sum m_i, sum k_j)
+        The block matrix of every probe slice.
     """
     lead = next(b.shape[0] for r in rows for b in r if np.ndim(b) == 3)
     full = [[np.broadcast_to(b, (lead, *np.shape(b)[-2:])) for b in r] for r in rows]
@@ -109,7 +112,9 @@ class SDP:
         Parameters
         ----------
         name : str
+            A new unknown's name.
         n : int
+            Its dimension.
         """
         self._add(name, (n, n), True, n * (n + 1) // 2)
 
@@ -119,7 +124,9 @@ class SDP:
         Parameters
         ----------
         name : str
+            A new unknown's name.
         rows, cols : int
+            Its shape.
         """
         self._add(name, (rows, cols), False, rows * cols)
 
@@ -129,6 +136,7 @@ class SDP:
         Parameters
         ----------
         name : str
+            A new unknown's name.
         """
         self._add(name, (), False, 1)
 
@@ -183,6 +191,7 @@ class SDP:
         expr : ndarray, shape (N, m, m)
             ``F`` evaluated on the probes (symmetrised here).
         sense : {"<<", ">>"}
+            Negative (``<<``) or positive (``>>``) semidefinite.
         bound : float, optional
             The multiple of the identity on the right-hand side.
         """
@@ -205,7 +214,9 @@ class SDP:
         Parameters
         ----------
         name : str
+            A scalar unknown.
         lower, upper : float, optional
+            Its bounds (``None``: unbounded on that side).
         """
         k = self.blocks[name].start
         for sign, val in ((-1.0, lower), (1.0, upper)):
@@ -220,6 +231,7 @@ class SDP:
         Parameters
         ----------
         name : str
+            The scalar unknown to minimise.
         """
         self._objective = (name, 1.0)
 
@@ -229,6 +241,7 @@ class SDP:
         Parameters
         ----------
         name : str
+            The scalar unknown to maximise.
         """
         self._objective = (name, -1.0)
 
@@ -250,8 +263,11 @@ class SDP:
         Returns
         -------
         q : ndarray, shape (size,)
+            The linear objective.
         A : scipy.sparse.csc_matrix, shape (rows, size)
+            The constraint matrix.
         b : ndarray, shape (rows,)
+            The constraint offset (``b - A x`` in the cones).
         cones : list of (kind, dimension)
             ``("nonneg", rows)`` first, then one ``("psd", m)`` per LMI (``m x m``).
         """
@@ -306,10 +322,12 @@ class SDP:
         Parameters
         ----------
         name : str
+            An unknown's name.
 
         Returns
         -------
         bool
+            True if the program declares that unknown.
         """
         return name in self.blocks
 
@@ -319,12 +337,16 @@ class SDP:
         Parameters
         ----------
         x : ndarray, shape (size,)
+            A solution from :meth:`solve`.
         name : str
+            A scalar unknown.
         value : float
+            Its new value.
 
         Returns
         -------
         ndarray, shape (size,)
+            The modified copy (``x`` is unchanged).
         """
         out = np.array(x, float)
         out[self.blocks[name].start] = value
@@ -336,11 +358,14 @@ class SDP:
         Parameters
         ----------
         x : ndarray, shape (size,)
+            A solution from :meth:`solve`.
         name : str
+            An unknown's name.
 
         Returns
         -------
         ndarray of the declared shape, or float for a scalar
+            The unknown's value (a symmetric unknown filled in from its upper triangle).
         """
         b = self.blocks[name]
         if b.shape == ():
