@@ -50,3 +50,30 @@ def test_every_builder_is_catalogued_and_has_reference_entries():
         if doc not in references:
             references[doc] = load_reference(REFERENCE_DIR / f"{doc}.yaml")
         assert references[doc].for_target(name), f"{name} has no reference entries"
+
+
+def test_build_from_repo_runs_a_shared_step_once_per_step_folder(tmp_path, monkeypatch):
+    """`servorepro build a b` of two targets consuming one step runs the step once."""
+    import pandas as pd
+
+    from servorepro import pipeline
+
+    consumers = [t for t, item in load_catalog().items()
+                 if "railway_gamma_sweep" in (item.build or {}).get("steps", {}).values()]
+    assert len(consumers) >= 2
+    runs, seen = [], []
+
+    def fake_step(name, settings, outputs):
+        runs.append(name)
+        outputs[pipeline.STEP_OUTPUT].write_text("written once\n")
+
+    def fake_build(name, settings, reference, outputs, catalog_path=None, inputs=None):
+        seen.append({k: v.read_text() for k, v in inputs.items()})
+        return pd.DataFrame({"status": ["pass"]})
+
+    monkeypatch.setattr(pipeline, "run_step", fake_step)
+    monkeypatch.setattr(pipeline, "build_target", fake_build)
+    for name in consumers[:2]:
+        pipeline.build_from_repo(name, tmp_path / "results", step_dir=tmp_path / "steps")
+    assert "railway_gamma_sweep" in runs and len(runs) == len(set(runs))  # each step once
+    assert all(set(s.values()) == {"written once\n"} for s in seen) and len(seen) == 2

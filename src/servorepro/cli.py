@@ -19,6 +19,7 @@ import importlib.metadata  # noqa: E402
 import itertools  # noqa: E402
 import logging  # noqa: E402
 import sys  # noqa: E402
+import tempfile  # noqa: E402
 from collections.abc import Iterator  # noqa: E402
 from pathlib import Path  # noqa: E402
 
@@ -108,10 +109,12 @@ def main(argv: list[str] | None = None) -> int:
             return 0
         if args.command == "build":
             failed = 0
-            for name in args.targets:
-                with snakemake_lock(list(output_paths(name, args.results).values())):
-                    checks = build_from_repo(name, args.results)
-                failed += int((~checks["status"].isin(["pass", "discrepancy"])).sum())
+            # one step folder for the call: a step two targets consume runs once
+            with tempfile.TemporaryDirectory(prefix="servorepro-steps-") as steps:
+                for name in args.targets:
+                    with snakemake_lock(list(output_paths(name, args.results).values())):
+                        checks = build_from_repo(name, args.results, step_dir=steps)
+                    failed += int((~checks["status"].isin(["pass", "discrepancy"])).sum())
             return 1 if failed else 0
         return _ledger(args.results)
     except InputError as exc:

@@ -32,6 +32,8 @@ log = logging.getLogger(__name__)
 
 # What every target writes; the check file last (its presence means the target is complete).
 OUTPUT_EXTENSIONS = ("csv", "png", "svg", "meta.yaml", "check.csv")
+# The key of a step's one output file (its rule's named output, workflow/rules/steps.smk).
+STEP_OUTPUT = "sweep"
 
 
 def builders(doc: str | None = None,
@@ -169,13 +171,37 @@ def verdict(item: Item, checks: pd.DataFrame, reference: Reference) -> str:
 
 
 def build_from_repo(name: str, results_dir: str | Path = "results",
-                    config_path: str | Path = CONFIG_PATH) -> pd.DataFrame:
+                    config_path: str | Path = CONFIG_PATH,
+                    step_dir: str | Path | None = None) -> pd.DataFrame:
     """Build one target outside Snakemake, from the repository's config and reference.
 
     The builder gets exactly the config slice its rule passes (the catalog's ``build:``
     block), so the outputs are the same as Snakemake's. The shared steps it consumes are
     run first, into a temporary folder (a step output of a Snakemake run is never
     touched, and never taken without knowing whether it is up to date).
+
+    Parameters
+    ----------
+    name : str
+        Catalog target.
+    results_dir : str or Path
+        Where the target's files go (``<results_dir>/<doc>/<name>.*``).
+    config_path : str or Path
+        The config file.
+    step_dir : str or Path, optional
+        Folder for the step outputs, kept by the caller: a step already run there for
+        another target of the same call is reused (``servorepro build a b`` runs a step
+        both consume once). Without it, a temporary folder for this target only.
+
+    Returns
+    -------
+    pandas.DataFrame
+        The check rows (as in the ``.check.csv`` file).
+
+    Raises
+    ------
+    InputError
+        For an unknown target, a target without a builder, or an invalid config.
     """
     config = load_config(config_path)
     catalog = load_catalog()
@@ -184,16 +210,19 @@ def build_from_repo(name: str, results_dir: str | Path = "results",
     item = catalog[name]
     if not item.build:
         raise InputError(f"target '{name}' ({item.original}, {item.kind}) has no builder")
+    if step_dir is None:
+        with tempfile.TemporaryDirectory(prefix="servorepro-steps-") as tmp:
+            return build_from_repo(name, results_dir, config_path, tmp)
     steps = load_steps()
-    with tempfile.TemporaryDirectory(prefix="servorepro-steps-") as tmp:
-        inputs = {}
-        for input_name, step_name in item.build.get("steps", {}).items():
-            step = steps[step_name]
-            out = Path(tmp) / Path(step["output"]).name
+    inputs = {}
+    for input_name, step_name in item.build.get("steps", {}).items():
+        step = steps[step_name]
+        out = Path(step_dir) / step["output"]
+        if not out.exists():  # written atomically: present means complete
+            out.parent.mkdir(parents=True, exist_ok=True)
             run_step(step_name, config_slice(config[step["doc"]], step["config"]),
-                     {"sweep": out})
-            inputs[input_name] = out
-        return build_target(name, config_slice(config[item.doc], item.build["config"]),
-                            REFERENCE_DIR / f"{item.doc}.yaml",
-                            output_paths(name, results_dir, item.doc),
-                            inputs=inputs)
+                     {STEP_OUTPUT: out})
+        inputs[input_name] = out
+    return build_target(name, config_slice(config[item.doc], item.build["config"]),
+                        REFERENCE_DIR / f"{item.doc}.yaml",
+                        output_paths(name, results_dir, item.doc), inputs=inputs)

@@ -6,7 +6,7 @@ from pathlib import Path
 
 from servorepro.catalog import config_slice, load_catalog, load_documents, load_steps
 from servorepro.fileio import write_text
-from servorepro.pipeline import output_paths
+from servorepro.pipeline import STEP_OUTPUT, output_paths
 from servorepro.reference import load_reference
 from servorepro.report import FILE_LABELS, LEDGER_SUBCATEGORY, subcategory
 

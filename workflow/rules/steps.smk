@@ -26,7 +26,7 @@ for _name, _step in STEPS.items():
         input:
             code=code_fingerprint(_step["doc"]),
         output:
-            sweep=_chunk_file if _chunks is not None else STEP_OUTPUTS[_name],
+            **{STEP_OUTPUT: _chunk_file if _chunks is not None else STEP_OUTPUTS[_name]},
         log:
             f"logs/{_step['doc']}/{_name}"
             + ("_{chunk}" if _chunks is not None else "")
