@@ -55,6 +55,12 @@ steps:
     output: railway/steps/gamma_sweep.csv
     mem_mb: 2000
     runtime: 20
+  railway_designs:
+    doc: railway
+    config: [vehicle, weights, backoff, methods, design_gamma, sampling.fig7, mass.type, mass.gamma, mass.design_m2, mass.roll_inertia]
+    output: railway/steps/designs.json
+    mem_mb: 1000
+    runtime: 10
 items:
   # ------------------------------------------------------------------ hydraulic (000)
   - target: hydraulic_fig1
@@ -1077,7 +1083,7 @@ items:
     doc: railway
     original: "Fig. 6"
     kind: experimental
-    build: {config: [vehicle, weights, backoff, methods, design_gamma, frequency_hz, fig6, sampling], mem_mb: 1000, runtime: 10}
+    build: {config: [vehicle, weights, backoff, methods, design_gamma, frequency_hz, fig6, sampling], steps: {designs: railway_designs}, mem_mb: 1000, runtime: 10}
     caption_ja: ""
     caption_en: "Effect of weighting function ((a) types 1 and 2, (b) types 3 and 4)"
     source: "seed line ~206 (text lines ~202, ~215); spec 004_railway_hinf.md §Figures and tables"
@@ -1086,7 +1092,7 @@ items:
     doc: railway
     original: "Fig. 7"
     kind: experimental
-    build: {config: [vehicle, weights, backoff, methods, design_gamma, frequency_hz, fig6, sampling], steps: {sweep: railway_gamma_sweep}, mem_mb: 1000, runtime: 10}
+    build: {config: [vehicle, weights, backoff, methods, design_gamma, frequency_hz, fig6, sampling], steps: {sweep: railway_gamma_sweep, designs: railway_designs}, mem_mb: 1000, runtime: 10}
     caption_ja: ""
     caption_en: "Effect of the sampling period on the control performance (type 4)"
     source: "not captioned in seed; described in text lines ~218, ~231–233; spec 004_railway_hinf.md §Figures and tables"
@@ -1095,7 +1101,7 @@ items:
     doc: railway
     original: "Fig. 8"
     kind: experimental
-    build: {config: [vehicle, weights, backoff, methods, frequency_hz, mass, sampling], mem_mb: 1000, runtime: 10}
+    build: {config: [vehicle, weights, backoff, methods, frequency_hz, mass, sampling], steps: {designs: railway_designs}, mem_mb: 1000, runtime: 10}
     caption_ja: ""
     caption_en: "Effect of sprung mass variation"
     source: "seed line ~240 (text lines ~235–238); spec 004_railway_hinf.md §Figures and tables"
@@ -1104,7 +1110,7 @@ items:
     doc: railway
     original: "Fig. 9"
     kind: computed
-    build: {config: [vehicle, weights, backoff, methods, mass, fig9], mem_mb: 1000, runtime: 10}
+    build: {config: [vehicle, weights, backoff, methods, mass, fig9], steps: {designs: railway_designs}, mem_mb: 1000, runtime: 10}
     caption_ja: ""
     caption_en: "Relation between mass ratio and α_cm"
     source: "seed line ~249 (text lines ~244–252); spec 004_railway_hinf.md §Figures and tables"
@@ -1113,7 +1119,7 @@ items:
     doc: railway
     original: "Fig. 10"
     kind: computed
-    build: {config: [vehicle, weights, backoff, methods, mass, fig9, lqg], mem_mb: 1000, runtime: 10}
+    build: {config: [vehicle, weights, backoff, methods, mass, fig9, lqg], steps: {designs: railway_designs}, mem_mb: 1000, runtime: 10}
     caption_ja: ""
     caption_en: "Relation between mass ratio and α_max"
     source: "seed line ~266 (appendix text line ~282); spec 004_railway_hinf.md §Figures and tables"
@@ -1131,7 +1137,7 @@ items:
     doc: railway
     original: "Table 2"
     kind: table
-    build: {config: [vehicle, weights, backoff, methods, design_gamma], mem_mb: 1000, runtime: 10}
+    build: {config: [vehicle, weights, backoff, methods, design_gamma], steps: {designs: railway_designs}, mem_mb: 1000, runtime: 10}
     caption_ja: ""
     caption_en: "Value of γ for designing controller"
     source: "seed lines ~222–224; spec 004_railway_hinf.md §Figures and tables"

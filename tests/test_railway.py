@@ -10,6 +10,9 @@ import pytest
 from scipy.integrate import solve_ivp
 
 from servorepro import railway as rw
+from servorepro.catalog import config_slice, load_catalog, load_steps
+from servorepro.paths import REFERENCE_DIR
+from servorepro.pipeline import build_target, output_paths, run_step
 from servorepro.railway.analysis import measurement_matrix
 from servorepro.reference import OK_STATUSES
 
@@ -38,6 +41,37 @@ def _hinf_available() -> bool:
 
 
 needs_hinf = pytest.mark.skipif(not _hinf_available(), reason="servorepro.hinf not available")
+
+
+@pytest.fixture(scope="session")
+def railway_built(config, results_dir, tmp_path_factory):
+    """Build a railway target once per session with the outputs of the steps it consumes
+    (each step run once, into a temp folder) and return its check table."""
+    steps, catalog = load_steps(), load_catalog()
+    steps_dir = tmp_path_factory.mktemp("railway_steps")
+    step_files: dict = {}
+    cache: dict = {}
+
+    def step_file(name: str):
+        if name not in step_files:
+            out = steps_dir / steps[name]["output"].rsplit("/", 1)[-1]
+            run_step(name, config_slice(config["railway"], steps[name]["config"]),
+                     {"sweep": out})
+            step_files[name] = out
+        return step_files[name]
+
+    def build(name: str):
+        if name not in cache:
+            item = catalog[name]
+            inputs = {k: step_file(s) for k, s in item.build.get("steps", {}).items()}
+            cache[name] = build_target(name, config_slice(config["railway"],
+                                                          item.build["config"]),
+                                       REFERENCE_DIR / "railway.yaml",
+                                       output_paths(name, results_dir, "railway"),
+                                       inputs=inputs)
+        return cache[name]
+
+    return build
 
 
 # ------------------------------------------------------------------ plant
@@ -437,8 +471,8 @@ def test_fast_targets_check(built, name):
 @needs_hinf
 @pytest.mark.parametrize("name", ["railway_table2", "railway_fig6", "railway_fig8",
                                   "railway_fig9", "railway_fig10"])
-def test_synthesis_targets_check(built, name):
-    checks = built(name)
+def test_synthesis_targets_check(railway_built, name):
+    checks = railway_built(name)
     assert set(checks["status"]) <= OK_STATUSES, checks[~checks["status"].isin(OK_STATUSES)]
 
 

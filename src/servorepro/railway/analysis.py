@@ -19,7 +19,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 from scipy.optimize import brentq
 
-from .plant import STATE_NAMES, VehicleParameters, state_space_plant
+from .plant import STATE_NAMES, VehicleParameters, plant_matrices, state_space_plant
 from .weights import MEASUREMENTS
 
 
@@ -37,23 +37,51 @@ def measurement_matrix(measured: str) -> NDArray:
     return np.eye(6)[[STATE_NAMES.index(n) for n in MEASUREMENTS[measured]]]
 
 
+def _loop_matrices(A: NDArray, B: NDArray, K: tuple[NDArray, NDArray, NDArray, NDArray],
+                   Cy: NDArray) -> tuple[NDArray, NDArray]:
+    """State and disturbance matrices of the plant ``(A, [B1 B2])`` closed with ``u = K y``,
+    ``y = Cy x`` (positive feedback), states ``[x; x_K]``."""
+    B1, B2 = B[:, :1], B[:, 1:]
+    Ak, Bk, Ck, Dk = K
+    nk = Ak.shape[0]
+    Acl = np.block([[A + B2 @ Dk @ Cy, B2 @ Ck], [Bk @ Cy, Ak]])
+    return Acl, np.vstack([B1, np.zeros((nk, 1))])
+
+
+def _controller(K: ct.StateSpace, measured: str) -> tuple[NDArray, ...]:
+    """``A, B, C, D`` of ``K`` and the measurement matrix, the sizes checked."""
+    Cy = measurement_matrix(measured)
+    Ak, Bk, Ck, Dk = _abcd(K)
+    if Bk.shape[1] != Cy.shape[0] or Ck.shape[0] != 1:
+        raise ValueError(f"K must map the {Cy.shape[0]} measurements of {measured} to one "
+                         f"input, got {K.ninputs} inputs and {K.noutputs} outputs")
+    return Ak, Bk, Ck, Dk, Cy
+
+
 def closed_loop(vehicle: VehicleParameters, K: ct.StateSpace, measured: str) -> ct.StateSpace:
     """Continuous closed loop ``w -> [x0; u]`` with ``u = K y`` (positive feedback).
 
     The vehicle has no feedthrough to the accelerations (they are states), so the loop is
     well posed for any ``D_K``.
+
+    Parameters
+    ----------
+    vehicle : VehicleParameters
+        The vehicle.
+    K : control.StateSpace
+        Continuous controller ``y -> u``.
+    measured : str
+        ``"y2"`` or ``"y3"``: the accelerations ``K`` reads.
+
+    Returns
+    -------
+    control.StateSpace
+        Input ``w`` [m/s], outputs the six vehicle states and ``u``.
     """
-    Cy = measurement_matrix(measured)
-    veh = state_space_plant(vehicle)
-    A, B = np.asarray(veh.A), np.asarray(veh.B)
-    B1, B2 = B[:, :1], B[:, 1:]
-    Ak, Bk, Ck, Dk = _abcd(K)
-    if Bk.shape[1] != Cy.shape[0] or Ck.shape[0] != 1:
-        raise ValueError(f"K must map the {Cy.shape[0]} measurements of {measured} to one "
-                         f"input, got {K.ninputs} inputs and {K.noutputs} outputs")
-    nk = Ak.shape[0]
-    Acl = np.block([[A + B2 @ Dk @ Cy, B2 @ Ck], [Bk @ Cy, Ak]])
-    Bcl = np.vstack([B1, np.zeros((nk, 1))])
+    *k, Cy = _controller(K, measured)
+    Acl, Bcl = _loop_matrices(*plant_matrices(vehicle), tuple(k), Cy)
+    Ck, Dk = k[2], k[3]
+    nk = k[0].shape[0]
     Ccl = np.vstack([np.hstack([np.eye(6), np.zeros((6, nk))]), np.hstack([Dk @ Cy, Ck])])
     return ct.ss(Acl, Bcl, Ccl, np.zeros((7, 1)), inputs=["w"],
                  outputs=list(STATE_NAMES) + ["u"])
@@ -95,35 +123,82 @@ def open_loop(vehicle: VehicleParameters) -> ct.StateSpace:
 
 def mass_sweep(vehicle: VehicleParameters, K: ct.StateSpace, measured: str,
                ratios: ArrayLike, roll_inertia: str = "fixed") -> NDArray:
-    """``alpha_cm`` of the loop with the controller fixed and the body mass ``ratio * m2``."""
-    return np.array([spectral_abscissa(closed_loop(
-        vehicle.with_body_mass(r * vehicle.m2, roll_inertia), K, measured))
-        for r in np.asarray(ratios, dtype=float)])
+    """``alpha_cm`` of the loop with the controller fixed and the body mass ``ratio * m2``.
+
+    Parameters
+    ----------
+    vehicle : VehicleParameters
+        The vehicle ``K`` was designed for (its ``m2`` is the ratio 1).
+    K : control.StateSpace
+        Continuous controller ``y -> u``.
+    measured : str
+        ``"y2"`` or ``"y3"``.
+    ratios : array_like
+        Body-mass ratios [-] (> 0).
+    roll_inertia : {"fixed", "scaled"}
+        Whether the roll inertia stays or scales with the mass
+        (:meth:`VehicleParameters.with_body_mass`).
+
+    Returns
+    -------
+    ndarray
+        Largest real part of the closed-loop poles [1/s] per ratio (one batched
+        eigenvalue computation).
+    """
+    *k, Cy = _controller(K, measured)
+    r = np.asarray(ratios, dtype=float).ravel()
+    if r.size == 0:
+        return np.zeros(0)
+    mats = np.stack([_loop_matrices(*plant_matrices(
+        vehicle.with_body_mass(x * vehicle.m2, roll_inertia)), tuple(k), Cy)[0] for x in r])
+    return np.linalg.eigvals(mats).real.max(axis=1)
 
 
 def stability_range(vehicle: VehicleParameters, K: ct.StateSpace, measured: str,
                     roll_inertia: str = "fixed", lo: float = 0.01, hi: float = 20.0,
                     num: int = 200) -> tuple[float, float]:
-    """Mass-ratio interval around 1 on which the loop is stable (bracketed on a log grid
-    ``[lo, hi]``, then refined with Brent's method). An end without a crossing is returned
-    as the grid end (``lo`` or ``hi``); ``(nan, nan)`` when the nominal loop is unstable."""
+    """Mass-ratio interval around 1 on which the loop is stable.
+
+    Bracketed on a log grid of ``num`` points from 1 to ``lo`` and from 1 to ``hi``, then
+    refined by Brent's method (``xtol`` 1e-6).
+
+    Parameters
+    ----------
+    vehicle, K, measured, roll_inertia
+        As in :func:`mass_sweep`.
+    lo, hi : float
+        Smallest and largest mass ratio searched [-] (``lo < 1 < hi``).
+    num : int
+        Grid points on each side of 1.
+
+    Returns
+    -------
+    tuple of float
+        Lower and upper mass-ratio limit [-]; an end without a crossing is returned as the
+        grid end (``lo`` or ``hi``); ``(nan, nan)`` when the nominal loop is unstable.
+    """
     def alpha(r: float) -> float:
-        return mass_sweep(vehicle, K, measured, [r], roll_inertia)[0]
+        return float(mass_sweep(vehicle, K, measured, [r], roll_inertia)[0])
 
     if alpha(1.0) >= 0:
         return (np.nan, np.nan)
-    down = np.geomspace(1.0, lo, num)
-    up = np.geomspace(1.0, hi, num)
-    return (_first_crossing(alpha, down, lo), _first_crossing(alpha, up, hi))
+    ends = []
+    for end in (lo, hi):
+        grid = np.geomspace(1.0, end, num)
+        values = mass_sweep(vehicle, K, measured, grid[1:], roll_inertia)
+        ends.append(_first_crossing(alpha, grid, values, end))
+    return ends[0], ends[1]
 
 
-def _first_crossing(fn: Callable[[float], float], grid: NDArray, end: float) -> float:
-    prev = grid[0]
-    for r in grid[1:]:
-        if fn(r) >= 0:
-            return float(brentq(fn, prev, r, xtol=1e-6))
-        prev = r
-    return float(end)
+def _first_crossing(fn: Callable[[float], float], grid: NDArray, values: NDArray,
+                    end: float) -> float:
+    """Root of ``fn`` by Brent's method between the last grid point with ``fn < 0`` and the
+    first one with ``fn >= 0`` (``values = fn(grid[1:])``); ``end`` without a crossing."""
+    hit = np.flatnonzero(values >= 0)
+    if hit.size == 0:
+        return float(end)
+    k = int(hit[0]) + 1
+    return float(brentq(fn, grid[k - 1], grid[k], xtol=1e-6))
 
 
 # ---------------------------------------------------------------------- sampled data
@@ -159,13 +234,9 @@ def sampled_closed_loop(vehicle: VehicleParameters, Kd: ct.StateSpace,
     if not Kd.isdtime(strict=True):
         raise ValueError("Kd must be a discrete-time controller (control.StateSpace with dt)")
     Ts = float(Kd.dt)
-    A, B = zoh_vehicle(vehicle, Ts)
-    Cy = measurement_matrix(measured)
-    B1, B2 = B[:, :1], B[:, 1:]
-    Ak, Bk, Ck, Dk = _abcd(Kd)
-    nk = Ak.shape[0]
-    Acl = np.block([[A + B2 @ Dk @ Cy, B2 @ Ck], [Bk @ Cy, Ak]])
-    Bcl = np.vstack([B1, np.zeros((nk, 1))])
+    *k, Cy = _controller(Kd, measured)
+    Acl, Bcl = _loop_matrices(*zoh_vehicle(vehicle, Ts), tuple(k), Cy)
+    nk = k[0].shape[0]
     Ccl = np.hstack([np.eye(6), np.zeros((6, nk))])
     return ct.ss(Acl, Bcl, Ccl, np.zeros((6, 1)), Ts)
 

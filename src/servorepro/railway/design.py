@@ -36,7 +36,7 @@ class HinfDesign:
 
 def design_hinf(vehicle: VehicleParameters, ctype: int, gamma: float, weights: Weights,
                 method: Literal["riccati", "lmi"] = "riccati",
-                backoff: float = 1.01) -> HinfDesign:
+                backoff: float = 1.01, lmi_backend: str = "cvxpy") -> HinfDesign:
     """Near-optimal H-infinity controller of type ``ctype`` at the weight gain ``gamma``.
 
     ``method="riccati"``: the optimal level by the checked bisection, then the central
@@ -46,6 +46,29 @@ def design_hinf(vehicle: VehicleParameters, ctype: int, gamma: float, weights: W
     The Riccati method needs ``D21`` of full row rank: a measurement set without
     fictitious disturbances (``weights.noise[...] == ()``, types 3/4 as printed) is
     refused; design it by the LMI or give ``weights`` a regularising noise.
+
+    Parameters
+    ----------
+    vehicle : VehicleParameters
+        The vehicle the controller is designed for.
+    ctype : int
+        Table 1 type (1-4).
+    gamma : float
+        The paper's weight gain ``gamma`` [-] (inverse gain of the body weights).
+    weights : Weights
+        The weights.
+    method : {"riccati", "lmi"}
+        The synthesis.
+    backoff : float
+        Factor >= 1 above the optimal level at which the controller is built.
+    lmi_backend : {"cvxpy", "direct"}
+        How the LMIs reach the solver (:func:`servorepro.hinf.lmi_synthesis`); both give
+        a certified controller at the same level, not necessarily the same controller.
+
+    Returns
+    -------
+    HinfDesign
+        The controller with the optimal and achieved levels [-].
 
     Raises
     ------
@@ -74,7 +97,7 @@ def design_hinf(vehicle: VehicleParameters, ctype: int, gamma: float, weights: W
     else:
         from ..hinf import lmi_synthesis
 
-        res = lmi_synthesis(gp.system, gp.nmeas, gp.ncon, backoff=backoff)
+        res = lmi_synthesis(gp.system, gp.nmeas, gp.ncon, backoff=backoff, backend=lmi_backend)
         gamma_opt = float(res.info["gamma_opt"])  # the LMI optimum; design at backoff x it
         timings = {}
     timings.update(res.timings)

@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, replace
+from functools import lru_cache
 from typing import Literal
 
 import control as ct
@@ -90,14 +91,21 @@ def system_matrices(p: VehicleParameters) -> tuple[NDArray, NDArray, NDArray, ND
     return M, C, K, F, G
 
 
-def state_space_plant(p: VehicleParameters) -> ct.StateSpace:
-    """Velocity-acceleration state form (5): inputs ``[w, u]``, outputs the six states.
+@lru_cache(maxsize=256)
+def plant_matrices(p: VehicleParameters) -> tuple[NDArray, NDArray]:
+    """State and input matrices of the velocity-acceleration state form (5).
+
+    Parameters
+    ----------
+    p : VehicleParameters
+        The vehicle.
 
     Returns
     -------
-    control.StateSpace
-        ``A0, [B01 B02], I6, 0``; the derivative of the second-order model with the
-        cylinder law differentiated, ``A_s p' = -c v_P' + u``.
+    A : ndarray
+        State matrix (6, 6) [1/s, 1/s^2 in the acceleration rows], read-only.
+    B : ndarray
+        Input matrix (6, 2) of ``[w, u]``, read-only (cached per vehicle).
     """
     M, C, K, F, G = system_matrices(p)
     Minv = np.linalg.inv(M)
@@ -110,7 +118,26 @@ def state_space_plant(p: VehicleParameters) -> ct.StateSpace:
     A[np.ix_(acc, acc)] = -Minv @ C
     B[acc, 0] = (Minv @ F)[:, 0]
     B[acc, 1] = (Minv @ G)[:, 0] / p.As
-    return ct.ss(A, B, np.eye(6), np.zeros((6, 2)), inputs=["w", "u"],
+    A.flags.writeable = B.flags.writeable = False
+    return A, B
+
+
+def state_space_plant(p: VehicleParameters) -> ct.StateSpace:
+    """Velocity-acceleration state form (5): inputs ``[w, u]``, outputs the six states.
+
+    Parameters
+    ----------
+    p : VehicleParameters
+        The vehicle.
+
+    Returns
+    -------
+    control.StateSpace
+        ``A0, [B01 B02], I6, 0`` (:func:`plant_matrices`); the derivative of the
+        second-order model with the cylinder law differentiated, ``A_s p' = -c v_P' + u``.
+    """
+    A, B = plant_matrices(p)
+    return ct.ss(A.copy(), B.copy(), np.eye(6), np.zeros((6, 2)), inputs=["w", "u"],
                  outputs=list(STATE_NAMES), name="vehicle")
 
 

@@ -23,6 +23,8 @@ from ..fileio import InputError, atomic_path
 from ..hinf import HinfSynthesisError
 from ..progress import Progress
 from ..railway.design import controller_instability_threshold
+from ..railway.store import DesignKey as StoredKey
+from ..railway.store import load_designs, save_designs
 from ..registry import TargetResult, step, target
 
 log = logging.getLogger(__name__)
@@ -414,6 +416,87 @@ def _designs(settings: dict[str, Any], veh: rw.VehicleParameters, ctype: int,
     return out
 
 
+#: LMI backend of the second certified controller at the mass designs (Figs 9/10): the
+#: same problem and level, another near-optimal controller.
+ALTERNATIVE_BACKEND = "direct"
+
+
+def design_requests(settings: dict[str, Any]) -> list[tuple[int, float, rw.VehicleParameters]]:
+    """Every fixed-gamma design the figures use, as ``(type, gamma, vehicle)``: types 1-4
+    at their Table 2 gamma, the Fig. 7 type at both periods' gamma, the mass-study type at
+    its gamma for the nominal vehicle and every design mass (duplicates removed)."""
+    veh = _vehicle(settings)
+    f7, ms = settings["sampling"]["fig7"], settings["mass"]
+    req = [(t, float(settings["design_gamma"][f"type{t}"]), veh) for t in (1, 2, 3, 4)]
+    req += [(f7["type"], float(f7[k]), veh) for k in ("gamma_5ms", "gamma_1ms")]
+    req.append((ms["type"], float(ms["gamma"]), veh))
+    req += [(ms["type"], float(ms["gamma"]), veh.with_body_mass(m2, ms["roll_inertia"]))
+            for m2 in ms["design_m2"]]
+    return list(dict.fromkeys(req))
+
+
+def _alternative_designs(settings: dict[str, Any]) -> dict[StoredKey, rw.HinfDesign]:
+    """The LMI designs of the mass study by :data:`ALTERNATIVE_BACKEND` (a failure is
+    logged and left out)."""
+    ms = settings["mass"]
+    if "lmi" not in settings["methods"]:
+        return {}
+    veh = _vehicle(settings)
+    out = {}
+    vehicles = [veh, *(veh.with_body_mass(m2, ms["roll_inertia"]) for m2 in ms["design_m2"])]
+    for v in dict.fromkeys(vehicles):
+        m2 = v.m2
+        key = StoredKey(ms["type"], float(ms["gamma"]), v, "lmi", ALTERNATIVE_BACKEND)
+        try:
+            out[key] = rw.design_hinf(v, ms["type"], ms["gamma"],
+                                      _weights_for(settings, ms["type"], "lmi"), method="lmi",
+                                      backoff=settings["backoff"],
+                                      lmi_backend=ALTERNATIVE_BACKEND)
+        except HinfSynthesisError as exc:
+            log.warning("LMI (%s) failed for the %g kg design: %s", ALTERNATIVE_BACKEND, m2,
+                        exc)
+    return out
+
+
+@step("railway_designs")
+def designs_step(settings: dict[str, Any], outputs: dict[str, Path]) -> None:
+    """Every fixed-gamma design of :func:`design_requests` by every configured method, and
+    the second certified LMI controller of the mass designs, written exactly."""
+    store: dict[StoredKey, rw.HinfDesign] = {}
+    requests = design_requests(settings)
+    progress = Progress("railway designs", len(requests) + 1, log)
+    for t, g, v in requests:
+        for m, d in _designs(settings, v, t, g).items():
+            store[StoredKey(t, g, v, m)] = d
+            # Wall-clock time goes to the log (and the benchmarks), never into a result
+            # file: reruns must give byte-identical outputs.
+            log.info("type %d gamma %g m2 %g %s: synthesis %.3f s", t, g, v.m2, m,
+                     sum(d.timings.values()))
+        progress.advance()
+    store.update(_alternative_designs(settings))
+    progress.advance()
+    progress.done()
+    with atomic_path(outputs["sweep"]) as tmp:
+        save_designs(tmp, store)
+
+
+def _stored_designs(store: dict[StoredKey, rw.HinfDesign], settings: dict[str, Any],
+                    vehicle: rw.VehicleParameters, ctype: int, gamma: float,
+                    backend: str = "cvxpy") -> dict[str, rw.HinfDesign]:
+    """The designs of :func:`_designs` read from the designs step's ``store``."""
+    out = {}
+    prim = _primary(settings, ctype)
+    for m in dict.fromkeys([prim, *settings["methods"]]):
+        key = StoredKey(ctype, float(gamma), vehicle, m, backend)
+        if key in store:
+            out[m] = store[key]
+        elif m == prim and backend == "cvxpy":
+            raise InputError(f"the designs file has no as-printed design of type {ctype} at "
+                             f"gamma {gamma:g} for m2 = {vehicle.m2:g} kg ({m}): rebuild the "
+                             "railway_designs step")
+    return out
+
+
 def _reference_variant(settings: dict[str, Any]) -> tuple[str, bool]:
     """The discretisation drawn and checked (``sampling.reference``)."""
     ref = settings["sampling"]["reference"]
@@ -481,7 +564,7 @@ class Fig6Data:
     table: pd.DataFrame
 
 
-def compute_fig6(settings: dict[str, Any]) -> Fig6Data:
+def compute_fig6(settings: dict[str, Any], designs: Path) -> Fig6Data:
     """Continuous loops of every design of types 1-4 at the Table 2 gamma and the
     as-printed designs in the sampled-data loop."""
     veh = _vehicle(settings)
@@ -495,9 +578,10 @@ def compute_fig6(settings: dict[str, Any]) -> Fig6Data:
              "loop": "open", "|x2/x_R| [-]": v} for fi, v in zip(f, ol, strict=True)]
     curves: list[Fig6Curve] = []
     sampled: dict[int, rw.SampledLoop] = {}
+    store = load_designs(designs)
     for t in (1, 2, 3, 4):
         g = settings["design_gamma"][f"type{t}"]
-        for m, d in _designs(settings, veh, t, g).items():
+        for m, d in _stored_designs(store, settings, veh, t, g).items():
             cl = rw.closed_loop(veh, d.controller, MEAS[t])
             c = Fig6Curve(t, m, g, m == _primary(settings, t),
                           rw.displacement_responses(cl, f)["x2"],
@@ -592,11 +676,11 @@ def _fig6_checks(settings: dict[str, Any], data: Fig6Data) -> tuple[dict[str, An
     return obtained, notes
 
 
-@target("railway_fig6")
-def fig6(settings: dict[str, Any]) -> TargetResult:
+@target("railway_fig6", inputs=("designs",))
+def fig6(settings: dict[str, Any], designs: Path) -> TargetResult:
     """|x2/x_R| of types 1-4 at their Table 2 gamma vs uncontrolled: continuous controllers
     and the Riccati controllers discretised at the experiment's sampling period."""
-    data = compute_fig6(settings)
+    data = compute_fig6(settings, designs)
     obtained, notes = _fig6_checks(settings, data)
     band = data.band
     params = (f"Table 2 γ; mid band {band[0]:g}-{band[1]:g} Hz shaded; continuous "
@@ -619,7 +703,8 @@ class Table2Data:
     shape: list[float]                              # y3 noise shape of the variant
 
 
-def _table2_designs(settings: dict[str, Any], veh: rw.VehicleParameters) -> tuple[
+def _table2_designs(settings: dict[str, Any], veh: rw.VehicleParameters,
+                    store: dict[StoredKey, rw.HinfDesign]) -> tuple[
         pd.DataFrame, dict[tuple[int, str], float], dict[tuple[int, str], tuple[float, float]]]:
     """Every design of types 1-4 at the Table 2 gamma: table rows, levels, stabilities."""
     rows = []
@@ -627,7 +712,7 @@ def _table2_designs(settings: dict[str, Any], veh: rw.VehicleParameters) -> tupl
     stab: dict[tuple[int, str], tuple[float, float]] = {}
     for t in (1, 2, 3, 4):
         g = settings["design_gamma"][f"type{t}"]
-        for m, d in _designs(settings, veh, t, g).items():
+        for m, d in _stored_designs(store, settings, veh, t, g).items():
             a_km = rw.controller_alpha(d.controller)
             a_cm = rw.spectral_abscissa(rw.closed_loop(veh, d.controller, MEAS[t]))
             levels[(t, m)] = d.gamma_opt
@@ -639,9 +724,6 @@ def _table2_designs(settings: dict[str, Any], veh: rw.VehicleParameters) -> tupl
                          "alpha_Km [1/s]": a_km, "alpha_cm [1/s]": a_cm,
                          "controller": "stable" if a_km < 0 else "UNSTABLE",
                          "controller states": d.controller.nstates})
-            # Wall-clock time goes to the log (and the benchmarks), never into a result
-            # file: reruns must give byte-identical CSVs.
-            log.info("table 2 type %d %s: synthesis %.3f s", t, m, sum(d.timings.values()))
     return pd.DataFrame(rows), levels, stab
 
 
@@ -675,10 +757,11 @@ def _eps_study(settings: dict[str, Any], veh: rw.VehicleParameters, eps_list: li
     return pd.DataFrame(eps_rows)
 
 
-def compute_table2(settings: dict[str, Any]) -> Table2Data:
-    """The Table 2 designs and the eps -> 0 study of the regularised variant."""
+def compute_table2(settings: dict[str, Any], designs_file: Path) -> Table2Data:
+    """The Table 2 designs (read from the designs step's file) and the eps -> 0 study of
+    the regularised variant."""
     veh = _vehicle(settings)
-    designs, levels, stab = _table2_designs(settings, veh)
+    designs, levels, stab = _table2_designs(settings, veh, load_designs(designs_file))
     eps_list = sorted(settings["weights"]["y3_variant"]["eps_study"], reverse=True)
     return Table2Data(designs, _eps_study(settings, veh, eps_list, levels), levels, stab,
                       eps_list, settings["weights"]["y3_variant"]["shape"])
@@ -779,22 +862,25 @@ def plot_table2(data: Table2Data) -> Any:
     return fig
 
 
-@target("railway_table2", entries=True)
-def table2(settings: dict[str, Any], entries: dict[str, dict[str, Any]]) -> TargetResult:
+@target("railway_table2", inputs=("designs",), entries=True)
+def table2(settings: dict[str, Any], designs: Path,
+           entries: dict[str, dict[str, Any]]) -> TargetResult:
     """Table 2 gammas with the synthesis results at those gammas, and the regularised
     Riccati variant of types 3/4 as its fictitious disturbance eps -> 0."""
-    data = compute_table2(settings)
+    data = compute_table2(settings, designs)
     obtained, notes = _table2_checks(settings, entries, data)
     return TargetResult(pd.concat([data.designs, data.eps], ignore_index=True),
                         plot_table2(data), obtained, notes, _weights_text(settings))
 
 
 # ------------------------------------------------------------------ Figs 8, 9 (mass)
-def _mass_designs(settings: dict[str, Any]) -> dict[float, dict[str, rw.HinfDesign]]:
+def _mass_designs(settings: dict[str, Any], store: dict[StoredKey, rw.HinfDesign],
+                  backend: str = "cvxpy") -> dict[float, dict[str, rw.HinfDesign]]:
+    """The designs of every design mass [kg], per method, read from ``store``."""
     veh = _vehicle(settings)
     ms = settings["mass"]
-    return {m2: _designs(settings, veh.with_body_mass(m2, ms["roll_inertia"]), ms["type"],
-                         ms["gamma"]) for m2 in ms["design_m2"]}
+    return {m2: _stored_designs(store, settings, veh.with_body_mass(m2, ms["roll_inertia"]),
+                                ms["type"], ms["gamma"], backend) for m2 in ms["design_m2"]}
 
 
 @dataclass
@@ -839,7 +925,7 @@ def _fig8_rows(lp: Fig8Loop, f: np.ndarray, loop_name: str) -> list[dict[str, An
     return rows
 
 
-def compute_fig8(settings: dict[str, Any]) -> Fig8Data:
+def compute_fig8(settings: dict[str, Any], designs: Path) -> Fig8Data:
     """Every design mass's designs controlling every plant mass of ``mass.fig8_m2``:
     continuous loops, and the as-printed design in the sampled-data loop."""
     veh = _vehicle(settings)
@@ -852,7 +938,7 @@ def compute_fig8(settings: dict[str, Any]) -> Fig8Data:
     uncontrolled: dict[float, dict[str, np.ndarray]] = {}
     loops: list[Fig8Loop] = []
     rows: list[dict[str, Any]] = []
-    for m_design, by_method in _mass_designs(settings).items():
+    for m_design, by_method in _mass_designs(settings, load_designs(designs)).items():
         uncontrolled[m_design] = rw.displacement_responses(
             rw.open_loop(veh.with_body_mass(m_design, ms["roll_inertia"])), f)
         for k, m_plant in enumerate(sorted(ms["fig8_m2"], reverse=m_design > veh.m2)):
@@ -969,12 +1055,12 @@ def _fig8_checks(data: Fig8Data) -> tuple[dict[str, Any], dict[str, str]]:
     return obtained, notes
 
 
-@target("railway_fig8")
-def fig8(settings: dict[str, Any]) -> TargetResult:
+@target("railway_fig8", inputs=("designs",))
+def fig8(settings: dict[str, Any], designs: Path) -> TargetResult:
     """|x2/x_R|, |phi/x_R| under body-mass variation, designs at 30.2 and 50.2 kg:
     continuous controllers and the Riccati controller in the sampled-data loop."""
     ms = settings["mass"]
-    data = compute_fig8(settings)
+    data = compute_fig8(settings, designs)
     obtained, notes = _fig8_checks(data)
     params = (f"type {ms['type']}, γ = {ms['gamma']:g}; continuous controllers and the "
               f"as-printed ({data.primary}) controller {data.loop_name} (ZOH plant, stability by "
@@ -1012,7 +1098,7 @@ class Fig9Data:
     pinned_pole: float | None     # -d_x2/sqrt(2) of the eps-variant [1/s], if it is drawn
 
 
-def compute_fig9(settings: dict[str, Any]) -> Fig9Data:
+def compute_fig9(settings: dict[str, Any], designs: Path) -> Fig9Data:
     """alpha_cm over the mass-ratio grid and the stability ranges of every mass design."""
     veh = _vehicle(settings)
     ms = settings["mass"]
@@ -1020,7 +1106,8 @@ def compute_fig9(settings: dict[str, Any]) -> Fig9Data:
     ratios = _ratio_grid(settings)
     other = "scaled" if ms["roll_inertia"] == "fixed" else "fixed"
     curves = []
-    for k, (m_design, by_method) in enumerate(_mass_designs(settings).items()):
+    for k, (m_design, by_method) in enumerate(_mass_designs(settings,
+                                                            load_designs(designs)).items()):
         dv = veh.with_body_mass(m_design, ms["roll_inertia"])
         for m, d in by_method.items():
             K = d.controller
@@ -1115,11 +1202,11 @@ def _fig9_checks(settings: dict[str, Any], data: Fig9Data) -> tuple[dict[str, An
     return obtained, {k: txt for k in obtained}
 
 
-@target("railway_fig9")
-def fig9(settings: dict[str, Any]) -> TargetResult:
+@target("railway_fig9", inputs=("designs",))
+def fig9(settings: dict[str, Any], designs: Path) -> TargetResult:
     """alpha_cm vs mass ratio for the 30.2 and 50.2 kg designs (type 4, gamma = 10)."""
     ms = settings["mass"]
-    data = compute_fig9(settings)
+    data = compute_fig9(settings, designs)
     obtained, notes = _fig9_checks(settings, data)
     params = (f"type {ms['type']}, γ = {ms['gamma']:g}; roll inertia {ms['roll_inertia']}; "
               + _weights_text(settings))
@@ -1127,8 +1214,8 @@ def fig9(settings: dict[str, Any]) -> TargetResult:
 
 
 # ------------------------------------------------------------------ Fig. 10 (LQG)
-@target("railway_fig10")
-def fig10(settings: dict[str, Any]) -> TargetResult:
+@target("railway_fig10", inputs=("designs",))
+def fig10(settings: dict[str, Any], designs: Path) -> TargetResult:
     """alpha_cm (alpha_max) vs mass ratio for the own LQG controller, with H-infinity type 4."""
     veh = _vehicle(settings)
     ms = settings["mass"]
@@ -1141,7 +1228,8 @@ def fig10(settings: dict[str, Any]) -> TargetResult:
     lo, hi = rw.stability_range(veh, K, lq["measured"], ms["roll_inertia"],
                                 **ms["range_search"])
     prim_h = _primary(settings, ms["type"])
-    hinf = _designs(settings, veh, ms["type"], ms["gamma"])[prim_h]
+    hinf = _stored_designs(load_designs(designs), settings, veh, ms["type"],
+                           ms["gamma"])[prim_h]
     alpha_h = rw.mass_sweep(veh, hinf.controller, MEAS[ms["type"]], ratios, ms["roll_inertia"])
     lo_h, hi_h = rw.stability_range(veh, hinf.controller, MEAS[ms["type"]], ms["roll_inertia"],
                                     **ms["range_search"])
@@ -1267,7 +1355,7 @@ def _fig7_limits(ric: pd.DataFrame, variants: list[tuple[float, str, bool]]) -> 
     return pd.DataFrame(limits)
 
 
-def compute_fig7(settings: dict[str, Any], sweep: Path) -> Fig7Data:
+def compute_fig7(settings: dict[str, Any], sweep: Path, designs: Path) -> Fig7Data:
     """Sampled-data responses of type ``fig7.type`` at 5 ms and 1 ms, the stability limits
     of the sweep, and the controller zeros near z = 1 of type 2 and that type."""
     veh = _vehicle(settings)
@@ -1279,12 +1367,13 @@ def compute_fig7(settings: dict[str, Any], sweep: Path) -> Fig7Data:
     lim = _fig7_limits(_load_sweep(sweep), _sampling_variants(sp))
     band = tuple(settings["fig6"]["mid_band_hz"])
     g2 = settings["design_gamma"]["type2"]
-    K2 = _designs(settings, veh, 2, g2)[_primary(settings, 2)].controller
+    store = load_designs(designs)
+    K2 = _stored_designs(store, settings, veh, 2, g2)[_primary(settings, 2)].controller
     rows: list[dict[str, Any]] = []
     zero_rows: list[dict[str, Any]] = []
     continuous, loops4, mid = [], [], {}
     for ts, g in ((5.0, cfg7["gamma_5ms"]), (1.0, cfg7["gamma_1ms"])):
-        d = _designs(settings, veh, t, g)[_primary(settings, t)]
+        d = _stored_designs(store, settings, veh, t, g)[_primary(settings, t)]
         loops4.append(f"{ts:g} ms, γ = {g:g}: " + _sampled_loop(
             veh, d.controller, MEAS[t], ts, ref_m, ref_d, f).describe())
         zero_rows += _zero_rows(K2, 2, g2, MEAS[2], ts, ref_m, ref_d)
@@ -1405,8 +1494,8 @@ def _fig7_checks(settings: dict[str, Any], data: Fig7Data) -> tuple[dict[str, An
     return obtained, notes
 
 
-@target("railway_fig7", inputs=("sweep",))
-def fig7(settings: dict[str, Any], sweep: Path) -> TargetResult:
+@target("railway_fig7", inputs=("sweep", "designs"))
+def fig7(settings: dict[str, Any], sweep: Path, designs: Path) -> TargetResult:
     """Type 4 discretised at 5 ms (gamma = 40) and 1 ms (gamma = 10): sampled-data
     |x2/x_R| (fundamental component), the smallest stable gamma per variant, and the
     zeros near z = 1 of the discretised type-2 (Table 2 gamma) and type-4 controllers."""
@@ -1416,7 +1505,7 @@ def fig7(settings: dict[str, Any], sweep: Path) -> TargetResult:
         raise InputError(f"railway.sampling.reference ({ref_m}, delay {ref_d}) must be one "
                          f"of sampling.methods {sp['methods']} x sampling.delays "
                          f"{sp['delays']}")
-    data = compute_fig7(settings, sweep)
+    data = compute_fig7(settings, sweep, designs)
     obtained, notes = _fig7_checks(settings, data)
     table = pd.concat([data.responses, data.limits.assign(**{"f [Hz]": np.nan}), data.zeros],
                       ignore_index=True)
