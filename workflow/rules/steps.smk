@@ -66,6 +66,8 @@ for _name, _step in STEPS.items():
                 STEP_OUTPUTS[_name],
             log:
                 f"logs/{_step['doc']}/{_name}_gather.log",
+            benchmark:
+                f"logs/benchmark/{_name}_gather.tsv"
             resources:
                 mem_mb=1000,
                 runtime=5,
