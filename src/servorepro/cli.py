@@ -45,6 +45,16 @@ def snakemake_lock(outputs: list[Path]) -> Iterator[None]:
     writes a lock file in Snakemake's format (``.snakemake/locks/<n>.output.lock``) so a
     Snakemake run started meanwhile refuses too, instead of taking half-written files
     as up to date.
+
+    Parameters
+    ----------
+    outputs : list of Path
+        The files the CLI is about to write.
+
+    Raises
+    ------
+    LockedError
+        When a Snakemake run holds one of them.
     """
     wanted = {os.path.abspath(p) for p in outputs}
     if LOCK_DIR.is_dir():
@@ -88,7 +98,18 @@ def _ledger(results: Path) -> int:
 
 
 def main(argv: list[str] | None = None) -> int:
-    """Run the command line (``argv`` without the program name); return the exit status."""
+    """Run the command line.
+
+    Parameters
+    ----------
+    argv : list of str, optional
+        The arguments without the program name; ``sys.argv[1:]`` when None.
+
+    Returns
+    -------
+    int
+        The exit status: 0, 1 when a check fails, 2 for bad input (the message on stderr).
+    """
     parser = argparse.ArgumentParser(prog="servorepro", description=__doc__,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--version", action="version",

@@ -168,7 +168,13 @@ def start(log_file: str | Path, wait: float = 60.0) -> subprocess.Popen:
 
 
 def stop(process: subprocess.Popen) -> None:
-    """Stop a server started by :func:`start` and remove its socket folder."""
+    """Stop a server started by :func:`start` and remove its socket folder.
+
+    Parameters
+    ----------
+    process : subprocess.Popen
+        What :func:`start` returned; terminated, killed after 10 s.
+    """
     path = Path(os.environ.pop(ENV, "::").partition(":")[2])
     if process.poll() is None:
         process.terminate()

@@ -39,7 +39,25 @@ STEP_OUTPUT = "sweep"
 def builders(doc: str | None = None,
              catalog_path: str | Path = CATALOG_PATH) -> dict[str, Registration]:
     """Registered builders of one document or of all, importing the builder modules the
-    catalog lists for it (``documents: <doc>: builders:``)."""
+    catalog lists for it (``documents: <doc>: builders:``).
+
+    Parameters
+    ----------
+    doc : str, optional
+        Document key (``"railway"``); all documents when None.
+    catalog_path : str or Path
+        The catalog file.
+
+    Returns
+    -------
+    dict
+        Target name -> :class:`~servorepro.registry.Registration`.
+
+    Raises
+    ------
+    InputError
+        For a document the catalog does not list.
+    """
     documents = load_documents(catalog_path)
     if doc is not None and doc not in documents:
         raise InputError(f"unknown document '{doc}'; documents: {sorted(documents)}")
@@ -52,7 +70,24 @@ def builders(doc: str | None = None,
 
 
 def run_step(name: str, settings: dict[str, Any], outputs: dict[str, Path]) -> None:
-    """Run shared step ``name``; it must write every file of ``outputs``."""
+    """Run shared step ``name``; it must write every file of ``outputs``.
+
+    Parameters
+    ----------
+    name : str
+        Step name (the catalog's ``steps:``).
+    settings : dict
+        The step's config slice.
+    outputs : dict
+        Output key (:data:`STEP_OUTPUT`) -> file to write.
+
+    Raises
+    ------
+    InputError
+        For a step the catalog or the registry does not know.
+    RuntimeError
+        When the step returns without writing one of ``outputs``.
+    """
     steps = load_steps()
     if name not in steps:
         raise InputError(f"unknown step '{name}'; catalog steps: {sorted(steps)}")
@@ -69,7 +104,27 @@ def run_step(name: str, settings: dict[str, Any], outputs: dict[str, Path]) -> N
 def output_paths(target_name: str, results_dir: str | Path = "results",
                  doc: str | None = None) -> dict[str, Path]:
     """The files target ``target_name`` writes, keyed by extension, in
-    ``<results_dir>/<doc>/`` (``doc`` looked up in the catalog when not given)."""
+    ``<results_dir>/<doc>/``.
+
+    Parameters
+    ----------
+    target_name : str
+        Catalog target.
+    results_dir : str or Path
+        The results folder.
+    doc : str, optional
+        The target's document; looked up in the catalog when not given.
+
+    Returns
+    -------
+    dict
+        Extension (:data:`OUTPUT_EXTENSIONS`) -> path.
+
+    Raises
+    ------
+    InputError
+        For a target the catalog does not list (when ``doc`` is not given).
+    """
     if doc is None:
         catalog = load_catalog()
         if target_name not in catalog:
@@ -81,7 +136,23 @@ def output_paths(target_name: str, results_dir: str | Path = "results",
 
 def load_config(path: str | Path = CONFIG_PATH) -> dict[str, Any]:
     """Load ``config/config.yaml`` and validate it: the schema, then
-    :func:`servorepro.config_checks.check_config` (as the Snakefile does)."""
+    :func:`servorepro.config_checks.check_config` (as the Snakefile does).
+
+    Parameters
+    ----------
+    path : str or Path
+        The config file.
+
+    Returns
+    -------
+    dict
+        The validated config.
+
+    Raises
+    ------
+    InputError
+        Naming the field, for invalid YAML, a schema violation or a failed config check.
+    """
     config = load_yaml(path)
     validate(config, "config.schema.yaml", f"config {path}")
     check_config(config)
@@ -93,9 +164,32 @@ def build_target(name: str, settings: dict[str, Any], reference_path: str | Path
                  inputs: dict[str, Path] | None = None) -> pd.DataFrame:
     """Build target ``name`` and write its outputs (:data:`OUTPUT_EXTENSIONS`): the table,
     the figure, ``meta.yaml`` (caption, parameters, corrections and assumptions, for the
-    report) and the checks; return the checks.
+    report) and the checks, each atomically and the checks last.
 
-    ``inputs`` holds the upstream files the builder declared (see :func:`target`).
+    Parameters
+    ----------
+    name : str
+        Catalog target.
+    settings : dict
+        The rule's config slice (the catalog's ``build: config:`` keys).
+    reference_path : str or Path
+        The document's reference file.
+    outputs : dict
+        Extension -> path, as :func:`output_paths` gives.
+    catalog_path : str or Path
+        The catalog file.
+    inputs : dict, optional
+        The upstream files the builder declared (``@target(name, inputs=...)``).
+
+    Returns
+    -------
+    pandas.DataFrame
+        The check rows (:data:`servorepro.reference.CHECK_COLUMNS`).
+
+    Raises
+    ------
+    InputError
+        For an unknown target, a missing declared input, or an invalid reference file.
     """
     catalog = load_catalog(catalog_path)
     if name not in catalog:
@@ -148,7 +242,22 @@ def build_target(name: str, settings: dict[str, Any], reference_path: str | Path
 
 def verdict(item: Item, checks: pd.DataFrame, reference: Reference) -> str:
     """One sentence for the caption: the ledger outcome and basis of this target, and the
-    discrepancies in words (the quantity, printed and obtained values)."""
+    discrepancies in words (the quantity, printed and obtained values).
+
+    Parameters
+    ----------
+    item : Item
+        The target's catalog item.
+    checks : pandas.DataFrame
+        Its check rows.
+    reference : Reference
+        Its document's reference file.
+
+    Returns
+    -------
+    str
+        The sentence, ending with a full stop.
+    """
     outcome = outcome_of(item, checks)
     basis = basis_of(item, checks, reference)
     agreement = checks[checks["kind"].isin(AGREEMENT_KINDS)]

@@ -90,7 +90,23 @@ def target(name: str, inputs: tuple[str, ...] = (),
 
 
 def step(name: str) -> Callable[[Step], Step]:
-    """Register ``fn(settings, outputs)`` as the shared step ``name``."""
+    """Register ``fn(settings, outputs)`` as the shared step ``name``.
+
+    Parameters
+    ----------
+    name : str
+        Step name, as the catalog's ``steps:`` lists it.
+
+    Returns
+    -------
+    callable
+        The decorator; it returns the function unchanged.
+
+    Raises
+    ------
+    ValueError
+        When a step of that name is registered already.
+    """
 
     def register(fn: Step) -> Step:
         if name in STEPS:
@@ -102,7 +118,13 @@ def step(name: str) -> Callable[[Step], Step]:
 
 
 def load_builders(modules: list[str]) -> None:
-    """Import the builder modules ``modules`` (names inside :mod:`servorepro.targets`, as
-    the catalog's ``documents: <doc>: builders:`` lists them); importing registers them."""
+    """Import builder modules; importing registers their targets and steps.
+
+    Parameters
+    ----------
+    modules : list of str
+        Module names inside :mod:`servorepro.targets`, as the catalog's
+        ``documents: <doc>: builders:`` lists them.
+    """
     for module in modules:
         importlib.import_module(f"servorepro.targets.{module}")
