@@ -261,6 +261,29 @@ entries:
       line: 463
       quote: C_L, τ が共に小さければ、各軌道は殆んど直線になっており、ΔY を生ずることなくおだやかにシリンダが整定することが判る
     kind: claim
+  - id: fig9.larger_cl_no_overshoot
+    target: hydraulic_fig9
+    quantity: "largest Delta Y over the 表1 R_f grid at τ = 0.3, C_L = 0.5 and 1.0 (panels b,i and c,i)"
+    at: {tau: 0.3, C_L: [0.5, 1.0]}
+    value: 0.005
+    compare: le
+    tolerance_reason: >-
+      'ΔY は生じない' at the report's own resolution: it prints ΔY to two decimals (0.13,
+      0.19 on the same line), so no ΔY is a ΔY that prints as 0.00, below half a unit of
+      that digit (rule 1); the literal ΔY = 0 is stricter still
+    source:
+      where: §5.2
+      line: 463
+      quote: ここで C_L を大きくしても ΔY は生じないが
+    kind: claim
+    expect: discrepancy
+    explanation: >-
+      The claim as printed fails: ΔY = 0.021 at C_L 1.0, R_f 0 (0.0064 at C_L 0.5), which
+      the report would print as 0.02; the literal reading, exactly zero overshoot, fails
+      too (ΔY > 0 at R_f 0 for every C_L of the panels). Likely cause: the claim
+      is read off the Fig. 9 phase plane, where 0.021 is a small excursion past Y = 0. It
+      holds only under the visibility criterion ΔY <= 0.03 of assumption table2_criterion
+      (fig9.larger_cl_no_visible_overshoot, a derived entry, not agreement).
   - id: fig9.larger_cl_no_visible_overshoot
     target: hydraulic_fig9
     quantity: "largest Delta Y over the 表1 R_f grid at τ = 0.3, C_L = 0.5 and 1.0 (panels b,i and c,i)"
@@ -268,14 +291,17 @@ entries:
     value: 0.03
     compare: le
     tolerance_reason: >-
-      the same criterion as fig9.small_cl_tau_no_visible_overshoot (assumption
-      table2_criterion); the literal reading ΔY = 0 and the report's printed resolution
-      (ΔY < 0.005) fail here (0.021 at C_L 1.0, R_f 0)
+      the visibility criterion of Table 2 (assumption table2_criterion), the weaker reading
+      of the claim fig9.larger_cl_no_overshoot, which fails as printed
     source:
       where: §5.2
       line: 463
       quote: ここで C_L を大きくしても ΔY は生じないが
-    kind: claim
+    kind: derived
+    note: >-
+      Derived, not agreement with the report: the printed claim (no ΔY) fails at the
+      report's resolution and literally (fig9.larger_cl_no_overshoot, discrepancy); only
+      this weakened statement, with a threshold fixed for Table 2, passes.
   - id: fig9.large_tau_overshoots
     target: hydraulic_fig9
     quantity: "Delta Y at C_L = 0.25, τ = 0.8, R_f = 0"

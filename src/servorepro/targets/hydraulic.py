@@ -342,6 +342,13 @@ def fig9_checks(data: Fig9Data, df: pd.DataFrame, entries: dict[str, dict[str, A
         notes[eid] = (f"largest ΔY over the 表1 R_f grid at τ = {at['tau']:g}, C_L ∈ "
                       f"{at['C_L']} ({where}); criterion ΔY <= {thr:g} (assumption "
                       "table2_criterion); exactly zero overshoot would fail here")
+    eid = "fig9.larger_cl_no_overshoot"
+    at = _at(entries, eid)
+    obtained[eid], where = _max_dy(df, at["tau"], at["C_L"])
+    notes[eid] = (f"largest ΔY over the 表1 R_f grid at τ = {at['tau']:g}, C_L ∈ {at['C_L']} "
+                  f"({where}): the claim as printed (no ΔY at the report's two-decimal "
+                  "resolution, or exactly zero) fails; it passes only under the visibility "
+                  f"criterion ΔY <= {thr:g} (fig9.larger_cl_no_visible_overshoot, derived)")
     at = _at(entries, "fig9.large_tau_overshoots")
     obtained["fig9.large_tau_overshoots"] = lookup(df, "delta_Y", **at)
     eid = "fig9.overshoot_decreases_with_rf"
