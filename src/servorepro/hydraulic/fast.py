@@ -37,6 +37,8 @@ from .solve import SolverError
 # Relief clip: once |P| = 1 has set G, steps that may still set Delta Y are at most this
 # many times the fine step (the state error of longer ones shows in Delta Y).
 _CLIP_STEP_CAP = 3.0
+# Approaching a lock, V/X counts as relaxed onto its slow manifold within this (relative).
+_MANIFOLD_TOL = 1e-5
 
 
 def _hermite(f0, f1, m0, m1, th):
@@ -51,11 +53,10 @@ def _hermite_top(f0, f1, d0, d1, h):
     A = 6 * f0 + 3 * m0 - 6 * f1 + 3 * m1
     B = -6 * f0 - 4 * m0 + 6 * f1 - 2 * m1
     best = np.maximum(f0, f1)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        disc = np.sqrt(np.maximum(B * B - 4 * A * m0, 0.0))
-        quad = np.abs(A) > 1e-14 * (np.abs(B) + np.abs(m0) + 1e-300)
-        roots = (np.where(quad, (-B + disc) / (2 * A), -m0 / B),
-                 np.where(quad, (-B - disc) / (2 * A), np.nan))
+    disc = np.sqrt(np.maximum(B * B - 4 * A * m0, 0.0))
+    quad = np.abs(A) > 1e-14 * (np.abs(B) + np.abs(m0) + 1e-300)
+    roots = (np.where(quad, (-B + disc) / (2 * A), -m0 / B),
+             np.where(quad, (-B - disc) / (2 * A), np.nan))
     for th in roots:
         ok = np.isfinite(th) & (th > 0) & (th < 1)
         val = _hermite(f0, f1, m0, m1, np.where(ok, th, 0.0))
@@ -71,11 +72,10 @@ def _hermite_max(f0, f1, d0, d1, h):
     C = m0
     best = np.maximum(np.abs(f0), np.abs(f1))
     theta = np.where(np.abs(f1) >= np.abs(f0), 1.0, 0.0)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        disc = np.sqrt(np.maximum(B * B - 4 * A * C, 0.0))
-        quad = np.abs(A) > 1e-14 * (np.abs(B) + np.abs(C) + 1e-300)
-        roots = (np.where(quad, (-B + disc) / (2 * A), -C / B),
-                 np.where(quad, (-B - disc) / (2 * A), np.nan))
+    disc = np.sqrt(np.maximum(B * B - 4 * A * C, 0.0))
+    quad = np.abs(A) > 1e-14 * (np.abs(B) + np.abs(C) + 1e-300)
+    roots = (np.where(quad, (-B + disc) / (2 * A), -C / B),
+             np.where(quad, (-B - disc) / (2 * A), np.nan))
     for th in roots:
         ok = np.isfinite(th) & (th > 0) & (th < 1)
         th = np.where(ok, th, 0.0)
@@ -92,16 +92,20 @@ def _velocity_step(v, x, C_L, dt):
     k = np.abs(x)
     w0 = s * v
     theta = dt / (C_L * k)
-    with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
-        # w < 0 first rises through 0 along k tan(atan(w0/k) + theta) ...
-        phi0 = np.arctan(np.minimum(w0, 0.0) / k)
-        rise = np.minimum(theta, -phi0)
-        w_neg = k * np.tan(phi0 + rise)
-        r = np.where(w0 < 0, 0.0, w0 / k)
-        th = np.where(w0 < 0, theta - rise, theta)
-        t = np.tanh(th)
-        w_pos = k * (r + t) / (1.0 + r * t)
-    w = np.where((w0 < 0) & (theta < -phi0), w_neg, w_pos)
+    neg = w0 < 0
+    if not np.any(neg):
+        t = np.tanh(theta)
+        r = w0 / k
+        return s * (k * (r + t) / (1.0 + r * t))
+    # w < 0 first rises through 0 along k tan(atan(w0/k) + theta) ...
+    phi0 = np.arctan(np.minimum(w0, 0.0) / k)
+    rise = np.minimum(theta, -phi0)
+    w_neg = k * np.tan(phi0 + rise)
+    r = np.where(neg, 0.0, w0 / k)
+    th = np.where(neg, theta - rise, theta)
+    t = np.tanh(th)
+    w_pos = k * (r + t) / (1.0 + r * t)
+    w = np.where(neg & (theta < -phi0), w_neg, w_pos)
     return s * w
 
 
@@ -129,10 +133,9 @@ def _velocity_step_clipped(v, x, C_L, dt):
     lin = dt <= t_lin
     w_lin = np.where(w0 < 0, w0 + dt / C_L, w0 - dt / C_L)
     start = np.where(w0 < 0, 0.0, np.minimum(w0, w_top))
-    with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
-        r = start / k
-        t = np.tanh((dt - t_lin) / (C_L * k))
-        w_rel = k * (r + t) / (1.0 + r * t)
+    r = start / k
+    t = np.tanh((dt - t_lin) / (C_L * k))
+    w_rel = k * (r + t) / (1.0 + r * t)
     return s * np.where(lin, w_lin, w_rel)
 
 
@@ -143,8 +146,7 @@ def _position_step_clipped(y, v, x, tau, R_f, h):
     most three pieces, split where ``Z`` crosses -1 and 1; each piece is the exact lag.
     """
     c0, c1 = -y - R_f * v, -v
-    with np.errstate(divide="ignore", invalid="ignore"):
-        cross = [np.where(c1 != 0, (b - c0) / c1, np.inf) for b in (-1.0, 1.0)]
+    cross = [np.where(c1 != 0, (b - c0) / c1, np.inf) for b in (-1.0, 1.0)]
     cuts = [np.clip(np.where(np.isfinite(c), c, h), 0.0, h) for c in cross]
     b1, b2 = np.minimum(*cuts), np.maximum(*cuts)
     for ta, tb in ((0.0, b1), (b1, b2), (b2, h)):
@@ -170,9 +172,17 @@ def _ratio_step(y, u, x, tau, C_L, R_f, dt):
     delta = np.sqrt(b0 * b0 + 4.0 * kq)
     up = (-b0 + delta) / (2.0 * kq)
     um = (-b0 - delta) / (2.0 * kq)
-    with np.errstate(over="ignore", under="ignore", divide="ignore", invalid="ignore"):
-        g = (u - up) / (u - um) * np.exp(-delta * dt / (C_L * k_abs))
+    g = (u - up) / (u - um) * np.exp(-delta * dt / (C_L * k_abs))
     return (up - um * g) / (1.0 - g)
+
+
+def _on_manifold(y, u, x, tau, C_L, R_f, tol: float = _MANIFOLD_TOL):
+    """Whether ``u = V/X`` is within ``tol`` (relative) of the stable root of
+    :func:`_ratio_step` at the current ``Y, X`` (the slow manifold of the lock)."""
+    b0 = C_L * (-np.sign(x) * y - np.abs(x)) / tau
+    kq = 1.0 - C_L * R_f * np.abs(x) / tau
+    up = (-b0 + np.sqrt(b0 * b0 + 4.0 * kq)) / (2.0 * kq)
+    return np.abs(u - up) <= tol * up
 
 
 def _linear_step(y, x, u, tau, R_f, h):
@@ -247,7 +257,9 @@ def solve_fast(tau, C_L, R_f, treatment: str = "as_written", h_rel: float = 2.5e
         Approaching a lock whose one-sided limit ``rho^2 - 1`` (from the current ``a``)
         reaches half the largest ``|P|`` so far, the step is cut to
         ``lock_resolution * C_L |X| / rho`` so the sharp peak of ``|P|`` just before the
-        crossing is resolved (``C_L |X| / rho`` is the velocity's relaxation time there).
+        crossing is resolved (``C_L |X| / rho`` is the velocity's relaxation time there);
+        once ``V/X`` is within 1e-5 of its slow manifold (lanes split in ``u = V/X``),
+        where the splitting is exact, the step need only halve the distance to the lock.
     amp_stop, tail_amplitude, t_max : float
         Stop below the amplitude ``amp_stop`` (``sqrt(Y^2 + V^2 + X^2)``); tail below
         ``tail_amplitude``; time limit.
@@ -283,19 +295,20 @@ def solve_fast(tau, C_L, R_f, treatment: str = "as_written", h_rel: float = 2.5e
     n_locks, n_steps = np.zeros(n, dtype=int), np.zeros(n, dtype=int)
     settled, active = np.zeros(n, dtype=bool), np.ones(n, dtype=bool)
     idx = np.arange(n)
-    for it in range(max_iter):
-        if it % 64 == 0:  # compact the working set now and then (gathers are not free)
-            idx = np.flatnonzero(active)
-            if idx.size == 0:
-                break
-            ta, cl, rf = tau[idx], C_L[idx], R_f[idx]
-            y, v, x, t = Y[idx], V[idx], X[idx], T[idx]
-            live = active[idx]
-            h0 = H0[idx]
-            bp, tb, my, mz = best_p[idx], t_best[idx], max_y[idx], max_z[idx]
-            nl, ns = n_locks[idx], n_steps[idx]
-        amp = np.sqrt(y * y + v * v + x * x)
-        with np.errstate(divide="ignore", invalid="ignore"):
+    # Divisions by X = 0 and overflows of masked-out branches are expected and discarded.
+    with np.errstate(all="ignore"):
+        for it in range(max_iter):
+            if it % 64 == 0:  # compact the working set now and then (gathers are not free)
+                idx = np.flatnonzero(active)
+                if idx.size == 0:
+                    break
+                ta, cl, rf = tau[idx], C_L[idx], R_f[idx]
+                y, v, x, t = Y[idx], V[idx], X[idx], T[idx]
+                live = active[idx]
+                h0 = H0[idx]
+                bp, tb, my, mz = best_p[idx], t_best[idx], max_y[idx], max_z[idx]
+                nl, ns = n_locks[idx], n_steps[idx]
+            amp = np.sqrt(y * y + v * v + x * x)
             pc = np.sign(x) - v * np.abs(v) / (x * x)
             xd = (-y - rf * v - x) / ta
             if clip:
@@ -321,16 +334,6 @@ def solve_fast(tau, C_L, R_f, treatment: str = "as_written", h_rel: float = 2.5e
             h = np.where(quiet, np.maximum(h0, eta * amp / rate), h0)
             if clip:  # Delta Y still to find: steps of at most _CLIP_STEP_CAP h0
                 h = np.where(g_final & ~quiet_g, np.minimum(h, _CLIP_STEP_CAP * h0), h)
-            # Resolve the |P| peak just before a lock that may set G.
-            # (the velocity relaxes at the rate 2 rho / (C_L |X|) there)
-            h_lock = lock_resolution * cl * np.abs(x) / rho
-            near = (p_lock > 0.5 * bp) & (h_lock < h)
-            if clip:
-                near &= ~g_final
-            h = np.where(near, np.maximum(h_lock, 1e-4 * h0), h)
-        h = np.where(live & np.isfinite(h), h, 0.0)
-        h = np.minimum(h, np.maximum(t_max - t, 0.0))
-        with np.errstate(divide="ignore", invalid="ignore"):
             # The splitting in u = V/X keeps the slow manifold of the lock exact; it needs
             # k = 1 - C_L R_f |X| / tau > 0 (else its Riccati part is unstable), so lanes
             # far from the lock with strong velocity feedback use the splitting in V.
@@ -338,6 +341,23 @@ def solve_fast(tau, C_L, R_f, treatment: str = "as_written", h_rel: float = 2.5e
             ulane = (cl * rf * np.abs(x) < 0.5 * ta) & (x != 0)
             if clip:
                 ulane &= unclipped
+            # Resolve the |P| peak just before a lock that may set G.
+            # (the velocity relaxes at the rate 2 rho / (C_L |X|) there)
+            h_lock = lock_resolution * cl * np.abs(x) / rho
+            # Once V/X has relaxed onto the slow manifold (u-splitting lanes), nothing is left
+            # to resolve: the step only halves the distance to the lock.
+            near = (p_lock > 0.5 * bp) & (h_lock < h)
+            j = near & ulane
+            if np.any(j):
+                relaxed = _on_manifold(y[j], v[j] / x[j], x[j], ta[j], cl[j], rf[j])
+                h_lock[j] = np.where(relaxed, np.maximum(h_lock[j], 0.5 * np.abs(x[j] / xd[j])),
+                                     h_lock[j])
+                near[j] = h_lock[j] < h[j]
+            if clip:
+                near &= ~g_final
+            h = np.where(near, np.maximum(h_lock, 1e-4 * h0), h)
+            h = np.where(live & np.isfinite(h), h, 0.0)
+            h = np.minimum(h, np.maximum(t_max - t, 0.0))
             split = _v_split_clipped if clip else _v_split
             if np.all(ulane):
                 vh, y1, x1, v1 = _u_split(y, v, x, ta, cl, rf, h)
@@ -351,76 +371,75 @@ def solve_fast(tau, C_L, R_f, treatment: str = "as_written", h_rel: float = 2.5e
             crossed = live & (np.sign(x1) != np.sign(x))
             # |P| at the step points (dP/dT below, for the Hermite refinement).
             s0, s1 = np.sign(x), np.sign(x1)
-            p0 = s0 - v * np.abs(v) / (x * x)
+            p0 = pc  # the same expression, evaluated above (clipped under the relief clip)
             p1 = s1 - v1 * np.abs(v1) / (x1 * x1)
             if clip:
-                p0, p1 = np.clip(p0, -1.0, 1.0), np.clip(p1, -1.0, 1.0)
-        # Refine only where the step resolves the velocity relaxation (C_L|X| >> h).
-        far = ~crossed & (cl * np.minimum(np.abs(x), np.abs(x1)) > 5.0 * h)
-        pm = np.maximum(np.abs(p0), np.abs(p1))
-        th = np.where(np.abs(p1) >= np.abs(p0), 1.0, 0.0)
-        if np.any(far & ~quiet):  # in a quiet step no interior peak can set G
-            j = far
-            with np.errstate(divide="ignore", invalid="ignore"):
+                p1 = np.clip(p1, -1.0, 1.0)
+            # Refine only where the step resolves the velocity relaxation (C_L|X| >> h).
+            far = ~crossed & (cl * np.minimum(np.abs(x), np.abs(x1)) > 5.0 * h)
+            pm = np.maximum(np.abs(p0), np.abs(p1))
+            th = np.where(np.abs(p1) >= np.abs(p0), 1.0, 0.0)
+            j = far & ~quiet  # in a quiet step no interior peak can set G
+            if np.any(j):
                 d0 = _pressure_rate(y[j], v[j], x[j], p0[j], s0[j], ta[j], cl[j], rf[j], clip)
                 d1 = _pressure_rate(y1[j], v1[j], x1[j], p1[j], s1[j], ta[j], cl[j], rf[j],
                                     clip)
-            pm[j], th[j] = _hermite_max(p0[j], p1[j], d0, d1, h[j])
-        if clip:
-            pm = np.minimum(pm, 1.0)
-        # V has the sign of X, so Y has interior maxima only at the crossings (added below);
-        # with the relief valve open V keeps its sign through a crossing: maxima at V = 0.
-        ym = np.maximum(y, y1)
-        if clip:
-            turn = live & (v > 0) & (v1 <= 0)
-            if np.any(turn):
-                ym[turn] = np.maximum(ym[turn], _hermite_top(y[turn], y1[turn], v[turn],
-                                                             v1[turn], h[turn]))
-        if np.any(crossed):
-            c = crossed
-            frac = x[c] / (x[c] - x1[c])
-            yc = _hermite(y[c], y1[c], h[c] * v[c], h[c] * v1[c], frac)
-            # at X = V = 0 the spool moves at |Z|/tau = |Y|/tau (clipped at 1/tau)
-            rho = lock_ratio(cl[c], (np.minimum(np.abs(yc), 1.0) if clip else np.abs(yc))
-                             / ta[c])
-            p_lim = rho * rho - 1.0
-            if clip:  # a lock only where the relief valve stays shut
-                nl[c] += p_lim <= 1.0
-                p_lim = np.minimum(p_lim, 1.0)
-            else:
-                nl[c] += 1
-            th[c] = np.where(p_lim >= pm[c], frac, th[c])
-            pm[c] = np.maximum(pm[c], p_lim)
-            ym[c] = np.maximum(ym[c], yc)
-        better = live & (pm > bp)
-        bp = np.where(better, pm, bp)
-        tb = np.where(better, t + th * h, tb)
-        my = np.where(live, np.maximum(my, ym), my)
-        mz = np.where(live, np.maximum(mz, np.abs(-y1 - rf * v1)), mz)
-        y, v, x, t = (np.where(live, new, old) for new, old in
-                      ((y1, y), (v1, v), (x1, x), (t + h, t)))
-        ns = ns + live
-        amp1 = np.sqrt(y * y + v * v + x * x)
-        if not np.all(np.isfinite(amp1[live])):
-            i = idx[live & ~np.isfinite(amp1)][0]
-            raise SolverError(f"solve_fast: non-finite state for tau={tau[i]}, C_L={C_L[i]}, "
-                              f"R_f={R_f[i]} at T={T[i]:.6g}")
-        done = live & (amp1 < amp_stop)
-        finished = done | (live & (t >= t_max))
-        if np.any(finished) or it % 64 == 63:
-            if progress is not None and np.any(finished):
-                progress.advance(int(np.count_nonzero(finished)))
-            settled[idx[done]] = True
-            live = live & ~finished
-            active[idx] = live
-            Y[idx], V[idx], X[idx], T[idx] = y, v, x, t
-            best_p[idx], t_best[idx], max_y[idx], max_z[idx] = bp, tb, my, mz
-            n_locks[idx], n_steps[idx] = nl, ns
-    else:
-        bad = np.flatnonzero(active)[:5]
-        raise SolverError(f"solve_fast: {int(active.sum())} lanes unfinished after "
-                          f"max_iter={max_iter}, e.g. (tau, C_L, R_f) = "
-                          f"{[(float(tau[i]), float(C_L[i]), float(R_f[i])) for i in bad]}")
+                pm[j], th[j] = _hermite_max(p0[j], p1[j], d0, d1, h[j])
+            if clip:
+                pm = np.minimum(pm, 1.0)
+            # V has the sign of X, so Y has interior maxima only at the crossings (added below);
+            # with the relief valve open V keeps its sign through a crossing: maxima at V = 0.
+            ym = np.maximum(y, y1)
+            if clip:
+                turn = live & (v > 0) & (v1 <= 0)
+                if np.any(turn):
+                    ym[turn] = np.maximum(ym[turn], _hermite_top(y[turn], y1[turn], v[turn],
+                                                                 v1[turn], h[turn]))
+            if np.any(crossed):
+                c = crossed
+                frac = x[c] / (x[c] - x1[c])
+                yc = _hermite(y[c], y1[c], h[c] * v[c], h[c] * v1[c], frac)
+                # at X = V = 0 the spool moves at |Z|/tau = |Y|/tau (clipped at 1/tau)
+                rho = lock_ratio(cl[c], (np.minimum(np.abs(yc), 1.0) if clip else np.abs(yc))
+                                 / ta[c])
+                p_lim = rho * rho - 1.0
+                if clip:  # a lock only where the relief valve stays shut
+                    nl[c] += p_lim <= 1.0
+                    p_lim = np.minimum(p_lim, 1.0)
+                else:
+                    nl[c] += 1
+                th[c] = np.where(p_lim >= pm[c], frac, th[c])
+                pm[c] = np.maximum(pm[c], p_lim)
+                ym[c] = np.maximum(ym[c], yc)
+            better = live & (pm > bp)
+            bp = np.where(better, pm, bp)
+            tb = np.where(better, t + th * h, tb)
+            my = np.where(live, np.maximum(my, ym), my)
+            mz = np.where(live, np.maximum(mz, np.abs(-y1 - rf * v1)), mz)
+            y, v, x, t = (np.where(live, new, old) for new, old in
+                          ((y1, y), (v1, v), (x1, x), (t + h, t)))
+            ns = ns + live
+            amp1 = np.sqrt(y * y + v * v + x * x)
+            if not np.all(np.isfinite(amp1[live])):
+                i = idx[live & ~np.isfinite(amp1)][0]
+                raise SolverError(f"solve_fast: non-finite state for tau={tau[i]}, C_L={C_L[i]}, "
+                                  f"R_f={R_f[i]} at T={T[i]:.6g}")
+            done = live & (amp1 < amp_stop)
+            finished = done | (live & (t >= t_max))
+            if np.any(finished) or it % 64 == 63:
+                if progress is not None and np.any(finished):
+                    progress.advance(int(np.count_nonzero(finished)))
+                settled[idx[done]] = True
+                live = live & ~finished
+                active[idx] = live
+                Y[idx], V[idx], X[idx], T[idx] = y, v, x, t
+                best_p[idx], t_best[idx], max_y[idx], max_z[idx] = bp, tb, my, mz
+                n_locks[idx], n_steps[idx] = nl, ns
+        else:
+            bad = np.flatnonzero(active)[:5]
+            raise SolverError(f"solve_fast: {int(active.sum())} lanes unfinished after "
+                              f"max_iter={max_iter}, e.g. (tau, C_L, R_f) = "
+                              f"{[(float(tau[i]), float(C_L[i]), float(R_f[i])) for i in bad]}")
     return {"tau": tau, "C_L": C_L, "R_f": R_f, "G": best_p / C_L,
             "delta_Y": np.maximum(max_y, 0.0), "T_G": t_best, "max_abs_P": best_p,
             "valid": best_p <= 1.0, "max_abs_Z": max_z, "n_locks": n_locks, "T_end": T,
