@@ -126,7 +126,27 @@ def read_sweep(path: str | Path, grid: dict[str, list[float]]) -> pd.DataFrame:
 
 
 def lookup(df: pd.DataFrame, column: str, **params: float) -> float:
-    """The value of ``column`` in the sweep row with the given parameters (exactly one)."""
+    """The value of ``column`` in the sweep row with the given parameters (exactly one).
+
+    Parameters
+    ----------
+    df : DataFrame
+        A sweep (columns of :func:`sweep`).
+    column : str
+        The column to read.
+    **params : float
+        Parameter values (``tau``, ``C_L``, ``R_f``), matched within 1e-9.
+
+    Returns
+    -------
+    float
+        The value (in the column's own unit, non-dimensional for the outcomes).
+
+    Raises
+    ------
+    ValueError
+        Unless exactly one row matches.
+    """
     mask = np.ones(len(df), dtype=bool)
     for k, v in params.items():
         mask &= np.isclose(df[k].to_numpy(), v, rtol=0, atol=1e-9)
@@ -139,7 +159,24 @@ def lookup(df: pd.DataFrame, column: str, **params: float) -> float:
 
 def min_rf_on_grid(df: pd.DataFrame, tau: float, C_L: float, rf_grid, threshold: float
                    ) -> float:
-    """Smallest ``R_f`` of ``rf_grid`` with ``delta_Y <= threshold`` (NaN if none)."""
+    """Smallest ``R_f`` of ``rf_grid`` with ``delta_Y <= threshold`` (NaN if none).
+
+    Parameters
+    ----------
+    df : DataFrame
+        A sweep containing every ``(tau, C_L, r)``, ``r`` in ``rf_grid``.
+    tau, C_L : float
+        The cell (non-dimensional).
+    rf_grid : sequence of float
+        Candidate velocity feedback ratios.
+    threshold : float
+        Overshoot level (non-dimensional length).
+
+    Returns
+    -------
+    float
+        The smallest such ``R_f``, or NaN.
+    """
     for r in sorted(rf_grid):
         if lookup(df, "delta_Y", tau=tau, C_L=C_L, R_f=r) <= threshold:
             return float(r)
@@ -192,7 +229,23 @@ class Bisection:
 
 
 def rf_bisection(tau, C_L, threshold: float, lo, hi, iterations: int) -> Bisection:
-    """The :class:`Bisection` of :func:`critical_rf` (``delta_Y`` falls with ``R_f``)."""
+    """The :class:`Bisection` of :func:`critical_rf` (``delta_Y`` falls with ``R_f``).
+
+    Parameters
+    ----------
+    tau, C_L : array_like
+        Cells (non-dimensional), broadcast with ``lo`` and ``hi``.
+    threshold : float
+        Overshoot level ``delta_Y`` (non-dimensional length).
+    lo, hi : array_like
+        Bracket of ``R_f`` per cell, ``lo <= hi``.
+    iterations : int
+        Halvings of the bracket.
+
+    Returns
+    -------
+    Bisection
+    """
     tau, C_L, lo, hi = (np.asarray(a, dtype=float).ravel().copy()
                         for a in np.broadcast_arrays(tau, C_L, lo, hi))
     if np.any(lo > hi):
@@ -204,7 +257,25 @@ def rf_bisection(tau, C_L, threshold: float, lo, hi, iterations: int) -> Bisecti
 
 
 def tau_bisection(C_L, R_f: float, threshold: float, lo, hi, iterations: int) -> Bisection:
-    """The :class:`Bisection` of :func:`critical_tau` (``delta_Y`` grows with ``tau``)."""
+    """The :class:`Bisection` of :func:`critical_tau` (``delta_Y`` grows with ``tau``).
+
+    Parameters
+    ----------
+    C_L : array_like
+        Load coefficients (non-dimensional), broadcast with ``lo`` and ``hi``.
+    R_f : float
+        Velocity feedback ratio of every cell (non-dimensional).
+    threshold : float
+        Overshoot level ``delta_Y`` (non-dimensional length).
+    lo, hi : array_like
+        Bracket of ``tau`` per ``C_L``.
+    iterations : int
+        Halvings of the bracket.
+
+    Returns
+    -------
+    Bisection
+    """
     C_L, lo, hi = (np.asarray(a, dtype=float).ravel().copy()
                    for a in np.broadcast_arrays(C_L, lo, hi))
     return Bisection(lo, hi, iterations,
@@ -298,6 +369,20 @@ def bracket_rf(df: pd.DataFrame, tau: float, C_L: float, threshold: float
 
     ``(0, 0)`` when already ``delta_Y(0) <= threshold``; ``(r_max, r_max)`` when even the
     largest ``R_f`` of the sweep overshoots more.
+
+    Parameters
+    ----------
+    df : DataFrame
+        A sweep (columns of :func:`sweep`).
+    tau, C_L : float
+        The cell (non-dimensional).
+    threshold : float
+        Overshoot level ``delta_Y`` (non-dimensional length).
+
+    Returns
+    -------
+    lo, hi : float
+        Neighbouring grid values of ``R_f`` with ``delta_Y(lo) > threshold >= delta_Y(hi)``.
     """
     rows = df[np.isclose(df["tau"], tau) & np.isclose(df["C_L"], C_L)].sort_values("R_f")
     r, d = rows["R_f"].to_numpy(), rows["delta_Y"].to_numpy()
@@ -314,13 +399,42 @@ def any_overshoot_rf(tau):
     An overshoot occurs iff the spool passes null; at small amplitude the model is the
     linear ``tau s^2 + (1 + R_f) s + 1``, oscillatory (so some overshoot) iff
     ``(1 + R_f)^2 < 4 tau``.
+
+    Parameters
+    ----------
+    tau : float or array_like
+        Valve time constant (non-dimensional).
+
+    Returns
+    -------
+    ndarray
+        The bound on ``R_f`` (non-dimensional).
     """
     return np.maximum(2.0 * np.sqrt(np.asarray(tau, dtype=float)) - 1.0, 0.0)
 
 
 def cube(df: pd.DataFrame, column: str) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-    """``(taus, C_Ls, R_fs, values)`` with ``values[i, j, k]`` the sweep's ``column`` at
-    ``taus[i], C_Ls[j], R_fs[k]`` (the sweep must be the full product grid)."""
+    """The sweep's ``column`` as a cube over the product grid.
+
+    Parameters
+    ----------
+    df : DataFrame
+        A sweep over the full ``tau x C_L x R_f`` product grid.
+    column : str
+        The column to arrange.
+
+    Returns
+    -------
+    taus, C_Ls, R_fs : ndarray
+        Sorted grid values (non-dimensional).
+    values : ndarray
+        ``values[i, j, k]`` the ``column`` at ``taus[i], C_Ls[j], R_fs[k]``.
+
+    Raises
+    ------
+    ValueError
+        When the sweep is not the full product grid.
+    """
     taus, cls, rfs = (np.sort(df[k].unique()) for k in ("tau", "C_L", "R_f"))
     piv = df.pivot_table(index=["tau", "C_L"], columns="R_f", values=column)
     if piv.shape != (taus.size * cls.size, rfs.size) or piv.isna().to_numpy().any():
@@ -365,7 +479,24 @@ def monotone_violations(values: np.ndarray, axis: int, increasing: bool,
     """Mask of neighbouring pairs along ``axis`` that go the wrong way by more than
     ``tol_abs + tol_rel * |value|`` (the solver's accuracy: smaller moves are not real).
 
-    ``positive_only`` skips pairs where both values are zero (no overshoot at either).
+    Parameters
+    ----------
+    values : ndarray
+        Values on a grid (e.g. the cube of :func:`cube`).
+    axis : int
+        The axis along which the values should be monotone.
+    increasing : bool
+        The expected direction.
+    tol_abs, tol_rel : float
+        Moves the wrong way up to ``tol_abs + tol_rel * |value|`` are not counted (units
+        of ``values``).
+    positive_only : bool
+        Skip pairs where both values are zero (no overshoot at either).
+
+    Returns
+    -------
+    ndarray of bool
+        Shape of ``values`` with ``axis`` one shorter: pair ``k`` is ``(k, k + 1)``.
     """
     v = np.moveaxis(np.asarray(values, dtype=float), axis, -1)
     a, b = v[..., :-1], v[..., 1:]
@@ -382,7 +513,21 @@ def threshold_scan(delta_y: np.ndarray, rf_grid, printed: np.ndarray
 
     ``delta_y[c, k]`` is cell ``c`` at ``rf_grid[k]``; ``printed[c]`` the printed minimum
     ``R_f``. The count is constant for ``t`` in ``[v_m, v_{m+1})`` between consecutive
-    distinct values ``v`` of ``delta_y`` (and 0); returns ``(lo, hi, matched)`` per interval.
+    distinct values ``v`` of ``delta_y`` (and 0).
+
+    Parameters
+    ----------
+    delta_y : ndarray
+        Overshoots (non-dimensional length), shape ``(cells, len(rf_grid))``.
+    rf_grid : sequence of float
+        Velocity feedback ratios of the columns.
+    printed : ndarray
+        Printed minimum ``R_f`` per cell.
+
+    Returns
+    -------
+    list of (float, float, int)
+        ``(lo, hi, matched)`` per interval ``[lo, hi)`` of the threshold.
     """
     rf = np.asarray(rf_grid, dtype=float)
     levels = np.unique(np.concatenate([[0.0], np.asarray(delta_y).ravel()]))

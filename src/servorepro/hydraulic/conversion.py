@@ -78,7 +78,19 @@ class Scales:
 
 
 def scales(servo: DimensionalServo) -> Scales:
-    """The representative values of eq (12)."""
+    """The representative values of eq (12).
+
+    Parameters
+    ----------
+    servo : DimensionalServo
+        Valve, cylinder and amplifier (report units, see :class:`DimensionalServo`).
+
+    Returns
+    -------
+    Scales
+        Saturation velocity [cm/sec], time [sec], length [cm] and acceleration
+        [cm/sec^2] scales.
+    """
     k_S = servo.k_v * servo.w * servo.x_0 / servo.a * math.sqrt(servo.p_S / 2.0)
     t_bar = servo.z_0 / (k_S * servo.k_a * servo.k_fy)
     return Scales(k_S=k_S, t_bar=t_bar, y_bar=servo.z_0 / (servo.k_a * servo.k_fy),
@@ -88,6 +100,20 @@ def scales(servo: DimensionalServo) -> Scales:
 def to_nondimensional(servo: DimensionalServo,
                       treatment: str = "as_written") -> tuple[SoftServo, Scales]:
     """Non-dimensional parameters (tau, C_L, R_f) of a dimensional servo, and its scales.
+
+    Parameters
+    ----------
+    servo : DimensionalServo
+        Valve, cylinder and amplifier (report units).
+    treatment : str
+        ``"as_written"`` or ``"relief_clip"`` (see :mod:`.model`).
+
+    Returns
+    -------
+    params : SoftServo
+        ``tau``, ``C_L``, ``R_f`` (non-dimensional).
+    scales : Scales
+        The representative values of eq (12) (units as :func:`scales`).
 
     Examples
     --------
@@ -110,6 +136,19 @@ def from_nondimensional(params: SoftServo, base: DimensionalServo) -> Dimensiona
     Valve, cylinder, supply and position loop of ``base`` fix the scales; the valve time
     constant, the load mass and the velocity feedback gain are what the three
     non-dimensional parameters then determine.
+
+    Parameters
+    ----------
+    params : SoftServo
+        Non-dimensional ``tau``, ``C_L``, ``R_f`` to realise.
+    base : DimensionalServo
+        The servo whose other values are kept (report units).
+
+    Returns
+    -------
+    DimensionalServo
+        ``base`` with ``tau_valve`` [sec], ``m`` [kgf sec^2/cm] and ``k_fv`` [mV sec/cm]
+        replaced.
     """
     sc = scales(base)
     m = params.C_L * base.a * base.z_0 * base.p_S / (sc.k_S ** 2 * base.k_a * base.k_fy)

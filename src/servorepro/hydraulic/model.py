@@ -45,7 +45,21 @@ class SoftServo:
 
 
 def check_parameters(tau, C_L, R_f, treatment: str) -> None:
-    """Raise ValueError naming the first invalid parameter."""
+    """Raise ValueError naming the first invalid parameter.
+
+    Parameters
+    ----------
+    tau, C_L, R_f : float or array_like
+        Non-dimensional valve time constant (> 0), load coefficient (> 0) and velocity
+        feedback ratio (>= 0), all finite.
+    treatment : str
+        One of :data:`TREATMENTS`.
+
+    Raises
+    ------
+    ValueError
+        Naming the parameter, its value and the allowed values.
+    """
     for name, val, ok, allowed in (("tau", tau, lambda v: v > 0, "> 0"),
                                    ("C_L", C_L, lambda v: v > 0, "> 0"),
                                    ("R_f", R_f, lambda v: v >= 0, ">= 0")):
@@ -57,31 +71,107 @@ def check_parameters(tau, C_L, R_f, treatment: str) -> None:
 
 
 def initial_state(R_f):
-    """Eq (19): ``Y = -1 - R_f, V = 1, X = 1`` (then ``Z = 1``, ``dX/dT = dV/dT = 0``)."""
+    """Eq (19): ``Y = -1 - R_f, V = 1, X = 1`` (then ``Z = 1``, ``dX/dT = dV/dT = 0``).
+
+    Parameters
+    ----------
+    R_f : float or array_like
+        Velocity feedback ratio (non-dimensional).
+
+    Returns
+    -------
+    Y, V, X : ndarray
+        Initial cylinder position, velocity and spool position (non-dimensional), shaped
+        as ``R_f``.
+    """
     R_f = np.asarray(R_f, dtype=float)
     return -1.0 - R_f, np.ones_like(R_f), np.ones_like(R_f)
 
 
 def pressure(v, x, s, clip: bool):
-    """Load pressure ``P = p_L/p_S`` on branch ``s``; ``x`` must not vanish."""
+    """Load pressure ``P = p_L/p_S`` on branch ``s``; ``x`` must not vanish.
+
+    Parameters
+    ----------
+    v, x : array_like
+        Cylinder velocity and spool position (non-dimensional).
+    s : array_like
+        Branch, +1 or -1 (the sign of ``x`` on the current segment).
+    clip : bool
+        Clip to [-1, 1] (relief valve).
+
+    Returns
+    -------
+    ndarray
+        ``P`` (load over supply pressure, non-dimensional).
+    """
     p = s - v * np.abs(v) / (x * x)
     return np.clip(p, -1.0, 1.0) if clip else p
 
 
 def valve_input(y, v, R_f, clip: bool):
-    """Servo-valve input ``Z = -Y - R_f V`` (clipped to [-1, 1] under valve saturation)."""
+    """Servo-valve input ``Z = -Y - R_f V`` (clipped to [-1, 1] under valve saturation).
+
+    Parameters
+    ----------
+    y, v : array_like
+        Cylinder position and velocity (non-dimensional).
+    R_f : float or array_like
+        Velocity feedback ratio (non-dimensional).
+    clip : bool
+        Clip to [-1, 1] (valve saturation).
+
+    Returns
+    -------
+    ndarray
+        ``Z`` (non-dimensional valve input).
+    """
     z = -y - R_f * v
     return np.clip(z, -1.0, 1.0) if clip else z
 
 
 def rhs(y, v, x, s, tau, C_L, R_f, clip: bool = False):
-    """Right-hand side ``(dY/dT, dV/dT, dX/dT)`` and ``P`` on branch ``s`` (array-valued)."""
+    """Right-hand side ``(dY/dT, dV/dT, dX/dT)`` and ``P`` on branch ``s`` (array-valued).
+
+    Parameters
+    ----------
+    y, v, x : array_like
+        State: cylinder position, velocity, spool position (non-dimensional).
+    s : array_like
+        Branch, +1 or -1.
+    tau, C_L, R_f : float or array_like
+        Model parameters (non-dimensional, see :class:`SoftServo`).
+    clip : bool
+        The ``"relief_clip"`` treatment (P and Z clipped to [-1, 1]).
+
+    Returns
+    -------
+    dY, dV, dX, P : ndarray
+        Time derivatives (per unit non-dimensional time T) and the load pressure.
+    """
     p = pressure(v, x, s, clip)
     return v, p / C_L, (valve_input(y, v, R_f, clip) - x) / tau, p
 
 
 def pressure_rate(v, x, dv, dx, s, clip: bool):
-    """``dP/dT`` along the flow (zero where the relief clip is active)."""
+    """``dP/dT`` along the flow (zero where the relief clip is active).
+
+    Parameters
+    ----------
+    v, x : array_like
+        Cylinder velocity and spool position (non-dimensional).
+    dv, dx : array_like
+        Their time derivatives ``dV/dT``, ``dX/dT``.
+    s : array_like
+        Branch, +1 or -1.
+    clip : bool
+        The ``"relief_clip"`` treatment.
+
+    Returns
+    -------
+    ndarray
+        ``dP/dT`` (per unit non-dimensional time).
+    """
     dp = -2.0 * np.abs(v) * dv / (x * x) + 2.0 * v * np.abs(v) * dx / (x * x * x)
     if clip:
         dp = np.where(np.abs(s - v * np.abs(v) / (x * x)) > 1.0, 0.0, dp)
@@ -94,6 +184,18 @@ def lock_ratio(C_L, a):
     Near the crossing ``|dX/dT| = a`` and ``V = rho X`` exactly, with
     ``rho^2 - C_L a rho - 1 = 0`` on the approach and ``1/rho`` on the way out, so the
     acceleration jumps from ``rho a`` to ``a / rho``.
+
+    Parameters
+    ----------
+    C_L : float or array_like
+        Load coefficient (non-dimensional).
+    a : float or array_like
+        Spool speed ``|dX/dT|`` at the crossing (non-dimensional).
+
+    Returns
+    -------
+    ndarray
+        ``rho >= 1`` (non-dimensional).
     """
     ca = np.asarray(C_L) * np.asarray(a)
     return 0.5 * (ca + np.sqrt(ca * ca + 4.0))
@@ -106,6 +208,30 @@ def lock_crossing(y, v, x, s, tau, C_L, R_f, clip: bool, xi_out_factor: float = 
     stays on the slow manifold ``V = rho X`` (before) and ``V = X/rho`` (after). Returns the
     new state at ``|X| = xi_out_factor * xi`` on the other side, the time taken, ``Y`` at
     the crossing and the one-sided limits of ``|P|`` (before, after).
+
+    Parameters
+    ----------
+    y, v, x : float or array_like
+        State at ``|X| = xi`` just before the crossing (non-dimensional).
+    s : float or array_like
+        Branch before the crossing, +1 or -1.
+    tau, C_L, R_f : float or array_like
+        Model parameters (non-dimensional).
+    clip : bool
+        The ``"relief_clip"`` treatment (valve input clipped).
+    xi_out_factor : float
+        Exit distance ``|X|`` over entry distance ``xi``.
+
+    Returns
+    -------
+    y_new, v_new, x_new : ndarray
+        State after the crossing.
+    dt : ndarray
+        Time taken (non-dimensional).
+    y_cross : ndarray
+        ``Y`` at ``X = 0``.
+    p_before, p_after : ndarray
+        One-sided limits of ``|P|``: ``rho^2 - 1`` and ``1 - 1/rho^2``.
     """
     xi = s * x
     a = np.abs(valve_input(y, v, R_f, clip) - x) / tau
@@ -120,7 +246,24 @@ def lock_crossing(y, v, x, s, tau, C_L, R_f, clip: bool, xi_out_factor: float = 
 
 
 def jacobian(y, v, x, s, tau, C_L, R_f, clip: bool = False) -> np.ndarray:
-    """Analytic Jacobian of :func:`rhs` (scalar state) for the stiff scipy methods."""
+    """Analytic Jacobian of :func:`rhs` (scalar state) for the stiff scipy methods.
+
+    Parameters
+    ----------
+    y, v, x : float
+        State (non-dimensional); ``x`` must not vanish.
+    s : float
+        Branch, +1 or -1.
+    tau, C_L, R_f : float
+        Model parameters (non-dimensional).
+    clip : bool
+        The ``"relief_clip"`` treatment (clipped parts have zero derivative).
+
+    Returns
+    -------
+    ndarray
+        3 x 3 matrix ``d(dY, dV, dX)/d(Y, V, X)`` (per unit non-dimensional time).
+    """
     x2 = x * x
     dvv = -2.0 * abs(v) / (C_L * x2)
     dvx = 2.0 * v * abs(v) / (C_L * x2 * x)

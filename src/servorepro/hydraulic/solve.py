@@ -66,6 +66,19 @@ class Trajectory:
     X: list = field(default_factory=list)
 
     def arrays(self, servo: SoftServo) -> dict[str, np.ndarray]:
+        """The samples as arrays, with the derived columns.
+
+        Parameters
+        ----------
+        servo : SoftServo
+            The parameters the trajectory was computed with (for Z, P and the clip).
+
+        Returns
+        -------
+        dict of ndarray
+            ``T, Y, V, X, Z, P, A`` (non-dimensional time, state, valve input, load
+            pressure and acceleration ``A = P / C_L``); ``P`` is NaN where ``X = 0``.
+        """
         T, Y, V, X = (np.concatenate(a) if a else np.empty(0)
                       for a in (self.T, self.Y, self.V, self.X))
         clip = servo.treatment == "relief_clip"
