@@ -28,9 +28,21 @@ GRID_BOUNDS = (("start", "stop"), ("log10_min", "log10_max"), ("min", "max"))
 
 
 def check_config(config: Mapping[str, Any]) -> None:
-    """Raise :class:`InputError` naming the field when ``config`` (already validated by
-    ``config.schema.yaml``) has a non-increasing grid, asks for more work than its
-    ``limits`` allow, or splits the hydraulic sweep into more chunks than cases."""
+    """Check what the schema cannot: increasing grids, bounded work, and the hydraulic
+    sweep's chunk count.
+
+    Parameters
+    ----------
+    config : Mapping
+        The whole config, already validated by ``config.schema.yaml``.
+
+    Raises
+    ------
+    InputError
+        Naming the field, when a grid does not increase, a list is longer than
+        ``limits.max_items``, sibling grids multiply to more than ``limits.max_points``
+        cases, or ``hydraulic.sweep_chunks`` exceeds the number of sweep cases.
+    """
     limits = {**DEFAULT_LIMITS, **config.get("limits", {})}
     for where, node in _mappings(config, ""):
         bounds = grid_bounds(node)
@@ -74,7 +86,19 @@ def check_config(config: Mapping[str, Any]) -> None:
 
 def grid_bounds(node: Mapping[str, Any]) -> tuple[tuple[str, Any], tuple[str, Any]] | None:
     """The (lower, upper) bound items of a grid mapping ``{start, stop, num}`` (or
-    ``log10_min/log10_max``, ``min/max``), or None when ``node`` is not a grid."""
+    ``log10_min/log10_max``, ``min/max``).
+
+    Parameters
+    ----------
+    node : Mapping
+        A config mapping.
+
+    Returns
+    -------
+    tuple or None
+        ``((lo_key, lo), (hi_key, hi))``, or None when ``node`` is not a grid (no ``num``
+        or no pair of bounds).
+    """
     if "num" not in node:
         return None
     for lo, hi in GRID_BOUNDS:

@@ -29,20 +29,60 @@ _METADATA = {"png": {"Software": None}, "svg": {"Date": None, "Creator": None}}
 
 def new_figure(nrows: int = 1, ncols: int = 1, width: float = 7.0, height: float = 4.5,
                **kwargs) -> tuple[Figure, object]:
-    """A figure with ``nrows x ncols`` axes (returned as ``plt.subplots`` does)."""
+    """A figure with ``nrows x ncols`` axes (returned as ``plt.subplots`` does).
+
+    Parameters
+    ----------
+    nrows, ncols : int
+        Grid of axes.
+    width, height : float
+        Figure size [inch].
+    **kwargs
+        Passed to :meth:`matplotlib.figure.Figure.subplots` (``sharex``, ...).
+
+    Returns
+    -------
+    tuple
+        The :class:`~matplotlib.figure.Figure` and its axes (one ``Axes`` or an array of
+        them, squeezed).
+    """
     fig = Figure(figsize=(width, height))
     axes = fig.subplots(nrows, ncols, squeeze=True, **kwargs)
     return fig, axes
 
 
 def display_width(text: str) -> int:
-    """Width in columns: full-width (CJK) characters count twice."""
+    """Width in columns: full-width (CJK) characters count twice.
+
+    Parameters
+    ----------
+    text : str
+        The text.
+
+    Returns
+    -------
+    int
+        Display width in columns.
+    """
     return sum(2 if unicodedata.east_asian_width(c) in "WF" else 1 for c in text)
 
 
 def wrap(text: str, width: int) -> list[str]:
     """Greedy line wrapping by display width; words longer than a line (Japanese text has
-    no spaces) are broken between characters."""
+    no spaces) are broken between characters.
+
+    Parameters
+    ----------
+    text : str
+        The text.
+    width : int
+        Line width in display columns.
+
+    Returns
+    -------
+    list of str
+        The lines, without trailing spaces.
+    """
     lines: list[str] = []
     line = ""
     for word in re.findall(r"\S+\s*", text):
@@ -58,7 +98,20 @@ def wrap(text: str, width: int) -> list[str]:
 
 
 def add_caption(fig: Figure, item: Item, parameters: str = "", status_hint: str = "") -> None:
-    """Write the caption (original number, Japanese, English) and the parameters below."""
+    """Write the caption (original number, Japanese, English), the parameters and the
+    status hint below the axes, leaving room for them.
+
+    Parameters
+    ----------
+    fig : Figure
+        The figure.
+    item : Item
+        Its catalog item (gives the caption).
+    parameters : str
+        The parameters line (empty: none).
+    status_hint : str
+        The check verdict and notes (empty: none).
+    """
     width = int(fig.get_figwidth() * 15)  # characters per line at 8 pt
     lines = wrap(item.caption, width)
     if parameters:
@@ -72,7 +125,15 @@ def add_caption(fig: Figure, item: Item, parameters: str = "", status_hint: str 
 
 
 def save_figure(fig: Figure, png: str | Path, svg: str | Path) -> None:
-    """Save ``fig`` to PNG and SVG atomically, then close it."""
+    """Save ``fig`` to PNG (130 dpi) and SVG atomically, without creation dates.
+
+    Parameters
+    ----------
+    fig : Figure
+        The figure.
+    png, svg : str or Path
+        Output files.
+    """
     with atomic_path(png) as tmp:
         fig.savefig(tmp, format="png", dpi=130, metadata=_METADATA["png"])
     with atomic_path(svg) as tmp:

@@ -1,6 +1,6 @@
 """The reproduction ledger: one row per figure and table of every document.
 
-Each row has two columns computed from its check entries only (PIPELINE.md "Status"):
+Each row has two columns computed from its check entries only:
 
 - ``outcome``: ``reproduced`` (at least one agreement entry — table/text/claim — and every
   one passes), ``partly-reproduced`` (some pass, some are discrepancies), ``discrepancy``
@@ -44,14 +44,37 @@ calibrations are checked but never counted as agreement."""
 
 
 def read_checks(path: Path) -> pd.DataFrame:
-    """A check file as strings (empty cells stay empty, not NaN)."""
+    """A check file as strings (empty cells stay empty, not NaN).
+
+    Parameters
+    ----------
+    path : Path
+        A ``<target>.check.csv`` file.
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per entry, all columns of dtype str.
+    """
     return pd.read_csv(path, dtype=str, keep_default_na=False)
 
 
 def outcome_of(item: Item, checks: pd.DataFrame | None) -> str:
-    """The ledger outcome of an item from its checks alone: schematic, failing, pending,
-    reproduced, partly-reproduced, discrepancy, computed or not-reproducible (see
-    :data:`EXPLANATION`)."""
+    """The ledger outcome of an item from its checks alone (see :data:`EXPLANATION`).
+
+    Parameters
+    ----------
+    item : Item
+        The catalog item.
+    checks : pandas.DataFrame or None
+        Its check rows (:func:`read_checks`), None when it was not built.
+
+    Returns
+    -------
+    str
+        ``schematic``, ``failing``, ``not-reproducible``, ``pending``, ``computed``,
+        ``reproduced``, ``partly-reproduced`` or ``discrepancy``.
+    """
     if item.kind == "schematic":
         return "schematic"
     # A failing entry shows even on an experimental item whose simulated counterpart is
@@ -72,9 +95,24 @@ def outcome_of(item: Item, checks: pd.DataFrame | None) -> str:
 
 
 def basis_of(item: Item, checks: pd.DataFrame | None, reference: Reference | None) -> str:
-    """The basis of an item's outcome: ``with-assumptions`` (a calibration or an assumed
-    value), ``with-corrections`` (a corrected equation of the source) or ``as-printed``;
-    empty for schematics and items without checks."""
+    """The basis of an item's outcome.
+
+    Parameters
+    ----------
+    item : Item
+        The catalog item.
+    checks : pandas.DataFrame or None
+        Its check rows, None when it was not built.
+    reference : Reference or None
+        The reference file of its document.
+
+    Returns
+    -------
+    str
+        ``with-assumptions`` (a calibration entry or an assumed value), ``with-corrections``
+        (a corrected equation of the source) or ``as-printed``; empty for schematics and
+        items without checks.
+    """
     if item.kind == "schematic" or checks is None:
         return ""
     if (checks["kind"] == "calibration").any() or (
@@ -103,7 +141,27 @@ def _counts(checks: pd.DataFrame | None) -> dict[str, int]:
 
 def build_ledger(catalog: dict[str, Item], check_files: dict[str, Path],
                  references: dict[str, Reference]) -> pd.DataFrame:
-    """Ledger rows for every catalog item; ``check_files`` maps built targets to checks."""
+    """Ledger rows for every catalog item.
+
+    Parameters
+    ----------
+    catalog : dict of str to Item
+        The catalog items.
+    check_files : dict of str to Path
+        Built target -> its check file.
+    references : dict of str to Reference
+        Document -> its reference file.
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per item, columns :data:`LEDGER_COLUMNS`.
+
+    Raises
+    ------
+    ValueError
+        When ``check_files`` names targets missing from the catalog.
+    """
     unknown = sorted(set(check_files) - set(catalog))
     if unknown:
         raise ValueError(f"check files for targets missing from the catalog: {unknown}")
@@ -119,15 +177,41 @@ def build_ledger(catalog: dict[str, Item], check_files: dict[str, Path],
 
 def coverage(reference: Reference) -> dict[str, int]:
     """Checkable items of a document: carried as entries (agreement and calibration
-    kinds) plus those listed under ``not_carried``."""
+    kinds) plus those listed under ``not_carried``.
+
+    Parameters
+    ----------
+    reference : Reference
+        The reference file of the document.
+
+    Returns
+    -------
+    dict of str to int
+        ``checkable``, ``carried`` and ``not_carried`` counts.
+    """
     carried = sum(e["kind"] in CARRIED_KINDS for e in reference.entries)
     not_carried = len(reference.not_carried)
     return {"checkable": carried + not_carried, "carried": carried, "not_carried": not_carried}
 
 
 def incomplete_checks(target: str, checks: pd.DataFrame, reference: Reference) -> list[str]:
-    """Why a check file is not a complete evaluation of the target's entries (empty when
-    it is): every column present, every entry exactly once, no unknown id."""
+    """Why a check file is not a complete evaluation of the target's entries:
+    every column present, every entry exactly once, no unknown id.
+
+    Parameters
+    ----------
+    target : str
+        Target name.
+    checks : pandas.DataFrame
+        Its check rows.
+    reference : Reference
+        The reference file of its document.
+
+    Returns
+    -------
+    list of str
+        One message per problem; empty when the check file is complete.
+    """
     missing_cols = [c for c in CHECK_COLUMNS if c not in checks.columns]
     if missing_cols:
         return [f"{target}: check file lacks the columns {missing_cols}"]
@@ -150,7 +234,20 @@ def incomplete_checks(target: str, checks: pd.DataFrame, reference: Reference) -
 def mismatches(check_files: dict[str, Path],
                references: dict[str, Reference] | None = None) -> list[str]:
     """Entries whose outcome differs from what their reference entry expects, and (with
-    ``references``) check files that do not evaluate every entry of their target once."""
+    ``references``) check files that do not evaluate every entry of their target once.
+
+    Parameters
+    ----------
+    check_files : dict of str to Path
+        Built target -> its check file.
+    references : dict of str to Reference, optional
+        Document -> its reference file; None skips the completeness test.
+
+    Returns
+    -------
+    list of str
+        One message per problem, by target; empty when everything is as expected.
+    """
     problems = []
     for target, path in sorted(check_files.items()):
         checks = read_checks(path)
@@ -179,7 +276,18 @@ def _markdown_table(df: pd.DataFrame) -> str:
 
 
 def summary_line(part: pd.DataFrame) -> str:
-    """Outcome counts and agreement counts of a set of ledger rows."""
+    """Outcome counts and agreement counts of a set of ledger rows.
+
+    Parameters
+    ----------
+    part : pandas.DataFrame
+        Ledger rows (:func:`build_ledger`).
+
+    Returns
+    -------
+    str
+        One line of text.
+    """
     outcomes = Counter(part["outcome"])
     return (", ".join(f"{k} {v}" for k, v in sorted(outcomes.items()))
             + f" — agreement entries passed {part['agreement_passed'].sum()}, "
@@ -189,7 +297,18 @@ def summary_line(part: pd.DataFrame) -> str:
 
 def coverage_line(reference: Reference) -> str:
     """One line of a document's coverage: checkable items, carried, not carried (by
-    category)."""
+    category).
+
+    Parameters
+    ----------
+    reference : Reference
+        The reference file of the document.
+
+    Returns
+    -------
+    str
+        One line of text.
+    """
     cov = coverage(reference)
     reasons = Counter(item["category"] for item in reference.not_carried)
     why = ", ".join(f"{k} {v}" for k, v in sorted(reasons.items()))
@@ -199,7 +318,25 @@ def coverage_line(reference: Reference) -> str:
 
 def render_markdown(ledger: pd.DataFrame, catalog: dict[str, Item],
                     check_files: dict[str, Path], references: dict[str, Reference]) -> str:
-    """The human-readable ledger: summary, one table per document, then the notes."""
+    """The human-readable ledger: summary, one table per document, then the notes
+    (non-passing checks, corrections, assumptions, items not carried).
+
+    Parameters
+    ----------
+    ledger : pandas.DataFrame
+        The ledger rows (:func:`build_ledger`).
+    catalog : dict of str to Item
+        The catalog items (English captions).
+    check_files : dict of str to Path
+        Built target -> its check file.
+    references : dict of str to Reference
+        Document -> its reference file.
+
+    Returns
+    -------
+    str
+        Markdown text.
+    """
     out = ["# Reproduction ledger", "", EXPLANATION, "", "All documents: " + summary_line(ledger),
            ""]
     for doc in dict.fromkeys(ledger["doc"]):  # catalog order
@@ -241,7 +378,17 @@ def render_markdown(ledger: pd.DataFrame, catalog: dict[str, Item],
 
 
 def write_ledger(ledger: pd.DataFrame, markdown: str, csv_path: Path, md_path: Path) -> None:
-    """Write the ledger table and its Markdown rendering atomically."""
+    """Write the ledger table and its Markdown rendering atomically.
+
+    Parameters
+    ----------
+    ledger : pandas.DataFrame
+        The ledger rows.
+    markdown : str
+        Its rendering (:func:`render_markdown`).
+    csv_path, md_path : Path
+        Output files.
+    """
     with atomic_path(csv_path) as tmp:
         ledger.to_csv(tmp, index=False)
     write_text(md_path, markdown)

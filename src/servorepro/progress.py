@@ -46,7 +46,13 @@ class Progress:
         self.log.info("%s: %d cases", label, total, extra=PROGRESS)
 
     def advance(self, n: int = 1) -> None:
-        """Count ``n`` more cases done; log when ``interval`` has passed."""
+        """Count ``n`` more cases done; log when ``interval`` has passed.
+
+        Parameters
+        ----------
+        n : int
+            Cases finished since the last call.
+        """
         self.count += n
         now = time.monotonic()
         if now - self._last >= self.interval and self.count < self.total:

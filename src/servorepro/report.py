@@ -39,17 +39,50 @@ FILE_LABELS = {"png": "1 figure", "csv": "2 data (CSV)", "check_csv": "3 referen
 def jinja_escape(text: str) -> str:
     """Make ``text`` inert for Jinja: Snakemake renders every caption and the front page
     as a Jinja template, so a ``{{ ... }}`` or ``{% ... %}`` in a reference or catalog
-    string would run. Every ``{`` becomes an expression that prints ``{``."""
+    string would run. Every ``{`` becomes an expression that prints ``{``.
+
+    Parameters
+    ----------
+    text : str
+        A data string (converted with ``str``).
+
+    Returns
+    -------
+    str
+        The escaped text.
+    """
     return str(text).replace("{", "{{ '{' }}")
 
 
 def rst_text(text: str) -> str:
-    """Data string -> reStructuredText that shows it literally."""
+    """Data string -> reStructuredText that shows it literally.
+
+    Parameters
+    ----------
+    text : str
+        A data string (converted with ``str``).
+
+    Returns
+    -------
+    str
+        The text with reStructuredText markup characters backslash-escaped.
+    """
     return str(text).translate(_SPECIAL)
 
 
 def rst_escape(text: str) -> str:
-    """Data string -> reStructuredText that shows it literally (and inert for Jinja)."""
+    """Data string -> reStructuredText that shows it literally (and inert for Jinja).
+
+    Parameters
+    ----------
+    text : str
+        A data string (converted with ``str``).
+
+    Returns
+    -------
+    str
+        :func:`rst_text`, then :func:`jinja_escape`.
+    """
     return jinja_escape(rst_text(text))
 
 
@@ -80,7 +113,23 @@ def subcategory(item: Item) -> str:
 
 
 def caption_rst(item: Item, row: pd.Series, meta: dict | None) -> str:
-    """Caption of one figure in the report."""
+    """Caption of one figure in the report: number, captions, outcome counts, and the
+    parameters, assumptions and corrections of its ``meta.yaml``.
+
+    Parameters
+    ----------
+    item : Item
+        The catalog item.
+    row : pandas.Series
+        Its ledger row.
+    meta : dict or None
+        Its parsed ``<target>.meta.yaml`` (None: not there).
+
+    Returns
+    -------
+    str
+        reStructuredText (Jinja-inert).
+    """
     lines = [f"**{rst_escape(item.original)}** {rst_escape(item.caption_ja)}", "",
              rst_escape(item.caption_en), "",
              f"Outcome: **{row['outcome']}** ({row['basis'] or 'n/a'}) — "
@@ -149,6 +198,16 @@ def front_page_rst(ledger: pd.DataFrame) -> str:
 
     Short enough to fit one screen beside the rule graph; the titles, the tables and the
     notes are on the document ledger pages.
+
+    Parameters
+    ----------
+    ledger : pandas.DataFrame
+        The ledger rows.
+
+    Returns
+    -------
+    str
+        reStructuredText.
     """
     return "\n".join([
         "**Reproduction of five Japanese control-engineering reports (1962–1996).** Every "
@@ -169,7 +228,28 @@ def front_page_rst(ledger: pd.DataFrame) -> str:
 def document_ledger_rst(doc: str, ledger: pd.DataFrame, catalog: dict[str, Item],
                         titles: dict[str, dict], check_files: dict[str, Path],
                         reference: Reference | None) -> str:
-    """One document's ledger page: summary, coverage, the table and the notes."""
+    """One document's ledger page: summary, coverage, the table and the notes.
+
+    Parameters
+    ----------
+    doc : str
+        Document id.
+    ledger : pandas.DataFrame
+        The ledger rows (all documents; the page takes those of ``doc``).
+    catalog : dict of str to Item
+        The catalog items.
+    titles : dict of str to dict
+        Document -> its ``title_en``, ``title_ja`` (the catalog's documents section).
+    check_files : dict of str to Path
+        Built target -> its check file.
+    reference : Reference or None
+        The reference file of ``doc``.
+
+    Returns
+    -------
+    str
+        reStructuredText.
+    """
     part = ledger[ledger["doc"] == doc]
     meta = titles.get(doc, {})
     title = f"{doc}: {meta.get('title_en', '')}"
@@ -197,7 +277,18 @@ _LEDGER_STYLE = ("<style>main { max-width: none; } table { font-size: 90%; } "
 
 
 def rst_to_html(rst: str) -> str:
-    """A standalone HTML page (stylesheets embedded, no external resources)."""
+    """A standalone HTML page (stylesheets embedded, no external resources).
+
+    Parameters
+    ----------
+    rst : str
+        reStructuredText.
+
+    Returns
+    -------
+    str
+        The HTML page, with a wider layout for the ledger table.
+    """
     html = docutils.core.publish_string(
         rst, writer="html5",
         settings_overrides={"embed_stylesheet": True, "output_encoding": "unicode",
@@ -209,7 +300,23 @@ def write_report_pages(ledger: pd.DataFrame, catalog: dict[str, Item], titles: d
                        check_files: dict[str, Path], references: dict[str, Reference],
                        out_dir: Path) -> None:
     """Write ``workflow.rst`` (front page), ``<doc>.ledger.html`` for every document and
-    ``<target>.rst`` (caption) for every built target into ``out_dir``."""
+    ``<target>.rst`` (caption) for every built target into ``out_dir``.
+
+    Parameters
+    ----------
+    ledger : pandas.DataFrame
+        The ledger rows.
+    catalog : dict of str to Item
+        The catalog items.
+    titles : dict of str to dict
+        Document -> its titles (the catalog's documents section).
+    check_files : dict of str to Path
+        Built target -> its check file (its ``meta.yaml`` is read beside it).
+    references : dict of str to Reference
+        Document -> its reference file.
+    out_dir : Path
+        Output folder.
+    """
     write_text(out_dir / "workflow.rst", front_page_rst(ledger))
     for doc in dict.fromkeys(ledger["doc"]):
         rst = document_ledger_rst(doc, ledger, catalog, titles, check_files,

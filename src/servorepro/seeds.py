@@ -105,7 +105,19 @@ def _detex(text: str) -> str:
 
 
 def normalise(text: str) -> str:
-    """The documented normalisation (module docstring) of a seed line or a quote."""
+    """The documented normalisation (module docstring) of a seed line or a quote.
+
+    Parameters
+    ----------
+    text : str
+        A seed line or a quote.
+
+    Returns
+    -------
+    str
+        The text without TeX markup, NFKC-normalised, without whitespace, small kana made
+        full size.
+    """
     text = unicodedata.normalize("NFKC", _detex(text))
     return re.sub(r"\s+", "", text).translate(_SMALL_KANA)
 
@@ -120,7 +132,18 @@ class Seed:
     line_of: tuple[int, ...]  # 1-based line number of every character of ``text``
 
     def find_all(self, quote: str) -> list[int]:
-        """1-based lines where ``quote`` (each piece of an elided quote in order) begins."""
+        """Lines where ``quote`` (each piece of an elided quote in order) begins.
+
+        Parameters
+        ----------
+        quote : str
+            The quote; ``…`` separates the pieces of an elided quote.
+
+        Returns
+        -------
+        list of int
+            1-based line numbers, in order of occurrence; empty when not found.
+        """
         pieces = _pieces(quote)
         if not pieces:
             return []
@@ -141,7 +164,20 @@ class Seed:
         return True
 
     def check(self, quote: str, line: int) -> str | None:
-        """None when ``quote`` stands verbatim beginning on ``line``; else the reason."""
+        """Whether ``quote`` stands verbatim beginning on ``line``.
+
+        Parameters
+        ----------
+        quote : str
+            The quote.
+        line : int
+            1-based line where it should begin.
+
+        Returns
+        -------
+        str or None
+            None when it does; else the reason (where it begins, or which piece is missing).
+        """
         if not _pieces(quote):
             return "empty quote"
         lines = self.find_all(quote)
@@ -161,7 +197,25 @@ def _pieces(quote: str) -> list[str]:
 
 @cache
 def load_seed(doc: str, seed_dir: Path = SEED_DIR) -> Seed:
-    """The seed of ``doc`` (one of :data:`SEEDS`), normalised for quote checks."""
+    """The seed of ``doc``, normalised for quote checks.
+
+    Parameters
+    ----------
+    doc : str
+        One of :data:`SEEDS`.
+    seed_dir : Path
+        Folder of the seed files.
+
+    Returns
+    -------
+    Seed
+        Its lines and their normalised concatenation.
+
+    Raises
+    ------
+    KeyError
+        For an unknown document.
+    """
     if doc not in SEEDS:
         raise KeyError(f"unknown document '{doc}'; allowed: {sorted(SEEDS)}")
     raw = (seed_dir / SEEDS[doc]).read_text(encoding="utf-8").splitlines()
@@ -174,8 +228,18 @@ def load_seed(doc: str, seed_dir: Path = SEED_DIR) -> Seed:
 
 
 def main(argv: list[str]) -> int:
-    """``python -m servorepro.seeds find <doc> <text>`` | ``show <doc> <line>``; returns the
-    exit status."""
+    """``python -m servorepro.seeds find <doc> <text>`` | ``show <doc> <line>``.
+
+    Parameters
+    ----------
+    argv : list of str
+        The command-line arguments (without the program name).
+
+    Returns
+    -------
+    int
+        Exit status: 0 found/shown, 1 not found, 2 usage error.
+    """
     if len(argv) >= 3 and argv[0] == "find":
         seed = load_seed(argv[1])
         lines = seed.find_all(" ".join(argv[2:]))
