@@ -15,7 +15,7 @@ self-oscillation (:func:`self_oscillation_df`, identical to the intersection of 
 :func:`df_intersections` lists every such intersection and :func:`loeb_stability` applies
 the author's stability rule to each (L2068). :func:`self_oscillation_exact` is the exact
 periodic solution: backlash ``b`` plus hysteresis ``h`` is exactly a relay with hysteresis
-``h + 2b`` (spec 2.8).
+``h + 2b``.
 """
 
 from __future__ import annotations
@@ -79,7 +79,7 @@ def backlash_df(delta: ArrayLike) -> np.ndarray:
 def motor_fundamental(omega: ArrayLike, KM: float, T1: float, L: float = 0.0) -> np.ndarray:
     """Phasor ``a_L e^{j phi_L}`` of the motor's fundamental ``z1`` for the relay square
     wave ((4.4); with dead time (4.14) in the closed form ``-pi/2 - atan(omega T1) -
-    omega L/2``, which has no branch jump, spec C5).
+    omega L/2``, which has no branch jump, correction ``ch4_c5_phiL_closed_form``).
 
     Parameters
     ----------
@@ -136,7 +136,7 @@ def forced_boundary(omega: ArrayLike, b: float, h: float, KM: float, T1: float,
     """Least input amplitude ``A_c(omega)`` for the fundamental-harmonic forced oscillation.
 
     The distance from ``J`` to the half-line ``{Im w = -h/2, Re w < 0}`` ((4.8), (4.11),
-    (4.16), (4.18) with ``Re < 0``, spec 2.3): the circle ``|F| = A`` about ``J`` must
+    (4.16), (4.18) with ``Re < 0``): the circle ``|F| = A`` about ``J`` must
     reach it. Only meaningful left of :func:`no_output_frequency`.
 
     Parameters
@@ -202,8 +202,8 @@ def no_output_frequency(b: float, KM: float, T1: float, L: float = 0.0) -> float
 
 def self_oscillation_df(b: float, h: float, KM: float, T1: float, L: float = 0.0,
                         n_scan: int = 4000) -> tuple[float, float]:
-    """Describing-function self-oscillation: ``Im J = -h/2`` with ``Re J < 0`` (spec 2.5,
-    2.6; the intersection P of Figs 4.20, 4.21).
+    """Describing-function self-oscillation: ``Im J = -h/2`` with ``Re J < 0`` (the
+    intersection P of Figs 4.20, 4.21).
 
     The lowest root in ``(0, omega_dash)`` is returned (scan of ``n_scan`` log-spaced
     points, then ``brentq``).
@@ -356,7 +356,7 @@ def fundamental_distortion(omega: float, KM: float, T1: float, L: float = 0.0,
 def semi_exact_bound(omega: ArrayLike, b: float, h: float, KM: float, T1: float,
                      L: float = 0.0) -> np.ndarray:
     """Necessary input amplitude ``|z(T) - b - h/2|`` of the exact forced-oscillation
-    conditions (spec 2.8; a cross-check, not the author's method).
+    conditions (a cross-check, not the author's method).
 
     Parameters
     ----------
@@ -389,7 +389,7 @@ def self_oscillation_exact(b: float, h: float, KM: float, T1: float, L: float = 
     """Exact self-oscillation frequency: ``z_L(T) = b + h/2`` with ``omega0 = pi/T``.
 
     At the switching instant the backlash is engaged (``theta = z - b``), so the loop is
-    exactly a backlash-free relay servo with hysteresis ``h + 2b`` (spec 2.8).
+    exactly a backlash-free relay servo with hysteresis ``h + 2b``.
 
     Parameters
     ----------
@@ -489,7 +489,7 @@ def frequency_locus(omega: ArrayLike, T1: float) -> np.ndarray:
 def amplitude_locus(a: ArrayLike, b: float, KM: float, L: float = 0.0,
                     omega_p: float = 0.0, h: float = 0.0) -> np.ndarray:
     """Amplitude locus ``-1/(K N0L(a, omega_p))`` of (4.22') / (4.26') (K dropped from
-    (4.24), spec C9), with relay hysteresis ``h`` (switching at ``+-h/2``):
+    (4.24), correction ``ch4_c9_MK_to_M``), with relay hysteresis ``h`` (switching at ``+-h/2``):
 
     ``pi a / (4KM cos(omega_p L/2)) e^{j(pi - psi(b/a) + omega_p L/2 + alpha)}``,
     ``alpha = asin(h / (2 a rho(b/a)))``: the relay's input is the backlash fundamental of
@@ -540,7 +540,7 @@ def df_intersections(b: float, h: float, KM: float, T1: float, L: float = 0.0,
     returns the lowest upward one).
 
     Each is an intersection of ``G(j omega)`` with the ``omega_p = omega`` amplitude locus
-    (:func:`amplitude_locus`, spec 2.7). Scan of ``n_scan`` log-spaced points, then
+    (:func:`amplitude_locus`). Scan of ``n_scan`` log-spaced points, then
     ``brentq``.
 
     Parameters
@@ -581,7 +581,13 @@ class LoebVerdict:
 
     @property
     def stable(self) -> bool:
-        """Stable limit cycle: the locus leaves the enclosed region as ``a`` grows."""
+        """Stable limit cycle: the locus leaves the enclosed region as ``a`` grows.
+
+        Returns
+        -------
+        bool
+            True when every probe below ``a_P`` is enclosed and every probe above is not.
+        """
         return self.below_enclosed == self.n_probe and self.above_free == self.n_probe
 
 

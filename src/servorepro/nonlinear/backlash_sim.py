@@ -79,14 +79,57 @@ class RelayBacklashLoop:
         self.r = r or (lambda t: 0.0)
 
     def error(self, t: float, x: np.ndarray) -> float:
+        """Relay input ``x = r(t) - theta``.
+
+        Parameters
+        ----------
+        t : float
+            Time [s].
+        x : numpy.ndarray
+            State ``[z, z', theta]``, shape (3,).
+
+        Returns
+        -------
+        float
+            The error [rad].
+        """
         return self.r(t) - x[2]
 
     def rhs(self, t, x, mode: _Mode):
+        """Motor ``T1 z'' + z' = KM u`` with the applied relay output ``u``; the load
+        follows the motor while the backlash is in contact and is held while it is free.
+
+        Parameters
+        ----------
+        t : float
+            Time [s].
+        x : numpy.ndarray
+            State ``[z, z', theta]``, shape (3,).
+        mode : _Mode
+            Relay (or friction sign), applied output and backlash contact.
+
+        Returns
+        -------
+        numpy.ndarray
+            ``dx/dt``, same shape as ``x``.
+        """
         v = x[1]
         engaged = self.b == 0 or mode.contact != 0
         return np.array([v, (self.KM * mode.applied - v) / self.T1, v if engaged else 0.0])
 
     def guards(self, mode: _Mode):
+        """Backlash contact events and the next relay switching at ``x = +-h/2``.
+
+        Parameters
+        ----------
+        mode : _Mode
+            Current mode.
+
+        Returns
+        -------
+        list of Guard
+            The active guards.
+        """
         half = self.h / 2
         out = _contact_guards(self.b, mode.contact, 0, 1, 2)
         if mode.relay < 0:
@@ -96,14 +139,52 @@ class RelayBacklashLoop:
         return out
 
     def jump(self, t, x, mode: _Mode, name: str):
+        """Relay switching (with a dead time the output is 0 until ``L`` later) or a change
+        of the backlash contact.
+
+        Parameters
+        ----------
+        t : float
+            Event time [s].
+        x : numpy.ndarray
+            State ``[z, z', theta]``, shape (3,).
+        mode : _Mode
+            Mode before the event.
+        name : str
+            ``relay+``, ``relay-``, ``release``, ``engage+`` or ``engage-``.
+
+        Returns
+        -------
+        tuple
+            State, new mode and the scheduled actions ``[(time, action)]``.
+        """
         if name in ("relay+", "relay-"):
             new = 1 if name == "relay+" else -1
-            if self.L > 0:  # contact transfer: output zero for L (Fig 4.10, spec A-3)
+            if self.L > 0:  # contact transfer: output zero for L (Fig 4.10)
                 return x, replace(mode, relay=new, applied=0), [(t + self.L, new)]
             return x, replace(mode, relay=new, applied=new), []
         return x, _contact_jump(name, mode), []
 
     def fire(self, t, x, mode: _Mode, action: int):
+        """Apply the relay output switched ``L`` earlier, unless the relay has switched back
+        meanwhile.
+
+        Parameters
+        ----------
+        t : float
+            Time [s].
+        x : numpy.ndarray
+            State ``[z, z', theta]``, shape (3,).
+        mode : _Mode
+            Mode before the action.
+        action : int
+            The scheduled action.
+
+        Returns
+        -------
+        tuple
+            State and new mode.
+        """
         return x, replace(mode, applied=int(action) if action == mode.relay else mode.applied)
 
     def simulate(self, z0: float, theta0: float, t_end: float, v0: float = 0.0,
@@ -160,15 +241,59 @@ class FrictionBacklashLoop:
         self.r = r or (lambda t: 0.0)
 
     def error(self, t, x) -> float:
+        """Input of the loop ``x = r(t) - theta``.
+
+        Parameters
+        ----------
+        t : float
+            Time (units of ``T1``).
+        x : numpy.ndarray
+            State ``[z, z', theta]``, shape (3,) (units of ``b``).
+
+        Returns
+        -------
+        float
+            The error (units of ``b``).
+        """
         return self.r(t) - x[2]
 
     def rhs(self, t, x, mode: _Mode):
+        """``z'' + z' = k (x - c s)`` while sliding (``s = mode.relay``), zero acceleration
+        while stuck; the load follows the motor in contact.
+
+        Parameters
+        ----------
+        t : float
+            Time (units of ``T1``).
+        x : numpy.ndarray
+            State ``[z, z', theta]``, shape (3,) (units of ``b``).
+        mode : _Mode
+            Relay (or friction sign), applied output and backlash contact.
+
+        Returns
+        -------
+        numpy.ndarray
+            ``dx/dt``, same shape as ``x``.
+        """
         v = x[1]
         acc = 0.0 if mode.relay == 0 else self.k * (self.error(t, x) - self.c * mode.relay) - v
         return np.array([v, acc, v if mode.contact != 0 else 0.0])
 
     def guards(self, mode: _Mode):
         # the velocity reversal (v0) also releases the backlash: one event for both
+        """Engagement of the free backlash, and the velocity reversal (``v0``, which also
+        releases the backlash) while sliding or the break-away while stuck.
+
+        Parameters
+        ----------
+        mode : _Mode
+            Current mode.
+
+        Returns
+        -------
+        list of Guard
+            The active guards.
+        """
         out = _contact_guards(self.b, 0, 0, 1, 2) if mode.contact == 0 else []
         if mode.relay == 0:
             out.append(Guard("break+", lambda t, x: self.error(t, x) - self.c, 1.0))
@@ -182,6 +307,24 @@ class FrictionBacklashLoop:
         return 1 if e > self.c else -1 if e < -self.c else 0
 
     def jump(self, t, x, mode: _Mode, name: str):
+        """Velocity reversal (stick or slide on, backlash free), break-away or engagement.
+
+        Parameters
+        ----------
+        t : float
+            Event time (units of ``T1``).
+        x : numpy.ndarray
+            State ``[z, z', theta]``, shape (3,) (units of ``b``).
+        mode : _Mode
+            Mode before the event.
+        name : str
+            ``v0``, ``break+``, ``break-``, ``engage+`` or ``engage-``.
+
+        Returns
+        -------
+        tuple
+            State, new mode and the scheduled actions ``[(time, action)]``.
+        """
         x = np.array(x, dtype=float)
         if name == "v0":
             x[1] = 0.0
@@ -192,6 +335,24 @@ class FrictionBacklashLoop:
         return x, _contact_jump(name, mode), []
 
     def fire(self, t, x, mode, action):  # pragma: no cover - no delayed actions
+        """No delayed actions: state and mode unchanged.
+
+        Parameters
+        ----------
+        t : float
+            Time (units of ``T1``).
+        x : numpy.ndarray
+            State ``[z, z', theta]``, shape (3,) (units of ``b``).
+        mode : _Mode
+            Mode before the action.
+        action : int
+            The scheduled action.
+
+        Returns
+        -------
+        tuple
+            State and new mode.
+        """
         return x, mode
 
     def simulate(self, z0: float, theta0: float, t_end: float, **kwargs: Any) -> Trajectory:
@@ -233,6 +394,23 @@ class InertialBacklashLoop:
         self.p = p
 
     def rhs(self, t, x, mode: _Mode):
+        """Motor alone while separated ((5.4), the load at rest); motor and load as one
+        body while engaged ((5.12)); nothing moves at rest.
+
+        Parameters
+        ----------
+        t : float
+            Dimensionless time ``tau``.
+        x : numpy.ndarray
+            State ``[theta_M, theta_M', theta_L, theta_L']``, shape (4,).
+        mode : _Mode
+            Relay (or friction sign), applied output and backlash contact.
+
+        Returns
+        -------
+        numpy.ndarray
+            ``dx/dt``, same shape as ``x``.
+        """
         p = self.p
         if mode.relay == 0:
             return np.zeros(4)
@@ -244,6 +422,19 @@ class InertialBacklashLoop:
         return np.array([x[1], acc, x[1], acc])
 
     def guards(self, mode: _Mode):
+        """The impact on the backlash face while separated, the motor stop while engaged;
+        none at rest.
+
+        Parameters
+        ----------
+        mode : _Mode
+            Current mode.
+
+        Returns
+        -------
+        list of Guard
+            The active guards.
+        """
         p = self.p
         if mode.relay == 0:
             return []
@@ -253,6 +444,25 @@ class InertialBacklashLoop:
         return [Guard("stop", lambda t, x: x[1], -float(mode.relay))]
 
     def jump(self, t, x, mode: _Mode, name: str):
+        """Plastic impact ((5.20): common velocity ``theta_M' / (1 + m)``) or stop (rest, or
+        a reversal when the load is past the static-friction limit).
+
+        Parameters
+        ----------
+        t : float
+            Event time (dimensionless).
+        x : numpy.ndarray
+            State ``[theta_M, theta_M', theta_L, theta_L']``, shape (4,).
+        mode : _Mode
+            Mode before the event.
+        name : str
+            ``impact`` or ``stop``.
+
+        Returns
+        -------
+        tuple
+            State, new mode and the scheduled actions ``[(time, action)]``.
+        """
         p = self.p
         x = np.array(x, dtype=float)
         if name == "impact":  # plastic impact, (5.20)
@@ -267,6 +477,24 @@ class InertialBacklashLoop:
         return x, _Mode(0, 0, 0), []
 
     def fire(self, t, x, mode, action):  # pragma: no cover - no delayed actions
+        """No delayed actions: state and mode unchanged.
+
+        Parameters
+        ----------
+        t : float
+            Dimensionless time.
+        x : numpy.ndarray
+            State ``[theta_M, theta_M', theta_L, theta_L']``, shape (4,).
+        mode : _Mode
+            Mode before the action.
+        action : int
+            The scheduled action.
+
+        Returns
+        -------
+        tuple
+            State and new mode.
+        """
         return x, mode
 
     def simulate(self, theta_L0: float, t_end: float, **kwargs: Any) -> Trajectory:
@@ -361,7 +589,7 @@ def is_period_one(KM: float, T1: float, b: float, h: float, L: float, A: float,
 
     Simulates :class:`RelayBacklashLoop` from rest for ``n_transient`` input periods and
     tests the next ``n_check``: exactly two relay switchings per period, their phases
-    modulo the period in two clusters of spread < 0.01 period (spec 8.1).
+    modulo the period in two clusters of spread < 0.01 period.
 
     Parameters
     ----------
@@ -593,7 +821,7 @@ def square_wave_motor(KM: float, T1: float, omega: float, n_periods: int = 20,
 def stop_onset(u: float, f_lo: float, f_hi: float, n_bisect: int = 8,
                n_periods: int = 30) -> tuple[float, float]:
     """Bracket of the friction ``F/KA`` at which the motor alone, ``z'' + z' = sin(u t) -
-    f sgn z'`` (``T1 = 1``, stiction), starts to stick in steady state (spec 8.4).
+    f sgn z'`` (``T1 = 1``, stiction), starts to stick in steady state.
 
     Parameters
     ----------

@@ -58,7 +58,23 @@ class StabilityProbes:
 
     @classmethod
     def from_config(cls, fam: dict[str, Any]) -> StabilityProbes:
-        """From a config block with the keys of the fields."""
+        """From a config block with the keys of the fields.
+
+        Parameters
+        ----------
+        fam : dict
+            ``probe``, ``n_probe``, ``sim_start``, ``sim_periods``, ``sim_last``, ``sim_rtol``.
+
+        Returns
+        -------
+        StabilityProbes
+            The probes.
+
+        Raises
+        ------
+        ValueError
+            If ``sim_start`` is not ``[below 1, above 1]`` or ``sim_last >= sim_periods``.
+        """
         return cls(fam["probe"], fam["n_probe"], tuple(fam["sim_start"]), fam["sim_periods"],
                    fam["sim_last"], fam["sim_rtol"])
 
@@ -121,7 +137,27 @@ def stability_case(b: float, h: float, KM: float, T1: float, L: float,
 def stability_family(KM: float, T1: float, L: float, b_values: Sequence[float],
                      h_values: Sequence[float], probes: StabilityProbes) -> pd.DataFrame:
     """:func:`stability_case` for ``(b, 0)``, ``b`` in ``b_values``, then every ``(b, h)``
-    of the grid ``b_values x h_values``, one row each (units as there; ``KM`` [rad/s],
-    ``T1``, ``L`` [s], ``b``, ``h`` [rad])."""
+    of the grid ``b_values x h_values``, one row each.
+
+    Parameters
+    ----------
+    KM : float
+        Motor gain times relay level [rad/s].
+    T1 : float
+        Motor time constant [s].
+    L : float
+        Switching dead time [s].
+    b_values : sequence of float
+        Backlash half-widths [rad].
+    h_values : sequence of float
+        Relay hysteresis widths [rad].
+    probes : StabilityProbes
+        The Loeb probes and the simulation starts.
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per case, the columns of :func:`stability_case`.
+    """
     cases = [(b, 0.0) for b in b_values] + [(b, h) for b in b_values for h in h_values]
     return pd.DataFrame([stability_case(b, h, KM, T1, L, probes) for b, h in cases])

@@ -11,7 +11,7 @@ Part B (sec. 3): ideal relay whose switching takes a dead time ``L`` [s] (output
 the transfer), plant ``K/(s(1 + T1 s))`` with friction ``F sgn theta'``, ``alpha = F/M``.
 Frame A: t = 0 when the error crosses zero upwards (output -M -> 0); output +M on
 ``[L, T]``. No-stagnation periodic solution (3.19)-(3.28), stagnation (3.29)-(3.38) as
-published and corrected (the output at the switching instant, spec B1), the stagnation
+published and corrected (the output at the switching instant), the stagnation
 limit (3.40), the self-oscillation (3.41) and its existence limit (3.43), (3.44).
 """
 
@@ -290,26 +290,64 @@ class RelayDeadTime:
         w = np.asarray(omega, dtype=float)
         if np.any((w <= 0) | (w >= np.pi / self.L)):
             raise ValueError(f"omega must lie in (0, pi/L) = (0, {np.pi / self.L:.6g}) "
-                             "(half-period longer than the dead time, spec B8)")
+                             "(half-period longer than the dead time)")
         return np.pi / w
 
     # -- no stagnation ----------------------------------------------------------------
     def t0(self, omega: ArrayLike) -> np.ndarray:
-        """Velocity zero crossing ``t0 = phi2/omega`` after the error crossing, (3.25)."""
+        """Velocity zero crossing ``t0 = phi2/omega`` after the error crossing, (3.25).
+
+        Parameters
+        ----------
+        omega : array_like
+            Angular frequency [rad/s], in ``(0, pi/L)``.
+
+        Returns
+        -------
+        numpy.ndarray
+            ``t0`` [s], shape of ``omega``.
+
+        Raises
+        ------
+        ValueError
+            If ``omega`` lies outside ``(0, pi/L)`` (half-period not longer than the dead time).
+        """
         T, T1, a = self._T(omega), self.T1, self.alpha
         u = np.tanh(T / (2 * T1))
         return self.L + T1 * np.log(0.5 * (1 + np.exp(-self.L / T1)) * (1 + u) / (1 + a * u))
 
     def Q(self, omega: ArrayLike) -> np.ndarray:
-        """``(A/KM) sin(phi1)`` of the periodic solution, (3.28); ``A_min = KM |Q|``."""
+        """``(A/KM) sin(phi1)`` of the periodic solution, (3.28); ``A_min = KM |Q|``.
+
+        Parameters
+        ----------
+        omega : array_like
+            Angular frequency [rad/s], in ``(0, pi/L)``.
+
+        Returns
+        -------
+        numpy.ndarray
+            ``Q`` [s], shape of ``omega``.
+
+        Raises
+        ------
+        ValueError
+            If ``omega`` lies outside ``(0, pi/L)`` (half-period not longer than the dead time).
+        """
         T, T1, a, L = self._T(omega), self.T1, self.alpha, self.L
         t0 = self.t0(omega)
         return (-a * t0 - (1 - a) * (T / 2 - T1) + L / 2
                 - T1 * (1 - a) * np.exp(-(T - t0) / T1))
 
     def omega_stag(self) -> float:
-        """Stagnation limit (3.40) (``t0 = L``); ``0`` when ``alpha >= exp(-L/T1)``
-        (stagnation at every frequency). Stagnation for ``omega > omega_stag``."""
+        """Stagnation limit (3.40) (``t0 = L``): stagnation for ``omega > omega_stag``.
+
+        Returns
+        -------
+        float
+            ``omega_stag`` [rad/s]; 0 when ``alpha >= exp(-L/T1)`` (stagnation at every
+            frequency).
+        """
         e = np.exp(-self.L / self.T1)
         if self.alpha >= e:
             return 0.0
@@ -317,7 +355,26 @@ class RelayDeadTime:
 
     def waveform(self, t: ArrayLike, omega: float) -> tuple[np.ndarray, np.ndarray]:
         """``(theta, theta')`` of the no-stagnation solution at frame-A times ``t``
-        (any real ``t``; (3.19)-(3.24) on [0, T], antisymmetric extension)."""
+        ((3.19)-(3.24) on [0, T], antisymmetric extension to any real ``t``).
+
+        Parameters
+        ----------
+        t : array_like
+            Frame-A time [s] (0 at the upward error crossing).
+        omega : float
+            Angular frequency [rad/s], ``<= omega_stag``.
+
+        Returns
+        -------
+        tuple of numpy.ndarray
+            ``theta`` [rad] and ``theta'`` [rad/s], shape of ``t``.
+
+        Raises
+        ------
+        ValueError
+            If ``t0 < L`` (the solution stagnates: ``omega > omega_stag``) or ``omega`` lies
+            outside ``(0, pi/L)``.
+        """
         T, T1, L, a = float(self._T(omega)), self.T1, self.L, self.alpha
         t0 = float(self.t0(omega))
         if t0 < L:
@@ -336,10 +393,26 @@ class RelayDeadTime:
 
     # -- stagnation (frame B: t = 0 when the output goes 0 -> +M) ---------------------
     def stagnation(self, omega: float) -> dict[str, float]:
-        """Constants of the stagnation solution (3.29)-(3.36) corrected: ``C1``, stop
-        time ``T_stop`` (T' of (3.35), measured from the relay opening at T - L),
-        dwell value ``theta0`` (3.36) and the output at the switching instant
-        ``theta_s`` (spec B1)."""
+        """Constants of the stagnation solution (3.29)-(3.36), corrected to the output at the
+        switching instant (correction ``ch3_c_stagnation_bound_theta_s``).
+
+        Parameters
+        ----------
+        omega : float
+            Angular frequency [rad/s], in ``(0, pi/L)``.
+
+        Returns
+        -------
+        dict of str to float
+            ``C1`` (dimensionless), stop time ``T_stop`` [s] (T' of (3.35), from the relay
+            opening at T - L), dwell value ``theta0`` [rad] (3.36), output at the switching
+            instant ``theta_s`` [rad] and ``half_period`` [s].
+
+        Raises
+        ------
+        ValueError
+            If ``alpha = 0`` (no stagnation) or ``omega`` lies outside ``(0, pi/L)``.
+        """
         T, T1, L, a, KM = float(self._T(omega)), self.T1, self.L, self.alpha, self.KM
         if a == 0:
             raise ValueError("stagnation needs alpha > 0")
@@ -351,7 +424,27 @@ class RelayDeadTime:
                 "theta_s": float(KM * ths), "half_period": T}
 
     def stagnation_waveform(self, t: ArrayLike, omega: float) -> tuple[np.ndarray, np.ndarray]:
-        """``(theta, theta')`` of the stagnation solution at frame-B times ``t``."""
+        """``(theta, theta')`` of the stagnation solution at frame-B times ``t`` (0 when
+        the output goes 0 -> +M; antisymmetric extension).
+
+        Parameters
+        ----------
+        t : array_like
+            Frame-B time [s].
+        omega : float
+            Angular frequency [rad/s], in ``(0, pi/L)``.
+
+        Returns
+        -------
+        tuple of numpy.ndarray
+            ``theta`` [rad] and ``theta'`` [rad/s], shape of ``t``.
+
+        Raises
+        ------
+        ValueError
+            If the stop time ``T'`` exceeds ``L`` (the motor would not stop before the next
+            switching), ``alpha = 0`` or ``omega`` lies outside ``(0, pi/L)``.
+        """
         st = self.stagnation(omega)
         T, T1, L, a, KM = st["half_period"], self.T1, self.L, self.alpha, self.KM
         if st["T_stop"] > L:
@@ -371,9 +464,27 @@ class RelayDeadTime:
 
     # -- Fig 3.16 -----------------------------------------------------------------------
     def minimum_amplitude(self, omega: ArrayLike, branch: str = "corrected") -> np.ndarray:
-        """``A_min(omega)`` for the fundamental-harmonic response: ``KM |Q|`` below
-        ``omega_stag``; above it ``|theta0|`` (``branch="published"``, (3.38)) or
-        ``|theta_s|`` (``"corrected"``, spec B1)."""
+        """``A_min(omega)`` for the fundamental-harmonic response: ``KM |Q|`` up to
+        ``omega_stag``; above it ``|theta0|`` (``branch="published"``, (3.38)) or ``|theta_s|``
+        (``"corrected"``, correction ``ch3_c_stagnation_bound_theta_s``).
+
+        Parameters
+        ----------
+        omega : array_like
+            Angular frequency [rad/s], in ``(0, pi/L)``; shape (n,) (a scalar gives (1,)).
+        branch : str
+            ``"corrected"`` or ``"published"``.
+
+        Returns
+        -------
+        numpy.ndarray
+            ``A_min`` [rad], shape (n,).
+
+        Raises
+        ------
+        ValueError
+            For another ``branch`` or ``omega`` outside ``(0, pi/L)``.
+        """
         if branch not in ("published", "corrected"):
             raise ValueError(f"branch must be 'published' or 'corrected', got {branch!r}")
         w = np.atleast_1d(np.asarray(omega, dtype=float))
@@ -389,7 +500,14 @@ class RelayDeadTime:
     # -- self-oscillation -------------------------------------------------------------
     def self_oscillation(self) -> tuple[float, float] | None:
         """``(omega, t0)`` of the no-stagnation self-oscillation, ``Q(omega) = 0``
-        (3.41) on ``(0, min(omega_stag, pi/L))``; None when no root exists there."""
+        (3.41), on ``(0, min(omega_stag, pi/L))``: first sign change on a 400-point grid,
+        refined by Brent's method.
+
+        Returns
+        -------
+        tuple of float or None
+            ``omega`` [rad/s] and ``t0`` [s]; None when no root exists there.
+        """
         w_hi = min(self.omega_stag(), np.pi / self.L) * (1 - 1e-12)
         if w_hi <= 0:
             return None
@@ -403,7 +521,7 @@ class RelayDeadTime:
 
     def stagnating_self_oscillation(self) -> float:
         """Frequency [rad/s] where the corrected stagnation branch reaches ``A = 0``
-        (``theta_s = 0``, spec B7): a self-oscillation with stagnation. Searched on
+        (``theta_s = 0``): a self-oscillation with stagnation. Searched on
         ``(1.001 omega_stag, 0.999 pi/L)``.
 
         Returns
@@ -424,7 +542,13 @@ class RelayDeadTime:
         return float(brentq(lambda x: self.stagnation(x)["theta_s"], lo, hi))
 
     def omega_s_limit(self) -> float:
-        """Self-oscillation frequency at its existence limit (3.44)."""
+        """Self-oscillation frequency at its existence limit (3.44).
+
+        Returns
+        -------
+        float
+            The frequency [rad/s].
+        """
         a, L, T1 = self.alpha, self.L, self.T1
         return float((1 - a) * np.pi / 2 / ((1 - 2 * a) * L / 2 - T1 * a * (1 - np.exp(L / T1))))
 

@@ -54,7 +54,7 @@ def simulate_friction_dde(zeta: ArrayLike, L: ArrayLike, fk: ArrayLike, eps0: Ar
     ``v`` changes sign inside a step the column sticks if ``|eps(tau - L)| <= fk`` (L1215)
     and otherwise continues with the friction sign switched at the (linearly located)
     crossing; a stuck column restarts with the sign of the drive when the delayed error
-    leaves the band (spec A7). ``zeta``, ``L``, ``fk``, ``eps0`` broadcast to one shape
+    leaves the band. ``zeta``, ``L``, ``fk``, ``eps0`` broadcast to one shape
     (the parameter sets, one column each, integrated together); ``dt`` is adjusted so
     that ``L/dt`` is an integer, and all columns must then share that step.
 
@@ -296,7 +296,33 @@ def _settles(zeta: float, L: float, fk: float, eps0: float, tau_end: float, dt: 
 def friction_threshold(zeta: float, L: float, eps0: float, fk_max: float = 1.0,
                        n_grid: int = 24, n_pass: int = 2, tau_end: float = 200.0,
                        dt: float = 2e-3) -> float:
-    """:func:`friction_thresholds` of the one case ``(zeta, L, eps0)``."""
+    """:func:`friction_thresholds` of the one case ``(zeta, L, eps0)``.
+
+    Parameters
+    ----------
+    zeta : float
+        Damping ratio (dimensionless).
+    L : float
+        Normalised dead time ``omega0 L'`` (dimensionless).
+    eps0 : float
+        Initial error (units of ``eps``).
+    fk_max : float
+        Upper end of the first grid of ``F/K``.
+    n_grid, n_pass : int
+        Grid size and number of passes.
+    tau_end, dt : float
+        Length and step of every run (dimensionless time).
+
+    Returns
+    -------
+    float
+        The threshold ``F/K`` (units of ``eps``).
+
+    Raises
+    ------
+    RuntimeError
+        If the response does not settle at ``fk_max`` or already settles at 0.
+    """
     return friction_thresholds([(zeta, L, eps0)], fk_max, n_grid, n_pass, tau_end, dt)[0]
 
 
@@ -307,6 +333,26 @@ class TransitRelayLoop(ServoLoop):
     ignored)."""
 
     def jump(self, t, x, mode: LoopMode, name: str):
+        """At a relay switching the output drops to 0 and the new level is scheduled
+        ``delay`` later (a stuck output may break away at once); other events as
+        :meth:`ServoLoop.jump`.
+
+        Parameters
+        ----------
+        t : float
+            Event time [s].
+        x : numpy.ndarray
+            State, shape (n,).
+        mode : LoopMode
+            Mode before the event.
+        name : str
+            Event name.
+
+        Returns
+        -------
+        tuple
+            State, new :class:`LoopMode` and the scheduled ``[(time [s], relay output)]``.
+        """
         if name not in ("relay+", "relay-") or self.delay <= 0:
             return super().jump(t, x, mode, name)
         new = 1 if name == "relay+" else -1
@@ -316,6 +362,25 @@ class TransitRelayLoop(ServoLoop):
         return np.array(x, dtype=float), mode, [(t + self.delay, new)]
 
     def fire(self, t, x, mode: LoopMode, action: int):
+        """Apply the scheduled relay output unless the relay has switched again meanwhile
+        (the stale action is ignored).
+
+        Parameters
+        ----------
+        t : float
+            Time [s].
+        x : numpy.ndarray
+            State, shape (n,).
+        mode : LoopMode
+            Mode before the action.
+        action : int
+            The scheduled relay output (+1 or -1).
+
+        Returns
+        -------
+        tuple
+            State (a copy, shape (n,)) and new :class:`LoopMode`.
+        """
         if int(action) != mode.relay:
             return np.array(x, dtype=float), mode
         return super().fire(t, x, mode, action)

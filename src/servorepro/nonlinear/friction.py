@@ -2,7 +2,7 @@
 
 Second-order servo, normalised (eq. 1.4 corrected, C2; dots = d/dtau, tau = omega0 t):
 ``theta'' + 2 zeta theta' + theta + (F/K) sgn theta' = A sin(omega tau + xi)``.
-Third-order servo (sec. 6, state-space form of spec 3.1, C10):
+Third-order servo (sec. 6, in state-space form, correction ``c10_eq1_21_friction_term``):
 ``theta'' + 2 zeta1 theta' = u - (F/K2) sgn theta'``, ``u' = 2 zeta2 (r - theta - u)``.
 
 All results are for the non-sticking periodic steady state: velocity antiperiodic with
@@ -228,6 +228,13 @@ class SecondOrderResponse:
 
     @property
     def half_period(self) -> float:
+        """Half period of the input, ``pi/omega``.
+
+        Returns
+        -------
+        float
+            Half period in the normalised time ``tau = omega0 t``.
+        """
         return np.pi / self.omega
 
     def _z(self, tau: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -444,13 +451,27 @@ class ThirdOrderFactors:
 
     @property
     def gamma(self) -> float:
+        """Imaginary part of the complex root pair, ``sqrt(c - (b/2)^2)``.
+
+        Returns
+        -------
+        float
+            ``gamma`` (normalised frequency, dimensionless).
+        """
         return float(np.sqrt(self.c - (self.b / 2) ** 2))
 
     h1_rule: str = "corrected"
 
     @property
     def h1(self) -> float:
-        """``h' = h/c`` (C11); ``h/sqrt(c)`` with ``h1_rule="printed"``."""
+        """``h' = h/c`` (correction ``c11_h_prime``); ``h/sqrt(c)`` with
+        ``h1_rule="printed"``.
+
+        Returns
+        -------
+        float
+            ``h'`` (dimensionless).
+        """
         return self.h / (self.c if self.h1_rule == "corrected" else np.sqrt(self.c))
 
 

@@ -85,7 +85,13 @@ class InertialBacklash:
 
     @property
     def zeta_M(self) -> float:
-        """Damping of the motor alone, ``zeta (1 + m)/(1 + n)`` ((5.3))."""
+        """Damping of the motor alone, ``zeta (1 + m)/(1 + n)`` ((5.3)).
+
+        Returns
+        -------
+        float
+            ``zeta_M`` (dimensionless).
+        """
         return self.zeta * (1 + self.m) / (1 + self.n)
 
     def focus(self, direction: int) -> float:
@@ -157,7 +163,7 @@ def phase_plane_trajectory(p: InertialBacklash, theta_L0: float, tau_max: float 
     Starts at rest with the load at ``theta_L0`` and the motor on the face it has just
     pushed, ``theta_M0 = theta_L0 + sgn(theta_L0) theta_B/2`` ((5.7)), i.e. with the
     separated phase. The motor separates only when the restoring torque exceeds its own
-    friction, ``|theta_L0| > F_M/K`` (spec A-10); otherwise the system rests for good.
+    friction, ``|theta_L0| > F_M/K``; otherwise the system rests for good.
 
     Parameters
     ----------
@@ -221,7 +227,7 @@ def phase_plane_trajectory(p: InertialBacklash, theta_L0: float, tau_max: float 
         events.append((tau0, "stop", thM, 0.0, 0.0, thL))
         if np.sign(thL) != d:
             # the torque pushes on in the direction of the motion but is below the engaged
-            # friction (spec 4.1): at rest for good
+            # friction: at rest for good
             events.append((tau0, "rest", thM, 0.0, 0.0, thL))
             break
     else:
@@ -274,7 +280,7 @@ def _check_u(u: np.ndarray) -> None:
 
 def phi_527(u: ArrayLike, f: float) -> np.ndarray:
     """Phase ``phi`` of the error at the motor's velocity reversal, (5.27) with ``sin^-1``
-    (spec C20): ``atan(u) - asin(f sqrt(1+u^2) tanh(pi/(2u)))``.
+    (correction ``ch5_c20_eq5_27_arcsin``): ``atan(u) - asin(f sqrt(1+u^2) tanh(pi/(2u)))``.
 
     Parameters
     ----------
@@ -298,7 +304,7 @@ def phi_527(u: ArrayLike, f: float) -> np.ndarray:
 
 
 def g_df(u: ArrayLike, k: float, f: float) -> np.ndarray:
-    """Frequency locus ``G_DF = k/(ju(1+ju)) (1 - (4/pi) f e^{-j phi})`` ((5.29), spec C22).
+    """Frequency locus ``G_DF = k/(ju(1+ju)) (1 - (4/pi) f e^{-j phi})`` ((5.29)).
 
     Parameters
     ----------

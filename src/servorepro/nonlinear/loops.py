@@ -52,7 +52,7 @@ def coulomb_servo_loop(zeta: float, f: float, omega: float) -> ServoLoop:
 
 
 def third_order_loop(zeta1: float, zeta2: float, f: float, omega: float) -> ServoLoop:
-    """Third-order servo (spec 3.1), state ``(theta, theta_dot, u)``, ``r = sin(omega tau)``.
+    """Third-order servo of ch. 1 sec. 6, state ``(theta, theta_dot, u)``, ``r = sin(omega tau)``.
 
     Parameters
     ----------
@@ -250,7 +250,20 @@ def coulomb_steady_state(omega: float, zeta: float, f: float, n_periods: int = 4
 def coulomb_stuck_fraction(omega: float, zeta: float, f: float, n_periods: int = 40,
                            n_last: int = 10) -> float:
     """Fraction of the last ``n_last`` of ``n_periods`` input periods that (1.4), run from
-    rest, spends stuck (arguments as :func:`coulomb_steady_state`).
+    rest, spends stuck.
+
+    Parameters
+    ----------
+    omega : float
+        Input frequency over the natural frequency (dimensionless).
+    zeta : float
+        Damping ratio (dimensionless).
+    f : float
+        Friction ratio ``F/(KA)`` (dimensionless).
+    n_periods : int
+        Length of the run in input periods.
+    n_last : int
+        Final periods over which the fraction is taken.
 
     Returns
     -------

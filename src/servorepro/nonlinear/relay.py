@@ -29,6 +29,16 @@ def as_state_space(plant) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     ``StateSpace``, a ``scipy.signal`` LTI object, a ``(num, den)`` or an ``(A, B, C[, D])``
     tuple.
 
+    Parameters
+    ----------
+    plant : TransferFunction, StateSpace, scipy.signal.lti or tuple
+        The plant.
+
+    Returns
+    -------
+    tuple of numpy.ndarray
+        ``A`` of shape (n, n), ``B`` and ``C`` of shape (n,).
+
     Raises
     ------
     ValueError
@@ -91,10 +101,28 @@ class RelayLimitCycle:
 
     @property
     def period(self) -> float:
+        """Period of the cycle.
+
+        Returns
+        -------
+        float
+            ``2 half_period`` [s].
+        """
         return 2 * self.half_period
 
     def relay_input(self, t) -> np.ndarray:
-        """``e(t) = -y(t)`` on the cycle (antiperiodic extension), t from the switch to +M."""
+        """``e(t) = -y(t)`` on the cycle (antiperiodic extension), ``t`` from the switch to +M.
+
+        Parameters
+        ----------
+        t : float or array_like
+            Time [s], scalar or shape (m,).
+
+        Returns
+        -------
+        numpy.ndarray
+            The relay input, shape (m,) (m = 1 for a scalar), in the units of ``y``.
+        """
         t = np.atleast_1d(np.asarray(t, dtype=float))
         sign, s = fold_antiperiodic(t, self.half_period)
         Phi, Gam = _flow(self.A, self.B, s)
@@ -121,7 +149,37 @@ def _switch_residual(A, B, C, M, h, delay, T: np.ndarray) -> np.ndarray:
 def relay_limit_cycles(plant, M: float = 1.0, h: float = 0.0, delay: float = 0.0,
                        T_range: tuple[float, float] | None = None, n_scan: int = 600,
                        n_check: int = 400) -> list[RelayLimitCycle]:
-    """All symmetric limit cycles found on a half-period scan (fastest first)."""
+    """All symmetric limit cycles found on a half-period scan (fastest first).
+
+    Sign changes of the switching residual on ``n_scan`` log-spaced half-periods are
+    refined by Brent's method; a root is kept when the relay input stays beyond the
+    hysteresis until the next switch (tested on ``n_check`` points).
+
+    Parameters
+    ----------
+    plant : TransferFunction, StateSpace, scipy.signal.lti or tuple
+        The linear part in the loop ``e = -y``, ``u = relay(e)``.
+    M : float
+        Relay output level (+-M), > 0.
+    h : float
+        Hysteresis width (switching at ``e = +-h/2``), >= 0.
+    delay : float
+        Dead time between switching and output [s], >= 0.
+    T_range : tuple of float, optional
+        Scanned half-periods [s]; default from the plant's eigenvalues and the delay.
+    n_scan, n_check : int
+        Points of the scan and of the validity test.
+
+    Returns
+    -------
+    list of RelayLimitCycle
+        The valid cycles, by increasing half-period; empty when there is none.
+
+    Raises
+    ------
+    ValueError
+        If ``M <= 0``, ``h < 0`` or ``delay < 0``, or the plant is not SISO strictly proper.
+    """
     if M <= 0 or h < 0 or delay < 0:
         raise ValueError(f"relay_limit_cycle: need M > 0, h >= 0, delay >= 0; got M={M}, "
                          f"h={h}, delay={delay}")

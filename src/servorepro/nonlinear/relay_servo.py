@@ -233,9 +233,21 @@ class RelayServo:
         return np.abs(self.KM * self.Phi(T) - self.h / 2)
 
     def region_entry(self, A: float, omega: ArrayLike) -> float:
-        """Frequency [rad/s] where ``A_min`` first falls through the input amplitude ``A``
-        [rad] on the increasing grid ``omega`` [rad/s] (the fundamental harmonic exists
-        above it): bracketed on the grid, refined by Brent's method to 1e-13.
+        """Frequency where ``A_min`` first falls through the input amplitude ``A`` on the
+        increasing grid ``omega`` (the fundamental harmonic exists above it): bracketed on
+        the grid, refined by Brent's method to 1e-13.
+
+        Parameters
+        ----------
+        A : float
+            Input amplitude [rad].
+        omega : array_like
+            Increasing frequency grid [rad/s], shape (n,).
+
+        Returns
+        -------
+        float
+            The entry frequency [rad/s].
 
         Raises
         ------
@@ -284,20 +296,65 @@ class SelfOscillation:
 
     @property
     def omega0(self) -> float:
+        """Self-oscillation frequency ``pi/T``.
+
+        Returns
+        -------
+        float
+            ``omega0`` [rad/s].
+        """
         return np.pi / self.T
 
     @property
     def t2(self) -> float:
+        """Delay of the velocity reversal after the relay switch (2.11).
+
+        Returns
+        -------
+        float
+            ``t2`` [s].
+        """
         return float(self.servo.t2(self.T))
 
     @property
     def phi2(self) -> float:
+        """Phase lag ``omega0 t2`` of the output velocity behind the relay output.
+
+        Returns
+        -------
+        float
+            ``phi2`` [rad].
+        """
         return self.omega0 * self.t2
 
     def theta(self, t: ArrayLike) -> np.ndarray:
+        """Output ``theta(t)`` of the self-oscillation (2.7)/(2.8).
+
+        Parameters
+        ----------
+        t : array_like
+            Time after the relay's -/+ switch [s].
+
+        Returns
+        -------
+        numpy.ndarray
+            ``theta`` [rad], same shape as ``t``.
+        """
         return self.servo.theta(t, self.T)
 
     def velocity(self, t: ArrayLike) -> np.ndarray:
+        """Output velocity ``theta'(t)`` of the self-oscillation (2.9).
+
+        Parameters
+        ----------
+        t : array_like
+            Time after the relay's -/+ switch [s].
+
+        Returns
+        -------
+        numpy.ndarray
+            ``theta'`` [rad/s], same shape as ``t``.
+        """
         return self.servo.velocity(t, self.T)
 
 
@@ -313,17 +370,41 @@ class ForcedOscillation:
 
     @property
     def t2(self) -> float:
+        """Delay of the velocity reversal after the relay switch (2.11).
+
+        Returns
+        -------
+        float
+            ``t2`` [s].
+        """
         return float(self.servo.t2(self.T))
 
     @property
     def phi2(self) -> float:
+        """Phase lag ``omega t2`` of the output velocity behind the relay output.
+
+        Returns
+        -------
+        float
+            ``phi2`` [rad].
+        """
         return self.omega * self.t2
 
     def switching_conditions_hold(self, n_points: int = 2001) -> bool:
         """The 2nd and 3rd conditions of (2.15) for this solution: the error
-        ``x = r - theta`` [rad] decreases at the half period, ``x'(pi/omega) < 0``, and
-        stays above ``-h/2`` on ``(0, pi/omega)`` (sampled at ``n_points - 2`` interior
-        points), so the relay switches only where assumed."""
+        ``x = r - theta`` decreases at the half period, ``x'(pi/omega) < 0``, and stays above
+        ``-h/2`` on ``(0, pi/omega)``, so the relay switches only where assumed.
+
+        Parameters
+        ----------
+        n_points : int
+            Points of ``[0, pi/omega]``; the ``n_points - 2`` interior ones are tested.
+
+        Returns
+        -------
+        bool
+            True when both conditions hold.
+        """
         t = np.linspace(0, self.T, n_points)[1:-1]
         x = self.input(t) - self.theta(t)
         dx_T = (self.A * self.omega * np.cos(np.pi + self.phi1)
@@ -331,20 +412,56 @@ class ForcedOscillation:
         return bool(dx_T < 0 and np.all(x > -self.servo.h / 2))
 
     def theta(self, t: ArrayLike) -> np.ndarray:
+        """Output ``theta(t)`` of the forced oscillation (2.7)/(2.8).
+
+        Parameters
+        ----------
+        t : array_like
+            Time after the relay's -/+ switch [s].
+
+        Returns
+        -------
+        numpy.ndarray
+            ``theta`` [rad], same shape as ``t``.
+        """
         return self.servo.theta(t, self.T)
 
     def velocity(self, t: ArrayLike) -> np.ndarray:
+        """Output velocity ``theta'(t)`` of the forced oscillation (2.21).
+
+        Parameters
+        ----------
+        t : array_like
+            Time after the relay's -/+ switch [s].
+
+        Returns
+        -------
+        numpy.ndarray
+            ``theta'`` [rad/s], same shape as ``t``.
+        """
         return self.servo.velocity(t, self.T)
 
     def input(self, t: ArrayLike) -> np.ndarray:
+        """Input ``r(t) = A sin(omega t + phi1)``.
+
+        Parameters
+        ----------
+        t : array_like
+            Time after the relay's -/+ switch [s].
+
+        Returns
+        -------
+        numpy.ndarray
+            ``r`` [rad], same shape as ``t``.
+        """
         return self.A * np.sin(self.omega * np.asarray(t, dtype=float) + self.phi1)
 
 
 # ------------------------------------------------------------------ stability (sec. 4)
-# k2/T1 (friction-switching sampler gain) under three readings (spec 4.4, A7):
+# k2/T1 (friction-switching sampler gain) under three readings:
 FRICTION_GAIN_RULES = {
     "exact": lambda a: 2 * a / (1 - a),              # exact switching-time linearisation
-    "harmonic_mean": lambda a: 2 * a / (1 - a**2),   # (2.28) with (2.53) corrected (C21)
+    "harmonic_mean": lambda a: 2 * a / (1 - a**2),   # (2.28) with (2.53) corrected
     "printed": lambda a: 4 * a / (1 - a**2),         # (2.53) as printed
 }
 

@@ -3,8 +3,8 @@ switching dead time (Hirai sec. 3.3, eqs. (3.45)-(3.67)), as printed and correct
 
 Sampling with the half-period ``T = pi/omega`` (``z = e^{sT}``) at ``kT``, ``kT + L`` and
 ``kT + t0`` linearises the relay jumps (gains ``k_x``, ``k_L``) and the friction switching
-(gain ``k_F``). The author's 3x3 determinant (3.64) and the corrected 2x2 one (spec S-1:
-the second relay jump is caused by the same zero crossing, so its weight is ``k_x``) are
+(gain ``k_F``). The author's 3x3 determinant (3.64) and the corrected 2x2 one (the second
+relay jump is caused by the same zero crossing, so its weight is ``k_x``) are
 evaluated on the pulse transfer functions of ``g(t) = 1 - exp(-t/T1)``; their numerators
 are the characteristic polynomials. Spurious roots (``z = 1`` of the 3x3, ``z = d``
 cancellations) are removed; for a self-oscillation ``z = -1`` is the neutral time-shift
@@ -34,6 +34,19 @@ class PeriodicCase:
 
     @property
     def phi1(self) -> float:
+        """Input phase at the relay switch: ``arcsin(KM Q(omega)/A)``, 0 for a
+        self-oscillation.
+
+        Returns
+        -------
+        float
+            ``phi1`` [rad].
+
+        Raises
+        ------
+        ValueError
+            If ``|KM Q/A| > 1`` (no fundamental-harmonic solution at this ``A``, ``omega``).
+        """
         if self.A == 0:
             return 0.0
         q = self.servo.KM * float(self.servo.Q(self.omega)) / self.A
@@ -46,9 +59,25 @@ class PeriodicCase:
 def gains(case: PeriodicCase, friction_gain: str = "author") -> dict[str, float]:
     """Loop gains ``k_x = KM/|x'(T)|``, ``k_L = KM/|x'(T+L)|`` and ``k_F``.
 
-    ``friction_gain="author"``: ``k_F = K F/|theta0''|`` with the "harmonic" combination
-    (3.47), ``2 alpha T1/(1 - alpha^2)``; ``"after"``: ``theta''(t0+)``, i.e.
-    ``2 alpha T1/(1 - alpha)`` (exact for the neutral mode of a self-oscillation).
+    Parameters
+    ----------
+    case : PeriodicCase
+        The periodic oscillation.
+    friction_gain : str
+        ``"author"``: ``k_F = K F/|theta0''|`` with the "harmonic" combination (3.47),
+        ``2 alpha T1/(1 - alpha^2)``; ``"after"``: ``theta''(t0+)``, i.e.
+        ``2 alpha T1/(1 - alpha)`` (exact for the neutral mode of a self-oscillation).
+
+    Returns
+    -------
+    dict of str to float
+        ``k_x``, ``k_L`` (dimensionless), ``k_F`` [s], and the error slopes ``x_dot_T``,
+        ``x_dot_TL`` [rad/s].
+
+    Raises
+    ------
+    ValueError
+        For another ``friction_gain``.
     """
     if friction_gain not in ("author", "after"):
         raise ValueError(f"friction_gain must be 'author' or 'after', got {friction_gain!r}")
@@ -93,8 +122,23 @@ def _numerator(det, pole_factor, degree: int) -> np.ndarray:
 def author_polynomial(case: PeriodicCase, sigma: float = 1.0,
                       friction_gain: str = "author") -> tuple[np.ndarray, float]:
     """Numerator ``N(z) = psi*(z) (z-1)^2 (z-d)^3`` of the author's determinant (3.64),
-    the quintic (3.66); ``sigma`` is the sign of the three ``[sG]*`` (Ch. 3 prints -1,
-    spec B4: +1). Returns the coefficients and ``d``."""
+    the quintic (3.66).
+
+    Parameters
+    ----------
+    case : PeriodicCase
+        The periodic oscillation.
+    sigma : float
+        Sign of the three ``[sG]*``: Ch. 3 prints -1, the derivative of ``g(t)`` gives +1
+        (correction ``ch3_c_s1_sigma_sign``).
+    friction_gain : str
+        ``k_F`` rule of :func:`gains`.
+
+    Returns
+    -------
+    tuple
+        Coefficients (highest power first, shape (6,)) and ``d = exp(-T/T1)``.
+    """
     k = gains(case, friction_gain)
     d, P = _pulse(case, sigma)
     kx, kL, kF = k["k_x"], k["k_L"], k["k_F"]
@@ -110,8 +154,22 @@ def author_polynomial(case: PeriodicCase, sigma: float = 1.0,
 
 def corrected_polynomial(case: PeriodicCase, friction_gain: str = "after"
                          ) -> tuple[np.ndarray, float]:
-    """Numerator of the corrected 2x2 determinant (spec S-1), ``psi_c (z-1)(z-d)^2``,
-    degree 3, with ``sigma = +1``."""
+    """Numerator ``psi_c (z-1)(z-d)^2`` of the corrected 2x2 determinant (the second
+    relay jump weighted by the same zero crossing, correction ``ch3_c_s1_second_jump``),
+    degree 3, with ``sigma = +1``.
+
+    Parameters
+    ----------
+    case : PeriodicCase
+        The periodic oscillation.
+    friction_gain : str
+        ``k_F`` rule of :func:`gains`.
+
+    Returns
+    -------
+    tuple
+        Coefficients (highest power first, shape (4,)) and ``d = exp(-T/T1)``.
+    """
     k = gains(case, friction_gain)
     d, P = _pulse(case, 1.0)
     kx, kF = k["k_x"], k["k_F"]
@@ -127,8 +185,25 @@ def corrected_polynomial(case: PeriodicCase, friction_gain: str = "after"
 def stability_roots(coef: np.ndarray, d: float, self_oscillation: bool,
                     tol: float = 1e-6) -> dict[str, np.ndarray | bool]:
     """Roots of a characteristic polynomial, the spurious ones (``z = 1``, ``z = d``)
-    and, for a self-oscillation, the neutral root nearest ``z = -1`` set apart;
-    ``stable`` when every remaining root has ``|z| < 1``."""
+    and, for a self-oscillation, the neutral root nearest ``z = -1`` set apart.
+
+    Parameters
+    ----------
+    coef : numpy.ndarray
+        Coefficients, highest power first.
+    d : float
+        ``exp(-T/T1)`` (dimensionless).
+    self_oscillation : bool
+        Whether to set the neutral time-shift root apart.
+    tol : float
+        Distance below which a root counts as ``z = 1`` or ``z = d``.
+
+    Returns
+    -------
+    dict
+        ``roots`` (all), ``modes`` (the remaining ones), ``neutral``, ``max_modulus`` of the
+        modes (0 if none) and ``stable`` (every mode has ``|z| < 1``).
+    """
     roots = np.roots(coef)
     spurious = (np.abs(roots - 1) < tol) | (np.abs(roots - d) < tol)
     neutral = np.zeros_like(spurious)
@@ -142,9 +217,21 @@ def stability_roots(coef: np.ndarray, d: float, self_oscillation: bool,
 
 
 def verdicts(case: PeriodicCase) -> dict[str, object]:
-    """The S-1 table row of one case: gains, roots and verdicts of the author's 3x3
-    (sigma = +1 and the literal -1; author's k_F, and k_F from theta''(t0+)) and of the
-    corrected 2x2."""
+    """Gains, roots and verdicts of one case: the author's 3x3 (``sigma = +1`` and the
+    literal -1; the author's ``k_F``, and ``k_F`` from ``theta''(t0+)``) and the corrected
+    2x2.
+
+    Parameters
+    ----------
+    case : PeriodicCase
+        The periodic oscillation.
+
+    Returns
+    -------
+    dict
+        The :func:`gains` and, under ``author``, ``author_sigma_minus``, ``author_kf_after``
+        and ``corrected``, the :func:`stability_roots` of each polynomial.
+    """
     selfosc = case.A == 0
     out: dict[str, object] = dict(gains(case))
     for key, sigma, kf in (("author", 1.0, "author"), ("author_sigma_minus", -1.0, "author"),

@@ -38,17 +38,82 @@ class Guard:
 class HybridSystem(Protocol):
     """What :func:`simulate_hybrid` needs."""
 
-    def rhs(self, t: float, x: np.ndarray, mode: Any) -> np.ndarray: ...
+    def rhs(self, t: float, x: np.ndarray, mode: Any) -> np.ndarray:
+        """Time derivative of the state in one mode.
 
-    def guards(self, mode: Any) -> Sequence[Guard]: ...
+        Parameters
+        ----------
+        t : float
+            Time [s].
+        x : numpy.ndarray
+            State, shape (n,).
+        mode : Any
+            Current discrete mode.
+
+        Returns
+        -------
+        numpy.ndarray
+            ``dx/dt``, shape (n,).
+        """
+        ...
+
+    def guards(self, mode: Any) -> Sequence[Guard]:
+        """The event functions active in a mode.
+
+        Parameters
+        ----------
+        mode : Any
+            Current discrete mode.
+
+        Returns
+        -------
+        Sequence[Guard]
+            The guards whose zero crossings end the current segment.
+        """
+        ...
 
     def jump(self, t: float, x: np.ndarray, mode: Any, name: str
              ) -> tuple[np.ndarray, Any, list[tuple[float, Any]]]:
-        """New state, new mode, and actions ``(time, action)`` to fire later."""
+        """Jump map at a fired guard.
+
+        Parameters
+        ----------
+        t : float
+            Event time [s].
+        x : numpy.ndarray
+            State at the event, shape (n,).
+        mode : Any
+            Mode before the event.
+        name : str
+            Name of the guard that fired.
+
+        Returns
+        -------
+        tuple
+            New state (shape (n,)), new mode, and the actions ``[(time [s], action), ...]`` to
+            fire later.
+        """
         ...
 
     def fire(self, t: float, x: np.ndarray, mode: Any, action: Any) -> tuple[np.ndarray, Any]:
-        """Apply a scheduled action."""
+        """Apply a scheduled action.
+
+        Parameters
+        ----------
+        t : float
+            Time of the action [s].
+        x : numpy.ndarray
+            State, shape (n,).
+        mode : Any
+            Mode before the action.
+        action : Any
+            The action scheduled by :meth:`jump`.
+
+        Returns
+        -------
+        tuple
+            New state (shape (n,)) and new mode.
+        """
         ...
 
 
@@ -61,16 +126,49 @@ class Trajectory:
 
     @property
     def t_end(self) -> float:
+        """End time of the last segment.
+
+        Returns
+        -------
+        float
+            Time [s].
+        """
         return self.segments[-1][1]
 
     def event_times(self, name: str, mode_after: Callable[[Any], bool] | None = None
                     ) -> np.ndarray:
-        """Times of the events ``name`` (optionally only those leading to a mode)."""
+        """Times of the events ``name`` (optionally only those leading to a mode).
+
+        Parameters
+        ----------
+        name : str
+            Event name (a guard name, or ``"delayed:<action>"`` for a scheduled action).
+        mode_after : callable, optional
+            Predicate on the mode after the event; only events where it is true are kept.
+
+        Returns
+        -------
+        numpy.ndarray
+            Event times [s], shape (k,), in order.
+        """
         return np.array([t for t, n, _, m in self.events
                          if n == name and (mode_after is None or mode_after(m))])
 
     def evaluate(self, t: np.ndarray | float) -> np.ndarray:
-        """State at times ``t`` (array of shape ``(n_state, len(t))``)."""
+        """State at the times ``t`` from the dense output of the segments.
+
+        Times outside the simulated interval are clipped to its ends.
+
+        Parameters
+        ----------
+        t : float or numpy.ndarray
+            Times [s], scalar or shape (m,).
+
+        Returns
+        -------
+        numpy.ndarray
+            States, shape (n_state, m) (m = 1 for a scalar ``t``).
+        """
         t = np.atleast_1d(np.asarray(t, dtype=float))
         starts = np.array([s[0] for s in self.segments])
         idx = np.clip(np.searchsorted(starts, t, side="right") - 1, 0, len(starts) - 1)
@@ -83,6 +181,23 @@ class Trajectory:
         return out
 
     def mode_at(self, t: float) -> Any:
+        """Mode of the segment that contains the time ``t``.
+
+        Parameters
+        ----------
+        t : float
+            Time [s].
+
+        Returns
+        -------
+        Any
+            The mode (for :class:`ServoLoop`, a :class:`LoopMode`).
+
+        Raises
+        ------
+        ValueError
+            If ``t`` lies outside the simulated interval.
+        """
         for t0, t1, _, mode in self.segments:
             if t0 <= t <= t1:
                 return mode
@@ -109,6 +224,32 @@ def simulate_hybrid(system: HybridSystem, x0: Sequence[float], mode0: Any, t_end
     Each segment is one ``solve_ivp`` call with terminal guards; at the first guard that
     fires the jump map gives the new state and mode. Scheduled actions (from jumps) end a
     segment at their time.
+
+    Parameters
+    ----------
+    system : HybridSystem
+        The ODE per mode, guards, jump map and scheduled actions.
+    x0 : sequence of float
+        Initial state, shape (n,).
+    mode0 : Any
+        Initial mode.
+    t_end : float
+        End time [s].
+    t0 : float
+        Start time [s].
+    rtol, atol : float
+        Relative and absolute tolerances of ``solve_ivp``.
+    max_step : float
+        Largest integrator step [s].
+    method : str
+        ``solve_ivp`` method (one with dense output).
+    max_events : int
+        Largest number of events before the run is refused.
+
+    Returns
+    -------
+    Trajectory
+        The dense segments and the events.
 
     Raises
     ------
@@ -233,13 +374,59 @@ class ServoLoop:
         return dx
 
     def drive(self, t: float, x: np.ndarray, mode: LoopMode) -> float:
-        """Friction-free acceleration of the velocity state."""
+        """Friction-free acceleration of the velocity state.
+
+        Parameters
+        ----------
+        t : float
+            Time [s].
+        x : numpy.ndarray
+            State, shape (n,).
+        mode : LoopMode
+            Current mode (its applied relay output enters the drive).
+
+        Returns
+        -------
+        float
+            ``dv/dt`` without friction, in the units of the velocity state per second.
+        """
         return float(self._free(t, x, mode)[self.iv])
 
     def error(self, t: float, x: np.ndarray) -> float:
+        """Relay input ``e = r(t) - c_e x``.
+
+        Parameters
+        ----------
+        t : float
+            Time [s].
+        x : numpy.ndarray
+            State, shape (n,).
+
+        Returns
+        -------
+        float
+            The error, in the units of the reference ``r``.
+        """
         return float(self.r(t) - self.c_e @ x)
 
     def rhs(self, t: float, x: np.ndarray, mode: LoopMode) -> np.ndarray:
+        """Time derivative of the state: the free dynamics minus the friction of the mode
+        (zero acceleration of the velocity state while stuck).
+
+        Parameters
+        ----------
+        t : float
+            Time [s].
+        x : numpy.ndarray
+            State, shape (n,).
+        mode : LoopMode
+            Friction sign and relay state.
+
+        Returns
+        -------
+        numpy.ndarray
+            ``dx/dt``, shape (n,).
+        """
         dx = self._free(t, x, mode)
         if self.iv is None:
             return dx
@@ -250,6 +437,20 @@ class ServoLoop:
         return dx
 
     def guards(self, mode: LoopMode) -> list[Guard]:
+        """Events of a mode: velocity reversal (``v0``) while sliding, break-away
+        (``break+``/``break-``) while stuck, and the relay switching (``relay+``/``relay-``) at
+        ``e = +-h/2``.
+
+        Parameters
+        ----------
+        mode : LoopMode
+            Current mode.
+
+        Returns
+        -------
+        list of Guard
+            The active guards.
+        """
         iv, Ff = self.iv, self.Ff
         out = []
         if iv is None:
@@ -278,6 +479,31 @@ class ServoLoop:
         return 0
 
     def jump(self, t, x, mode: LoopMode, name: str):
+        """New state and mode at the event ``name``; with a dead time the switched
+        relay output is scheduled ``delay`` later.
+
+        Parameters
+        ----------
+        t : float
+            Event time [s].
+        x : numpy.ndarray
+            State at the event, shape (n,).
+        mode : LoopMode
+            Mode before the event.
+        name : str
+            One of ``v0``, ``break+``, ``break-``, ``relay+``, ``relay-``.
+
+        Returns
+        -------
+        tuple
+            State (shape (n,), the velocity set to exactly 0 at ``v0``), new :class:`LoopMode`
+            and the scheduled ``[(time [s], relay output +-1)]``.
+
+        Raises
+        ------
+        ValueError
+            For an unknown event name.
+        """
         x = np.array(x, dtype=float)
         scheduled: list[tuple[float, Any]] = []
         if name == "v0":
@@ -299,6 +525,24 @@ class ServoLoop:
         return x, mode, scheduled
 
     def fire(self, t, x, mode: LoopMode, action: int):
+        """Apply a delayed relay output; a stuck loop may break away at once.
+
+        Parameters
+        ----------
+        t : float
+            Time [s].
+        x : numpy.ndarray
+            State, shape (n,).
+        mode : LoopMode
+            Mode before the action.
+        action : int
+            The relay output that becomes applied (+1 or -1).
+
+        Returns
+        -------
+        tuple
+            State (a copy, shape (n,)) and new :class:`LoopMode`.
+        """
         mode = LoopMode(mode.s, mode.relay, int(action))
         if mode.s == 0:
             mode = LoopMode(self._slip_sign(t, x, mode), mode.relay, mode.applied)
@@ -306,8 +550,29 @@ class ServoLoop:
 
     def simulate(self, x0: Sequence[float], t_end: float, s0: int = 0, relay0: int = 1,
                  **kwargs) -> Trajectory:
-        """Run :func:`simulate_hybrid` from ``x0`` with friction sign ``s0`` (0 = at
-        rest: the initial sign is then decided by the drive) and relay state ``relay0``."""
+        """Run :func:`simulate_hybrid` from ``x0``.
+
+        Outside the hysteresis band the initial relay state is set by the error; at rest
+        (``s0 = 0`` and zero velocity) the initial friction sign is decided by the drive.
+
+        Parameters
+        ----------
+        x0 : sequence of float
+            Initial state, shape (n,).
+        t_end : float
+            End time [s].
+        s0 : int
+            Initial friction sign (+1, -1, 0 = at rest).
+        relay0 : int
+            Initial relay state (+1 or -1) inside the hysteresis band.
+        **kwargs
+            Passed to :func:`simulate_hybrid` (``rtol``, ``atol``, ``max_step``, ...).
+
+        Returns
+        -------
+        Trajectory
+            The simulated trajectory.
+        """
         x0 = np.asarray(x0, dtype=float)
         if self.has_relay:
             # outside the hysteresis band the relay state is fixed by the input
