@@ -1932,6 +1932,7 @@ entries:
   - id: ch3_fig3_4_lc_z04_printed
     target: hirai_fig3_4
     quantity: dead time L above which the friction-free ζ = 0.4 system is unstable
+    at: {zeta: 0.4}
     value: 0.75
     tolerance:
       abs: 0.005
@@ -1946,6 +1947,7 @@ entries:
   - id: ch3_fig3_4_lc_z04
     target: hirai_fig3_4
     quantity: exact L_c(ζ = 0.4)
+    at: {zeta: 0.4}
     value: 0.8808
     tolerance:
       abs: 5.0e-05
@@ -1956,6 +1958,7 @@ entries:
   - id: ch3_fig3_4_lc_z04_ocr_formula
     target: hirai_fig3_4
     quantity: L_c(0.4) from the OCR-literal (3.8)/(3.9) (√(1−ω²))
+    at: {zeta: 0.4}
     value: 1.021
     tolerance:
       abs: 0.0005
@@ -1966,6 +1969,7 @@ entries:
   - id: ch3_fig3_4_lc_z02
     target: hirai_fig3_4
     quantity: L_c(ζ = 0.2)
+    at: {zeta: 0.2}
     value: 0.4106
     tolerance:
       abs: 5.0e-05
@@ -1976,6 +1980,7 @@ entries:
   - id: ch3_fig3_4_lc_z10
     target: hirai_fig3_4
     quantity: L_c(ζ = 1.0)
+    at: {zeta: 1.0}
     value: 2.7425
     tolerance:
       abs: 5.0e-05
@@ -1986,6 +1991,7 @@ entries:
   - id: ch3_fig3_4_phase_at_lc_z04
     target: hirai_fig3_4
     quantity: critical phase ω_c L_c at ζ = 0.4 [rad] (the likely origin of the printed 0.75)
+    at: {zeta: 0.4}
     value: 0.7527
     tolerance:
       abs: 0.0005
@@ -2032,6 +2038,7 @@ entries:
   - id: ch3_fig3_5_df_z04_l1
     target: hirai_fig3_5
     quantity: DF stability limit F/K at ζ = 0.4, L = 1.0, ε0 = 2
+    at: {zeta: 0.4, L: 1.0, eps0: 2.0}
     value: 0.1173
     tolerance:
       abs: 0.0006
@@ -2042,6 +2049,7 @@ entries:
   - id: ch3_fig3_5_df_z04_l15
     target: hirai_fig3_5
     quantity: DF stability limit F/K at ζ = 0.4, L = 1.5, ε0 = 2
+    at: {zeta: 0.4, L: 1.5, eps0: 2.0}
     value: 0.4827
     tolerance:
       abs: 0.0006
@@ -2052,6 +2060,7 @@ entries:
   - id: ch3_fig3_5_df_z04_l2
     target: hirai_fig3_5
     quantity: DF stability limit F/K at ζ = 0.4, L = 2.0, ε0 = 2
+    at: {zeta: 0.4, L: 2.0, eps0: 2.0}
     value: 0.71
     tolerance:
       abs: 0.0006
@@ -2062,6 +2071,7 @@ entries:
   - id: ch3_fig3_5_df_z02_l1
     target: hirai_fig3_5
     quantity: DF stability limit F/K at ζ = 0.2, L = 1.0, ε0 = 2
+    at: {zeta: 0.2, L: 1.0, eps0: 2.0}
     value: 0.6351
     tolerance:
       abs: 0.0006
@@ -2072,6 +2082,7 @@ entries:
   - id: ch3_fig3_5_sim_z04_l1
     target: hirai_fig3_5
     quantity: '|simulated threshold − DF| / DF at ζ = 0.4, L = 1.0, ε0 = 2 (the ○ points)'
+    at: {zeta: 0.4, L: 1.0, eps0: 2.0}
     value: 0.1
     compare: le
     source:
@@ -2083,6 +2094,7 @@ entries:
   - id: ch3_fig3_5_sim_z04_l15
     target: hirai_fig3_5
     quantity: '|simulated threshold − DF| / DF at ζ = 0.4, L = 1.5, ε0 = 2 (the ○ points)'
+    at: {zeta: 0.4, L: 1.5, eps0: 2.0}
     value: 0.1
     compare: le
     source:
@@ -2094,6 +2106,7 @@ entries:
   - id: ch3_fig3_5_sim_z04_l2
     target: hirai_fig3_5
     quantity: '|simulated threshold − DF| / DF at ζ = 0.4, L = 2.0, ε0 = 2 (the ○ points)'
+    at: {zeta: 0.4, L: 2.0, eps0: 2.0}
     value: 0.1
     compare: le
     source:
@@ -2107,6 +2120,7 @@ entries:
   - id: ch3_fig3_5_sim_z02_l1
     target: hirai_fig3_5
     quantity: '|simulated threshold − DF| / DF at ζ = 0.2, L = 1.0, ε0 = 2 (the ○ points)'
+    at: {zeta: 0.2, L: 1.0, eps0: 2.0}
     value: 0.1
     compare: le
     source:
@@ -2195,6 +2209,7 @@ entries:
   - id: ch3_fig3_10_l04_x1
     target: hirai_fig3_10
     quantity: first extremum of x (exact DDE), L = 0.4
+    at: {L: 0.4}
     value: -1.065
     tolerance:
       abs: 0.002
@@ -2205,6 +2220,7 @@ entries:
   - id: ch3_fig3_10_l04_tau1
     target: hirai_fig3_10
     quantity: time of the first extremum, L = 0.4
+    at: {L: 0.4}
     value: 3.325
     tolerance:
       abs: 0.003
@@ -2215,6 +2231,7 @@ entries:
   - id: ch3_fig3_10_l04_x2
     target: hirai_fig3_10
     quantity: second extremum of x, L = 0.4
+    at: {L: 0.4}
     value: 0.566
     tolerance:
       abs: 0.002
@@ -2225,6 +2242,7 @@ entries:
   - id: ch3_fig3_10_l04_delta_x1
     target: hirai_fig3_10
     quantity: relative difference δ method (Δτ = 0.2) vs exact DDE at the first extremum, L = 0.4
+    at: {L: 0.4}
     value: 0.03
     compare: le
     source:
@@ -2234,6 +2252,7 @@ entries:
   - id: ch3_fig3_10_l04_grows
     target: hirai_fig3_10
     quantity: the oscillation grows (third extremum larger than the first), L = 0.4
+    at: {L: 0.4}
     value: false
     compare: eq
     source:
@@ -2244,6 +2263,7 @@ entries:
   - id: ch3_fig3_10_l1_x1
     target: hirai_fig3_10
     quantity: first extremum of x (exact DDE), L = 1.0
+    at: {L: 1.0}
     value: -2.286
     tolerance:
       abs: 0.002
@@ -2254,6 +2274,7 @@ entries:
   - id: ch3_fig3_10_l1_tau1
     target: hirai_fig3_10
     quantity: time of the first extremum, L = 1.0
+    at: {L: 1.0}
     value: 3.697
     tolerance:
       abs: 0.003
@@ -2264,6 +2285,7 @@ entries:
   - id: ch3_fig3_10_l1_x2
     target: hirai_fig3_10
     quantity: second extremum of x, L = 1.0
+    at: {L: 1.0}
     value: 2.575
     tolerance:
       abs: 0.002
@@ -2274,6 +2296,7 @@ entries:
   - id: ch3_fig3_10_l1_delta_x1
     target: hirai_fig3_10
     quantity: relative difference δ method (Δτ = 0.2) vs exact DDE at the first extremum, L = 1.0
+    at: {L: 1.0}
     value: 0.03
     compare: le
     source:
@@ -2283,6 +2306,7 @@ entries:
   - id: ch3_fig3_10_l1_grows
     target: hirai_fig3_10
     quantity: the oscillation grows (third extremum larger than the first), L = 1.0
+    at: {L: 1.0}
     value: true
     compare: eq
     source:
@@ -2293,6 +2317,7 @@ entries:
   - id: ch3_fig3_12_l04_x1
     target: hirai_fig3_12
     quantity: first extremum of x (exact DDE), L = 0.4
+    at: {L: 0.4}
     value: -1.065
     tolerance:
       abs: 0.002
@@ -2303,6 +2328,7 @@ entries:
   - id: ch3_fig3_12_l04_tau1
     target: hirai_fig3_12
     quantity: time of the first extremum, L = 0.4
+    at: {L: 0.4}
     value: 3.325
     tolerance:
       abs: 0.003
@@ -2313,6 +2339,7 @@ entries:
   - id: ch3_fig3_12_l04_x2
     target: hirai_fig3_12
     quantity: second extremum of x, L = 0.4
+    at: {L: 0.4}
     value: 0.566
     tolerance:
       abs: 0.002
@@ -2323,6 +2350,7 @@ entries:
   - id: ch3_fig3_12_l04_delta_x1
     target: hirai_fig3_12
     quantity: relative difference δ method (Δτ = 0.2) vs exact DDE at the first extremum, L = 0.4
+    at: {L: 0.4}
     value: 0.03
     compare: le
     source:
@@ -2332,6 +2360,7 @@ entries:
   - id: ch3_fig3_12_l04_grows
     target: hirai_fig3_12
     quantity: the oscillation grows (third extremum larger than the first), L = 0.4
+    at: {L: 0.4}
     value: false
     compare: eq
     source:
@@ -2340,6 +2369,7 @@ entries:
   - id: ch3_fig3_12_l1_x1
     target: hirai_fig3_12
     quantity: first extremum of x (exact DDE), L = 1.0
+    at: {L: 1.0}
     value: -2.286
     tolerance:
       abs: 0.002
@@ -2350,6 +2380,7 @@ entries:
   - id: ch3_fig3_12_l1_tau1
     target: hirai_fig3_12
     quantity: time of the first extremum, L = 1.0
+    at: {L: 1.0}
     value: 3.697
     tolerance:
       abs: 0.003
@@ -2360,6 +2391,7 @@ entries:
   - id: ch3_fig3_12_l1_x2
     target: hirai_fig3_12
     quantity: second extremum of x, L = 1.0
+    at: {L: 1.0}
     value: 2.575
     tolerance:
       abs: 0.002
@@ -2370,6 +2402,7 @@ entries:
   - id: ch3_fig3_12_l1_delta_x1
     target: hirai_fig3_12
     quantity: relative difference δ method (Δτ = 0.2) vs exact DDE at the first extremum, L = 1.0
+    at: {L: 1.0}
     value: 0.03
     compare: le
     source:
@@ -2379,6 +2412,7 @@ entries:
   - id: ch3_fig3_12_l1_grows
     target: hirai_fig3_12
     quantity: the oscillation grows (third extremum larger than the first), L = 1.0
+    at: {L: 1.0}
     value: true
     compare: eq
     source:
@@ -2523,6 +2557,7 @@ entries:
   - id: ch3_fig3_16_jump_published_a01
     target: hirai_fig3_16
     quantity: published (3.38) stagnation-branch A_min / low-branch A_min at ω_stag, F/M = 0.1
+    at: {alpha: 0.1}
     value: 1.396
     tolerance:
       rel: 0.002
@@ -2533,6 +2568,7 @@ entries:
   - id: ch3_fig3_16_jump_corrected_a01
     target: hirai_fig3_16
     quantity: '|corrected stagnation-branch A_min / low-branch A_min − 1| at ω_stag, F/M = 0.1'
+    at: {alpha: 0.1}
     value: 1.0e-06
     compare: le
     source:
@@ -2542,6 +2578,7 @@ entries:
   - id: ch3_fig3_16_jump_published_a02
     target: hirai_fig3_16
     quantity: published (3.38) stagnation-branch A_min / low-branch A_min at ω_stag, F/M = 0.2
+    at: {alpha: 0.2}
     value: 2.318
     tolerance:
       rel: 0.002
@@ -2552,6 +2589,7 @@ entries:
   - id: ch3_fig3_16_jump_corrected_a02
     target: hirai_fig3_16
     quantity: '|corrected stagnation-branch A_min / low-branch A_min − 1| at ω_stag, F/M = 0.2'
+    at: {alpha: 0.2}
     value: 1.0e-06
     compare: le
     source:
@@ -2561,6 +2599,7 @@ entries:
   - id: ch3_fig3_16_jump_published_a04
     target: hirai_fig3_16
     quantity: published (3.38) stagnation-branch A_min / low-branch A_min at ω_stag, F/M = 0.4
+    at: {alpha: 0.4}
     value: 6.69
     tolerance:
       rel: 0.002
@@ -2571,6 +2610,7 @@ entries:
   - id: ch3_fig3_16_jump_corrected_a04
     target: hirai_fig3_16
     quantity: '|corrected stagnation-branch A_min / low-branch A_min − 1| at ω_stag, F/M = 0.4'
+    at: {alpha: 0.4}
     value: 1.0e-06
     compare: le
     source:
@@ -2580,6 +2620,7 @@ entries:
   - id: ch3_fig3_16_low_a01_w10
     target: hirai_fig3_16
     quantity: A_min (low branch) at ω = 10, F/M = 0.1 [rad]
+    at: {alpha: 0.1, omega: 10.0}
     value: 2.193
     tolerance:
       abs: 0.0005
@@ -2590,6 +2631,7 @@ entries:
   - id: ch3_fig3_16_low_a0_w5
     target: hirai_fig3_16
     quantity: A_min at ω = 5, F/M = 0 [rad]
+    at: {alpha: 0.0, omega: 5.0}
     value: 9.483
     tolerance:
       abs: 0.0005
@@ -2622,6 +2664,7 @@ entries:
   - id: ch3_fig3_16_a03_touch
     target: hirai_fig3_16
     quantity: ω where the F/M = 0.3 curve touches A = 0 [rad/s]
+    at: {alpha: 0.3}
     value: 29.423
     tolerance:
       abs: 0.0005
@@ -2655,6 +2698,7 @@ entries:
   - id: ch3_fig3_16_sim_high_locks_below_published
     target: hirai_fig3_16
     quantity: 'at ω = 35, F/M = 0.4 the response locks at A = √(A_pub A_cor) = 0.049, far below the published bound (3.38) 0.196: the simulation confirms the corrected branch'
+    at: {alpha: 0.4, omega: 35.0}
     value: true
     compare: eq
     source:
@@ -3015,6 +3059,7 @@ entries:
   - id: ch3_fig3_20_l005_a0
     target: hirai_fig3_20
     quantity: ω_stag(0)·L/π
+    at: {L: 0.05, alpha: 0.0}
     value: 1.0
     tolerance:
       abs: 1.0e-12
@@ -3025,6 +3070,7 @@ entries:
   - id: ch3_fig3_20_sim_below_no_dwell
     target: hirai_fig3_20
     quantity: no simulated dwell (θ′ ≡ 0 segment) at 0.95 ω_stag (F/M = 0.4, L = 0.05, A = 10)
+    at: {L: 0.05, alpha: 0.4, A: 10.0, omega_over_stag: 0.95}
     value: true
     compare: eq
     source:
@@ -3035,6 +3081,7 @@ entries:
   - id: ch3_fig3_20_sim_above_dwell
     target: hirai_fig3_20
     quantity: simulated dwell at 1.05 ω_stag (F/M = 0.4, L = 0.05, A = 10)
+    at: {L: 0.05, alpha: 0.4, A: 10.0, omega_over_stag: 1.05}
     value: true
     compare: eq
     source:
@@ -3110,6 +3157,7 @@ entries:
   - id: ch3_fig3_21_sim_a03_omega
     target: hirai_fig3_21
     quantity: simulated self-oscillation frequency at F/M = 0.3 < α*(0.05) (A = 0, from θ = 0.3) [rad/s]
+    at: {alpha: 0.3, theta0: 0.3, t_end: 4.0}
     value: 29.422
     tolerance:
       abs: 0.002
@@ -3207,6 +3255,7 @@ entries:
   - id: ch3_fig3_22_sim_a03
     target: hirai_fig3_22
     quantity: '|ω_sim/ω_closed − 1| at L = 0.05, F/M = 0.3'
+    at: {alpha: 0.3, theta0: 0.3, t_end: 4.0}
     value: 1.0e-06
     compare: le
     source:
@@ -3339,6 +3388,7 @@ entries:
   - id: ch3_fig3_16_corrected_zero_a04
     target: hirai_fig3_16
     quantity: ω where the corrected stagnation branch (F/M = 0.4) reaches A = 0 (θ_s = 0) [rad/s]
+    at: {alpha: 0.4}
     value: 39.867
     tolerance:
       abs: 0.0005
@@ -3350,6 +3400,7 @@ entries:
   - id: ch3_fig3_16_sim_stagnating_selfosc_a04
     target: hirai_fig3_16
     quantity: '|ω_sim/ω_B7 − 1|: relay simulation with A = 0 (from θ = 0.1, 6 s) oscillates at the corrected-branch zero'
+    at: {alpha: 0.4, theta0: 0.1, t_end: 6.0}
     value: 1.0e-05
     compare: le
     tolerance_reason: 'DOP853 rtol 1e-10 with exact events: period error ~1e-8'

@@ -56,6 +56,19 @@ from ..registry import TargetResult, target
 # ---------------------------------------------------------------------------- chapter 1
 @target("hirai_fig1_6")
 def fig1_6(settings: dict[str, Any]) -> TargetResult:
+    """Build Fig 1.6: output velocity waveform (calculated).
+
+    Parameters
+    ----------
+    settings : dict
+        The config slice ``{"ch1_2": {...}}`` with ``fig1_6``.
+
+    Returns
+    -------
+    TargetResult
+        The table, the figure, the obtained value of every reference entry (with notes)
+        and the parameters line of the caption.
+    """
     settings = settings["ch1_2"]
     p = settings["fig1_6"]
     w, z, f = p["omega"], p["zeta"], p["f"]
@@ -136,6 +149,22 @@ def plot_fig1_7(table: pd.DataFrame, z_pr: float):
 
 @target("hirai_fig1_7", entries=True)
 def fig1_7(settings: dict[str, Any], entries: dict[str, dict[str, Any]]) -> TargetResult:
+    """Build Fig 1.7: limit for the occurrence of output sticking.
+
+    Parameters
+    ----------
+    settings : dict
+        The config slice ``{"ch1_2": {...}}`` with ``fig1_7``.
+    entries : dict
+        The target's reference entries by id; the checks are evaluated at their ``at:``
+        points.
+
+    Returns
+    -------
+    TargetResult
+        The table, the figure, the obtained value of every reference entry (with notes)
+        and the parameters line of the caption.
+    """
     p = settings["ch1_2"]["fig1_7"]
     table, z_pr = compute_fig1_7(p)
     fig = plot_fig1_7(table, z_pr)
@@ -184,6 +213,23 @@ def _family_1_8_9(p: dict[str, Any]) -> tuple[np.ndarray, dict[float, np.ndarray
 
 @target("hirai_fig1_8", entries=True)
 def fig1_8(settings: dict[str, Any], entries: dict[str, dict[str, Any]]) -> TargetResult:
+    """Build Fig 1.8: amplitude characteristic of the servomechanism with Coulomb friction (ratio
+    of the maximum output-velocity amplitude to the input amplitude).
+
+    Parameters
+    ----------
+    settings : dict
+        The config slice ``{"ch1_2": {...}}`` with ``fig1_8_9``.
+    entries : dict
+        The target's reference entries by id; the checks are evaluated at their ``at:``
+        points.
+
+    Returns
+    -------
+    TargetResult
+        The table, the figure, the obtained value of every reference entry (with notes)
+        and the parameters line of the caption.
+    """
     settings = settings["ch1_2"]
     p = settings["fig1_8_9"]
     z = p["zeta"]
@@ -290,6 +336,22 @@ def plot_fig1_9(table: pd.DataFrame, circles: dict[float, tuple[float, float]]):
 
 @target("hirai_fig1_9", entries=True)
 def fig1_9(settings: dict[str, Any], entries: dict[str, dict[str, Any]]) -> TargetResult:
+    """Build Fig 1.9: phase characteristic of the servomechanism with Coulomb friction.
+
+    Parameters
+    ----------
+    settings : dict
+        The config slice ``{"ch1_2": {...}}`` with ``fig1_8_9``.
+    entries : dict
+        The target's reference entries by id; the checks are evaluated at their ``at:``
+        points.
+
+    Returns
+    -------
+    TargetResult
+        The table, the figure, the obtained value of every reference entry (with notes)
+        and the parameters line of the caption.
+    """
     p = settings["ch1_2"]["fig1_8_9"]
     z = p["zeta"]
     table, circles = compute_fig1_9(p)
@@ -357,12 +419,38 @@ def _theory_overlay(settings: dict[str, Any], quantity: str) -> TargetResult:
 
 @target("hirai_fig1_10")
 def fig1_10(settings: dict[str, Any]) -> TargetResult:
+    """Build Fig 1.10: amplitude characteristic (experimental, ω0 = 18.8).
+
+    Parameters
+    ----------
+    settings : dict
+        The config slice ``{"ch1_2": {...}}`` with ``fig1_10_11``.
+
+    Returns
+    -------
+    TargetResult
+        The table, the figure, the obtained value of every reference entry (with notes)
+        and the parameters line of the caption.
+    """
     settings = settings["ch1_2"]
     return _theory_overlay(settings, "gain")
 
 
 @target("hirai_fig1_11")
 def fig1_11(settings: dict[str, Any]) -> TargetResult:
+    """Build Fig 1.11: phase characteristic (experimental, ω0 = 18.8).
+
+    Parameters
+    ----------
+    settings : dict
+        The config slice ``{"ch1_2": {...}}`` with ``fig1_10_11``.
+
+    Returns
+    -------
+    TargetResult
+        The table, the figure, the obtained value of every reference entry (with notes)
+        and the parameters line of the caption.
+    """
     settings = settings["ch1_2"]
     return _theory_overlay(settings, "xi_deg")
 
@@ -378,6 +466,22 @@ def _stuck_third_order(entry: dict[str, Any]) -> list[float]:
 
 @target("hirai_fig1_14", entries=True)
 def fig1_14(settings: dict[str, Any], entries: dict[str, dict[str, Any]]) -> TargetResult:
+    """Build Fig 1.14: limit for the occurrence of output sticking (third-order system).
+
+    Parameters
+    ----------
+    settings : dict
+        The config slice ``{"ch1_2": {...}}`` with ``fig1_14``.
+    entries : dict
+        The target's reference entries by id; the checks are evaluated at their ``at:``
+        points.
+
+    Returns
+    -------
+    TargetResult
+        The table, the figure, the obtained value of every reference entry (with notes)
+        and the parameters line of the caption.
+    """
     settings = settings["ch1_2"]
     p = settings["fig1_14"]
     w = grids.geometric(p["omega"])
@@ -433,6 +537,22 @@ def _relay_params(settings: dict[str, Any]) -> str:
 
 @target("hirai_fig2_5", entries=True)
 def fig2_5(settings: dict[str, Any], entries: dict[str, dict[str, Any]]) -> TargetResult:
+    """Build Fig 2.5: angular frequency and phase difference of the self-oscillation.
+
+    Parameters
+    ----------
+    settings : dict
+        The config slice ``{"ch1_2": {...}}`` with ``relay``, ``fig2_5``.
+    entries : dict
+        The target's reference entries by id; the checks are evaluated at their ``at:``
+        points.
+
+    Returns
+    -------
+    TargetResult
+        The table, the figure, the obtained value of every reference entry (with notes)
+        and the parameters line of the caption.
+    """
     settings = settings["ch1_2"]
     p = settings["fig2_5"]
     alphas = grids.linear(p["alpha"])
@@ -508,6 +628,20 @@ def _simulate_self(settings: dict[str, Any], h: float, alpha: float) -> tuple[fl
 
 @target("hirai_fig2_6")
 def fig2_6(settings: dict[str, Any]) -> TargetResult:
+    """Build Fig 2.6: output waveform of the self-oscillation (KM = 50, h = 10, T1 = 0.1, F/M =
+    0.2).
+
+    Parameters
+    ----------
+    settings : dict
+        The config slice ``{"ch1_2": {...}}`` with ``relay``, ``fig2_6``.
+
+    Returns
+    -------
+    TargetResult
+        The table, the figure, the obtained value of every reference entry (with notes)
+        and the parameters line of the caption.
+    """
     settings = settings["ch1_2"]
     p = settings["fig2_6"]
     servo = _servo(settings, p["h"], p["alpha"])
@@ -570,6 +704,22 @@ def _region(settings: dict[str, Any], key: str, log_y: bool
 
 @target("hirai_fig2_8", entries=True)
 def fig2_8(settings: dict[str, Any], entries: dict[str, dict[str, Any]]) -> TargetResult:
+    """Build Fig 2.8: region where the fundamental-harmonic oscillation occurs (1).
+
+    Parameters
+    ----------
+    settings : dict
+        The config slice ``{"ch1_2": {...}}`` with ``relay``, ``fig2_8``.
+    entries : dict
+        The target's reference entries by id; the checks are evaluated at their ``at:``
+        points.
+
+    Returns
+    -------
+    TargetResult
+        The table, the figure, the obtained value of every reference entry (with notes)
+        and the parameters line of the caption.
+    """
     settings = settings["ch1_2"]
     p = settings["fig2_8"]
     w, amin, fig, ax = _region(settings, "fig2_8", log_y=False)
@@ -657,6 +807,22 @@ def _conditions_2_3(settings: dict[str, Any], entry: dict[str, Any]) -> bool:
 
 @target("hirai_fig2_9", entries=True)
 def fig2_9(settings: dict[str, Any], entries: dict[str, dict[str, Any]]) -> TargetResult:
+    """Build Fig 2.9: region where the fundamental-harmonic oscillation occurs (2).
+
+    Parameters
+    ----------
+    settings : dict
+        The config slice ``{"ch1_2": {...}}`` with ``relay``, ``fig2_9``.
+    entries : dict
+        The target's reference entries by id; the checks are evaluated at their ``at:``
+        points.
+
+    Returns
+    -------
+    TargetResult
+        The table, the figure, the obtained value of every reference entry (with notes)
+        and the parameters line of the caption.
+    """
     settings = settings["ch1_2"]
     p = settings["fig2_9"]
     w, amin, fig, ax = _region(settings, "fig2_9", log_y=True)
@@ -687,6 +853,20 @@ def fig2_9(settings: dict[str, Any], entries: dict[str, dict[str, Any]]) -> Targ
 
 @target("hirai_fig2_10")
 def fig2_10(settings: dict[str, Any]) -> TargetResult:
+    """Build Fig 2.10: output-velocity waveform for a forced input (KM = 50, T1 = 0.1, F/M = 0.1, A
+    = 10, ω = 20).
+
+    Parameters
+    ----------
+    settings : dict
+        The config slice ``{"ch1_2": {...}}`` with ``relay``, ``fig2_10``.
+
+    Returns
+    -------
+    TargetResult
+        The table, the figure, the obtained value of every reference entry (with notes)
+        and the parameters line of the caption.
+    """
     settings = settings["ch1_2"]
     p = settings["fig2_10"]
     servo = _servo(settings, p["h"], p["alpha"])
@@ -726,6 +906,19 @@ def fig2_10(settings: dict[str, Any]) -> TargetResult:
 
 @target("hirai_fig2_11")
 def fig2_11(settings: dict[str, Any]) -> TargetResult:
+    """Build Fig 2.11: phase characteristic without relay hysteresis.
+
+    Parameters
+    ----------
+    settings : dict
+        The config slice ``{"ch1_2": {...}}`` with ``relay``, ``fig2_11``.
+
+    Returns
+    -------
+    TargetResult
+        The table, the figure, the obtained value of every reference entry (with notes)
+        and the parameters line of the caption.
+    """
     settings = settings["ch1_2"]
     p = settings["fig2_11"]
     w = grids.geometric(p["omega"])
@@ -837,6 +1030,20 @@ def plot_stability(table: pd.DataFrame):
 
 @target("hirai_text_ch2_stability")
 def text_ch2_stability(settings: dict[str, Any]) -> TargetResult:
+    """Build the stability verdict of ch. 2 sec. 4: stability of the synchronous oscillations
+    (verdict 「stable」 from Eq. (2.56)).
+
+    Parameters
+    ----------
+    settings : dict
+        The config slice ``{"ch1_2": {...}}`` with ``relay``, ``stability``.
+
+    Returns
+    -------
+    TargetResult
+        The table, the figure, the obtained value of every reference entry (with notes)
+        and the parameters line of the caption.
+    """
     settings = settings["ch1_2"]
     p = settings["stability"]
     table = compute_stability(settings)
@@ -851,7 +1058,8 @@ def text_ch2_stability(settings: dict[str, Any]) -> TargetResult:
                                         phi1=fo.phi1)))
     so = _servo(settings, p["self_h"], 0.2).self_oscillation()
     z_self = floquet_roots(so.servo, so.T, "exact")
-    # Jury third condition, printed (2.56) vs corrected (C22), on the exact cubic (spec 4.4)
+    # Jury third condition, printed (2.56) vs corrected (correction c22_jury_third_condition),
+    # on the exact cubic
     a0, a1, a2, a3 = characteristic_cubic(servo, fo.T, "exact", A=fo.A, omega=fo.omega,
                                           phi1=fo.phi1)
     obtained = {
@@ -875,6 +1083,22 @@ def text_ch2_stability(settings: dict[str, Any]) -> TargetResult:
 
 @target("hirai_fig2_13", entries=True)
 def fig2_13(settings: dict[str, Any], entries: dict[str, dict[str, Any]]) -> TargetResult:
+    """Build Fig 2.13: graphical solution of the self-oscillation.
+
+    Parameters
+    ----------
+    settings : dict
+        The config slice ``{"ch1_2": {...}}`` with ``relay``, ``fig2_13``.
+    entries : dict
+        The target's reference entries by id; the checks are evaluated at their ``at:``
+        points.
+
+    Returns
+    -------
+    TargetResult
+        The table, the figure, the obtained value of every reference entry (with notes)
+        and the parameters line of the caption.
+    """
     settings = settings["ch1_2"]
     p = settings["fig2_13"]
     w = grids.geometric(p["omega"])
@@ -928,6 +1152,20 @@ def _fig2_13_value(eid: str, at: dict[str, Any], servo: RelayServo) -> Any:
 
 @target("hirai_fig2_14")
 def fig2_14(settings: dict[str, Any]) -> TargetResult:
+    """Build Fig 2.14: self-oscillation angular frequency and phase difference (dotted: graphical
+    solution; solid: exact calculation).
+
+    Parameters
+    ----------
+    settings : dict
+        The config slice ``{"ch1_2": {...}}`` with ``relay``, ``fig2_14``.
+
+    Returns
+    -------
+    TargetResult
+        The table, the figure, the obtained value of every reference entry (with notes)
+        and the parameters line of the caption.
+    """
     settings = settings["ch1_2"]
     p = settings["fig2_14"]
     alphas = grids.linear(p["alpha"])
@@ -965,6 +1203,20 @@ def fig2_14(settings: dict[str, Any]) -> TargetResult:
 # ---------------------------------------------------------------------------- appendix
 @target("hirai_table_appendix")
 def table_appendix(settings: dict[str, Any]) -> TargetResult:
+    """Build Appendix Table 1: appendix Table 1: steady-state responses z(τ), 0 ≤ τ ≤ T, of six
+    transfer functions G(s) to a unit square wave.
+
+    Parameters
+    ----------
+    settings : dict
+        The config slice ``{"ch1_2": {...}}`` with ``appendix``.
+
+    Returns
+    -------
+    TargetResult
+        The table, the figure, the obtained value of every reference entry (with notes)
+        and the parameters line of the caption.
+    """
     settings = settings["ch1_2"]
     p = settings["appendix"]
     T, T1, w0, z = p["T"], p["T1"], p["omega0"], p["zeta"]
@@ -988,7 +1240,7 @@ def table_appendix(settings: dict[str, Any]) -> TargetResult:
     table = pd.concat(rows, ignore_index=True)
     z0 = {row: float(table1(row, 0.0, T, T1, w0, z)) for row in TABLE1_ROWS}
     # App. 1 (iv), running text L2618: the same result as row 5 printed without the factor
-    # exp(-alpha tau) (spec C27); its error against the exact periodic solution
+    # exp(-alpha tau) (correction c27_appendix_T1); its error against the exact periodic solution
     a, b = z * w0, w0 * np.sqrt(1 - z**2)
     ea = np.exp(-a * T)
     iv_text = (2 / b) * (np.sin(b * tau) - np.sin(b * (T - tau)) * ea) / (

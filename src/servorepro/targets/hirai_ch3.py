@@ -19,6 +19,7 @@ import pandas as pd
 
 from .. import grids
 from ..figures import new_figure
+from ..fileio import InputError
 from ..nonlinear import deadtime as dt
 from ..nonlinear import sampled
 from ..nonlinear.delay_sim import (
@@ -41,6 +42,22 @@ from ..registry import TargetResult, target
 # ---------------------------------------------------------------------------- Part A
 @target("hirai_fig3_2", entries=True)
 def fig3_2(settings: dict[str, Any], entries: dict[str, Any]) -> TargetResult:
+    """Build Fig 3.2: relation between ω and L.
+
+    Parameters
+    ----------
+    settings : dict
+        The config slice ``{"ch3": {...}}`` with ``omega``.
+    entries : dict
+        The target's reference entries by id; the checks are evaluated at their ``at:``
+        points.
+
+    Returns
+    -------
+    TargetResult
+        The table, the figure, the obtained value of every reference entry (with notes)
+        and the parameters line of the caption.
+    """
     w = grids.linear(settings["ch3"]["omega"])
     L = dt.df_delay(w)
     table = pd.DataFrame({"omega": w, "L": L})
@@ -70,6 +87,22 @@ def _df_curve(w: np.ndarray, zeta: float) -> pd.DataFrame:
 
 @target("hirai_fig3_3", entries=True)
 def fig3_3(settings: dict[str, Any], entries: dict[str, Any]) -> TargetResult:
+    """Build Fig 3.3: relation between ω and F/Ka.
+
+    Parameters
+    ----------
+    settings : dict
+        The config slice ``{"ch3": {...}}`` with ``zeta``, ``omega``.
+    entries : dict
+        The target's reference entries by id; the checks are evaluated at their ``at:``
+        points.
+
+    Returns
+    -------
+    TargetResult
+        The table, the figure, the obtained value of every reference entry (with notes)
+        and the parameters line of the caption.
+    """
     s = settings["ch3"]
     w = grids.linear(s["omega"])
     rows = []
@@ -131,21 +164,46 @@ def _right_unstable(at: dict[str, Any]) -> bool:
                 and dde_grows(at["zeta"], hi * Lc, 0.0, at["eps0"], at["tau_end"]))
 
 
+def _fig3_4_value(eid: str, at: dict[str, Any]) -> Any:
+    """The value of the Fig 3.4 entry ``eid`` at ``at.zeta``: the critical dead time
+    ``L_c`` (exact, or from the OCR-literal (3.8)/(3.9) for ``*_ocr_formula``), the
+    critical phase ``omega_c L_c``, or the simulated verdict of :func:`_right_unstable`."""
+    z = at["zeta"]
+    if eid == "ch3_fig3_4_right_unstable":
+        return _right_unstable(at)
+    if eid.startswith("ch3_fig3_4_phase_at_lc_"):
+        return float(dt.critical_frequency(z) * dt.critical_delay(z))
+    if eid.startswith("ch3_fig3_4_lc_") and eid.endswith("_ocr_formula"):
+        return float(dt.df_delay(np.sqrt(1 / (1 + 4 * z**2)), form="printed"))
+    if eid.startswith("ch3_fig3_4_lc_"):
+        return dt.critical_delay(z)
+    raise InputError(f"reference entry {eid}: no evaluation for this id (allowed: "
+                     "ch3_fig3_4_right_unstable and the prefixes ch3_fig3_4_lc_, "
+                     "ch3_fig3_4_phase_at_lc_)")
+
+
 @target("hirai_fig3_4", entries=True)
 def fig3_4(settings: dict[str, Any], entries: dict[str, Any]) -> TargetResult:
+    """Build Fig 3.4: relation between L and F/Ka.
+
+    Parameters
+    ----------
+    settings : dict
+        The config slice ``{"ch3": {...}}`` with ``zeta``, ``omega``.
+    entries : dict
+        The target's reference entries by id; the checks are evaluated at their ``at:``
+        points.
+
+    Returns
+    -------
+    TargetResult
+        The table, the figure, the obtained value of every reference entry (with notes)
+        and the parameters line of the caption.
+    """
     s = settings["ch3"]
     table = compute_fig3_4(s)
     fig = plot_fig3_4(table, grids.linear(s["omega"]))
-    lc_printed = float(dt.df_delay(np.sqrt(1 / (1 + 4 * 0.4**2)), form="printed"))
-    obtained = {
-        "ch3_fig3_4_lc_z04_printed": dt.critical_delay(0.4),
-        "ch3_fig3_4_lc_z04": dt.critical_delay(0.4),
-        "ch3_fig3_4_lc_z04_ocr_formula": lc_printed,
-        "ch3_fig3_4_lc_z02": dt.critical_delay(0.2),
-        "ch3_fig3_4_lc_z10": dt.critical_delay(1.0),
-        "ch3_fig3_4_phase_at_lc_z04": float(dt.critical_frequency(0.4) * dt.critical_delay(0.4)),
-        "ch3_fig3_4_right_unstable": _right_unstable(entries["ch3_fig3_4_right_unstable"]["at"]),
-    }
+    obtained = {eid: _fig3_4_value(eid, e["at"]) for eid, e in entries.items()}
     return TargetResult(table, fig, obtained,
                         parameters=f"ζ = {s['zeta']} (assumed); F = 0 intercepts L_c(ζ)")
 
@@ -198,15 +256,24 @@ def plot_limit_family(table: pd.DataFrame, key: str, sim_label: str):
     return fig, ax
 
 
-# the ○ points of Fig 3.5 (config fig3_5.sim, assumption ch3_a_sim_points): (ζ, L) -> ids
-FIG3_5_IDS = {(0.4, 1.0): ("ch3_fig3_5_df_z04_l1", "ch3_fig3_5_sim_z04_l1"),
-              (0.4, 1.5): ("ch3_fig3_5_df_z04_l15", "ch3_fig3_5_sim_z04_l15"),
-              (0.4, 2.0): ("ch3_fig3_5_df_z04_l2", "ch3_fig3_5_sim_z04_l2"),
-              (0.2, 1.0): ("ch3_fig3_5_df_z02_l1", "ch3_fig3_5_sim_z02_l1")}
+@target("hirai_fig3_5", entries=True)
+def fig3_5(settings: dict[str, Any], entries: dict[str, Any]) -> TargetResult:
+    """Build Fig 3.5: stability-limit curves (ε0 constant).
 
+    Parameters
+    ----------
+    settings : dict
+        The config slice ``{"ch3": {...}}`` with ``zeta``, ``omega``, ``dde``, ``fig3_5``.
+    entries : dict
+        The target's reference entries by id; the checks are evaluated at their ``at:``
+        points.
 
-@target("hirai_fig3_5")
-def fig3_5(settings: dict[str, Any]) -> TargetResult:
+    Returns
+    -------
+    TargetResult
+        The table, the figure, the obtained value of every reference entry (with notes)
+        and the parameters line of the caption.
+    """
     s = settings["ch3"]
     w = grids.linear(s["omega"])
     eps0 = s["fig3_5"]["eps0"]
@@ -220,18 +287,52 @@ def fig3_5(settings: dict[str, Any]) -> TargetResult:
     # L1151: the stable region grows with friction: the simulated limit F/K rises with L
     z04 = [fk for (z, _, _), fk in zip(cases, sims, strict=True) if z == 0.4]
     obtained: dict[str, Any] = {"ch3_fig3_5_stable_region_grows": bool(np.all(np.diff(z04) > 0))}
-    for (z, L0, e), fk in zip(cases, sims, strict=True):
-        id_df, id_sim = FIG3_5_IDS[(z, L0)]
-        df = _df_at(L0, z, e, w)
-        obtained[id_df] = df
-        obtained[id_sim] = abs(fk - df) / df
+    simulated = dict(zip(cases, sims, strict=True))
+    for eid, e in entries.items():
+        if "at" in e:
+            obtained[eid] = _fig3_5_value(eid, e["at"], w, simulated)
     return TargetResult(table, fig, obtained,
                         parameters=f"ε0 = {eps0}, ζ = {s['zeta']} (assumed); "
                                    "a = ε0ω (printed ε0 = aω read as ε0 = a/ω)")
 
 
+def _fig3_5_value(eid: str, at: dict[str, Any], w: np.ndarray,
+                  simulated: dict[tuple[float, float, float], float]) -> float:
+    """The value of the Fig 3.5 entry ``eid`` at ``at = {zeta, L, eps0}``: the DF stability
+    limit ``F/K`` (``*_df_*``) or its relative deviation from the simulated threshold of the
+    same case (``*_sim_*``; ``simulated`` maps the config's ``(zeta, L, eps0)`` cases)."""
+    z, L0, e = at["zeta"], at["L"], at["eps0"]
+    df = _df_at(L0, z, e, w)
+    if eid.startswith("ch3_fig3_5_df_"):
+        return df
+    if eid.startswith("ch3_fig3_5_sim_"):
+        if (z, L0, e) not in simulated:
+            raise InputError(f"reference entry {eid}: at (zeta, L, eps0) = {(z, L0, e)} is "
+                             f"not a simulated case; allowed: {sorted(simulated)} (config "
+                             "ch3.fig3_5.sim with ch3.fig3_5.eps0)")
+        return abs(simulated[(z, L0, e)] - df) / df
+    raise InputError(f"reference entry {eid}: no evaluation for this id (allowed prefixes: "
+                     "ch3_fig3_5_df_, ch3_fig3_5_sim_)")
+
+
 @target("hirai_fig3_6", entries=True)
 def fig3_6(settings: dict[str, Any], entries: dict[str, Any]) -> TargetResult:
+    """Build Fig 3.6: stability-limit curves (ζ constant).
+
+    Parameters
+    ----------
+    settings : dict
+        The config slice ``{"ch3": {...}}`` with ``omega``, ``dde``, ``fig3_6``.
+    entries : dict
+        The target's reference entries by id; the checks are evaluated at their ``at:``
+        points.
+
+    Returns
+    -------
+    TargetResult
+        The table, the figure, the obtained value of every reference entry (with notes)
+        and the parameters line of the caption.
+    """
     s = settings["ch3"]
     w = grids.linear(s["omega"])
     p = s["fig3_6"]
@@ -263,30 +364,36 @@ def _delay_runs(p: dict[str, Any]) -> dict[float, dict[str, np.ndarray]]:
     return out
 
 
-# the ids of Figs 3.10 and 3.12 (the same runs) per dead time L (config fig3_10.L)
-DELAY_IDS = {
-    "fig3_10": {0.4: ("ch3_fig3_10_l04_x1", "ch3_fig3_10_l04_tau1", "ch3_fig3_10_l04_x2",
-                      "ch3_fig3_10_l04_delta_x1", "ch3_fig3_10_l04_grows"),
-                1.0: ("ch3_fig3_10_l1_x1", "ch3_fig3_10_l1_tau1", "ch3_fig3_10_l1_x2",
-                      "ch3_fig3_10_l1_delta_x1", "ch3_fig3_10_l1_grows")},
-    "fig3_12": {0.4: ("ch3_fig3_12_l04_x1", "ch3_fig3_12_l04_tau1", "ch3_fig3_12_l04_x2",
-                      "ch3_fig3_12_l04_delta_x1", "ch3_fig3_12_l04_grows"),
-                1.0: ("ch3_fig3_12_l1_x1", "ch3_fig3_12_l1_tau1", "ch3_fig3_12_l1_x2",
-                      "ch3_fig3_12_l1_delta_x1", "ch3_fig3_12_l1_grows")},
-}
-
-
-def _delay_obtained(runs: dict[float, dict[str, np.ndarray]], fig_id: str) -> dict[str, Any]:
-    obtained = {}
-    for L, r in runs.items():
-        id_x1, id_tau1, id_x2, id_dx1, id_grows = DELAY_IDS[fig_id][L]
+def _delay_obtained(runs: dict[float, dict[str, np.ndarray]], entries: dict[str, Any]
+                    ) -> dict[str, Any]:
+    """Extrema of the runs at the entries' ``at.L`` (Figs 3.10, 3.12): by the id's ending,
+    ``_x1``, ``_tau1``, ``_x2`` of the exact run, ``_delta_x1`` the relative difference of
+    the δ method at the first extremum, ``_grows`` whether the third extremum exceeds the
+    first."""
+    obtained: dict[str, Any] = {}
+    for eid, e in entries.items():
+        if "at" not in e:
+            continue
+        L = e["at"]["L"]
+        if L not in runs:
+            raise InputError(f"reference entry {eid}: at.L = {L!r} is not a simulated dead "
+                             f"time; allowed: {sorted(runs)} (config ch3.fig3_10.L)")
+        r = runs[L]
         ex = reversal_extrema(r["tau"], r["x"], r["v"])
-        exd = reversal_extrema(r["delta"]["tau"], r["delta"]["x"], r["delta"]["v"])
-        obtained[id_x1] = ex[0][1]
-        obtained[id_tau1] = ex[0][0]
-        obtained[id_x2] = ex[1][1]
-        obtained[id_dx1] = abs(exd[0][1] - ex[0][1]) / abs(ex[0][1])
-        obtained[id_grows] = bool(abs(ex[2][1]) > abs(ex[0][1]))
+        if eid.endswith("_delta_x1"):
+            exd = reversal_extrema(r["delta"]["tau"], r["delta"]["x"], r["delta"]["v"])
+            obtained[eid] = abs(exd[0][1] - ex[0][1]) / abs(ex[0][1])
+        elif eid.endswith("_x1"):
+            obtained[eid] = ex[0][1]
+        elif eid.endswith("_tau1"):
+            obtained[eid] = ex[0][0]
+        elif eid.endswith("_x2"):
+            obtained[eid] = ex[1][1]
+        elif eid.endswith("_grows"):
+            obtained[eid] = bool(abs(ex[2][1]) > abs(ex[0][1]))
+        else:
+            raise InputError(f"reference entry {eid}: no evaluation for this id (allowed "
+                             "endings: _x1, _tau1, _x2, _delta_x1, _grows)")
     return obtained
 
 
@@ -306,8 +413,24 @@ def plot_fig3_10(runs: dict[float, dict[str, np.ndarray]], p: dict[str, Any]):
     return fig
 
 
-@target("hirai_fig3_10")
-def fig3_10(settings: dict[str, Any]) -> TargetResult:
+@target("hirai_fig3_10", entries=True)
+def fig3_10(settings: dict[str, Any], entries: dict[str, Any]) -> TargetResult:
+    """Build Fig 3.10: phase-plane trajectories of the system with dead time.
+
+    Parameters
+    ----------
+    settings : dict
+        The config slice ``{"ch3": {...}}`` with ``fig3_10``.
+    entries : dict
+        The target's reference entries by id; the checks are evaluated at their ``at:``
+        points.
+
+    Returns
+    -------
+    TargetResult
+        The table, the figure, the obtained value of every reference entry (with notes)
+        and the parameters line of the caption.
+    """
     p = settings["ch3"]["fig3_10"]
     runs = _delay_runs(p)
     rows = []
@@ -317,13 +440,29 @@ def fig3_10(settings: dict[str, Any]) -> TargetResult:
                                   "x_dot": r["v"]}))
         rows.append(pd.DataFrame({"L": L, "method": "delta", "tau": d["tau"], "x": d["x"],
                                   "x_dot": d["v"]}))
-    return TargetResult(pd.concat(rows), plot_fig3_10(runs, p), _delay_obtained(runs, "fig3_10"),
+    return TargetResult(pd.concat(rows), plot_fig3_10(runs, p), _delay_obtained(runs, entries),
                         parameters=f"ζ = {p['zeta']}, L = {p['L']}, x = {p['x0']} on [−L, 0], "
                                    f"Δτ = {p['dtau']} (printed)")
 
 
-@target("hirai_fig3_12")
-def fig3_12(settings: dict[str, Any]) -> TargetResult:
+@target("hirai_fig3_12", entries=True)
+def fig3_12(settings: dict[str, Any], entries: dict[str, Any]) -> TargetResult:
+    """Build Fig 3.12: transient response of Eq. (3.12) (ζ = 0.4).
+
+    Parameters
+    ----------
+    settings : dict
+        The config slice ``{"ch3": {...}}`` with ``fig3_10``.
+    entries : dict
+        The target's reference entries by id; the checks are evaluated at their ``at:``
+        points.
+
+    Returns
+    -------
+    TargetResult
+        The table, the figure, the obtained value of every reference entry (with notes)
+        and the parameters line of the caption.
+    """
     p = settings["ch3"]["fig3_10"]
     runs = _delay_runs(p)
     fig, ax = new_figure()
@@ -339,7 +478,7 @@ def fig3_12(settings: dict[str, Any]) -> TargetResult:
     ax.set_xlabel(r"$\tau = \omega_0 t$")
     ax.set_ylabel("x(τ)")
     ax.legend(fontsize=8)
-    obtained = _delay_obtained(runs, "fig3_12")
+    obtained = _delay_obtained(runs, entries)
     obtained["ch3_fig3_12_delta_agrees"] = max(_delta_deviation(r, p["x0"])
                                                for r in runs.values())
     return TargetResult(pd.concat(rows), fig, obtained,
@@ -378,6 +517,19 @@ def _friction_obtained(r, d, fig_id: str) -> dict[str, Any]:
 
 @target("hirai_fig3_11")
 def fig3_11(settings: dict[str, Any]) -> TargetResult:
+    """Build Fig 3.11: phase-plane trajectory of the system with Coulomb friction and dead time.
+
+    Parameters
+    ----------
+    settings : dict
+        The config slice ``{"ch3": {...}}`` with ``fig3_11``.
+
+    Returns
+    -------
+    TargetResult
+        The table, the figure, the obtained value of every reference entry (with notes)
+        and the parameters line of the caption.
+    """
     p = settings["ch3"]["fig3_11"]
     r, d = _friction_run(p)
     fig, ax = new_figure(width=6.0, height=5.0)
@@ -403,6 +555,19 @@ def fig3_11(settings: dict[str, Any]) -> TargetResult:
 
 @target("hirai_fig3_13")
 def fig3_13(settings: dict[str, Any]) -> TargetResult:
+    """Build Fig 3.13: transient response of Eq. (3.3) (ζ = 0.4, F/K = 0.5, L = 1.0).
+
+    Parameters
+    ----------
+    settings : dict
+        The config slice ``{"ch3": {...}}`` with ``fig3_11``.
+
+    Returns
+    -------
+    TargetResult
+        The table, the figure, the obtained value of every reference entry (with notes)
+        and the parameters line of the caption.
+    """
     p = settings["ch3"]["fig3_11"]
     r, d = _friction_run(p)
     fig, ax = new_figure()
@@ -479,29 +644,30 @@ def plot_fig3_16(table: pd.DataFrame, s: dict[str, Any]):
     return fig
 
 
-# Fig 3.16: F/M -> ids of the published / corrected jump of A_min at ω_stag
-FIG3_16_JUMP_IDS = {0.1: ("ch3_fig3_16_jump_published_a01", "ch3_fig3_16_jump_corrected_a01"),
-                    0.2: ("ch3_fig3_16_jump_published_a02", "ch3_fig3_16_jump_corrected_a02"),
-                    0.4: ("ch3_fig3_16_jump_published_a04", "ch3_fig3_16_jump_corrected_a04")}
-
-
 def _fig3_16_closed_form(s: dict[str, Any], entries: dict[str, Any]
                          ) -> tuple[dict[str, Any], dict[str, str]]:
     """The jumps at ω_stag, printed values and the no-root statement of Fig 3.16."""
     obtained: dict[str, Any] = {}
-    for a, (id_pub, id_cor) in FIG3_16_JUMP_IDS.items():
-        sv = _servo(s, a)
-        ws = sv.omega_stag()
-        low = float(sv.minimum_amplitude([ws * (1 - 1e-9)])[0])
-        obtained[id_pub] = float(sv.minimum_amplitude([ws * (1 + 1e-9)], "published")[0]) / low
-        obtained[id_cor] = abs(float(
-            sv.minimum_amplitude([ws * (1 + 1e-9)], "corrected")[0]) / low - 1)
-    obtained["ch3_fig3_16_low_a01_w10"] = float(_servo(s, 0.1).minimum_amplitude([10.0])[0])
-    obtained["ch3_fig3_16_low_a0_w5"] = float(_servo(s, 0.0).minimum_amplitude([5.0])[0])
+    # the jump of A_min at ω_stag: published (3.38) ratio, corrected |ratio − 1|
+    for eid, e in entries.items():
+        if eid.startswith("ch3_fig3_16_jump_"):
+            sv = _servo(s, e["at"]["alpha"])
+            ws = sv.omega_stag()
+            low = float(sv.minimum_amplitude([ws * (1 - 1e-9)])[0])
+            if eid.startswith("ch3_fig3_16_jump_published_"):
+                obtained[eid] = float(sv.minimum_amplitude([ws * (1 + 1e-9)], "published")[0]
+                                      ) / low
+            else:
+                obtained[eid] = abs(float(
+                    sv.minimum_amplitude([ws * (1 + 1e-9)], "corrected")[0]) / low - 1)
+        elif eid.startswith("ch3_fig3_16_low_"):
+            at = e["at"]
+            obtained[eid] = float(_servo(s, at["alpha"]).minimum_amplitude([at["omega"]])[0])
     at = entries["ch3_fig3_16_a04_no_touch_no_stagnation"]["at"]
     obtained["ch3_fig3_16_a04_no_touch_no_stagnation"] = (
         _servo(s, at["alpha"]).self_oscillation() is None)
-    obtained["ch3_fig3_16_a03_touch"] = float(_servo(s, 0.3).self_oscillation()[0])
+    at = entries["ch3_fig3_16_a03_touch"]["at"]
+    obtained["ch3_fig3_16_a03_touch"] = float(_servo(s, at["alpha"]).self_oscillation()[0])
     # L1328: dead time shrinks the region against Fig 2.9 (L = 0): A_min is raised by L?
     at = entries["ch3_fig3_16_region_reduced_by_l"]["at"]
     A_L = float(_servo(s, at["alpha"]).minimum_amplitude([at["omega"]])[0])
@@ -526,13 +692,14 @@ def _fig3_16_simulated(s: dict[str, Any], entries: dict[str, Any]
         A_min = float(sv.minimum_amplitude([at["omega"]])[0])
         locked = locks_to_input(sv, at["A_over_Amin"] * A_min, at["omega"], at["t_end"])
         obtained[eid] = locked if eid == "ch3_fig3_16_sim_low_locked" else not locked
-    sv = _servo(s, 0.4)
-    A_pub = float(sv.minimum_amplitude([35.0], "published")[0])
-    A_cor = float(sv.minimum_amplitude([35.0], "corrected")[0])
+    at = entries["ch3_fig3_16_sim_high_locks_below_published"]["at"]
+    sv, w = _servo(s, at["alpha"]), at["omega"]
+    A_pub = float(sv.minimum_amplitude([w], "published")[0])
+    A_cor = float(sv.minimum_amplitude([w], "corrected")[0])
     A_test = np.sqrt(A_pub * A_cor)  # geometric middle between the two bounds
-    obtained["ch3_fig3_16_sim_high_locks_below_published"] = locks_to_input(sv, A_test, 35.0)
-    note = (f"ω = 35, F/M = 0.4: simulated at A = {A_test:.4g} (published bound "
-            f"{A_pub:.4g}, corrected {A_cor:.4g})")
+    obtained["ch3_fig3_16_sim_high_locks_below_published"] = locks_to_input(sv, A_test, w)
+    note = (f"ω = {w:g}, F/M = {at['alpha']:g}: simulated at A = {A_test:.4g} (published "
+            f"bound {A_pub:.4g}, corrected {A_cor:.4g})")
     # L1410 as printed: below the published stagnation bound (3.38) no fundamental
     # harmonic; tested at 0.9 of that bound
     at = entries["ch3_fig3_16_high_branch_as_printed"]["at"]
@@ -540,17 +707,38 @@ def _fig3_16_simulated(s: dict[str, Any], entries: dict[str, Any]
     A_h = at["A_over_Apub"] * float(sv_h.minimum_amplitude([at["omega"]], "published")[0])
     obtained["ch3_fig3_16_high_branch_as_printed"] = not locks_to_input(sv_h, A_h, at["omega"],
                                                                         at["t_end"])
-    # the corrected branch reaches A = 0 where theta_s = 0: a stagnating self-oscillation
-    # (spec B7), which the relay simulation with A = 0 finds as well
+    # the corrected branch reaches A = 0 where theta_s = 0: a stagnating self-oscillation,
+    # which the relay simulation with A = 0 finds as well
+    at = entries["ch3_fig3_16_corrected_zero_a04"]["at"]
+    obtained["ch3_fig3_16_corrected_zero_a04"] = (
+        _servo(s, at["alpha"]).stagnating_self_oscillation())
+    at = entries["ch3_fig3_16_sim_stagnating_selfosc_a04"]["at"]
+    sv = _servo(s, at["alpha"])
     w_b7 = sv.stagnating_self_oscillation()
-    obtained["ch3_fig3_16_corrected_zero_a04"] = w_b7
-    _, sw = relay_delay_response(sv, 0.0, 1.0, [0.1, 0.0], 6.0)
+    _, sw = relay_delay_response(sv, 0.0, 1.0, [at["theta0"], 0.0], at["t_end"])
     obtained["ch3_fig3_16_sim_stagnating_selfosc_a04"] = abs(switching_frequency(sw) / w_b7 - 1)
     return obtained, {"ch3_fig3_16_sim_high_locks_below_published": note}
 
 
 @target("hirai_fig3_16", entries=True)
 def fig3_16(settings: dict[str, Any], entries: dict[str, Any]) -> TargetResult:
+    """Build Fig 3.16: region where the fundamental-harmonic oscillation occurs with dead time in
+    relay switching.
+
+    Parameters
+    ----------
+    settings : dict
+        The config slice ``{"ch3": {...}}`` with ``relay``, ``fig3_16``.
+    entries : dict
+        The target's reference entries by id; the checks are evaluated at their ``at:``
+        points.
+
+    Returns
+    -------
+    TargetResult
+        The table, the figure, the obtained value of every reference entry (with notes)
+        and the parameters line of the caption.
+    """
     s = settings["ch3"]
     table = compute_fig3_16(s)
     closed, notes = _fig3_16_closed_form(s, entries)
@@ -574,6 +762,20 @@ FIG3_17_IDS = {
 
 @target("hirai_fig3_17")
 def fig3_17(settings: dict[str, Any]) -> TargetResult:
+    """Build Fig 3.17: output-velocity waveform for a forced input (KM = 50, T1 = 0.1, L = 0.05, A
+    = 10, ω = 20).
+
+    Parameters
+    ----------
+    settings : dict
+        The config slice ``{"ch3": {...}}`` with ``relay``, ``fig3_17``.
+
+    Returns
+    -------
+    TargetResult
+        The table, the figure, the obtained value of every reference entry (with notes)
+        and the parameters line of the caption.
+    """
     s = settings["ch3"]
     p = s["fig3_17"]
     A, w = p["A"], p["omega"]
@@ -609,6 +811,20 @@ def fig3_17(settings: dict[str, Any]) -> TargetResult:
 
 @target("hirai_fig3_19")
 def fig3_19(settings: dict[str, Any]) -> TargetResult:
+    """Build Fig 3.19: output-velocity waveform with stagnation (KM = 50, T1 = 0.1, L = 0.05, A =
+    10, ω = 20).
+
+    Parameters
+    ----------
+    settings : dict
+        The config slice ``{"ch3": {...}}`` with ``relay``, ``fig3_19``.
+
+    Returns
+    -------
+    TargetResult
+        The table, the figure, the obtained value of every reference entry (with notes)
+        and the parameters line of the caption.
+    """
     s = settings["ch3"]
     p = s["fig3_19"]
     A, w, a = p["A"], p["omega"], p["alpha"]
@@ -649,6 +865,22 @@ def fig3_19(settings: dict[str, Any]) -> TargetResult:
 
 @target("hirai_fig3_20", entries=True)
 def fig3_20(settings: dict[str, Any], entries: dict[str, Any]) -> TargetResult:
+    """Build Fig 3.20: limit for the occurrence of output stagnation (T1 = 0.1).
+
+    Parameters
+    ----------
+    settings : dict
+        The config slice ``{"ch3": {...}}`` with ``relay``, ``L_family``, ``fig3_20``.
+    entries : dict
+        The target's reference entries by id; the checks are evaluated at their ``at:``
+        points.
+
+    Returns
+    -------
+    TargetResult
+        The table, the figure, the obtained value of every reference entry (with notes)
+        and the parameters line of the caption.
+    """
     s = settings["ch3"]
     T1 = s["relay"]["T1"]
     fig, ax = new_figure()
@@ -666,17 +898,23 @@ def fig3_20(settings: dict[str, Any], entries: dict[str, Any]) -> TargetResult:
     ax.set_ylabel("ω [rad/s]")
     ax.text(0.05, 2, "stagnation above the curves", fontsize=8)
     ax.legend(fontsize=8)
-    obtained: dict[str, Any] = {
-        eid: _servo(s, e["at"]["alpha"], e["at"]["L"]).omega_stag()
-        for eid, e in entries.items() if "at" in e}
-    obtained["ch3_fig3_20_l005_a0"] = _servo(s, 0.0).omega_stag() * s["relay"]["L"] / np.pi
-    # simulation just below/above the curve (α = 0.4, L = 0.05): dwell with θ' ≡ 0?
-    sv = _servo(s, 0.4)
-    w_st = sv.omega_stag()
-    obtained["ch3_fig3_20_sim_below_no_dwell"] = not _dwells(sv, 10.0, 0.95 * w_st)
-    obtained["ch3_fig3_20_sim_above_dwell"] = _dwells(sv, 10.0, 1.05 * w_st)
+    obtained = {eid: _fig3_20_value(eid, e["at"], s) for eid, e in entries.items()}
     return TargetResult(pd.concat(rows), fig, obtained,
                         parameters=f"T1 = {T1} (printed), L = {s['L_family']} (assumed)")
+
+
+def _fig3_20_value(eid: str, at: dict[str, Any], s: dict[str, Any]) -> Any:
+    """The value of the Fig 3.20 entry ``eid`` at ``at = {alpha, L}``: ``omega_stag``
+    (3.40), for ``ch3_fig3_20_l005_a0`` as ``omega_stag L/pi``; for ``*_sim_*`` whether the
+    simulated response at ``A`` and ``omega_over_stag`` x ``omega_stag`` dwells."""
+    sv = _servo(s, at["alpha"], at["L"])
+    if eid.startswith("ch3_fig3_20_sim_"):
+        # simulation just below/above the curve: dwell with θ' ≡ 0?
+        dwells = _dwells(sv, at["A"], at["omega_over_stag"] * sv.omega_stag())
+        return not dwells if eid.endswith("_no_dwell") else dwells
+    if eid == "ch3_fig3_20_l005_a0":
+        return sv.omega_stag() * at["L"] / np.pi
+    return sv.omega_stag()
 
 
 def _dwells(sv: dt.RelayDeadTime, A: float, omega: float) -> bool:
@@ -686,6 +924,22 @@ def _dwells(sv: dt.RelayDeadTime, A: float, omega: float) -> bool:
 
 @target("hirai_fig3_21", entries=True)
 def fig3_21(settings: dict[str, Any], entries: dict[str, Any]) -> TargetResult:
+    """Build Fig 3.21: region where self-oscillation occurs.
+
+    Parameters
+    ----------
+    settings : dict
+        The config slice ``{"ch3": {...}}`` with ``relay``, ``fig3_21``.
+    entries : dict
+        The target's reference entries by id; the checks are evaluated at their ``at:``
+        points.
+
+    Returns
+    -------
+    TargetResult
+        The table, the figure, the obtained value of every reference entry (with notes)
+        and the parameters line of the caption.
+    """
     s = settings["ch3"]
     T1 = s["relay"]["T1"]
     Ls = grids.linear(s["fig3_21"]["L"])
@@ -705,9 +959,8 @@ def fig3_21(settings: dict[str, Any], entries: dict[str, Any]) -> TargetResult:
     obtained["ch3_fig3_21_monotone"] = bool(np.all(np.diff(astar) < 0))
     obtained["ch3_fig3_21_grows_then_shrinks"] = bool(np.argmax(astar) not in (0,))
     # α* at L = 0.05 vs Fig 3.16 and the relay simulation (A = 0): α = 0.3 oscillates
-    sv = _servo(s, 0.3)
-    _, sw = relay_delay_response(sv, 0.0, 1.0, [0.3, 0.0], 4.0)
-    obtained["ch3_fig3_21_sim_a03_omega"] = switching_frequency(sw)
+    obtained["ch3_fig3_21_sim_a03_omega"] = _simulated_self_frequency(
+        s, entries["ch3_fig3_21_sim_a03_omega"]["at"])
     # L1476 as printed, at ±10 % of the boundary α*(L): below it the servo (A = 0)
     # self-oscillates, above it not; the narrowed statement: no root of (3.41) above
     for eid in ("ch3_fig3_21_below_selfosc", "ch3_fig3_21_above_no_selfosc",
@@ -726,6 +979,14 @@ def fig3_21(settings: dict[str, Any], entries: dict[str, Any]) -> TargetResult:
         _servo(s, 0.0, float(L)).self_oscillation() is not None for L in Ls)
     return TargetResult(table, fig, obtained,
                         parameters=f"T1 = {T1} (assumed as in all examples); α* depends on L/T1")
+
+
+def _simulated_self_frequency(s: dict[str, Any], at: dict[str, Any]) -> float:
+    """Switching frequency [rad/s] of the relay simulation with ``A = 0`` at ``at.alpha``
+    (dead time of the config's relay), from ``theta = at.theta0`` over ``at.t_end`` s."""
+    _, sw = relay_delay_response(_servo(s, at["alpha"]), 0.0, 1.0, [at["theta0"], 0.0],
+                                 at["t_end"])
+    return switching_frequency(sw)
 
 
 def _self_osc_family(s: dict[str, Any]) -> pd.DataFrame:
@@ -768,17 +1029,33 @@ def _plot_family(table: pd.DataFrame, col: str, ylabel: str):
 
 @target("hirai_fig3_22", entries=True)
 def fig3_22(settings: dict[str, Any], entries: dict[str, Any]) -> TargetResult:
+    """Build Fig 3.22: self-oscillation angular frequency.
+
+    Parameters
+    ----------
+    settings : dict
+        The config slice ``{"ch3": {...}}`` with ``relay``, ``L_family``, ``fig3_22_23``.
+    entries : dict
+        The target's reference entries by id; the checks are evaluated at their ``at:``
+        points.
+
+    Returns
+    -------
+    TargetResult
+        The table, the figure, the obtained value of every reference entry (with notes)
+        and the parameters line of the caption.
+    """
     s = settings["ch3"]
     table = _self_osc_family(s)
     fig, ax = _plot_family(table, "omega", "ω [rad/s]")
     ax.set_yscale("log")
     obtained: dict[str, Any] = {
         eid: _servo(s, e["at"]["alpha"], e["at"]["L"]).self_oscillation()[0]
-        for eid, e in entries.items() if "at" in e}
-    sv = _servo(s, 0.3)
-    _, sw = relay_delay_response(sv, 0.0, 1.0, [0.3, 0.0], 4.0)
-    w_sim = switching_frequency(sw)
-    obtained["ch3_fig3_22_sim_a03"] = abs(w_sim / sv.self_oscillation()[0] - 1)
+        for eid, e in entries.items() if "at" in e and eid != "ch3_fig3_22_sim_a03"}
+    at = entries["ch3_fig3_22_sim_a03"]["at"]
+    w_sim = _simulated_self_frequency(s, at)
+    w_closed = _servo(s, at["alpha"]).self_oscillation()[0]
+    obtained["ch3_fig3_22_sim_a03"] = abs(w_sim / w_closed - 1)
     obtained["ch3_fig3_22_increasing"] = bool(all(
         np.all(np.diff(g.omega) > 0) for _, g in table[table.curve == "solid"].groupby("L")))
     return TargetResult(table, fig, obtained,
@@ -787,6 +1064,23 @@ def fig3_22(settings: dict[str, Any], entries: dict[str, Any]) -> TargetResult:
 
 @target("hirai_fig3_23", entries=True)
 def fig3_23(settings: dict[str, Any], entries: dict[str, Any]) -> TargetResult:
+    """Build Fig 3.23: phase difference between output velocity and error signal in self-
+    oscillation.
+
+    Parameters
+    ----------
+    settings : dict
+        The config slice ``{"ch3": {...}}`` with ``relay``, ``L_family``, ``fig3_22_23``.
+    entries : dict
+        The target's reference entries by id; the checks are evaluated at their ``at:``
+        points.
+
+    Returns
+    -------
+    TargetResult
+        The table, the figure, the obtained value of every reference entry (with notes)
+        and the parameters line of the caption.
+    """
     s = settings["ch3"]
     table = _self_osc_family(s)
     fig, ax = _plot_family(table, "phi2_deg", r"$\varphi_2 = \omega t_0$ [deg]")
@@ -806,6 +1100,19 @@ def fig3_23(settings: dict[str, Any], entries: dict[str, Any]) -> TargetResult:
 
 @target("hirai_fig3_24")
 def fig3_24(settings: dict[str, Any]) -> TargetResult:
+    """Build Fig 3.24: self-oscillation waveform (KM = 50, T1 = 0.1, L = 0.05, F/M = 0.1).
+
+    Parameters
+    ----------
+    settings : dict
+        The config slice ``{"ch3": {...}}`` with ``relay``, ``fig3_24``.
+
+    Returns
+    -------
+    TargetResult
+        The table, the figure, the obtained value of every reference entry (with notes)
+        and the parameters line of the caption.
+    """
     s = settings["ch3"]
     a = s["fig3_24"]["alpha"]
     sv = _servo(s, a)
@@ -877,7 +1184,22 @@ def _s1_obtained(case: sampled.PeriodicCase) -> dict[str, Any]:
 @target("hirai_text_ch3_s0", entries=True)
 def text_ch3_s0(settings: dict[str, Any], entries: dict[str, Any]) -> TargetResult:
     """S-0 (sec. 2.2): sign of the limit-cycle stability criterion (3.10)/(3.11) along the
-    describing-function curves of Fig 3.4; negative everywhere means 'unstable'."""
+    describing-function curves of Fig 3.4; negative everywhere means 'unstable'.
+
+    Parameters
+    ----------
+    settings : dict
+        The config slice ``{"ch3": {...}}`` with ``zeta``, ``omega``.
+    entries : dict
+        The target's reference entries by id; the checks are evaluated at their ``at:``
+        points.
+
+    Returns
+    -------
+    TargetResult
+        The table, the figure, the obtained value of every reference entry (with notes)
+        and the parameters line of the caption.
+    """
     s = settings["ch3"]
     w = grids.linear(s["omega"])
     rows = []
@@ -945,6 +1267,20 @@ def _s1_rows(s: dict[str, Any]) -> tuple[pd.DataFrame, dict[str, Any]]:
 
 @target("hirai_text_ch3_s1")
 def text_ch3_s1(settings: dict[str, Any]) -> TargetResult:
+    """Build the stability verdict of ch. 3 sec. 3.3: stability of the periodic oscillations with
+    relay switching dead time (verdict 「stable」).
+
+    Parameters
+    ----------
+    settings : dict
+        The config slice ``{"ch3": {...}}`` with ``relay``, ``fig3_17``, ``fig3_24``.
+
+    Returns
+    -------
+    TargetResult
+        The table, the figure, the obtained value of every reference entry (with notes)
+        and the parameters line of the caption.
+    """
     s = settings["ch3"]
     table, obtained = _s1_rows(s)
     fig, ax = new_figure()

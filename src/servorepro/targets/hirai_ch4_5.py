@@ -143,6 +143,22 @@ def _fig4_4_value(eid: str, at: dict[str, Any], KM: float, T1: float
 
 @target("hirai_fig4_4", entries=True)
 def fig4_4(settings: dict[str, Any], entries: Entries) -> TargetResult:
+    """Build Fig 4.4: computed Z(t) and Z1(t) (KM = 50, T1 = 0.1, ω = 5).
+
+    Parameters
+    ----------
+    settings : dict
+        The config slice ``{"ch4_5": {...}}`` with ``motor``, ``fig4_4``.
+    entries : dict
+        The target's reference entries by id; the checks are evaluated at their ``at:``
+        points.
+
+    Returns
+    -------
+    TargetResult
+        The table, the figure, the obtained value of every reference entry (with notes)
+        and the parameters line of the caption.
+    """
     KM, T1, p = _part(settings, "fig4_4")
     d = compute_fig4_4(KM, T1, p["omega"], p["n_points"])
     table = pd.DataFrame({"t_s": d.t, "z": d.z, "z1": d.z1,
@@ -301,7 +317,7 @@ def _df_on_grid(b_grid: np.ndarray, h: float, L: float, KM: float, T1: float) ->
 
 @lru_cache(maxsize=16)
 def _sim_frequency(b: float, h: float, L: float, KM: float, T1: float) -> float:
-    """Self-oscillation frequency of the simulated loop (spec 8.1 start z = 3, θ = 3 − b)."""
+    """Self-oscillation frequency of the simulated loop (start z = 3, θ = 3 − b)."""
     traj = sim.RelayBacklashLoop(KM, T1, b, h, L).simulate(3.0, 3.0 - b, 4.0)
     return sim.switch_frequency(traj, "relay+", 2.0)
 
@@ -651,6 +667,19 @@ def _params_text(prm: fb.InertialBacklash, p: dict[str, Any]) -> str:
 
 @target("hirai_fig5_4")
 def fig5_4(settings: dict[str, Any]) -> TargetResult:
+    """Build Fig 5.4: phase-plane trajectories (1) (θB = 0.5).
+
+    Parameters
+    ----------
+    settings : dict
+        The config slice ``{"ch4_5": {...}}`` with ``inertial``, ``fig5_4``.
+
+    Returns
+    -------
+    TargetResult
+        The table, the figure, the obtained value of every reference entry (with notes)
+        and the parameters line of the caption.
+    """
     prm, p = _inertial(settings, "fig5_4")
     samples, events = fb.phase_plane_trajectory(prm, p["theta_L0"], p["tau_max"])
     last = events.iloc[-1]
@@ -689,6 +718,19 @@ def compute_fig5_5(prm: fb.InertialBacklash, p: dict[str, Any]) -> LimitCycle:
 
 @target("hirai_fig5_5")
 def fig5_5(settings: dict[str, Any]) -> TargetResult:
+    """Build Fig 5.5: phase-plane trajectories (2) (θB = 2.5).
+
+    Parameters
+    ----------
+    settings : dict
+        The config slice ``{"ch4_5": {...}}`` with ``inertial``, ``fig5_5``.
+
+    Returns
+    -------
+    TargetResult
+        The table, the figure, the obtained value of every reference entry (with notes)
+        and the parameters line of the caption.
+    """
     prm, p = _inertial(settings, "fig5_5")
     samples, events = fb.phase_plane_trajectory(prm, p["theta_L0"], p["tau_plot"])
     d = compute_fig5_5(prm, p)
@@ -794,6 +836,22 @@ def _fig5_7_value(eid: str, at: dict[str, Any], pts: list[dict[str, float]]
 
 @target("hirai_fig5_7", entries=True)
 def fig5_7(settings: dict[str, Any], entries: Entries) -> TargetResult:
+    """Build Fig 5.7: complex-plane representation of Eq. (5.31) (F/KA = 0.2, KK1T1 = 7).
+
+    Parameters
+    ----------
+    settings : dict
+        The config slice ``{"ch4_5": {...}}`` with ``fig5_7``.
+    entries : dict
+        The target's reference entries by id; the checks are evaluated at their ``at:``
+        points.
+
+    Returns
+    -------
+    TargetResult
+        The table, the figure, the obtained value of every reference entry (with notes)
+        and the parameters line of the caption.
+    """
     p = settings["ch4_5"]["fig5_7"]
     d = compute_complex_plane(p)
     obtained, notes = _evaluate(entries, lambda eid, at: _fig5_7_value(eid, at, d.pts))
@@ -820,6 +878,22 @@ def _fig5_9_value(eid: str, at: dict[str, Any], d: ComplexPlane) -> tuple[Any, s
 
 @target("hirai_fig5_9", entries=True)
 def fig5_9(settings: dict[str, Any], entries: Entries) -> TargetResult:
+    """Build Fig 5.9: stability determination on the complex plane.
+
+    Parameters
+    ----------
+    settings : dict
+        The config slice ``{"ch4_5": {...}}`` with ``fig5_7``.
+    entries : dict
+        The target's reference entries by id; the checks are evaluated at their ``at:``
+        points.
+
+    Returns
+    -------
+    TargetResult
+        The table, the figure, the obtained value of every reference entry (with notes)
+        and the parameters line of the caption.
+    """
     p = settings["ch4_5"]["fig5_7"]
     d = compute_complex_plane(p)
     obtained, notes = _evaluate(entries, lambda eid, at: _fig5_9_value(eid, at, d))
@@ -898,7 +972,7 @@ def _fig5_8_value(eid: str, at: dict[str, Any], d: GainFamily) -> tuple[Any, str
         k_min = [dot["k"] if dot else np.inf for dot in d.dots.values()]
         return _decreasing(k_min[::-1]), None
     if what == "sim_sustains_below_df":
-        # the DF is slightly optimistic (spec Fig 5.8): oscillation below its threshold
+        # the DF is slightly optimistic: oscillation below its threshold
         threshold = _dot(0.0)["k"]
         return _sim_sustains(at["k"], at["t_end"]) and at["k"] < threshold, None
     raise _unknown(eid, what, "dot, friction_raises_gain, sim_sustains_below_df")
@@ -906,6 +980,23 @@ def _fig5_8_value(eid: str, at: dict[str, Any], d: GainFamily) -> tuple[Any, str
 
 @target("hirai_fig5_8", entries=True)
 def fig5_8(settings: dict[str, Any], entries: Entries) -> TargetResult:
+    """Build Fig 5.8: self-oscillation limits of the servomechanism with Coulomb friction and a
+    backlash element.
+
+    Parameters
+    ----------
+    settings : dict
+        The config slice ``{"ch4_5": {...}}`` with ``fig5_8``.
+    entries : dict
+        The target's reference entries by id; the checks are evaluated at their ``at:``
+        points.
+
+    Returns
+    -------
+    TargetResult
+        The table, the figure, the obtained value of every reference entry (with notes)
+        and the parameters line of the caption.
+    """
     p = settings["ch4_5"]["fig5_8"]
     d = compute_fig5_8(p)
     obtained, notes = _evaluate(entries, lambda eid, at: _fig5_8_value(eid, at, d))
@@ -937,6 +1028,22 @@ def plot_fig5_10(u: np.ndarray, f: np.ndarray, onsets: list[tuple[float, float, 
 
 @target("hirai_fig5_10", entries=True)
 def fig5_10(settings: dict[str, Any], entries: Entries) -> TargetResult:
+    """Build Fig 5.10: motor stop limit.
+
+    Parameters
+    ----------
+    settings : dict
+        The config slice ``{"ch4_5": {...}}`` with ``fig5_10``.
+    entries : dict
+        The target's reference entries by id; the checks are evaluated at their ``at:``
+        points.
+
+    Returns
+    -------
+    TargetResult
+        The table, the figure, the obtained value of every reference entry (with notes)
+        and the parameters line of the caption.
+    """
     u = grids.geometric(settings["ch4_5"]["fig5_10"]["u"])
     f = fb.stop_limit(u)
     obtained: dict[str, Any] = {}
