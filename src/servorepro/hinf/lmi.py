@@ -430,12 +430,17 @@ def lmi_synthesis(plant: ct.StateSpace, nmeas: int, ncon: int, *,
     backend : {"cvxpy", "direct"}, optional
         How the LMIs reach the solver. ``"cvxpy"`` (default): cvxpy expressions
         (:mod:`~servorepro.hinf.lmi_cvxpy`), canonicalised by cvxpy for every solve -- the
-        numerical path of the published results. ``"direct"``: conic data built in numpy
-        (:mod:`~servorepro.hinf.sdp`) handed to Clarabel: about half the CPU
-        time on the railway plants, the same optimal levels within 2e-7 and achieved norms
-        within 3e-5 there, but a different interior-point solution, so a different
-        near-optimal controller; quantities that depend on the controller beyond its norm
-        (fast poles, robustness to plant changes) can differ widely.
+        numerical path of the pipeline's results. ``"direct"``: conic data built in numpy
+        (:mod:`~servorepro.hinf.sdp`) handed to Clarabel: 15-35 % less CPU time on the
+        railway plants, the same optimal levels within 2e-7 and achieved norms within 3e-3
+        there, but a different interior-point solution, so a different near-optimal
+        controller. Which near-optimal controller is returned is not determined by the
+        problem: perturbing the conic data by 1e-16 relative (one rounding unit) moves the
+        railway designs' achieved norms by up to 3e-3 relative and their fastest
+        controller poles by factors of up to 12, and can make the controller itself stable or
+        unstable (``benchmarks/hinf_lmi_sensitivity.py``). Quantities that depend on the
+        controller beyond its norm (fast poles, robustness to plant changes) are therefore
+        only reproducible bit for bit, for the same data, solver build and CPU.
 
     Returns
     -------

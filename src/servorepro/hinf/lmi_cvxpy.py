@@ -3,11 +3,11 @@
 The same three problems as the direct conic data of :mod:`servorepro.hinf.sdp` -- the
 projection LMI for the optimal level, the change-of-variables minimiser and the
 fixed-level design (conditioning objective, then plain feasibility) -- written as cvxpy
-expressions. cvxpy re-canonicalises every problem (about as costly as Clarabel's solve on
-the railway plants), but this is the numerical path of every published result so far: the
-interior-point solution, and with it the controller of a near-optimal design, depends on
-how the problem is handed to the solver (see the ``backend`` notes of
-:func:`~servorepro.hinf.lmi_synthesis`).
+expressions. cvxpy canonicalises every problem (about 0.03 s CPU each on the railway
+plants, a third to a tenth of Clarabel's solve), but this is the numerical path of the
+pipeline's results: the interior-point solution, and with it the controller of a
+near-optimal design, depends on the exact floating-point data handed to the solver (see the
+``backend`` notes of :func:`~servorepro.hinf.lmi_synthesis`).
 
 Each builder returns a :class:`CvxpyProgram`, which :func:`servorepro.hinf.lmi` uses like
 an :class:`~servorepro.hinf.sdp.SDP`: ``solve``, ``value``, ``has``, ``minimises``.
