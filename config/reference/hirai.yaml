@@ -1582,6 +1582,7 @@ entries:
   - id: ch2_fig2_11_circle_a0_omega
     target: hirai_fig2_11
     quantity: circle ω_c (A_min(ω_c) = A = 10), F/M = 0
+    at: {F_over_M: 0.0}
     value: 5.2447
     tolerance: {abs: 5.0e-05}
     tolerance_reason: half a unit of the 4th decimal the spec tabulates
@@ -1591,6 +1592,7 @@ entries:
   - id: ch2_fig2_11_circle_a0_phi
     target: hirai_fig2_11
     quantity: φ at the circle [deg], F/M = 0
+    at: {F_over_M: 0.0}
     value: 69.25
     tolerance: {abs: 0.005}
     tolerance_reason: half a unit of the 2nd decimal
@@ -1600,6 +1602,7 @@ entries:
   - id: ch2_fig2_11_a0_w20
     target: hirai_fig2_11
     quantity: φ [deg], F/M = 0, ω = 20
+    at: {F_over_M: 0.0, omega: 20.0}
     value: -54.07
     tolerance: {abs: 0.005}
     tolerance_reason: half a unit of the 2nd decimal
@@ -1609,6 +1612,7 @@ entries:
   - id: ch2_fig2_11_a02_w20
     target: hirai_fig2_11
     quantity: φ [deg], F/M = 0.2, ω = 20
+    at: {F_over_M: 0.2, omega: 20.0}
     value: -39.42
     tolerance: {abs: 0.005}
     tolerance_reason: half a unit of the 2nd decimal
@@ -1618,6 +1622,7 @@ entries:
   - id: ch2_fig2_11_a06_w100
     target: hirai_fig2_11
     quantity: φ [deg], F/M = 0.6, ω = 100
+    at: {F_over_M: 0.6, omega: 100.0}
     value: -31.62
     tolerance: {abs: 0.005}
     tolerance_reason: half a unit of the 2nd decimal
@@ -1713,6 +1718,7 @@ entries:
   - id: ch2_fig2_14_graphical_omega0_a0
     target: hirai_fig2_14
     quantity: graphical (n = 1) ω0 at F/M = 0
+    at: {F_over_M: 0.0}
     value: 7.8658
     tolerance: {abs: 5.0e-05}
     tolerance_reason: half a unit of the 4th decimal the spec tabulates
@@ -1722,6 +1728,7 @@ entries:
   - id: ch2_fig2_14_graphical_omega0_a04
     target: hirai_fig2_14
     quantity: graphical ω0 at F/M = 0.4
+    at: {F_over_M: 0.4}
     value: 6.4294
     tolerance: {abs: 5.0e-05}
     tolerance_reason: half a unit of the 4th decimal the spec tabulates
@@ -1731,6 +1738,7 @@ entries:
   - id: ch2_fig2_14_graphical_phi2_a0
     target: hirai_fig2_14
     quantity: graphical φ2 [rad] at F/M = 0
+    at: {F_over_M: 0.0}
     value: 0.6665
     tolerance: {abs: 5.0e-05}
     tolerance_reason: half a unit of the 4th decimal the spec tabulates
@@ -1740,6 +1748,7 @@ entries:
   - id: ch2_fig2_14_graphical_phi2_a08
     target: hirai_fig2_14
     quantity: graphical φ2 [rad] at F/M = 0.8
+    at: {F_over_M: 0.8}
     value: 0.0502
     tolerance: {abs: 5.0e-05}
     tolerance_reason: half a unit of the 4th decimal the spec tabulates

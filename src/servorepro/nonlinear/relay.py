@@ -152,8 +152,9 @@ def relay_limit_cycles(plant, M: float = 1.0, h: float = 0.0, delay: float = 0.0
     """All symmetric limit cycles found on a half-period scan (fastest first).
 
     Sign changes of the switching residual on ``n_scan`` log-spaced half-periods are
-    refined by Brent's method; a root is kept when the relay input stays beyond the
-    hysteresis until the next switch (tested on ``n_check`` points).
+    refined by Brent's method; a root is kept when the relay input stays above ``-h/2``
+    from its last crossing until the next one, where it crosses downward (tested on
+    ``n_check`` points).
 
     Parameters
     ----------

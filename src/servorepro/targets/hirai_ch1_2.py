@@ -116,7 +116,20 @@ def _stuck_at(entry: dict[str, Any]) -> list[float]:
 
 
 def compute_fig1_7(p: dict[str, Any]) -> tuple[pd.DataFrame, float]:
-    """Sticking limits (1.18) of every ζ, and (1.18) as printed at ``z_pr`` (returned)."""
+    """Sticking limits (1.18) of every ζ, and (1.18) as printed at ``z_pr``.
+
+    Parameters
+    ----------
+    p : dict
+        The config block ``fig1_7``: ``omega`` (a geometric grid of ω = ω_a/ω0) and ``zeta``
+        (list of damping ratios).
+
+    Returns
+    -------
+    tuple
+        The table (columns ``zeta, omega, F_over_KA_limit, form``) and ``z_pr``, the ζ of
+        the printed curve (0.6 when listed, else the first ζ; none added for ζ >= 1).
+    """
     w = grids.geometric(p["omega"])
     rows = [pd.DataFrame({"zeta": z, "omega": w, "F_over_KA_limit": fr.sticking_limit(w, z),
                           "form": "corrected (1.18)"}) for z in p["zeta"]]
@@ -129,6 +142,20 @@ def compute_fig1_7(p: dict[str, Any]) -> tuple[pd.DataFrame, float]:
 
 
 def plot_fig1_7(table: pd.DataFrame, z_pr: float):
+    """The sticking limits over ω (log axis), the printed curve dotted.
+
+    Parameters
+    ----------
+    table : pandas.DataFrame
+        The table of :func:`compute_fig1_7`.
+    z_pr : float
+        ζ of the printed curve.
+
+    Returns
+    -------
+    Figure
+        The figure.
+    """
     fig, ax = new_figure()
     for (z, form), g in table.groupby(["zeta", "form"], sort=False):
         if form.startswith("corrected"):
@@ -293,7 +320,19 @@ def _stuck_near_circle(entry: dict[str, Any], zeta: float) -> list[float]:
 
 def compute_fig1_9(p: dict[str, Any]) -> tuple[pd.DataFrame, dict[float, tuple[float, float]]]:
     """Phase ξ (1.20) of the family, the sticking-limit locus, (1.20) as printed and the
-    sticking-onset circles ``{F/KA: (ω, ξ [deg])}``."""
+    sticking-onset circles.
+
+    Parameters
+    ----------
+    p : dict
+        The config block ``fig1_8_9`` (``zeta``, the ω grid and the F/KA family).
+
+    Returns
+    -------
+    tuple
+        The table (columns ``F_over_KA, omega, xi_deg, curve``; ``curve`` empty for the
+        family) and the circles ``{F/KA: (ω, ξ [deg])}``.
+    """
     z = p["zeta"]
     w, _, xi = _family_1_8_9(p)
     circles = {}
@@ -316,6 +355,21 @@ def compute_fig1_9(p: dict[str, Any]) -> tuple[pd.DataFrame, dict[float, tuple[f
 
 
 def plot_fig1_9(table: pd.DataFrame, circles: dict[float, tuple[float, float]]):
+    """ξ over ω (log axis) per F/KA with its circle, the sticking limit and the printed
+    (1.20).
+
+    Parameters
+    ----------
+    table : pandas.DataFrame
+        The table of :func:`compute_fig1_9`.
+    circles : dict
+        ``{F/KA: (ω, ξ [deg])}`` of :func:`compute_fig1_9`.
+
+    Returns
+    -------
+    Figure
+        The figure.
+    """
     fig, ax = new_figure()
     for f, g in table[table.curve.isna()].groupby("F_over_KA", sort=False):
         (line,) = ax.semilogx(g.omega, g.xi_deg, label=f"F/KA = {f:g}")
@@ -552,6 +606,12 @@ def fig2_5(settings: dict[str, Any], entries: dict[str, dict[str, Any]]) -> Targ
     TargetResult
         The table, the figure, the obtained value of every reference entry (with notes)
         and the parameters line of the caption.
+
+    Raises
+    ------
+    InputError
+        When an entry's id or ``at:`` point has no evaluation (the message names the entry
+        and the allowed values).
     """
     settings = settings["ch1_2"]
     p = settings["fig2_5"]
@@ -904,20 +964,29 @@ def fig2_10(settings: dict[str, Any]) -> TargetResult:
                                    f"h = {p['h']:g} (assumed, sets only the input phase)")
 
 
-@target("hirai_fig2_11")
-def fig2_11(settings: dict[str, Any]) -> TargetResult:
+@target("hirai_fig2_11", entries=True)
+def fig2_11(settings: dict[str, Any], entries: dict[str, dict[str, Any]]) -> TargetResult:
     """Build Fig 2.11: phase characteristic without relay hysteresis.
 
     Parameters
     ----------
     settings : dict
         The config slice ``{"ch1_2": {...}}`` with ``relay``, ``fig2_11``.
+    entries : dict
+        The target's reference entries by id; the checks are evaluated at their ``at:``
+        points.
 
     Returns
     -------
     TargetResult
         The table, the figure, the obtained value of every reference entry (with notes)
         and the parameters line of the caption.
+
+    Raises
+    ------
+    InputError
+        When an entry's id or ``at:`` point has no evaluation (the message names the entry
+        and the allowed values).
     """
     settings = settings["ch1_2"]
     p = settings["fig2_11"]
@@ -949,13 +1018,9 @@ def fig2_11(settings: dict[str, Any]) -> TargetResult:
     g = r["KM"] / (1j * wl * (1 + 1j * r["T1"] * wl))
     lin = np.degrees(np.unwrap(np.angle(1j * wl * g / (1 + g))))
     obtained = {
-        "ch2_fig2_11_circle_a0_omega": circ[0.0][0],
-        "ch2_fig2_11_circle_a0_phi": circ[0.0][1],
-        "ch2_fig2_11_a0_w20": float(np.degrees(_servo(settings, p["h"], 0.0).forced_phase(A, 20))),
-        "ch2_fig2_11_a02_w20": float(np.degrees(_servo(settings, p["h"], 0.2)
-                                                .forced_phase(A, 20))),
-        "ch2_fig2_11_a06_w100": float(np.degrees(_servo(settings, p["h"], 0.6)
-                                                 .forced_phase(A, 100))),
+        **{eid: _fig2_11_value(eid, e["at"], _servo(settings, p["h"], e["at"]["F_over_M"]), A,
+                               circ)
+           for eid, e in entries.items() if "at" in e},
         "ch2_fig2_11_claim_asymptote_above_minus90_increasing":
             bool(all(x > -90 for x in hi[1:]) and np.all(np.diff(hi) > 0)),
         "ch2_fig2_11_circles_on_fig2_9_boundary": circle_on_boundary,
@@ -1000,7 +1065,20 @@ def _stability_row(servo: RelayServo, kind: str, A: float, w: float | None) -> d
 
 
 def compute_stability(settings: dict[str, Any]) -> pd.DataFrame:
-    """One :func:`_stability_row` per self-oscillation and forced case of the config."""
+    """One :func:`_stability_row` per self-oscillation and forced case of the config.
+
+    Parameters
+    ----------
+    settings : dict
+        The inner ``ch1_2`` mapping with ``relay`` and ``stability`` (``self_alpha``,
+        ``self_h``, ``forced`` as ``[A, ω, F/M, h]``).
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per case: its parameters, the roots and ``max_abs_Z`` of (2.55) per
+        friction-gain rule and of the simulated Floquet matrix.
+    """
     p = settings["stability"]
     cases = [("self", 0.0, None, a, p["self_h"]) for a in p["self_alpha"]]
     cases += [("forced", A, w, a, h) for A, w, a, h in p["forced"]]
@@ -1015,6 +1093,19 @@ RULE_LABELS = {"exact": "exact switching-time linearisation",
 
 
 def plot_stability(table: pd.DataFrame):
+    """Bars of max |Z| per case and friction-gain rule, against the simulated Floquet
+    roots and the stability bound 1.
+
+    Parameters
+    ----------
+    table : pandas.DataFrame
+        The table of :func:`compute_stability`.
+
+    Returns
+    -------
+    Figure
+        The figure.
+    """
     fig, ax = new_figure()
     x = np.arange(len(table))
     for k, rule in enumerate(FRICTION_GAIN_RULES):
@@ -1026,6 +1117,27 @@ def plot_stability(table: pd.DataFrame):
     ax.set_ylabel("max |Z| of (2.55) (physical roots)")
     ax.legend(fontsize=7)
     return fig
+
+
+def _fig2_11_value(eid: str, at: dict[str, Any], servo: RelayServo, A: float,
+                   circ: dict[float, tuple[float, float]]) -> float:
+    """The value of the Fig 2.11 entry ``eid`` at ``at.F_over_M``: the phase lead [deg]
+    at ``at.omega`` [rad/s], or the circle (region entry) ``(ω [rad/s], phase [deg])`` of
+    a plotted F/M (``circ``)."""
+    if eid.startswith("ch2_fig2_11_circle_"):
+        a = at["F_over_M"]
+        if a not in circ:
+            raise InputError(f"reference entry {eid}: at.F_over_M = {a!r} is not a plotted "
+                             f"curve; allowed: {sorted(circ)} (config ch1_2.fig2_11.alpha)")
+        if eid.endswith("_omega"):
+            return circ[a][0]
+        if eid.endswith("_phi"):
+            return circ[a][1]
+    elif "omega" in at:
+        return float(np.degrees(servo.forced_phase(A, at["omega"])))
+    raise InputError(f"reference entry {eid}: no evaluation for this id with this at: "
+                     "(allowed: ch2_fig2_11_circle_*_omega, ch2_fig2_11_circle_*_phi, or an "
+                     "at.omega)")
 
 
 @target("hirai_text_ch2_stability")
@@ -1098,6 +1210,12 @@ def fig2_13(settings: dict[str, Any], entries: dict[str, dict[str, Any]]) -> Tar
     TargetResult
         The table, the figure, the obtained value of every reference entry (with notes)
         and the parameters line of the caption.
+
+    Raises
+    ------
+    InputError
+        When an entry's id or ``at:`` point has no evaluation (the message names the entry
+        and the allowed values).
     """
     settings = settings["ch1_2"]
     p = settings["fig2_13"]
@@ -1150,8 +1268,8 @@ def _fig2_13_value(eid: str, at: dict[str, Any], servo: RelayServo) -> Any:
                      "ch2_fig2_13_j1_, ch2_fig2_13_j2_, ch2_fig2_13_loci_satisfy_)")
 
 
-@target("hirai_fig2_14")
-def fig2_14(settings: dict[str, Any]) -> TargetResult:
+@target("hirai_fig2_14", entries=True)
+def fig2_14(settings: dict[str, Any], entries: dict[str, dict[str, Any]]) -> TargetResult:
     """Build Fig 2.14: self-oscillation angular frequency and phase difference (dotted: graphical
     solution; solid: exact calculation).
 
@@ -1159,12 +1277,21 @@ def fig2_14(settings: dict[str, Any]) -> TargetResult:
     ----------
     settings : dict
         The config slice ``{"ch1_2": {...}}`` with ``relay``, ``fig2_14``.
+    entries : dict
+        The target's reference entries by id; the checks are evaluated at their ``at:``
+        points.
 
     Returns
     -------
     TargetResult
         The table, the figure, the obtained value of every reference entry (with notes)
         and the parameters line of the caption.
+
+    Raises
+    ------
+    InputError
+        When an entry's id or ``at:`` point has no evaluation (the message names the entry
+        and the allowed values).
     """
     settings = settings["ch1_2"]
     p = settings["fig2_14"]
@@ -1186,15 +1313,23 @@ def fig2_14(settings: dict[str, Any]) -> TargetResult:
     fig.legend(fontsize=8, loc="upper right", bbox_to_anchor=(0.88, 0.88))
     table = pd.DataFrame({"F_over_M": alphas, "omega0_exact": w_ex, "omega0_graphical": w_gr,
                           "phi2_exact_deg": p_ex, "phi2_graphical_deg": p_gr})
-    g = {a: graphical_self_oscillation(_servo(settings, p["h"], a)) for a in (0.0, 0.4, 0.8)}
-    obtained = {
-        "ch2_fig2_14_graphical_omega0_a0": g[0.0][0],
-        "ch2_fig2_14_graphical_omega0_a04": g[0.4][0],
-        "ch2_fig2_14_graphical_phi2_a0": g[0.0][1],
-        "ch2_fig2_14_graphical_phi2_a08": g[0.8][1],
+    obtained: dict[str, Any] = {
         "ch2_fig2_14_graphical_underestimates_omega0": bool(np.all(w_gr < w_ex)),
         "ch2_fig2_14_graphical_overestimates_phi2": bool(np.all(p_gr > p_ex)),
     }
+    # the graphical (n = 1) solution (ω0 [rad/s], φ2 [rad]) at the entries' F/M
+    for eid, e in entries.items():
+        if "at" not in e:
+            continue
+        w0, phi2 = graphical_self_oscillation(_servo(settings, p["h"], e["at"]["F_over_M"]))
+        if eid.startswith("ch2_fig2_14_graphical_omega0_"):
+            obtained[eid] = w0
+        elif eid.startswith("ch2_fig2_14_graphical_phi2_"):
+            obtained[eid] = phi2
+        else:
+            raise InputError(f"reference entry {eid}: no evaluation for this id (allowed "
+                             "prefixes: ch2_fig2_14_graphical_omega0_, "
+                             "ch2_fig2_14_graphical_phi2_)")
     return TargetResult(table, fig, obtained,
                         parameters=f"{_relay_params(settings)}, n = 1 (printed); h = "
                                    f"{p['h']:g} (assumed)")

@@ -125,7 +125,18 @@ def fig3_3(settings: dict[str, Any], entries: dict[str, Any]) -> TargetResult:
 
 
 def compute_fig3_4(s: dict[str, Any]) -> pd.DataFrame:
-    """The DF curves of Fig 3.4 with the sign of the stability criterion along them."""
+    """The DF curves of Fig 3.4 with the sign of the stability criterion along them.
+
+    Parameters
+    ----------
+    s : dict
+        The inner ``ch3`` mapping with ``omega`` (grid of the normalised ω) and ``zeta``.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Columns ``zeta, omega, L, F_over_Ka, criterion_sign``, one block per ζ.
+    """
     w = grids.linear(s["omega"])
     rows = []
     for z in s["zeta"]:
@@ -135,6 +146,21 @@ def compute_fig3_4(s: dict[str, Any]) -> pd.DataFrame:
 
 
 def plot_fig3_4(table: pd.DataFrame, w: np.ndarray):
+    """F/(Ka) over L per ζ, the OCR-literal (3.8)/(3.9) for ζ = 0.4 dotted and the
+    printed claim L = 0.75.
+
+    Parameters
+    ----------
+    table : pandas.DataFrame
+        The table of :func:`compute_fig3_4`.
+    w : numpy.ndarray
+        The normalised ω grid, shape (n,) (for the printed curve).
+
+    Returns
+    -------
+    Figure
+        The figure.
+    """
     fig, ax = new_figure()
     for z, curve in table.groupby("zeta", sort=False):
         ax.plot(curve["L"], curve["F_over_Ka"],
@@ -199,6 +225,12 @@ def fig3_4(settings: dict[str, Any], entries: dict[str, Any]) -> TargetResult:
     TargetResult
         The table, the figure, the obtained value of every reference entry (with notes)
         and the parameters line of the caption.
+
+    Raises
+    ------
+    InputError
+        When an entry's id or ``at:`` point has no evaluation (the message names the entry
+        and the allowed values).
     """
     s = settings["ch3"]
     table = compute_fig3_4(s)
@@ -229,9 +261,29 @@ def _df_at(L0: float, zeta: float, eps0: float, w: np.ndarray) -> float:
 def compute_limit_family(w: np.ndarray, family: list[tuple[Any, float, float]],
                          cases: list[tuple[float, float, float]], key: str,
                          s: dict[str, Any]) -> tuple[pd.DataFrame, list[float]]:
-    """DF stability-limit curves ``(label, zeta, eps0)`` of Figs 3.5/3.6 (column ``key``
-    = label) and the simulated thresholds of ``cases`` (rows with source 'DDE
-    simulation', labelled by ``key`` of the case: zeta or eps0)."""
+    """DF stability-limit curves of Figs 3.5/3.6 and the simulated thresholds of
+    ``cases``.
+
+    Parameters
+    ----------
+    w : numpy.ndarray
+        Normalised ω grid, shape (n,).
+    family : list of tuple
+        ``(label, zeta, eps0)`` per curve.
+    cases : list of tuple
+        ``(zeta, L, eps0)`` per simulated threshold.
+    key : str
+        Column of the labels: ``"zeta"`` or ``"eps0"`` (a simulated row takes that value of
+        its case).
+    s : dict
+        The inner ``ch3`` mapping (``dde`` settings of the threshold search).
+
+    Returns
+    -------
+    tuple
+        The table (columns ``key, L, F_over_K, source``; source ``DF`` or ``DDE
+        simulation``) and the simulated thresholds ``F/K``, one per case.
+    """
     rows = []
     for label, z, e in family:
         L, fk = _limit_curves(w, z, e)
@@ -244,6 +296,22 @@ def compute_limit_family(w: np.ndarray, family: list[tuple[Any, float, float]],
 
 
 def plot_limit_family(table: pd.DataFrame, key: str, sim_label: str):
+    """The DF curves (one per label) and the simulated thresholds as circles.
+
+    Parameters
+    ----------
+    table : pandas.DataFrame
+        The table of :func:`compute_limit_family`.
+    key : str
+        ``"zeta"`` or ``"eps0"``.
+    sim_label : str
+        Legend text of the simulated points.
+
+    Returns
+    -------
+    tuple
+        The figure and its axes (the caller sets limits and the legend).
+    """
     fig, ax = new_figure()
     sym = r"$\zeta$" if key == "zeta" else r"$\varepsilon_0$"
     for label, g in table[table.source == "DF"].groupby(key, sort=False):
@@ -273,6 +341,12 @@ def fig3_5(settings: dict[str, Any], entries: dict[str, Any]) -> TargetResult:
     TargetResult
         The table, the figure, the obtained value of every reference entry (with notes)
         and the parameters line of the caption.
+
+    Raises
+    ------
+    InputError
+        When an entry's id or ``at:`` point has no evaluation (the message names the entry
+        and the allowed values).
     """
     s = settings["ch3"]
     w = grids.linear(s["omega"])
@@ -398,6 +472,21 @@ def _delay_obtained(runs: dict[float, dict[str, np.ndarray]], entries: dict[str,
 
 
 def plot_fig3_10(runs: dict[float, dict[str, np.ndarray]], p: dict[str, Any]):
+    """Phase-plane trajectories, one panel per dead time: exact DDE integration and the
+    δ method.
+
+    Parameters
+    ----------
+    runs : dict
+        ``{L: {"tau", "x", "v", "delta"}}`` of the runs (``delta``: the δ-method points).
+    p : dict
+        The config block ``fig3_10`` (``zeta``, ``dtau``).
+
+    Returns
+    -------
+    Figure
+        The figure.
+    """
     fig, axes = new_figure(1, len(runs), width=9.0, height=4.6)
     for ax, (L, r) in zip(np.atleast_1d(axes), runs.items(), strict=True):
         d = r["delta"]
@@ -430,6 +519,12 @@ def fig3_10(settings: dict[str, Any], entries: dict[str, Any]) -> TargetResult:
     TargetResult
         The table, the figure, the obtained value of every reference entry (with notes)
         and the parameters line of the caption.
+
+    Raises
+    ------
+    InputError
+        When an entry's id or ``at:`` point has no evaluation (the message names the entry
+        and the allowed values).
     """
     p = settings["ch3"]["fig3_10"]
     runs = _delay_runs(p)
@@ -462,6 +557,12 @@ def fig3_12(settings: dict[str, Any], entries: dict[str, Any]) -> TargetResult:
     TargetResult
         The table, the figure, the obtained value of every reference entry (with notes)
         and the parameters line of the caption.
+
+    Raises
+    ------
+    InputError
+        When an entry's id or ``at:`` point has no evaluation (the message names the entry
+        and the allowed values).
     """
     p = settings["ch3"]["fig3_10"]
     runs = _delay_runs(p)
@@ -605,7 +706,19 @@ def _sustained(servo: dt.RelayDeadTime, at: dict[str, Any]) -> bool:
 
 
 def compute_fig3_16(s: dict[str, Any]) -> pd.DataFrame:
-    """A_min of both stagnation branches over the ω grid, one block per F/M."""
+    """A_min of both stagnation branches over the ω grid, one block per F/M.
+
+    Parameters
+    ----------
+    s : dict
+        The inner ``ch3`` mapping with ``relay`` and ``fig3_16`` (``alpha``, ``omega``).
+
+    Returns
+    -------
+    pandas.DataFrame
+        Columns ``alpha, omega`` [rad/s], ``A_min`` [rad], ``branch`` (``published`` or
+        ``corrected``) and ``stagnation`` (ω > ω_stag).
+    """
     w = grids.linear(s["fig3_16"]["omega"])
     rows = []
     for a in s["fig3_16"]["alpha"]:
@@ -619,6 +732,21 @@ def compute_fig3_16(s: dict[str, Any]) -> pd.DataFrame:
 
 
 def plot_fig3_16(table: pd.DataFrame, s: dict[str, Any]):
+    """A_min over ω (log axis) per F/M: published curves solid, the corrected
+    stagnation branch dashed, ω_stag as circles.
+
+    Parameters
+    ----------
+    table : pandas.DataFrame
+        The table of :func:`compute_fig3_16`.
+    s : dict
+        The inner ``ch3`` mapping (``relay``).
+
+    Returns
+    -------
+    Figure
+        The figure.
+    """
     fig, ax = new_figure()
     for k, (a, g) in enumerate(table.groupby("alpha", sort=False)):
         for branch, ls in (("published", "-"), ("corrected", "--")):

@@ -101,6 +101,26 @@ def _square_wave_sim(KM: float, T1: float, w: float) -> tuple[np.ndarray, np.nda
 
 
 def compute_fig4_4(KM: float, T1: float, w: float, n_points: int) -> MotorWave:
+    """Exact (4.3) and fundamental (4.4) motor position over one input period, and the
+    last simulated period from rest.
+
+    Parameters
+    ----------
+    KM : float
+        Motor gain times relay level [rad/s].
+    T1 : float
+        Motor time constant [s].
+    w : float
+        Angular frequency of the relay square wave [rad/s].
+    n_points : int
+        Points of the period.
+
+    Returns
+    -------
+    MotorWave
+        ``t`` [s] and ``z``, ``z1`` [rad] of shape (n_points,), and the simulated ``t_sim``,
+        ``z_sim``.
+    """
     t = np.linspace(0, 2 * np.pi / w, n_points)
     t_sim, z_sim = _square_wave_sim(KM, T1, w)
     return MotorWave(w, t, bl.motor_waveform(t, w, KM, T1),
@@ -108,6 +128,18 @@ def compute_fig4_4(KM: float, T1: float, w: float, n_points: int) -> MotorWave:
 
 
 def plot_fig4_4(d: MotorWave) -> Figure:
+    """Z(t), Z1(t) and every 20th simulated point.
+
+    Parameters
+    ----------
+    d : MotorWave
+        The data of :func:`compute_fig4_4`.
+
+    Returns
+    -------
+    Figure
+        The figure.
+    """
     fig, ax = new_figure()
     ax.plot(d.t, d.z, "k-", label="Z(t), exact (4.3)")
     ax.plot(d.t, d.z1, "--", color="C0", label="Z1(t), fundamental (4.4)")
@@ -158,6 +190,12 @@ def fig4_4(settings: dict[str, Any], entries: Entries) -> TargetResult:
     TargetResult
         The table, the figure, the obtained value of every reference entry (with notes)
         and the parameters line of the caption.
+
+    Raises
+    ------
+    InputError
+        When an entry's id or ``at:`` point has no evaluation (the message names the entry
+        and the allowed values).
     """
     KM, T1, p = _part(settings, "fig4_4")
     d = compute_fig4_4(KM, T1, p["omega"], p["n_points"])
@@ -179,6 +217,25 @@ class Region:
 
 
 def compute_region(KM: float, T1: float, p: dict[str, Any]) -> Region:
+    """A_c(ω) (DF) and the semi-exact bound per curve of the family, left of each
+    curve's no-output frequency ω' (NaN beyond it).
+
+    Parameters
+    ----------
+    KM : float
+        Motor gain times relay level [rad/s].
+    T1 : float
+        Motor time constant [s].
+    p : dict
+        The config block of the figure: ``omega`` (grid [rad/s]), ``b``, ``h``, ``L`` [s];
+        the one given as a list is the family.
+
+    Returns
+    -------
+    Region
+        The family key (``"b"`` or ``"L"``), the ω grid and one table per curve (columns
+        ``b, h, L_s, omega_rad_s, A_c, A_semi_exact, omega_dash``).
+    """
     family = "b" if isinstance(p["b"], list) else "L"
     w = grids.linear(p["omega"])
     curves = []
@@ -195,7 +252,22 @@ def compute_region(KM: float, T1: float, p: dict[str, Any]) -> Region:
 
 def plot_region(d: Region, simulated: list[tuple[float, float, bool]],
                 A_range: list[float]) -> Figure:
-    """The family, its no-output limits and the simulated points ``(ω, A, period-1)``."""
+    """The family, its no-output limits and the simulated points ``(ω, A, period-1)``.
+
+    Parameters
+    ----------
+    d : Region
+        The data of :func:`compute_region`.
+    simulated : list of tuple
+        ``(ω [rad/s], A, period-1 verdict)`` of the simulated entries.
+    A_range : list of float
+        Limits of the (log) amplitude axis.
+
+    Returns
+    -------
+    Figure
+        The figure.
+    """
     fig, ax = new_figure(width=7.5, height=5.0)
     w = d.omega
     for i, c in enumerate(d.curves):
@@ -274,8 +346,19 @@ def _region_value(eid: str, at: dict[str, Any], KM: float, T1: float
 
 
 def region_builder(key: str) -> Builder:
-    """The builder of a region figure (Figs 4.6, 4.7, 4.11-4.16) of config block ``key``:
-    the least input amplitude of the fundamental-harmonic forced oscillation."""
+    """The builder of a region figure (Figs 4.6, 4.7, 4.11-4.16): the least input
+    amplitude of the fundamental-harmonic forced oscillation.
+
+    Parameters
+    ----------
+    key : str
+        The config block of the figure (``"fig4_6"``, ...).
+
+    Returns
+    -------
+    Builder
+        ``build(settings, entries) -> TargetResult``, named after ``key``.
+    """
 
     def build(settings: dict[str, Any], entries: Entries) -> TargetResult:
         KM, T1, p = _part(settings, key)
@@ -333,6 +416,25 @@ class SelfOscillation:
 
 
 def compute_self_oscillation(KM: float, T1: float, p: dict[str, Any]) -> SelfOscillation:
+    """ω0(b) per curve of the family, by the DF (author's method) and the exact
+    periodic solution, and one simulated point.
+
+    Parameters
+    ----------
+    KM : float
+        Motor gain times relay level [rad/s].
+    T1 : float
+        Motor time constant [s].
+    p : dict
+        The config block: ``b`` (grid of backlash half-widths), ``h``, ``L`` [s] (the one
+        given as a list is the family) and ``sim = [b, h, L]``.
+
+    Returns
+    -------
+    SelfOscillation
+        The family key, the b grid, one table per curve (columns ``h, L_s, b, omega0_df,
+        omega0_exact`` [rad/s]) and ``(b, h, L, simulated ω0)``.
+    """
     family = "h" if isinstance(p["h"], list) else "L"
     b_grid = grids.linear(p["b"])
     curves = []
@@ -348,6 +450,20 @@ def compute_self_oscillation(KM: float, T1: float, p: dict[str, Any]) -> SelfOsc
 
 
 def plot_self_oscillation(d: SelfOscillation, omega_max: float) -> Figure:
+    """ω0 against b per curve (DF solid, exact dashed) and the simulated point.
+
+    Parameters
+    ----------
+    d : SelfOscillation
+        The data of :func:`compute_self_oscillation`.
+    omega_max : float
+        Upper limit of the ω0 axis [rad/s].
+
+    Returns
+    -------
+    Figure
+        The figure.
+    """
     fig, ax = new_figure()
     for i, c in enumerate(d.curves):
         x = c.iloc[0]
@@ -419,8 +535,19 @@ def _self_value(eid: str, at: dict[str, Any], KM: float, T1: float
 
 
 def self_oscillation_builder(key: str) -> Builder:
-    """The builder of a self-oscillation figure (Figs 4.8, 4.17, 4.18) of config block
-    ``key``: ω0 against the backlash b for a family of h or L."""
+    """The builder of a self-oscillation figure (Figs 4.8, 4.17, 4.18): ω0 against the
+    backlash b for a family of h or L.
+
+    Parameters
+    ----------
+    key : str
+        The config block of the figure.
+
+    Returns
+    -------
+    Builder
+        ``build(settings, entries) -> TargetResult``, named after ``key``.
+    """
 
     def build(settings: dict[str, Any], entries: Entries) -> TargetResult:
         KM, T1, p = _part(settings, key)
@@ -457,6 +584,24 @@ class Loci:
 
 
 def compute_loci(KM: float, T1: float, p: dict[str, Any]) -> Loci:
+    """The printed case of Figs 4.20, 4.21: frequency locus G(jω), the amplitude loci
+    (one per ω_p) and the DF intersection P.
+
+    Parameters
+    ----------
+    KM : float
+        Motor gain times relay level [rad/s].
+    T1 : float
+        Motor time constant [s].
+    p : dict
+        The config block: ``b``, ``L`` [s] (default 0), ``omega`` and ``a`` grids,
+        ``omega_p`` (used when L > 0).
+
+    Returns
+    -------
+    Loci
+        The loci and P's ``w0`` [rad/s] and ``a0``.
+    """
     b, L = p["b"], p.get("L", 0.0)
     w, a = grids.linear(p["omega"]), grids.linear(p["a"])
     omega_p = p.get("omega_p", [0.0]) if L > 0 else [0.0]
@@ -466,6 +611,19 @@ def compute_loci(KM: float, T1: float, p: dict[str, Any]) -> Loci:
 
 
 def loci_table(d: Loci) -> pd.DataFrame:
+    """The loci as tidy rows.
+
+    Parameters
+    ----------
+    d : Loci
+        The data of :func:`compute_loci`.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Columns ``locus`` (``G`` or ``amplitude omega_p=...``), ``parameter`` (ω or a),
+        ``re``, ``im``.
+    """
     rows = [pd.DataFrame({"locus": "G", "parameter": d.omega, "re": d.G.real, "im": d.G.imag})]
     rows += [pd.DataFrame({"locus": f"amplitude omega_p={wp:g}", "parameter": d.a,
                            "re": N.real, "im": N.imag}) for wp, N in zip(d.omega_p, d.N,
@@ -474,7 +632,21 @@ def loci_table(d: Loci) -> pd.DataFrame:
 
 
 def plot_loci(ax, d: Loci, KM: float, T1: float, p: dict[str, Any]) -> None:
-    """Left panel: G(jω), the amplitude loci, the marks and P."""
+    """Left panel: G(jω), the amplitude loci, the marks and P.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+        The panel.
+    d : Loci
+        The data of :func:`compute_loci`.
+    KM : float
+        Motor gain times relay level [rad/s].
+    T1 : float
+        Motor time constant [s].
+    p : dict
+        The config block (``omega_marks``, ``a_marks``, ``re_range``, ``im_range``).
+    """
     ax.plot(d.G.real, d.G.imag, "k-", lw=1.8, label="G(jω) (frequency locus)")
     for wm in p["omega_marks"]:
         g = bl.frequency_locus(wm, T1)
@@ -518,8 +690,30 @@ def _family_notes(cases: pd.DataFrame, n_probe: int) -> tuple[str, str]:
 
 def plot_family(ax, cases: pd.DataFrame, KM: float, T1: float, L: float,
                 a_grid: np.ndarray) -> pd.DataFrame:
-    """Overview panel: G, the h = 0 family loci (at omega_p = omega_P) and every P, marked
-    by its two verdicts; returns the drawn loci as tidy rows."""
+    """Overview panel: G, the h = 0 family loci (at omega_p = omega_P) and every P,
+    marked by its two verdicts.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+        The panel.
+    cases : pandas.DataFrame
+        The stability family (rows of
+        :func:`~servorepro.nonlinear.backlash_stability.stability_case`).
+    KM : float
+        Motor gain times relay level [rad/s].
+    T1 : float
+        Motor time constant [s].
+    L : float
+        Switching dead time [s].
+    a_grid : numpy.ndarray
+        Amplitude grid starting just above 1 (scaled per b).
+
+    Returns
+    -------
+    pandas.DataFrame
+        The drawn loci as tidy rows (``locus, parameter, re, im``).
+    """
     G = bl.frequency_locus(np.geomspace(1.0, 1e3, 3000), T1)
     ax.plot(G.real, G.imag, "k-", lw=1.4, label="G(jω)")
     rows = []
@@ -591,8 +785,19 @@ def _loci_value(eid: str, at: dict[str, Any], KM: float, T1: float, cases: pd.Da
 
 
 def loci_builder(key: str) -> Builder:
-    """The builder of Figs 4.20, 4.21 (config block ``key``): the printed case (left)
-    and the assumed b, h family with both stability verdicts (right)."""
+    """The builder of Figs 4.20, 4.21: the printed case (left) and the assumed b, h family
+    with both stability verdicts (right).
+
+    Parameters
+    ----------
+    key : str
+        The config block of the figure.
+
+    Returns
+    -------
+    Builder
+        ``build(settings, entries) -> TargetResult``, named after ``key``.
+    """
 
     def build(settings: dict[str, Any], entries: Entries) -> TargetResult:
         KM, T1, p = _part(settings, key)
@@ -632,7 +837,22 @@ def _inertial(settings: dict[str, Any], key: str) -> tuple[fb.InertialBacklash, 
 
 def plot_phase_plane(prm: fb.InertialBacklash, samples: pd.DataFrame, events: pd.DataFrame
                      ) -> Figure:
-    """Motor (solid) and load (dashed) trajectories, the foci and the boundary (5.6)."""
+    """Motor (solid) and load (dashed) trajectories, the foci and the boundary (5.6).
+
+    Parameters
+    ----------
+    prm : InertialBacklash
+        The dimensionless parameters.
+    samples : pandas.DataFrame
+        Trajectory samples (``theta_M, dtheta_M, theta_L, dtheta_L``).
+    events : pandas.DataFrame
+        Impacts, stops and rest of the trajectory.
+
+    Returns
+    -------
+    Figure
+        The figure.
+    """
     fig, ax = new_figure(width=7.5, height=5.0)
     ax.plot(samples.theta_M, samples.dtheta_M, "k-", lw=1.2, label=r"motor $\theta_M$ (solid)")
     ax.plot(samples.theta_L, samples.dtheta_L, "C0--", lw=1.0, label=r"load $\theta_L$ (dashed)")
@@ -707,6 +927,22 @@ class LimitCycle:
 
 
 def compute_fig5_5(prm: fb.InertialBacklash, p: dict[str, Any]) -> LimitCycle:
+    """Fig 5.5: the stops from every start, and the simulated stop times of the shown
+    one.
+
+    Parameters
+    ----------
+    prm : InertialBacklash
+        The dimensionless parameters.
+    p : dict
+        The config block ``fig5_5`` (``theta_L0_all``, ``theta_L0``, ``tau_max``,
+        ``tau_sim``).
+
+    Returns
+    -------
+    LimitCycle
+        The stop events per start and the simulated stop times (dimensionless time).
+    """
     stops = {}
     for x0 in p["theta_L0_all"]:
         ev = fb.phase_plane_trajectory(prm, x0, p["tau_max"])[1]
@@ -767,6 +1003,20 @@ class ComplexPlane:
 
 
 def compute_complex_plane(p: dict[str, Any]) -> ComplexPlane:
+    """Fig 5.7 / 5.9: G_DF(ωT1) (above the friction stop frequency), −1/G_DB(b/Z_p),
+    their intersections and which amplitude points G_DF encloses.
+
+    Parameters
+    ----------
+    p : dict
+        The config block ``fig5_7``: ``k`` (KK1T1), ``F_over_KA``, the ``u`` (ωT1) and
+        ``delta`` (b/Z_p) grids.
+
+    Returns
+    -------
+    ComplexPlane
+        The loci, the intersections and the enclosure flags.
+    """
     k, f = p["k"], p["F_over_KA"]
     u = grids.geometric(p["u"])
     u = u[u > fb.stop_frequency(f)] if f > 0 else u
@@ -779,6 +1029,18 @@ def compute_complex_plane(p: dict[str, Any]) -> ComplexPlane:
 
 
 def complex_plane_table(d: ComplexPlane) -> pd.DataFrame:
+    """Both loci as tidy rows.
+
+    Parameters
+    ----------
+    d : ComplexPlane
+        The data of :func:`compute_complex_plane`.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Columns ``locus, parameter, re, im`` and ``enclosed`` (amplitude locus).
+    """
     return pd.concat([pd.DataFrame({"locus": "G_DF", "parameter": d.u, "re": d.G.real,
                                     "im": d.G.imag}),
                       pd.DataFrame({"locus": "-1/G_DB", "parameter": d.delta, "re": d.N.real,
@@ -791,6 +1053,23 @@ def _mark(ax, z: complex, style: str, text: str, offset: tuple[float, float], **
 
 
 def plot_complex_plane(d: ComplexPlane, p: dict[str, Any], stability: bool) -> Figure:
+    """Both loci with their marks and the intersections P1, P2; with ``stability`` also
+    the enclosed (unstable) segment and the test points P1', P1''.
+
+    Parameters
+    ----------
+    d : ComplexPlane
+        The data of :func:`compute_complex_plane`.
+    p : dict
+        The config block (``u_marks``, ``delta_marks``, ``re_range``, ``im_range``).
+    stability : bool
+        Draw Loeb's test (Fig 5.9).
+
+    Returns
+    -------
+    Figure
+        The figure.
+    """
     fig, ax = new_figure(width=6.5, height=6.0)
     ax.plot(d.G.real, d.G.imag, "k-", lw=1.8,
             label=rf"$G_{{DF}}(\omega T_1)$, $KK_1T_1$ = {d.k}, F/KA = {d.f}")
@@ -851,6 +1130,12 @@ def fig5_7(settings: dict[str, Any], entries: Entries) -> TargetResult:
     TargetResult
         The table, the figure, the obtained value of every reference entry (with notes)
         and the parameters line of the caption.
+
+    Raises
+    ------
+    InputError
+        When an entry's id or ``at:`` point has no evaluation (the message names the entry
+        and the allowed values).
     """
     p = settings["ch4_5"]["fig5_7"]
     d = compute_complex_plane(p)
@@ -893,6 +1178,12 @@ def fig5_9(settings: dict[str, Any], entries: Entries) -> TargetResult:
     TargetResult
         The table, the figure, the obtained value of every reference entry (with notes)
         and the parameters line of the caption.
+
+    Raises
+    ------
+    InputError
+        When an entry's id or ``at:`` point has no evaluation (the message names the entry
+        and the allowed values).
     """
     p = settings["ch4_5"]["fig5_7"]
     d = compute_complex_plane(p)
@@ -918,6 +1209,19 @@ def _dot(f: float) -> dict[str, float] | None:
 
 
 def compute_fig5_8(p: dict[str, Any]) -> GainFamily:
+    """Fig 5.8: one gain curve per F/KA, its black dot (least gain) and its stop mark.
+
+    Parameters
+    ----------
+    p : dict
+        The config block ``fig5_8`` (``u`` grid of ωT1, ``F_over_KA`` family).
+
+    Returns
+    -------
+    GainFamily
+        The curves (columns ``F_over_KA, omega_T1, KK1T1, A_over_b, b_over_Zp``), the dots
+        and the stop marks ``{F/KA: (KK1T1, A/b)}``.
+    """
     u = grids.geometric(p["u"])
     curves, dots, stops = [], {}, {}
     for f in p["F_over_KA"]:
@@ -933,6 +1237,21 @@ def compute_fig5_8(p: dict[str, Any]) -> GainFamily:
 
 
 def plot_fig5_8(d: GainFamily, p: dict[str, Any]) -> Figure:
+    """A/b against KK1T1 per F/KA, the dots, the stop limit (5.37) and the direction of
+    increasing ωT1.
+
+    Parameters
+    ----------
+    d : GainFamily
+        The data of :func:`compute_fig5_8`.
+    p : dict
+        The config block (``k_max``, ``a_max``).
+
+    Returns
+    -------
+    Figure
+        The figure.
+    """
     fig, ax = new_figure(width=7.5, height=5.0)
     for i, c in enumerate(d.curves):
         f = c.F_over_KA.iloc[0]
@@ -996,6 +1315,12 @@ def fig5_8(settings: dict[str, Any], entries: Entries) -> TargetResult:
     TargetResult
         The table, the figure, the obtained value of every reference entry (with notes)
         and the parameters line of the caption.
+
+    Raises
+    ------
+    InputError
+        When an entry's id or ``at:`` point has no evaluation (the message names the entry
+        and the allowed values).
     """
     p = settings["ch4_5"]["fig5_8"]
     d = compute_fig5_8(p)
@@ -1010,6 +1335,22 @@ def fig5_8(settings: dict[str, Any], entries: Entries) -> TargetResult:
 
 def plot_fig5_10(u: np.ndarray, f: np.ndarray, onsets: list[tuple[float, float, float]]
                  ) -> Figure:
+    """The motor stop limit (5.37) over ωT1 with the simulated sticking onsets.
+
+    Parameters
+    ----------
+    u : numpy.ndarray
+        ωT1 grid, shape (n,).
+    f : numpy.ndarray
+        F/KA of the limit on the grid, shape (n,).
+    onsets : list of tuple
+        ``(ωT1, lower, upper)`` brackets of the simulated onset of F/KA.
+
+    Returns
+    -------
+    Figure
+        The figure.
+    """
     fig, ax = new_figure()
     ax.plot(u, f, "k-", label="(5.37)")
     ax.axhline(1 / np.sqrt(1 + np.pi**2 / 4), color="0.5", ls=":", lw=1,
