@@ -81,14 +81,13 @@ def old_tree(dest: Path, baseline: str, git_dir: Path) -> Path:
     return dest
 
 
-def jobs(tree: Path) -> list[str]:
-    """The railway steps, then the railway targets with a builder, of ``tree``'s catalog."""
+def jobs(tree: Path) -> tuple[list[str], list[str]]:
+    """The railway steps and the railway targets with a builder of ``tree``'s catalog."""
     import yaml
 
     cat = yaml.safe_load((tree / "config/catalog.yaml").read_text())
     steps = [k for k, v in cat["steps"].items() if v["doc"] == "railway"]
-    return steps + [i["target"] for i in cat["items"]
-                    if i["doc"] == "railway" and i.get("build")]
+    return steps, [i["target"] for i in cat["items"] if i["doc"] == "railway" and i.get("build")]
 
 
 def run_job(tree: Path, job: str, work: Path) -> dict[str, float]:
@@ -121,8 +120,11 @@ def main() -> None:
     trees = {"old": old_tree(tmp / "old", args.baseline, args.git), "new": REPO}
     work = {k: (args.keep or tmp) / f"work_{k}" for k in trees}
     best: dict[tuple[str, str], tuple[float, float]] = {}
-    names = {k: jobs(t) for k, t in trees.items()}
-    order = list(dict.fromkeys(names["old"] + names["new"]))
+    listed = {k: jobs(t) for k, t in trees.items()}
+    names = {k: steps + targets for k, (steps, targets) in listed.items()}
+    # Every step before any target (a target reads the steps' outputs).
+    order = list(dict.fromkeys(listed["old"][0] + listed["new"][0] + listed["old"][1]
+                               + listed["new"][1]))
     for _ in range(args.repeats):
         for job in order:
             for label, tree in trees.items():

@@ -48,7 +48,7 @@ import pandas as pd  # noqa: E402
 from record import record  # noqa: E402  (benchmarks/record.py, this folder)
 
 from servorepro.pipeline import load_config  # noqa: E402
-from servorepro.targets import railway as targets  # noqa: E402
+from servorepro.targets import railway_design as targets  # noqa: E402
 
 
 def _run(part: str, settings: dict, warm: bool) -> pd.DataFrame:

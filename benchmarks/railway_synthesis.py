@@ -41,9 +41,9 @@ import warnings  # noqa: E402
 from dataclasses import replace  # noqa: E402
 
 import control as ct  # noqa: E402
-import numpy as np  # noqa: E402
 from record import record  # noqa: E402  (benchmarks/record.py, this folder)
 
+from servorepro import grids  # noqa: E402
 from servorepro import railway as rw  # noqa: E402
 from servorepro.hinf import (  # noqa: E402
     closed_loop,
@@ -73,7 +73,7 @@ def _designs(cfg: dict, sweep: bool) -> list[tuple[str, int, float]]:
     out.append(("mass study", int(cfg["mass"]["type"]), float(cfg["mass"]["gamma"])))
     if sweep:
         gs = cfg["gamma_sweep"]
-        grid = np.geomspace(gs["min"], gs["max"], gs["num"])
+        grid = grids.geometric(gs["gamma"])
         out += [(f"sweep t{t}", int(t), float(g)) for t in gs["types"] for g in grid]
     return out
 

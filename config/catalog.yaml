@@ -37,7 +37,7 @@ documents:
     title_en: "Improvement of Control Performance for Active Vibration Control of Railway Vehicle (Adoption of H∞ Control Law to a Scaled Model on a Test Apparatus)"
     spec: [004_railway_hinf.md]
     library: [railway, hinf]   # the library code its targets run (rule inputs)
-    builders: [railway]   # the modules of servorepro.targets that register its builders
+    builders: [railway_common, railway_plant, railway_design, railway_response, railway_mass]   # the modules of servorepro.targets that register its builders
 # Shared steps: expensive work several items consume (an item's `build: steps:` names them).
 # `output` is relative to results_dir; `scatter` names the config key that splits the step
 # over that many jobs (gathered in order; servorepro build runs it as one chunk).

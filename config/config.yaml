@@ -336,8 +336,8 @@ railway:
                  eps_study: [1.0e-1, 1.0e-2, 1.0e-3, 1.0e-4, 1.0e-5, 1.0e-6]}
   backoff: 1.01              # central controller at 1.01 x the optimal level (assumed)
   design_gamma: {type1: 150.0, type2: 95.0, type3: 75.0, type4: 40.0}   # Table 2
-  frequency_hz: {min: 1.0, max: 40.0, num: 600}   # Figs 6-8 axis (1-40 Hz)
-  fig4: {gamma: 50.0}
+  frequency_hz: {start: 1.0, stop: 40.0, num: 600}   # Figs 6-8 axis (1-40 Hz, geometric)
+  fig4: {gamma: 50.0, frequency_hz: {start: 0.1, stop: 100.0, num: 600}}
   # Band between the two natural frequencies (2.2, 11.8 Hz) where W_yB should help
   # ("中間周波数領域"); chosen before the responses were computed.
   # The experiments of Fig. 6 ran at 5 ms sampling (4.1.2: 「サンプリング周期は5msとし」):
@@ -345,7 +345,7 @@ railway:
   fig6: {mid_band_hz: [3.0, 10.0], sampling_ms: 5.0}
   fig9: {flat_range: [0.6, 1.66]}   # the experimental range 30.2/50.2 .. 50.2/30.2
   # Shared gamma sweep (Figs 5, 7, Table 2): types 2 and 4, log grid on [1, 200].
-  gamma_sweep: {min: 1.0, max: 200.0, num: 24, types: [2, 4]}
+  gamma_sweep: {gamma: {start: 1.0, stop: 200.0, num: 24}, types: [2, 4]}
   # Syntheses drawn: the Riccati central controller (the paper's method) and, when listed,
   # the LMI controller beside it.
   methods: [riccati, lmi]
@@ -364,7 +364,7 @@ railway:
     sampling_ms: 1.0         # Fig. 8 experiments: 「サンプリング周期は1 ms(γ=10)」 (4.2)
     design_m2: [30.2, 50.2]
     fig8_m2: [30.2, 40.2, 50.2]
-    ratio: {min: 0.2, max: 4.0, num: 77}
+    ratio: {start: 0.2, stop: 4.0, num: 77}   # geometric
     range_search: {lo: 0.05, hi: 10.0}
   # Beyond the paper: one factor at a time (type-2 threshold and type-4 limit).
   weight_study:
@@ -373,7 +373,7 @@ railway:
     W_u_shapes: [[2.0, 0.1]]      # (zero, pole) [Hz]; the spec's variant
     noise_scale: [0.1, 10.0]
     backoff: [1.001, 1.1]
-    grid: {min: 0.1, max: 1000.0, num: 9}
+    grid: {start: 0.1, stop: 1000.0, num: 9}   # gamma, geometric
     xtol: 2.0e-2
   lqg:                       # ref (4) not available: own tuning (assumed)
     measured: y3

@@ -672,7 +672,7 @@ def test_design_family_prediction_is_exact_on_a_power_law():
 
 # ------------------------------------------------------------------ figure labels
 def test_math_label_writes_symbols_in_mathtext():
-    from servorepro.targets.railway import _math_label
+    from servorepro.targets.railway_common import _math_label
 
     assert _math_label("Riccati, ε = 0.001 on y3 (variant)") == (
         "Riccati, ε = 0.001 on $y_3$ (variant)")
@@ -687,7 +687,7 @@ def test_math_label_writes_symbols_in_mathtext():
 
 def test_plot_fig9_renders_its_mathtext():
     """The plot is a thin use of its data: synthetic data, every label parsed on drawing."""
-    from servorepro.targets.railway import Fig9Curve, Fig9Data, plot_fig9
+    from servorepro.targets.railway_mass import Fig9Curve, Fig9Data, plot_fig9
 
     ratios = np.geomspace(0.5, 2.0, 9)
     curves = [Fig9Curve(30.2, "lmi", "LMI, as printed", "C0", -1e-3 * ratios, (0.4, 2.5),

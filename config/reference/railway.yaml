@@ -1351,6 +1351,8 @@ entries:
   source:
     where: 'spec 004 §Figures: loss of stability near m2 = 8.69 kg is structural'
   kind: derived
+  note: 'depends on which near-optimal controller the LMI solver returns: the second certified controller of
+    the same problem and level gives 23.2 kg (fig9.lmi_other_controller_*, fig10.lmi_other_controller_same_stability)'
 - id: fig9.m30_2_upper_limit_ratio
   target: railway_fig9
   quantity: 'upper mass-ratio stability limit of the as-printed 30.2 kg design (I fixed): must cover the experimental
@@ -1416,6 +1418,8 @@ entries:
   source:
     where: 'issue 17: the LMI loops of Figs 8/9 must be reported'
   kind: derived
+  note: 'depends on which near-optimal controller the LMI solver returns: the second certified controller of
+    the same problem and level gives 27 points (fig9.lmi_other_controller_*, fig10.lmi_other_controller_same_stability)'
 - id: fig9.variant_m30_2_flat_spread
   target: railway_fig9
   quantity: relative spread of alpha_cm on 0.6-1.66 for the regularised Riccati variant, 30.2 kg design
@@ -1468,6 +1472,40 @@ entries:
   source:
     where: 'spec 004 §Figures / Beyond the paper: 0.29-3.75 with I fixed'
   kind: derived
+- id: fig9.lmi_other_controller_lower_limit_kg_shift
+  target: railway_fig9
+  quantity: change of the 30.2 kg design's lower stability limit [kg] (fig9.m30_2_lower_limit_kg) when the LMI
+    synthesis returns its second certified controller for the same problem and level (servorepro.hinf.lmi_synthesis
+    backend direct instead of cvxpy)
+  value: 0.0
+  tolerance:
+    abs: 0.005
+  tolerance_reason: the tolerance of fig9.m30_2_lower_limit_kg; a larger change means that the entry's outcome is
+    decided by which near-optimal controller the solver returns, not by the design problem
+  source:
+    where: the project's robustness check of the as-printed (LMI) type-4 designs of Figs 9/10
+  kind: derived
+  expect: discrepancy
+  explanation: 'two controllers certified at the same level (the optimal levels agree to 1e-8 relative) give lower
+    limits of 8.69 and 23.2 kg; the second one is itself unstable (alpha_Km about +8.5e3 1/s). The as-printed
+    (D21 = 0) problem leaves the controller undetermined at a near-optimal level, so the as-printed LMI results of
+    Figs 9/10 (fig9.m30_2_lower_limit_kg, fig9.unstable_grid_points, the H-infinity curve of Fig. 10) are
+    properties of the controller returned, not of the problem. The regularised Riccati variant (central
+    controller) has no such freedom.'
+- id: fig9.lmi_other_controller_unstable_points_shift
+  target: railway_fig9
+  quantity: change of the number of unstable mass-ratio grid points on 0.6-1.66 (both designs,
+    fig9.unstable_grid_points) with the second certified LMI controller of each design mass
+  value: 0
+  tolerance:
+    abs: 0.5
+  tolerance_reason: the tolerance of fig9.unstable_grid_points (a count)
+  source:
+    where: the project's robustness check of the as-printed (LMI) type-4 designs of Figs 9/10
+  kind: derived
+  expect: discrepancy
+  explanation: 'with the second certified controller the count is 27 instead of 20 (the 30.2 kg design: 18 instead
+    of 11; the 50.2 kg design: 9 both times); see fig9.lmi_other_controller_lower_limit_kg_shift'
 - id: fig10.best_ratio
   target: railway_fig10
   quantity: mass ratio (on 0.6-1.66) of the most negative α_max of the own LQG controller
@@ -1515,6 +1553,18 @@ entries:
   source:
     where: project cross-check of the spec's 8.69 kg structural limit (8.69/30.2 = 0.2878)
   kind: derived
+- id: fig10.lmi_other_controller_same_stability
+  target: railway_fig10
+  quantity: the second certified LMI controller of the as-printed H-infinity type-4 design (same problem and level,
+    backend direct) is stable at the same grid mass ratios as the first
+  value: true
+  source:
+    where: the project's robustness check of the as-printed (LMI) type-4 designs of Figs 9/10
+  kind: derived
+  expect: discrepancy
+  explanation: 'the two controllers differ in stability at 25 of the 77 grid ratios (0.297-0.764), and at ratio
+    0.297 alpha_cm goes from -4.0e-4 to +8.4e3 1/s (the note gives the values); the H-infinity curve of Fig. 10
+    depends on the controller returned (fig9.lmi_other_controller_lower_limit_kg_shift)'
 - id: table2.lmi_riccati_rel_diff
   target: railway_table2
   quantity: 'max over types 1-2 of |gamma_opt(LMI)/gamma_opt(Riccati) - 1| at the Table 2 gamma (same problem: y2

@@ -592,6 +592,16 @@ properties:
               u: {$ref: "#/properties/hirai/properties/ch4_5/$defs/pos_grid"}
   railway:
     type: object
+    $defs:
+      frequency_grid:
+        description: geometric frequency grid [Hz] (servorepro.grids.geometric)
+        type: object
+        required: [start, stop, num]
+        additionalProperties: false
+        properties:
+          start: {type: number, exclusiveMinimum: 0}
+          stop: {type: number, exclusiveMinimum: 0}
+          num: {type: integer, minimum: 10, maximum: 5000}
     required: [vehicle, weights, backoff, design_gamma, frequency_hz, fig4, fig6, fig9,
                gamma_sweep, methods, sampling, mass, weight_study, lqg]
     additionalProperties: false
@@ -662,20 +672,14 @@ properties:
           type2: {type: number, exclusiveMinimum: 0}
           type3: {type: number, exclusiveMinimum: 0}
           type4: {type: number, exclusiveMinimum: 0}
-      frequency_hz:
-        type: object
-        required: [min, max, num]
-        additionalProperties: false
-        properties:
-          min: {type: number, exclusiveMinimum: 0}
-          max: {type: number, exclusiveMinimum: 0}
-          num: {type: integer, minimum: 10, maximum: 5000}
+      frequency_hz: {$ref: "#/properties/railway/$defs/frequency_grid"}
       fig4:
         type: object
-        required: [gamma]
+        required: [gamma, frequency_hz]
         additionalProperties: false
         properties:
           gamma: {type: number, exclusiveMinimum: 0}
+          frequency_hz: {$ref: "#/properties/railway/$defs/frequency_grid"}
       fig6:
         type: object
         required: [mid_band_hz, sampling_ms]
@@ -693,12 +697,17 @@ properties:
                        maxItems: 2}
       gamma_sweep:
         type: object
-        required: [min, max, num, types]
+        required: [gamma, types]
         additionalProperties: false
         properties:
-          min: {type: number, exclusiveMinimum: 0}
-          max: {type: number, exclusiveMinimum: 0}
-          num: {type: integer, minimum: 2, maximum: 200}
+          gamma:
+            type: object
+            required: [start, stop, num]
+            additionalProperties: false
+            properties:
+              start: {type: number, exclusiveMinimum: 0}
+              stop: {type: number, exclusiveMinimum: 0}
+              num: {type: integer, minimum: 2, maximum: 200}
           types: {type: array, items: {enum: [1, 2, 3, 4]}, minItems: 1, uniqueItems: true}
       methods:
         type: array
@@ -743,11 +752,11 @@ properties:
           fig8_m2: {type: array, items: {type: number, exclusiveMinimum: 0}, minItems: 1}
           ratio:
             type: object
-            required: [min, max, num]
+            required: [start, stop, num]
             additionalProperties: false
             properties:
-              min: {type: number, exclusiveMinimum: 0}
-              max: {type: number, exclusiveMinimum: 0}
+              start: {type: number, exclusiveMinimum: 0}
+              stop: {type: number, exclusiveMinimum: 0}
               num: {type: integer, minimum: 2, maximum: 2000}
           range_search:
             type: object
@@ -771,11 +780,11 @@ properties:
           backoff: {type: array, items: {type: number, minimum: 1.0, maximum: 2.0}}
           grid:
             type: object
-            required: [min, max, num]
+            required: [start, stop, num]
             additionalProperties: false
             properties:
-              min: {type: number, exclusiveMinimum: 0}
-              max: {type: number, exclusiveMinimum: 0}
+              start: {type: number, exclusiveMinimum: 0}
+              stop: {type: number, exclusiveMinimum: 0}
               num: {type: integer, minimum: 2, maximum: 100}
           xtol: {type: number, exclusiveMinimum: 0, maximum: 0.5}
       lqg:

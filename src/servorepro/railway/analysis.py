@@ -31,7 +31,24 @@ def _abcd(sys: ct.StateSpace) -> tuple[NDArray, NDArray, NDArray, NDArray]:
 
 
 def measurement_matrix(measured: str) -> NDArray:
-    """Rows of the identity selecting the accelerations of ``"y2"`` or ``"y3"``."""
+    """Rows of the identity selecting the accelerations of ``"y2"`` or ``"y3"``.
+
+    Parameters
+    ----------
+    measured : str
+        ``"y2"`` (body lateral and roll accelerations) or ``"y3"`` (with the bogie
+        lateral acceleration).
+
+    Returns
+    -------
+    ndarray
+        ``(ny, 6)`` selection matrix of the vehicle states [-].
+
+    Raises
+    ------
+    ValueError
+        For another ``measured``.
+    """
     if measured not in MEASUREMENTS:
         raise ValueError(f"measured must be one of {sorted(MEASUREMENTS)}, got {measured!r}")
     return np.eye(6)[[STATE_NAMES.index(n) for n in MEASUREMENTS[measured]]]
@@ -88,18 +105,53 @@ def closed_loop(vehicle: VehicleParameters, K: ct.StateSpace, measured: str) -> 
 
 
 def spectral_abscissa(sys: ct.StateSpace) -> float:
-    """Largest real part of the poles (``alpha_cm`` of a closed loop)."""
+    """Largest real part of the poles (``alpha_cm`` of a closed loop).
+
+    Parameters
+    ----------
+    sys : control.StateSpace
+        A continuous system.
+
+    Returns
+    -------
+    float
+        ``max Re(eig(A))`` [1/s]; ``-inf`` for a static system.
+    """
     A = _abcd(sys)[0]
     return float(np.linalg.eigvals(A).real.max()) if A.size else -np.inf
 
 
 def controller_alpha(K: ct.StateSpace) -> float:
-    """``alpha_Km``: largest real part of the controller poles."""
+    """``alpha_Km``: largest real part of the controller poles.
+
+    Parameters
+    ----------
+    K : control.StateSpace
+        A continuous controller.
+
+    Returns
+    -------
+    float
+        ``max Re(eig(A_K))`` [1/s] (< 0: a stable controller).
+    """
     return spectral_abscissa(K)
 
 
 def frequency_response(sys: ct.StateSpace, f_hz: ArrayLike) -> NDArray:
-    """``G(j 2 pi f)`` as an array ``(noutputs, ninputs, nf)`` (batched linear solves)."""
+    """``G(j 2 pi f)`` at every frequency (batched linear solves).
+
+    Parameters
+    ----------
+    sys : control.StateSpace
+        A continuous system.
+    f_hz : array_like
+        Frequencies [Hz].
+
+    Returns
+    -------
+    ndarray
+        Complex array ``(noutputs, ninputs, nf)`` in the system's units.
+    """
     A, B, C, D = _abcd(sys)
     s = 2j * np.pi * np.asarray(f_hz, dtype=float)
     n = A.shape[0]
@@ -108,15 +160,40 @@ def frequency_response(sys: ct.StateSpace, f_hz: ArrayLike) -> NDArray:
 
 
 def displacement_responses(sys: ct.StateSpace, f_hz: ArrayLike) -> dict[str, NDArray]:
-    """``|x2/x_R|`` and ``|phi/x_R|`` [rad/m] of a system with input ``w`` and the six
-    vehicle states among its outputs (the velocity ratios equal the displacement ratios)."""
+    """``|x2/x_R|`` and ``|phi/x_R|`` of a system with input ``w`` and the six vehicle
+    states among its outputs (the velocity ratios equal the displacement ratios).
+
+    Parameters
+    ----------
+    sys : control.StateSpace
+        Input ``w`` first; outputs beginning with the six vehicle states
+        (:func:`open_loop`, :func:`closed_loop`).
+    f_hz : array_like
+        Frequencies [Hz].
+
+    Returns
+    -------
+    dict of str to ndarray
+        ``"x2"``: ``|x2/x_R|`` [-]; ``"phi"``: ``|phi/x_R|`` [rad/m], per frequency.
+    """
     H = frequency_response(sys, f_hz)
     i2, ip = STATE_NAMES.index("x2_dot"), STATE_NAMES.index("phi_dot")
     return {"x2": np.abs(H[i2, 0]), "phi": np.abs(H[ip, 0])}
 
 
 def open_loop(vehicle: VehicleParameters) -> ct.StateSpace:
-    """The uncontrolled vehicle ``w -> x0``."""
+    """The uncontrolled vehicle ``w -> x0``.
+
+    Parameters
+    ----------
+    vehicle : VehicleParameters
+        The vehicle.
+
+    Returns
+    -------
+    control.StateSpace
+        Input ``w`` [m/s], outputs the six states of eq (5).
+    """
     veh = state_space_plant(vehicle)
     return ct.ss(veh.A, np.asarray(veh.B)[:, :1], np.eye(6), np.zeros((6, 1)))
 
@@ -230,7 +307,27 @@ def zoh_vehicle(vehicle: VehicleParameters, Ts: float) -> tuple[NDArray, NDArray
 def sampled_closed_loop(vehicle: VehicleParameters, Kd: ct.StateSpace,
                         measured: str) -> ct.StateSpace:
     """Discrete loop at the sampling instants: vehicle with zero-order hold on ``u``
-    (exact), ``w`` held as well, discrete controller ``Kd`` (``u = +Kd y``)."""
+    (exact), ``w`` held as well, discrete controller ``Kd`` (``u = +Kd y``).
+
+    Parameters
+    ----------
+    vehicle : VehicleParameters
+        The vehicle (sampled at ``Kd.dt``, :func:`zoh_vehicle`).
+    Kd : control.StateSpace
+        Discrete controller ``y -> u``, sampling period ``Kd.dt`` [s].
+    measured : str
+        ``"y2"`` or ``"y3"``.
+
+    Returns
+    -------
+    control.StateSpace
+        Discrete system ``w -> x0`` (period ``Kd.dt``), states ``[x0; x_K]``.
+
+    Raises
+    ------
+    ValueError
+        If ``Kd`` is continuous or does not map ``measured`` to one input.
+    """
     if not Kd.isdtime(strict=True):
         raise ValueError("Kd must be a discrete-time controller (control.StateSpace with dt)")
     Ts = float(Kd.dt)
@@ -242,7 +339,18 @@ def sampled_closed_loop(vehicle: VehicleParameters, Kd: ct.StateSpace,
 
 
 def spectral_radius(sys: ct.StateSpace) -> float:
-    """Largest pole modulus of a discrete system (stable when < 1)."""
+    """Largest pole modulus of a discrete system (stable when < 1).
+
+    Parameters
+    ----------
+    sys : control.StateSpace
+        A discrete system.
+
+    Returns
+    -------
+    float
+        ``max |eig(A)|`` [-].
+    """
     return float(np.abs(np.linalg.eigvals(_abcd(sys)[0])).max())
 
 
@@ -255,6 +363,23 @@ def sampled_response(vehicle: VehicleParameters, Kd: ct.StateSpace, measured: st
     the sampled measurement dropped, valid well below the Nyquist frequency) the loop
     gain is ``H(jw) = Kd(e^{jwT}) (1 - e^{-jwT})/(jwT)`` and
     ``x = P_xw w + P_xu H (1 - P_yu H)^{-1} P_yw w``.
+
+    Parameters
+    ----------
+    vehicle : VehicleParameters
+        The continuous vehicle.
+    Kd : control.StateSpace
+        Discrete controller ``y -> u``, sampling period ``Kd.dt`` [s].
+    measured : str
+        ``"y2"`` or ``"y3"``.
+    f_hz : array_like
+        Frequencies [Hz], well below the Nyquist frequency ``1/(2 Kd.dt)``.
+
+    Returns
+    -------
+    dict of str to ndarray
+        ``"x2"``: ``|x2/x_R|`` [-]; ``"phi"``: ``|phi/x_R|`` [rad/m] (meaningful only when
+        the loop is stable, :func:`spectral_radius` < 1).
     """
     Ts = float(Kd.dt)
     f = np.asarray(f_hz, dtype=float)
@@ -373,8 +498,22 @@ def sampled_loop(vehicle: VehicleParameters, Kd: ct.StateSpace, measured: str,
 
 
 def min_stable_level(levels: Sequence[float], stable: Sequence[bool]) -> float:
-    """Smallest level of a grid above which every level is stable (``nan`` if none):
-    the paper's 'stable down to gamma = ...' read on a sweep."""
+    """Smallest level of a grid above which every level is stable: the paper's 'stable
+    down to gamma = ...' read on a sweep.
+
+    Parameters
+    ----------
+    levels : sequence of float
+        The grid levels (e.g. the weight gain gamma [-]), in any order.
+    stable : sequence of bool
+        Whether the design at each level is stable.
+
+    Returns
+    -------
+    float
+        The smallest level of the unbroken stable run from the largest level down;
+        ``nan`` when the largest level is unstable.
+    """
     lv = np.asarray(levels, dtype=float)
     st = np.asarray(stable, dtype=bool)
     order = np.argsort(lv)[::-1]
@@ -416,6 +555,18 @@ def channel_zeros(Kd: ct.StateSpace, real_tol: float = 1e-3) -> list[ChannelZero
     from 1. The zeros of the realisation include decoupling zeros, which cancel a pole
     exactly (``pole_gap`` at rounding level).
 
+    Parameters
+    ----------
+    Kd : control.StateSpace
+        Discrete controller ``y -> u`` with one output.
+    real_tol : float
+        Relative imaginary part [-] below which a zero counts as real.
+
+    Returns
+    -------
+    list of ChannelZeros
+        One per measurement channel, in order.
+
     Raises
     ------
     ValueError
@@ -448,6 +599,19 @@ def channel_zeros(Kd: ct.StateSpace, real_tol: float = 1e-3) -> list[ChannelZero
 
 
 def tustin_to_s(z: ArrayLike, Ts: float) -> NDArray:
-    """Continuous-time equivalent ``s = (2/Ts)(z - 1)/(z + 1)`` of a Tustin-mapped point."""
+    """Continuous-time equivalent ``s = (2/Ts)(z - 1)/(z + 1)`` of a Tustin-mapped point.
+
+    Parameters
+    ----------
+    z : array_like
+        Points of the z-plane [-].
+    Ts : float
+        Sampling period [s].
+
+    Returns
+    -------
+    ndarray
+        The points ``s`` [1/s].
+    """
     z = np.asarray(z)
     return 2.0 / Ts * (z - 1.0) / (z + 1.0)

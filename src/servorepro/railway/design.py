@@ -134,6 +134,25 @@ def lqg_controller(vehicle: VehicleParameters, measured: str,
 
     ``K = ss(A - B2 Kc - L Cy, L, -Kc, 0)`` with the LQR gain ``Kc`` and the Kalman gain
     ``L`` of the vehicle designed at ``vehicle``.
+
+    Parameters
+    ----------
+    vehicle : VehicleParameters
+        The vehicle designed for.
+    measured : str
+        ``"y2"`` or ``"y3"``.
+    tuning : LQGTuning
+        Cost and noise intensities (one measurement intensity per measured acceleration).
+
+    Returns
+    -------
+    control.StateSpace
+        The controller ``y -> u``.
+
+    Raises
+    ------
+    ValueError
+        When ``tuning.v_intensity`` does not match ``measured``.
     """
     Cy = measurement_matrix(measured)
     if len(tuning.v_intensity) != Cy.shape[0]:
@@ -157,6 +176,22 @@ def discretize(K: ct.StateSpace, Ts: float, method: Literal["tustin", "zoh"] = "
 
     ``method`` is ``"tustin"`` (bilinear) or ``"zoh"``; ``delay=True`` appends one
     sample of computation delay, ``u[k] = v[k-1]``.
+
+    Parameters
+    ----------
+    K : control.StateSpace
+        Continuous controller.
+    Ts : float
+        Sampling period [s], > 0.
+    method : {"tustin", "zoh"}
+        The discretisation.
+    delay : bool
+        Whether to append one sample of delay.
+
+    Returns
+    -------
+    control.StateSpace
+        Discrete controller with ``dt = Ts``.
     """
     if method not in ("tustin", "zoh"):
         raise ValueError(f"method must be 'tustin' or 'zoh', got {method!r}")
@@ -170,7 +205,19 @@ def discretize(K: ct.StateSpace, Ts: float, method: Literal["tustin", "zoh"] = "
 
 
 def summary(design: HinfDesign) -> dict[str, Any]:
-    """Flat record of a design for tables."""
+    """Flat record of a design for tables.
+
+    Parameters
+    ----------
+    design : HinfDesign
+        The design.
+
+    Returns
+    -------
+    dict
+        Type, weight gain [-], optimal and achieved levels [-], method and
+        ``alpha_Km`` [1/s].
+    """
     return {"type": design.ctype, "gamma_weight": design.weight_gamma,
             "gamma_opt": design.gamma_opt, "gamma_achieved": design.gamma_achieved,
             "method": design.method,
@@ -185,7 +232,27 @@ def controller_instability_threshold(vehicle: VehicleParameters, ctype: int, wei
     ``ctype`` has unstable poles (``alpha_Km = 0``), by Brent's method on ``alpha_Km``.
 
     ``alpha_Km`` must change sign on ``[lo, hi]`` (stable at ``hi``, unstable at ``lo``);
-    otherwise a ValueError names the values found. ``xtol`` is relative.
+    otherwise a ValueError names the values found.
+
+    Parameters
+    ----------
+    vehicle : VehicleParameters
+        The vehicle designed for.
+    ctype : int
+        Table 1 type (1-4).
+    weights : Weights
+        Weights (their measurement set must carry a fictitious disturbance).
+    lo, hi : float
+        The bracket of weight gains [-].
+    backoff : float
+        Factor >= 1 above the optimal level at which the controllers are built.
+    xtol : float
+        Tolerance of Brent's method on ``log(gamma)`` (relative in ``gamma``).
+
+    Returns
+    -------
+    float
+        The threshold weight gain [-].
     """
     def alpha(log_gamma: float) -> float:
         d = design_hinf(vehicle, ctype, float(np.exp(log_gamma)), weights, backoff=backoff)

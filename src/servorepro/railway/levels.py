@@ -187,7 +187,20 @@ def bracketed_level(gp: GeneralizedPlant, guess: float, spread: float = 5e-3,
 def family_key(ctype: int, weights: Weights) -> str:
     """What the generalised plant of ``ctype`` depends on: the type and the weights, with
     the fictitious disturbance of the other measurement set left out (equal keys give
-    identical plants at every ``gamma``)."""
+    identical plants at every ``gamma``).
+
+    Parameters
+    ----------
+    ctype : int
+        Table 1 type (1-4).
+    weights : Weights
+        The weights.
+
+    Returns
+    -------
+    str
+        The key.
+    """
     measured = controller_type(ctype).measured
     noise = {m: (weights.noise[m] if m == measured else ()) for m in MEASUREMENTS}
     return f"type {ctype}: {replace(weights, noise=noise)!r}"
@@ -254,6 +267,16 @@ class DesignFamily:
         limit of small ``gamma`` and the constant of large ``gamma``); the spread is the
         distance between the quadratic and the linear prediction (at least ``2 rtol``, at
         most 5 %), a measure of the interpolation error.
+
+        Parameters
+        ----------
+        gamma : float
+            The weight gain [-].
+
+        Returns
+        -------
+        tuple of float or None
+            The predicted level [-] and the relative spread [-].
         """
         if not self.levels:
             return None
@@ -272,8 +295,20 @@ class DesignFamily:
         return float(np.exp(quad)), spread
 
     def optimal_level(self, gamma: float) -> tuple[float, int]:
-        """Smallest accepted level [-] at the weight gain ``gamma`` and the number of
-        fixed-level solves it took."""
+        """Smallest accepted level at the weight gain ``gamma``.
+
+        Parameters
+        ----------
+        gamma : float
+            The weight gain [-].
+
+        Returns
+        -------
+        level : float
+            The smallest accepted level [-] (kept for later calls).
+        n_solves : int
+            The fixed-level solves it took (0 when known).
+        """
         if gamma in self.levels:
             return self.levels[gamma], 0
         gp = generalized_plant(self.vehicle, self.ctype, gamma, self.weights)
@@ -291,6 +326,18 @@ class DesignFamily:
         """The central controller at ``backoff`` (default: the family's) times the
         optimal level at the weight gain ``gamma`` [-] (the level does not depend on the
         back-off, so designs at several back-offs share it).
+
+        Parameters
+        ----------
+        gamma : float
+            The weight gain [-].
+        backoff : float, optional
+            Factor >= 1 above the optimal level.
+
+        Returns
+        -------
+        FamilyDesign
+            The controller and its levels [-] (kept for later calls).
 
         Raises
         ------

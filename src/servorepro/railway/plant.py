@@ -66,6 +66,17 @@ class VehicleParameters:
 
         ``roll_inertia="fixed"`` keeps ``I`` (ballast concentrated near the centre of
         gravity); ``"scaled"`` scales it with the mass (ballast distributed like the body).
+
+        Parameters
+        ----------
+        m2 : float
+            The body mass [kg].
+        roll_inertia : {"fixed", "scaled"}
+            What happens to the roll inertia ``I`` [kg m^2].
+
+        Returns
+        -------
+        VehicleParameters
         """
         if roll_inertia not in ("fixed", "scaled"):
             raise ValueError(f"roll_inertia must be 'fixed' or 'scaled', got {roll_inertia!r}")
@@ -79,6 +90,19 @@ def system_matrices(p: VehicleParameters) -> tuple[NDArray, NDArray, NDArray, ND
     ``q = [x1, x2, phi]``. The actuator acts along ``e = [-1, 1, h2]`` (force ``A_s p`` on
     the body, its reaction on the bogie, moment ``h2 A_s p``), and ``v_P = e . q'``, so the
     valve resistance is the damping ``c e e^T`` and ``p_v`` enters through ``A_s e``.
+
+    Parameters
+    ----------
+    p : VehicleParameters
+        The vehicle.
+
+    Returns
+    -------
+    M, C, K : ndarray
+        Mass [kg, kg m^2], damping [N s/m] and stiffness [N/m] matrices (3, 3).
+    F, G : ndarray
+        Input columns (3, 1) of the track displacement ``x_R`` [N/m] and the valve
+        pressure ``p_v`` [m^2].
     """
     e = np.array([-1.0, 1.0, p.h2])
     # Secondary lateral spring elongation x2 + h1 phi - x1 = s . q.
@@ -147,6 +171,16 @@ def second_order_model(p: VehicleParameters) -> ct.StateSpace:
     Built directly from ``M, C, K`` with states ``[q, q']``; used to check
     :func:`state_space_plant` (``w -> x2'`` must equal ``x_R -> x2``, and ``u -> x2'``
     must equal ``(p_v -> x2) / A_s``).
+
+    Parameters
+    ----------
+    p : VehicleParameters
+        The vehicle.
+
+    Returns
+    -------
+    control.StateSpace
+        Inputs ``x_R`` [m], ``p_v`` [Pa]; outputs ``x1``, ``x2`` [m], ``phi`` [rad].
     """
     M, C, K, F, G = system_matrices(p)
     Minv = np.linalg.inv(M)
@@ -169,7 +203,18 @@ class Mode:
 
 def open_loop_modes(p: VehicleParameters) -> list[Mode]:
     """Open-loop modes of the vehicle (poles of ``A0``, upper half plane and real axis),
-    sorted by frequency, with the lateral/roll ratio of the velocity eigenvector."""
+    sorted by frequency, with the lateral/roll ratio of the velocity eigenvector.
+
+    Parameters
+    ----------
+    p : VehicleParameters
+        The vehicle.
+
+    Returns
+    -------
+    list of Mode
+        Pole [1/s], frequency [Hz], damping ratio [-] and ``x2/phi`` [m/rad] per mode.
+    """
     A = state_space_plant(p).A
     lam, vec = np.linalg.eig(A)
     modes = []

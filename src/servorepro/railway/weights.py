@@ -1,8 +1,8 @@
 """Controller types (Table 1), weights (section 3.2) and the generalised plant (eqs 6-9).
 
-The weight formulas (eqs 10-15) are lost in the OCR; the shapes follow the text and the
-spec: first-order low-pass body weights ``W_yL = (1/gamma) wc/(s + wc)`` with the corner
-``fA`` (type 1/3, "first natural frequency") or ``fB`` (type 2/4, "first to second natural
+The weight formulas (eqs 10-15) are lost in the OCR; the shapes follow the text:
+first-order low-pass body weights ``W_yL = (1/gamma) wc/(s + wc)`` with the corner ``fA``
+(type 1/3, "first natural frequency") or ``fB`` (type 2/4, "first to second natural
 frequency"), the roll weight ``W_yR = roll_factor * W_yL`` (printed: 20x), a constant bogie
 weight ``W_yT`` (eq 16, printed 1e-8) and a control weight
 ``W_u = cu ((s + 2 pi fz)/(s + 2 pi fp))^order`` that penalises low frequencies. ``gamma``
@@ -43,6 +43,7 @@ class ControllerType:
 
     @property
     def outputs(self) -> tuple[str, ...]:
+        """The measured accelerations (state names) of this type."""
         return MEASUREMENTS[self.measured]
 
 
@@ -56,7 +57,23 @@ CONTROLLER_TYPES = {
 
 
 def controller_type(number: int) -> ControllerType:
-    """Table 1 row ``number`` (1-4)."""
+    """Table 1 row ``number``.
+
+    Parameters
+    ----------
+    number : int
+        The controller type, 1-4.
+
+    Returns
+    -------
+    ControllerType
+        Its measurement set and body-weight shape.
+
+    Raises
+    ------
+    ValueError
+        For another number.
+    """
     if number not in CONTROLLER_TYPES:
         raise ValueError(f"controller type must be one of {sorted(CONTROLLER_TYPES)}, "
                          f"got {number!r}")
@@ -103,7 +120,18 @@ class Weights:
 
     @classmethod
     def from_config(cls, cfg: dict) -> Weights:
-        """Build from the ``weights`` block of the railway config."""
+        """Build from the ``weights`` block of the railway config.
+
+        Parameters
+        ----------
+        cfg : dict
+            ``corner_hz`` [Hz], ``roll_factor`` [-], ``bogie`` [-], ``W_u`` (``gain`` [-],
+            ``zero_hz``, ``pole_hz`` [Hz], ``order``) and ``noise`` (per measurement set).
+
+        Returns
+        -------
+        Weights
+        """
         wu = cfg["W_u"]
         return cls(corner_hz={"A": cfg["corner_hz"]["A"], "B": cfg["corner_hz"]["B"]},
                    roll_factor=cfg["roll_factor"], bogie=cfg["bogie"], wu_gain=wu["gain"],
@@ -111,17 +139,46 @@ class Weights:
                    noise={k: tuple(v or ()) for k, v in cfg["noise"].items()})
 
     def has_noise(self, measured: str) -> bool:
-        """Whether the measurement set carries fictitious disturbances (``D21`` full rank)."""
+        """Whether the measurement set carries fictitious disturbances (``D21`` full rank).
+
+        Parameters
+        ----------
+        measured : str
+            ``"y2"`` or ``"y3"``.
+
+        Returns
+        -------
+        bool
+        """
         return len(self.noise[measured]) > 0
 
     def body_lateral(self, shape: str, gamma: float) -> ct.TransferFunction:
-        """``W_yL = (1/gamma) wc/(s + wc)`` of shape ``"A"`` or ``"B"``."""
+        """``W_yL = (1/gamma) wc/(s + wc)`` of shape ``"A"`` or ``"B"``.
+
+        Parameters
+        ----------
+        shape : str
+            ``"A"`` or ``"B"`` (the corner frequency ``corner_hz[shape]`` [Hz]).
+        gamma : float
+            The inverse weight gain [-], > 0.
+
+        Returns
+        -------
+        control.TransferFunction
+            The weight [-].
+        """
         _check_gamma(gamma)
         wc = 2 * np.pi * self.corner_hz[shape]
         return ct.tf([wc / gamma], [1.0, wc])
 
     def control(self) -> ct.TransferFunction:
-        """``W_u = cu ((s + 2 pi fz)/(s + 2 pi fp))^order``."""
+        """``W_u = cu ((s + 2 pi fz)/(s + 2 pi fp))^order``.
+
+        Returns
+        -------
+        control.TransferFunction
+            The control weight [-] (``u`` in the units of eq (5)).
+        """
         a, b = 2 * np.pi * self.wu_zero_hz, 2 * np.pi * self.wu_pole_hz
         num, den = np.array([self.wu_gain]), np.array([1.0])
         for _ in range(self.wu_order):
@@ -234,5 +291,18 @@ def generalized_plant(vehicle: VehicleParameters, ctype: int, gamma: float,
 
 
 def magnitude(tf: ct.TransferFunction, f_hz: ArrayLike) -> NDArray:
-    """``|tf(j 2 pi f)|`` on the frequency grid ``f_hz``."""
+    """``|tf(j 2 pi f)|`` on the frequency grid ``f_hz``.
+
+    Parameters
+    ----------
+    tf : control.TransferFunction
+        A continuous transfer function.
+    f_hz : array_like
+        Frequencies [Hz].
+
+    Returns
+    -------
+    ndarray
+        The magnitudes, in the units of ``tf``.
+    """
     return np.abs(np.asarray(tf(2j * np.pi * np.asarray(f_hz, dtype=float)), dtype=complex))
