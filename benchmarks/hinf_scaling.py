@@ -13,7 +13,8 @@ COMPleib plants of ``--compleib`` are designed, in the same run, by
 Printed: per plant the CPU time (``time.process_time``) of each method, their ratio, the
 levels found; then per method the exponent ``k`` of ``time ~ n**k`` fitted by least
 squares in log-log coordinates over the random plants (the COMPleib plants are shown but
-not fitted: their structure differs). The default run (n = 5, 10, 20 and COMPleib HE6,
+not fitted: their structure differs); each LMI time and the exponents are recorded through
+``benchmarks/record.py``. The default run (n = 5, 10, 20 and COMPleib HE6,
 CM1) takes about 1-2 minutes of CPU; ``--full`` adds n = 40 (its LMI design alone took
 257 s of CPU with ``--backend direct``: the LMI time grows about as n^3.8 here, the
 Riccati time as n^1); ``--quick``: n = 5, 10 only.
@@ -121,6 +122,8 @@ def main() -> None:
                 fit[key][0].append(n)
                 fit[key][1].append(t)
         lmi_level = "raised" if isinstance(lmi, Exception) else f"{lmi.info['gamma_opt']:.7g}"
+        record(f"{label}: LMI ({args.backend}) design (CPU), against the checked Riccati "
+               "bisection", t_l, t_r if math.isfinite(t_r) else None)
         print(f"{label:>16} {n:3d} {t_r:15.3f} {t_l:11.3f} {t_l / t_r:7.2f} "
               f"{_level(ric) if ric is not None else 'singular':>13} {lmi_level:>11}",
               flush=True)
