@@ -37,6 +37,8 @@ for _name, _step in STEPS.items():
             + ".tsv"
         wildcard_constraints:
             chunk=r"\d+",
+        # a step gates the targets that consume it: started first, so no core waits for it
+        priority: 1
         threads: 1
         resources:
             mem_mb=_step["mem_mb"],

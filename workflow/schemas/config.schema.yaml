@@ -287,7 +287,7 @@ properties:
               n_points: {type: integer, minimum: 2, maximum: 5000}
       ch3:
         type: object
-        description: "chapter 3 (spec 001_ch3.md): Part A normalised, Part B in s and rad/s"
+        description: "chapter 3: Part A normalised, Part B in s and rad/s"
         required: [zeta, omega, dde, fig3_5, fig3_6, fig3_10, fig3_11, relay, fig3_16,
                    fig3_17, fig3_19, L_family, fig3_20, fig3_21, fig3_22_23, fig3_24]
         additionalProperties: false
@@ -407,7 +407,7 @@ properties:
               alpha: {$ref: "#/properties/hirai/$defs/ratio"}
       ch4_5:
         type: object
-        description: "chapters 4-5 (spec 001_ch4_5.md): ch. 4 in s and rad/s, ch. 5 section 3 normalised T1 = b = 1"
+        description: "chapters 4-5: ch. 4 in s and rad/s, ch. 5 section 3 normalised T1 = b = 1"
         required: [motor, fig4_4, fig4_6, fig4_7, fig4_11, fig4_12, fig4_13, fig4_14, fig4_15,
                    fig4_16, fig4_8, fig4_17, fig4_18, fig4_20, fig4_21, inertial, fig5_4,
                    fig5_5, fig5_7, fig5_8, fig5_10]
