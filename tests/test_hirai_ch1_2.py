@@ -62,3 +62,34 @@ def test_config_schema_rejects_bad_values(config, path, value, match) -> None:
     node[path[-1]] = value
     with pytest.raises(InputError, match=match):
         validate(bad, "config.schema.yaml", "config")
+
+
+def _entries_and_settings(config, name: str) -> tuple[dict, dict]:
+    from servorepro.catalog import config_slice
+    item = load_catalog()[name]
+    entries = {e["id"]: copy.deepcopy(e) for e in load_reference(REF).for_target(name)}
+    return entries, config_slice(config["hirai"], item.build["config"])
+
+
+def test_fig2_13_evaluates_its_entries_at_their_at_points(config) -> None:
+    """Moving an entry's at: point moves the obtained value; an id the builder cannot
+    evaluate is refused by name."""
+    fn = builders("hirai")["hirai_fig2_13"].fn
+    entries, settings = _entries_and_settings(config, "hirai_fig2_13")
+    base = fn(settings, entries=entries).obtained["ch2_fig2_13_j2_a02_w2"]
+    entries["ch2_fig2_13_j2_a02_w2"]["at"]["omega0"] = 3.0
+    moved = fn(settings, entries=entries).obtained["ch2_fig2_13_j2_a02_w2"]
+    assert abs(moved - base) > 1e-3
+    entries["ch2_fig2_13_unknown"] = {"id": "ch2_fig2_13_unknown", "at": {"F_over_M": 0.2,
+                                                                         "omega0": 2.0}}
+    with pytest.raises(InputError, match="ch2_fig2_13_unknown"):
+        fn(settings, entries=entries)
+
+
+def test_fig2_5_generic_relay_solver_refuses_friction(config) -> None:
+    fn = builders("hirai")["hirai_fig2_5"].fn
+    entries, settings = _entries_and_settings(config, "hirai_fig2_5")
+    entries = {k: v for k, v in entries.items() if "sim" not in k}  # skip the simulations
+    entries["ch2_fig2_5_generic_relay_solver_a0"]["at"]["F_over_M"] = 0.2
+    with pytest.raises(InputError, match="F_over_M"):
+        fn(settings, entries=entries)

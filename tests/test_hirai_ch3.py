@@ -383,3 +383,33 @@ def test_boundary_of_fig3_21_bounds_only_the_no_stagnation_oscillation():
     v = traj.evaluate(np.linspace(5.0, 6.0, 2001))[1]
     assert np.max(np.abs(v)) > 5.0
     assert any(m.s == 0 and t1 - t0 > 1e-6 and t0 > 4.0 for t0, t1, _, m in traj.segments)
+
+
+def test_fig3_4_and_fig3_5_evaluate_their_entries_at_their_at_points(config) -> None:
+    """Fig 3.4 follows an entry's at.zeta; Fig 3.5 refuses a sim entry whose point was not
+    simulated, naming the entry and the simulated cases."""
+    import copy
+
+    from servorepro.catalog import config_slice, load_catalog
+    from servorepro.fileio import InputError
+    from servorepro.paths import REFERENCE_DIR
+    from servorepro.pipeline import builders
+    from servorepro.reference import load_reference
+    from servorepro.targets.hirai_ch3 import _fig3_4_value, _fig3_5_value
+
+    assert _fig3_4_value("ch3_fig3_4_lc_z02", {"zeta": 0.2}) == dt.critical_delay(0.2)
+    assert _fig3_4_value("ch3_fig3_4_lc_z02", {"zeta": 0.3}) == dt.critical_delay(0.3)
+    with pytest.raises(InputError, match="ch3_fig3_4_other"):
+        _fig3_4_value("ch3_fig3_4_other", {"zeta": 0.4})
+    w = np.linspace(0.01, 0.99, 99)
+    with pytest.raises(InputError, match=r"ch3_fig3_5_sim_x.*allowed: \[\(0.4, 1.0, 2.0\)\]"):
+        _fig3_5_value("ch3_fig3_5_sim_x", {"zeta": 0.4, "L": 1.5, "eps0": 2.0}, w,
+                      {(0.4, 1.0, 2.0): 0.5})
+    # a Fig 3.10 entry whose dead time was not simulated is refused by the builder
+    item = load_catalog()["hirai_fig3_10"]
+    settings = config_slice(config["hirai"], item.build["config"])
+    settings["ch3"]["fig3_10"] = {**settings["ch3"]["fig3_10"], "L": [0.4]}
+    ref = load_reference(REFERENCE_DIR / "hirai.yaml")
+    entries = {e["id"]: copy.deepcopy(e) for e in ref.for_target("hirai_fig3_10")}
+    with pytest.raises(InputError, match="at.L = 1.0"):
+        builders("hirai")["hirai_fig3_10"].fn(settings, entries=entries)

@@ -2963,6 +2963,7 @@ entries:
   - id: ch3_fig3_19_v_013
     target: hirai_fig3_19
     quantity: θ′ at t = 0.13 s
+    at: {t: 0.13}
     value: 4.308
     tolerance:
       abs: 0.0005

@@ -937,8 +937,8 @@ def fig3_17(settings: dict[str, Any]) -> TargetResult:
                                    f"L = {s['relay']['L']}, A = {A}, ω = {w} (printed)")
 
 
-@target("hirai_fig3_19")
-def fig3_19(settings: dict[str, Any]) -> TargetResult:
+@target("hirai_fig3_19", entries=True)
+def fig3_19(settings: dict[str, Any], entries: dict[str, Any]) -> TargetResult:
     """Build Fig 3.19: output-velocity waveform with stagnation (KM = 50, T1 = 0.1, L = 0.05, A =
     10, ω = 20).
 
@@ -946,6 +946,9 @@ def fig3_19(settings: dict[str, Any]) -> TargetResult:
     ----------
     settings : dict
         The config slice ``{"ch3": {...}}`` with ``relay``, ``fig3_19``.
+    entries : dict
+        The target's reference entries by id; the checks are evaluated at their ``at:``
+        points.
 
     Returns
     -------
@@ -980,7 +983,8 @@ def fig3_19(settings: dict[str, Any]) -> TargetResult:
                                                   - abs(st["theta0"])),
                 "ch3_fig3_19_t_stop": st["T_stop"],
                 "ch3_fig3_19_theta0": st["theta0"], "ch3_fig3_19_theta_s": st["theta_s"],
-                "ch3_fig3_19_v_013": float(sv.stagnation_waveform(0.13, w)[1]),
+                "ch3_fig3_19_v_013": float(sv.stagnation_waveform(
+                    entries["ch3_fig3_19_v_013"]["at"]["t"], w)[1]),
                 # L1414/L1418: the simulated steady response dwells (θ′ ≡ 0 segments)
                 "ch3_fig3_19_stagnates": dwells_after(traj, 10.0),
                 "ch3_fig3_19_stagnation_formulas_apply": bool(w > sv.omega_stag()
