@@ -202,6 +202,10 @@ def serve(path: Path, parent: int) -> None:
     parent : int
         Process id of the run; the server exits within a second of its end.
     """
+    if not hasattr(os, "pidfd_open") or not Path("/proc/self/task").is_dir():
+        print("job server: needs Linux (pidfd_open, /proc); every job runs in its own "
+              "process", flush=True)
+        return
     jobs.one_blas_thread()  # as for the jobs, before numpy is imported
     jobs.warm_up()  # every builder module (all the heavy imports), catalog, references
     if threading.active_count() != 1 or len(os.listdir("/proc/self/task")) != 1:
