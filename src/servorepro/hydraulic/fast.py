@@ -188,11 +188,14 @@ def _on_manifold(y, u, x, tau, C_L, R_f, tol: float = _MANIFOLD_TOL):
 def _linear_step(y, x, u, tau, R_f, h):
     """Exact step of ``Y' = u X, tau X' = -Y - (1 + R_f u) X`` with ``u`` frozen."""
     m = -0.5 * (1.0 + R_f * u) / tau
-    q = np.sqrt((m * m - u / tau).astype(complex))
-    qh = q * h
-    small = np.abs(qh) < 1e-8
-    c = np.cosh(qh).real
-    sh = np.where(small, h, (np.sinh(qh) / np.where(small, 1.0, q)).real)
+    q2 = m * m - u / tau
+    qa = np.sqrt(np.abs(q2))
+    qh = qa * h
+    # cosh/sinh of q h for real q (q2 >= 0), cos/sin of |q| h for imaginary q
+    real = q2 >= 0
+    c = np.where(real, np.cosh(qh), np.cos(qh))
+    small = qh < 1e-8
+    sh = np.where(small, h, np.where(real, np.sinh(qh), np.sin(qh)) / np.where(small, 1.0, qa))
     e = np.exp(m * h)
     # exp(Mh) = e^{mh} [c I + sh (M - m I)],  M = [[0, u], [-1/tau, -(1 + R_f u)/tau]]
     return (e * ((c - sh * m) * y + sh * u * x),
