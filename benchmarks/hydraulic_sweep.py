@@ -28,13 +28,14 @@ TOLERANCE = 1e-4  # relative G and absolute Delta Y, as in tests/test_hydraulic.
 
 def bench(cfg: dict, grid: np.ndarray, treatment: str, idx: np.ndarray) -> None:
     n = grid.shape[1]
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), time.process_time()
     fast = solve_fast(*grid, treatment=treatment, **cfg["fast"])
-    t_fast = time.perf_counter() - t0
-    t0 = time.perf_counter()
+    t_fast, c_fast = time.perf_counter() - t0, time.process_time() - c0
+    t0, c0 = time.perf_counter(), time.process_time()
     ref = [solve_reference(SoftServo(*grid[:, i], treatment), **cfg["reference"])[0]
            for i in idx]
     t_ref = (time.perf_counter() - t0) / idx.size * n
+    c_ref = (time.process_time() - c0) / idx.size * n
     g_err = np.abs(fast["G"][idx] / np.array([o.G for o in ref]) - 1.0)
     dy_err = np.abs(fast["delta_Y"][idx] - np.array([o.delta_Y for o in ref]))
     k = int(np.argmax(g_err))
@@ -43,8 +44,11 @@ def bench(cfg: dict, grid: np.ndarray, treatment: str, idx: np.ndarray) -> None:
           f"(max {int(fast['n_steps'].max())} steps per run)")
     print(f"reference solver, {'whole grid' if idx.size == n else 'extrapolated'}:"
           f" {t_ref:8.2f} s ({idx.size} cases timed)")
-    print(f"ratio reference/fast:           {t_ref / t_fast:8.1f}")
+    print(f"ratio reference/fast:           {t_ref / t_fast:8.1f} (wall), "
+          f"{c_ref / c_fast:.1f} (CPU: {c_fast:.2f} s vs {c_ref:.2f} s; a loaded machine "
+          "slows both by different amounts, so the CPU ratio is the steadier one)")
     record(f"{treatment}: fast solver, Table 1 grid ({n} runs)", t_fast, t_ref)
+    record(f"{treatment}: fast solver, Table 1 grid ({n} runs), CPU", c_fast, c_ref)
     record(f"{treatment}: worst relative G error of the fast solver", float(g_err[k]), unit="")
     print(f"worst relative G error on {idx.size} cases: {g_err[k]:.2e} at (tau, C_L, R_f) = "
           f"{tuple(float(v) for v in grid[:, idx[k]])}; median {np.median(g_err):.1e}")
