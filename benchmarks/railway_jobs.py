@@ -1,21 +1,23 @@
 """Benchmark: every railway job (steps and targets), the railway code of a baseline commit
 against the working tree, in the same run.
 
-The ``old`` tree is a copy of this checkout's ``src/`` and ``config/`` with the railway
-code, catalog and config taken from ``--baseline`` (default ``fe1bb33``, before the
-railway work of this benchmark); everything else (the H-infinity solvers, the pipeline)
-is the same in both, so the ratio measures the railway changes only. Each job runs in its
-own process as in a pipeline run: the steps first (their outputs feed the targets), then
-every target; jobs of the two trees alternate. The time measured is the job's own
-(``pipeline.run_step`` or ``pipeline.build_target``, figures written included), after the
-imports, which a pre-imported job server removes.
+The ``old`` tree is a copy of this checkout's ``src/``, ``config/`` and ``workflow/`` with
+the railway code, catalog, config (and its schema) and reference taken from ``--baseline``
+(default ``fe1bb33``, before the railway work of this benchmark); everything else (the
+H-infinity solvers, the pipeline) is the same in both, so the ratio measures the railway
+changes only. Each job runs in its own process as in a pipeline run: the steps first
+(their outputs feed the targets), then every target; jobs of the two trees alternate. The
+time measured is the job's own (``pipeline.run_step`` or ``pipeline.build_target``, figures
+written included), after the imports, which a pre-imported job server removes.
 
 It prints per job the CPU and wall time of each tree, the totals and their ratio, and
-whether every ``.csv`` and ``.check.csv`` of the two trees is byte-identical.
+whether every ``.csv`` and ``.check.csv`` of the two trees is byte-identical (entries added
+to the reference since the baseline show as differences of their check files).
 
 Usage::
 
     python benchmarks/railway_jobs.py [--baseline fe1bb33] [--repeats 1] [--keep DIR]
+        [--git CHECKOUT]
 """
 
 from __future__ import annotations
@@ -35,7 +37,8 @@ from record import record  # (benchmarks/record.py, this folder)
 
 REPO = Path(__file__).resolve().parents[1]
 RAILWAY_CODE = ("src/servorepro/targets/railway.py", "src/servorepro/railway",
-                "config/catalog.yaml", "config/config.yaml")
+                "config/catalog.yaml", "config/config.yaml", "config/reference/railway.yaml",
+                "workflow/schemas/config.schema.yaml")
 
 CHILD = r"""
 import json, os, sys, time

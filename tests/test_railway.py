@@ -609,6 +609,20 @@ def test_stability_threshold_with_a_family_agrees_with_full_bisections():
         rw.design.stability_threshold(P, 4, VARIANT_W, grid, 1.01, family=fam)
 
 
+@needs_hinf
+def test_instability_threshold_with_a_family_agrees_with_full_bisections():
+    """Brent's method on alpha_Km with bracketed levels finds the threshold of the full
+    bisections to within the bisection tolerance (levels within rtol 1e-4)."""
+    full = rw.design.controller_instability_threshold(P, 2, W_CAL, 80.0, 120.0, xtol=1e-3)
+    fam = rw.DesignFamily(P, 2, W_CAL, backoff=1.01)
+    warm = rw.design.controller_instability_threshold(P, 2, W_CAL, 80.0, 120.0, xtol=1e-3,
+                                                      family=fam)
+    assert warm == pytest.approx(full, rel=2e-3)
+    assert len(fam.levels) >= 3  # the designs were made (and kept) by the family
+    with pytest.raises(ValueError, match="family"):
+        rw.design.controller_instability_threshold(P, 4, VARIANT_W, 80.0, 120.0, family=fam)
+
+
 VARIANT_W = rw.Weights(wu_gain=1.661e-4, noise=VARIANT_NOISE)
 
 

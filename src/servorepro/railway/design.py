@@ -227,7 +227,8 @@ def summary(design: HinfDesign) -> dict[str, Any]:
 
 def controller_instability_threshold(vehicle: VehicleParameters, ctype: int, weights: Weights,
                                      lo: float, hi: float, backoff: float = 1.01,
-                                     xtol: float = 1e-3) -> float:
+                                     xtol: float = 1e-3,
+                                     family: DesignFamily | None = None) -> float:
     """Weight gain ``gamma`` in ``[lo, hi]`` below which the central controller of type
     ``ctype`` has unstable poles (``alpha_Km = 0``), by Brent's method on ``alpha_Km``.
 
@@ -248,15 +249,27 @@ def controller_instability_threshold(vehicle: VehicleParameters, ctype: int, wei
         Factor >= 1 above the optimal level at which the controllers are built.
     xtol : float
         Tolerance of Brent's method on ``log(gamma)`` (relative in ``gamma``).
+    family : DesignFamily, optional
+        Designs of ``ctype`` with ``weights``: each level bracketed from its neighbours
+        (the same ``rtol`` as the full bisection; see :func:`stability_threshold`).
+        Without it, every design bisects its level from scratch (:func:`design_hinf`).
 
     Returns
     -------
     float
         The threshold weight gain [-].
     """
+    if family is not None and (family.key != family_key(ctype, weights)
+                               or family.vehicle != vehicle):
+        raise ValueError("family must hold designs of the same vehicle, type and weights")
+
     def alpha(log_gamma: float) -> float:
-        d = design_hinf(vehicle, ctype, float(np.exp(log_gamma)), weights, backoff=backoff)
-        return float(np.linalg.eigvals(d.controller.A).real.max())
+        gamma = float(np.exp(log_gamma))
+        if family is not None:
+            K = family.design(gamma, backoff).controller
+        else:
+            K = design_hinf(vehicle, ctype, gamma, weights, backoff=backoff).controller
+        return float(np.linalg.eigvals(K.A).real.max())
 
     a_lo, a_hi = alpha(np.log(lo)), alpha(np.log(hi))
     if not (a_lo > 0 > a_hi):

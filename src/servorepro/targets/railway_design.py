@@ -123,12 +123,16 @@ def _nearest_row(d: pd.DataFrame, gamma: float) -> pd.Series:
 
 
 def _fig5_threshold(settings: dict[str, Any], ric: pd.DataFrame) -> float:
-    """Calibration: the type-2 threshold by Brent's method between the grid points."""
+    """Calibration: the type-2 threshold by Brent's method between the grid points (the
+    designs share a :class:`~servorepro.railway.levels.DesignFamily`: each level bracketed
+    from the previous ones)."""
     t2 = ric[ric["type"] == 2]
     g_grid = _threshold_from_grid(t2["gamma"].to_numpy(), t2["alpha_Km [1/s]"].to_numpy())
     hi = float(t2["gamma"][t2["gamma"] > g_grid].min())
-    return controller_instability_threshold(_vehicle(settings), 2, _weights(settings), g_grid,
-                                            hi, backoff=settings["backoff"], xtol=1e-4)
+    veh, W = _vehicle(settings), _weights(settings)
+    family = rw.DesignFamily(veh, 2, W, settings["backoff"])
+    return controller_instability_threshold(veh, 2, W, g_grid, hi, backoff=settings["backoff"],
+                                            xtol=1e-4, family=family)
 
 
 def plot_fig5(sweep: Path, threshold: float) -> Any:
