@@ -286,7 +286,7 @@ def test_locking_and_sustained_oscillation_read_outs():
     assert locks_to_input(sv, 1.1 * A_min, 10.0)
     assert not locks_to_input(sv, 0.5 * A_min, 10.0)
     assert sustains_oscillation(sv, 0.3, 4.0, 1.0)                  # self-oscillates
-    # F/M > 1/2: the motion comes to rest (no stagnating oscillation either, spec B7)
+    # F/M > 1/2: the motion comes to rest (no stagnating oscillation either)
     assert not sustains_oscillation(dt.RelayDeadTime(50.0, 0.1, 0.05, 0.6), 0.3, 4.0, 1.0)
 
 
@@ -366,7 +366,7 @@ def test_verdict_targets_meet_their_reference_entries(target_ok, name):
 
 def test_zero_dead_time_limit_is_the_chapter2_curve():
     """L -> 0: the minimum amplitude (3.28) tends to the ideal-relay curve of Fig 2.9
-    (spec 001_ch1_2.md: A_min(omega = 10, F/M = 0) = 3.268), against which L1328 compares;
+    (A_min(omega = 10, F/M = 0) = 3.268), against which L1328 compares;
     with L = 0.05 it lies below it (the printed 'region shrinks' fails pointwise)."""
     a0 = float(dt.RelayDeadTime(50, 0.1, 1e-6, 0.0).minimum_amplitude([10.0])[0])
     assert a0 == pytest.approx(3.268, abs=5e-4)
@@ -375,7 +375,7 @@ def test_zero_dead_time_limit_is_the_chapter2_curve():
 
 def test_boundary_of_fig3_21_bounds_only_the_no_stagnation_oscillation():
     """Just above alpha*(0.05) (3.41) has no root, yet the relay servo (A = 0) keeps a
-    stagnating self-oscillation with dwells (spec B7, entry ch3_fig3_21_above_no_selfosc)."""
+    stagnating self-oscillation with dwells (entry ch3_fig3_21_above_no_selfosc)."""
     a = 1.1 * dt.self_oscillation_limit_alpha(0.05, 0.1)
     s = dt.RelayDeadTime(50, 0.1, 0.05, a)
     assert s.self_oscillation() is None

@@ -43,7 +43,7 @@ def test_backlash_df_matches_fourier_analysis():
         c = np.trapezoid(th[sel] * np.exp(-1j * t[sel]), t[sel]) / np.pi  # = N * a * (-j)
         n_num = c * 1j / a
         assert abs(n_num - bl.backlash_df(b / a)) < 1e-5
-    assert abs(bl.backlash_df(0.25) - (0.80450 - 0.23873j)) < 1e-5  # spec 2.2
+    assert abs(bl.backlash_df(0.25) - (0.80450 - 0.23873j)) < 1e-5
     assert bl.backlash_df(1.0) == 0 and abs(bl.backlash_df(0.0) - 1) < 1e-15
 
 
@@ -167,12 +167,12 @@ def test_df_intersection_is_the_tsypkin_root_and_close_to_the_simulated_cycle(b,
         assert abs(bl.frequency_locus(w0, T1) - bl.amplitude_locus(a0, b, KM, L, w0)) < 1e-9
     traj = sim.RelayBacklashLoop(KM, T1, b=b, h=h, L=L).simulate(3.0, 3.0 - b, 4.0)
     w_sim = sim.switch_frequency(traj, "relay+", 2.0)
-    # the DF neglects the harmonics; spec 2.8/A-8: DF lies 1-6 % below the exact frequency
+    # the DF neglects the harmonics: DF lies 1-6 % below the exact frequency
     assert 0.0 < (w_sim - w0) / w_sim < 0.07
 
 
 def test_forced_region_boundary_against_period_one_simulation():
-    # b = 1, omega = 12: DF A_c = 0.950, semi-exact bound 1.225 (spec Fig 4.6)
+    # b = 1, omega = 12: DF A_c = 0.950, semi-exact bound 1.225
     ac = float(bl.forced_boundary(12.0, 1.0, 0.0, KM, T1))
     semi = float(bl.semi_exact_bound(12.0, 1.0, 0.0, KM, T1))
     assert ac == pytest.approx(0.950, abs=5e-4) and semi == pytest.approx(1.225, abs=5e-4)
@@ -367,9 +367,9 @@ def test_separation_boundary_exact_and_parabolic():
     p = fb.InertialBacklash(0.1, 1.0, 1.0, 0.2, 0.1, 2.5)
     x, v = fb.separation_boundary(p, [1.12, -1.12])
     assert x == pytest.approx([-0.13, 0.13]) and v[0] < 0 < v[1]
-    # the limit cycle's impact speed (spec Fig 5.5: 2.870) lies on the exact boundary
+    # the limit cycle's impact speed (2.870) lies on the exact boundary
     assert abs(v[0]) == pytest.approx(2.870, abs=2e-3)
-    # the parabola (5.10) overestimates the speed when (5.8) is not small (spec: ~11 %)
+    # the parabola (5.10) overestimates the speed when (5.8) is not small (by ~11 %)
     _, vp = fb.separation_boundary(p, [1.12], exact=False)
     assert 1.05 < abs(vp[0] / v[0]) < 1.2
 
@@ -381,7 +381,7 @@ def test_gain_curve_solves_the_loci_equation():
         lhs = fb.g_df(c.u, c.k, f)
         assert np.max(np.abs(lhs - fb.minus_inv_gdb(c.delta))) < 1e-9
     pts = fb.intersections(7.0, 0.2)
-    assert [round(s["u"], 4) for s in pts] == [1.0447, 0.5621]  # spec Fig 5.7 (ours)
+    assert [round(s["u"], 4) for s in pts] == [1.0447, 0.5621]  # Fig 5.7 (computed here)
 
 
 def test_stop_limit_closed_form_equals_ka_sin_phi():
@@ -400,7 +400,7 @@ def test_stop_limit_against_simulated_sticking_onset():
 
 def test_df_self_oscillation_against_simulated_limit_cycle_without_friction():
     """F = 0, k = 7: DF (u, A/b) vs the simulated cycle; the DF error (harmonics) is a few
-    per cent (spec Fig 5.8: DF 2.118 / 1.823 against simulation 2.100 / 1.755)."""
+    per cent (DF 2.118 / 1.823 against simulation 2.100 / 1.755)."""
     dfp = fb.intersections(7.0, 0.0)[0]
     traj = sim.FrictionBacklashLoop(7.0, 0.0).simulate(4.0, 3.0, 120.0)
     w = sim.switch_frequency(traj, "v0", 60.0) / 2  # two velocity reversals per period
@@ -413,7 +413,7 @@ def test_df_self_oscillation_against_simulated_limit_cycle_without_friction():
 
 
 def test_df_threshold_is_optimistic_against_simulation():
-    """Below the DF minimum gain 3.417 the F = 0 loop still oscillates (spec Fig 5.8)."""
+    """Below the DF minimum gain 3.417 the F = 0 loop still oscillates."""
     dot = fb.stability_boundary(0.0)
     assert dot["k"] == pytest.approx(3.417, abs=5e-4)
     traj = sim.FrictionBacklashLoop(3.3, 0.0).simulate(4.0, 3.0, 200.0)
@@ -423,8 +423,8 @@ def test_df_threshold_is_optimistic_against_simulation():
 
 def test_friction_df_at_fixed_friction_against_simulation():
     """With friction the simulation holds F (c = F/(Kb)) fixed, not F/KA: the DF solution at
-    the same c satisfies (F/KA)(A/b) = c (spec Fig 5.8 caveat). k = 7, c = 0.0698: DF
-    (u 1.93, A/b 1.30) against the simulated cycle (spec: 1.893, 1.227)."""
+    the same c satisfies (F/KA)(A/b) = c. k = 7, c = 0.0698: DF
+    (u 1.93, A/b 1.30) against the simulated cycle (1.893, 1.227)."""
     from scipy.optimize import brentq
 
     k, c = 7.0, 0.0698

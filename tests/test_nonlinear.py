@@ -298,7 +298,7 @@ def test_third_order_waveform_and_onset_match_simulation():
 
 
 def test_third_order_reduces_to_second_order():
-    # zeta2 -> infinity: the torque lag vanishes (spec 3.4: 0.4367 vs 0.4360 at zeta2 = 200)
+    # zeta2 -> infinity: the torque lag vanishes (0.4367 vs 0.4360 at zeta2 = 200)
     lim3 = float(fr.third_order_sticking_limit(1.0, 0.4, 2000.0))
     assert lim3 == pytest.approx(float(fr.sticking_limit(1.0, 0.4)), abs=2e-4)
     fac = fr.third_order_factors(0.4, 0.5)
