@@ -7,9 +7,9 @@ from pathlib import Path
 import pandas as pd
 import pytest
 
-from servorepro.catalog import config_slice, load_catalog
-from servorepro.paths import CATALOG_PATH, REFERENCE_DIR
-from servorepro.pipeline import build_target, load_config, output_paths
+from servorepro.catalog import load_catalog
+from servorepro.paths import REFERENCE_DIR
+from servorepro.pipeline import build_from_repo, load_config, output_paths
 from servorepro.reference import OK_STATUSES, load_reference
 
 
@@ -24,18 +24,15 @@ def results_dir(tmp_path_factory) -> Path:
 
 
 @pytest.fixture(scope="session")
-def built(config, results_dir):
-    """Build a target once per session (in-process, with the config slice its rule passes)
-    and return its check table."""
+def built(results_dir, tmp_path_factory):
+    """Build a target once per session (in-process, with the config slice its rule passes,
+    running the steps it consumes once per session) and return its check table."""
     cache: dict[str, pd.DataFrame] = {}
-    catalog = load_catalog()
+    steps = tmp_path_factory.mktemp("steps")
 
     def build(name: str) -> pd.DataFrame:
         if name not in cache:
-            item = catalog[name]
-            settings = config_slice(config[item.doc], item.build["config"])
-            cache[name] = build_target(name, settings, REFERENCE_DIR / f"{item.doc}.yaml",
-                                       output_paths(name, results_dir, item.doc), CATALOG_PATH)
+            cache[name] = build_from_repo(name, results_dir, step_dir=steps)
         return cache[name]
 
     return build

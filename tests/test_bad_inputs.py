@@ -72,7 +72,7 @@ def _set(path: str, value):
     (_set("hirai.ch3.omega.stop", 0.01), r"'hirai.ch3.omega': a grid must increase"),
     (_set("sensitivity.frequency.log10_max", -3.0), r"'sensitivity.frequency': a grid "
      r"must increase; got log10_min = -3.0 and log10_max = -3.0"),
-    (_set("railway.mass.ratio.max", 0.1), r"'railway.mass.ratio': a grid must increase"),
+    (_set("railway.mass.ratio.stop", 0.1), r"'railway.mass.ratio': a grid must increase"),
     (_set("hydraulic.grid.tau", [0.3, 0.1, 0.2]), r"'hydraulic.grid.tau': the values of a "
      r"grid must increase strictly"),
     (_set("hydraulic.grid.R_f", [0.0, 0.5, 0.5]), r"'hydraulic.grid.R_f'"),
