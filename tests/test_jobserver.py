@@ -163,3 +163,40 @@ def test_server_ends_with_its_run(tmp_path):
         time.sleep(0.1)
     assert not _alive(pid), "the server outlived the process that ran it"
     assert "ready" in (tmp_path / "server.log").read_text()
+
+
+@pytest.fixture
+def own_logging():
+    """jobs.execute configures the root logger as a job's process would: restore it."""
+    import logging
+
+    root = logging.getLogger()
+    saved = (root.handlers[:], root.level)
+    yield
+    for handler in root.handlers:
+        if handler not in saved[0]:
+            handler.close()
+    root.handlers[:], root.level = saved
+    logging.captureWarnings(False)
+
+
+def test_check_job_fails_on_an_incomplete_check_file(tmp_path, own_logging):
+    from servorepro import jobs
+    from servorepro.reference import CHECK_COLUMNS
+
+    header_only = tmp_path / "rootshift_fig3.check.csv"
+    header_only.write_text(",".join(CHECK_COLUMNS) + "\n")
+    req = {"kind": "check", "rule": "check", "log": str(tmp_path / "check.log"),
+           "checks": {"rootshift_fig3": str(header_only)},
+           "references": [str(REFERENCE_DIR / "rootshift.yaml")]}
+    with pytest.raises(SystemExit) as exc:
+        jobs.execute(req)
+    assert exc.value.code == 1
+    assert "rootshift_fig3" in (tmp_path / "check.log").read_text()
+
+
+def test_unknown_job_kind_is_refused(tmp_path, own_logging):
+    from servorepro import jobs
+
+    with pytest.raises(ValueError, match="allowed: \\['target', 'step', 'ledger', 'check'\\]"):
+        jobs.execute({"kind": "report", "rule": "x", "log": str(tmp_path / "x.log")})

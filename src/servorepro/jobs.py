@@ -4,9 +4,16 @@ The Snakemake scripts turn their ``snakemake`` object into a :data:`Request` (a 
 dict) and hand it to :func:`servorepro.jobserver.run`, which runs it in a pre-imported
 server child or, failing that, here in the job's own process: both end in :func:`execute`.
 
-A request holds ``kind`` (``"target"`` or ``"step"``), ``rule`` (the target or step name),
-``log`` (the job's log file), ``settings`` (the rule's config slice) and ``outputs`` (file
-key -> path); a target also ``reference``, ``catalog`` and ``inputs`` (upstream files).
+A request holds ``kind`` (one of :data:`KINDS`), ``rule`` (the rule's name) and ``log`` (the
+job's log file), and what its kind needs:
+
+- ``"target"``: ``settings`` (the rule's config slice), ``outputs`` (extension -> path),
+  ``reference``, ``catalog`` and ``inputs`` (upstream files);
+- ``"step"``: ``settings`` and ``outputs`` (output key -> path);
+- ``"ledger"``: ``catalog``, ``checks`` (target -> check file), ``references`` (files) and
+  ``outputs`` (``csv``, ``md``, ``front``: the ledger files and the report's front page);
+- ``"check"``: ``checks`` and ``references``; it fails (exit status 1) when an entry's
+  outcome differs from what its reference file expects.
 """
 
 from __future__ import annotations
@@ -19,7 +26,7 @@ from typing import Any
 
 Request = dict[str, Any]
 
-KINDS = ("target", "step")
+KINDS = ("target", "step", "ledger", "check")
 
 BLAS_THREAD_VARS = ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS")
 
@@ -90,7 +97,7 @@ def setup_logging(rule: str, log_file: str | Path) -> None:
 
 
 def execute(request: Request) -> None:
-    """Run one job: set up its log, then build the target or run the step.
+    """Run one job: set up its log, then do what its kind says.
 
     Parameters
     ----------
@@ -101,6 +108,9 @@ def execute(request: Request) -> None:
     ------
     ValueError
         When ``request["kind"]`` is not one of :data:`KINDS`.
+    SystemExit
+        With status 1 when a ``"check"`` job finds entries that differ from their
+        expectation (listed on stderr and in the log).
     Exception
         Whatever the builder or step raises, after it is logged with its traceback.
     """
@@ -108,16 +118,64 @@ def execute(request: Request) -> None:
     if kind not in KINDS:
         raise ValueError(f"job kind '{kind}' unknown; allowed: {list(KINDS)}")
     setup_logging(request["rule"], request["log"])
-    from .pipeline import build_target, run_step  # the heavy imports, once per process
-
-    outputs = {k: Path(v) for k, v in request["outputs"].items()}
     try:
-        if kind == "target":
-            build_target(request["rule"], request["settings"], request["reference"], outputs,
-                         request["catalog"],
-                         {k: Path(v) for k, v in request["inputs"].items()})
-        else:
-            run_step(request["rule"], request["settings"], outputs)
+        {"target": _target, "step": _step, "ledger": _ledger, "check": _check}[kind](request)
     except Exception:
         logging.exception("%s %s failed", kind, request["rule"])
         raise
+
+
+def _target(request: Request) -> None:
+    from .pipeline import build_target  # the heavy imports, once per process
+
+    build_target(request["rule"], request["settings"], request["reference"],
+                 {k: Path(v) for k, v in request["outputs"].items()}, request["catalog"],
+                 {k: Path(v) for k, v in request["inputs"].items()})
+
+
+def _step(request: Request) -> None:
+    from .pipeline import run_step
+
+    run_step(request["rule"], request["settings"],
+             {k: Path(v) for k, v in request["outputs"].items()})
+
+
+def _checks_and_references(request: Request) -> tuple[dict[str, Path], dict[str, Any]]:
+    from .reference import load_reference
+
+    references = {}
+    for path in request["references"]:
+        ref = load_reference(path)
+        references[ref.doc] = ref
+    return {k: Path(v) for k, v in request["checks"].items()}, references
+
+
+def _ledger(request: Request) -> None:
+    from .catalog import load_catalog, load_documents
+    from .ledger import build_ledger, render_markdown, write_ledger
+    from .report import write_report_pages
+
+    catalog = load_catalog(request["catalog"])
+    checks, references = _checks_and_references(request)
+    outputs = {k: Path(v) for k, v in request["outputs"].items()}
+    ledger = build_ledger(catalog, checks, references)
+    write_ledger(ledger, render_markdown(ledger, catalog, checks, references),
+                 outputs["csv"], outputs["md"])
+    write_report_pages(ledger, catalog, load_documents(request["catalog"]), checks,
+                       references, outputs["front"].parent)
+    logging.info("outcomes:\n%s", ledger["outcome"].value_counts().to_string())
+
+
+def _check(request: Request) -> None:
+    from .ledger import mismatches
+
+    checks, references = _checks_and_references(request)
+    # Every entry must have been evaluated exactly once in a complete check file: a
+    # truncated or header-only file fails here rather than passing as "no mismatches".
+    problems = mismatches(checks, references)
+    if problems:
+        report = "\n".join(problems)
+        logging.error("Reference checks differ from what the reference files expect:\n%s",
+                      report)
+        raise SystemExit(1)
+    logging.info("all entries as expected (%d targets)", len(checks))

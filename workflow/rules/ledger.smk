@@ -27,6 +27,8 @@ rule ledger:
         ],
     log:
         "logs/ledger.log",
+    benchmark:
+        "logs/benchmark/ledger.tsv"
     resources:
         mem_mb=500,
         runtime=5,
@@ -45,6 +47,8 @@ rule check:
         touch(f"{RESULTS}/checks.ok"),
     log:
         "logs/check.log",
+    benchmark:
+        "logs/benchmark/check.tsv"
     resources:
         mem_mb=500,
         runtime=5,

@@ -1,24 +1,16 @@
-"""Snakemake script: fail when any entry's outcome differs from what its reference expects."""
+"""Snakemake script: fail when any entry's outcome differs from what its reference expects
+(servorepro.jobs, served by the run's job server when there is one)."""
 
 import sys
-from pathlib import Path
 
-from servorepro.ledger import mismatches
-from servorepro.reference import load_reference
+from servorepro.jobserver import run
 
-snakemake = globals()["snakemake"]
+snakemake = globals()["snakemake"]  # injected by Snakemake's script directive
 
-checks = {name: Path(snakemake.input[name]) for name in snakemake.params.targets}
-references = {}
-for path in snakemake.input.references:
-    ref = load_reference(path)
-    references[ref.doc] = ref
-# Every entry must have been evaluated exactly once in a complete check file: a truncated
-# or header-only file fails here rather than passing as "no mismatches".
-problems = mismatches(checks, references)
-report = "\n".join(problems) if problems else f"all entries as expected ({len(checks)} targets)"
-Path(snakemake.log[0]).write_text(report + "\n")
-if problems:
-    print("Reference checks differ from what the reference files expect:\n" + report,
-          file=sys.stderr)
-    sys.exit(1)
+sys.exit(run({
+    "kind": "check",
+    "rule": snakemake.rule,
+    "log": snakemake.log[0],
+    "checks": {name: snakemake.input[name] for name in snakemake.params.targets},
+    "references": list(snakemake.input.references),
+}))

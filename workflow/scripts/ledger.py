@@ -1,23 +1,18 @@
-"""Snakemake script: aggregate all check files into results/ledger.{md,csv}."""
+"""Snakemake script: aggregate all check files into results/ledger.{md,csv} and write the
+report's pages (servorepro.jobs, served by the run's job server when there is one)."""
 
-from pathlib import Path
+import sys
 
-from servorepro.catalog import load_catalog, load_documents
-from servorepro.ledger import build_ledger, render_markdown, write_ledger
-from servorepro.reference import load_reference
-from servorepro.report import write_report_pages
+from servorepro.jobserver import run
 
-snakemake = globals()["snakemake"]
+snakemake = globals()["snakemake"]  # injected by Snakemake's script directive
 
-catalog = load_catalog(snakemake.input.catalog)
-checks = {name: Path(snakemake.input[name]) for name in snakemake.params.targets}
-references = {}
-for path in snakemake.input.references:
-    ref = load_reference(path)
-    references[ref.doc] = ref
-ledger = build_ledger(catalog, checks, references)
-write_ledger(ledger, render_markdown(ledger, catalog, checks, references),
-             Path(snakemake.output.csv), Path(snakemake.output.md))
-write_report_pages(ledger, catalog, load_documents(snakemake.input.catalog), checks,
-                   references, Path(snakemake.output.front).parent)
-Path(snakemake.log[0]).write_text(ledger["outcome"].value_counts().to_string() + "\n")
+sys.exit(run({
+    "kind": "ledger",
+    "rule": snakemake.rule,
+    "log": snakemake.log[0],
+    "catalog": snakemake.input.catalog,
+    "checks": {name: snakemake.input[name] for name in snakemake.params.targets},
+    "references": list(snakemake.input.references),
+    "outputs": {k: snakemake.output[k] for k in ("csv", "md", "front")},
+}))
