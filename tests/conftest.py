@@ -70,3 +70,18 @@ def pytest_collection_modifyitems(config, items):
     for item in items:
         if item.module.__name__.rsplit(".", 1)[-1] in PRODUCTION_MODULES:
             item.add_marker(pytest.mark.production)
+
+
+@pytest.fixture
+def own_logging():
+    """jobs.execute configures the root logger as a job's process would: restore it."""
+    import logging
+
+    root = logging.getLogger()
+    saved = (root.handlers[:], root.level)
+    yield
+    for handler in root.handlers:
+        if handler not in saved[0]:
+            handler.close()
+    root.handlers[:], root.level = saved
+    logging.captureWarnings(False)

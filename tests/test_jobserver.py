@@ -165,21 +165,6 @@ def test_server_ends_with_its_run(tmp_path):
     assert "ready" in (tmp_path / "server.log").read_text()
 
 
-@pytest.fixture
-def own_logging():
-    """jobs.execute configures the root logger as a job's process would: restore it."""
-    import logging
-
-    root = logging.getLogger()
-    saved = (root.handlers[:], root.level)
-    yield
-    for handler in root.handlers:
-        if handler not in saved[0]:
-            handler.close()
-    root.handlers[:], root.level = saved
-    logging.captureWarnings(False)
-
-
 def test_check_job_fails_on_an_incomplete_check_file(tmp_path, own_logging):
     from servorepro import jobs
     from servorepro.reference import CHECK_COLUMNS
@@ -198,5 +183,5 @@ def test_check_job_fails_on_an_incomplete_check_file(tmp_path, own_logging):
 def test_unknown_job_kind_is_refused(tmp_path, own_logging):
     from servorepro import jobs
 
-    with pytest.raises(ValueError, match="allowed: \\['target', 'step', 'ledger', 'check'\\]"):
+    with pytest.raises(ValueError, match=r"unknown; allowed: \['target', 'step', .*'gather'\]"):
         jobs.execute({"kind": "report", "rule": "x", "log": str(tmp_path / "x.log")})

@@ -12,22 +12,35 @@ import pandas as pd
 import pytest
 import yaml
 
+from servorepro import jobs
 from servorepro.hydraulic import analysis
 from servorepro.paths import REPO_ROOT
 
 GRID = {"tau": [0.3, 0.8], "C_L": [0.25, 1.0], "R_f": [0.0, 0.4, 1.0]}
 
 
-def test_chunks_gather_to_the_unchunked_sweep(config):
+def test_chunks_gather_to_the_unchunked_sweep(config, tmp_path, own_logging):
+    """Through the gather rule's job (servorepro.jobs), from CSV chunks as the rule has."""
     settings = config["hydraulic"]
     fast = {k: settings["fast"][k] for k in settings["fast"]}
     whole = analysis.sweep(**GRID, fast=fast)
-    parts = [analysis.sweep(**GRID, fast=fast, chunk=(i, 4)) for i in range(4)]
-    gathered = pd.concat(parts, ignore_index=True).sort_values("case", kind="stable")
+    chunks = []
+    for i in range(4):
+        chunks.append(tmp_path / f"chunk{i}.csv")
+        analysis.sweep(**GRID, fast=fast, chunk=(i, 4)).to_csv(chunks[i], index=False)
+    request = {"kind": "gather", "rule": "gather", "log": str(tmp_path / "gather.log"),
+               "chunks": [str(c) for c in chunks], "sort_by": "case",
+               "output": str(tmp_path / "sweep.csv")}
+    jobs.execute(request)
+    gathered = pd.read_csv(tmp_path / "sweep.csv")
     assert sorted(gathered["case"]) == list(range(len(whole)))
-    pd.testing.assert_frame_equal(gathered.reset_index(drop=True), whole, check_exact=False,
-                                  rtol=1e-12, atol=0)
+    whole.to_csv(tmp_path / "whole.csv", index=False)
+    pd.testing.assert_frame_equal(gathered, pd.read_csv(tmp_path / "whole.csv"),
+                                  check_exact=False, rtol=1e-12, atol=0)
     assert np.all(np.isfinite(whole["G"]))
+    request["chunks"].append(str(chunks[0]))  # a chunk twice: the cases overlap
+    with pytest.raises(ValueError, match="chunks overlap"):
+        jobs.execute(request)
 
 
 @pytest.mark.parametrize("chunk", [(2, 2), (-1, 3), (0, 0)])

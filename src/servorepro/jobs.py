@@ -13,7 +13,9 @@ job's log file), and what its kind needs:
 - ``"ledger"``: ``catalog``, ``checks`` (target -> check file), ``references`` (files) and
   ``outputs`` (``csv``, ``md``, ``front``: the ledger files and the report's front page);
 - ``"check"``: ``checks`` and ``references``; it fails (exit status 1) when an entry's
-  outcome differs from what its reference file expects.
+  outcome differs from what its reference file expects;
+- ``"gather"``: ``chunks`` (CSV files of a scattered step), ``sort_by`` (a key column,
+  unique over all chunks) and ``output`` (the gathered CSV).
 """
 
 from __future__ import annotations
@@ -26,7 +28,7 @@ from typing import Any
 
 Request = dict[str, Any]
 
-KINDS = ("target", "step", "ledger", "check")
+KINDS = ("target", "step", "ledger", "check", "gather")
 
 BLAS_THREAD_VARS = ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS")
 
@@ -119,7 +121,8 @@ def execute(request: Request) -> None:
         raise ValueError(f"job kind '{kind}' unknown; allowed: {list(KINDS)}")
     setup_logging(request["rule"], request["log"])
     try:
-        {"target": _target, "step": _step, "ledger": _ledger, "check": _check}[kind](request)
+        {"target": _target, "step": _step, "ledger": _ledger, "check": _check,
+         "gather": _gather}[kind](request)
     except Exception:
         logging.exception("%s %s failed", kind, request["rule"])
         raise
@@ -179,3 +182,18 @@ def _check(request: Request) -> None:
                       report)
         raise SystemExit(1)
     logging.info("all entries as expected (%d targets)", len(checks))
+
+
+def _gather(request: Request) -> None:
+    import pandas as pd
+
+    from .fileio import atomic_path
+
+    key = request["sort_by"]
+    frames = [pd.read_csv(path) for path in request["chunks"]]
+    gathered = pd.concat(frames, ignore_index=True).sort_values(key, kind="stable")
+    if gathered[key].duplicated().any():
+        raise ValueError(f"chunks overlap: duplicate '{key}' values")
+    with atomic_path(Path(request["output"])) as tmp:
+        gathered.to_csv(tmp, index=False)
+    logging.info("%d chunks, %d rows", len(frames), len(gathered))

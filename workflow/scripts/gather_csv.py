@@ -1,18 +1,17 @@
-"""Snakemake script: gather scattered CSV chunks into one file, sorted by a key column."""
+"""Snakemake script: gather scattered CSV chunks into one file, sorted by a key column
+(servorepro.jobs, served by the run's job server when there is one)."""
 
-from pathlib import Path
+import sys
 
-import pandas as pd
+from servorepro.jobserver import run
 
-from servorepro.fileio import atomic_path
+snakemake = globals()["snakemake"]  # injected by Snakemake's script directive
 
-snakemake = globals()["snakemake"]
-
-frames = [pd.read_csv(path) for path in snakemake.input.chunks]
-gathered = pd.concat(frames, ignore_index=True).sort_values(snakemake.params.sort_by,
-                                                            kind="stable")
-if gathered[snakemake.params.sort_by].duplicated().any():
-    raise ValueError(f"chunks overlap: duplicate '{snakemake.params.sort_by}' values")
-with atomic_path(Path(snakemake.output[0])) as tmp:
-    gathered.to_csv(tmp, index=False)
-Path(snakemake.log[0]).write_text(f"{len(frames)} chunks, {len(gathered)} rows\n")
+sys.exit(run({
+    "kind": "gather",
+    "rule": snakemake.rule,
+    "log": snakemake.log[0],
+    "chunks": list(snakemake.input.chunks),
+    "sort_by": snakemake.params.sort_by,
+    "output": snakemake.output[0],
+}))
