@@ -16,6 +16,7 @@ when the driving velocity reverses and regained when the play is used up.
 
 from __future__ import annotations
 
+from bisect import bisect_right
 from collections.abc import Callable
 from dataclasses import dataclass, replace
 from typing import Any
@@ -620,7 +621,7 @@ def is_period_one(KM: float, T1: float, b: float, h: float, L: float, A: float,
     P = 2 * np.pi / omega
     loop = RelayBacklashLoop(KM, T1, b, h, L, r=lambda t: A * np.sin(omega * t))
     t_end = (n_transient + n_check) * P
-    traj = loop.simulate(0.0, 0.0, t_end)
+    traj = loop.simulate(0.0, 0.0, t_end, dense_output=False)
     t = np.array([te for te, name, _, _ in traj.events if name.startswith("relay")])
     t = t[t >= n_transient * P]
     if t.size != 2 * n_check:
@@ -709,6 +710,20 @@ def _evaluator(traj: Trajectory) -> Callable[[np.ndarray | float], np.ndarray]:
     return evaluate
 
 
+def _abs_position(traj: Trajectory) -> Callable[[float], float]:
+    """``|z(t)|`` at one time: the segment and the dense-output call of
+    :func:`_evaluator` without its array handling (the same value, less overhead)."""
+    segments = traj.segments
+    starts = [s[0] for s in segments]
+    last = len(segments) - 1
+
+    def absz(t: float) -> float:
+        t0, t1, dense, _ = segments[min(max(bisect_right(starts, t) - 1, 0), last)]
+        return abs(float(dense(min(max(t, t0), t1))[0]))
+
+    return absz
+
+
 def cycle_approach(KM: float, T1: float, b: float, h: float, L: float, start: float,
                    t_end: float, n_grid: int = 200) -> CycleApproach:
     """Simulate the self-oscillating loop (``r = 0``) from rest at ``z = theta = start``
@@ -750,15 +765,12 @@ def cycle_approach(KM: float, T1: float, b: float, h: float, L: float, start: fl
     traj = RelayBacklashLoop(KM, T1, b, h, L).simulate(start, start, t_end)
     t_sw = np.array([t for t, name, _, _ in traj.events if name.startswith("relay")])
     edges = np.concatenate([[0.0], t_sw, [traj.t_end]])
-    evaluate = _evaluator(traj)
-
-    def absz(t: float) -> float:
-        return float(abs(evaluate(t)[0, 0]))
-
+    absz = _abs_position(traj)
+    # the grids of all half cycles in one dense-output pass (values point by point)
+    grids = np.linspace(edges[:-2], edges[1:-1], n_grid, axis=1)
+    z_grids = np.abs(_evaluator(traj)(grids.ravel())[0]).reshape(grids.shape)
     peaks = []
-    for t0, t1 in zip(edges[:-2], edges[1:-1], strict=True):
-        tg = np.linspace(t0, t1, n_grid)
-        zg = np.abs(evaluate(tg)[0])
+    for tg, zg in zip(grids, z_grids, strict=True):
         i = int(np.argmax(zg))
         if 0 < i < n_grid - 1:  # refine the interior maximum on the dense output
             opt = minimize_scalar(lambda t: -absz(t), bounds=(tg[i - 1], tg[i + 1]),
@@ -853,7 +865,8 @@ def stop_onset(u: float, f_lo: float, f_hi: float, n_bisect: int = 8,
     def sticks(f: float) -> bool:
         loop = ServoLoop([[0.0, 1.0], [0.0, -1.0]], [0.0, 1.0], lambda t: np.sin(u * t),
                          iv=1, Ff=f)
-        traj = loop.simulate([0.0, 0.0], n_periods * P, max_step=P / 20, **SIM)
+        traj = loop.simulate([0.0, 0.0], n_periods * P, max_step=P / 20, dense_output=False,
+                             **SIM)
         return stuck_fraction(traj, (n_periods - 4) * P) > 1e-9
 
     if sticks(f_lo) or not sticks(f_hi):

@@ -436,8 +436,8 @@ def switching_times(traj: Trajectory, upward: bool | None = None) -> np.ndarray:
 
 
 def relay_delay_response(servo: RelayDeadTime, A: float, omega: float, x0: ArrayLike,
-                         t_end: float, rtol: float = 1e-10, atol: float = 1e-12
-                         ) -> tuple[Trajectory, np.ndarray]:
+                         t_end: float, rtol: float = 1e-10, atol: float = 1e-12,
+                         dense_output: bool = True) -> tuple[Trajectory, np.ndarray]:
     """Event-driven response of the Part B relay servo to ``r = A sin(omega t)``.
 
     Parameters
@@ -454,6 +454,9 @@ def relay_delay_response(servo: RelayDeadTime, A: float, omega: float, x0: Array
         End of the run [s].
     rtol, atol : float
         Integrator tolerances.
+    dense_output : bool
+        Keep the dense output (for ``Trajectory.evaluate``); the events are the same
+        without it.
 
     Returns
     -------
@@ -462,7 +465,7 @@ def relay_delay_response(servo: RelayDeadTime, A: float, omega: float, x0: Array
     """
     loop = relay_delay_loop(servo.KM, servo.T1, servo.L, servo.alpha,
                             lambda t: A * np.sin(omega * t))
-    traj = loop.simulate(x0, t_end, rtol=rtol, atol=atol)
+    traj = loop.simulate(x0, t_end, rtol=rtol, atol=atol, dense_output=dense_output)
     return traj, switching_times(traj, upward=True)
 
 
@@ -507,7 +510,7 @@ def locks_to_input(servo: RelayDeadTime, A: float, omega: float, t_end: float = 
     bool
         True when locked (False also when fewer than seven switchings occurred).
     """
-    _, sw = relay_delay_response(servo, A, omega, [0.0, 0.0], t_end)
+    _, sw = relay_delay_response(servo, A, omega, [0.0, 0.0], t_end, dense_output=False)
     if sw.size < 7:
         return False
     return bool(np.all(np.abs(np.diff(sw[-6:]) * omega / (2 * np.pi) - 1) < rel_tol))

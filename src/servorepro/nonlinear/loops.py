@@ -271,7 +271,8 @@ def coulomb_stuck_fraction(omega: float, zeta: float, f: float, n_periods: int =
         Stuck fraction in [0, 1].
     """
     traj = coulomb_servo_loop(zeta, f, omega).simulate(
-        [0.0, 0.0], n_periods * 2 * np.pi / omega, max_step=np.pi / omega / 25, **SIM_TOL)
+        [0.0, 0.0], n_periods * 2 * np.pi / omega, max_step=np.pi / omega / 25,
+        dense_output=False, **SIM_TOL)
     return stuck_fraction(traj, traj.t_end - n_last * 2 * np.pi / omega)
 
 
@@ -297,7 +298,8 @@ def third_order_stuck_fraction(zeta1: float, zeta2: float, f: float, omega: floa
         Stuck fraction in [0, 1].
     """
     traj = third_order_loop(zeta1, zeta2, f, omega).simulate(
-        [0.0, 0.0, 0.0], n_periods * 2 * np.pi / omega, max_step=np.pi / omega / 25, **SIM_TOL)
+        [0.0, 0.0, 0.0], n_periods * 2 * np.pi / omega, max_step=np.pi / omega / 25,
+        dense_output=False, **SIM_TOL)
     return stuck_fraction(traj, traj.t_end - n_last * 2 * np.pi / omega)
 
 
@@ -320,7 +322,8 @@ def simulated_self_oscillation(servo: RelayServo, n_periods: int = 12) -> tuple[
     """
     guess = servo.self_oscillation()
     traj = relay_servo_loop(servo).simulate([-servo.h / 2, 0.0], n_periods * 2 * guess.T,
-                                            relay0=1, max_step=guess.T / 25, **SIM_TOL)
+                                            relay0=1, max_step=guess.T / 25,
+                                            dense_output=False, **SIM_TOL)
     sw = traj.event_times("relay+")
     up = upward_crossings(traj)
     t_up = up[up > sw[-2]][0]
@@ -354,7 +357,7 @@ def relay_period_deviation(servo: RelayServo, A: float, omega: float, n_periods:
     """
     loop = relay_servo_loop(servo, A, omega, 0.0)
     traj = loop.simulate([0.0, 0.0], n_periods * 2 * np.pi / omega, relay0=1,
-                         max_step=np.pi / omega / 25, **SIM_TOL)
+                         max_step=np.pi / omega / 25, dense_output=False, **SIM_TOL)
     sw = traj.event_times("relay+")
     sw = sw[sw > traj.t_end / 2]
     if sw.size < 2:   # no periodic switching at all in the second half
@@ -390,7 +393,8 @@ def relay_forced_deviation(servo: RelayServo, A: float, omega: float, n_half: in
     fo = servo.forced(A, omega)
     loop = relay_servo_loop(servo, A, omega, fo.phi1)
     x0 = [float(fo.theta(0.0)) * perturb, float(fo.velocity(0.0))]
-    traj = loop.simulate(x0, n_half * fo.T, relay0=1, max_step=fo.T / 25, **SIM_TOL)
+    traj = loop.simulate(x0, n_half * fo.T, relay0=1, max_step=fo.T / 25,
+                         dense_output=False, **SIM_TOL)
     sw = traj.event_times("relay+")
     phase_err = abs(wrap_angle(omega * sw[-1]))
     period_err = abs(omega * (sw[-1] - sw[-2]) - 2 * np.pi)

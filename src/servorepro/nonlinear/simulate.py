@@ -119,7 +119,8 @@ class HybridSystem(Protocol):
 
 @dataclass
 class Trajectory:
-    """Piecewise dense solution: segments ``(t0, t1, dense, mode)`` and the events."""
+    """Piecewise dense solution: segments ``(t0, t1, dense, mode)`` (``dense`` is None in a
+    run without dense output) and the events."""
 
     segments: list[tuple[float, float, Any, Any]] = field(default_factory=list)
     events: list[tuple[float, str, Any, Any]] = field(default_factory=list)
@@ -169,6 +170,9 @@ class Trajectory:
         numpy.ndarray
             States, shape (n_state, m) (m = 1 for a scalar ``t``).
         """
+        if any(s[2] is None for s in self.segments):
+            raise ValueError("Trajectory.evaluate: simulated without dense output "
+                             "(simulate_hybrid(..., dense_output=False))")
         t = np.atleast_1d(np.asarray(t, dtype=float))
         starts = np.array([s[0] for s in self.segments])
         idx = np.clip(np.searchsorted(starts, t, side="right") - 1, 0, len(starts) - 1)
@@ -218,7 +222,7 @@ class _Constant:
 def simulate_hybrid(system: HybridSystem, x0: Sequence[float], mode0: Any, t_end: float,
                     t0: float = 0.0, rtol: float = 1e-10, atol: float = 1e-12,
                     max_step: float = np.inf, method: str = "DOP853",
-                    max_events: int = 100_000) -> Trajectory:
+                    max_events: int = 100_000, dense_output: bool = True) -> Trajectory:
     """Integrate a hybrid system from ``t0`` to ``t_end``, handling every event exactly.
 
     Each segment is one ``solve_ivp`` call with terminal guards; at the first guard that
@@ -245,6 +249,10 @@ def simulate_hybrid(system: HybridSystem, x0: Sequence[float], mode0: Any, t_end
         ``solve_ivp`` method (one with dense output).
     max_events : int
         Largest number of events before the run is refused.
+    dense_output : bool
+        Keep the dense output of every segment (needed by :meth:`Trajectory.evaluate`).
+        Without it the segments hold ``None``; the steps, events and segment times are the
+        same (the event location builds the interpolant of the step it needs either way).
 
     Returns
     -------
@@ -274,8 +282,8 @@ def simulate_hybrid(system: HybridSystem, x0: Sequence[float], mode0: Any, t_end
             events.append(ev)
         if t_stop > t:
             sol = solve_ivp(system.rhs, (t, t_stop), x, method=method, rtol=rtol, atol=atol,
-                            max_step=max_step, events=events or None, dense_output=True,
-                            args=(mode,))
+                            max_step=max_step, events=events or None,
+                            dense_output=dense_output, args=(mode,))
             if sol.status == -1:
                 raise RuntimeError(f"simulate_hybrid: solver failed at t={t:.6g} in mode "
                                    f"{mode}: {sol.message}")

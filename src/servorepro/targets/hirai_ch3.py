@@ -843,7 +843,8 @@ def _fig3_16_simulated(s: dict[str, Any], entries: dict[str, Any]
     at = entries["ch3_fig3_16_sim_stagnating_selfosc_a04"]["at"]
     sv = _servo(s, at["alpha"])
     w_b7 = sv.stagnating_self_oscillation()
-    _, sw = relay_delay_response(sv, 0.0, 1.0, [at["theta0"], 0.0], at["t_end"])
+    _, sw = relay_delay_response(sv, 0.0, 1.0, [at["theta0"], 0.0], at["t_end"],
+                                 dense_output=False)
     obtained["ch3_fig3_16_sim_stagnating_selfosc_a04"] = abs(switching_frequency(sw) / w_b7 - 1)
     return obtained, {"ch3_fig3_16_sim_high_locks_below_published": note}
 
@@ -1051,7 +1052,8 @@ def _fig3_20_value(eid: str, at: dict[str, Any], s: dict[str, Any]) -> Any:
 
 def _dwells(sv: dt.RelayDeadTime, A: float, omega: float) -> bool:
     """Whether the simulated response from rest dwells (friction-stuck) after 4 s of 6."""
-    return dwells_after(relay_delay_response(sv, A, omega, [0.0, 0.0], 6.0)[0], 4.0)
+    return dwells_after(relay_delay_response(sv, A, omega, [0.0, 0.0], 6.0,
+                                             dense_output=False)[0], 4.0)
 
 
 @target("hirai_fig3_21", entries=True)
@@ -1117,7 +1119,7 @@ def _simulated_self_frequency(s: dict[str, Any], at: dict[str, Any]) -> float:
     """Switching frequency [rad/s] of the relay simulation with ``A = 0`` at ``at.alpha``
     (dead time of the config's relay), from ``theta = at.theta0`` over ``at.t_end`` s."""
     _, sw = relay_delay_response(_servo(s, at["alpha"]), 0.0, 1.0, [at["theta0"], 0.0],
-                                 at["t_end"])
+                                 at["t_end"], dense_output=False)
     return switching_frequency(sw)
 
 

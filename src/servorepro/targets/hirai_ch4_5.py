@@ -948,7 +948,8 @@ def compute_fig5_5(prm: fb.InertialBacklash, p: dict[str, Any]) -> LimitCycle:
         ev = fb.phase_plane_trajectory(prm, x0, p["tau_max"])[1]
         stops[x0] = ev[ev.event == "stop"]
     # independent check: numerical integration of the same hybrid model, same start
-    traj = sim.InertialBacklashLoop(prm).simulate(p["theta_L0"], p["tau_sim"])
+    traj = sim.InertialBacklashLoop(prm).simulate(p["theta_L0"], p["tau_sim"],
+                                                  dense_output=False)
     return LimitCycle(stops, traj.event_times("stop"))
 
 
