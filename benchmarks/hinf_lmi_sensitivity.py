@@ -15,9 +15,13 @@ of
   figures that analyse the controller beyond its norm depend on.
 
 A spread far above ``eps`` means that such a quantity is not determined by the design
-method but by the last bits of the solver's input. Usage::
+method but by the last bits of the solver's input. Each design is run with every
+``--controllers`` choice of :func:`~servorepro.hinf.lmi_synthesis` (``conditioned``, the
+default, and ``well_posed``), and the COMPleib plants of ``--plants`` likewise. A failed
+synthesis is printed as such (and counted). Usage::
 
     python benchmarks/hinf_lmi_sensitivity.py [--seeds 5] [--eps 1e-16]
+        [--controllers conditioned,well_posed] [--plants HE1,AC7]
 """
 
 from __future__ import annotations
@@ -36,6 +40,7 @@ from cvxpy.reductions.solvers.conic_solvers import clarabel_conif  # noqa: E402
 from record import record  # noqa: E402  (benchmarks/record.py, this folder)
 
 from servorepro import railway as rw  # noqa: E402
+from servorepro.hinf import compleib as cl  # noqa: E402
 from servorepro.hinf import lmi_synthesis  # noqa: E402
 from servorepro.pipeline import load_config  # noqa: E402
 
@@ -67,35 +72,74 @@ def _summary(res) -> tuple[float, float, float, float]:
             float(poles.real.max()))
 
 
+def _designs(cfg: dict, plants: list[str], railway: bool):
+    """(label, plant, nmeas, ncon, backoff): the railway designs, then COMPleib plants."""
+    veh = rw.VehicleParameters(**cfg["vehicle"])
+    weights = rw.Weights.from_config(cfg["weights"])
+    backoff = float(cfg["backoff"])
+    cases = [(f"table2 t{t}", t, float(cfg["design_gamma"][f"type{t}"])) for t in (1, 2, 3, 4)]
+    f7 = cfg["sampling"]["fig7"]
+    cases.append(("fig7 1ms", int(f7["type"]), float(f7["gamma_1ms"])))
+    for label, ctype, g in cases if railway else ():
+        gp = rw.generalized_plant(veh, ctype, g, weights)
+        yield f"{label} (gamma {g:.4g})", gp.system, gp.nmeas, gp.ncon, backoff
+    for name in plants:
+        b = cl.load_compleib(name)
+        yield name, b.plant, b.nmeas, b.ncon, 1.01
+
+
+def _run(plant, nmeas, ncon, backoff, controller):
+    try:
+        return _summary(lmi_synthesis(plant, nmeas, ncon, backoff=backoff,
+                                      controller=controller))
+    except Exception as exc:  # noqa: BLE001  (a failure is a result here)
+        return f"failed: {str(exc)[:60]}"
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--seeds", type=int, default=5)
     ap.add_argument("--eps", type=float, default=1e-16)
+    ap.add_argument("--controllers", default="conditioned,well_posed")
+    ap.add_argument("--plants", default="HE1,AC7,NN4,EB1")
+    ap.add_argument("--no-railway", action="store_true")
     args = ap.parse_args()
     warnings.simplefilter("ignore")
     cfg = load_config()["railway"]
-    veh = rw.VehicleParameters(**cfg["vehicle"])
-    weights = rw.Weights.from_config(cfg["weights"])
-    backoff = float(cfg["backoff"])
-    designs = [(f"table2 t{t}", t, float(cfg["design_gamma"][f"type{t}"])) for t in (1, 2, 3, 4)]
-    f7 = cfg["sampling"]["fig7"]
-    designs.append(("fig7 1ms", int(f7["type"]), float(f7["gamma_1ms"])))
-    print(f"{'design':>10} {'seed':>4} {'gamma_opt rel':>13} {'achieved rel':>12} "
-          f"{'fastest pole':>12} {'abscissa':>10}")
-    for label, ctype, g in designs:
-        gp = rw.generalized_plant(veh, ctype, g, weights)
-        ref = _summary(lmi_synthesis(gp.system, gp.nmeas, gp.ncon, backoff=backoff))
-        print(f"{label:>10} {'none':>4} {0.0:13.2e} {0.0:12.2e} {ref[2]:12.5g} {ref[3]:10.3g}")
-        spread = 0.0
-        for seed in range(1, args.seeds + 1):
-            with perturbed(args.eps, seed):
-                out = _summary(lmi_synthesis(gp.system, gp.nmeas, gp.ncon, backoff=backoff))
-            d_opt, d_ach = out[0] / ref[0] - 1.0, out[1] / ref[1] - 1.0
-            spread = max(spread, abs(d_ach))
-            print(f"{label:>10} {seed:4d} {d_opt:+13.2e} {d_ach:+12.2e} {out[2]:12.5g} "
-                  f"{out[3]:10.3g}", flush=True)
-        record(f"{label} (gamma {g:.4g}): largest relative change of the achieved norm under "
-               f"{args.eps:g} relative perturbations of the LMI data", spread, unit="")
+    plants = [p for p in args.plants.split(",") if p]
+    print(f"{'design':>22} {'controller':>11} {'seed':>4} {'gamma_opt rel':>13} "
+          f"{'achieved rel':>12} {'fastest pole':>12} {'abscissa':>10}")
+    for label, plant, nmeas, ncon, backoff in _designs(cfg, plants, not args.no_railway):
+        for ctrl in args.controllers.split(","):
+            ref = _run(plant, nmeas, ncon, backoff, ctrl)
+            if isinstance(ref, str):
+                print(f"{label:>22} {ctrl:>11} {'none':>4} {ref}")
+                continue
+            print(f"{label:>22} {ctrl:>11} {'none':>4} {0.0:13.2e} {0.0:12.2e} "
+                  f"{ref[2]:12.5g} {ref[3]:10.3g}")
+            spread, pole_ratio, flips, failures = 0.0, 1.0, 0, 0
+            for seed in range(1, args.seeds + 1):
+                with perturbed(args.eps, seed):
+                    out = _run(plant, nmeas, ncon, backoff, ctrl)
+                if isinstance(out, str):
+                    failures += 1
+                    print(f"{label:>22} {ctrl:>11} {seed:4d} {out}", flush=True)
+                    continue
+                d_opt, d_ach = out[0] / ref[0] - 1.0, out[1] / ref[1] - 1.0
+                spread = max(spread, abs(d_ach))
+                pole_ratio = max(pole_ratio, out[2] / ref[2], ref[2] / out[2])
+                flips += int((out[3] < 0) != (ref[3] < 0))
+                print(f"{label:>22} {ctrl:>11} {seed:4d} {d_opt:+13.2e} {d_ach:+12.2e} "
+                      f"{out[2]:12.5g} {out[3]:10.3g}", flush=True)
+            print(f"{label:>22} {ctrl:>11} summary: achieved spread {spread:.2e}, fastest-pole "
+                  f"ratio {pole_ratio:.4g}, stability flips {flips}, failures {failures} "
+                  f"of {args.seeds}")
+            what = f"under {args.eps:g} relative perturbations of the LMI data ({ctrl})"
+            record(f"{label}: largest relative change of the achieved norm {what}", spread,
+                   unit="")
+            record(f"{label}: largest ratio of the fastest controller pole {what}",
+                   pole_ratio, unit="")
+            record(f"{label}: controller stability flips {what}", flips, unit="")
 
 
 if __name__ == "__main__":

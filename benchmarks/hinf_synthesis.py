@@ -12,6 +12,8 @@ weights) this measures, in the same run and alternating the methods,
 - ``lmi``: :func:`servorepro.hinf.lmi_synthesis` (scaled, projection level + conditioned
   fixed-level solve, default back-off 1.01; certified, with its retries: ``lmi_variant`` is
   the numerical path that certified, ``lmi_solves`` the number of level minimisations);
+- ``lmi_wp``: the same with ``controller="well_posed"`` (the strongly convex fixed-level
+  design, unique and continuous in the data), with its achieved norm;
 - ``hinfsyn``: ``control.hinfsyn`` (slycot sb10ad job 3), with its achieved norm recomputed.
 
 Each time is CPU time (``time.process_time``), the minimum over ``--repeats`` runs (the
@@ -113,16 +115,19 @@ def main() -> None:
 
     cols = ("plant", "n", "gamma_ref", "ric_gamma", "lmi_gamma_opt", "lmi_gamma",
             "lmi_certified", "lmi_variant", "lmi_solves", "hinfsyn_claim",
-            "hinfsyn_achieved", "cpu_riccati_s", "cpu_central_s", "cpu_lmi_s", "cpu_hinfsyn_s",
-            "lmi/riccati", "central/riccati", "hinfsyn/riccati")
+            "hinfsyn_achieved", "lmi_wp_gamma", "cpu_riccati_s", "cpu_central_s", "cpu_lmi_s",
+            "cpu_lmi_wp_s", "cpu_hinfsyn_s", "lmi/riccati", "lmi_wp/riccati", "central/riccati",
+            "hinfsyn/riccati")
     print(",".join(cols))
     ratios = []
     for name, plant, nmeas, ncon, ref, ric_plant in _plants(args.plants.split(","),
                                                             not args.no_railway):
         t, out = _alternating({
             "riccati": lambda p=ric_plant, a=nmeas, b=ncon: riccati_synthesis(p, a, b),
-            "lmi": lambda p=plant, a=nmeas, b=ncon: lmi_synthesis(p, a, b)}, args.repeats)
-        ric, lmi = out["riccati"], out["lmi"]
+            "lmi": lambda p=plant, a=nmeas, b=ncon: lmi_synthesis(p, a, b),
+            "lmi_wp": lambda p=plant, a=nmeas, b=ncon:
+                lmi_synthesis(p, a, b, controller="well_posed")}, args.repeats)
+        ric, lmi, wp = out["riccati"], out["lmi"], out["lmi_wp"]
         ok = not isinstance(ric, Exception)
         g_central = 1.01 * ric.gamma_certified if ok else 1.0
         extra, hs_out = _alternating({
@@ -142,11 +147,15 @@ def main() -> None:
                lmi.gamma if lmi_ok else "error", lmi.certified if lmi_ok else False,
                f'"{lmi.info["variant"]}"' if lmi_ok else "error",
                len(lmi.info["level_attempts"]) if lmi_ok else "", h_claim, h_ach,
-               t["riccati"], t["central"], t["lmi"], t["hinfsyn"], t["lmi"] / t["riccati"],
+               "error" if isinstance(wp, Exception) else wp.gamma,
+               t["riccati"], t["central"], t["lmi"], t["lmi_wp"], t["hinfsyn"],
+               t["lmi"] / t["riccati"], t["lmi_wp"] / t["riccati"],
                t["central"] / t["riccati"], t["hinfsyn"] / t["riccati"])
         ratios.append(t["lmi"] / t["riccati"])
         record(f"{name}: LMI design (CPU), against the checked Riccati bisection",
                t["lmi"], t["riccati"])
+        record(f"{name}: LMI design, controller well_posed (CPU), against the checked Riccati "
+               f"bisection", t["lmi_wp"], t["riccati"])
         print(",".join(_fmt(x) if isinstance(x, float) else str(x) for x in row), flush=True)
     if ratios:
         gm = math.exp(sum(math.log(r) for r in ratios) / len(ratios))

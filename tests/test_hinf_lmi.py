@@ -14,7 +14,7 @@ import warnings
 import control as ct
 import numpy as np
 import pytest
-from hinf_helpers import ab13dd, load_benchmark
+from hinf_helpers import ab13dd, load_benchmark, perturbed_lmi_data
 
 from servorepro.hinf import (
     HinfSynthesisError,
@@ -448,3 +448,37 @@ def test_rea3_is_certified_and_its_attempts_recorded() -> None:
             assert a["gamma_verified"] >= b.gamma_ref * (1 - 1e-3)
     kept = [a for a in res.info["level_attempts"] if a["consistent"]]
     assert res.info["gamma_opt"] == min(a["gamma_verified"] for a in kept)
+
+
+def _perturbed_norms(plant: ct.StateSpace, controller: str) -> tuple[float, list]:
+    """Achieved norm unperturbed, and (norm, controller abscissa) under 1e-15 perturbations."""
+    ref = lmi_synthesis(plant, 1, 1, controller=controller)
+    out = []
+    for seed in (1, 2):
+        with perturbed_lmi_data(1e-15, seed):
+            res = lmi_synthesis(plant, 1, 1, controller=controller)
+        out.append((res.gamma, float(np.linalg.eigvals(res.controller.A).real.max())))
+    return ref.gamma, out
+
+
+def test_well_posed_controller_is_continuous_in_the_data() -> None:
+    # Rounding-size perturbations of the solver's data (1e-15 relative) move the achieved
+    # norm of the well-posed design by < 1e-6 relative and keep the controller's stability;
+    # the default (conditioned) design of this plant moves by 2e-5.
+    plant = random_regular_plant(2)
+    ref = lmi_synthesis(plant, 1, 1, controller="well_posed")
+    assert ref.certified and ref.info["controller"] == "well_posed"
+    assert ref.gamma <= ref.gamma_certified * (1 + 1e-4)
+    abscissa = np.linalg.eigvals(ref.controller.A).real.max()
+    gamma0, out = _perturbed_norms(plant, "well_posed")
+    for gamma, alpha in out:
+        assert abs(gamma / gamma0 - 1.0) < 1e-6
+        assert (alpha < 0) == (abscissa < 0)
+
+
+def test_well_posed_rejects_bad_options() -> None:
+    plant = random_regular_plant(2)
+    with pytest.raises(ValueError, match="controller must be one of"):
+        lmi_synthesis(plant, 1, 1, controller="unique")
+    with pytest.raises(ValueError, match="needs backend='cvxpy'"):
+        lmi_synthesis(plant, 1, 1, controller="well_posed", backend="direct")

@@ -19,9 +19,14 @@ JE3 and NN15 stall 6.7e-3 and 5.7e-3 high without it). (2) at the design level
 ``[[X, beta I], [beta I, Y]] >= 0``, which keeps ``I - X Y`` away from singular so the
 controller reconstruction is well conditioned (at the optimum it is not: controllers with
 poles up to 1e5 rad/s). If Clarabel fails there, a plain feasibility solve is tried, then
-larger back-offs (``escalations``). Strict inequalities use an absolute ``margin``. The
-controller is rebuilt, mapped back to the original plant and its closed-loop norm is
-recomputed by :func:`~servorepro.hinf.hinf_norm`.
+larger back-offs (``escalations``). That maximiser is not unique, so which controller is
+returned is decided by rounding; ``controller="well_posed"`` instead fixes ``beta`` at
+``sqrt`` of its largest value and minimises the strongly convex
+``tr X + tr Y + rho |(X, Y, Ah, Bh, Ch, Dh)|_F^2`` in the scaled plant's coordinates (a
+unique minimiser, continuous in the data; ``benchmarks/hinf_lmi_sensitivity.py``).
+Strict inequalities use an absolute ``margin``. The controller is rebuilt, mapped back to
+the original plant and its closed-loop norm is recomputed by
+:func:`~servorepro.hinf.hinf_norm`.
 
 No solver status is taken at its word (on an AMD EPYC machine Clarabel ends
 REA3's first solve ``optimal_inaccurate`` at 30.30, 59 % below what any controller
@@ -75,6 +80,11 @@ _OK = ("optimal", "optimal_inaccurate")
 # Cap on the conditioning variable beta (eigenvalues of X Y >= beta^2): beyond ~10 the
 # reconstruction gains nothing and X, Y would only grow.
 _BETA_MAX = 10.0
+_CONTROLLERS = ("conditioned", "well_posed")
+# Weight of the squared Frobenius norms in the well-posed design (the plant is scaled, so
+# the unknowns are of order one): large enough to make the minimiser unique and
+# well-conditioned, small next to the trace terms.
+_REGULARISATION = 0.1
 
 
 def _lmi(prog: SDP, p: Partition, v: dict, gamma) -> np.ndarray:
@@ -335,7 +345,7 @@ def lmi_synthesis(plant: ct.StateSpace, nmeas: int, ncon: int, *,
                   level_method: str = "projection", escalations: int = 2,
                   refinements: int = 1, retries: bool = True, cert_rtol: float = 1e-4,
                   cert_atol: float | None = None, level_rtol: float = 1e-4,
-                  backend: str = "cvxpy") -> HinfResult:
+                  backend: str = "cvxpy", controller: str = "conditioned") -> HinfResult:
     """H∞ synthesis by the scaled change-of-variables LMI (Clarabel); certified.
 
     A result is returned only when it is **certified**: its controller, rebuilt and mapped
@@ -441,6 +451,16 @@ def lmi_synthesis(plant: ct.StateSpace, nmeas: int, ncon: int, *,
         unstable (``benchmarks/hinf_lmi_sensitivity.py``). Quantities that depend on the
         controller beyond its norm (fast poles, robustness to plant changes) are therefore
         only reproducible bit for bit, for the same data, solver build and CPU.
+    controller : {"conditioned", "well_posed"}, optional
+        How the controller is chosen at the design level. ``"conditioned"`` (default):
+        maximise ``beta`` in ``[[X, beta I], [beta I, Y]] >= 0`` (if that fails, plain
+        feasibility) -- the controller is one of many optimal ``X``, ``Y``, chosen by
+        rounding (see ``backend``). ``"well_posed"`` (``backend="cvxpy"`` only): at
+        ``beta = sqrt(beta*)`` (``beta*`` the largest conditioning at that level, an
+        optimal value), minimise the strongly convex ``tr X + tr Y + rho |(X, Y, Ah, Bh, Ch,
+        Dh)|_F^2``, whose minimiser is unique and continuous in the data; that solve must
+        end ``optimal`` (an inaccurate one fails the path, which is then retried along the
+        others). ``info["beta"]`` is the ``beta`` used.
 
     Returns
     -------
@@ -479,6 +499,11 @@ def lmi_synthesis(plant: ct.StateSpace, nmeas: int, ncon: int, *,
                              f"{', '.join(installed)}; got {solver!r}")
     if backend not in ("cvxpy", "direct"):
         raise ValueError(f"backend must be 'cvxpy' or 'direct', got {backend!r}")
+    if controller not in _CONTROLLERS:
+        raise ValueError(f"controller must be one of {', '.join(_CONTROLLERS)}; "
+                         f"got {controller!r}")
+    if controller == "well_posed" and backend != "cvxpy":
+        raise ValueError(f"controller='well_posed' needs backend='cvxpy', got {backend!r}")
     methods = ("projection", "cov", "cov_min")
     if level_method not in methods:
         raise ValueError(f"level_method must be one of {', '.join(methods)}; "
@@ -545,8 +570,12 @@ def lmi_synthesis(plant: ct.StateSpace, nmeas: int, ncon: int, *,
         """Fixed-level solve at ``lev`` in ``coords``; the controller if it certifies."""
         p = partition(coords, nmeas, ncon)
         tried.append(lev)
-        sol, beta = _fixed_level(p, lev, mrg, feedthrough, solver, opts, statuses, timings,
-                                 tag, backend)
+        if controller == "well_posed":
+            sol, beta = _well_posed(p, lev, mrg, feedthrough, solver, opts, statuses,
+                                    timings, tag)
+        else:
+            sol, beta = _fixed_level(p, lev, mrg, feedthrough, solver, opts, statuses,
+                                     timings, tag, backend)
         if sol is None:
             return {"reason": f"fixed-level solve failed at {lev:.8g}"}
         try:
@@ -588,7 +617,7 @@ def lmi_synthesis(plant: ct.StateSpace, nmeas: int, ncon: int, *,
                 "levels_tried": out["tried"], "beta": out["beta"],
                 "cond_I_minus_XY": out["cond"], "level_exceeded": False,
                 "certificate": cert, "scaling": sinfo, "solver": solver, "margin": mrg,
-                "feedthrough": feedthrough}
+                "feedthrough": feedthrough, "controller": controller}
         if source == "riccati":
             info["gamma_lower"] = gamma_lower
         return HinfResult(controller=out["k"], gamma=achieved, gamma_certified=level,
@@ -617,7 +646,10 @@ def lmi_synthesis(plant: ct.StateSpace, nmeas: int, ncon: int, *,
                 level_rtol, atol, statuses, timings, tag, backend)
             level_attempts += [{"variant": var.label, **r} for r in recs]
             if math.isfinite(lvl):
-                coords = coords_v
+                # The refined coordinates come from one of many minimisers; the well-posed
+                # design stays in the scaled plant's (a continuous function of the data).
+                if controller != "well_posed":
+                    coords = coords_v
                 if not lvl >= known:
                     known, source = lvl, "lmi"
             if method == "cov_min":
@@ -719,3 +751,30 @@ def _fixed_level(p: Partition, level: float, margin: float, feedthrough: bool, s
     if statuses[key] in _OK and sol is not None:
         return _values(feas, sol, p), 1.0
     return None, math.nan
+
+
+def _well_posed(p: Partition, level: float, margin: float, feedthrough: bool, solver: str,
+                options: dict, statuses: dict, timings: dict, tag: str
+                ) -> tuple[tuple | None, float]:
+    """Fixed-level design with a unique solution, continuous in the data.
+
+    First the largest conditioning ``b*`` at ``level`` (an optimal *value*, continuous in
+    the data even where its maximiser is not unique), then, with ``beta = sqrt(b*)``
+    strictly inside the feasible range, the strongly convex problem of
+    :func:`~servorepro.hinf.lmi_cvxpy.well_posed_problem`, which must end ``optimal``:
+    an inaccurate solve fails this path (the caller retries others).
+    """
+    cond, _ = lmi_cvxpy.fixed_level_problems(p, level, margin, _BETA_MAX, feedthrough)
+    key = f"condition{tag}"
+    statuses[key], sol, timings[key] = _solve(cond, solver, options)
+    # An inaccurate b* only places beta (the well-posed solve below must be feasible and
+    # end "optimal" with it); the controller comes from the well-posed solve alone.
+    if statuses[key] not in _OK or sol is None:
+        return None, math.nan
+    beta = math.sqrt(min(max(cond.value(sol, "b"), 1.0), _BETA_MAX))
+    prob = lmi_cvxpy.well_posed_problem(p, level, margin, beta, _REGULARISATION, feedthrough)
+    key = f"well-posed{tag}"
+    statuses[key], sol, timings[key] = _solve(prob, solver, options)
+    if statuses[key] != "optimal" or sol is None:
+        return None, math.nan
+    return _values(prob, sol, p), beta

@@ -24,7 +24,8 @@ from scipy import linalg
 
 from servorepro.hinf.plant import Partition
 
-__all__ = ["CvxpyProgram", "cov_min_problem", "fixed_level_problems", "projection_problem"]
+__all__ = ["CvxpyProgram", "cov_min_problem", "fixed_level_problems", "projection_problem",
+           "well_posed_problem"]
 
 
 class CvxpyProgram:
@@ -269,3 +270,47 @@ def fixed_level_problems(p: Partition, level: float, margin: float, beta_max: fl
     feas = cp.Problem(cp.Minimize(0), [
         lmi_level, (coupling + coupling.T) / 2 >> margin * np.eye(2 * n)])
     return CvxpyProgram(cond, {**v, "b": b}), CvxpyProgram(feas, v)
+
+
+def well_posed_problem(p: Partition, level: float, margin: float, beta: float,
+                       regularisation: float, feedthrough: bool) -> CvxpyProgram:
+    """The fixed-level design with a unique solution: strictly convex objective.
+
+    Minimise ``tr(X) + tr(Y) + rho * (|X|^2 + |Y|^2 + |Ah|^2 + |Bh|^2 + |Ch|^2 + |Dh|^2)``
+    (Frobenius norms, ``rho = regularisation``) subject to the bounded-real LMI at
+    ``level`` held by ``margin`` and ``[[X, beta I], [beta I, Y]] >= 0`` (the eigenvalues
+    of ``X Y`` at least ``beta**2``, so ``I - X Y`` is at least ``beta**2 - 1`` away from
+    singular). The objective is strongly convex in every unknown, so the minimiser is unique
+    and depends continuously on the plant data (the feasible set has an interior while
+    ``beta`` is below its largest feasible value).
+
+    Parameters
+    ----------
+    p : Partition
+        Plant blocks (``D22 = 0``), ``n`` states (scaled: the unknowns are of order one).
+    level : float
+        The design level (closed-loop H∞ bound).
+    margin : float
+        Strictness of the bounded-real LMI (absolute, in the LMI's units).
+    beta : float
+        Conditioning of the coupling constraint (``beta >= 1``).
+    regularisation : float
+        Weight ``rho > 0`` of the squared Frobenius norms.
+    feedthrough : bool
+        Whether ``Dh`` is an unknown (else zero).
+
+    Returns
+    -------
+    CvxpyProgram
+        Unknowns ``X``, ``Y``, ``Ah``, ``Bh``, ``Ch``, ``Dh``.
+    """
+    n = p.A.shape[0]
+    v = _variables(p, feedthrough)
+    x, y = v["X"], v["Y"]
+    cpl = cp.bmat([[x, beta * np.eye(n)], [beta * np.eye(n), y]])
+    unknowns = [u for u in v.values() if isinstance(u, cp.Variable)]
+    objective = cp.trace(x) + cp.trace(y) + regularisation * sum(
+        cp.sum_squares(u) for u in unknowns)
+    cons = [_lmi(p, *v.values(), level) << -margin * np.eye(_size(p)),
+            (cpl + cpl.T) / 2 >> 0]
+    return CvxpyProgram(cp.Problem(cp.Minimize(objective), cons), v)
