@@ -1048,6 +1048,13 @@ entries:
   explanation: 'The as-printed type-4 controller at gamma = 40 (LMI at 1.01 x optimum) has alpha_Km = +1.10e4 1/s:
     an unstable controller (flagged red in the Table 2 figure, column ''controller''). Its closed loop is stable
     (alpha_cm = -5.4e-7). The regularised Riccati variant''s central controller is stable (-7.0e-4).'
+  note: >-
+    Rounding-decided: the type-4 LMI solution at the design level is not unique and the default
+    controller stage picks one by rounding (1e-16 relative perturbations of the solver data
+    change the Fig. 9 checks in 7 of 10 seeds, benchmarks/hinf_lmi_sensitivity.py), so this
+    outcome may differ on another machine. A strictly convex controller stage that those
+    perturbations do not move (hinf.lmi_synthesis(controller='well_posed'), not yet the default:
+    it needs a larger back-off on type 2) gives a stable type-4 controller (True).
 - id: table2.type4_alpha_km
   target: railway_table2
   quantity: alpha_Km of the as-printed type-4 controller at gamma = 40 [1/s] (reported; >= 0 flags an unstable controller)
@@ -1057,6 +1064,14 @@ entries:
   source:
     where: 'issue 17: the unstable LMI type-4 controller in Table 2 must be flagged'
   kind: derived
+  note: >-
+    Rounding-decided: the type-4 LMI solution at the design level is not unique and the default
+    controller stage picks one by rounding (1e-16 relative perturbations of the solver data
+    change the Fig. 9 checks in 7 of 10 seeds, benchmarks/hinf_lmi_sensitivity.py), so this
+    outcome may differ on another machine. A strictly convex controller stage that those
+    perturbations do not move (hinf.lmi_synthesis(controller='well_posed'), not yet the default:
+    it needs a larger back-off on type 2) gives alpha_Km about -0.019 (stable), which fails this
+    entry.
 - id: fig7.type4_5ms_min_gamma
   target: railway_fig7
   quantity: smallest γ (sweep grid) above which the type-4 loop with the controller discretised at 5 ms (Tustin
@@ -1310,6 +1325,13 @@ entries:
   explanation: 'With the as-printed (LMI) controller alpha_cm on mass ratio 0.6-1.66 runs from -3.8e-4 to +0.29
     (30.2 kg design) and -4.5e-4 to +0.25 (50.2 kg): the loop is unstable over much of the range (fig8). The old
     pass came from the pole pinned at -d_x2/sqrt(2) by the y3 noise (fig9.variant_m30_2_flat_spread).'
+  note: >-
+    Rounding-decided: the type-4 LMI solution at the design level is not unique and the default
+    controller stage picks one by rounding (1e-16 relative perturbations of the solver data
+    change the Fig. 9 checks in 7 of 10 seeds, benchmarks/hinf_lmi_sensitivity.py), so this
+    outcome may differ on another machine. A strictly convex controller stage that those
+    perturbations do not move (hinf.lmi_synthesis(controller='well_posed'), not yet the default:
+    it needs a larger back-off on type 2) gives a spread of 8e-7 (the claim would pass).
 - id: fig9.m50_2_flat_spread
   target: railway_fig9
   quantity: the same for the 50.2 kg design
@@ -1325,6 +1347,13 @@ entries:
   explanation: 'With the as-printed (LMI) controller alpha_cm on mass ratio 0.6-1.66 runs from -3.8e-4 to +0.29
     (30.2 kg design) and -4.5e-4 to +0.25 (50.2 kg): the loop is unstable over much of the range (fig8). The old
     pass came from the pole pinned at -d_x2/sqrt(2) by the y3 noise (fig9.variant_m30_2_flat_spread).'
+  note: >-
+    Rounding-decided: the type-4 LMI solution at the design level is not unique and the default
+    controller stage picks one by rounding (1e-16 relative perturbations of the solver data
+    change the Fig. 9 checks in 7 of 10 seeds, benchmarks/hinf_lmi_sensitivity.py), so this
+    outcome may differ on another machine. A strictly convex controller stage that those
+    perturbations do not move (hinf.lmi_synthesis(controller='well_posed'), not yet the default:
+    it needs a larger back-off on type 2) gives a spread of 1.8e-6 (the claim would pass).
 - id: fig9.m30_2_lower_limit_ratio
   target: railway_fig9
   quantity: mass ratio below which the 30.2 kg design loses stability ('rapidly unstable below about 60 %')
@@ -1351,8 +1380,16 @@ entries:
   source:
     where: 'spec 004 §Figures: loss of stability near m2 = 8.69 kg is structural'
   kind: derived
-  note: 'depends on which near-optimal controller the LMI solver returns: the second certified controller of
-    the same problem and level gives 23.2 kg (fig9.lmi_other_controller_*, fig10.lmi_other_controller_same_stability)'
+  note: >-
+    depends on which near-optimal controller the LMI solver returns: the second certified
+    controller of the same problem and level gives 23.2 kg (fig9.lmi_other_controller_*,
+    fig10.lmi_other_controller_same_stability). Rounding-decided: the type-4 LMI solution at the
+    design level is not unique and the default controller stage picks one by rounding (1e-16
+    relative perturbations of the solver data change the Fig. 9 checks in 7 of 10 seeds,
+    benchmarks/hinf_lmi_sensitivity.py), so this outcome may differ on another machine. A
+    strictly convex controller stage that those perturbations do not move
+    (hinf.lmi_synthesis(controller='well_posed'), not yet the default: it needs a larger back-off
+    on type 2) gives 8.6908 kg, the same value.
 - id: fig9.m30_2_upper_limit_ratio
   target: railway_fig9
   quantity: 'upper mass-ratio stability limit of the as-printed 30.2 kg design (I fixed): must cover the experimental
@@ -1368,6 +1405,14 @@ entries:
   expect: discrepancy
   explanation: 'the as-printed (LMI) 30.2 kg design loses stability at a mass ratio of 1.065 (32.2 kg): the loops
     at 40.2 and 50.2 kg are unstable (fig8.all_stable). The regularised Riccati variant is stable to 3.75 (fig9.variant_m30_2_upper_limit_ratio).'
+  note: >-
+    Rounding-decided: the type-4 LMI solution at the design level is not unique and the default
+    controller stage picks one by rounding (1e-16 relative perturbations of the solver data
+    change the Fig. 9 checks in 7 of 10 seeds, benchmarks/hinf_lmi_sensitivity.py), so this
+    outcome may differ on another machine. A strictly convex controller stage that those
+    perturbations do not move (hinf.lmi_synthesis(controller='well_posed'), not yet the default:
+    it needs a larger back-off on type 2) gives stability up to the grid's end, ratio 10 (the
+    claim would pass).
 - id: fig9.m50_2_lower_limit_ratio
   target: railway_fig9
   quantity: lower mass-ratio stability limit of the 50.2 kg design
@@ -1384,6 +1429,13 @@ entries:
     at 40.2 and 30.2 kg; the printed about 60 % is not reproduced (the regularised variant: 0.220)'
   tolerance:
     abs: 0.1
+  note: >-
+    Rounding-decided: the type-4 LMI solution at the design level is not unique and the default
+    controller stage picks one by rounding (1e-16 relative perturbations of the solver data
+    change the Fig. 9 checks in 7 of 10 seeds, benchmarks/hinf_lmi_sensitivity.py), so this
+    outcome may differ on another machine. A strictly convex controller stage that those
+    perturbations do not move (hinf.lmi_synthesis(controller='well_posed'), not yet the default:
+    it needs a larger back-off on type 2) gives 0.173 (still a discrepancy).
 - id: fig9.m50_2_lower_limit_kg
   target: railway_fig9
   quantity: body mass at the lower stability limit of the 50.2 kg design [kg] (reported)
@@ -1393,7 +1445,14 @@ entries:
   source:
     where: 'project: structural lower limit, compare fig9.m30_2_lower_limit_kg'
   kind: derived
-  note: 'as printed: 42.7 kg'
+  note: >-
+    as printed: 42.7 kg. Rounding-decided: the type-4 LMI solution at the design level is not
+    unique and the default controller stage picks one by rounding (1e-16 relative perturbations
+    of the solver data change the Fig. 9 checks in 7 of 10 seeds,
+    benchmarks/hinf_lmi_sensitivity.py), so this outcome may differ on another machine. A
+    strictly convex controller stage that those perturbations do not move
+    (hinf.lmi_synthesis(controller='well_posed'), not yet the default: it needs a larger back-off
+    on type 2) gives 8.69 kg.
 - id: fig9.m50_2_upper_limit_ratio
   target: railway_fig9
   quantity: upper mass-ratio stability limit of the 50.2 kg design (reported; beyond the paper)
@@ -1418,8 +1477,16 @@ entries:
   source:
     where: 'issue 17: the LMI loops of Figs 8/9 must be reported'
   kind: derived
-  note: 'depends on which near-optimal controller the LMI solver returns: the second certified controller of
-    the same problem and level gives 27 points (fig9.lmi_other_controller_*, fig10.lmi_other_controller_same_stability)'
+  note: >-
+    depends on which near-optimal controller the LMI solver returns: the second certified
+    controller of the same problem and level gives 27 points (fig9.lmi_other_controller_*,
+    fig10.lmi_other_controller_same_stability). Rounding-decided: the type-4 LMI solution at the
+    design level is not unique and the default controller stage picks one by rounding (1e-16
+    relative perturbations of the solver data change the Fig. 9 checks in 7 of 10 seeds,
+    benchmarks/hinf_lmi_sensitivity.py), so this outcome may differ on another machine. A
+    strictly convex controller stage that those perturbations do not move
+    (hinf.lmi_synthesis(controller='well_posed'), not yet the default: it needs a larger back-off
+    on type 2) gives 0 unstable grid points, which fails this entry.
 - id: fig9.variant_m30_2_flat_spread
   target: railway_fig9
   quantity: relative spread of alpha_cm on 0.6-1.66 for the regularised Riccati variant, 30.2 kg design
@@ -1543,6 +1610,13 @@ entries:
   expect: discrepancy
   explanation: 'own LQG (rho = 1e-6, y3): stable on 0.288-1.188; as-printed H-infinity type 4 (LMI, 30.2 kg): 0.288-1.065,
     so the H-infinity range is the narrower one upward; with the regularised Riccati variant (0.288-3.75) it held'
+  note: >-
+    Rounding-decided: the type-4 LMI solution at the design level is not unique and the default
+    controller stage picks one by rounding (1e-16 relative perturbations of the solver data
+    change the Fig. 9 checks in 7 of 10 seeds, benchmarks/hinf_lmi_sensitivity.py), so this
+    outcome may differ on another machine. A strictly convex controller stage that those
+    perturbations do not move (hinf.lmi_synthesis(controller='well_posed'), not yet the default:
+    it needs a larger back-off on type 2) gives True (no discrepancy).
 - id: fig10.lower_limit_ratio
   target: railway_fig10
   quantity: 'lower mass-ratio stability limit of the LQG loop (same as H∞: structural)'
