@@ -134,8 +134,9 @@ def main() -> None:
     parser.add_argument("--no-scripts", action="store_true", help="skip the scripts")
     parser.add_argument("--quick", action="store_true",
                         help="pass --quick to the scripts that take it")
-    parser.add_argument("--baseline", metavar="REF",
-                        help="also time the full reproduction of this git commit")
+    parser.add_argument("--baseline", metavar="REF", action="append", default=[],
+                        help="also time the full reproduction of this git commit "
+                             "(repeatable: each is recorded with its own ratio)")
     parser.add_argument("--cores", type=int, default=2)
     parser.add_argument("--table", action="store_true",
                         help="print the Markdown table of benchmarks/results.csv and exit")
@@ -152,17 +153,19 @@ def main() -> None:
         run_scripts(args.quick)
     import_floor()
     if not args.no_full:
-        base = None
-        if args.baseline:
-            base = baseline_reproduction(args.baseline, args.cores)
-            print(f"\n=== full reproduction of {args.baseline}: {base:.1f} s wall "
+        bases = {}
+        for ref in args.baseline:
+            bases[ref] = baseline_reproduction(ref, args.cores)
+            print(f"\n=== full reproduction of {ref}: {bases[ref]:.1f} s wall "
                   f"on {args.cores} cores")
         wall = full_reproduction(args.cores)
         print(f"\n=== full reproduction: {wall:.1f} s wall on {args.cores} cores "
               "(clean results/, every target, ledger and checks)"
-              + (f"; {wall / base:.0%} of {args.baseline}'s" if base else ""))
-        record("full reproduction (wall, clean results/)", wall, base)
-
+              + "".join(f"; {wall / b:.0%} of {ref}'s" for ref, b in bases.items()))
+        if not bases:
+            record("full reproduction (wall, clean results/)", wall)
+        for ref, b in bases.items():
+            record(f"full reproduction (wall, clean results/) against {ref}", wall, b)
 
 if __name__ == "__main__":
     main()
