@@ -453,7 +453,18 @@ class SampledLoop:
         return self.rho < 1.0
 
     def band_mean_db(self, band: tuple[float, float]) -> float:
-        """Band mean of ``x2`` [dB] (:func:`band_mean_db`); ``nan`` when unstable."""
+        """Band mean of ``x2`` [dB] (:func:`band_mean_db`).
+
+        Parameters
+        ----------
+        band : tuple of float
+            (low, high) frequency band [Hz].
+
+        Returns
+        -------
+        float
+            The band mean [dB]; ``nan`` when the loop is unstable.
+        """
         return band_mean_db(self.f_hz, self.x2, band) if self.stable else float("nan")
 
     def describe(self) -> str:
