@@ -1,4 +1,4 @@
-"""Benchmark: LMI against checked Riccati synthesis on the railway generalised plants (004).
+"""Benchmark: LMI against checked Riccati synthesis on the railway generalised plants.
 
 For every railway design the pipeline makes by the LMI at a fixed weight gain -- types 1-4
 at their Table 2 gammas, type 4 at the 1 ms gamma of Fig. 7 and at the mass-study gamma --
