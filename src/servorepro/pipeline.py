@@ -7,6 +7,7 @@ Snakemake's rules and ``servorepro build`` build a target in the same way.
 
 from __future__ import annotations
 
+import contextlib
 import logging
 import tempfile
 from pathlib import Path
@@ -319,19 +320,20 @@ def build_from_repo(name: str, results_dir: str | Path = "results",
     item = catalog[name]
     if not item.build:
         raise InputError(f"target '{name}' ({item.original}, {item.kind}) has no builder")
-    if step_dir is None:
-        with tempfile.TemporaryDirectory(prefix="servorepro-steps-") as tmp:
-            return build_from_repo(name, results_dir, config_path, tmp)
-    steps = load_steps()
-    inputs = {}
-    for input_name, step_name in item.build.get("steps", {}).items():
-        step = steps[step_name]
-        out = Path(step_dir) / step["output"]
-        if not out.exists():  # written atomically: present means complete
-            out.parent.mkdir(parents=True, exist_ok=True)
-            run_step(step_name, config_slice(config[step["doc"]], step["config"]),
-                     {STEP_OUTPUT: out})
-        inputs[input_name] = out
-    return build_target(name, config_slice(config[item.doc], item.build["config"]),
-                        REFERENCE_DIR / f"{item.doc}.yaml",
-                        output_paths(name, results_dir, item.doc), inputs=inputs)
+    with contextlib.ExitStack() as stack:
+        if step_dir is None:  # this target's own folder, removed afterwards
+            step_dir = stack.enter_context(
+                tempfile.TemporaryDirectory(prefix="servorepro-steps-"))
+        steps = load_steps()
+        inputs = {}
+        for input_name, step_name in item.build.get("steps", {}).items():
+            step = steps[step_name]
+            out = Path(step_dir) / step["output"]
+            if not out.exists():  # written atomically: present means complete
+                out.parent.mkdir(parents=True, exist_ok=True)
+                run_step(step_name, config_slice(config[step["doc"]], step["config"]),
+                         {STEP_OUTPUT: out})
+            inputs[input_name] = out
+        return build_target(name, config_slice(config[item.doc], item.build["config"]),
+                            REFERENCE_DIR / f"{item.doc}.yaml",
+                            output_paths(name, results_dir, item.doc), inputs=inputs)
