@@ -16,7 +16,7 @@ from pathlib import Path
 import pytest
 
 from servorepro import jobserver
-from servorepro.catalog import config_slice, load_catalog
+from servorepro.catalog import config_slice, load_catalog, load_steps
 from servorepro.paths import CATALOG_PATH, REFERENCE_DIR, REPO_ROOT
 from servorepro.pipeline import OUTPUT_EXTENSIONS, load_config, output_paths
 
@@ -116,11 +116,9 @@ def _children(pid: int) -> set[int]:
 
 def test_cancelled_job_kills_its_child(server, tmp_path):
     # the γ sweep takes tens of seconds: long enough to cancel mid-way
-    item = load_catalog()["railway_fig5"]
     step = "railway_gamma_sweep"
-    from servorepro.catalog import load_steps
-
-    settings = config_slice(load_config()[item.doc], load_steps()[step]["config"])
+    meta = load_steps()[step]
+    settings = config_slice(load_config()[meta["doc"]], meta["config"])
     req = {"kind": "step", "rule": step, "log": str(tmp_path / "step.log"),
            "settings": settings, "outputs": {"sweep": str(tmp_path / "sweep.csv")}}
     proc = subprocess.Popen([sys.executable, "-c", CLIENT], stdin=subprocess.PIPE,

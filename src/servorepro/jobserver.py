@@ -184,7 +184,8 @@ def stop(process: subprocess.Popen) -> None:
             process.kill()
             process.wait()
     with contextlib.suppress(OSError):
-        path.unlink()
+        path.unlink()  # gone already when the server removed it
+    with contextlib.suppress(OSError):
         path.parent.rmdir()
 
 
@@ -242,6 +243,7 @@ def serve(path: Path, parent: int) -> None:
         listener.close()
         with contextlib.suppress(OSError):
             path.unlink()
+        with contextlib.suppress(OSError):
             path.parent.rmdir()  # the folder start() made, when nothing else is in it
 
 
