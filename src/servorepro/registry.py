@@ -78,6 +78,22 @@ def target(name: str, inputs: tuple[str, ...] = (),
         If true the builder also receives ``entries``: its reference entries keyed by id,
         so that it evaluates each at the entry's ``at:`` point (never at values written
         only in code).
+
+    Returns
+    -------
+    callable
+        The decorator; it returns the builder unchanged. A builder takes ``settings``
+        (its rule's config slice, the catalog's ``build: config:`` keys), the declared
+        inputs and, with ``entries``, its entries, and returns a :class:`TargetResult`:
+        the table, the figure, the obtained value of every reference entry (with notes)
+        and the parameters line of the caption. An entry it cannot evaluate (an unknown id
+        or ``at:`` point) raises :class:`~servorepro.fileio.InputError` naming the entry
+        and the allowed values.
+
+    Raises
+    ------
+    ValueError
+        When a target of that name is registered already.
     """
 
     def register(fn: Builder) -> Builder:

@@ -58,16 +58,8 @@ from ..registry import TargetResult, target
 def fig1_6(settings: dict[str, Any]) -> TargetResult:
     """Build Fig 1.6: output velocity waveform (calculated).
 
-    Parameters
-    ----------
-    settings : dict
-        The config slice ``{"ch1_2": {...}}`` with ``fig1_6``.
-
-    Returns
-    -------
-    TargetResult
-        The table, the figure, the obtained value of every reference entry (with notes)
-        and the parameters line of the caption.
+    A builder (:func:`servorepro.registry.target`); ``settings`` is the config slice
+    ``{"ch1_2": {...}}`` with ``fig1_6``.
     """
     settings = settings["ch1_2"]
     p = settings["fig1_6"]
@@ -178,19 +170,8 @@ def plot_fig1_7(table: pd.DataFrame, z_pr: float):
 def fig1_7(settings: dict[str, Any], entries: dict[str, dict[str, Any]]) -> TargetResult:
     """Build Fig 1.7: limit for the occurrence of output sticking.
 
-    Parameters
-    ----------
-    settings : dict
-        The config slice ``{"ch1_2": {...}}`` with ``fig1_7``.
-    entries : dict
-        The target's reference entries by id; the checks are evaluated at their ``at:``
-        points.
-
-    Returns
-    -------
-    TargetResult
-        The table, the figure, the obtained value of every reference entry (with notes)
-        and the parameters line of the caption.
+    A builder (:func:`servorepro.registry.target`); ``settings`` is the config slice
+    ``{"ch1_2": {...}}`` with ``fig1_7``.
     """
     p = settings["ch1_2"]["fig1_7"]
     table, z_pr = compute_fig1_7(p)
@@ -392,19 +373,8 @@ def plot_fig1_9(table: pd.DataFrame, circles: dict[float, tuple[float, float]]):
 def fig1_9(settings: dict[str, Any], entries: dict[str, dict[str, Any]]) -> TargetResult:
     """Build Fig 1.9: phase characteristic of the servomechanism with Coulomb friction.
 
-    Parameters
-    ----------
-    settings : dict
-        The config slice ``{"ch1_2": {...}}`` with ``fig1_8_9``.
-    entries : dict
-        The target's reference entries by id; the checks are evaluated at their ``at:``
-        points.
-
-    Returns
-    -------
-    TargetResult
-        The table, the figure, the obtained value of every reference entry (with notes)
-        and the parameters line of the caption.
+    A builder (:func:`servorepro.registry.target`); ``settings`` is the config slice
+    ``{"ch1_2": {...}}`` with ``fig1_8_9``.
     """
     p = settings["ch1_2"]["fig1_8_9"]
     z = p["zeta"]
@@ -475,16 +445,8 @@ def _theory_overlay(settings: dict[str, Any], quantity: str) -> TargetResult:
 def fig1_10(settings: dict[str, Any]) -> TargetResult:
     """Build Fig 1.10: amplitude characteristic (experimental, ω0 = 18.8).
 
-    Parameters
-    ----------
-    settings : dict
-        The config slice ``{"ch1_2": {...}}`` with ``fig1_10_11``.
-
-    Returns
-    -------
-    TargetResult
-        The table, the figure, the obtained value of every reference entry (with notes)
-        and the parameters line of the caption.
+    A builder (:func:`servorepro.registry.target`); ``settings`` is the config slice
+    ``{"ch1_2": {...}}`` with ``fig1_10_11``.
     """
     settings = settings["ch1_2"]
     return _theory_overlay(settings, "gain")
@@ -494,16 +456,8 @@ def fig1_10(settings: dict[str, Any]) -> TargetResult:
 def fig1_11(settings: dict[str, Any]) -> TargetResult:
     """Build Fig 1.11: phase characteristic (experimental, ω0 = 18.8).
 
-    Parameters
-    ----------
-    settings : dict
-        The config slice ``{"ch1_2": {...}}`` with ``fig1_10_11``.
-
-    Returns
-    -------
-    TargetResult
-        The table, the figure, the obtained value of every reference entry (with notes)
-        and the parameters line of the caption.
+    A builder (:func:`servorepro.registry.target`); ``settings`` is the config slice
+    ``{"ch1_2": {...}}`` with ``fig1_10_11``.
     """
     settings = settings["ch1_2"]
     return _theory_overlay(settings, "xi_deg")
@@ -522,19 +476,8 @@ def _stuck_third_order(entry: dict[str, Any]) -> list[float]:
 def fig1_14(settings: dict[str, Any], entries: dict[str, dict[str, Any]]) -> TargetResult:
     """Build Fig 1.14: limit for the occurrence of output sticking (third-order system).
 
-    Parameters
-    ----------
-    settings : dict
-        The config slice ``{"ch1_2": {...}}`` with ``fig1_14``.
-    entries : dict
-        The target's reference entries by id; the checks are evaluated at their ``at:``
-        points.
-
-    Returns
-    -------
-    TargetResult
-        The table, the figure, the obtained value of every reference entry (with notes)
-        and the parameters line of the caption.
+    A builder (:func:`servorepro.registry.target`); ``settings`` is the config slice
+    ``{"ch1_2": {...}}`` with ``fig1_14``.
     """
     settings = settings["ch1_2"]
     p = settings["fig1_14"]
@@ -593,25 +536,9 @@ def _relay_params(settings: dict[str, Any]) -> str:
 def fig2_5(settings: dict[str, Any], entries: dict[str, dict[str, Any]]) -> TargetResult:
     """Build Fig 2.5: angular frequency and phase difference of the self-oscillation.
 
-    Parameters
-    ----------
-    settings : dict
-        The config slice ``{"ch1_2": {...}}`` with ``relay``, ``fig2_5``.
-    entries : dict
-        The target's reference entries by id; the checks are evaluated at their ``at:``
-        points.
-
-    Returns
-    -------
-    TargetResult
-        The table, the figure, the obtained value of every reference entry (with notes)
-        and the parameters line of the caption.
-
-    Raises
-    ------
-    InputError
-        When an entry's id or ``at:`` point has no evaluation (the message names the entry
-        and the allowed values).
+    A builder (:func:`servorepro.registry.target`); ``settings`` is the config slice
+    ``{"ch1_2": {...}}`` with ``relay``, ``fig2_5``. An entry whose id or ``at:`` point it
+    cannot evaluate raises InputError.
     """
     settings = settings["ch1_2"]
     p = settings["fig2_5"]
@@ -766,19 +693,8 @@ def _region(settings: dict[str, Any], key: str, log_y: bool
 def fig2_8(settings: dict[str, Any], entries: dict[str, dict[str, Any]]) -> TargetResult:
     """Build Fig 2.8: region where the fundamental-harmonic oscillation occurs (1).
 
-    Parameters
-    ----------
-    settings : dict
-        The config slice ``{"ch1_2": {...}}`` with ``relay``, ``fig2_8``.
-    entries : dict
-        The target's reference entries by id; the checks are evaluated at their ``at:``
-        points.
-
-    Returns
-    -------
-    TargetResult
-        The table, the figure, the obtained value of every reference entry (with notes)
-        and the parameters line of the caption.
+    A builder (:func:`servorepro.registry.target`); ``settings`` is the config slice
+    ``{"ch1_2": {...}}`` with ``relay``, ``fig2_8``.
     """
     settings = settings["ch1_2"]
     p = settings["fig2_8"]
@@ -869,19 +785,8 @@ def _conditions_2_3(settings: dict[str, Any], entry: dict[str, Any]) -> bool:
 def fig2_9(settings: dict[str, Any], entries: dict[str, dict[str, Any]]) -> TargetResult:
     """Build Fig 2.9: region where the fundamental-harmonic oscillation occurs (2).
 
-    Parameters
-    ----------
-    settings : dict
-        The config slice ``{"ch1_2": {...}}`` with ``relay``, ``fig2_9``.
-    entries : dict
-        The target's reference entries by id; the checks are evaluated at their ``at:``
-        points.
-
-    Returns
-    -------
-    TargetResult
-        The table, the figure, the obtained value of every reference entry (with notes)
-        and the parameters line of the caption.
+    A builder (:func:`servorepro.registry.target`); ``settings`` is the config slice
+    ``{"ch1_2": {...}}`` with ``relay``, ``fig2_9``.
     """
     settings = settings["ch1_2"]
     p = settings["fig2_9"]
@@ -968,25 +873,9 @@ def fig2_10(settings: dict[str, Any]) -> TargetResult:
 def fig2_11(settings: dict[str, Any], entries: dict[str, dict[str, Any]]) -> TargetResult:
     """Build Fig 2.11: phase characteristic without relay hysteresis.
 
-    Parameters
-    ----------
-    settings : dict
-        The config slice ``{"ch1_2": {...}}`` with ``relay``, ``fig2_11``.
-    entries : dict
-        The target's reference entries by id; the checks are evaluated at their ``at:``
-        points.
-
-    Returns
-    -------
-    TargetResult
-        The table, the figure, the obtained value of every reference entry (with notes)
-        and the parameters line of the caption.
-
-    Raises
-    ------
-    InputError
-        When an entry's id or ``at:`` point has no evaluation (the message names the entry
-        and the allowed values).
+    A builder (:func:`servorepro.registry.target`); ``settings`` is the config slice
+    ``{"ch1_2": {...}}`` with ``relay``, ``fig2_11``. An entry whose id or ``at:`` point it
+    cannot evaluate raises InputError.
     """
     settings = settings["ch1_2"]
     p = settings["fig2_11"]
@@ -1197,25 +1086,9 @@ def text_ch2_stability(settings: dict[str, Any]) -> TargetResult:
 def fig2_13(settings: dict[str, Any], entries: dict[str, dict[str, Any]]) -> TargetResult:
     """Build Fig 2.13: graphical solution of the self-oscillation.
 
-    Parameters
-    ----------
-    settings : dict
-        The config slice ``{"ch1_2": {...}}`` with ``relay``, ``fig2_13``.
-    entries : dict
-        The target's reference entries by id; the checks are evaluated at their ``at:``
-        points.
-
-    Returns
-    -------
-    TargetResult
-        The table, the figure, the obtained value of every reference entry (with notes)
-        and the parameters line of the caption.
-
-    Raises
-    ------
-    InputError
-        When an entry's id or ``at:`` point has no evaluation (the message names the entry
-        and the allowed values).
+    A builder (:func:`servorepro.registry.target`); ``settings`` is the config slice
+    ``{"ch1_2": {...}}`` with ``relay``, ``fig2_13``. An entry whose id or ``at:`` point it
+    cannot evaluate raises InputError.
     """
     settings = settings["ch1_2"]
     p = settings["fig2_13"]

@@ -44,19 +44,8 @@ from ..registry import TargetResult, target
 def fig3_2(settings: dict[str, Any], entries: dict[str, Any]) -> TargetResult:
     """Build Fig 3.2: relation between ω and L.
 
-    Parameters
-    ----------
-    settings : dict
-        The config slice ``{"ch3": {...}}`` with ``omega``.
-    entries : dict
-        The target's reference entries by id; the checks are evaluated at their ``at:``
-        points.
-
-    Returns
-    -------
-    TargetResult
-        The table, the figure, the obtained value of every reference entry (with notes)
-        and the parameters line of the caption.
+    A builder (:func:`servorepro.registry.target`); ``settings`` is the config slice
+    ``{"ch3": {...}}`` with ``omega``.
     """
     w = grids.linear(settings["ch3"]["omega"])
     L = dt.df_delay(w)
@@ -89,19 +78,8 @@ def _df_curve(w: np.ndarray, zeta: float) -> pd.DataFrame:
 def fig3_3(settings: dict[str, Any], entries: dict[str, Any]) -> TargetResult:
     """Build Fig 3.3: relation between ω and F/Ka.
 
-    Parameters
-    ----------
-    settings : dict
-        The config slice ``{"ch3": {...}}`` with ``zeta``, ``omega``.
-    entries : dict
-        The target's reference entries by id; the checks are evaluated at their ``at:``
-        points.
-
-    Returns
-    -------
-    TargetResult
-        The table, the figure, the obtained value of every reference entry (with notes)
-        and the parameters line of the caption.
+    A builder (:func:`servorepro.registry.target`); ``settings`` is the config slice
+    ``{"ch3": {...}}`` with ``zeta``, ``omega``.
     """
     s = settings["ch3"]
     w = grids.linear(s["omega"])
@@ -212,25 +190,9 @@ def _fig3_4_value(eid: str, at: dict[str, Any]) -> Any:
 def fig3_4(settings: dict[str, Any], entries: dict[str, Any]) -> TargetResult:
     """Build Fig 3.4: relation between L and F/Ka.
 
-    Parameters
-    ----------
-    settings : dict
-        The config slice ``{"ch3": {...}}`` with ``zeta``, ``omega``.
-    entries : dict
-        The target's reference entries by id; the checks are evaluated at their ``at:``
-        points.
-
-    Returns
-    -------
-    TargetResult
-        The table, the figure, the obtained value of every reference entry (with notes)
-        and the parameters line of the caption.
-
-    Raises
-    ------
-    InputError
-        When an entry's id or ``at:`` point has no evaluation (the message names the entry
-        and the allowed values).
+    A builder (:func:`servorepro.registry.target`); ``settings`` is the config slice
+    ``{"ch3": {...}}`` with ``zeta``, ``omega``. An entry whose id or ``at:`` point it
+    cannot evaluate raises InputError.
     """
     s = settings["ch3"]
     table = compute_fig3_4(s)
@@ -328,25 +290,9 @@ def plot_limit_family(table: pd.DataFrame, key: str, sim_label: str):
 def fig3_5(settings: dict[str, Any], entries: dict[str, Any]) -> TargetResult:
     """Build Fig 3.5: stability-limit curves (ε0 constant).
 
-    Parameters
-    ----------
-    settings : dict
-        The config slice ``{"ch3": {...}}`` with ``zeta``, ``omega``, ``dde``, ``fig3_5``.
-    entries : dict
-        The target's reference entries by id; the checks are evaluated at their ``at:``
-        points.
-
-    Returns
-    -------
-    TargetResult
-        The table, the figure, the obtained value of every reference entry (with notes)
-        and the parameters line of the caption.
-
-    Raises
-    ------
-    InputError
-        When an entry's id or ``at:`` point has no evaluation (the message names the entry
-        and the allowed values).
+    A builder (:func:`servorepro.registry.target`); ``settings`` is the config slice
+    ``{"ch3": {...}}`` with ``zeta``, ``omega``, ``dde``, ``fig3_5``. An entry whose id or
+    ``at:`` point it cannot evaluate raises InputError.
     """
     s = settings["ch3"]
     w = grids.linear(s["omega"])
@@ -393,19 +339,8 @@ def _fig3_5_value(eid: str, at: dict[str, Any], w: np.ndarray,
 def fig3_6(settings: dict[str, Any], entries: dict[str, Any]) -> TargetResult:
     """Build Fig 3.6: stability-limit curves (ζ constant).
 
-    Parameters
-    ----------
-    settings : dict
-        The config slice ``{"ch3": {...}}`` with ``omega``, ``dde``, ``fig3_6``.
-    entries : dict
-        The target's reference entries by id; the checks are evaluated at their ``at:``
-        points.
-
-    Returns
-    -------
-    TargetResult
-        The table, the figure, the obtained value of every reference entry (with notes)
-        and the parameters line of the caption.
+    A builder (:func:`servorepro.registry.target`); ``settings`` is the config slice
+    ``{"ch3": {...}}`` with ``omega``, ``dde``, ``fig3_6``.
     """
     s = settings["ch3"]
     w = grids.linear(s["omega"])
@@ -506,25 +441,9 @@ def plot_fig3_10(runs: dict[float, dict[str, np.ndarray]], p: dict[str, Any]):
 def fig3_10(settings: dict[str, Any], entries: dict[str, Any]) -> TargetResult:
     """Build Fig 3.10: phase-plane trajectories of the system with dead time.
 
-    Parameters
-    ----------
-    settings : dict
-        The config slice ``{"ch3": {...}}`` with ``fig3_10``.
-    entries : dict
-        The target's reference entries by id; the checks are evaluated at their ``at:``
-        points.
-
-    Returns
-    -------
-    TargetResult
-        The table, the figure, the obtained value of every reference entry (with notes)
-        and the parameters line of the caption.
-
-    Raises
-    ------
-    InputError
-        When an entry's id or ``at:`` point has no evaluation (the message names the entry
-        and the allowed values).
+    A builder (:func:`servorepro.registry.target`); ``settings`` is the config slice
+    ``{"ch3": {...}}`` with ``fig3_10``. An entry whose id or ``at:`` point it cannot
+    evaluate raises InputError.
     """
     p = settings["ch3"]["fig3_10"]
     runs = _delay_runs(p)
@@ -544,25 +463,9 @@ def fig3_10(settings: dict[str, Any], entries: dict[str, Any]) -> TargetResult:
 def fig3_12(settings: dict[str, Any], entries: dict[str, Any]) -> TargetResult:
     """Build Fig 3.12: transient response of Eq. (3.12) (ζ = 0.4).
 
-    Parameters
-    ----------
-    settings : dict
-        The config slice ``{"ch3": {...}}`` with ``fig3_10``.
-    entries : dict
-        The target's reference entries by id; the checks are evaluated at their ``at:``
-        points.
-
-    Returns
-    -------
-    TargetResult
-        The table, the figure, the obtained value of every reference entry (with notes)
-        and the parameters line of the caption.
-
-    Raises
-    ------
-    InputError
-        When an entry's id or ``at:`` point has no evaluation (the message names the entry
-        and the allowed values).
+    A builder (:func:`servorepro.registry.target`); ``settings`` is the config slice
+    ``{"ch3": {...}}`` with ``fig3_10``. An entry whose id or ``at:`` point it cannot
+    evaluate raises InputError.
     """
     p = settings["ch3"]["fig3_10"]
     runs = _delay_runs(p)
@@ -620,16 +523,8 @@ def _friction_obtained(r, d, fig_id: str) -> dict[str, Any]:
 def fig3_11(settings: dict[str, Any]) -> TargetResult:
     """Build Fig 3.11: phase-plane trajectory of the system with Coulomb friction and dead time.
 
-    Parameters
-    ----------
-    settings : dict
-        The config slice ``{"ch3": {...}}`` with ``fig3_11``.
-
-    Returns
-    -------
-    TargetResult
-        The table, the figure, the obtained value of every reference entry (with notes)
-        and the parameters line of the caption.
+    A builder (:func:`servorepro.registry.target`); ``settings`` is the config slice
+    ``{"ch3": {...}}`` with ``fig3_11``.
     """
     p = settings["ch3"]["fig3_11"]
     r, d = _friction_run(p)
@@ -658,16 +553,8 @@ def fig3_11(settings: dict[str, Any]) -> TargetResult:
 def fig3_13(settings: dict[str, Any]) -> TargetResult:
     """Build Fig 3.13: transient response of Eq. (3.3) (ζ = 0.4, F/K = 0.5, L = 1.0).
 
-    Parameters
-    ----------
-    settings : dict
-        The config slice ``{"ch3": {...}}`` with ``fig3_11``.
-
-    Returns
-    -------
-    TargetResult
-        The table, the figure, the obtained value of every reference entry (with notes)
-        and the parameters line of the caption.
+    A builder (:func:`servorepro.registry.target`); ``settings`` is the config slice
+    ``{"ch3": {...}}`` with ``fig3_11``.
     """
     p = settings["ch3"]["fig3_11"]
     r, d = _friction_run(p)
@@ -1000,19 +887,8 @@ def fig3_19(settings: dict[str, Any], entries: dict[str, Any]) -> TargetResult:
 def fig3_20(settings: dict[str, Any], entries: dict[str, Any]) -> TargetResult:
     """Build Fig 3.20: limit for the occurrence of output stagnation (T1 = 0.1).
 
-    Parameters
-    ----------
-    settings : dict
-        The config slice ``{"ch3": {...}}`` with ``relay``, ``L_family``, ``fig3_20``.
-    entries : dict
-        The target's reference entries by id; the checks are evaluated at their ``at:``
-        points.
-
-    Returns
-    -------
-    TargetResult
-        The table, the figure, the obtained value of every reference entry (with notes)
-        and the parameters line of the caption.
+    A builder (:func:`servorepro.registry.target`); ``settings`` is the config slice
+    ``{"ch3": {...}}`` with ``relay``, ``L_family``, ``fig3_20``.
     """
     s = settings["ch3"]
     T1 = s["relay"]["T1"]
@@ -1060,19 +936,8 @@ def _dwells(sv: dt.RelayDeadTime, A: float, omega: float) -> bool:
 def fig3_21(settings: dict[str, Any], entries: dict[str, Any]) -> TargetResult:
     """Build Fig 3.21: region where self-oscillation occurs.
 
-    Parameters
-    ----------
-    settings : dict
-        The config slice ``{"ch3": {...}}`` with ``relay``, ``fig3_21``.
-    entries : dict
-        The target's reference entries by id; the checks are evaluated at their ``at:``
-        points.
-
-    Returns
-    -------
-    TargetResult
-        The table, the figure, the obtained value of every reference entry (with notes)
-        and the parameters line of the caption.
+    A builder (:func:`servorepro.registry.target`); ``settings`` is the config slice
+    ``{"ch3": {...}}`` with ``relay``, ``fig3_21``.
     """
     s = settings["ch3"]
     T1 = s["relay"]["T1"]
@@ -1165,19 +1030,8 @@ def _plot_family(table: pd.DataFrame, col: str, ylabel: str):
 def fig3_22(settings: dict[str, Any], entries: dict[str, Any]) -> TargetResult:
     """Build Fig 3.22: self-oscillation angular frequency.
 
-    Parameters
-    ----------
-    settings : dict
-        The config slice ``{"ch3": {...}}`` with ``relay``, ``L_family``, ``fig3_22_23``.
-    entries : dict
-        The target's reference entries by id; the checks are evaluated at their ``at:``
-        points.
-
-    Returns
-    -------
-    TargetResult
-        The table, the figure, the obtained value of every reference entry (with notes)
-        and the parameters line of the caption.
+    A builder (:func:`servorepro.registry.target`); ``settings`` is the config slice
+    ``{"ch3": {...}}`` with ``relay``, ``L_family``, ``fig3_22_23``.
     """
     s = settings["ch3"]
     table = _self_osc_family(s)
@@ -1236,16 +1090,8 @@ def fig3_23(settings: dict[str, Any], entries: dict[str, Any]) -> TargetResult:
 def fig3_24(settings: dict[str, Any]) -> TargetResult:
     """Build Fig 3.24: self-oscillation waveform (KM = 50, T1 = 0.1, L = 0.05, F/M = 0.1).
 
-    Parameters
-    ----------
-    settings : dict
-        The config slice ``{"ch3": {...}}`` with ``relay``, ``fig3_24``.
-
-    Returns
-    -------
-    TargetResult
-        The table, the figure, the obtained value of every reference entry (with notes)
-        and the parameters line of the caption.
+    A builder (:func:`servorepro.registry.target`); ``settings`` is the config slice
+    ``{"ch3": {...}}`` with ``relay``, ``fig3_24``.
     """
     s = settings["ch3"]
     a = s["fig3_24"]["alpha"]

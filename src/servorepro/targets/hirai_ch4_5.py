@@ -177,25 +177,9 @@ def _fig4_4_value(eid: str, at: dict[str, Any], KM: float, T1: float
 def fig4_4(settings: dict[str, Any], entries: Entries) -> TargetResult:
     """Build Fig 4.4: computed Z(t) and Z1(t) (KM = 50, T1 = 0.1, ω = 5).
 
-    Parameters
-    ----------
-    settings : dict
-        The config slice ``{"ch4_5": {...}}`` with ``motor``, ``fig4_4``.
-    entries : dict
-        The target's reference entries by id; the checks are evaluated at their ``at:``
-        points.
-
-    Returns
-    -------
-    TargetResult
-        The table, the figure, the obtained value of every reference entry (with notes)
-        and the parameters line of the caption.
-
-    Raises
-    ------
-    InputError
-        When an entry's id or ``at:`` point has no evaluation (the message names the entry
-        and the allowed values).
+    A builder (:func:`servorepro.registry.target`); ``settings`` is the config slice
+    ``{"ch4_5": {...}}`` with ``motor``, ``fig4_4``. An entry whose id or ``at:`` point it
+    cannot evaluate raises InputError.
     """
     KM, T1, p = _part(settings, "fig4_4")
     d = compute_fig4_4(KM, T1, p["omega"], p["n_points"])
@@ -889,16 +873,8 @@ def _params_text(prm: fb.InertialBacklash, p: dict[str, Any]) -> str:
 def fig5_4(settings: dict[str, Any]) -> TargetResult:
     """Build Fig 5.4: phase-plane trajectories (1) (θB = 0.5).
 
-    Parameters
-    ----------
-    settings : dict
-        The config slice ``{"ch4_5": {...}}`` with ``inertial``, ``fig5_4``.
-
-    Returns
-    -------
-    TargetResult
-        The table, the figure, the obtained value of every reference entry (with notes)
-        and the parameters line of the caption.
+    A builder (:func:`servorepro.registry.target`); ``settings`` is the config slice
+    ``{"ch4_5": {...}}`` with ``inertial``, ``fig5_4``.
     """
     prm, p = _inertial(settings, "fig5_4")
     samples, events = fb.phase_plane_trajectory(prm, p["theta_L0"], p["tau_max"])
@@ -957,16 +933,8 @@ def compute_fig5_5(prm: fb.InertialBacklash, p: dict[str, Any]) -> LimitCycle:
 def fig5_5(settings: dict[str, Any]) -> TargetResult:
     """Build Fig 5.5: phase-plane trajectories (2) (θB = 2.5).
 
-    Parameters
-    ----------
-    settings : dict
-        The config slice ``{"ch4_5": {...}}`` with ``inertial``, ``fig5_5``.
-
-    Returns
-    -------
-    TargetResult
-        The table, the figure, the obtained value of every reference entry (with notes)
-        and the parameters line of the caption.
+    A builder (:func:`servorepro.registry.target`); ``settings`` is the config slice
+    ``{"ch4_5": {...}}`` with ``inertial``, ``fig5_5``.
     """
     prm, p = _inertial(settings, "fig5_5")
     samples, events = fb.phase_plane_trajectory(prm, p["theta_L0"], p["tau_plot"])
@@ -1118,25 +1086,9 @@ def _fig5_7_value(eid: str, at: dict[str, Any], pts: list[dict[str, float]]
 def fig5_7(settings: dict[str, Any], entries: Entries) -> TargetResult:
     """Build Fig 5.7: complex-plane representation of Eq. (5.31) (F/KA = 0.2, KK1T1 = 7).
 
-    Parameters
-    ----------
-    settings : dict
-        The config slice ``{"ch4_5": {...}}`` with ``fig5_7``.
-    entries : dict
-        The target's reference entries by id; the checks are evaluated at their ``at:``
-        points.
-
-    Returns
-    -------
-    TargetResult
-        The table, the figure, the obtained value of every reference entry (with notes)
-        and the parameters line of the caption.
-
-    Raises
-    ------
-    InputError
-        When an entry's id or ``at:`` point has no evaluation (the message names the entry
-        and the allowed values).
+    A builder (:func:`servorepro.registry.target`); ``settings`` is the config slice
+    ``{"ch4_5": {...}}`` with ``fig5_7``. An entry whose id or ``at:`` point it cannot
+    evaluate raises InputError.
     """
     p = settings["ch4_5"]["fig5_7"]
     d = compute_complex_plane(p)
@@ -1166,25 +1118,9 @@ def _fig5_9_value(eid: str, at: dict[str, Any], d: ComplexPlane) -> tuple[Any, s
 def fig5_9(settings: dict[str, Any], entries: Entries) -> TargetResult:
     """Build Fig 5.9: stability determination on the complex plane.
 
-    Parameters
-    ----------
-    settings : dict
-        The config slice ``{"ch4_5": {...}}`` with ``fig5_7``.
-    entries : dict
-        The target's reference entries by id; the checks are evaluated at their ``at:``
-        points.
-
-    Returns
-    -------
-    TargetResult
-        The table, the figure, the obtained value of every reference entry (with notes)
-        and the parameters line of the caption.
-
-    Raises
-    ------
-    InputError
-        When an entry's id or ``at:`` point has no evaluation (the message names the entry
-        and the allowed values).
+    A builder (:func:`servorepro.registry.target`); ``settings`` is the config slice
+    ``{"ch4_5": {...}}`` with ``fig5_7``. An entry whose id or ``at:`` point it cannot
+    evaluate raises InputError.
     """
     p = settings["ch4_5"]["fig5_7"]
     d = compute_complex_plane(p)
@@ -1372,19 +1308,8 @@ def plot_fig5_10(u: np.ndarray, f: np.ndarray, onsets: list[tuple[float, float, 
 def fig5_10(settings: dict[str, Any], entries: Entries) -> TargetResult:
     """Build Fig 5.10: motor stop limit.
 
-    Parameters
-    ----------
-    settings : dict
-        The config slice ``{"ch4_5": {...}}`` with ``fig5_10``.
-    entries : dict
-        The target's reference entries by id; the checks are evaluated at their ``at:``
-        points.
-
-    Returns
-    -------
-    TargetResult
-        The table, the figure, the obtained value of every reference entry (with notes)
-        and the parameters line of the caption.
+    A builder (:func:`servorepro.registry.target`); ``settings`` is the config slice
+    ``{"ch4_5": {...}}`` with ``fig5_10``.
     """
     u = grids.geometric(settings["ch4_5"]["fig5_10"]["u"])
     f = fb.stop_limit(u)
