@@ -12,8 +12,11 @@ from .paths import CATALOG_PATH
 
 @dataclass(frozen=True)
 class Item:
-    """One figure or table of a document (one ledger row). ``build`` is how a computed item
-    is built: ``config`` (the keys of the document's config section its builder reads,
+    """One figure or table of a document (one ledger row). ``caption_ja`` is the caption as
+    the seed prints it (OCR errors included) and ``reading_ja`` its corrected reading where
+    the OCR garbled it (empty: none); ``source`` says where the caption and the other cited
+    passages stand in the seed (format in the catalog's header). ``build`` is how a computed
+    item is built: ``config`` (the keys of the document's config section its builder reads,
     dotted for nested keys), ``steps`` (builder input name -> shared step), ``mem_mb`` and
     ``runtime`` (minutes); empty for schematics and items without a builder."""
 
@@ -25,18 +28,21 @@ class Item:
     caption_en: str
     source: str = ""
     note: str = ""
+    reading_ja: str = ""
     build: dict[str, Any] = field(default_factory=dict)
 
     @property
     def caption(self) -> str:
-        """Caption line for a figure: original number, Japanese caption, translation.
+        """Caption line for a figure: original number, Japanese caption (its corrected
+        reading where there is one), translation.
 
         Returns
         -------
         str
-            ``"<original> <caption_ja> — <caption_en>"``.
+            ``"<original> <reading_ja or caption_ja> — <caption_en>"``.
         """
-        ja = f" {self.caption_ja}" if self.caption_ja else ""
+        shown = self.reading_ja or self.caption_ja
+        ja = f" {shown}" if shown else ""
         return f"{self.original}{ja} — {self.caption_en}"
 
 

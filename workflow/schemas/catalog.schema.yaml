@@ -48,9 +48,19 @@ properties:
         doc: {type: string, description: a key of documents}
         original: {type: string}
         kind: {enum: [computed, table, schematic, experimental, text, extra]}
-        caption_ja: {type: string}
+        caption_ja:
+          description: the caption as the seed prints it (OCR errors included); empty when none
+          type: string
+        reading_ja:
+          description: the corrected reading of a caption_ja the OCR garbled (what figures show)
+          type: string
+          minLength: 1
         caption_en: {type: string}
-        source: {type: string}
+        source:
+          description: >-
+            'seed line N' (the line caption_ja begins on) or 'not in the seed', then every
+            other cited line as 'line N 「verbatim quote」' (format in the catalog's header)
+          type: string
         note: {type: string}
         build:
           description: >-
