@@ -920,7 +920,7 @@ items:
     kind: schematic
     caption_ja: ""
     caption_en: "Appendix Fig. 3: relay indicator function as a train of steps"
-    source: "seed line 2671 「付第2図」 (the label as printed); the text of appendix 2 cites it as 付3図"
+    source: "seed line 2671 「付第2図」 (the label as printed); cited in the text of appendix 2, line 2646 「とすれば付3図に示すように」"
     note: "seed label 付第2図 is an OCR/typesetting slip (would duplicate 付2図); numbered 付3図 as cited in the text and in the spec"
   - target: hirai_fig_appendix4
     doc: hirai
@@ -1052,7 +1052,7 @@ items:
     build: {config: [xi0, examples, fd_rel_step, frequency, fig4, transient], mem_mb: 1000, runtime: 5}
     caption_ja: "例題"
     caption_en: "Worked examples: G = 100/(s(s+10)) and 100/(s(s+20)) design values and |ds_j/dP|"
-    source: "seed line 293 (the heading of §4); the examples line 295 「G(S) = \\frac{100}{S(S+10)} とし」 to line 302 「\\left| \\frac{dsj}{dp} \\right| = 0.603」, second example from line 300 「又, G(S) = \\frac{100}{S(S+20)} となる場合も同様に」"
+    source: "seed line 293 (the heading of §4); the first example from line 295 「G(S) = \\frac{100}{S(S+10)} とし」 to line 298 「|dsj/dp| = 0.722」, the second from line 300 「又, G(S) = \\frac{100}{S(S+20)} となる場合も同様に」 to line 302 「|dsj/dp| = 0.603」"
     note: "printed in the text, treated as one table target; K1′ = 0.016 vs consistent 0.16 inconsistency to report"
   # ------------------------------------------------------------------ railway (004)
   - target: railway_fig1
