@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Set up, then run the linter and the test suite (what CI runs) in two tiers: the fast one
-# (library and builder unit tests, on 2 processes) and the production one (Snakemake runs,
-# the full reproduction, SLURM, wheel install; one at a time, each uses the cores itself).
+# (library and builder unit tests, on 2 processes) and the production one (the long
+# cross-checks marked `heavy` on 2 processes, then Snakemake runs, the full reproduction,
+# SLURM, wheel install one at a time: each uses the cores itself).
 #   bash scripts/test.sh            both tiers
 #   bash scripts/test.sh --fast     the fast tier only (the edit-test loop)
 # Further arguments go to pytest.
@@ -26,8 +27,10 @@ tier() {  # pytest's status 5 ("no tests collected", e.g. a file of the other ti
   [[ $rc == 0 || $rc == 5 ]] || exit $rc
 }
 echo "tests: fast tier" >&2
-tier -m "not slow and not production" -n 2 --dist loadfile "$@"
+tier -m "not slow and not production and not heavy" -n 2 --dist loadfile "$@"
 if [[ $fast == 0 ]]; then
-  echo "tests: production tier" >&2
+  echo "tests: production tier, the long cross-checks" >&2
+  tier -m "heavy and not production and not slow" -n 2 "$@"
+  echo "tests: production tier, the workflow runs" >&2
   tier -m "production and not slow" "$@"
 fi

@@ -60,8 +60,9 @@ def target_ok(built, results_dir):
 
 
 # The production tier: tests that run Snakemake, the full reproduction, a real SLURM or a
-# wheel install (minutes each). `pytest -m "not slow and not production"` is the fast tier
-# (`bash scripts/test.sh --fast`); CI runs both tiers.
+# wheel install (minutes each). Long cross-checks are marked `heavy` where they are defined
+# and run beside the production tier. `pytest -m "not slow and not production and not heavy"`
+# is the fast tier (`bash scripts/test.sh --fast`); CI runs both tiers.
 PRODUCTION_MODULES = {"test_production", "test_slurm", "test_workflow", "test_packaging",
                       "test_browser"}
 

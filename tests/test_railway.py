@@ -115,6 +115,7 @@ def _sine_amplitude(t, x, f, decay=None):
     return float(np.hypot(c[0], c[1]))
 
 
+@pytest.mark.heavy
 @pytest.mark.parametrize("f", [2.2, 11.7])
 def test_open_loop_response_against_time_simulation(f):
     """|x2/x_R| of the state form against integrating M q'' + C q' + K q = F x_R."""
@@ -210,6 +211,7 @@ def test_lqg_loop_obeys_separation_principle():
     assert d.max() <= 1e-6 * np.abs(expected).max()
 
 
+@pytest.mark.heavy
 def test_closed_loop_response_against_time_simulation():
     """Closed-loop |x2/x_R| against integrating the vehicle and controller ODEs together
     (built from the raw matrices, not from :func:`closed_loop`)."""
@@ -468,6 +470,7 @@ def test_fast_targets_check(built, name):
     assert set(checks["status"]) <= OK_STATUSES, checks[~checks["status"].isin(OK_STATUSES)]
 
 
+@pytest.mark.heavy
 @needs_hinf
 @pytest.mark.parametrize("name", ["railway_table2", "railway_fig6", "railway_fig8",
                                   "railway_fig9", "railway_fig10"])
@@ -597,6 +600,7 @@ def test_family_key_and_refusals():
         rw.DesignFamily(P, 2, W_CAL, backoff=0.9)
 
 
+@pytest.mark.heavy
 @needs_hinf
 def test_stability_threshold_with_a_family_agrees_with_full_bisections():
     grid = np.array([50.0, 200.0])

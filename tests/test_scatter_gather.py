@@ -19,6 +19,7 @@ from servorepro.paths import REPO_ROOT
 GRID = {"tau": [0.3, 0.8], "C_L": [0.25, 1.0], "R_f": [0.0, 0.4, 1.0]}
 
 
+@pytest.mark.heavy
 def test_chunks_gather_to_the_unchunked_sweep(config, tmp_path, own_logging):
     """Through the gather rule's job (servorepro.jobs), from CSV chunks as the rule has."""
     settings = config["hydraulic"]
@@ -49,6 +50,7 @@ def test_bad_chunk_is_refused(chunk):
         analysis.sweep(**GRID, chunk=chunk)
 
 
+@pytest.mark.production  # a Snakemake dry run
 def test_chunk_count_sets_the_number_of_sweep_jobs(tmp_path):
     for name in ("Snakefile", "workflow", "config"):
         src = REPO_ROOT / name
