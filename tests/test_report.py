@@ -54,6 +54,21 @@ def test_caption_and_assumption_strings_are_not_templates():
     assert "reproduced" in html
 
 
+@pytest.mark.parametrize("printed, reading, shown", [
+    ("第1.10図 实验值", "第1.10図 実験値", "第1.10図 実験値 (OCR: 第1.10図 实验值)"),
+    ("油圧式サーボ機構の構成", "", "油圧式サーボ機構の構成"),
+    ("", "", ""),
+])
+def test_caption_shows_the_reading_with_the_printed_ocr_beside_it(printed, reading, shown):
+    """The report caption and meta.yaml (both ``Item.caption_ja_read``) show the corrected
+    reading first and the caption as the seed prints it beside it."""
+    item = Item(target="hirai_fig1_10", doc="hirai", original="第1.10図", kind="experimental",
+                caption_ja=printed, reading_ja=reading, caption_en="Amplitude")
+    assert item.caption_ja_read == shown
+    first = caption_rst(item, _row(item.target), None).splitlines()[0]
+    assert first == f"**第1.10図** {shown}"
+
+
 def test_front_page_strings_are_not_templates():
     ledger = pd.DataFrame([_row("rootshift_fig1")]).assign(doc=INJECTIONS[0])
     html = _as_snakemake_renders(front_page_rst(ledger))

@@ -45,6 +45,21 @@ class Item:
         ja = f" {shown}" if shown else ""
         return f"{self.original}{ja} — {self.caption_en}"
 
+    @property
+    def caption_ja_read(self) -> str:
+        """The Japanese caption for a reader of the report and ``meta.yaml``: its corrected
+        reading with the caption as the seed prints it beside it, where the two differ.
+
+        Returns
+        -------
+        str
+            ``"<reading_ja> (OCR: <caption_ja>)"`` (``"実験値 (OCR: 实验值)"``) when there is a
+            reading that differs from the printed caption, else ``caption_ja`` (may be empty).
+        """
+        if self.reading_ja and self.reading_ja != self.caption_ja:
+            return f"{self.reading_ja} (OCR: {self.caption_ja})"
+        return self.caption_ja
+
 
 def _read(path: str | Path) -> dict[str, Any]:
     """The validated catalog file (read once per process while it is unchanged)."""
@@ -52,8 +67,8 @@ def _read(path: str | Path) -> dict[str, Any]:
 
 
 def load_documents(path: str | Path = CATALOG_PATH) -> dict[str, dict]:
-    """The catalog's ``documents`` section: seed, Japanese/English titles, specification files,
-    library code and builder modules.
+    """The catalog's ``documents`` section: seed, Japanese/English titles, library code and
+    builder modules.
 
     Parameters
     ----------

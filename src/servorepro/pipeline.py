@@ -226,7 +226,7 @@ def build_target(name: str, settings: dict[str, Any], reference_path: str | Path
         result.table.to_csv(tmp, index=False)
     save_figure(result.figure, outputs["png"], outputs["svg"])
     meta = {"target": name, "doc": item.doc, "original": item.original,
-            "caption_ja": item.caption_ja, "caption_en": item.caption_en,
+            "caption_ja": item.caption_ja_read, "caption_en": item.caption_en,
             "parameters": result.parameters,
             "corrections": [c["id"] for c in reference.corrections_for(name)],
             "assumptions": [f"{a['parameter']} = {a['value']}"

@@ -130,7 +130,7 @@ def caption_rst(item: Item, row: pd.Series, meta: dict | None) -> str:
     str
         reStructuredText (Jinja-inert).
     """
-    lines = [f"**{rst_escape(item.original)}** {rst_escape(item.caption_ja)}", "",
+    lines = [f"**{rst_escape(item.original)}** {rst_escape(item.caption_ja_read)}", "",
              rst_escape(item.caption_en), "",
              f"Outcome: **{row['outcome']}** ({row['basis'] or 'n/a'}) — "
              f"{row['entries']} reference entries: {row['agreement_passed']} agreement "
