@@ -38,10 +38,9 @@ RESULTS = ROOT / "benchmarks" / "results.csv"
 NOT_SCRIPTS = {"run_all.py", "record.py"}
 # What a job imports before it computes: the framework, then a document's builders.
 IMPORT_PROBES = {
-    # what a job served by the run's job server pays (servorepro.jobserver): the script
-    # preamble Snakemake's script directive writes, and the client
-    "served job's client (snakemake.script + servorepro.jobserver)":
-        "import snakemake.script, servorepro.jobserver",
+    # what a job served by the run's job server pays (servorepro.jobserver): the client
+    "served job's client (servorepro.jobclient)":
+        "import servorepro.jobclient, servorepro.jobserver",
     # what a job in its own process pays (cluster jobs, job_server: false)
     "framework (servorepro.pipeline)": "import servorepro.pipeline",
     **{f"{doc} builders": f"from servorepro.pipeline import builders; builders('{doc}')"

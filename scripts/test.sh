@@ -10,7 +10,7 @@ set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 source "$root/scripts/setup.sh"
 cd "$root"
-ruff check src tests workflow/scripts benchmarks scripts
+ruff check src tests benchmarks scripts
 snakefmt --check Snakefile workflow/Snakefile workflow/rules
 # snakemake --lint: every lint fails except "Specify a conda environment or container"
 # (all rules run in the one pinned environment of pyproject.toml; see workflow/Snakefile).

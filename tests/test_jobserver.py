@@ -5,8 +5,8 @@ its run."""
 
 from __future__ import annotations
 
+import json
 import os
-import pickle
 import signal
 import subprocess
 import sys
@@ -17,12 +17,10 @@ import pytest
 
 from servorepro import jobserver
 from servorepro.catalog import config_slice, load_catalog, load_steps
+from servorepro.jobclient import main, request_json
 from servorepro.paths import CATALOG_PATH, REFERENCE_DIR, REPO_ROOT
 from servorepro.pipeline import OUTPUT_EXTENSIONS, load_config, output_paths
 
-CLIENT = ("import pickle, sys\n"
-          "from servorepro.jobserver import run\n"
-          "sys.exit(run(pickle.load(sys.stdin.buffer)))\n")
 SERVED = "job ran in the job server's child"
 
 
@@ -57,8 +55,9 @@ def request(name: str, results: Path, logs: Path) -> dict:
 
 
 def client(req: dict, env: dict, timeout: float = 300) -> subprocess.CompletedProcess:
-    return subprocess.run([sys.executable, "-c", CLIENT], input=pickle.dumps(req), env=env,
-                          cwd=REPO_ROOT, capture_output=True, timeout=timeout)
+    """The command a workflow job runs (workflow/rules/common.smk, JOB)."""
+    return subprocess.run([sys.executable, "-m", "servorepro.jobclient", request_json(req)],
+                          env=env, cwd=REPO_ROOT, capture_output=True, timeout=timeout)
 
 
 def test_served_job_writes_what_an_unserved_job_writes(server, tmp_path):
@@ -121,10 +120,8 @@ def test_cancelled_job_kills_its_child(server, tmp_path):
     settings = config_slice(load_config()[meta["doc"]], meta["config"])
     req = {"kind": "step", "rule": step, "log": str(tmp_path / "step.log"),
            "settings": settings, "outputs": {"sweep": str(tmp_path / "sweep.csv")}}
-    proc = subprocess.Popen([sys.executable, "-c", CLIENT], stdin=subprocess.PIPE,
+    proc = subprocess.Popen([sys.executable, "-m", "servorepro.jobclient", request_json(req)],
                             env=server["env"], cwd=REPO_ROOT, stderr=subprocess.DEVNULL)
-    proc.stdin.write(pickle.dumps(req))
-    proc.stdin.close()
     server_pid = server["process"].pid
     deadline = time.monotonic() + 60
     while not _children(server_pid) and time.monotonic() < deadline:
@@ -183,3 +180,26 @@ def test_unknown_job_kind_is_refused(tmp_path, own_logging):
 
     with pytest.raises(ValueError, match=r"unknown; allowed: \['target', 'step', .*'gather'\]"):
         jobs.execute({"kind": "report", "rule": "x", "log": str(tmp_path / "x.log")})
+
+
+@pytest.mark.parametrize("bad, where", [
+    ({"settings": {"grid": (1, 2)}}, "request.settings.grid"),
+    ({"settings": {0.3: 1}}, "request.settings: key 0.3"),
+    ({"outputs": [Path("x")]}, r"request.outputs\[0\]"),
+])
+def test_job_request_refuses_what_json_would_change(bad, where):
+    with pytest.raises(TypeError, match=where):
+        request_json({"kind": "step", "rule": "x", "log": "x.log", **bad})
+
+
+def test_job_request_round_trips():
+    req = {"kind": "step", "rule": "x", "log": "x.log",
+           "settings": {"tau": [0.3, 1e-300, 2.0 / 3.0], "n": 7, "on": True, "c_l": None,
+                        "name": "減衰"}}
+    assert json.loads(request_json(req)) == req
+
+
+@pytest.mark.parametrize("argv", [[], ["{"], ['{"kind": "report"}'], ["{}", "{}"]])
+def test_job_client_refuses_a_bad_command_line(argv):
+    with pytest.raises(SystemExit, match="servorepro.jobclient"):
+        main(argv)

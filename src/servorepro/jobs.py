@@ -1,8 +1,9 @@
 """One workflow job (build a target, run a step) from a plain request, logged to its file.
 
-The Snakemake scripts turn their ``snakemake`` object into a :data:`Request` (a JSON-able
-dict) and hand it to :func:`servorepro.jobserver.run`, which runs it in a pre-imported
-server child or, failing that, here in the job's own process: both end in :func:`execute`.
+A rule's shell command passes its job's :data:`Request` (a JSON-able dict, built from the
+rule's inputs, outputs and config slice) to :mod:`servorepro.jobclient`, which hands it to
+:func:`servorepro.jobserver.run`: that runs it in a pre-imported server child or, failing
+that, here in the job's own process; both end in :func:`execute`.
 
 A request holds ``kind`` (one of :data:`KINDS`), ``rule`` (the rule's name) and ``log`` (the
 job's log file), and what its kind needs:

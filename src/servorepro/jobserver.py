@@ -4,8 +4,9 @@ Every job imports numpy, scipy, pandas and matplotlib, and the railway's also
 python-control and cvxpy: 1 to 2.5 s of start-up, most of a typical 2-3 s job. A local
 Snakemake run therefore starts one server (``workflow/Snakefile``, ``onstart``), which
 imports every builder module once and then forks a child per job; the child inherits the
-imports. A job's script sends its request (:mod:`servorepro.jobs`), working directory,
-environment and stdout/stderr over a Unix socket, and exits with the child's exit status.
+imports. A job's client (:mod:`servorepro.jobclient`) sends its request
+(:mod:`servorepro.jobs`), working directory, environment and stdout/stderr over a Unix
+socket, and exits with the child's exit status.
 
 Each child is a fresh fork of the pristine server, so nothing one job does reaches
 another; the server runs one thread only (forking is safe) and holds the code as it was
@@ -62,7 +63,7 @@ def run(request: jobs.Request) -> int:
     Returns
     -------
     int
-        The exit status for the job's script: 0 on success; a served job's non-zero status
+        The exit status for the job's command: 0 on success; a served job's non-zero status
         (its traceback is already on stderr and in its log).
 
     Raises

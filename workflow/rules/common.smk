@@ -2,10 +2,13 @@
 # fingerprints).
 
 import hashlib
+import shlex
+import sys
 from pathlib import Path
 
 from servorepro.catalog import config_slice, load_catalog, load_documents, load_steps
 from servorepro.fileio import write_text
+from servorepro.jobclient import request_json
 from servorepro.pipeline import STEP_OUTPUT, output_paths
 from servorepro.reference import load_reference
 from servorepro.report import FILE_LABELS, LEDGER_SUBCATEGORY, subcategory
@@ -21,6 +24,18 @@ REFERENCES = {
     for doc in sorted({item.doc for item in CATALOG.values()})
     if Path(f"config/reference/{doc}.yaml").exists()
 }
+
+
+# The shell command of every job: the job client with the request that the rule's params
+# build from its own inputs and outputs (servorepro.jobs). It runs in the run's job server
+# when there is one (servorepro.jobserver), else in its own process; the interpreter is
+# Snakemake's own, as for a script directive.
+JOB = f"{shlex.quote(sys.executable)} -m servorepro.jobclient {{params.request:q}}"
+
+
+def job_request(kind, rule, log, **fields):
+    """A job's request (servorepro.jobs) as the JSON argument of JOB."""
+    return request_json({"kind": kind, "rule": rule, "log": log, **fields})
 
 
 def output_files(target):

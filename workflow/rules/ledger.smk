@@ -33,9 +33,17 @@ rule ledger:
         mem_mb=500,
         runtime=5,
     params:
-        targets=implemented_targets(),
-    script:
-        "../scripts/ledger.py"
+        request=lambda w, input, output: job_request(
+            "ledger",
+            "ledger",
+            "logs/ledger.log",
+            catalog=input.catalog,
+            checks={t: input[t] for t in implemented_targets()},
+            references=list(input.references),
+            outputs={k: output[k] for k in ("csv", "md", "front")},
+        ),
+    shell:
+        JOB
 
 
 rule check:
@@ -53,6 +61,12 @@ rule check:
         mem_mb=500,
         runtime=5,
     params:
-        targets=implemented_targets(),
-    script:
-        "../scripts/check.py"
+        request=lambda w, input: job_request(
+            "check",
+            "check",
+            "logs/check.log",
+            checks={t: input[t] for t in implemented_targets()},
+            references=list(input.references),
+        ),
+    shell:
+        JOB

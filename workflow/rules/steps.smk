@@ -15,6 +15,11 @@ def step_chunks(name):
 for _name, _step in STEPS.items():
     _chunks = step_chunks(_name)
     _settings = config_slice(config[_step["doc"]], _step["config"])
+    _log = (
+        f"logs/{_step['doc']}/{_name}"
+        + ("_{chunk}" if _chunks is not None else "")
+        + ".log"
+    )
     _chunk_file = (
         f"{RESULTS}/{_step['doc']}/{_name.removeprefix(_step['doc'] + '_')}_chunks/"
         "chunk{chunk}.csv"
@@ -28,9 +33,7 @@ for _name, _step in STEPS.items():
         output:
             **{STEP_OUTPUT: _chunk_file if _chunks is not None else STEP_OUTPUTS[_name]},
         log:
-            f"logs/{_step['doc']}/{_name}"
-            + ("_{chunk}" if _chunks is not None else "")
-            + ".log",
+            _log,
         benchmark:
             f"logs/benchmark/{_name}"
             + ("_{chunk}" if _chunks is not None else "")
@@ -44,18 +47,19 @@ for _name, _step in STEPS.items():
             mem_mb=_step["mem_mb"],
             runtime=_step["runtime"],
         params:
-            settings=(
-                (
-                    lambda w, s=_settings, n=_chunks: {
-                        **s,
-                        "chunk": {"index": int(w.chunk), "count": len(n)},
-                    }
-                )
-                if _chunks is not None
-                else _settings
+            request=lambda w, output, r=_name, log_file=_log, s=_settings, n=_chunks: job_request(
+                "step",
+                r,
+                log_file.format(**dict(w.items())),
+                settings=(
+                    {**s, "chunk": {"index": int(w.chunk), "count": len(n)}}
+                    if n is not None
+                    else s
+                ),
+                outputs=dict(output.items()),
             ),
-        script:
-            "../scripts/run_step.py"
+        shell:
+            JOB
 
     if _chunks is not None:
 
@@ -74,6 +78,13 @@ for _name, _step in STEPS.items():
                 mem_mb=1000,
                 runtime=5,
             params:
-                sort_by="case",
-            script:
-                "../scripts/gather_csv.py"
+                request=lambda w, input, output, r=_name, d=_step["doc"]: job_request(
+                    "gather",
+                    f"{r}_gather",
+                    f"logs/{d}/{r}_gather.log",
+                    chunks=list(input.chunks),
+                    sort_by="case",
+                    output=output[0],
+                ),
+            shell:
+                JOB

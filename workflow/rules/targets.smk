@@ -6,6 +6,7 @@
 for _item in CATALOG.values():
     if not _item.build:
         continue
+    _log = f"logs/{_item.doc}/{_item.target}.log"
 
     rule:
         name:
@@ -21,7 +22,7 @@ for _item in CATALOG.values():
         output:
             **target_outputs(_item.target),
         log:
-            f"logs/{_item.doc}/{_item.target}.log",
+            _log,
         benchmark:
             f"logs/benchmark/{_item.target}.tsv"
         threads: 1
@@ -29,6 +30,19 @@ for _item in CATALOG.values():
             mem_mb=_item.build["mem_mb"],
             runtime=_item.build["runtime"],
         params:
-            settings=config_slice(config[_item.doc], _item.build["config"]),
-        script:
-            "../scripts/build_target.py"
+            # output keys are the file extensions with "." written "_" (check_csv ->
+            # check.csv); all named inputs are offered, the builder takes what it declared
+            request=lambda w, input, output, t=_item.target, log_file=_log, s=config_slice(
+                config[_item.doc], _item.build["config"]
+            ): job_request(
+                "target",
+                t,
+                log_file,
+                settings=s,
+                reference=input.reference,
+                catalog=input.catalog,
+                outputs={k.replace("_", "."): v for k, v in output.items()},
+                inputs={k: v for k, v in input.items() if isinstance(v, str)},
+            ),
+        shell:
+            JOB
