@@ -1,6 +1,6 @@
 # Catalog of every figure and table of the five documents (source of the ledger rows).
-# Built from the OCR seeds (config/seeds/) cross-checked against the specs.
-# Captions and sources of the items (tests/test_catalog_sources.py checks them):
+# Built from the OCR seeds (config/seeds/).
+# Captions, sources and notes of the items (tests/test_catalog_sources.py checks them):
 # - caption_ja: the caption as the seed prints it, OCR errors included (empty when the seed
 #   prints no Japanese caption); reading_ja: its corrected reading where the OCR garbled it.
 #   Figures show reading_ja where there is one, else caption_ja.
@@ -9,41 +9,40 @@
 #   with "not in the seed" and why. Every other line it cites is written line N 「quote」 (or
 #   lines N–M 「quote」), the quote beginning on line N. Verbatim means equal after the
 #   normalisation of the reference quotes (servorepro.seeds: TeX, NFKC, whitespace, small kana).
-# Where the seed and a spec disagree on numbering, the seed numbering is used and the note says so.
+# - note: what a reviewer needs to read the item, in its own words: no files outside the
+#   repository and no codes defined only there; a seed line it cites is written as in source
+#   (line N 「quote」), ids of corrections and assumptions are those of config/reference/.
+# Where the seed's own numbering is inconsistent (a label that duplicates another), the item
+# is numbered as the text cites it and the note says so.
 documents:
   hydraulic:
     seed: 000_bd3a6df4a22966c3.txt
     title_ja: "油圧式ソフトサーボ機構非線形モデルの数値解析"
     title_en: "Non-Linear Simulation Study of a Hydraulic Soft Servomechanism with Velocity-Feedback Loop"
-    spec: [000_hydraulic.md]
     library: [hydraulic]   # the library code its targets run (rule inputs)
     builders: [hydraulic]   # the modules of servorepro.targets that register its builders
   hirai:
     seed: 001_3fcc3fa02757ccf6.txt
     title_ja: "非線形要素を持つサーボ機構の振動現象に関する研究"
     title_en: "A Study of Oscillation Phenomena in Servomechanisms with Nonlinear Elements"
-    spec: [001_ch1_2.md, 001_ch3.md, 001_ch4_5.md]
     library: [nonlinear]   # the library code its targets run (rule inputs)
     builders: [hirai_ch1_2, hirai_ch3, hirai_ch4_5]   # the modules of servorepro.targets that register its builders
   rootshift:
     seed: 002_5351b88547f337a4.txt
     title_ja: "安定制御のための一計算法"
     title_en: "A Computational Method for Stabilizing Control"
-    spec: [002_rootshift.md]
     library: [rootshift.py]   # the library code its targets run (rule inputs)
     builders: [rootshift]   # the modules of servorepro.targets that register its builders
   sensitivity:
     seed: 003_a6117e3e3841e478.txt
     title_ja: "サーボ機構の Sensitivity 設計法 (第1報)"
     title_en: "Sensitivity Design Method for Servomechanisms (Report 1)"
-    spec: [003_sensitivity.md]
     library: [sensitivity.py]   # the library code its targets run (rule inputs)
     builders: [sensitivity]   # the modules of servorepro.targets that register its builders
   railway:
     seed: 004_e4219aca1ce8778e.txt
     title_ja: "鉄道車両のアクティブ制振における制振性能の改善 (H∞制御則を適用した模型実験装置による検討)"
     title_en: "Improvement of Control Performance for Active Vibration Control of Railway Vehicle (Adoption of H∞ Control Law to a Scaled Model on a Test Apparatus)"
-    spec: [004_railway_hinf.md]
     library: [railway, hinf]   # the library code its targets run (rule inputs)
     builders: [railway_common, railway_plant, railway_design, railway_response, railway_mass]   # the modules of servorepro.targets that register its builders
 # Shared steps: expensive work several items consume (an item's `build: steps:` names them).
@@ -146,7 +145,7 @@ items:
     caption_ja: "シリンダの挙動 (パラメータ R_f)"
     caption_en: "Behaviour of the cylinder (parameter R_f): Y–Ẏ phase plane of the braking region"
     source: "seed line 576, continued line 600 「図9 シリンダの挙動(パラメータ R_f ) (続き)」 and line 612 「図9 シリンダの挙動(パラメータ R_f ) (続き)」; panels line 573 「(a) C_L = 0.25 一定に定めて r を変えた場合」, line 598 「(b) C_L = 0.5 一定に定めて γ を変えた場合」, line 610 「(c) C_L = 1.0 一定に定めて γ を変えた場合」; described in the text, line 461 「図9は図3(b)に示したシリンダ変位」 and line 463 「図9を考察すると」"
-    note: "OCR keeps only some sub-panel labels ((a, i–ii), (b, i–iii), (c, iii)); spec asks for all C_L × τ panels; §5.2 overshoots are in hydraulic_text_values"
+    note: "the OCR keeps only some sub-panel labels ((a, i–ii), (b, i–iii), (c, iii)); all nine panels are drawn, C_L 0.25, 0.5, 1.0 (a–c) × τ 0.3, 0.4, 0.8 (i–iii); §5.2 overshoots are in hydraulic_text_values"
   - target: hydraulic_table1
     doc: hydraulic
     original: "表1"
@@ -155,7 +154,7 @@ items:
     caption_ja: "計算項目"
     caption_en: "Calculation items (parameter grid of the simulations)"
     source: "seed line 442; the rows lines 444–447 「項目 計算定数」; the note line 449 「(注) それぞれの C_L に対して τ を、そのそれぞれに対して R_f を定めて計算。」; cited in the text, line 438 「表1は計算項目表である。」"
-    note: "grid τ × C_L × R_f as printed (add τ = 0.6, 0.8 used by Table 2); spec: output G, ΔY, max|P| and validity flag per run"
+    note: "grid τ × C_L × R_f as printed (plus τ = 0.6, 0.8, which Table 2 uses); the table gives G, ΔY, max|P| and the validity flag |P| ≤ 1 (no cavitation) of every run"
   - target: hydraulic_table2
     doc: hydraulic
     original: "表2"
@@ -182,7 +181,7 @@ items:
     caption_ja: ""
     caption_en: "Block diagram of a servomechanism with nonlinear elements A (amplifier saturation/relay), B (friction) and C (gear backlash)"
     source: "seed line 120 「これらの非線形要素を考慮してサーボ機構の構成図をかくと，下図のようになる。」 (the abstract, under the heading line 118 「内 容 梗 概」; no number, no caption)"
-    note: "unnumbered, uncaptioned figure of the abstract; target name chosen here (not fixed by an issue)"
+    note: "unnumbered, uncaptioned figure of the abstract; target name chosen here"
   - target: hirai_fig1_1
     doc: hirai
     original: "第1.1図"
@@ -219,7 +218,7 @@ items:
     caption_ja: "出力速度とクーロン摩擦トルクの時間的変化"
     caption_en: "Time variation of the output velocity and the Coulomb friction torque"
     source: "seed line 230"
-    note: "schematic time chart; spec: optional illustration from the Fig 1.6 data"
+    note: "schematic time chart, not regenerated; Fig 1.6 computes the output-velocity waveform it sketches"
   - target: hirai_fig1_6
     doc: hirai
     original: "第1.6図"
@@ -237,7 +236,7 @@ items:
     caption_ja: "出力に停滯を生ずる限界"
     caption_en: "Limit for the occurrence of output sticking"
     source: "seed line 318"
-    note: "sticking-limit curves F/KA vs ω, family ζ (ζ values not printed: assumed); uses corrected (1.18), correction C7"
+    note: "sticking-limit curves F/KA vs ω, family ζ (ζ values not printed: assumed); (1.18) with the factor ζ on exp(−ζT) sin βT that the print drops (cos φ2 = β, sin φ2 = ζ; correction c7_eq1_18_zeta_factor), the printed form drawn dotted"
   - target: hirai_fig1_8
     doc: hirai
     original: "第1.8図"
@@ -255,7 +254,7 @@ items:
     caption_ja: "クーロン摩擦をもつサーボ機構の位相特性"
     caption_en: "Phase characteristic of the servomechanism with Coulomb friction"
     source: "seed line 351; eq. (1.20) line 354 「ξ = tan^{-1} \\frac{2ζω}{1-ω^2}」; described in the text, line 356 「第1.9図のような位相特性を得る。」"
-    note: "uses corrected (1.20), correction C8; ζ and F/KA values not printed (assumed)"
+    note: "(1.20) with the factor √((1−ω²)²+4ζ²ω²)/ω = 1/B₁ where the print has its inverse B₁ ((1.20) is (1.10) with B₂/B₁ substituted; correction c8_eq1_20_gain_factor), the printed form drawn dotted; ζ and F/KA values not printed (assumed)"
   - target: hirai_fig1_10
     doc: hirai
     original: "第1.10図"
@@ -265,7 +264,7 @@ items:
     reading_ja: "振幅特性 (実験値: ω0 = 18.8)"
     caption_en: "Amplitude characteristic (experimental, ω0 = 18.8)"
     source: "seed line 367 (OCR 第 1.10 图, 实验值)"
-    note: "measured on a small AC two-phase servo, no data printed; spec proposes a theory overlay with ω = ω_a/18.8 labelled as such; OCR 图/实验值 fixed"
+    note: "measured on a small AC two-phase servo, no data printed; drawn instead: the theory at ω = ω_a/18.8, labelled as a theory overlay (the rig's ζ and F/KA assumed); OCR 图/实验值 fixed"
   - target: hirai_fig1_11
     doc: hirai
     original: "第1.11図"
@@ -275,7 +274,7 @@ items:
     reading_ja: "位相特性 (実験値: ω0 = 18.8)"
     caption_en: "Phase characteristic (experimental, ω0 = 18.8)"
     source: "seed line 371 (OCR 第 1.11 图, 实验值)"
-    note: "measured, no data printed; spec proposes a theory overlay at ω0 = 18.8 labelled as such; OCR 图/实验值 fixed"
+    note: "measured, no data printed; drawn instead: the theory at ω0 = 18.8, labelled as a theory overlay (the rig's ζ and F/KA assumed); OCR 图/实验值 fixed"
   - target: hirai_fig1_12
     doc: hirai
     original: "第1.12図"
@@ -299,7 +298,7 @@ items:
     caption_ja: "出力に停滞現象を生ずる限界 (三次系の場合)"
     caption_en: "Limit for the occurrence of output sticking (third-order system)"
     source: "seed line 468; parameters line 470 「ζ_1 = 0.4 、 ζ_2 = 0.5 および ζ_1 = 0.4 、 ζ_2 = 1.5 としたもの」"
-    note: "(ζ1, ζ2) = (0.4, 0.5) and (0.4, 1.5) printed; several corrections C10–C13"
+    note: "(ζ1, ζ2) = (0.4, 0.5) and (0.4, 1.5) printed; the third-order model with the friction term K1F(1 + T2 d/dt) sgn(dθ/dt) in (1.21), h′ = h/c in (1.25) and g for the OCR's γ in (1.27), (1.29) (corrections c10_eq1_21_friction_term, c11_h_prime, c12_c13_eq1_27_1_29)"
   # ------------------------------------------------------------------ hirai chapter 2
   - target: hirai_fig2_1
     doc: hirai
@@ -331,7 +330,7 @@ items:
     reading_ja: "自励振動を発生している場合の制御系諸量の時間的変化"
     caption_en: "Time variation of the control-system variables during self-oscillation"
     source: "seed line 550 (OCR 第 2-4 図, 变化)"
-    note: "schematic time chart; spec: optional illustration from the Fig 2.6 data"
+    note: "schematic time chart, not regenerated; Fig 2.6 computes the self-oscillation waveform it sketches"
   - target: hirai_fig2_5
     doc: hirai
     original: "第2.5図"
@@ -392,7 +391,7 @@ items:
     caption_ja: "リレーヒステリシスのない場合の位相特性"
     caption_en: "Phase characteristic without relay hysteresis"
     source: "seed line 727; the text of §3.4 from line 719 「つぎに強制入力に対する出力速度の位相特性について考察する。」 to line 729 「入力信号の角周波数が丸印で示した点の角周波数よりも小さい場合には基本調波振動を発生しない。」"
-    note: "φ vs ω, h = 0, family F/M; A not printed (assumed 10); sign convention per spec A6"
+    note: "φ vs ω, h = 0, family F/M; A not printed (assumed 10); φ plotted as the velocity's phase lead −(φ1 + φ2) of (2.22), the only sign for which line 729 「-90° よりも大きい一定値に收れんし」 (the high-ω limit above −90°, growing with F/M) and, on the same line, the linear servo's run from +90° to −90° both hold (taken literally, (2.22) tends to +90°(1 − F/M))"
   - target: hirai_fig2_12
     doc: hirai
     original: "第2.12図"
@@ -554,7 +553,7 @@ items:
     caption_ja: "リレーの切りかえにむだ時間のある場合の基本調波振動の発生領域"
     caption_en: "Region where the fundamental-harmonic oscillation occurs with dead time in relay switching"
     source: "seed lines 1336–1337"
-    note: "parameters not printed (assumed KM = 50, T1 = 0.1, L = 0.05); high-ω branch as published vs corrected (B1)"
+    note: "parameters not printed (assumed KM = 50, T1 = 0.1, L = 0.05); the high-ω (stagnation) branch drawn as published (solid: (3.37), (3.38) bound A by the dwell value θ0) and corrected (dashed: by the output θs at the switching instant t = T − L; correction ch3_c_stagnation_bound_theta_s)"
   - target: hirai_fig3_17
     doc: hirai
     original: "第3.17図"
@@ -564,7 +563,7 @@ items:
     reading_ja: "強制入力に対する出力速度波形 (KM=50, T1=0.1, L=0.05, A=10, ω=20)"
     caption_en: "Output-velocity waveform for a forced input (KM = 50, T1 = 0.1, L = 0.05, A = 10, ω = 20)"
     source: "seed lines 1350–1351 (OCR T_i for T_1); sub-figures line 1346 「F/M = 0.1 および 0.4 の場合について計算した結果を第3.17図 (a), (b) に示す。」"
-    note: "one target for sub-figures (a), (b) (spec §7 suggests per-panel outputs 17a/17b)"
+    note: "one target for sub-figures (a) F/M = 0.1 and (b) F/M = 0.4, one panel each"
   - target: hirai_fig3_18
     doc: hirai
     original: "第3.18図"
@@ -599,7 +598,7 @@ items:
     caption_ja: "自励振動の発生領域"
     caption_en: "Region where self-oscillation occurs"
     source: "seed line 1481; the text line 1484 「自励振動の発生領域は増加してゆくが」"
-    note: "F/M limit vs L; spec: the text's 「region first grows then shrinks」 conflicts with the monotone computed α*(L)"
+    note: "F/M limit α*(L) vs L; the text conjectures that the region first grows with L and then shrinks (line 1484 「自励振動の発生領域は増加してゆくが」), but the equations give α*(L) decreasing monotonically for every L > 0"
   - target: hirai_fig3_22
     doc: hirai
     original: "第3.22図"
@@ -608,7 +607,7 @@ items:
     caption_ja: "自励振動角周波数"
     caption_en: "Self-oscillation angular frequency"
     source: "seed line 1492"
-    note: "ω vs F/M, family L (assumed); dashed limit curve reading per B3"
+    note: "ω vs F/M, family L (assumed); the dashed limit curve read as the locus (α*(L), ω_s(L)) of the end points over L (the text does not say which curve it is)"
   - target: hirai_fig3_23
     doc: hirai
     original: "第3.23図"
@@ -672,7 +671,7 @@ items:
     caption_ja: "強制振動の存在範囲を求める図式解"
     caption_en: "Graphical solution giving the existence range of the forced oscillation"
     source: "seed lines 1788–1789; described in the text, line 1764 「(4.8) 式を図式的にとくために第 4.5 図のような作図を行なう。」"
-    note: "graphical-construction sketch (J(ω) locus and circles); spec: optional regeneration for b = 1"
+    note: "graphical-construction sketch (J(ω) locus and circles), not regenerated"
   - target: hirai_fig4_6
     doc: hirai
     original: "第4.6図"
@@ -699,7 +698,7 @@ items:
     caption_ja: "自励振動角周波数"
     caption_en: "Self-oscillation angular frequency"
     source: "seed line 1862 (OCR オ4.8図); described in the text, line 1855 「リレーのヒステリシスの幅をパラメータにして示せばオ4.8図の曲線を得る。」"
-    note: "ω0 vs b, family h (assumed); source point b = 1, h = 0: ω0 = 15.8 (line ~2066, via Fig 4.20)"
+    note: "ω0 vs b, family h (assumed); source point b = 1, h = 0: ω0 = 15.8, read on Fig 4.20 and said to agree with this figure (line 2066 「これは第4.8図で与えられる自励振動角周波数 ω_0」)"
   - target: hirai_fig4_9
     doc: hirai
     original: "第4.9図 (欠番)"
@@ -778,7 +777,7 @@ items:
     caption_ja: "自励振動角周波数 (むだ時間：一定)"
     caption_en: "Self-oscillation angular frequency (dead time constant)"
     source: "seed lines 2003–2004"
-    note: "ω0 vs b, L fixed, family h (assumed); source point b = 1, h = 0, L = 0.1: ω = 9.6 (line ~2113)"
+    note: "ω0 vs b, L fixed, family h (assumed); source point b = 1, h = 0, L = 0.1: ω = 9.6, read on Fig 4.21 (line 2113 「同図より ω=9.6 の振幅軌跡と」)"
   - target: hirai_fig4_18
     doc: hirai
     original: "第4.18図"
@@ -803,7 +802,7 @@ items:
     caption_ja: "(4.22')式の複素平面表示"
     caption_en: "Complex-plane representation of Eq. (4.22')"
     source: "seed line 2064; the text from line 2060 「たとえば b=1, KM=50, T_f=0.1 として(4.22')式を複素平面上に描けば第4.20図を得る。」 to line 2066 「ω = 15.8, a = 2.15 となり」"
-    note: "b = 1, KM = 50, T1 = 0.1; source intersection P: ω = 15.8, a = 2.15 (DF gives 16.25, 2.05). Right panel (beyond the figure): the stability claims of L2070/L2123 for other b and with hysteresis h, over an assumed family, by Loeb's rule and simulation"
+    note: "b = 1, KM = 50, T1 = 0.1; source intersection P: ω = 15.8, a = 2.15 (DF gives 16.25, 2.05). Right panel (beyond the figure): the stability claims for other b (line 2070 「バックラッシュの幅 b をかえても同様な軌跡を得」) and with hysteresis h (line 2123 「ヒステリシスのある場合も同様な考察をすればこの自励振動も安定である」), over an assumed family, by Loeb's rule and simulation"
   - target: hirai_fig4_21
     doc: hirai
     original: "第4.21図"
@@ -812,7 +811,7 @@ items:
     caption_ja: "(4.26')式の複素平面表示"
     caption_en: "Complex-plane representation of Eq. (4.26')"
     source: "seed line 2121; the text line 2113 「1例として b=1 、 KM=50 、 T_1=0.1 、 L=0.1 とし」 and line 2113 「同図より ω=9.6 の振幅軌跡と」"
-    note: "b = 1, KM = 50, T1 = 0.1, L = 0.1; source ω = 9.6 (DF gives 9.96). Right panel (beyond the figure): the stability claims of L2115/L2123 for other b and with hysteresis h, over an assumed family, by Loeb's rule and simulation"
+    note: "b = 1, KM = 50, T1 = 0.1, L = 0.1; source ω = 9.6 (DF gives 9.96). Right panel (beyond the figure): the stability claims for other b (line 2115 「バックラッシュの幅 b をかえても同様な軌跡を得」) and with hysteresis h (line 2123 「ヒステリシスのある場合も同様な考察をすればこの自励振動も安定である」), over an assumed family, by Loeb's rule and simulation"
   # ------------------------------------------------------------------ hirai chapter 5
   - target: hirai_fig5_1
     doc: hirai
@@ -843,7 +842,7 @@ items:
     caption_ja: "位相面軌道 (1) (θB : 0.5)"
     caption_en: "Phase-plane trajectories (1) (θB = 0.5)"
     source: "seed line 2340; the text from line 2334 「そこでクーロン摩擦とバックラッシュが共存する場合には」 to line 2336 「点 Q_L における負荷の回転角の絶対値が」"
-    note: "only θB printed; all other parameters assumed (spec A-9)"
+    note: "only θB printed; ζ, m, n, F/K, F_M/K and the initial state assumed, a set chosen because it gives the described behaviour (θB = 0.5 comes to rest here, θB = 2.5 gives a limit cycle in Fig 5.5), so those two checks are calibrations"
   - target: hirai_fig5_5
     doc: hirai
     original: "第5.5図"
@@ -869,7 +868,7 @@ items:
     reading_ja: "(5.31)式の複素平面表示 (F/KA=0.2, KK1T1=7)"
     caption_en: "Complex-plane representation of Eq. (5.31) (F/KA = 0.2, KK1T1 = 7)"
     source: "seed lines 2458–2459 (OCR KK, T_i for KK1T1); the intersections line 2435 「このとき両軌跡は交点 P_1 、 P_2 をもち」 and line 2439 「より計算すると P_1 点では 0.427、 P_2 点では 0.1285 を得る。」"
-    note: "intersections P1, P2 printed; spec: compare at fixed ωT1 (P1 nearly tangent)"
+    note: "intersections P1, P2 printed; at KK1T1 = 7 the two loci are nearly tangent near P1 (the least gain on the F/KA = 0.2 curve is 6.71), so a small reading error moves P1 far; both points are also evaluated at their printed ωT1 (1.23, 0.55), where P1 lies at KK1T1 = 7.47"
   - target: hirai_fig5_8
     doc: hirai
     original: "第5.8図"
@@ -878,7 +877,7 @@ items:
     caption_ja: "クーロン摩擦とバックラッシュ要素をもつサーボ機構の自励振動の限界"
     caption_en: "Self-oscillation limits of the servomechanism with Coulomb friction and a backlash element"
     source: "seed line 2463; the text line 2441 「F/KF をパラメータにして示せば第5.8図の実線のよ」, line 2467 「以上の考察を第 5.8 図について検討すれば」 and line 2516 「第 5.8 図をみるとわかるように」"
-    note: "semantics of marks partly ambiguous (A-16); F/KA family assumed; source: F = 0 no self-oscillation iff KK1T1 ≤ 3.5"
+    note: "the marks are read as: solid lines of constant F/KA (A/b against KK1T1, parametric in ωT1), black dots the stable/unstable transition on each (the tangency of the loci, least KK1T1), the other marks and the dashed line joining them the friction stop limit (5.37); F/KA family assumed; source: F = 0 no self-oscillation iff KK1T1 ≤ 3.5"
   - target: hirai_fig5_9
     doc: hirai
     original: "第5.9図"
@@ -921,7 +920,7 @@ items:
     caption_ja: ""
     caption_en: "Appendix Fig. 3: relay indicator function as a train of steps"
     source: "seed line 2671 「付第2図」 (the label as printed); cited in the text of appendix 2, line 2646 「とすれば付3図に示すように」"
-    note: "seed label 付第2図 is an OCR/typesetting slip (would duplicate 付2図); numbered 付3図 as cited in the text and in the spec"
+    note: "seed label 付第2図 is an OCR/typesetting slip (it would duplicate 付2図); numbered 付3図 as the text of appendix 2 cites it"
   - target: hirai_fig_appendix4
     doc: hirai
     original: "付4図"
@@ -948,7 +947,7 @@ items:
     caption_ja: "4. 周期振動の安定問題"
     caption_en: "Stability of the synchronous oscillations (verdict 「stable」 from Eq. (2.56))"
     source: "seed lines 733–927 (chapter 2 §4, from its heading to the verdict); the verdict line 927 「a_0, a_1, a_2, a_3 を (2.51)」"
-    note: "claim only; spec: printed (2.53) gives the verdict by accident, report exact/Floquet result beside it; target name chosen here"
+    note: "claim only; the printed (2.53) gives the verdict 「stable」 only through its factor-2 slip against (2.28) (correction c20_c21_stability_constants); the exact linearisation and the numerical Floquet multipliers are reported beside it; target name chosen here"
   - target: hirai_text_ch3_s0
     doc: hirai
     original: "第3章 §2.2 (3.10), (3.11)式 (図なし)"
@@ -957,7 +956,7 @@ items:
     caption_ja: "自励振動の安定問題"
     caption_en: "Stability of the self-oscillation with dead time in the electrical part (verdict 「unstable」)"
     source: "seed lines 1108–1135 (§2.2 from its opening sentence; the heading line 1106 「2.2. 安定問題」); the verdict line 1130 「(3.11) 式の右辺は負となり、自励振動は不安定」"
-    note: "spec verdict S-0, suggested output ch3_S0; target name chosen here"
+    note: "claim only: the sign of the limit-cycle stability criterion (3.10), (3.11) along the describing-function curves of Fig 3.4 (negative everywhere: the self-oscillation is unstable); target name chosen here"
   - target: hirai_text_ch3_s1
     doc: hirai
     original: "第3章 §3.3 (3.45)–(3.67)式 (図なし)"
@@ -966,7 +965,7 @@ items:
     caption_ja: "周期振動の安定問題"
     caption_en: "Stability of the periodic oscillations with relay switching dead time (verdict 「stable」)"
     source: "seed lines 1509–1663 (chapter 3 §3.3, from its heading to the verdict); the verdict line 1663 「そこで先に求めた自励振動または強制振動の1つを例にとつて」"
-    note: "spec verdict S-1 (table of verdicts for the Fig 3.17(a), 3.17(b), 3.24 cases), suggested output ch3_S1; target name chosen here"
+    note: "claim only: the largest |z| of the sampled-data characteristic equation for the periodic oscillations of Figs 3.17(a), 3.17(b) and 3.24 (the author's 3×3 as printed, a corrected 2×2 and the simulated orbit's Floquet multipliers); target name chosen here"
   # ------------------------------------------------------------------ rootshift (002)
   - target: rootshift_fig1
     doc: rootshift
@@ -1044,7 +1043,7 @@ items:
     caption_ja: "アナコンによる過渡応答の比較"
     caption_en: "Comparison of transient responses on the analog computer"
     source: "seed line 309 (unnumbered); the text line 304 「P の値を, 微小変化させたとき, 応答への影響は, 次の様になる。」 and line 315 「立ち上りが悪くなるけれども、応答時間は変化前とさほど変わらない。」"
-    note: "unnumbered in the seed; original is analog-computer output, spec: recompute step responses for both examples with nominal and perturbed P (perturbation assumed)"
+    note: "unnumbered in the seed; the original is analog-computer output; recomputed: unit-step responses of both examples with the nominal and perturbed P (perturbations assumed), the compensator designed for the nominal P"
   - target: sensitivity_table_examples
     doc: sensitivity
     original: "§4 例題 (本文中の数値)"
@@ -1078,7 +1077,7 @@ items:
     caption_ja: ""
     caption_en: "Block diagram of the H∞ control system"
     source: "not in the seed: the OCR lost the caption; described in the text, line 129 「図3に本検討で用いた H_∞ 制御系のブロ ック線図を示す.」"
-    note: "caption lost in the OCR, wording taken from the text; not listed in the spec's figure table"
+    note: "caption lost in the OCR, wording taken from the text; block diagram, nothing to compute"
   - target: railway_fig4
     doc: railway
     original: "Fig. 4"
@@ -1105,7 +1104,7 @@ items:
     caption_ja: ""
     caption_en: "Effect of weighting function ((a) types 1 and 2, (b) types 3 and 4)"
     source: "seed line 206 「(b) Type 3 and 4 Fig. 6 Effect of weighting function」 (the label of panel (b) and the caption on one line; the label of panel (a) is lost); described in the text, line 202 「図6(a)は車体に関する状態量のみを 観測した場合、図6(b)は車体と台車の両方に関する 状態量を観測した場合である。」 and line 215 「はサンプリング周期は5msとし」"
-    note: "measured |x2/x_R| on the scale-model rig, no data; spec: draw the simulated counterpart, labelled as such"
+    note: "measured |x2/x_R| on the scale-model rig, no data printed; drawn instead: the simulated counterpart (types 1–4 at their Table 2 γ against the uncontrolled vehicle), labelled as such"
   - target: railway_fig7
     doc: railway
     original: "Fig. 7"
@@ -1114,7 +1113,7 @@ items:
     caption_ja: ""
     caption_en: "Effect of the sampling period on the control performance (type 4)"
     source: "not in the seed: the OCR lost the caption; described in the text, line 218 「次に,図7はタイプ4のコントローラを用いて,サ ンプリング周期が制振効果へ及ぼす影響について見た」 and line 231 「サンプリング周期を5msから1msに短縮 することにより」"
-    note: "caption lost in the OCR, wording from the text; measured, spec: simulated counterpart with discretised controller (γ = 40 at 5 ms, 10 at 1 ms)"
+    note: "caption lost in the OCR, wording from the text; measured, no data printed; drawn instead: the simulated counterpart with the discretised type-4 controller (γ = 40 at 5 ms, 10 at 1 ms), labelled as such"
   - target: railway_fig8
     doc: railway
     original: "Fig. 8"
@@ -1123,7 +1122,7 @@ items:
     caption_ja: ""
     caption_en: "Effect of sprung mass variation"
     source: "seed line 240 「Fig. 8 Effect of splung mass variation」 (sic); described in the text, line 235 「4・2 車体質量の変動に対するロバスト制振性能 図8は、」"
-    note: "printed 「splung」 (sic); measured |x2/x_R|, |φ/x_R| under mass variation, spec: simulated counterpart"
+    note: "printed 「splung」 (sic); measured |x2/x_R|, |φ/x_R| under body-mass variation, no data printed; drawn instead: the simulated counterpart"
   - target: railway_fig9
     doc: railway
     original: "Fig. 9"
@@ -1159,7 +1158,7 @@ items:
     caption_ja: ""
     caption_en: "Value of γ for designing controller"
     source: "seed line 222 「Table 2 Value of γ for designing controller」; the values line 225 「r 150 95 75 40」 (OCR r for γ)"
-    note: "type 1: 150, type 2: 95, type 3: 75, type 4: 40; spec adds the synthesis results at those γ (types 3/4 as printed by the LMI; unstable controllers flagged) and the ε → 0 study of the regularised Riccati variant"
+    note: "type 1: 150, type 2: 95, type 3: 75, type 4: 40; beside them the synthesis results at those γ (types 3/4 as printed by the LMI; unstable controllers flagged) and the ε → 0 study of the regularised Riccati variant"
   - target: railway_weight_study
     doc: railway
     original: "— (beyond the paper)"

@@ -1,11 +1,14 @@
 """Every catalog caption stands verbatim in its seed at the line its ``source`` gives, every
-other line a source cites carries a quote that stands there, and no source leans on files
-outside the repository (the format is described in the header of config/catalog.yaml; the
-normalisation is the one of the reference quotes, servorepro.seeds)."""
+other line a source or a note cites carries a quote that stands there, and no source or note
+leans on files outside the repository or on codes defined only there (the format is described
+in the header of config/catalog.yaml; the normalisation is the one of the reference quotes,
+servorepro.seeds)."""
 
 from __future__ import annotations
 
 import re
+import sys
+from types import SimpleNamespace
 
 import pytest
 
@@ -17,6 +20,12 @@ NOT_IN_SEED = "not in the seed"
 CITE = re.compile(r"\blines? (\d+)(?:–(\d+))? 「([^「」]+)」")
 ANY_LINE = re.compile(r"\blines? \d")
 FORBIDDEN = re.compile(r"~|\.md\b|\bspec\b|\bissue\b")
+# In a note also the other words for those files, and line numbers written L123.
+NOTE_FORBIDDEN = re.compile(r"~|\.md\b|\bspec(?:s|ification)?\b|\bissues?\b", re.IGNORECASE)
+NOTE_LINE = re.compile(r"\blines? \d|\bL\d{3,}\b")
+# The shape of the codes the specifications give their ambiguities, corrections and verdicts
+# (A6, A-16, B1, C7, S-0). Allowed only as an equation number the seed itself prints ("(A-16)").
+CODE = re.compile(r"\b[ABCS]-?\d+\b")
 
 ITEMS = list(load_catalog().values())
 
@@ -29,13 +38,7 @@ def source_problems(item: Item) -> list[str]:
         problems.append(f"cites a file outside the repository or an approximate line: "
                         f"{FORBIDDEN.search(source).group(0)!r}")
     seed = load_seed(item.doc)
-    for m in CITE.finditer(source):
-        first, last = int(m.group(1)), int(m.group(2) or m.group(1))
-        if not first <= last <= len(seed.lines):
-            problems.append(f"line range {first}–{last} outside the seed "
-                            f"({len(seed.lines)} lines)")
-        if (reason := seed.check(m.group(3), first)) is not None:
-            problems.append(f"「{m.group(3)}」: {reason}")
+    problems += _quote_problems(source, seed)
     rest = CAPTION_LINE.sub("", CITE.sub("", source), count=1)
     if ANY_LINE.search(rest):
         problems.append(f"{len(ANY_LINE.findall(rest))} line number(s) without a quote")
@@ -59,10 +62,49 @@ def source_problems(item: Item) -> list[str]:
     return problems
 
 
+def _quote_problems(text: str, seed) -> list[str]:
+    """What is wrong with the quotes of the lines ``text`` cites (``line N 「quote」``)."""
+    problems = []
+    for m in CITE.finditer(text):
+        first, last = int(m.group(1)), int(m.group(2) or m.group(1))
+        if not first <= last <= len(seed.lines):
+            problems.append(f"line range {first}–{last} outside the seed "
+                            f"({len(seed.lines)} lines)")
+        if (reason := seed.check(m.group(3), first)) is not None:
+            problems.append(f"「{m.group(3)}」: {reason}")
+    return problems
+
+
+def note_problems(item: Item) -> list[str]:
+    """What is wrong with one item's ``note`` (empty: nothing): a file outside the repository
+    or a code defined only there, an approximate line, a line without the quote of what
+    stands there, a quote that does not."""
+    note, problems = item.note, []
+    if m := NOTE_FORBIDDEN.search(note):
+        problems.append(f"leans on a file outside the repository or an approximate line: "
+                        f"{m.group(0)!r}")
+    seed = load_seed(item.doc)
+    printed = set(re.findall(r"\(([A-Z]-?\d+)\)", "\n".join(seed.lines)))
+    codes = sorted({c for c in CODE.findall(note) if c not in printed})
+    if codes:
+        problems.append(f"codes the seed does not print (say what they stand for): {codes}")
+    problems += _quote_problems(note, seed)
+    if NOTE_LINE.search(CITE.sub("", note)):
+        problems.append(f"line number(s) without a quote: "
+                        f"{NOTE_LINE.findall(CITE.sub('', note))}")
+    return problems
+
+
 @pytest.mark.parametrize("item", ITEMS, ids=lambda item: item.target)
 def test_caption_and_cited_lines_stand_in_the_seed(item):
     problems = source_problems(item)
     assert not problems, f"{item.target} ({item.source}):\n" + "\n".join(problems)
+
+
+@pytest.mark.parametrize("item", ITEMS, ids=lambda item: item.target)
+def test_notes_are_self_contained(item):
+    problems = note_problems(item)
+    assert not problems, f"{item.target} ({item.note}):\n" + "\n".join(problems)
 
 
 def _item(**changes) -> Item:
@@ -98,3 +140,36 @@ def test_a_wrong_source_is_reported(changes, problem):
 def test_a_corrected_reading_is_what_the_figure_shows():
     item = _item(caption_ja="图1 实验值", reading_ja="図1 実験値")
     assert "実験値" in item.caption and "实验值" not in item.caption
+
+
+def test_a_self_contained_note_passes():
+    note = ("block diagram; the loop of line 47 「(注) 二点鎖線で示した速度検出ループ」 is "
+            "explained in ch. 2 (correction eq2_sign, C_L = 0.25)")
+    assert note_problems(_item(note=note)) == []
+
+
+@pytest.mark.parametrize("note, problem", [
+    ("sign convention per spec A6", "outside the repository"),
+    ("as 000_hydraulic.md says", "outside the repository"),
+    ("see the Specification, table 2", "outside the repository"),
+    ("not fixed by an issue", "outside the repository"),
+    ("uses corrected (1.18), correction C7", "['C7']"),
+    ("marks ambiguous (A-16)", "['A-16']"),
+    ("high-ω branch as published vs corrected (B1)", "['B1']"),
+    ("suggested output ch3 verdict S-0", "['S-0']"),
+    ("ω0 = 15.8 (line ~2066)", "approximate line"),
+    ("the stability claims of L2070", "without a quote"),
+    ("the stability claim of line 2070", "without a quote"),
+    ("line 46 「(注) 二点鎖線」", "not on line 46"),
+])
+def test_a_note_leaning_on_the_specifications_is_reported(note, problem):
+    problems = note_problems(_item(note=note))
+    assert any(problem in p for p in problems), problems
+
+
+def test_an_equation_number_the_seed_prints_may_be_named(monkeypatch):
+    """No seed prints such a number today; the rule still lets one through."""
+    seed = SimpleNamespace(lines=("付録の (A-16) 式より",), check=lambda quote, line: None)
+    monkeypatch.setattr(sys.modules[__name__], "load_seed", lambda doc: seed)
+    assert note_problems(_item(note="the closed form (A-16)")) == []
+    assert any("['A-9']" in p for p in note_problems(_item(note="(A-16) and (A-9)")))

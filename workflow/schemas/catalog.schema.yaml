@@ -7,12 +7,11 @@ properties:
     type: object
     additionalProperties:
       type: object
-      required: [seed, title_ja, title_en, spec, library, builders]
+      required: [seed, title_ja, title_en, library, builders]
       properties:
         seed: {type: string}
         title_ja: {type: string}
         title_en: {type: string}
-        spec: {type: array, items: {type: string}}
         library:
           description: >-
             the modules or packages of src/servorepro the document's targets run; listed
