@@ -4,8 +4,11 @@ Both run in this process on this machine, alternating (``--repeat`` pairs). The 
 reference is the straightforward loop: :func:`shift_roots` and
 :func:`place_root_least_squares` for each guess of the ``rootshift.basin`` grid. The batched
 code is :func:`servorepro.targets.rootshift.basin_table` (the iterative method for every
-guess in stacked numpy operations, least squares per guess). Prints wall and CPU time of
-each part, their ratios, and whether the two tables are identical.
+guess in stacked numpy operations, least squares per guess). A third pair times the least
+squares alone: ``least_squares`` with its default ``jac="2-point"`` on a one-point residual
+against :func:`place_root_least_squares` (the same differences, evaluated in one stacked
+call). Prints wall and CPU time of each part, their ratios, and whether the results are
+identical.
 
     python benchmarks/rootshift_basin.py [--repeat N]
 """
@@ -19,12 +22,14 @@ from typing import Any
 import numpy as np
 import pandas as pd
 from record import record  # benchmarks/record.py (this script's folder)
+from scipy.optimize import least_squares
 
 from servorepro import grids
 from servorepro.pipeline import load_config
 from servorepro.rootshift import (
     AffinePolynomial,
     RootShiftError,
+    elementary_symmetric,
     place_root_least_squares,
     shift_roots,
     shift_roots_batch,
@@ -85,6 +90,40 @@ def basin_per_guess(settings: dict[str, Any]) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
+def lsq_default_jacobian(settings: dict[str, Any]) -> list[tuple[int, np.ndarray]]:
+    """``least_squares`` with its own finite differences, one residual call per point."""
+    poly, shifted, _, increments, guesses = _problem(settings)
+    target = shifted - poly.n_params
+    alpha_target = settings["basin"]["alpha3_0"] + float(np.sum(increments))
+    others = [i for i in range(poly.degree) if i != target]
+
+    def residual(z: np.ndarray) -> np.ndarray:
+        alpha = np.empty(poly.degree)
+        alpha[target], alpha[others] = alpha_target, z[poly.n_params:]
+        return poly.D[:, 0] + poly.D[:, 1:] @ z[:poly.n_params] - elementary_symmetric(alpha)
+
+    out = []
+    for alpha0 in guesses:
+        z0 = np.concatenate((settings["example1"]["K0"], np.asarray(alpha0)[others]))
+        sol = least_squares(residual, z0, xtol=1e-12, ftol=1e-12, gtol=1e-12, method="trf")
+        out.append((int(sol.nfev), sol.x))
+    return out
+
+
+def lsq_stacked(settings: dict[str, Any]) -> list[tuple[int, np.ndarray]]:
+    """:func:`place_root_least_squares` for every guess (stacked finite differences)."""
+    poly, shifted, _, increments, guesses = _problem(settings)
+    target = shifted - poly.n_params
+    alpha_target = settings["basin"]["alpha3_0"] + float(np.sum(increments))
+    others = [i for i in range(poly.degree) if i != target]
+    out = []
+    for alpha0 in guesses:
+        ls = place_root_least_squares(poly, alpha_target, target, alpha0,
+                                      settings["example1"]["K0"])
+        out.append((ls.nfev, np.concatenate((ls.K, ls.alpha[others]))))
+    return out
+
+
 def _timed(fn, *args):
     wall, cpu = time.perf_counter(), time.process_time()
     result = fn(*args)
@@ -98,7 +137,7 @@ def main() -> None:
     settings = load_config()["rootshift"]
     times: dict[str, list[tuple[float, float]]] = {k: [] for k in
                                                    ("method old", "method new", "table old",
-                                                    "table new")}
+                                                    "table new", "lsq old", "lsq new")}
     for _ in range(args.repeat):
         old_m, *t = _timed(method_per_guess, settings)
         times["method old"].append(tuple(t))
@@ -108,6 +147,10 @@ def main() -> None:
         times["table old"].append(tuple(t))
         new_t, *t = _timed(basin_table, settings)
         times["table new"].append(tuple(t))
+        old_l, *t = _timed(lsq_default_jacobian, settings)
+        times["lsq old"].append(tuple(t))
+        new_l, *t = _timed(lsq_stacked, settings)
+        times["lsq new"].append(tuple(t))
     n = len(old_t)
     print(f"grid: {n} initial guesses, {args.repeat} alternating pair(s); best of the pairs")
     best = {k: (min(w for w, _ in v), min(c for _, c in v)) for k, v in times.items()}
@@ -117,6 +160,9 @@ def main() -> None:
         (wo, co), (wn, cn) = best[f"{part} old"], best[f"{part} new"]
         print(f"ratio old/new, {part:<6}: wall {wo / wn:6.1f}   cpu {co / cn:6.1f}")
         record(f"basin {part}: vectorised (CPU), against the per-guess loop", cn, co)
+    (wo, co), (wn, cn) = best["lsq old"], best["lsq new"]
+    print(f"ratio old/new, lsq   : wall {wo / wn:6.1f}   cpu {co / cn:6.1f}")
+    record("basin least squares: stacked differences (CPU), against jac='2-point'", cn, co)
     same_method = all(
         ok == bool(c) and np.array_equal(a, b, equal_nan=True)
         for (ok, a), c, b in zip(old_m, (new_m.max_residual <= settings["basin"]["residual_tol"])
@@ -124,6 +170,9 @@ def main() -> None:
                                  np.sort(new_m.alpha, axis=1), strict=True))
     print(f"method classification and final roots identical: {same_method}")
     print(f"tables identical (old loop vs basin_table): {old_t.equals(new_t)}")
+    same_lsq = all(a == c and np.array_equal(b, d) for (a, b), (c, d) in zip(old_l, new_l,
+                                                                          strict=True))
+    print(f"least squares: nfev and solutions identical to jac='2-point': {same_lsq}")
 
 
 if __name__ == "__main__":

@@ -8,6 +8,7 @@ import dataclasses
 import numpy as np
 import pytest
 import yaml
+from scipy.optimize import least_squares
 
 from servorepro.fileio import InputError
 from servorepro.paths import CONFIG_PATH
@@ -20,6 +21,7 @@ from servorepro.rootshift import (
     basin_of_convergence,
     elementary_symmetric,
     elementary_symmetric_jacobian,
+    forward_difference_jacobian,
     match_roots,
     place_root_least_squares,
     shift_roots,
@@ -148,6 +150,50 @@ def test_least_squares_places_the_same_roots_as_case_a(config):
     assert res.converged
     np.testing.assert_allclose(np.sort(res.alpha), np.sort(h.alpha[-1]), atol=1e-9)
     np.testing.assert_allclose(res.K, h.K[-1], atol=1e-9)
+
+
+def _rows(z):
+    """A nonlinear test function of stacked rows (3 values of 3 unknowns)."""
+    return np.column_stack((z[:, 0] ** 2 + z[:, 1] - 1.5, np.sin(z[:, 1]) * z[:, 2] - 0.2,
+                            z[:, 0] * z[:, 1] * z[:, 2] + np.exp(z[:, 2]) - 2.0))
+
+
+@pytest.mark.parametrize("x0", [[0.3, -1.7, 2.5], [0.0, 4.0, -0.25], [1e-9, -0.0, 12.0]])
+def test_forward_difference_jacobian_is_the_one_of_least_squares_default(x0):
+    def fun(z):
+        return _rows(z[None, :])[0]
+
+    default = least_squares(fun, x0, method="trf", xtol=1e-12, ftol=1e-12, gtol=1e-12)
+    stacked = least_squares(fun, x0, method="trf", xtol=1e-12, ftol=1e-12, gtol=1e-12,
+                            jac=lambda z: forward_difference_jacobian(_rows, z))
+    assert stacked.nfev == default.nfev and stacked.status == default.status
+    np.testing.assert_array_equal(stacked.x, default.x)
+    np.testing.assert_array_equal(stacked.jac, default.jac)
+    J = forward_difference_jacobian(_rows, np.array(x0))
+    assert J.shape == (3, 3)
+    z = np.array(x0)
+    exact = np.array([[2 * z[0], 1, 0], [0, np.cos(z[1]) * z[2], np.sin(z[1])],
+                      [z[1] * z[2], z[0] * z[2], z[0] * z[1] + np.exp(z[2])]])
+    np.testing.assert_allclose(J, exact, rtol=1e-6, atol=1e-6 * np.max(np.abs(exact)))
+
+
+def test_least_squares_placement_takes_the_iterations_of_the_default_jacobian():
+    """Two parameters, a wide guess: the stacked Jacobian changes nothing in the solve."""
+    target, alpha_target, alpha0, K0 = 2, 0.3, [0.4, 1.3, 0.1], [-0.88, -2.57]
+    res = place_root_least_squares(EX2, alpha_target, target, alpha0, K0)
+    others = [0, 1]
+
+    def residual(z):
+        alpha = np.empty(3)
+        alpha[target], alpha[others] = alpha_target, z[2:]
+        return (EX2.D[:, 0] + (z[0] * EX2.D[:, 1] + z[1] * EX2.D[:, 2])
+                - elementary_symmetric(alpha))
+
+    ref = least_squares(residual, np.concatenate((K0, np.array(alpha0)[others])),
+                        xtol=1e-12, ftol=1e-12, gtol=1e-12, method="trf")
+    assert res.nfev == ref.nfev and res.status == ref.status
+    np.testing.assert_array_equal(res.K, ref.x[:2])
+    np.testing.assert_array_equal(res.alpha[others], ref.x[2:])
 
 
 @pytest.mark.parametrize("kwargs, message", [

@@ -841,7 +841,9 @@ def place_root_least_squares(poly: AffinePolynomial, alpha_target: float, target
 
     Unknowns are ``K`` and the other real roots; the equations ``C(K) = e(alpha)`` are
     solved by ``scipy.optimize.least_squares`` (trust region reflective) from the same
-    initial guess the iterative method uses.
+    initial guess the iterative method uses. The Jacobian is the forward difference of
+    ``least_squares``' default ``jac="2-point"``, its evaluations stacked into one call
+    (:func:`forward_difference_jacobian`); the iterations are those of the default.
 
     Parameters
     ----------
@@ -871,23 +873,75 @@ def place_root_least_squares(poly: AffinePolynomial, alpha_target: float, target
     if len(others) + P < n:
         raise ValueError("fewer unknowns than equations")
 
-    def unpack(z: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        alpha = np.empty(n)
-        alpha[target] = alpha_target
-        alpha[others] = z[P:]
-        return z[:P], alpha
+    def residual_rows(z: np.ndarray) -> np.ndarray:
+        alpha = np.empty((z.shape[0], n))
+        alpha[:, target] = alpha_target
+        alpha[:, others] = z[:, P:]
+        return _coefficients_rows(poly, z[:, :P]) - elementary_symmetric(alpha)
 
     def residual(z: np.ndarray) -> np.ndarray:
-        K, alpha = unpack(z)
-        return poly.D[:, 0] + poly.D[:, 1:] @ K - elementary_symmetric(alpha)
+        return residual_rows(z[None, :])[0]
+
+    def jacobian(z: np.ndarray) -> np.ndarray:
+        return forward_difference_jacobian(residual_rows, z)
 
     alpha0 = np.asarray(alpha0, dtype=float)
     z0 = np.concatenate((np.asarray(K0, dtype=float), alpha0[others]))
-    sol = least_squares(residual, z0, xtol=tol, ftol=tol, gtol=tol, method="trf")
-    K, alpha = unpack(sol.x)
+    sol = least_squares(residual, z0, jac=jacobian, xtol=tol, ftol=tol, gtol=tol,
+                        method="trf")
+    K, alpha = sol.x[:P], np.empty(n)
+    alpha[target] = alpha_target
+    alpha[others] = sol.x[P:]
     res = float(np.max(np.abs(residual(sol.x))))
     return PlacementResult(K=K, alpha=alpha, converged=bool(res < residual_tol),
                            nfev=int(sol.nfev), cost=res, status=int(sol.status))
+
+
+def _coefficients_rows(poly: AffinePolynomial, K: np.ndarray) -> np.ndarray:
+    """``C(K)`` for parameter rows ``K`` (N, P), summed over ``t`` in order, elementwise.
+
+    Each row's value does not depend on how many rows are stacked (no matrix product), so
+    a finite difference of stacked evaluations is that of the single-row function.
+    """
+    sensitivity = K[:, 0:1] * poly.D[:, 1]
+    for t in range(1, poly.n_params):
+        sensitivity = sensitivity + K[:, t:t + 1] * poly.D[:, t + 1]
+    return poly.D[:, 0] + sensitivity
+
+
+_FORWARD_STEP = np.finfo(np.float64).eps ** 0.5
+
+
+def forward_difference_jacobian(fun_rows: Callable[[np.ndarray], np.ndarray],
+                                x: ArrayLike) -> np.ndarray:
+    """Forward-difference Jacobian with all the evaluations in one stacked call.
+
+    Component ``j`` is stepped by ``h_j = sqrt(eps) max(1, |x_j|)``, signed as ``x_j``
+    (positive at 0), and the difference is divided by the step actually taken,
+    ``(x_j + h_j) - x_j``: the rule of ``scipy.optimize.least_squares``' default
+    ``jac="2-point"``, so for a function whose rows are evaluated independently the
+    result is that Jacobian to the last bit (and ``least_squares`` takes the same steps).
+
+    Parameters
+    ----------
+    fun_rows : callable
+        Maps stacked points, shape (N, m), to stacked values, shape (N, k); row ``i``
+        of the result may depend on row ``i`` of the input only.
+    x : array_like, length m
+        Point of evaluation (any unit).
+
+    Returns
+    -------
+    numpy.ndarray, shape (k, m)
+        ``d fun_j / d x_l`` (unit of ``fun`` per unit of ``x``).
+    """
+    x = np.asarray(x, dtype=float)
+    h = _FORWARD_STEP * ((x >= 0).astype(float) * 2 - 1) * np.maximum(1.0, np.abs(x))
+    points = np.tile(x, (x.size + 1, 1))
+    diagonal = np.arange(x.size)
+    points[diagonal + 1, diagonal] = x + h
+    values = fun_rows(points)
+    return ((values[1:] - values[0]) / ((x + h) - x)[:, None]).T
 
 
 def match_roots(approx: ArrayLike, roots: ArrayLike) -> float:
