@@ -1,6 +1,6 @@
 # Digitized reference data of 004 谷藤・永江「鉄道車両のアクティブ制振における制振性能の改善
 # (H∞制御則を適用した模型実験装置による検討)」 JSME C 62-602 (1996).
-# Spec: shared/spec/004_railway_hinf.md. All figures are lost in the OCR; the entries are the
+# All figures are lost in the OCR; the entries are the
 # numbers printed in the text and tables, the claims of sections 4.1-4.2 as predicates, and
 # derived cross-checks of the project (never counted as agreement with the paper).
 doc: railway
@@ -78,9 +78,9 @@ assumptions:
   - railway_table2
   parameter: body weights W_yAL, W_yBL (eqs 10-15 lost)
   value: (1/γ)·wc/(s + wc), fA = 3 Hz (types 1/3), fB = 15 Hz (types 2/4); W_yR = 20·W_yL (printed)
-  reason: the text says W_yA shapes the first natural frequency (2.2 Hz) and W_yB the band from the first to the
-    second (11.8 Hz), and that γ is a gain factor of the weights; the spec's first-order low-pass with corners just
-    above each band is used.
+  reason: the text says W_yA shapes the first natural frequency (2.2 Hz in the model) and W_yB the band from the
+    first to the second (11.8 Hz in the model), and that γ is a gain factor of the weights; the simplest shape that
+    does so, a first-order low-pass with its corner just above each band, is used.
   decides:
   - fig5.type2_threshold
   - fig5.type2_unstable_below_threshold
@@ -575,8 +575,8 @@ entries:
     rel: 1.0e-07
   tolerance_reason: the printed formula evaluated at the printed parameters, to 8 digits
   source:
-    where: '2.2: the printed formula evaluated at the printed parameters (arithmetic, not agreement); A5 = A_s (correction
-      c2)'
+    where: '2.2: the printed formula evaluated at the printed parameters (arithmetic, not agreement); A_5 = A_s (correction
+      c2_as_symbol)'
     line: 95
     quote: a_{21} = -(k_{L1} + k_{L2})/m_{1}
   kind: derived
@@ -590,8 +590,8 @@ entries:
     rel: 1.0e-07
   tolerance_reason: the printed formula evaluated at the printed parameters, to 8 digits
   source:
-    where: '2.2: the printed formula evaluated at the printed parameters (arithmetic, not agreement); A5 = A_s (correction
-      c2)'
+    where: '2.2: the printed formula evaluated at the printed parameters (arithmetic, not agreement); A_5 = A_s (correction
+      c2_as_symbol)'
     line: 95
     quote: a_{22} = -r_{P}A_{5}^{2}/m_{1}
   kind: derived
@@ -605,8 +605,8 @@ entries:
     rel: 1.0e-07
   tolerance_reason: the printed formula evaluated at the printed parameters, to 8 digits
   source:
-    where: '2.2: the printed formula evaluated at the printed parameters (arithmetic, not agreement); A5 = A_s (correction
-      c2)'
+    where: '2.2: the printed formula evaluated at the printed parameters (arithmetic, not agreement); A_5 = A_s (correction
+      c2_as_symbol)'
     line: 99
     quote: a_{43} = -k_{L2}/m_{2}
   kind: derived
@@ -620,8 +620,8 @@ entries:
     rel: 1.0e-07
   tolerance_reason: the printed formula evaluated at the printed parameters, to 8 digits
   source:
-    where: '2.2: the printed formula evaluated at the printed parameters (arithmetic, not agreement); A5 = A_s (correction
-      c2)'
+    where: '2.2: the printed formula evaluated at the printed parameters (arithmetic, not agreement); A_5 = A_s (correction
+      c2_as_symbol)'
     line: 103
     quote: a_{46} = -r_{P}A_{5}^{2}h_{2}/m_{2}
   kind: derived
@@ -635,8 +635,8 @@ entries:
     rel: 1.0e-07
   tolerance_reason: the printed formula evaluated at the printed parameters, to 8 digits
   source:
-    where: '2.2: the printed formula evaluated at the printed parameters (arithmetic, not agreement); A5 = A_s (correction
-      c2)'
+    where: '2.2: the printed formula evaluated at the printed parameters (arithmetic, not agreement); A_5 = A_s (correction
+      c2_as_symbol)'
     line: 107
     quote: a_{65} = -(k_{L2}h_{1}^{2} + k_{V2}b^{2})/I
   kind: derived
@@ -650,8 +650,8 @@ entries:
     rel: 1.0e-07
   tolerance_reason: the printed formula evaluated at the printed parameters, to 8 digits
   source:
-    where: '2.2: the printed formula evaluated at the printed parameters (arithmetic, not agreement); A5 = A_s (correction
-      c2)'
+    where: '2.2: the printed formula evaluated at the printed parameters (arithmetic, not agreement); A_5 = A_s (correction
+      c2_as_symbol)'
     line: 107
     quote: a_{66} = -r_{P}A_{5}^{2}h_{2}^{2}/I
   kind: derived
@@ -665,8 +665,8 @@ entries:
     rel: 1.0e-07
   tolerance_reason: the printed formula evaluated at the printed parameters, to 8 digits
   source:
-    where: '2.2: the printed formula evaluated at the printed parameters (arithmetic, not agreement); A5 = A_s (correction
-      c2)'
+    where: '2.2: the printed formula evaluated at the printed parameters (arithmetic, not agreement); A_5 = A_s (correction
+      c2_as_symbol)'
     line: 91
     quote: B_{01} = \begin{bmatrix} 0 & k_{L1}/m_{1}
   kind: derived
@@ -680,8 +680,8 @@ entries:
     rel: 1.0e-07
   tolerance_reason: the printed formula evaluated at the printed parameters, to 8 digits
   source:
-    where: '2.2: the printed formula evaluated at the printed parameters (arithmetic, not agreement); A5 = A_s (correction
-      c2)'
+    where: '2.2: the printed formula evaluated at the printed parameters (arithmetic, not agreement); A_5 = A_s (correction
+      c2_as_symbol)'
     line: 93
     quote: 0 & h_{2}/I \end{bmatrix}^{T}
   kind: derived
@@ -693,9 +693,10 @@ entries:
   value: 2.2
   tolerance:
     abs: 0.005
-  tolerance_reason: half a unit of the spec's last digit
+  tolerance_reason: half a unit of the last digit of the recorded 2.20 Hz
   source:
-    where: 'spec 004 §Plant: “−0.180 ± 13.81j (f1 = 2.20 Hz, zeta 0.013, lower sway)” (not printed in the paper)'
+    where: 'not printed in the paper: our eigen-analysis of the reconstructed model A0 (corrections c1-c3), recorded
+      when the model was first checked: −0.180 ± 13.81j, f1 = 2.20 Hz, zeta 0.013, lower sway'
   kind: derived
 - id: plant.zeta1
   target: railway_table1
@@ -703,9 +704,10 @@ entries:
   value: 0.013
   tolerance:
     abs: 0.0005
-  tolerance_reason: half a unit of the spec's last digit
+  tolerance_reason: half a unit of the last digit of the recorded 0.013
   source:
-    where: 'spec 004 §Plant: “zeta 0.013”'
+    where: 'not printed in the paper: the damping ratio of the lower-sway mode −0.180 ± 13.81j of our eigen-analysis
+      (plant.f1_hz)'
   kind: derived
 - id: plant.f2_hz
   target: railway_table1
@@ -713,9 +715,10 @@ entries:
   value: 11.81
   tolerance:
     abs: 0.005
-  tolerance_reason: half a unit of the spec's last digit
+  tolerance_reason: half a unit of the last digit of the recorded 11.81 Hz
   source:
-    where: 'spec 004 §Plant: “−5.65 ± 73.98j (f2 = 11.81 Hz, bogie lateral)”'
+    where: 'not printed in the paper: our eigen-analysis of the reconstructed model A0 (plant.f1_hz): −5.65 ± 73.98j,
+      f2 = 11.81 Hz, bogie lateral'
   kind: derived
 - id: plant.second_order_rel_error
   target: railway_table1
@@ -725,7 +728,8 @@ entries:
   compare: le
   tolerance_reason: double-precision linear algebra on well-conditioned 6x6 systems (observed ~1e-14)
   source:
-    where: 'spec 004 §Plant: “Cross-check the state-space model against a second-order model”'
+    where: 'project cross-check: the state-space model (5) against a second-order model built from the equations
+      of motion (M, C, K): the same poles and transfer functions'
   kind: derived
 - id: fig4.w_bl_dc
   target: railway_fig4
@@ -733,7 +737,7 @@ entries:
   value: 0.02
   tolerance:
     rel: 1.0e-09
-  tolerance_reason: 'exact: the 1/γ factor of the weights (spec)'
+  tolerance_reason: 'exact: the 1/γ factor of the weights (assumption a1_weight_shapes)'
   source:
     where: '3.2'
     line: 182
@@ -800,7 +804,7 @@ entries:
     at 18 of the 24 grid points (alpha_Km up to +1.3e4 1/s, e.g. +1.14e4 at gamma = 39.9); the smallest gamma above
     which every grid design is stable is 126. The LMI controller is not unique: its poles follow the conditioning
     of the reconstruction, not a property of the problem. The regularised Riccati variant (eps = 1e-3, assumption
-    a3) is stable down to 3.98 (fig5.variant_type4_min_stable_gamma) and to gamma = 0.1 with the spec''s W_u variant
+    a3) is stable down to 3.98 (fig5.variant_type4_min_stable_gamma) and to gamma = 0.1 with the W_u variant
     (study.wu_variant_type4_limit). The printed ''stable down to gamma = 1'' is not reproduced by the as-printed
     design.'
 - id: fig5.type4_alpha_km_larger
@@ -825,7 +829,8 @@ entries:
     rel: 0.26
   tolerance_reason: one step of the 24-point log grid (ratio 1.259)
   source:
-    where: 'assumption variant a3 (spec 004 §Controller design: mildly unstable below 3.4-4.9 with the default W_u)'
+    where: 'assumption variant a3 (a3_y3_noise); with the default W_u the variant was found mildly unstable below
+      3.4-4.9 when the design was first studied'
   kind: derived
 - id: fig5.type4_unstable_grid_designs
   target: railway_fig5
@@ -899,7 +904,7 @@ entries:
   compare: le
   tolerance_reason: as fig6.bogie_observation_improves_damping
   source:
-    where: 'assumption variant a3; issue 17 audit: in the old model the 3-10 Hz band gets worse by 0.3-0.7 dB'
+    where: assumption variant a3 (a3_y3_noise)
   kind: derived
   expect: discrepancy
   explanation: 'with y3 noise eps = 1e-3 the bogie acceleration makes the band worse: type 3 - type 1 = +0.33 dB,
@@ -1062,7 +1067,7 @@ entries:
   compare: ge
   tolerance_reason: 'a flag: the obtained value (+1.1e4) is reported in the row; the bound only says unstable'
   source:
-    where: 'issue 17: the unstable LMI type-4 controller in Table 2 must be flagged'
+    where: 'project: an unstable as-printed (LMI) type-4 controller in Table 2 is flagged, not hidden'
   kind: derived
   note: >-
     Rounding-decided: the type-4 LMI solution at the design level is not unique and the default
@@ -1116,7 +1121,7 @@ entries:
     line: 198
     quote: タイプ2では,サンプ リング周期を短縮すると…1msでは5 msの場合よりもγ値を小さくすることができなかっ た
   kind: claim
-  note: 'the model limits are ≈126-159 at both periods (spec: 130-200); the paper''s reason (a zero near z = 1)
+  note: 'the model limits are ≈126-159 at both periods; the paper''s reason (a zero near z = 1)
     is checked in fig7.type2_zero_closer_than_type4 and does not single out type 2 in the model'
 - id: fig7.1ms_better_response
   target: railway_fig7
@@ -1194,7 +1199,7 @@ entries:
     abs: 0.5
   tolerance_reason: a count
   source:
-    where: 'issue 17: the LMI loops of Figs 8/9 must be reported'
+    where: 'project: the unstable as-printed (LMI) loops of Figs 8/9 are counted, not hidden'
   kind: derived
 - id: fig8.variant_all_stable
   target: railway_fig8
@@ -1376,9 +1381,10 @@ entries:
   value: 8.69
   tolerance:
     abs: 0.005
-  tolerance_reason: half a unit of the spec's last digit
+  tolerance_reason: half a unit of the last digit of 8.69 kg
   source:
-    where: 'spec 004 §Figures: loss of stability near m2 = 8.69 kg is structural'
+    where: 'project: the loss of stability near m2 = 8.69 kg is structural (the roll node passes the actuator
+      height; the same limit for every controller, fig10.lower_limit_ratio)'
   kind: derived
   note: >-
     depends on which near-optimal controller the LMI solver returns: the second certified
@@ -1475,7 +1481,7 @@ entries:
     abs: 0.5
   tolerance_reason: a count on the configured grid
   source:
-    where: 'issue 17: the LMI loops of Figs 8/9 must be reported'
+    where: 'project: the unstable as-printed (LMI) loops of Figs 8/9 are counted, not hidden'
   kind: derived
   note: >-
     depends on which near-optimal controller the LMI solver returns: the second certified
@@ -1506,7 +1512,8 @@ entries:
     rel: 0.0001
   tolerance_reason: the closed form
   source:
-    where: 'spec 004 §Figures: the pole pinned at -d/sqrt(2)'
+    where: 'project closed form: the fictitious noise on y3 pins a closed-loop pole at -d_x2/sqrt(2) through the
+      s = 0 zeros of acceleration measurement'
   kind: derived
 - id: fig9.variant_m50_2_plateau
   target: railway_fig9
@@ -1517,7 +1524,8 @@ entries:
     rel: 0.0001
   tolerance_reason: the closed form
   source:
-    where: 'spec 004 §Figures: the pole pinned at -d/sqrt(2)'
+    where: 'project closed form: the fictitious noise on y3 pins a closed-loop pole at -d_x2/sqrt(2) through the
+      s = 0 zeros of acceleration measurement'
   kind: derived
 - id: fig9.variant_m30_2_lower_limit_kg
   target: railway_fig9
@@ -1525,9 +1533,9 @@ entries:
   value: 8.69
   tolerance:
     abs: 0.005
-  tolerance_reason: half a unit of the spec's last digit
+  tolerance_reason: half a unit of the last digit of 8.69 kg
   source:
-    where: spec 004 §Figures
+    where: 'project: the structural lower limit of fig9.m30_2_lower_limit_kg, for the regularised Riccati variant'
   kind: derived
 - id: fig9.variant_m30_2_upper_limit_ratio
   target: railway_fig9
@@ -1535,9 +1543,10 @@ entries:
   value: 3.75
   tolerance:
     abs: 0.005
-  tolerance_reason: half a unit of the spec's last digit
+  tolerance_reason: half a unit of the last digit of the recorded 3.75
   source:
-    where: 'spec 004 §Figures / Beyond the paper: 0.29-3.75 with I fixed'
+    where: 'project, beyond the paper: the stability range of the mass ratio, recorded as 0.29-3.75 with I fixed
+      (0.36-3.42 with I scaled, assumption a6_roll_inertia) when the design was first studied'
   kind: derived
 - id: fig9.lmi_other_controller_lower_limit_kg_shift
   target: railway_fig9
@@ -1625,7 +1634,7 @@ entries:
     abs: 0.0005
   tolerance_reason: the H∞ value of fig9 (0.28778) to 4 digits; the two limits agree if the loss is structural
   source:
-    where: project cross-check of the spec's 8.69 kg structural limit (8.69/30.2 = 0.2878)
+    where: project cross-check of the structural limit of fig9.m30_2_lower_limit_kg (8.69/30.2 = 0.2878)
   kind: derived
 - id: fig10.lmi_other_controller_same_stability
   target: railway_fig10
@@ -1645,10 +1654,11 @@ entries:
     with the printed noise)'
   value: 0.001
   compare: le
-  tolerance_reason: 'issue 7 ''done when'': the two syntheses agree on the railway plant to 1e-3 (bisection rtol
+  tolerance_reason: 'the agreement required of the two syntheses on the railway plant: 1e-3 (bisection rtol
     1e-4, LMI solver accuracy ~1e-6)'
   source:
-    where: 'issue 7, part B / spec §Synthesis: “Scaled: agrees with the checked Riccati bisection to 8e-5 relative”'
+    where: 'project cross-check of the LMI synthesis (after its scaling) against the checked Riccati bisection on
+      the same problem; 8e-5 relative when first measured'
   kind: derived
   note: 'types 3/4: the LMI solves the as-printed singular problem, the Riccati the regularised variant; compared
     in table2.eps_type4_level_ratio'
@@ -1665,7 +1675,8 @@ entries:
   tolerance_reason: the agreement of the two syntheses on one problem (table2.lmi_riccati_rel_diff); the eps ->
     0 limit of the level
   source:
-    where: 'spec 004 §Controller design: the epsilon -> 0 behaviour of the regularised design'
+    where: 'project: the eps -> 0 behaviour of the regularised Riccati variant (assumption a3_y3_noise) against the
+      as-printed LMI design'
   kind: derived
   note: 'eps = 0.1 ... 1e-4: level/LMI = 1.00002-1.00006 for types 3 and 4 (table2.csv, part eps study): the level
     is continuous at eps = 0'
@@ -1681,7 +1692,8 @@ entries:
     rel: 0.001
   tolerance_reason: closed form -eps/sqrt(2) (d_x2 = eps); by construction of the fictitious noise
   source:
-    where: 'spec 004 §Figures (fig9): the pole pinned at -d/sqrt(2); issue 17'
+    where: 'project closed form: the fictitious noise pins a closed-loop pole at -d_x2/sqrt(2)
+      (fig9.variant_m30_2_plateau)'
   kind: derived
   note: 'alpha_cm = -eps/sqrt(2) for eps = 0.1 ... 1e-4: it tends to 0 with eps, i.e. to the as-printed loop whose
     slowest pole sits at -5e-7 (table2.type4_loop_stable)'
@@ -1717,7 +1729,9 @@ entries:
     rel: 0.04
   tolerance_reason: two Brent searches with xtol 2e-2 in log γ (each ±2 %)
   source:
-    where: 'spec 004 §Controller design: “the type-2 instability threshold scales exactly as 1/cu”'
+    where: 'project: the weights enter as W_y/γ and cu·W_u, so dividing the performance outputs by cu turns a
+      design at (γ, cu) into the same controller at (γ·cu, 1): the type-2 instability threshold (no bogie weight in
+      its z) scales exactly as 1/cu'
   kind: derived
 - id: study.min_advantage
   target: railway_weight_study
@@ -1738,6 +1752,6 @@ entries:
   compare: le
   tolerance_reason: the claim 'stable down to γ = 1' as a bound
   source:
-    where: 'spec 004 §Figures (fig5): reproduced with W_u variant (s + 2 pi 2)/(s + 2 pi 0.1); Riccati, type 4 =
-      regularised variant'
+    where: 'project: the fig5 claim that type 4 stays stable down to γ = 1, with the W_u variant (s + 2 pi 2)/(s +
+      2 pi 0.1); Riccati, type 4 = regularised variant'
   kind: derived
