@@ -42,7 +42,7 @@ hydraulic:
 
 # 001 平井「非線形要素を持つサーボ機構の振動現象に関する研究」 (1962), chapters 1-5
 hirai:
-  # 001 平井「非線形要素を持つサーボ機構の振動現象に関する研究」 (spec shared/spec/001_*.md)
+  # 001 平井「非線形要素を持つサーボ機構の振動現象に関する研究」
   ch1_2:
     # Chapter 1, second-order servo with Coulomb friction (normalised, omega = omega_a/omega_0)
     fig1_6: {omega: 2.0, zeta: 0.6, f: 0.2, n_points: 801}        # printed (L265)
@@ -94,7 +94,7 @@ hirai:
     fig2_14: {h: 10.0, alpha: {start: 0.0, stop: 0.9, num: 91}}   # h assumed (A3)
     appendix: {omega0: 1.7, zeta: 0.3, T: 1.3, T1: 0.4, n_points: 201}
   ch3:
-    # Chapter 3, Part A: dead time in the electrical part, normalised (3.3) (spec 001_ch3.md)
+    # Chapter 3, Part A: dead time in the electrical part, normalised (3.3)
     zeta: [0.2, 0.4, 0.6, 0.8, 1.0]                               # assumed (A4)
     omega: {start: 0.02, stop: 0.9995, num: 1500}                 # DF frequency grid (0, 1)
     dde: {dt: 0.002, tau_end: 200.0, n_grid: 24, n_pass: 2}       # threshold search (6.1)
@@ -116,8 +116,9 @@ hirai:
     fig3_24: {alpha: 0.1}                                         # printed (L1503-1507)
   ch4_5:
     # Chapter 4, relay + backlash servo (rad/s). KM, T1 printed for Figs 4.4, 4.11, 4.12,
-    # 4.20, 4.21 (L1730, L1928, L2060); used for every ch. 4 figure (spec A-2). Families of
-    # b, h, L not printed: spec A-2 proposal. The reference entries are evaluated at their own
+    # 4.20, 4.21 (L1730, L1928, L2060); used for every ch. 4 figure (assumption ch4_a2_KM_T1).
+    # Families of b, h, L not printed: assumed (ch4_a2_b_family, ch4_a2_h_values,
+    # ch4_a2_L_family). The reference entries are evaluated at their own
     # at: points (config/reference/hirai.yaml).
     motor: {KM: 50.0, T1: 0.1}
     fig4_4: {omega: 5.0, n_points: 401}                           # printed (L1730)
@@ -229,7 +230,7 @@ hirai:
         sim_last: 2           # last periods compared
         sim_rtol: 1.0e-04     # converged: last peaks and periods within this of the exact cycle
     # Chapter 5 section 2 (inertial load): only theta_B printed (L2340, L2344); the rest
-    # assumed (spec A-9), labelled on the figures.
+    # assumed (assumption ch5_a9_inertial_parameters), labelled on the figures.
     inertial: {zeta: 0.1, m: 1.0, n: 1.0, F_over_K: 0.2, FM_over_K: 0.1}
     fig5_4: {theta_B: 0.5, theta_L0: 2.0, tau_max: 60.0}
     fig5_5: {theta_B: 2.5, theta_L0: 2.0, tau_max: 300.0, tau_plot: 40.0, tau_sim: 300.0,
@@ -370,7 +371,7 @@ railway:
   weight_study:
     roll_factor: [10.0, 40.0]
     corner_B_hz: [10.0, 20.0]
-    W_u_shapes: [[2.0, 0.1]]      # (zero, pole) [Hz]; the spec's variant
+    W_u_shapes: [[2.0, 0.1]]      # (zero, pole) [Hz]; the variant of study.wu_variant_type4_limit
     noise_scale: [0.1, 10.0]
     backoff: [1.001, 1.1]
     grid: {start: 0.1, stop: 1000.0, num: 9}   # gamma, geometric

@@ -1,8 +1,8 @@
 # Digitized reference data of 000 池谷・梶井「油圧式ソフトサーボ機構非線形モデルの数値解析」
-# NAL TR-462 (1976). Spec: shared/spec/000_hydraulic.md. Figs 7-9 are lost; what is checked
-# are the numbers of §5.1/§5.2, the 16 cells of Table 2 (on the R_f grid 表1 prints), the
-# statements of §5.1-§5.3 as predicates, and derived cross-checks (solvers against each
-# other, the spec's independent counts). Everything else printed is under not_carried.
+# NAL TR-462 (1976). Figs 7-9 are lost; what is checked are the numbers of §5.1/§5.2, the
+# 16 cells of Table 2 (on the R_f grid 表1 prints), the statements of §5.1-§5.3 as
+# predicates, and derived cross-checks (solvers against each other, counts of an earlier
+# independent reproduction). Everything else printed is under not_carried.
 doc: hydraulic
 seed: 000_bd3a6df4a22966c3.txt
 
@@ -95,7 +95,8 @@ assumptions:
     reason: >-
       The report says only ΔY を生じない. Exactly no overshoot is reached only at
       R_f >= 2 sqrt(τ) - 1 (the linear tail oscillates otherwise), independent of C_L, which
-      the printed table is not. The threshold 0.03 is the spec's; it was found on an R_f
+      the printed table is not. The threshold 0.03 comes from an earlier independent analysis
+      of ours; it was found on an R_f
       grid of step 0.2 inferred from the printed answers (14 of 16 cells), a grid that
       contradicts 表1 (line 447) and is withdrawn. It is kept unchanged on the 表1 grid,
       because re-choosing a threshold now, with the results known, would be tuning.
@@ -142,14 +143,14 @@ entries:
     note: >-
       Not by construction: the stop rule needs the amplitude to fall below 1e-6 before
       T = 2000; the relief-clip variant without valve saturation grows without bound in
-      149 runs (spec 000 trap 5).
+      149 runs (counted by an earlier independent reproduction of the grid).
   - id: table1.n_cavitating
     target: hydraulic_table1
     quantity: "runs with max |P| > 1 (a chamber below zero pressure), model as written"
     value: 1294
     compare: eq
     source:
-      where: 'spec 000 trap 5 (independent reproduction): 1294 of the 2340 runs; against assumption iv of §3.1 (line 265)'
+      where: 'count of an earlier independent reproduction of the 表1 grid: 1294 of the 2340 runs; against assumption iv of §3.1 (line 265)'
     kind: derived
   - id: table1.n_resaturating
     target: hydraulic_table1
@@ -157,7 +158,7 @@ entries:
     value: 444
     compare: eq
     source:
-      where: 'spec 000 trap 5: valve re-saturation in 444 runs'
+      where: 'count of an earlier independent reproduction of the 表1 grid: valve re-saturation in 444 runs'
     kind: derived
   # ---------------------------------------------------------------- 図7
   - id: fig7.z0_is_one
@@ -190,9 +191,9 @@ entries:
     quantity: "max relative difference of G, fast grid solver (sweep) vs reference solver"
     value: 1.0e-4
     compare: le
-    tolerance_reason: "the issue's accuracy goal for the fast solver (worst case 1e-4 relative)"
+    tolerance_reason: "the accuracy required of the fast solver (worst case 1e-4 relative)"
     source:
-      where: project cross-check (issue 3)
+      where: project cross-check of the fast grid solver against the reference solver
     kind: derived
   # ---------------------------------------------------------------- 図8
   - id: fig8.g_decreases_with_rf
@@ -351,7 +352,7 @@ entries:
     compare: le
     tolerance_reason: "a tenth of the last printed digit of the §5.2 overshoots (0.01)"
     source:
-      where: project cross-check (issue 3)
+      where: project cross-check of the fast grid solver against the reference solver
     kind: derived
   # ---------------------------------------------------------------- §5.1 / §5.2 / §5.3
   - id: text.ratio_rf
@@ -487,7 +488,7 @@ entries:
     compare: le
     tolerance_reason: "a tenth of the last printed digit (0.01)"
     source:
-      where: project cross-check (issue 3)
+      where: project cross-check of the fast grid solver against the reference solver
     kind: derived
   - id: text.s53_g_grows_with_cl
     target: hydraulic_text_values
@@ -797,7 +798,7 @@ entries:
     value: 8
     compare: eq
     source:
-      where: 'count of the sixteen table2.* cells above (spec 000 §Reference numbers, corrected: evaluate on the grid 表1 prints)'
+      where: 'count of the sixteen table2.* cells above (evaluated on the R_f grid 表1 prints)'
     kind: derived
     note: "the count of the cell entries; it guards the table's outcome, it is not agreement"
   - id: table2.best_threshold_cells
@@ -806,7 +807,7 @@ entries:
     value: 12
     compare: eq
     source:
-      where: 'project scan over every threshold t (spec 000 §Reference numbers; issue 17: report the best single criterion, labelled as such)'
+      where: 'project scan over every threshold t: the best single criterion, reported and labelled as such'
     kind: derived
     note: "best single criterion, labelled as such: chosen after the results, so never used for the cell entries"
   - id: table2.any_overshoot_cells
@@ -815,7 +816,7 @@ entries:
     value: 0
     compare: eq
     source:
-      where: 'literal reading of ΔY を生じない (line 471); exact bound R_f >= 2 sqrt(τ) - 1, independent of C_L (spec 000)'
+      where: 'literal reading of ΔY を生じない (line 471); exact bound R_f >= 2 sqrt(τ) - 1, independent of C_L (where the linear tail τ s² + (1 + R_f) s + 1 stops oscillating)'
     kind: derived
   - id: table2.hard_servo_tau_threshold
     target: hydraulic_table2
