@@ -137,6 +137,24 @@ def test_columns_with_different_delays_equal_single_runs():
     assert v["stuck"].tolist() == [True, False, False]
 
 
+@pytest.mark.parametrize("L", [0.002, 0.5, 1.3])
+def test_one_set_path_equals_the_vectorised_columns_step_by_step(L):
+    """Sliding, reversals that hold or continue, sticking and break-away: the Python-float
+    path of one set is every recorded step of the vectorised columns to the last bit."""
+    rng = np.random.default_rng(7)
+    z = np.concatenate(([0.4, 0.0, 0.4], rng.uniform(0.0, 1.0, 9)))
+    f = np.concatenate(([0.0, 0.3, 1.9], rng.uniform(0.0, 1.2, 9)))
+    e0 = np.concatenate(([2.0, -1.0, 2.0], rng.uniform(-3.0, 3.0, 9)))
+    r = simulate_friction_dde(z, L, f, e0, 12.0, dt=2e-3, record_every=1)
+    assert r["stuck"].any() and not r["stuck"].all()
+    for k in range(z.size):
+        s = simulate_friction_dde(z[k], L, f[k], e0[k], 12.0, dt=2e-3, record_every=1)
+        for key in ("eps_rec", "v_rec"):
+            assert s[key].tobytes() == r[key][:, k].tobytes(), (k, key)
+        assert s["tau_stick"].tobytes() == r["tau_stick"][k].tobytes()
+        assert (s["stuck"], s["grown"]) == (r["stuck"][k], r["grown"][k])
+
+
 def test_delays_without_a_common_step_raise():
     with pytest.raises(ValueError, match="different steps"):
         simulate_friction_dde(0.4, [1.0, 1.0005], 0.1, 2.0, 1.0, dt=2e-3)

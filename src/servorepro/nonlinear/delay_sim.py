@@ -164,38 +164,46 @@ def _simulate_one(z: float, L: float, f: float, e0: float, n: int, h: float, tau
                   record_every: int, grow_factor: float) -> dict[str, np.ndarray]:
     """:func:`simulate_friction_dde` of one parameter set: every step as in the
     vectorised loop (the same IEEE operations in the same order, so the same numbers),
-    on Python floats."""
-    ring = [-e0] * (n + 1)   # -eps at tau - L .. tau
-    size = n + 1
+    on Python floats. A stuck step (``v = 0``) that stays stuck computes no velocity;
+    the history is a list of ``-eps`` from ``tau = -L`` on (sample ``k + 1`` is the
+    delayed one of step ``k``)."""
+    history = [-e0] * (n + 1)   # -eps at tau = -L .. 0, then one sample per step
+    append = history.append
     damp_old, damp_new, hf = 1 - z * h, 1 + z * h, h * f
-    two_hf, grow_at = 2 * h * f, grow_factor * abs(e0)
+    two_hf, grow_at, half_h = 2 * h * f, grow_factor * abs(e0), h / 2
     e, v = e0, 0.0
     stuck = abs(e0) <= f
     grown = False
     tau_stick = 0.0 if stuck else float("nan")
     recs: tuple[list, list, list] = ([0.0], [e], [v])
-    u1 = ring[1 % size]
+    u1 = history[0]
     for k in range(int(np.ceil(tau_end / h))):
-        u0, u1 = u1, ring[(k + 2) % size]
-        moving, sv = v != 0, _sign(v)
-        s = sv if moving else _sign(u0)
-        v1 = (v * damp_old + h / 2 * (u0 + u1) - hf * s) / damp_new
-        au1 = abs(u1)
-        start = stuck and au1 > f
-        reverse = (not stuck) and moving and _sign(v1) != sv
-        th = v / (v - v1) if reverse else 1.0
-        holds = reverse and au1 <= f
-        v1 = 0.0 if holds else v1 + two_hf * s * (1 - th) if reverse else v1
-        stays = stuck and not start
-        stuck_now = stays or holds
-        if stays:
-            v1 = 0.0
-        if stuck_now and not stuck:
-            tau_stick = (k + 1) * h
-        e = e + h / 2 * (v + v1)
-        v, stuck = v1, stuck_now
+        # -eps(tau - L) (last step's u1) and -eps(tau + h - L)
+        u0, u1 = u1, history[k + 1]
+        if stuck:   # v = 0
+            if abs(u1) <= f:
+                v1 = 0.0
+            else:   # break-away with the sign of the drive
+                s = 1.0 if u0 > 0 else -1.0 if u0 < 0 else 0.0 if u0 == 0 else u0
+                v1 = (v * damp_old + half_h * (u0 + u1) - hf * s) / damp_new
+                stuck = False
+        else:
+            s = 1.0 if v > 0 else -1.0 if v < 0 else 0.0 if v == 0 else v
+            if v == 0:
+                s = 1.0 if u0 > 0 else -1.0 if u0 < 0 else 0.0 if u0 == 0 else u0
+            v1 = (v * damp_old + half_h * (u0 + u1) - hf * s) / damp_new
+            if v != 0 and (1.0 if v1 > 0 else -1.0 if v1 < 0 else 0.0 if v1 == 0 else v1) != s:
+                # v = 0 inside the step: it holds, or friction acts with the new sign after
+                if abs(u1) <= f:
+                    v1 = 0.0
+                    stuck = True
+                    tau_stick = (k + 1) * h
+                else:
+                    v1 = v1 + two_hf * s * (1 - v / (v - v1))
+        e = e + half_h * (v + v1)
+        v = v1
         grown = grown or abs(e) > grow_at
-        ring[(k + 1) % size] = -e
+        append(-e)
         if record_every and (k + 1) % record_every == 0:
             recs[0].append((k + 1) * h)
             recs[1].append(e)
@@ -241,10 +249,12 @@ def friction_thresholds(cases: Sequence[tuple[float, float, float]], fk_max: Arr
                         dt: float = 2e-3) -> list[float]:
     """Smallest ``F/K`` for which the step response (3.3) sticks for good, for each case
     ``(zeta, L, eps0)`` (the ○ points of Figs 3.5, 3.6): successive grids of ``n_grid``
-    values on ``[0, fk_max]``, each refining the bracket between the last growing and
-    first settling value. Every grid value is integrated on its own (the one-set path of
-    :func:`simulate_friction_dde`), so each run stops as soon as its verdict is final;
-    the verdicts are those of one vectorised run over the grid.
+    values on ``[0, fk_max]``, each refining the bracket between the first settling value
+    and the one before it. Every grid value is integrated on its own (the one-set path of
+    :func:`simulate_friction_dde`), so each run stops as soon as its verdict is final; the
+    verdicts are those of one vectorised run over the grid. A pass runs its grid from the
+    low end up to the first settling value only (and the top end, which must settle), and
+    the bracket ends of the previous pass are not run again.
 
     Parameters
     ----------
@@ -269,21 +279,31 @@ def friction_thresholds(cases: Sequence[tuple[float, float, float]], fk_max: Arr
         bracket end 0, naming the parameters.
     """
     hi = np.broadcast_to(np.asarray(fk_max, dtype=float), (len(cases),)).astype(float)
-    lo = np.zeros(len(cases))
-    rows = np.arange(len(cases))
+    return [_threshold(z, L, e0, top, n_grid, n_pass, tau_end, dt)
+            for (z, L, e0), top in zip(cases, hi, strict=True)]
+
+
+def _threshold(zeta: float, L: float, eps0: float, fk_max: float, n_grid: int, n_pass: int,
+               tau_end: float, dt: float) -> float:
+    """The grid search of :func:`friction_thresholds` for one case."""
+    verdicts: dict[float, bool] = {}   # a bracket end is the same run in the next pass
+
+    def settles(fk: float) -> bool:
+        if fk not in verdicts:
+            verdicts[fk] = _settles(zeta, L, fk, eps0, tau_end, dt)
+        return verdicts[fk]
+
+    lo, hi = 0.0, fk_max
     for _ in range(n_pass):
-        grid = np.linspace(lo, hi, n_grid, axis=1)
-        settled = np.array([[_settles(z, L, fk, e0, tau_end, dt) for fk in row]
-                            for (z, L, e0), row in zip(cases, grid, strict=True)])
-        for j, c in enumerate(cases):
-            if not settled[j, -1] or settled[j, 0]:
-                raise RuntimeError(
-                    f"friction_threshold: no bracket on [{lo[j]}, {hi[j]}] for zeta={c[0]}, "
-                    f"L={c[1]}, eps0={c[2]} (settled at ends: {settled[j, 0]}, "
-                    f"{settled[j, -1]})")
-        i = np.argmax(settled, axis=1)
-        lo, hi = grid[rows, i - 1], grid[rows, i]
-    return list(0.5 * (lo + hi))
+        grid = np.linspace(lo, hi, n_grid)
+        if settles(float(grid[0])) or not settles(float(grid[-1])):
+            raise RuntimeError(
+                f"friction_threshold: no bracket on [{lo}, {hi}] for zeta={zeta}, L={L}, "
+                f"eps0={eps0} (settled at ends: {settles(float(grid[0]))}, "
+                f"{settles(float(grid[-1]))})")
+        i = next(k for k, fk in enumerate(grid) if settles(float(fk)))
+        lo, hi = grid[i - 1], grid[i]
+    return 0.5 * (lo + hi)
 
 
 def _settles(zeta: float, L: float, fk: float, eps0: float, tau_end: float, dt: float
