@@ -11,6 +11,7 @@ import sys
 from types import SimpleNamespace
 
 import pytest
+from selfcontained import outside_problems, printed_codes
 
 from servorepro.catalog import Item, load_catalog
 from servorepro.seeds import load_seed, normalise
@@ -20,12 +21,9 @@ NOT_IN_SEED = "not in the seed"
 CITE = re.compile(r"\blines? (\d+)(?:–(\d+))? 「([^「」]+)」")
 ANY_LINE = re.compile(r"\blines? \d")
 FORBIDDEN = re.compile(r"~|\.md\b|\bspec\b|\bissue\b")
-# In a note also the other words for those files, and line numbers written L123.
-NOTE_FORBIDDEN = re.compile(r"~|\.md\b|\bspec(?:s|ification)?\b|\bissues?\b", re.IGNORECASE)
+# In a note the rule of tests/selfcontained.py (also the other words for those files and
+# the codes of the specifications), approximate lines, and line numbers written L123.
 NOTE_LINE = re.compile(r"\blines? \d|\bL\d{3,}\b")
-# The shape of the codes the specifications give their ambiguities, corrections and verdicts
-# (A6, A-16, B1, C7, S-0). Allowed only as an equation number the seed itself prints ("(A-16)").
-CODE = re.compile(r"\b[ABCS]-?\d+\b")
 
 ITEMS = list(load_catalog().values())
 
@@ -79,15 +77,11 @@ def note_problems(item: Item) -> list[str]:
     """What is wrong with one item's ``note`` (empty: nothing): a file outside the repository
     or a code defined only there, an approximate line, a line without the quote of what
     stands there, a quote that does not."""
-    note, problems = item.note, []
-    if m := NOTE_FORBIDDEN.search(note):
-        problems.append(f"leans on a file outside the repository or an approximate line: "
-                        f"{m.group(0)!r}")
+    note = item.note
     seed = load_seed(item.doc)
-    printed = set(re.findall(r"\(([A-Z]-?\d+)\)", "\n".join(seed.lines)))
-    codes = sorted({c for c in CODE.findall(note) if c not in printed})
-    if codes:
-        problems.append(f"codes the seed does not print (say what they stand for): {codes}")
+    problems = outside_problems(note, printed_codes(seed.lines))
+    if "~" in note:
+        problems.append("an approximate line: '~'")
     problems += _quote_problems(note, seed)
     if NOTE_LINE.search(CITE.sub("", note)):
         problems.append(f"line number(s) without a quote: "

@@ -1,17 +1,20 @@
 # Digitized reference data of 001 平井一正「非線形要素を持つサーボ機構の振動現象に関する研究」
-# (Kyoto Univ. dissertation, 1962). Specs: shared/spec/001_ch1_2.md (chapters 1-2, appendices),
-# 001_ch3.md, 001_ch4_5.md (later chapters append their own sections below).
+# (Kyoto Univ. dissertation, 1962): chapters 1-2 and the appendices first, then chapter 3 and
+# chapters 4-5, each with its own sections below.
 #
 # The OCR seed has no figures: the chapters print parameters, the paper's qualitative
 # statements and one stability verdict, but no curve values. Hence:
 #   kind: claim   - a statement of the paper turned into a predicate (counts as agreement);
 #   kind: text    - a number printed in the text;
 #   kind: derived - a value the project computed (closed form, cross-checked by the
-#                   event-driven simulation, or a value tabulated in the spec as [DER]);
+#                   event-driven simulation) or a value of the independent precomputation;
 #                   regression targets, never counted as agreement with the paper.
-# Tolerances of spec [DER] values are half a unit of the last digit the spec tabulates;
+# "Independent precomputation": values computed by us before this pipeline, with separate
+# code, from the corrected equations (closed forms, bisection, fixed-step RK4 or event-driven
+# simulation; the method is stated in the entry where it matters). They are not printed in
+# the paper. Their tolerances are half a unit of the last digit recorded;
 # simulation-vs-closed-form bounds follow from the integration accuracy (rtol 1e-10,
-# atol 1e-12: observed errors 1e-14..1e-7; bound 1e-6 as in spec 8).
+# atol 1e-12: observed errors 1e-14..1e-7; bound 1e-6 for every simulation entry).
 doc: hirai
 seed: 001_3fcc3fa02757ccf6.txt
 
@@ -22,21 +25,21 @@ corrections:
     where: "ch. 1 eq. (1.4), L198"
     printed: "θ̈ + 2ζθ̇ + (F/K) sgn θ̇ = A sin(ωτ+ξ)"
     corrected: "θ̈ + 2ζθ̇ + θ + (F/K) sgn θ̇ = A sin(ωτ+ξ)"
-    reason: "dividing (1.2) by KK1 with (1.3) turns the position term KK1θ into θ; without it the loop has no restoring term (spec C2)"
+    reason: "dividing (1.2) by KK1 with (1.3) turns the position term KK1θ into θ; without it the loop has no restoring term"
     effect: "defines the model; the simulator integrates the corrected form"
   - id: c3_eq1_5_atan2
     targets: [hirai_fig1_6, hirai_fig1_7, hirai_fig1_8, hirai_fig1_9, hirai_fig1_10, hirai_fig1_11]
     where: "eq. (1.5), L224"
     printed: "ψ = π/2 − tan⁻¹(2ζω/(1−ω²))"
     corrected: "ψ = π/2 − atan2(2ζω, 1−ω²)"
-    reason: "for ω > 1 the phase of s/(s²+2ζs+1) lies in (π/2, π); the principal arctan jumps by π at ω = 1 (spec C3)"
+    reason: "for ω > 1 the phase of s/(s²+2ζs+1) lies in (π/2, π); the principal arctan jumps by π at ω = 1"
     effect: "without it every phase curve of Fig 1.9 jumps by 180° at ω = 1"
   - id: c5_eq1_11_exponent
     targets: [hirai_fig1_7, hirai_fig1_8, hirai_fig1_9]
     where: "eq. (1.11), L277"
     printed: "B2 exp(−ζT) cos(βτ−φ1+φ2)"
     corrected: "B2 exp(−ζτ) cos(βτ−φ1+φ2)"
-    reason: "θ̈ is the τ-derivative of (1.9), whose friction term decays as exp(−ζτ); (1.16), (1.19) use exp(−ζτ) (spec C5)"
+    reason: "θ̈ is the τ-derivative of (1.9), whose friction term decays as exp(−ζτ); (1.16), (1.19) use exp(−ζτ)"
     effect: "enters the τ_max equation (1.19) of Fig 1.8"
   - id: c7_eq1_18_zeta_factor
     targets: [hirai_fig1_7, hirai_fig1_8, hirai_fig1_9]
@@ -50,67 +53,67 @@ corrections:
     where: "eq. (1.20), L354"
     printed: "(F/KA)(2/β) ω/√((1−ω²)²+4ζ²ω²) × …"
     corrected: "(F/KA)(2/β) √((1−ω²)²+4ζ²ω²)/ω × …"
-    reason: "(1.20) is (1.10) with B2/B1 substituted, so the factor is 1/B1, not B1 (spec C8); the simulated phase agrees with the corrected form to 1e-13"
+    reason: "(1.20) is (1.10) with B2/B1 substituted, so the factor is 1/B1, not B1; the simulated phase agrees with the corrected form to 1e-13"
     effect: "the printed form would make the friction effect on ξ vanish at resonance instead of growing"
   - id: c10_eq1_21_friction_term
     targets: [hirai_fig1_14]
     where: "eq. (1.21), L393"
     printed: "K1 F sgn(dθ/dt) (and ω_d)"
-    corrected: "K1 F (1 + T2 d/dt) sgn(dθ/dt), i.e. the state-space model of spec 3.1 (ω_a)"
-    reason: "only this form gives the paper's own (1.23) with numerator s(s+2ζ2) (spec C10)"
+    corrected: "K1 F (1 + T2 d/dt) sgn(dθ/dt), i.e. the state-space model of the third-order loop (ω_a)"
+    reason: "only this form gives the paper's own (1.23) with numerator s(s+2ζ2)"
     effect: "defines the simulated third-order model"
   - id: c11_h_prime
     targets: [hirai_fig1_14]
     where: "eq. (1.25), L435"
     printed: "h′ = h/√c; r = √(c−(b/2)²)"
     corrected: "h′ = h/c; γ = √(c−(b/2)²)"
-    reason: "the step response of h/(s²+bs+c) has DC level h/c, and h/c = d/a makes the velocity DC gain zero (spec C11)"
+    reason: "the step response of h/(s²+bs+c) has DC level h/c, and h/c = d/a makes the velocity DC gain zero"
     effect: "≤ 2 % on the limit curves (ω = 1, (0.4, 0.5): 0.3866 printed vs 0.3806); drawn dotted in Fig 1.14"
   - id: c12_c13_eq1_27_1_29
     targets: [hirai_fig1_14]
     where: "eqs. (1.27), (1.29), L449–L470"
     printed: "γD, γE in the g-term of (1.27); P = −h′γD+(γ−bh′/2)E, Q = C(γ−bh′/2)D+h′γE; n′; ε+φ"
     corrected: "gD, gE; P = −h′γD+(g−bh′/2)E; Q = (g−bh′/2)D+h′γE; h′; ξ+φ"
-    reason: "re-derived from (1.25); OCR confused g and γ (spec C12, C13); the corrected waveform agrees with the simulation to 2e-10"
+    reason: "re-derived from (1.25); OCR confused g and γ; the corrected waveform agrees with the simulation to 2e-10"
     effect: "defines the third-order limit curves"
   - id: c14_c16_relay_symbols
     targets: [hirai_fig2_5, hirai_fig2_6, hirai_fig2_9, hirai_fig2_11]
     where: "(2.1) L536; L697, L723, L731"
     printed: "x(0) = k/2; 「k=0」; 「ω≠0 なるリレーにヒステリシスのある場合」"
     corrected: "x(0) = h/2; h = 0; h ≠ 0"
-    reason: "h is the hysteresis width of the relay (spec C14, C16)"
+    reason: "h is the hysteresis width of the relay"
   - id: c20_c21_stability_constants
     targets: [hirai_text_ch2_stability]
     where: "(2.51) L889, (2.53) L907"
     printed: "d = exp(−T1/T1); θ0″ factor (KM/T1)·1/(1+d)…"
     corrected: "d = exp(−T/T1) = exp(−π/(ωT1)); the printed (2.53) equals (KM/4T1)(1−α²), while (2.28) with the exact θ″(t2±0) = (KM/T1)(1∓α) gives (KM/2T1)(1−α²)"
-    reason: "pole −1/T1 sampled with period T = π/ω (C20); factor 2 inconsistency between (2.28) and (2.53) (C21). All three readings are computed (FRICTION_GAIN_RULES)"
+    reason: "pole −1/T1 sampled with period T = π/ω; factor 2 inconsistency between (2.28) and (2.53). All three readings are computed (FRICTION_GAIN_RULES)"
     effect: "the printed factor yields the paper's verdict 「stable」; the consistent harmonic-mean factor would flag the self-oscillation unstable; the exact linearisation gives the neutral root Z = −1"
   - id: c22_jury_third_condition
     targets: [hirai_text_ch2_stability]
     where: "(2.56) L923"
     printed: "a0(a2−a0) + (a3−a0)a3 > 0"
     corrected: "a0(a0−a2) + a3(a1−a3) > 0 (with a0 > 0; |a3| < a0 also needed)"
-    reason: "bilinear map plus Hurwitz gives c1c2−c0c3 = 8(a0²−a3²−a0a2+a1a3) (spec C22); the printed form is negative for a stable cubic (entry ch2_stability_jury_printed_wrong). Stability is decided here by the roots (numpy.roots), not by (2.56)"
+    reason: "bilinear map plus Hurwitz gives c1c2−c0c3 = 8(a0²−a3²−a0a2+a1a3); the printed form is negative for a stable cubic (entry ch2_stability_jury_printed_wrong). Stability is decided here by the roots (numpy.roots), not by (2.56)"
   - id: c23_c24_graphical
     targets: [hirai_fig2_13, hirai_fig2_14]
     where: "(2.64) L965, (2.65) L969"
     printed: "f(t) = (4M/π)Σ…; A(ω0) exp[jφ(ω0)] with α_n = tan⁻¹(V/U)"
     corrected: "f(t) = (4F/π)Σ sin nω0(t−φ2/ω0)/n; α_n = atan2(V, U) ∈ (−π, −π/2)"
-    reason: "friction amplitude is F ((2.67) already uses 4FK/π); the arg of 1/(s(1+T1s)) is in the third quadrant (spec C23, C24)"
+    reason: "friction amplitude is F ((2.67) already uses 4FK/π); the arg of 1/(s(1+T1s)) is in the third quadrant"
   - id: c_notation_ch1_2
     targets: [hirai_fig1_6, hirai_fig1_7, hirai_fig1_8, hirai_fig1_9, hirai_fig2_6, hirai_fig2_10, hirai_text_ch2_stability, hirai_fig2_14]
-    where: "L178 (C1), (1.7) L240 (C4), (1.13) L291 (C6), L265–L343 (C9), L623/L999 (C15), (2.28)/(2.35) (C17), (2.30)/(2.33) (C18), (2.49) L873 (C19), L1011 (C25), L1018 (C26)"
+    where: "L178, (1.7) L240, (1.13) L291, L265–L343, L623/L999, (2.28)/(2.35), (2.30)/(2.33), (2.49) L873, L1011, L1018"
     printed: "T_t, K_t; s/k; τa(+0) = θ̈+2ζθ̇+F; x(τ), F/K_A, 「どの値」; T_f, T_I; df′(θ)/dθ′, |θ″(φ2/ω)|; ⊕; d_v^{(1−φ2)/π}; struck-through 図2.4.4 / 図2.5.4; Tyarkin"
     corrected: "T1, K1; s/K; τa(+0) = K{θ̈+2ζθ̇}+F; r(τ), F/KA, 「ζ の値」; T1; df(θ′)/dθ′, |θ0″(φ2/ω)|; Θ′_d; d_v^{1−φ2/π}; 第2.14図 / 第2.5図; Tsypkin"
-    reason: "OCR and typesetting slips in symbols and references (spec C1, C4, C6, C9, C15, C17–C19, C25, C26); each is fixed by dimensional consistency or by the surrounding text"
-    effect: "notation only: none changes a computed curve (C6 leaves (1.15) unchanged; C19 is already the form used in the pulse transfer functions (2.51))"
+    reason: "OCR and typesetting slips in symbols and references; each is fixed by dimensional consistency or by the surrounding text"
+    effect: "notation only: none changes a computed curve (the fix of (1.13) leaves (1.15) unchanged; the fix of (2.49) is already the form used in the pulse transfer functions (2.51))"
   - id: c27_appendix_T1
     targets: [hirai_table_appendix]
     where: "App. 1, L2570ff"
     printed: "T_i; (iv) L2618 z(τ) without the factor exp(−ατ)"
     corrected: "T1; the factor exp(−ατ) as in the table row L2641"
-    reason: "OCR; the table rows use the time constant T1; the running text of (iv) drops the factor that the table prints (spec C27)"
+    reason: "OCR; the table rows use the time constant T1; the running text of (iv) drops the factor that the table prints"
     effect: "none on the table; the printed (iv) error is recorded by app_text_iv_printed_error"
 
   # ---- chapter 3
@@ -124,7 +127,7 @@ corrections:
     where: eqs. (3.8), (3.9), L1076-L1078
     printed: √(1−ω²)
     corrected: √(1−ω⁴)
-    reason: cos ωL = ω² (3.7) gives sin ωL = √(1−ω⁴); the stick-slip DDE thresholds agree with the ω⁴ form within 2-11 %, the printed form is off by 40-170 % (spec A1)
+    reason: 'cos ωL = ω² (3.7) gives sin ωL = √(1−ω⁴); the stick-slip DDE thresholds agree with the ω⁴ form within 2-11 %, the printed form is off by 40-170 %'
     effect: defines every DF curve; Fig 3.4 also draws the literal form for ζ = 0.4 (L_c 1.021 instead of 0.881)
   - id: ch3_c_eq3_7_g_over_k
     targets:
@@ -145,7 +148,7 @@ corrections:
     where: L1135
     printed: ε0 = aω
     corrected: ε0 = a/ω (a = ε0ω)
-    reason: the amplitude of ∫ a sin ωτ dτ is a/ω; the simulated thresholds agree with a = ε0ω (0.120 vs 0.117) and not with a = ε0/ω (0.173) (spec A2)
+    reason: the amplitude of ∫ a sin ωτ dτ is a/ω; the simulated thresholds agree with a = ε0ω (0.120 vs 0.117) and not with a = ε0/ω (0.173)
     effect: F/K = (π/4)ε0(√(1−ω⁴) − 2ζω)
   - id: ch3_c_delta_method_zeta
     targets:
@@ -156,7 +159,7 @@ corrections:
     where: eqs. (3.12), (3.14), (3.16), L1159-L1200; L1188
     printed: ẍ + 2ẋ + x(τ−L) = 0; δ = 2ẋ + …; 2ξε̇; 「ζ = 0.4, 1.0」
     corrected: ẍ + 2ζẋ + x(τ−L) = 0; δ = 2ζẋ + x(τ−L) − x; 2ζε̇; ζ = 0.4 with L = 0.4 and 1.0
-    reason: L1188 uses ζ = 0.4 and the δ1 = 2ζẋ line; the next sentence says L = 0.4 stable, L = 1.0 unstable (spec A5)
+    reason: 'L1188 uses ζ = 0.4 and the δ1 = 2ζẋ line; the next sentence says L = 0.4 stable, L = 1.0 unstable'
     effect: defines the simulated and δ-method trajectories
   - id: ch3_c_notation_t1_k1
     targets:
@@ -193,7 +196,7 @@ corrections:
     where: eqs. (3.37), (3.38), L1410
     printed: A sin φ1 = θ0, A ≥ |θ0|
     corrected: A ≥ |θ_s|, θ_s = θ0 + KM(1−α)(T−L−T1+T1e^{−(T−L)/T1}) (output at the switching instant)
-    reason: in frame B the error crosses zero at t = T−L while the output still moves; the simulation switches at θ_s to 1e-8 (Fig 3.19 entry) and locks at A far below the published bound (spec B1)
+    reason: in frame B the error crosses zero at t = T−L while the output still moves; the simulation switches at θ_s to 1e-8 (Fig 3.19 entry) and locks at A far below the published bound
     effect: 'Fig 3.16 draws both: published branch solid (jumps ×1.4-×6.7 at the ○), corrected dashed (continuous)'
   - id: ch3_c_s1_sigma_sign
     targets:
@@ -201,25 +204,25 @@ corrections:
     where: §3.3 L1620–L1630
     printed: '[sG]* = −(1/T1) z/(z−d) (and the two shifted forms)'
     corrected: +(1/T1) z/(z−d)
-    reason: the derivative of g(t) = 1 − e^{−t/T1} is positive; Ch. 2 (2.51) prints +; the literal − makes case (b) 'unstable', against the source (spec B4)
-    effect: S-1 verdicts; both signs are evaluated and reported
+    reason: 'the derivative of g(t) = 1 − e^{−t/T1} is positive; Ch. 2 (2.51) prints +; the literal − makes case (b) ''unstable'', against the source'
+    effect: the §3.3 sampled-data stability verdicts; both signs are evaluated and reported
   - id: ch3_c_s1_gains_K
     targets:
       - hirai_text_ch3_s1
     where: §3.3 (3.45)–(3.63); L1619 cross-references
     printed: pulse transfer functions with G = 1/(s(1+T1s)); 「(2.53)~(2.55)」, 「(3.46)式の Ψ*」
     corrected: loop gains KM/|x'|, KF/|θ0''| (K restored); (2.48)–(2.50), (3.64)
-    reason: the printed pulse transfer functions are normalised (K = 1), so the gains carry K (spec B5); cross-reference typos
-    effect: k_x, k_L, k_F of S-1
+    reason: 'the printed pulse transfer functions are normalised (K = 1), so the gains carry K; cross-reference typos'
+    effect: 'k_x, k_L, k_F of the §3.3 sampled-data stability verdicts'
   - id: ch3_c_s1_second_jump
     targets:
       - hirai_text_ch3_s1
     where: eq. (3.46)
     printed: second relay jump at t_k + L weighted by M x_d(t_k+L)/|x'(t_k+L)|
     corrected: 'weight M x_d(t_k)/|x''(t_k)| (same zero crossing): the corrected 2x2 determinant'
-    reason: in a transport-delay relay the jump at t_k + L is caused by the crossing at t_k (spec S-1); its roots equal the eigenvalues of the simulated half-period map to 1e-8
+    reason: in a transport-delay relay the jump at t_k + L is caused by the crossing at t_k; its roots equal the eigenvalues of the simulated half-period map to 1e-8
     effect: the author's 3x3 is reproduced as published alongside; both verdicts reported
-  # ---- chapters 4-5 (spec 001_ch4_5.md §9; ids ch4_/ch5_)
+  # ---- chapters 4-5 (ids ch4_/ch5_)
   - id: ch4_c4_tsypkin_F_sign
     targets:
       - hirai_fig4_6
@@ -233,7 +236,7 @@ corrections:
     where: L1772–1779
     printed: F(Φ) = A e^{−jΦ}
     corrected: F(Φ) = −A e^{−jΦ}
-    reason: follows from (4.7) with r = A sin(ωt − Φ) (spec C4, A-4)
+    reason: follows from (4.7) with r = A sin(ωt − Φ)
     effect: none on the regions (the locus of F is a circle of radius A about J either way); only the input phase read off the construction changes
   - id: ch4_c5_phiL_closed_form
     targets:
@@ -249,7 +252,7 @@ corrections:
     where: (4.14) φ_L, L1891
     printed: φ_L = −π/2 − tan⁻¹[(ωT1(1+cos ωL)+sin ωL)/((1+cos ωL)−ωT1 sin ωL)]
     corrected: φ_L = −π/2 − tan⁻¹ωT1 − ωL/2
-    reason: identical value; the principal arctan jumps by π exactly at the b = 0 self-oscillation frequency (spec C5, A-5)
+    reason: identical value; the principal arctan jumps by π exactly at the b = 0 self-oscillation frequency
     effect: no branch jump in J_L
   - id: ch4_c6_g1L_parenthesis
     targets:
@@ -265,7 +268,7 @@ corrections:
     where: (4.15) g_1L, L1897
     printed: parenthesis closed after the sin⁻¹ term
     corrected: parenthesis encloses all three terms (= (4.5) with a → a_L)
-    reason: must equal (4.5) and (5.28) (spec C6)
+    reason: must equal (4.5) and (5.28)
     effect: defines the backlash DF with dead time
   - id: ch4_c7_re_sign
     targets:
@@ -278,7 +281,7 @@ corrections:
     where: (4.16) 2nd line, L1912
     printed: Re{F + J_L} > 0
     corrected: Re{F + J_L} < 0
-    reason: the relay input crosses zero downward at t = π/ω as in (4.8); (4.18) has < 0 (spec C7, A-6)
+    reason: the relay input crosses zero downward at t = π/ω as in (4.8); (4.18) has < 0
     effect: selects the left half-line in the A_c construction
   - id: ch4_c9_MK_to_M
     targets:
@@ -286,7 +289,7 @@ corrections:
     where: (4.24), (4.25), L2088–2096
     printed: 2√2 MK √(1+cos ωL)/(π a ρ_L)
     corrected: 2√2 M √(1+cos ωL)/(π a ρ_L)
-    reason: K is divided out again in (4.26'); with it the gain is counted twice, cf. (4.20) (spec C9, A-7)
+    reason: 'K is divided out again in (4.26''); with it the gain is counted twice, cf. (4.20)'
     effect: with K kept the printed ω = 9.6 cannot be reproduced
   - id: ch4_c11_h_for_b
     targets:
@@ -294,7 +297,7 @@ corrections:
     where: L2006
     printed: ヒステリシスの幅 b
     corrected: ヒステリシスの幅 h
-    reason: context and the Fig 4.18 caption (spec C11)
+    reason: context and the Fig 4.18 caption
     effect: the claim checked is ω0 decreasing with L at fixed h
   - id: ch5_c13_eq5_14_sign
     targets:
@@ -303,7 +306,7 @@ corrections:
     where: (5.14), L2260
     printed: ∓(θ_B/2 − F/K) = f
     corrected: f = ±(θ_B/2 − F/K), θ̇_M ≷ 0
-    reason: consistency with (5.13), (5.15), (5.22a) and L2348 (spec C13, A-11)
+    reason: 'consistency with (5.13), (5.15), (5.22a) and L2348'
     effect: places the foci ⊕/⊖ at ±(θ_B/2 − F/K)
   - id: ch5_c14_eq5_21_sign
     targets:
@@ -312,7 +315,7 @@ corrections:
     where: (5.21), L2310
     printed: θ_M0 ∓ θ_B = θ_L0 ± θ_B/2
     corrected: θ_M0 ∓ θ_B = θ_L0 ∓ θ_B/2
-    reason: (5.7) (spec C14, A-12)
+    reason: (5.7)
     effect: the re-engagement point of the separated motor
   - id: ch5_c17_separation_threshold
     targets:
@@ -321,7 +324,7 @@ corrections:
     where: L2336
     printed: '|θ_L(Q)| > F/K'
     corrected: '|θ_L(Q)| > F_M/K'
-    reason: by (5.2) only the motor friction resists the separation (spec C17, A-10; marked (?) in the spec)
+    reason: by (5.2) only the motor friction resists the separation (an uncertain reading)
     effect: matters only near the final stop (F_M/K = 0.1 vs F/K = 0.2)
   - id: ch5_c19_c22_gdf_phase
     targets:
@@ -331,21 +334,21 @@ corrections:
     where: (5.26), (5.29), L2399, L2425
     printed: ξ with principal tan⁻¹; G_DF = Z_p/F ∠ φ + ξ
     corrected: phasor form G_DF = k/(ju(1+ju)) (1 − (4/π)(F/KA) e^{−jφ}) = (Z_p/A) ∠ −(φ + ξ)
-    reason: the principal arctan is off by π at typical points; the printed '+' would put G_DF in the upper half-plane (spec C19, C22, A-15)
+    reason: the principal arctan is off by π at typical points; the printed '+' would put G_DF in the upper half-plane
     effect: defines the frequency locus
   - id: ch5_c20_eq5_27_arcsin
     targets: [hirai_fig5_7, hirai_fig5_8, hirai_fig5_9]
     where: (5.27), L2407
     printed: φ = tan⁻¹ωT1 − sin(…)
     corrected: φ = tan⁻¹ωT1 − sin⁻¹((F/KA)√(1+(ωT1)²) tanh(T/2T1))
-    reason: dimensionally an angle; the condition is z'(0) = 0 on the exact (5.25) (spec C20, C21, A-14)
+    reason: dimensionally an angle; the condition is z'(0) = 0 on the exact (5.25)
     effect: the phase of the error at the velocity reversal
   - id: ch5_c23_amplitude_reading
     targets: [hirai_fig5_7, hirai_fig5_8, hirai_fig5_9]
     where: L2433–2446
     printed: 振幅 F; F/KF; Z_p/F; F/b = (b/Z_p)×(Z_p/F); R/b; KK, T_i
     corrected: amplitude A; F/KA; Z_p/A; A/b = (Z_p/b)/(Z_p/A); A/b; KK1T1
-    reason: the printed arithmetic gives 0.427 = 1/(0.745 × 3.14) only as A/b (spec C23, A-13); checked by ch5_fig5_7_printed_arithmetic_*
+    reason: the printed arithmetic gives 0.427 = 1/(0.745 × 3.14) only as A/b; checked by ch5_fig5_7_printed_arithmetic_*
     effect: the quantities compared for P1, P2
   - id: ch5_c25_gain_symbol
     targets:
@@ -353,7 +356,7 @@ corrections:
     where: L2516
     printed: KT_i ≤ 3.5
     corrected: KK1T1 ≤ 3.5
-    reason: OCR (spec C25)
+    reason: OCR
     effect: the threshold entry ch5_fig5_8_threshold_f0
 
 assumptions:
@@ -362,63 +365,63 @@ assumptions:
     targets: [hirai_fig1_7]
     parameter: "ζ family of Fig 1.7"
     value: "0.2, 0.4, 0.6, 0.8, 1.0"
-    reason: "not printed (spec A1); the claims checked hold for any family"
+    reason: "not printed; the claims checked hold for any family"
     decides: [ch1_fig1_7_claim_high_freq_zeta_independent, ch1_fig1_7_claim_low_freq_smaller_zeta_wider, ch1_fig1_7_valid_nonsticking]
   - id: a1_fig1_8_9_family
     targets: [hirai_fig1_8, hirai_fig1_9]
     parameter: "ζ and F/KA family of Figs 1.8, 1.9"
     value: "ζ = 0.6; F/KA = 0, 0.1, 0.2, 0.3, 0.4"
-    reason: "not printed; ζ = 0.6 is the only ζ printed in ch. 1 (Fig 1.6) (spec A1)"
+    reason: "not printed; ζ = 0.6 is the only ζ printed in ch. 1 (Fig 1.6)"
     decides: [ch1_fig1_8_linear_peak, ch1_fig1_8_f01_w1, ch1_fig1_8_f02_w08, ch1_fig1_8_f04_w2, ch1_fig1_8_onset_f03, ch1_fig1_8_boundary_w1, ch1_fig1_8_claim_peak_near_natural, ch1_fig1_8_peak_near_natural_narrowed, ch1_fig1_8_claim_gain_drops_with_friction, ch1_fig1_8_sim_vmax, ch1_fig1_9_f02_w2, ch1_fig1_9_f04_w5, ch1_fig1_9_circle_f02_omega, ch1_fig1_9_circle_f02_xi, ch1_fig1_9_dashed_w20, ch1_fig1_9_dashed_asymptote, ch1_fig1_9_curves_cross_at_beta, ch1_fig1_9_claim_friction_leads_high_freq, ch1_fig1_9_claim_sticks_below_circle, ch1_fig1_9_no_stick_above_circle, ch1_fig1_9_printed_c8_w2, ch1_fig1_9_sim_xi]
-    readings: "ch1_fig1_8_claim_peak_near_natural depends on the largest F/KA of the family: with F/KA up to 0.3 every curve peaks within a factor 1.25 of ω = 1 (largest |ln ω_peak| 0.14, F/KA = 0.3), with F/KA = 0.4 the curve exists only above ω_c = 1.44 and peaks there (0.37): underdetermined; the spec's family (up to 0.4) is kept"
+    readings: "ch1_fig1_8_claim_peak_near_natural depends on the largest F/KA of the family: with F/KA up to 0.3 every curve peaks within a factor 1.25 of ω = 1 (largest |ln ω_peak| 0.14, F/KA = 0.3), with F/KA = 0.4 the curve exists only above ω_c = 1.44 and peaks there (0.37): underdetermined; the family up to 0.4, fixed before any result, is kept"
   - id: a4_xi_sign
     targets: [hirai_fig1_9]
     parameter: "sign of the plotted phase"
     value: "ξ as defined by (1.10) (input phase at the upward velocity zero crossing)"
-    reason: "the figure is lost; the text fixes only 「線形系よりも位相が進む」 (spec A4)"
+    reason: "the figure is lost; the text fixes only 「線形系よりも位相が進む」"
     decides: [ch1_fig1_9_claim_friction_leads_high_freq]
   - id: a12_fig1_10_11_overlay
     targets: [hirai_fig1_10, hirai_fig1_11]
     parameter: "ζ and F/KA of the theory overlay"
     value: "ζ = 0.6; F/KA = 0, 0.1, 0.2, 0.3, 0.4; ω = ω_a/18.8"
-    reason: "the rig's ζ and amplifier gain K′ (F/KA = F_v/(K′A_v)) are not given; the measurements are lost (spec A12)"
+    reason: "the rig's ζ and amplifier gain K′ (F/KA = F_v/(K′A_v)) are not given; the measurements are lost"
     decides: []
   - id: a2_fig2_8_9_parameters
     targets: [hirai_fig2_8, hirai_fig2_9]
     parameter: "KM, T1 and F/M family of Figs 2.8, 2.9"
     value: "KM = 50, T1 = 0.1; F/M = 0, 0.2, 0.4, 0.6, 0.8"
-    reason: "only h is stated; KM = 50, T1 = 0.1 are the only values used anywhere in ch. 2 (spec A2)"
+    reason: "only h is stated; KM = 50, T1 = 0.1 are the only values used anywhere in ch. 2"
     decides: [ch2_fig2_8_a0_w2, ch2_fig2_8_a02_w10, ch2_fig2_8_a06_w20, ch2_fig2_8_a08_w4, ch2_fig2_8_claim_notch_at_omega0, ch2_fig2_8_claim_finite_band_with_hysteresis, ch2_fig2_8_notch_zero, ch2_fig2_8_high_freq_h_over_2, ch2_fig2_8_sim_fundamental, ch2_fig2_8_claim_no_fundamental_below, ch2_fig2_8_claim_conditions_2_3_automatic, ch2_fig2_8_conditions_2_3_away_from_boundary, ch2_fig2_9_a0_w10, ch2_fig2_9_a02_w20, ch2_fig2_9_a08_w2, ch2_fig2_9_no_notch_monotone, ch2_fig2_9_high_freq_to_zero, ch2_fig2_9_low_freq_asymptote, ch2_fig2_9_sim_fundamental]
   - id: a5_fig2_10_h
     targets: [hirai_fig2_10]
     parameter: "h of Fig 2.10"
     value: "0 (sets only the phase of the overlaid input)"
-    reason: "not stated; the velocity waveform does not depend on h or A (spec A5); h = 10 would give φ1 = 25.42°"
+    reason: "not stated; the velocity waveform does not depend on h or A; h = 10 would give φ1 = 25.42°"
     decides: [ch2_fig2_10_phi1_deg, ch2_fig2_10_sim_phase]
   - id: a2_a6_fig2_11
     targets: [hirai_fig2_11]
     parameter: "A, KM, T1, F/M family and sign of φ in Fig 2.11"
     value: "A = 10, KM = 50, T1 = 0.1, F/M = 0, 0.2, 0.4, 0.6, 0.8; φ plotted = −(φ1+φ2)"
-    reason: "A not stated (Fig 2.10 value used). The sign is fixed by the linear-servo sentence of L729 (φ of the linear second-order servo runs from 90° to −90°: that is the velocity's phase lead over the input, entry ch2_fig2_11_claim_linear_servo_90_to_minus90), not chosen to make the F/M claim pass (spec A2, A6)"
+    reason: "A not stated (Fig 2.10 value used). The sign is fixed by the linear-servo sentence of L729 (φ of the linear second-order servo runs from 90° to −90°: that is the velocity's phase lead over the input, entry ch2_fig2_11_claim_linear_servo_90_to_minus90), not chosen to make the F/M claim pass"
     decides: [ch2_fig2_11_circle_a0_omega, ch2_fig2_11_circle_a0_phi, ch2_fig2_11_a0_w20, ch2_fig2_11_a02_w20, ch2_fig2_11_a06_w100, ch2_fig2_11_claim_asymptote_above_minus90_increasing, ch2_fig2_11_circles_on_fig2_9_boundary, ch2_fig2_11_claim_linear_servo_90_to_minus90]
     readings: "φ = φ1 + φ2 taken literally from (2.22): the asymptote is +90°(1−F/M), decreasing with F/M, and the linear servo would run from −90° to +90°, against both statements of L729"
   - id: a3_fig2_13_14_h
     targets: [hirai_fig2_13, hirai_fig2_14]
     parameter: "h and F/M family of Figs 2.13, 2.14"
     value: "h = 10; F/M = 0, 0.2, 0.4, 0.6, 0.8 (Fig 2.13)"
-    reason: "h is not restated; the solid curves of Fig 2.14 are 「正確な計算」 of Fig 2.5, which has h = 10 (spec A3)"
+    reason: "h is not restated; the solid curves of Fig 2.14 are 「正確な計算」 of Fig 2.5, which has h = 10"
     decides: [ch2_fig2_13_j1_a02_w75, ch2_fig2_13_j1_a05_w6, ch2_fig2_13_j1_a02_none_below_6, ch2_fig2_13_loci_satisfy_2_69, ch2_fig2_14_graphical_omega0_a0, ch2_fig2_14_graphical_omega0_a04, ch2_fig2_14_graphical_phi2_a0, ch2_fig2_14_graphical_phi2_a08, ch2_fig2_14_graphical_underestimates_omega0, ch2_fig2_14_graphical_overestimates_phi2]
   - id: a7_stability_cases
     targets: [hirai_text_ch2_stability]
     parameter: "operating points of the stability verdict"
     value: "self-oscillation h = 10, F/M = 0.1, 0.2, 0.5, 0.9; forced [A, ω, F/M, h] = [10, 20, 0.1, 0], [10, 20, 0.1, 10], [10, 8, 0.4, 0], [10, 5, 0.2, 10]"
-    reason: "the paper gives the verdict without numbers (L927); the cases of spec 4.4 are used"
+    reason: "the paper gives the verdict without numbers (L927); the self-oscillation cases F/M = 0.1, 0.2, 0.5, 0.9 (KM = 50, T1 = 0.1, h = 10) and four forced cases of the independent precomputation are used"
     decides: [ch2_stability_printed_verdict_stable, ch2_stability_exact_forced_stable, ch2_stability_exact_self_other_inside, ch2_stability_harmonic_mean_flags_self_unstable, ch2_stability_floquet_matches_exact, ch2_stability_forced1_largest_root, ch2_stability_jury_printed_wrong, ch2_stability_jury_corrected]
   - id: a_claim_thresholds
     targets: [hirai_fig1_7, hirai_fig1_8]
     parameter: "thresholds of the qualitative predicates"
     value: "Fig 1.7 「ほとんど変化しない」: relative spread over ζ at ω = 10 ≤ 0.10; Fig 1.8 「固有角周波数の近傍」: |ln ω_peak| ≤ ln 1.25 over every curve of the family"
-    reason: "qualitative wording; the thresholds were fixed after reading the spec's tabulated values (spread 0.075 at ω = 10 vs 0.70 at ω = 0.5), before running the builders; the threshold-free companion entries (monotone in ζ / in F/KA) do not depend on them. The earlier restriction of the Fig 1.8 test to F/KA ≤ 0.2 was a narrowing of the printed claim and is withdrawn (re-audit, issue 17)"
+    reason: "qualitative wording; the thresholds were fixed after reading the values of the independent precomputation (spread 0.075 at ω = 10 vs 0.70 at ω = 0.5), before running the builders; the threshold-free companion entries (monotone in ζ / in F/KA) do not depend on them. The earlier restriction of the Fig 1.8 test to F/KA ≤ 0.2 was a narrowing of the printed claim and is withdrawn"
     decides: [ch1_fig1_7_claim_high_freq_zeta_independent, ch1_fig1_8_claim_peak_near_natural, ch1_fig1_8_peak_near_natural_narrowed]
 
   # ---- chapter 3
@@ -431,26 +434,26 @@ assumptions:
       - hirai_fig3_6
     parameter: ζ family; ε0 (Fig 3.5); ζ and ε0 family (Fig 3.6)
     value: ζ ∈ {0.2, 0.4, 0.6, 0.8, 1.0}; ε0 = 2; ζ = 0.4, ε0 ∈ {1, 2, 3}
-    reason: not printed; must include ζ = 0.4 (text) and ε0 = 2 (the step of every example) (spec A4)
+    reason: not printed; must include ζ = 0.4 (text) and ε0 = 2 (the step of every example)
     decides: [ch3_fig3_5_df_z04_l1, ch3_fig3_5_df_z04_l15, ch3_fig3_5_df_z04_l2, ch3_fig3_5_df_z02_l1, ch3_fig3_6_df_e1_l1, ch3_fig3_6_df_e1_l15, ch3_fig3_6_df_e1_l2, ch3_fig3_6_df_e1_l3, ch3_s0_criterion_negative]
-    readings: 'the relative ○ deviations and the S-0 sign do not depend on ε0 ((3.3) is homogeneous in ε and F/K); the DF values scale with ε0'
+    readings: 'the relative ○ deviations and the sign of the limit-cycle stability criterion (3.11) do not depend on ε0 ((3.3) is homogeneous in ε and F/K); the DF values scale with ε0'
   - id: ch3_a_sim_points
     targets:
       - hirai_fig3_5
       - hirai_fig3_6
     parameter: ○ points (simulation replaces the analog computer)
     value: 'Fig 3.5: (ζ, L) = (0.4, 1), (0.4, 1.5), (0.4, 2), (0.2, 1); Fig 3.6: ε0 = 1 at L = 1, 1.5'
-    reason: positions of the analog ○ are not printed; the spec's suggested points
+    reason: 'positions of the analog ○ are not printed; points chosen before simulating, in the range the figures cover'
     decides: [ch3_fig3_5_sim_z04_l1, ch3_fig3_5_sim_z04_l15, ch3_fig3_5_sim_z04_l2, ch3_fig3_5_sim_z02_l1, ch3_fig3_6_sim_e1_l1, ch3_fig3_6_sim_scaling, ch3_fig3_5_stable_region_grows]
-    readings: 'only these points were simulated; the DF-vs-exact deviation grows with L (2.6 % at L = 1, 11 % at L = 2 in the spec), so ○ at smaller L would agree better and ○ at larger L worse'
+    readings: 'only these points were simulated; the DF-vs-exact deviation grows with L (2.6 % at L = 1, 11 % at L = 2 in the independent precomputation), so ○ at smaller L would agree better and ○ at larger L worse'
   - id: ch3_b2_fig3_16_parameters
     targets:
       - hirai_fig3_16
     parameter: KM, T1, L, F/M family of Fig 3.16
     value: KM = 50, T1 = 0.1, L = 0.05, F/M ∈ {0, 0.1, 0.2, 0.3, 0.4}
-    reason: not printed; the values of every other example (L1343), F/M = 0.4 named in L1443 (spec B2)
+    reason: 'not printed; the values of every other example (L1343), F/M = 0.4 named in L1443'
     decides: [ch3_fig3_16_a04_no_touch, ch3_fig3_16_a04_no_touch_no_stagnation, ch3_fig3_16_a03_touch, ch3_fig3_16_jump_published_a01, ch3_fig3_16_jump_corrected_a01, ch3_fig3_16_jump_published_a02, ch3_fig3_16_jump_corrected_a02, ch3_fig3_16_jump_published_a04, ch3_fig3_16_jump_corrected_a04, ch3_fig3_16_low_a01_w10, ch3_fig3_16_low_a0_w5, ch3_fig3_16_sim_low_locked, ch3_fig3_16_sim_low_unlocked, ch3_fig3_16_sim_high_locks_below_published, ch3_fig3_16_high_branch_as_printed, ch3_fig3_16_region_reduced_by_l, ch3_fig3_16_corrected_zero_a04, ch3_fig3_16_sim_stagnating_selfosc_a04]
-    readings: 'only L = 0.05 was evaluated; the printed L1443 fails for any L: where α*(L) > 0.4 (L below about 0.03 s) a no-stagnation self-oscillation exists at F/M = 0.4, above it the stagnating one (spec B7)'
+    readings: 'only L = 0.05 was evaluated; the printed L1443 fails for any L: where α*(L) > 0.4 (L below about 0.03 s) a no-stagnation self-oscillation exists at F/M = 0.4, above it the stagnating one'
   - id: ch3_b3_l_family
     targets:
       - hirai_fig3_20
@@ -458,7 +461,7 @@ assumptions:
       - hirai_fig3_23
     parameter: L family; φ2 unit; dashed curve reading
     value: L ∈ {0.01, 0.02, 0.05, 0.1} s; φ2 in degrees; dashed = locus (α*(L), ω_s(L))
-    reason: not printed; must include L = 0.05 (spec B3)
+    reason: not printed; must include L = 0.05
     decides: [ch3_fig3_20_l001_a05, ch3_fig3_20_l01_a03, ch3_fig3_22_l001_a04, ch3_fig3_22_l01_a02, ch3_fig3_22_increasing, ch3_fig3_23_l005_a01, ch3_fig3_23_l001_a03, ch3_fig3_23_l01_a02, ch3_fig3_23_limit_l005]
     readings: 'dashed curve: the per-L curve (3.43) (identical to Fig 3.20) is the alternative; φ2 in radians would only rescale Fig 3.23'
   - id: ch3_a_t1_fig3_21
@@ -469,7 +472,7 @@ assumptions:
     reason: not printed for Fig 3.21; the value of all examples (α* depends on L/T1 only)
     decides: [ch3_fig3_21_astar_l001, ch3_fig3_21_astar_l005, ch3_fig3_21_astar_l01, ch3_fig3_21_astar_l02, ch3_fig3_21_monotone, ch3_fig3_21_grows_then_shrinks, ch3_fig3_21_sim_a03_omega, ch3_fig3_21_below_selfosc, ch3_fig3_21_above_no_selfosc, ch3_fig3_21_above_no_selfosc_no_stagnation, ch3_fig3_21_f0_always_selfosc]
     readings: 'α* depends on L/T1 only, so another T1 rescales the L axis; the monotone decrease (ch3_fig3_21_grows_then_shrinks) and the stagnating oscillation above the curve hold for any T1'
-  # ---- chapters 4-5 (spec 001_ch4_5.md A-2, A-9, A-16; ids ch4_/ch5_)
+  # ---- chapters 4-5 (ids ch4_/ch5_)
   - id: ch4_a2_KM_T1
     targets:
     - hirai_fig4_6
@@ -483,7 +486,7 @@ assumptions:
     - hirai_fig4_18
     parameter: KM, T1 of Figs 4.6–4.8, 4.13–4.18
     value: KM = 50, T1 = 0.1 s
-    reason: printed only for Figs 4.4, 4.11, 4.12, 4.20, 4.21; the same values as chapters 2–3 (spec A-2)
+    reason: 'printed only for Figs 4.4, 4.11, 4.12, 4.20, 4.21; the same values as chapters 2–3'
     decides:
     - ch4_fig4_6_dash_shrinks
     - ch4_fig4_6_area_shrinks
@@ -506,7 +509,7 @@ assumptions:
     - hirai_fig4_15
     parameter: backlash half-widths b of the region figures
     value: b = 0, 0.5, 1, 2
-    reason: not printed (spec A-2); the checked claims hold for any family
+    reason: not printed; the checked claims hold for any family
     decides:
     - ch4_fig4_6_dash_shrinks
     - ch4_fig4_6_area_shrinks
@@ -517,7 +520,7 @@ assumptions:
     - hirai_fig4_18
     parameter: dead-time family L (and b = 1 of Figs 4.13, 4.16)
     value: L = 0, 0.05, 0.1, 0.2 s; b = 1
-    reason: not printed (spec A-2; L = 0.05 is chapter 3's value, b = 1 that of the worked examples)
+    reason: 'not printed (L = 0.05 is chapter 3''s value, b = 1 that of the worked examples)'
     decides:
     - ch4_fig4_13_dash_shrinks
     - ch4_fig4_18_decreasing_b
@@ -532,7 +535,7 @@ assumptions:
     - hirai_fig4_18
     parameter: relay hysteresis h
     value: h = 2 where fixed (Figs 4.14–4.16, 4.18); family h = 0, 1, 2, 5 (Figs 4.8, 4.17)
-    reason: h = 2 printed only for Fig 4.7 (L1830) (spec A-2)
+    reason: h = 2 printed only for Fig 4.7 (L1830)
     decides:
     - ch4_fig4_8_decreasing_b
     - ch4_fig4_17_decreasing_b
@@ -544,7 +547,7 @@ assumptions:
     - hirai_fig4_17
     parameter: dead time of Fig 4.17
     value: L = 0.1 s
-    reason: not printed; the value of the worked example L2113 (spec A-2)
+    reason: not printed; the value of the worked example L2113
     decides:
     - ch4_fig4_17_decreasing_b
     - ch4_fig4_17_decreasing_h
@@ -555,7 +558,7 @@ assumptions:
     - hirai_fig5_5
     parameter: ζ, m, n, F/K, F_M/K and the start of Figs 5.4, 5.5
     value: ζ = 0.1, m = n = 1, F/K = 0.2, F_M/K = 0.1, at rest with θ_L0 = 2, θ_M0 = θ_L0 + θ_B/2
-    reason: 'only θ_B printed (L2340, L2344); spec A-9''s set, picked because it gives the described behaviour (rest for 0.5, limit cycle for 2.5): the two behaviour entries are therefore calibrations; underdetermined'
+    reason: 'only θ_B printed (L2340, L2344); a set searched for, picked because it gives the described behaviour (rest for 0.5, limit cycle for 2.5): the two behaviour entries are therefore calibrations; underdetermined'
     decides:
     - ch5_fig5_4_comes_to_rest
     - ch5_fig5_5_sustained
@@ -565,13 +568,13 @@ assumptions:
     - ch5_fig5_4_first_impact_speed
     - ch5_fig5_5_load_rest
     - ch5_fig5_5_half_period
-    readings: 'spec A-9 (all n = m, F_M = F/2, θ_L0 = 2, ζ = 0.1): m = 0.5 with F/K = 0.1 or 0.2, m = 1 with F/K = 0.1, m = 2 with F/K = 0.1 also give rest for θ_B = 0.5 and sustained oscillation to τ = 300 for θ_B = 2.5; F/K = 0.3 (ζ = 0.1) and ζ = 0.2–0.3 (m ∈ {0.5, 1, 2}, F/K ∈ {0.1, 0.2, 0.3}) give no sustained oscillation for θ_B = 2.5; attraction checked only for the set used'
+    readings: 'searched with n = m, F_M = F/2, θ_L0 = 2, ζ = 0.1: m = 0.5 with F/K = 0.1 or 0.2, m = 1 with F/K = 0.1, m = 2 with F/K = 0.1 also give rest for θ_B = 0.5 and sustained oscillation to τ = 300 for θ_B = 2.5; F/K = 0.3 (ζ = 0.1) and ζ = 0.2–0.3 (m ∈ {0.5, 1, 2}, F/K ∈ {0.1, 0.2, 0.3}) give no sustained oscillation for θ_B = 2.5; attraction checked only for the set used'
   - id: ch5_a16_friction_family
     targets:
     - hirai_fig5_8
     parameter: F/KA family of Fig 5.8
     value: 0, 0.1, 0.2, 0.3
-    reason: only F/KA = 0 (arrow, L2444) and 0.2 (Fig 5.7) implied (spec A-16)
+    reason: 'only F/KA = 0 (arrow, L2444) and 0.2 (Fig 5.7) implied'
     decides:
     - ch5_fig5_8_friction_raises_gain
   - id: ch4_a18_stability_family
@@ -580,7 +583,7 @@ assumptions:
     - hirai_fig4_21
     parameter: cases of the stability statements 'for every b' and 'with hysteresis' (L2070, L2115, L2123)
     value: b = 0.25, 0.5, 1, 2, 4 (h = 0) and the grid b × h, h = 0.5, 1, 2 (config hirai.ch4_5.fig4_20/fig4_21.family)
-    reason: no case is printed besides b = 1 (spec A-18); fixed before any result was computed
+    reason: no case is printed besides b = 1; fixed before any result was computed
     decides:
     - ch4_fig4_20_stable_all_b
     - ch4_fig4_20_stable_hysteresis
@@ -628,7 +631,7 @@ not_carried:
   - line: 1147
     quote: 第3.7図 計算機ブロック線図 ( x = τ/2 , y = 100/8 ε )
     category: not-checkable
-    reason: scale factors of the analog computer (schematic, spec A8); the analog results are replaced by the DDE simulation
+    reason: scale factors of the analog computer (schematic; the meaning of the printed x = τ/2 is unclear); the analog results are replaced by the DDE simulation
   - line: 1149
     quote: むだ時間要素としては円形に配列したコンデンサ上を定速度で回転するモータに直結したブラシを移動させることによつてコンデンサを次々に充電し
     category: experimental
@@ -700,7 +703,7 @@ not_carried:
     quote: すなわち、クーロン摩擦の大きさがある程度以上の値であると、このクーロン摩擦トルクによって振動がおさえられ自励振動が発生しなくなる
     target: hirai_fig3_16
     category: qualitative
-    reason: 'no level printed; in the model it holds from F/M = 1/2 on (spec B7: F/M = 0.55 decays), while the printed level F/M = 0.4 is the discrepancy ch3_fig3_16_a04_no_touch'
+    reason: 'no level printed; in the model it holds from F/M = 1/2 on (the simulated oscillation at F/M = 0.55 decays), while the printed level F/M = 0.4 is the discrepancy ch3_fig3_16_a04_no_touch'
   - line: 1449
     quote: L ≥ φ2/ω においてはリレー出力がクーロン摩擦トルクより小となる所があり、そこではクーロン摩擦トルクのため系の出力が停滞し、自励振動を持続することはできない
     target: hirai_fig3_21
@@ -710,7 +713,7 @@ not_carried:
     quote: クーロン摩擦がある程度存在すると、たとえ L が大でも自励振動を発生しなくなることがわかる
     target: hirai_fig3_21
     category: qualitative
-    reason: no level printed; in the model true from F/M = 1/2 on (spec B7); the curve of Fig 3.21 itself is ch3_fig3_21_above_no_selfosc
+    reason: no level printed; in the model true from F/M = 1/2 on; the curve of Fig 3.21 itself is ch3_fig3_21_above_no_selfosc
   - line: 1488
     quote: (3.25)式を(3.41)式の左辺に代入し、右辺が零となる ω を求めれば、それが自励振動角周波数 ω を与える
     target: hirai_fig3_22
@@ -735,7 +738,7 @@ not_carried:
     quote: G^*(s) = Z(1-d)/(Z-1)(Z-d)
     target: hirai_text_ch3_s1
     category: definition
-    reason: the eight pulse transfer functions L1621-L1637 are re-derived in the spec (correct up to the sign of the last three, correction ch3_c_s1_sigma_sign) and evaluated by servorepro.nonlinear.sampled
+    reason: 'the eight pulse transfer functions L1621-L1637 are re-derived in the independent precomputation (correct up to the sign of the last three, correction ch3_c_s1_sigma_sign) and evaluated by servorepro.nonlinear.sampled'
   - line: 1651
     quote: B_0 = A_0 + A_1 + A_2 + A_3 + A_4 + A_5
     target: hirai_text_ch3_s1
@@ -775,12 +778,12 @@ not_carried:
   - line: 1781
     quote: 振幅 A = A_1 の場合は唯一つの周期解、A_2 の場合は 2 つの周期解、A_3 の場合は周期解は存在しない
     category: not-checkable
-    reason: illustration of the Fig 4.5 construction; A1, A2, A3 are not given (spec Fig 4.5)
+    reason: 'illustration of the Fig 4.5 construction; A1, A2, A3 are not given'
   - line: 1805
     quote: 計算の結果、第4.6図の曲線の上の領域ではこの(4.6)式の第3式の条件も満足していることがわかる
     target: hirai_fig4_6
     category: not-checkable
-    reason: 'within the fundamental-harmonic approximation x(t) is a sinusoid with x(T) = 0 and ẋ(T) < 0, so the condition holds identically (spec §2.3): a check could not fail'
+    reason: 'within the fundamental-harmonic approximation x(t) is a sinusoid with x(T) = 0 and ẋ(T) < 0, so the condition holds identically: a check could not fail'
   - line: 1807
     quote: バックラッシュ要素から出力があるための条件は a > b であり
     target: hirai_fig4_6
@@ -891,7 +894,7 @@ not_carried:
     quote: F/KF=0.2 、 KK, T_i=7 のときの
     target: hirai_fig5_7
     category: definition
-    reason: 'printed parameters of Fig 5.7 (reading: F/KA = 0.2, KK1T1 = 7, C23)'
+    reason: 'printed parameters of Fig 5.7 (reading: F/KA = 0.2, KK1T1 = 7, correction ch5_c23_amplitude_reading)'
   - line: 2444
     quote: ωT_i 値が増大する方向を F/KA=0 の実線上矢印で示した
     target: hirai_fig5_8
@@ -916,7 +919,7 @@ not_carried:
     quote: したがってこの場合のこのサーボ機構の不安定領域は第 5.8 図に示すように実線と破線で囲まれた部分となる
     target: hirai_fig5_8
     category: lost-figure
-    reason: 'region of the lost Fig 5.8 (its stop marks: spec Fig 5.8 table)'
+    reason: 'region of the lost Fig 5.8 (its stop marks: the independent precomputation of Fig 5.8)'
   - line: 2522
     quote: その結果バックラッシュとクーロン摩擦の大きさの如何によって自励振動が発生することをたしかめ
     category: duplicate
@@ -979,31 +982,31 @@ entries:
     at: {omega: 2, zeta: 0.6, F_over_KA: 0.2}
     value: 36.532
     tolerance: {abs: 0.0005}
-    tolerance_reason: half a unit of the 3rd decimal of 36.532 (spec 8 regression value)
+    tolerance_reason: half a unit of the 3rd decimal of 36.532 (independent precomputation)
     source:
-      where: spec 2.4 Fig 1.6 [DER] “ξ=0.637605 rad = 36.53°” from (1.10) at the printed ω=2, ζ=0.6, F/KA=0.2 (L265)
+      where: 'independent precomputation, Fig 1.6: ξ=0.637605 rad = 36.53° from (1.10) at the printed ω=2, ζ=0.6, F/KA=0.2 (L265)'
     kind: derived
   - id: ch1_fig1_6_vmax
     target: hirai_fig1_6
     quantity: θ̇max/A
     value: 0.42648
     tolerance: {abs: 5.0e-06}
-    tolerance_reason: half a unit of the 5th decimal the spec tabulates
+    tolerance_reason: half a unit of the 5th decimal of the independent precomputation
     source:
-      where: spec 2.4 Fig 1.6 [DER] “θ̇max/A=0.42648 at τ≈0.848”
+      where: 'independent precomputation, Fig 1.6: θ̇max/A=0.42648 at τ≈0.848'
     kind: derived
   - {id: ch1_fig1_6_not_sticking, target: hirai_fig1_6, quantity: the printed case lies below the sticking limit (0.4322), value: true, source: {where: 'L265–L271: the figure shows a waveform computed from (1.9), which holds only without sticking (implicit in the paper, hence derived)'}, kind: derived}
-  - {id: ch1_fig1_6_sim_waveform, target: hirai_fig1_6, quantity: 'max |θ̇_sim − θ̇_closed|/A over one period (simulation from rest, 40 periods)', value: 1.0e-06, compare: le, tolerance_reason: 'simulation (DOP853, rtol 1e-10, atol 1e-12, events located on the dense output) vs closed form: errors are ~1e-10 or below, bound 1e-6 (spec 8)', source: {where: 'spec 2.4 Fig 1.6: simulation of (1.4) reproduces the waveform to 2e-12'}, kind: derived}
-  - {id: ch1_fig1_6_sim_xi, target: hirai_fig1_6, quantity: '|ξ_sim − ξ_closed| [rad]', value: 1.0e-06, compare: le, tolerance_reason: 'simulation (DOP853, rtol 1e-10, atol 1e-12, events located on the dense output) vs closed form: errors are ~1e-10 or below, bound 1e-6 (spec 8)', source: {where: spec 2.4 Fig 1.6 (ξ to 4e-12)}, kind: derived}
+  - {id: ch1_fig1_6_sim_waveform, target: hirai_fig1_6, quantity: 'max |θ̇_sim − θ̇_closed|/A over one period (simulation from rest, 40 periods)', value: 1.0e-06, compare: le, tolerance_reason: 'simulation (DOP853, rtol 1e-10, atol 1e-12, events located on the dense output) vs closed form: errors are ~1e-10 or below, bound 1e-6', source: {where: 'independent precomputation, Fig 1.6: simulation of (1.4) reproduces the waveform to 2e-12'}, kind: derived}
+  - {id: ch1_fig1_6_sim_xi, target: hirai_fig1_6, quantity: '|ξ_sim − ξ_closed| [rad]', value: 1.0e-06, compare: le, tolerance_reason: 'simulation (DOP853, rtol 1e-10, atol 1e-12, events located on the dense output) vs closed form: errors are ~1e-10 or below, bound 1e-6', source: {where: 'independent precomputation, Fig 1.6 (ξ to 4e-12)'}, kind: derived}
   - id: ch1_fig1_7_lim_z06_w05
     target: hirai_fig1_7
     quantity: (F/KA) at the sticking limit, (1.17) with corrected (1.18)
     at: {omega: 0.5, zeta: 0.6}
     value: 0.1333
     tolerance: {abs: 5.0e-05}
-    tolerance_reason: half a unit of the 4th decimal the spec tabulates
+    tolerance_reason: half a unit of the 4th decimal of the independent precomputation
     source:
-      where: spec 2.4 Fig 1.7 check table [DER] (ζ=0.6, ω=0.5)
+      where: 'independent precomputation, Fig 1.7 (ζ=0.6, ω=0.5)'
     kind: derived
   - id: ch1_fig1_7_lim_z06_w1
     target: hirai_fig1_7
@@ -1011,9 +1014,9 @@ entries:
     at: {omega: 1.0, zeta: 0.6}
     value: 0.3407
     tolerance: {abs: 5.0e-05}
-    tolerance_reason: half a unit of the 4th decimal the spec tabulates
+    tolerance_reason: half a unit of the 4th decimal of the independent precomputation
     source:
-      where: spec 2.4 Fig 1.7 check table [DER] (ζ=0.6, ω=1.0)
+      where: 'independent precomputation, Fig 1.7 (ζ=0.6, ω=1.0)'
     kind: derived
   - id: ch1_fig1_7_lim_z06_w2
     target: hirai_fig1_7
@@ -1021,9 +1024,9 @@ entries:
     at: {omega: 2.0, zeta: 0.6}
     value: 0.4322
     tolerance: {abs: 5.0e-05}
-    tolerance_reason: half a unit of the 4th decimal the spec tabulates
+    tolerance_reason: half a unit of the 4th decimal of the independent precomputation
     source:
-      where: spec 2.4 Fig 1.7 check table [DER] (ζ=0.6, ω=2.0)
+      where: 'independent precomputation, Fig 1.7 (ζ=0.6, ω=2.0)'
     kind: derived
   - id: ch1_fig1_7_lim_z02_w1
     target: hirai_fig1_7
@@ -1031,9 +1034,9 @@ entries:
     at: {omega: 1.0, zeta: 0.2}
     value: 0.5775
     tolerance: {abs: 5.0e-05}
-    tolerance_reason: half a unit of the 4th decimal the spec tabulates
+    tolerance_reason: half a unit of the 4th decimal of the independent precomputation
     source:
-      where: spec 2.4 Fig 1.7 check table [DER] (ζ=0.2, ω=1.0)
+      where: 'independent precomputation, Fig 1.7 (ζ=0.2, ω=1.0)'
     kind: derived
   - id: ch1_fig1_7_lim_z10_w5
     target: hirai_fig1_7
@@ -1041,18 +1044,18 @@ entries:
     at: {omega: 5.0, zeta: 1.0}
     value: 0.4504
     tolerance: {abs: 5.0e-05}
-    tolerance_reason: half a unit of the 4th decimal the spec tabulates
+    tolerance_reason: half a unit of the 4th decimal of the independent precomputation
     source:
-      where: spec 2.4 Fig 1.7 check table [DER] (ζ=1.0, ω=5.0)
+      where: 'independent precomputation, Fig 1.7 (ζ=1.0, ω=5.0)'
     kind: derived
   - id: ch1_fig1_7_high_freq_asymptote
     target: hirai_fig1_7
     quantity: (F/KA)_lim at ω = 1e4, ζ = 0.6
     value: 0.537029
     tolerance: {abs: 0.0001}
-    tolerance_reason: 'the limit converges as O(1/ω): at ω = 1e4 the remaining gap is ~3e-5 (spec 8)'
+    tolerance_reason: 'the limit converges as O(1/ω): at ω = 1e4 the remaining gap is ~3e-5'
     source:
-      where: 'spec 2.3 [DER] “ω→∞: (F/KA)_lim → 2/√(4+π²) = 0.537029 for any ζ”'
+      where: 'independent precomputation: ω→∞: (F/KA)_lim → 2/√(4+π²) = 0.537029 for any ζ'
     kind: derived
   - id: ch1_fig1_7_low_freq_asymptote
     target: hirai_fig1_7
@@ -1061,7 +1064,7 @@ entries:
     tolerance: {abs: 0.001}
     tolerance_reason: O(ω²) correction; 1e-3 covers it at ω = 0.01 for ζ ≤ 1
     source:
-      where: 'spec 2.3 [DER] “ω→0: (F/KA)_lim → ω²/2 for any ζ”'
+      where: 'independent precomputation: ω→0: (F/KA)_lim → ω²/2 for any ζ'
     kind: derived
   - {id: ch1_fig1_7_claim_high_freq_zeta_independent, target: hirai_fig1_7, quantity: relative spread (max−min)/mean of the limit over the ζ family at ω = 10, at: {omega: 10.0}, value: 0.1, compare: le, tolerance_reason: 'rule 3: a relative spread of 10 % is taken as hardly changing (fixed before the builder ran, assumption a_claim_thresholds); the obtained spread is 0.075, against 0.70 at ω = 0.5', source: {where: 'L320, after Fig 1.7', line: 320, quote: この図から高周波域では出力に停滯現象を生じない領域はどの値によってほとんど変化しない, reading: 'どの値 = ζ の値 (OCR; correction c_notation_ch1_2)', paraphrase: 'at high frequency the non-sticking region hardly depends on ζ'}, kind: claim, note: 'threshold chosen before running the builder, see assumption a_claim_thresholds'}
   - {id: ch1_fig1_7_claim_low_freq_smaller_zeta_wider, target: hirai_fig1_7, quantity: at ω = 0.5 the limit decreases strictly with ζ, at: {omega: 0.5}, value: true, source: {where: 'L320, after Fig 1.7', line: 320, quote: 低周波域ではどの値が小さいほど出力に停滯現象を生じない領域がひろがる, reading: どの値 = ζ の値 (OCR), paraphrase: 'at low frequency the smaller ζ, the wider the non-sticking region'}, kind: claim}
@@ -1070,22 +1073,22 @@ entries:
     quantity: limit with (1.18) as printed (no ζ factor), ζ = 0.6, ω = 2
     value: 0.395
     tolerance: {abs: 0.0005}
-    tolerance_reason: half a unit of the 3rd decimal the spec quotes
+    tolerance_reason: half a unit of the 3rd decimal of the independent precomputation
     source:
-      where: spec C7 “the printed form changes the limit … 0.395 instead of 0.432”
+      where: 'independent precomputation: the printed form of (1.18) (correction c7_eq1_18_zeta_factor) changes the limit to 0.395 instead of 0.432'
     kind: derived
-  - {id: ch1_fig1_7_valid_nonsticking, target: hirai_fig1_7, quantity: 'on every limit curve θ̇ > 0 on (0, T) (one sign change per half-period), ζ ≥ 0.2', value: true, source: {where: 'spec A8 [DER] “ζ ∈ {0.2,…,1.0} had no failure on 0.05–20”'}, kind: derived}
-  - {id: ch1_fig1_7_sim_below_no_stick, target: hirai_fig1_7, quantity: 'largest stuck-time fraction of the event-driven simulation of (1.4) at 0.97 × the limit curve, over the test points (ω, ζ)', at: {factor: 0.97, points: [[0.5, 0.4], [1.0, 0.2], [2.0, 0.6]]}, value: 0.0, compare: le, tolerance_reason: 'simulated stuck-time fraction: exactly 0 without sticking; sticking, where it appears, takes 0.6–2 % of the period (spec 2.4 Fig 1.7 cross-check); 0.001 separates the two far from both', source: {where: 'L314–L320, Fig 1.7', line: 314, quote: これらの曲線より上の領域では出力に停滞現象を生じ、下の領…域では停滯現象を生じない, paraphrase: 'above the curves the output sticks, below it does not'}, kind: claim, note: 'the simulation (stick-slip rule) is independent of the closed-form limit (1.17) with the corrected (1.18); test points within 3 % of the printed boundary'}
-  - {id: ch1_fig1_7_sim_above_sticks, target: hirai_fig1_7, quantity: 'smallest stuck-time fraction at 1.03 × the limit curve over the same test points', at: {factor: 1.03, points: [[0.5, 0.4], [1.0, 0.2], [2.0, 0.6]]}, value: 0.001, compare: ge, tolerance_reason: 'simulated stuck-time fraction: exactly 0 without sticking; sticking, where it appears, takes 0.6–2 % of the period (spec 2.4 Fig 1.7 cross-check); 0.001 separates the two far from both', source: {where: 'L314–L320, Fig 1.7', line: 314, quote: これらの曲線より上の領域では出力に停滞現象を生じ、下の領…域では停滯現象を生じない}, kind: claim}
+  - {id: ch1_fig1_7_valid_nonsticking, target: hirai_fig1_7, quantity: 'on every limit curve θ̇ > 0 on (0, T) (one sign change per half-period), ζ ≥ 0.2', value: true, source: {where: 'independent precomputation: the validity mask (θ̇ > 0 on (0, T) at the limit) had no failure on ω = 0.05–20 for ζ ∈ {0.2,…,1.0}'}, kind: derived}
+  - {id: ch1_fig1_7_sim_below_no_stick, target: hirai_fig1_7, quantity: 'largest stuck-time fraction of the event-driven simulation of (1.4) at 0.97 × the limit curve, over the test points (ω, ζ)', at: {factor: 0.97, points: [[0.5, 0.4], [1.0, 0.2], [2.0, 0.6]]}, value: 0.0, compare: le, tolerance_reason: 'simulated stuck-time fraction: exactly 0 without sticking; sticking, where it appears, takes 0.6–2 % of the period (cross-check of Fig 1.7 in the independent precomputation); 0.001 separates the two far from both', source: {where: 'L314–L320, Fig 1.7', line: 314, quote: これらの曲線より上の領域では出力に停滞現象を生じ、下の領…域では停滯現象を生じない, paraphrase: 'above the curves the output sticks, below it does not'}, kind: claim, note: 'the simulation (stick-slip rule) is independent of the closed-form limit (1.17) with the corrected (1.18); test points within 3 % of the printed boundary'}
+  - {id: ch1_fig1_7_sim_above_sticks, target: hirai_fig1_7, quantity: 'smallest stuck-time fraction at 1.03 × the limit curve over the same test points', at: {factor: 1.03, points: [[0.5, 0.4], [1.0, 0.2], [2.0, 0.6]]}, value: 0.001, compare: ge, tolerance_reason: 'simulated stuck-time fraction: exactly 0 without sticking; sticking, where it appears, takes 0.6–2 % of the period (cross-check of Fig 1.7 in the independent precomputation); 0.001 separates the two far from both', source: {where: 'L314–L320, Fig 1.7', line: 314, quote: これらの曲線より上の領域では出力に停滞現象を生じ、下の領…域では停滯現象を生じない}, kind: claim}
   - id: ch1_fig1_8_linear_peak
     target: hirai_fig1_8
     quantity: '|θ̇max/A| (ζ = 0.6)'
     at: {omega: 1.0, F_over_KA: 0.0, zeta: 0.6}
     value: 0.8333
     tolerance: {abs: 5.0e-05}
-    tolerance_reason: half a unit of the 4th decimal the spec tabulates
+    tolerance_reason: half a unit of the 4th decimal of the independent precomputation
     source:
-      where: spec 2.4 Fig 1.8 check table [DER] (F/KA=0.0, ω=1.0); F/KA = 0, ω = 1 is the linear peak 1/(2ζ)
+      where: 'independent precomputation, Fig 1.8 (F/KA=0.0, ω=1.0); F/KA = 0, ω = 1 is the linear peak 1/(2ζ)'
     kind: derived
   - id: ch1_fig1_8_f01_w1
     target: hirai_fig1_8
@@ -1093,9 +1096,9 @@ entries:
     at: {omega: 1.0, F_over_KA: 0.1, zeta: 0.6}
     value: 0.7336
     tolerance: {abs: 5.0e-05}
-    tolerance_reason: half a unit of the 4th decimal the spec tabulates
+    tolerance_reason: half a unit of the 4th decimal of the independent precomputation
     source:
-      where: spec 2.4 Fig 1.8 check table [DER] (F/KA=0.1, ω=1.0); F/KA = 0, ω = 1 is the linear peak 1/(2ζ)
+      where: 'independent precomputation, Fig 1.8 (F/KA=0.1, ω=1.0); F/KA = 0, ω = 1 is the linear peak 1/(2ζ)'
     kind: derived
   - id: ch1_fig1_8_f02_w08
     target: hirai_fig1_8
@@ -1103,9 +1106,9 @@ entries:
     at: {omega: 0.8, F_over_KA: 0.2, zeta: 0.6}
     value: 0.6215
     tolerance: {abs: 5.0e-05}
-    tolerance_reason: half a unit of the 4th decimal the spec tabulates
+    tolerance_reason: half a unit of the 4th decimal of the independent precomputation
     source:
-      where: spec 2.4 Fig 1.8 check table [DER] (F/KA=0.2, ω=0.8); F/KA = 0, ω = 1 is the linear peak 1/(2ζ)
+      where: 'independent precomputation, Fig 1.8 (F/KA=0.2, ω=0.8); F/KA = 0, ω = 1 is the linear peak 1/(2ζ)'
     kind: derived
   - id: ch1_fig1_8_f04_w2
     target: hirai_fig1_8
@@ -1113,40 +1116,40 @@ entries:
     at: {omega: 2.0, F_over_KA: 0.4, zeta: 0.6}
     value: 0.3051
     tolerance: {abs: 5.0e-05}
-    tolerance_reason: half a unit of the 4th decimal the spec tabulates
+    tolerance_reason: half a unit of the 4th decimal of the independent precomputation
     source:
-      where: spec 2.4 Fig 1.8 check table [DER] (F/KA=0.4, ω=2.0); F/KA = 0, ω = 1 is the linear peak 1/(2ζ)
+      where: 'independent precomputation, Fig 1.8 (F/KA=0.4, ω=2.0); F/KA = 0, ω = 1 is the linear peak 1/(2ζ)'
     kind: derived
   - id: ch1_fig1_8_onset_f03
     target: hirai_fig1_8
     quantity: sticking-onset frequency ω_c for F/KA = 0.3
     value: 0.8494
     tolerance: {abs: 5.0e-05}
-    tolerance_reason: half a unit of the 4th decimal the spec tabulates
+    tolerance_reason: half a unit of the 4th decimal of the independent precomputation
     source:
-      where: spec 2.4 Fig 1.8 table [DER] (ω_c column)
+      where: 'independent precomputation, Fig 1.8 (ω_c column)'
     kind: derived
   - id: ch1_fig1_8_boundary_w1
     target: hirai_fig1_8
     quantity: '|θ̇max/A| on the hatched-region boundary at ω = 1'
     value: 0.51
     tolerance: {abs: 5.0e-05}
-    tolerance_reason: half a unit of the 4th decimal the spec tabulates
+    tolerance_reason: half a unit of the 4th decimal of the independent precomputation
     source:
-      where: spec 2.4 Fig 1.8 “Hatched boundary (ζ=0.6) … (1, 0.3407, 0.5100)”
+      where: 'independent precomputation, Fig 1.8: Hatched boundary (ζ=0.6) … (1, 0.3407, 0.5100)'
     kind: derived
   - {id: ch1_fig1_8_claim_peak_near_natural, target: hirai_fig1_8, quantity: 'max |ln ω_peak| over every gain curve of the family (ω_peak = where the curve is largest on its existence range)', value: 0.2231, compare: le, tolerance_reason: 'rule 3: near the natural frequency = within a factor 1.25 of ω = 1 (fixed before the builder ran, assumption a_claim_thresholds)', source: {where: 'L343, Fig 1.8', line: 343, quote: このサーボ機構の固有角周波数の近傍で利得が最大になることがわかる, paraphrase: 'the gain is largest near the natural frequency of the servo'}, kind: claim, expect: discrepancy, explanation: 'on the assumed family F/KA = 0…0.4 (ζ = 0.6) the curves F/KA ≤ 0.3 peak at ω = 0.87–1.0, but F/KA = 0.4 exists only above its sticking onset ω_c = 1.44 and is largest there (|ln 1.44| = 0.37 > ln 1.25). Underdetermined: the printed family is lost; with F/KA ≤ 0.3 the printed statement holds (entry ch1_fig1_8_peak_near_natural_narrowed)', note: '0.2231 = ln 1.25; threshold: assumption a_claim_thresholds; family: assumption a1_fig1_8_9_family'}
   - {id: ch1_fig1_8_peak_near_natural_narrowed, target: hirai_fig1_8, quantity: 'max |ln ω_peak| over the curves with F/KA ≤ at.F_over_KA_max (narrowed version of ch1_fig1_8_claim_peak_near_natural)', at: {F_over_KA_max: 0.3}, value: 0.2231, compare: le, tolerance_reason: same threshold as the printed claim (ln 1.25), source: {where: 'narrowed reading of L343: only the curves whose maximum lies where they exist below the F/KA = 0.4 onset'}, kind: derived}
   - {id: ch1_fig1_8_claim_gain_drops_with_friction, target: hirai_fig1_8, quantity: at every ω the gain decreases strictly with F/KA (where the curves exist), value: true, source: {where: 'L343, Fig 1.8', line: 343, quote: F/KA の値が大きくなると利得が低下し、ついには出力に停滞現象を生ずるようになる, paraphrase: 'as F/KA grows the gain drops until the output sticks'}, kind: claim}
-  - {id: ch1_fig1_8_sim_vmax, target: hirai_fig1_8, quantity: '|θ̇max_sim − θ̇max_closed| at ω = 1, F/KA = 0.2', value: 1.0e-06, compare: le, tolerance_reason: 'simulated max read on a 2001-point grid of the dense output: grid error ≤ θ̈''s curvature × (π/2000)² / 8 ≈ 1e-7; bound 1e-6', source: {where: spec 2.4 Fig 1.8 cross-check (0.426477 vs 0.426477 at the Fig 1.6 point)}, kind: derived}
+  - {id: ch1_fig1_8_sim_vmax, target: hirai_fig1_8, quantity: '|θ̇max_sim − θ̇max_closed| at ω = 1, F/KA = 0.2', value: 1.0e-06, compare: le, tolerance_reason: 'simulated max read on a 2001-point grid of the dense output: grid error ≤ θ̈''s curvature × (π/2000)² / 8 ≈ 1e-7; bound 1e-6', source: {where: 'independent precomputation, Fig 1.8: cross-check (0.426477 vs 0.426477 at the Fig 1.6 point)'}, kind: derived}
   - id: ch1_fig1_9_f02_w2
     target: hirai_fig1_9
     quantity: ξ [deg], F/KA = 0.2, ω = 2
     value: 36.53
     tolerance: {abs: 0.005}
-    tolerance_reason: half a unit of the 2nd decimal the spec tabulates
+    tolerance_reason: half a unit of the 2nd decimal of the independent precomputation
     source:
-      where: spec 2.4 Fig 1.9 check table [DER]
+      where: 'independent precomputation, Fig 1.9'
     kind: derived
   - id: ch1_fig1_9_f04_w5
     target: hirai_fig1_9
@@ -1155,16 +1158,16 @@ entries:
     tolerance: {abs: 0.005}
     tolerance_reason: half a unit of the 2nd decimal
     source:
-      where: spec 2.4 Fig 1.9 check table [DER]
+      where: 'independent precomputation, Fig 1.9'
     kind: derived
   - id: ch1_fig1_9_circle_f02_omega
     target: hirai_fig1_9
     quantity: circle (sticking onset) ω_c for F/KA = 0.2
     value: 0.6214
     tolerance: {abs: 5.0e-05}
-    tolerance_reason: half a unit of the 4th decimal the spec tabulates
+    tolerance_reason: half a unit of the 4th decimal of the independent precomputation
     source:
-      where: spec 2.4 Fig 1.9 “−37.67 (0.6214)”
+      where: 'independent precomputation, Fig 1.9: −37.67 (0.6214)'
     kind: derived
   - id: ch1_fig1_9_circle_f02_xi
     target: hirai_fig1_9
@@ -1173,7 +1176,7 @@ entries:
     tolerance: {abs: 0.005}
     tolerance_reason: half a unit of the 2nd decimal
     source:
-      where: spec 2.4 Fig 1.9 check table [DER]
+      where: 'independent precomputation, Fig 1.9'
     kind: derived
   - id: ch1_fig1_9_dashed_w20
     target: hirai_fig1_9
@@ -1182,21 +1185,21 @@ entries:
     tolerance: {abs: 0.005}
     tolerance_reason: half a unit of the 2nd decimal
     source:
-      where: spec 2.4 Fig 1.9 “Dashed locus ξ_lim … 31.45° (20)”
+      where: 'independent precomputation, Fig 1.9: Dashed locus ξ_lim … 31.45° (20)'
     kind: derived
   - id: ch1_fig1_9_dashed_asymptote
     target: hirai_fig1_9
     quantity: ξ_lim at ω = 1e5 [deg]
     value: 32.48
     tolerance: {abs: 0.01}
-    tolerance_reason: 2nd decimal of the spec plus the O(1/ω) convergence (≈1e-3 deg at ω = 1e5)
+    tolerance_reason: 2nd decimal of the independent precomputation plus the O(1/ω) convergence (≈1e-3 deg at ω = 1e5)
     source:
-      where: spec 2.3 “At the limit, ξ → 90° − arcsin(π/√(4+π²)) = 32.48°”
+      where: 'independent precomputation: At the limit, ξ → 90° − arcsin(π/√(4+π²)) = 32.48°'
     kind: derived
-  - {id: ch1_fig1_9_curves_cross_at_beta, target: hirai_fig1_9, quantity: 'spread of ξ over the F/KA family at ω = β = √(1−ζ²) [deg]', value: 1.0e-09, compare: le, tolerance_reason: exact identity; 1e-9 deg covers rounding, source: {where: 'spec 2.3 [DER] “At ω = β … sin βT = 0, so every F/KA curve of Fig 1.9 crosses the linear (F=0) curve”'}, kind: derived}
+  - {id: ch1_fig1_9_curves_cross_at_beta, target: hirai_fig1_9, quantity: 'spread of ξ over the F/KA family at ω = β = √(1−ζ²) [deg]', value: 1.0e-09, compare: le, tolerance_reason: exact identity; 1e-9 deg covers rounding, source: {where: 'independent precomputation: At ω = β … sin βT = 0, so every F/KA curve of Fig 1.9 crosses the linear (F=0) curve'}, kind: derived}
   - {id: ch1_fig1_9_claim_friction_leads_high_freq, target: hirai_fig1_9, quantity: 'at every ω of at.omega (above the crossing at ω = β = 0.8), ξ decreases strictly with F/KA (the phase lead over the linear curve grows)', at: {omega: [2.0, 5.0, 10.0]}, value: true, source: {where: 'L356, Fig 1.9', line: 356, quote: F/KA の値が大きくなるほど高周波域では線形系よりも位相が進むようになり, paraphrase: 'the larger F/KA, the more the phase leads the linear system at high frequency'}, kind: claim}
-  - {id: ch1_fig1_9_claim_sticks_below_circle, target: hirai_fig1_9, quantity: 'smallest stuck-time fraction of the simulation of (1.4) at 0.95 × the circle frequency ω_c(F/KA), over at.F_over_KA (ζ = 0.6)', at: {factor: 0.95, F_over_KA: [0.1, 0.2, 0.3, 0.4]}, value: 0.001, compare: ge, tolerance_reason: 'simulated stuck-time fraction: exactly 0 without sticking; sticking, where it appears, takes 0.6–2 % of the period (spec 2.4 Fig 1.7 cross-check); 0.001 separates the two far from both', source: {where: 'L356, Fig 1.9', line: 356, quote: 低周波域では各曲線に対して丸印で示した点よりも低い角周波数に対して出力に停滞現象を生ずるようになる, paraphrase: 'at low frequency the output sticks below the frequency of the circle on each curve'}, kind: claim, note: 'test point within 5 % of the printed boundary; the simulation is independent of the closed-form onset'}
-  - {id: ch1_fig1_9_no_stick_above_circle, target: hirai_fig1_9, quantity: 'largest stuck-time fraction at 1.05 × ω_c over the same F/KA', at: {factor: 1.05, F_over_KA: [0.1, 0.2, 0.3, 0.4]}, value: 0.0, compare: le, tolerance_reason: 'simulated stuck-time fraction: exactly 0 without sticking; sticking, where it appears, takes 0.6–2 % of the period (spec 2.4 Fig 1.7 cross-check); 0.001 separates the two far from both', source: {where: 'L356: the other side of the circle (implied, not printed)'}, kind: derived}
+  - {id: ch1_fig1_9_claim_sticks_below_circle, target: hirai_fig1_9, quantity: 'smallest stuck-time fraction of the simulation of (1.4) at 0.95 × the circle frequency ω_c(F/KA), over at.F_over_KA (ζ = 0.6)', at: {factor: 0.95, F_over_KA: [0.1, 0.2, 0.3, 0.4]}, value: 0.001, compare: ge, tolerance_reason: 'simulated stuck-time fraction: exactly 0 without sticking; sticking, where it appears, takes 0.6–2 % of the period (cross-check of Fig 1.7 in the independent precomputation); 0.001 separates the two far from both', source: {where: 'L356, Fig 1.9', line: 356, quote: 低周波域では各曲線に対して丸印で示した点よりも低い角周波数に対して出力に停滞現象を生ずるようになる, paraphrase: 'at low frequency the output sticks below the frequency of the circle on each curve'}, kind: claim, note: 'test point within 5 % of the printed boundary; the simulation is independent of the closed-form onset'}
+  - {id: ch1_fig1_9_no_stick_above_circle, target: hirai_fig1_9, quantity: 'largest stuck-time fraction at 1.05 × ω_c over the same F/KA', at: {factor: 1.05, F_over_KA: [0.1, 0.2, 0.3, 0.4]}, value: 0.0, compare: le, tolerance_reason: 'simulated stuck-time fraction: exactly 0 without sticking; sticking, where it appears, takes 0.6–2 % of the period (cross-check of Fig 1.7 in the independent precomputation); 0.001 separates the two far from both', source: {where: 'L356: the other side of the circle (implied, not printed)'}, kind: derived}
   - id: ch1_fig1_9_printed_c8_w2
     target: hirai_fig1_9
     quantity: ξ [deg] from (1.20) as printed (factor B1 instead of 1/B1), F/KA = 0.2, ω = 2
@@ -1206,7 +1209,7 @@ entries:
     source:
       where: correction c8_eq1_20_gain_factor; regression value computed by this project (the corrected value is 36.532°), drawn dotted in Fig 1.9
     kind: derived
-  - {id: ch1_fig1_9_sim_xi, target: hirai_fig1_9, quantity: '|ξ_sim − ξ_closed| [rad] at ω = 3, F/KA = 0.3', value: 1.0e-06, compare: le, tolerance_reason: 'simulation (DOP853, rtol 1e-10, atol 1e-12, events located on the dense output) vs closed form: errors are ~1e-10 or below, bound 1e-6 (spec 8)', source: {where: spec 2.5 cross-check recipe}, kind: derived}
+  - {id: ch1_fig1_9_sim_xi, target: hirai_fig1_9, quantity: '|ξ_sim − ξ_closed| [rad] at ω = 3, F/KA = 0.3', value: 1.0e-06, compare: le, tolerance_reason: 'simulation (DOP853, rtol 1e-10, atol 1e-12, events located on the dense output) vs closed form: errors are ~1e-10 or below, bound 1e-6', source: {where: 'cross-check: event-driven simulation of (1.4) against the closed forms'}, kind: derived}
   - id: ch1_fig1_10_overlay_omega0
     target: hirai_fig1_10
     quantity: 'ω_a of the linear overlay''s gain peak [rad/s] (the input ω0 = 18.8 read back: a scaling check of the overlay, not a result)'
@@ -1232,18 +1235,18 @@ entries:
     tolerance: {abs: 5.0e-07}
     tolerance_reason: half a unit of the 6th decimal
     source:
-      where: spec 3.4 factorization [DER] “Roots −1.678347, −0.060826 ± 0.769496j”
+      where: 'independent precomputation, Fig 1.14: factorization of the cubic, roots −1.678347, −0.060826 ± 0.769496j'
     kind: derived
-  - {id: ch1_fig1_14_h1_equals_d_over_a, target: hirai_fig1_14, quantity: '|h′ − d/a| with h′ = h/c', value: 1.0e-12, compare: le, tolerance_reason: 'exact identity, rounding only', source: {where: 'spec 3.2 “h′=h/c=d/a, so the constant (d/a−h′) is identically 0”'}, kind: derived}
+  - {id: ch1_fig1_14_h1_equals_d_over_a, target: hirai_fig1_14, quantity: '|h′ − d/a| with h′ = h/c', value: 1.0e-12, compare: le, tolerance_reason: 'exact identity, rounding only', source: {where: 'independent precomputation: h′=h/c=d/a, so the constant (d/a−h′) is identically 0'}, kind: derived}
   - id: ch1_fig1_14_case1_w07
     target: hirai_fig1_14
     quantity: F/(K2A) at the sticking limit, corrected (1.29)
     at: {omega: 0.7, zeta1: 0.4, zeta2: 0.5}
     value: 0.5457
     tolerance: {abs: 5.0e-05}
-    tolerance_reason: half a unit of the 4th decimal the spec tabulates
+    tolerance_reason: half a unit of the 4th decimal of the independent precomputation
     source:
-      where: spec 3.4 check table [DER] ((ζ1,ζ2)=(0.4, 0.5), ω=0.7); the cases are printed at L470
+      where: 'independent precomputation, Fig 1.14 ((ζ1,ζ2)=(0.4, 0.5), ω=0.7); the cases are printed at L470'
     kind: derived
   - id: ch1_fig1_14_case1_w1
     target: hirai_fig1_14
@@ -1251,9 +1254,9 @@ entries:
     at: {omega: 1.0, zeta1: 0.4, zeta2: 0.5}
     value: 0.3806
     tolerance: {abs: 5.0e-05}
-    tolerance_reason: half a unit of the 4th decimal the spec tabulates
+    tolerance_reason: half a unit of the 4th decimal of the independent precomputation
     source:
-      where: spec 3.4 check table [DER] ((ζ1,ζ2)=(0.4, 0.5), ω=1.0); the cases are printed at L470
+      where: 'independent precomputation, Fig 1.14 ((ζ1,ζ2)=(0.4, 0.5), ω=1.0); the cases are printed at L470'
     kind: derived
   - id: ch1_fig1_14_case2_w1
     target: hirai_fig1_14
@@ -1261,9 +1264,9 @@ entries:
     at: {omega: 1.0, zeta1: 0.4, zeta2: 1.5}
     value: 0.4967
     tolerance: {abs: 5.0e-05}
-    tolerance_reason: half a unit of the 4th decimal the spec tabulates
+    tolerance_reason: half a unit of the 4th decimal of the independent precomputation
     source:
-      where: spec 3.4 check table [DER] ((ζ1,ζ2)=(0.4, 1.5), ω=1.0); the cases are printed at L470
+      where: 'independent precomputation, Fig 1.14 ((ζ1,ζ2)=(0.4, 1.5), ω=1.0); the cases are printed at L470'
     kind: derived
   - id: ch1_fig1_14_case2_w2
     target: hirai_fig1_14
@@ -1271,39 +1274,39 @@ entries:
     at: {omega: 2.0, zeta1: 0.4, zeta2: 1.5}
     value: 0.4127
     tolerance: {abs: 5.0e-05}
-    tolerance_reason: half a unit of the 4th decimal the spec tabulates
+    tolerance_reason: half a unit of the 4th decimal of the independent precomputation
     source:
-      where: spec 3.4 check table [DER] ((ζ1,ζ2)=(0.4, 1.5), ω=2.0); the cases are printed at L470
+      where: 'independent precomputation, Fig 1.14 ((ζ1,ζ2)=(0.4, 1.5), ω=2.0); the cases are printed at L470'
     kind: derived
   - id: ch1_fig1_14_low_freq_asymptote
     target: hirai_fig1_14
     quantity: (F/K2A)_lim / (ω²/2) at ω = 0.02, (0.4, 0.5)
     value: 1.0006
     tolerance: {abs: 5.0e-05}
-    tolerance_reason: half a unit of the 4th decimal the spec tabulates
+    tolerance_reason: half a unit of the 4th decimal of the independent precomputation
     source:
-      where: spec 3.4 “ω→0 gives (F/K2A)_lim/(ω²/2)→1 (1.0006 at ω=0.02)”
+      where: 'independent precomputation: ω→0 gives (F/K2A)_lim/(ω²/2)→1 (1.0006 at ω=0.02)'
     kind: derived
   - id: ch1_fig1_14_large_zeta2_recovers_2nd_order
     target: hirai_fig1_14
     quantity: limit at ω = 1 for (ζ1, ζ2) = (0.4, 200)
     value: 0.4367
     tolerance: {abs: 5.0e-05}
-    tolerance_reason: half a unit of the 4th decimal the spec tabulates
+    tolerance_reason: half a unit of the 4th decimal of the independent precomputation
     source:
-      where: spec 3.4 “with ζ2=200, 0.4367 vs 0.4360 at ω=1” (ζ2→∞ recovers the second-order curve)
+      where: 'independent precomputation: with ζ2=200, 0.4367 vs 0.4360 at ω=1 (ζ2→∞ recovers the second-order curve)'
     kind: derived
   - id: ch1_fig1_14_printed_h1_w1
     target: hirai_fig1_14
     quantity: limit at ω = 1, (0.4, 0.5) with the printed h′ = h/√c
     value: 0.3866
     tolerance: {abs: 5.0e-05}
-    tolerance_reason: half a unit of the 4th decimal the spec tabulates
+    tolerance_reason: half a unit of the 4th decimal of the independent precomputation
     source:
-      where: 'spec 3.4 “With the printed h′=h/√c … ω=1: 0.3866 vs 0.3806”'
+      where: 'independent precomputation: With the printed h′=h/√c … ω=1: 0.3866 vs 0.3806'
     kind: derived
-  - {id: ch1_fig1_14_sim_below_no_stick, target: hirai_fig1_14, quantity: 'largest stuck fraction of the simulated third-order loop (state-space model, C10) at 0.97 × the limit, both printed cases [ζ1, ζ2, ω]', at: {factor: 0.97, points: [[0.4, 0.5, 1.0], [0.4, 1.5, 1.0]]}, value: 0.0, compare: le, tolerance_reason: 'simulated stuck-time fraction: exactly 0 without sticking; sticking, where it appears, takes 0.6–2 % of the period (spec 2.4 Fig 1.7 cross-check); 0.001 separates the two far from both', source: {where: 'L470, Fig 1.14', line: 470, quote: この曲線より上の領域では出力に停滯現象を生じ、下の領域では停滯現象を生じない, paraphrase: 'above the curve the output sticks, below it does not'}, kind: claim, note: 'the simulation is independent of the closed-form limit (corrected (1.29)); test points within 3 % of the boundary'}
-  - {id: ch1_fig1_14_sim_above_sticks, target: hirai_fig1_14, quantity: 'smallest stuck fraction at 1.03 × the limit, both printed cases', at: {factor: 1.03, points: [[0.4, 0.5, 1.0], [0.4, 1.5, 1.0]]}, value: 0.001, compare: ge, tolerance_reason: 'simulated stuck-time fraction: exactly 0 without sticking; sticking, where it appears, takes 0.6–2 % of the period (spec 2.4 Fig 1.7 cross-check); 0.001 separates the two far from both', source: {where: 'L470, Fig 1.14', line: 470, quote: この曲線より上の領域では出力に停滯現象を生じ、下の領域では停滯現象を生じない}, kind: claim}
+  - {id: ch1_fig1_14_sim_below_no_stick, target: hirai_fig1_14, quantity: 'largest stuck fraction of the simulated third-order loop (state-space model, correction c10_eq1_21_friction_term) at 0.97 × the limit, both printed cases [ζ1, ζ2, ω]', at: {factor: 0.97, points: [[0.4, 0.5, 1.0], [0.4, 1.5, 1.0]]}, value: 0.0, compare: le, tolerance_reason: 'simulated stuck-time fraction: exactly 0 without sticking; sticking, where it appears, takes 0.6–2 % of the period (cross-check of Fig 1.7 in the independent precomputation); 0.001 separates the two far from both', source: {where: 'L470, Fig 1.14', line: 470, quote: この曲線より上の領域では出力に停滯現象を生じ、下の領域では停滯現象を生じない, paraphrase: 'above the curve the output sticks, below it does not'}, kind: claim, note: 'the simulation is independent of the closed-form limit (corrected (1.29)); test points within 3 % of the boundary'}
+  - {id: ch1_fig1_14_sim_above_sticks, target: hirai_fig1_14, quantity: 'smallest stuck fraction at 1.03 × the limit, both printed cases', at: {factor: 1.03, points: [[0.4, 0.5, 1.0], [0.4, 1.5, 1.0]]}, value: 0.001, compare: ge, tolerance_reason: 'simulated stuck-time fraction: exactly 0 without sticking; sticking, where it appears, takes 0.6–2 % of the period (cross-check of Fig 1.7 in the independent precomputation); 0.001 separates the two far from both', source: {where: 'L470, Fig 1.14', line: 470, quote: この曲線より上の領域では出力に停滯現象を生じ、下の領域では停滯現象を生じない}, kind: claim}
   # ================================================================ chapter 2
   - id: ch2_fig2_5_omega0_a0
     target: hirai_fig2_5
@@ -1311,9 +1314,9 @@ entries:
     at: {F_over_M: 0.0}
     value: 8.0094
     tolerance: {abs: 5.0e-05}
-    tolerance_reason: half a unit of the 4th decimal the spec tabulates
+    tolerance_reason: half a unit of the 4th decimal of the independent precomputation
     source:
-      where: spec 4.2 Fig 2.5 check table [DER] (F/M=0.0; KM=50, h=10, T1=0.1 printed at L610)
+      where: 'independent precomputation, Fig 2.5 (F/M=0.0; KM=50, h=10, T1=0.1 printed at L610)'
     kind: derived
   - id: ch2_fig2_5_omega0_a02
     target: hirai_fig2_5
@@ -1321,9 +1324,9 @@ entries:
     at: {F_over_M: 0.2}
     value: 7.4799
     tolerance: {abs: 5.0e-05}
-    tolerance_reason: half a unit of the 4th decimal the spec tabulates
+    tolerance_reason: half a unit of the 4th decimal of the independent precomputation
     source:
-      where: spec 4.2 Fig 2.5 check table [DER] (F/M=0.2; KM=50, h=10, T1=0.1 printed at L610)
+      where: 'independent precomputation, Fig 2.5 (F/M=0.2; KM=50, h=10, T1=0.1 printed at L610)'
     kind: derived
   - id: ch2_fig2_5_omega0_a05
     target: hirai_fig2_5
@@ -1331,9 +1334,9 @@ entries:
     at: {F_over_M: 0.5}
     value: 5.8008
     tolerance: {abs: 5.0e-05}
-    tolerance_reason: half a unit of the 4th decimal the spec tabulates
+    tolerance_reason: half a unit of the 4th decimal of the independent precomputation
     source:
-      where: spec 4.2 Fig 2.5 check table [DER] (F/M=0.5; KM=50, h=10, T1=0.1 printed at L610)
+      where: 'independent precomputation, Fig 2.5 (F/M=0.5; KM=50, h=10, T1=0.1 printed at L610)'
     kind: derived
   - id: ch2_fig2_5_omega0_a09
     target: hirai_fig2_5
@@ -1341,9 +1344,9 @@ entries:
     at: {F_over_M: 0.9}
     value: 1.4906
     tolerance: {abs: 5.0e-05}
-    tolerance_reason: half a unit of the 4th decimal the spec tabulates
+    tolerance_reason: half a unit of the 4th decimal of the independent precomputation
     source:
-      where: spec 4.2 Fig 2.5 check table [DER] (F/M=0.9; KM=50, h=10, T1=0.1 printed at L610)
+      where: 'independent precomputation, Fig 2.5 (F/M=0.9; KM=50, h=10, T1=0.1 printed at L610)'
     kind: derived
   - id: ch2_fig2_5_phi2_deg_a0
     target: hirai_fig2_5
@@ -1353,7 +1356,7 @@ entries:
     tolerance: {abs: 0.005}
     tolerance_reason: half a unit of the 2nd decimal
     source:
-      where: spec 4.2 Fig 2.5 check table [DER]
+      where: 'independent precomputation, Fig 2.5'
     kind: derived
   - id: ch2_fig2_5_phi2_deg_a02
     target: hirai_fig2_5
@@ -1363,21 +1366,21 @@ entries:
     tolerance: {abs: 0.005}
     tolerance_reason: half a unit of the 2nd decimal
     source:
-      where: spec 4.2 Fig 2.5 check table [DER]
+      where: 'independent precomputation, Fig 2.5'
     kind: derived
   - {id: ch2_fig2_5_claim_omega0_decreasing_accelerating, target: hirai_fig2_5, quantity: 'ω0 decreases with F/M, with a slope whose magnitude grows', value: true, source: {where: L610, line: 610, quote: 自励振動の角周波 ω0 は減少し、その変化の割合はクーロン摩擦トルクが小さいところでは比較的小さく、…大きくなるほど大きくなる}, kind: claim}
   - {id: ch2_fig2_5_claim_phi2_decreasing_fastest_at_small, target: hirai_fig2_5, quantity: 'φ2 decreases with F/M and |Δφ2| between neighbouring grid points decreases strictly along the whole grid F/M = 0…0.95 (the rate is larger the smaller F/M)', value: true, source: {where: L610, line: 610, quote: 位相差 φ2 もクーロン摩擦トルクの増加と共に減少し、その変化の割合はクーロン摩擦トルクが小さいほど大きい}, kind: claim}
   - {id: ch2_fig2_5_generic_relay_solver_a0, target: hirai_fig2_5, quantity: '|ω0 of relay_limit_cycle(50/(s(0.1s+1)), h=10) − ω0 of Φ(T) = h/2KM| (F/M = 0)', at: {F_over_M: 0.0}, value: 1.0e-09, compare: le, tolerance_reason: both are exact; brentq tolerance 1e-14 in T, source: {where: "independent: the general Tsypkin/periodic-solution solver vs the paper's frequency equation (2.8), (2.12)"}, kind: derived}
-  - {id: ch2_fig2_5_sim_omega0_a02, target: hirai_fig2_5, quantity: '|ω0_sim − ω0| [rad/s], F/M = 0.2', at: {F_over_M: 0.2}, value: 1.0e-06, compare: le, tolerance_reason: 'simulation (DOP853, rtol 1e-10, atol 1e-12, events located on the dense output) vs closed form: errors are ~1e-10 or below, bound 1e-6 (spec 8)', source: {where: 'spec 4.6 “done: 7.4799/0.3747 at F/M=0.2, to 1e-4”'}, kind: derived}
-  - {id: ch2_fig2_5_sim_phi2_a02, target: hirai_fig2_5, quantity: '|φ2_sim − φ2| [rad], F/M = 0.2', at: {F_over_M: 0.2}, value: 1.0e-06, compare: le, tolerance_reason: 'simulation (DOP853, rtol 1e-10, atol 1e-12, events located on the dense output) vs closed form: errors are ~1e-10 or below, bound 1e-6 (spec 8)', source: {where: spec 4.6}, kind: derived}
+  - {id: ch2_fig2_5_sim_omega0_a02, target: hirai_fig2_5, quantity: '|ω0_sim − ω0| [rad/s], F/M = 0.2', at: {F_over_M: 0.2}, value: 1.0e-06, compare: le, tolerance_reason: 'simulation (DOP853, rtol 1e-10, atol 1e-12, events located on the dense output) vs closed form: errors are ~1e-10 or below, bound 1e-6', source: {where: 'independent precomputation: done: 7.4799/0.3747 at F/M=0.2, to 1e-4'}, kind: derived}
+  - {id: ch2_fig2_5_sim_phi2_a02, target: hirai_fig2_5, quantity: '|φ2_sim − φ2| [rad], F/M = 0.2', at: {F_over_M: 0.2}, value: 1.0e-06, compare: le, tolerance_reason: 'simulation (DOP853, rtol 1e-10, atol 1e-12, events located on the dense output) vs closed form: errors are ~1e-10 or below, bound 1e-6', source: {where: 'cross-check: event-driven simulation of the relay servo against the closed forms'}, kind: derived}
   - id: ch2_fig2_6_omega0
     target: hirai_fig2_6
     quantity: ω0 [rad/s]
     value: 7.47985
     tolerance: {abs: 5.0e-06}
-    tolerance_reason: half a unit of the 5th decimal the spec tabulates
+    tolerance_reason: half a unit of the 5th decimal of the independent precomputation
     source:
-      where: spec 4.2 Fig 2.6 [DER] (parameters printed in the caption, L621)
+      where: 'independent precomputation, Fig 2.6 (parameters printed in the caption, L621)'
     kind: derived
   - id: ch2_fig2_6_half_period
     target: hirai_fig2_6
@@ -1386,7 +1389,7 @@ entries:
     tolerance: {abs: 5.0e-07}
     tolerance_reason: half a unit of the 6th decimal
     source:
-      where: spec 4.2 Fig 2.6 [DER]
+      where: 'independent precomputation, Fig 2.6'
     kind: derived
   - id: ch2_fig2_6_t2
     target: hirai_fig2_6
@@ -1395,7 +1398,7 @@ entries:
     tolerance: {abs: 5.0e-08}
     tolerance_reason: half a unit of the 7th decimal
     source:
-      where: spec 4.2 Fig 2.6 [DER]
+      where: 'independent precomputation, Fig 2.6'
     kind: derived
   - id: ch2_fig2_6_theta0
     target: hirai_fig2_6
@@ -1404,16 +1407,16 @@ entries:
     tolerance: {abs: 1.0e-09}
     tolerance_reason: exact by construction of the root; brentq tolerance
     source:
-      where: '(2.12) with antiperiodicity: θ(0) = −θ(T) = −h/2; spec “θ(0)=−5.000”'
+      where: '(2.12) with antiperiodicity: θ(0) = −θ(T) = −h/2; independent precomputation: θ(0) = −5.000'
     kind: derived
   - id: ch2_fig2_6_theta_min
     target: hirai_fig2_6
     quantity: minimum θ(t2)
     value: -5.8958
     tolerance: {abs: 5.0e-05}
-    tolerance_reason: half a unit of the 4th decimal the spec tabulates
+    tolerance_reason: half a unit of the 4th decimal of the independent precomputation
     source:
-      where: spec 4.2 Fig 2.6 [DER]
+      where: 'independent precomputation, Fig 2.6'
     kind: derived
   - id: ch2_fig2_6_velocity_end
     target: hirai_fig2_6
@@ -1422,7 +1425,7 @@ entries:
     tolerance: {abs: 0.0005}
     tolerance_reason: half a unit of the 3rd decimal
     source:
-      where: spec 4.2 Fig 2.6 [DER] “θ′(0)=−39.010, θ′(T)=+39.010”
+      where: 'independent precomputation, Fig 2.6: θ′(0)=−39.010, θ′(T)=+39.010'
     kind: derived
   - id: ch2_fig2_6_accel_before_t2
     target: hirai_fig2_6
@@ -1431,7 +1434,7 @@ entries:
     tolerance: {abs: 0.01}
     tolerance_reason: 'one-sided difference with step 1e-7 s: truncation ≤ θ‴·1e-7/2 ≈ 3e-4'
     source:
-      where: spec 4.2 “θ″ jumps at t2 from (KM/T1)(1+α)=600 to (KM/T1)(1−α)=400”
+      where: 'independent precomputation: θ″ jumps at t2 from (KM/T1)(1+α)=600 to (KM/T1)(1−α)=400'
     kind: derived
   - id: ch2_fig2_6_accel_after_t2
     target: hirai_fig2_6
@@ -1440,9 +1443,9 @@ entries:
     tolerance: {abs: 0.01}
     tolerance_reason: as ch2_fig2_6_accel_before_t2
     source:
-      where: spec 4.2 Fig 2.6 [DER]
+      where: 'independent precomputation, Fig 2.6'
     kind: derived
-  - {id: ch2_fig2_6_sim_waveform, target: hirai_fig2_6, quantity: 'max |θ_sim − θ_closed| over one period [rad]', value: 1.0e-06, compare: le, tolerance_reason: 'simulation (DOP853, rtol 1e-10, atol 1e-12, events located on the dense output) vs closed form: errors are ~1e-10 or below, bound 1e-6 (spec 8)', source: {where: spec 4.6 cross-check recipe}, kind: derived}
+  - {id: ch2_fig2_6_sim_waveform, target: hirai_fig2_6, quantity: 'max |θ_sim − θ_closed| over one period [rad]', value: 1.0e-06, compare: le, tolerance_reason: 'simulation (DOP853, rtol 1e-10, atol 1e-12, events located on the dense output) vs closed form: errors are ~1e-10 or below, bound 1e-6', source: {where: 'cross-check: event-driven simulation of the relay servo against the closed forms'}, kind: derived}
   - id: ch2_fig2_8_a0_w2
     target: hirai_fig2_8
     quantity: A_min = |KM Φ(π/ω) − h/2|, h = 10
@@ -1451,7 +1454,7 @@ entries:
     tolerance: {abs: 0.0005}
     tolerance_reason: half a unit of the 3rd decimal
     source:
-      where: spec 4.3 Fig 2.8 check table [DER] (F/M=0.0, ω=2)
+      where: 'independent precomputation, Fig 2.8 (F/M=0.0, ω=2)'
     kind: derived
   - id: ch2_fig2_8_a02_w10
     target: hirai_fig2_8
@@ -1461,7 +1464,7 @@ entries:
     tolerance: {abs: 0.0005}
     tolerance_reason: half a unit of the 3rd decimal
     source:
-      where: spec 4.3 Fig 2.8 check table [DER] (F/M=0.2, ω=10)
+      where: 'independent precomputation, Fig 2.8 (F/M=0.2, ω=10)'
     kind: derived
   - id: ch2_fig2_8_a06_w20
     target: hirai_fig2_8
@@ -1471,7 +1474,7 @@ entries:
     tolerance: {abs: 0.0005}
     tolerance_reason: half a unit of the 3rd decimal
     source:
-      where: spec 4.3 Fig 2.8 check table [DER] (F/M=0.6, ω=20)
+      where: 'independent precomputation, Fig 2.8 (F/M=0.6, ω=20)'
     kind: derived
   - id: ch2_fig2_8_a08_w4
     target: hirai_fig2_8
@@ -1481,10 +1484,10 @@ entries:
     tolerance: {abs: 0.0005}
     tolerance_reason: half a unit of the 3rd decimal
     source:
-      where: spec 4.3 Fig 2.8 check table [DER] (F/M=0.8, ω=4)
+      where: 'independent precomputation, Fig 2.8 (F/M=0.8, ω=4)'
     kind: derived
-  - {id: ch2_fig2_8_claim_notch_at_omega0, target: hirai_fig2_8, quantity: 'max over at.F_over_M of |ω(A_min = 0) − ω0_sim| [rad/s]: the frequency where the (2.20) boundary vanishes against the self-oscillation frequency of an event-driven simulation of the autonomous loop (h = 10)', at: {F_over_M: [0.0, 0.2, 0.5]}, value: 1.0e-06, compare: le, tolerance_reason: 'simulation (DOP853, rtol 1e-10, atol 1e-12, events located on the dense output) vs closed form: errors are ~1e-10 or below, bound 1e-6 (spec 8)', source: {where: 'L690–L697, Fig 2.8', line: 690, quote: この基本調波振動の発生領域内で A=0 となる角周波数は、…前節に求めたこのリレーサーボ機構の自励振動の角周波数 ω_0 を与える, paraphrase: 'within the region the frequency where A = 0 is the self-oscillation frequency ω0 found before'}, kind: claim, note: 'the grid-free identity A_min(ω0) = 0 of the two closed forms is ch2_fig2_8_notch_zero (derived: same Φ(T))'}
-  - {id: ch2_fig2_8_claim_finite_band_with_hysteresis, target: hirai_fig2_8, quantity: 'with h = 10 and A = 0.8·h/2 = 4 (F/M = 0.2) the set {ω : A_min(ω) ≤ A} is one bounded interval inside the ω grid', value: true, source: {where: 'L731 (OCR = h≠0, C16)', line: 731, quote: ヒステリシスのある場合にも … 入力信号の振幅によつては、ある角周波数の範囲でのみ φ の曲線が得られ、その両側では基本調波振動を発生しない場合がある, more: [{line: 731, quote: ω≠0}]}, kind: claim, note: 'A = 0.8·h/2 chosen before computing: any A < h/2 qualifies since A_min → h/2 as ω → ∞'}
+  - {id: ch2_fig2_8_claim_notch_at_omega0, target: hirai_fig2_8, quantity: 'max over at.F_over_M of |ω(A_min = 0) − ω0_sim| [rad/s]: the frequency where the (2.20) boundary vanishes against the self-oscillation frequency of an event-driven simulation of the autonomous loop (h = 10)', at: {F_over_M: [0.0, 0.2, 0.5]}, value: 1.0e-06, compare: le, tolerance_reason: 'simulation (DOP853, rtol 1e-10, atol 1e-12, events located on the dense output) vs closed form: errors are ~1e-10 or below, bound 1e-6', source: {where: 'L690–L697, Fig 2.8', line: 690, quote: この基本調波振動の発生領域内で A=0 となる角周波数は、…前節に求めたこのリレーサーボ機構の自励振動の角周波数 ω_0 を与える, paraphrase: 'within the region the frequency where A = 0 is the self-oscillation frequency ω0 found before'}, kind: claim, note: 'the grid-free identity A_min(ω0) = 0 of the two closed forms is ch2_fig2_8_notch_zero (derived: same Φ(T))'}
+  - {id: ch2_fig2_8_claim_finite_band_with_hysteresis, target: hirai_fig2_8, quantity: 'with h = 10 and A = 0.8·h/2 = 4 (F/M = 0.2) the set {ω : A_min(ω) ≤ A} is one bounded interval inside the ω grid', value: true, source: {where: 'L731 (OCR = h≠0, correction c14_c16_relay_symbols)', line: 731, quote: ヒステリシスのある場合にも … 入力信号の振幅によつては、ある角周波数の範囲でのみ φ の曲線が得られ、その両側では基本調波振動を発生しない場合がある, more: [{line: 731, quote: ω≠0}]}, kind: claim, note: 'A = 0.8·h/2 chosen before computing: any A < h/2 qualifies since A_min → h/2 as ω → ∞'}
   - {id: ch2_fig2_8_notch_zero, target: hirai_fig2_8, quantity: max over F/M of A_min(ω0(F/M)), value: 1.0e-09, compare: le, tolerance_reason: exact identity (same Φ(T) root); rounding only, source: {where: 'same claim, evaluated exactly at ω0'}, kind: derived}
   - id: ch2_fig2_8_high_freq_h_over_2
     target: hirai_fig2_8
@@ -1493,11 +1496,11 @@ entries:
     tolerance: {abs: 1.0e-05}
     tolerance_reason: 'Φ(T) = O(T²) as T → 0: 1e-6 at ω = 1e4'
     source:
-      where: spec 4.3 Fig 2.8 [DER] “A_min → h/2 = 5 as ω→∞”
+      where: 'independent precomputation, Fig 2.8: A_min → h/2 = 5 as ω→∞'
     kind: derived
-  - {id: ch2_fig2_8_sim_fundamental, target: hirai_fig2_8, quantity: 'max deviation (rad) of the simulated relay-switch phase and period from the fundamental solution at A = at.A_over_Amin × A_min (start perturbed 2 %)', at: {F_over_M: 0.2, omega: 20.0, A_over_Amin: [1.05, 1.5]}, value: 1.0e-06, compare: le, tolerance_reason: 'simulation (DOP853, rtol 1e-10, atol 1e-12, events located on the dense output) vs closed form: errors are ~1e-10 or below, bound 1e-6 (spec 8)', source: {where: 'L690, Fig 2.8', line: 690, quote: 入力信号の振幅 A の値がこれらの曲線の与える値より大きいとき、入力信号と同一角周波数の基本調波振動を発生することになる, paraphrase: 'above the curves a fundamental-harmonic oscillation occurs'}, kind: claim, note: 'test points 5 % and 50 % above the boundary'}
+  - {id: ch2_fig2_8_sim_fundamental, target: hirai_fig2_8, quantity: 'max deviation (rad) of the simulated relay-switch phase and period from the fundamental solution at A = at.A_over_Amin × A_min (start perturbed 2 %)', at: {F_over_M: 0.2, omega: 20.0, A_over_Amin: [1.05, 1.5]}, value: 1.0e-06, compare: le, tolerance_reason: 'simulation (DOP853, rtol 1e-10, atol 1e-12, events located on the dense output) vs closed form: errors are ~1e-10 or below, bound 1e-6', source: {where: 'L690, Fig 2.8', line: 690, quote: 入力信号の振幅 A の値がこれらの曲線の与える値より大きいとき、入力信号と同一角周波数の基本調波振動を発生することになる, paraphrase: 'above the curves a fundamental-harmonic oscillation occurs'}, kind: claim, note: 'test points 5 % and 50 % above the boundary'}
   - {id: ch2_fig2_8_claim_no_fundamental_below, target: hirai_fig2_8, quantity: 'largest |ω Δt − 2π| of the relay''s +switching intervals (second half of a 60-period simulation from rest) at A = 0.95 A_min', at: {F_over_M: 0.2, omega: 20.0, A_over_Amin: 0.95}, value: 0.01, compare: ge, tolerance_reason: 'rule 3: a fundamental-harmonic oscillation gives |ω Δt − 2π| ≤ 1e-6 (simulation accuracy), anything else O(1); 0.01 rad (0.16 % of the period) separates the two far from both', source: {where: 'L697, Figs 2.8, 2.9', line: 697, quote: なお第2.8図、2.9図において各曲線より下の領域に対する入力信号に対しては入力と同一周波数の出力を発生せず、概周期振動あるいは分数調波振動を発生する, paraphrase: 'below the curves the output is not at the input frequency: almost-periodic or subharmonic oscillation'}, kind: claim, note: 'h = 10 (Fig 2.8) only; at h = 0 the ideal relay slides (see the not_carried item of L729)'}
-  - {id: ch2_fig2_8_claim_conditions_2_3_automatic, target: hirai_fig2_8, quantity: 'on the grid of at: every fundamental solution allowed by (2.20) satisfies x′(π/ω) < 0 and x(t) > −h/2 on (0, π/ω) (2nd and 3rd conditions of (2.15))', at: {h: [0.0, 10.0], F_over_M: [0.0, 0.2, 0.6], omega: [2.0, 4.0, 6.0, 10.0, 20.0, 50.0], A_over_Amin: [1.001, 1.5, 3.0]}, value: true, source: {where: 'L688, §3.2', line: 688, quote: 入力信号がこの条件を満足する場合の基本調波振動は(2.15)式の第2、第3式の条件を満足している, paraphrase: 'a fundamental allowed by (2.20) satisfies the 2nd and 3rd conditions of (2.15) automatically'}, kind: claim, expect: discrepancy, explanation: 'fails in a thin band above the (2.20) boundary: at h = 0, F/M = 0.6, ω = 2, A = 1.001 A_min the solution of (2.19) (either arcsin branch) has x(t) < −h/2 inside (0, π/ω) (min x = −0.62 at t = 0.34 s on the principal branch φ1 = −87.4°), so the relay would switch early and this fundamental does not exist; from A = 1.05 A_min on the conditions hold at every grid point (ch2_fig2_8_conditions_2_3_away_from_boundary). The existence boundary is there slightly above the (2.20) curve', note: 'x(t) checked on 2000 points of (0, π/ω); grid of spec 4.3 (the spec reported no violation)'}
+  - {id: ch2_fig2_8_claim_conditions_2_3_automatic, target: hirai_fig2_8, quantity: 'on the grid of at: every fundamental solution allowed by (2.20) satisfies x′(π/ω) < 0 and x(t) > −h/2 on (0, π/ω) (2nd and 3rd conditions of (2.15))', at: {h: [0.0, 10.0], F_over_M: [0.0, 0.2, 0.6], omega: [2.0, 4.0, 6.0, 10.0, 20.0, 50.0], A_over_Amin: [1.001, 1.5, 3.0]}, value: true, source: {where: 'L688, §3.2', line: 688, quote: 入力信号がこの条件を満足する場合の基本調波振動は(2.15)式の第2、第3式の条件を満足している, paraphrase: 'a fundamental allowed by (2.20) satisfies the 2nd and 3rd conditions of (2.15) automatically'}, kind: claim, expect: discrepancy, explanation: 'fails in a thin band above the (2.20) boundary: at h = 0, F/M = 0.6, ω = 2, A = 1.001 A_min the solution of (2.19) (either arcsin branch) has x(t) < −h/2 inside (0, π/ω) (min x = −0.62 at t = 0.34 s on the principal branch φ1 = −87.4°), so the relay would switch early and this fundamental does not exist; from A = 1.05 A_min on the conditions hold at every grid point (ch2_fig2_8_conditions_2_3_away_from_boundary). The existence boundary is there slightly above the (2.20) curve', note: 'x(t) checked on 2000 points of (0, π/ω); the grid of the independent precomputation (which found no violation)'}
   - {id: ch2_fig2_8_conditions_2_3_away_from_boundary, target: hirai_fig2_8, quantity: 'narrowed ch2_fig2_8_claim_conditions_2_3_automatic: the same test with A ≥ 1.05 A_min', at: {h: [0.0, 10.0], F_over_M: [0.0, 0.2, 0.6], omega: [2.0, 4.0, 6.0, 10.0, 20.0, 50.0], A_over_Amin: [1.05, 1.5, 3.0]}, value: true, source: {where: 'narrowed reading of L688 (not printed)'}, kind: derived}
   - id: ch2_fig2_9_a0_w10
     target: hirai_fig2_9
@@ -1507,7 +1510,7 @@ entries:
     tolerance: {abs: 0.0005}
     tolerance_reason: half a unit of the 3rd decimal
     source:
-      where: spec 4.3 Fig 2.9 check table [DER] (F/M=0.0, ω=10)
+      where: 'independent precomputation, Fig 2.9 (F/M=0.0, ω=10)'
     kind: derived
   - id: ch2_fig2_9_a02_w20
     target: hirai_fig2_9
@@ -1517,7 +1520,7 @@ entries:
     tolerance: {abs: 0.0005}
     tolerance_reason: half a unit of the 3rd decimal
     source:
-      where: spec 4.3 Fig 2.9 check table [DER] (F/M=0.2, ω=20)
+      where: 'independent precomputation, Fig 2.9 (F/M=0.2, ω=20)'
     kind: derived
   - id: ch2_fig2_9_a08_w2
     target: hirai_fig2_9
@@ -1527,10 +1530,10 @@ entries:
     tolerance: {abs: 0.0005}
     tolerance_reason: half a unit of the 3rd decimal
     source:
-      where: spec 4.3 Fig 2.9 check table [DER] (F/M=0.8, ω=2)
+      where: 'independent precomputation, Fig 2.9 (F/M=0.8, ω=2)'
     kind: derived
-  - {id: ch2_fig2_9_no_notch_monotone, target: hirai_fig2_9, quantity: every A_min curve decreases strictly with ω (no notch with h = 0), value: true, source: {where: 'spec 4.3 Fig 2.9 “No notch; A_min → 0 as ω→∞” (the paper says nothing about the shape of the h = 0 curves)'}, kind: derived}
-  - {id: ch2_fig2_9_high_freq_to_zero, target: hirai_fig2_9, quantity: 'A_min at ω = 1e4, F/M = 0', value: 1.0e-06, compare: le, tolerance_reason: 'Φ(T) = O(T²): 6e-9 at ω = 1e4', source: {where: 'spec 4.3 Fig 2.9 [DER]'}, kind: derived}
+  - {id: ch2_fig2_9_no_notch_monotone, target: hirai_fig2_9, quantity: every A_min curve decreases strictly with ω (no notch with h = 0), value: true, source: {where: 'independent precomputation, Fig 2.9: No notch; A_min → 0 as ω→∞ (the paper says nothing about the shape of the h = 0 curves)'}, kind: derived}
+  - {id: ch2_fig2_9_high_freq_to_zero, target: hirai_fig2_9, quantity: 'A_min at ω = 1e4, F/M = 0', value: 1.0e-06, compare: le, tolerance_reason: 'Φ(T) = O(T²): 6e-9 at ω = 1e4', source: {where: 'independent precomputation, Fig 2.9'}, kind: derived}
   - id: ch2_fig2_9_low_freq_asymptote
     target: hirai_fig2_9
     quantity: A_min / low-ω asymptote at ω = 0.3, F/M = 0.4
@@ -1538,9 +1541,9 @@ entries:
     tolerance: {abs: 1.0e-06}
     tolerance_reason: the neglected terms are O(e^{−T/T1}) = e^{−105}
     source:
-      where: spec 4.3 Fig 2.9 “A_min ≈ KM[(1−α)(π/2ω−T1)+αT1 ln(2/(1+α))]”
+      where: 'independent precomputation, Fig 2.9: A_min ≈ KM[(1−α)(π/2ω−T1)+αT1 ln(2/(1+α))]'
     kind: derived
-  - {id: ch2_fig2_9_sim_fundamental, target: hirai_fig2_9, quantity: 'max deviation (rad) of the simulated switching phase/period from the fundamental at A = at.A_over_Amin × A_min (h = 0, start perturbed 2 %)', at: {F_over_M: 0.4, omega: 8.0, A_over_Amin: [1.05, 1.5]}, value: 1.0e-06, compare: le, tolerance_reason: 'simulation (DOP853, rtol 1e-10, atol 1e-12, events located on the dense output) vs closed form: errors are ~1e-10 or below, bound 1e-6 (spec 8)', source: {where: 'L697, Fig 2.9', line: 697, quote: これらの曲線より上の領域で基本調波振動を発生する, paraphrase: 'above these curves the fundamental occurs'}, kind: claim, note: 'test points 5 % and 50 % above the boundary'}
+  - {id: ch2_fig2_9_sim_fundamental, target: hirai_fig2_9, quantity: 'max deviation (rad) of the simulated switching phase/period from the fundamental at A = at.A_over_Amin × A_min (h = 0, start perturbed 2 %)', at: {F_over_M: 0.4, omega: 8.0, A_over_Amin: [1.05, 1.5]}, value: 1.0e-06, compare: le, tolerance_reason: 'simulation (DOP853, rtol 1e-10, atol 1e-12, events located on the dense output) vs closed form: errors are ~1e-10 or below, bound 1e-6', source: {where: 'L697, Fig 2.9', line: 697, quote: これらの曲線より上の領域で基本調波振動を発生する, paraphrase: 'above these curves the fundamental occurs'}, kind: claim, note: 'test points 5 % and 50 % above the boundary'}
   - id: ch2_fig2_10_t2
     target: hirai_fig2_10
     quantity: t2 [s]
@@ -1548,7 +1551,7 @@ entries:
     tolerance: {abs: 5.0e-08}
     tolerance_reason: half a unit of the 7th decimal
     source:
-      where: spec 4.3 Fig 2.10 [DER] (KM=50, T1=0.1, F/M=0.1, A=10, ω=20 printed, L708)
+      where: 'independent precomputation, Fig 2.10 (KM=50, T1=0.1, F/M=0.1, A=10, ω=20 printed, L708)'
     kind: derived
   - id: ch2_fig2_10_phi2_deg
     target: hirai_fig2_10
@@ -1557,7 +1560,7 @@ entries:
     tolerance: {abs: 0.0005}
     tolerance_reason: half a unit of the 3rd decimal
     source:
-      where: 'spec 4.3 Fig 2.10 [DER]; spec 8 regression “Fig 2.10: φ2=50.508°”'
+      where: 'independent precomputation, Fig 2.10: φ2 = 50.508°'
     kind: derived
   - id: ch2_fig2_10_velocity_end
     target: hirai_fig2_10
@@ -1566,7 +1569,7 @@ entries:
     tolerance: {abs: 0.0005}
     tolerance_reason: half a unit of the 3rd decimal
     source:
-      where: spec 4.3 Fig 2.10 [DER]
+      where: 'independent precomputation, Fig 2.10'
     kind: derived
   - id: ch2_fig2_10_phi1_deg
     target: hirai_fig2_10
@@ -1575,19 +1578,19 @@ entries:
     tolerance: {abs: 0.005}
     tolerance_reason: half a unit of the 2nd decimal
     source:
-      where: 'spec 4.3 “h=0: sinφ1=−0.0708 (φ1=−4.06°)”'
+      where: 'independent precomputation: h=0: sinφ1=−0.0708 (φ1=−4.06°)'
     kind: derived
-  - {id: ch2_fig2_10_sim_waveform, target: hirai_fig2_10, quantity: 'max |θ′_sim − θ′_closed| [rad/s] (simulation from rest, 20 periods)', value: 1.0e-06, compare: le, tolerance_reason: 'simulation (DOP853, rtol 1e-10, atol 1e-12, events located on the dense output) vs closed form: errors are ~1e-10 or below, bound 1e-6 (spec 8)', source: {where: spec 4.6 cross-check}, kind: derived}
-  - {id: ch2_fig2_10_sim_phase, target: hirai_fig2_10, quantity: '|ω t_switch mod 2π| of the simulated relay switch (input phase φ1 at t = 0)', value: 1.0e-06, compare: le, tolerance_reason: 'simulation (DOP853, rtol 1e-10, atol 1e-12, events located on the dense output) vs closed form: errors are ~1e-10 or below, bound 1e-6 (spec 8)', source: {where: spec 4.3 “Direct simulation converges to this branch”}, kind: derived}
+  - {id: ch2_fig2_10_sim_waveform, target: hirai_fig2_10, quantity: 'max |θ′_sim − θ′_closed| [rad/s] (simulation from rest, 20 periods)', value: 1.0e-06, compare: le, tolerance_reason: 'simulation (DOP853, rtol 1e-10, atol 1e-12, events located on the dense output) vs closed form: errors are ~1e-10 or below, bound 1e-6', source: {where: 'cross-check: event-driven simulation of the relay servo against the closed forms'}, kind: derived}
+  - {id: ch2_fig2_10_sim_phase, target: hirai_fig2_10, quantity: '|ω t_switch mod 2π| of the simulated relay switch (input phase φ1 at t = 0)', value: 1.0e-06, compare: le, tolerance_reason: 'simulation (DOP853, rtol 1e-10, atol 1e-12, events located on the dense output) vs closed form: errors are ~1e-10 or below, bound 1e-6', source: {where: 'independent precomputation: Direct simulation converges to this branch'}, kind: derived}
   - id: ch2_fig2_11_circle_a0_omega
     target: hirai_fig2_11
     quantity: circle ω_c (A_min(ω_c) = A = 10), F/M = 0
     at: {F_over_M: 0.0}
     value: 5.2447
     tolerance: {abs: 5.0e-05}
-    tolerance_reason: half a unit of the 4th decimal the spec tabulates
+    tolerance_reason: half a unit of the 4th decimal of the independent precomputation
     source:
-      where: spec 4.3 Fig 2.11 check table [DER]
+      where: 'independent precomputation, Fig 2.11'
     kind: derived
   - id: ch2_fig2_11_circle_a0_phi
     target: hirai_fig2_11
@@ -1597,7 +1600,7 @@ entries:
     tolerance: {abs: 0.005}
     tolerance_reason: half a unit of the 2nd decimal
     source:
-      where: spec 4.3 Fig 2.11 [DER]
+      where: 'independent precomputation, Fig 2.11'
     kind: derived
   - id: ch2_fig2_11_a0_w20
     target: hirai_fig2_11
@@ -1607,7 +1610,7 @@ entries:
     tolerance: {abs: 0.005}
     tolerance_reason: half a unit of the 2nd decimal
     source:
-      where: spec 4.3 Fig 2.11 [DER]
+      where: 'independent precomputation, Fig 2.11'
     kind: derived
   - id: ch2_fig2_11_a02_w20
     target: hirai_fig2_11
@@ -1617,7 +1620,7 @@ entries:
     tolerance: {abs: 0.005}
     tolerance_reason: half a unit of the 2nd decimal
     source:
-      where: spec 4.3 Fig 2.11 [DER]
+      where: 'independent precomputation, Fig 2.11'
     kind: derived
   - id: ch2_fig2_11_a06_w100
     target: hirai_fig2_11
@@ -1627,25 +1630,25 @@ entries:
     tolerance: {abs: 0.005}
     tolerance_reason: half a unit of the 2nd decimal
     source:
-      where: spec 4.3 Fig 2.11 [DER]
+      where: 'independent precomputation, Fig 2.11'
     kind: derived
   - {id: ch2_fig2_11_claim_asymptote_above_minus90_increasing, target: hirai_fig2_11, quantity: φ(ω = 1e5) > −90° for F/M > 0 and increasing with F/M, value: true, source: {where: 'L729, Fig 2.11', line: 729, quote: 角周波数が大きくなるにつれて φ の値はクーロン摩擦トルクとリレーの出力トルクとの比 F/M によつて定まる -90° よりも大きい一定値に收れんし、その値は F/M の値が大きくなるほど大きくなる, paraphrase: 'at high frequency φ converges to a constant above −90° set by F/M, larger for larger F/M'}, kind: claim, note: 'sign of φ: assumption a2_a6_fig2_11 (fixed by the linear-servo sentence of L729, entry ch2_fig2_11_claim_linear_servo_90_to_minus90)'}
   - {id: ch2_fig2_11_circles_on_fig2_9_boundary, target: hirai_fig2_11, quantity: max |A_min(ω_circle) − A| over the family, value: 1.0e-09, compare: le, tolerance_reason: brentq tolerance 1e-13 in ω, source: {where: 'L729: the circle is computed as the root of A_min(ω) = A, so this is the solver''s stop rule (derived)'}, kind: derived}
   - {id: ch2_fig2_11_claim_linear_servo_90_to_minus90, target: hirai_fig2_11, quantity: 'phase lead of the velocity over the input of the linear servo KM/(s(1+T1 s)) in unity feedback: within 1° of +90° at ω = 1e-3 and of −90° at ω = 1e4 rad/s, strictly decreasing in between', value: true, source: {where: 'L729', line: 729, quote: リレー要素およびクーロン摩擦を含まない2階の線形サーボ機構においては、φ の値は角周波数の変化に伴つて 90° から -90° の間で変化する, paraphrase: 'for the linear second-order servo φ runs from 90° to −90°'}, kind: claim, note: 'rule 3: ±90° are the asymptotes; 1° at the ends of seven decades'}
   - {id: ch2_stability_printed_verdict_stable, target: hirai_text_ch2_stability, quantity: all physical roots of (2.55) with (2.53) as printed inside |Z| < 1 (all cases), value: true, source: {where: 'L927, §4', line: 927, quote: 数値計算によって (2.56) 式を検討した結果、さきに求めた自励振動ならびに強制振動は安定であることがわかる, paraphrase: 'the numerical study of (2.56) shows the self-oscillation and the forced oscillations to be stable'}, kind: claim, note: 'the document''s method taken as printed: (2.51)-(2.55) with (2.53) as printed, roots instead of the mis-printed (2.56) (c22). Underdetermined: (2.53) contradicts (2.28) by a factor 2 (c20_c21); with (2.28) and the consistent factor every self-oscillation case has |Z| > 1 (ch2_stability_harmonic_mean_flags_self_unstable). Operating points: assumption a7_stability_cases'}
-  - {id: ch2_stability_exact_forced_stable, target: hirai_text_ch2_stability, quantity: 'forced oscillations: max |Z| < 1 with the exact switching linearisation (method comparison)', value: true, source: {where: 'L927 (forced part of the verdict), evaluated with the exact linearisation instead of the paper''s (2.28); spec 4.4 conclusion (ii)'}, kind: derived}
+  - {id: ch2_stability_exact_forced_stable, target: hirai_text_ch2_stability, quantity: 'forced oscillations: max |Z| < 1 with the exact switching linearisation (method comparison)', value: true, source: {where: 'L927 (forced part of the verdict), evaluated with the exact linearisation instead of the paper''s (2.28); independent precomputation: the forced oscillations are asymptotically stable in every case tested, under every version of the friction gain'}, kind: derived}
   - id: ch2_stability_exact_self_neutral_root
     target: hirai_text_ch2_stability
     quantity: 'exact linearisation, self-oscillation F/M = 0.2: the neutral root'
     value: -1.0
     tolerance: {abs: 1.0e-09}
-    tolerance_reason: spec 8 regression tolerance
+    tolerance_reason: the accuracy to which the independent precomputation found the neutral root (1e-9)
     source:
-      where: spec 4.4 “every autonomous self-oscillation has the neutral time-shift root Z=−1”; spec 8 “exact autonomous root −1 to 1e-9”
+      where: 'independent precomputation: every autonomous self-oscillation has the neutral time-shift root Z = −1 (exact linearisation, to 1e-9)'
     kind: derived
-  - {id: ch2_stability_exact_self_other_inside, target: hirai_text_ch2_stability, quantity: 'exact linearisation: the non-neutral root of every self-oscillation case inside |Z| < 1 (orbitally stable)', value: true, source: {where: spec 4.4 conclusion (i)}, kind: derived}
-  - {id: ch2_stability_harmonic_mean_flags_self_unstable, target: hirai_text_ch2_stability, quantity: 'with the harmonic-mean rule of (2.28) and the consistent factor, every self-oscillation case has |Z| > 1', value: true, source: {where: spec 4.4 conclusion (iii)}, kind: derived}
-  - {id: ch2_stability_floquet_matches_exact, target: hirai_text_ch2_stability, quantity: 'max |(|Z|) simulated − (|Z|) exact| for the forced case A=10, ω=20, F/M=0.1, h=0', value: 1.0e-05, compare: le, tolerance_reason: 'central finite differences of the simulated half-period map (step 1e-6 relative): truncation O(step²), rounding ~1e-10/1e-6', source: {where: spec 4.4 “Forced cases agree to 1e-5 (0.551886 and 0.308186)”}, kind: derived}
+  - {id: ch2_stability_exact_self_other_inside, target: hirai_text_ch2_stability, quantity: 'exact linearisation: the non-neutral root of every self-oscillation case inside |Z| < 1 (orbitally stable)', value: true, source: {where: 'independent precomputation: apart from the neutral root Z = −1 the roots of an autonomous self-oscillation lie inside the unit circle (orbital stability)'}, kind: derived}
+  - {id: ch2_stability_harmonic_mean_flags_self_unstable, target: hirai_text_ch2_stability, quantity: 'with the harmonic-mean rule of (2.28) and the consistent factor, every self-oscillation case has |Z| > 1', value: true, source: {where: 'independent precomputation: the harmonic-mean rule (2.28) with the consistent factor flags the self-oscillation as unstable (|Z| > 1)'}, kind: derived}
+  - {id: ch2_stability_floquet_matches_exact, target: hirai_text_ch2_stability, quantity: 'max |(|Z|) simulated − (|Z|) exact| for the forced case A=10, ω=20, F/M=0.1, h=0', value: 1.0e-05, compare: le, tolerance_reason: 'central finite differences of the simulated half-period map (step 1e-6 relative): truncation O(step²), rounding ~1e-10/1e-6', source: {where: 'independent precomputation: Forced cases agree to 1e-5 (0.551886 and 0.308186)'}, kind: derived}
   - id: ch2_stability_forced1_largest_root
     target: hirai_text_ch2_stability
     quantity: largest exact root, forced A=10, ω=20, F/M=0.1, h=0
@@ -1653,25 +1656,25 @@ entries:
     tolerance: {abs: 5.0e-07}
     tolerance_reason: half a unit of the 6th decimal
     source:
-      where: spec 4.4 table (exact column) [DER]
+      where: 'independent precomputation: roots of the exact linearisation (equal to the numerical Floquet multipliers)'
     kind: derived
   - id: ch2_stability_jury_printed_wrong
     target: hirai_text_ch2_stability
     quantity: printed third condition of (2.56) on the exact cubic of that case
     value: -0.91798
     tolerance: {abs: 5.0e-06}
-    tolerance_reason: half a unit of the 5th decimal the spec tabulates
+    tolerance_reason: half a unit of the 5th decimal of the independent precomputation
     source:
-      where: spec 4.4 “printed third condition −0.91798 (so the printed form is wrong)”; correction c22
+      where: 'independent precomputation: printed third condition −0.91798 (so the printed form is wrong); correction c22'
     kind: derived
   - id: ch2_stability_jury_corrected
     target: hirai_text_ch2_stability
-    quantity: corrected third condition (C22) on the same cubic
+    quantity: corrected third condition (correction c22_jury_third_condition) on the same cubic
     value: 1.02721
     tolerance: {abs: 5.0e-06}
-    tolerance_reason: half a unit of the 5th decimal the spec tabulates
+    tolerance_reason: half a unit of the 5th decimal of the independent precomputation
     source:
-      where: spec 4.4 “corrected third condition 1.02721>0”
+      where: 'independent precomputation: corrected third condition 1.02721>0'
     kind: derived
   - id: ch2_fig2_13_j2_a02_w2
     target: hirai_fig2_13
@@ -1679,9 +1682,9 @@ entries:
     at: {F_over_M: 0.2, omega0: 2}
     value: 0.1582
     tolerance: {abs: 5.0e-05}
-    tolerance_reason: half a unit of the 4th decimal the spec tabulates
+    tolerance_reason: half a unit of the 4th decimal of the independent precomputation
     source:
-      where: spec 4.5 Fig 2.13 check values [DER] (F/M=0.2, ω0=2; T1=0.1, KM=50, n=1 printed L999)
+      where: 'independent precomputation, Fig 2.13 (F/M=0.2, ω0=2; T1=0.1, KM=50, n=1 printed L999)'
     kind: derived
   - id: ch2_fig2_13_j2_a02_w10
     target: hirai_fig2_13
@@ -1689,9 +1692,9 @@ entries:
     at: {F_over_M: 0.2, omega0: 10}
     value: 0.6435
     tolerance: {abs: 5.0e-05}
-    tolerance_reason: half a unit of the 4th decimal the spec tabulates
+    tolerance_reason: half a unit of the 4th decimal of the independent precomputation
     source:
-      where: spec 4.5 Fig 2.13 check values [DER] (F/M=0.2, ω0=10; T1=0.1, KM=50, n=1 printed L999)
+      where: 'independent precomputation, Fig 2.13 (F/M=0.2, ω0=10; T1=0.1, KM=50, n=1 printed L999)'
     kind: derived
   - id: ch2_fig2_13_j1_a02_w75
     target: hirai_fig2_13
@@ -1699,9 +1702,9 @@ entries:
     at: {F_over_M: 0.2, omega0: 7.5}
     value: 0.6032
     tolerance: {abs: 5.0e-05}
-    tolerance_reason: half a unit of the 4th decimal the spec tabulates
+    tolerance_reason: half a unit of the 4th decimal of the independent precomputation
     source:
-      where: spec 4.5 Fig 2.13 check values [DER] (F/M=0.2, ω0=7.5; T1=0.1, KM=50, n=1 printed L999)
+      where: 'independent precomputation, Fig 2.13 (F/M=0.2, ω0=7.5; T1=0.1, KM=50, n=1 printed L999)'
     kind: derived
   - id: ch2_fig2_13_j1_a05_w6
     target: hirai_fig2_13
@@ -1709,11 +1712,11 @@ entries:
     at: {F_over_M: 0.5, omega0: 6}
     value: 0.3669
     tolerance: {abs: 5.0e-05}
-    tolerance_reason: half a unit of the 4th decimal the spec tabulates
+    tolerance_reason: half a unit of the 4th decimal of the independent precomputation
     source:
-      where: spec 4.5 Fig 2.13 check values [DER] (F/M=0.5, ω0=6; T1=0.1, KM=50, n=1 printed L999)
+      where: 'independent precomputation, Fig 2.13 (F/M=0.5, ω0=6; T1=0.1, KM=50, n=1 printed L999)'
     kind: derived
-  - {id: ch2_fig2_13_j1_a02_none_below_6, target: hirai_fig2_13, quantity: no J₁ locus point at ω0 = 6 for F/M = 0.2, at: {F_over_M: 0.2, omega0: 6.0}, value: true, source: {where: spec 4.5 “J₁ at F/M=0.2 … (no real solution for ω₀ ≤ 6)”}, kind: derived}
+  - {id: ch2_fig2_13_j1_a02_none_below_6, target: hirai_fig2_13, quantity: no J₁ locus point at ω0 = 6 for F/M = 0.2, at: {F_over_M: 0.2, omega0: 6.0}, value: true, source: {where: 'independent precomputation: J₁ at F/M=0.2 … (no real solution for ω₀ ≤ 6)'}, kind: derived}
   - {id: ch2_fig2_13_loci_satisfy_2_69, target: hirai_fig2_13, quantity: residual of Im J1 = −h/2 and Im J2 = 0 of the generic (2.69) on the explicit loci, at: {F_over_M: 0.2, omega0_J1: 7.5, omega0_J2: 4.0}, value: 1.0e-09, compare: le, tolerance_reason: 'exact identities, rounding only', source: {where: '(2.61), (2.62), (2.69); independent evaluation of the complex first-harmonic J functions'}, kind: derived}
   - id: ch2_fig2_14_graphical_omega0_a0
     target: hirai_fig2_14
@@ -1721,9 +1724,9 @@ entries:
     at: {F_over_M: 0.0}
     value: 7.8658
     tolerance: {abs: 5.0e-05}
-    tolerance_reason: half a unit of the 4th decimal the spec tabulates
+    tolerance_reason: half a unit of the 4th decimal of the independent precomputation
     source:
-      where: 'spec 4.5 Fig 2.14 table [DER]; spec 8 “Fig 2.14 graphical: ω₀(F/M=0)=7.8658”'
+      where: 'independent precomputation, Fig 2.14: graphical ω₀(F/M = 0) = 7.8658'
     kind: derived
   - id: ch2_fig2_14_graphical_omega0_a04
     target: hirai_fig2_14
@@ -1731,9 +1734,9 @@ entries:
     at: {F_over_M: 0.4}
     value: 6.4294
     tolerance: {abs: 5.0e-05}
-    tolerance_reason: half a unit of the 4th decimal the spec tabulates
+    tolerance_reason: half a unit of the 4th decimal of the independent precomputation
     source:
-      where: spec 4.5 Fig 2.14 table [DER]
+      where: 'independent precomputation, Fig 2.14'
     kind: derived
   - id: ch2_fig2_14_graphical_phi2_a0
     target: hirai_fig2_14
@@ -1741,9 +1744,9 @@ entries:
     at: {F_over_M: 0.0}
     value: 0.6665
     tolerance: {abs: 5.0e-05}
-    tolerance_reason: half a unit of the 4th decimal the spec tabulates
+    tolerance_reason: half a unit of the 4th decimal of the independent precomputation
     source:
-      where: spec 4.5 Fig 2.14 table [DER]
+      where: 'independent precomputation, Fig 2.14'
     kind: derived
   - id: ch2_fig2_14_graphical_phi2_a08
     target: hirai_fig2_14
@@ -1751,12 +1754,12 @@ entries:
     at: {F_over_M: 0.8}
     value: 0.0502
     tolerance: {abs: 5.0e-05}
-    tolerance_reason: half a unit of the 4th decimal the spec tabulates
+    tolerance_reason: half a unit of the 4th decimal of the independent precomputation
     source:
-      where: spec 4.5 Fig 2.14 table [DER]
+      where: 'independent precomputation, Fig 2.14'
     kind: derived
-  - {id: ch2_fig2_14_graphical_underestimates_omega0, target: hirai_fig2_14, quantity: graphical ω0 < exact ω0 for every F/M of the grid, value: true, source: {where: 'spec 4.5 “The graphical method underestimates ω₀ by 2–15 %” (the paper only compares the curves, L1011)'}, kind: derived}
-  - {id: ch2_fig2_14_graphical_overestimates_phi2, target: hirai_fig2_14, quantity: graphical φ2 > exact φ2 for every F/M of the grid, value: true, source: {where: spec 4.5 “… and overestimates φ₂”}, kind: derived}
+  - {id: ch2_fig2_14_graphical_underestimates_omega0, target: hirai_fig2_14, quantity: graphical ω0 < exact ω0 for every F/M of the grid, value: true, source: {where: 'independent precomputation: The graphical method underestimates ω₀ by 2–15 % (the paper only compares the curves, L1011)'}, kind: derived}
+  - {id: ch2_fig2_14_graphical_overestimates_phi2, target: hirai_fig2_14, quantity: graphical φ2 > exact φ2 for every F/M of the grid, value: true, source: {where: 'independent precomputation: … and overestimates φ₂'}, kind: derived}
   # ================================================================ appendix 1
   - {id: app_table1_row1_formula, target: hirai_table_appendix, quantity: 'max |z_table − z_exact| over 201 points of 0 ≤ τ ≤ T, G = 1/(1+T1 s)', at: {omega0: 1.7, zeta: 0.3, T: 1.3, T1: 0.4}, value: 1.0e-10, compare: le, tolerance_reason: 'both exact: the printed closed form against the exact antiperiodic solution of the state-space model (matrix exponential); rounding ~1e-14, bound 1e-10', source: {where: '付第1表 (L2634–L2642), row G = 1/(1+T1 s)', line: 2637, quote: '1/1+T_1 s 1 - (1 + tanh T/2T_1) exp(-τ/T_1)'}, kind: table}
   - {id: app_table1_row2_formula, target: hirai_table_appendix, quantity: 'max |z_table − z_exact| over 201 points of 0 ≤ τ ≤ T, G = 1/s', at: {omega0: 1.7, zeta: 0.3, T: 1.3, T1: 0.4}, value: 1.0e-10, compare: le, tolerance_reason: 'both exact: the printed closed form against the exact antiperiodic solution of the state-space model (matrix exponential); rounding ~1e-14, bound 1e-10', source: {where: '付第1表 (L2634–L2642), row G = 1/s', line: 2638, quote: '1/s τ - T/2'}, kind: table}
@@ -1764,7 +1767,7 @@ entries:
   - {id: app_table1_row4_formula, target: hirai_table_appendix, quantity: 'max |z_table − z_exact| over 201 points of 0 ≤ τ ≤ T, G = 1/(s(1+T1 s))', at: {omega0: 1.7, zeta: 0.3, T: 1.3, T1: 0.4}, value: 1.0e-10, compare: le, tolerance_reason: 'both exact: the printed closed form against the exact antiperiodic solution of the state-space model (matrix exponential); rounding ~1e-14, bound 1e-10', source: {where: '付第1表 (L2634–L2642), row G = 1/(s(1+T1 s))', line: 2640, quote: '1/s(1+T_1 s) τ - T/2 - T_1 … 1 - (1 + tanh T/2T_1) exp(-τ/T_1)'}, kind: table}
   - {id: app_table1_row5_formula, target: hirai_table_appendix, quantity: 'max |z_table − z_exact| over 201 points of 0 ≤ τ ≤ T, G = s/(s²+2ζω0 s+ω0²)', at: {omega0: 1.7, zeta: 0.3, T: 1.3, T1: 0.4}, value: 1.0e-10, compare: le, tolerance_reason: 'both exact: the printed closed form against the exact antiperiodic solution of the state-space model (matrix exponential); rounding ~1e-14, bound 1e-10', source: {where: '付第1表 (L2634–L2642), row G = s/(s²+2ζω0 s+ω0²)', line: 2641, quote: 's/s^2 + 2ζω_0 s + ω_0^2 2/β sinβτ - sinβ(T-τ)exp(-αT)/1 + 2exp(-αT)cosβT + exp(-2αT) exp(-ατ)'}, kind: table}
   - {id: app_table1_row6_formula, target: hirai_table_appendix, quantity: 'max |z_table − z_exact| over 201 points of 0 ≤ τ ≤ T, G = 1/(s²+2ζω0 s+ω0²)', at: {omega0: 1.7, zeta: 0.3, T: 1.3, T1: 0.4}, value: 1.0e-10, compare: le, tolerance_reason: 'both exact: the printed closed form against the exact antiperiodic solution of the state-space model (matrix exponential); rounding ~1e-14, bound 1e-10', source: {where: '付第1表 (L2634–L2642), row G = 1/(s²+2ζω0 s+ω0²)', line: 2642, quote: '1/ω_0^2 [ 1 - 2/β exp(-ατ)/1 + 2exp(-αT)cosβT + exp(-2αT) … α + exp(-αT)αcosβT … + exp(-αT)βsinβT … sinβτ … β + exp(-αT)βcosβT … - exp(-αT)αsinβT … cosβτ', paraphrase: 'the table''s 1/ω0² [1 − (2/β) e^{−ατ}/(1+2e^{−αT}cos βT+e^{−2αT}) {(α + e^{−αT}α cos βT + e^{−αT}β sin βT) sin βτ + (β + e^{−αT}β cos βT − e^{−αT}α sin βT) cos βτ}]'}, kind: table}
-  - {id: app_text_iv_printed_error, target: hirai_table_appendix, quantity: 'max |z − z_exact| of the running-text result (iv) as printed (without the factor exp(−ατ)), G = s/(s²+2ζω0 s+ω0²)', value: 0.01, compare: ge, tolerance_reason: 'records that the printed form is wrong: an error of 0.01 is far above rounding (1e-14) of the correct form', source: {where: 'App. 1 (iv), L2618; correction c27_appendix_T1 (spec C27): the table row L2641 has the factor'}, kind: derived}
+  - {id: app_text_iv_printed_error, target: hirai_table_appendix, quantity: 'max |z − z_exact| of the running-text result (iv) as printed (without the factor exp(−ατ)), G = s/(s²+2ζω0 s+ω0²)', value: 0.01, compare: ge, tolerance_reason: 'records that the printed form is wrong: an error of 0.01 is far above rounding (1e-14) of the correct form', source: {where: 'App. 1 (iv), L2618; correction c27_appendix_T1: the table row L2641 has the factor'}, kind: derived}
   - id: app_table1_row1_tau0
     target: hirai_table_appendix
     quantity: row 1/(1+T1 s), z(0)
@@ -1772,7 +1775,7 @@ entries:
     tolerance: {abs: 5.0e-07}
     tolerance_reason: half a unit of the 6th decimal
     source:
-      where: spec 5.1 [DER] “row 1 gives −0.925346” (test point ω0=1.7, ζ=0.3, T=1.3, T1=0.4)
+      where: 'independent precomputation: row 1 gives −0.925346 (test point ω0=1.7, ζ=0.3, T=1.3, T1=0.4)'
     kind: derived
   - id: app_table1_row5_tau0
     target: hirai_table_appendix
@@ -1781,7 +1784,7 @@ entries:
     tolerance: {abs: 5.0e-08}
     tolerance_reason: half a unit of the 7th decimal
     source:
-      where: spec 5.1 [DER]
+      where: 'independent precomputation, appendix table 1'
     kind: derived
   - id: app_table1_row6_tau0
     target: hirai_table_appendix
@@ -1790,11 +1793,11 @@ entries:
     tolerance: {abs: 5.0e-08}
     tolerance_reason: half a unit of the 7th decimal
     source:
-      where: spec 5.1 [DER]
+      where: 'independent precomputation, appendix table 1'
     kind: derived
-  - {id: app_table1_antiperiodic, target: hirai_table_appendix, quantity: max |z(T) + z(0)| over the rows (antiperiodicity), value: 1.0e-12, compare: le, tolerance_reason: 'exact identity, rounding only', source: {where: spec 5.1 “antiperiodicity z(T)=−z(0)”}, kind: derived}
+  - {id: app_table1_antiperiodic, target: hirai_table_appendix, quantity: max |z(T) + z(0)| over the rows (antiperiodicity), value: 1.0e-12, compare: le, tolerance_reason: 'exact identity, rounding only', source: {where: 'independent precomputation: antiperiodicity z(T)=−z(0)'}, kind: derived}
   # ================================================================ chapter 3
-  # ---- chapter 3 (spec 001_ch3.md; ids ch3_)
+  # ---- chapter 3 (ids ch3_)
   - id: ch3_fig3_2_l_w04
     target: hirai_fig3_2
     quantity: L on the DF curve at ω = 0.4
@@ -1802,9 +1805,9 @@ entries:
     value: 3.525
     tolerance:
       abs: 0.0005
-    tolerance_reason: half a unit in decimal place 3, as the spec tabulates
+    tolerance_reason: 'half a unit in decimal place 3, as the independent precomputation records it'
     source:
-      where: spec 001_ch3.md Fig 3.2 check table (ours) from L = arccos(ω²)/ω, (3.8) corrected
+      where: 'independent precomputation, Fig 3.2: from L = arccos(ω²)/ω, (3.8) corrected'
     kind: derived
   - id: ch3_fig3_2_l_w07
     target: hirai_fig3_2
@@ -1813,9 +1816,9 @@ entries:
     value: 1.512
     tolerance:
       abs: 0.0005
-    tolerance_reason: half a unit in decimal place 3, as the spec tabulates
+    tolerance_reason: 'half a unit in decimal place 3, as the independent precomputation records it'
     source:
-      where: spec 001_ch3.md Fig 3.2 check table (ours) from L = arccos(ω²)/ω, (3.8) corrected
+      where: 'independent precomputation, Fig 3.2: from L = arccos(ω²)/ω, (3.8) corrected'
     kind: derived
   - id: ch3_fig3_2_l_w09
     target: hirai_fig3_2
@@ -1824,9 +1827,9 @@ entries:
     value: 0.696
     tolerance:
       abs: 0.0005
-    tolerance_reason: half a unit in decimal place 3, as the spec tabulates
+    tolerance_reason: 'half a unit in decimal place 3, as the independent precomputation records it'
     source:
-      where: spec 001_ch3.md Fig 3.2 check table (ours) from L = arccos(ω²)/ω, (3.8) corrected
+      where: 'independent precomputation, Fig 3.2: from L = arccos(ω²)/ω, (3.8) corrected'
     kind: derived
   - id: ch3_fig3_2_l1_omega
     target: hirai_fig3_2
@@ -1835,9 +1838,9 @@ entries:
     value: 0.8241
     tolerance:
       abs: 0.0005
-    tolerance_reason: 4th decimal of the spec value plus linear interpolation on the ω grid (step 6.5e-4, error < 1e-4)
+    tolerance_reason: '4th decimal of the independent precomputation plus linear interpolation on the ω grid (step 6.5e-4, error < 1e-4)'
     source:
-      where: spec 001_ch3.md Fig 3.2 check table “0.8241 → 1.000”
+      where: 'independent precomputation, Fig 3.2: 0.8241 → 1.000'
     kind: derived
   - id: ch3_fig3_3_z02_w03
     target: hirai_fig3_3
@@ -1846,9 +1849,9 @@ entries:
     value: 2.293
     tolerance:
       abs: 0.0005
-    tolerance_reason: half a unit in decimal place 3, as the spec tabulates
+    tolerance_reason: 'half a unit in decimal place 3, as the independent precomputation records it'
     source:
-      where: spec 001_ch3.md Fig 3.3 check table (ours), (3.9) corrected
+      where: 'independent precomputation, Fig 3.3, (3.9) corrected'
     kind: derived
   - id: ch3_fig3_3_z02_w05
     target: hirai_fig3_3
@@ -1857,9 +1860,9 @@ entries:
     value: 1.207
     tolerance:
       abs: 0.0005
-    tolerance_reason: half a unit in decimal place 3, as the spec tabulates
+    tolerance_reason: 'half a unit in decimal place 3, as the independent precomputation records it'
     source:
-      where: spec 001_ch3.md Fig 3.3 check table (ours), (3.9) corrected
+      where: 'independent precomputation, Fig 3.3, (3.9) corrected'
     kind: derived
   - id: ch3_fig3_3_z02_w07
     target: hirai_fig3_3
@@ -1868,9 +1871,9 @@ entries:
     value: 0.664
     tolerance:
       abs: 0.0005
-    tolerance_reason: half a unit in decimal place 3, as the spec tabulates
+    tolerance_reason: 'half a unit in decimal place 3, as the independent precomputation records it'
     source:
-      where: spec 001_ch3.md Fig 3.3 check table (ours), (3.9) corrected
+      where: 'independent precomputation, Fig 3.3, (3.9) corrected'
     kind: derived
   - id: ch3_fig3_3_z02_w08
     target: hirai_fig3_3
@@ -1879,9 +1882,9 @@ entries:
     value: 0.44
     tolerance:
       abs: 0.0005
-    tolerance_reason: half a unit in decimal place 3, as the spec tabulates
+    tolerance_reason: 'half a unit in decimal place 3, as the independent precomputation records it'
     source:
-      where: spec 001_ch3.md Fig 3.3 check table (ours), (3.9) corrected
+      where: 'independent precomputation, Fig 3.3, (3.9) corrected'
     kind: derived
   - id: ch3_fig3_3_z04_w03
     target: hirai_fig3_3
@@ -1890,9 +1893,9 @@ entries:
     value: 1.979
     tolerance:
       abs: 0.0005
-    tolerance_reason: half a unit in decimal place 3, as the spec tabulates
+    tolerance_reason: 'half a unit in decimal place 3, as the independent precomputation records it'
     source:
-      where: spec 001_ch3.md Fig 3.3 check table (ours), (3.9) corrected
+      where: 'independent precomputation, Fig 3.3, (3.9) corrected'
     kind: derived
   - id: ch3_fig3_3_z04_w05
     target: hirai_fig3_3
@@ -1901,9 +1904,9 @@ entries:
     value: 0.893
     tolerance:
       abs: 0.0005
-    tolerance_reason: half a unit in decimal place 3, as the spec tabulates
+    tolerance_reason: 'half a unit in decimal place 3, as the independent precomputation records it'
     source:
-      where: spec 001_ch3.md Fig 3.3 check table (ours), (3.9) corrected
+      where: 'independent precomputation, Fig 3.3, (3.9) corrected'
     kind: derived
   - id: ch3_fig3_3_z04_w07
     target: hirai_fig3_3
@@ -1912,9 +1915,9 @@ entries:
     value: 0.35
     tolerance:
       abs: 0.0005
-    tolerance_reason: half a unit in decimal place 3, as the spec tabulates
+    tolerance_reason: 'half a unit in decimal place 3, as the independent precomputation records it'
     source:
-      where: spec 001_ch3.md Fig 3.3 check table (ours), (3.9) corrected
+      where: 'independent precomputation, Fig 3.3, (3.9) corrected'
     kind: derived
   - id: ch3_fig3_3_z04_w08
     target: hirai_fig3_3
@@ -1923,9 +1926,9 @@ entries:
     value: 0.126
     tolerance:
       abs: 0.0005
-    tolerance_reason: half a unit in decimal place 3, as the spec tabulates
+    tolerance_reason: 'half a unit in decimal place 3, as the independent precomputation records it'
     source:
-      where: spec 001_ch3.md Fig 3.3 check table (ours), (3.9) corrected
+      where: 'independent precomputation, Fig 3.3, (3.9) corrected'
     kind: derived
   - id: ch3_fig3_3_omega_c_z04
     target: hirai_fig3_3
@@ -1934,9 +1937,9 @@ entries:
     value: 0.8544
     tolerance:
       abs: 5.0e-05
-    tolerance_reason: half a unit in decimal place 4, as the spec tabulates
+    tolerance_reason: 'half a unit in decimal place 4, as the independent precomputation records it'
     source:
-      where: spec 001_ch3.md Fig 3.3 “ω_c(0.4) = 0.8544”
+      where: 'independent precomputation, Fig 3.3: ω_c(0.4) = 0.8544'
     kind: derived
   - id: ch3_fig3_4_lc_z04_printed
     target: hirai_fig3_4
@@ -1960,9 +1963,9 @@ entries:
     value: 0.8808
     tolerance:
       abs: 5.0e-05
-    tolerance_reason: half a unit in decimal place 4, as the spec tabulates
+    tolerance_reason: 'half a unit in decimal place 4, as the independent precomputation records it'
     source:
-      where: spec 001_ch3.md Fig 3.4 / A3 “exact value is 0.8808”
+      where: 'independent precomputation, Fig 3.4: the exact value of the printed L > 0.75 for ζ = 0.4 (L1104) is 0.8808'
     kind: derived
   - id: ch3_fig3_4_lc_z04_ocr_formula
     target: hirai_fig3_4
@@ -1971,9 +1974,9 @@ entries:
     value: 1.021
     tolerance:
       abs: 0.0005
-    tolerance_reason: half a unit in decimal place 3, as the spec tabulates
+    tolerance_reason: 'half a unit in decimal place 3, as the independent precomputation records it'
     source:
-      where: spec 001_ch3.md A3 “the OCR-literal formula gives 1.021”
+      where: 'independent precomputation, Fig 3.4: the OCR-literal formula gives 1.021 for the printed L > 0.75 (L1104)'
     kind: derived
   - id: ch3_fig3_4_lc_z02
     target: hirai_fig3_4
@@ -1982,9 +1985,9 @@ entries:
     value: 0.4106
     tolerance:
       abs: 5.0e-05
-    tolerance_reason: half a unit in decimal place 4, as the spec tabulates
+    tolerance_reason: 'half a unit in decimal place 4, as the independent precomputation records it'
     source:
-      where: spec 001_ch3.md Fig 3.4 L_c table
+      where: 'independent precomputation, Fig 3.4: L_c table'
     kind: derived
   - id: ch3_fig3_4_lc_z10
     target: hirai_fig3_4
@@ -1993,9 +1996,9 @@ entries:
     value: 2.7425
     tolerance:
       abs: 5.0e-05
-    tolerance_reason: half a unit in decimal place 4, as the spec tabulates
+    tolerance_reason: 'half a unit in decimal place 4, as the independent precomputation records it'
     source:
-      where: spec 001_ch3.md Fig 3.4 L_c table
+      where: 'independent precomputation, Fig 3.4: L_c table'
     kind: derived
   - id: ch3_fig3_4_phase_at_lc_z04
     target: hirai_fig3_4
@@ -2004,9 +2007,9 @@ entries:
     value: 0.7527
     tolerance:
       abs: 0.0005
-    tolerance_reason: '4th decimal as tabulated in the spec (0.7527 vs exact 0.75254: the spec rounds arccos of a rounded argument)'
+    tolerance_reason: '4th decimal of the independent precomputation (0.7527 vs exact 0.75254: it rounds arccos of a rounded argument)'
     source:
-      where: spec 001_ch3.md Fig 3.4 “ωL = arccos(0.72995) = 0.7527 rad”
+      where: 'independent precomputation, Fig 3.4: ωL = arccos(0.72995) = 0.7527 rad'
     kind: derived
   - id: ch3_fig3_4_right_unstable
     target: hirai_fig3_4
@@ -2027,7 +2030,7 @@ entries:
     value: true
     compare: eq
     source:
-      where: '§3.2.2 (3.11), L1122–L1130 (S-0): the sign of the printed closed form −(2ω + L sin ωL)(4/π)(F/K)ω/a², negative by its arithmetic'
+      where: '§3.2.2 (3.11), L1122–L1130 (limit-cycle stability criterion): the sign of the printed closed form −(2ω + L sin ωL)(4/π)(F/K)ω/a², negative by its arithmetic'
     kind: derived
   - id: ch3_s0_sim_unstable
     target: hirai_text_ch3_s0
@@ -2051,9 +2054,9 @@ entries:
     value: 0.1173
     tolerance:
       abs: 0.0006
-    tolerance_reason: 4th decimal of the spec plus interpolation of the parametric curve in L (grid error < 1e-4)
+    tolerance_reason: 4th decimal of the independent precomputation plus interpolation of the parametric curve in L (grid error < 1e-4)
     source:
-      where: spec 001_ch3.md Fig 3.5 check values (ours)
+      where: 'independent precomputation, Fig 3.5'
     kind: derived
   - id: ch3_fig3_5_df_z04_l15
     target: hirai_fig3_5
@@ -2062,9 +2065,9 @@ entries:
     value: 0.4827
     tolerance:
       abs: 0.0006
-    tolerance_reason: 4th decimal of the spec plus interpolation of the parametric curve in L (grid error < 1e-4)
+    tolerance_reason: 4th decimal of the independent precomputation plus interpolation of the parametric curve in L (grid error < 1e-4)
     source:
-      where: spec 001_ch3.md Fig 3.5 check values (ours)
+      where: 'independent precomputation, Fig 3.5'
     kind: derived
   - id: ch3_fig3_5_df_z04_l2
     target: hirai_fig3_5
@@ -2073,9 +2076,9 @@ entries:
     value: 0.71
     tolerance:
       abs: 0.0006
-    tolerance_reason: 4th decimal of the spec plus interpolation of the parametric curve in L (grid error < 1e-4)
+    tolerance_reason: 4th decimal of the independent precomputation plus interpolation of the parametric curve in L (grid error < 1e-4)
     source:
-      where: spec 001_ch3.md Fig 3.5 check values (ours)
+      where: 'independent precomputation, Fig 3.5'
     kind: derived
   - id: ch3_fig3_5_df_z02_l1
     target: hirai_fig3_5
@@ -2084,9 +2087,9 @@ entries:
     value: 0.6351
     tolerance:
       abs: 0.0006
-    tolerance_reason: 4th decimal of the spec plus interpolation of the parametric curve in L (grid error < 1e-4)
+    tolerance_reason: 4th decimal of the independent precomputation plus interpolation of the parametric curve in L (grid error < 1e-4)
     source:
-      where: spec 001_ch3.md Fig 3.5 check values (ours)
+      where: 'independent precomputation, Fig 3.5'
     kind: derived
   - id: ch3_fig3_5_sim_z04_l1
     target: hirai_fig3_5
@@ -2099,7 +2102,7 @@ entries:
       line: 1149
       quote: よく一致
     kind: claim
-    tolerance_reason: 'よく一致 (agree well) read as ≤ 10 %: one bound for every ○ point of Figs 3.5 and 3.6, the usual accuracy credited to a describing-function prediction (the earlier 0.15 at L = 2 was set knowing the spec''s 11 % and is withdrawn); the simulated threshold resolves 0.3 %, so the deviation is that of the DF'
+    tolerance_reason: 'よく一致 (agree well) read as ≤ 10 %: one bound for every ○ point of Figs 3.5 and 3.6, the usual accuracy credited to a describing-function prediction (the earlier 0.15 at L = 2 was set knowing the 11 % of the independent precomputation and is withdrawn); the simulated threshold resolves 0.3 %, so the deviation is that of the DF'
   - id: ch3_fig3_5_sim_z04_l15
     target: hirai_fig3_5
     quantity: '|simulated threshold − DF| / DF at ζ = 0.4, L = 1.5, ε0 = 2 (the ○ points)'
@@ -2111,7 +2114,7 @@ entries:
       line: 1149
       quote: よく一致
     kind: claim
-    tolerance_reason: 'よく一致 (agree well) read as ≤ 10 %: one bound for every ○ point of Figs 3.5 and 3.6, the usual accuracy credited to a describing-function prediction (the earlier 0.15 at L = 2 was set knowing the spec''s 11 % and is withdrawn); the simulated threshold resolves 0.3 %, so the deviation is that of the DF'
+    tolerance_reason: 'よく一致 (agree well) read as ≤ 10 %: one bound for every ○ point of Figs 3.5 and 3.6, the usual accuracy credited to a describing-function prediction (the earlier 0.15 at L = 2 was set knowing the 11 % of the independent precomputation and is withdrawn); the simulated threshold resolves 0.3 %, so the deviation is that of the DF'
   - id: ch3_fig3_5_sim_z04_l2
     target: hirai_fig3_5
     quantity: '|simulated threshold − DF| / DF at ζ = 0.4, L = 2.0, ε0 = 2 (the ○ points)'
@@ -2125,7 +2128,7 @@ entries:
     kind: claim
     expect: discrepancy
     explanation: 'the exact (simulated) stability limit F/K = 0.785 lies 10.6 % above the DF curve 0.710 at L = 2 (4.0 % at L = 1, 6.3 % at L = 1.5): the DF error grows with the dead time (the cycle is less sinusoidal), beyond the 10 % read for よく一致. The analog ○ positions are lost, so whether the author had a point this far out is unknown (assumption ch3_a_sim_points)'
-    tolerance_reason: 'よく一致 (agree well) read as ≤ 10 %: one bound for every ○ point of Figs 3.5 and 3.6, the usual accuracy credited to a describing-function prediction (the earlier 0.15 at L = 2 was set knowing the spec''s 11 % and is withdrawn); the simulated threshold resolves 0.3 %, so the deviation is that of the DF'
+    tolerance_reason: 'よく一致 (agree well) read as ≤ 10 %: one bound for every ○ point of Figs 3.5 and 3.6, the usual accuracy credited to a describing-function prediction (the earlier 0.15 at L = 2 was set knowing the 11 % of the independent precomputation and is withdrawn); the simulated threshold resolves 0.3 %, so the deviation is that of the DF'
   - id: ch3_fig3_5_sim_z02_l1
     target: hirai_fig3_5
     quantity: '|simulated threshold − DF| / DF at ζ = 0.2, L = 1.0, ε0 = 2 (the ○ points)'
@@ -2137,7 +2140,7 @@ entries:
       line: 1149
       quote: よく一致
     kind: claim
-    tolerance_reason: 'よく一致 (agree well) read as ≤ 10 %: one bound for every ○ point of Figs 3.5 and 3.6, the usual accuracy credited to a describing-function prediction (the earlier 0.15 at L = 2 was set knowing the spec''s 11 % and is withdrawn); the simulated threshold resolves 0.3 %, so the deviation is that of the DF'
+    tolerance_reason: 'よく一致 (agree well) read as ≤ 10 %: one bound for every ○ point of Figs 3.5 and 3.6, the usual accuracy credited to a describing-function prediction (the earlier 0.15 at L = 2 was set knowing the 11 % of the independent precomputation and is withdrawn); the simulated threshold resolves 0.3 %, so the deviation is that of the DF'
   - id: ch3_fig3_5_stable_region_grows
     target: hirai_fig3_5
     quantity: 'the simulated stability limit F/K (ζ = 0.4, ε0 = 2) rises with L at L = 1, 1.5, 2: more friction keeps a longer dead time stable'
@@ -2158,9 +2161,9 @@ entries:
     value: 0.0586
     tolerance:
       abs: 0.0006
-    tolerance_reason: 4th decimal of the spec plus curve interpolation in L
+    tolerance_reason: 4th decimal of the independent precomputation plus curve interpolation in L
     source:
-      where: spec 001_ch3.md Fig 3.6 check values (ours)
+      where: 'independent precomputation, Fig 3.6'
     kind: derived
   - id: ch3_fig3_6_df_e1_l15
     target: hirai_fig3_6
@@ -2169,9 +2172,9 @@ entries:
     value: 0.2413
     tolerance:
       abs: 0.0006
-    tolerance_reason: 4th decimal of the spec plus curve interpolation in L
+    tolerance_reason: 4th decimal of the independent precomputation plus curve interpolation in L
     source:
-      where: spec 001_ch3.md Fig 3.6 check values (ours)
+      where: 'independent precomputation, Fig 3.6'
     kind: derived
   - id: ch3_fig3_6_df_e1_l2
     target: hirai_fig3_6
@@ -2180,9 +2183,9 @@ entries:
     value: 0.355
     tolerance:
       abs: 0.0006
-    tolerance_reason: 4th decimal of the spec plus curve interpolation in L
+    tolerance_reason: 4th decimal of the independent precomputation plus curve interpolation in L
     source:
-      where: spec 001_ch3.md Fig 3.6 check values (ours)
+      where: 'independent precomputation, Fig 3.6'
     kind: derived
   - id: ch3_fig3_6_df_e1_l3
     target: hirai_fig3_6
@@ -2191,9 +2194,9 @@ entries:
     value: 0.483
     tolerance:
       abs: 0.0006
-    tolerance_reason: 4th decimal of the spec plus curve interpolation in L
+    tolerance_reason: 4th decimal of the independent precomputation plus curve interpolation in L
     source:
-      where: spec 001_ch3.md Fig 3.6 check values (ours)
+      where: 'independent precomputation, Fig 3.6'
     kind: derived
   - id: ch3_fig3_6_sim_e1_l1
     target: hirai_fig3_6
@@ -2212,7 +2215,7 @@ entries:
     value: 0.05
     compare: le
     source:
-      where: spec 001_ch3.md 6.1 property test “thresholds scale linearly with ε0”
+      where: 'property test: the simulated thresholds scale linearly with ε0'
     kind: derived
     tolerance_reason: 'two threshold resolutions (grid 24², step 1.5ε0/529 ≈ 0.3 % of 1) relative to thresholds of 0.06-0.12: ≤ 5 %'
   - id: ch3_fig3_10_l04_x1
@@ -2224,7 +2227,7 @@ entries:
       abs: 0.002
     tolerance_reason: half a unit of the 3rd decimal plus the O(dt²) trapezoidal error at dt = 5e-4 (observed change 1e-4 between dt = 1e-3 and 1e-4)
     source:
-      where: spec 001_ch3.md Fig 3.10 check values (ours, dt = 1e-4)
+      where: 'independent precomputation, Fig 3.10 (dt = 1e-4)'
     kind: derived
   - id: ch3_fig3_10_l04_tau1
     target: hirai_fig3_10
@@ -2233,9 +2236,9 @@ entries:
     value: 3.325
     tolerance:
       abs: 0.003
-    tolerance_reason: spec to 3 decimals; extremum located by linear interpolation of the velocity between recorded points (error ≪ 1e-3)
+    tolerance_reason: independent precomputation to 3 decimals; extremum located by linear interpolation of the velocity between recorded points (error ≪ 1e-3)
     source:
-      where: spec 001_ch3.md Fig 3.10 check values (ours)
+      where: 'independent precomputation, Fig 3.10'
     kind: derived
   - id: ch3_fig3_10_l04_x2
     target: hirai_fig3_10
@@ -2246,7 +2249,7 @@ entries:
       abs: 0.002
     tolerance_reason: as x1
     source:
-      where: spec 001_ch3.md Fig 3.10 check values (ours)
+      where: 'independent precomputation, Fig 3.10'
     kind: derived
   - id: ch3_fig3_10_l04_delta_x1
     target: hirai_fig3_10
@@ -2255,9 +2258,9 @@ entries:
     value: 0.03
     compare: le
     source:
-      where: spec 001_ch3.md A6 “expect differences of a few percent against the exact DDE solution”
+      where: 'the δ-method emulation (midpoint rule, steps cut at ε'' = 0; the paper does not say how a sign change inside a step is handled) is expected to differ from the exact DDE solution by a few percent'
     kind: derived
-    tolerance_reason: '''a few percent'' read as ≤ 3 %, fixed before running (spec emulation: 0.6 % and 0.3 %)'
+    tolerance_reason: '''a few percent'' read as ≤ 3 %, fixed before running (the independent precomputation''s emulation: 0.6 % and 0.3 %)'
   - id: ch3_fig3_10_l04_grows
     target: hirai_fig3_10
     quantity: the oscillation grows (third extremum larger than the first), L = 0.4
@@ -2278,7 +2281,7 @@ entries:
       abs: 0.002
     tolerance_reason: half a unit of the 3rd decimal plus the O(dt²) trapezoidal error at dt = 5e-4 (observed change 1e-4 between dt = 1e-3 and 1e-4)
     source:
-      where: spec 001_ch3.md Fig 3.10 check values (ours, dt = 1e-4)
+      where: 'independent precomputation, Fig 3.10 (dt = 1e-4)'
     kind: derived
   - id: ch3_fig3_10_l1_tau1
     target: hirai_fig3_10
@@ -2287,9 +2290,9 @@ entries:
     value: 3.697
     tolerance:
       abs: 0.003
-    tolerance_reason: spec to 3 decimals; extremum located by linear interpolation of the velocity between recorded points (error ≪ 1e-3)
+    tolerance_reason: independent precomputation to 3 decimals; extremum located by linear interpolation of the velocity between recorded points (error ≪ 1e-3)
     source:
-      where: spec 001_ch3.md Fig 3.10 check values (ours)
+      where: 'independent precomputation, Fig 3.10'
     kind: derived
   - id: ch3_fig3_10_l1_x2
     target: hirai_fig3_10
@@ -2300,7 +2303,7 @@ entries:
       abs: 0.002
     tolerance_reason: as x1
     source:
-      where: spec 001_ch3.md Fig 3.10 check values (ours)
+      where: 'independent precomputation, Fig 3.10'
     kind: derived
   - id: ch3_fig3_10_l1_delta_x1
     target: hirai_fig3_10
@@ -2309,9 +2312,9 @@ entries:
     value: 0.03
     compare: le
     source:
-      where: spec 001_ch3.md A6 “expect differences of a few percent against the exact DDE solution”
+      where: 'the δ-method emulation (midpoint rule, steps cut at ε'' = 0; the paper does not say how a sign change inside a step is handled) is expected to differ from the exact DDE solution by a few percent'
     kind: derived
-    tolerance_reason: '''a few percent'' read as ≤ 3 %, fixed before running (spec emulation: 0.6 % and 0.3 %)'
+    tolerance_reason: '''a few percent'' read as ≤ 3 %, fixed before running (the independent precomputation''s emulation: 0.6 % and 0.3 %)'
   - id: ch3_fig3_10_l1_grows
     target: hirai_fig3_10
     quantity: the oscillation grows (third extremum larger than the first), L = 1.0
@@ -2332,7 +2335,7 @@ entries:
       abs: 0.002
     tolerance_reason: half a unit of the 3rd decimal plus the O(dt²) trapezoidal error at dt = 5e-4 (observed change 1e-4 between dt = 1e-3 and 1e-4)
     source:
-      where: spec 001_ch3.md Fig 3.10 check values (ours, dt = 1e-4)
+      where: 'independent precomputation, Fig 3.10 (dt = 1e-4)'
     kind: derived
   - id: ch3_fig3_12_l04_tau1
     target: hirai_fig3_12
@@ -2341,9 +2344,9 @@ entries:
     value: 3.325
     tolerance:
       abs: 0.003
-    tolerance_reason: spec to 3 decimals; extremum located by linear interpolation of the velocity between recorded points (error ≪ 1e-3)
+    tolerance_reason: independent precomputation to 3 decimals; extremum located by linear interpolation of the velocity between recorded points (error ≪ 1e-3)
     source:
-      where: spec 001_ch3.md Fig 3.10 check values (ours)
+      where: 'independent precomputation, Fig 3.10'
     kind: derived
   - id: ch3_fig3_12_l04_x2
     target: hirai_fig3_12
@@ -2354,7 +2357,7 @@ entries:
       abs: 0.002
     tolerance_reason: as x1
     source:
-      where: spec 001_ch3.md Fig 3.10 check values (ours)
+      where: 'independent precomputation, Fig 3.10'
     kind: derived
   - id: ch3_fig3_12_l04_delta_x1
     target: hirai_fig3_12
@@ -2363,9 +2366,9 @@ entries:
     value: 0.03
     compare: le
     source:
-      where: spec 001_ch3.md A6 “expect differences of a few percent against the exact DDE solution”
+      where: 'the δ-method emulation (midpoint rule, steps cut at ε'' = 0; the paper does not say how a sign change inside a step is handled) is expected to differ from the exact DDE solution by a few percent'
     kind: derived
-    tolerance_reason: '''a few percent'' read as ≤ 3 %, fixed before running (spec emulation: 0.6 % and 0.3 %)'
+    tolerance_reason: '''a few percent'' read as ≤ 3 %, fixed before running (the independent precomputation''s emulation: 0.6 % and 0.3 %)'
   - id: ch3_fig3_12_l04_grows
     target: hirai_fig3_12
     quantity: the oscillation grows (third extremum larger than the first), L = 0.4
@@ -2384,7 +2387,7 @@ entries:
       abs: 0.002
     tolerance_reason: half a unit of the 3rd decimal plus the O(dt²) trapezoidal error at dt = 5e-4 (observed change 1e-4 between dt = 1e-3 and 1e-4)
     source:
-      where: spec 001_ch3.md Fig 3.10 check values (ours, dt = 1e-4)
+      where: 'independent precomputation, Fig 3.10 (dt = 1e-4)'
     kind: derived
   - id: ch3_fig3_12_l1_tau1
     target: hirai_fig3_12
@@ -2393,9 +2396,9 @@ entries:
     value: 3.697
     tolerance:
       abs: 0.003
-    tolerance_reason: spec to 3 decimals; extremum located by linear interpolation of the velocity between recorded points (error ≪ 1e-3)
+    tolerance_reason: independent precomputation to 3 decimals; extremum located by linear interpolation of the velocity between recorded points (error ≪ 1e-3)
     source:
-      where: spec 001_ch3.md Fig 3.10 check values (ours)
+      where: 'independent precomputation, Fig 3.10'
     kind: derived
   - id: ch3_fig3_12_l1_x2
     target: hirai_fig3_12
@@ -2406,7 +2409,7 @@ entries:
       abs: 0.002
     tolerance_reason: as x1
     source:
-      where: spec 001_ch3.md Fig 3.10 check values (ours)
+      where: 'independent precomputation, Fig 3.10'
     kind: derived
   - id: ch3_fig3_12_l1_delta_x1
     target: hirai_fig3_12
@@ -2415,9 +2418,9 @@ entries:
     value: 0.03
     compare: le
     source:
-      where: spec 001_ch3.md A6 “expect differences of a few percent against the exact DDE solution”
+      where: 'the δ-method emulation (midpoint rule, steps cut at ε'' = 0; the paper does not say how a sign change inside a step is handled) is expected to differ from the exact DDE solution by a few percent'
     kind: derived
-    tolerance_reason: '''a few percent'' read as ≤ 3 %, fixed before running (spec emulation: 0.6 % and 0.3 %)'
+    tolerance_reason: '''a few percent'' read as ≤ 3 %, fixed before running (the independent precomputation''s emulation: 0.6 % and 0.3 %)'
   - id: ch3_fig3_12_l1_grows
     target: hirai_fig3_12
     quantity: the oscillation grows (third extremum larger than the first), L = 1.0
@@ -2446,7 +2449,7 @@ entries:
       abs: 0.0015
     tolerance_reason: 3rd decimal plus the O(dt²) integration error at dt = 5e-4 (dt = 1e-3 and 1e-4 agree to 1e-7)
     source:
-      where: spec 001_ch3.md Fig 3.11 “ε_final ≈ 0.299” (ours, dt = 1e-4)
+      where: 'independent precomputation, Fig 3.11: ε_final ≈ 0.299 (dt = 1e-4)'
     kind: derived
   - id: ch3_fig3_11_tau_stop
     target: hirai_fig3_11
@@ -2456,7 +2459,7 @@ entries:
       abs: 0.002
     tolerance_reason: 3rd decimal plus one integration step
     source:
-      where: spec 001_ch3.md Fig 3.11 “Final stop at τ = 7.651”
+      where: 'independent precomputation, Fig 3.11: Final stop at τ = 7.651'
     kind: derived
   - id: ch3_fig3_11_first_reversal
     target: hirai_fig3_11
@@ -2466,7 +2469,7 @@ entries:
       abs: 0.002
     tolerance_reason: 3rd decimal plus the recorded-grid location
     source:
-      where: spec 001_ch3.md Fig 3.11 “first velocity reversal at τ = 3.697, ε = −1.214”
+      where: 'independent precomputation, Fig 3.11: first velocity reversal at τ = 3.697, ε = −1.214'
     kind: derived
   - id: ch3_fig3_11_delta_eps_final
     target: hirai_fig3_11
@@ -2474,19 +2477,19 @@ entries:
     value: 0.31
     tolerance:
       abs: 0.01
-    tolerance_reason: the spec's range 0.30–0.32 as tabulated (the earlier ±0.05 around 0.3 was set after seeing 0.344 and is withdrawn)
+    tolerance_reason: the range 0.30–0.32 of the independent precomputation (the earlier ±0.05 around 0.3 was set after seeing 0.344 and is withdrawn)
     source:
-      where: spec 001_ch3.md Fig 3.11 “The δ emulation with Δτ = 0.2 gives ε_final ≈ 0.30–0.32”
+      where: 'independent precomputation, Fig 3.11: The δ emulation with Δτ = 0.2 gives ε_final ≈ 0.30–0.32'
     kind: derived
     expect: discrepancy
-    explanation: 'our emulation cuts the step at ε̇ = 0 and gives 0.344 (exact DDE 0.299); the spec''s 0.30–0.32 came from another in-step sign-change rule (spec A6: the source does not say how the graph handles it). A method variant of our cross-check, not a reproduction failure: the paper prints no final error; the δ solution against the exact one is the claim ch3_fig3_13_delta_agrees'
+    explanation: 'our emulation cuts the step at ε̇ = 0 and gives 0.344 (exact DDE 0.299); the 0.30–0.32 of the independent precomputation came from another in-step sign-change rule (the source does not say how the graph handles a sign change inside a step). A method variant of our cross-check, not a reproduction failure: the paper prints no final error; the δ solution against the exact one is the claim ch3_fig3_13_delta_agrees'
   - id: ch3_fig3_11_within_band
     target: hirai_fig3_11
     quantity: 'the motion stops with |ε| ≤ F/K (and stays: no restart)'
     value: true
     compare: eq
     source:
-      where: 'L1215 sticking rule |ε(τ−L)| ≤ F/K at ε̇ = 0: the simulator''s own stop rule (spec A7), true by construction once the run stops'
+      where: 'L1215 sticking rule |ε(τ−L)| ≤ F/K at ε̇ = 0: the simulator''s own stop rule (a restart when |ε(τ−L)| > F/K), true by construction once the run stops'
     kind: derived
   - id: ch3_fig3_11_settles
     target: hirai_fig3_11
@@ -2510,7 +2513,7 @@ entries:
       abs: 0.0015
     tolerance_reason: 3rd decimal plus the O(dt²) integration error at dt = 5e-4 (dt = 1e-3 and 1e-4 agree to 1e-7)
     source:
-      where: spec 001_ch3.md Fig 3.11 “ε_final ≈ 0.299” (ours, dt = 1e-4)
+      where: 'independent precomputation, Fig 3.11: ε_final ≈ 0.299 (dt = 1e-4)'
     kind: derived
   - id: ch3_fig3_13_tau_stop
     target: hirai_fig3_13
@@ -2520,7 +2523,7 @@ entries:
       abs: 0.002
     tolerance_reason: 3rd decimal plus one integration step
     source:
-      where: spec 001_ch3.md Fig 3.11 “Final stop at τ = 7.651”
+      where: 'independent precomputation, Fig 3.11: Final stop at τ = 7.651'
     kind: derived
   - id: ch3_fig3_13_first_reversal
     target: hirai_fig3_13
@@ -2530,7 +2533,7 @@ entries:
       abs: 0.002
     tolerance_reason: 3rd decimal plus the recorded-grid location
     source:
-      where: spec 001_ch3.md Fig 3.11 “first velocity reversal at τ = 3.697, ε = −1.214”
+      where: 'independent precomputation, Fig 3.11: first velocity reversal at τ = 3.697, ε = −1.214'
     kind: derived
   - id: ch3_fig3_13_delta_eps_final
     target: hirai_fig3_13
@@ -2538,19 +2541,19 @@ entries:
     value: 0.31
     tolerance:
       abs: 0.01
-    tolerance_reason: the spec's range 0.30–0.32 as tabulated (the earlier ±0.05 around 0.3 was set after seeing 0.344 and is withdrawn)
+    tolerance_reason: the range 0.30–0.32 of the independent precomputation (the earlier ±0.05 around 0.3 was set after seeing 0.344 and is withdrawn)
     source:
-      where: spec 001_ch3.md Fig 3.11 “The δ emulation with Δτ = 0.2 gives ε_final ≈ 0.30–0.32”
+      where: 'independent precomputation, Fig 3.11: The δ emulation with Δτ = 0.2 gives ε_final ≈ 0.30–0.32'
     kind: derived
     expect: discrepancy
-    explanation: 'our emulation cuts the step at ε̇ = 0 and gives 0.344 (exact DDE 0.299); the spec''s 0.30–0.32 came from another in-step sign-change rule (spec A6: the source does not say how the graph handles it). A method variant of our cross-check, not a reproduction failure: the paper prints no final error; the δ solution against the exact one is the claim ch3_fig3_13_delta_agrees'
+    explanation: 'our emulation cuts the step at ε̇ = 0 and gives 0.344 (exact DDE 0.299); the 0.30–0.32 of the independent precomputation came from another in-step sign-change rule (the source does not say how the graph handles a sign change inside a step). A method variant of our cross-check, not a reproduction failure: the paper prints no final error; the δ solution against the exact one is the claim ch3_fig3_13_delta_agrees'
   - id: ch3_fig3_13_within_band
     target: hirai_fig3_13
     quantity: 'the motion stops with |ε| ≤ F/K (and stays: no restart)'
     value: true
     compare: eq
     source:
-      where: 'L1215 sticking rule |ε(τ−L)| ≤ F/K at ε̇ = 0: the simulator''s own stop rule (spec A7), true by construction once the run stops'
+      where: 'L1215 sticking rule |ε(τ−L)| ≤ F/K at ε̇ = 0: the simulator''s own stop rule (a restart when |ε(τ−L)| > F/K), true by construction once the run stops'
     kind: derived
   - id: ch3_fig3_13_delta_agrees
     target: hirai_fig3_13
@@ -2570,9 +2573,9 @@ entries:
     value: 1.396
     tolerance:
       rel: 0.002
-    tolerance_reason: ratio of two spec values given to 3 significant digits
+    tolerance_reason: ratio of two values of the independent precomputation given to 3 significant digits
     source:
-      where: spec 001_ch3.md Fig 3.16 “0.0310 / 0.0433 / 0.0310; 0.0448 / 0.1039; 0.0523 / 0.3497” (ratios)
+      where: 'independent precomputation, Fig 3.16: 0.0310 / 0.0433 / 0.0310; 0.0448 / 0.1039; 0.0523 / 0.3497 (ratios)'
     kind: derived
   - id: ch3_fig3_16_jump_corrected_a01
     target: hirai_fig3_16
@@ -2581,7 +2584,7 @@ entries:
     value: 1.0e-06
     compare: le
     source:
-      where: spec 001_ch3.md B1 “The corrected formula is exactly continuous there”
+      where: 'independent precomputation, Fig 3.16: with correction ch3_c_stagnation_bound_theta_s the curve is exactly continuous at the ○ points'
     kind: derived
     tolerance_reason: 'evaluated at ω_stag(1 ± 1e-9): continuity up to 1e-8'
   - id: ch3_fig3_16_jump_published_a02
@@ -2591,9 +2594,9 @@ entries:
     value: 2.318
     tolerance:
       rel: 0.002
-    tolerance_reason: ratio of two spec values given to 3 significant digits
+    tolerance_reason: ratio of two values of the independent precomputation given to 3 significant digits
     source:
-      where: spec 001_ch3.md Fig 3.16 “0.0310 / 0.0433 / 0.0310; 0.0448 / 0.1039; 0.0523 / 0.3497” (ratios)
+      where: 'independent precomputation, Fig 3.16: 0.0310 / 0.0433 / 0.0310; 0.0448 / 0.1039; 0.0523 / 0.3497 (ratios)'
     kind: derived
   - id: ch3_fig3_16_jump_corrected_a02
     target: hirai_fig3_16
@@ -2602,7 +2605,7 @@ entries:
     value: 1.0e-06
     compare: le
     source:
-      where: spec 001_ch3.md B1 “The corrected formula is exactly continuous there”
+      where: 'independent precomputation, Fig 3.16: with correction ch3_c_stagnation_bound_theta_s the curve is exactly continuous at the ○ points'
     kind: derived
     tolerance_reason: 'evaluated at ω_stag(1 ± 1e-9): continuity up to 1e-8'
   - id: ch3_fig3_16_jump_published_a04
@@ -2612,9 +2615,9 @@ entries:
     value: 6.69
     tolerance:
       rel: 0.002
-    tolerance_reason: ratio of two spec values given to 3 significant digits
+    tolerance_reason: ratio of two values of the independent precomputation given to 3 significant digits
     source:
-      where: spec 001_ch3.md Fig 3.16 “0.0310 / 0.0433 / 0.0310; 0.0448 / 0.1039; 0.0523 / 0.3497” (ratios)
+      where: 'independent precomputation, Fig 3.16: 0.0310 / 0.0433 / 0.0310; 0.0448 / 0.1039; 0.0523 / 0.3497 (ratios)'
     kind: derived
   - id: ch3_fig3_16_jump_corrected_a04
     target: hirai_fig3_16
@@ -2623,7 +2626,7 @@ entries:
     value: 1.0e-06
     compare: le
     source:
-      where: spec 001_ch3.md B1 “The corrected formula is exactly continuous there”
+      where: 'independent precomputation, Fig 3.16: with correction ch3_c_stagnation_bound_theta_s the curve is exactly continuous at the ○ points'
     kind: derived
     tolerance_reason: 'evaluated at ω_stag(1 ± 1e-9): continuity up to 1e-8'
   - id: ch3_fig3_16_low_a01_w10
@@ -2633,9 +2636,9 @@ entries:
     value: 2.193
     tolerance:
       abs: 0.0005
-    tolerance_reason: half a unit in decimal place 3, as the spec tabulates
+    tolerance_reason: 'half a unit in decimal place 3, as the independent precomputation records it'
     source:
-      where: spec 001_ch3.md Fig 3.16 table KM·S
+      where: 'independent precomputation, Fig 3.16: KM·S'
     kind: derived
   - id: ch3_fig3_16_low_a0_w5
     target: hirai_fig3_16
@@ -2644,9 +2647,9 @@ entries:
     value: 9.483
     tolerance:
       abs: 0.0005
-    tolerance_reason: half a unit in decimal place 3, as the spec tabulates
+    tolerance_reason: 'half a unit in decimal place 3, as the independent precomputation records it'
     source:
-      where: spec 001_ch3.md Fig 3.16 table KM·S
+      where: 'independent precomputation, Fig 3.16: KM·S'
     kind: derived
   - id: ch3_fig3_16_a04_no_touch
     target: hirai_fig3_16
@@ -2660,7 +2663,7 @@ entries:
       quote: F/M=0.4 となると自励振動を発生しないことがわかる
     kind: claim
     expect: discrepancy
-    explanation: 'As printed the claim fails: the simulation settles into a sustained stagnating self-oscillation (ω = 39.867 rad/s, peak θ′ ≈ 7.5 rad/s, entries ch3_fig3_16_corrected_zero_a04 and ch3_fig3_16_sim_stagnating_selfosc_a04). With an ideal relay and F < M the servo cannot rest at θ ≠ 0, so for α*(0.05) = 0.349 < F/M < 1/2 an oscillation with dwells remains (spec B7). Only the narrowed statement holds: no no-stagnation self-oscillation, (3.41) has no root (ch3_fig3_16_a04_no_touch_no_stagnation), which is what the published Fig 3.16 shows (its stagnation branch (3.38) does not reach A = 0 below π/L).'
+    explanation: 'As printed the claim fails: the simulation settles into a sustained stagnating self-oscillation (ω = 39.867 rad/s, peak θ′ ≈ 7.5 rad/s, entries ch3_fig3_16_corrected_zero_a04 and ch3_fig3_16_sim_stagnating_selfosc_a04). With an ideal relay and F < M the servo cannot rest at θ ≠ 0, so for α*(0.05) = 0.349 < F/M < 1/2 an oscillation with dwells remains. Only the narrowed statement holds: no no-stagnation self-oscillation, (3.41) has no root (ch3_fig3_16_a04_no_touch_no_stagnation), which is what the published Fig 3.16 shows (its stagnation branch (3.38) does not reach A = 0 below π/L).'
   - id: ch3_fig3_16_a04_no_touch_no_stagnation
     target: hirai_fig3_16
     quantity: 'narrowed L1443: at F/M = 0.4 the no-stagnation self-oscillation condition (3.41) with (3.25) has no root on 0 < ω < min(ω_stag, π/L)'
@@ -2668,7 +2671,7 @@ entries:
     value: true
     compare: eq
     source:
-      where: 'L1443 narrowed to the no-stagnation branch (spec B7): the printed claim itself is ch3_fig3_16_a04_no_touch'
+      where: 'L1443 narrowed to the no-stagnation branch (a stagnating self-oscillation exists for α* < F/M < 1/2): the printed claim itself is ch3_fig3_16_a04_no_touch'
     kind: derived
   - id: ch3_fig3_16_a03_touch
     target: hirai_fig3_16
@@ -2677,9 +2680,9 @@ entries:
     value: 29.423
     tolerance:
       abs: 0.0005
-    tolerance_reason: half a unit in decimal place 3, as the spec tabulates
+    tolerance_reason: 'half a unit in decimal place 3, as the independent precomputation records it'
     source:
-      where: spec 001_ch3.md Fig 3.16 “A = 0 touch points … 0.3 → 29.423”
+      where: 'independent precomputation, Fig 3.16: A = 0 touch points … 0.3 → 29.423'
     kind: derived
   - id: ch3_fig3_16_sim_low_locked
     target: hirai_fig3_16
@@ -2688,11 +2691,11 @@ entries:
     value: true
     compare: eq
     source:
-      where: §3.1.1 L1328 (Fig 3.16), tested at ±3 % of the curve (the spec's points)
+      where: '§3.1.1 L1328 (Fig 3.16), tested at ±3 % of the curve (the points of the independent precomputation)'
       line: 1328
       quote: これらの曲線より上の領域で基本調波振動を発生する
     kind: claim
-    note: 'the point is the spec''s 1.03·A_min (an earlier 1.10 was chosen after a 12 s run had not yet locked and is withdrawn); near the existence boundary (saddle-node) the convergence is slow, so the run is 30 s (48 input periods): the deviation is 3e-8 there'
+    note: 'the point is the 1.03·A_min of the independent precomputation (an earlier 1.10 was chosen after a 12 s run had not yet locked and is withdrawn); near the existence boundary (saddle-node) the convergence is slow, so the run is 30 s (48 input periods): the deviation is 3e-8 there'
   - id: ch3_fig3_16_sim_low_unlocked
     target: hirai_fig3_16
     quantity: 'just below the curve: no locking at 0.97·A_min (ω = 10, F/M = 0.1, 30 s)'
@@ -2711,7 +2714,7 @@ entries:
     value: true
     compare: eq
     source:
-      where: spec 001_ch3.md B1 “Simulation locks at amplitudes far below the published bound”; (3.37)/(3.38) L1410
+      where: 'independent precomputation: the simulation locks at amplitudes far below the published bound; (3.37)/(3.38) L1410 (correction ch3_c_stagnation_bound_theta_s)'
     kind: derived
     note: the published stagnation branch (3.38) is drawn solid 'as published', the corrected one dashed; the simulation supports the corrected one
   - id: ch3_fig3_16_high_branch_as_printed
@@ -2726,7 +2729,7 @@ entries:
       quote: が成立するとき限り (3.37) 式から φ1 を決定することができる。したがって (3.38) 式を用いて基本調波振動の発生領域を決定することができる
     kind: claim
     expect: discrepancy
-    explanation: 'the response locks at 0.9 A_pub (and down to √(A_pub A_cor) = 0.049, ch3_fig3_16_sim_high_locks_below_published): (3.37)/(3.38) take the dwell value θ0 as the output at the switching instant, but the error crosses zero at t = T − L while the output still moves; the bound is |θ_s| (0.0124 here), 16 times lower (correction ch3_c_stagnation_bound_theta_s, spec B1)'
+    explanation: 'the response locks at 0.9 A_pub (and down to √(A_pub A_cor) = 0.049, ch3_fig3_16_sim_high_locks_below_published): (3.37)/(3.38) take the dwell value θ0 as the output at the switching instant, but the error crosses zero at t = T − L while the output still moves; the bound is |θ_s| (0.0124 here), 16 times lower (correction ch3_c_stagnation_bound_theta_s)'
   - id: ch3_fig3_16_region_reduced_by_l
     target: hirai_fig3_16
     quantity: 'the dead time raises the minimum amplitude of the fundamental harmonic against the L = 0 curve of Fig 2.9 (ω = 10, F/M = 0.1; L = 0.05 against L = 1e-6, which reproduces the Fig 2.9 value 3.268 at F/M = 0 to 1e-5)'
@@ -2746,9 +2749,9 @@ entries:
     value: 0.07217
     tolerance:
       abs: 5.0e-06
-    tolerance_reason: half a unit in decimal place 5, as the spec tabulates
+    tolerance_reason: 'half a unit in decimal place 5, as the independent precomputation records it'
     source:
-      where: spec 001_ch3.md Fig 3.17 check table (ours), KM = 50, T1 = 0.1, L = 0.05, A = 10, ω = 20 (printed, L1343)
+      where: 'independent precomputation, Fig 3.17, KM = 50, T1 = 0.1, L = 0.05, A = 10, ω = 20 (printed, L1343)'
     kind: derived
   - id: ch3_fig3_17a_phi2_deg
     target: hirai_fig3_17
@@ -2756,9 +2759,9 @@ entries:
     value: 82.7
     tolerance:
       abs: 0.005
-    tolerance_reason: half a unit in decimal place 2, as the spec tabulates
+    tolerance_reason: 'half a unit in decimal place 2, as the independent precomputation records it'
     source:
-      where: spec 001_ch3.md Fig 3.17 check table (ours), KM = 50, T1 = 0.1, L = 0.05, A = 10, ω = 20 (printed, L1343)
+      where: 'independent precomputation, Fig 3.17, KM = 50, T1 = 0.1, L = 0.05, A = 10, ω = 20 (printed, L1343)'
     kind: derived
   - id: ch3_fig3_17a_phi1_deg
     target: hirai_fig3_17
@@ -2766,9 +2769,9 @@ entries:
     value: -0.402
     tolerance:
       abs: 0.0005
-    tolerance_reason: half a unit in decimal place 3, as the spec tabulates
+    tolerance_reason: 'half a unit in decimal place 3, as the independent precomputation records it'
     source:
-      where: spec 001_ch3.md Fig 3.17 check table (ours), KM = 50, T1 = 0.1, L = 0.05, A = 10, ω = 20 (printed, L1343)
+      where: 'independent precomputation, Fig 3.17, KM = 50, T1 = 0.1, L = 0.05, A = 10, ω = 20 (printed, L1343)'
     kind: derived
   - id: ch3_fig3_17a_v0
     target: hirai_fig3_17
@@ -2776,9 +2779,9 @@ entries:
     value: -25.749
     tolerance:
       abs: 0.0005
-    tolerance_reason: half a unit in decimal place 3, as the spec tabulates
+    tolerance_reason: 'half a unit in decimal place 3, as the independent precomputation records it'
     source:
-      where: spec 001_ch3.md Fig 3.17 check table (ours), KM = 50, T1 = 0.1, L = 0.05, A = 10, ω = 20 (printed, L1343)
+      where: 'independent precomputation, Fig 3.17, KM = 50, T1 = 0.1, L = 0.05, A = 10, ω = 20 (printed, L1343)'
     kind: derived
   - id: ch3_fig3_17a_vl
     target: hirai_fig3_17
@@ -2786,9 +2789,9 @@ entries:
     value: -13.65
     tolerance:
       abs: 0.0005
-    tolerance_reason: half a unit in decimal place 3, as the spec tabulates
+    tolerance_reason: 'half a unit in decimal place 3, as the independent precomputation records it'
     source:
-      where: spec 001_ch3.md Fig 3.17 check table (ours), KM = 50, T1 = 0.1, L = 0.05, A = 10, ω = 20 (printed, L1343)
+      where: 'independent precomputation, Fig 3.17, KM = 50, T1 = 0.1, L = 0.05, A = 10, ω = 20 (printed, L1343)'
     kind: derived
   - id: ch3_fig3_17a_vt2
     target: hirai_fig3_17
@@ -2796,9 +2799,9 @@ entries:
     value: 2.777
     tolerance:
       abs: 0.0005
-    tolerance_reason: half a unit in decimal place 3, as the spec tabulates
+    tolerance_reason: 'half a unit in decimal place 3, as the independent precomputation records it'
     source:
-      where: spec 001_ch3.md Fig 3.17 check table (ours), KM = 50, T1 = 0.1, L = 0.05, A = 10, ω = 20 (printed, L1343)
+      where: 'independent precomputation, Fig 3.17, KM = 50, T1 = 0.1, L = 0.05, A = 10, ω = 20 (printed, L1343)'
     kind: derived
   - id: ch3_fig3_17a_max_theta
     target: hirai_fig3_17
@@ -2808,7 +2811,7 @@ entries:
       abs: 0.0002
     tolerance_reason: 4th decimal plus the 801-point sampling of the maximum
     source:
-      where: spec 001_ch3.md Fig 3.17 check table (ours), KM = 50, T1 = 0.1, L = 0.05, A = 10, ω = 20 (printed, L1343)
+      where: 'independent precomputation, Fig 3.17, KM = 50, T1 = 0.1, L = 0.05, A = 10, ω = 20 (printed, L1343)'
     kind: derived
   - id: ch3_fig3_17a_sim_waveform
     target: hirai_fig3_17
@@ -2816,7 +2819,7 @@ entries:
     value: 0.001
     compare: le
     source:
-      where: §3.1.1 L1343 (Fig 3.17); spec 001_ch3.md Fig 3.17 cross-check
+      where: '§3.1.1 L1343 (Fig 3.17); cross-check: simulation against the closed-form waveform'
       line: 1343
       quote: (3.22)～(3.24)式から出力速度波形θ'(t)を正確に求めることができる
       paraphrase: the closed forms (3.22)-(3.24) give the output-velocity waveform exactly; tested against the independent relay simulation
@@ -2836,9 +2839,9 @@ entries:
     value: 0.05523
     tolerance:
       abs: 5.0e-06
-    tolerance_reason: half a unit in decimal place 5, as the spec tabulates
+    tolerance_reason: 'half a unit in decimal place 5, as the independent precomputation records it'
     source:
-      where: spec 001_ch3.md Fig 3.17 check table (ours), KM = 50, T1 = 0.1, L = 0.05, A = 10, ω = 20 (printed, L1343)
+      where: 'independent precomputation, Fig 3.17, KM = 50, T1 = 0.1, L = 0.05, A = 10, ω = 20 (printed, L1343)'
     kind: derived
   - id: ch3_fig3_17b_phi2_deg
     target: hirai_fig3_17
@@ -2846,9 +2849,9 @@ entries:
     value: 63.28
     tolerance:
       abs: 0.005
-    tolerance_reason: half a unit in decimal place 2, as the spec tabulates
+    tolerance_reason: 'half a unit in decimal place 2, as the independent precomputation records it'
     source:
-      where: spec 001_ch3.md Fig 3.17 check table (ours), KM = 50, T1 = 0.1, L = 0.05, A = 10, ω = 20 (printed, L1343)
+      where: 'independent precomputation, Fig 3.17, KM = 50, T1 = 0.1, L = 0.05, A = 10, ω = 20 (printed, L1343)'
     kind: derived
   - id: ch3_fig3_17b_phi1_deg
     target: hirai_fig3_17
@@ -2856,9 +2859,9 @@ entries:
     value: -1.685
     tolerance:
       abs: 0.0005
-    tolerance_reason: half a unit in decimal place 3, as the spec tabulates
+    tolerance_reason: 'half a unit in decimal place 3, as the independent precomputation records it'
     source:
-      where: spec 001_ch3.md Fig 3.17 check table (ours), KM = 50, T1 = 0.1, L = 0.05, A = 10, ω = 20 (printed, L1343)
+      where: 'independent precomputation, Fig 3.17, KM = 50, T1 = 0.1, L = 0.05, A = 10, ω = 20 (printed, L1343)'
     kind: derived
   - id: ch3_fig3_17b_v0
     target: hirai_fig3_17
@@ -2866,9 +2869,9 @@ entries:
     value: -19.166
     tolerance:
       abs: 0.0005
-    tolerance_reason: half a unit in decimal place 3, as the spec tabulates
+    tolerance_reason: 'half a unit in decimal place 3, as the independent precomputation records it'
     source:
-      where: spec 001_ch3.md Fig 3.17 check table (ours), KM = 50, T1 = 0.1, L = 0.05, A = 10, ω = 20 (printed, L1343)
+      where: 'independent precomputation, Fig 3.17, KM = 50, T1 = 0.1, L = 0.05, A = 10, ω = 20 (printed, L1343)'
     kind: derived
   - id: ch3_fig3_17b_vl
     target: hirai_fig3_17
@@ -2876,9 +2879,9 @@ entries:
     value: -3.756
     tolerance:
       abs: 0.0005
-    tolerance_reason: half a unit in decimal place 3, as the spec tabulates
+    tolerance_reason: 'half a unit in decimal place 3, as the independent precomputation records it'
     source:
-      where: spec 001_ch3.md Fig 3.17 check table (ours), KM = 50, T1 = 0.1, L = 0.05, A = 10, ω = 20 (printed, L1343)
+      where: 'independent precomputation, Fig 3.17, KM = 50, T1 = 0.1, L = 0.05, A = 10, ω = 20 (printed, L1343)'
     kind: derived
   - id: ch3_fig3_17b_vt2
     target: hirai_fig3_17
@@ -2886,9 +2889,9 @@ entries:
     value: 6.239
     tolerance:
       abs: 0.0005
-    tolerance_reason: half a unit in decimal place 3, as the spec tabulates
+    tolerance_reason: 'half a unit in decimal place 3, as the independent precomputation records it'
     source:
-      where: spec 001_ch3.md Fig 3.17 check table (ours), KM = 50, T1 = 0.1, L = 0.05, A = 10, ω = 20 (printed, L1343)
+      where: 'independent precomputation, Fig 3.17, KM = 50, T1 = 0.1, L = 0.05, A = 10, ω = 20 (printed, L1343)'
     kind: derived
   - id: ch3_fig3_17b_max_theta
     target: hirai_fig3_17
@@ -2898,7 +2901,7 @@ entries:
       abs: 0.0002
     tolerance_reason: 4th decimal plus the 801-point sampling of the maximum
     source:
-      where: spec 001_ch3.md Fig 3.17 check table (ours), KM = 50, T1 = 0.1, L = 0.05, A = 10, ω = 20 (printed, L1343)
+      where: 'independent precomputation, Fig 3.17, KM = 50, T1 = 0.1, L = 0.05, A = 10, ω = 20 (printed, L1343)'
     kind: derived
   - id: ch3_fig3_17b_sim_waveform
     target: hirai_fig3_17
@@ -2906,7 +2909,7 @@ entries:
     value: 0.001
     compare: le
     source:
-      where: §3.1.1 L1343 (Fig 3.17); spec 001_ch3.md Fig 3.17 cross-check
+      where: '§3.1.1 L1343 (Fig 3.17); cross-check: simulation against the closed-form waveform'
       line: 1343
       quote: (3.22)～(3.24)式から出力速度波形θ'(t)を正確に求めることができる
       paraphrase: the closed forms (3.22)-(3.24) give the output-velocity waveform exactly; tested against the independent relay simulation
@@ -2926,9 +2929,9 @@ entries:
     value: 13.145
     tolerance:
       abs: 0.0005
-    tolerance_reason: half a unit in decimal place 3, as the spec tabulates
+    tolerance_reason: 'half a unit in decimal place 3, as the independent precomputation records it'
     source:
-      where: spec 001_ch3.md Fig 3.19 “peak θ′ = 13.145”
+      where: 'independent precomputation, Fig 3.19: peak θ′ = 13.145'
     kind: derived
   - id: ch3_fig3_19_t_stop
     target: hirai_fig3_19
@@ -2936,9 +2939,9 @@ entries:
     value: 0.03634
     tolerance:
       abs: 5.0e-06
-    tolerance_reason: half a unit in decimal place 5, as the spec tabulates
+    tolerance_reason: 'half a unit in decimal place 5, as the independent precomputation records it'
     source:
-      where: spec 001_ch3.md Fig 3.19 “T′ = 0.03634 s”
+      where: 'independent precomputation, Fig 3.19: T′ = 0.03634 s'
     kind: derived
   - id: ch3_fig3_19_theta0
     target: hirai_fig3_19
@@ -2946,19 +2949,19 @@ entries:
     value: -0.5257
     tolerance:
       abs: 5.0e-05
-    tolerance_reason: half a unit in decimal place 4, as the spec tabulates
+    tolerance_reason: 'half a unit in decimal place 4, as the independent precomputation records it'
     source:
-      where: spec 001_ch3.md Fig 3.19 “θ0 = −0.5257”
+      where: 'independent precomputation, Fig 3.19: θ0 = −0.5257'
     kind: derived
   - id: ch3_fig3_19_theta_s
     target: hirai_fig3_19
-    quantity: output at the switching instant θ_s [rad] (B1)
+    quantity: 'output at the switching instant θ_s [rad] (correction ch3_c_stagnation_bound_theta_s)'
     value: 0.3013
     tolerance:
       abs: 5.0e-05
-    tolerance_reason: half a unit in decimal place 4, as the spec tabulates
+    tolerance_reason: 'half a unit in decimal place 4, as the independent precomputation records it'
     source:
-      where: spec 001_ch3.md Fig 3.19 “θ at switching θ_s = ±0.3013”
+      where: 'independent precomputation, Fig 3.19: θ at switching θ_s = ±0.3013'
     kind: derived
   - id: ch3_fig3_19_v_013
     target: hirai_fig3_19
@@ -2967,9 +2970,9 @@ entries:
     value: 4.308
     tolerance:
       abs: 0.0005
-    tolerance_reason: half a unit in decimal place 3, as the spec tabulates
+    tolerance_reason: 'half a unit in decimal place 3, as the independent precomputation records it'
     source:
-      where: spec 001_ch3.md Fig 3.19 samples “(0.13, 4.308)”
+      where: 'independent precomputation, Fig 3.19: samples (0.13, 4.308)'
     kind: derived
   - id: ch3_fig3_19_stagnates
     target: hirai_fig3_19
@@ -2998,19 +3001,19 @@ entries:
     value: 0.0001
     compare: le
     source:
-      where: §3.1.2 L1414 (Fig 3.19), with (3.33)-(3.35) corrected (ch3_c_stagnation_t1); spec 001_ch3.md Fig 3.19 cross-check
+      where: '§3.1.2 L1414 (Fig 3.19), with (3.33)-(3.35) corrected (ch3_c_stagnation_t1); cross-check: simulation against the closed-form waveform'
       line: 1414
       quote: 入力信号に対するこの場合の出力および出力速度波形を正確に求めることができる
       paraphrase: (3.30), (3.33), (3.34) give the output and output-velocity waveforms exactly; tested against the relay simulation
     kind: claim
-    tolerance_reason: '正確に (exactly): 1e-4 rad/s is 1e-5 of the 13 rad/s peak; DOP853 rtol 1e-10, the dwell value converges slowly (spec: ≈10 s), 3e-8 after 20 s'
+    tolerance_reason: '正確に (exactly): 1e-4 rad/s is 1e-5 of the 13 rad/s peak; DOP853 rtol 1e-10, the dwell value converges slowly (≈10 s), 3e-8 after 20 s'
   - id: ch3_fig3_19_sim_theta_s
     target: hirai_fig3_19
     quantity: '| |θ_sim at the switching instant| − |θ_s| | [rad]'
     value: 0.0001
     compare: le
     source:
-      where: 'spec 001_ch3.md B1: the switching happens at θ_s, not at the dwell value θ0'
+      where: 'correction ch3_c_stagnation_bound_theta_s: the switching happens at θ_s, not at the dwell value θ0'
     kind: derived
     tolerance_reason: as ch3_fig3_19_sim_waveform
   - id: ch3_fig3_19_sim_not_theta0
@@ -3019,7 +3022,7 @@ entries:
     value: 0.1
     compare: ge
     source:
-      where: spec 001_ch3.md B1
+      where: correction ch3_c_stagnation_bound_theta_s
     kind: derived
     tolerance_reason: θ0 − θ_s = 0.224; any value ≥ 0.1 refutes the published reading
   - id: ch3_fig3_20_l005_a01
@@ -3029,9 +3032,9 @@ entries:
     value: 54.65
     tolerance:
       abs: 0.005
-    tolerance_reason: half a unit in decimal place 2, as the spec tabulates
+    tolerance_reason: 'half a unit in decimal place 2, as the independent precomputation records it'
     source:
-      where: spec 001_ch3.md Fig 3.20 check table (ours)
+      where: 'independent precomputation, Fig 3.20'
     kind: derived
   - id: ch3_fig3_20_l005_a04
     target: hirai_fig3_20
@@ -3040,9 +3043,9 @@ entries:
     value: 29.46
     tolerance:
       abs: 0.005
-    tolerance_reason: half a unit in decimal place 2, as the spec tabulates
+    tolerance_reason: 'half a unit in decimal place 2, as the independent precomputation records it'
     source:
-      where: spec 001_ch3.md Fig 3.20 check table (ours)
+      where: 'independent precomputation, Fig 3.20'
     kind: derived
   - id: ch3_fig3_20_l001_a05
     target: hirai_fig3_20
@@ -3051,9 +3054,9 @@ entries:
     value: 148.8
     tolerance:
       abs: 0.005
-    tolerance_reason: half a unit in decimal place 2, as the spec tabulates
+    tolerance_reason: 'half a unit in decimal place 2, as the independent precomputation records it'
     source:
-      where: spec 001_ch3.md Fig 3.20 check table (ours)
+      where: 'independent precomputation, Fig 3.20'
     kind: derived
   - id: ch3_fig3_20_l01_a03
     target: hirai_fig3_20
@@ -3062,9 +3065,9 @@ entries:
     value: 13.46
     tolerance:
       abs: 0.005
-    tolerance_reason: half a unit in decimal place 2, as the spec tabulates
+    tolerance_reason: 'half a unit in decimal place 2, as the independent precomputation records it'
     source:
-      where: spec 001_ch3.md Fig 3.20 check table (ours)
+      where: 'independent precomputation, Fig 3.20'
     kind: derived
   - id: ch3_fig3_20_l005_a0
     target: hirai_fig3_20
@@ -3075,7 +3078,7 @@ entries:
       abs: 1.0e-12
     tolerance_reason: exact identity
     source:
-      where: 'spec 001_ch3.md (3.40) limits: “ω_stag = π/L at α = 0”'
+      where: 'independent precomputation: (3.40) limits: ω_stag = π/L at α = 0'
     kind: derived
   - id: ch3_fig3_20_sim_below_no_dwell
     target: hirai_fig3_20
@@ -3106,9 +3109,9 @@ entries:
     value: 0.4672
     tolerance:
       abs: 5.0e-05
-    tolerance_reason: half a unit in decimal place 4, as the spec tabulates
+    tolerance_reason: 'half a unit in decimal place 4, as the independent precomputation records it'
     source:
-      where: spec 001_ch3.md Fig 3.21 check table (ours)
+      where: 'independent precomputation, Fig 3.21'
     kind: derived
   - id: ch3_fig3_21_astar_l005
     target: hirai_fig3_21
@@ -3117,9 +3120,9 @@ entries:
     value: 0.3493
     tolerance:
       abs: 5.0e-05
-    tolerance_reason: half a unit in decimal place 4, as the spec tabulates
+    tolerance_reason: 'half a unit in decimal place 4, as the independent precomputation records it'
     source:
-      where: spec 001_ch3.md Fig 3.21 check table (ours)
+      where: 'independent precomputation, Fig 3.21'
     kind: derived
   - id: ch3_fig3_21_astar_l01
     target: hirai_fig3_21
@@ -3128,9 +3131,9 @@ entries:
     value: 0.234
     tolerance:
       abs: 5.0e-05
-    tolerance_reason: half a unit in decimal place 4, as the spec tabulates
+    tolerance_reason: 'half a unit in decimal place 4, as the independent precomputation records it'
     source:
-      where: spec 001_ch3.md Fig 3.21 check table (ours)
+      where: 'independent precomputation, Fig 3.21'
     kind: derived
   - id: ch3_fig3_21_astar_l02
     target: hirai_fig3_21
@@ -3139,9 +3142,9 @@ entries:
     value: 0.0969
     tolerance:
       abs: 5.0e-05
-    tolerance_reason: half a unit in decimal place 4, as the spec tabulates
+    tolerance_reason: 'half a unit in decimal place 4, as the independent precomputation records it'
     source:
-      where: spec 001_ch3.md Fig 3.21 check table (ours)
+      where: 'independent precomputation, Fig 3.21'
     kind: derived
   - id: ch3_fig3_21_monotone
     target: hirai_fig3_21
@@ -3149,7 +3152,7 @@ entries:
     value: true
     compare: eq
     source:
-      where: spec 001_ch3.md Fig 3.21 “monotonically decreasing α*(L)”
+      where: 'independent precomputation, Fig 3.21: monotonically decreasing α*(L)'
     kind: derived
   - id: ch3_fig3_21_grows_then_shrinks
     target: hirai_fig3_21
@@ -3171,9 +3174,9 @@ entries:
     value: 29.422
     tolerance:
       abs: 0.002
-    tolerance_reason: 3rd decimal of the spec's simulated value (the closed form gives 29.4233)
+    tolerance_reason: 3rd decimal of the simulated value of the independent precomputation (the closed form gives 29.4233)
     source:
-      where: spec 001_ch3.md Fig 3.22 cross-check “α = 0.3 → 29.422”
+      where: 'independent precomputation, Fig 3.22: cross-check α = 0.3 → 29.422'
     kind: derived
   - id: ch3_fig3_21_below_selfosc
     target: hirai_fig3_21
@@ -3198,7 +3201,7 @@ entries:
       quote: 曲線より上にあれば系は自励振動を発生せず、下であれば自励振動を発生する
     kind: claim
     expect: discrepancy
-    explanation: 'As printed the claim fails just above the boundary: the simulation keeps a stagnating self-oscillation (ω ≈ 37.8 rad/s, peak θ′ ≈ 8.7 rad/s) at F/M = 0.384. The curve (3.43) = (3.44) bounds only the no-stagnation oscillation (narrowed statement: ch3_fig3_21_above_no_selfosc_no_stagnation); with an ideal relay and F < M the servo cannot rest at θ ≠ 0, and the oscillation with dwells persists up to F/M = 1/2 (spec B7, same finding as ch3_fig3_16_a04_no_touch).'
+    explanation: 'As printed the claim fails just above the boundary: the simulation keeps a stagnating self-oscillation (ω ≈ 37.8 rad/s, peak θ′ ≈ 8.7 rad/s) at F/M = 0.384. The curve (3.43) = (3.44) bounds only the no-stagnation oscillation (narrowed statement: ch3_fig3_21_above_no_selfosc_no_stagnation); with an ideal relay and F < M the servo cannot rest at θ ≠ 0, and the oscillation with dwells persists up to F/M = 1/2 (same finding as ch3_fig3_16_a04_no_touch).'
   - id: ch3_fig3_21_above_no_selfosc_no_stagnation
     target: hirai_fig3_21
     quantity: 'narrowed L1476: at F/M = 1.1 α*(0.05) (3.41) with (3.25) has no no-stagnation root'
@@ -3206,7 +3209,7 @@ entries:
     value: true
     compare: eq
     source:
-      where: 'L1476 narrowed to the no-stagnation branch (spec B7): the printed claim itself is ch3_fig3_21_above_no_selfosc'
+      where: 'L1476 narrowed to the no-stagnation branch (a stagnating self-oscillation exists for α* < F/M < 1/2): the printed claim itself is ch3_fig3_21_above_no_selfosc'
     kind: derived
   - id: ch3_fig3_21_f0_always_selfosc
     target: hirai_fig3_21
@@ -3225,9 +3228,9 @@ entries:
     value: 21.572
     tolerance:
       abs: 0.0005
-    tolerance_reason: half a unit in decimal place 3, as the spec tabulates
+    tolerance_reason: 'half a unit in decimal place 3, as the independent precomputation records it'
     source:
-      where: spec 001_ch3.md Fig 3.22 check table (ours)
+      where: 'independent precomputation, Fig 3.22'
     kind: derived
   - id: ch3_fig3_22_l005_a03
     target: hirai_fig3_22
@@ -3236,9 +3239,9 @@ entries:
     value: 29.423
     tolerance:
       abs: 0.0005
-    tolerance_reason: half a unit in decimal place 3, as the spec tabulates
+    tolerance_reason: 'half a unit in decimal place 3, as the independent precomputation records it'
     source:
-      where: spec 001_ch3.md Fig 3.22 check table (ours)
+      where: 'independent precomputation, Fig 3.22'
     kind: derived
   - id: ch3_fig3_22_l001_a04
     target: hirai_fig3_22
@@ -3247,9 +3250,9 @@ entries:
     value: 111.581
     tolerance:
       abs: 0.0005
-    tolerance_reason: half a unit in decimal place 3, as the spec tabulates
+    tolerance_reason: 'half a unit in decimal place 3, as the independent precomputation records it'
     source:
-      where: spec 001_ch3.md Fig 3.22 check table (ours)
+      where: 'independent precomputation, Fig 3.22'
     kind: derived
   - id: ch3_fig3_22_l01_a02
     target: hirai_fig3_22
@@ -3258,9 +3261,9 @@ entries:
     value: 16.894
     tolerance:
       abs: 0.0005
-    tolerance_reason: half a unit in decimal place 3, as the spec tabulates
+    tolerance_reason: 'half a unit in decimal place 3, as the independent precomputation records it'
     source:
-      where: spec 001_ch3.md Fig 3.22 check table (ours)
+      where: 'independent precomputation, Fig 3.22'
     kind: derived
   - id: ch3_fig3_22_sim_a03
     target: hirai_fig3_22
@@ -3269,7 +3272,7 @@ entries:
     value: 1.0e-06
     compare: le
     source:
-      where: spec 001_ch3.md 6.2 cross-check
+      where: 'cross-check: simulation of the relay servo against the closed forms'
     kind: derived
     tolerance_reason: 'DOP853 rtol 1e-10 with exact events, 4 s from θ = 0.3: period error ~1e-9'
   - id: ch3_fig3_22_increasing
@@ -3278,7 +3281,7 @@ entries:
     value: true
     compare: eq
     source:
-      where: spec 001_ch3.md Fig 3.22 “ω increases with F/M”
+      where: 'independent precomputation, Fig 3.22: ω increases with F/M'
     kind: derived
   - id: ch3_fig3_23_l005_a01
     target: hirai_fig3_23
@@ -3287,9 +3290,9 @@ entries:
     value: 87.04
     tolerance:
       abs: 0.005
-    tolerance_reason: half a unit in decimal place 2, as the spec tabulates
+    tolerance_reason: 'half a unit in decimal place 2, as the independent precomputation records it'
     source:
-      where: spec 001_ch3.md Fig 3.23 check table (ours)
+      where: 'independent precomputation, Fig 3.23'
     kind: derived
   - id: ch3_fig3_23_l001_a03
     target: hirai_fig3_23
@@ -3298,9 +3301,9 @@ entries:
     value: 80.44
     tolerance:
       abs: 0.005
-    tolerance_reason: half a unit in decimal place 2, as the spec tabulates
+    tolerance_reason: 'half a unit in decimal place 2, as the independent precomputation records it'
     source:
-      where: spec 001_ch3.md Fig 3.23 check table (ours)
+      where: 'independent precomputation, Fig 3.23'
     kind: derived
   - id: ch3_fig3_23_l01_a02
     target: hirai_fig3_23
@@ -3309,9 +3312,9 @@ entries:
     value: 99.91
     tolerance:
       abs: 0.005
-    tolerance_reason: half a unit in decimal place 2, as the spec tabulates
+    tolerance_reason: 'half a unit in decimal place 2, as the independent precomputation records it'
     source:
-      where: spec 001_ch3.md Fig 3.23 check table (ours)
+      where: 'independent precomputation, Fig 3.23'
     kind: derived
   - id: ch3_fig3_23_limit_l005
     target: hirai_fig3_23
@@ -3320,9 +3323,9 @@ entries:
     value: 96.98
     tolerance:
       abs: 0.005
-    tolerance_reason: half a unit in decimal place 2, as the spec tabulates
+    tolerance_reason: 'half a unit in decimal place 2, as the independent precomputation records it'
     source:
-      where: spec 001_ch3.md Fig 3.23 “0.05 → 96.98°”
+      where: 'independent precomputation, Fig 3.23: 0.05 → 96.98°'
     kind: derived
   - id: ch3_fig3_24_omega
     target: hirai_fig3_24
@@ -3330,9 +3333,9 @@ entries:
     value: 21.5723
     tolerance:
       abs: 5.0e-05
-    tolerance_reason: half a unit in decimal place 4, as the spec tabulates
+    tolerance_reason: 'half a unit in decimal place 4, as the independent precomputation records it'
     source:
-      where: spec 001_ch3.md Fig 3.24 “ω = 21.5723 rad/s”
+      where: 'independent precomputation, Fig 3.24: ω = 21.5723 rad/s'
     kind: derived
   - id: ch3_fig3_24_phi2_deg
     target: hirai_fig3_24
@@ -3340,9 +3343,9 @@ entries:
     value: 87.04
     tolerance:
       abs: 0.005
-    tolerance_reason: half a unit in decimal place 2, as the spec tabulates
+    tolerance_reason: 'half a unit in decimal place 2, as the independent precomputation records it'
     source:
-      where: spec 001_ch3.md Fig 3.24 “φ2 = 87.04°”
+      where: 'independent precomputation, Fig 3.24: φ2 = 87.04°'
     kind: derived
   - id: ch3_fig3_24_v0
     target: hirai_fig3_24
@@ -3350,9 +3353,9 @@ entries:
     value: -23.788
     tolerance:
       abs: 0.0005
-    tolerance_reason: half a unit in decimal place 3, as the spec tabulates
+    tolerance_reason: 'half a unit in decimal place 3, as the independent precomputation records it'
     source:
-      where: spec 001_ch3.md Fig 3.24 check values
+      where: 'independent precomputation, Fig 3.24'
     kind: derived
   - id: ch3_fig3_24_vl
     target: hirai_fig3_24
@@ -3360,9 +3363,9 @@ entries:
     value: -12.461
     tolerance:
       abs: 0.0005
-    tolerance_reason: half a unit in decimal place 3, as the spec tabulates
+    tolerance_reason: 'half a unit in decimal place 3, as the independent precomputation records it'
     source:
-      where: spec 001_ch3.md Fig 3.24 check values
+      where: 'independent precomputation, Fig 3.24'
     kind: derived
   - id: ch3_fig3_24_max_theta
     target: hirai_fig3_24
@@ -3372,7 +3375,7 @@ entries:
       abs: 0.0002
     tolerance_reason: 4th decimal plus 801-point sampling
     source:
-      where: spec 001_ch3.md Fig 3.24 check values
+      where: 'independent precomputation, Fig 3.24'
     kind: derived
   - id: ch3_fig3_24_sim_period
     target: hirai_fig3_24
@@ -3380,7 +3383,7 @@ entries:
     value: 1.0e-06
     compare: le
     source:
-      where: spec 001_ch3.md Fig 3.24 cross-check “converges to period 0.29128”
+      where: 'independent precomputation, Fig 3.24: cross-check converges to period 0.29128'
     kind: derived
     tolerance_reason: DOP853 rtol 1e-10 with exact events
   - id: ch3_fig3_24_sim_waveform
@@ -3389,7 +3392,7 @@ entries:
     value: 0.0001
     compare: le
     source:
-      where: §3.2.3 L1503 (Fig 3.24); spec 001_ch3.md Fig 3.24 cross-check
+      where: '§3.2.3 L1503 (Fig 3.24); cross-check: simulation against the closed-form waveform'
       line: 1503
       quote: (3.22), (3.23), (3.24) および (3.25) 式より自励振動波形を計算で求めることができる
       paraphrase: the self-oscillation waveform follows from (3.22)-(3.25); tested against the independent relay simulation
@@ -3402,9 +3405,9 @@ entries:
     value: 39.867
     tolerance:
       abs: 0.0005
-    tolerance_reason: half a unit in decimal place 3, as the spec tabulates
+    tolerance_reason: 'half a unit in decimal place 3, as the independent precomputation records it'
     source:
-      where: spec 001_ch3.md B7 “α = 0.40 → ω = 39.867” (stagnating self-oscillation)
+      where: 'independent precomputation: α = 0.40 → ω = 39.867 (stagnating self-oscillation, L = 0.05)'
     kind: derived
     note: 'the corrected branch touches A = 0: a small stagnating self-oscillation exists at F/M = 0.4, so L1443 (no self-oscillation at F/M = 0.4) holds only for the no-stagnation type (finding F1)'
   - id: ch3_fig3_16_sim_stagnating_selfosc_a04
@@ -3415,18 +3418,18 @@ entries:
     compare: le
     tolerance_reason: 'DOP853 rtol 1e-10 with exact events: period error ~1e-8'
     source:
-      where: spec 001_ch3.md B7 “simulation 39.856”
+      where: 'independent precomputation: the simulated stagnating self-oscillation at α = 0.40 has ω = 39.856'
     kind: derived
-  # ---- chapter 3, §3.3 sampled-data stability (S-1)
+  # ---- chapter 3, §3.3 sampled-data stability of the periodic oscillations
   - id: ch3_s1_a_k_x
     target: hirai_text_ch3_s1
     quantity: 'Fig 3.17(a): relay gain k_x = KM/|x''(T)|'
     value: 0.22149
     tolerance:
       abs: 5.0e-06
-    tolerance_reason: half a unit in decimal place 5, as the spec tabulates
+    tolerance_reason: 'half a unit in decimal place 5, as the independent precomputation records it'
     source:
-      where: spec 001_ch3.md S-1 inputs (ours)
+      where: independent precomputation of the inputs of the §3.3 sampled-data stability verdict
     kind: derived
   - id: ch3_s1_a_k_l
     target: hirai_text_ch3_s1
@@ -3436,7 +3439,7 @@ entries:
       abs: 5.0e-06
     tolerance_reason: half a unit in decimal place 5
     source:
-      where: spec 001_ch3.md S-1 inputs (ours)
+      where: independent precomputation of the inputs of the §3.3 sampled-data stability verdict
     kind: derived
   - id: ch3_s1_a_author_max_modulus
     target: hirai_text_ch3_s1
@@ -3446,7 +3449,7 @@ entries:
       abs: 0.0005
     tolerance_reason: half a unit in decimal place 3
     source:
-      where: spec 001_ch3.md S-1 results (ours)
+      where: independent precomputation of the §3.3 sampled-data stability verdict (the author's 3×3 determinant)
     kind: derived
   - id: ch3_s1_a_corrected_max_modulus
     target: hirai_text_ch3_s1
@@ -3454,9 +3457,9 @@ entries:
     value: 0.4411
     tolerance:
       abs: 0.0001
-    tolerance_reason: decimal places the spec prints (|0.4394 ± 0.0385j| = 0.4411)
+    tolerance_reason: decimal places of the independent precomputation (|0.4394 ± 0.0385j| = 0.4411)
     source:
-      where: 'spec 001_ch3.md S-1 “(a): 0.4394 ± 0.0385j … (b): 0.7487 … Fig 3.24: −1 (neutral), −0.451”'
+      where: 'independent precomputation of the §3.3 verdict with correction ch3_c_s1_second_jump: (a) 0.4394 ± 0.0385j, (b) 0.7487, Fig 3.24: −1 (neutral), −0.451'
     kind: derived
   - id: ch3_s1_a_corrected_stable
     target: hirai_text_ch3_s1
@@ -3484,7 +3487,7 @@ entries:
     value: 1.0e-05
     compare: le
     source:
-      where: spec 001_ch3.md S-1 “The (b) root 0.749 matches the decay rate … seen in simulation”
+      where: 'independent precomputation: the case (b) root 0.749 of the §3.3 verdict matches the decay rate seen in simulation'
     kind: derived
     tolerance_reason: 'central differences (ε = 1e-6) on DOP853 rtol 1e-11 trajectories: Jacobian error ~1e-8'
   - id: ch3_s1_b_k_x
@@ -3493,9 +3496,9 @@ entries:
     value: 0.22823
     tolerance:
       abs: 5.0e-06
-    tolerance_reason: half a unit in decimal place 5, as the spec tabulates
+    tolerance_reason: 'half a unit in decimal place 5, as the independent precomputation records it'
     source:
-      where: spec 001_ch3.md S-1 inputs (ours)
+      where: independent precomputation of the inputs of the §3.3 sampled-data stability verdict
     kind: derived
   - id: ch3_s1_b_k_l
     target: hirai_text_ch3_s1
@@ -3505,7 +3508,7 @@ entries:
       abs: 5.0e-06
     tolerance_reason: half a unit in decimal place 5
     source:
-      where: spec 001_ch3.md S-1 inputs (ours)
+      where: independent precomputation of the inputs of the §3.3 sampled-data stability verdict
     kind: derived
   - id: ch3_s1_b_author_max_modulus
     target: hirai_text_ch3_s1
@@ -3515,7 +3518,7 @@ entries:
       abs: 0.0005
     tolerance_reason: half a unit in decimal place 3
     source:
-      where: spec 001_ch3.md S-1 results (ours)
+      where: independent precomputation of the §3.3 sampled-data stability verdict (the author's 3×3 determinant)
     kind: derived
   - id: ch3_s1_b_corrected_max_modulus
     target: hirai_text_ch3_s1
@@ -3523,9 +3526,9 @@ entries:
     value: 0.7487
     tolerance:
       abs: 0.0005
-    tolerance_reason: decimal places the spec prints (|0.4394 ± 0.0385j| = 0.4411)
+    tolerance_reason: decimal places of the independent precomputation (|0.4394 ± 0.0385j| = 0.4411)
     source:
-      where: 'spec 001_ch3.md S-1 “(a): 0.4394 ± 0.0385j … (b): 0.7487 … Fig 3.24: −1 (neutral), −0.451”'
+      where: 'independent precomputation of the §3.3 verdict with correction ch3_c_s1_second_jump: (a) 0.4394 ± 0.0385j, (b) 0.7487, Fig 3.24: −1 (neutral), −0.451'
     kind: derived
   - id: ch3_s1_b_corrected_stable
     target: hirai_text_ch3_s1
@@ -3553,7 +3556,7 @@ entries:
     value: 1.0e-05
     compare: le
     source:
-      where: spec 001_ch3.md S-1 “The (b) root 0.749 matches the decay rate … seen in simulation”
+      where: 'independent precomputation: the case (b) root 0.749 of the §3.3 verdict matches the decay rate seen in simulation'
     kind: derived
     tolerance_reason: 'central differences (ε = 1e-6) on DOP853 rtol 1e-11 trajectories: Jacobian error ~1e-8'
   - id: ch3_s1_24_k_x
@@ -3562,9 +3565,9 @@ entries:
     value: 2.10191
     tolerance:
       abs: 5.0e-06
-    tolerance_reason: half a unit in decimal place 5, as the spec tabulates
+    tolerance_reason: 'half a unit in decimal place 5, as the independent precomputation records it'
     source:
-      where: spec 001_ch3.md S-1 inputs (ours)
+      where: independent precomputation of the inputs of the §3.3 sampled-data stability verdict
     kind: derived
   - id: ch3_s1_24_k_l
     target: hirai_text_ch3_s1
@@ -3574,7 +3577,7 @@ entries:
       abs: 5.0e-06
     tolerance_reason: half a unit in decimal place 5
     source:
-      where: spec 001_ch3.md S-1 inputs (ours)
+      where: independent precomputation of the inputs of the §3.3 sampled-data stability verdict
     kind: derived
   - id: ch3_s1_24_author_max_modulus
     target: hirai_text_ch3_s1
@@ -3584,7 +3587,7 @@ entries:
       abs: 0.0005
     tolerance_reason: half a unit in decimal place 3
     source:
-      where: spec 001_ch3.md S-1 results (ours)
+      where: independent precomputation of the §3.3 sampled-data stability verdict (the author's 3×3 determinant)
     kind: derived
   - id: ch3_s1_24_corrected_max_modulus
     target: hirai_text_ch3_s1
@@ -3592,9 +3595,9 @@ entries:
     value: 0.4508
     tolerance:
       abs: 0.0005
-    tolerance_reason: decimal places the spec prints (|0.4394 ± 0.0385j| = 0.4411)
+    tolerance_reason: decimal places of the independent precomputation (|0.4394 ± 0.0385j| = 0.4411)
     source:
-      where: 'spec 001_ch3.md S-1 “(a): 0.4394 ± 0.0385j … (b): 0.7487 … Fig 3.24: −1 (neutral), −0.451”'
+      where: 'independent precomputation of the §3.3 verdict with correction ch3_c_s1_second_jump: (a) 0.4394 ± 0.0385j, (b) 0.7487, Fig 3.24: −1 (neutral), −0.451'
     kind: derived
   - id: ch3_s1_24_corrected_stable
     target: hirai_text_ch3_s1
@@ -3612,7 +3615,7 @@ entries:
     value: true
     compare: eq
     source:
-      where: spec 001_ch3.md S-1 B4
+      where: '§3.3 verdict with the literal sign of [sG]* (correction ch3_c_s1_sigma_sign)'
     kind: derived
   - id: ch3_s1_b_sigma_minus_stable
     target: hirai_text_ch3_s1
@@ -3620,7 +3623,7 @@ entries:
     value: false
     compare: eq
     source:
-      where: spec 001_ch3.md S-1 B4 “the literal − turns case (b) "unstable", contradicting the source”
+      where: '§3.3 verdict with the literal sign of [sG]* (correction ch3_c_s1_sigma_sign): the literal − turns case (b) unstable, contradicting the source'
     kind: derived
     note: reason for correction ch3_c_s1_sigma_sign
   - id: ch3_s1_24_author_stable
@@ -3629,7 +3632,7 @@ entries:
     value: false
     compare: eq
     source:
-      where: 'spec 001_ch3.md S-1 “{0.191, 0.233, 0.233, 1.0, 1.017} → formally unstable”; the printed verdict (L1663) is carried by ch3_s1_24_corrected_stable and ch3_s1_24_kf_after_stable'
+      where: 'independent precomputation of the §3.3 verdict for Fig 3.24: moduli {0.191, 0.233, 0.233, 1.0, 1.017}, formally unstable; the printed verdict (L1663) is carried by ch3_s1_24_corrected_stable and ch3_s1_24_kf_after_stable'
     kind: derived
     note: 'The author''s quintic has roots {−1.0168, 1, −0.1907, 0.2331, 0.2331}: after removing the spurious z = 1 the root −1.017 lies outside the unit circle, so the printed test says ''unstable''. This root is the neutral time-shift mode z = −1 that every autonomous oscillation has under half-period sampling, displaced by the approximate friction gain k_F = 2αT1/(1−α²) of (3.47); with k_F from θ''''(t0+) it is exactly −1 (entry ch3_s1_24_kf_after_neutral) and the rest is stable, as is the corrected 2x2 and the simulation (the orbit converges from θ = 0.3). The source''s verdict ''stable'' is right; its test as printed does not show it.'
   - id: ch3_s1_24_kf_after_neutral
@@ -3638,7 +3641,7 @@ entries:
     value: 1.0e-08
     compare: le
     source:
-      where: spec 001_ch3.md S-1 “ψ*(−1) = 0 exactly”
+      where: 'independent precomputation of the §3.3 verdict for Fig 3.24: with k_F = 2αT1/(1−α), ψ*(−1) = 0 exactly'
     kind: derived
     tolerance_reason: 'polynomial root of a 5th-degree interpolant: rounding ~1e-12'
   - id: ch3_s1_24_kf_after_stable
@@ -3657,10 +3660,10 @@ entries:
     value: false
     compare: eq
     source:
-      where: 'spec 001_ch3.md S-1 B4 (our evaluation: root −1.53)'
+      where: '§3.3 verdict with the literal sign of [sG]* (correction ch3_c_s1_sigma_sign; our evaluation: root −1.53)'
     kind: derived
   # ================================================================ chapters 4-5
-  # ---- chapters 4-5 (spec 001_ch4_5.md; ids ch4_/ch5_)
+  # ---- chapters 4-5 (ids ch4_/ch5_)
   - id: ch4_fig4_4_z0
     target: hirai_fig4_4
     at: {what: z, t: 0.0, omega: 5.0}
@@ -3668,9 +3671,9 @@ entries:
     value: -10.7266
     tolerance:
       abs: 5.0e-05
-    tolerance_reason: half a unit of the 4th decimal the spec tabulates
+    tolerance_reason: half a unit of the 4th decimal of the independent precomputation
     source:
-      where: 'spec §3 Fig 4.4 check values (ours): “z(0) = −10.7266”; (4.3) L1719 at the printed KM=50, T1=0.1, ω=5 (L1730)'
+      where: 'independent precomputation, Fig 4.4: z(0) = −10.7266; (4.3) L1719 at the printed KM=50, T1=0.1, ω=5 (L1730)'
     kind: derived
   - id: ch4_fig4_4_a
     target: hirai_fig4_4
@@ -3679,9 +3682,9 @@ entries:
     value: 11.3882
     tolerance:
       abs: 5.0e-05
-    tolerance_reason: half a unit of the 4th decimal the spec tabulates
+    tolerance_reason: half a unit of the 4th decimal of the independent precomputation
     source:
-      where: 'spec §3 Fig 4.4 (ours): “a = 11.3882”; (4.4) L1726'
+      where: 'independent precomputation, Fig 4.4: a = 11.3882; (4.4) L1726'
     kind: derived
   - id: ch4_fig4_4_phi
     target: hirai_fig4_4
@@ -3690,9 +3693,9 @@ entries:
     value: -2.03444
     tolerance:
       abs: 5.0e-06
-    tolerance_reason: half a unit of the 5th decimal the spec tabulates
+    tolerance_reason: half a unit of the 5th decimal of the independent precomputation
     source:
-      where: 'spec §3 Fig 4.4 (ours): “φ = −2.03444 rad”; (4.4) φ = −π/2 − tan⁻¹ωT1'
+      where: 'independent precomputation, Fig 4.4: φ = −2.03444 rad; (4.4) φ = −π/2 − tan⁻¹ωT1'
     kind: derived
   - id: ch4_fig4_4_fourier
     target: hirai_fig4_4
@@ -3702,7 +3705,7 @@ entries:
     compare: le
     tolerance_reason: 'trapezoid rule on 20000 points of a periodic piecewise-smooth function: error ≪ 1e-6'
     source:
-      where: 'spec §2.1: “verified by numerical Fourier analysis of (4.3)” — (4.4) is the fundamental of (4.3)'
+      where: '(4.4) is the fundamental of (4.3), verified by numerical Fourier analysis'
     kind: derived
   - id: ch4_fig4_4_sim
     target: hirai_fig4_4
@@ -3712,7 +3715,7 @@ entries:
     compare: le
     tolerance_reason: 'DOP853 rtol 1e-10, atol 1e-12 on |z| ≈ 12: errors ~1e-9; bound 1e-6'
     source:
-      where: "spec §3 Fig 4.4 cross-check: “integrate T1 z'' + z' = K·(±M) over 20 periods from rest and compare the last period with (4.3)”"
+      where: "independent precomputation, Fig 4.4: cross-check: integrate T1 z'' + z' = K·(±M) over 20 periods from rest and compare the last period with (4.3)"
     kind: derived
   - id: ch4_fig4_4_distortion_w5
     target: hirai_fig4_4
@@ -3741,9 +3744,9 @@ entries:
     at: {what: omega_dash, b: 0.5, L: 0.0}
     value: 34.99
     tolerance: {abs: 0.005}
-    tolerance_reason: half a unit of the 2nd decimal the spec tabulates
+    tolerance_reason: half a unit of the 2nd decimal of the independent precomputation
     source:
-      where: 'spec §3 Fig 4.6 table (ours, interpretation §2.3: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809'
+      where: 'independent precomputation, Fig 4.6 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809'
     kind: derived
   - id: ch4_fig4_6_wdash_b1
     target: hirai_fig4_6
@@ -3751,9 +3754,9 @@ entries:
     at: {what: omega_dash, b: 1.0, L: 0.0}
     value: 24.26
     tolerance: {abs: 0.005}
-    tolerance_reason: half a unit of the 2nd decimal the spec tabulates
+    tolerance_reason: half a unit of the 2nd decimal of the independent precomputation
     source:
-      where: 'spec §3 Fig 4.6 table (ours, interpretation §2.3: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809'
+      where: 'independent precomputation, Fig 4.6 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809'
     kind: derived
   - id: ch4_fig4_6_wdash_b2
     target: hirai_fig4_6
@@ -3761,9 +3764,9 @@ entries:
     at: {what: omega_dash, b: 2.0, L: 0.0}
     value: 16.5
     tolerance: {abs: 0.005}
-    tolerance_reason: half a unit of the 2nd decimal the spec tabulates
+    tolerance_reason: half a unit of the 2nd decimal of the independent precomputation
     source:
-      where: 'spec §3 Fig 4.6 table (ours, interpretation §2.3: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809'
+      where: 'independent precomputation, Fig 4.6 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809'
     kind: derived
   - id: ch4_fig4_6_zero_b0p5
     target: hirai_fig4_6
@@ -3771,9 +3774,9 @@ entries:
     at: {what: ac_zero, b: 0.5, h: 0.0, L: 0.0}
     value: 21.16
     tolerance: {abs: 0.005}
-    tolerance_reason: half a unit of the 2nd decimal the spec tabulates
+    tolerance_reason: half a unit of the 2nd decimal of the independent precomputation
     source:
-      where: 'spec §3 Fig 4.6 table (ours, interpretation §2.3: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
+      where: 'independent precomputation, Fig 4.6 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
     kind: derived
   - id: ch4_fig4_6_zero_b1
     target: hirai_fig4_6
@@ -3781,9 +3784,9 @@ entries:
     at: {what: ac_zero, b: 1.0, h: 0.0, L: 0.0}
     value: 16.25
     tolerance: {abs: 0.005}
-    tolerance_reason: half a unit of the 2nd decimal the spec tabulates
+    tolerance_reason: half a unit of the 2nd decimal of the independent precomputation
     source:
-      where: 'spec §3 Fig 4.6 table (ours, interpretation §2.3: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
+      where: 'independent precomputation, Fig 4.6 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
     kind: derived
   - id: ch4_fig4_6_zero_b2
     target: hirai_fig4_6
@@ -3791,9 +3794,9 @@ entries:
     at: {what: ac_zero, b: 2.0, h: 0.0, L: 0.0}
     value: 12.17
     tolerance: {abs: 0.005}
-    tolerance_reason: half a unit of the 2nd decimal the spec tabulates
+    tolerance_reason: half a unit of the 2nd decimal of the independent precomputation
     source:
-      where: 'spec §3 Fig 4.6 table (ours, interpretation §2.3: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
+      where: 'independent precomputation, Fig 4.6 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
     kind: derived
   - id: ch4_fig4_6_ac_b0_w5
     target: hirai_fig4_6
@@ -3801,9 +3804,9 @@ entries:
     at: {what: A_c, b: 0.0, h: 0.0, L: 0.0, omega: 5.0}
     value: 10.186
     tolerance: {abs: 0.0005}
-    tolerance_reason: half a unit of the 3rd decimal the spec tabulates
+    tolerance_reason: half a unit of the 3rd decimal of the independent precomputation
     source:
-      where: 'spec §3 Fig 4.6 table (ours, interpretation §2.3: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
+      where: 'independent precomputation, Fig 4.6 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
     kind: derived
   - id: ch4_fig4_6_ac_b0_w10
     target: hirai_fig4_6
@@ -3811,9 +3814,9 @@ entries:
     at: {what: A_c, b: 0.0, h: 0.0, L: 0.0, omega: 10.0}
     value: 3.183
     tolerance: {abs: 0.0005}
-    tolerance_reason: half a unit of the 3rd decimal the spec tabulates
+    tolerance_reason: half a unit of the 3rd decimal of the independent precomputation
     source:
-      where: 'spec §3 Fig 4.6 table (ours, interpretation §2.3: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
+      where: 'independent precomputation, Fig 4.6 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
     kind: derived
   - id: ch4_fig4_6_ac_b0p5_w5
     target: hirai_fig4_6
@@ -3821,9 +3824,9 @@ entries:
     at: {what: A_c, b: 0.5, h: 0.0, L: 0.0, omega: 5.0}
     value: 9.757
     tolerance: {abs: 0.0005}
-    tolerance_reason: half a unit of the 3rd decimal the spec tabulates
+    tolerance_reason: half a unit of the 3rd decimal of the independent precomputation
     source:
-      where: 'spec §3 Fig 4.6 table (ours, interpretation §2.3: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
+      where: 'independent precomputation, Fig 4.6 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
     kind: derived
   - id: ch4_fig4_6_ac_b0p5_w10
     target: hirai_fig4_6
@@ -3831,9 +3834,9 @@ entries:
     at: {what: A_c, b: 0.5, h: 0.0, L: 0.0, omega: 10.0}
     value: 2.59
     tolerance: {abs: 0.0005}
-    tolerance_reason: half a unit of the 3rd decimal the spec tabulates
+    tolerance_reason: half a unit of the 3rd decimal of the independent precomputation
     source:
-      where: 'spec §3 Fig 4.6 table (ours, interpretation §2.3: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
+      where: 'independent precomputation, Fig 4.6 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
     kind: derived
   - id: ch4_fig4_6_ac_b1_w5
     target: hirai_fig4_6
@@ -3841,9 +3844,9 @@ entries:
     at: {what: A_c, b: 1.0, h: 0.0, L: 0.0, omega: 5.0}
     value: 9.229
     tolerance: {abs: 0.0005}
-    tolerance_reason: half a unit of the 3rd decimal the spec tabulates
+    tolerance_reason: half a unit of the 3rd decimal of the independent precomputation
     source:
-      where: 'spec §3 Fig 4.6 table (ours, interpretation §2.3: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
+      where: 'independent precomputation, Fig 4.6 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
     kind: derived
   - id: ch4_fig4_6_ac_b1_w10
     target: hirai_fig4_6
@@ -3851,9 +3854,9 @@ entries:
     at: {what: A_c, b: 1.0, h: 0.0, L: 0.0, omega: 10.0}
     value: 1.956
     tolerance: {abs: 0.0005}
-    tolerance_reason: half a unit of the 3rd decimal the spec tabulates
+    tolerance_reason: half a unit of the 3rd decimal of the independent precomputation
     source:
-      where: 'spec §3 Fig 4.6 table (ours, interpretation §2.3: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
+      where: 'independent precomputation, Fig 4.6 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
     kind: derived
   - id: ch4_fig4_6_ac_b2_w5
     target: hirai_fig4_6
@@ -3861,9 +3864,9 @@ entries:
     at: {what: A_c, b: 2.0, h: 0.0, L: 0.0, omega: 5.0}
     value: 8.044
     tolerance: {abs: 0.0005}
-    tolerance_reason: half a unit of the 3rd decimal the spec tabulates
+    tolerance_reason: half a unit of the 3rd decimal of the independent precomputation
     source:
-      where: 'spec §3 Fig 4.6 table (ours, interpretation §2.3: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
+      where: 'independent precomputation, Fig 4.6 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
     kind: derived
   - id: ch4_fig4_6_ac_b2_w10
     target: hirai_fig4_6
@@ -3871,9 +3874,9 @@ entries:
     at: {what: A_c, b: 2.0, h: 0.0, L: 0.0, omega: 10.0}
     value: 0.816
     tolerance: {abs: 0.0005}
-    tolerance_reason: half a unit of the 3rd decimal the spec tabulates
+    tolerance_reason: half a unit of the 3rd decimal of the independent precomputation
     source:
-      where: 'spec §3 Fig 4.6 table (ours, interpretation §2.3: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
+      where: 'independent precomputation, Fig 4.6 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
     kind: derived
   - id: ch4_fig4_6_dash_shrinks
     target: hirai_fig4_6
@@ -3885,7 +3888,7 @@ entries:
       line: 1811
       quote: 第4.6図よりわかるようにバックラッシュの幅が大きくなるに従って基本調波振動の発生領域は減少し、出力を生じない領域がふえることがわかる
     kind: claim
-    note: 'reading: the region (above the curve, left of the dashed line) is unbounded upward in A, so its size is read as its ω-extent, the dashed line moving left; at fixed ω < ω_dash the lower boundary A_c also falls as the parameter grows (spec tables: A_c(ω = 5) 10.186, 9.757, 9.229, 8.044 for b = 0, 0.5, 1, 2), i.e. the region grows downward there, so an area reading depends on the unprinted plot range (underdetermined)'
+    note: 'reading: the region (above the curve, left of the dashed line) is unbounded upward in A, so its size is read as its ω-extent, the dashed line moving left; at fixed ω < ω_dash the lower boundary A_c also falls as the parameter grows (independent precomputation: A_c(ω = 5) 10.186, 9.757, 9.229, 8.044 for b = 0, 0.5, 1, 2), i.e. the region grows downward there, so an area reading depends on the unprinted plot range (underdetermined)'
   - id: ch4_fig4_6_area_shrinks
     target: hirai_fig4_6
     quantity: area below the A_c curve (subharmonic/almost-periodic region) on the ω grid decreases with b
@@ -3902,9 +3905,9 @@ entries:
     quantity: simulation gives a period-1 response at b = 1, ω = 10, A = 2.6
     at: {what: period_one, b: 1.0, h: 0.0, L: 0.0, A: 2.6, omega: 10.0}
     value: true
-    tolerance_reason: 'period-1 test of spec 8.1 (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); the point was chosen before simulating from the spec''s simulated brackets or, where the spec has none, at >= 1.15x the larger of A_c (DF) and the semi-exact bound |z(T)-b-h/2| (above) or <= 0.65x the smaller (below)'
+    tolerance_reason: 'period-1 test of the forced simulation (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); the point was chosen before simulating from the simulated brackets of the independent precomputation or, where it has none, at >= 1.15x the larger of A_c (DF) and the semi-exact bound |z(T)-b-h/2| (above) or <= 0.65x the smaller (below)'
     source:
-      where: 'spec §8.1 forced test; spec Fig 4.6: “ω = 10: period-1 for A ≥ 2.4, not for A ≤ 2.3”'
+      where: 'the forced period-1 simulation test (40 input periods discarded, next 10 checked); independent precomputation, Fig 4.6: ω = 10: period-1 for A ≥ 2.4, not for A ≤ 2.3'
     kind: derived
     note: points far from the boundary (>= 1.15x / <= 0.65x, chosen before simulating); the band within ±10 % of the DF curve is tested by the sim_near_* entries
   - id: ch4_fig4_6_sim_below
@@ -3912,9 +3915,9 @@ entries:
     quantity: simulation gives a period-1 response at b = 1, ω = 10, A = 1.5
     at: {what: period_one, b: 1.0, h: 0.0, L: 0.0, A: 1.5, omega: 10.0}
     value: false
-    tolerance_reason: 'period-1 test of spec 8.1 (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); the point was chosen before simulating from the spec''s simulated brackets or, where the spec has none, at >= 1.15x the larger of A_c (DF) and the semi-exact bound |z(T)-b-h/2| (above) or <= 0.65x the smaller (below)'
+    tolerance_reason: 'period-1 test of the forced simulation (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); the point was chosen before simulating from the simulated brackets of the independent precomputation or, where it has none, at >= 1.15x the larger of A_c (DF) and the semi-exact bound |z(T)-b-h/2| (above) or <= 0.65x the smaller (below)'
     source:
-      where: 'spec §8.1 forced test; spec Fig 4.6: “ω = 10: period-1 for A ≥ 2.4, not for A ≤ 2.3”'
+      where: 'the forced period-1 simulation test (40 input periods discarded, next 10 checked); independent precomputation, Fig 4.6: ω = 10: period-1 for A ≥ 2.4, not for A ≤ 2.3'
     kind: derived
     note: points far from the boundary (>= 1.15x / <= 0.65x, chosen before simulating); the band within ±10 % of the DF curve is tested by the sim_near_* entries
   - id: ch4_fig4_6_sim_near_below
@@ -3922,7 +3925,7 @@ entries:
     quantity: simulation gives a period-1 response at A = 0.95 A_c(DF) (below the author's curve), b = 1, h = 0, L = 0, ω = 10
     at: {what: period_one, b: 1.0, h: 0.0, L: 0.0, omega: 10.0, A_over_Ac: 0.95}
     value: false
-    tolerance_reason: 'period-1 test of spec 8.1 (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); A fixed at ±5 % of the DF curve A_c before simulating; the value is what the simulation gave (method comparison, rule 2)'
+    tolerance_reason: 'period-1 test of the forced simulation (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); A fixed at ±5 % of the DF curve A_c before simulating; the value is what the simulation gave (method comparison, rule 2)'
     source:
       where: 'method comparison (rule 2): the author''s DF region boundary (curve, L1795-1809) against the simulated loop near the curve'
     kind: derived
@@ -3932,7 +3935,7 @@ entries:
     quantity: simulation gives a period-1 response at A = 1.05 A_c(DF) (above the author's curve), b = 1, h = 0, L = 0, ω = 10
     at: {what: period_one, b: 1.0, h: 0.0, L: 0.0, omega: 10.0, A_over_Ac: 1.05}
     value: false
-    tolerance_reason: 'period-1 test of spec 8.1 (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); A fixed at ±5 % of the DF curve A_c before simulating; the value is what the simulation gave (method comparison, rule 2)'
+    tolerance_reason: 'period-1 test of the forced simulation (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); A fixed at ±5 % of the DF curve A_c before simulating; the value is what the simulation gave (method comparison, rule 2)'
     source:
       where: 'method comparison (rule 2): the author''s DF region boundary (curve, L1795-1809) against the simulated loop near the curve'
     kind: derived
@@ -3943,9 +3946,9 @@ entries:
     at: {what: omega_dash, b: 0.5, L: 0.0}
     value: 34.99
     tolerance: {abs: 0.005}
-    tolerance_reason: half a unit of the 2nd decimal the spec tabulates
+    tolerance_reason: half a unit of the 2nd decimal of the independent precomputation
     source:
-      where: 'spec §3 Fig 4.7 table (ours, interpretation §2.3: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809'
+      where: 'independent precomputation, Fig 4.7 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809'
     kind: derived
   - id: ch4_fig4_7_wdash_b1
     target: hirai_fig4_7
@@ -3953,9 +3956,9 @@ entries:
     at: {what: omega_dash, b: 1.0, L: 0.0}
     value: 24.26
     tolerance: {abs: 0.005}
-    tolerance_reason: half a unit of the 2nd decimal the spec tabulates
+    tolerance_reason: half a unit of the 2nd decimal of the independent precomputation
     source:
-      where: 'spec §3 Fig 4.7 table (ours, interpretation §2.3: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809'
+      where: 'independent precomputation, Fig 4.7 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809'
     kind: derived
   - id: ch4_fig4_7_wdash_b2
     target: hirai_fig4_7
@@ -3963,9 +3966,9 @@ entries:
     at: {what: omega_dash, b: 2.0, L: 0.0}
     value: 16.5
     tolerance: {abs: 0.005}
-    tolerance_reason: half a unit of the 2nd decimal the spec tabulates
+    tolerance_reason: half a unit of the 2nd decimal of the independent precomputation
     source:
-      where: 'spec §3 Fig 4.7 table (ours, interpretation §2.3: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809'
+      where: 'independent precomputation, Fig 4.7 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809'
     kind: derived
   - id: ch4_fig4_7_zero_b0
     target: hirai_fig4_7
@@ -3973,9 +3976,9 @@ entries:
     at: {what: ac_zero, b: 0.0, h: 2.0, L: 0.0}
     value: 16.74
     tolerance: {abs: 0.005}
-    tolerance_reason: half a unit of the 2nd decimal the spec tabulates
+    tolerance_reason: half a unit of the 2nd decimal of the independent precomputation
     source:
-      where: 'spec §3 Fig 4.7 table (ours, interpretation §2.3: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
+      where: 'independent precomputation, Fig 4.7 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
     kind: derived
   - id: ch4_fig4_7_zero_b0p5
     target: hirai_fig4_7
@@ -3983,9 +3986,9 @@ entries:
     at: {what: ac_zero, b: 0.5, h: 2.0, L: 0.0}
     value: 13.68
     tolerance: {abs: 0.005}
-    tolerance_reason: half a unit of the 2nd decimal the spec tabulates
+    tolerance_reason: half a unit of the 2nd decimal of the independent precomputation
     source:
-      where: 'spec §3 Fig 4.7 table (ours, interpretation §2.3: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
+      where: 'independent precomputation, Fig 4.7 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
     kind: derived
   - id: ch4_fig4_7_zero_b1
     target: hirai_fig4_7
@@ -3993,9 +3996,9 @@ entries:
     at: {what: ac_zero, b: 1.0, h: 2.0, L: 0.0}
     value: 11.87
     tolerance: {abs: 0.005}
-    tolerance_reason: half a unit of the 2nd decimal the spec tabulates
+    tolerance_reason: half a unit of the 2nd decimal of the independent precomputation
     source:
-      where: 'spec §3 Fig 4.7 table (ours, interpretation §2.3: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
+      where: 'independent precomputation, Fig 4.7 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
     kind: derived
   - id: ch4_fig4_7_zero_b2
     target: hirai_fig4_7
@@ -4003,9 +4006,9 @@ entries:
     at: {what: ac_zero, b: 2.0, h: 2.0, L: 0.0}
     value: 9.69
     tolerance: {abs: 0.005}
-    tolerance_reason: half a unit of the 2nd decimal the spec tabulates
+    tolerance_reason: half a unit of the 2nd decimal of the independent precomputation
     source:
-      where: 'spec §3 Fig 4.7 table (ours, interpretation §2.3: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
+      where: 'independent precomputation, Fig 4.7 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
     kind: derived
   - id: ch4_fig4_7_ac_b0_w5
     target: hirai_fig4_7
@@ -4013,9 +4016,9 @@ entries:
     at: {what: A_c, b: 0.0, h: 2.0, L: 0.0, omega: 5.0}
     value: 9.186
     tolerance: {abs: 0.0005}
-    tolerance_reason: half a unit of the 3rd decimal the spec tabulates
+    tolerance_reason: half a unit of the 3rd decimal of the independent precomputation
     source:
-      where: 'spec §3 Fig 4.7 table (ours, interpretation §2.3: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
+      where: 'independent precomputation, Fig 4.7 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
     kind: derived
   - id: ch4_fig4_7_ac_b0_w10
     target: hirai_fig4_7
@@ -4023,9 +4026,9 @@ entries:
     at: {what: A_c, b: 0.0, h: 2.0, L: 0.0, omega: 10.0}
     value: 2.183
     tolerance: {abs: 0.0005}
-    tolerance_reason: half a unit of the 3rd decimal the spec tabulates
+    tolerance_reason: half a unit of the 3rd decimal of the independent precomputation
     source:
-      where: 'spec §3 Fig 4.7 table (ours, interpretation §2.3: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
+      where: 'independent precomputation, Fig 4.7 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
     kind: derived
   - id: ch4_fig4_7_ac_b0p5_w5
     target: hirai_fig4_7
@@ -4033,9 +4036,9 @@ entries:
     at: {what: A_c, b: 0.5, h: 2.0, L: 0.0, omega: 5.0}
     value: 8.757
     tolerance: {abs: 0.0005}
-    tolerance_reason: half a unit of the 3rd decimal the spec tabulates
+    tolerance_reason: half a unit of the 3rd decimal of the independent precomputation
     source:
-      where: 'spec §3 Fig 4.7 table (ours, interpretation §2.3: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
+      where: 'independent precomputation, Fig 4.7 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
     kind: derived
   - id: ch4_fig4_7_ac_b0p5_w10
     target: hirai_fig4_7
@@ -4043,9 +4046,9 @@ entries:
     at: {what: A_c, b: 0.5, h: 2.0, L: 0.0, omega: 10.0}
     value: 1.59
     tolerance: {abs: 0.0005}
-    tolerance_reason: half a unit of the 3rd decimal the spec tabulates
+    tolerance_reason: half a unit of the 3rd decimal of the independent precomputation
     source:
-      where: 'spec §3 Fig 4.7 table (ours, interpretation §2.3: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
+      where: 'independent precomputation, Fig 4.7 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
     kind: derived
   - id: ch4_fig4_7_ac_b1_w5
     target: hirai_fig4_7
@@ -4053,9 +4056,9 @@ entries:
     at: {what: A_c, b: 1.0, h: 2.0, L: 0.0, omega: 5.0}
     value: 8.229
     tolerance: {abs: 0.0005}
-    tolerance_reason: half a unit of the 3rd decimal the spec tabulates
+    tolerance_reason: half a unit of the 3rd decimal of the independent precomputation
     source:
-      where: 'spec §3 Fig 4.7 table (ours, interpretation §2.3: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
+      where: 'independent precomputation, Fig 4.7 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
     kind: derived
   - id: ch4_fig4_7_ac_b1_w10
     target: hirai_fig4_7
@@ -4063,9 +4066,9 @@ entries:
     at: {what: A_c, b: 1.0, h: 2.0, L: 0.0, omega: 10.0}
     value: 0.956
     tolerance: {abs: 0.0005}
-    tolerance_reason: half a unit of the 3rd decimal the spec tabulates
+    tolerance_reason: half a unit of the 3rd decimal of the independent precomputation
     source:
-      where: 'spec §3 Fig 4.7 table (ours, interpretation §2.3: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
+      where: 'independent precomputation, Fig 4.7 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
     kind: derived
   - id: ch4_fig4_7_ac_b2_w5
     target: hirai_fig4_7
@@ -4073,9 +4076,9 @@ entries:
     at: {what: A_c, b: 2.0, h: 2.0, L: 0.0, omega: 5.0}
     value: 7.044
     tolerance: {abs: 0.0005}
-    tolerance_reason: half a unit of the 3rd decimal the spec tabulates
+    tolerance_reason: half a unit of the 3rd decimal of the independent precomputation
     source:
-      where: 'spec §3 Fig 4.7 table (ours, interpretation §2.3: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
+      where: 'independent precomputation, Fig 4.7 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
     kind: derived
   - id: ch4_fig4_7_ac_b2_w10
     target: hirai_fig4_7
@@ -4083,9 +4086,9 @@ entries:
     at: {what: A_c, b: 2.0, h: 2.0, L: 0.0, omega: 10.0}
     value: 0.184
     tolerance: {abs: 0.0005}
-    tolerance_reason: half a unit of the 3rd decimal the spec tabulates
+    tolerance_reason: half a unit of the 3rd decimal of the independent precomputation
     source:
-      where: 'spec §3 Fig 4.7 table (ours, interpretation §2.3: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
+      where: 'independent precomputation, Fig 4.7 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
     kind: derived
   - id: ch4_fig4_7_dash_shrinks
     target: hirai_fig4_7
@@ -4110,9 +4113,9 @@ entries:
     quantity: simulation gives a period-1 response at b = 1, h = 2, ω = 5, A = 9.5
     at: {what: period_one, b: 1.0, h: 2.0, L: 0.0, A: 9.5, omega: 5.0}
     value: true
-    tolerance_reason: 'period-1 test of spec 8.1 (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); the point was chosen before simulating from the spec''s simulated brackets or, where the spec has none, at >= 1.15x the larger of A_c (DF) and the semi-exact bound |z(T)-b-h/2| (above) or <= 0.65x the smaller (below)'
+    tolerance_reason: 'period-1 test of the forced simulation (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); the point was chosen before simulating from the simulated brackets of the independent precomputation or, where it has none, at >= 1.15x the larger of A_c (DF) and the semi-exact bound |z(T)-b-h/2| (above) or <= 0.65x the smaller (below)'
     source:
-      where: 'spec §8.1 forced test; spec Fig 4.7: “period-1 at A = 9, not at A = 8”'
+      where: 'the forced period-1 simulation test (40 input periods discarded, next 10 checked); independent precomputation, Fig 4.7: period-1 at A = 9, not at A = 8'
     kind: derived
     note: points far from the boundary (>= 1.15x / <= 0.65x, chosen before simulating); the band within ±10 % of the DF curve is tested by the sim_near_* entries
   - id: ch4_fig4_7_sim_below
@@ -4120,9 +4123,9 @@ entries:
     quantity: simulation gives a period-1 response at b = 1, h = 2, ω = 5, A = 7.5
     at: {what: period_one, b: 1.0, h: 2.0, L: 0.0, A: 7.5, omega: 5.0}
     value: false
-    tolerance_reason: 'period-1 test of spec 8.1 (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); the point was chosen before simulating from the spec''s simulated brackets or, where the spec has none, at >= 1.15x the larger of A_c (DF) and the semi-exact bound |z(T)-b-h/2| (above) or <= 0.65x the smaller (below)'
+    tolerance_reason: 'period-1 test of the forced simulation (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); the point was chosen before simulating from the simulated brackets of the independent precomputation or, where it has none, at >= 1.15x the larger of A_c (DF) and the semi-exact bound |z(T)-b-h/2| (above) or <= 0.65x the smaller (below)'
     source:
-      where: 'spec §8.1 forced test; spec Fig 4.7: “period-1 at A = 9, not at A = 8”'
+      where: 'the forced period-1 simulation test (40 input periods discarded, next 10 checked); independent precomputation, Fig 4.7: period-1 at A = 9, not at A = 8'
     kind: derived
     note: points far from the boundary (>= 1.15x / <= 0.65x, chosen before simulating); the band within ±10 % of the DF curve is tested by the sim_near_* entries
   - id: ch4_fig4_7_sim_near_below
@@ -4130,7 +4133,7 @@ entries:
     quantity: simulation gives a period-1 response at A = 0.95 A_c(DF) (below the author's curve), b = 1, h = 2, L = 0, ω = 5
     at: {what: period_one, b: 1.0, h: 2.0, L: 0.0, omega: 5.0, A_over_Ac: 0.95}
     value: false
-    tolerance_reason: 'period-1 test of spec 8.1 (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); A fixed at ±5 % of the DF curve A_c before simulating; the value is what the simulation gave (method comparison, rule 2)'
+    tolerance_reason: 'period-1 test of the forced simulation (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); A fixed at ±5 % of the DF curve A_c before simulating; the value is what the simulation gave (method comparison, rule 2)'
     source:
       where: 'method comparison (rule 2): the author''s DF region boundary (curve, L1795-1809) against the simulated loop near the curve'
     kind: derived
@@ -4140,7 +4143,7 @@ entries:
     quantity: simulation gives a period-1 response at A = 1.05 A_c(DF) (above the author's curve), b = 1, h = 2, L = 0, ω = 5
     at: {what: period_one, b: 1.0, h: 2.0, L: 0.0, omega: 5.0, A_over_Ac: 1.05}
     value: false
-    tolerance_reason: 'period-1 test of spec 8.1 (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); A fixed at ±5 % of the DF curve A_c before simulating; the value is what the simulation gave (method comparison, rule 2)'
+    tolerance_reason: 'period-1 test of the forced simulation (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); A fixed at ±5 % of the DF curve A_c before simulating; the value is what the simulation gave (method comparison, rule 2)'
     source:
       where: 'method comparison (rule 2): the author''s DF region boundary (curve, L1795-1809) against the simulated loop near the curve'
     kind: derived
@@ -4151,9 +4154,9 @@ entries:
     at: {what: omega_dash, b: 1.0, L: 0.2}
     value: 12.51
     tolerance: {abs: 0.005}
-    tolerance_reason: half a unit of the 2nd decimal the spec tabulates
+    tolerance_reason: half a unit of the 2nd decimal of the independent precomputation
     source:
-      where: 'spec §3 Fig 4.11 table (ours, interpretation §2.3: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809'
+      where: 'independent precomputation, Fig 4.11 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809'
     kind: derived
   - id: ch4_fig4_11_wdash_b0p5
     target: hirai_fig4_11
@@ -4161,9 +4164,9 @@ entries:
     at: {what: omega_dash, b: 0.5, L: 0.2}
     value: 13.84
     tolerance: {abs: 0.005}
-    tolerance_reason: half a unit of the 2nd decimal the spec tabulates
+    tolerance_reason: half a unit of the 2nd decimal of the independent precomputation
     source:
-      where: 'spec §3 Fig 4.11 table (ours, interpretation §2.3: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809'
+      where: 'independent precomputation, Fig 4.11 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809'
     kind: derived
   - id: ch4_fig4_11_wdash_b2
     target: hirai_fig4_11
@@ -4171,9 +4174,9 @@ entries:
     at: {what: omega_dash, b: 2.0, L: 0.2}
     value: 10.62
     tolerance: {abs: 0.005}
-    tolerance_reason: half a unit of the 2nd decimal the spec tabulates
+    tolerance_reason: half a unit of the 2nd decimal of the independent precomputation
     source:
-      where: 'spec §3 Fig 4.11 table (ours, interpretation §2.3: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809'
+      where: 'independent precomputation, Fig 4.11 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809'
     kind: derived
   - id: ch4_fig4_11_zero_b0
     target: hirai_fig4_11
@@ -4181,9 +4184,9 @@ entries:
     at: {what: ac_zero, b: 0.0, h: 0.0, L: 0.2}
     value: 8.6
     tolerance: {abs: 0.005}
-    tolerance_reason: half a unit of the 2nd decimal the spec tabulates
+    tolerance_reason: half a unit of the 2nd decimal of the independent precomputation
     source:
-      where: 'spec §3 Fig 4.11 table (ours, interpretation §2.3: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
+      where: 'independent precomputation, Fig 4.11 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
     kind: derived
   - id: ch4_fig4_11_zero_b0p5
     target: hirai_fig4_11
@@ -4191,9 +4194,9 @@ entries:
     at: {what: ac_zero, b: 0.5, h: 0.0, L: 0.2}
     value: 7.79
     tolerance: {abs: 0.005}
-    tolerance_reason: half a unit of the 2nd decimal the spec tabulates
+    tolerance_reason: half a unit of the 2nd decimal of the independent precomputation
     source:
-      where: 'spec §3 Fig 4.11 table (ours, interpretation §2.3: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
+      where: 'independent precomputation, Fig 4.11 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
     kind: derived
   - id: ch4_fig4_11_zero_b1
     target: hirai_fig4_11
@@ -4201,9 +4204,9 @@ entries:
     at: {what: ac_zero, b: 1.0, h: 0.0, L: 0.2}
     value: 7.24
     tolerance: {abs: 0.005}
-    tolerance_reason: half a unit of the 2nd decimal the spec tabulates
+    tolerance_reason: half a unit of the 2nd decimal of the independent precomputation
     source:
-      where: 'spec §3 Fig 4.11 table (ours, interpretation §2.3: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
+      where: 'independent precomputation, Fig 4.11 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
     kind: derived
   - id: ch4_fig4_11_zero_b2
     target: hirai_fig4_11
@@ -4211,9 +4214,9 @@ entries:
     at: {what: ac_zero, b: 2.0, h: 0.0, L: 0.2}
     value: 6.48
     tolerance: {abs: 0.005}
-    tolerance_reason: half a unit of the 2nd decimal the spec tabulates
+    tolerance_reason: half a unit of the 2nd decimal of the independent precomputation
     source:
-      where: 'spec §3 Fig 4.11 table (ours, interpretation §2.3: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
+      where: 'independent precomputation, Fig 4.11 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
     kind: derived
   - id: ch4_fig4_11_ac_b0_w5
     target: hirai_fig4_11
@@ -4221,9 +4224,9 @@ entries:
     at: {what: A_c, b: 0.0, h: 0.0, L: 0.2, omega: 5.0}
     value: 5.702
     tolerance: {abs: 0.0005}
-    tolerance_reason: half a unit of the 3rd decimal the spec tabulates
+    tolerance_reason: half a unit of the 3rd decimal of the independent precomputation
     source:
-      where: 'spec §3 Fig 4.11 table (ours, interpretation §2.3: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
+      where: 'independent precomputation, Fig 4.11 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
     kind: derived
   - id: ch4_fig4_11_ac_b0_w8
     target: hirai_fig4_11
@@ -4231,9 +4234,9 @@ entries:
     at: {what: A_c, b: 0.0, h: 0.0, L: 0.2, omega: 8.0}
     value: 0.415
     tolerance: {abs: 0.0005}
-    tolerance_reason: half a unit of the 3rd decimal the spec tabulates
+    tolerance_reason: half a unit of the 3rd decimal of the independent precomputation
     source:
-      where: 'spec §3 Fig 4.11 table (ours, interpretation §2.3: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
+      where: 'independent precomputation, Fig 4.11 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
     kind: derived
   - id: ch4_fig4_11_ac_b0p5_w5
     target: hirai_fig4_11
@@ -4241,9 +4244,9 @@ entries:
     at: {what: A_c, b: 0.5, h: 0.0, L: 0.2, omega: 5.0}
     value: 5.099
     tolerance: {abs: 0.0005}
-    tolerance_reason: half a unit of the 3rd decimal the spec tabulates
+    tolerance_reason: half a unit of the 3rd decimal of the independent precomputation
     source:
-      where: 'spec §3 Fig 4.11 table (ours, interpretation §2.3: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
+      where: 'independent precomputation, Fig 4.11 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
     kind: derived
   - id: ch4_fig4_11_ac_b0p5_w8
     target: hirai_fig4_11
@@ -4251,9 +4254,9 @@ entries:
     at: {what: A_c, b: 0.5, h: 0.0, L: 0.2, omega: 8.0}
     value: 0.172
     tolerance: {abs: 0.0005}
-    tolerance_reason: half a unit of the 3rd decimal the spec tabulates
+    tolerance_reason: half a unit of the 3rd decimal of the independent precomputation
     source:
-      where: 'spec §3 Fig 4.11 table (ours, interpretation §2.3: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
+      where: 'independent precomputation, Fig 4.11 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
     kind: derived
   - id: ch4_fig4_11_ac_b1_w5
     target: hirai_fig4_11
@@ -4261,9 +4264,9 @@ entries:
     at: {what: A_c, b: 1.0, h: 0.0, L: 0.2, omega: 5.0}
     value: 4.464
     tolerance: {abs: 0.0005}
-    tolerance_reason: half a unit of the 3rd decimal the spec tabulates
+    tolerance_reason: half a unit of the 3rd decimal of the independent precomputation
     source:
-      where: 'spec §3 Fig 4.11 table (ours, interpretation §2.3: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
+      where: 'independent precomputation, Fig 4.11 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
     kind: derived
   - id: ch4_fig4_11_ac_b1_w8
     target: hirai_fig4_11
@@ -4271,9 +4274,9 @@ entries:
     at: {what: A_c, b: 1.0, h: 0.0, L: 0.2, omega: 8.0}
     value: 0.632
     tolerance: {abs: 0.0005}
-    tolerance_reason: half a unit of the 3rd decimal the spec tabulates
+    tolerance_reason: half a unit of the 3rd decimal of the independent precomputation
     source:
-      where: 'spec §3 Fig 4.11 table (ours, interpretation §2.3: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
+      where: 'independent precomputation, Fig 4.11 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
     kind: derived
   - id: ch4_fig4_11_ac_b2_w5
     target: hirai_fig4_11
@@ -4281,9 +4284,9 @@ entries:
     at: {what: A_c, b: 2.0, h: 0.0, L: 0.2, omega: 5.0}
     value: 3.217
     tolerance: {abs: 0.0005}
-    tolerance_reason: half a unit of the 3rd decimal the spec tabulates
+    tolerance_reason: half a unit of the 3rd decimal of the independent precomputation
     source:
-      where: 'spec §3 Fig 4.11 table (ours, interpretation §2.3: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
+      where: 'independent precomputation, Fig 4.11 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
     kind: derived
   - id: ch4_fig4_11_ac_b2_w8
     target: hirai_fig4_11
@@ -4291,9 +4294,9 @@ entries:
     at: {what: A_c, b: 2.0, h: 0.0, L: 0.2, omega: 8.0}
     value: 1.136
     tolerance: {abs: 0.0005}
-    tolerance_reason: half a unit of the 3rd decimal the spec tabulates
+    tolerance_reason: half a unit of the 3rd decimal of the independent precomputation
     source:
-      where: 'spec §3 Fig 4.11 table (ours, interpretation §2.3: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
+      where: 'independent precomputation, Fig 4.11 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
     kind: derived
   - id: ch4_fig4_11_wdash_b0
     target: hirai_fig4_11
@@ -4331,9 +4334,9 @@ entries:
     quantity: simulation gives a period-1 response at b = 1, L = 0.2, ω = 8, A = 1.5
     at: {what: period_one, b: 1.0, h: 0.0, L: 0.2, A: 1.5, omega: 8.0}
     value: true
-    tolerance_reason: 'period-1 test of spec 8.1 (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); the point was chosen before simulating from the spec''s simulated brackets or, where the spec has none, at >= 1.15x the larger of A_c (DF) and the semi-exact bound |z(T)-b-h/2| (above) or <= 0.65x the smaller (below)'
+    tolerance_reason: 'period-1 test of the forced simulation (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); the point was chosen before simulating from the simulated brackets of the independent precomputation or, where it has none, at >= 1.15x the larger of A_c (DF) and the semi-exact bound |z(T)-b-h/2| (above) or <= 0.65x the smaller (below)'
     source:
-      where: 'spec §8.1 forced test; spec Fig 4.11: “period-1 at A = 0.8 and 1.5, not at A = 0.3”'
+      where: 'the forced period-1 simulation test (40 input periods discarded, next 10 checked); independent precomputation, Fig 4.11: period-1 at A = 0.8 and 1.5, not at A = 0.3'
     kind: derived
     note: points far from the boundary (>= 1.15x / <= 0.65x, chosen before simulating); the band within ±10 % of the DF curve is tested by the sim_near_* entries
   - id: ch4_fig4_11_sim_below
@@ -4341,9 +4344,9 @@ entries:
     quantity: simulation gives a period-1 response at b = 1, L = 0.2, ω = 8, A = 0.3
     at: {what: period_one, b: 1.0, h: 0.0, L: 0.2, A: 0.3, omega: 8.0}
     value: false
-    tolerance_reason: 'period-1 test of spec 8.1 (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); the point was chosen before simulating from the spec''s simulated brackets or, where the spec has none, at >= 1.15x the larger of A_c (DF) and the semi-exact bound |z(T)-b-h/2| (above) or <= 0.65x the smaller (below)'
+    tolerance_reason: 'period-1 test of the forced simulation (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); the point was chosen before simulating from the simulated brackets of the independent precomputation or, where it has none, at >= 1.15x the larger of A_c (DF) and the semi-exact bound |z(T)-b-h/2| (above) or <= 0.65x the smaller (below)'
     source:
-      where: 'spec §8.1 forced test; spec Fig 4.11: “period-1 at A = 0.8 and 1.5, not at A = 0.3”'
+      where: 'the forced period-1 simulation test (40 input periods discarded, next 10 checked); independent precomputation, Fig 4.11: period-1 at A = 0.8 and 1.5, not at A = 0.3'
     kind: derived
     note: points far from the boundary (>= 1.15x / <= 0.65x, chosen before simulating); the band within ±10 % of the DF curve is tested by the sim_near_* entries
   - id: ch4_fig4_11_sim_near_below
@@ -4351,7 +4354,7 @@ entries:
     quantity: simulation gives a period-1 response at A = 0.95 A_c(DF) (below the author's curve), b = 1, h = 0, L = 0.2, ω = 8
     at: {what: period_one, b: 1.0, h: 0.0, L: 0.2, omega: 8.0, A_over_Ac: 0.95}
     value: true
-    tolerance_reason: 'period-1 test of spec 8.1 (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); A fixed at ±5 % of the DF curve A_c before simulating; the value is what the simulation gave (method comparison, rule 2)'
+    tolerance_reason: 'period-1 test of the forced simulation (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); A fixed at ±5 % of the DF curve A_c before simulating; the value is what the simulation gave (method comparison, rule 2)'
     source:
       where: 'method comparison (rule 2): the author''s DF region boundary (curve, L1795-1809) against the simulated loop near the curve'
     kind: derived
@@ -4361,7 +4364,7 @@ entries:
     quantity: simulation gives a period-1 response at A = 1.05 A_c(DF) (above the author's curve), b = 1, h = 0, L = 0.2, ω = 8
     at: {what: period_one, b: 1.0, h: 0.0, L: 0.2, omega: 8.0, A_over_Ac: 1.05}
     value: true
-    tolerance_reason: 'period-1 test of spec 8.1 (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); A fixed at ±5 % of the DF curve A_c before simulating; the value is what the simulation gave (method comparison, rule 2)'
+    tolerance_reason: 'period-1 test of the forced simulation (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); A fixed at ±5 % of the DF curve A_c before simulating; the value is what the simulation gave (method comparison, rule 2)'
     source:
       where: 'method comparison (rule 2): the author''s DF region boundary (curve, L1795-1809) against the simulated loop near the curve'
     kind: derived
@@ -4372,9 +4375,9 @@ entries:
     at: {what: omega_dash, b: 0.5, L: 0.1}
     value: 22.45
     tolerance: {abs: 0.005}
-    tolerance_reason: half a unit of the 2nd decimal the spec tabulates
+    tolerance_reason: half a unit of the 2nd decimal of the independent precomputation
     source:
-      where: 'spec §3 Fig 4.12 table (ours, interpretation §2.3: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809'
+      where: 'independent precomputation, Fig 4.12 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809'
     kind: derived
   - id: ch4_fig4_12_wdash_b1
     target: hirai_fig4_12
@@ -4382,9 +4385,9 @@ entries:
     at: {what: omega_dash, b: 1.0, L: 0.1}
     value: 18.41
     tolerance: {abs: 0.005}
-    tolerance_reason: half a unit of the 2nd decimal the spec tabulates
+    tolerance_reason: half a unit of the 2nd decimal of the independent precomputation
     source:
-      where: 'spec §3 Fig 4.12 table (ours, interpretation §2.3: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809'
+      where: 'independent precomputation, Fig 4.12 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809'
     kind: derived
   - id: ch4_fig4_12_wdash_b2
     target: hirai_fig4_12
@@ -4392,9 +4395,9 @@ entries:
     at: {what: omega_dash, b: 2.0, L: 0.1}
     value: 14.07
     tolerance: {abs: 0.005}
-    tolerance_reason: half a unit of the 2nd decimal the spec tabulates
+    tolerance_reason: half a unit of the 2nd decimal of the independent precomputation
     source:
-      where: 'spec §3 Fig 4.12 table (ours, interpretation §2.3: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809'
+      where: 'independent precomputation, Fig 4.12 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809'
     kind: derived
   - id: ch4_fig4_12_zero_b0
     target: hirai_fig4_12
@@ -4402,9 +4405,9 @@ entries:
     at: {what: ac_zero, b: 0.0, h: 0.0, L: 0.1}
     value: 13.07
     tolerance: {abs: 0.005}
-    tolerance_reason: half a unit of the 2nd decimal the spec tabulates
+    tolerance_reason: half a unit of the 2nd decimal of the independent precomputation
     source:
-      where: 'spec §3 Fig 4.12 table (ours, interpretation §2.3: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
+      where: 'independent precomputation, Fig 4.12 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
     kind: derived
   - id: ch4_fig4_12_zero_b0p5
     target: hirai_fig4_12
@@ -4412,9 +4415,9 @@ entries:
     at: {what: ac_zero, b: 0.5, h: 0.0, L: 0.1}
     value: 11.08
     tolerance: {abs: 0.005}
-    tolerance_reason: half a unit of the 2nd decimal the spec tabulates
+    tolerance_reason: half a unit of the 2nd decimal of the independent precomputation
     source:
-      where: 'spec §3 Fig 4.12 table (ours, interpretation §2.3: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
+      where: 'independent precomputation, Fig 4.12 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
     kind: derived
   - id: ch4_fig4_12_zero_b1
     target: hirai_fig4_12
@@ -4422,9 +4425,9 @@ entries:
     at: {what: ac_zero, b: 1.0, h: 0.0, L: 0.1}
     value: 9.96
     tolerance: {abs: 0.005}
-    tolerance_reason: half a unit of the 2nd decimal the spec tabulates
+    tolerance_reason: half a unit of the 2nd decimal of the independent precomputation
     source:
-      where: 'spec §3 Fig 4.12 table (ours, interpretation §2.3: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
+      where: 'independent precomputation, Fig 4.12 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
     kind: derived
   - id: ch4_fig4_12_zero_b2
     target: hirai_fig4_12
@@ -4432,9 +4435,9 @@ entries:
     at: {what: ac_zero, b: 2.0, h: 0.0, L: 0.1}
     value: 8.52
     tolerance: {abs: 0.005}
-    tolerance_reason: half a unit of the 2nd decimal the spec tabulates
+    tolerance_reason: half a unit of the 2nd decimal of the independent precomputation
     source:
-      where: 'spec §3 Fig 4.12 table (ours, interpretation §2.3: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
+      where: 'independent precomputation, Fig 4.12 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
     kind: derived
   - id: ch4_fig4_12_ac_b0_w5
     target: hirai_fig4_12
@@ -4442,9 +4445,9 @@ entries:
     at: {what: A_c, b: 0.0, h: 0.0, L: 0.1, omega: 5.0}
     value: 8.342
     tolerance: {abs: 0.0005}
-    tolerance_reason: half a unit of the 3rd decimal the spec tabulates
+    tolerance_reason: half a unit of the 3rd decimal of the independent precomputation
     source:
-      where: 'spec §3 Fig 4.12 table (ours, interpretation §2.3: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
+      where: 'independent precomputation, Fig 4.12 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
     kind: derived
   - id: ch4_fig4_12_ac_b0_w10
     target: hirai_fig4_12
@@ -4452,9 +4455,9 @@ entries:
     at: {what: A_c, b: 0.0, h: 0.0, L: 0.1, omega: 10.0}
     value: 1.112
     tolerance: {abs: 0.0005}
-    tolerance_reason: half a unit of the 3rd decimal the spec tabulates
+    tolerance_reason: half a unit of the 3rd decimal of the independent precomputation
     source:
-      where: 'spec §3 Fig 4.12 table (ours, interpretation §2.3: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
+      where: 'independent precomputation, Fig 4.12 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
     kind: derived
   - id: ch4_fig4_12_ac_b0p5_w5
     target: hirai_fig4_12
@@ -4462,9 +4465,9 @@ entries:
     at: {what: A_c, b: 0.5, h: 0.0, L: 0.1, omega: 5.0}
     value: 7.809
     tolerance: {abs: 0.0005}
-    tolerance_reason: half a unit of the 3rd decimal the spec tabulates
+    tolerance_reason: half a unit of the 3rd decimal of the independent precomputation
     source:
-      where: 'spec §3 Fig 4.12 table (ours, interpretation §2.3: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
+      where: 'independent precomputation, Fig 4.12 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
     kind: derived
   - id: ch4_fig4_12_ac_b0p5_w10
     target: hirai_fig4_12
@@ -4472,9 +4475,9 @@ entries:
     at: {what: A_c, b: 0.5, h: 0.0, L: 0.1, omega: 10.0}
     value: 0.497
     tolerance: {abs: 0.0005}
-    tolerance_reason: half a unit of the 3rd decimal the spec tabulates
+    tolerance_reason: half a unit of the 3rd decimal of the independent precomputation
     source:
-      where: 'spec §3 Fig 4.12 table (ours, interpretation §2.3: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
+      where: 'independent precomputation, Fig 4.12 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
     kind: derived
   - id: ch4_fig4_12_ac_b1_w5
     target: hirai_fig4_12
@@ -4482,9 +4485,9 @@ entries:
     at: {what: A_c, b: 1.0, h: 0.0, L: 0.1, omega: 5.0}
     value: 7.208
     tolerance: {abs: 0.0005}
-    tolerance_reason: half a unit of the 3rd decimal the spec tabulates
+    tolerance_reason: half a unit of the 3rd decimal of the independent precomputation
     source:
-      where: 'spec §3 Fig 4.12 table (ours, interpretation §2.3: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
+      where: 'independent precomputation, Fig 4.12 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
     kind: derived
   - id: ch4_fig4_12_ac_b1_w10
     target: hirai_fig4_12
@@ -4492,9 +4495,9 @@ entries:
     at: {what: A_c, b: 1.0, h: 0.0, L: 0.1, omega: 10.0}
     value: 0.022
     tolerance: {abs: 0.0005}
-    tolerance_reason: half a unit of the 3rd decimal the spec tabulates
+    tolerance_reason: half a unit of the 3rd decimal of the independent precomputation
     source:
-      where: 'spec §3 Fig 4.12 table (ours, interpretation §2.3: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
+      where: 'independent precomputation, Fig 4.12 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
     kind: derived
   - id: ch4_fig4_12_ac_b2_w5
     target: hirai_fig4_12
@@ -4502,9 +4505,9 @@ entries:
     at: {what: A_c, b: 2.0, h: 0.0, L: 0.1, omega: 5.0}
     value: 5.946
     tolerance: {abs: 0.0005}
-    tolerance_reason: half a unit of the 3rd decimal the spec tabulates
+    tolerance_reason: half a unit of the 3rd decimal of the independent precomputation
     source:
-      where: 'spec §3 Fig 4.12 table (ours, interpretation §2.3: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
+      where: 'independent precomputation, Fig 4.12 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
     kind: derived
   - id: ch4_fig4_12_ac_b2_w10
     target: hirai_fig4_12
@@ -4512,9 +4515,9 @@ entries:
     at: {what: A_c, b: 2.0, h: 0.0, L: 0.1, omega: 10.0}
     value: 0.659
     tolerance: {abs: 0.0005}
-    tolerance_reason: half a unit of the 3rd decimal the spec tabulates
+    tolerance_reason: half a unit of the 3rd decimal of the independent precomputation
     source:
-      where: 'spec §3 Fig 4.12 table (ours, interpretation §2.3: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
+      where: 'independent precomputation, Fig 4.12 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
     kind: derived
   - id: ch4_fig4_12_wdash_b0
     target: hirai_fig4_12
@@ -4552,9 +4555,9 @@ entries:
     quantity: simulation gives a period-1 response at b = 1, L = 0.1, ω = 12, A = 2.0
     at: {what: period_one, b: 1.0, h: 0.0, L: 0.1, A: 2.0, omega: 12.0}
     value: true
-    tolerance_reason: 'period-1 test of spec 8.1 (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); the point was chosen before simulating from the spec''s simulated brackets or, where the spec has none, at >= 1.15x the larger of A_c (DF) and the semi-exact bound |z(T)-b-h/2| (above) or <= 0.65x the smaller (below)'
+    tolerance_reason: 'period-1 test of the forced simulation (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); the point was chosen before simulating from the simulated brackets of the independent precomputation or, where it has none, at >= 1.15x the larger of A_c (DF) and the semi-exact bound |z(T)-b-h/2| (above) or <= 0.65x the smaller (below)'
     source:
-      where: 'spec §8.1 forced test; ours: A_c = 0.635, semi-exact 0.691'
+      where: 'the forced period-1 simulation test (40 input periods discarded, next 10 checked); independent precomputation: A_c = 0.635, semi-exact 0.691'
     kind: derived
     note: points far from the boundary (>= 1.15x / <= 0.65x, chosen before simulating); the band within ±10 % of the DF curve is tested by the sim_near_* entries
   - id: ch4_fig4_12_sim_below
@@ -4562,9 +4565,9 @@ entries:
     quantity: simulation gives a period-1 response at b = 1, L = 0.1, ω = 12, A = 0.3
     at: {what: period_one, b: 1.0, h: 0.0, L: 0.1, A: 0.3, omega: 12.0}
     value: false
-    tolerance_reason: 'period-1 test of spec 8.1 (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); the point was chosen before simulating from the spec''s simulated brackets or, where the spec has none, at >= 1.15x the larger of A_c (DF) and the semi-exact bound |z(T)-b-h/2| (above) or <= 0.65x the smaller (below)'
+    tolerance_reason: 'period-1 test of the forced simulation (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); the point was chosen before simulating from the simulated brackets of the independent precomputation or, where it has none, at >= 1.15x the larger of A_c (DF) and the semi-exact bound |z(T)-b-h/2| (above) or <= 0.65x the smaller (below)'
     source:
-      where: 'spec §8.1 forced test; ours: A_c = 0.635, semi-exact 0.691'
+      where: 'the forced period-1 simulation test (40 input periods discarded, next 10 checked); independent precomputation: A_c = 0.635, semi-exact 0.691'
     kind: derived
     note: points far from the boundary (>= 1.15x / <= 0.65x, chosen before simulating); the band within ±10 % of the DF curve is tested by the sim_near_* entries
   - id: ch4_fig4_12_sim_near_below
@@ -4572,7 +4575,7 @@ entries:
     quantity: simulation gives a period-1 response at A = 0.95 A_c(DF) (below the author's curve), b = 1, h = 0, L = 0.1, ω = 12
     at: {what: period_one, b: 1.0, h: 0.0, L: 0.1, omega: 12.0, A_over_Ac: 0.95}
     value: false
-    tolerance_reason: 'period-1 test of spec 8.1 (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); A fixed at ±5 % of the DF curve A_c before simulating; the value is what the simulation gave (method comparison, rule 2)'
+    tolerance_reason: 'period-1 test of the forced simulation (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); A fixed at ±5 % of the DF curve A_c before simulating; the value is what the simulation gave (method comparison, rule 2)'
     source:
       where: 'method comparison (rule 2): the author''s DF region boundary (curve, L1795-1809) against the simulated loop near the curve'
     kind: derived
@@ -4582,7 +4585,7 @@ entries:
     quantity: simulation gives a period-1 response at A = 1.05 A_c(DF) (above the author's curve), b = 1, h = 0, L = 0.1, ω = 12
     at: {what: period_one, b: 1.0, h: 0.0, L: 0.1, omega: 12.0, A_over_Ac: 1.05}
     value: false
-    tolerance_reason: 'period-1 test of spec 8.1 (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); A fixed at ±5 % of the DF curve A_c before simulating; the value is what the simulation gave (method comparison, rule 2)'
+    tolerance_reason: 'period-1 test of the forced simulation (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); A fixed at ±5 % of the DF curve A_c before simulating; the value is what the simulation gave (method comparison, rule 2)'
     source:
       where: 'method comparison (rule 2): the author''s DF region boundary (curve, L1795-1809) against the simulated loop near the curve'
     kind: derived
@@ -4593,9 +4596,9 @@ entries:
     at: {what: omega_dash, b: 0.5, L: 0.1}
     value: 22.45
     tolerance: {abs: 0.005}
-    tolerance_reason: half a unit of the 2nd decimal the spec tabulates
+    tolerance_reason: half a unit of the 2nd decimal of the independent precomputation
     source:
-      where: 'spec §3 Fig 4.14 table (ours, interpretation §2.3: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809'
+      where: 'independent precomputation, Fig 4.14 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809'
     kind: derived
   - id: ch4_fig4_14_wdash_b1
     target: hirai_fig4_14
@@ -4603,9 +4606,9 @@ entries:
     at: {what: omega_dash, b: 1.0, L: 0.1}
     value: 18.41
     tolerance: {abs: 0.005}
-    tolerance_reason: half a unit of the 2nd decimal the spec tabulates
+    tolerance_reason: half a unit of the 2nd decimal of the independent precomputation
     source:
-      where: 'spec §3 Fig 4.14 table (ours, interpretation §2.3: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809'
+      where: 'independent precomputation, Fig 4.14 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809'
     kind: derived
   - id: ch4_fig4_14_wdash_b2
     target: hirai_fig4_14
@@ -4613,9 +4616,9 @@ entries:
     at: {what: omega_dash, b: 2.0, L: 0.1}
     value: 14.07
     tolerance: {abs: 0.005}
-    tolerance_reason: half a unit of the 2nd decimal the spec tabulates
+    tolerance_reason: half a unit of the 2nd decimal of the independent precomputation
     source:
-      where: 'spec §3 Fig 4.14 table (ours, interpretation §2.3: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809'
+      where: 'independent precomputation, Fig 4.14 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809'
     kind: derived
   - id: ch4_fig4_14_zero_b0
     target: hirai_fig4_14
@@ -4623,9 +4626,9 @@ entries:
     at: {what: ac_zero, b: 0.0, h: 2.0, L: 0.1}
     value: 10.2
     tolerance: {abs: 0.005}
-    tolerance_reason: half a unit of the 2nd decimal the spec tabulates
+    tolerance_reason: half a unit of the 2nd decimal of the independent precomputation
     source:
-      where: 'spec §3 Fig 4.14 table (ours, interpretation §2.3: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
+      where: 'independent precomputation, Fig 4.14 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
     kind: derived
   - id: ch4_fig4_14_zero_b0p5
     target: hirai_fig4_14
@@ -4633,9 +4636,9 @@ entries:
     at: {what: ac_zero, b: 0.5, h: 2.0, L: 0.1}
     value: 9.21
     tolerance: {abs: 0.005}
-    tolerance_reason: half a unit of the 2nd decimal the spec tabulates
+    tolerance_reason: half a unit of the 2nd decimal of the independent precomputation
     source:
-      where: 'spec §3 Fig 4.14 table (ours, interpretation §2.3: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
+      where: 'independent precomputation, Fig 4.14 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
     kind: derived
   - id: ch4_fig4_14_zero_b1
     target: hirai_fig4_14
@@ -4643,9 +4646,9 @@ entries:
     at: {what: ac_zero, b: 1.0, h: 2.0, L: 0.1}
     value: 8.49
     tolerance: {abs: 0.005}
-    tolerance_reason: half a unit of the 2nd decimal the spec tabulates
+    tolerance_reason: half a unit of the 2nd decimal of the independent precomputation
     source:
-      where: 'spec §3 Fig 4.14 table (ours, interpretation §2.3: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
+      where: 'independent precomputation, Fig 4.14 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
     kind: derived
   - id: ch4_fig4_14_zero_b2
     target: hirai_fig4_14
@@ -4653,9 +4656,9 @@ entries:
     at: {what: ac_zero, b: 2.0, h: 2.0, L: 0.1}
     value: 7.44
     tolerance: {abs: 0.005}
-    tolerance_reason: half a unit of the 2nd decimal the spec tabulates
+    tolerance_reason: half a unit of the 2nd decimal of the independent precomputation
     source:
-      where: 'spec §3 Fig 4.14 table (ours, interpretation §2.3: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
+      where: 'independent precomputation, Fig 4.14 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
     kind: derived
   - id: ch4_fig4_14_ac_b0_w5
     target: hirai_fig4_14
@@ -4663,9 +4666,9 @@ entries:
     at: {what: A_c, b: 0.0, h: 2.0, L: 0.1, omega: 5.0}
     value: 7.342
     tolerance: {abs: 0.0005}
-    tolerance_reason: half a unit of the 3rd decimal the spec tabulates
+    tolerance_reason: half a unit of the 3rd decimal of the independent precomputation
     source:
-      where: 'spec §3 Fig 4.14 table (ours, interpretation §2.3: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
+      where: 'independent precomputation, Fig 4.14 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
     kind: derived
   - id: ch4_fig4_14_ac_b0_w8
     target: hirai_fig4_14
@@ -4673,9 +4676,9 @@ entries:
     at: {what: A_c, b: 0.0, h: 2.0, L: 0.1, omega: 8.0}
     value: 1.724
     tolerance: {abs: 0.0005}
-    tolerance_reason: half a unit of the 3rd decimal the spec tabulates
+    tolerance_reason: half a unit of the 3rd decimal of the independent precomputation
     source:
-      where: 'spec §3 Fig 4.14 table (ours, interpretation §2.3: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
+      where: 'independent precomputation, Fig 4.14 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
     kind: derived
   - id: ch4_fig4_14_ac_b0p5_w5
     target: hirai_fig4_14
@@ -4683,9 +4686,9 @@ entries:
     at: {what: A_c, b: 0.5, h: 2.0, L: 0.1, omega: 5.0}
     value: 6.809
     tolerance: {abs: 0.0005}
-    tolerance_reason: half a unit of the 3rd decimal the spec tabulates
+    tolerance_reason: half a unit of the 3rd decimal of the independent precomputation
     source:
-      where: 'spec §3 Fig 4.14 table (ours, interpretation §2.3: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
+      where: 'independent precomputation, Fig 4.14 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
     kind: derived
   - id: ch4_fig4_14_ac_b0p5_w8
     target: hirai_fig4_14
@@ -4693,9 +4696,9 @@ entries:
     at: {what: A_c, b: 0.5, h: 2.0, L: 0.1, omega: 8.0}
     value: 1.097
     tolerance: {abs: 0.0005}
-    tolerance_reason: half a unit of the 3rd decimal the spec tabulates
+    tolerance_reason: half a unit of the 3rd decimal of the independent precomputation
     source:
-      where: 'spec §3 Fig 4.14 table (ours, interpretation §2.3: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
+      where: 'independent precomputation, Fig 4.14 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
     kind: derived
   - id: ch4_fig4_14_ac_b1_w5
     target: hirai_fig4_14
@@ -4703,9 +4706,9 @@ entries:
     at: {what: A_c, b: 1.0, h: 2.0, L: 0.1, omega: 5.0}
     value: 6.208
     tolerance: {abs: 0.0005}
-    tolerance_reason: half a unit of the 3rd decimal the spec tabulates
+    tolerance_reason: half a unit of the 3rd decimal of the independent precomputation
     source:
-      where: 'spec §3 Fig 4.14 table (ours, interpretation §2.3: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
+      where: 'independent precomputation, Fig 4.14 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
     kind: derived
   - id: ch4_fig4_14_ac_b1_w8
     target: hirai_fig4_14
@@ -4713,9 +4716,9 @@ entries:
     at: {what: A_c, b: 1.0, h: 2.0, L: 0.1, omega: 8.0}
     value: 0.481
     tolerance: {abs: 0.0005}
-    tolerance_reason: half a unit of the 3rd decimal the spec tabulates
+    tolerance_reason: half a unit of the 3rd decimal of the independent precomputation
     source:
-      where: 'spec §3 Fig 4.14 table (ours, interpretation §2.3: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
+      where: 'independent precomputation, Fig 4.14 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
     kind: derived
   - id: ch4_fig4_14_ac_b2_w5
     target: hirai_fig4_14
@@ -4723,9 +4726,9 @@ entries:
     at: {what: A_c, b: 2.0, h: 2.0, L: 0.1, omega: 5.0}
     value: 4.946
     tolerance: {abs: 0.0005}
-    tolerance_reason: half a unit of the 3rd decimal the spec tabulates
+    tolerance_reason: half a unit of the 3rd decimal of the independent precomputation
     source:
-      where: 'spec §3 Fig 4.14 table (ours, interpretation §2.3: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
+      where: 'independent precomputation, Fig 4.14 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
     kind: derived
   - id: ch4_fig4_14_ac_b2_w8
     target: hirai_fig4_14
@@ -4733,9 +4736,9 @@ entries:
     at: {what: A_c, b: 2.0, h: 2.0, L: 0.1, omega: 8.0}
     value: 0.581
     tolerance: {abs: 0.0005}
-    tolerance_reason: half a unit of the 3rd decimal the spec tabulates
+    tolerance_reason: half a unit of the 3rd decimal of the independent precomputation
     source:
-      where: 'spec §3 Fig 4.14 table (ours, interpretation §2.3: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
+      where: 'independent precomputation, Fig 4.14 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
     kind: derived
   - id: ch4_fig4_14_wdash_b0
     target: hirai_fig4_14
@@ -4773,9 +4776,9 @@ entries:
     quantity: simulation gives a period-1 response at b = 1, h = 2, L = 0.1, ω = 5, A = 8
     at: {what: period_one, b: 1.0, h: 2.0, L: 0.1, A: 8.0, omega: 5.0}
     value: true
-    tolerance_reason: 'period-1 test of spec 8.1 (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); the point was chosen before simulating from the spec''s simulated brackets or, where the spec has none, at >= 1.15x the larger of A_c (DF) and the semi-exact bound |z(T)-b-h/2| (above) or <= 0.65x the smaller (below)'
+    tolerance_reason: 'period-1 test of the forced simulation (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); the point was chosen before simulating from the simulated brackets of the independent precomputation or, where it has none, at >= 1.15x the larger of A_c (DF) and the semi-exact bound |z(T)-b-h/2| (above) or <= 0.65x the smaller (below)'
     source:
-      where: 'spec §8.1 forced test; ours: A_c = 6.21, semi-exact 6.24'
+      where: 'the forced period-1 simulation test (40 input periods discarded, next 10 checked); independent precomputation: A_c = 6.21, semi-exact 6.24'
     kind: derived
     note: points far from the boundary (>= 1.15x / <= 0.65x, chosen before simulating); the band within ±10 % of the DF curve is tested by the sim_near_* entries
   - id: ch4_fig4_14_sim_below
@@ -4783,9 +4786,9 @@ entries:
     quantity: simulation gives a period-1 response at b = 1, h = 2, L = 0.1, ω = 5, A = 4
     at: {what: period_one, b: 1.0, h: 2.0, L: 0.1, A: 4.0, omega: 5.0}
     value: false
-    tolerance_reason: 'period-1 test of spec 8.1 (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); the point was chosen before simulating from the spec''s simulated brackets or, where the spec has none, at >= 1.15x the larger of A_c (DF) and the semi-exact bound |z(T)-b-h/2| (above) or <= 0.65x the smaller (below)'
+    tolerance_reason: 'period-1 test of the forced simulation (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); the point was chosen before simulating from the simulated brackets of the independent precomputation or, where it has none, at >= 1.15x the larger of A_c (DF) and the semi-exact bound |z(T)-b-h/2| (above) or <= 0.65x the smaller (below)'
     source:
-      where: 'spec §8.1 forced test; ours: A_c = 6.21, semi-exact 6.24'
+      where: 'the forced period-1 simulation test (40 input periods discarded, next 10 checked); independent precomputation: A_c = 6.21, semi-exact 6.24'
     kind: derived
     note: points far from the boundary (>= 1.15x / <= 0.65x, chosen before simulating); the band within ±10 % of the DF curve is tested by the sim_near_* entries
   - id: ch4_fig4_14_sim_near_below
@@ -4793,7 +4796,7 @@ entries:
     quantity: simulation gives a period-1 response at A = 0.95 A_c(DF) (below the author's curve), b = 1, h = 2, L = 0.1, ω = 5
     at: {what: period_one, b: 1.0, h: 2.0, L: 0.1, omega: 5.0, A_over_Ac: 0.95}
     value: false
-    tolerance_reason: 'period-1 test of spec 8.1 (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); A fixed at ±5 % of the DF curve A_c before simulating; the value is what the simulation gave (method comparison, rule 2)'
+    tolerance_reason: 'period-1 test of the forced simulation (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); A fixed at ±5 % of the DF curve A_c before simulating; the value is what the simulation gave (method comparison, rule 2)'
     source:
       where: 'method comparison (rule 2): the author''s DF region boundary (curve, L1795-1809) against the simulated loop near the curve'
     kind: derived
@@ -4803,7 +4806,7 @@ entries:
     quantity: simulation gives a period-1 response at A = 1.05 A_c(DF) (above the author's curve), b = 1, h = 2, L = 0.1, ω = 5
     at: {what: period_one, b: 1.0, h: 2.0, L: 0.1, omega: 5.0, A_over_Ac: 1.05}
     value: true
-    tolerance_reason: 'period-1 test of spec 8.1 (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); A fixed at ±5 % of the DF curve A_c before simulating; the value is what the simulation gave (method comparison, rule 2)'
+    tolerance_reason: 'period-1 test of the forced simulation (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); A fixed at ±5 % of the DF curve A_c before simulating; the value is what the simulation gave (method comparison, rule 2)'
     source:
       where: 'method comparison (rule 2): the author''s DF region boundary (curve, L1795-1809) against the simulated loop near the curve'
     kind: derived
@@ -4814,9 +4817,9 @@ entries:
     at: {what: omega_dash, b: 0.5, L: 0.2}
     value: 13.84
     tolerance: {abs: 0.005}
-    tolerance_reason: half a unit of the 2nd decimal the spec tabulates
+    tolerance_reason: half a unit of the 2nd decimal of the independent precomputation
     source:
-      where: 'spec §3 Fig 4.15 table (ours, interpretation §2.3: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809'
+      where: 'independent precomputation, Fig 4.15 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809'
     kind: derived
   - id: ch4_fig4_15_wdash_b1
     target: hirai_fig4_15
@@ -4824,9 +4827,9 @@ entries:
     at: {what: omega_dash, b: 1.0, L: 0.2}
     value: 12.51
     tolerance: {abs: 0.005}
-    tolerance_reason: half a unit of the 2nd decimal the spec tabulates
+    tolerance_reason: half a unit of the 2nd decimal of the independent precomputation
     source:
-      where: 'spec §3 Fig 4.15 table (ours, interpretation §2.3: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809'
+      where: 'independent precomputation, Fig 4.15 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809'
     kind: derived
   - id: ch4_fig4_15_wdash_b2
     target: hirai_fig4_15
@@ -4834,9 +4837,9 @@ entries:
     at: {what: omega_dash, b: 2.0, L: 0.2}
     value: 10.62
     tolerance: {abs: 0.005}
-    tolerance_reason: half a unit of the 2nd decimal the spec tabulates
+    tolerance_reason: half a unit of the 2nd decimal of the independent precomputation
     source:
-      where: 'spec §3 Fig 4.15 table (ours, interpretation §2.3: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809'
+      where: 'independent precomputation, Fig 4.15 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809'
     kind: derived
   - id: ch4_fig4_15_zero_b0
     target: hirai_fig4_15
@@ -4844,9 +4847,9 @@ entries:
     at: {what: ac_zero, b: 0.0, h: 2.0, L: 0.2}
     value: 7.38
     tolerance: {abs: 0.005}
-    tolerance_reason: half a unit of the 2nd decimal the spec tabulates
+    tolerance_reason: half a unit of the 2nd decimal of the independent precomputation
     source:
-      where: 'spec §3 Fig 4.15 table (ours, interpretation §2.3: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
+      where: 'independent precomputation, Fig 4.15 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
     kind: derived
   - id: ch4_fig4_15_zero_b0p5
     target: hirai_fig4_15
@@ -4854,9 +4857,9 @@ entries:
     at: {what: ac_zero, b: 0.5, h: 2.0, L: 0.2}
     value: 6.88
     tolerance: {abs: 0.005}
-    tolerance_reason: half a unit of the 2nd decimal the spec tabulates
+    tolerance_reason: half a unit of the 2nd decimal of the independent precomputation
     source:
-      where: 'spec §3 Fig 4.15 table (ours, interpretation §2.3: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
+      where: 'independent precomputation, Fig 4.15 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
     kind: derived
   - id: ch4_fig4_15_zero_b1
     target: hirai_fig4_15
@@ -4864,9 +4867,9 @@ entries:
     at: {what: ac_zero, b: 1.0, h: 2.0, L: 0.2}
     value: 6.49
     tolerance: {abs: 0.005}
-    tolerance_reason: half a unit of the 2nd decimal the spec tabulates
+    tolerance_reason: half a unit of the 2nd decimal of the independent precomputation
     source:
-      where: 'spec §3 Fig 4.15 table (ours, interpretation §2.3: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
+      where: 'independent precomputation, Fig 4.15 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
     kind: derived
   - id: ch4_fig4_15_zero_b2
     target: hirai_fig4_15
@@ -4874,9 +4877,9 @@ entries:
     at: {what: ac_zero, b: 2.0, h: 2.0, L: 0.2}
     value: 5.88
     tolerance: {abs: 0.005}
-    tolerance_reason: half a unit of the 2nd decimal the spec tabulates
+    tolerance_reason: half a unit of the 2nd decimal of the independent precomputation
     source:
-      where: 'spec §3 Fig 4.15 table (ours, interpretation §2.3: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
+      where: 'independent precomputation, Fig 4.15 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
     kind: derived
   - id: ch4_fig4_15_ac_b0_w5
     target: hirai_fig4_15
@@ -4884,9 +4887,9 @@ entries:
     at: {what: A_c, b: 0.0, h: 2.0, L: 0.2, omega: 5.0}
     value: 4.702
     tolerance: {abs: 0.0005}
-    tolerance_reason: half a unit of the 3rd decimal the spec tabulates
+    tolerance_reason: half a unit of the 3rd decimal of the independent precomputation
     source:
-      where: 'spec §3 Fig 4.15 table (ours, interpretation §2.3: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
+      where: 'independent precomputation, Fig 4.15 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
     kind: derived
   - id: ch4_fig4_15_ac_b0_w8
     target: hirai_fig4_15
@@ -4894,9 +4897,9 @@ entries:
     at: {what: A_c, b: 0.0, h: 2.0, L: 0.2, omega: 8.0}
     value: 0.585
     tolerance: {abs: 0.0005}
-    tolerance_reason: half a unit of the 3rd decimal the spec tabulates
+    tolerance_reason: half a unit of the 3rd decimal of the independent precomputation
     source:
-      where: 'spec §3 Fig 4.15 table (ours, interpretation §2.3: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
+      where: 'independent precomputation, Fig 4.15 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
     kind: derived
   - id: ch4_fig4_15_ac_b0p5_w5
     target: hirai_fig4_15
@@ -4904,9 +4907,9 @@ entries:
     at: {what: A_c, b: 0.5, h: 2.0, L: 0.2, omega: 5.0}
     value: 4.099
     tolerance: {abs: 0.0005}
-    tolerance_reason: half a unit of the 3rd decimal the spec tabulates
+    tolerance_reason: half a unit of the 3rd decimal of the independent precomputation
     source:
-      where: 'spec §3 Fig 4.15 table (ours, interpretation §2.3: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
+      where: 'independent precomputation, Fig 4.15 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
     kind: derived
   - id: ch4_fig4_15_ac_b0p5_w8
     target: hirai_fig4_15
@@ -4914,9 +4917,9 @@ entries:
     at: {what: A_c, b: 0.5, h: 2.0, L: 0.2, omega: 8.0}
     value: 1.172
     tolerance: {abs: 0.0005}
-    tolerance_reason: half a unit of the 3rd decimal the spec tabulates
+    tolerance_reason: half a unit of the 3rd decimal of the independent precomputation
     source:
-      where: 'spec §3 Fig 4.15 table (ours, interpretation §2.3: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
+      where: 'independent precomputation, Fig 4.15 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
     kind: derived
   - id: ch4_fig4_15_ac_b1_w5
     target: hirai_fig4_15
@@ -4924,9 +4927,9 @@ entries:
     at: {what: A_c, b: 1.0, h: 2.0, L: 0.2, omega: 5.0}
     value: 3.464
     tolerance: {abs: 0.0005}
-    tolerance_reason: half a unit of the 3rd decimal the spec tabulates
+    tolerance_reason: half a unit of the 3rd decimal of the independent precomputation
     source:
-      where: 'spec §3 Fig 4.15 table (ours, interpretation §2.3: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
+      where: 'independent precomputation, Fig 4.15 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
     kind: derived
   - id: ch4_fig4_15_ac_b1_w8
     target: hirai_fig4_15
@@ -4934,9 +4937,9 @@ entries:
     at: {what: A_c, b: 1.0, h: 2.0, L: 0.2, omega: 8.0}
     value: 1.632
     tolerance: {abs: 0.0005}
-    tolerance_reason: half a unit of the 3rd decimal the spec tabulates
+    tolerance_reason: half a unit of the 3rd decimal of the independent precomputation
     source:
-      where: 'spec §3 Fig 4.15 table (ours, interpretation §2.3: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
+      where: 'independent precomputation, Fig 4.15 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
     kind: derived
   - id: ch4_fig4_15_ac_b2_w5
     target: hirai_fig4_15
@@ -4944,9 +4947,9 @@ entries:
     at: {what: A_c, b: 2.0, h: 2.0, L: 0.2, omega: 5.0}
     value: 2.217
     tolerance: {abs: 0.0005}
-    tolerance_reason: half a unit of the 3rd decimal the spec tabulates
+    tolerance_reason: half a unit of the 3rd decimal of the independent precomputation
     source:
-      where: 'spec §3 Fig 4.15 table (ours, interpretation §2.3: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
+      where: 'independent precomputation, Fig 4.15 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
     kind: derived
   - id: ch4_fig4_15_ac_b2_w8
     target: hirai_fig4_15
@@ -4954,9 +4957,9 @@ entries:
     at: {what: A_c, b: 2.0, h: 2.0, L: 0.2, omega: 8.0}
     value: 2.136
     tolerance: {abs: 0.0005}
-    tolerance_reason: half a unit of the 3rd decimal the spec tabulates
+    tolerance_reason: half a unit of the 3rd decimal of the independent precomputation
     source:
-      where: 'spec §3 Fig 4.15 table (ours, interpretation §2.3: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
+      where: 'independent precomputation, Fig 4.15 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
     kind: derived
   - id: ch4_fig4_15_wdash_b0
     target: hirai_fig4_15
@@ -4994,9 +4997,9 @@ entries:
     quantity: simulation gives a period-1 response at b = 1, h = 2, L = 0.2, ω = 5, A = 5
     at: {what: period_one, b: 1.0, h: 2.0, L: 0.2, A: 5.0, omega: 5.0}
     value: true
-    tolerance_reason: 'period-1 test of spec 8.1 (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); the point was chosen before simulating from the spec''s simulated brackets or, where the spec has none, at >= 1.15x the larger of A_c (DF) and the semi-exact bound |z(T)-b-h/2| (above) or <= 0.65x the smaller (below)'
+    tolerance_reason: 'period-1 test of the forced simulation (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); the point was chosen before simulating from the simulated brackets of the independent precomputation or, where it has none, at >= 1.15x the larger of A_c (DF) and the semi-exact bound |z(T)-b-h/2| (above) or <= 0.65x the smaller (below)'
     source:
-      where: 'spec §8.1 forced test; ours: A_c = 3.46, semi-exact 3.79'
+      where: 'the forced period-1 simulation test (40 input periods discarded, next 10 checked); independent precomputation: A_c = 3.46, semi-exact 3.79'
     kind: derived
     note: points far from the boundary (>= 1.15x / <= 0.65x, chosen before simulating); the band within ±10 % of the DF curve is tested by the sim_near_* entries
   - id: ch4_fig4_15_sim_below
@@ -5004,9 +5007,9 @@ entries:
     quantity: simulation gives a period-1 response at b = 1, h = 2, L = 0.2, ω = 5, A = 2
     at: {what: period_one, b: 1.0, h: 2.0, L: 0.2, A: 2.0, omega: 5.0}
     value: false
-    tolerance_reason: 'period-1 test of spec 8.1 (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); the point was chosen before simulating from the spec''s simulated brackets or, where the spec has none, at >= 1.15x the larger of A_c (DF) and the semi-exact bound |z(T)-b-h/2| (above) or <= 0.65x the smaller (below)'
+    tolerance_reason: 'period-1 test of the forced simulation (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); the point was chosen before simulating from the simulated brackets of the independent precomputation or, where it has none, at >= 1.15x the larger of A_c (DF) and the semi-exact bound |z(T)-b-h/2| (above) or <= 0.65x the smaller (below)'
     source:
-      where: 'spec §8.1 forced test; ours: A_c = 3.46, semi-exact 3.79'
+      where: 'the forced period-1 simulation test (40 input periods discarded, next 10 checked); independent precomputation: A_c = 3.46, semi-exact 3.79'
     kind: derived
     note: points far from the boundary (>= 1.15x / <= 0.65x, chosen before simulating); the band within ±10 % of the DF curve is tested by the sim_near_* entries
   - id: ch4_fig4_15_sim_near_below
@@ -5014,7 +5017,7 @@ entries:
     quantity: simulation gives a period-1 response at A = 0.95 A_c(DF) (below the author's curve), b = 1, h = 2, L = 0.2, ω = 5
     at: {what: period_one, b: 1.0, h: 2.0, L: 0.2, omega: 5.0, A_over_Ac: 0.95}
     value: false
-    tolerance_reason: 'period-1 test of spec 8.1 (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); A fixed at ±5 % of the DF curve A_c before simulating; the value is what the simulation gave (method comparison, rule 2)'
+    tolerance_reason: 'period-1 test of the forced simulation (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); A fixed at ±5 % of the DF curve A_c before simulating; the value is what the simulation gave (method comparison, rule 2)'
     source:
       where: 'method comparison (rule 2): the author''s DF region boundary (curve, L1795-1809) against the simulated loop near the curve'
     kind: derived
@@ -5024,7 +5027,7 @@ entries:
     quantity: simulation gives a period-1 response at A = 1.05 A_c(DF) (above the author's curve), b = 1, h = 2, L = 0.2, ω = 5
     at: {what: period_one, b: 1.0, h: 2.0, L: 0.2, omega: 5.0, A_over_Ac: 1.05}
     value: false
-    tolerance_reason: 'period-1 test of spec 8.1 (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); A fixed at ±5 % of the DF curve A_c before simulating; the value is what the simulation gave (method comparison, rule 2)'
+    tolerance_reason: 'period-1 test of the forced simulation (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); A fixed at ±5 % of the DF curve A_c before simulating; the value is what the simulation gave (method comparison, rule 2)'
     source:
       where: 'method comparison (rule 2): the author''s DF region boundary (curve, L1795-1809) against the simulated loop near the curve'
     kind: derived
@@ -5035,9 +5038,9 @@ entries:
     at: {what: omega_dash, b: 1.0, L: 0.1}
     value: 18.41
     tolerance: {abs: 0.005}
-    tolerance_reason: half a unit of the 2nd decimal the spec tabulates
+    tolerance_reason: half a unit of the 2nd decimal of the independent precomputation
     source:
-      where: 'spec §3 Figs 4.6/4.12/4.11 b = 1 rows (Fig 4.13 reuses them) (ours, interpretation §2.3: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809'
+      where: 'independent precomputation, Figs 4.6/4.12/4.11: b = 1 rows (Fig 4.13 reuses them) (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809'
     kind: derived
   - id: ch4_fig4_13_wdash_l0p2
     target: hirai_fig4_13
@@ -5045,9 +5048,9 @@ entries:
     at: {what: omega_dash, b: 1.0, L: 0.2}
     value: 12.51
     tolerance: {abs: 0.005}
-    tolerance_reason: half a unit of the 2nd decimal the spec tabulates
+    tolerance_reason: half a unit of the 2nd decimal of the independent precomputation
     source:
-      where: 'spec §3 Figs 4.6/4.12/4.11 b = 1 rows (Fig 4.13 reuses them) (ours, interpretation §2.3: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809'
+      where: 'independent precomputation, Figs 4.6/4.12/4.11: b = 1 rows (Fig 4.13 reuses them) (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809'
     kind: derived
   - id: ch4_fig4_13_wdash_l0
     target: hirai_fig4_13
@@ -5055,9 +5058,9 @@ entries:
     at: {what: omega_dash, b: 1.0, L: 0.0}
     value: 24.26
     tolerance: {abs: 0.005}
-    tolerance_reason: half a unit of the 2nd decimal the spec tabulates
+    tolerance_reason: half a unit of the 2nd decimal of the independent precomputation
     source:
-      where: 'spec §3 Figs 4.6/4.12/4.11 b = 1 rows (Fig 4.13 reuses them) (ours, interpretation §2.3: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809'
+      where: 'independent precomputation, Figs 4.6/4.12/4.11: b = 1 rows (Fig 4.13 reuses them) (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809'
     kind: derived
   - id: ch4_fig4_13_zero_l0
     target: hirai_fig4_13
@@ -5065,9 +5068,9 @@ entries:
     at: {what: ac_zero, b: 1.0, h: 0.0, L: 0.0}
     value: 16.25
     tolerance: {abs: 0.005}
-    tolerance_reason: half a unit of the 2nd decimal the spec tabulates
+    tolerance_reason: half a unit of the 2nd decimal of the independent precomputation
     source:
-      where: 'spec §3 Figs 4.6/4.12/4.11 b = 1 rows (Fig 4.13 reuses them) (ours, interpretation §2.3: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
+      where: 'independent precomputation, Figs 4.6/4.12/4.11: b = 1 rows (Fig 4.13 reuses them) (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
     kind: derived
   - id: ch4_fig4_13_zero_l0p1
     target: hirai_fig4_13
@@ -5075,9 +5078,9 @@ entries:
     at: {what: ac_zero, b: 1.0, h: 0.0, L: 0.1}
     value: 9.96
     tolerance: {abs: 0.005}
-    tolerance_reason: half a unit of the 2nd decimal the spec tabulates
+    tolerance_reason: half a unit of the 2nd decimal of the independent precomputation
     source:
-      where: 'spec §3 Figs 4.6/4.12/4.11 b = 1 rows (Fig 4.13 reuses them) (ours, interpretation §2.3: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
+      where: 'independent precomputation, Figs 4.6/4.12/4.11: b = 1 rows (Fig 4.13 reuses them) (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
     kind: derived
   - id: ch4_fig4_13_zero_l0p2
     target: hirai_fig4_13
@@ -5085,9 +5088,9 @@ entries:
     at: {what: ac_zero, b: 1.0, h: 0.0, L: 0.2}
     value: 7.24
     tolerance: {abs: 0.005}
-    tolerance_reason: half a unit of the 2nd decimal the spec tabulates
+    tolerance_reason: half a unit of the 2nd decimal of the independent precomputation
     source:
-      where: 'spec §3 Figs 4.6/4.12/4.11 b = 1 rows (Fig 4.13 reuses them) (ours, interpretation §2.3: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
+      where: 'independent precomputation, Figs 4.6/4.12/4.11: b = 1 rows (Fig 4.13 reuses them) (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
     kind: derived
   - id: ch4_fig4_13_ac_l0_w5
     target: hirai_fig4_13
@@ -5095,9 +5098,9 @@ entries:
     at: {what: A_c, b: 1.0, h: 0.0, L: 0.0, omega: 5.0}
     value: 9.229
     tolerance: {abs: 0.0005}
-    tolerance_reason: half a unit of the 3rd decimal the spec tabulates
+    tolerance_reason: half a unit of the 3rd decimal of the independent precomputation
     source:
-      where: 'spec §3 Figs 4.6/4.12/4.11 b = 1 rows (Fig 4.13 reuses them) (ours, interpretation §2.3: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
+      where: 'independent precomputation, Figs 4.6/4.12/4.11: b = 1 rows (Fig 4.13 reuses them) (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
     kind: derived
   - id: ch4_fig4_13_ac_l0p1_w5
     target: hirai_fig4_13
@@ -5105,9 +5108,9 @@ entries:
     at: {what: A_c, b: 1.0, h: 0.0, L: 0.1, omega: 5.0}
     value: 7.208
     tolerance: {abs: 0.0005}
-    tolerance_reason: half a unit of the 3rd decimal the spec tabulates
+    tolerance_reason: half a unit of the 3rd decimal of the independent precomputation
     source:
-      where: 'spec §3 Figs 4.6/4.12/4.11 b = 1 rows (Fig 4.13 reuses them) (ours, interpretation §2.3: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
+      where: 'independent precomputation, Figs 4.6/4.12/4.11: b = 1 rows (Fig 4.13 reuses them) (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
     kind: derived
   - id: ch4_fig4_13_ac_l0p2_w5
     target: hirai_fig4_13
@@ -5115,9 +5118,9 @@ entries:
     at: {what: A_c, b: 1.0, h: 0.0, L: 0.2, omega: 5.0}
     value: 4.464
     tolerance: {abs: 0.0005}
-    tolerance_reason: half a unit of the 3rd decimal the spec tabulates
+    tolerance_reason: half a unit of the 3rd decimal of the independent precomputation
     source:
-      where: 'spec §3 Figs 4.6/4.12/4.11 b = 1 rows (Fig 4.13 reuses them) (ours, interpretation §2.3: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
+      where: 'independent precomputation, Figs 4.6/4.12/4.11: b = 1 rows (Fig 4.13 reuses them) (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
     kind: derived
   - id: ch4_fig4_13_dash_shrinks
     target: hirai_fig4_13
@@ -5129,15 +5132,15 @@ entries:
       line: 1949
       quote: 第4.13図からわかるようにむだ時間がふえれば基本調波振動の発生領域が減少することがわかる
     kind: claim
-    note: 'reading: the region (above the curve, left of the dashed line) is unbounded upward in A, so its size is read as its ω-extent, the dashed line moving left; at fixed ω < ω_dash the lower boundary A_c also falls as the parameter grows (spec tables: A_c(ω = 5) 9.229, 7.208, 4.464 for L = 0, 0.1, 0.2), i.e. the region grows downward there, so an area reading depends on the unprinted plot range (underdetermined)'
+    note: 'reading: the region (above the curve, left of the dashed line) is unbounded upward in A, so its size is read as its ω-extent, the dashed line moving left; at fixed ω < ω_dash the lower boundary A_c also falls as the parameter grows (independent precomputation: A_c(ω = 5) 9.229, 7.208, 4.464 for L = 0, 0.1, 0.2), i.e. the region grows downward there, so an area reading depends on the unprinted plot range (underdetermined)'
   - id: ch4_fig4_13_sim_above
     target: hirai_fig4_13
     quantity: simulation gives a period-1 response at b = 1, L = 0.05, ω = 5, A = 10
     at: {what: period_one, b: 1.0, h: 0.0, L: 0.05, A: 10.0, omega: 5.0}
     value: true
-    tolerance_reason: 'period-1 test of spec 8.1 (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); the point was chosen before simulating from the spec''s simulated brackets or, where the spec has none, at >= 1.15x the larger of A_c (DF) and the semi-exact bound |z(T)-b-h/2| (above) or <= 0.65x the smaller (below)'
+    tolerance_reason: 'period-1 test of the forced simulation (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); the point was chosen before simulating from the simulated brackets of the independent precomputation or, where it has none, at >= 1.15x the larger of A_c (DF) and the semi-exact bound |z(T)-b-h/2| (above) or <= 0.65x the smaller (below)'
     source:
-      where: 'spec §8.1 forced test; ours: A_c = 8.34, semi-exact 8.48'
+      where: 'the forced period-1 simulation test (40 input periods discarded, next 10 checked); independent precomputation: A_c = 8.34, semi-exact 8.48'
     kind: derived
     note: points far from the boundary (>= 1.15x / <= 0.65x, chosen before simulating); the band within ±10 % of the DF curve is tested by the sim_near_* entries
   - id: ch4_fig4_13_sim_below
@@ -5145,9 +5148,9 @@ entries:
     quantity: simulation gives a period-1 response at b = 1, L = 0.05, ω = 5, A = 5
     at: {what: period_one, b: 1.0, h: 0.0, L: 0.05, A: 5.0, omega: 5.0}
     value: false
-    tolerance_reason: 'period-1 test of spec 8.1 (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); the point was chosen before simulating from the spec''s simulated brackets or, where the spec has none, at >= 1.15x the larger of A_c (DF) and the semi-exact bound |z(T)-b-h/2| (above) or <= 0.65x the smaller (below)'
+    tolerance_reason: 'period-1 test of the forced simulation (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); the point was chosen before simulating from the simulated brackets of the independent precomputation or, where it has none, at >= 1.15x the larger of A_c (DF) and the semi-exact bound |z(T)-b-h/2| (above) or <= 0.65x the smaller (below)'
     source:
-      where: 'spec §8.1 forced test; ours: A_c = 8.34, semi-exact 8.48'
+      where: 'the forced period-1 simulation test (40 input periods discarded, next 10 checked); independent precomputation: A_c = 8.34, semi-exact 8.48'
     kind: derived
     note: points far from the boundary (>= 1.15x / <= 0.65x, chosen before simulating); the band within ±10 % of the DF curve is tested by the sim_near_* entries
   - id: ch4_fig4_13_sim_near_below
@@ -5155,7 +5158,7 @@ entries:
     quantity: simulation gives a period-1 response at A = 0.95 A_c(DF) (below the author's curve), b = 1, h = 0, L = 0.05, ω = 5
     at: {what: period_one, b: 1.0, h: 0.0, L: 0.05, omega: 5.0, A_over_Ac: 0.95}
     value: false
-    tolerance_reason: 'period-1 test of spec 8.1 (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); A fixed at ±5 % of the DF curve A_c before simulating; the value is what the simulation gave (method comparison, rule 2)'
+    tolerance_reason: 'period-1 test of the forced simulation (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); A fixed at ±5 % of the DF curve A_c before simulating; the value is what the simulation gave (method comparison, rule 2)'
     source:
       where: 'method comparison (rule 2): the author''s DF region boundary (curve, L1795-1809) against the simulated loop near the curve'
     kind: derived
@@ -5165,7 +5168,7 @@ entries:
     quantity: simulation gives a period-1 response at A = 1.05 A_c(DF) (above the author's curve), b = 1, h = 0, L = 0.05, ω = 5
     at: {what: period_one, b: 1.0, h: 0.0, L: 0.05, omega: 5.0, A_over_Ac: 1.05}
     value: true
-    tolerance_reason: 'period-1 test of spec 8.1 (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); A fixed at ±5 % of the DF curve A_c before simulating; the value is what the simulation gave (method comparison, rule 2)'
+    tolerance_reason: 'period-1 test of the forced simulation (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); A fixed at ±5 % of the DF curve A_c before simulating; the value is what the simulation gave (method comparison, rule 2)'
     source:
       where: 'method comparison (rule 2): the author''s DF region boundary (curve, L1795-1809) against the simulated loop near the curve'
     kind: derived
@@ -5176,9 +5179,9 @@ entries:
     at: {what: omega_dash, b: 1.0, L: 0.1}
     value: 18.41
     tolerance: {abs: 0.005}
-    tolerance_reason: half a unit of the 2nd decimal the spec tabulates
+    tolerance_reason: half a unit of the 2nd decimal of the independent precomputation
     source:
-      where: 'spec §3 Figs 4.7/4.14/4.15 b = 1 rows (Fig 4.16 reuses them) (ours, interpretation §2.3: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809'
+      where: 'independent precomputation, Figs 4.7/4.14/4.15: b = 1 rows (Fig 4.16 reuses them) (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809'
     kind: derived
   - id: ch4_fig4_16_wdash_l0p2
     target: hirai_fig4_16
@@ -5186,9 +5189,9 @@ entries:
     at: {what: omega_dash, b: 1.0, L: 0.2}
     value: 12.51
     tolerance: {abs: 0.005}
-    tolerance_reason: half a unit of the 2nd decimal the spec tabulates
+    tolerance_reason: half a unit of the 2nd decimal of the independent precomputation
     source:
-      where: 'spec §3 Figs 4.7/4.14/4.15 b = 1 rows (Fig 4.16 reuses them) (ours, interpretation §2.3: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809'
+      where: 'independent precomputation, Figs 4.7/4.14/4.15: b = 1 rows (Fig 4.16 reuses them) (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809'
     kind: derived
   - id: ch4_fig4_16_wdash_l0
     target: hirai_fig4_16
@@ -5196,9 +5199,9 @@ entries:
     at: {what: omega_dash, b: 1.0, L: 0.0}
     value: 24.26
     tolerance: {abs: 0.005}
-    tolerance_reason: half a unit of the 2nd decimal the spec tabulates
+    tolerance_reason: half a unit of the 2nd decimal of the independent precomputation
     source:
-      where: 'spec §3 Figs 4.7/4.14/4.15 b = 1 rows (Fig 4.16 reuses them) (ours, interpretation §2.3: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809'
+      where: 'independent precomputation, Figs 4.7/4.14/4.15: b = 1 rows (Fig 4.16 reuses them) (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809'
     kind: derived
   - id: ch4_fig4_16_zero_l0
     target: hirai_fig4_16
@@ -5206,9 +5209,9 @@ entries:
     at: {what: ac_zero, b: 1.0, h: 2.0, L: 0.0}
     value: 11.87
     tolerance: {abs: 0.005}
-    tolerance_reason: half a unit of the 2nd decimal the spec tabulates
+    tolerance_reason: half a unit of the 2nd decimal of the independent precomputation
     source:
-      where: 'spec §3 Figs 4.7/4.14/4.15 b = 1 rows (Fig 4.16 reuses them) (ours, interpretation §2.3: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
+      where: 'independent precomputation, Figs 4.7/4.14/4.15: b = 1 rows (Fig 4.16 reuses them) (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
     kind: derived
   - id: ch4_fig4_16_zero_l0p1
     target: hirai_fig4_16
@@ -5216,9 +5219,9 @@ entries:
     at: {what: ac_zero, b: 1.0, h: 2.0, L: 0.1}
     value: 8.49
     tolerance: {abs: 0.005}
-    tolerance_reason: half a unit of the 2nd decimal the spec tabulates
+    tolerance_reason: half a unit of the 2nd decimal of the independent precomputation
     source:
-      where: 'spec §3 Figs 4.7/4.14/4.15 b = 1 rows (Fig 4.16 reuses them) (ours, interpretation §2.3: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
+      where: 'independent precomputation, Figs 4.7/4.14/4.15: b = 1 rows (Fig 4.16 reuses them) (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
     kind: derived
   - id: ch4_fig4_16_zero_l0p2
     target: hirai_fig4_16
@@ -5226,9 +5229,9 @@ entries:
     at: {what: ac_zero, b: 1.0, h: 2.0, L: 0.2}
     value: 6.49
     tolerance: {abs: 0.005}
-    tolerance_reason: half a unit of the 2nd decimal the spec tabulates
+    tolerance_reason: half a unit of the 2nd decimal of the independent precomputation
     source:
-      where: 'spec §3 Figs 4.7/4.14/4.15 b = 1 rows (Fig 4.16 reuses them) (ours, interpretation §2.3: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
+      where: 'independent precomputation, Figs 4.7/4.14/4.15: b = 1 rows (Fig 4.16 reuses them) (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
     kind: derived
   - id: ch4_fig4_16_ac_l0_w5
     target: hirai_fig4_16
@@ -5236,9 +5239,9 @@ entries:
     at: {what: A_c, b: 1.0, h: 2.0, L: 0.0, omega: 5.0}
     value: 8.229
     tolerance: {abs: 0.0005}
-    tolerance_reason: half a unit of the 3rd decimal the spec tabulates
+    tolerance_reason: half a unit of the 3rd decimal of the independent precomputation
     source:
-      where: 'spec §3 Figs 4.7/4.14/4.15 b = 1 rows (Fig 4.16 reuses them) (ours, interpretation §2.3: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
+      where: 'independent precomputation, Figs 4.7/4.14/4.15: b = 1 rows (Fig 4.16 reuses them) (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
     kind: derived
   - id: ch4_fig4_16_ac_l0p1_w5
     target: hirai_fig4_16
@@ -5246,9 +5249,9 @@ entries:
     at: {what: A_c, b: 1.0, h: 2.0, L: 0.1, omega: 5.0}
     value: 6.208
     tolerance: {abs: 0.0005}
-    tolerance_reason: half a unit of the 3rd decimal the spec tabulates
+    tolerance_reason: half a unit of the 3rd decimal of the independent precomputation
     source:
-      where: 'spec §3 Figs 4.7/4.14/4.15 b = 1 rows (Fig 4.16 reuses them) (ours, interpretation §2.3: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
+      where: 'independent precomputation, Figs 4.7/4.14/4.15: b = 1 rows (Fig 4.16 reuses them) (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
     kind: derived
   - id: ch4_fig4_16_ac_l0p2_w5
     target: hirai_fig4_16
@@ -5256,9 +5259,9 @@ entries:
     at: {what: A_c, b: 1.0, h: 2.0, L: 0.2, omega: 5.0}
     value: 3.464
     tolerance: {abs: 0.0005}
-    tolerance_reason: half a unit of the 3rd decimal the spec tabulates
+    tolerance_reason: half a unit of the 3rd decimal of the independent precomputation
     source:
-      where: 'spec §3 Figs 4.7/4.14/4.15 b = 1 rows (Fig 4.16 reuses them) (ours, interpretation §2.3: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
+      where: 'independent precomputation, Figs 4.7/4.14/4.15: b = 1 rows (Fig 4.16 reuses them) (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0)'
     kind: derived
   - id: ch4_fig4_16_dash_shrinks
     target: hirai_fig4_16
@@ -5274,9 +5277,9 @@ entries:
     quantity: simulation gives a period-1 response at b = 1, h = 2, L = 0.05, ω = 5, A = 9
     at: {what: period_one, b: 1.0, h: 2.0, L: 0.05, A: 9.0, omega: 5.0}
     value: true
-    tolerance_reason: 'period-1 test of spec 8.1 (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); the point was chosen before simulating from the spec''s simulated brackets or, where the spec has none, at >= 1.15x the larger of A_c (DF) and the semi-exact bound |z(T)-b-h/2| (above) or <= 0.65x the smaller (below)'
+    tolerance_reason: 'period-1 test of the forced simulation (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); the point was chosen before simulating from the simulated brackets of the independent precomputation or, where it has none, at >= 1.15x the larger of A_c (DF) and the semi-exact bound |z(T)-b-h/2| (above) or <= 0.65x the smaller (below)'
     source:
-      where: 'spec §8.1 forced test; ours: A_c = 7.34, semi-exact 7.48'
+      where: 'the forced period-1 simulation test (40 input periods discarded, next 10 checked); independent precomputation: A_c = 7.34, semi-exact 7.48'
     kind: derived
     note: points far from the boundary (>= 1.15x / <= 0.65x, chosen before simulating); the band within ±10 % of the DF curve is tested by the sim_near_* entries
   - id: ch4_fig4_16_sim_below
@@ -5284,9 +5287,9 @@ entries:
     quantity: simulation gives a period-1 response at b = 1, h = 2, L = 0.05, ω = 5, A = 4
     at: {what: period_one, b: 1.0, h: 2.0, L: 0.05, A: 4.0, omega: 5.0}
     value: false
-    tolerance_reason: 'period-1 test of spec 8.1 (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); the point was chosen before simulating from the spec''s simulated brackets or, where the spec has none, at >= 1.15x the larger of A_c (DF) and the semi-exact bound |z(T)-b-h/2| (above) or <= 0.65x the smaller (below)'
+    tolerance_reason: 'period-1 test of the forced simulation (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); the point was chosen before simulating from the simulated brackets of the independent precomputation or, where it has none, at >= 1.15x the larger of A_c (DF) and the semi-exact bound |z(T)-b-h/2| (above) or <= 0.65x the smaller (below)'
     source:
-      where: 'spec §8.1 forced test; ours: A_c = 7.34, semi-exact 7.48'
+      where: 'the forced period-1 simulation test (40 input periods discarded, next 10 checked); independent precomputation: A_c = 7.34, semi-exact 7.48'
     kind: derived
     note: points far from the boundary (>= 1.15x / <= 0.65x, chosen before simulating); the band within ±10 % of the DF curve is tested by the sim_near_* entries
   - id: ch4_fig4_16_sim_near_below
@@ -5294,7 +5297,7 @@ entries:
     quantity: simulation gives a period-1 response at A = 0.95 A_c(DF) (below the author's curve), b = 1, h = 2, L = 0.05, ω = 5
     at: {what: period_one, b: 1.0, h: 2.0, L: 0.05, omega: 5.0, A_over_Ac: 0.95}
     value: false
-    tolerance_reason: 'period-1 test of spec 8.1 (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); A fixed at ±5 % of the DF curve A_c before simulating; the value is what the simulation gave (method comparison, rule 2)'
+    tolerance_reason: 'period-1 test of the forced simulation (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); A fixed at ±5 % of the DF curve A_c before simulating; the value is what the simulation gave (method comparison, rule 2)'
     source:
       where: 'method comparison (rule 2): the author''s DF region boundary (curve, L1795-1809) against the simulated loop near the curve'
     kind: derived
@@ -5304,7 +5307,7 @@ entries:
     quantity: simulation gives a period-1 response at A = 1.05 A_c(DF) (above the author's curve), b = 1, h = 2, L = 0.05, ω = 5
     at: {what: period_one, b: 1.0, h: 2.0, L: 0.05, omega: 5.0, A_over_Ac: 1.05}
     value: true
-    tolerance_reason: 'period-1 test of spec 8.1 (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); A fixed at ±5 % of the DF curve A_c before simulating; the value is what the simulation gave (method comparison, rule 2)'
+    tolerance_reason: 'period-1 test of the forced simulation (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); A fixed at ±5 % of the DF curve A_c before simulating; the value is what the simulation gave (method comparison, rule 2)'
     source:
       where: 'method comparison (rule 2): the author''s DF region boundary (curve, L1795-1809) against the simulated loop near the curve'
     kind: derived
@@ -5315,7 +5318,7 @@ entries:
     at: {what: omega0_df, b: 1.0, h: 0.0, L: 0.0}
     value: 15.8
     tolerance: {abs: 0.05}
-    tolerance_reason: 'rule 2: a value the author read from the DF construction (Fig 4.20), compared at half a unit of its last printed digit with the same method (DF); the ±5 % of the old spec is withdrawn'
+    tolerance_reason: 'rule 2: a value the author read from the DF construction (Fig 4.20), compared at half a unit of its last printed digit with the same method (DF)'
     source:
       where: §4.1, L2066 (the Fig 4.20 value, stated to equal the ω0 of Fig 4.8)
       line: 2066
@@ -5323,16 +5326,16 @@ entries:
       paraphrase: ω = 15.8 and a = 2.15 are the self-oscillation frequency and amplitude; this agrees with the ω0 of Fig 4.8
     kind: text
     expect: discrepancy
-    explanation: 'the describing function (the author''s method) gives ω0 = 16.246 at b = 1, h = 0, 0.446 (2.8 %) above the printed 15.8, beyond half a unit (0.05). Likely cause: a graphical reading of the Fig 4.20 intersection, where the amplitude locus runs almost parallel to the real axis (spec Fig 4.20). The exact periodic solution, 16.870 (derived method comparison ch4_fig4_8_b1h0_exact), is further away still'
+    explanation: 'the describing function (the author''s method) gives ω0 = 16.246 at b = 1, h = 0, 0.446 (2.8 %) above the printed 15.8, beyond half a unit (0.05). Likely cause: a graphical reading of the Fig 4.20 intersection, where the amplitude locus runs almost parallel to the real axis. The exact periodic solution, 16.870 (derived method comparison ch4_fig4_8_b1h0_exact), is further away still'
   - id: ch4_fig4_8_b1h0_exact
     target: hirai_fig4_8
     quantity: exact periodic-solution ω0 at b = 1, h = 0 (method comparison with the DF value 16.246 and the printed 15.8)
     at: {what: omega0_exact, b: 1.0, h: 0.0, L: 0.0}
     value: 16.87
     tolerance: {abs: 0.005}
-    tolerance_reason: half a unit of the 2nd decimal the spec tabulates (16.87)
+    tolerance_reason: half a unit of the 2nd decimal of the independent precomputation (16.87)
     source:
-      where: spec §2.8 exact periodic solution; spec Fig 4.8 table (ours); method comparison for L2066
+      where: 'exact periodic solution of the relay-backlash loop; independent precomputation, Fig 4.8; method comparison for L2066'
     kind: derived
     note: 'method comparison (rule 2): the exact value lies 3.8 % above the DF value and 6.8 % above the printed 15.8'
   - id: ch4_fig4_8_b2h0_df
@@ -5341,9 +5344,9 @@ entries:
     at: {what: omega0_df, b: 2.0, h: 0.0, L: 0.0}
     value: 12.17
     tolerance: {abs: 0.005}
-    tolerance_reason: half a unit of the 2nd decimal the spec tabulates
+    tolerance_reason: half a unit of the 2nd decimal of the independent precomputation
     source:
-      where: spec §3 Fig 4.8 table (ours)
+      where: 'independent precomputation, Fig 4.8'
     kind: derived
   - id: ch4_fig4_8_b1h2_df
     target: hirai_fig4_8
@@ -5351,9 +5354,9 @@ entries:
     at: {what: omega0_df, b: 1.0, h: 2.0, L: 0.0}
     value: 11.87
     tolerance: {abs: 0.005}
-    tolerance_reason: half a unit of the 2nd decimal the spec tabulates
+    tolerance_reason: half a unit of the 2nd decimal of the independent precomputation
     source:
-      where: spec §3 Fig 4.8 table (ours)
+      where: 'independent precomputation, Fig 4.8'
     kind: derived
   - id: ch4_fig4_8_b2h0_exact
     target: hirai_fig4_8
@@ -5361,9 +5364,9 @@ entries:
     at: {what: omega0_exact, b: 2.0, h: 0.0, L: 0.0}
     value: 12.59
     tolerance: {abs: 0.005}
-    tolerance_reason: half a unit of the 2nd decimal the spec tabulates
+    tolerance_reason: half a unit of the 2nd decimal of the independent precomputation
     source:
-      where: 'spec §2.8: “b = 2, h = 0 and b = 1, h = 2 give the same ω = 12.589”'
+      where: 'exact periodic solution: ω0 depends on b + h/2 only; b = 2, h = 0 and b = 1, h = 2 give the same ω = 12.589 (independent precomputation)'
     kind: derived
   - id: ch4_fig4_8_b1h2_exact
     target: hirai_fig4_8
@@ -5371,9 +5374,9 @@ entries:
     at: {what: omega0_exact, b: 1.0, h: 2.0, L: 0.0}
     value: 12.59
     tolerance: {abs: 0.005}
-    tolerance_reason: half a unit of the 2nd decimal the spec tabulates
+    tolerance_reason: half a unit of the 2nd decimal of the independent precomputation
     source:
-      where: spec §2.8 (exact ω0 depends on b + h/2 only); equals ch4_fig4_8_b2h0_exact
+      where: 'independent precomputation: (exact ω0 depends on b + h/2 only); equals ch4_fig4_8_b2h0_exact'
     kind: derived
   - id: ch4_fig4_8_sim_vs_exact
     target: hirai_fig4_8
@@ -5383,7 +5386,7 @@ entries:
     compare: le
     tolerance_reason: 'simulation (DOP853 rtol 1e-10, events on the dense output) vs exact root: observed ~1e-10; bound 1e-6'
     source:
-      where: 'spec §8.1: “b = 1: ω = 16.869 (exact formula 16.870)”'
+      where: 'event-driven simulation of the relay-backlash loop; independent precomputation: b = 1: ω = 16.869 (exact formula 16.870)'
     kind: derived
   - id: ch4_fig4_8_decreasing_b
     target: hirai_fig4_8
@@ -5414,14 +5417,14 @@ entries:
       line: 1857
       quote: h=0 すなわちリレー特性が理想的な場合, もしバックラッシュがなければ自励振動を発生しないが, バックラッシュがわずかでもあると自励振動を発生することがわかる
     kind: claim
-    note: DF root absent at b = 0 and present at every grid b > 0 (smallest 0.05); the DF ω0 grows without bound as b → 0 (spec Fig 4.8)
+    note: DF root absent at b = 0 and present at every grid b > 0 (smallest 0.05); the DF ω0 grows without bound as b → 0
   - id: ch4_fig4_8_backlash_widens_hysteresis
     target: hirai_fig4_8
     quantity: '|ω0(b = 1, h = 0) − ω0(b = 0, h = 2)| / ω0, both from the simulated loop: backlash b acts as an added relay hysteresis 2b'
     at: {what: sim_hysteresis_equivalent, b: 1.0, h: 0.0, L: 0.0}
     value: 1.0e-06
     compare: le
-    tolerance_reason: 'rule 3: if the backlash acts exactly as a widened hysteresis (spec 2.8: h_eq = h + 2b), the two simulated frequencies agree to the simulation accuracy (events located to ~1e-10; bound 1e-6, as for the other simulation entries); the DF values (16.246 / 16.741) are in the check note'
+    tolerance_reason: 'rule 3: if the backlash acts exactly as a widened hysteresis (the exact periodic solution depends on b + h/2 only: h_eq = h + 2b), the two simulated frequencies agree to the simulation accuracy (events located to ~1e-10; bound 1e-6, as for the other simulation entries); the DF values (16.246 / 16.741) are in the check note'
     source:
       where: §2.3, L1857
       line: 1857
@@ -5433,9 +5436,9 @@ entries:
     at: {what: omega0_df, b: 1.0, h: 0.0, L: 0.1}
     value: 9.96
     tolerance: {abs: 0.005}
-    tolerance_reason: half a unit of the 2nd decimal the spec tabulates
+    tolerance_reason: half a unit of the 2nd decimal of the independent precomputation
     source:
-      where: spec Fig 4.17 table (ours); the printed 9.6 (L2113) belongs to Fig 4.21 and is carried there (ch4_fig4_21_omega_df)
+      where: 'independent precomputation, Fig 4.17; the printed 9.6 (L2113) belongs to Fig 4.21 and is carried there (ch4_fig4_21_omega_df)'
     kind: derived
     note: 'derived: no value is printed for Fig 4.17 (the text does not relate the L2113 value to it)'
   - id: ch4_fig4_17_b1h0_exact
@@ -5444,9 +5447,9 @@ entries:
     at: {what: omega0_exact, b: 1.0, h: 0.0, L: 0.1}
     value: 10.23
     tolerance: {abs: 0.005}
-    tolerance_reason: half a unit of the 2nd decimal the spec tabulates
+    tolerance_reason: half a unit of the 2nd decimal of the independent precomputation
     source:
-      where: spec §2.8; spec Fig 4.17 table (ours)
+      where: 'exact periodic solution of the relay-backlash loop; independent precomputation, Fig 4.17'
     kind: derived
   - id: ch4_fig4_17_b0h0_df
     target: hirai_fig4_17
@@ -5454,9 +5457,9 @@ entries:
     at: {what: omega0_df, b: 0.0, h: 0.0, L: 0.1}
     value: 13.07
     tolerance: {abs: 0.005}
-    tolerance_reason: half a unit of the 2nd decimal the spec tabulates
+    tolerance_reason: half a unit of the 2nd decimal of the independent precomputation
     source:
-      where: spec §3 Fig 4.17 table (ours)
+      where: 'independent precomputation, Fig 4.17'
     kind: derived
   - id: ch4_fig4_17_b0h0_exact
     target: hirai_fig4_17
@@ -5464,9 +5467,9 @@ entries:
     at: {what: omega0_exact, b: 0.0, h: 0.0, L: 0.1}
     value: 13.33
     tolerance: {abs: 0.005}
-    tolerance_reason: half a unit of the 2nd decimal the spec tabulates
+    tolerance_reason: half a unit of the 2nd decimal of the independent precomputation
     source:
-      where: spec §3 Fig 4.17 table (ours)
+      where: 'independent precomputation, Fig 4.17'
     kind: derived
   - id: ch4_fig4_17_sim_vs_exact
     target: hirai_fig4_17
@@ -5476,7 +5479,7 @@ entries:
     compare: le
     tolerance_reason: 'simulation (DOP853 rtol 1e-10, events on the dense output) vs exact root: observed ~1e-10; bound 1e-6'
     source:
-      where: 'spec §8.1: “b = 1, L = 0.1: 10.232 (exact 10.233)”'
+      where: 'event-driven simulation of the relay-backlash loop; independent precomputation: b = 1, L = 0.1: 10.232 (exact 10.233)'
     kind: derived
   - id: ch4_fig4_17_decreasing_b
     target: hirai_fig4_17
@@ -5497,7 +5500,7 @@ entries:
       where: §3.3, L1999–2006
       line: 1999
       quote: むだ時間がある一定値をとるとき、リレーのヒステリシスの幅 … んが大きくなるほど一定のバックラッシュの値に対しては自励振動角周波数 ω_0 は減少する
-      reading: ん = h (C11)
+      reading: ん = h (correction ch4_c11_h_for_b)
     kind: claim
   - id: ch4_fig4_17_deadtime_alone
     target: hirai_fig4_17
@@ -5515,9 +5518,9 @@ entries:
     at: {what: omega0_df, b: 1.0, h: 2.0, L: 0.05}
     value: 9.99
     tolerance: {abs: 0.005}
-    tolerance_reason: half a unit of the 2nd decimal the spec tabulates
+    tolerance_reason: half a unit of the 2nd decimal of the independent precomputation
     source:
-      where: spec §3 Fig 4.18 table (ours)
+      where: 'independent precomputation, Fig 4.18'
     kind: derived
   - id: ch4_fig4_18_b1l005_exact
     target: hirai_fig4_18
@@ -5525,20 +5528,20 @@ entries:
     at: {what: omega0_exact, b: 1.0, h: 2.0, L: 0.05}
     value: 10.25
     tolerance: {abs: 0.005}
-    tolerance_reason: half a unit of the 2nd decimal the spec tabulates
+    tolerance_reason: half a unit of the 2nd decimal of the independent precomputation
     source:
-      where: spec §3 Fig 4.18 table (ours)
+      where: 'independent precomputation, Fig 4.18'
     kind: derived
-    note: the spec's table prints 10.25; the earlier 10.26 was a typo of ours (issue 17), which had made this derived entry an expected discrepancy
+    note: 'the independent precomputation gives 10.25; an earlier 10.26 was a transcription typo, which had made this derived entry an expected discrepancy'
   - id: ch4_fig4_18_b1l02_df
     target: hirai_fig4_18
     quantity: ω0 (DF), b = 1, h = 2, L = 0.2
     at: {what: omega0_df, b: 1.0, h: 2.0, L: 0.2}
     value: 6.49
     tolerance: {abs: 0.005}
-    tolerance_reason: half a unit of the 2nd decimal the spec tabulates
+    tolerance_reason: half a unit of the 2nd decimal of the independent precomputation
     source:
-      where: spec §3 Fig 4.18 table (ours)
+      where: 'independent precomputation, Fig 4.18'
     kind: derived
   - id: ch4_fig4_18_b1l02_exact
     target: hirai_fig4_18
@@ -5546,9 +5549,9 @@ entries:
     at: {what: omega0_exact, b: 1.0, h: 2.0, L: 0.2}
     value: 6.77
     tolerance: {abs: 0.005}
-    tolerance_reason: half a unit of the 2nd decimal the spec tabulates
+    tolerance_reason: half a unit of the 2nd decimal of the independent precomputation
     source:
-      where: spec §3 Fig 4.18 table (ours)
+      where: 'independent precomputation, Fig 4.18'
     kind: derived
   - id: ch4_fig4_18_sim_vs_exact
     target: hirai_fig4_18
@@ -5558,7 +5561,7 @@ entries:
     compare: le
     tolerance_reason: 'simulation (DOP853 rtol 1e-10, events on the dense output) vs exact root: observed ~1e-10; bound 1e-6'
     source:
-      where: spec §2.8 exact periodic solution; §8.1 simulation
+      where: exact periodic solution of the relay-backlash loop against its event-driven simulation
     kind: derived
   - id: ch4_fig4_18_decreasing_b
     target: hirai_fig4_18
@@ -5579,7 +5582,7 @@ entries:
       where: §3.3, L2006
       line: 2006
       quote: またリレーのヒステリシスの幅 b が一定値をとるとき、むだ時間 L が大きくなるほど一定のバックラッシュの値に対しては自励振動角周波数は減少する
-      reading: ヒステリシスの幅 b = h (C11)
+      reading: ヒステリシスの幅 b = h (correction ch4_c11_h_for_b)
     kind: claim
   - id: ch4_fig4_20_omega_df
     target: hirai_fig4_20
@@ -5587,14 +5590,14 @@ entries:
     quantity: 'intersection P: ω'
     value: 15.8
     tolerance: {abs: 0.05}
-    tolerance_reason: 'rule 2: a value the author read from the DF construction, compared at half a unit of its last printed digit with the same method (DF); the ±5 % of the old spec is withdrawn'
+    tolerance_reason: 'rule 2: a value the author read from the DF construction, compared at half a unit of its last printed digit with the same method (DF)'
     source:
       where: §4.1, L2060–2066
       line: 2060
       quote: 交点 P での … ω = 15.8, a = 2.15 となり、夫々自励振動角周波数および振幅を与える
     kind: text
     expect: discrepancy
-    explanation: 'the DF intersection of G(jω) and −1/KN0(a) (the author''s method, b = 1, KM = 50, T1 = 0.1) is at ω = 16.246, 0.446 (2.8 %) above the printed 15.8, beyond half a unit (0.05). Likely cause: graphical reading; the amplitude locus runs almost parallel to the real axis near P, so a small error in the drawn loci moves the read-off ω a lot (spec Fig 4.20). Method comparison: exact 16.870 (ch4_fig4_20_omega_exact)'
+    explanation: 'the DF intersection of G(jω) and −1/KN0(a) (the author''s method, b = 1, KM = 50, T1 = 0.1) is at ω = 16.246, 0.446 (2.8 %) above the printed 15.8, beyond half a unit (0.05). Likely cause: graphical reading; the amplitude locus runs almost parallel to the real axis near P, so a small error in the drawn loci moves the read-off ω a lot. Method comparison: exact 16.870 (ch4_fig4_20_omega_exact)'
     note: DF intersection 16.246
   - id: ch4_fig4_20_a_df
     target: hirai_fig4_20
@@ -5602,7 +5605,7 @@ entries:
     quantity: 'intersection P: a'
     value: 2.15
     tolerance: {abs: 0.005}
-    tolerance_reason: 'rule 2: a value the author read from the DF construction, compared at half a unit of its last printed digit with the same method (DF); the ±5 % of the old spec is withdrawn'
+    tolerance_reason: 'rule 2: a value the author read from the DF construction, compared at half a unit of its last printed digit with the same method (DF)'
     source:
       where: §4.1, L2066
       line: 2066
@@ -5617,9 +5620,9 @@ entries:
     quantity: exact periodic-solution ω0 at b = 1 (method comparison with the DF 16.246 and the printed 15.8)
     value: 16.87
     tolerance: {abs: 0.005}
-    tolerance_reason: half a unit of the 2nd decimal the spec tabulates (16.87)
+    tolerance_reason: half a unit of the 2nd decimal of the independent precomputation (16.87)
     source:
-      where: spec §2.8 exact periodic solution; method comparison for L2066
+      where: exact periodic solution of the relay-backlash loop; method comparison for L2066
     kind: derived
   - id: ch4_fig4_20_a_of_printed_omega
     target: hirai_fig4_20
@@ -5662,9 +5665,9 @@ entries:
     quantity: '|G(jω_P) − (−1/KN0(a_P))| (the DF root is the loci intersection)'
     value: 1.0e-09
     compare: le
-    tolerance_reason: identity of spec 2.7 (phase and magnitude balance), root found to xtol 1e-13
+    tolerance_reason: 'identity: the DF intersection equals the Tsypkin-type condition (phase and magnitude balance), root found to xtol 1e-13'
     source:
-      where: "spec §2.7: the intersection of (4.22') is identical to the Tsypkin condition §2.5(i)"
+      where: "the intersection of (4.22') is identical to the Tsypkin-type self-oscillation condition without dead time (L1844)"
     kind: derived
   - id: ch4_fig4_20_stable_all_b
     target: hirai_fig4_20
@@ -5677,7 +5680,7 @@ entries:
       quote: バックラッシュの幅 b をかえても同様な軌跡を得、結局第2節で論じたりレーのきりかえにむだ時間のない場合の自励振動は安定であることがわかる
       reading: りレー = リレー
     kind: claim
-    note: 'family ASSUMED (spec A-18; the document prints only b = 1), fixed in config before computing: b in [0.25, 0.5, 1, 2, 4]; relative probes ±2..10 % (the printed-b entry keeps ±0.3)'
+    note: 'family ASSUMED (assumption ch4_a18_stability_family; the document prints only b = 1), fixed in config before computing: b in [0.25, 0.5, 1, 2, 4]; relative probes ±2..10 % (the printed-b entry keeps ±0.3)'
   - id: ch4_fig4_20_sim_attracting_all_b
     target: hirai_fig4_20
     at: {what: family_sim_attracting, hysteresis: false}
@@ -5697,7 +5700,7 @@ entries:
       line: 2117
       quote: 以上第4.1節および第4.2節ではリレーにヒステリシスがない場合を … 論じたが、ヒステリシスのある場合も同様な考察をすればこの自励振動も安定であることがわかる
     kind: claim
-    note: 'family ASSUMED (spec A-18; the document prints only b = 1), fixed in config before computing: b in [0.25, 0.5, 1, 2, 4], h in [0.5, 1, 2] (grid of 15 cases)'
+    note: 'family ASSUMED (assumption ch4_a18_stability_family; the document prints only b = 1), fixed in config before computing: b in [0.25, 0.5, 1, 2, 4], h in [0.5, 1, 2] (grid of 15 cases)'
   - id: ch4_fig4_20_sim_attracting_hysteresis
     target: hirai_fig4_20
     at: {what: family_sim_attracting, hysteresis: true}
@@ -5713,9 +5716,9 @@ entries:
     quantity: 'max over the family of |G(jω_P) − (−1/KN0(a_P, ω_P; h))|: the Tsypkin root Im J = −h/2 is the loci intersection'
     value: 1.0e-09
     compare: le
-    tolerance_reason: identity (spec 2.5(ii), 2.7 with the hysteresis DF), roots to xtol 1e-13
+    tolerance_reason: 'identity (the DF intersection equals the Tsypkin-type condition with hysteresis), roots to xtol 1e-13'
     source:
-      where: "spec §2.7: the intersection of (4.22') / (4.26') is the Tsypkin condition; with h the relay DF lags by asin(h/2X)"
+      where: "the intersection of (4.22') / (4.26') is the Tsypkin-type condition; with h the relay DF lags by asin(h/2X)"
     kind: derived
   - id: ch4_fig4_21_omega_df
     target: hirai_fig4_21
@@ -5723,7 +5726,7 @@ entries:
     quantity: 'matching intersection: ω'
     value: 9.6
     tolerance: {abs: 0.05}
-    tolerance_reason: 'rule 2: a value the author read from the DF construction, compared at half a unit of its last printed digit with the same method (DF); the ±5 % of the old spec is withdrawn'
+    tolerance_reason: 'rule 2: a value the author read from the DF construction, compared at half a unit of its last printed digit with the same method (DF)'
     source:
       where: §4.2, L2113
       line: 2113
@@ -5738,9 +5741,9 @@ entries:
     quantity: exact periodic-solution ω0 at b = 1, L = 0.1 (method comparison with the DF 9.956 and the printed 9.6)
     value: 10.23
     tolerance: {abs: 0.005}
-    tolerance_reason: half a unit of the 2nd decimal the spec tabulates (10.23)
+    tolerance_reason: half a unit of the 2nd decimal of the independent precomputation (10.23)
     source:
-      where: spec §2.8 exact periodic solution; method comparison for L2113
+      where: exact periodic solution of the relay-backlash loop; method comparison for L2113
     kind: derived
   - id: ch4_fig4_21_a_df
     target: hirai_fig4_21
@@ -5749,9 +5752,9 @@ entries:
     value: 3.981
     tolerance:
       abs: 0.0005
-    tolerance_reason: half a unit of the 3rd decimal the spec tabulates
+    tolerance_reason: half a unit of the 3rd decimal of the independent precomputation
     source:
-      where: 'spec §3 Fig 4.21 (ours): “ω = ω_p = 9.956, a = 3.981”'
+      where: 'independent precomputation, Fig 4.21: ω = ω_p = 9.956, a = 3.981'
     kind: derived
   - id: ch4_fig4_21_stable
     target: hirai_fig4_21
@@ -5769,9 +5772,9 @@ entries:
     quantity: '|G(jω0) − (−1/KN0L(a_P, ω0))|'
     value: 1.0e-09
     compare: le
-    tolerance_reason: identity of spec 2.7 (root to xtol 1e-13)
+    tolerance_reason: 'identity: the DF intersection equals the Tsypkin-type condition (root to xtol 1e-13)'
     source:
-      where: "spec §2.7: (4.26') is identical to the Tsypkin condition of §2.6"
+      where: "(4.26') is identical to the Tsypkin-type condition of the dead-time relay (L1990)"
     kind: derived
   - id: ch4_fig4_21_stable_all_b
     target: hirai_fig4_21
@@ -5784,7 +5787,7 @@ entries:
       quote: バックラッシュの幅 b をかえても同様な軌跡を得、結局第3節で論じたりレーのきりかえにむだ時間のある場合の自励振動は安定であることがわかる
       reading: りレー = リレー
     kind: claim
-    note: 'family ASSUMED (spec A-18; the document prints only b = 1), fixed in config before computing: b in [0.25, 0.5, 1, 2, 4]; relative probes ±2..10 % (the printed-b entry keeps ±0.3)'
+    note: 'family ASSUMED (assumption ch4_a18_stability_family; the document prints only b = 1), fixed in config before computing: b in [0.25, 0.5, 1, 2, 4]; relative probes ±2..10 % (the printed-b entry keeps ±0.3)'
   - id: ch4_fig4_21_sim_attracting_all_b
     target: hirai_fig4_21
     at: {what: family_sim_attracting, hysteresis: false}
@@ -5804,7 +5807,7 @@ entries:
       line: 2117
       quote: 以上第4.1節および第4.2節ではリレーにヒステリシスがない場合を … 論じたが、ヒステリシスのある場合も同様な考察をすればこの自励振動も安定であることがわかる
     kind: claim
-    note: 'family ASSUMED (spec A-18; the document prints only b = 1), fixed in config before computing: b in [0.25, 0.5, 1, 2, 4], h in [0.5, 1, 2] (grid of 15 cases)'
+    note: 'family ASSUMED (assumption ch4_a18_stability_family; the document prints only b = 1), fixed in config before computing: b in [0.25, 0.5, 1, 2, 4], h in [0.5, 1, 2] (grid of 15 cases)'
   - id: ch4_fig4_21_sim_attracting_hysteresis
     target: hirai_fig4_21
     at: {what: family_sim_attracting, hysteresis: true}
@@ -5820,9 +5823,9 @@ entries:
     quantity: 'max over the family of |G(jω_P) − (−1/KN0L(a_P, ω_P; h))|: the Tsypkin root Im J = −h/2 is the loci intersection'
     value: 1.0e-09
     compare: le
-    tolerance_reason: identity (spec 2.5(ii), 2.7 with the hysteresis DF), roots to xtol 1e-13
+    tolerance_reason: 'identity (the DF intersection equals the Tsypkin-type condition with hysteresis), roots to xtol 1e-13'
     source:
-      where: "spec §2.7: the intersection of (4.22') / (4.26') is the Tsypkin condition; with h the relay DF lags by asin(h/2X)"
+      where: "the intersection of (4.22') / (4.26') is the Tsypkin-type condition; with h the relay DF lags by asin(h/2X)"
     kind: derived
   - id: ch5_fig5_4_comes_to_rest
     target: hirai_fig5_4
@@ -5833,16 +5836,16 @@ entries:
       line: 2334
       quote: すなわちこの場合の過渡応答は減衰振動的である。この例を第 5.4 図に示した
     kind: calibration
-    note: 'calibration: the assumed parameter set (ch5_a9_inertial_parameters) was picked because it gives rest for θ_B = 0.5 and sustained oscillation for θ_B = 2.5 (spec A-9); the entry fixes the parameters and is not agreement'
+    note: 'calibration: the assumed parameter set (ch5_a9_inertial_parameters) was picked because it gives rest for θ_B = 0.5 and sustained oscillation for θ_B = 2.5; the entry fixes the parameters and is not agreement'
   - id: ch5_fig5_4_rest_theta_m
     target: hirai_fig5_4
     quantity: final rest θ_M (assumed parameters)
     value: -0.152
     tolerance:
       abs: 0.0005
-    tolerance_reason: half a unit of the 3rd decimal the spec tabulates
+    tolerance_reason: half a unit of the 3rd decimal of the independent precomputation
     source:
-      where: 'spec §5 Fig 5.4 event sequence (ours) item 10: “final rest at θ_M = −0.152, θ_L = 0.098”'
+      where: 'independent precomputation, Fig 5.4: event sequence item 10: final rest at θ_M = −0.152, θ_L = 0.098'
     kind: derived
   - id: ch5_fig5_4_rest_theta_l
     target: hirai_fig5_4
@@ -5850,9 +5853,9 @@ entries:
     value: 0.098
     tolerance:
       abs: 0.0005
-    tolerance_reason: half a unit of the 3rd decimal the spec tabulates
+    tolerance_reason: half a unit of the 3rd decimal of the independent precomputation
     source:
-      where: spec §5 Fig 5.4 event sequence (ours) item 10
+      where: 'independent precomputation, Fig 5.4: event sequence item 10'
     kind: derived
   - id: ch5_fig5_4_first_impact_speed
     target: hirai_fig5_4
@@ -5860,9 +5863,9 @@ entries:
     value: -1.883
     tolerance:
       abs: 0.0005
-    tolerance_reason: half a unit of the 3rd decimal the spec tabulates
+    tolerance_reason: half a unit of the 3rd decimal of the independent precomputation
     source:
-      where: 'spec §5 Fig 5.4 item 1: “impact at θ_M = 1.75, θ̇ = −1.883 → −0.942”'
+      where: 'independent precomputation, Fig 5.4: item 1: impact at θ_M = 1.75, θ̇ = −1.883 → −0.942'
     kind: derived
   - id: ch5_fig5_4_sim_rest
     target: hirai_fig5_4
@@ -5871,7 +5874,7 @@ entries:
     compare: le
     tolerance_reason: 'DOP853 rtol 1e-10 with events on the dense output vs closed forms + brentq: ~1e-10; bound 1e-6'
     source:
-      where: 'spec §8.2: event-driven integration of the same hybrid model as the independent check'
+      where: 'event-driven integration of the same hybrid model (plastic impact) as the independent check'
     kind: derived
   - id: ch5_fig5_5_sustained
     target: hirai_fig5_5
@@ -5882,13 +5885,13 @@ entries:
       line: 2348
       quote: その周囲に安定なリミットサイクルを描く場合がある。この場合の 1 例を第 5.5 図に示した
     kind: calibration
-    note: 'calibration: see ch5_fig5_4_comes_to_rest (spec A-9 chose the set so that θ_B = 2.5 oscillates to τ = 300)'
+    note: 'calibration: see ch5_fig5_4_comes_to_rest (assumption ch5_a9_inertial_parameters chose the set so that θ_B = 2.5 oscillates to τ = 300)'
   - id: ch5_fig5_5_attracting
     target: hirai_fig5_5
     quantity: spread of |θ_L| at the last stop before τ = 300 over θ_L0 ∈ {0.5, 1, 2, 4}
     value: 0.001
     compare: le
-    tolerance_reason: 'predicate fixed before computing: converged to 3 decimals (the spec''s precision)'
+    tolerance_reason: 'predicate fixed before computing: converged to 3 decimals (the precision of the independent precomputation)'
     source:
       where: §2.4, L2348
       line: 2348
@@ -5901,9 +5904,9 @@ entries:
     value: 1.12
     tolerance:
       abs: 0.0005
-    tolerance_reason: half a unit of the 3rd decimal the spec tabulates
+    tolerance_reason: half a unit of the 3rd decimal of the independent precomputation
     source:
-      where: 'spec Fig 5.5 (ours): “Load rest points ±1.120”'
+      where: 'independent precomputation, Fig 5.5: Load rest points ±1.120'
     kind: derived
   - id: ch5_fig5_5_half_period
     target: hirai_fig5_5
@@ -5911,9 +5914,9 @@ entries:
     value: 3.733
     tolerance:
       abs: 0.003
-    tolerance_reason: 'chosen after seeing our 3.7312: the spec''s value comes from RK4 with dt = 5e-4 and event location to the step (four events per half-period, ±2e-3); our closed forms locate events to 1e-14'
+    tolerance_reason: 'chosen after seeing our 3.7312: the value of the independent precomputation comes from RK4 with dt = 5e-4 and event location to the step (four events per half-period, ±2e-3); our closed forms locate events to 1e-14'
     source:
-      where: 'spec Fig 5.5 (ours): “Half-period Δτ = 3.733”'
+      where: 'independent precomputation, Fig 5.5: Half-period Δτ = 3.733'
     kind: derived
   - id: ch5_fig5_5_sim_stop_times
     target: hirai_fig5_5
@@ -5922,7 +5925,7 @@ entries:
     compare: le
     tolerance_reason: DOP853 rtol 1e-10 vs closed forms; observed ~1e-13; bound 1e-6
     source:
-      where: spec §8.2 independent check
+      where: 'independent check: event-driven integration of the same hybrid model (plastic impact)'
     kind: derived
   - id: ch5_fig5_7_p2_u
     target: hirai_fig5_7
@@ -5930,12 +5933,12 @@ entries:
     quantity: 'P2 at KK1T1 = 7, F/KA = 0.2: u'
     value: 0.55
     tolerance: {abs: 0.005}
-    tolerance_reason: 'rule 2: read by the author from the loci intersection (graphical), compared at half a unit of the last printed digit with the same method (the DF loci equation (5.31)); the ±5 % of the old spec is withdrawn'
+    tolerance_reason: 'rule 2: read by the author from the loci intersection (graphical), compared at half a unit of the last printed digit with the same method (the DF loci equation (5.31))'
     source:
       where: §3.2, L2435
       line: 2435
       quote: P_2 点では ωT_i=0.55、b/Z_p=0.908、Z_p/F=8.57 である
-      reading: T_i = T1, Z_p/F = Z_p/A (C23)
+      reading: 'T_i = T1, Z_p/F = Z_p/A (correction ch5_c23_amplitude_reading)'
     kind: text
     expect: discrepancy
     explanation: 'the DF intersection is ωT1 = 0.5621, b/Z_p = 0.9036, Z_p/A = 8.236, A/b = 0.1344; the printed values deviate by 2 % (ωT1), 0.5 % (b/Z_p), 4 % (Z_p/A) and 4.6 % (A/b), each beyond half a unit of its last printed digit. Likely cause: graphical reading of the two loci, which cross at a shallow angle near b/Z_p → 1 where −1/G_DB runs off steeply'
@@ -5945,12 +5948,12 @@ entries:
     quantity: 'P2 at KK1T1 = 7, F/KA = 0.2: delta'
     value: 0.908
     tolerance: {abs: 0.0005}
-    tolerance_reason: 'rule 2: read by the author from the loci intersection (graphical), compared at half a unit of the last printed digit with the same method (the DF loci equation (5.31)); the ±5 % of the old spec is withdrawn'
+    tolerance_reason: 'rule 2: read by the author from the loci intersection (graphical), compared at half a unit of the last printed digit with the same method (the DF loci equation (5.31))'
     source:
       where: §3.2, L2435
       line: 2435
       quote: P_2 点では ωT_i=0.55、b/Z_p=0.908、Z_p/F=8.57 である
-      reading: T_i = T1, Z_p/F = Z_p/A (C23)
+      reading: 'T_i = T1, Z_p/F = Z_p/A (correction ch5_c23_amplitude_reading)'
     kind: text
     expect: discrepancy
     explanation: 'the DF intersection is ωT1 = 0.5621, b/Z_p = 0.9036, Z_p/A = 8.236, A/b = 0.1344; the printed values deviate by 2 % (ωT1), 0.5 % (b/Z_p), 4 % (Z_p/A) and 4.6 % (A/b), each beyond half a unit of its last printed digit. Likely cause: graphical reading of the two loci, which cross at a shallow angle near b/Z_p → 1 where −1/G_DB runs off steeply'
@@ -5960,12 +5963,12 @@ entries:
     quantity: 'P2 at KK1T1 = 7, F/KA = 0.2: zp_over_a'
     value: 8.57
     tolerance: {abs: 0.005}
-    tolerance_reason: 'rule 2: read by the author from the loci intersection (graphical), compared at half a unit of the last printed digit with the same method (the DF loci equation (5.31)); the ±5 % of the old spec is withdrawn'
+    tolerance_reason: 'rule 2: read by the author from the loci intersection (graphical), compared at half a unit of the last printed digit with the same method (the DF loci equation (5.31))'
     source:
       where: §3.2, L2435
       line: 2435
       quote: P_2 点では ωT_i=0.55、b/Z_p=0.908、Z_p/F=8.57 である
-      reading: T_i = T1, Z_p/F = Z_p/A (C23)
+      reading: 'T_i = T1, Z_p/F = Z_p/A (correction ch5_c23_amplitude_reading)'
     kind: text
     expect: discrepancy
     explanation: 'the DF intersection is ωT1 = 0.5621, b/Z_p = 0.9036, Z_p/A = 8.236, A/b = 0.1344; the printed values deviate by 2 % (ωT1), 0.5 % (b/Z_p), 4 % (Z_p/A) and 4.6 % (A/b), each beyond half a unit of its last printed digit. Likely cause: graphical reading of the two loci, which cross at a shallow angle near b/Z_p → 1 where −1/G_DB runs off steeply'
@@ -5975,12 +5978,12 @@ entries:
     quantity: 'P2 at KK1T1 = 7, F/KA = 0.2: a_over_b'
     value: 0.1285
     tolerance: {abs: 5.0e-05}
-    tolerance_reason: 'rule 2: read by the author from the loci intersection (graphical), compared at half a unit of the last printed digit with the same method (the DF loci equation (5.31)); the ±5 % of the old spec is withdrawn'
+    tolerance_reason: 'rule 2: read by the author from the loci intersection (graphical), compared at half a unit of the last printed digit with the same method (the DF loci equation (5.31))'
     source:
       where: §3.2, L2439
       line: 2439
       quote: P_1 点では 0.427、P_2 点では 0.1285 を得る
-      reading: the printed quantity is A/b = (Z_p/b)/(Z_p/A) (C23)
+      reading: the printed quantity is A/b = (Z_p/b)/(Z_p/A) (correction ch5_c23_amplitude_reading)
     kind: text
     expect: discrepancy
     explanation: 'the DF intersection is ωT1 = 0.5621, b/Z_p = 0.9036, Z_p/A = 8.236, A/b = 0.1344; the printed values deviate by 2 % (ωT1), 0.5 % (b/Z_p), 4 % (Z_p/A) and 4.6 % (A/b), each beyond half a unit of its last printed digit. Likely cause: graphical reading of the two loci, which cross at a shallow angle near b/Z_p → 1 where −1/G_DB runs off steeply'
@@ -5990,12 +5993,12 @@ entries:
     quantity: 'P1 at KK1T1 = 7, F/KA = 0.2: u'
     value: 1.23
     tolerance: {abs: 0.005}
-    tolerance_reason: 'rule 2: read by the author from the loci intersection (graphical), compared at half a unit of the last printed digit with the same method (the DF loci equation (5.31)); the ±5 % of the old spec is withdrawn'
+    tolerance_reason: 'rule 2: read by the author from the loci intersection (graphical), compared at half a unit of the last printed digit with the same method (the DF loci equation (5.31))'
     source:
       where: §3.2, L2435
       line: 2435
       quote: P_1 点では ωT_i=1.23、b/Z_p=0.745、Z_p/F=3.14 であり
-      reading: T_i = T1, Z_p/F = Z_p/A (C23)
+      reading: 'T_i = T1, Z_p/F = Z_p/A (correction ch5_c23_amplitude_reading)'
     kind: text
     expect: discrepancy
     explanation: 'at KK1T1 = 7, F/KA = 0.2 the loci are nearly tangent near P1 (the minimum gain on this F/KA curve is 6.712 at ωT1 = 0.78), so a small reading error moves P1 far: the DF intersection is ωT1 = 1.0447, b/Z_p = 0.7804, Z_p/A = 3.673, A/b = 0.3489. At the printed ωT1 = 1.23 the loci equation gives b/Z_p = 0.737, Z_p/A = 3.085, A/b = 0.440 (derived *_at_u entries), reached at KK1T1 = 7.47: the printed P1 corresponds to a gain about 7 % higher than the printed 7'
@@ -6005,12 +6008,12 @@ entries:
     quantity: 'P1 at KK1T1 = 7, F/KA = 0.2: zp_over_a'
     value: 3.14
     tolerance: {abs: 0.005}
-    tolerance_reason: 'rule 2: read by the author from the loci intersection (graphical), compared at half a unit of the last printed digit with the same method (the DF loci equation (5.31)); the ±5 % of the old spec is withdrawn'
+    tolerance_reason: 'rule 2: read by the author from the loci intersection (graphical), compared at half a unit of the last printed digit with the same method (the DF loci equation (5.31))'
     source:
       where: §3.2, L2435
       line: 2435
       quote: P_1 点では ωT_i=1.23、b/Z_p=0.745、Z_p/F=3.14 であり
-      reading: T_i = T1, Z_p/F = Z_p/A (C23)
+      reading: 'T_i = T1, Z_p/F = Z_p/A (correction ch5_c23_amplitude_reading)'
     kind: text
     expect: discrepancy
     explanation: 'at KK1T1 = 7, F/KA = 0.2 the loci are nearly tangent near P1 (the minimum gain on this F/KA curve is 6.712 at ωT1 = 0.78), so a small reading error moves P1 far: the DF intersection is ωT1 = 1.0447, b/Z_p = 0.7804, Z_p/A = 3.673, A/b = 0.3489. At the printed ωT1 = 1.23 the loci equation gives b/Z_p = 0.737, Z_p/A = 3.085, A/b = 0.440 (derived *_at_u entries), reached at KK1T1 = 7.47: the printed P1 corresponds to a gain about 7 % higher than the printed 7'
@@ -6020,12 +6023,12 @@ entries:
     quantity: 'P1 at KK1T1 = 7, F/KA = 0.2: a_over_b'
     value: 0.427
     tolerance: {abs: 0.0005}
-    tolerance_reason: 'rule 2: read by the author from the loci intersection (graphical), compared at half a unit of the last printed digit with the same method (the DF loci equation (5.31)); the ±5 % of the old spec is withdrawn'
+    tolerance_reason: 'rule 2: read by the author from the loci intersection (graphical), compared at half a unit of the last printed digit with the same method (the DF loci equation (5.31))'
     source:
       where: §3.2, L2439
       line: 2439
       quote: P_1 点では 0.427、P_2 点では 0.1285 を得る
-      reading: the printed quantity is A/b = (Z_p/b)/(Z_p/A) (C23)
+      reading: the printed quantity is A/b = (Z_p/b)/(Z_p/A) (correction ch5_c23_amplitude_reading)
     kind: text
     expect: discrepancy
     explanation: 'at KK1T1 = 7, F/KA = 0.2 the loci are nearly tangent near P1 (the minimum gain on this F/KA curve is 6.712 at ωT1 = 0.78), so a small reading error moves P1 far: the DF intersection is ωT1 = 1.0447, b/Z_p = 0.7804, Z_p/A = 3.673, A/b = 0.3489. At the printed ωT1 = 1.23 the loci equation gives b/Z_p = 0.737, Z_p/A = 3.085, A/b = 0.440 (derived *_at_u entries), reached at KK1T1 = 7.47: the printed P1 corresponds to a gain about 7 % higher than the printed 7'
@@ -6035,12 +6038,12 @@ entries:
     quantity: 'P1 at KK1T1 = 7, F/KA = 0.2: b/Z_p'
     value: 0.745
     tolerance: {abs: 0.0005}
-    tolerance_reason: 'rule 2: read by the author from the loci intersection (graphical), compared at half a unit of the last printed digit with the same method (the DF loci equation (5.31)); the ±5 % of the old spec is withdrawn'
+    tolerance_reason: 'rule 2: read by the author from the loci intersection (graphical), compared at half a unit of the last printed digit with the same method (the DF loci equation (5.31))'
     source:
       where: §3.2, L2435
       line: 2435
       quote: P_1 点では ωT_i=1.23、b/Z_p=0.745、Z_p/F=3.14 であり
-      reading: T_i = T1, Z_p/F = Z_p/A (C23)
+      reading: 'T_i = T1, Z_p/F = Z_p/A (correction ch5_c23_amplitude_reading)'
     kind: text
     expect: discrepancy
     explanation: 'at KK1T1 = 7, F/KA = 0.2 the loci are nearly tangent near P1 (the minimum gain on this F/KA curve is 6.712 at ωT1 = 0.78), so a small reading error moves P1 far: the DF intersection is ωT1 = 1.0447, b/Z_p = 0.7804, Z_p/A = 3.673, A/b = 0.3489. At the printed ωT1 = 1.23 the loci equation gives b/Z_p = 0.737, Z_p/A = 3.085, A/b = 0.440 (derived *_at_u entries), reached at KK1T1 = 7.47: the printed P1 corresponds to a gain about 7 % higher than the printed 7'
@@ -6050,9 +6053,9 @@ entries:
     quantity: 'solution of (5.31) at the printed ωT1 = 1.23 (F/KA = 0.2): delta'
     value: 0.737
     tolerance: {abs: 0.0005}
-    tolerance_reason: half a unit of the last digit the spec tabulates (ours)
+    tolerance_reason: half a unit of the last digit of the independent precomputation
     source:
-      where: 'spec §7 Fig 5.7 (ours): the loci equation solved at the printed ωT1 = 1.23 (L2435), a diagnostic of the printed point'
+      where: 'independent precomputation, Fig 5.7: the loci equation solved at the printed ωT1 = 1.23 (L2435), a diagnostic of the printed point'
     kind: derived
     note: 'derived: uses a printed output (ωT1) as input; the printed values are carried once, by the text entries ch5_fig5_7_p*_*'
   - id: ch5_fig5_7_p1_at_u_zp_over_a
@@ -6061,9 +6064,9 @@ entries:
     quantity: 'solution of (5.31) at the printed ωT1 = 1.23 (F/KA = 0.2): zp_over_a'
     value: 3.085
     tolerance: {abs: 0.0005}
-    tolerance_reason: half a unit of the last digit the spec tabulates (ours)
+    tolerance_reason: half a unit of the last digit of the independent precomputation
     source:
-      where: 'spec §7 Fig 5.7 (ours): the loci equation solved at the printed ωT1 = 1.23 (L2435), a diagnostic of the printed point'
+      where: 'independent precomputation, Fig 5.7: the loci equation solved at the printed ωT1 = 1.23 (L2435), a diagnostic of the printed point'
     kind: derived
     note: 'derived: uses a printed output (ωT1) as input; the printed values are carried once, by the text entries ch5_fig5_7_p*_*'
   - id: ch5_fig5_7_p1_at_u_a_over_b
@@ -6072,9 +6075,9 @@ entries:
     quantity: 'solution of (5.31) at the printed ωT1 = 1.23 (F/KA = 0.2): a_over_b'
     value: 0.44
     tolerance: {abs: 0.0005}
-    tolerance_reason: half a unit of the last digit the spec tabulates (ours)
+    tolerance_reason: half a unit of the last digit of the independent precomputation
     source:
-      where: 'spec §7 Fig 5.7 (ours): the loci equation solved at the printed ωT1 = 1.23 (L2435), a diagnostic of the printed point'
+      where: 'independent precomputation, Fig 5.7: the loci equation solved at the printed ωT1 = 1.23 (L2435), a diagnostic of the printed point'
     kind: derived
     note: 'derived: uses a printed output (ωT1) as input; the printed values are carried once, by the text entries ch5_fig5_7_p*_*'
   - id: ch5_fig5_7_p1_at_u_k
@@ -6083,9 +6086,9 @@ entries:
     quantity: KK1T1 at which the printed ωT1 = 1.23 is a DF intersection (F/KA = 0.2)
     value: 7.47
     tolerance: {abs: 0.005}
-    tolerance_reason: half a unit of the 2nd decimal the spec tabulates (7.47)
+    tolerance_reason: half a unit of the 2nd decimal of the independent precomputation (7.47)
     source:
-      where: 'spec §7 Fig 5.7 (ours): “with k = 7.47”'
+      where: 'independent precomputation, Fig 5.7: with k = 7.47'
     kind: derived
   - id: ch5_fig5_7_p2_at_u_delta
     target: hirai_fig5_7
@@ -6093,9 +6096,9 @@ entries:
     quantity: 'solution of (5.31) at the printed ωT1 = 0.55: delta'
     value: 0.9066
     tolerance: {abs: 5.0e-05}
-    tolerance_reason: half a unit of the last digit the spec tabulates (ours)
+    tolerance_reason: half a unit of the last digit of the independent precomputation
     source:
-      where: 'spec §7 Fig 5.7 (ours): the loci equation solved at the printed ωT1 = 0.55 (L2435), a diagnostic of the printed point'
+      where: 'independent precomputation, Fig 5.7: the loci equation solved at the printed ωT1 = 0.55 (L2435), a diagnostic of the printed point'
     kind: derived
     note: 'derived: uses a printed output (ωT1) as input; the printed values are carried once, by the text entries ch5_fig5_7_p*_*'
   - id: ch5_fig5_7_p2_at_u_zp_over_a
@@ -6104,9 +6107,9 @@ entries:
     quantity: 'solution of (5.31) at the printed ωT1 = 0.55: zp_over_a'
     value: 8.497
     tolerance: {abs: 0.0005}
-    tolerance_reason: half a unit of the last digit the spec tabulates (ours)
+    tolerance_reason: half a unit of the last digit of the independent precomputation
     source:
-      where: 'spec §7 Fig 5.7 (ours): the loci equation solved at the printed ωT1 = 0.55 (L2435), a diagnostic of the printed point'
+      where: 'independent precomputation, Fig 5.7: the loci equation solved at the printed ωT1 = 0.55 (L2435), a diagnostic of the printed point'
     kind: derived
     note: 'derived: uses a printed output (ωT1) as input; the printed values are carried once, by the text entries ch5_fig5_7_p*_*'
   - id: ch5_fig5_7_p2_at_u_a_over_b
@@ -6115,9 +6118,9 @@ entries:
     quantity: 'solution of (5.31) at the printed ωT1 = 0.55: a_over_b'
     value: 0.1298
     tolerance: {abs: 5.0e-05}
-    tolerance_reason: half a unit of the last digit the spec tabulates (ours)
+    tolerance_reason: half a unit of the last digit of the independent precomputation
     source:
-      where: 'spec §7 Fig 5.7 (ours): the loci equation solved at the printed ωT1 = 0.55 (L2435), a diagnostic of the printed point'
+      where: 'independent precomputation, Fig 5.7: the loci equation solved at the printed ωT1 = 0.55 (L2435), a diagnostic of the printed point'
     kind: derived
     note: 'derived: uses a printed output (ωT1) as input; the printed values are carried once, by the text entries ch5_fig5_7_p*_*'
   - id: ch5_fig5_7_n_intersections
@@ -6140,7 +6143,7 @@ entries:
       abs: 0.0005
     tolerance_reason: half a unit of the printed 3rd decimal
     source:
-      where: L2437–2439 (printed 0.427); confirms that the tabulated quantity is A/b = (Z_p/b)/(Z_p/A), correction C23
+      where: 'L2437–2439 (printed 0.427); confirms that the tabulated quantity is A/b = (Z_p/b)/(Z_p/A), correction ch5_c23_amplitude_reading'
     kind: derived
   - id: ch5_fig5_7_printed_arithmetic_p2
     target: hirai_fig5_7
@@ -6151,7 +6154,7 @@ entries:
       abs: 5.0e-05
     tolerance_reason: half a unit of the printed 4th decimal
     source:
-      where: L2437–2439 (printed 0.1285); correction C23
+      where: L2437–2439 (printed 0.1285); correction ch5_c23_amplitude_reading
     kind: derived
   - id: ch5_fig5_9_p1_stable
     target: hirai_fig5_9
@@ -6189,10 +6192,10 @@ entries:
       where: §3.4, L2516
       line: 2516
       quote: クーロン摩擦のない場合は KT_i の値を 3.5 以下にえらぶ必要がある
-      reading: KT_i = KK1T1 (C25)
+      reading: KT_i = KK1T1 (correction ch5_c25_gain_symbol)
     kind: text
     expect: discrepancy
-    explanation: 'the describing-function minimum of KK1T1 on the F/KA = 0 curve is 3.417 (ωT1 = 0.757, A/b = 0.359), 0.083 below the printed 3.5; a fixed-step reading of the author''s Fig 5.8 or a rounding up to a safe design value would explain 3.5. The true (simulated) threshold is lower still: the F = 0 loop sustains oscillation at KK1T1 = 3.3 (entry ch5_fig5_8_sim_sustains_below_df; spec: k = 3.2 sustains, 3.0 decays slowly)'
+    explanation: 'the describing-function minimum of KK1T1 on the F/KA = 0 curve is 3.417 (ωT1 = 0.757, A/b = 0.359), 0.083 below the printed 3.5; a fixed-step reading of the author''s Fig 5.8 or a rounding up to a safe design value would explain 3.5. The true (simulated) threshold is lower still: the F = 0 loop sustains oscillation at KK1T1 = 3.3 (entry ch5_fig5_8_sim_sustains_below_df; independent precomputation: k = 3.2 sustains, 3.0 decays slowly)'
   - id: ch5_fig5_8_dot_f0_u
     target: hirai_fig5_8
     at: {what: dot, F_over_KA: 0.0, quantity: u}
@@ -6200,9 +6203,9 @@ entries:
     value: 0.757
     tolerance:
       abs: 0.0005
-    tolerance_reason: half a unit of the 3rd decimal the spec tabulates
+    tolerance_reason: half a unit of the 3rd decimal of the independent precomputation
     source:
-      where: spec §7 Fig 5.8 table (ours)
+      where: 'independent precomputation, Fig 5.8'
     kind: derived
   - id: ch5_fig5_8_dot_k_f0
     target: hirai_fig5_8
@@ -6211,9 +6214,9 @@ entries:
     value: 3.417
     tolerance:
       abs: 0.0005
-    tolerance_reason: half a unit of the 3rd decimal the spec tabulates
+    tolerance_reason: half a unit of the 3rd decimal of the independent precomputation
     source:
-      where: spec §7 Fig 5.8 table (ours)
+      where: 'independent precomputation, Fig 5.8'
     kind: derived
   - id: ch5_fig5_8_dot_k_f0p1
     target: hirai_fig5_8
@@ -6222,9 +6225,9 @@ entries:
     value: 4.753
     tolerance:
       abs: 0.0005
-    tolerance_reason: half a unit of the 3rd decimal the spec tabulates
+    tolerance_reason: half a unit of the 3rd decimal of the independent precomputation
     source:
-      where: spec §7 Fig 5.8 table (ours)
+      where: 'independent precomputation, Fig 5.8'
     kind: derived
   - id: ch5_fig5_8_dot_k_f0p2
     target: hirai_fig5_8
@@ -6233,9 +6236,9 @@ entries:
     value: 6.712
     tolerance:
       abs: 0.0005
-    tolerance_reason: half a unit of the 3rd decimal the spec tabulates
+    tolerance_reason: half a unit of the 3rd decimal of the independent precomputation
     source:
-      where: spec §7 Fig 5.8 table (ours)
+      where: 'independent precomputation, Fig 5.8'
     kind: derived
   - id: ch5_fig5_8_friction_raises_gain
     target: hirai_fig5_8
@@ -6254,7 +6257,7 @@ entries:
     quantity: F = 0 simulation at KK1T1 = 3.3 (< DF 3.417) still oscillates after t = 225 (x peak-to-peak > 0.1)
     value: true
     source:
-      where: 'spec §7 Fig 5.8 cross-check: “k = 3.2 sustains … DF 3.417, source 3.5: the DF is slightly optimistic”'
+      where: 'independent precomputation, Fig 5.8: cross-check: k = 3.2 sustains … DF 3.417, source 3.5: the DF is slightly optimistic'
     kind: derived
   - id: ch5_fig5_10_u0p5
     target: hirai_fig5_10
@@ -6262,9 +6265,9 @@ entries:
     at: {what: stop_limit, u: 0.5}
     value: 0.2174
     tolerance: {abs: 5.0e-05}
-    tolerance_reason: half a unit of the 4th decimal the spec tabulates
+    tolerance_reason: half a unit of the 4th decimal of the independent precomputation
     source:
-      where: spec §7 Fig 5.10 table (ours), (5.37) L2506
+      where: 'independent precomputation, Fig 5.10, (5.37) L2506'
     kind: derived
   - id: ch5_fig5_10_u1
     target: hirai_fig5_10
@@ -6272,9 +6275,9 @@ entries:
     at: {what: stop_limit, u: 1.0}
     value: 0.3327
     tolerance: {abs: 5.0e-05}
-    tolerance_reason: half a unit of the 4th decimal the spec tabulates
+    tolerance_reason: half a unit of the 4th decimal of the independent precomputation
     source:
-      where: spec §7 Fig 5.10 table (ours), (5.37) L2506
+      where: 'independent precomputation, Fig 5.10, (5.37) L2506'
     kind: derived
   - id: ch5_fig5_10_u2
     target: hirai_fig5_10
@@ -6282,9 +6285,9 @@ entries:
     at: {what: stop_limit, u: 2.0}
     value: 0.4234
     tolerance: {abs: 5.0e-05}
-    tolerance_reason: half a unit of the 4th decimal the spec tabulates
+    tolerance_reason: half a unit of the 4th decimal of the independent precomputation
     source:
-      where: spec §7 Fig 5.10 table (ours), (5.37) L2506
+      where: 'independent precomputation, Fig 5.10, (5.37) L2506'
     kind: derived
   - id: ch5_fig5_10_u5
     target: hirai_fig5_10
@@ -6292,9 +6295,9 @@ entries:
     at: {what: stop_limit, u: 5.0}
     value: 0.4894
     tolerance: {abs: 5.0e-05}
-    tolerance_reason: half a unit of the 4th decimal the spec tabulates
+    tolerance_reason: half a unit of the 4th decimal of the independent precomputation
     source:
-      where: spec §7 Fig 5.10 table (ours), (5.37) L2506
+      where: 'independent precomputation, Fig 5.10, (5.37) L2506'
     kind: derived
   - id: ch5_fig5_10_sim_u1
     target: hirai_fig5_10
@@ -6325,5 +6328,5 @@ entries:
     quantity: (5.37) increases monotonically with ωT1
     value: true
     source:
-      where: 'spec §6.2: limits ωT1/2 (ωT1 → 0) and 0.5370 (→ ∞), monotone; L2508: the stop region lies above the curve'
+      where: 'independent precomputation: limits ωT1/2 (ωT1 → 0) and 0.5370 (→ ∞), monotone; L2508: the stop region lies above the curve'
     kind: derived
