@@ -79,6 +79,7 @@ def test_the_free_texts_are_found():
     ("reason", "tabulated in the Specification", "'Specification'"),
     ("reason", "flagged in issue 17", "'issue'"),
     ("reason", "the correction (C7)", "['C7']"),
+    ("reason", "compared with the same method (rule 2)", "'rule 2'"),
     ("comment", "# Spec: shared/spec/004_railway_hinf.md", "'Spec'"),
 ])
 def test_a_text_leaning_on_the_specifications_is_reported(field, planted, problem):

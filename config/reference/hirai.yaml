@@ -608,7 +608,7 @@ not_carried:
     quote: (3.8) 式は超越方程式であるが、左辺と右辺を別々にグラフに画きその交点を求めることにより図式的にとくことができる
     target: hirai_fig3_2
     category: definition
-    reason: the author's graphical method; the curves of Figs 3.2-3.4 are drawn from the closed form L = arccos(ω²)/ω (derived entries); the graphical reading matters only for the printed 0.75 (ch3_fig3_4_lc_z04_printed, rule 2)
+    reason: the author's graphical method; the curves of Figs 3.2-3.4 are drawn from the closed form L = arccos(ω²)/ω (derived entries); the graphical reading matters only for the printed 0.75 (ch3_fig3_4_lc_z04_printed)
   - line: 1102
     quote: この曲線上において自励振動を発生する。つぎに述べる安定判別によりこの自励振動は不安定であることがわかる
     target: hirai_text_ch3_s0
@@ -1066,7 +1066,7 @@ entries:
     source:
       where: 'independent precomputation: ω→0: (F/KA)_lim → ω²/2 for any ζ'
     kind: derived
-  - {id: ch1_fig1_7_claim_high_freq_zeta_independent, target: hirai_fig1_7, quantity: relative spread (max−min)/mean of the limit over the ζ family at ω = 10, at: {omega: 10.0}, value: 0.1, compare: le, tolerance_reason: 'rule 3: a relative spread of 10 % is taken as hardly changing (fixed before the builder ran, assumption a_claim_thresholds); the obtained spread is 0.075, against 0.70 at ω = 0.5', source: {where: 'L320, after Fig 1.7', line: 320, quote: この図から高周波域では出力に停滯現象を生じない領域はどの値によってほとんど変化しない, reading: 'どの値 = ζ の値 (OCR; correction c_notation_ch1_2)', paraphrase: 'at high frequency the non-sticking region hardly depends on ζ'}, kind: claim, note: 'threshold chosen before running the builder, see assumption a_claim_thresholds'}
+  - {id: ch1_fig1_7_claim_high_freq_zeta_independent, target: hirai_fig1_7, quantity: relative spread (max−min)/mean of the limit over the ζ family at ω = 10, at: {omega: 10.0}, value: 0.1, compare: le, tolerance_reason: 'a relative spread of 10 % is taken as hardly changing (fixed before the builder ran, assumption a_claim_thresholds); the obtained spread is 0.075, against 0.70 at ω = 0.5', source: {where: 'L320, after Fig 1.7', line: 320, quote: この図から高周波域では出力に停滯現象を生じない領域はどの値によってほとんど変化しない, reading: 'どの値 = ζ の値 (OCR; correction c_notation_ch1_2)', paraphrase: 'at high frequency the non-sticking region hardly depends on ζ'}, kind: claim, note: 'threshold chosen before running the builder, see assumption a_claim_thresholds'}
   - {id: ch1_fig1_7_claim_low_freq_smaller_zeta_wider, target: hirai_fig1_7, quantity: at ω = 0.5 the limit decreases strictly with ζ, at: {omega: 0.5}, value: true, source: {where: 'L320, after Fig 1.7', line: 320, quote: 低周波域ではどの値が小さいほど出力に停滯現象を生じない領域がひろがる, reading: どの値 = ζ の値 (OCR), paraphrase: 'at low frequency the smaller ζ, the wider the non-sticking region'}, kind: claim}
   - id: ch1_fig1_7_printed_c7_w2
     target: hirai_fig1_7
@@ -1138,7 +1138,7 @@ entries:
     source:
       where: 'independent precomputation, Fig 1.8: Hatched boundary (ζ=0.6) … (1, 0.3407, 0.5100)'
     kind: derived
-  - {id: ch1_fig1_8_claim_peak_near_natural, target: hirai_fig1_8, quantity: 'max |ln ω_peak| over every gain curve of the family (ω_peak = where the curve is largest on its existence range)', value: 0.2231, compare: le, tolerance_reason: 'rule 3: near the natural frequency = within a factor 1.25 of ω = 1 (fixed before the builder ran, assumption a_claim_thresholds)', source: {where: 'L343, Fig 1.8', line: 343, quote: このサーボ機構の固有角周波数の近傍で利得が最大になることがわかる, paraphrase: 'the gain is largest near the natural frequency of the servo'}, kind: claim, expect: discrepancy, explanation: 'on the assumed family F/KA = 0…0.4 (ζ = 0.6) the curves F/KA ≤ 0.3 peak at ω = 0.87–1.0, but F/KA = 0.4 exists only above its sticking onset ω_c = 1.44 and is largest there (|ln 1.44| = 0.37 > ln 1.25). Underdetermined: the printed family is lost; with F/KA ≤ 0.3 the printed statement holds (entry ch1_fig1_8_peak_near_natural_narrowed)', note: '0.2231 = ln 1.25; threshold: assumption a_claim_thresholds; family: assumption a1_fig1_8_9_family'}
+  - {id: ch1_fig1_8_claim_peak_near_natural, target: hirai_fig1_8, quantity: 'max |ln ω_peak| over every gain curve of the family (ω_peak = where the curve is largest on its existence range)', value: 0.2231, compare: le, tolerance_reason: 'near the natural frequency = within a factor 1.25 of ω = 1 (fixed before the builder ran, assumption a_claim_thresholds)', source: {where: 'L343, Fig 1.8', line: 343, quote: このサーボ機構の固有角周波数の近傍で利得が最大になることがわかる, paraphrase: 'the gain is largest near the natural frequency of the servo'}, kind: claim, expect: discrepancy, explanation: 'on the assumed family F/KA = 0…0.4 (ζ = 0.6) the curves F/KA ≤ 0.3 peak at ω = 0.87–1.0, but F/KA = 0.4 exists only above its sticking onset ω_c = 1.44 and is largest there (|ln 1.44| = 0.37 > ln 1.25). Underdetermined: the printed family is lost; with F/KA ≤ 0.3 the printed statement holds (entry ch1_fig1_8_peak_near_natural_narrowed)', note: '0.2231 = ln 1.25; threshold: assumption a_claim_thresholds; family: assumption a1_fig1_8_9_family'}
   - {id: ch1_fig1_8_peak_near_natural_narrowed, target: hirai_fig1_8, quantity: 'max |ln ω_peak| over the curves with F/KA ≤ at.F_over_KA_max (narrowed version of ch1_fig1_8_claim_peak_near_natural)', at: {F_over_KA_max: 0.3}, value: 0.2231, compare: le, tolerance_reason: same threshold as the printed claim (ln 1.25), source: {where: 'narrowed reading of L343: only the curves whose maximum lies where they exist below the F/KA = 0.4 onset'}, kind: derived}
   - {id: ch1_fig1_8_claim_gain_drops_with_friction, target: hirai_fig1_8, quantity: at every ω the gain decreases strictly with F/KA (where the curves exist), value: true, source: {where: 'L343, Fig 1.8', line: 343, quote: F/KA の値が大きくなると利得が低下し、ついには出力に停滞現象を生ずるようになる, paraphrase: 'as F/KA grows the gain drops until the output sticks'}, kind: claim}
   - {id: ch1_fig1_8_sim_vmax, target: hirai_fig1_8, quantity: '|θ̇max_sim − θ̇max_closed| at ω = 1, F/KA = 0.2', value: 1.0e-06, compare: le, tolerance_reason: 'simulated max read on a 2001-point grid of the dense output: grid error ≤ θ̈''s curvature × (π/2000)² / 8 ≈ 1e-7; bound 1e-6', source: {where: 'independent precomputation, Fig 1.8: cross-check (0.426477 vs 0.426477 at the Fig 1.6 point)'}, kind: derived}
@@ -1499,7 +1499,7 @@ entries:
       where: 'independent precomputation, Fig 2.8: A_min → h/2 = 5 as ω→∞'
     kind: derived
   - {id: ch2_fig2_8_sim_fundamental, target: hirai_fig2_8, quantity: 'max deviation (rad) of the simulated relay-switch phase and period from the fundamental solution at A = at.A_over_Amin × A_min (start perturbed 2 %)', at: {F_over_M: 0.2, omega: 20.0, A_over_Amin: [1.05, 1.5]}, value: 1.0e-06, compare: le, tolerance_reason: 'simulation (DOP853, rtol 1e-10, atol 1e-12, events located on the dense output) vs closed form: errors are ~1e-10 or below, bound 1e-6', source: {where: 'L690, Fig 2.8', line: 690, quote: 入力信号の振幅 A の値がこれらの曲線の与える値より大きいとき、入力信号と同一角周波数の基本調波振動を発生することになる, paraphrase: 'above the curves a fundamental-harmonic oscillation occurs'}, kind: claim, note: 'test points 5 % and 50 % above the boundary'}
-  - {id: ch2_fig2_8_claim_no_fundamental_below, target: hirai_fig2_8, quantity: 'largest |ω Δt − 2π| of the relay''s +switching intervals (second half of a 60-period simulation from rest) at A = 0.95 A_min', at: {F_over_M: 0.2, omega: 20.0, A_over_Amin: 0.95}, value: 0.01, compare: ge, tolerance_reason: 'rule 3: a fundamental-harmonic oscillation gives |ω Δt − 2π| ≤ 1e-6 (simulation accuracy), anything else O(1); 0.01 rad (0.16 % of the period) separates the two far from both', source: {where: 'L697, Figs 2.8, 2.9', line: 697, quote: なお第2.8図、2.9図において各曲線より下の領域に対する入力信号に対しては入力と同一周波数の出力を発生せず、概周期振動あるいは分数調波振動を発生する, paraphrase: 'below the curves the output is not at the input frequency: almost-periodic or subharmonic oscillation'}, kind: claim, note: 'h = 10 (Fig 2.8) only; at h = 0 the ideal relay slides (see the not_carried item of L729)'}
+  - {id: ch2_fig2_8_claim_no_fundamental_below, target: hirai_fig2_8, quantity: 'largest |ω Δt − 2π| of the relay''s +switching intervals (second half of a 60-period simulation from rest) at A = 0.95 A_min', at: {F_over_M: 0.2, omega: 20.0, A_over_Amin: 0.95}, value: 0.01, compare: ge, tolerance_reason: 'a fundamental-harmonic oscillation gives |ω Δt − 2π| ≤ 1e-6 (simulation accuracy), anything else O(1); 0.01 rad (0.16 % of the period) separates the two far from both', source: {where: 'L697, Figs 2.8, 2.9', line: 697, quote: なお第2.8図、2.9図において各曲線より下の領域に対する入力信号に対しては入力と同一周波数の出力を発生せず、概周期振動あるいは分数調波振動を発生する, paraphrase: 'below the curves the output is not at the input frequency: almost-periodic or subharmonic oscillation'}, kind: claim, note: 'h = 10 (Fig 2.8) only; at h = 0 the ideal relay slides (see the not_carried item of L729)'}
   - {id: ch2_fig2_8_claim_conditions_2_3_automatic, target: hirai_fig2_8, quantity: 'on the grid of at: every fundamental solution allowed by (2.20) satisfies x′(π/ω) < 0 and x(t) > −h/2 on (0, π/ω) (2nd and 3rd conditions of (2.15))', at: {h: [0.0, 10.0], F_over_M: [0.0, 0.2, 0.6], omega: [2.0, 4.0, 6.0, 10.0, 20.0, 50.0], A_over_Amin: [1.001, 1.5, 3.0]}, value: true, source: {where: 'L688, §3.2', line: 688, quote: 入力信号がこの条件を満足する場合の基本調波振動は(2.15)式の第2、第3式の条件を満足している, paraphrase: 'a fundamental allowed by (2.20) satisfies the 2nd and 3rd conditions of (2.15) automatically'}, kind: claim, expect: discrepancy, explanation: 'fails in a thin band above the (2.20) boundary: at h = 0, F/M = 0.6, ω = 2, A = 1.001 A_min the solution of (2.19) (either arcsin branch) has x(t) < −h/2 inside (0, π/ω) (min x = −0.62 at t = 0.34 s on the principal branch φ1 = −87.4°), so the relay would switch early and this fundamental does not exist; from A = 1.05 A_min on the conditions hold at every grid point (ch2_fig2_8_conditions_2_3_away_from_boundary). The existence boundary is there slightly above the (2.20) curve', note: 'x(t) checked on 2000 points of (0, π/ω); the grid of the independent precomputation (which found no violation)'}
   - {id: ch2_fig2_8_conditions_2_3_away_from_boundary, target: hirai_fig2_8, quantity: 'narrowed ch2_fig2_8_claim_conditions_2_3_automatic: the same test with A ≥ 1.05 A_min', at: {h: [0.0, 10.0], F_over_M: [0.0, 0.2, 0.6], omega: [2.0, 4.0, 6.0, 10.0, 20.0, 50.0], A_over_Amin: [1.05, 1.5, 3.0]}, value: true, source: {where: 'narrowed reading of L688 (not printed)'}, kind: derived}
   - id: ch2_fig2_9_a0_w10
@@ -1634,7 +1634,7 @@ entries:
     kind: derived
   - {id: ch2_fig2_11_claim_asymptote_above_minus90_increasing, target: hirai_fig2_11, quantity: φ(ω = 1e5) > −90° for F/M > 0 and increasing with F/M, value: true, source: {where: 'L729, Fig 2.11', line: 729, quote: 角周波数が大きくなるにつれて φ の値はクーロン摩擦トルクとリレーの出力トルクとの比 F/M によつて定まる -90° よりも大きい一定値に收れんし、その値は F/M の値が大きくなるほど大きくなる, paraphrase: 'at high frequency φ converges to a constant above −90° set by F/M, larger for larger F/M'}, kind: claim, note: 'sign of φ: assumption a2_a6_fig2_11 (fixed by the linear-servo sentence of L729, entry ch2_fig2_11_claim_linear_servo_90_to_minus90)'}
   - {id: ch2_fig2_11_circles_on_fig2_9_boundary, target: hirai_fig2_11, quantity: max |A_min(ω_circle) − A| over the family, value: 1.0e-09, compare: le, tolerance_reason: brentq tolerance 1e-13 in ω, source: {where: 'L729: the circle is computed as the root of A_min(ω) = A, so this is the solver''s stop rule (derived)'}, kind: derived}
-  - {id: ch2_fig2_11_claim_linear_servo_90_to_minus90, target: hirai_fig2_11, quantity: 'phase lead of the velocity over the input of the linear servo KM/(s(1+T1 s)) in unity feedback: within 1° of +90° at ω = 1e-3 and of −90° at ω = 1e4 rad/s, strictly decreasing in between', value: true, source: {where: 'L729', line: 729, quote: リレー要素およびクーロン摩擦を含まない2階の線形サーボ機構においては、φ の値は角周波数の変化に伴つて 90° から -90° の間で変化する, paraphrase: 'for the linear second-order servo φ runs from 90° to −90°'}, kind: claim, note: 'rule 3: ±90° are the asymptotes; 1° at the ends of seven decades'}
+  - {id: ch2_fig2_11_claim_linear_servo_90_to_minus90, target: hirai_fig2_11, quantity: 'phase lead of the velocity over the input of the linear servo KM/(s(1+T1 s)) in unity feedback: within 1° of +90° at ω = 1e-3 and of −90° at ω = 1e4 rad/s, strictly decreasing in between', value: true, source: {where: 'L729', line: 729, quote: リレー要素およびクーロン摩擦を含まない2階の線形サーボ機構においては、φ の値は角周波数の変化に伴つて 90° から -90° の間で変化する, paraphrase: 'for the linear second-order servo φ runs from 90° to −90°'}, kind: claim, note: '±90° are the asymptotes; 1° at the ends of seven decades'}
   - {id: ch2_stability_printed_verdict_stable, target: hirai_text_ch2_stability, quantity: all physical roots of (2.55) with (2.53) as printed inside |Z| < 1 (all cases), value: true, source: {where: 'L927, §4', line: 927, quote: 数値計算によって (2.56) 式を検討した結果、さきに求めた自励振動ならびに強制振動は安定であることがわかる, paraphrase: 'the numerical study of (2.56) shows the self-oscillation and the forced oscillations to be stable'}, kind: claim, note: 'the document''s method taken as printed: (2.51)-(2.55) with (2.53) as printed, roots instead of the mis-printed (2.56) (c22). Underdetermined: (2.53) contradicts (2.28) by a factor 2 (c20_c21); with (2.28) and the consistent factor every self-oscillation case has |Z| > 1 (ch2_stability_harmonic_mean_flags_self_unstable). Operating points: assumption a7_stability_cases'}
   - {id: ch2_stability_exact_forced_stable, target: hirai_text_ch2_stability, quantity: 'forced oscillations: max |Z| < 1 with the exact switching linearisation (method comparison)', value: true, source: {where: 'L927 (forced part of the verdict), evaluated with the exact linearisation instead of the paper''s (2.28); independent precomputation: the forced oscillations are asymptotically stable in every case tested, under every version of the friction gain'}, kind: derived}
   - id: ch2_stability_exact_self_neutral_root
@@ -1955,7 +1955,7 @@ entries:
       quote: ζ = 0.4 の系においてクーロン摩擦のないときは、L > 0.75 で不安定
     kind: text
     expect: discrepancy
-    explanation: 'Rule 2 (the author solved (3.8) graphically, L1083): deviation −0.131 (−15 %) from the exact limit, beyond ±0.005. The exact stability limit of x'''' + 0.8x'' + x(τ−L) = 0 is L_c = arccos(ω_c²)/ω_c = 0.8808 (ω_c = 0.8544), confirmed by the DDE simulation (L = 0.8 decays, L = 0.95 grows, tests) and by the characteristic-root crossing; the OCR-literal √(1−ω²) formulas give 1.021. 0.75 equals the critical phase ω_c L_c = 0.7525 rad, or L_c for ζ ≈ 0.35: probably a reading error of the graphical solution. No correction of the model makes 0.75 reproduce.'
+    explanation: 'A graphical value (the author solved (3.8) graphically, L1083): deviation −0.131 (−15 %) from the exact limit, beyond ±0.005. The exact stability limit of x'''' + 0.8x'' + x(τ−L) = 0 is L_c = arccos(ω_c²)/ω_c = 0.8808 (ω_c = 0.8544), confirmed by the DDE simulation (L = 0.8 decays, L = 0.95 grows, tests) and by the characteristic-root crossing; the OCR-literal √(1−ω²) formulas give 1.021. 0.75 equals the critical phase ω_c L_c = 0.7525 rad, or L_c for ζ ≈ 0.35: probably a reading error of the graphical solution. No correction of the model makes 0.75 reproduce.'
   - id: ch3_fig3_4_lc_z04
     target: hirai_fig3_4
     quantity: exact L_c(ζ = 0.4)
@@ -3925,9 +3925,9 @@ entries:
     quantity: simulation gives a period-1 response at A = 0.95 A_c(DF) (below the author's curve), b = 1, h = 0, L = 0, ω = 10
     at: {what: period_one, b: 1.0, h: 0.0, L: 0.0, omega: 10.0, A_over_Ac: 0.95}
     value: false
-    tolerance_reason: 'period-1 test of the forced simulation (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); A fixed at ±5 % of the DF curve A_c before simulating; the value is what the simulation gave (method comparison, rule 2)'
+    tolerance_reason: 'period-1 test of the forced simulation (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); A fixed at ±5 % of the DF curve A_c before simulating; the value is what the simulation gave (method comparison)'
     source:
-      where: 'method comparison (rule 2): the author''s DF region boundary (curve, L1795-1809) against the simulated loop near the curve'
+      where: 'method comparison (the exact method against the author''s approximate one): the author''s DF region boundary (curve, L1795-1809) against the simulated loop near the curve'
     kind: derived
     note: the DF curve says not period-1; the simulation agrees
   - id: ch4_fig4_6_sim_near_above
@@ -3935,9 +3935,9 @@ entries:
     quantity: simulation gives a period-1 response at A = 1.05 A_c(DF) (above the author's curve), b = 1, h = 0, L = 0, ω = 10
     at: {what: period_one, b: 1.0, h: 0.0, L: 0.0, omega: 10.0, A_over_Ac: 1.05}
     value: false
-    tolerance_reason: 'period-1 test of the forced simulation (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); A fixed at ±5 % of the DF curve A_c before simulating; the value is what the simulation gave (method comparison, rule 2)'
+    tolerance_reason: 'period-1 test of the forced simulation (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); A fixed at ±5 % of the DF curve A_c before simulating; the value is what the simulation gave (method comparison)'
     source:
-      where: 'method comparison (rule 2): the author''s DF region boundary (curve, L1795-1809) against the simulated loop near the curve'
+      where: 'method comparison (the exact method against the author''s approximate one): the author''s DF region boundary (curve, L1795-1809) against the simulated loop near the curve'
     kind: derived
     note: 'the DF curve says period-1; the simulation disagrees: the true boundary lies on the other side of the DF curve here (compare the semi-exact bound in the check note)'
   - id: ch4_fig4_7_wdash_b0p5
@@ -4133,9 +4133,9 @@ entries:
     quantity: simulation gives a period-1 response at A = 0.95 A_c(DF) (below the author's curve), b = 1, h = 2, L = 0, ω = 5
     at: {what: period_one, b: 1.0, h: 2.0, L: 0.0, omega: 5.0, A_over_Ac: 0.95}
     value: false
-    tolerance_reason: 'period-1 test of the forced simulation (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); A fixed at ±5 % of the DF curve A_c before simulating; the value is what the simulation gave (method comparison, rule 2)'
+    tolerance_reason: 'period-1 test of the forced simulation (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); A fixed at ±5 % of the DF curve A_c before simulating; the value is what the simulation gave (method comparison)'
     source:
-      where: 'method comparison (rule 2): the author''s DF region boundary (curve, L1795-1809) against the simulated loop near the curve'
+      where: 'method comparison (the exact method against the author''s approximate one): the author''s DF region boundary (curve, L1795-1809) against the simulated loop near the curve'
     kind: derived
     note: the DF curve says not period-1; the simulation agrees
   - id: ch4_fig4_7_sim_near_above
@@ -4143,9 +4143,9 @@ entries:
     quantity: simulation gives a period-1 response at A = 1.05 A_c(DF) (above the author's curve), b = 1, h = 2, L = 0, ω = 5
     at: {what: period_one, b: 1.0, h: 2.0, L: 0.0, omega: 5.0, A_over_Ac: 1.05}
     value: false
-    tolerance_reason: 'period-1 test of the forced simulation (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); A fixed at ±5 % of the DF curve A_c before simulating; the value is what the simulation gave (method comparison, rule 2)'
+    tolerance_reason: 'period-1 test of the forced simulation (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); A fixed at ±5 % of the DF curve A_c before simulating; the value is what the simulation gave (method comparison)'
     source:
-      where: 'method comparison (rule 2): the author''s DF region boundary (curve, L1795-1809) against the simulated loop near the curve'
+      where: 'method comparison (the exact method against the author''s approximate one): the author''s DF region boundary (curve, L1795-1809) against the simulated loop near the curve'
     kind: derived
     note: 'the DF curve says period-1; the simulation disagrees: the true boundary lies on the other side of the DF curve here (compare the semi-exact bound in the check note)'
   - id: ch4_fig4_11_wdash_b1
@@ -4354,9 +4354,9 @@ entries:
     quantity: simulation gives a period-1 response at A = 0.95 A_c(DF) (below the author's curve), b = 1, h = 0, L = 0.2, ω = 8
     at: {what: period_one, b: 1.0, h: 0.0, L: 0.2, omega: 8.0, A_over_Ac: 0.95}
     value: true
-    tolerance_reason: 'period-1 test of the forced simulation (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); A fixed at ±5 % of the DF curve A_c before simulating; the value is what the simulation gave (method comparison, rule 2)'
+    tolerance_reason: 'period-1 test of the forced simulation (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); A fixed at ±5 % of the DF curve A_c before simulating; the value is what the simulation gave (method comparison)'
     source:
-      where: 'method comparison (rule 2): the author''s DF region boundary (curve, L1795-1809) against the simulated loop near the curve'
+      where: 'method comparison (the exact method against the author''s approximate one): the author''s DF region boundary (curve, L1795-1809) against the simulated loop near the curve'
     kind: derived
     note: 'the DF curve says not period-1; the simulation disagrees: the true boundary lies on the other side of the DF curve here (compare the semi-exact bound in the check note)'
   - id: ch4_fig4_11_sim_near_above
@@ -4364,9 +4364,9 @@ entries:
     quantity: simulation gives a period-1 response at A = 1.05 A_c(DF) (above the author's curve), b = 1, h = 0, L = 0.2, ω = 8
     at: {what: period_one, b: 1.0, h: 0.0, L: 0.2, omega: 8.0, A_over_Ac: 1.05}
     value: true
-    tolerance_reason: 'period-1 test of the forced simulation (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); A fixed at ±5 % of the DF curve A_c before simulating; the value is what the simulation gave (method comparison, rule 2)'
+    tolerance_reason: 'period-1 test of the forced simulation (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); A fixed at ±5 % of the DF curve A_c before simulating; the value is what the simulation gave (method comparison)'
     source:
-      where: 'method comparison (rule 2): the author''s DF region boundary (curve, L1795-1809) against the simulated loop near the curve'
+      where: 'method comparison (the exact method against the author''s approximate one): the author''s DF region boundary (curve, L1795-1809) against the simulated loop near the curve'
     kind: derived
     note: the DF curve says period-1; the simulation agrees
   - id: ch4_fig4_12_wdash_b0p5
@@ -4575,9 +4575,9 @@ entries:
     quantity: simulation gives a period-1 response at A = 0.95 A_c(DF) (below the author's curve), b = 1, h = 0, L = 0.1, ω = 12
     at: {what: period_one, b: 1.0, h: 0.0, L: 0.1, omega: 12.0, A_over_Ac: 0.95}
     value: false
-    tolerance_reason: 'period-1 test of the forced simulation (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); A fixed at ±5 % of the DF curve A_c before simulating; the value is what the simulation gave (method comparison, rule 2)'
+    tolerance_reason: 'period-1 test of the forced simulation (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); A fixed at ±5 % of the DF curve A_c before simulating; the value is what the simulation gave (method comparison)'
     source:
-      where: 'method comparison (rule 2): the author''s DF region boundary (curve, L1795-1809) against the simulated loop near the curve'
+      where: 'method comparison (the exact method against the author''s approximate one): the author''s DF region boundary (curve, L1795-1809) against the simulated loop near the curve'
     kind: derived
     note: the DF curve says not period-1; the simulation agrees
   - id: ch4_fig4_12_sim_near_above
@@ -4585,9 +4585,9 @@ entries:
     quantity: simulation gives a period-1 response at A = 1.05 A_c(DF) (above the author's curve), b = 1, h = 0, L = 0.1, ω = 12
     at: {what: period_one, b: 1.0, h: 0.0, L: 0.1, omega: 12.0, A_over_Ac: 1.05}
     value: false
-    tolerance_reason: 'period-1 test of the forced simulation (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); A fixed at ±5 % of the DF curve A_c before simulating; the value is what the simulation gave (method comparison, rule 2)'
+    tolerance_reason: 'period-1 test of the forced simulation (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); A fixed at ±5 % of the DF curve A_c before simulating; the value is what the simulation gave (method comparison)'
     source:
-      where: 'method comparison (rule 2): the author''s DF region boundary (curve, L1795-1809) against the simulated loop near the curve'
+      where: 'method comparison (the exact method against the author''s approximate one): the author''s DF region boundary (curve, L1795-1809) against the simulated loop near the curve'
     kind: derived
     note: 'the DF curve says period-1; the simulation disagrees: the true boundary lies on the other side of the DF curve here (compare the semi-exact bound in the check note)'
   - id: ch4_fig4_14_wdash_b0p5
@@ -4796,9 +4796,9 @@ entries:
     quantity: simulation gives a period-1 response at A = 0.95 A_c(DF) (below the author's curve), b = 1, h = 2, L = 0.1, ω = 5
     at: {what: period_one, b: 1.0, h: 2.0, L: 0.1, omega: 5.0, A_over_Ac: 0.95}
     value: false
-    tolerance_reason: 'period-1 test of the forced simulation (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); A fixed at ±5 % of the DF curve A_c before simulating; the value is what the simulation gave (method comparison, rule 2)'
+    tolerance_reason: 'period-1 test of the forced simulation (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); A fixed at ±5 % of the DF curve A_c before simulating; the value is what the simulation gave (method comparison)'
     source:
-      where: 'method comparison (rule 2): the author''s DF region boundary (curve, L1795-1809) against the simulated loop near the curve'
+      where: 'method comparison (the exact method against the author''s approximate one): the author''s DF region boundary (curve, L1795-1809) against the simulated loop near the curve'
     kind: derived
     note: the DF curve says not period-1; the simulation agrees
   - id: ch4_fig4_14_sim_near_above
@@ -4806,9 +4806,9 @@ entries:
     quantity: simulation gives a period-1 response at A = 1.05 A_c(DF) (above the author's curve), b = 1, h = 2, L = 0.1, ω = 5
     at: {what: period_one, b: 1.0, h: 2.0, L: 0.1, omega: 5.0, A_over_Ac: 1.05}
     value: true
-    tolerance_reason: 'period-1 test of the forced simulation (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); A fixed at ±5 % of the DF curve A_c before simulating; the value is what the simulation gave (method comparison, rule 2)'
+    tolerance_reason: 'period-1 test of the forced simulation (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); A fixed at ±5 % of the DF curve A_c before simulating; the value is what the simulation gave (method comparison)'
     source:
-      where: 'method comparison (rule 2): the author''s DF region boundary (curve, L1795-1809) against the simulated loop near the curve'
+      where: 'method comparison (the exact method against the author''s approximate one): the author''s DF region boundary (curve, L1795-1809) against the simulated loop near the curve'
     kind: derived
     note: the DF curve says period-1; the simulation agrees
   - id: ch4_fig4_15_wdash_b0p5
@@ -5017,9 +5017,9 @@ entries:
     quantity: simulation gives a period-1 response at A = 0.95 A_c(DF) (below the author's curve), b = 1, h = 2, L = 0.2, ω = 5
     at: {what: period_one, b: 1.0, h: 2.0, L: 0.2, omega: 5.0, A_over_Ac: 0.95}
     value: false
-    tolerance_reason: 'period-1 test of the forced simulation (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); A fixed at ±5 % of the DF curve A_c before simulating; the value is what the simulation gave (method comparison, rule 2)'
+    tolerance_reason: 'period-1 test of the forced simulation (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); A fixed at ±5 % of the DF curve A_c before simulating; the value is what the simulation gave (method comparison)'
     source:
-      where: 'method comparison (rule 2): the author''s DF region boundary (curve, L1795-1809) against the simulated loop near the curve'
+      where: 'method comparison (the exact method against the author''s approximate one): the author''s DF region boundary (curve, L1795-1809) against the simulated loop near the curve'
     kind: derived
     note: the DF curve says not period-1; the simulation agrees
   - id: ch4_fig4_15_sim_near_above
@@ -5027,9 +5027,9 @@ entries:
     quantity: simulation gives a period-1 response at A = 1.05 A_c(DF) (above the author's curve), b = 1, h = 2, L = 0.2, ω = 5
     at: {what: period_one, b: 1.0, h: 2.0, L: 0.2, omega: 5.0, A_over_Ac: 1.05}
     value: false
-    tolerance_reason: 'period-1 test of the forced simulation (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); A fixed at ±5 % of the DF curve A_c before simulating; the value is what the simulation gave (method comparison, rule 2)'
+    tolerance_reason: 'period-1 test of the forced simulation (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); A fixed at ±5 % of the DF curve A_c before simulating; the value is what the simulation gave (method comparison)'
     source:
-      where: 'method comparison (rule 2): the author''s DF region boundary (curve, L1795-1809) against the simulated loop near the curve'
+      where: 'method comparison (the exact method against the author''s approximate one): the author''s DF region boundary (curve, L1795-1809) against the simulated loop near the curve'
     kind: derived
     note: 'the DF curve says period-1; the simulation disagrees: the true boundary lies on the other side of the DF curve here (compare the semi-exact bound in the check note)'
   - id: ch4_fig4_13_wdash_l0p1
@@ -5158,9 +5158,9 @@ entries:
     quantity: simulation gives a period-1 response at A = 0.95 A_c(DF) (below the author's curve), b = 1, h = 0, L = 0.05, ω = 5
     at: {what: period_one, b: 1.0, h: 0.0, L: 0.05, omega: 5.0, A_over_Ac: 0.95}
     value: false
-    tolerance_reason: 'period-1 test of the forced simulation (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); A fixed at ±5 % of the DF curve A_c before simulating; the value is what the simulation gave (method comparison, rule 2)'
+    tolerance_reason: 'period-1 test of the forced simulation (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); A fixed at ±5 % of the DF curve A_c before simulating; the value is what the simulation gave (method comparison)'
     source:
-      where: 'method comparison (rule 2): the author''s DF region boundary (curve, L1795-1809) against the simulated loop near the curve'
+      where: 'method comparison (the exact method against the author''s approximate one): the author''s DF region boundary (curve, L1795-1809) against the simulated loop near the curve'
     kind: derived
     note: the DF curve says not period-1; the simulation agrees
   - id: ch4_fig4_13_sim_near_above
@@ -5168,9 +5168,9 @@ entries:
     quantity: simulation gives a period-1 response at A = 1.05 A_c(DF) (above the author's curve), b = 1, h = 0, L = 0.05, ω = 5
     at: {what: period_one, b: 1.0, h: 0.0, L: 0.05, omega: 5.0, A_over_Ac: 1.05}
     value: true
-    tolerance_reason: 'period-1 test of the forced simulation (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); A fixed at ±5 % of the DF curve A_c before simulating; the value is what the simulation gave (method comparison, rule 2)'
+    tolerance_reason: 'period-1 test of the forced simulation (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); A fixed at ±5 % of the DF curve A_c before simulating; the value is what the simulation gave (method comparison)'
     source:
-      where: 'method comparison (rule 2): the author''s DF region boundary (curve, L1795-1809) against the simulated loop near the curve'
+      where: 'method comparison (the exact method against the author''s approximate one): the author''s DF region boundary (curve, L1795-1809) against the simulated loop near the curve'
     kind: derived
     note: the DF curve says period-1; the simulation agrees
   - id: ch4_fig4_16_wdash_l0p1
@@ -5297,9 +5297,9 @@ entries:
     quantity: simulation gives a period-1 response at A = 0.95 A_c(DF) (below the author's curve), b = 1, h = 2, L = 0.05, ω = 5
     at: {what: period_one, b: 1.0, h: 2.0, L: 0.05, omega: 5.0, A_over_Ac: 0.95}
     value: false
-    tolerance_reason: 'period-1 test of the forced simulation (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); A fixed at ±5 % of the DF curve A_c before simulating; the value is what the simulation gave (method comparison, rule 2)'
+    tolerance_reason: 'period-1 test of the forced simulation (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); A fixed at ±5 % of the DF curve A_c before simulating; the value is what the simulation gave (method comparison)'
     source:
-      where: 'method comparison (rule 2): the author''s DF region boundary (curve, L1795-1809) against the simulated loop near the curve'
+      where: 'method comparison (the exact method against the author''s approximate one): the author''s DF region boundary (curve, L1795-1809) against the simulated loop near the curve'
     kind: derived
     note: the DF curve says not period-1; the simulation agrees
   - id: ch4_fig4_16_sim_near_above
@@ -5307,9 +5307,9 @@ entries:
     quantity: simulation gives a period-1 response at A = 1.05 A_c(DF) (above the author's curve), b = 1, h = 2, L = 0.05, ω = 5
     at: {what: period_one, b: 1.0, h: 2.0, L: 0.05, omega: 5.0, A_over_Ac: 1.05}
     value: true
-    tolerance_reason: 'period-1 test of the forced simulation (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); A fixed at ±5 % of the DF curve A_c before simulating; the value is what the simulation gave (method comparison, rule 2)'
+    tolerance_reason: 'period-1 test of the forced simulation (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); A fixed at ±5 % of the DF curve A_c before simulating; the value is what the simulation gave (method comparison)'
     source:
-      where: 'method comparison (rule 2): the author''s DF region boundary (curve, L1795-1809) against the simulated loop near the curve'
+      where: 'method comparison (the exact method against the author''s approximate one): the author''s DF region boundary (curve, L1795-1809) against the simulated loop near the curve'
     kind: derived
     note: the DF curve says period-1; the simulation agrees
   - id: ch4_fig4_8_b1h0_df
@@ -5318,7 +5318,7 @@ entries:
     at: {what: omega0_df, b: 1.0, h: 0.0, L: 0.0}
     value: 15.8
     tolerance: {abs: 0.05}
-    tolerance_reason: 'rule 2: a value the author read from the DF construction (Fig 4.20), compared at half a unit of its last printed digit with the same method (DF)'
+    tolerance_reason: 'a value the author read from the DF construction (Fig 4.20), compared at half a unit of its last printed digit with the same method (DF)'
     source:
       where: §4.1, L2066 (the Fig 4.20 value, stated to equal the ω0 of Fig 4.8)
       line: 2066
@@ -5337,7 +5337,7 @@ entries:
     source:
       where: 'exact periodic solution of the relay-backlash loop; independent precomputation, Fig 4.8; method comparison for L2066'
     kind: derived
-    note: 'method comparison (rule 2): the exact value lies 3.8 % above the DF value and 6.8 % above the printed 15.8'
+    note: 'method comparison (the exact method against the author''s approximate one): the exact value lies 3.8 % above the DF value and 6.8 % above the printed 15.8'
   - id: ch4_fig4_8_b2h0_df
     target: hirai_fig4_8
     quantity: ω0 (DF), b = 2, h = 0
@@ -5424,7 +5424,7 @@ entries:
     at: {what: sim_hysteresis_equivalent, b: 1.0, h: 0.0, L: 0.0}
     value: 1.0e-06
     compare: le
-    tolerance_reason: 'rule 3: if the backlash acts exactly as a widened hysteresis (the exact periodic solution depends on b + h/2 only: h_eq = h + 2b), the two simulated frequencies agree to the simulation accuracy (events located to ~1e-10; bound 1e-6, as for the other simulation entries); the DF values (16.246 / 16.741) are in the check note'
+    tolerance_reason: 'if the backlash acts exactly as a widened hysteresis (the exact periodic solution depends on b + h/2 only: h_eq = h + 2b), the two simulated frequencies agree to the simulation accuracy (events located to ~1e-10; bound 1e-6, as for the other simulation entries); the DF values (16.246 / 16.741) are in the check note'
     source:
       where: §2.3, L1857
       line: 1857
@@ -5590,7 +5590,7 @@ entries:
     quantity: 'intersection P: ω'
     value: 15.8
     tolerance: {abs: 0.05}
-    tolerance_reason: 'rule 2: a value the author read from the DF construction, compared at half a unit of its last printed digit with the same method (DF)'
+    tolerance_reason: 'a value the author read from the DF construction, compared at half a unit of its last printed digit with the same method (DF)'
     source:
       where: §4.1, L2060–2066
       line: 2060
@@ -5605,7 +5605,7 @@ entries:
     quantity: 'intersection P: a'
     value: 2.15
     tolerance: {abs: 0.005}
-    tolerance_reason: 'rule 2: a value the author read from the DF construction, compared at half a unit of its last printed digit with the same method (DF)'
+    tolerance_reason: 'a value the author read from the DF construction, compared at half a unit of its last printed digit with the same method (DF)'
     source:
       where: §4.1, L2066
       line: 2066
@@ -5687,7 +5687,7 @@ entries:
     quantity: 'simulation (h = 0), every b of the family: from rest at z = θ = 0.1 and 3 × the exact cycle peak, the last 2 of 10 periods (frequency and |z| peaks) within 1e-4 of the exact cycle'
     value: true
     source:
-      where: 'method comparison (rule 2) for the DF stability statements L2070, L2117–2123: simulated approach to the exact cycle from below and above'
+      where: 'method comparison (the exact method against the author''s approximate one) for the DF stability statements L2070, L2117–2123: simulated approach to the exact cycle from below and above'
     kind: derived
     note: 'derived: the author''s verdict is by the DF (Loeb) argument, carried by the claim entries; the simulation is the exact method'
   - id: ch4_fig4_20_stable_hysteresis
@@ -5707,7 +5707,7 @@ entries:
     quantity: simulation as above on the grid b x h, h in [0.5, 1, 2]
     value: true
     source:
-      where: 'method comparison (rule 2) for the DF stability statements L2070, L2117–2123: simulated approach to the exact cycle from below and above'
+      where: 'method comparison (the exact method against the author''s approximate one) for the DF stability statements L2070, L2117–2123: simulated approach to the exact cycle from below and above'
     kind: derived
     note: 'derived: the author''s verdict is by the DF (Loeb) argument, carried by the claim entries; the simulation is the exact method'
   - id: ch4_fig4_20_family_gap
@@ -5726,7 +5726,7 @@ entries:
     quantity: 'matching intersection: ω'
     value: 9.6
     tolerance: {abs: 0.05}
-    tolerance_reason: 'rule 2: a value the author read from the DF construction, compared at half a unit of its last printed digit with the same method (DF)'
+    tolerance_reason: 'a value the author read from the DF construction, compared at half a unit of its last printed digit with the same method (DF)'
     source:
       where: §4.2, L2113
       line: 2113
@@ -5794,7 +5794,7 @@ entries:
     quantity: 'simulation (h = 0, L = 0.1), every b of the family: from rest at z = θ = 0.1 and 3 × the exact cycle peak, the last 2 of 10 periods (frequency and |z| peaks) within 1e-4 of the exact cycle'
     value: true
     source:
-      where: 'method comparison (rule 2) for the DF stability statements L2115, L2117–2123: simulated approach to the exact cycle from below and above'
+      where: 'method comparison (the exact method against the author''s approximate one) for the DF stability statements L2115, L2117–2123: simulated approach to the exact cycle from below and above'
     kind: derived
     note: 'derived: the author''s verdict is by the DF (Loeb) argument, carried by the claim entries; the simulation is the exact method'
   - id: ch4_fig4_21_stable_hysteresis
@@ -5814,7 +5814,7 @@ entries:
     quantity: simulation as above on the grid b x h, h in [0.5, 1, 2], L = 0.1
     value: true
     source:
-      where: 'method comparison (rule 2) for the DF stability statements L2115, L2117–2123: simulated approach to the exact cycle from below and above'
+      where: 'method comparison (the exact method against the author''s approximate one) for the DF stability statements L2115, L2117–2123: simulated approach to the exact cycle from below and above'
     kind: derived
     note: 'derived: the author''s verdict is by the DF (Loeb) argument, carried by the claim entries; the simulation is the exact method'
   - id: ch4_fig4_21_family_gap
@@ -5933,7 +5933,7 @@ entries:
     quantity: 'P2 at KK1T1 = 7, F/KA = 0.2: u'
     value: 0.55
     tolerance: {abs: 0.005}
-    tolerance_reason: 'rule 2: read by the author from the loci intersection (graphical), compared at half a unit of the last printed digit with the same method (the DF loci equation (5.31))'
+    tolerance_reason: 'read by the author from the loci intersection (graphical), compared at half a unit of the last printed digit with the same method (the DF loci equation (5.31))'
     source:
       where: §3.2, L2435
       line: 2435
@@ -5948,7 +5948,7 @@ entries:
     quantity: 'P2 at KK1T1 = 7, F/KA = 0.2: delta'
     value: 0.908
     tolerance: {abs: 0.0005}
-    tolerance_reason: 'rule 2: read by the author from the loci intersection (graphical), compared at half a unit of the last printed digit with the same method (the DF loci equation (5.31))'
+    tolerance_reason: 'read by the author from the loci intersection (graphical), compared at half a unit of the last printed digit with the same method (the DF loci equation (5.31))'
     source:
       where: §3.2, L2435
       line: 2435
@@ -5963,7 +5963,7 @@ entries:
     quantity: 'P2 at KK1T1 = 7, F/KA = 0.2: zp_over_a'
     value: 8.57
     tolerance: {abs: 0.005}
-    tolerance_reason: 'rule 2: read by the author from the loci intersection (graphical), compared at half a unit of the last printed digit with the same method (the DF loci equation (5.31))'
+    tolerance_reason: 'read by the author from the loci intersection (graphical), compared at half a unit of the last printed digit with the same method (the DF loci equation (5.31))'
     source:
       where: §3.2, L2435
       line: 2435
@@ -5978,7 +5978,7 @@ entries:
     quantity: 'P2 at KK1T1 = 7, F/KA = 0.2: a_over_b'
     value: 0.1285
     tolerance: {abs: 5.0e-05}
-    tolerance_reason: 'rule 2: read by the author from the loci intersection (graphical), compared at half a unit of the last printed digit with the same method (the DF loci equation (5.31))'
+    tolerance_reason: 'read by the author from the loci intersection (graphical), compared at half a unit of the last printed digit with the same method (the DF loci equation (5.31))'
     source:
       where: §3.2, L2439
       line: 2439
@@ -5993,7 +5993,7 @@ entries:
     quantity: 'P1 at KK1T1 = 7, F/KA = 0.2: u'
     value: 1.23
     tolerance: {abs: 0.005}
-    tolerance_reason: 'rule 2: read by the author from the loci intersection (graphical), compared at half a unit of the last printed digit with the same method (the DF loci equation (5.31))'
+    tolerance_reason: 'read by the author from the loci intersection (graphical), compared at half a unit of the last printed digit with the same method (the DF loci equation (5.31))'
     source:
       where: §3.2, L2435
       line: 2435
@@ -6008,7 +6008,7 @@ entries:
     quantity: 'P1 at KK1T1 = 7, F/KA = 0.2: zp_over_a'
     value: 3.14
     tolerance: {abs: 0.005}
-    tolerance_reason: 'rule 2: read by the author from the loci intersection (graphical), compared at half a unit of the last printed digit with the same method (the DF loci equation (5.31))'
+    tolerance_reason: 'read by the author from the loci intersection (graphical), compared at half a unit of the last printed digit with the same method (the DF loci equation (5.31))'
     source:
       where: §3.2, L2435
       line: 2435
@@ -6023,7 +6023,7 @@ entries:
     quantity: 'P1 at KK1T1 = 7, F/KA = 0.2: a_over_b'
     value: 0.427
     tolerance: {abs: 0.0005}
-    tolerance_reason: 'rule 2: read by the author from the loci intersection (graphical), compared at half a unit of the last printed digit with the same method (the DF loci equation (5.31))'
+    tolerance_reason: 'read by the author from the loci intersection (graphical), compared at half a unit of the last printed digit with the same method (the DF loci equation (5.31))'
     source:
       where: §3.2, L2439
       line: 2439
@@ -6038,7 +6038,7 @@ entries:
     quantity: 'P1 at KK1T1 = 7, F/KA = 0.2: b/Z_p'
     value: 0.745
     tolerance: {abs: 0.0005}
-    tolerance_reason: 'rule 2: read by the author from the loci intersection (graphical), compared at half a unit of the last printed digit with the same method (the DF loci equation (5.31))'
+    tolerance_reason: 'read by the author from the loci intersection (graphical), compared at half a unit of the last printed digit with the same method (the DF loci equation (5.31))'
     source:
       where: §3.2, L2435
       line: 2435
@@ -6187,7 +6187,7 @@ entries:
     quantity: 'F = 0: smallest self-oscillating gain KK1T1 (DF)'
     value: 3.5
     tolerance: {abs: 0.05}
-    tolerance_reason: 'rule 2 / rule 1: half a unit of the printed digit (3.5), compared with the DF minimum gain of the F = 0 line (the author''s method)'
+    tolerance_reason: 'half a unit of the printed digit (3.5), compared with the DF minimum gain of the F = 0 line (the author''s method)'
     source:
       where: §3.4, L2516
       line: 2516

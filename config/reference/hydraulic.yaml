@@ -67,15 +67,15 @@ assumptions:
       other grid values is reported in each entry's note.
     decides: [text.ratio_rf, text.ratio_tau, text.ratio_cl, fig8.g_tau_decrease_saturates]
     readings: >-
-      Underdetermined: the τ ratio 0.83 is met (within 0.005) at C_L 0.25 with R_f 0.3 or
-      0.4 (0.826, 0.833), at C_L 0.5 with R_f 0.2 (0.833) and at C_L 0.75 with R_f 0
-      (0.826); the C_L ratio 1.25 lies between R_f 0 and 0.1 at τ 0.4 (1.263, 1.240) and is
-      met at τ 0.8 with R_f 0.3 (1.254); the R_f ratio is 0.54-0.65 over τ 0.3-0.8 and
-      C_L 0.25-1.0. Three fixed points of the grid meet all three printed ratios at rule 1:
-      (τ 0.6, C_L 0.5, R_f 0.2), (τ 0.7, C_L 0.25, R_f 0.3), (τ 0.8, C_L 0.25, R_f 0.3)
-      (entry text.ratios_consistent_points); picking one of them now would be a
-      calibration, so the point chosen before computing stays. The saturation of the τ
-      effect holds at C_L 0.25 but not at C_L >= 0.75 (note of fig8.g_tau_decrease_saturates).
+      Underdetermined: the τ ratio 0.83 is met (within 0.005) at C_L 0.25 with R_f 0.3 or 0.4
+      (0.826, 0.833), at C_L 0.5 with R_f 0.2 (0.833) and at C_L 0.75 with R_f 0 (0.826); the
+      C_L ratio 1.25 lies between R_f 0 and 0.1 at τ 0.4 (1.263, 1.240) and is met at τ 0.8 with
+      R_f 0.3 (1.254); the R_f ratio is 0.54-0.65 over τ 0.3-0.8 and C_L 0.25-1.0. Three fixed
+      points of the grid meet all three printed ratios to half a unit of their last printed
+      digit: (τ 0.6, C_L 0.5, R_f 0.2), (τ 0.7, C_L 0.25, R_f 0.3), (τ 0.8, C_L 0.25, R_f 0.3)
+      (entry text.ratios_consistent_points); picking one of them now would be a calibration, so
+      the point chosen before computing stays. The saturation of the τ effect holds at C_L 0.25
+      but not at C_L >= 0.75 (note of fig8.g_tau_decrease_saturates).
   - id: overshoot_tau
     targets: [hydraulic_text_values]
     parameter: "τ of the §5.2 overshoots"
@@ -255,8 +255,8 @@ entries:
     value: 0.03
     compare: le
     tolerance_reason: >-
-      the 'no ΔY' criterion of Table 2 (assumption table2_criterion, rule 3); the exact
-      overshoot is not zero (0.0028 at R_f = 0), so the literal reading ΔY = 0 fails
+      the 'no ΔY' criterion of Table 2 (assumption table2_criterion); the exact overshoot is not
+      zero (0.0028 at R_f = 0), so the literal reading ΔY = 0 fails
     source:
       where: §5.2
       line: 463
@@ -269,9 +269,9 @@ entries:
     value: 0.005
     compare: le
     tolerance_reason: >-
-      'ΔY は生じない' at the report's own resolution: it prints ΔY to two decimals (0.13,
-      0.19 on the same line), so no ΔY is a ΔY that prints as 0.00, below half a unit of
-      that digit (rule 1); the literal ΔY = 0 is stricter still
+      'ΔY は生じない' at the report's own resolution: it prints ΔY to two decimals (0.13, 0.19 on the
+      same line), so no ΔY is a ΔY that prints as 0.00, below half a unit of that digit; the
+      literal ΔY = 0 is stricter still
     source:
       where: §5.2
       line: 463
@@ -339,7 +339,7 @@ entries:
     at: {from: {tau: 0.8, C_L: 0.25}, to: {tau: 0.8, C_L: 1.0}, R_f: 0.0}
     value: 1.0e-4
     compare: ge
-    tolerance_reason: "rule 3: a rise larger than the sweep's ΔY accuracy (1e-4, fast vs reference) is real"
+    tolerance_reason: "a rise larger than the sweep's ΔY accuracy (1e-4, fast vs reference) is real"
     source:
       where: §5.2
       line: 463
@@ -361,7 +361,7 @@ entries:
     at: {check: ratio, vary: R_f, pair: [0.0, 1.0], tau: 0.3, C_L: 0.25, spread_over: tau}
     value: 0.6
     tolerance: {abs: 0.05}
-    tolerance_reason: "約0.6: one printed digit, half a unit of it (rule 1)"
+    tolerance_reason: "約0.6: one printed digit, half a unit of it"
     source:
       where: §5.1
       line: 455
@@ -374,7 +374,7 @@ entries:
     at: {check: ratio, vary: tau, pair: [0.3, 0.8], C_L: 0.25, R_f: 0.0, spread_over: R_f}
     value: 0.83
     tolerance: {abs: 0.005}
-    tolerance_reason: "約0.83: two printed digits, half a unit of the last (rule 1)"
+    tolerance_reason: "約0.83: two printed digits, half a unit of the last"
     source:
       where: §5.1
       line: 455
@@ -393,7 +393,7 @@ entries:
     at: {check: ratio, vary: C_L, pair: [0.25, 1.0], tau: 0.3, R_f: 0.0, spread_over: tau}
     value: 1.25
     tolerance: {abs: 0.005}
-    tolerance_reason: "1.25: two printed decimals, half a unit of the last (rule 1)"
+    tolerance_reason: "1.25: two printed decimals, half a unit of the last"
     source:
       where: §5.1
       line: 457
@@ -422,7 +422,7 @@ entries:
     at: {check: overshoot, tau: 0.6, C_L: 0.25, R_f: 0.0}
     value: 0.13
     tolerance: {abs: 0.005}
-    tolerance_reason: "two printed decimals, half a unit of the last (rule 1)"
+    tolerance_reason: "two printed decimals, half a unit of the last"
     source:
       where: §5.2
       line: 463
@@ -435,7 +435,7 @@ entries:
     at: {check: overshoot, tau: 0.6, C_L: 1.0, R_f: 0.0}
     value: 0.19
     tolerance: {abs: 0.005}
-    tolerance_reason: "two printed decimals, half a unit of the last (rule 1)"
+    tolerance_reason: "two printed decimals, half a unit of the last"
     source:
       where: §5.2
       line: 463
@@ -448,7 +448,7 @@ entries:
     at: {check: overshoot, tau: 0.8, C_L: 0.25, R_f: 0.0}
     value: 0.13
     tolerance: {abs: 0.005}
-    tolerance_reason: "two printed decimals, half a unit of the last (rule 1)"
+    tolerance_reason: "two printed decimals, half a unit of the last"
     source:
       where: §5.2, read with the Fig. 9 panel captions (line 532, τ = 0.8)
       line: 463
@@ -469,7 +469,7 @@ entries:
     at: {check: overshoot, tau: 0.8, C_L: 1.0, R_f: 0.0}
     value: 0.19
     tolerance: {abs: 0.005}
-    tolerance_reason: "two printed decimals, half a unit of the last (rule 1)"
+    tolerance_reason: "two printed decimals, half a unit of the last"
     source:
       where: §5.2, read with the Fig. 9(c, iii) caption (line 608, τ = 0.8)
       line: 463
@@ -582,7 +582,7 @@ entries:
     at: {tau: 0.3, C_L: 0.25}
     value: 0.0
     tolerance: {abs: 0.05}
-    tolerance_reason: "rule 1 (half a unit of the printed 0.1 digit); grid points are 0.1 or 0.2 apart, so only the printed R_f passes"
+    tolerance_reason: "half a unit of the printed 0.1 digit; grid points are 0.1 or 0.2 apart, so only the printed R_f passes"
     source:
       where: 表2, row τ = 0.3, column C_L = 0.25
       line: 474
@@ -594,7 +594,7 @@ entries:
     at: {tau: 0.3, C_L: 0.5}
     value: 0.0
     tolerance: {abs: 0.05}
-    tolerance_reason: "rule 1 (half a unit of the printed 0.1 digit); grid points are 0.1 or 0.2 apart, so only the printed R_f passes"
+    tolerance_reason: "half a unit of the printed 0.1 digit; grid points are 0.1 or 0.2 apart, so only the printed R_f passes"
     source:
       where: 表2, row τ = 0.3, column C_L = 0.5
       line: 474
@@ -606,7 +606,7 @@ entries:
     at: {tau: 0.3, C_L: 0.75}
     value: 0.0
     tolerance: {abs: 0.05}
-    tolerance_reason: "rule 1 (half a unit of the printed 0.1 digit); grid points are 0.1 or 0.2 apart, so only the printed R_f passes"
+    tolerance_reason: "half a unit of the printed 0.1 digit; grid points are 0.1 or 0.2 apart, so only the printed R_f passes"
     source:
       where: 表2, row τ = 0.3, column C_L = 0.75
       line: 474
@@ -618,7 +618,7 @@ entries:
     at: {tau: 0.3, C_L: 1}
     value: 0.0
     tolerance: {abs: 0.05}
-    tolerance_reason: "rule 1 (half a unit of the printed 0.1 digit); grid points are 0.1 or 0.2 apart, so only the printed R_f passes"
+    tolerance_reason: "half a unit of the printed 0.1 digit; grid points are 0.1 or 0.2 apart, so only the printed R_f passes"
     source:
       where: 表2, row τ = 0.3, column C_L = 1
       line: 474
@@ -630,7 +630,7 @@ entries:
     at: {tau: 0.4, C_L: 0.25}
     value: 0.2
     tolerance: {abs: 0.05}
-    tolerance_reason: "rule 1 (half a unit of the printed 0.1 digit); grid points are 0.1 or 0.2 apart, so only the printed R_f passes"
+    tolerance_reason: "half a unit of the printed 0.1 digit; grid points are 0.1 or 0.2 apart, so only the printed R_f passes"
     source:
       where: 表2, row τ = 0.4, column C_L = 0.25
       line: 475
@@ -645,7 +645,7 @@ entries:
     at: {tau: 0.4, C_L: 0.5}
     value: 0.2
     tolerance: {abs: 0.05}
-    tolerance_reason: "rule 1 (half a unit of the printed 0.1 digit); grid points are 0.1 or 0.2 apart, so only the printed R_f passes"
+    tolerance_reason: "half a unit of the printed 0.1 digit; grid points are 0.1 or 0.2 apart, so only the printed R_f passes"
     source:
       where: 表2, row τ = 0.4, column C_L = 0.5
       line: 475
@@ -660,7 +660,7 @@ entries:
     at: {tau: 0.4, C_L: 0.75}
     value: 0.2
     tolerance: {abs: 0.05}
-    tolerance_reason: "rule 1 (half a unit of the printed 0.1 digit); grid points are 0.1 or 0.2 apart, so only the printed R_f passes"
+    tolerance_reason: "half a unit of the printed 0.1 digit; grid points are 0.1 or 0.2 apart, so only the printed R_f passes"
     source:
       where: 表2, row τ = 0.4, column C_L = 0.75
       line: 475
@@ -675,7 +675,7 @@ entries:
     at: {tau: 0.4, C_L: 1}
     value: 0.2
     tolerance: {abs: 0.05}
-    tolerance_reason: "rule 1 (half a unit of the printed 0.1 digit); grid points are 0.1 or 0.2 apart, so only the printed R_f passes"
+    tolerance_reason: "half a unit of the printed 0.1 digit; grid points are 0.1 or 0.2 apart, so only the printed R_f passes"
     source:
       where: 表2, row τ = 0.4, column C_L = 1
       line: 475
@@ -690,7 +690,7 @@ entries:
     at: {tau: 0.6, C_L: 0.25}
     value: 0.2
     tolerance: {abs: 0.05}
-    tolerance_reason: "rule 1 (half a unit of the printed 0.1 digit); grid points are 0.1 or 0.2 apart, so only the printed R_f passes"
+    tolerance_reason: "half a unit of the printed 0.1 digit; grid points are 0.1 or 0.2 apart, so only the printed R_f passes"
     source:
       where: 表2, row τ = 0.6, column C_L = 0.25
       line: 476
@@ -705,7 +705,7 @@ entries:
     at: {tau: 0.6, C_L: 0.5}
     value: 0.4
     tolerance: {abs: 0.05}
-    tolerance_reason: "rule 1 (half a unit of the printed 0.1 digit); grid points are 0.1 or 0.2 apart, so only the printed R_f passes"
+    tolerance_reason: "half a unit of the printed 0.1 digit; grid points are 0.1 or 0.2 apart, so only the printed R_f passes"
     source:
       where: 表2, row τ = 0.6, column C_L = 0.5
       line: 476
@@ -720,7 +720,7 @@ entries:
     at: {tau: 0.6, C_L: 0.75}
     value: 0.4
     tolerance: {abs: 0.05}
-    tolerance_reason: "rule 1 (half a unit of the printed 0.1 digit); grid points are 0.1 or 0.2 apart, so only the printed R_f passes"
+    tolerance_reason: "half a unit of the printed 0.1 digit; grid points are 0.1 or 0.2 apart, so only the printed R_f passes"
     source:
       where: 表2, row τ = 0.6, column C_L = 0.75
       line: 476
@@ -735,7 +735,7 @@ entries:
     at: {tau: 0.6, C_L: 1}
     value: 0.4
     tolerance: {abs: 0.05}
-    tolerance_reason: "rule 1 (half a unit of the printed 0.1 digit); grid points are 0.1 or 0.2 apart, so only the printed R_f passes"
+    tolerance_reason: "half a unit of the printed 0.1 digit; grid points are 0.1 or 0.2 apart, so only the printed R_f passes"
     source:
       where: 表2, row τ = 0.6, column C_L = 1
       line: 476
@@ -747,7 +747,7 @@ entries:
     at: {tau: 0.8, C_L: 0.25}
     value: 0.4
     tolerance: {abs: 0.05}
-    tolerance_reason: "rule 1 (half a unit of the printed 0.1 digit); grid points are 0.1 or 0.2 apart, so only the printed R_f passes"
+    tolerance_reason: "half a unit of the printed 0.1 digit; grid points are 0.1 or 0.2 apart, so only the printed R_f passes"
     source:
       where: 表2, row τ = 0.8, column C_L = 0.25
       line: 477
@@ -762,7 +762,7 @@ entries:
     at: {tau: 0.8, C_L: 0.5}
     value: 0.6
     tolerance: {abs: 0.05}
-    tolerance_reason: "rule 1 (half a unit of the printed 0.1 digit); grid points are 0.1 or 0.2 apart, so only the printed R_f passes"
+    tolerance_reason: "half a unit of the printed 0.1 digit; grid points are 0.1 or 0.2 apart, so only the printed R_f passes"
     source:
       where: 表2, row τ = 0.8, column C_L = 0.5
       line: 477
@@ -774,7 +774,7 @@ entries:
     at: {tau: 0.8, C_L: 0.75}
     value: 0.6
     tolerance: {abs: 0.05}
-    tolerance_reason: "rule 1 (half a unit of the printed 0.1 digit); grid points are 0.1 or 0.2 apart, so only the printed R_f passes"
+    tolerance_reason: "half a unit of the printed 0.1 digit; grid points are 0.1 or 0.2 apart, so only the printed R_f passes"
     source:
       where: 表2, row τ = 0.8, column C_L = 0.75
       line: 477
@@ -786,7 +786,7 @@ entries:
     at: {tau: 0.8, C_L: 1}
     value: 0.6
     tolerance: {abs: 0.05}
-    tolerance_reason: "rule 1 (half a unit of the printed 0.1 digit); grid points are 0.1 or 0.2 apart, so only the printed R_f passes"
+    tolerance_reason: "half a unit of the printed 0.1 digit; grid points are 0.1 or 0.2 apart, so only the printed R_f passes"
     source:
       where: 表2, row τ = 0.8, column C_L = 1
       line: 477

@@ -131,12 +131,12 @@ entries:
     kind: text
     expect: discrepancy
     explanation: >-
-      The same iteration in float64 gives 0.0852274929 at j = 8 (= the exact converged
-      root), 3.1e-9 below the printed value, six times the half-unit bound (rule 2: the
-      same approximate method as the paper, deviation beyond rule 1). Likely cause: the
+      The same iteration in float64 gives 0.0852274929 at j = 8 (= the exact converged root),
+      3.1e-9 below the printed value, six times the half-unit bound (the same approximate method
+      as the paper, deviation beyond half a unit of the last printed digit). Likely cause: the
       paper's machine precision - its own corrections δ were still ~1e-8 at j = 8 (printed,
-      ex1a_corrections_j8), so its ninth digit is not significant. α_2 agrees to its
-      printed digits (ex1a_alpha2_j8).
+      ex1a_corrections_j8), so its ninth digit is not significant. α_2 agrees to its printed
+      digits (ex1a_alpha2_j8).
   - id: ex1a_alpha2_j8
     target: rootshift_fig1
     quantity: "α_2 after j = 8 iterations, case (a)"
