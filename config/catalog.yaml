@@ -56,6 +56,12 @@ steps:
     scatter: sweep_chunks
     mem_mb: 2000
     runtime: 30
+  hydraulic_trajectories:
+    doc: hydraulic
+    config: [treatment, reference, fig7, fig9]
+    output: hydraulic/steps/trajectories.csv
+    mem_mb: 1000
+    runtime: 15
   railway_gamma_sweep:
     doc: railway
     config: [vehicle, weights, backoff, methods, gamma_sweep, sampling]
@@ -122,7 +128,7 @@ items:
     doc: hydraulic
     original: "図7"
     kind: computed
-    build: {config: [treatment, fast, reference, grid, fig7], steps: {sweep: hydraulic_sweep}, mem_mb: 1000, runtime: 10}
+    build: {config: [treatment, fast, reference, grid, fig7], steps: {sweep: hydraulic_sweep, trajectories: hydraulic_trajectories}, mem_mb: 1000, runtime: 5}
     caption_ja: "サーボ弁とシリンダの挙動 (パラメータ R_f)"
     caption_en: "Behaviour of the servo valve and the cylinder (parameter R_f)"
     source: "seed line 508, continued line 515 「図7 サーボ弁とシリンダの挙動(パラメータ R_f ) (続き)」; panels line 505 「(a) C_L = 0.25 , r = 0.3 の場合」, line 513 「(b) C_L = 0.25 , r = 0.8 の場合」; described in the text, line 440 「図7はサーボ弁とシリンダの挙動を示す。」"
@@ -141,7 +147,7 @@ items:
     doc: hydraulic
     original: "図9"
     kind: computed
-    build: {config: [treatment, fast, reference, grid, fig9, table2], steps: {sweep: hydraulic_sweep}, mem_mb: 1000, runtime: 15}
+    build: {config: [treatment, fast, reference, grid, fig9, table2], steps: {sweep: hydraulic_sweep, trajectories: hydraulic_trajectories}, mem_mb: 1000, runtime: 5}
     caption_ja: "シリンダの挙動 (パラメータ R_f)"
     caption_en: "Behaviour of the cylinder (parameter R_f): Y–Ẏ phase plane of the braking region"
     source: "seed line 576, continued line 600 「図9 シリンダの挙動(パラメータ R_f ) (続き)」 and line 612 「図9 シリンダの挙動(パラメータ R_f ) (続き)」; panels line 573 「(a) C_L = 0.25 一定に定めて r を変えた場合」, line 598 「(b) C_L = 0.5 一定に定めて γ を変えた場合」, line 610 「(c) C_L = 1.0 一定に定めて γ を変えた場合」; described in the text, line 461 「図9は図3(b)に示したシリンダ変位」 and line 463 「図9を考察すると」"

@@ -389,8 +389,32 @@ def test_every_sweep_consumer_refuses_a_truncated_sweep(config, tmp_path, name):
                   for i, (t, c, r) in enumerate(cases)]).to_csv(path, index=False)
     builder = getattr(targets, name)
     kwargs = {"entries": {}} if name not in ("table1", "fig7") else {}
+    if name in ("fig7", "fig9"):
+        kwargs["trajectories"] = tmp_path / "trajectories.csv"  # not reached
     with pytest.raises(InputError, match=f"hydraulic_sweep.csv.*expected {n} rows.*found {n - 7}"):
         builder(settings, path, **kwargs)
+
+
+def test_trajectory_step_solves_each_case_once_and_reads_back_exactly(tmp_path):
+    from servorepro.targets import hydraulic as targets
+
+    reference = {"method": "BDF", "rtol": 1e-8, "atol": 1e-11, "amp_stop": 1e-3}
+    settings = {"treatment": "as_written", "reference": reference,
+                "fig7": {"C_L": 0.25, "tau": [0.3], "R_f": [0.0, 0.4]},
+                "fig9": {"C_L": [0.25, 1.0], "tau": [0.3], "R_f": [0.4]}}
+    path = tmp_path / "trajectories.csv"
+    targets.run_trajectories(settings, {"sweep": path})
+    df = pd.read_csv(path)
+    assert len(df.groupby(["C_L", "tau", "R_f"])) == 3  # (0.25, 0.3, 0.4) is in both figures
+    runs = targets.read_trajectories(path, targets.fig9_cases(settings["fig9"]), "as_written")
+    servo = SoftServo(0.3, 1.0, 0.4)
+    out, traj = solve_reference(servo, samples_per_segment=400, **reference)
+    run = runs[(1.0, 0.3, 0.4)]
+    assert (run.G, run.delta_Y, run.settled) == (out.G, out.delta_Y, out.settled)
+    for k, a in traj.arrays(servo).items():
+        np.testing.assert_array_equal(run.arrays[k], a)
+    with pytest.raises(InputError, match="no run at C_L = 0.5, tau = 0.3, R_f = 0.4"):
+        targets.read_trajectories(path, [(0.5, 0.3, 0.4)], "as_written")
 
 
 # ------------------------------------------------------------------ conversion

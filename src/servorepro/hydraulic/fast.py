@@ -37,6 +37,9 @@ from .solve import SolverError
 # Relief clip: once |P| = 1 has set G, steps that may still set Delta Y are at most this
 # many times the fine step (the state error of longer ones shows in Delta Y).
 _CLIP_STEP_CAP = 3.0
+# A step may set G only where |P| or the limit at a coming lock exceeds this fraction of the
+# largest |P| so far (below it, the step is sized by the solution's own rate).
+_QUIET = 0.8
 # Approaching a lock, V/X counts as relaxed onto its slow manifold within this (relative).
 _MANIFOLD_TOL = 1e-5
 
@@ -62,6 +65,13 @@ def _hermite_top(f0, f1, d0, d1, h):
         val = _hermite(f0, f1, m0, m1, np.where(ok, th, 0.0))
         best = np.where(ok & (val > best), val, best)
     return best
+
+
+def _hermite_bound(f_max, d0, d1, h):
+    """Upper bound of ``|f|`` on the cubic Hermite interpolant of each step, from
+    ``f_max = max(|f0|, |f1|)`` and the end slopes: its derivative weights are at most
+    4/27 in size (0.15 and the factor cover the rounding of :func:`_hermite`)."""
+    return (f_max + 0.15 * h * (np.abs(d0) + np.abs(d1))) * (1.0 + 1e-12)
 
 
 def _hermite_max(f0, f1, d0, d1, h):
@@ -232,6 +242,124 @@ def _u_split(y, v, x, tau, C_L, R_f, h):
     return u_h * x, y1, x1, u1 * x1
 
 
+def _advance(y, v, x, t, bp, tb, my, mz, nl, ns, ta, cl, rf, h0, clip: bool, eta: float,
+             lock_resolution: float, tail_amplitude: float, t_max: float) -> list:
+    """One step of every running lane (arguments and returns as in :func:`solve_fast`'s
+    working state: state, time, largest ``|P|`` and its time, largest ``Y`` and ``|Z|``,
+    lock and step counts; then the lane parameters and the options)."""
+    sx = np.sign(x)
+    amp = np.sqrt(y * y + v * v + x * x)
+    pc = sx - v * np.abs(v) / (x * x)
+    z = -y - rf * v
+    xd = (z - x) / ta
+    if clip:
+        unclipped = (np.abs(pc) < 1.0) & (np.abs(z) < 1.0)
+        pc = np.clip(pc, -1.0, 1.0)
+        xd = (np.clip(z, -1.0, 1.0) - x) / ta
+    rate = np.sqrt(v * v + (pc / cl) ** 2 + xd * xd)
+    # Quiet: |P| and the limit at a coming lock are clearly below the largest |P| so far,
+    # so no step can set G; there the step follows the solution's own rate.
+    rho = lock_ratio(cl, np.abs(xd))
+    p_lock = rho * rho - 1.0
+    if clip:  # the relief valve opens at a lock whose limit exceeds 1
+        unclipped &= p_lock < 1.0
+        p_lock = np.minimum(p_lock, 1.0)
+    # ... and no lock is coming with a new largest Y (a Delta Y candidate).
+    overshoot = (sx * xd < 0) & (y > 0) & (y > 0.5 * my)
+    bq = _QUIET * bp
+    quiet = (((np.abs(pc) < bq) & (p_lock < bq) & ~overshoot) | (amp < tail_amplitude))
+    if clip:  # |P| = 1 reached: G = 1/C_L is final, only Delta Y still to find
+        g_final = bp >= 1.0
+        quiet_g = quiet | (amp < tail_amplitude)
+        quiet |= g_final & ~overshoot
+    h = np.where(quiet, np.maximum(h0, eta * amp / rate), h0)
+    if clip:  # Delta Y still to find: steps of at most _CLIP_STEP_CAP h0
+        h = np.where(g_final & ~quiet_g, np.minimum(h, _CLIP_STEP_CAP * h0), h)
+    # The splitting in u = V/X keeps the slow manifold of the lock exact; it needs
+    # k = 1 - C_L R_f |X| / tau > 0 (else its Riccati part is unstable), so lanes
+    # far from the lock with strong velocity feedback use the splitting in V.
+    # Under the relief clip the u-splitting (unclipped model) only where no clip acts.
+    ulane = (cl * rf * np.abs(x) < 0.5 * ta) & (x != 0)
+    if clip:
+        ulane &= unclipped
+    # Resolve the |P| peak just before a lock that may set G.
+    # (the velocity relaxes at the rate 2 rho / (C_L |X|) there)
+    h_lock = lock_resolution * cl * np.abs(x) / rho
+    # Once V/X has relaxed onto the slow manifold (u-splitting lanes), nothing is left
+    # to resolve: the step only halves the distance to the lock.
+    near = (p_lock > bq) & (h_lock < h)
+    j = np.flatnonzero(near & ulane)
+    if j.size:
+        relaxed = _on_manifold(y[j], v[j] / x[j], x[j], ta[j], cl[j], rf[j])
+        h_lock[j] = np.where(relaxed, np.maximum(h_lock[j], 0.5 * np.abs(x[j] / xd[j])),
+                             h_lock[j])
+        near[j] = h_lock[j] < h[j]
+    if clip:
+        near &= ~g_final
+    h = np.where(near, np.maximum(h_lock, 1e-4 * h0), h)
+    h = np.where(np.isfinite(h), h, 0.0)
+    h = np.minimum(h, np.maximum(t_max - t, 0.0))
+    split = _v_split_clipped if clip else _v_split
+    if ulane.all():
+        vh, y1, x1, v1 = _u_split(y, v, x, ta, cl, rf, h)
+    elif not ulane.any():
+        vh, y1, x1, v1 = split(y, v, x, ta, cl, rf, h)
+    else:  # each lane through its own splitting only
+        vh, y1, x1, v1 = (np.empty_like(y) for _ in range(4))
+        for j, step in ((np.flatnonzero(ulane), _u_split), (np.flatnonzero(~ulane), split)):
+            vh[j], y1[j], x1[j], v1[j] = step(y[j], v[j], x[j], ta[j], cl[j], rf[j], h[j])
+    s1 = np.sign(x1)
+    crossed = s1 != sx
+    # |P| at the step points (dP/dT below, for the Hermite refinement).
+    p0 = pc  # the same expression, evaluated above (clipped under the relief clip)
+    p1 = s1 - v1 * np.abs(v1) / (x1 * x1)
+    if clip:
+        p1 = np.clip(p1, -1.0, 1.0)
+    # Refine only where the step resolves the velocity relaxation (C_L|X| >> h).
+    far = ~crossed & (cl * np.minimum(np.abs(x), np.abs(x1)) > 5.0 * h)
+    pm = np.maximum(np.abs(p0), np.abs(p1))
+    th = np.where(np.abs(p1) >= np.abs(p0), 1.0, 0.0)
+    j = np.flatnonzero(far & ~quiet)  # in a quiet step no interior peak can set G
+    if j.size:
+        d0 = _pressure_rate(y[j], v[j], x[j], p0[j], sx[j], ta[j], cl[j], rf[j], clip)
+        d1 = _pressure_rate(y1[j], v1[j], x1[j], p1[j], s1[j], ta[j], cl[j], rf[j], clip)
+        # Only where the interpolant may exceed the largest |P| so far does its maximum
+        # matter (elsewhere neither it nor its time is kept).
+        k = _hermite_bound(pm[j], d0, d1, h[j]) > bp[j]
+        if k.any():
+            j = j[k]
+            pm[j], th[j] = _hermite_max(p0[j], p1[j], d0[k], d1[k], h[j])
+    if clip:
+        pm = np.minimum(pm, 1.0)
+    # V has the sign of X, so Y has interior maxima only at the crossings (added below);
+    # with the relief valve open V keeps its sign through a crossing: maxima at V = 0.
+    ym = np.maximum(y, y1)
+    if clip:
+        turn = np.flatnonzero((v > 0) & (v1 <= 0))
+        if turn.size:
+            ym[turn] = np.maximum(ym[turn], _hermite_top(y[turn], y1[turn], v[turn],
+                                                         v1[turn], h[turn]))
+    c = np.flatnonzero(crossed)
+    if c.size:
+        frac = x[c] / (x[c] - x1[c])
+        yc = _hermite(y[c], y1[c], h[c] * v[c], h[c] * v1[c], frac)
+        # at X = V = 0 the spool moves at |Z|/tau = |Y|/tau (clipped at 1/tau)
+        rho = lock_ratio(cl[c], (np.minimum(np.abs(yc), 1.0) if clip else np.abs(yc)) / ta[c])
+        p_lim = rho * rho - 1.0
+        nl = nl.copy()
+        if clip:  # a lock only where the relief valve stays shut
+            nl[c] += p_lim <= 1.0
+            p_lim = np.minimum(p_lim, 1.0)
+        else:
+            nl[c] += 1
+        th[c] = np.where(p_lim >= pm[c], frac, th[c])
+        pm[c] = np.maximum(pm[c], p_lim)
+        ym[c] = np.maximum(ym[c], yc)
+    better = pm > bp
+    return [y1, v1, x1, t + h, np.where(better, pm, bp), np.where(better, t + th * h, tb),
+            np.maximum(my, ym), np.maximum(mz, np.abs(-y1 - rf * v1)), nl, ns + 1]
+
+
 def solve_fast(tau, C_L, R_f, treatment: str = "as_written", h_rel: float = 2.5e-3,
                eta: float = 5e-2, lock_resolution: float = 0.05, amp_stop: float = 1e-6,
                tail_amplitude: float = 1e-2, t_max: float = 2000.0,
@@ -253,12 +381,12 @@ def solve_fast(tau, C_L, R_f, treatment: str = "as_written", h_rel: float = 2.5e
         Step wherever G may be set, ``h_rel * min(1, tau) * max(1, tau)**0.5``; the error
         is second order in it.
     eta : float
-        Step where it may not (``|P|`` and the limit at a coming lock below half the
+        Step where it may not (``|P|`` and the limit at a coming lock below 0.8 of the
         largest ``|P|`` so far, or amplitude below ``tail_amplitude``): ``eta`` times
         amplitude over rate of change, never shorter than the other.
     lock_resolution : float
         Approaching a lock whose one-sided limit ``rho^2 - 1`` (from the current ``a``)
-        reaches half the largest ``|P|`` so far, the step is cut to
+        exceeds 0.8 of the largest ``|P|`` so far, the step is cut to
         ``lock_resolution * C_L |X| / rho`` so the sharp peak of ``|P|`` just before the
         crossing is resolved (``C_L |X| / rho`` is the velocity's relaxation time there);
         once ``V/X`` is within 1e-5 of its slow manifold (lanes split in ``u = V/X``),
@@ -296,151 +424,42 @@ def solve_fast(tau, C_L, R_f, treatment: str = "as_written", h_rel: float = 2.5e
     best_p, t_best = np.zeros(n), np.zeros(n)
     max_y, max_z = Y.copy(), np.abs(-Y - R_f * V)
     n_locks, n_steps = np.zeros(n, dtype=int), np.zeros(n, dtype=int)
-    settled, active = np.zeros(n, dtype=bool), np.ones(n, dtype=bool)
+    settled = np.zeros(n, dtype=bool)
+    # Every lane's record, and the working copies of the lanes still running (only those:
+    # a lane that finishes is written back and dropped at once, so no step is masked).
+    record = (Y, V, X, T, best_p, t_best, max_y, max_z, n_locks, n_steps)
+    lanes = [a.copy() for a in record]
+    params = [tau, C_L, R_f, H0]
     idx = np.arange(n)
     # Divisions by X = 0 and overflows of masked-out branches are expected and discarded.
     with np.errstate(all="ignore"):
-        for it in range(max_iter):
-            if it % 64 == 0:  # compact the working set now and then (gathers are not free)
-                idx = np.flatnonzero(active)
-                if idx.size == 0:
-                    break
-                ta, cl, rf = tau[idx], C_L[idx], R_f[idx]
-                y, v, x, t = Y[idx], V[idx], X[idx], T[idx]
-                live = active[idx]
-                h0 = H0[idx]
-                bp, tb, my, mz = best_p[idx], t_best[idx], max_y[idx], max_z[idx]
-                nl, ns = n_locks[idx], n_steps[idx]
+        for _ in range(max_iter):
+            if idx.size == 0:
+                break
+            lanes = _advance(*lanes, *params, clip, eta, lock_resolution, tail_amplitude,
+                             t_max)
+            y, v, x, t = lanes[:4]
             amp = np.sqrt(y * y + v * v + x * x)
-            pc = np.sign(x) - v * np.abs(v) / (x * x)
-            xd = (-y - rf * v - x) / ta
-            if clip:
-                unclipped = (np.abs(pc) < 1.0) & (np.abs(-y - rf * v) < 1.0)
-                pc = np.clip(pc, -1.0, 1.0)
-                xd = (np.clip(-y - rf * v, -1.0, 1.0) - x) / ta
-            rate = np.sqrt(v * v + (pc / cl) ** 2 + xd * xd)
-            # Quiet: |P| and the limit at a coming lock are well below the largest |P| so
-            # far, so no step can set G; there the step follows the solution's own rate.
-            rho = lock_ratio(cl, np.abs(xd))
-            p_lock = rho * rho - 1.0
-            if clip:  # the relief valve opens at a lock whose limit exceeds 1
-                unclipped &= p_lock < 1.0
-                p_lock = np.minimum(p_lock, 1.0)
-            # ... and no lock is coming with a new largest Y (a Delta Y candidate).
-            overshoot = (np.sign(x) * xd < 0) & (y > 0) & (y > 0.5 * my)
-            quiet = (((np.abs(pc) < 0.5 * bp) & (p_lock < 0.5 * bp) & ~overshoot)
-                     | (amp < tail_amplitude))
-            if clip:  # |P| = 1 reached: G = 1/C_L is final, only Delta Y still to find
-                g_final = bp >= 1.0
-                quiet_g = quiet | (amp < tail_amplitude)
-                quiet |= g_final & ~overshoot
-            h = np.where(quiet, np.maximum(h0, eta * amp / rate), h0)
-            if clip:  # Delta Y still to find: steps of at most _CLIP_STEP_CAP h0
-                h = np.where(g_final & ~quiet_g, np.minimum(h, _CLIP_STEP_CAP * h0), h)
-            # The splitting in u = V/X keeps the slow manifold of the lock exact; it needs
-            # k = 1 - C_L R_f |X| / tau > 0 (else its Riccati part is unstable), so lanes
-            # far from the lock with strong velocity feedback use the splitting in V.
-            # Under the relief clip the u-splitting (unclipped model) only where no clip acts.
-            ulane = (cl * rf * np.abs(x) < 0.5 * ta) & (x != 0)
-            if clip:
-                ulane &= unclipped
-            # Resolve the |P| peak just before a lock that may set G.
-            # (the velocity relaxes at the rate 2 rho / (C_L |X|) there)
-            h_lock = lock_resolution * cl * np.abs(x) / rho
-            # Once V/X has relaxed onto the slow manifold (u-splitting lanes), nothing is left
-            # to resolve: the step only halves the distance to the lock.
-            near = (p_lock > 0.5 * bp) & (h_lock < h)
-            j = near & ulane
-            if np.any(j):
-                relaxed = _on_manifold(y[j], v[j] / x[j], x[j], ta[j], cl[j], rf[j])
-                h_lock[j] = np.where(relaxed, np.maximum(h_lock[j], 0.5 * np.abs(x[j] / xd[j])),
-                                     h_lock[j])
-                near[j] = h_lock[j] < h[j]
-            if clip:
-                near &= ~g_final
-            h = np.where(near, np.maximum(h_lock, 1e-4 * h0), h)
-            h = np.where(live & np.isfinite(h), h, 0.0)
-            h = np.minimum(h, np.maximum(t_max - t, 0.0))
-            split = _v_split_clipped if clip else _v_split
-            if np.all(ulane):
-                vh, y1, x1, v1 = _u_split(y, v, x, ta, cl, rf, h)
-            elif not np.any(ulane):
-                vh, y1, x1, v1 = split(y, v, x, ta, cl, rf, h)
-            else:  # each lane through its own splitting only
-                vh, y1, x1, v1 = (np.empty_like(y) for _ in range(4))
-                for j, step in ((ulane, _u_split), (~ulane, split)):
-                    vh[j], y1[j], x1[j], v1[j] = step(y[j], v[j], x[j], ta[j], cl[j], rf[j],
-                                                      h[j])
-            crossed = live & (np.sign(x1) != np.sign(x))
-            # |P| at the step points (dP/dT below, for the Hermite refinement).
-            s0, s1 = np.sign(x), np.sign(x1)
-            p0 = pc  # the same expression, evaluated above (clipped under the relief clip)
-            p1 = s1 - v1 * np.abs(v1) / (x1 * x1)
-            if clip:
-                p1 = np.clip(p1, -1.0, 1.0)
-            # Refine only where the step resolves the velocity relaxation (C_L|X| >> h).
-            far = ~crossed & (cl * np.minimum(np.abs(x), np.abs(x1)) > 5.0 * h)
-            pm = np.maximum(np.abs(p0), np.abs(p1))
-            th = np.where(np.abs(p1) >= np.abs(p0), 1.0, 0.0)
-            j = far & ~quiet  # in a quiet step no interior peak can set G
-            if np.any(j):
-                d0 = _pressure_rate(y[j], v[j], x[j], p0[j], s0[j], ta[j], cl[j], rf[j], clip)
-                d1 = _pressure_rate(y1[j], v1[j], x1[j], p1[j], s1[j], ta[j], cl[j], rf[j],
-                                    clip)
-                pm[j], th[j] = _hermite_max(p0[j], p1[j], d0, d1, h[j])
-            if clip:
-                pm = np.minimum(pm, 1.0)
-            # V has the sign of X, so Y has interior maxima only at the crossings (added below);
-            # with the relief valve open V keeps its sign through a crossing: maxima at V = 0.
-            ym = np.maximum(y, y1)
-            if clip:
-                turn = live & (v > 0) & (v1 <= 0)
-                if np.any(turn):
-                    ym[turn] = np.maximum(ym[turn], _hermite_top(y[turn], y1[turn], v[turn],
-                                                                 v1[turn], h[turn]))
-            if np.any(crossed):
-                c = crossed
-                frac = x[c] / (x[c] - x1[c])
-                yc = _hermite(y[c], y1[c], h[c] * v[c], h[c] * v1[c], frac)
-                # at X = V = 0 the spool moves at |Z|/tau = |Y|/tau (clipped at 1/tau)
-                rho = lock_ratio(cl[c], (np.minimum(np.abs(yc), 1.0) if clip else np.abs(yc))
-                                 / ta[c])
-                p_lim = rho * rho - 1.0
-                if clip:  # a lock only where the relief valve stays shut
-                    nl[c] += p_lim <= 1.0
-                    p_lim = np.minimum(p_lim, 1.0)
-                else:
-                    nl[c] += 1
-                th[c] = np.where(p_lim >= pm[c], frac, th[c])
-                pm[c] = np.maximum(pm[c], p_lim)
-                ym[c] = np.maximum(ym[c], yc)
-            better = live & (pm > bp)
-            bp = np.where(better, pm, bp)
-            tb = np.where(better, t + th * h, tb)
-            my = np.where(live, np.maximum(my, ym), my)
-            mz = np.where(live, np.maximum(mz, np.abs(-y1 - rf * v1)), mz)
-            y, v, x, t = (np.where(live, new, old) for new, old in
-                          ((y1, y), (v1, v), (x1, x), (t + h, t)))
-            ns = ns + live
-            amp1 = np.sqrt(y * y + v * v + x * x)
-            if not np.all(np.isfinite(amp1[live])):
-                i = idx[live & ~np.isfinite(amp1)][0]
-                raise SolverError(f"solve_fast: non-finite state for tau={tau[i]}, C_L={C_L[i]}, "
-                                  f"R_f={R_f[i]} at T={T[i]:.6g}")
-            done = live & (amp1 < amp_stop)
-            finished = done | (live & (t >= t_max))
-            if np.any(finished) or it % 64 == 63:
-                if progress is not None and np.any(finished):
+            if not np.all(np.isfinite(amp)):
+                i = int(np.flatnonzero(~np.isfinite(amp))[0])
+                raise SolverError(f"solve_fast: non-finite state for tau={params[0][i]}, "
+                                  f"C_L={params[1][i]}, R_f={params[2][i]} at "
+                                  f"T={t[i]:.6g}")
+            done = amp < amp_stop
+            finished = done | (t >= t_max)
+            if finished.any():
+                if progress is not None:
                     progress.advance(int(np.count_nonzero(finished)))
                 settled[idx[done]] = True
-                live = live & ~finished
-                active[idx] = live
-                Y[idx], V[idx], X[idx], T[idx] = y, v, x, t
-                best_p[idx], t_best[idx], max_y[idx], max_z[idx] = bp, tb, my, mz
-                n_locks[idx], n_steps[idx] = nl, ns
+                for whole, part in zip(record, lanes, strict=True):
+                    whole[idx[finished]] = part[finished]
+                keep = ~finished
+                idx = idx[keep]
+                lanes = [a[keep] for a in lanes]
+                params = [a[keep] for a in params]
         else:
-            bad = np.flatnonzero(active)[:5]
-            raise SolverError(f"solve_fast: {int(active.sum())} lanes unfinished after "
+            bad = idx[:5]
+            raise SolverError(f"solve_fast: {idx.size} lanes unfinished after "
                               f"max_iter={max_iter}, e.g. (tau, C_L, R_f) = "
                               f"{[(float(tau[i]), float(C_L[i]), float(R_f[i])) for i in bad]}")
     return {"tau": tau, "C_L": C_L, "R_f": R_f, "G": best_p / C_L,

@@ -2,7 +2,9 @@
 
 ``settings`` is (part of) the ``hydraulic`` section of ``config/config.yaml``. The model
 and solvers live in :mod:`servorepro.hydraulic`; the shared step ``hydraulic_sweep`` runs
-the grid once, and every target reads it (refused unless complete for ``settings["grid"]``).
+the grid once, and every target reads it (refused unless complete for ``settings["grid"]``);
+the step ``hydraulic_trajectories`` solves the reference time histories of Figs 7 and 9
+once for both.
 A figure is ``compute_<fig>`` (numerics through the library), ``plot_<fig>`` and
 ``<fig>_checks`` (the entries' values at their ``at:`` points), composed by the builder.
 """
@@ -19,8 +21,8 @@ import pandas as pd
 from matplotlib.figure import Figure
 
 from ..figures import new_figure
-from ..fileio import atomic_path
-from ..hydraulic import SoftServo, analysis, solve_reference
+from ..fileio import InputError, atomic_path
+from ..hydraulic import SoftServo, Trajectory, analysis, solve_reference
 from ..hydraulic.analysis import (
     any_overshoot_rf,
     bisect_delta_y,
@@ -113,17 +115,74 @@ def table1(settings: dict[str, Any], sweep: Path) -> TargetResult:
     return TargetResult(df, fig, obtained, notes, params)
 
 
-def _trajectory(settings: dict[str, Any], tau: float, C_L: float, R_f: float, n: int = 400
-                ) -> tuple[Any, dict[str, np.ndarray]]:
-    servo = SoftServo(tau, C_L, R_f, settings["treatment"])
-    out, traj = solve_reference(servo, samples_per_segment=n, **settings["reference"])
-    return out, traj.arrays(servo)
+# Dense-output samples per segment of the reference trajectories (Figs 7 and 9).
+_SAMPLES = 400
 
 
-@target("hydraulic_fig7", inputs=("sweep",))
-def fig7(settings: dict[str, Any], sweep: Path) -> TargetResult:
+def fig7_cases(f7: dict[str, Any]) -> list[tuple[float, float, float]]:
+    """``(C_L, tau, R_f)`` of the Fig 7 runs."""
+    return [(f7["C_L"], tau, r) for tau in f7["tau"] for r in f7["R_f"]]
+
+
+def fig9_cases(f9: dict[str, Any]) -> list[tuple[float, float, float]]:
+    """``(C_L, tau, R_f)`` of the Fig 9 runs."""
+    return [(c, tau, r) for c in f9["C_L"] for tau in f9["tau"] for r in f9["R_f"]]
+
+
+@step("hydraulic_trajectories")
+def run_trajectories(settings: dict[str, Any], outputs: dict[str, Path]) -> None:
+    """Reference-solver time histories (exact lock crossing) of every Fig 7 and Fig 9 case,
+    solved once for both figures: one row per sample, with the run's G, ΔY and settling."""
+    cases = list(dict.fromkeys(fig7_cases(settings["fig7"]) + fig9_cases(settings["fig9"])))
+    progress = Progress("Fig 7/9 trajectories (reference solver)", len(cases), log)
+    frames = []
+    for c, tau, r in cases:
+        out, traj = solve_reference(SoftServo(tau, c, r, settings["treatment"]),
+                                    samples_per_segment=_SAMPLES, **settings["reference"])
+        samples = {k: np.concatenate(getattr(traj, k)) for k in ("T", "Y", "V", "X")}
+        frames.append(pd.DataFrame({"C_L": c, "tau": tau, "R_f": r, **samples, "G": out.G,
+                                    "delta_Y": out.delta_Y, "settled": out.settled}))
+        progress.advance()
+    progress.done()
+    with atomic_path(outputs["sweep"]) as tmp:
+        pd.concat(frames, ignore_index=True).to_csv(tmp, index=False)
+
+
+@dataclass
+class ReferenceRun:
+    """One reference trajectory: the run's ``G``, ``delta_Y``, ``settled`` and the sampled
+    columns of :meth:`servorepro.hydraulic.Trajectory.arrays`."""
+
+    G: float
+    delta_Y: float
+    settled: bool
+    arrays: dict[str, np.ndarray]
+
+
+def read_trajectories(path: Path, cases: list[tuple[float, float, float]], treatment: str
+                      ) -> dict[tuple[float, float, float], ReferenceRun]:
+    """The runs ``cases`` (``(C_L, tau, R_f)``) of :func:`run_trajectories`, refused unless
+    every one is in the file (values read back exactly)."""
+    df = pd.read_csv(path)
+    runs = {}
+    for c, tau, r in cases:
+        rows = df[np.isclose(df["C_L"], c) & np.isclose(df["tau"], tau) & np.isclose(df["R_f"], r)]
+        if rows.empty:
+            raise InputError(f"trajectory file {path} has no run at C_L = {c:g}, tau = {tau:g}, "
+                             f"R_f = {r:g}; expected the Fig 7 and Fig 9 cases of the config")
+        servo = SoftServo(tau, c, r, treatment)
+        traj = Trajectory(*([rows[k].to_numpy()] for k in ("T", "Y", "V", "X")))
+        first = rows.iloc[0]
+        runs[(c, tau, r)] = ReferenceRun(float(first["G"]), float(first["delta_Y"]),
+                                         bool(first["settled"]), traj.arrays(servo))
+    return runs
+
+
+@target("hydraulic_fig7", inputs=("sweep", "trajectories"))
+def fig7(settings: dict[str, Any], sweep: Path, trajectories: Path) -> TargetResult:
     df = _read_sweep(sweep, settings)
     f7 = settings["fig7"]
+    runs = read_trajectories(trajectories, fig7_cases(f7), settings["treatment"])
     quantities = [("Z", "Z (valve input)"), ("X", "X (spool)"), ("Y", "Y (cylinder)"),
                   ("V", r"$\dot{Y} = V$"), ("A", r"$\ddot{Y}$ (acceleration)")]
     fig, axes = new_figure(len(quantities), len(f7["tau"]), width=5.2 * len(f7["tau"]),
@@ -132,7 +191,8 @@ def fig7(settings: dict[str, Any], sweep: Path) -> TargetResult:
     rows, worst, z0_err, a0_err, settled = [], 0.0, 0.0, 0.0, True
     for col, tau in enumerate(f7["tau"]):
         for r in f7["R_f"]:
-            out, a = _trajectory(settings, tau, f7["C_L"], r)
+            out = runs[(f7["C_L"], tau, r)]
+            a = out.arrays
             keep = a["T"] <= f7["t_end"]
             for q, (key, label) in enumerate(quantities):
                 axes[q, col].plot(a["T"][keep], a[key][keep], lw=1, label=rf"$R_f$ = {r:g}")
@@ -281,18 +341,12 @@ class Fig9Data:
                           for (c, tau, r), a in self.trajectories.items()], ignore_index=True)
 
 
-def compute_fig9(settings: dict[str, Any]) -> Fig9Data:
-    """Reference trajectories (exact lock crossing) of every C_L x tau x R_f of Fig 9."""
-    f9 = settings["fig9"]
-    cases = [(c, tau, r) for c in f9["C_L"] for tau in f9["tau"] for r in f9["R_f"]]
-    progress = Progress("Fig 9 trajectories (reference solver)", len(cases), log)
-    trajectories, peak = {}, {}
-    for c, tau, r in cases:
-        out, trajectories[(c, tau, r)] = _trajectory(settings, tau, c, r)
-        peak[(c, tau, r)] = out.delta_Y
-        progress.advance()
-    progress.done()
-    return Fig9Data(trajectories, peak)
+def compute_fig9(settings: dict[str, Any], trajectories: Path) -> Fig9Data:
+    """The reference trajectories (exact lock crossing) of every C_L x tau x R_f of Fig 9,
+    read from the ``hydraulic_trajectories`` step's file."""
+    cases = fig9_cases(settings["fig9"])
+    runs = read_trajectories(trajectories, cases, settings["treatment"])
+    return Fig9Data({k: runs[k].arrays for k in cases}, {k: runs[k].delta_Y for k in cases})
 
 
 def plot_fig9(data: Fig9Data, f9: dict[str, Any]) -> Figure:
@@ -365,12 +419,12 @@ def fig9_checks(data: Fig9Data, df: pd.DataFrame, entries: dict[str, dict[str, A
     return obtained, notes
 
 
-@target("hydraulic_fig9", inputs=("sweep",), entries=True)
-def fig9(settings: dict[str, Any], sweep: Path, entries: dict[str, dict[str, Any]]
-         ) -> TargetResult:
+@target("hydraulic_fig9", inputs=("sweep", "trajectories"), entries=True)
+def fig9(settings: dict[str, Any], sweep: Path, trajectories: Path,
+         entries: dict[str, dict[str, Any]]) -> TargetResult:
     df = _read_sweep(sweep, settings)
     f9 = settings["fig9"]
-    data = compute_fig9(settings)
+    data = compute_fig9(settings, trajectories)
     obtained, notes = fig9_checks(data, df, entries, settings["table2"]["delta_y_max"])
     params = (f"C_L ∈ {f9['C_L']}, τ ∈ {f9['tau']}, R_f ∈ {f9['R_f']}; start Y = -1-R_f, "
               "Ẏ = 1; " + _treatment_note(df))
