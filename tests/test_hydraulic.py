@@ -224,6 +224,13 @@ def test_fast_relief_clip_meets_the_error_bound_against_the_reference():
     assert fast["max_abs_Z"][0] > 1.0  # the valve re-saturates: the Z clip is exercised
 
 
+def test_relief_clip_sweep_says_it_runs_the_reference_and_why(caplog):
+    with caplog.at_level("WARNING", logger="servorepro.hydraulic.analysis"):
+        sweep([0.3], [4.0], [0.0], "relief_clip", reference={"amp_stop": 1e-5})
+    assert any("1 cases on the reference solver" in r.message and "sweep_chunks" in r.message
+               and "fast solver is not used" in r.message for r in caplog.records)
+
+
 def test_sweep_labels_treatment_and_solver():
     df = sweep([0.3], [0.25], [0.0, 1.0], fast=FAST)
     assert set(df["treatment"]) == {"as_written"} and set(df["solver"]) == {"fast"}

@@ -20,6 +20,10 @@ from .solve import solve_reference
 
 log = logging.getLogger(__name__)
 
+# CPU seconds of one reference-solver case under relief_clip on the Table 1 grid (a 2-core
+# machine; for the time estimate of the warning only).
+_REFERENCE_S = 1.0
+
 OUTCOME_COLUMNS = ["G", "delta_Y", "T_G", "max_abs_P", "valid", "max_abs_Z", "n_locks",
                    "T_end", "settled"]
 
@@ -45,8 +49,8 @@ def sweep(tau, C_L, R_f, treatment: str = "as_written",
     solver : str, optional
         ``"fast"`` (the whole chunk at once) or ``"reference"`` (case by case, minutes).
         Default: fast for ``"as_written"``; reference for ``"relief_clip"``, whose fast
-        path is not yet within the fast solver's 1e-4 everywhere (``delta_Y`` off by up to
-        4e-2 where the valve is saturated at a lock, see benchmarks/hydraulic_sweep.py).
+        path is not within the fast solver's 1e-4 (see :func:`.fast.solve_fast` and
+        benchmarks/hydraulic_sweep.py); a warning says so with the expected CPU time.
 
     Returns
     -------
@@ -71,6 +75,13 @@ def sweep(tau, C_L, R_f, treatment: str = "as_written",
                          progress=progress)
         df = pd.DataFrame({k: out[k] for k in ("tau", "C_L", "R_f", *OUTCOME_COLUMNS)})
     else:
+        if treatment == "relief_clip":
+            log.warning("hydraulic sweep (relief_clip): %d cases on the reference solver one "
+                        "by one, about %.0f CPU minutes at ~%.1f s a case (scatter them over "
+                        "jobs with sweep_chunks); the fast solver is not used for relief_clip: "
+                        "on a sample of the Table 1 grid its G is off by up to 8.5e-2 and its "
+                        "Delta Y by up to 1.8e-3, beyond the 1e-4 it meets as written",
+                        len(grid), len(grid) * _REFERENCE_S / 60.0, _REFERENCE_S)
         rows = []
         for t, c, r in grid:
             o, _ = solve_reference(SoftServo(t, c, r, treatment), **(reference or {}))

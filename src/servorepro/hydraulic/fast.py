@@ -374,9 +374,11 @@ def solve_fast(tau, C_L, R_f, treatment: str = "as_written", h_rel: float = 2.5e
     treatment : str
         ``"as_written"`` or ``"relief_clip"`` (P and Z clipped to [-1, 1]: the sub-flows
         of the splitting are the clipped ones, still exact; near a lock the splitting in
-        ``u = V/X`` is used only where neither clip is active). Under ``"relief_clip"`` G
-        is within 1e-4 of the reference on the benchmark's sample, ``delta_Y`` not yet
-        everywhere (up to 4e-2 where Z is clipped at a lock: the u-splitting is off there).
+        ``u = V/X`` is used only where neither clip is active). Under ``"relief_clip"`` it
+        is not yet accurate: on a sample of the Table 1 grid G is off by up to 8.5e-2
+        (at ``(tau, C_L, R_f) = (4, 2, 0.3)`` it reaches ``|P| = 1`` where the reference's
+        largest ``|P|`` is 0.92) and ``delta_Y`` by up to 1.8e-3 (where Z is clipped at a
+        lock the u-splitting is off), so :func:`.analysis.sweep` uses the reference there.
     h_rel : float
         Step wherever G may be set, ``h_rel * min(1, tau) * max(1, tau)**0.5``; the error
         is second order in it.
