@@ -873,11 +873,10 @@ def place_root_least_squares(poly: AffinePolynomial, alpha_target: float, target
     if len(others) + P < n:
         raise ValueError("fewer unknowns than equations")
 
+    D = poly.D.tolist()
+
     def residual_rows(z: np.ndarray) -> np.ndarray:
-        alpha = np.empty((z.shape[0], n))
-        alpha[:, target] = alpha_target
-        alpha[:, others] = z[:, P:]
-        return _coefficients_rows(poly, z[:, :P]) - elementary_symmetric(alpha)
+        return _placement_residuals(D, alpha_target, target, z)
 
     def residual(z: np.ndarray) -> np.ndarray:
         return residual_rows(z[None, :])[0]
@@ -897,16 +896,31 @@ def place_root_least_squares(poly: AffinePolynomial, alpha_target: float, target
                            nfev=int(sol.nfev), cost=res, status=int(sol.status))
 
 
-def _coefficients_rows(poly: AffinePolynomial, K: np.ndarray) -> np.ndarray:
-    """``C(K)`` for parameter rows ``K`` (N, P), summed over ``t`` in order, elementwise.
+def _placement_residuals(D: list[list[float]], alpha_target: float, target: int,
+                         points: np.ndarray) -> np.ndarray:
+    """``C(K) - e(alpha)`` at stacked points ``[K, the other roots]``, shape (N, P + n - 1).
 
-    Each row's value does not depend on how many rows are stacked (no matrix product), so
-    a finite difference of stacked evaluations is that of the single-row function.
+    Row by row on Python floats: ``C_i = D_i0 + (K_1 D_i1 + K_2 D_i2 + ...)`` summed in
+    order and :func:`elementary_symmetric`'s operations in its order (the same numbers).
+    A row's value does not depend on the other rows, so a finite difference of stacked
+    evaluations is that of the one-point function.
     """
-    sensitivity = K[:, 0:1] * poly.D[:, 1]
-    for t in range(1, poly.n_params):
-        sensitivity = sensitivity + K[:, t:t + 1] * poly.D[:, t + 1]
-    return poly.D[:, 0] + sensitivity
+    P = len(D[0]) - 1
+    out = []
+    for z in points.tolist():
+        alpha = z[P:]
+        alpha.insert(target, alpha_target)
+        e = [1.0] + [0.0] * len(alpha)
+        for k, a in enumerate(alpha):   # multiply by (x + alpha_k), as numpy.poly
+            e[1:k + 2] = [e[j] + e[j - 1] * a for j in range(1, k + 2)]
+        row = []
+        for d, e_i in zip(D, e[1:], strict=True):
+            sensitivity = z[0] * d[1]
+            for t in range(1, P):
+                sensitivity = sensitivity + z[t] * d[t + 1]
+            row.append(d[0] + sensitivity - e_i)
+        out.append(row)
+    return np.array(out)
 
 
 _FORWARD_STEP = np.finfo(np.float64).eps ** 0.5
