@@ -9,11 +9,11 @@ size runs
   (each job a separate submitted process) in a scratch copy of the workflow, with
   ``sweep_chunks`` chunks and their gather.
 
-It prints the wall time of each, the chunk and gather job times (Snakemake's benchmark
-files), and the scatter/gather overhead: Snakemake wall time against the local one, and
-the sum of the chunk jobs against the local run (the work that chunking adds). The
-gathered CSV is compared with the local one (values within 1e-12, the chunks are solved
-apart).
+It prints the wall time of each (and per case), the chunk and gather job times
+(Snakemake's benchmark files), and the scatter/gather overhead: Snakemake wall time
+against the local one, and the sum of the chunk jobs against the local run (the work that
+chunking adds). The gathered CSV is compared with the local one (values within 1e-12, the
+chunks are solved apart).
 
     python benchmarks/hydraulic_growth.py [--chunks N] [--quick]
 
@@ -102,18 +102,22 @@ def main() -> None:
     base = {k: load_config()["hydraulic"][k] for k in ("treatment", "fast", "reference", "grid")}
     if args.quick:
         base["grid"] = {**base["grid"], "C_L": base["grid"]["C_L"][:3]}
-    print(f"{'size':>5s} {'cases':>7s} {'local':>9s} {'snakemake':>10s} {'overhead':>9s} "
-          f"{'chunk jobs':>11s} {'max chunk':>10s} {'gather':>7s}  gathered = local")
+    print(f"{'size':>5s} {'cases':>7s} {'local':>9s} {'ms/run':>7s} {'snakemake':>10s} "
+          f"{'ms/run':>7s} {'overhead':>9s} {'chunk jobs':>11s} {'max chunk':>10s} "
+          f"{'gather':>7s}  gathered = local")
     for k in (1, 2, 4):
         grid = {"tau": refine(base["grid"]["tau"], k), "C_L": base["grid"]["C_L"],
                 "R_f": refine(base["grid"]["R_f"], k)}
         with tempfile.TemporaryDirectory(prefix="hydraulic-growth-") as tmp:
             r = run_size({**base, "grid": grid}, args.chunks, Path(tmp))
-        print(f"{k * k:>4d}x {r['cases']:>7d} {r['local']:>8.1f}s {r['snakemake']:>9.1f}s "
+        per_run = {key: 1e3 * r[key] / r["cases"] for key in ("local", "snakemake")}
+        print(f"{k * k:>4d}x {r['cases']:>7d} {r['local']:>8.1f}s {per_run['local']:>7.2f} "
+              f"{r['snakemake']:>9.1f}s {per_run['snakemake']:>7.2f} "
               f"{r['snakemake'] - r['local']:>+8.1f}s {r['chunks']:>10.1f}s "
               f"{r['chunk_max']:>9.1f}s {r['gather']:>6.1f}s  {r['same']}", flush=True)
-    print(f"({args.chunks} chunks through {PROFILE}, 2 job slots; overhead = Snakemake wall "
-          "minus local wall; chunk jobs = sum of their job times)")
+    print(f"({args.chunks} chunks through {PROFILE}, 2 job slots; ms/run = wall time per case "
+          "of the sweep; overhead = Snakemake wall minus local wall; chunk jobs = sum of their "
+          "job times)")
 
 
 if __name__ == "__main__":
