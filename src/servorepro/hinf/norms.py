@@ -212,7 +212,14 @@ def sigma_max_grid(sys: ct.StateSpace, omega: ArrayLike) -> NDArray:
 
 
 def _hamiltonian_crossings(a, b, c, d, gamma: float, tol: float) -> NDArray:
-    """Nonnegative frequencies where ``gamma`` is a singular value of ``G(jw)``."""
+    """Nonnegative frequencies where ``gamma`` may be a singular value of ``G(jw)``: the
+    imaginary parts of the (numerically) imaginary eigenvalues of the Hamiltonian.
+
+    On badly scaled loops (``|H|`` of 1e12, e.g. a controller pole at 1e8 rad/s on a
+    plant at 1 rad/s) the eigenvalues are accurate only to about ``1e-3`` relative, so
+    the frequencies are candidates, not exact crossings; the caller only uses them as
+    probes of ``sigma_max`` (every lower bound it keeps is an evaluated ``sigma_max``).
+    """
     nu, ny = b.shape[1], c.shape[0]
     r = d.T @ d - gamma**2 * np.eye(nu)
     s = d @ d.T - gamma**2 * np.eye(ny)
@@ -225,16 +232,7 @@ def _hamiltonian_crossings(a, b, c, d, gamma: float, tol: float) -> NDArray:
     # Candidates: real part small relative to the eigenvalue, or at rounding level of H.
     floor = 1e3 * np.finfo(float).eps * max(1.0, float(np.linalg.norm(h, 1)))
     cand = eig[(np.abs(eig.real) <= np.maximum(tol * np.abs(eig), floor)) & (eig.imag >= 0)]
-    w = np.unique(np.abs(cand.imag))
-    if len(w) == 0:
-        return w
-    # Keep only frequencies where gamma really is a singular value (rejects stable or
-    # unstable poles of H that the floor let through, e.g. near s = 0); a singular
-    # jw I - A (nan row) is no crossing.
-    sv = _singular_values(a, b, c, d, 1j * w)
-    with np.errstate(invalid="ignore"):
-        keep = np.min(np.abs(sv - gamma), axis=1) <= 1e-6 * gamma
-    return w[keep]
+    return np.unique(np.abs(cand.imag))
 
 
 def hinf_norm_peak(sys: ct.StateSpace, rtol: float = 1e-8,
@@ -309,13 +307,15 @@ def hinf_norm_peak(sys: ct.StateSpace, rtol: float = 1e-8,
         if len(w) == 0:
             break
         # sigma_max exceeds gamma only between consecutive crossings; 0 covers [-w1, w1].
-        mids = np.concatenate([[0.0], (w[:-1] + w[1:]) / 2])
-        sig = np.nan_to_num(_freqresp_sigma(a, b, c, d, mids), nan=0.0)
+        # The candidates themselves are probed too: where they are inaccurate, the
+        # interval above gamma may lie around one of them rather than between two.
+        probes = np.concatenate([[0.0], (w[:-1] + w[1:]) / 2, w])
+        sig = np.nan_to_num(_freqresp_sigma(a, b, c, d, probes), nan=0.0)
         k = int(np.argmax(sig))
         if sig[k] <= gamma:
             # Near-imaginary eigenvalues that are not crossings: gamma is an upper bound.
             break
-        lower, w_peak = float(sig[k]), float(mids[k])
+        lower, w_peak = float(sig[k]), float(probes[k])
     else:
         raise RuntimeError(f"hinf_norm: level-set iteration did not converge in {maxiter} "
                            f"steps (n={a.shape[0]}, last lower bound {lower})")
