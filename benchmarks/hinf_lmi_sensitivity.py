@@ -16,12 +16,12 @@ of
 
 A spread far above ``eps`` means that such a quantity is not determined by the design
 method but by the last bits of the solver's input. Each design is run with every
-``--controllers`` choice of :func:`~servorepro.hinf.lmi_synthesis` (``conditioned``, the
-default, and ``well_posed``), and the COMPleib plants of ``--plants`` likewise. A failed
+``--controllers`` choice of :func:`~servorepro.hinf.lmi_synthesis` (``well_posed``, the
+default, and ``conditioned``), and the COMPleib plants of ``--plants`` likewise. A failed
 synthesis is printed as such (and counted). Usage::
 
     python benchmarks/hinf_lmi_sensitivity.py [--seeds 5] [--eps 1e-16]
-        [--controllers conditioned,well_posed] [--plants HE1,AC7]
+        [--controllers well_posed,conditioned] [--plants HE1,AC7]
 """
 
 from __future__ import annotations
@@ -100,7 +100,7 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--seeds", type=int, default=5)
     ap.add_argument("--eps", type=float, default=1e-16)
-    ap.add_argument("--controllers", default="conditioned,well_posed")
+    ap.add_argument("--controllers", default="well_posed,conditioned")
     ap.add_argument("--plants", default="HE1,AC7,NN4,EB1")
     ap.add_argument("--no-railway", action="store_true")
     args = ap.parse_args()

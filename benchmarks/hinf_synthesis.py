@@ -9,11 +9,12 @@ weights) this measures, in the same run and alternating the methods,
   for the railway types 3/4 (``D21 = 0``, singular) on the regularised plant the pipeline
   designs beside it (fictitious disturbance ``eps * shape`` on y3);
 - ``central``: one checked central controller at 1.01 x the optimum (what a sweep costs);
-- ``lmi``: :func:`servorepro.hinf.lmi_synthesis` (scaled, projection level + conditioned
-  fixed-level solve, default back-off 1.01; certified, with its retries: ``lmi_variant`` is
+- ``lmi``: :func:`servorepro.hinf.lmi_synthesis` (scaled, projection level + well-posed
+  controller stage, default back-off 1.01; certified, with its retries: ``lmi_variant`` is
   the numerical path that certified, ``lmi_solves`` the number of level minimisations);
-- ``lmi_wp``: the same with ``controller="well_posed"`` (the strongly convex fixed-level
-  design, unique and continuous in the data), with its achieved norm;
+- ``lmi_cond``: the same with ``controller="conditioned"`` (the controller stage that
+  maximises the conditioning, whose controller is decided by rounding), with its achieved
+  norm;
 - ``hinfsyn``: ``control.hinfsyn`` (slycot sb10ad job 3), with its achieved norm recomputed.
 
 Each time is CPU time (``time.process_time``), the minimum over ``--repeats`` runs (the
@@ -115,8 +116,8 @@ def main() -> None:
 
     cols = ("plant", "n", "gamma_ref", "ric_gamma", "lmi_gamma_opt", "lmi_gamma",
             "lmi_certified", "lmi_variant", "lmi_solves", "hinfsyn_claim",
-            "hinfsyn_achieved", "lmi_wp_gamma", "cpu_riccati_s", "cpu_central_s", "cpu_lmi_s",
-            "cpu_lmi_wp_s", "cpu_hinfsyn_s", "lmi/riccati", "lmi_wp/riccati", "central/riccati",
+            "hinfsyn_achieved", "lmi_cond_gamma", "cpu_riccati_s", "cpu_central_s", "cpu_lmi_s",
+            "cpu_lmi_cond_s", "cpu_hinfsyn_s", "lmi/riccati", "lmi_cond/riccati", "central/riccati",
             "hinfsyn/riccati")
     print(",".join(cols))
     ratios = []
@@ -125,9 +126,9 @@ def main() -> None:
         t, out = _alternating({
             "riccati": lambda p=ric_plant, a=nmeas, b=ncon: riccati_synthesis(p, a, b),
             "lmi": lambda p=plant, a=nmeas, b=ncon: lmi_synthesis(p, a, b),
-            "lmi_wp": lambda p=plant, a=nmeas, b=ncon:
-                lmi_synthesis(p, a, b, controller="well_posed")}, args.repeats)
-        ric, lmi, wp = out["riccati"], out["lmi"], out["lmi_wp"]
+            "lmi_cond": lambda p=plant, a=nmeas, b=ncon:
+                lmi_synthesis(p, a, b, controller="conditioned")}, args.repeats)
+        ric, lmi, cond = out["riccati"], out["lmi"], out["lmi_cond"]
         ok = not isinstance(ric, Exception)
         g_central = 1.01 * ric.gamma_certified if ok else 1.0
         extra, hs_out = _alternating({
@@ -147,15 +148,15 @@ def main() -> None:
                lmi.gamma if lmi_ok else "error", lmi.certified if lmi_ok else False,
                f'"{lmi.info["variant"]}"' if lmi_ok else "error",
                len(lmi.info["level_attempts"]) if lmi_ok else "", h_claim, h_ach,
-               "error" if isinstance(wp, Exception) else wp.gamma,
-               t["riccati"], t["central"], t["lmi"], t["lmi_wp"], t["hinfsyn"],
-               t["lmi"] / t["riccati"], t["lmi_wp"] / t["riccati"],
+               "error" if isinstance(cond, Exception) else cond.gamma,
+               t["riccati"], t["central"], t["lmi"], t["lmi_cond"], t["hinfsyn"],
+               t["lmi"] / t["riccati"], t["lmi_cond"] / t["riccati"],
                t["central"] / t["riccati"], t["hinfsyn"] / t["riccati"])
         ratios.append(t["lmi"] / t["riccati"])
         record(f"{name}: LMI design (CPU), against the checked Riccati bisection",
                t["lmi"], t["riccati"])
-        record(f"{name}: LMI design, controller well_posed (CPU), against the checked Riccati "
-               f"bisection", t["lmi_wp"], t["riccati"])
+        record(f"{name}: LMI design, controller conditioned (CPU), against the checked "
+               f"Riccati bisection", t["lmi_cond"], t["riccati"])
         print(",".join(_fmt(x) if isinstance(x, float) else str(x) for x in row), flush=True)
     if ratios:
         gm = math.exp(sum(math.log(r) for r in ratios) / len(ratios))

@@ -365,21 +365,32 @@ def test_wrong_minimiser_is_not_returned(monkeypatch) -> None:
         lmi_synthesis(plant, 1, 1, retries=False)
 
 
-def test_controller_above_its_level_is_not_returned(monkeypatch) -> None:
+@pytest.mark.parametrize("controller", ["well_posed", "conditioned"])
+def test_controller_above_its_level_is_not_returned(monkeypatch, controller: str) -> None:
     # The first fixed-level solve returns a solution of a level 3x higher than asked: its
     # controller misses the level, so the design is repeated on the next numerical path at
     # the same level (larger back-offs only come after every path).
     from servorepro.hinf import lmi as lmi_mod
 
-    real, seen = lmi_mod._fixed_level, [0]
+    seen = [0]
+    if controller == "well_posed":
+        real_wp = lmi_mod._well_posed
 
-    def fixed(p, level, *args):
-        seen[0] += 1
-        return real(p, 3.0 * level if seen[0] == 1 else level, *args)
+        def wrong(coords, nmeas, ncon, level, *args):
+            seen[0] += 1
+            return real_wp(coords, nmeas, ncon, 3.0 * level if seen[0] == 1 else level, *args)
 
-    monkeypatch.setattr(lmi_mod, "_fixed_level", fixed)
+        monkeypatch.setattr(lmi_mod, "_well_posed", wrong)
+    else:
+        real_fl = lmi_mod._fixed_level
+
+        def wrong(p, level, *args):
+            seen[0] += 1
+            return real_fl(p, 3.0 * level if seen[0] == 1 else level, *args)
+
+        monkeypatch.setattr(lmi_mod, "_fixed_level", wrong)
     plant = random_regular_plant(12)
-    res = lmi_synthesis(plant, 1, 1, backoff=1.001)
+    res = lmi_synthesis(plant, 1, 1, backoff=1.001, controller=controller)
     assert len(res.info["levels_tried"]) == 2 and "exceeds the level" in res.status
     assert "exceeds the level" in res.info["failed_variants"][0]
     assert res.info["variant"] == "symmetric time"
@@ -450,35 +461,64 @@ def test_rea3_is_certified_and_its_attempts_recorded() -> None:
     assert res.info["gamma_opt"] == min(a["gamma_verified"] for a in kept)
 
 
-def _perturbed_norms(plant: ct.StateSpace, controller: str) -> tuple[float, list]:
-    """Achieved norm unperturbed, and (norm, controller abscissa) under 1e-15 perturbations."""
-    ref = lmi_synthesis(plant, 1, 1, controller=controller)
-    out = []
-    for seed in (1, 2):
-        with perturbed_lmi_data(1e-15, seed):
-            res = lmi_synthesis(plant, 1, 1, controller=controller)
-        out.append((res.gamma, float(np.linalg.eigvals(res.controller.A).real.max())))
-    return ref.gamma, out
+def _railway_type4():
+    """The railway type-4 generalised plant (``D21 = 0``) at its Table 2 gamma, from the
+    configured vehicle and weights (as the railway targets build it)."""
+    from servorepro import railway as rw
+    from servorepro.pipeline import load_config
+
+    cfg = load_config()["railway"]
+    gp = rw.generalized_plant(rw.VehicleParameters(**cfg["vehicle"]), 4,
+                              float(cfg["design_gamma"]["type4"]),
+                              rw.Weights.from_config(cfg["weights"]))
+    return gp.system, gp.nmeas, gp.ncon
 
 
-def test_well_posed_controller_is_continuous_in_the_data() -> None:
-    # Rounding-size perturbations of the solver's data (1e-15 relative) move the achieved
-    # norm of the well-posed design by < 1e-6 relative and keep the controller's stability;
-    # the default (conditioned) design of this plant moves by 2e-5.
-    plant = random_regular_plant(2)
-    ref = lmi_synthesis(plant, 1, 1, controller="well_posed")
+def _continuity_plant(name: str):
+    if name == "railway type 4":
+        return _railway_type4()
+    if name == "random":
+        return random_regular_plant(2), 1, 1
+    b = load_benchmark(name)
+    return b.plant, b.nmeas, b.ncon
+
+
+@pytest.mark.parametrize("name", ["railway type 4", "EB1", "REA1", "random"])
+def test_default_controller_is_continuous_in_the_data(name: str) -> None:
+    # Rounding-size perturbations of the solver's data (1e-15 relative, three seeds) move
+    # the achieved norm of the default (well-posed) design by <= 1e-6 relative and keep the
+    # controller's stability (the conditioned design of the railway type-4 plant moves by
+    # up to 3e-3 and flips between stable and unstable).
+    plant, nmeas, ncon = _continuity_plant(name)
+    ref = lmi_synthesis(plant, nmeas, ncon)
     assert ref.certified and ref.info["controller"] == "well_posed"
     assert ref.gamma <= ref.gamma_certified * (1 + 1e-4)
-    abscissa = np.linalg.eigvals(ref.controller.A).real.max()
-    gamma0, out = _perturbed_norms(plant, "well_posed")
-    for gamma, alpha in out:
-        assert abs(gamma / gamma0 - 1.0) < 1e-6
-        assert (alpha < 0) == (abscissa < 0)
+    stable = np.linalg.eigvals(ref.controller.A).real.max() < 0
+    for seed in (1, 2, 3):
+        with perturbed_lmi_data(1e-15, seed):
+            res = lmi_synthesis(plant, nmeas, ncon)
+        assert res.certified
+        assert abs(res.gamma / ref.gamma - 1.0) <= 1e-6
+        assert (np.linalg.eigvals(res.controller.A).real.max() < 0) == stable
 
 
-def test_well_posed_rejects_bad_options() -> None:
+@pytest.mark.parametrize("name", ["HE1", "AC4"])
+def test_well_posed_certifies_at_the_default_backoff(name: str) -> None:
+    # Plants whose strongly convex design Clarabel cannot solve accurately in the scaled
+    # coordinates (unknowns of 1e4): the least-norm design in balanced coordinates
+    # certifies at the default back-off, without escalating.
+    b = load_benchmark(name)
+    res = lmi_synthesis(b.plant, b.nmeas, b.ncon)
+    assert res.certified and res.info["controller"] == "well_posed"
+    assert res.gamma_certified == pytest.approx(1.01 * res.info["gamma_opt"], rel=1e-12)
+    assert "least-norm" in res.status
+    assert ab13dd(closed_loop(b.plant, res.controller, b.nmeas, b.ncon)) == pytest.approx(
+        res.gamma, rel=1e-6)
+
+
+def test_controller_stage_rejects_bad_options() -> None:
     plant = random_regular_plant(2)
     with pytest.raises(ValueError, match="controller must be one of"):
         lmi_synthesis(plant, 1, 1, controller="unique")
-    with pytest.raises(ValueError, match="needs backend='cvxpy'"):
-        lmi_synthesis(plant, 1, 1, controller="well_posed", backend="direct")
+    old = lmi_synthesis(plant, 1, 1, controller="conditioned")
+    assert old.certified and old.info["controller"] == "conditioned"

@@ -15,15 +15,19 @@ projection LMI of Gahinet & Apkarian (1994), which has fewer variables and stays
 interior-point solve depends on the state coordinates: it is repeated in the coordinates
 that make the previous solution's ``R`` and ``S`` equal and diagonal (``refinements``;
 JE3 and NN15 stall 6.7e-3 and 5.7e-3 high without it). (2) at the design level
-``backoff * gamma_opt`` (or a given ``gamma``), maximise ``beta`` in
-``[[X, beta I], [beta I, Y]] >= 0``, which keeps ``I - X Y`` away from singular so the
-controller reconstruction is well conditioned (at the optimum it is not: controllers with
-poles up to 1e5 rad/s). If Clarabel fails there, a plain feasibility solve is tried, then
-larger back-offs (``escalations``). That maximiser is not unique, so which controller is
-returned is decided by rounding; ``controller="well_posed"`` instead fixes ``beta`` at
-``sqrt`` of its largest value and minimises the strongly convex
-``tr X + tr Y + rho |(X, Y, Ah, Bh, Ch, Dh)|_F^2`` in the scaled plant's coordinates (a
-unique minimiser, continuous in the data; ``benchmarks/hinf_lmi_sensitivity.py``).
+``backoff * gamma_opt`` (or a given ``gamma``), the controller stage. By default
+(``controller="well_posed"``) it has a unique solution, continuous in the data: ``beta``
+in ``[[X, beta I], [beta I, Y]] >= 0`` (which keeps ``I - X Y`` away from singular, so the
+controller reconstruction is well conditioned) is fixed below the square root of its
+largest value ``b*`` (an optimal value), then the strongly convex
+``tr X + tr Y + rho |(X, Y, Ah, Bh, Ch, Dh)|_F^2`` is minimised in the scaled plant's
+coordinates, with ``rho`` relative to the size of ``X`` and ``Y`` where they are large, or
+else the least ``|(X, Y, Ah, Bh, Ch, Dh)|_F`` in the coordinates that balance the
+least-norm ``(R, S)`` at that level (all unique). ``controller="conditioned"`` maximises
+``beta`` itself; that maximiser is not unique, so which controller it returns is decided
+by rounding (``benchmarks/hinf_lmi_sensitivity.py``); it is also the fallback where no
+well-posed design certifies (flagged in ``info["controller"]``). Larger back-offs
+(``escalations``) come last.
 Strict inequalities use an absolute ``margin``. The controller is rebuilt, mapped back to
 the original plant and its closed-loop norm is recomputed by
 :func:`~servorepro.hinf.hinf_norm`.
@@ -345,7 +349,7 @@ def lmi_synthesis(plant: ct.StateSpace, nmeas: int, ncon: int, *,
                   level_method: str = "projection", escalations: int = 2,
                   refinements: int = 1, retries: bool = True, cert_rtol: float = 1e-4,
                   cert_atol: float | None = None, level_rtol: float = 1e-4,
-                  backend: str = "cvxpy", controller: str = "conditioned") -> HinfResult:
+                  backend: str = "cvxpy", controller: str = "well_posed") -> HinfResult:
     """H∞ synthesis by the scaled change-of-variables LMI (Clarabel); certified.
 
     A result is returned only when it is **certified**: its controller, rebuilt and mapped
@@ -382,9 +386,8 @@ def lmi_synthesis(plant: ct.StateSpace, nmeas: int, ncon: int, *,
     Gahinet & Apkarian 1994, fewer variables and within 1e-3 of the COMPleib optima where
     the change-of-variables minimiser stalls higher), re-solved ``refinements`` times in the
     coordinates that balance the last solution's ``R``, ``S``; the smallest consistent
-    verified level is kept. (2) at ``backoff * gamma_opt`` (or a given ``gamma``) maximise
-    ``beta`` in ``[[X, beta I], [beta I, Y]] >= 0`` (a well-conditioned reconstruction), or
-    if that fails solve for plain feasibility.
+    verified level is kept. (2) at ``backoff * gamma_opt`` (or a given ``gamma``) the
+    controller stage (``controller``).
 
     Parameters
     ----------
@@ -442,25 +445,33 @@ def lmi_synthesis(plant: ct.StateSpace, nmeas: int, ncon: int, *,
         (:mod:`~servorepro.hinf.lmi_cvxpy`), canonicalised by cvxpy for every solve -- the
         numerical path of the pipeline's results. ``"direct"``: conic data built in numpy
         (:mod:`~servorepro.hinf.sdp`) handed to Clarabel: 15-35 % less CPU time on the
-        railway plants, the same optimal levels within 2e-7 and achieved norms within 3e-3
-        there, but a different interior-point solution, so a different near-optimal
-        controller. Which near-optimal controller is returned is not determined by the
-        problem: perturbing the conic data by 1e-16 relative (one rounding unit) moves the
-        railway designs' achieved norms by up to 3e-3 relative and their fastest
+        railway plants and the same optimal levels within 2e-7 (the ``"well_posed"``
+        controller stage is posed in cvxpy for both). With ``controller="conditioned"``
+        the two backends give different near-optimal controllers (achieved norms 3e-3
+        apart), and which one is returned is not determined by the problem: perturbing
+        the conic data by 1e-16 relative (one rounding unit) moves the railway designs'
+        achieved norms by up to 3e-3 relative and their fastest
         controller poles by factors of up to 12, and can make the controller itself stable or
         unstable (``benchmarks/hinf_lmi_sensitivity.py``). Quantities that depend on the
         controller beyond its norm (fast poles, robustness to plant changes) are therefore
         only reproducible bit for bit, for the same data, solver build and CPU.
-    controller : {"conditioned", "well_posed"}, optional
-        How the controller is chosen at the design level. ``"conditioned"`` (default):
-        maximise ``beta`` in ``[[X, beta I], [beta I, Y]] >= 0`` (if that fails, plain
-        feasibility) -- the controller is one of many optimal ``X``, ``Y``, chosen by
-        rounding (see ``backend``). ``"well_posed"`` (``backend="cvxpy"`` only): at
-        ``beta = sqrt(beta*)`` (``beta*`` the largest conditioning at that level, an
-        optimal value), minimise the strongly convex ``tr X + tr Y + rho |(X, Y, Ah, Bh, Ch,
-        Dh)|_F^2``, whose minimiser is unique and continuous in the data; that solve must
-        end ``optimal`` (an inaccurate one fails the path, which is then retried along the
-        others). ``info["beta"]`` is the ``beta`` used.
+    controller : {"well_posed", "conditioned"}, optional
+        How the controller is chosen at the design level. ``"well_posed"`` (default): with
+        ``beta`` fixed below ``sqrt(b*)`` (``b*`` the largest conditioning at that level,
+        an optimal value; ``ln beta`` on a fixed ladder, see :func:`_beta_below`), minimise
+        the strongly convex ``tr X + tr Y + rho |(X, Y, Ah, Bh, Ch, Dh)|_F^2``; where
+        Clarabel cannot solve that accurately (near the optimum the unknowns reach
+        1e4-1e5), the same with ``rho`` divided by the size of the least-norm ``(R, S)``
+        of the projection inequalities at that level, then the least
+        ``|(X, Y, Ah, Bh, Ch, Dh)|_F`` in the coordinates that balance that ``(R, S)``.
+        Every one of these minimisers is unique and continuous in the data, and must end
+        ``optimal``. Where none certifies along any path, the conditioned design at the
+        same level is returned (``info["controller"] == "conditioned"``, said in
+        ``status``) before larger back-offs are tried. This stage is posed in cvxpy for
+        either ``backend``. ``"conditioned"``: maximise ``beta`` in
+        ``[[X, beta I], [beta I, Y]] >= 0`` (if that fails, plain feasibility) -- the
+        controller is one of many optimal ``X``, ``Y``, chosen by rounding (see
+        ``backend``). ``info["beta"]`` is the ``beta`` used.
 
     Returns
     -------
@@ -502,8 +513,6 @@ def lmi_synthesis(plant: ct.StateSpace, nmeas: int, ncon: int, *,
     if controller not in _CONTROLLERS:
         raise ValueError(f"controller must be one of {', '.join(_CONTROLLERS)}; "
                          f"got {controller!r}")
-    if controller == "well_posed" and backend != "cvxpy":
-        raise ValueError(f"controller='well_posed' needs backend='cvxpy', got {backend!r}")
     methods = ("projection", "cov", "cov_min")
     if level_method not in methods:
         raise ValueError(f"level_method must be one of {', '.join(methods)}; "
@@ -566,16 +575,16 @@ def lmi_synthesis(plant: ct.StateSpace, nmeas: int, ncon: int, *,
 
     tried: list[float] = []
 
-    def design(coords, unscale, lev, gamma_opt, mrg, opts, tag) -> dict:
-        """Fixed-level solve at ``lev`` in ``coords``; the controller if it certifies."""
-        p = partition(coords, nmeas, ncon)
+    def design(coords, unscale, lev, gamma_opt, mrg, opts, tag, stage=controller) -> dict:
+        """Fixed-level solve at ``lev`` in ``coords`` by the controller ``stage``; the
+        controller if it certifies."""
         tried.append(lev)
-        if controller == "well_posed":
-            sol, beta = _well_posed(p, lev, mrg, feedthrough, solver, opts, statuses,
-                                    timings, tag)
+        if stage == "well_posed":
+            sol, beta, coords = _well_posed(coords, nmeas, ncon, lev, mrg, feedthrough,
+                                            solver, opts, statuses, timings, tag)
         else:
-            sol, beta = _fixed_level(p, lev, mrg, feedthrough, solver, opts, statuses,
-                                     timings, tag, backend)
+            sol, beta = _fixed_level(partition(coords, nmeas, ncon), lev, mrg, feedthrough,
+                                     solver, opts, statuses, timings, tag, backend)
         if sol is None:
             return {"reason": f"fixed-level solve failed at {lev:.8g}"}
         try:
@@ -588,7 +597,7 @@ def lmi_synthesis(plant: ct.StateSpace, nmeas: int, ncon: int, *,
             statuses[f"check{tag}"] = reason
             return {"reason": reason}
         return {"k": k, "loop": loop, "achieved": achieved, "cond": cond, "beta": beta,
-                "level": lev, "tried": tried}
+                "level": lev, "tried": tried, "stage": stage}
 
     variants = _SCALED_VARIANTS if scaling else _UNSCALED_VARIANTS
     if solver != "CLARABEL":
@@ -608,8 +617,11 @@ def lmi_synthesis(plant: ct.StateSpace, nmeas: int, ncon: int, *,
         cert = {"cert_rtol": cert_rtol, "cert_atol": atol, "level_rtol": level_rtol,
                 "achieved_over_level": achieved / level,
                 "opt_over_achieved": gamma_opt / achieved if achieved > 0 else math.nan}
-        status = (f"{_join(statuses)}; certified ({var.label}): achieved {achieved:.8g}, "
-                  f"level {level:.8g}")
+        stage = out.get("stage", controller)
+        fallback = (f", controller stage {stage} (no {controller} design certified)"
+                    if stage != controller else "")
+        status = (f"{_join(statuses)}; certified ({var.label}{fallback}): achieved "
+                  f"{achieved:.8g}, level {level:.8g}")
         info = {"gamma_opt": gamma_opt, "gamma_opt_source": source,
                 "level_method": level_method, "level_attempts": level_attempts,
                 "variant": var.label, "failed_variants": failed,
@@ -617,7 +629,7 @@ def lmi_synthesis(plant: ct.StateSpace, nmeas: int, ncon: int, *,
                 "levels_tried": out["tried"], "beta": out["beta"],
                 "cond_I_minus_XY": out["cond"], "level_exceeded": False,
                 "certificate": cert, "scaling": sinfo, "solver": solver, "margin": mrg,
-                "feedthrough": feedthrough, "controller": controller}
+                "feedthrough": feedthrough, "controller": stage}
         if source == "riccati":
             info["gamma_lower"] = gamma_lower
         return HinfResult(controller=out["k"], gamma=achieved, gamma_certified=level,
@@ -639,7 +651,7 @@ def lmi_synthesis(plant: ct.StateSpace, nmeas: int, ncon: int, *,
             sinfo = {**sinfo, **cinfo}
         mrg = margin * var.margin_factor
         opts = {**options, **{k: v for k, v in var.options if k not in options}}
-        coords = scaled
+        coords = coords_v = scaled
         if search or method == "cov_min":
             lvl, coords_v, recs, sol = _level_search(
                 scaled, nmeas, ncon, method, mrg, feedthrough, solver, opts, refinements,
@@ -668,7 +680,7 @@ def lmi_synthesis(plant: ct.StateSpace, nmeas: int, ncon: int, *,
                                   var, sinfo, lvl, mrg)
                 failed.append(f"{var.label}: {reason}")
                 continue
-        prepared.append((var, coords, unscale, sinfo, mrg, opts, tag))
+        prepared.append((var, coords, coords_v, unscale, sinfo, mrg, opts, tag))
         if need_level and not math.isfinite(known):
             failed.append(f"{var.label}: no consistent level")
             continue
@@ -680,26 +692,46 @@ def lmi_synthesis(plant: ct.StateSpace, nmeas: int, ncon: int, *,
         # A stalled level needs a new search; otherwise the next path only redesigns.
         search = need_level and "stalled" in out["reason"]
 
-    def escalate(label: str) -> HinfResult | None:
+    # Where no well-posed design certifies, the conditioned design (in the refined
+    # coordinates it is solved in) at the same level, before any larger back-off.
+    stages = (controller, "conditioned") if controller == "well_posed" else (controller,)
+
+    def attempt(lev: float, label: str, stages: tuple) -> HinfResult | str | None:
+        """Design at ``lev`` by each of ``stages`` in every prepared path, in turn: the
+        result, ``"stalled"`` (a controller exposed the level search) or None."""
+        for stage in stages:
+            for var, coords, refined, unscale, sinfo, mrg, opts, tag in prepared:
+                at = refined if stage == "conditioned" else coords
+                name = "" if stage == controller else f"[{stage}]"
+                out = design(at, unscale, lev, known, mrg, opts, f"{label}{name}{tag}", stage)
+                if "reason" not in out:
+                    return result(out, var, sinfo, known, mrg)
+                failed.append(f"{var.label}{label}{name}: {out['reason']}")
+                if "stalled" in out["reason"]:
+                    return "stalled"
+        return None
+
+    def escalate(label: str) -> HinfResult | str | None:
         """Larger back-offs ``1 + 10**j (backoff - 1)`` in every prepared path."""
         for i in range(1, escalations + 1):
             # Relative back-offs, and at least 10**i times the certificate's absolute
             # tolerance above the optimum: near a zero optimum (COMPleib AC1) a relative
             # back-off leaves the level within the LMI's own resolution.
             lev = max(known * (1.0 + (backoff - 1.0) * 10.0**i), known + atol * 10.0**i)
-            for var, coords, unscale, sinfo, mrg, opts, tag in prepared:
-                ratio = f"{lev / known:.4g}x" if known > 0 else f"{lev:.3g}"
-                out = design(coords, unscale, lev, known, mrg, opts, f"{label}[{ratio}]{tag}")
-                if "reason" not in out:
-                    return result(out, var, sinfo, known, mrg)
-                failed.append(f"{var.label}{label} at {ratio}: {out['reason']}")
-                if "stalled" in out["reason"]:
-                    return None
+            ratio = f"{lev / known:.4g}x" if known > 0 else f"{lev:.3g}"
+            res = attempt(lev, f"{label} at {ratio}", stages)
+            if res is not None:
+                return res
         return None
 
-    if need_level and method != "cov_min" and math.isfinite(known):
+    res = None
+    if stages[1:] and method != "cov_min" and (math.isfinite(known) or not need_level):
+        res = attempt(backoff * known if need_level else float(gamma), "", stages[1:])
+        if isinstance(res, HinfResult):
+            return res
+    if need_level and method != "cov_min" and math.isfinite(known) and res != "stalled":
         res = escalate("")
-        if res is not None:
+        if isinstance(res, HinfResult):
             return res
     if need_level and method != "cov_min" and retries and is_regular(p0):
         # The checked Riccati bisection as an independent level (regular plants only).
@@ -712,14 +744,10 @@ def lmi_synthesis(plant: ct.StateSpace, nmeas: int, ncon: int, *,
             if not ric.gamma_certified >= known:
                 known, source = ric.gamma_certified, "riccati"
                 gamma_lower = ric.info.get("gamma_lower", math.nan)
-                for var, coords, unscale, sinfo, mrg, opts, tag in prepared:
-                    out = design(coords, unscale, backoff * known, known, mrg, opts,
-                                 f"[riccati level]{tag}")
-                    if "reason" not in out:
-                        return result(out, var, sinfo, known, mrg)
-                    failed.append(f"{var.label} at the Riccati level: {out['reason']}")
-                res = escalate("[riccati level]")
-                if res is not None:
+                res = attempt(backoff * known, " at the Riccati level", stages)
+                if res is None:
+                    res = escalate(" at the Riccati level")
+                if isinstance(res, HinfResult):
                     return res
     lvl = f"{gamma:.8g}" if gamma is not None else (
         f"{known:.8g} (optimal level, {source})" if math.isfinite(known) else "minimised")
@@ -753,28 +781,97 @@ def _fixed_level(p: Partition, level: float, margin: float, feedthrough: bool, s
     return None, math.nan
 
 
-def _well_posed(p: Partition, level: float, margin: float, feedthrough: bool, solver: str,
-                options: dict, statuses: dict, timings: dict, tag: str
-                ) -> tuple[tuple | None, float]:
+def _beta_below(b_max: float) -> float:
+    """The conditioning of the well-posed design for a largest feasible one ``b_max``:
+    ``sqrt(b_max)``, with ``ln beta`` rounded down to a power of ``2**(1/8)``.
+
+    ``beta`` only has to lie strictly inside the feasible range; on a fixed ladder it does
+    not follow the last digits of ``b_max`` (an optimal value the solver may reach only to
+    1e-4 near the optimal level), except where ``sqrt(b_max)`` lies within that rounding of
+    a ladder point.
+    """
+    half = 0.5 * math.log(b_max)
+    if not half > 1e-12:
+        return 1.0
+    return math.exp(2.0 ** (math.floor(8.0 * math.log2(half)) / 8.0))
+
+
+def _well_posed(coords: ct.StateSpace, nmeas: int, ncon: int, level: float, margin: float,
+                feedthrough: bool, solver: str, options: dict, statuses: dict, timings: dict,
+                tag: str) -> tuple[tuple | None, float, ct.StateSpace]:
     """Fixed-level design with a unique solution, continuous in the data.
 
-    First the largest conditioning ``b*`` at ``level`` (an optimal *value*, continuous in
-    the data even where its maximiser is not unique), then, with ``beta = sqrt(b*)``
-    strictly inside the feasible range, the strongly convex problem of
-    :func:`~servorepro.hinf.lmi_cvxpy.well_posed_problem`, which must end ``optimal``:
-    an inaccurate solve fails this path (the caller retries others).
+    First ``b*``, the largest conditioning at ``level`` (an optimal *value*, continuous in
+    the data even where its maximiser is not unique), and ``beta`` below ``sqrt(b*)``
+    (:func:`_beta_below`), strictly inside the feasible range. Then, each solve required
+    to end ``optimal`` (an inaccurate one is not the unique minimiser):
+
+    1. the strongly convex problem of :func:`~servorepro.hinf.lmi_cvxpy.well_posed_problem`
+       in ``coords``;
+    2. near the optimal level ``X``, ``Y`` and the controller unknowns can reach 1e4-1e5,
+       where a weight ``rho`` of order one makes that objective too badly scaled for the
+       solver (Clarabel stops without progress). The least-norm ``(R, S)`` of the
+       projection inequalities at ``level`` and ``beta`` (unique, :func:`_least_norm_rs`)
+       measure that size; the same problem with ``rho`` divided by it;
+    3. the design of least Frobenius norm
+       (:func:`~servorepro.hinf.lmi_cvxpy.min_norm_problem`, unique) in the coordinates
+       that balance that ``(R, S)``.
+
+    Returns the solution values (``None`` if every step failed: the caller retries other
+    paths), ``beta`` and the coordinates of the solution.
     """
+    p = partition(coords, nmeas, ncon)
     cond, _ = lmi_cvxpy.fixed_level_problems(p, level, margin, _BETA_MAX, feedthrough)
     key = f"condition{tag}"
     statuses[key], sol, timings[key] = _solve(cond, solver, options)
-    # An inaccurate b* only places beta (the well-posed solve below must be feasible and
-    # end "optimal" with it); the controller comes from the well-posed solve alone.
+    # An inaccurate b* only places beta (the later solves must be feasible with it).
     if statuses[key] not in _OK or sol is None:
-        return None, math.nan
-    beta = math.sqrt(min(max(cond.value(sol, "b"), 1.0), _BETA_MAX))
+        return None, math.nan, coords
+    beta = _beta_below(min(max(cond.value(sol, "b"), 1.0), _BETA_MAX))
     prob = lmi_cvxpy.well_posed_problem(p, level, margin, beta, _REGULARISATION, feedthrough)
     key = f"well-posed{tag}"
     statuses[key], sol, timings[key] = _solve(prob, solver, options)
+    if statuses[key] == "optimal" and sol is not None:
+        return _values(prob, sol, p), beta, coords
+    least = _least_norm_rs(coords, nmeas, ncon, level, margin, beta, solver, options,
+                           statuses, timings, tag)
+    if least is None:
+        return None, math.nan, coords
+    balanced, size = least
+    if size > 1.0:
+        # The same objective with the regularisation relative to the size of X and Y.
+        prob = lmi_cvxpy.well_posed_problem(p, level, margin, beta, _REGULARISATION / size,
+                                            feedthrough)
+        key = f"well-posed[rho / {size:.3g}]{tag}"
+        statuses[key], sol, timings[key] = _solve(prob, solver, options)
+        if statuses[key] == "optimal" and sol is not None:
+            return _values(prob, sol, p), beta, coords
+    p = partition(balanced, nmeas, ncon)
+    prob = lmi_cvxpy.min_norm_problem(p, level, margin, beta, feedthrough)
+    key = f"least-norm{tag}"
+    statuses[key], sol, timings[key] = _solve(prob, solver, options)
     if statuses[key] != "optimal" or sol is None:
-        return None, math.nan
-    return _values(prob, sol, p), beta
+        return None, math.nan, coords
+    return _values(prob, sol, p), beta, balanced
+
+
+def _least_norm_rs(coords: ct.StateSpace, nmeas: int, ncon: int, level: float,
+                   margin: float, beta: float, solver: str, options: dict, statuses: dict,
+                   timings: dict, tag: str) -> tuple[ct.StateSpace, float] | None:
+    """The least-norm ``(R, S)`` of the projection inequalities at ``level`` and ``beta``
+    (unique): the coordinates in which both are equal and diagonal, and their size
+    ``|(R, S)|_F / sqrt(2 n)`` (``None`` if the solve fails)."""
+    p = partition(coords, nmeas, ncon)
+    proj = lmi_cvxpy.projection_min_norm_problem(p, level, margin, beta)
+    key = f"least-norm R, S{tag}"
+    statuses[key], sol, timings[key] = _solve(proj, solver, options)
+    if statuses[key] not in _OK or sol is None:
+        return None
+    r, s = proj.value(sol, "R"), proj.value(sol, "S")
+    try:
+        balanced, _, _ = balance_solution(coords, r, s)
+    except ValueError as exc:  # R or S not positive definite
+        statuses[key] += f" (no balancing: {exc})"
+        return None
+    size = math.hypot(np.linalg.norm(r), np.linalg.norm(s)) / math.sqrt(2 * r.shape[0])
+    return balanced, size

@@ -1,13 +1,13 @@
 """The LMIs of :mod:`servorepro.hinf.lmi` in cvxpy (``backend="cvxpy"``, the default).
 
-The same three problems as the direct conic data of :mod:`servorepro.hinf.sdp` -- the
-projection LMI for the optimal level, the change-of-variables minimiser and the
-fixed-level design (conditioning objective, then plain feasibility) -- written as cvxpy
-expressions. cvxpy canonicalises every problem (about 0.03 s CPU each on the railway
-plants, a third to a tenth of Clarabel's solve), but this is the numerical path of the
-pipeline's results: the interior-point solution, and with it the controller of a
-near-optimal design, depends on the exact floating-point data handed to the solver (see the
-``backend`` notes of :func:`~servorepro.hinf.lmi_synthesis`).
+The problems of the level search and the conditioned controller stage are the same as the
+direct conic data of :mod:`servorepro.hinf.sdp` -- the projection LMI for the optimal
+level, the change-of-variables minimiser and the fixed-level design (conditioning
+objective, then plain feasibility) -- written as cvxpy expressions. cvxpy canonicalises
+every problem (about 0.03 s CPU each on the railway plants, a third to a tenth of
+Clarabel's solve). The well-posed controller stage (strongly convex and least-norm
+problems with unique solutions: :func:`well_posed_problem`, :func:`min_norm_problem`,
+:func:`projection_min_norm_problem`) is posed here only, for either backend.
 
 Each builder returns a :class:`CvxpyProgram`, which :func:`servorepro.hinf.lmi` uses like
 an :class:`~servorepro.hinf.sdp.SDP`: ``solve``, ``value``, ``has``, ``minimises``.
@@ -24,8 +24,8 @@ from scipy import linalg
 
 from servorepro.hinf.plant import Partition
 
-__all__ = ["CvxpyProgram", "cov_min_problem", "fixed_level_problems", "projection_problem",
-           "well_posed_problem"]
+__all__ = ["CvxpyProgram", "cov_min_problem", "fixed_level_problems", "min_norm_problem",
+           "projection_min_norm_problem", "projection_problem", "well_posed_problem"]
 
 
 class CvxpyProgram:
@@ -155,27 +155,11 @@ def _lmi(p: Partition, x, y, ah, bh, ch, dh, gamma) -> cp.Expression:
     return (m + m.T) / 2
 
 
-def projection_problem(p: Partition, margin: float) -> CvxpyProgram:
-    """Gahinet–Apkarian (1994) projection LMI in ``(R, S, g)``, minimising ``g``.
-
-    Parameters
-    ----------
-    p : Partition
-        Plant blocks (``D22 = 0``), ``n`` states.
-    margin : float
-        Strictness of the inequalities (absolute).
-
-    Returns
-    -------
-    CvxpyProgram
-        Unknowns ``R``, ``S`` (``n x n``), ``g`` (the level).
-    """
-    n, nw, nz = p.A.shape[0], p.B1.shape[1], p.C1.shape[0]
+def _projection_lmis(p: Partition, r, s, g, margin: float) -> list:
+    """The two projection inequalities in ``R``, ``S`` at level ``g`` (unknown or fixed)."""
+    nw, nz = p.B1.shape[1], p.C1.shape[0]
     nr = linalg.null_space(np.hstack([p.B2.T, p.D12.T]))
     ns = linalg.null_space(np.hstack([p.C2, p.D21]))
-    r = cp.Variable((n, n), symmetric=True)
-    s = cp.Variable((n, n), symmetric=True)
-    g = cp.Variable(nonneg=True)
     cons = []
     if nr.shape[1]:
         big = cp.bmat([[p.A @ r + r @ p.A.T, r @ p.C1.T, p.B1],
@@ -191,9 +175,74 @@ def projection_problem(p: Partition, margin: float) -> CvxpyProgram:
         t = linalg.block_diag(ns, np.eye(nz))
         m = t.T @ big @ t
         cons.append((m + m.T) / 2 << -margin * np.eye(m.shape[0]))
-    cpl = cp.bmat([[r, np.eye(n)], [np.eye(n), s]])
-    cons.append((cpl + cpl.T) / 2 >> 0)
+    return cons
+
+
+def _coupling(x, y, beta: float, n: int) -> cp.Constraint:
+    """``[[X, beta I], [beta I, Y]] >= 0`` (the eigenvalues of ``X Y`` at least beta^2)."""
+    cpl = cp.bmat([[x, beta * np.eye(n)], [beta * np.eye(n), y]])
+    return (cpl + cpl.T) / 2 >> 0
+
+
+def _frobenius(unknowns: list) -> cp.Expression:
+    """The Frobenius norm of all ``unknowns`` stacked (a second-order cone)."""
+    return cp.norm(cp.hstack([cp.vec(u, order="F") for u in unknowns]))
+
+
+def projection_problem(p: Partition, margin: float) -> CvxpyProgram:
+    """Gahinet–Apkarian (1994) projection LMI in ``(R, S, g)``, minimising ``g``.
+
+    Parameters
+    ----------
+    p : Partition
+        Plant blocks (``D22 = 0``), ``n`` states.
+    margin : float
+        Strictness of the inequalities (absolute).
+
+    Returns
+    -------
+    CvxpyProgram
+        Unknowns ``R``, ``S`` (``n x n``), ``g`` (the level).
+    """
+    n = p.A.shape[0]
+    r = cp.Variable((n, n), symmetric=True)
+    s = cp.Variable((n, n), symmetric=True)
+    g = cp.Variable(nonneg=True)
+    cons = _projection_lmis(p, r, s, g, margin) + [_coupling(r, s, 1.0, n)]
     return CvxpyProgram(cp.Problem(cp.Minimize(g), cons), {"R": r, "S": s, "g": g}, "g")
+
+
+def projection_min_norm_problem(p: Partition, level: float, margin: float, beta: float
+                                ) -> CvxpyProgram:
+    """The ``(R, S)`` of least Frobenius norm at a fixed level (a unique solution).
+
+    Minimise ``|(R, S)|_F`` subject to the projection inequalities at ``level`` held by
+    ``margin`` and ``[[R, beta I], [beta I, S]] >= 0``: the Euclidean projection of the
+    origin onto a closed convex set, so unique and continuous in the plant data. By the
+    elimination lemma these ``(R, S)`` are the ``(X, Y)`` of change-of-variables solutions
+    at the same level.
+
+    Parameters
+    ----------
+    p : Partition
+        Plant blocks (``D22 = 0``), ``n`` states.
+    level : float
+        The design level (closed-loop H∞ bound).
+    margin : float
+        Strictness of the projection inequalities (absolute).
+    beta : float
+        Conditioning of the coupling constraint (``beta >= 1``).
+
+    Returns
+    -------
+    CvxpyProgram
+        Unknowns ``R``, ``S`` (``n x n``).
+    """
+    n = p.A.shape[0]
+    r = cp.Variable((n, n), symmetric=True)
+    s = cp.Variable((n, n), symmetric=True)
+    cons = _projection_lmis(p, r, s, level, margin) + [_coupling(r, s, beta, n)]
+    return CvxpyProgram(cp.Problem(cp.Minimize(_frobenius([r, s])), cons), {"R": r, "S": s})
 
 
 def _variables(p: Partition, feedthrough: bool) -> dict:
@@ -314,3 +363,39 @@ def well_posed_problem(p: Partition, level: float, margin: float, beta: float,
     cons = [_lmi(p, *v.values(), level) << -margin * np.eye(_size(p)),
             (cpl + cpl.T) / 2 >> 0]
     return CvxpyProgram(cp.Problem(cp.Minimize(objective), cons), v)
+
+
+def min_norm_problem(p: Partition, level: float, margin: float, beta: float,
+                     feedthrough: bool) -> CvxpyProgram:
+    """The fixed-level design of least Frobenius norm (a unique solution).
+
+    Minimise ``|(X, Y, Ah, Bh, Ch, Dh)|_F`` subject to the bounded-real LMI at ``level``
+    held by ``margin`` and ``[[X, beta I], [beta I, Y]] >= 0``: the Euclidean projection of
+    the origin onto a closed convex set, unique and continuous in the plant data. The
+    objective is a second-order cone (homogeneous of degree one, so no weight to scale
+    against the size of the unknowns).
+
+    Parameters
+    ----------
+    p : Partition
+        Plant blocks (``D22 = 0``), ``n`` states.
+    level : float
+        The design level (closed-loop H∞ bound).
+    margin : float
+        Strictness of the bounded-real LMI (absolute, in the LMI's units).
+    beta : float
+        Conditioning of the coupling constraint (``beta >= 1``).
+    feedthrough : bool
+        Whether ``Dh`` is an unknown (else zero).
+
+    Returns
+    -------
+    CvxpyProgram
+        Unknowns ``X``, ``Y``, ``Ah``, ``Bh``, ``Ch``, ``Dh``.
+    """
+    n = p.A.shape[0]
+    v = _variables(p, feedthrough)
+    unknowns = [u for u in v.values() if isinstance(u, cp.Variable)]
+    cons = [_lmi(p, *v.values(), level) << -margin * np.eye(_size(p)),
+            _coupling(v["X"], v["Y"], beta, n)]
+    return CvxpyProgram(cp.Problem(cp.Minimize(_frobenius(unknowns)), cons), v)
