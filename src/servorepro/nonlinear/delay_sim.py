@@ -184,16 +184,16 @@ def _simulate_one(z: float, L: float, f: float, e0: float, n: int, h: float, tau
             if abs(u1) <= f:
                 v1 = 0.0
             else:   # break-away with the sign of the drive
-                s = 1.0 if u0 > 0 else -1.0 if u0 < 0 else 0.0 if u0 == 0 else u0
+                s = _sign(u0)
                 v1 = (v * damp_old + half_h * (u0 + u1) - hf * s) / damp_new
                 stuck = False
         else:
-            s = 1.0 if v > 0 else -1.0 if v < 0 else 0.0 if v == 0 else v
-            if v == 0:
-                s = 1.0 if u0 > 0 else -1.0 if u0 < 0 else 0.0 if u0 == 0 else u0
+            # friction sign: the velocity's, the drive's at rest (np.sign: nan stays nan)
+            s = 1.0 if v > 0 else -1.0 if v < 0 else _sign(u0) if v == 0 else v
             v1 = (v * damp_old + half_h * (u0 + u1) - hf * s) / damp_new
-            if v != 0 and (1.0 if v1 > 0 else -1.0 if v1 < 0 else 0.0 if v1 == 0 else v1) != s:
-                # v = 0 inside the step: it holds, or friction acts with the new sign after
+            if v != 0 and not v1 * s > 0:
+                # v reverses (reaches 0) inside the step: it holds, or friction acts with
+                # the new sign after
                 if abs(u1) <= f:
                     v1 = 0.0
                     stuck = True
