@@ -11,11 +11,16 @@ weights) this measures, in the same run and alternating the methods,
 - ``central``: one checked central controller at 1.01 x the optimum (what a sweep costs);
 - ``lmi``: :func:`servorepro.hinf.lmi_synthesis` (scaled, projection level + well-posed
   controller stage, default back-off 1.01; certified, with its retries: ``lmi_variant`` is
-  the numerical path that certified, ``lmi_solves`` the number of level minimisations);
+  the numerical path that certified, ``lmi_stage`` the controller stage that gave it);
 - ``lmi_cond``: the same with ``controller="conditioned"`` (the controller stage that
   maximises the conditioning, whose controller is decided by rounding), with its achieved
   norm;
 - ``hinfsyn``: ``control.hinfsyn`` (slycot sb10ad job 3), with its achieved norm recomputed.
+
+For the default LMI design, ``lmi_solves`` counts Clarabel's solves and ``cpu_lmi_solver_s``
+is the CPU time spent inside them (Clarabel's setup and interior-point iterations, without
+cvxpy's canonicalisation or our checks): the part of the LMI time that no change outside
+the solver removes, and ``lmi_solver/riccati`` its ratio to the Riccati bisection.
 
 Each time is CPU time (``time.process_time``), the minimum over ``--repeats`` runs (the
 machine is shared: the minimum is the least disturbed measurement). Ratios are against the
@@ -39,12 +44,20 @@ import argparse  # noqa: E402
 import math  # noqa: E402
 import time  # noqa: E402
 import warnings  # noqa: E402
+from contextlib import contextmanager  # noqa: E402
 from dataclasses import replace  # noqa: E402
 
 import control as ct  # noqa: E402
+from cvxpy.reductions.solvers.conic_solvers import clarabel_conif  # noqa: E402
 from record import record  # noqa: E402  (benchmarks/record.py, this folder)
 
-from servorepro.hinf import closed_loop, hinf_norm, lmi_synthesis, riccati_synthesis  # noqa: E402
+from servorepro.hinf import (  # noqa: E402
+    closed_loop,
+    hinf_norm,
+    lmi_synthesis,
+    riccati_synthesis,
+    sdp,
+)
 from servorepro.hinf import compleib as cl  # noqa: E402
 
 DEFAULT_PLANTS = ["AC4", "HE5", "NN13", "NN14", "EB1", "EB2", "EB3", "AC8",
@@ -59,6 +72,44 @@ def _timed(fn):
     except Exception as exc:  # report the failure in the table, keep benchmarking
         out = exc
     return time.process_time() - t0, out
+
+
+@contextmanager
+def _solver_cpu():
+    """Within the block, count Clarabel's solves and their CPU seconds (through cvxpy and
+    through the direct conic data): yields a dict ``{"solves": int, "cpu": float}``."""
+    acc = {"solves": 0, "cpu": 0.0}
+    via_cvxpy, direct = clarabel_conif.CLARABEL.solve_via_data, sdp._clarabel
+
+    def timed(fn):
+        def run(*args, **kwargs):
+            t0 = time.process_time()
+            try:
+                return fn(*args, **kwargs)
+            finally:
+                acc["solves"] += 1
+                acc["cpu"] += time.process_time() - t0
+        return run
+
+    clarabel_conif.CLARABEL.solve_via_data = timed(via_cvxpy)
+    sdp._clarabel = timed(direct)
+    try:
+        yield acc
+    finally:
+        clarabel_conif.CLARABEL.solve_via_data, sdp._clarabel = via_cvxpy, direct
+
+
+def _lmi_solver_time(plant, nmeas: int, ncon: int, repeats: int) -> tuple[float, int]:
+    """Least CPU time inside Clarabel over ``repeats`` default LMI designs, and its solves."""
+    best, solves = math.inf, 0
+    for _ in range(repeats):
+        with _solver_cpu() as acc:
+            try:
+                lmi_synthesis(plant, nmeas, ncon)
+            except Exception:  # noqa: BLE001  (the failure is reported by the main timing)
+                pass
+        best, solves = min(best, acc["cpu"]), acc["solves"]
+    return best, solves
 
 
 def _alternating(fns: dict, repeats: int) -> tuple[dict, dict]:
@@ -115,10 +166,10 @@ def main() -> None:
     warnings.simplefilter("ignore")
 
     cols = ("plant", "n", "gamma_ref", "ric_gamma", "lmi_gamma_opt", "lmi_gamma",
-            "lmi_certified", "lmi_variant", "lmi_solves", "hinfsyn_claim",
+            "lmi_certified", "lmi_variant", "lmi_stage", "lmi_solves", "hinfsyn_claim",
             "hinfsyn_achieved", "lmi_cond_gamma", "cpu_riccati_s", "cpu_central_s", "cpu_lmi_s",
-            "cpu_lmi_cond_s", "cpu_hinfsyn_s", "lmi/riccati", "lmi_cond/riccati", "central/riccati",
-            "hinfsyn/riccati")
+            "cpu_lmi_solver_s", "cpu_lmi_cond_s", "cpu_hinfsyn_s", "lmi/riccati",
+            "lmi_solver/riccati", "lmi_cond/riccati", "central/riccati", "hinfsyn/riccati")
     print(",".join(cols))
     ratios = []
     for name, plant, nmeas, ncon, ref, ric_plant in _plants(args.plants.split(","),
@@ -136,6 +187,7 @@ def main() -> None:
                 riccati_synthesis(p, a, b, gamma=g),
             "hinfsyn": lambda p=plant, a=nmeas, b=ncon: ct.hinfsyn(p, a, b)}, args.repeats)
         t.update(extra)
+        t["lmi_solver"], n_solves = _lmi_solver_time(plant, nmeas, ncon, args.repeats)
         hs = hs_out["hinfsyn"]
         if isinstance(hs, Exception):
             h_claim = h_ach = "error"
@@ -147,14 +199,17 @@ def main() -> None:
                ric.gamma if ok else "error", lmi.info["gamma_opt"] if lmi_ok else "error",
                lmi.gamma if lmi_ok else "error", lmi.certified if lmi_ok else False,
                f'"{lmi.info["variant"]}"' if lmi_ok else "error",
-               len(lmi.info["level_attempts"]) if lmi_ok else "", h_claim, h_ach,
+               lmi.info["controller"] if lmi_ok else "", n_solves, h_claim, h_ach,
                "error" if isinstance(cond, Exception) else cond.gamma,
-               t["riccati"], t["central"], t["lmi"], t["lmi_cond"], t["hinfsyn"],
-               t["lmi"] / t["riccati"], t["lmi_cond"] / t["riccati"],
+               t["riccati"], t["central"], t["lmi"], t["lmi_solver"], t["lmi_cond"],
+               t["hinfsyn"], t["lmi"] / t["riccati"], t["lmi_solver"] / t["riccati"],
+               t["lmi_cond"] / t["riccati"],
                t["central"] / t["riccati"], t["hinfsyn"] / t["riccati"])
         ratios.append(t["lmi"] / t["riccati"])
         record(f"{name}: LMI design (CPU), against the checked Riccati bisection",
                t["lmi"], t["riccati"])
+        record(f"{name}: Clarabel's solves within the LMI design (CPU), against the checked "
+               f"Riccati bisection", t["lmi_solver"], t["riccati"])
         record(f"{name}: LMI design, controller conditioned (CPU), against the checked "
                f"Riccati bisection", t["lmi_cond"], t["riccati"])
         print(",".join(_fmt(x) if isinstance(x, float) else str(x) for x in row), flush=True)
