@@ -19,7 +19,12 @@ FAST = ["hirai_fig4_4", "hirai_fig4_6", "hirai_fig4_8", "hirai_fig4_20", "hirai_
         "hirai_fig5_4", "hirai_fig5_7", "hirai_fig5_8", "hirai_fig5_9"]
 
 
-@pytest.mark.parametrize("name", FAST)
+# the two long simulation families are cross-checks of the production tier (marker heavy)
+HEAVY = {"hirai_fig4_20", "hirai_fig4_21"}
+
+
+@pytest.mark.parametrize("name", [pytest.param(t, marks=pytest.mark.heavy) if t in HEAVY else t
+                                  for t in FAST])
 def test_builder_checks(name: str, target_ok) -> None:
     target_ok(name)
 

@@ -169,6 +169,7 @@ def _simulated_cycle(plant, M=1.0, h=0.0, delay=0.0, t_end=80.0, x0=None):
     return 2 * np.pi / period, float(np.max(np.abs(e)))
 
 
+@pytest.mark.heavy
 def test_relay_limit_cycle_matches_relay_servo_closed_form():
     cyc = relay_limit_cycle(control.tf([50.0], [0.1, 1.0, 0.0]), M=1.0, h=10.0)
     exact = RelayServo(50.0, 0.1, 10.0, 0.0).self_oscillation()
@@ -197,6 +198,7 @@ def test_relay_limit_cycle_is_not_the_describing_function_answer():
     assert cyc.frequency == pytest.approx(np.sqrt(3), rel=0.05)
 
 
+@pytest.mark.heavy
 def test_relay_limit_cycle_accepts_plant_forms():
     tf = control.tf([50.0], [0.1, 1.0, 0.0])
     forms = [tf, control.ss(tf), signal.lti([50.0], [0.1, 1.0, 0.0]),
