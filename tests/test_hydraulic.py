@@ -264,6 +264,18 @@ def test_overshoot_decreases_with_rf_and_vanishes_beyond_the_linear_bound():
     assert np.all(dy[rf[:, None] > bound[None, :] + 0.05] == 0.0)
 
 
+def test_delta_y_stop_decides_the_threshold_as_the_whole_run():
+    tau, C_L, R_f = 0.6, 0.25, np.array([0.0, 0.2, 0.3, 0.4, 0.6, 1.0])
+    whole = solve_fast(tau, C_L, R_f, **FAST)
+    cut = solve_fast(tau, C_L, R_f, delta_y_stop=0.03, **FAST)
+    over = whole["delta_Y"] > 0.03
+    assert over.any() and not over.all()
+    np.testing.assert_array_equal(cut["delta_Y"] > 0.03, over)
+    np.testing.assert_array_equal(cut["delta_Y"][~over], whole["delta_Y"][~over])
+    assert np.all(cut["n_steps"][over] < whole["n_steps"][over])
+    assert not np.any(cut["settled"][over])
+
+
 def test_critical_rf_brackets_the_threshold():
     r = critical_rf([0.6], [0.25], 0.03, [0.2], [0.3], iterations=6, **FAST)[0]
     lo, hi = solve_fast(0.6, 0.25, [r - 2e-3, r + 2e-3], **FAST)["delta_Y"]

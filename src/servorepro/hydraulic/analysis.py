@@ -229,7 +229,8 @@ class Bisection:
 
     ``lanes(mid)`` gives the ``(tau, C_L, R_f)`` arrays to solve for the trial points
     ``mid`` (shape ``(cells, m)``); ``goes_up(delta_y)`` says, from the ``delta_Y`` there,
-    whether the root lies above the trial point.
+    whether the root lies above the trial point, which depends only on whether ``delta_Y``
+    exceeds ``threshold`` (so a run stops once it does).
     """
 
     lo: np.ndarray
@@ -237,6 +238,7 @@ class Bisection:
     iterations: int
     lanes: Callable[[np.ndarray], tuple[np.ndarray, np.ndarray, np.ndarray]]
     goes_up: Callable[[np.ndarray], np.ndarray]
+    threshold: float
 
 
 def rf_bisection(tau, C_L, threshold: float, lo, hi, iterations: int) -> Bisection:
@@ -264,7 +266,7 @@ def rf_bisection(tau, C_L, threshold: float, lo, hi, iterations: int) -> Bisecti
     return Bisection(lo, hi, iterations,
                      lambda mid: (np.broadcast_to(tau[:, None], mid.shape),
                                   np.broadcast_to(C_L[:, None], mid.shape), mid),
-                     lambda dy: dy > threshold)
+                     lambda dy: dy > threshold, threshold)
 
 
 def tau_bisection(C_L, R_f: float, threshold: float, lo, hi, iterations: int) -> Bisection:
@@ -292,7 +294,7 @@ def tau_bisection(C_L, R_f: float, threshold: float, lo, hi, iterations: int) ->
     return Bisection(lo, hi, iterations,
                      lambda mid: (mid, np.broadcast_to(C_L[:, None], mid.shape),
                                   np.full(mid.shape, float(R_f))),
-                     lambda dy: dy <= threshold)
+                     lambda dy: dy <= threshold, threshold)
 
 
 def bisect_delta_y(problems: list[Bisection], levels: int = 5,
@@ -329,9 +331,11 @@ def bisect_delta_y(problems: list[Bisection], levels: int = 5,
     while any(n > 0 for n in left):
         trees = [_bisection_tree(lo[k], hi[k], min(levels, left[k])) if left[k] > 0 else None
                  for k in range(len(problems))]
-        lanes = [p.lanes(t[0]) for p, t in zip(problems, trees, strict=True) if t is not None]
+        live = [(p, t) for p, t in zip(problems, trees, strict=True) if t is not None]
+        lanes = [p.lanes(t[0]) for p, t in live]
         cat = [np.concatenate([np.ravel(a[i]) for a in lanes]) for i in range(3)]
-        dy = solve_fast(*cat, **fast_kwargs)["delta_Y"]
+        stop = np.concatenate([np.full(t[0].size, p.threshold) for p, t in live])
+        dy = solve_fast(*cat, delta_y_stop=stop, **fast_kwargs)["delta_Y"]
         start = 0
         for k, t in enumerate(trees):
             if t is None:

@@ -242,15 +242,15 @@ def _u_split(y, v, x, tau, C_L, R_f, h):
     return u_h * x, y1, x1, u1 * x1
 
 
-def _advance(y, v, x, t, bp, tb, my, mz, nl, ns, ta, cl, rf, h0, clip: bool, eta: float,
-             lock_resolution: float, tail_amplitude: float, t_max: float) -> list:
-    """One step of every running lane (arguments and returns as in :func:`solve_fast`'s
-    working state: state, time, largest ``|P|`` and its time, largest ``Y`` and ``|Z|``,
-    lock and step counts; then the lane parameters and the options)."""
-    sx = np.sign(x)
-    amp = np.sqrt(y * y + v * v + x * x)
-    pc = sx - v * np.abs(v) / (x * x)
-    z = -y - rf * v
+def _advance(y, v, x, t, bp, tb, my, mz, nl, ns, amp, sx, pc, z, ta, cl, rf, h0, clip: bool,
+             eta: float, lock_resolution: float, tail_amplitude: float, t_max: float) -> list:
+    """One step of every running lane.
+
+    The arguments are :func:`solve_fast`'s working state (state, time, largest ``|P|`` and
+    its time, largest ``Y`` and ``|Z|``, lock and step counts), then :func:`_at_state` of
+    the state, the lane parameters and the options; returns the new working state followed
+    by :func:`_at_state` of the new state.
+    """
     xd = (z - x) / ta
     if clip:
         unclipped = (np.abs(pc) < 1.0) & (np.abs(z) < 1.0)
@@ -308,27 +308,27 @@ def _advance(y, v, x, t, bp, tb, my, mz, nl, ns, ta, cl, rf, h0, clip: bool, eta
         vh, y1, x1, v1 = (np.empty_like(y) for _ in range(4))
         for j, step in ((np.flatnonzero(ulane), _u_split), (np.flatnonzero(~ulane), split)):
             vh[j], y1[j], x1[j], v1[j] = step(y[j], v[j], x[j], ta[j], cl[j], rf[j], h[j])
-    s1 = np.sign(x1)
+    amp1, s1, p1_free, z1 = _at_state(y1, v1, x1, rf)
     crossed = s1 != sx
     # |P| at the step points (dP/dT below, for the Hermite refinement).
-    p0 = pc  # the same expression, evaluated above (clipped under the relief clip)
-    p1 = s1 - v1 * np.abs(v1) / (x1 * x1)
-    if clip:
-        p1 = np.clip(p1, -1.0, 1.0)
+    p0 = pc  # clipped above under the relief clip
+    p1 = np.clip(p1_free, -1.0, 1.0) if clip else p1_free
     # Refine only where the step resolves the velocity relaxation (C_L|X| >> h).
     far = ~crossed & (cl * np.minimum(np.abs(x), np.abs(x1)) > 5.0 * h)
     pm = np.maximum(np.abs(p0), np.abs(p1))
     th = np.where(np.abs(p1) >= np.abs(p0), 1.0, 0.0)
-    j = np.flatnonzero(far & ~quiet)  # in a quiet step no interior peak can set G
-    if j.size:
+    j = _lanes(far & ~quiet)  # in a quiet step no interior peak can set G
+    if j is not None:
         d0 = _pressure_rate(y[j], v[j], x[j], p0[j], sx[j], ta[j], cl[j], rf[j], clip)
         d1 = _pressure_rate(y1[j], v1[j], x1[j], p1[j], s1[j], ta[j], cl[j], rf[j], clip)
         # Only where the interpolant may exceed the largest |P| so far does its maximum
         # matter (elsewhere neither it nor its time is kept).
         k = _hermite_bound(pm[j], d0, d1, h[j]) > bp[j]
         if k.any():
-            j = j[k]
-            pm[j], th[j] = _hermite_max(p0[j], p1[j], d0[k], d1[k], h[j])
+            if not k.all():
+                j = np.flatnonzero(k) if isinstance(j, slice) else j[k]
+                d0, d1 = d0[k], d1[k]
+            pm[j], th[j] = _hermite_max(p0[j], p1[j], d0, d1, h[j])
     if clip:
         pm = np.minimum(pm, 1.0)
     # V has the sign of X, so Y has interior maxima only at the crossings (added below);
@@ -357,13 +357,27 @@ def _advance(y, v, x, t, bp, tb, my, mz, nl, ns, ta, cl, rf, h0, clip: bool, eta
         ym[c] = np.maximum(ym[c], yc)
     better = pm > bp
     return [y1, v1, x1, t + h, np.where(better, pm, bp), np.where(better, t + th * h, tb),
-            np.maximum(my, ym), np.maximum(mz, np.abs(-y1 - rf * v1)), nl, ns + 1]
+            np.maximum(my, ym), np.maximum(mz, np.abs(z1)), nl, ns + 1, amp1, s1, p1_free, z1]
+
+
+def _at_state(y, v, x, R_f):
+    """Amplitude ``sqrt(Y^2 + V^2 + X^2)``, ``sgn X``, unclipped ``P`` and ``Z`` at a state
+    (each step's end state is the next one's start: computed once)."""
+    sx = np.sign(x)
+    return np.sqrt(y * y + v * v + x * x), sx, sx - v * np.abs(v) / (x * x), -y - R_f * v
+
+
+def _lanes(mask):
+    """Indices of the lanes in ``mask``, a slice of all when all are (no gather), None when
+    none is."""
+    j = np.flatnonzero(mask)
+    return None if j.size == 0 else slice(None) if j.size == mask.size else j
 
 
 def solve_fast(tau, C_L, R_f, treatment: str = "as_written", h_rel: float = 2.5e-3,
-               eta: float = 5e-2, lock_resolution: float = 0.05, amp_stop: float = 1e-6,
-               tail_amplitude: float = 1e-2, t_max: float = 2000.0,
-               max_iter: int = 1_000_000, initial=None,
+               h_tau_floor: float = 0.3, eta: float = 5e-2, lock_resolution: float = 0.05,
+               amp_stop: float = 1e-6, tail_amplitude: float = 1e-2, t_max: float = 2000.0,
+               max_iter: int = 1_000_000, initial=None, delta_y_stop=None,
                progress: Progress | None = None) -> dict[str, np.ndarray]:
     """Solve the braking transient of eq (19) for every parameter set at once.
 
@@ -380,8 +394,12 @@ def solve_fast(tau, C_L, R_f, treatment: str = "as_written", h_rel: float = 2.5e
         largest ``|P|`` is 0.92) and ``delta_Y`` by up to 1.8e-3 (where Z is clipped at a
         lock the u-splitting is off), so :func:`.analysis.sweep` uses the reference there.
     h_rel : float
-        Step wherever G may be set, ``h_rel * min(1, tau) * max(1, tau)**0.5``; the error
-        is second order in it.
+        Step wherever G may be set, ``h_rel * min(1, max(tau, h_tau_floor)) *
+        max(1, tau)**0.5``; the error is second order in it.
+    h_tau_floor : float
+        Below this ``tau`` the step no longer shrinks with ``tau`` (the spool lag is solved
+        exactly; on a sample of the Table 1 grid the relative G error at ``tau`` 0.1 - 0.2
+        is below 3e-6 with the floor 0.3, against up to 4e-5 at larger ``tau``).
     eta : float
         Step where it may not (``|P|`` and the limit at a coming lock below 0.8 of the
         largest ``|P|`` so far, or amplitude below ``tail_amplitude``): ``eta`` times
@@ -401,6 +419,11 @@ def solve_fast(tau, C_L, R_f, treatment: str = "as_written", h_rel: float = 2.5e
     initial : (Y, V, X) array_like, optional
         Initial states (broadcast against the parameters); default eq (19). ``X`` must not
         be 0 and ``V`` must not have the opposite sign of ``X``.
+    delta_y_stop : array_like, optional
+        Per lane (broadcast): stop the lane as soon as its largest ``Y`` exceeds this. Its
+        ``delta_Y`` is then only a lower bound, ``settled`` False, but ``delta_Y >
+        delta_y_stop`` is decided exactly as by the whole run (for bisections on
+        ``delta_Y``, where that comparison is all that is used).
     progress : Progress, optional
         Advanced by the number of lanes as they finish (a progress line every ~10 s).
 
@@ -422,7 +445,7 @@ def solve_fast(tau, C_L, R_f, treatment: str = "as_written", h_rel: float = 2.5e
             raise ValueError("parameter initial invalid; allowed: X != 0 and V of the sign "
                              "of X (or 0)")
     T = np.zeros(n)
-    H0 = h_rel * np.minimum(1.0, tau) * np.sqrt(np.maximum(1.0, tau))
+    H0 = h_rel * np.clip(tau, h_tau_floor, 1.0) * np.sqrt(np.maximum(1.0, tau))
     best_p, t_best = np.zeros(n), np.zeros(n)
     max_y, max_z = Y.copy(), np.abs(-Y - R_f * V)
     n_locks, n_steps = np.zeros(n, dtype=int), np.zeros(n, dtype=int)
@@ -430,30 +453,31 @@ def solve_fast(tau, C_L, R_f, treatment: str = "as_written", h_rel: float = 2.5e
     # Every lane's record, and the working copies of the lanes still running (only those:
     # a lane that finishes is written back and dropped at once, so no step is masked).
     record = (Y, V, X, T, best_p, t_best, max_y, max_z, n_locks, n_steps)
-    lanes = [a.copy() for a in record]
-    params = [tau, C_L, R_f, H0]
+    lanes = [a.copy() for a in record] + list(_at_state(Y, V, X, R_f))
+    stop = np.full(n, np.inf) if delta_y_stop is None else np.broadcast_to(
+        np.asarray(delta_y_stop, dtype=float), (n,))
+    params = [tau, C_L, R_f, H0, stop]
     idx = np.arange(n)
     # Divisions by X = 0 and overflows of masked-out branches are expected and discarded.
     with np.errstate(all="ignore"):
         for _ in range(max_iter):
             if idx.size == 0:
                 break
-            lanes = _advance(*lanes, *params, clip, eta, lock_resolution, tail_amplitude,
+            lanes = _advance(*lanes, *params[:4], clip, eta, lock_resolution, tail_amplitude,
                              t_max)
-            y, v, x, t = lanes[:4]
-            amp = np.sqrt(y * y + v * v + x * x)
+            t, amp = lanes[3], lanes[10]
             if not np.all(np.isfinite(amp)):
                 i = int(np.flatnonzero(~np.isfinite(amp))[0])
                 raise SolverError(f"solve_fast: non-finite state for tau={params[0][i]}, "
                                   f"C_L={params[1][i]}, R_f={params[2][i]} at "
                                   f"T={t[i]:.6g}")
             done = amp < amp_stop
-            finished = done | (t >= t_max)
+            finished = done | (t >= t_max) | (lanes[6] > params[4])
             if finished.any():
                 if progress is not None:
                     progress.advance(int(np.count_nonzero(finished)))
                 settled[idx[done]] = True
-                for whole, part in zip(record, lanes, strict=True):
+                for whole, part in zip(record, lanes[:len(record)], strict=True):
                     whole[idx[finished]] = part[finished]
                 keep = ~finished
                 idx = idx[keep]
