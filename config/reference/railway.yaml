@@ -257,8 +257,10 @@ assumptions:
   - study.min_advantage
   - study.wu_variant_type4_limit
   - study.cu_scaling
-  readings: 'eps = 0.1 ... 1e-6 tried (Table 2 eps study): the level converges to the LMI optimum (ratio 1.00002-1.00006
-    down to 1e-4), alpha_cm = -eps/sqrt(2) -> 0; at 1e-5 the bisection breaks down, at 1e-6 it fails'
+  readings: >-
+    eps = 0.1 ... 1e-6 tried (Table 2 eps study): the level converges to the LMI optimum (ratio
+    1.00004-1.00006 down to 1e-4), alpha_cm = -eps/sqrt(2) -> 0; at 1e-5 the bisection breaks down,
+    at 1e-6 it fails
 - id: a4_backoff
   targets:
   - railway_fig5
@@ -302,9 +304,11 @@ assumptions:
   - railway_fig10
   parameter: body roll inertia when the body mass varies
   value: 'fixed at I = 1.04 kg m^2 (config mass.roll_inertia: fixed)'
-  reason: 'not stated; the scale model''s mass was changed with ballast, whose own inertia about the body''s roll
-    axis is small. It shifts the stability bounds of the 30.2 kg type-4 design: 0.288-3.753 with I fixed, 0.36-3.42
-    with I scaled with m2 (reported in the notes of the fig9 entries).'
+  reason: >-
+    not stated; the scale model's mass was changed with ballast, whose own inertia about the body's
+    roll axis is small. It shifts the stability bounds of the 30.2 kg type-4 designs: as printed
+    (LMI) 0.288-10 (the search end) with I fixed, 0.050-10 with I scaled with m2; regularised
+    Riccati variant 0.288-3.753 and 0.365-3.423 (reported in the notes of the fig9 entries).
   decides:
   - fig8.all_stable
   - fig8.unstable_loops
@@ -377,12 +381,19 @@ assumptions:
   - railway_fig10
   - railway_table2
   parameter: synthesis of the as-printed types 3/4 (D21 = 0)
-  value: LMI synthesis (servorepro.hinf.lmi_synthesis, Clarabel, scaled) at 1.01 x its optimum, conditioning-maximising
-    reconstruction
-  reason: 'the singular problem has no Riccati (central) controller and MATLAB''s hinfsyn of 1996 would not take
-    it either; the paper does not say how its type-3/4 controllers were obtained. The LMI controller is not unique:
-    its poles (alpha_Km, sampled-loop stability, mass robustness) follow the reconstruction, so these entries are
-    decided by this choice.'
+  value: >-
+    LMI synthesis (servorepro.hinf.lmi_synthesis, Clarabel, scaled) at 1.01 x its optimum,
+    well-posed controller stage (the default: the unique minimiser of a strictly convex objective at
+    that level)
+  reason: >-
+    the singular problem has no Riccati (central) controller and MATLAB's hinfsyn of 1996 would not
+    take it either; the paper does not say how its type-3/4 controllers were obtained. At a
+    near-optimal level the LMI leaves the controller free; the default stage returns the unique
+    minimiser, continuous in the data (1e-15 perturbations of the solver data move the achieved norm
+    by < 1e-6). Another selection gives other poles: the conditioned controller stage
+    (controller='conditioned', not unique, rounding-decided) gives unstable type-4 controllers at 16
+    of the 24 Fig. 5 grid gammas and unstable mass-varied loops in Figs 8/9, so these entries are
+    decided by this choice.
   decides:
   - fig5.type4_min_stable_gamma
   - fig5.type4_alpha_km_larger
@@ -798,15 +809,17 @@ entries:
     line: 196
     quote: タイプ4では計 算上, γを1まで小さくしても安定性は保たれる
   kind: claim
-  expect: discrepancy
-  explanation: 'As printed, type 4 has no fictitious noise on y3 (D21 = 0, singular) and is designed by the LMI
-    synthesis at 1.01 x its optimum (the Riccati central controller does not exist there). Its controller is unstable
-    at 18 of the 24 grid points (alpha_Km up to +1.3e4 1/s, e.g. +1.14e4 at gamma = 39.9); the smallest gamma above
-    which every grid design is stable is 126. The LMI controller is not unique: its poles follow the conditioning
-    of the reconstruction, not a property of the problem. The regularised Riccati variant (eps = 1e-3, assumption
-    a3) is stable down to 3.98 (fig5.variant_type4_min_stable_gamma) and to gamma = 0.1 with the W_u variant
-    (study.wu_variant_type4_limit). The printed ''stable down to gamma = 1'' is not reproduced by the as-printed
-    design.'
+  note: >-
+    As printed, type 4 has no fictitious noise on y3 (D21 = 0, singular) and is designed by the LMI
+    synthesis at 1.01 x its optimum (the Riccati central controller does not exist there). Its
+    controller is stable at all 24 grid points (alpha_Km -1.36 1/s at gamma = 1, closest to zero
+    -0.0058 at gamma = 100, -5.30 at gamma = 200), so it stays stable down to gamma = 1 as printed.
+    The conditioned controller stage (controller='conditioned', not unique, rounding-decided) gives
+    unstable controllers at 16 of the 24 grid points (alpha_Km up to +1.26e4 1/s) and a limit of
+    126. The regularised Riccati variant (eps = 1e-3, assumption a3) is stable only down to 3.98
+    (fig5.variant_type4_min_stable_gamma). The default controller stage is well-posed (unique
+    minimiser; 1e-15 perturbations of the solver data move the achieved norm by < 1e-6), so the
+    outcome does not depend on rounding.
 - id: fig5.type4_alpha_km_larger
   target: railway_fig5
   quantity: α_Km of type 4 at γ = 40 (its 5 ms limit) exceeds α_Km of type 2 at γ = 95
@@ -816,10 +829,13 @@ entries:
     line: 196
     quote: 両者を安定な 制御が可能な ακm の最大値で比較するとタイプ4の ほうが大きく, 安定性の余裕が小さい
   kind: claim
-  note: 'as printed (LMI) the type-4 alpha_Km at gamma = 39.9 is +1.14e4 1/s, an unstable controller, against -1.0
-    for type 2 at 95: the predicate holds, but through an unstable type-4 controller that could not run on a rig
-    (its 5 ms sampled loop is unstable, fig6.sampled_all_stable); with the old y3 noise it held by construction
-    (pinned pole -7.1e-4)'
+  note: >-
+    as printed (LMI) the type-4 alpha_Km at gamma = 39.9 is -0.0203 1/s, a stable controller close
+    to the imaginary axis, against -1.0 for type 2 at 95: the predicate holds with a stable type-4
+    controller (its 5 ms sampled loop is unstable nevertheless, fig6.sampled_all_stable). The
+    conditioned controller stage (controller='conditioned', not unique, rounding-decided) gives
+    +1.14e4 1/s there: the predicate holds through an unstable controller. With the regularised
+    Riccati variant it holds by construction (alpha_Km -7.0e-4, next to the pinned pole -7.1e-4).
 - id: fig5.variant_type4_min_stable_gamma
   target: railway_fig5
   quantity: smallest grid gamma above which every type-4 controller of the regularised Riccati variant (eps = 1e-3
@@ -834,15 +850,22 @@ entries:
   kind: derived
 - id: fig5.type4_unstable_grid_designs
   target: railway_fig5
-  quantity: number of the 24 grid gammas at which the as-printed (LMI) type-4 controller is unstable (alpha_Km >=
-    0); reported
-  value: 1
-  compare: ge
-  tolerance_reason: reported count (obtained 18); the bound says that at least one as-printed type-4 controller
-    is unstable
+  quantity: >-
+    number of the 24 grid gammas at which the as-printed (LMI) type-4 controller is unstable
+    (alpha_Km >= 0); reported
+  value: 0
+  tolerance:
+    abs: 0.5
+  tolerance_reason: a count
   source:
     where: 'project: the as-printed design of types 3/4 (assumption a9)'
   kind: derived
+  note: >-
+    0: the default (well-posed) controller stage gives a stable type-4 controller at every grid
+    gamma (alpha_Km -5.30 ... -0.0058 1/s); the conditioned controller stage
+    (controller='conditioned', not unique, rounding-decided) gives 16. The default controller stage
+    is well-posed (unique minimiser; 1e-15 perturbations of the solver data move the achieved norm
+    by < 1e-6), so the outcome does not depend on rounding.
 - id: fig6.type2_minus_type1_mid_db
   target: railway_fig6
   quantity: mean dB of |x2/x_R| on 3-10 Hz, type 2 (γ = 95) minus type 1 (γ = 150); 'hardly any improvement' = type
@@ -871,19 +894,26 @@ entries:
     quote: タイプ4では中間周波数領域での制 振効果の改善が見られる
   kind: claim
   expect: discrepancy
-  explanation: As printed (LMI designs of types 3/4, no y3 noise) type 4 is 3.15 dB worse than type 3 on 3-10 Hz
-    (band means -7.87 vs -11.01 dB); the regularised Riccati variant gives +2.96 dB (fig6.variant_type4_minus_type3_mid_db).
-    The W_yB weight with its assumed 15 Hz corner spreads the effort over a wider band; the paper attributes its
-    improvement to controller stability on the rig (model error), which the simulated counterpart does not have.
+  explanation: >-
+    As printed (LMI designs of types 3/4, no y3 noise) type 4 is 0.20 dB worse than type 3 on 3-10
+    Hz (band means -7.93 vs -8.13 dB): no improvement. The conditioned controller stage
+    (controller='conditioned', not unique, rounding-decided) gives type 4 3.16 dB worse (-7.87 vs
+    -11.03 dB), the regularised Riccati variant +2.96 dB (fig6.variant_type4_minus_type3_mid_db).
+    The W_yB weight with its assumed 15 Hz corner spreads the effort over a wider band; the paper
+    attributes its improvement to controller stability on the rig (model error), which the simulated
+    counterpart does not have.
+  note: >-
+    The default controller stage is well-posed (unique minimiser; 1e-15 perturbations of the solver
+    data move the achieved norm by < 1e-6), so the outcome does not depend on rounding.
 - id: fig6.bogie_observation_improves_damping
   target: railway_fig6
   quantity: 'headline: adding the bogie acceleration improves damping: the larger of (type 3 - type 1) and (type
     4 - type 2) of the mean dB of |x2/x_R| on 3-10 Hz, continuous as-printed designs at the Table 2 gamma'
   value: 0.0
   compare: le
-  tolerance_reason: '''improves'' read as a lower band mean for both weight shapes; 0 dB because any reduction is
-    an improvement (the margin is reported: -1.88 dB, so the 1-dB readability bound of the other Fig. 6 entries
-    is met too)'
+  tolerance_reason: >-
+    'improves' read as a lower band mean for both weight shapes; 0 dB because any reduction is an
+    improvement (the margin is reported in the check row)
   source:
     where: 4.1.2 end and abstract
     line: 233
@@ -893,9 +923,17 @@ entries:
       quote: it is shown that the addition of a bogie-related state variable to body-related ones provides better
         control performance
   kind: claim
-  note: 'as printed: type 3 - type 1 = -2.46 dB, type 4 - type 2 = -1.88 dB. It passes only with the as-printed
-    (LMI) designs of types 3/4: with the regularised Riccati variant it is +0.33 / +0.72 dB (fig6.variant_bogie_observation_db).
-    The ''stability'' half of the claim is fig5.type4_min_stable_gamma (discrepancy).'
+  expect: discrepancy
+  explanation: >-
+    As printed the bogie acceleration improves the band for the type-2/4 weights only: type 4 - type
+    2 = -1.94 dB (band means -7.93 vs -5.98 dB), but type 3 - type 1 = +0.42 dB (-8.13 vs -8.55 dB),
+    so the larger of the two is +0.42 dB > 0. The conditioned controller stage
+    (controller='conditioned', not unique, rounding-decided) gives -2.47 / -1.88 dB (both improve);
+    the regularised Riccati variant +0.33 / +0.72 dB (fig6.variant_bogie_observation_db). The
+    'stability' half of the claim is fig5.type4_min_stable_gamma (reproduced).
+  note: >-
+    The default controller stage is well-posed (unique minimiser; 1e-15 perturbations of the solver
+    data move the achieved norm by < 1e-6), so the outcome does not depend on rounding.
 - id: fig6.variant_bogie_observation_db
   target: railway_fig6
   quantity: as fig6.bogie_observation_improves_damping with the regularised Riccati variant (eps = 1e-3 on y3) for
@@ -936,11 +974,13 @@ entries:
       quote: サンプリング周期は5msとし
   kind: claim
   expect: discrepancy
-  explanation: 'The type-2 loop at γ = 95 is unstable with its controller sampled at 5 ms (spectral radius 2.32
-    with Tustin + one-sample delay, unstable modes at 62.4 Hz; 2.3-4.8 over the four discretisations), so there
-    is no steady-state response to compare and the obtained value is nan. In the model the sampled type-2 loop is
-    stable only from γ ≈ 126-159 at 5 ms (fig7), above the Table 2 value 95 that ran on the rig. The other sampled
-    loops are stable (type 1: −8.60 dB sampled, −8.55 dB continuous).'
+  explanation: >-
+    The type-2 loop at γ = 95 is unstable with its controller sampled at 5 ms (spectral radius 2.32
+    with Tustin + one-sample delay, unstable modes at 62.4 Hz; 2.3-4.8 over the four
+    discretisations), so there is no steady-state response to compare and the obtained value is nan.
+    In the model the sampled type-2 loop is stable only from γ ≈ 126-159 at 5 ms (fig7), above the
+    Table 2 value 95 that ran on the rig. The sampled loops of types 1 and 3 are stable (type 1:
+    −8.60 dB sampled, −8.55 dB continuous); that of type 4 is not (fig6.sampled_all_stable).
 - id: fig6.sampled_type4_minus_type3_mid_db
   target: railway_fig6
   quantity: as fig6.type4_minus_type3_mid_db with the as-printed controllers in the sampled-data loop at 5 ms (Tustin
@@ -957,9 +997,17 @@ entries:
       quote: サンプリング周期は5msとし
   kind: claim
   expect: discrepancy
-  explanation: The as-printed type-4 controller (LMI, gamma = 40) has alpha_Km = +1.1e4 1/s; sampled at 5 ms the
-    loop is unstable (spectral radius 2.13), so there is no steady-state response (nan). The type-3 sampled loop
-    is stable (1 - rho = 3.5e-8). With the regularised Riccati variant the old result was type 4 1.35 dB worse.
+  explanation: >-
+    The as-printed type-4 controller (LMI, gamma = 40) is stable (alpha_Km = -0.019 1/s), but its
+    loop sampled at 5 ms is unstable (spectral radius 1.11 with Tustin + one-sample delay, modes at
+    98.7 Hz), so there is no steady-state response (nan). The type-3 sampled loop is stable (1 - rho
+    = 6.0e-4, band mean -7.89 dB). The conditioned controller stage (controller='conditioned', not
+    unique, rounding-decided) gives an unstable type-4 controller (alpha_Km = +1.1e4 1/s, sampled
+    spectral radius 2.13). With the regularised Riccati variant the old result was type 4 1.35 dB
+    worse.
+  note: >-
+    The default controller stage is well-posed (unique minimiser; 1e-15 perturbations of the solver
+    data move the achieved norm by < 1e-6), so the outcome does not depend on rounding.
 - id: fig6.sampled_all_stable
   target: railway_fig6
   quantity: the sampled-data loop (5 ms, Tustin + one-sample delay, ZOH vehicle) of every as-printed type at its
@@ -971,9 +1019,17 @@ entries:
     quote: サンプリング周期は5msとし、それぞれ実験上、 最良とみなせるものを用いた
   kind: claim
   expect: discrepancy
-  explanation: 'Types 1 and 3 are stable (0.99811, 1 - 3.5e-8); type 2 at gamma = 95 (Riccati central) is not (2.32,
-    modes at 62.4 Hz) and neither is type 4 at 40 (LMI, 2.13: its controller pole at +1.1e4 1/s). The printed gamma
-    values ran on the rig; the model does not reproduce that for types 2 and 4.'
+  explanation: >-
+    Types 1 and 3 are stable (spectral radius 0.99811, 0.99940); type 2 at gamma = 95 (Riccati
+    central) is not (2.32, modes at 62.4 Hz) and neither is type 4 at 40 (LMI, 1.11, modes at 98.7
+    Hz; 1.0008 with Tustin and no delay), although its continuous controller is stable (alpha_Km
+    -0.019 1/s): in the model the type-4 loop at 5 ms with Tustin + delay is stable only from gamma
+    = 100 (fig7.type4_5ms_min_gamma). The conditioned controller stage (controller='conditioned',
+    not unique, rounding-decided) gives type 4 2.13 (controller pole at +1.1e4 1/s). The printed
+    gamma values ran on the rig; the model does not reproduce that for types 2 and 4.
+  note: >-
+    The default controller stage is well-posed (unique minimiser; 1e-15 perturbations of the solver
+    data move the achieved norm by < 1e-6), so the outcome does not depend on rounding.
 - id: table2.type1_loop_stable
   target: railway_table2
   quantity: closed loop of the as-printed type-1 design at gamma = 150 is stable (alpha_cm < 0)
@@ -1018,8 +1074,10 @@ entries:
     - line: 225
       quote: "150\t95\t75\t40"
   kind: claim
-  note: 'as printed (LMI): alpha_cm = -7.1e-6 1/s, a pole next to the imaginary axis (eps -> 0 limit of the pinned
-    pole, fig. table2 eps study)'
+  note: >-
+    as printed (LMI): alpha_cm = -0.119 1/s. The conditioned controller stage
+    (controller='conditioned', not unique, rounding-decided) gives -7.1e-6 1/s, a pole next to the
+    imaginary axis (the eps -> 0 limit of the regularised variant's pinned pole).
 - id: table2.type3_controller_stable
   target: railway_table2
   quantity: as-printed type-3 controller at its Table 2 gamma is stable (alpha_Km < 0); reported
@@ -1039,7 +1097,10 @@ entries:
     - line: 225
       quote: "150\t95\t75\t40"
   kind: claim
-  note: 'as printed (LMI): alpha_cm = -5.4e-7 1/s, a pole next to the imaginary axis'
+  note: >-
+    as printed (LMI): alpha_cm = -0.0196 1/s. The conditioned controller stage
+    (controller='conditioned', not unique, rounding-decided) gives -5.4e-7 1/s, a pole next to the
+    imaginary axis.
 - id: table2.type4_controller_stable
   target: railway_table2
   quantity: as-printed type-4 controller (LMI, no y3 noise) at gamma = 40 is stable (alpha_Km < 0)
@@ -1049,34 +1110,34 @@ entries:
     line: 196
     quote: タイプ4では計 算上, γを1まで小さくしても安定性は保たれる
   kind: claim
-  expect: discrepancy
-  explanation: 'The as-printed type-4 controller at gamma = 40 (LMI at 1.01 x optimum) has alpha_Km = +1.10e4 1/s:
-    an unstable controller (flagged red in the Table 2 figure, column ''controller''). Its closed loop is stable
-    (alpha_cm = -5.4e-7). The regularised Riccati variant''s central controller is stable (-7.0e-4).'
   note: >-
-    Rounding-decided: the type-4 LMI solution at the design level is not unique and the default
-    controller stage picks one by rounding (1e-16 relative perturbations of the solver data
-    change the Fig. 9 checks in 7 of 10 seeds, benchmarks/hinf_lmi_sensitivity.py), so this
-    outcome may differ on another machine. A strictly convex controller stage that those
-    perturbations do not move (hinf.lmi_synthesis(controller='well_posed'), not yet the default:
-    it needs a larger back-off on type 2) gives a stable type-4 controller (True).
+    The as-printed type-4 controller at gamma = 40 (LMI at 1.01 x optimum) has alpha_Km = -0.0193
+    1/s: a stable controller (closed loop alpha_cm = -0.0196). The conditioned controller stage
+    (controller='conditioned', not unique, rounding-decided) gives +1.10e4 1/s, an unstable
+    controller. The regularised Riccati variant's central controller is stable (-7.0e-4). The
+    default controller stage is well-posed (unique minimiser; 1e-15 perturbations of the solver data
+    move the achieved norm by < 1e-6), so the outcome does not depend on rounding.
 - id: table2.type4_alpha_km
   target: railway_table2
-  quantity: alpha_Km of the as-printed type-4 controller at gamma = 40 [1/s] (reported; >= 0 flags an unstable controller)
+  quantity: >-
+    alpha_Km of the as-printed type-4 controller at gamma = 40 [1/s] (reported; < 0: a stable
+    controller)
   value: 0.0
-  compare: ge
-  tolerance_reason: 'a flag: the obtained value (+1.1e4) is reported in the row; the bound only says unstable'
+  compare: le
+  tolerance_reason: >-
+    a flag: the obtained value (-0.019) is reported in the row; the bound only says stable (the
+    sign)
   source:
-    where: 'project: an unstable as-printed (LMI) type-4 controller in Table 2 is flagged, not hidden'
+    where: >-
+      project: the stability of the as-printed (LMI) type-4 controller in Table 2 is reported, not
+      hidden
   kind: derived
   note: >-
-    Rounding-decided: the type-4 LMI solution at the design level is not unique and the default
-    controller stage picks one by rounding (1e-16 relative perturbations of the solver data
-    change the Fig. 9 checks in 7 of 10 seeds, benchmarks/hinf_lmi_sensitivity.py), so this
-    outcome may differ on another machine. A strictly convex controller stage that those
-    perturbations do not move (hinf.lmi_synthesis(controller='well_posed'), not yet the default:
-    it needs a larger back-off on type 2) gives alpha_Km about -0.019 (stable), which fails this
-    entry.
+    -0.0193 1/s with the default (well-posed) controller stage; the conditioned controller stage
+    (controller='conditioned', not unique, rounding-decided) gives +1.10e4 1/s (an unstable
+    controller). The default controller stage is well-posed (unique minimiser; 1e-15 perturbations
+    of the solver data move the achieved norm by < 1e-6), so the outcome does not depend on
+    rounding.
 - id: fig7.type4_5ms_min_gamma
   target: railway_fig7
   quantity: smallest γ (sweep grid) above which the type-4 loop with the controller discretised at 5 ms (Tustin
@@ -1088,8 +1149,11 @@ entries:
     where: 4.1.2 (the printed 40 is an experimental limit, see not_carried)
   kind: derived
   compare: le
-  note: 'as printed (LMI type 4): 5 ms 126-159, 1 ms 126 over the four discretisations; the regularised Riccati
-    variant gave 5.0-8.0 (5 ms) and 1.0-4.0 (1 ms)'
+  note: >-
+    as printed (LMI type 4): 5 ms 1-100 over the four discretisations (ZOH 1.0, ZOH + delay 20.0,
+    Tustin 63.2, Tustin + delay 100), 1 ms 1.0 (the grid's lower end) with all four; the conditioned
+    controller stage (controller='conditioned', not unique, rounding-decided) gives 126-159 (5 ms)
+    and 126 (1 ms); the regularised Riccati variant gave 5.0-8.0 (5 ms) and 1.0-4.0 (1 ms)
 - id: fig7.type4_1ms_min_gamma
   target: railway_fig7
   quantity: the same at 1 ms
@@ -1100,8 +1164,11 @@ entries:
     where: 4.1.2 (the printed 10 is an experimental limit, see not_carried)
   kind: derived
   compare: le
-  note: 'as printed (LMI type 4): 5 ms 126-159, 1 ms 126 over the four discretisations; the regularised Riccati
-    variant gave 5.0-8.0 (5 ms) and 1.0-4.0 (1 ms)'
+  note: >-
+    as printed (LMI type 4): 5 ms 1-100 over the four discretisations (ZOH 1.0, ZOH + delay 20.0,
+    Tustin 63.2, Tustin + delay 100), 1 ms 1.0 (the grid's lower end) with all four; the conditioned
+    controller stage (controller='conditioned', not unique, rounding-decided) gives 126-159 (5 ms)
+    and 126 (1 ms); the regularised Riccati variant gave 5.0-8.0 (5 ms) and 1.0-4.0 (1 ms)
 - id: fig7.type4_1ms_helps
   target: railway_fig7
   quantity: 'type 4: the smallest stable γ at 1 ms is below that at 5 ms'
@@ -1111,7 +1178,10 @@ entries:
     line: 198
     quote: タイプ4についてサンプリング 周期を1msまで短縮する制御では,γを下げても安 定な制御が可能であった
   kind: claim
-  note: 'as printed: 126 (1 ms) < 158.8 (5 ms), one grid step'
+  note: >-
+    as printed: 1.0 (1 ms, the grid's lower end) < 100 (5 ms, Tustin + delay). The conditioned
+    controller stage (controller='conditioned', not unique, rounding-decided) gives 126 < 159, one
+    grid step.
 - id: fig7.type2_1ms_no_help
   target: railway_fig7
   quantity: 'type 2: the smallest stable γ at 1 ms is not below that at 5 ms'
@@ -1121,8 +1191,9 @@ entries:
     line: 198
     quote: タイプ2では,サンプ リング周期を短縮すると…1msでは5 msの場合よりもγ値を小さくすることができなかっ た
   kind: claim
-  note: 'the model limits are ≈126-159 at both periods; the paper''s reason (a zero near z = 1)
-    is checked in fig7.type2_zero_closer_than_type4 and does not single out type 2 in the model'
+  note: >-
+    the model limits of type 2 are 126-159 at both periods over the four discretisations; the
+    paper's reason (a zero near z = 1) is checked in fig7.type2_zero_closer_than_type4
 - id: fig7.1ms_better_response
   target: railway_fig7
   quantity: 'mean dB of |x2/x_R| on 3-10 Hz: 1 ms at gamma = 10 below 5 ms at gamma = 40 (as-printed type 4, Tustin
@@ -1133,10 +1204,15 @@ entries:
     line: 231
     quote: 車体、台車両方の状態量 を観測し、サンプリング周期を5msから1msに短縮 することにより、さらに大幅な制振性能の改善が可能 となる
   kind: claim
-  expect: discrepancy
-  explanation: both sampled loops of the as-printed (LMI) type-4 controller are unstable (gamma = 40 at 5 ms and
-    gamma = 10 at 1 ms, smallest stable gamma 126-159), so neither has a steady-state response; with the regularised
-    Riccati variant the claim held
+  note: >-
+    as printed (LMI type 4): 1 ms at gamma = 10 gives -10.97 dB (sampled loop stable, spectral
+    radius 0.99986); at 5 ms and gamma = 40 the sampled loop is unstable (spectral radius 1.11,
+    obtained inf). The predicate holds, but against a 5 ms loop that has no steady-state response in
+    the model although it ran on the rig (fig6.sampled_all_stable). The conditioned controller stage
+    (controller='conditioned', not unique, rounding-decided) gives both sampled loops unstable
+    (spectral radii 2.13 and 2.62: inf against inf). The default controller stage is well-posed
+    (unique minimiser; 1e-15 perturbations of the solver data move the achieved norm by < 1e-6), so
+    the outcome does not depend on rounding.
 - id: fig7.type2_zero_distance_1ms
   target: railway_fig7
   quantity: '|1 − z| of the real zero nearest to z = 1 over the channels of the type-2 Riccati controller (γ = 95)
@@ -1170,11 +1246,16 @@ entries:
     line: 198
     quote: タイプ2では,サンプ リング周期を短縮すると実軸上の1に極めて近い位置 に零点が現れるため安定性に問題が生じ
   kind: claim
-  expect: discrepancy
-  explanation: 'A slow continuous zero s0 maps to 1 - |s0|T/(1 + |s0|T/2) under Tustin, so zeros approach z = 1
-    in proportion to the sampling period for every type. Type 2''s nearest real zero is at 1 - 8.97e-4 at 1 ms (x2_ddot
-    channel, s0 = -0.898 1/s); the as-printed type-4 (LMI) controller''s is at 1 - 6.6e-5, closer (the old regularised
-    variant: 1 - 7.1e-7). A zero near 1 does not single out type 2 in the model.'
+  note: >-
+    A slow continuous zero s0 maps to 1 - |s0|T/(1 + |s0|T/2) under Tustin, so zeros approach z = 1
+    in proportion to the sampling period for every type; |s0| decides. At 1 ms type 2's nearest real
+    zero is at 1 - 8.97e-4 (x2_ddot channel, s0 = -0.898 1/s), the as-printed type-4 (LMI, gamma =
+    10) controller's at 1 - 1.98e-3 (x2_ddot, s0 = -1.99 1/s): type 2's is the closer one, as
+    printed. The conditioned controller stage (controller='conditioned', not unique,
+    rounding-decided) gives type 4 a zero at 1 - 6.5e-5 (phi_ddot, s0 = -0.065 1/s), closer than
+    type 2's (the old regularised variant: 1 - 7.1e-7). The default controller stage is well-posed
+    (unique minimiser; 1e-15 perturbations of the solver data move the achieved norm by < 1e-6), so
+    the outcome does not depend on rounding.
 - id: fig8.all_stable
   target: railway_fig8
   quantity: every continuous loop of Fig. 8 with the as-printed type-4 controller (designs 30.2 / 50.2 kg, plants
@@ -1185,22 +1266,32 @@ entries:
     line: 235
     quote: 車体質量が増加する場合および減少する場 合の両方において
   kind: claim
-  expect: discrepancy
-  explanation: 'With the as-printed (LMI) type-4 controllers 4 of the 6 loops are unstable: alpha_cm = +0.184 (30.2
-    -> 40.2 kg), +0.297 (30.2 -> 50.2), +0.256 (50.2 -> 30.2), +0.032 (50.2 -> 40.2); only the nominal loops are
-    stable (-3.8e-4, -4.5e-4). The regularised Riccati variant keeps all six stable (fig8.variant_all_stable), by
-    construction of its pinned pole -7.07e-4.'
+  note: >-
+    As printed (LMI type 4, gamma = 10) all six loops are stable: alpha_cm = -0.140 1/s (30.2 kg
+    design, plants 30.2, 40.2 and 50.2 kg) and -0.176 1/s (50.2 kg design), the same for every plant
+    mass (fig9.m30_2_flat_spread). The conditioned controller stage (controller='conditioned', not
+    unique, rounding-decided) gives 4 of the 6 loops unstable: alpha_cm = +0.187 (30.2 -> 40.2 kg),
+    +0.303 (30.2 -> 50.2), +0.228 (50.2 -> 30.2), +0.0265 (50.2 -> 40.2). The regularised Riccati
+    variant keeps all six stable (fig8.variant_all_stable), by construction of its pinned pole
+    -7.07e-4. The default controller stage is well-posed (unique minimiser; 1e-15 perturbations of
+    the solver data move the achieved norm by < 1e-6), so the outcome does not depend on rounding.
 - id: fig8.unstable_loops
   target: railway_fig8
   quantity: number of the six continuous Fig. 8 loops with the as-printed (LMI) type-4 controller that are unstable
     (reported)
-  value: 4
+  value: 0
   tolerance:
     abs: 0.5
   tolerance_reason: a count
   source:
     where: 'project: the unstable as-printed (LMI) loops of Figs 8/9 are counted, not hidden'
   kind: derived
+  note: >-
+    0: the default (well-posed) controller stage gives stable type-4 controllers, and all six loops
+    are stable (fig8.all_stable); the conditioned controller stage (controller='conditioned', not
+    unique, rounding-decided) gives 4. The default controller stage is well-posed (unique minimiser;
+    1e-15 perturbations of the solver data move the achieved norm by < 1e-6), so the outcome does
+    not depend on rounding.
 - id: fig8.variant_all_stable
   target: railway_fig8
   quantity: every Fig. 8 loop with the regularised Riccati variant (eps = 1e-3 on y3) is stable
@@ -1225,10 +1316,14 @@ entries:
     - line: 242
       quote: ない.すなわち, ロバスト性が保たれており
   kind: claim
-  expect: discrepancy
-  explanation: 'with the as-printed (LMI) controller the mass-varied loops are unstable (fig8.all_stable): no steady-state
-    response, obtained nan. With the regularised Riccati variant the old values were +1.1 dB (increase) and +3.77
-    dB (decrease).'
+  note: >-
+    as printed (LMI) the peak of |x2/x_R| falls when the mass increases: 5.263 (30.2 kg) -> 4.949
+    (40.2) and 4.832 (50.2), so the largest rise is 0 dB (the nominal plant). The conditioned
+    controller stage (controller='conditioned', not unique, rounding-decided) gives unstable
+    mass-varied loops (nan). With the regularised Riccati variant the old values were +1.1 dB
+    (increase) and +3.77 dB (decrease). The default controller stage is well-posed (unique
+    minimiser; 1e-15 perturbations of the solver data move the achieved norm by < 1e-6), so the
+    outcome does not depend on rounding.
 - id: fig8.decrease_peak_change_db
   target: railway_fig8
   quantity: the same when the mass decreases (design 50.2 kg, plants 40.2, 30.2 kg) [dB]
@@ -1243,10 +1338,14 @@ entries:
     - line: 242
       quote: ない.すなわち, ロバスト性が保たれており
   kind: claim
-  expect: discrepancy
-  explanation: 'with the as-printed (LMI) controller the mass-varied loops are unstable (fig8.all_stable): no steady-state
-    response, obtained nan. With the regularised Riccati variant the old values were +1.1 dB (increase) and +3.77
-    dB (decrease).'
+  note: >-
+    as printed (LMI) the peak of |x2/x_R| rises when the mass decreases: 6.836 (50.2 kg) -> 7.302
+    (40.2) and 8.221 (30.2), +1.60 dB, within the 3 dB bound (margin 1.40 dB). The conditioned
+    controller stage (controller='conditioned', not unique, rounding-decided) gives unstable
+    mass-varied loops (nan). With the regularised Riccati variant the old values were +1.1 dB
+    (increase) and +3.77 dB (decrease). The default controller stage is well-posed (unique
+    minimiser; 1e-15 perturbations of the solver data move the achieved norm by < 1e-6), so the
+    outcome does not depend on rounding.
 - id: fig8.heavy_design_less_effective
   target: railway_fig8
   quantity: at the design mass, the 50.2 kg design reduces |x2/x_R| less than the 30.2 kg design (mean dB of controlled/uncontrolled
@@ -1257,10 +1356,13 @@ entries:
     line: 242
     quote: 半車 体質量が 50.2 kg のほうが 30.2 kg よりもノミナル条 件での制振効果が小さい
   kind: claim
-  expect: discrepancy
-  explanation: as printed the heavier design reduces more at its design mass (-1.53 dB mean against -0.64 dB on
-    1-40 Hz); the paper attributes its result to the same weights and gamma for both masses, which is what is done
-    here
+  note: >-
+    as printed the heavier design reduces less at its design mass: -0.29 dB mean against -0.36 dB
+    for the 30.2 kg design on 1-40 Hz, a margin of 0.07 dB (the claim is a sign; the margin is far
+    below the 1 dB readable on the paper's dB plots). The conditioned controller stage
+    (controller='conditioned', not unique, rounding-decided) gives the opposite (-1.56 against -0.68
+    dB). The default controller stage is well-posed (unique minimiser; 1e-15 perturbations of the
+    solver data move the achieved norm by < 1e-6), so the outcome does not depend on rounding.
 - id: fig8.sampled_all_stable
   target: railway_fig8
   quantity: every loop of Fig. 8 with the as-printed controller sampled at 1 ms (Tustin + one-sample delay, ZOH
@@ -1274,10 +1376,14 @@ entries:
     - line: 235
       quote: 車体質量が増加する場合および減少する場 合の両方において
   kind: claim
-  expect: discrepancy
-  explanation: 'all six sampled loops of the as-printed (LMI) controller are unstable (spectral radius 2.3-2.7,
-    modes near 250 Hz: the controller has fast poles). With the regularised Riccati variant all six were stable,
-    through the pinned pole e^{-T d/sqrt2}.'
+  note: >-
+    all six loops sampled at 1 ms (Tustin + one-sample delay) are stable: spectral radius 0.99986
+    (30.2 kg design, 1 - rho = 1.4e-4) and 0.99982 (50.2 kg design, 1.8e-4) for every plant mass.
+    The conditioned controller stage (controller='conditioned', not unique, rounding-decided) gives
+    all six unstable (2.35-2.74, modes near 250 Hz: its controller has fast poles). With the
+    regularised Riccati variant all six were stable, through the pinned pole e^{-T d/sqrt2}. The
+    default controller stage is well-posed (unique minimiser; 1e-15 perturbations of the solver data
+    move the achieved norm by < 1e-6), so the outcome does not depend on rounding.
 - id: fig8.sampled_increase_peak_change_db
   target: railway_fig8
   quantity: as fig8.increase_peak_change_db with the as-printed controller in the sampled-data loop at 1 ms (Tustin
@@ -1294,9 +1400,13 @@ entries:
     - line: 235
       quote: 顕著な制振効果の劣化は認められ
   kind: claim
-  expect: discrepancy
-  explanation: 'every sampled loop of the as-printed controller is unstable (fig8.sampled_all_stable): obtained
-    nan. The regularised Riccati variant gave +1.04 dB (increase) and +3.75 dB (decrease).'
+  note: >-
+    sampled at 1 ms the peak falls when the mass increases: 5.225 (30.2 kg) -> 4.909 (40.2) and
+    4.797 (50.2), largest rise 0 dB (the nominal plant). The conditioned controller stage
+    (controller='conditioned', not unique, rounding-decided) gives unstable sampled loops (nan). The
+    regularised Riccati variant gave +1.04 dB (increase) and +3.75 dB (decrease). The default
+    controller stage is well-posed (unique minimiser; 1e-15 perturbations of the solver data move
+    the achieved norm by < 1e-6), so the outcome does not depend on rounding.
 - id: fig8.sampled_decrease_peak_change_db
   target: railway_fig8
   quantity: as fig8.decrease_peak_change_db with the as-printed controller in the sampled-data loop at 1 ms (Tustin
@@ -1312,9 +1422,13 @@ entries:
     - line: 235
       quote: 顕著な制振効果の劣化は認められ
   kind: claim
-  expect: discrepancy
-  explanation: 'every sampled loop of the as-printed controller is unstable (fig8.sampled_all_stable): obtained
-    nan. The regularised Riccati variant gave +1.04 dB (increase) and +3.75 dB (decrease).'
+  note: >-
+    sampled at 1 ms the peak rises when the mass decreases: 6.811 (50.2 kg) -> 7.275 (40.2) and
+    8.197 (30.2), +1.61 dB (margin 1.39 dB). The conditioned controller stage
+    (controller='conditioned', not unique, rounding-decided) gives unstable sampled loops (nan). The
+    regularised Riccati variant gave +1.04 dB (increase) and +3.75 dB (decrease). The default
+    controller stage is well-posed (unique minimiser; 1e-15 perturbations of the solver data move
+    the achieved norm by < 1e-6), so the outcome does not depend on rounding.
 - id: fig9.m30_2_flat_spread
   target: railway_fig9
   quantity: relative spread (max−min)/|mean| of α_cm over mass ratio 0.6-1.66, design 30.2 kg
@@ -1326,17 +1440,15 @@ entries:
     line: 251
     quote: 車体 の質量比が約 60%以上で安定性はほぼ一定に維持さ れているが
   kind: claim
-  expect: discrepancy
-  explanation: 'With the as-printed (LMI) controller alpha_cm on mass ratio 0.6-1.66 runs from -3.8e-4 to +0.29
-    (30.2 kg design) and -4.5e-4 to +0.25 (50.2 kg): the loop is unstable over much of the range (fig8). The old
-    pass came from the pole pinned at -d_x2/sqrt(2) by the y3 noise (fig9.variant_m30_2_flat_spread).'
   note: >-
-    Rounding-decided: the type-4 LMI solution at the design level is not unique and the default
-    controller stage picks one by rounding (1e-16 relative perturbations of the solver data
-    change the Fig. 9 checks in 7 of 10 seeds, benchmarks/hinf_lmi_sensitivity.py), so this
-    outcome may differ on another machine. A strictly convex controller stage that those
-    perturbations do not move (hinf.lmi_synthesis(controller='well_posed'), not yet the default:
-    it needs a larger back-off on type 2) gives a spread of 8e-7 (the claim would pass).
+    As printed (LMI, gamma = 10) alpha_cm is -0.140 1/s over mass ratio 0.6-1.66 (relative spread
+    9.4e-7): the slowest closed-loop pole does not move with m2; it lies close to the controller's
+    own slowest pole (alpha_Km -0.137 1/s at gamma = 10.0 on the Fig. 5 grid). The conditioned
+    controller stage (controller='conditioned', not unique, rounding-decided) gives alpha_cm from
+    -4.0e-4 to +0.29 (unstable over much of the range). The regularised variant is flat through its
+    pinned pole -d_x2/sqrt(2) (fig9.variant_m30_2_flat_spread). The default controller stage is
+    well-posed (unique minimiser; 1e-15 perturbations of the solver data move the achieved norm by <
+    1e-6), so the outcome does not depend on rounding.
 - id: fig9.m50_2_flat_spread
   target: railway_fig9
   quantity: the same for the 50.2 kg design
@@ -1348,17 +1460,13 @@ entries:
     line: 251
     quote: 車体 の質量比が約 60%以上で安定性はほぼ一定に維持さ れているが
   kind: claim
-  expect: discrepancy
-  explanation: 'With the as-printed (LMI) controller alpha_cm on mass ratio 0.6-1.66 runs from -3.8e-4 to +0.29
-    (30.2 kg design) and -4.5e-4 to +0.25 (50.2 kg): the loop is unstable over much of the range (fig8). The old
-    pass came from the pole pinned at -d_x2/sqrt(2) by the y3 noise (fig9.variant_m30_2_flat_spread).'
   note: >-
-    Rounding-decided: the type-4 LMI solution at the design level is not unique and the default
-    controller stage picks one by rounding (1e-16 relative perturbations of the solver data
-    change the Fig. 9 checks in 7 of 10 seeds, benchmarks/hinf_lmi_sensitivity.py), so this
-    outcome may differ on another machine. A strictly convex controller stage that those
-    perturbations do not move (hinf.lmi_synthesis(controller='well_posed'), not yet the default:
-    it needs a larger back-off on type 2) gives a spread of 1.8e-6 (the claim would pass).
+    As printed (LMI, gamma = 10) alpha_cm is -0.176 1/s over mass ratio 0.6-1.66 (relative spread
+    2.0e-6): the slowest closed-loop pole does not move with m2. The conditioned controller stage
+    (controller='conditioned', not unique, rounding-decided) gives alpha_cm from -3.9e-4 to +0.23
+    (unstable below a ratio of 0.844). The default controller stage is well-posed (unique minimiser;
+    1e-15 perturbations of the solver data move the achieved norm by < 1e-6), so the outcome does
+    not depend on rounding.
 - id: fig9.m30_2_lower_limit_ratio
   target: railway_fig9
   quantity: mass ratio below which the 30.2 kg design loses stability ('rapidly unstable below about 60 %')
@@ -1372,9 +1480,12 @@ entries:
     quote: それ以下では急激に不安定方向に変化す る
   kind: claim
   expect: discrepancy
-  explanation: 'As printed the 30.2 kg design is stable on 0.288-1.065: its lower limit 0.288 (m2 = 8.69 kg) is
-    the structural one (the same for the Riccati variant and every LQG tuning, fig10.lower_limit_ratio), far below
-    the printed 60 %; it loses stability above 1.065 instead.'
+  explanation: >-
+    As printed the 30.2 kg design is stable on 0.288-10 (the search end): its lower limit 0.288 (m2
+    = 8.69 kg) is the structural one (the same for the Riccati variant, every LQG tuning and the
+    conditioned controller stage, fig10.lower_limit_ratio), far below the printed 60 %, and nothing
+    changes near 60 % (alpha_cm flat on 0.6-1.66, fig9.m30_2_flat_spread). The conditioned stage
+    also loses stability above 1.065.
 - id: fig9.m30_2_lower_limit_kg
   target: railway_fig9
   quantity: body mass at the lower stability limit of the 30.2 kg design [kg]
@@ -1387,15 +1498,9 @@ entries:
       height; the same limit for every controller, fig10.lower_limit_ratio)'
   kind: derived
   note: >-
-    depends on which near-optimal controller the LMI solver returns: the second certified
-    controller of the same problem and level gives 23.2 kg (fig9.lmi_other_controller_*,
-    fig10.lmi_other_controller_same_stability). Rounding-decided: the type-4 LMI solution at the
-    design level is not unique and the default controller stage picks one by rounding (1e-16
-    relative perturbations of the solver data change the Fig. 9 checks in 7 of 10 seeds,
-    benchmarks/hinf_lmi_sensitivity.py), so this outcome may differ on another machine. A
-    strictly convex controller stage that those perturbations do not move
-    (hinf.lmi_synthesis(controller='well_posed'), not yet the default: it needs a larger back-off
-    on type 2) gives 8.6908 kg, the same value.
+    the same 8.6908 kg with the conditioned controller stage and with the regularised Riccati
+    variant (fig9.variant_m30_2_lower_limit_kg): a structural limit. The two LMI backends agree on
+    it (fig9.lmi_other_controller_lower_limit_kg_shift).
 - id: fig9.m30_2_upper_limit_ratio
   target: railway_fig9
   quantity: 'upper mass-ratio stability limit of the as-printed 30.2 kg design (I fixed): must cover the experimental
@@ -1408,17 +1513,13 @@ entries:
     quote: 現実的な質量比の変動範囲 で安定性が維持されており
   kind: claim
   compare: ge
-  expect: discrepancy
-  explanation: 'the as-printed (LMI) 30.2 kg design loses stability at a mass ratio of 1.065 (32.2 kg): the loops
-    at 40.2 and 50.2 kg are unstable (fig8.all_stable). The regularised Riccati variant is stable to 3.75 (fig9.variant_m30_2_upper_limit_ratio).'
   note: >-
-    Rounding-decided: the type-4 LMI solution at the design level is not unique and the default
-    controller stage picks one by rounding (1e-16 relative perturbations of the solver data
-    change the Fig. 9 checks in 7 of 10 seeds, benchmarks/hinf_lmi_sensitivity.py), so this
-    outcome may differ on another machine. A strictly convex controller stage that those
-    perturbations do not move (hinf.lmi_synthesis(controller='well_posed'), not yet the default:
-    it needs a larger back-off on type 2) gives stability up to the grid's end, ratio 10 (the
-    claim would pass).
+    as printed (LMI) the 30.2 kg design stays stable up to the search end (ratio 10). The
+    conditioned controller stage (controller='conditioned', not unique, rounding-decided) loses
+    stability at a ratio of 1.065 (32.2 kg), so its loops at 40.2 and 50.2 kg are unstable. The
+    regularised Riccati variant is stable to 3.75 (fig9.variant_m30_2_upper_limit_ratio). The
+    default controller stage is well-posed (unique minimiser; 1e-15 perturbations of the solver data
+    move the achieved norm by < 1e-6), so the outcome does not depend on rounding.
 - id: fig9.m50_2_lower_limit_ratio
   target: railway_fig9
   quantity: lower mass-ratio stability limit of the 50.2 kg design
@@ -1431,17 +1532,15 @@ entries:
     quote: それ以下では急激に不安定方向に変化す る
   kind: claim
   expect: discrepancy
-  explanation: 'as printed the 50.2 kg design loses stability below a mass ratio of 0.851 (42.7 kg), so it is unstable
-    at 40.2 and 30.2 kg; the printed about 60 % is not reproduced (the regularised variant: 0.220)'
+  explanation: >-
+    as printed the 50.2 kg design is stable down to a mass ratio of 0.173 (8.69 kg, the structural
+    limit of fig9.m30_2_lower_limit_kg), far below the printed about 60 %; the conditioned
+    controller stage loses stability below 0.844 (42.4 kg), the regularised variant below 0.220
   tolerance:
     abs: 0.1
   note: >-
-    Rounding-decided: the type-4 LMI solution at the design level is not unique and the default
-    controller stage picks one by rounding (1e-16 relative perturbations of the solver data
-    change the Fig. 9 checks in 7 of 10 seeds, benchmarks/hinf_lmi_sensitivity.py), so this
-    outcome may differ on another machine. A strictly convex controller stage that those
-    perturbations do not move (hinf.lmi_synthesis(controller='well_posed'), not yet the default:
-    it needs a larger back-off on type 2) gives 0.173 (still a discrepancy).
+    The default controller stage is well-posed (unique minimiser; 1e-15 perturbations of the solver
+    data move the achieved norm by < 1e-6), so the outcome does not depend on rounding.
 - id: fig9.m50_2_lower_limit_kg
   target: railway_fig9
   quantity: body mass at the lower stability limit of the 50.2 kg design [kg] (reported)
@@ -1452,13 +1551,10 @@ entries:
     where: 'project: structural lower limit, compare fig9.m30_2_lower_limit_kg'
   kind: derived
   note: >-
-    as printed: 42.7 kg. Rounding-decided: the type-4 LMI solution at the design level is not
-    unique and the default controller stage picks one by rounding (1e-16 relative perturbations
-    of the solver data change the Fig. 9 checks in 7 of 10 seeds,
-    benchmarks/hinf_lmi_sensitivity.py), so this outcome may differ on another machine. A
-    strictly convex controller stage that those perturbations do not move
-    (hinf.lmi_synthesis(controller='well_posed'), not yet the default: it needs a larger back-off
-    on type 2) gives 8.69 kg.
+    as printed: 8.69 kg, the structural limit of the 30.2 kg design (fig9.m30_2_lower_limit_kg). The
+    conditioned controller stage (controller='conditioned', not unique, rounding-decided) gives 42.4
+    kg. The default controller stage is well-posed (unique minimiser; 1e-15 perturbations of the
+    solver data move the achieved norm by < 1e-6), so the outcome does not depend on rounding.
 - id: fig9.m50_2_upper_limit_ratio
   target: railway_fig9
   quantity: upper mass-ratio stability limit of the 50.2 kg design (reported; beyond the paper)
@@ -1476,7 +1572,7 @@ entries:
   target: railway_fig9
   quantity: number of mass-ratio grid points on 0.6-1.66 (both designs) where the as-printed (LMI) loop is unstable
     (reported)
-  value: 20
+  value: 0
   tolerance:
     abs: 0.5
   tolerance_reason: a count on the configured grid
@@ -1484,15 +1580,11 @@ entries:
     where: 'project: the unstable as-printed (LMI) loops of Figs 8/9 are counted, not hidden'
   kind: derived
   note: >-
-    depends on which near-optimal controller the LMI solver returns: the second certified
-    controller of the same problem and level gives 27 points (fig9.lmi_other_controller_*,
-    fig10.lmi_other_controller_same_stability). Rounding-decided: the type-4 LMI solution at the
-    design level is not unique and the default controller stage picks one by rounding (1e-16
-    relative perturbations of the solver data change the Fig. 9 checks in 7 of 10 seeds,
-    benchmarks/hinf_lmi_sensitivity.py), so this outcome may differ on another machine. A
-    strictly convex controller stage that those perturbations do not move
-    (hinf.lmi_synthesis(controller='well_posed'), not yet the default: it needs a larger back-off
-    on type 2) gives 0 unstable grid points, which fails this entry.
+    0: with the default (well-posed) controller stage both designs are stable on the whole of
+    0.6-1.66 (fig9.m30_2_flat_spread); the conditioned controller stage (controller='conditioned',
+    not unique, rounding-decided) gives 20 (27 with the direct backend's conditioned controller).
+    The default controller stage is well-posed (unique minimiser; 1e-15 perturbations of the solver
+    data move the achieved norm by < 1e-6), so the outcome does not depend on rounding.
 - id: fig9.variant_m30_2_flat_spread
   target: railway_fig9
   quantity: relative spread of alpha_cm on 0.6-1.66 for the regularised Riccati variant, 30.2 kg design
@@ -1550,38 +1642,41 @@ entries:
   kind: derived
 - id: fig9.lmi_other_controller_lower_limit_kg_shift
   target: railway_fig9
-  quantity: change of the 30.2 kg design's lower stability limit [kg] (fig9.m30_2_lower_limit_kg) when the LMI
-    synthesis returns its second certified controller for the same problem and level (servorepro.hinf.lmi_synthesis
-    backend direct instead of cvxpy)
+  quantity: >-
+    change of the 30.2 kg design's lower stability limit [kg] (fig9.m30_2_lower_limit_kg) between
+    the two backends of servorepro.hinf.lmi_synthesis (direct against cvxpy; same problem, level and
+    controller stage)
   value: 0.0
   tolerance:
     abs: 0.005
-  tolerance_reason: the tolerance of fig9.m30_2_lower_limit_kg; a larger change means that the entry's outcome is
-    decided by which near-optimal controller the solver returns, not by the design problem
+  tolerance_reason: >-
+    the tolerance of fig9.m30_2_lower_limit_kg; a larger change means that the entry's outcome
+    depends on the backend, not on the design problem
   source:
-    where: the project's robustness check of the as-printed (LMI) type-4 designs of Figs 9/10
+    where: >-
+      the project's cross-check of the two LMI backends on the as-printed type-4 designs of Figs 9/10
   kind: derived
-  expect: discrepancy
-  explanation: 'two controllers certified at the same level (the optimal levels agree to 1e-8 relative) give lower
-    limits of 8.69 and 23.2 kg; the second one is itself unstable (alpha_Km about +8.5e3 1/s). The as-printed
-    (D21 = 0) problem leaves the controller undetermined at a near-optimal level, so the as-printed LMI results of
-    Figs 9/10 (fig9.m30_2_lower_limit_kg, fig9.unstable_grid_points, the H-infinity curve of Fig. 10) are
-    properties of the controller returned, not of the problem. The regularised Riccati variant (central
-    controller) has no such freedom.'
+  note: >-
+    both backends pose the same well-posed controller stage and agree: optimal levels within 5e-9
+    relative, lower limits 8.691 kg both, stable on 0.288-10 (30.2 kg) and 0.173-10 (50.2 kg) both.
+    With the conditioned stage the two backends return different certified controllers: lower limits
+    8.69 and 23.2 kg (the direct one unstable, alpha_Km about +8.5e3 1/s).
 - id: fig9.lmi_other_controller_unstable_points_shift
   target: railway_fig9
-  quantity: change of the number of unstable mass-ratio grid points on 0.6-1.66 (both designs,
-    fig9.unstable_grid_points) with the second certified LMI controller of each design mass
+  quantity: >-
+    change of the number of unstable mass-ratio grid points on 0.6-1.66 (both designs,
+    fig9.unstable_grid_points) between the direct and the cvxpy backend of the LMI synthesis
   value: 0
   tolerance:
     abs: 0.5
   tolerance_reason: the tolerance of fig9.unstable_grid_points (a count)
   source:
-    where: the project's robustness check of the as-printed (LMI) type-4 designs of Figs 9/10
+    where: >-
+      the project's cross-check of the two LMI backends on the as-printed type-4 designs of Figs 9/10
   kind: derived
-  expect: discrepancy
-  explanation: 'with the second certified controller the count is 27 instead of 20 (the 30.2 kg design: 18 instead
-    of 11; the 50.2 kg design: 9 both times); see fig9.lmi_other_controller_lower_limit_kg_shift'
+  note: >-
+    0 against 0 (see fig9.lmi_other_controller_lower_limit_kg_shift); with the conditioned stage the
+    backends give 20 and 27.
 - id: fig10.best_ratio
   target: railway_fig10
   quantity: mass ratio (on 0.6-1.66) of the most negative α_max of the own LQG controller
@@ -1616,16 +1711,14 @@ entries:
   source:
     where: abstract and 4.2 (ref (4) LQG not available; our own tuning against the as-printed H-infinity type 4)
   kind: derived
-  expect: discrepancy
-  explanation: 'own LQG (rho = 1e-6, y3): stable on 0.288-1.188; as-printed H-infinity type 4 (LMI, 30.2 kg): 0.288-1.065,
-    so the H-infinity range is the narrower one upward; with the regularised Riccati variant (0.288-3.75) it held'
   note: >-
-    Rounding-decided: the type-4 LMI solution at the design level is not unique and the default
-    controller stage picks one by rounding (1e-16 relative perturbations of the solver data
-    change the Fig. 9 checks in 7 of 10 seeds, benchmarks/hinf_lmi_sensitivity.py), so this
-    outcome may differ on another machine. A strictly convex controller stage that those
-    perturbations do not move (hinf.lmi_synthesis(controller='well_posed'), not yet the default:
-    it needs a larger back-off on type 2) gives True (no discrepancy).
+    own LQG (rho = 1e-6, y3): stable on 0.288-1.188; as-printed H-infinity type 4 (LMI, 30.2 kg):
+    0.288-10 (the search end), so the LQG range lies inside it (both share the structural lower
+    limit 0.288). The conditioned controller stage (controller='conditioned', not unique,
+    rounding-decided) gives 0.288-1.065, narrower than the LQG upward; the regularised Riccati
+    variant 0.288-3.75. The default controller stage is well-posed (unique minimiser; 1e-15
+    perturbations of the solver data move the achieved norm by < 1e-6), so the outcome does not
+    depend on rounding.
 - id: fig10.lower_limit_ratio
   target: railway_fig10
   quantity: 'lower mass-ratio stability limit of the LQG loop (same as H∞: structural)'
@@ -1638,16 +1731,19 @@ entries:
   kind: derived
 - id: fig10.lmi_other_controller_same_stability
   target: railway_fig10
-  quantity: the second certified LMI controller of the as-printed H-infinity type-4 design (same problem and level,
-    backend direct) is stable at the same grid mass ratios as the first
+  quantity: >-
+    the as-printed H-infinity type-4 design (30.2 kg) from the direct backend of
+    servorepro.hinf.lmi_synthesis is stable at the same grid mass ratios as the one from the cvxpy
+    backend (same problem, level and controller stage)
   value: true
   source:
-    where: the project's robustness check of the as-printed (LMI) type-4 designs of Figs 9/10
+    where: >-
+      the project's cross-check of the two LMI backends on the as-printed type-4 designs of Figs 9/10
   kind: derived
-  expect: discrepancy
-  explanation: 'the two controllers differ in stability at 25 of the 77 grid ratios (0.297-0.764), and at ratio
-    0.297 alpha_cm goes from -4.0e-4 to +8.4e3 1/s (the note gives the values); the H-infinity curve of Fig. 10
-    depends on the controller returned (fig9.lmi_other_controller_lower_limit_kg_shift)'
+  note: >-
+    stability differs at 0 of the 77 grid ratios (alpha_cm at ratio 0.297: -0.01907 1/s for both;
+    stable on 0.288-10 both). With the conditioned stage the two backends' controllers differ at 25
+    of the 77 ratios (0.297-0.764; at 0.297 alpha_cm -4.0e-4 against +8.4e3 1/s).
 - id: table2.lmi_riccati_rel_diff
   target: railway_table2
   quantity: 'max over types 1-2 of |gamma_opt(LMI)/gamma_opt(Riccati) - 1| at the Table 2 gamma (same problem: y2
@@ -1660,8 +1756,11 @@ entries:
     where: 'project cross-check of the LMI synthesis (after its scaling) against the checked Riccati bisection on
       the same problem; 8e-5 relative when first measured'
   kind: derived
-  note: 'types 3/4: the LMI solves the as-printed singular problem, the Riccati the regularised variant; compared
-    in table2.eps_type4_level_ratio'
+  note: >-
+    types 3/4: the LMI solves the as-printed singular problem, the Riccati the regularised variant;
+    compared in table2.eps_type4_level_ratio. The levels agree; the controllers need not: the type-2
+    LMI controller (a cross-check, not the printed design) has alpha_Km = +207 1/s where the Riccati
+    central controller has -0.354 1/s.
 - id: table2.eps_type4_level_ratio
   target: railway_table2
   at:
@@ -1678,8 +1777,9 @@ entries:
     where: 'project: the eps -> 0 behaviour of the regularised Riccati variant (assumption a3_y3_noise) against the
       as-printed LMI design'
   kind: derived
-  note: 'eps = 0.1 ... 1e-4: level/LMI = 1.00002-1.00006 for types 3 and 4 (table2.csv, part eps study): the level
-    is continuous at eps = 0'
+  note: >-
+    eps = 0.1 ... 1e-4: level/LMI = 1.00004-1.00006 for types 3 and 4 (table2.csv, part eps study):
+    the level is continuous at eps = 0
 - id: table2.eps_type4_alpha_cm
   target: railway_table2
   at:
@@ -1695,8 +1795,12 @@ entries:
     where: 'project closed form: the fictitious noise pins a closed-loop pole at -d_x2/sqrt(2)
       (fig9.variant_m30_2_plateau)'
   kind: derived
-  note: 'alpha_cm = -eps/sqrt(2) for eps = 0.1 ... 1e-4: it tends to 0 with eps, i.e. to the as-printed loop whose
-    slowest pole sits at -5e-7 (table2.type4_loop_stable)'
+  note: >-
+    alpha_cm = -eps/sqrt(2) for eps = 0.1 ... 1e-4: it tends to 0 with eps. The as-printed (LMI)
+    loop's slowest pole is at -0.0196 1/s (table2.type4_loop_stable), so the eps -> 0 limit of the
+    variant's loop is not the default LMI design, although the level is continuous
+    (table2.eps_type4_level_ratio); the conditioned controller stage's loop (-5.4e-7 1/s) lies next
+    to that limit.
 - id: table2.eps_type4_breakdown_level_ratio
   target: railway_table2
   at:
