@@ -47,11 +47,11 @@ hirai:
     # Chapter 1, second-order servo with Coulomb friction (normalised, omega = omega_a/omega_0)
     fig1_6: {omega: 2.0, zeta: 0.6, f: 0.2, n_points: 801}        # printed (L265)
     fig1_7:
-      zeta: [0.2, 0.4, 0.6, 0.8, 1.0]                             # assumed (A1)
+      zeta: [0.2, 0.4, 0.6, 0.8, 1.0]                             # assumed (a1_fig1_7_zeta)
       omega: {start: 0.1, stop: 10.0, num: 2000}
     fig1_8_9:                                                     # shared by Figs 1.8, 1.9
-      zeta: 0.6                                                   # assumed (A1)
-      f: [0.0, 0.1, 0.2, 0.3, 0.4]                                # assumed (A1)
+      zeta: 0.6                                                   # assumed (a1_fig1_8_9_family)
+      f: [0.0, 0.1, 0.2, 0.3, 0.4]                                # assumed (a1_fig1_8_9_family)
       omega: {start: 0.1, stop: 5.0, num: 300}
     fig1_10_11:                                                   # theory overlay only
       omega0: 18.8                                                # printed (L367)
@@ -67,17 +67,17 @@ hirai:
     fig2_6: {h: 10.0, alpha: 0.2}                                 # printed (L621)
     fig2_8:
       h: 10.0                                                     # printed (L690)
-      alpha: [0.0, 0.2, 0.4, 0.6, 0.8]                            # assumed (A2)
+      alpha: [0.0, 0.2, 0.4, 0.6, 0.8]                            # assumed (a2_fig2_8_9_parameters)
       omega: {start: 1.0, stop: 100.0, num: 1200}
     fig2_9:
       h: 0.0                                                      # printed (L697, "k=0")
-      alpha: [0.0, 0.2, 0.4, 0.6, 0.8]                            # assumed (A2)
+      alpha: [0.0, 0.2, 0.4, 0.6, 0.8]                            # assumed (a2_fig2_8_9_parameters)
       omega: {start: 1.0, stop: 100.0, num: 400}
-    fig2_10: {alpha: 0.1, A: 10.0, omega: 20.0, h: 0.0}           # h assumed (A5)
+    fig2_10: {alpha: 0.1, A: 10.0, omega: 20.0, h: 0.0}           # h assumed (a5_fig2_10_h)
     fig2_11:
       h: 0.0                                                      # printed (L723)
-      A: 10.0                                                     # assumed (A2)
-      alpha: [0.0, 0.2, 0.4, 0.6, 0.8]                            # assumed (A2)
+      A: 10.0                                                     # assumed (a2_a6_fig2_11)
+      alpha: [0.0, 0.2, 0.4, 0.6, 0.8]                            # assumed (a2_a6_fig2_11)
       omega: {start: 1.0, stop: 1000.0, num: 600}
     stability:
       self_h: 10.0
@@ -88,28 +88,28 @@ hirai:
         - [10.0, 8.0, 0.4, 0.0]
         - [10.0, 5.0, 0.2, 10.0]
     fig2_13:
-      h: 10.0                                                     # assumed (A3)
+      h: 10.0                                                     # assumed (a3_fig2_13_14_h)
       alpha: [0.0, 0.2, 0.4, 0.6, 0.8]                            # assumed
       omega: {start: 0.5, stop: 12.0, num: 400}
-    fig2_14: {h: 10.0, alpha: {start: 0.0, stop: 0.9, num: 91}}   # h assumed (A3)
+    fig2_14: {h: 10.0, alpha: {start: 0.0, stop: 0.9, num: 91}}   # h assumed (a3_fig2_13_14_h)
     appendix: {omega0: 1.7, zeta: 0.3, T: 1.3, T1: 0.4, n_points: 201}
   ch3:
     # Chapter 3, Part A: dead time in the electrical part, normalised (3.3)
-    zeta: [0.2, 0.4, 0.6, 0.8, 1.0]                               # assumed (A4)
+    zeta: [0.2, 0.4, 0.6, 0.8, 1.0]                               # assumed (ch3_a4_parta_families)
     omega: {start: 0.02, stop: 0.9995, num: 1500}                 # DF frequency grid (0, 1)
     dde: {dt: 0.002, tau_end: 200.0, n_grid: 24, n_pass: 2}       # threshold search (6.1)
-    fig3_5: {eps0: 2.0, sim: [[0.4, 1.0], [0.4, 1.5], [0.4, 2.0], [0.2, 1.0]]}  # assumed (A4); sim = [zeta, L]
-    fig3_6: {zeta: 0.4, eps0: [1.0, 2.0, 3.0], sim: [[1.0, 1.0], [1.0, 1.5]]}   # assumed (A4); sim = [eps0, L]
-    fig3_10: {zeta: 0.4, L: [0.4, 1.0], x0: 2.0, dtau: 0.2, tau_end: 20.0, dt: 5.0e-4}  # printed (L1188, A5)
+    fig3_5: {eps0: 2.0, sim: [[0.4, 1.0], [0.4, 1.5], [0.4, 2.0], [0.2, 1.0]]}  # assumed (ch3_a4_parta_families, ch3_a_sim_points); sim = [zeta, L]
+    fig3_6: {zeta: 0.4, eps0: [1.0, 2.0, 3.0], sim: [[1.0, 1.0], [1.0, 1.5]]}   # assumed (ch3_a4_parta_families, ch3_a_sim_points); sim = [eps0, L]
+    fig3_10: {zeta: 0.4, L: [0.4, 1.0], x0: 2.0, dtau: 0.2, tau_end: 20.0, dt: 5.0e-4}  # printed (L1188; ch3_c_delta_method_zeta)
     fig3_11: {zeta: 0.4, fk: 0.5, L: 1.0, eps0: 2.0, dtau: 0.2, tau_end: 12.0, dt: 5.0e-4}  # printed (L1207)
     # Part B: relay with switching dead time, dimensional (s, rad/s)
     relay: {KM: 50.0, T1: 0.1, L: 0.05}                           # printed (L1343)
     fig3_16:
-      alpha: [0.0, 0.1, 0.2, 0.3, 0.4]                            # assumed (B2)
+      alpha: [0.0, 0.1, 0.2, 0.3, 0.4]                            # assumed (ch3_b2_fig3_16_parameters)
       omega: {start: 0.5, stop: 62.5, num: 1241}
     fig3_17: {A: 10.0, omega: 20.0, alpha: [0.1, 0.4]}            # printed (L1343-1351)
     fig3_19: {A: 10.0, omega: 20.0, alpha: 0.6}                   # printed (L1414-1420)
-    L_family: [0.01, 0.02, 0.05, 0.1]                             # assumed (B3)
+    L_family: [0.01, 0.02, 0.05, 0.1]                             # assumed (ch3_b3_l_family)
     fig3_20: {alpha_num: 400}
     fig3_21: {L: {start: 0.005, stop: 0.5, num: 100}}
     fig3_22_23: {alpha_num: 60}
@@ -125,67 +125,67 @@ hirai:
     fig4_6:
       h: 0.0
       L: 0.0
-      b: [0.0, 0.5, 1.0, 2.0]                                     # assumed (A-2)
+      b: [0.0, 0.5, 1.0, 2.0]                                     # assumed (ch4_a2_b_family)
       omega: {start: 1.0, stop: 40.0, num: 2000}
       A_range: [0.01, 50.0]
     fig4_7:
       h: 2.0                                                      # printed (L1830)
       L: 0.0
-      b: [0.0, 0.5, 1.0, 2.0]                                     # assumed (A-2)
+      b: [0.0, 0.5, 1.0, 2.0]                                     # assumed (ch4_a2_b_family)
       omega: {start: 1.0, stop: 40.0, num: 2000}
       A_range: [0.01, 50.0]
     fig4_11:
       h: 0.0
       L: 0.2                                                      # printed (L1928)
-      b: [0.0, 0.5, 1.0, 2.0]                                     # assumed (A-2)
+      b: [0.0, 0.5, 1.0, 2.0]                                     # assumed (ch4_a2_b_family)
       omega: {start: 1.0, stop: 16.0, num: 2000}
       A_range: [0.01, 50.0]
     fig4_12:
       h: 0.0
       L: 0.1                                                      # printed (L1928)
-      b: [0.0, 0.5, 1.0, 2.0]                                     # assumed (A-2)
+      b: [0.0, 0.5, 1.0, 2.0]                                     # assumed (ch4_a2_b_family)
       omega: {start: 1.0, stop: 32.0, num: 2000}
       A_range: [0.01, 50.0]
     fig4_13:
       h: 0.0
-      b: 1.0                                                      # assumed (A-2)
-      L: [0.0, 0.05, 0.1, 0.2]                                    # assumed (A-2)
+      b: 1.0                                                      # assumed (ch4_a2_L_family)
+      L: [0.0, 0.05, 0.1, 0.2]                                    # assumed (ch4_a2_L_family)
       omega: {start: 1.0, stop: 30.0, num: 2000}
       A_range: [0.01, 50.0]
     fig4_14:
-      h: 2.0                                                      # assumed (A-2)
+      h: 2.0                                                      # assumed (ch4_a2_h_values)
       L: 0.1                                                      # printed (L1963)
-      b: [0.0, 0.5, 1.0, 2.0]                                     # assumed (A-2)
+      b: [0.0, 0.5, 1.0, 2.0]                                     # assumed (ch4_a2_b_family)
       omega: {start: 1.0, stop: 32.0, num: 2000}
       A_range: [0.01, 50.0]
     fig4_15:
-      h: 2.0                                                      # assumed (A-2)
+      h: 2.0                                                      # assumed (ch4_a2_h_values)
       L: 0.2                                                      # printed (L1963)
-      b: [0.0, 0.5, 1.0, 2.0]                                     # assumed (A-2)
+      b: [0.0, 0.5, 1.0, 2.0]                                     # assumed (ch4_a2_b_family)
       omega: {start: 1.0, stop: 16.0, num: 2000}
       A_range: [0.01, 50.0]
     fig4_16:
-      h: 2.0                                                      # assumed (A-2)
-      b: 1.0                                                      # assumed (A-2)
-      L: [0.0, 0.05, 0.1, 0.2]                                    # assumed (A-2)
+      h: 2.0                                                      # assumed (ch4_a2_h_values)
+      b: 1.0                                                      # assumed (ch4_a2_L_family)
+      L: [0.0, 0.05, 0.1, 0.2]                                    # assumed (ch4_a2_L_family)
       omega: {start: 1.0, stop: 30.0, num: 2000}
       A_range: [0.01, 50.0]
     # self-oscillation frequency; check: {label: [b, h, L]}; sim: [b, h, L]
     fig4_8:
       L: 0.0
-      h: [0.0, 1.0, 2.0, 5.0]                                     # assumed (A-2)
+      h: [0.0, 1.0, 2.0, 5.0]                                     # assumed (ch4_a2_h_values)
       b: {start: 0.0, stop: 3.0, num: 61}
       omega_max: 40.0
       sim: [1.0, 0.0, 0.0]
     fig4_17:
-      L: 0.1                                                      # assumed (A-2)
-      h: [0.0, 1.0, 2.0, 5.0]                                     # assumed (A-2)
+      L: 0.1                                                      # assumed (ch4_a2_L_fig4_17)
+      h: [0.0, 1.0, 2.0, 5.0]                                     # assumed (ch4_a2_h_values)
       b: {start: 0.0, stop: 3.0, num: 61}
       omega_max: 16.0
       sim: [1.0, 0.0, 0.1]
     fig4_18:
-      h: 2.0                                                      # assumed (A-2)
-      L: [0.0, 0.05, 0.1, 0.2]                                    # assumed (A-2)
+      h: 2.0                                                      # assumed (ch4_a2_h_values)
+      L: [0.0, 0.05, 0.1, 0.2]                                    # assumed (ch4_a2_L_family)
       b: {start: 0.0, stop: 3.0, num: 61}
       omega_max: 20.0
       sim: [1.0, 2.0, 0.05]
@@ -197,11 +197,12 @@ hirai:
       a_marks: [1.5, 2.0, 3.0, 5.0]
       re_range: [-0.08, 0.0]
       im_range: [-0.06, 0.0]
-      # A-18 (L2070, L2123): stability asserted for every b and with hysteresis, no other
-      # case printed. The families are ASSUMED, fixed before any result was computed.
+      # Stability is asserted for every b and with hysteresis (L2070, L2123), no other case
+      # printed: the families are ASSUMED (ch4_a18_stability_family), fixed before any
+      # result was computed.
       family:
-        b: [0.25, 0.5, 1.0, 2.0, 4.0]                             # assumed (A-18)
-        h: [0.5, 1.0, 2.0]                                        # assumed (A-18); grid b x h
+        b: [0.25, 0.5, 1.0, 2.0, 4.0]                             # assumed (ch4_a18_stability_family)
+        h: [0.5, 1.0, 2.0]                                        # assumed (ch4_a18_stability_family); grid b x h
         probe: 0.1            # Loeb probes a_P (1 -+ probe k/n_probe), k = 1..n_probe
         n_probe: 5
         sim_start: [0.1, 3.0] # from rest at z = theta = s z_peak (exact cycle): below, above
@@ -218,11 +219,11 @@ hirai:
       a_marks: [2.0, 3.0, 5.0]
       re_range: [-0.12, 0.0]
       im_range: [-0.1, 0.0]
-      # A-18 (L2115, L2123): the same ASSUMED families with the printed L = 0.1, fixed
-      # before any result was computed.
+      # The same ASSUMED families (ch4_a18_stability_family) with the printed L = 0.1
+      # (L2115, L2123), fixed before any result was computed.
       family:
-        b: [0.25, 0.5, 1.0, 2.0, 4.0]                             # assumed (A-18)
-        h: [0.5, 1.0, 2.0]                                        # assumed (A-18); grid b x h
+        b: [0.25, 0.5, 1.0, 2.0, 4.0]                             # assumed (ch4_a18_stability_family)
+        h: [0.5, 1.0, 2.0]                                        # assumed (ch4_a18_stability_family); grid b x h
         probe: 0.1            # Loeb probes a_P (1 -+ probe k/n_probe), k = 1..n_probe
         n_probe: 5
         sim_start: [0.1, 3.0] # from rest at z = theta = s z_peak (exact cycle): below, above
@@ -246,7 +247,7 @@ hirai:
       re_range: [-5.0, 0.0]
       im_range: [-16.0, 0.0]
     fig5_8:
-      F_over_KA: [0.0, 0.1, 0.2, 0.3]                             # assumed (A-16)
+      F_over_KA: [0.0, 0.1, 0.2, 0.3]                             # assumed (ch5_a16_friction_family)
       u: {start: 0.05, stop: 4.0, num: 1500}
       k_max: 20.0
       a_max: 2.5
