@@ -89,6 +89,10 @@ _CONTROLLERS = ("conditioned", "well_posed")
 # the unknowns are of order one): large enough to make the minimiser unique and
 # well-conditioned, small next to the trace terms.
 _REGULARISATION = 0.1
+# Iteration budget of the well-posed design's solves (Clarabel's default is 200): the ones
+# that end optimal take 10-70 iterations on the railway and COMPleib plants; one that has
+# not converged by 100 goes on to its fallback instead of spending another 100.
+_WELL_POSED_MAX_ITER = 100
 
 
 def _lmi(prog: SDP, p: Partition, v: dict, gamma) -> np.ndarray:
@@ -828,6 +832,8 @@ def _well_posed(coords: ct.StateSpace, nmeas: int, ncon: int, level: float, marg
     if statuses[key] not in _OK or sol is None:
         return None, math.nan, coords
     beta = _beta_below(min(max(cond.value(sol, "b"), 1.0), _BETA_MAX))
+    if solver == "CLARABEL":
+        options = {"max_iter": _WELL_POSED_MAX_ITER, **options}
     prob = lmi_cvxpy.well_posed_problem(p, level, margin, beta, _REGULARISATION, feedthrough)
     key = f"well-posed{tag}"
     statuses[key], sol, timings[key] = _solve(prob, solver, options)
