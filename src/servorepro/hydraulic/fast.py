@@ -472,7 +472,7 @@ def solve_fast(tau, C_L, R_f, treatment: str = "as_written", h_rel: float = 2.5e
                                   f"C_L={params[1][i]}, R_f={params[2][i]} at "
                                   f"T={t[i]:.6g}")
             done = amp < amp_stop
-            finished = done | (t >= t_max) | (lanes[6] > params[4])
+            finished = done | (t >= t_max) | (lanes[6] > params[4])  # largest Y > its stop
             if finished.any():
                 if progress is not None:
                     progress.advance(int(np.count_nonzero(finished)))
