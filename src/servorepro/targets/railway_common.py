@@ -139,10 +139,11 @@ def _designs(settings: dict[str, Any], veh: rw.VehicleParameters, ctype: int,
     return out
 
 
-#: LMI backend of the second certified controller at the mass designs (Figs 9/10): the
-#: same problem and level, another near-optimal controller.
+#: The other LMI backend, which designs the mass designs of Figs 9/10 again: the same
+#: problem, level and controller stage solved through other solver data, a cross-check
+#: that the drawn results do not depend on how the LMIs reach the solver.
 ALTERNATIVE_BACKEND = "direct"
-ALTERNATIVE_LABEL = f"LMI, second certified controller (backend {ALTERNATIVE_BACKEND})"
+ALTERNATIVE_LABEL = f"LMI, the same design by the {ALTERNATIVE_BACKEND} backend"
 
 
 def design_requests(settings: dict[str, Any]) -> list[tuple[int, float, rw.VehicleParameters]]:
@@ -185,7 +186,7 @@ def _alternative_designs(settings: dict[str, Any]) -> dict[StoredKey, rw.HinfDes
 @step("railway_designs")
 def designs_step(settings: dict[str, Any], outputs: dict[str, Path]) -> None:
     """Every fixed-gamma design of :func:`design_requests` by every configured method, and
-    the second certified LMI controller of the mass designs, written exactly."""
+    the mass designs again by the other LMI backend, written exactly."""
     store: dict[StoredKey, rw.HinfDesign] = {}
     requests = design_requests(settings)
     progress = Progress("railway designs", len(requests) + 1, log)

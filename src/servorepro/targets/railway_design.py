@@ -196,7 +196,8 @@ def _fig5_checks(ric: pd.DataFrame, var: pd.DataFrame,
             f"(gamma≈95, Riccati central) = {a2_at95:.4g}",
         "fig5.type4_unstable_grid_designs":
             f"{t4['design'].iloc[0]}: unstable controllers at gamma = "
-            + ", ".join(f"{g:.3g}" for g in sorted(unstable4)) + "; alpha_Km on the grid: "
+            + (", ".join(f"{g:.3g}" for g in sorted(unstable4)) or "none")
+            + "; alpha_Km on the grid: "
             + ", ".join(f"{g:.3g}: {a:.3g}" for g, a in zip(
                 t4["gamma"], t4["alpha_Km [1/s]"], strict=True)),
         "fig5.variant_type4_min_stable_gamma": f"{v4['design'].iloc[0]}; alpha_Km at gamma = "

@@ -265,8 +265,8 @@ class Fig9Data:
     primary: str                  # the as-printed method
     curves: list[Fig9Curve]
     pinned_pole: float | None     # -d_x2/sqrt(2) of the eps-variant [1/s], if it is drawn
-    # The LMI designs' second certified controller (same problem and level, another LMI
-    # backend), per design mass; empty when not designed.
+    # The LMI designs made again by the other LMI backend (same problem, level and
+    # controller stage), per design mass; empty when not designed.
     alternatives: list[Fig9Curve] = field(default_factory=list)
 
 
@@ -287,7 +287,7 @@ def _fig9_curve(settings: dict[str, Any], m_design: float, design: rw.HinfDesign
 
 def compute_fig9(settings: dict[str, Any], designs: Path) -> Fig9Data:
     """alpha_cm over the mass-ratio grid and the stability ranges of every mass design,
-    and of the second certified LMI controller of each design mass."""
+    and of each design mass's LMI design made again by the other backend."""
     t = settings["mass"]["type"]
     store = load_designs(designs)
     curves, alternatives = [], []
@@ -310,7 +310,7 @@ def compute_fig9(settings: dict[str, Any], designs: Path) -> Fig9Data:
 
 
 def fig9_table(data: Fig9Data) -> pd.DataFrame:
-    """One row per design and mass ratio (the second LMI controllers last)."""
+    """One row per design and mass ratio (the other LMI backend's designs last)."""
     return pd.DataFrame([{"design m2 [kg]": c.design_m2, "method": c.method, "design": c.label,
                           "mass ratio [-]": r, "plant m2 [kg]": r * c.design_m2,
                           "alpha_cm [1/s]": a}
@@ -354,16 +354,16 @@ def _plateau(c: Fig9Curve, sel: np.ndarray) -> dict[str, float]:
 
 
 def _pair_text(c: Fig9Curve, o: Fig9Curve) -> str:
-    """Levels and stability ranges of a design and of its second LMI controller."""
+    """Levels and stability ranges of a design and of the other LMI backend's design."""
     return (f"design {c.design_m2:g} kg: level {c.gamma_opt:.9g} vs {o.gamma_opt:.9g} (rel. "
             f"{o.gamma_opt / c.gamma_opt - 1:.2g}), stable for mass ratio {c.limits[0]:.3f} … "
             f"{c.limits[1]:.3f} vs {o.limits[0]:.3f} … {o.limits[1]:.3f}")
 
 
 def _alternative_checks(data: Fig9Data, sel: np.ndarray) -> tuple[dict[str, Any], str]:
-    """How far the second certified LMI controller moves the as-printed results: the lower
+    """How far the other LMI backend's design moves the as-printed results: the lower
     limit of the lightest design [kg] and the unstable grid points on ``sel`` (both
-    designs); ``nan`` when a second controller is missing."""
+    designs); ``nan`` when that design is missing."""
     lmi = {c.design_m2: c for c in data.curves if c.method == "lmi"}
     alt = {c.design_m2: c for c in data.alternatives}
     if not lmi or set(alt) != set(lmi):
@@ -373,7 +373,7 @@ def _alternative_checks(data: Fig9Data, sel: np.ndarray) -> tuple[dict[str, Any]
     n = {k: sum(_plateau(c, sel)["n_unstable"] for c in cs.values())
          for k, cs in (("lmi", lmi), ("alt", alt))}
     shift = (alt[m_lo].limits[0] - lmi[m_lo].limits[0]) * m_lo
-    txt = (f"second certified LMI controller (backend {ALTERNATIVE_BACKEND}, same problem): "
+    txt = (f"the same LMI design by the {ALTERNATIVE_BACKEND} backend: "
            + "; ".join(_pair_text(lmi[m], alt[m]) for m in sorted(lmi))
            + f"; lower limit of the {m_lo:g} kg design {lmi[m_lo].limits[0] * m_lo:.3f} vs "
            f"{alt[m_lo].limits[0] * m_lo:.3f} kg; unstable grid points {n['lmi']} vs "
@@ -447,7 +447,7 @@ class Fig10Data:
     alpha: np.ndarray             # alpha_max of the LQG loop per ratio [1/s]
     limits: tuple[float, float]   # stable mass-ratio range of the LQG loop [-]
     hinf: Fig9Curve               # the as-printed H-infinity design of the mass study
-    hinf_other: Fig9Curve | None  # its second certified LMI controller, if designed
+    hinf_other: Fig9Curve | None  # the same design by the other LMI backend, if designed
 
 
 def compute_fig10(settings: dict[str, Any], designs: Path) -> Fig10Data:
@@ -495,7 +495,7 @@ def plot_fig10(data: Fig10Data, settings: dict[str, Any]) -> Any:
 
 
 def _other_controller_check(data: Fig10Data) -> tuple[Any, str]:
-    """Whether the second certified LMI controller is stable at the same grid ratios as the
+    """Whether the other LMI backend's design is stable at the same grid ratios as the
     as-printed one (``nan`` without it), and the values behind it as text."""
     o = data.hinf_other
     if o is None:
@@ -504,11 +504,11 @@ def _other_controller_check(data: Fig10Data) -> tuple[Any, str]:
     k = int(np.argmax(np.where(a < 0, b, -np.inf)))  # worst where the first is stable
     flips = data.ratios[(a < 0) != (b < 0)]
     return bool(flips.size == 0), (
-        f"second certified LMI controller (backend {ALTERNATIVE_BACKEND}), level "
+        f"the same LMI design by the {ALTERNATIVE_BACKEND} backend, level "
         f"{o.gamma_opt:.9g} vs {data.hinf.gamma_opt:.9g}: stability differs at "
         f"{flips.size} of {a.size} grid ratios"
         + (f" ({flips.min():.3f} … {flips.max():.3f})" if flips.size else "")
-        + f"; largest alpha_cm of the second where the first is stable: at ratio "
+        + f"; largest alpha_cm of the other backend's where the first is stable: at ratio "
         f"{data.ratios[k]:.3f}, {a[k]:.4g} -> {b[k]:.4g} 1/s; stable for mass ratio "
         f"{data.hinf.limits[0]:.3f} … {data.hinf.limits[1]:.3f} vs {o.limits[0]:.3f} … "
         f"{o.limits[1]:.3f}")
@@ -549,7 +549,7 @@ def fig10(settings: dict[str, Any], designs: Path) -> TargetResult:
     table = pd.DataFrame({"mass ratio [-]": data.ratios, "alpha_max LQG [1/s]": data.alpha,
                           "alpha_cm Hinf type4 [1/s]": data.hinf.alpha})
     if data.hinf_other is not None:
-        table["alpha_cm Hinf type4, second certified LMI controller [1/s]"] = (
+        table[f"alpha_cm Hinf type4, LMI {ALTERNATIVE_BACKEND} backend [1/s]"] = (
             data.hinf_other.alpha)
     params = (f"LQG: cost ∫(ẍ2² + ({lq['roll_factor']:g}·φ̈)² + {lq['rho']:g}·u²)dt, "
               f"W = {lq['w_intensity']:g} on x_R', V = {lq['v_intensity']}; design m2 = "
