@@ -22,7 +22,7 @@ log = logging.getLogger(__name__)
 
 # CPU seconds of one reference-solver case under relief_clip on the Table 1 grid (a 2-core
 # machine; for the time estimate of the warning only).
-_REFERENCE_S = 1.0
+_REFERENCE_S = 1.8
 
 OUTCOME_COLUMNS = ["G", "delta_Y", "T_G", "max_abs_P", "valid", "max_abs_Z", "n_locks",
                    "T_end", "settled"]
@@ -80,7 +80,7 @@ def sweep(tau, C_L, R_f, treatment: str = "as_written",
                         "by one, about %.0f CPU minutes at ~%.1f s a case (scatter them over "
                         "jobs with sweep_chunks); the fast solver is not used for relief_clip: "
                         "on a sample of the Table 1 grid its G is off by up to 8.5e-2 and its "
-                        "Delta Y by up to 1.8e-3, beyond the 1e-4 it meets as written",
+                        "Delta Y by up to 5.5e-3, beyond the 1e-4 it meets as written",
                         len(grid), len(grid) * _REFERENCE_S / 60.0, _REFERENCE_S)
         rows = []
         for t, c, r in grid:

@@ -391,7 +391,7 @@ def solve_fast(tau, C_L, R_f, treatment: str = "as_written", h_rel: float = 2.5e
         ``u = V/X`` is used only where neither clip is active). Under ``"relief_clip"`` it
         is not yet accurate: on a sample of the Table 1 grid G is off by up to 8.5e-2
         (at ``(tau, C_L, R_f) = (4, 2, 0.3)`` it reaches ``|P| = 1`` where the reference's
-        largest ``|P|`` is 0.92) and ``delta_Y`` by up to 1.8e-3 (where Z is clipped at a
+        largest ``|P|`` is 0.92) and ``delta_Y`` by up to 5.5e-3 (where Z is clipped at a
         lock the u-splitting is off), so :func:`.analysis.sweep` uses the reference there.
     h_rel : float
         Step wherever G may be set, ``h_rel * min(1, max(tau, h_tau_floor)) *
