@@ -178,6 +178,7 @@ def fast_and_reference():
     return fast, ref
 
 
+@pytest.mark.heavy  # reference solves of a grid sample
 def test_fast_solver_meets_the_error_bound_on_a_grid_sample(fast_and_reference):
     fast, ref = fast_and_reference
     g_ref = np.array([o.G for o in ref])
@@ -212,6 +213,7 @@ CLIP_SAMPLE = [(0.3, 4.0, 0.0), (0.8, 0.25, 0.0), (0.6, 1.0, 0.0), (2.0, 4.0, 0.
                (1.5, 3.0, 0.6), (0.3, 1.0, 1.0)]
 
 
+@pytest.mark.heavy
 def test_fast_relief_clip_meets_the_error_bound_against_the_reference():
     tau, C_L, R_f = (np.array(c) for c in zip(*CLIP_SAMPLE, strict=True))
     fast = solve_fast(tau, C_L, R_f, treatment="relief_clip", **FAST)
