@@ -15,9 +15,11 @@ levels found; then per method the exponent ``k`` of ``time ~ n**k`` fitted by le
 squares in log-log coordinates over the random plants (the COMPleib plants are shown but
 not fitted: their structure differs); each LMI time and the exponents are recorded through
 ``benchmarks/record.py``. The default run (n = 5, 10, 20 and COMPleib HE6,
-CM1) takes about 1-2 minutes of CPU; ``--full`` adds n = 40 (its LMI design alone took
-257 s of CPU with ``--backend direct``: the LMI time grows about as n^3.8 here, the
-Riccati time as n^1); ``--quick``: n = 5, 10 only.
+CM1) takes about 2 minutes of CPU (HE6's LMI design alone 78 s with the well-posed
+controller stage; the LMI time grows about as n^2.9 over n = 5-20, the Riccati time as
+n^0.9); ``--full`` adds n = 40 (its LMI design alone took 257 s of CPU with
+``--backend direct`` and the conditioned controller stage, the default then);
+``--quick``: n = 5, 10 only.
 
 Usage::
 
