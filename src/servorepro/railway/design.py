@@ -63,7 +63,7 @@ def design_hinf(vehicle: VehicleParameters, ctype: int, gamma: float, weights: W
         Factor >= 1 above the optimal level at which the controller is built.
     lmi_backend : {"cvxpy", "direct"}
         How the LMIs reach the solver (:func:`servorepro.hinf.lmi_synthesis`); both give
-        a certified controller at the same level, not necessarily the same controller.
+        the same certified design (the well-posed controller stage, within about 2e-7).
 
     Returns
     -------
