@@ -235,6 +235,7 @@ def _run_env(env_name: str, names: list[str]) -> list[dict]:
     return [{**r, "env": env_name} for r in recs]
 
 
+@pytest.mark.heavy  # a worker process per BLAS environment
 def test_blas_environments_ci() -> None:
     # Two subprocesses at a time (the machine has two cores).
     with ThreadPoolExecutor(max_workers=2) as ex:
