@@ -1,4 +1,4 @@
-"""Robustness of the certified H∞ syntheses against the solver's numerical path (issue 15).
+"""Robustness of the certified H∞ syntheses against the solver's numerical path.
 
 An interior-point solve depends on rounding: COMPleib REA3's first projection solve ends
 59 % below the optimum on this AMD EPYC machine and not on another. The other machine is
@@ -21,7 +21,8 @@ reason (the plant dimensions and every solver status in its message); a raise is
 recorded as a warning, never counted as a pass of the optimum. Anything else -- a wrong
 level, an uncertified result, another exception -- fails.
 
-CI runs a subset (REA3 and a few others); ``pytest -m slow`` every plant with a reference.
+CI runs a subset (REA3 and a few others) with the production tier (marker ``heavy``);
+``pytest -m slow`` every plant with a reference.
 ``python tests/test_hinf_robustness.py --summary`` prints the counts of the whole sweep.
 """
 
@@ -52,7 +53,8 @@ from servorepro.hinf.plant import partition
 from servorepro.hinf.riccati import is_regular
 from servorepro.hinf.scaling import rotate_states
 
-pytestmark = pytest.mark.filterwarnings("ignore:Solution may be inaccurate")
+# The whole sweep is a long cross-check: its CI subset runs with the production tier.
+pytestmark = [pytest.mark.filterwarnings("ignore:Solution may be inaccurate"), pytest.mark.heavy]
 
 # Hard for interior-point LMI solvers (benchmarks README): tolerance 1e-2 instead of 1e-3.
 HARD = {"AC4", "AC7", "HE1", "HE5"}
@@ -235,7 +237,6 @@ def _run_env(env_name: str, names: list[str]) -> list[dict]:
     return [{**r, "env": env_name} for r in recs]
 
 
-@pytest.mark.heavy  # a worker process per BLAS environment
 def test_blas_environments_ci() -> None:
     # Two subprocesses at a time (the machine has two cores).
     with ThreadPoolExecutor(max_workers=2) as ex:
