@@ -550,7 +550,7 @@ def plot_table2(data: Table2Data) -> Figure:
     ax.plot(table["tau"], table["R_f_printed"], "rs", mfc="none", ms=9, label="表2 printed")
     ax.plot(table["tau"], table["R_f_min_grid"], "b+", ms=9, label=f"表1 grid, ΔY ≤ {thr:g}")
     ax.set_xlabel("τ")
-    ax.set_ylabel(rf"minimum $R_f$ (ΔY ≤ {thr:g})")
+    ax.set_ylabel(rf"minimum $R_f$ ($\Delta Y \leq {thr:g}$)")  # ≤ in mathtext's own font
     ax.legend(fontsize=7)
     return fig
 
