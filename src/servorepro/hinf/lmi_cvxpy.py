@@ -355,13 +355,11 @@ def well_posed_problem(p: Partition, level: float, margin: float, beta: float,
     """
     n = p.A.shape[0]
     v = _variables(p, feedthrough)
-    x, y = v["X"], v["Y"]
-    cpl = cp.bmat([[x, beta * np.eye(n)], [beta * np.eye(n), y]])
     unknowns = [u for u in v.values() if isinstance(u, cp.Variable)]
-    objective = cp.trace(x) + cp.trace(y) + regularisation * sum(
+    objective = cp.trace(v["X"]) + cp.trace(v["Y"]) + regularisation * sum(
         cp.sum_squares(u) for u in unknowns)
     cons = [_lmi(p, *v.values(), level) << -margin * np.eye(_size(p)),
-            (cpl + cpl.T) / 2 >> 0]
+            _coupling(v["X"], v["Y"], beta, n)]
     return CvxpyProgram(cp.Problem(cp.Minimize(objective), cons), v)
 
 
