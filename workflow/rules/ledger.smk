@@ -33,6 +33,7 @@ rule ledger:
         mem_mb=500,
         runtime=5,
     params:
+        targets=implemented_targets(),
         request=lambda w, input, output: job_request(
             "ledger",
             "ledger",
@@ -61,6 +62,7 @@ rule check:
         mem_mb=500,
         runtime=5,
     params:
+        targets=implemented_targets(),
         request=lambda w, input: job_request(
             "check",
             "check",

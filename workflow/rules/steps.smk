@@ -12,6 +12,13 @@ def step_chunks(name):
     return range(config[step["doc"]][step["scatter"]]) if "scatter" in step else None
 
 
+def chunk_settings(settings, chunks, wildcards):
+    """The config slice of one job of a step: with its chunk when the step is scattered."""
+    if chunks is None:
+        return settings
+    return {**settings, "chunk": {"index": int(wildcards.chunk), "count": len(chunks)}}
+
+
 for _name, _step in STEPS.items():
     _chunks = step_chunks(_name)
     _settings = config_slice(config[_step["doc"]], _step["config"])
@@ -47,15 +54,17 @@ for _name, _step in STEPS.items():
             mem_mb=_step["mem_mb"],
             runtime=_step["runtime"],
         params:
+            # compared by Snakemake to rerun the job when the config changes (see targets.smk)
+            settings=(
+                (lambda w, s=_settings, n=_chunks: chunk_settings(s, n, w))
+                if _chunks is not None
+                else _settings
+            ),
             request=lambda w, output, r=_name, log_file=_log, s=_settings, n=_chunks: job_request(
                 "step",
                 r,
                 log_file.format(**dict(w.items())),
-                settings=(
-                    {**s, "chunk": {"index": int(w.chunk), "count": len(n)}}
-                    if n is not None
-                    else s
-                ),
+                settings=chunk_settings(s, n, w),
                 outputs=dict(output.items()),
             ),
         shell:
@@ -78,6 +87,7 @@ for _name, _step in STEPS.items():
                 mem_mb=1000,
                 runtime=5,
             params:
+                sort_by="case",
                 request=lambda w, input, output, r=_name, d=_step["doc"]: job_request(
                     "gather",
                     f"{r}_gather",

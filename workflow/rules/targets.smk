@@ -7,6 +7,7 @@ for _item in CATALOG.values():
     if not _item.build:
         continue
     _log = f"logs/{_item.doc}/{_item.target}.log"
+    _settings = config_slice(config[_item.doc], _item.build["config"])
 
     rule:
         name:
@@ -30,11 +31,12 @@ for _item in CATALOG.values():
             mem_mb=_item.build["mem_mb"],
             runtime=_item.build["runtime"],
         params:
+            # what Snakemake compares to rerun the job when the config changes (a param
+            # built from the job's input or output, like the request, is not compared)
+            settings=_settings,
             # output keys are the file extensions with "." written "_" (check_csv ->
             # check.csv); all named inputs are offered, the builder takes what it declared
-            request=lambda w, input, output, t=_item.target, log_file=_log, s=config_slice(
-                config[_item.doc], _item.build["config"]
-            ): job_request(
+            request=lambda w, input, output, t=_item.target, log_file=_log, s=_settings: job_request(
                 "target",
                 t,
                 log_file,
