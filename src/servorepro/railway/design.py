@@ -8,6 +8,7 @@ LMI controller at the same back-off is reported beside it.
 
 from __future__ import annotations
 
+import logging
 import math
 from dataclasses import dataclass, field
 from typing import Any, Literal
@@ -19,6 +20,8 @@ from .analysis import measurement_matrix
 from .levels import DesignFamily, family_key
 from .plant import STATE_NAMES, VehicleParameters, state_space_plant
 from .weights import Weights, controller_type, generalized_plant
+
+log = logging.getLogger(__name__)
 
 
 @dataclass
@@ -99,6 +102,12 @@ def design_hinf(vehicle: VehicleParameters, ctype: int, gamma: float, weights: W
 
         res = lmi_synthesis(gp.system, gp.nmeas, gp.ncon, backoff=backoff, backend=lmi_backend)
         gamma_opt = float(res.info["gamma_opt"])  # the LMI optimum; design at backoff x it
+        if res.info.get("controller") != "well_posed":
+            # the fallback stage's controller is decided by rounding: the figures' outcomes
+            # could then differ on another machine, so say so where the job's log shows it
+            log.warning("railway type %d at gamma %g: the LMI controller comes from the %s "
+                        "stage, not the well-posed one (%s)", ctype, gamma,
+                        res.info.get("controller"), res.status)
         timings = {}
     timings.update(res.timings)
     return HinfDesign(res.controller, gamma_opt, float(res.gamma), method, ctype,
