@@ -184,6 +184,18 @@ def _coupling(x, y, beta: float, n: int) -> cp.Constraint:
     return (cpl + cpl.T) / 2 >> 0
 
 
+def _unknowns(v: dict) -> list:
+    """The cvxpy variables among a design's unknowns (``Dh`` may be the constant zero)."""
+    return [u for u in v.values() if isinstance(u, cp.Variable)]
+
+
+def _design_constraints(p: Partition, v: dict, level: float, margin: float,
+                        beta: float) -> list[cp.Constraint]:
+    """The bounded-real LMI at ``level`` held by ``margin`` and the coupling at ``beta``."""
+    return [_lmi(p, *v.values(), level) << -margin * np.eye(_size(p)),
+            _coupling(v["X"], v["Y"], beta, p.A.shape[0])]
+
+
 def _frobenius(unknowns: list) -> cp.Expression:
     """The Frobenius norm of all ``unknowns`` stacked (a second-order cone)."""
     return cp.norm(cp.hstack([cp.vec(u, order="F") for u in unknowns]))
@@ -353,14 +365,11 @@ def well_posed_problem(p: Partition, level: float, margin: float, beta: float,
     CvxpyProgram
         Unknowns ``X``, ``Y``, ``Ah``, ``Bh``, ``Ch``, ``Dh``.
     """
-    n = p.A.shape[0]
     v = _variables(p, feedthrough)
-    unknowns = [u for u in v.values() if isinstance(u, cp.Variable)]
     objective = cp.trace(v["X"]) + cp.trace(v["Y"]) + regularisation * sum(
-        cp.sum_squares(u) for u in unknowns)
-    cons = [_lmi(p, *v.values(), level) << -margin * np.eye(_size(p)),
-            _coupling(v["X"], v["Y"], beta, n)]
-    return CvxpyProgram(cp.Problem(cp.Minimize(objective), cons), v)
+        cp.sum_squares(u) for u in _unknowns(v))
+    return CvxpyProgram(cp.Problem(cp.Minimize(objective),
+                                   _design_constraints(p, v, level, margin, beta)), v)
 
 
 def min_norm_problem(p: Partition, level: float, margin: float, beta: float,
@@ -391,9 +400,6 @@ def min_norm_problem(p: Partition, level: float, margin: float, beta: float,
     CvxpyProgram
         Unknowns ``X``, ``Y``, ``Ah``, ``Bh``, ``Ch``, ``Dh``.
     """
-    n = p.A.shape[0]
     v = _variables(p, feedthrough)
-    unknowns = [u for u in v.values() if isinstance(u, cp.Variable)]
-    cons = [_lmi(p, *v.values(), level) << -margin * np.eye(_size(p)),
-            _coupling(v["X"], v["Y"], beta, n)]
-    return CvxpyProgram(cp.Problem(cp.Minimize(_frobenius(unknowns)), cons), v)
+    return CvxpyProgram(cp.Problem(cp.Minimize(_frobenius(_unknowns(v))),
+                                   _design_constraints(p, v, level, margin, beta)), v)
