@@ -10,7 +10,8 @@ from __future__ import annotations
 
 import re
 import unicodedata
-from collections.abc import Iterable
+from collections.abc import Iterable, Iterator
+from typing import Any
 
 from servorepro.seeds import _detex
 
@@ -51,3 +52,24 @@ def outside_problems(text: str, printed: set[str]) -> list[str]:
     if codes:
         problems.append(f"codes the seed does not print (say what they stand for): {codes}")
     return problems
+
+
+# Keys whose values are data, quotes or names, never free text.
+NOT_FREE_TEXT = frozenset({"doc", "seed", "id", "target", "targets", "decides", "value",
+                           "tolerance", "at", "kind", "expect", "compare", "line", "quote",
+                           "category"})
+
+
+def free_texts(node: Any, where: str = "") -> Iterator[tuple[str, str]]:
+    """(where, text) of every free-text string in a parsed reference file."""
+    if isinstance(node, dict):
+        label = f"{where}[{node['id']}]" if "id" in node else where
+        for key, value in node.items():
+            if key not in NOT_FREE_TEXT:
+                yield from free_texts(value, f"{label}.{key}")
+    elif isinstance(node, list):
+        for k, value in enumerate(node):
+            yield from free_texts(value, f"{where}[{k}]" if not isinstance(value, dict)
+                                  or "id" not in value else where)
+    elif isinstance(node, str):
+        yield where.lstrip("."), node

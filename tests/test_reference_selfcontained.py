@@ -11,33 +11,12 @@ from typing import Any
 
 import pytest
 import yaml
-from selfcontained import outside_problems, printed_codes
+from selfcontained import free_texts, outside_problems, printed_codes
 
 from servorepro.paths import REFERENCE_DIR
 from servorepro.seeds import load_seed
 
 REFERENCES = sorted(REFERENCE_DIR.glob("*.yaml"))
-# Keys whose values are data, quotes or names, never free text.
-NOT_FREE_TEXT = frozenset({"doc", "seed", "id", "target", "targets", "decides", "value",
-                           "tolerance", "at", "kind", "expect", "compare", "line", "quote",
-                           "category"})
-
-
-def free_texts(node: Any, where: str = "") -> Iterator[tuple[str, str]]:
-    """(where, text) of every free-text string in a parsed reference file."""
-    if isinstance(node, dict):
-        label = f"{where}[{node['id']}]" if "id" in node else where
-        for key, value in node.items():
-            if key not in NOT_FREE_TEXT:
-                yield from free_texts(value, f"{label}.{key}")
-    elif isinstance(node, list):
-        for k, value in enumerate(node):
-            yield from free_texts(value, f"{where}[{k}]" if not isinstance(value, dict)
-                                  or "id" not in value else where)
-    elif isinstance(node, str):
-        yield where.lstrip("."), node
-
-
 def comments(text: str) -> Iterator[tuple[str, str]]:
     """(where, text) of every comment line of a YAML text."""
     for number, line in enumerate(text.splitlines(), 1):
