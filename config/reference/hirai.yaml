@@ -78,7 +78,7 @@ corrections:
     effect: "defines the third-order limit curves"
   - id: c14_c16_relay_symbols
     targets: [hirai_fig2_5, hirai_fig2_6, hirai_fig2_9, hirai_fig2_11]
-    where: "(2.1) L536; L697, L723, L731"
+    where: "(2.1) L536; L697 「k=0 なるヒステリシスのない」, L723 「k=0 なるリレーにヒステリシスのない場合」, L731 「ω ≠ 0 なるリレーにヒステリシスのある場合」"
     printed: "x(0) = k/2; 「k=0」; 「ω≠0 なるリレーにヒステリシスのある場合」"
     corrected: "x(0) = h/2; h = 0; h ≠ 0"
     reason: "h is the hysteresis width of the relay"
@@ -103,16 +103,16 @@ corrections:
     reason: "friction amplitude is F ((2.67) already uses 4FK/π); the arg of 1/(s(1+T1s)) is in the third quadrant"
   - id: c_notation_ch1_2
     targets: [hirai_fig1_6, hirai_fig1_7, hirai_fig1_8, hirai_fig1_9, hirai_fig2_6, hirai_fig2_10, hirai_text_ch2_stability, hirai_fig2_14]
-    where: "L178, (1.7) L240, (1.13) L291, L265–L343, L623/L999, (2.28)/(2.35), (2.30)/(2.33), (2.49) L873, L1011, L1018"
+    where: "L178 「T_t はサーボモータの線形部分の特定数」, (1.7) L240, (1.13) L291, L265–L343 「どの値が小さいほど」, L623 「T_f = 0.1」, L999 「T_I = 0.1」, (2.28)/(2.35), (2.30)/(2.33); (2.49) L873, L1012 「図2.4.4」, L1016 「Ya. Z. Tyarkin 氏」"
     printed: "T_t, K_t; s/k; τa(+0) = θ̈+2ζθ̇+F; x(τ), F/K_A, 「どの値」; T_f, T_I; df′(θ)/dθ′, |θ″(φ2/ω)|; ⊕; d_v^{(1−φ2)/π}; struck-through 図2.4.4 / 図2.5.4; Tyarkin"
     corrected: "T1, K1; s/K; τa(+0) = K{θ̈+2ζθ̇}+F; r(τ), F/KA, 「ζ の値」; T1; df(θ′)/dθ′, |θ0″(φ2/ω)|; Θ′_d; d_v^{1−φ2/π}; 第2.14図 / 第2.5図; Tsypkin"
     reason: "OCR and typesetting slips in symbols and references; each is fixed by dimensional consistency or by the surrounding text"
     effect: "notation only: none changes a computed curve (the fix of (1.13) leaves (1.15) unchanged; the fix of (2.49) is already the form used in the pulse transfer functions (2.51))"
   - id: c27_appendix_T1
     targets: [hirai_table_appendix]
-    where: "App. 1, L2570ff"
-    printed: "T_i; (iv) L2618 z(τ) without the factor exp(−ατ)"
-    corrected: "T1; the factor exp(−ατ) as in the table row L2641"
+    where: "App. 1, L2568–L2643 「exp(-τ/T_i)」"
+    printed: "T_i; (iv) L2618 「z(τ) = 2/β」 without the factor exp(−ατ)"
+    corrected: "T1; the factor exp(−ατ) as in the table row L2641 「exp(-ατ)」"
     reason: "OCR; the table rows use the time constant T1; the running text of (iv) drops the factor that the table prints"
     effect: "none on the table; the printed (iv) error is recorded by app_text_iv_printed_error"
 
@@ -136,7 +136,7 @@ corrections:
       - hirai_fig3_4
       - hirai_fig3_5
       - hirai_fig3_6
-    where: eq. (3.7), L1071; (3.11) L1122; L1128
+    where: eq. (3.7), L1071; (3.11) L1122; L1127 「sin ωL = 2ζ + 4/π · F/Ka」
     printed: sin ωL = (2ζ + g(a))ω; (4/π)(F/Ka)(ω/a²); sin ωL = 2ζ + (4/π)F/Ka
     corrected: sin ωL = (2ζ + g(a)/K)ω; (4/π)(F/K)(ω/a²); sin ωL = (2ζ + (4/π)F/(Ka))ω
     reason: imaginary part of (3.6), which carries g(a)/K; differentiating Y by a
@@ -145,7 +145,7 @@ corrections:
     targets:
       - hirai_fig3_5
       - hirai_fig3_6
-    where: L1135
+    where: L1135 「ε0 = aω とおき」
     printed: ε0 = aω
     corrected: ε0 = a/ω (a = ε0ω)
     reason: the amplitude of ∫ a sin ωτ dτ is a/ω; the simulated thresholds agree with a = ε0ω (0.120 vs 0.117) and not with a = ε0/ω (0.173)
@@ -156,10 +156,10 @@ corrections:
       - hirai_fig3_11
       - hirai_fig3_12
       - hirai_fig3_13
-    where: eqs. (3.12), (3.14), (3.16), L1159-L1200; L1188
+    where: eqs. (3.12), (3.14), (3.16), L1159-L1200; L1188 「δ_1 = 2ζẋ の直線」
     printed: ẍ + 2ẋ + x(τ−L) = 0; δ = 2ẋ + …; 2ξε̇; 「ζ = 0.4, 1.0」
     corrected: ẍ + 2ζẋ + x(τ−L) = 0; δ = 2ζẋ + x(τ−L) − x; 2ζε̇; ζ = 0.4 with L = 0.4 and 1.0
-    reason: 'L1188 uses ζ = 0.4 and the δ1 = 2ζẋ line; the next sentence says L = 0.4 stable, L = 1.0 unstable'
+    reason: 'L1188 「ζ = 0.4, 1.0」 uses ζ = 0.4 and the δ1 = 2ζẋ line; the next sentence says L = 0.4 stable, L = 1.0 unstable'
     effect: defines the simulated and δ-method trajectories
   - id: ch3_c_notation_t1_k1
     targets:
@@ -176,7 +176,7 @@ corrections:
       - hirai_fig3_22
       - hirai_fig3_23
       - hirai_fig3_24
-    where: L1043-L1051, L1503, L1507
+    where: (3.1)–(3.3), L1043-L1051, L1503 「T_f = 0.1」, L1507 「自励振動波形 ( KM = 50 」
     printed: T_i, K_i, T_f
     corrected: T1, K1
     reason: notation of (3.2); (3.3) follows only with T1, K1
@@ -201,7 +201,7 @@ corrections:
   - id: ch3_c_s1_sigma_sign
     targets:
       - hirai_text_ch3_s1
-    where: §3.3 L1620–L1630
+    where: §3.3 L1620–L1630 「G*(s) = Z(1-d)/(Z-1)(Z-d)」
     printed: '[sG]* = −(1/T1) z/(z−d) (and the two shifted forms)'
     corrected: +(1/T1) z/(z−d)
     reason: 'the derivative of g(t) = 1 − e^{−t/T1} is positive; Ch. 2 (2.51) prints +; the literal − makes case (b) ''unstable'', against the source'
@@ -209,7 +209,7 @@ corrections:
   - id: ch3_c_s1_gains_K
     targets:
       - hirai_text_ch3_s1
-    where: §3.3 (3.45)–(3.63); L1619 cross-references
+    where: §3.3 (3.45)–(3.63); L1619 「(2.53)~(2.55) 式のパルス伝達関数」 cross-references
     printed: pulse transfer functions with G = 1/(s(1+T1s)); 「(2.53)~(2.55)」, 「(3.46)式の Ψ*」
     corrected: loop gains KM/|x'|, KF/|θ0''| (K restored); (2.48)–(2.50), (3.64)
     reason: 'the printed pulse transfer functions are normalised (K = 1), so the gains carry K; cross-reference typos'
@@ -233,7 +233,7 @@ corrections:
       - hirai_fig4_14
       - hirai_fig4_15
       - hirai_fig4_16
-    where: L1772–1779
+    where: L1772–1779 「F(φ) = Ae-jφ であり」
     printed: F(Φ) = A e^{−jΦ}
     corrected: F(Φ) = −A e^{−jΦ}
     reason: follows from (4.7) with r = A sin(ωt − Φ)
@@ -249,7 +249,7 @@ corrections:
       - hirai_fig4_17
       - hirai_fig4_18
       - hirai_fig4_21
-    where: (4.14) φ_L, L1891
+    where: φ_L of (4.14), L1891
     printed: φ_L = −π/2 − tan⁻¹[(ωT1(1+cos ωL)+sin ωL)/((1+cos ωL)−ωT1 sin ωL)]
     corrected: φ_L = −π/2 − tan⁻¹ωT1 − ωL/2
     reason: identical value; the principal arctan jumps by π exactly at the b = 0 self-oscillation frequency
@@ -265,7 +265,7 @@ corrections:
       - hirai_fig4_17
       - hirai_fig4_18
       - hirai_fig4_21
-    where: (4.15) g_1L, L1897
+    where: g_1L of (4.15), L1897
     printed: parenthesis closed after the sin⁻¹ term
     corrected: parenthesis encloses all three terms (= (4.5) with a → a_L)
     reason: must equal (4.5) and (5.28)
@@ -278,7 +278,7 @@ corrections:
       - hirai_fig4_14
       - hirai_fig4_15
       - hirai_fig4_16
-    where: (4.16) 2nd line, L1912
+    where: 2nd line of (4.16), L1912
     printed: Re{F + J_L} > 0
     corrected: Re{F + J_L} < 0
     reason: the relay input crosses zero downward at t = π/ω as in (4.8); (4.18) has < 0
@@ -294,7 +294,7 @@ corrections:
   - id: ch4_c11_h_for_b
     targets:
       - hirai_fig4_18
-    where: L2006
+    where: L2006 「リレーのヒステリシスの幅 b が一定値をとるとき」
     printed: ヒステリシスの幅 b
     corrected: ヒステリシスの幅 h
     reason: context and the Fig 4.18 caption
@@ -306,7 +306,7 @@ corrections:
     where: (5.14), L2260
     printed: ∓(θ_B/2 − F/K) = f
     corrected: f = ±(θ_B/2 − F/K), θ̇_M ≷ 0
-    reason: 'consistency with (5.13), (5.15), (5.22a) and L2348'
+    reason: 'consistency with (5.13), (5.15), (5.22a) and with L2348 「(5.22) 式より得られる特異点は」'
     effect: places the foci ⊕/⊖ at ±(θ_B/2 − F/K)
   - id: ch5_c14_eq5_21_sign
     targets:
@@ -321,7 +321,7 @@ corrections:
     targets:
       - hirai_fig5_4
       - hirai_fig5_5
-    where: L2336
+    where: L2336 「モータ軸のクーロン摩擦トルクに相当する F/K より大きいとき」
     printed: '|θ_L(Q)| > F/K'
     corrected: '|θ_L(Q)| > F_M/K'
     reason: by (5.2) only the motor friction resists the separation (an uncertain reading)
@@ -331,7 +331,7 @@ corrections:
       - hirai_fig5_7
       - hirai_fig5_8
       - hirai_fig5_9
-    where: (5.26), (5.29), L2399, L2425
+    where: (5.26) L2399, (5.29) L2425
     printed: ξ with principal tan⁻¹; G_DF = Z_p/F ∠ φ + ξ
     corrected: phasor form G_DF = k/(ju(1+ju)) (1 − (4/π)(F/KA) e^{−jφ}) = (Z_p/A) ∠ −(φ + ξ)
     reason: the principal arctan is off by π at typical points; the printed '+' would put G_DF in the upper half-plane
@@ -345,7 +345,7 @@ corrections:
     effect: the phase of the error at the velocity reversal
   - id: ch5_c23_amplitude_reading
     targets: [hirai_fig5_7, hirai_fig5_8, hirai_fig5_9]
-    where: L2433–2446
+    where: L2433–2446 「振幅 F を与える」
     printed: 振幅 F; F/KF; Z_p/F; F/b = (b/Z_p)×(Z_p/F); R/b; KK, T_i
     corrected: amplitude A; F/KA; Z_p/A; A/b = (Z_p/b)/(Z_p/A); A/b; KK1T1
     reason: the printed arithmetic gives 0.427 = 1/(0.745 × 3.14) only as A/b; checked by ch5_fig5_7_printed_arithmetic_*
@@ -353,7 +353,7 @@ corrections:
   - id: ch5_c25_gain_symbol
     targets:
       - hirai_fig5_8
-    where: L2516
+    where: L2516 「KT_i の値を 3.5 以下にえらぶ必要がある」
     printed: KT_i ≤ 3.5
     corrected: KK1T1 ≤ 3.5
     reason: OCR
@@ -402,9 +402,9 @@ assumptions:
     targets: [hirai_fig2_11]
     parameter: "A, KM, T1, F/M family and sign of φ in Fig 2.11"
     value: "A = 10, KM = 50, T1 = 0.1, F/M = 0, 0.2, 0.4, 0.6, 0.8; φ plotted = −(φ1+φ2)"
-    reason: "A not stated (Fig 2.10 value used). The sign is fixed by the linear-servo sentence of L729 (φ of the linear second-order servo runs from 90° to −90°: that is the velocity's phase lead over the input, entry ch2_fig2_11_claim_linear_servo_90_to_minus90), not chosen to make the F/M claim pass"
+    reason: "A not stated (Fig 2.10 value used). The sign is fixed by the linear-servo sentence of L729 「φ の値は角周波数の変化に伴つて 90° から -90° の間で変化する」 (φ of the linear second-order servo runs from 90° to −90°: that is the velocity's phase lead over the input, entry ch2_fig2_11_claim_linear_servo_90_to_minus90), not chosen to make the F/M claim pass"
     decides: [ch2_fig2_11_circle_a0_omega, ch2_fig2_11_circle_a0_phi, ch2_fig2_11_a0_w20, ch2_fig2_11_a02_w20, ch2_fig2_11_a06_w100, ch2_fig2_11_claim_asymptote_above_minus90_increasing, ch2_fig2_11_circles_on_fig2_9_boundary, ch2_fig2_11_claim_linear_servo_90_to_minus90]
-    readings: "φ = φ1 + φ2 taken literally from (2.22): the asymptote is +90°(1−F/M), decreasing with F/M, and the linear servo would run from −90° to +90°, against both statements of L729"
+    readings: "φ = φ1 + φ2 taken literally from (2.22): the asymptote is +90°(1−F/M), decreasing with F/M, and the linear servo would run from −90° to +90°, against both statements of L729 「その値は F/M の値が大きくなるほど大きくなる」 「2階の線形サーボ機構においては」"
   - id: a3_fig2_13_14_h
     targets: [hirai_fig2_13, hirai_fig2_14]
     parameter: "h and F/M family of Figs 2.13, 2.14"
@@ -415,7 +415,7 @@ assumptions:
     targets: [hirai_text_ch2_stability]
     parameter: "operating points of the stability verdict"
     value: "self-oscillation h = 10, F/M = 0.1, 0.2, 0.5, 0.9; forced [A, ω, F/M, h] = [10, 20, 0.1, 0], [10, 20, 0.1, 10], [10, 8, 0.4, 0], [10, 5, 0.2, 10]"
-    reason: "the paper gives the verdict without numbers (L927); the self-oscillation cases F/M = 0.1, 0.2, 0.5, 0.9 (KM = 50, T1 = 0.1, h = 10) and four forced cases of the independent precomputation are used"
+    reason: "the paper gives the verdict without numbers (L927 「さきに求めた自励振動ならびに強制振動は安定である」); the self-oscillation cases F/M = 0.1, 0.2, 0.5, 0.9 (KM = 50, T1 = 0.1, h = 10) and four forced cases of the independent precomputation are used"
     decides: [ch2_stability_printed_verdict_stable, ch2_stability_exact_forced_stable, ch2_stability_exact_self_other_inside, ch2_stability_harmonic_mean_flags_self_unstable, ch2_stability_floquet_matches_exact, ch2_stability_forced1_largest_root, ch2_stability_jury_printed_wrong, ch2_stability_jury_corrected]
   - id: a_claim_thresholds
     targets: [hirai_fig1_7, hirai_fig1_8]
@@ -451,9 +451,9 @@ assumptions:
       - hirai_fig3_16
     parameter: KM, T1, L, F/M family of Fig 3.16
     value: KM = 50, T1 = 0.1, L = 0.05, F/M ∈ {0, 0.1, 0.2, 0.3, 0.4}
-    reason: 'not printed; the values of every other example (L1343), F/M = 0.4 named in L1443'
+    reason: 'not printed; the values of every other example (L1343 「T_i = 0.1 、 KM = 50 、 ω = 20 、 A = 10 、 L = 0.05」), F/M = 0.4 named in L1443 「F/M=0.4 となると自励振動を発生しない」'
     decides: [ch3_fig3_16_a04_no_touch, ch3_fig3_16_a04_no_touch_no_stagnation, ch3_fig3_16_a03_touch, ch3_fig3_16_jump_published_a01, ch3_fig3_16_jump_corrected_a01, ch3_fig3_16_jump_published_a02, ch3_fig3_16_jump_corrected_a02, ch3_fig3_16_jump_published_a04, ch3_fig3_16_jump_corrected_a04, ch3_fig3_16_low_a01_w10, ch3_fig3_16_low_a0_w5, ch3_fig3_16_sim_low_locked, ch3_fig3_16_sim_low_unlocked, ch3_fig3_16_sim_high_locks_below_published, ch3_fig3_16_high_branch_as_printed, ch3_fig3_16_region_reduced_by_l, ch3_fig3_16_corrected_zero_a04, ch3_fig3_16_sim_stagnating_selfosc_a04]
-    readings: 'only L = 0.05 was evaluated; the printed L1443 fails for any L: where α*(L) > 0.4 (L below about 0.03 s) a no-stagnation self-oscillation exists at F/M = 0.4, above it the stagnating one'
+    readings: 'only L = 0.05 was evaluated; the printed L1443 「F/M=0.4 となると自励振動を発生しない」 fails for any L: where α*(L) > 0.4 (L below about 0.03 s) a no-stagnation self-oscillation exists at F/M = 0.4, above it the stagnating one'
   - id: ch3_b3_l_family
     targets:
       - hirai_fig3_20
@@ -547,7 +547,7 @@ assumptions:
     - hirai_fig4_17
     parameter: dead time of Fig 4.17
     value: L = 0.1 s
-    reason: not printed; the value of the worked example L2113
+    reason: not printed; the value of the worked example L2113 「L=0.1 とし」
     decides:
     - ch4_fig4_17_decreasing_b
     - ch4_fig4_17_decreasing_h
@@ -558,7 +558,7 @@ assumptions:
     - hirai_fig5_5
     parameter: ζ, m, n, F/K, F_M/K and the start of Figs 5.4, 5.5
     value: ζ = 0.1, m = n = 1, F/K = 0.2, F_M/K = 0.1, at rest with θ_L0 = 2, θ_M0 = θ_L0 + θ_B/2
-    reason: 'only θ_B printed (L2340, L2344); a set searched for, picked because it gives the described behaviour (rest for 0.5, limit cycle for 2.5): the two behaviour entries are therefore calibrations; underdetermined'
+    reason: 'only θ_B printed (L2340 「θ_B : 0.5」, L2344 「θ_B: 2.5」); a set searched for, picked because it gives the described behaviour (rest for 0.5, limit cycle for 2.5): the two behaviour entries are therefore calibrations; underdetermined'
     decides:
     - ch5_fig5_4_comes_to_rest
     - ch5_fig5_5_sustained
@@ -574,14 +574,14 @@ assumptions:
     - hirai_fig5_8
     parameter: F/KA family of Fig 5.8
     value: 0, 0.1, 0.2, 0.3
-    reason: 'only F/KA = 0 (arrow, L2444) and 0.2 (Fig 5.7) implied'
+    reason: 'only F/KA = 0 (arrow, L2444 「F/KA=0 の実線上矢印で示した」) and 0.2 (Fig 5.7) implied'
     decides:
     - ch5_fig5_8_friction_raises_gain
   - id: ch4_a18_stability_family
     targets:
     - hirai_fig4_20
     - hirai_fig4_21
-    parameter: cases of the stability statements 'for every b' and 'with hysteresis' (L2070, L2115, L2123)
+    parameter: cases of the stability statements 'for every b' and 'with hysteresis' (L2070 「第2節で論じたりレーのきりかえにむだ時間のない場合の自励振動は安定」, L2115 「第3節で論じたりレーのきりかえにむだ時間のある場合の自励振動は安定」, L2123 「ヒステリシスのある場合も同様な考察をすればこの自励振動も安定」)
     value: b = 0.25, 0.5, 1, 2, 4 (h = 0) and the grid b × h, h = 0.5, 1, 2 (config hirai.ch4_5.fig4_20/fig4_21.family)
     reason: no case is printed besides b = 1; fixed before any result was computed
     decides:
@@ -654,7 +654,7 @@ not_carried:
     quote: ζ=0.4 , F/K=0.5
     target: hirai_fig3_11
     category: definition
-    reason: inputs of Figs 3.11/3.13 with L = 1.0, step 2, Δτ = 0.2 (L1208-L1212; config fig3_11)
+    reason: inputs of Figs 3.11/3.13 with L = 1.0, step 2, Δτ = 0.2 (L1208-L1212 「階段状入力」; config fig3_11)
   - line: 1219
     quote: そのときの ε
     target: hirai_fig3_11
@@ -664,7 +664,7 @@ not_carried:
     quote: 強制振動入力に対する基本調波振動の発生限界もこのむだ時間の
     target: hirai_fig3_16
     category: duplicate
-    reason: the influence of the dead time on the fundamental-harmonic limit is carried by ch3_fig3_16_region_reduced_by_l (L1328)
+    reason: the influence of the dead time on the fundamental-harmonic limit is carried by ch3_fig3_16_region_reduced_by_l (L1328 「むだ時間 L の存在のために基本調波振動の発生領域が」)
   - line: 1250
     quote: またリレーにヒステリシスがある場合も全く同様にして論ずることができるのでここでは省略する
     category: not-checkable
@@ -673,7 +673,7 @@ not_carried:
     quote: 1例として T_i = 0.1 、 KM = 50 、 ω = 20 、 A = 10 、 L = 0.05 の場合の出力速度波形を
     target: hirai_fig3_17
     category: definition
-    reason: inputs of Figs 3.17(a), (b) with F/M = 0.1, 0.4 (L1346; config fig3_17)
+    reason: inputs of Figs 3.17(a), (b) with F/M = 0.1, 0.4 (L1346 「F/M = 0.1 および 0.4 の場合について計算した」; config fig3_17)
   - line: 1355
     quote: φ2/ω < L となり，リレーの出力トルクがクーロン摩擦トルクにうちかつことができず
     target: hirai_fig3_20
@@ -738,12 +738,12 @@ not_carried:
     quote: G^*(s) = Z(1-d)/(Z-1)(Z-d)
     target: hirai_text_ch3_s1
     category: definition
-    reason: 'the eight pulse transfer functions L1621-L1637 are re-derived in the independent precomputation (correct up to the sign of the last three, correction ch3_c_s1_sigma_sign) and evaluated by servorepro.nonlinear.sampled'
+    reason: 'the eight pulse transfer functions L1621-L1637 「G*(s) = Z(1-d)/(Z-1)(Z-d)」 are re-derived in the independent precomputation (correct up to the sign of the last three, correction ch3_c_s1_sigma_sign) and evaluated by servorepro.nonlinear.sampled'
   - line: 1651
     quote: B_0 = A_0 + A_1 + A_2 + A_3 + A_4 + A_5
     target: hirai_text_ch3_s1
     category: definition
-    reason: the bilinear-transform coefficients B0-B5 (L1651-L1661) are an algebraic identity (checked by expansion in this audit, all six correct); the verdicts use the roots of (3.66) directly
+    reason: the bilinear-transform coefficients B0-B5 (L1651-L1661 「B_0 = A_0 + A_1 + A_2 + A_3 + A_4 + A_5」) are an algebraic identity (checked by expansion in this audit, all six correct); the verdicts use the roots of (3.66) directly
   - line: 1669
     quote: クーロン摩擦の存在のために安定領域をますこと明らかにした
     category: duplicate
@@ -823,7 +823,7 @@ not_carried:
   - line: 2017
     quote: リレー特性にヒステリシスのある場合も全く同様にして安定問題を論ずることができる
     category: duplicate
-    reason: carried by ch4_fig4_20_stable_hysteresis, ch4_fig4_21_stable_hysteresis (L2117–2123)
+    reason: carried by ch4_fig4_20_stable_hysteresis, ch4_fig4_21_stable_hysteresis (L2117–2123 「ヒステリシスのある場合も同様な考察をすれば」)
   - line: 2060
     quote: b=1, KM=50, T_f=0.1 として(4.22')式を複素平面上に描けば第4.20図を得る
     target: hirai_fig4_20
@@ -842,7 +842,7 @@ not_carried:
   - line: 2131
     quote: このような系に発生する自励振動は安定であることをたしかめた
     category: duplicate
-    reason: conclusion restating L2070, L2115, L2123 (ch4_fig4_20_stable_all_b, ch4_fig4_21_stable_all_b, *_stable_hysteresis)
+    reason: conclusion restating L2070 「第2節で論じたりレーのきりかえにむだ時間のない場合の自励振動は安定」, L2115 「第3節で論じたりレーのきりかえにむだ時間のある場合の自励振動は安定」, L2123 「ヒステリシスのある場合も同様な考察をすればこの自励振動も安定」 (ch4_fig4_20_stable_all_b, ch4_fig4_21_stable_all_b, *_stable_hysteresis)
   - line: 2167
     quote: なお簡単のために歯車比は 1:1 であるとする
     category: definition
@@ -927,7 +927,7 @@ not_carried:
   - line: 2524
     quote: クーロン摩擦が大きくなるとこの摩擦トルクのため、自励振動は発生しなくなり、サーボ機構の安定領域が増加することをたしかめた
     category: duplicate
-    reason: conclusion restating L2516 (ch5_fig5_8_friction_raises_gain)
+    reason: conclusion restating L2516 「KT_i の値を 3.5 以下にえらぶ必要がある」 (ch5_fig5_8_friction_raises_gain)
   # ---- chapters 1-2, appendix 1
   - {line: 170, quote: その出力速度が0になるところでもこのような停滯現象を生ぜず，入力信号に対して出力は連続的な応答を示すことになる, category: duplicate, reason: the existence of non-sticking periodic motion is carried by ch1_fig1_7_sim_below_no_stick (no sticking below the limit curves)}
   - {line: 226, quote: このような周期的定常状態における速度波形は第1.5図に示すように T = π/ω を半周期として周期的に変化し、その符号は各半周期の初めは変化しない, target: hirai_fig1_6, category: definition, reason: the assumed form of the periodic solution (the basis of (1.6)-(1.10)); its validity on the limit curves is the derived entry ch1_fig1_7_valid_nonsticking}
@@ -968,7 +968,7 @@ not_carried:
   - {line: 1012, quote: 同じ F/M の値をパラメータにもつ二曲線の交点によって与えられる ω_0 と φ_2 が求むる自励振動角周波数および位相差である, target: hirai_fig2_13, category: definition, reason: 'describes the (approximate, n = 1) graphical method; the paper prints no value read from Figs 2.13, 2.14; the method comparison with the exact solution is derived (ch2_fig2_14_graphical_*)'}
   - {line: 1012, quote: この図で点線が図式的に求めたものであり、実線は, target: hirai_fig2_14, category: lost-figure, reason: the line styles of the lost Fig 2.14}
   - {line: 1016, quote: さきに求めた正確な計算による結果と比較した, target: hirai_fig2_14, category: qualitative, reason: the conclusion states a comparison but no result of it}
-  - {line: 729, quote: 入力信号の角周波数が丸印で示した点の角周波数よりも小さい場合には基本調波振動を発生しない, target: hirai_fig2_11, category: not-checkable, reason: 'not decided. At h = 0, A = 10, ω = 0.95 ω_circle the event-driven simulation from rest shows no fundamental at F/M = 0.4 (switching intervals off the input period by 5.9 rad), no periodic switching at F/M = 0, 0.2, 0.6, and at F/M = 0.8 a sliding mode of the ideal relay (over 1e5 switchings by t = 1.18 s) that the simulator cannot carry through; in a sliding mode the output may follow the input, so the printed statement is open for the ideal relay. The h = 10 counterpart (L697) is the claim ch2_fig2_8_claim_no_fundamental_below'}
+  - {line: 729, quote: 入力信号の角周波数が丸印で示した点の角周波数よりも小さい場合には基本調波振動を発生しない, target: hirai_fig2_11, category: not-checkable, reason: 'not decided. At h = 0, A = 10, ω = 0.95 ω_circle the event-driven simulation from rest shows no fundamental at F/M = 0.4 (switching intervals off the input period by 5.9 rad), no periodic switching at F/M = 0, 0.2, 0.6, and at F/M = 0.8 a sliding mode of the ideal relay (over 1e5 switchings by t = 1.18 s) that the simulator cannot carry through; in a sliding mode the output may follow the input, so the printed statement is open for the ideal relay. The h = 10 counterpart (L697 「各曲線より下の領域に対する入力信号に対しては入力と同一周波数の出力を発生せず」) is the claim ch2_fig2_8_claim_no_fundamental_below'}
   - {line: 2576, quote: Z(τ) = 1 - ( 1 + tanh T/2T_i ) exp(-τ/T_i) 0 ≤ τ ≤ T, target: hirai_table_appendix, category: duplicate, reason: 'result (i), the same as row 1 of 付第1表 (app_table1_row1_formula; T_i = T1, OCR)'}
   - {line: 2588, quote: Z(τ) = k ( τ - T/2 ) 0 ≤ τ ≤ T, target: hirai_table_appendix, category: duplicate, reason: 'result (ii), row 2 of 付第1表 times k (app_table1_row2_formula)'}
   - {line: 2598, quote: Z(τ) = τ - T/2 - T_i, target: hirai_table_appendix, category: duplicate, reason: 'result (iii), row 4 of 付第1表 (app_table1_row4_formula)'}
@@ -984,7 +984,7 @@ entries:
     tolerance: {abs: 0.0005}
     tolerance_reason: half a unit of the 3rd decimal of 36.532 (independent precomputation)
     source:
-      where: 'independent precomputation, Fig 1.6: ξ=0.637605 rad = 36.53° from (1.10) at the printed ω=2, ζ=0.6, F/KA=0.2 (L265)'
+      where: 'independent precomputation, Fig 1.6: ξ=0.637605 rad = 36.53° from (1.10) at the printed ω=2, ζ=0.6, F/KA=0.2 (L265 『ω=2, ζ=0.6, F/KA=0.2』)'
     kind: derived
   - id: ch1_fig1_6_vmax
     target: hirai_fig1_6
@@ -995,7 +995,7 @@ entries:
     source:
       where: 'independent precomputation, Fig 1.6: θ̇max/A=0.42648 at τ≈0.848'
     kind: derived
-  - {id: ch1_fig1_6_not_sticking, target: hirai_fig1_6, quantity: the printed case lies below the sticking limit (0.4322), value: true, source: {where: 'L265–L271: the figure shows a waveform computed from (1.9), which holds only without sticking (implicit in the paper, hence derived)'}, kind: derived}
+  - {id: ch1_fig1_6_not_sticking, target: hirai_fig1_6, quantity: the printed case lies below the sticking limit (0.4322), value: true, source: {where: 'L265–L271 『(1.9), (1.10)両式から』: the figure shows a waveform computed from (1.9), which holds only without sticking (implicit in the paper, hence derived)'}, kind: derived}
   - {id: ch1_fig1_6_sim_waveform, target: hirai_fig1_6, quantity: 'max |θ̇_sim − θ̇_closed|/A over one period (simulation from rest, 40 periods)', value: 1.0e-06, compare: le, tolerance_reason: 'simulation (DOP853, rtol 1e-10, atol 1e-12, events located on the dense output) vs closed form: errors are ~1e-10 or below, bound 1e-6', source: {where: 'independent precomputation, Fig 1.6: simulation of (1.4) reproduces the waveform to 2e-12'}, kind: derived}
   - {id: ch1_fig1_6_sim_xi, target: hirai_fig1_6, quantity: '|ξ_sim − ξ_closed| [rad]', value: 1.0e-06, compare: le, tolerance_reason: 'simulation (DOP853, rtol 1e-10, atol 1e-12, events located on the dense output) vs closed form: errors are ~1e-10 or below, bound 1e-6', source: {where: 'independent precomputation, Fig 1.6 (ξ to 4e-12)'}, kind: derived}
   - id: ch1_fig1_7_lim_z06_w05
@@ -1139,7 +1139,7 @@ entries:
       where: 'independent precomputation, Fig 1.8: Hatched boundary (ζ=0.6) … (1, 0.3407, 0.5100)'
     kind: derived
   - {id: ch1_fig1_8_claim_peak_near_natural, target: hirai_fig1_8, quantity: 'max |ln ω_peak| over every gain curve of the family (ω_peak = where the curve is largest on its existence range)', value: 0.2231, compare: le, tolerance_reason: 'near the natural frequency = within a factor 1.25 of ω = 1 (fixed before the builder ran, assumption a_claim_thresholds)', source: {where: 'L343, Fig 1.8', line: 343, quote: このサーボ機構の固有角周波数の近傍で利得が最大になることがわかる, paraphrase: 'the gain is largest near the natural frequency of the servo'}, kind: claim, expect: discrepancy, explanation: 'on the assumed family F/KA = 0…0.4 (ζ = 0.6) the curves F/KA ≤ 0.3 peak at ω = 0.87–1.0, but F/KA = 0.4 exists only above its sticking onset ω_c = 1.44 and is largest there (|ln 1.44| = 0.37 > ln 1.25). Underdetermined: the printed family is lost; with F/KA ≤ 0.3 the printed statement holds (entry ch1_fig1_8_peak_near_natural_narrowed)', note: '0.2231 = ln 1.25; threshold: assumption a_claim_thresholds; family: assumption a1_fig1_8_9_family'}
-  - {id: ch1_fig1_8_peak_near_natural_narrowed, target: hirai_fig1_8, quantity: 'max |ln ω_peak| over the curves with F/KA ≤ at.F_over_KA_max (narrowed version of ch1_fig1_8_claim_peak_near_natural)', at: {F_over_KA_max: 0.3}, value: 0.2231, compare: le, tolerance_reason: same threshold as the printed claim (ln 1.25), source: {where: 'narrowed reading of L343: only the curves whose maximum lies where they exist below the F/KA = 0.4 onset'}, kind: derived}
+  - {id: ch1_fig1_8_peak_near_natural_narrowed, target: hirai_fig1_8, quantity: 'max |ln ω_peak| over the curves with F/KA ≤ at.F_over_KA_max (narrowed version of ch1_fig1_8_claim_peak_near_natural)', at: {F_over_KA_max: 0.3}, value: 0.2231, compare: le, tolerance_reason: same threshold as the printed claim (ln 1.25), source: {where: 'narrowed reading of L343 『固有角周波数の近傍で利得が最大になる』: only the curves whose maximum lies where they exist below the F/KA = 0.4 onset'}, kind: derived}
   - {id: ch1_fig1_8_claim_gain_drops_with_friction, target: hirai_fig1_8, quantity: at every ω the gain decreases strictly with F/KA (where the curves exist), value: true, source: {where: 'L343, Fig 1.8', line: 343, quote: F/KA の値が大きくなると利得が低下し、ついには出力に停滞現象を生ずるようになる, paraphrase: 'as F/KA grows the gain drops until the output sticks'}, kind: claim}
   - {id: ch1_fig1_8_sim_vmax, target: hirai_fig1_8, quantity: '|θ̇max_sim − θ̇max_closed| at ω = 1, F/KA = 0.2', value: 1.0e-06, compare: le, tolerance_reason: 'simulated max read on a 2001-point grid of the dense output: grid error ≤ θ̈''s curvature × (π/2000)² / 8 ≈ 1e-7; bound 1e-6', source: {where: 'independent precomputation, Fig 1.8: cross-check (0.426477 vs 0.426477 at the Fig 1.6 point)'}, kind: derived}
   - id: ch1_fig1_9_f02_w2
@@ -1199,7 +1199,7 @@ entries:
   - {id: ch1_fig1_9_curves_cross_at_beta, target: hirai_fig1_9, quantity: 'spread of ξ over the F/KA family at ω = β = √(1−ζ²) [deg]', value: 1.0e-09, compare: le, tolerance_reason: exact identity; 1e-9 deg covers rounding, source: {where: 'independent precomputation: At ω = β … sin βT = 0, so every F/KA curve of Fig 1.9 crosses the linear (F=0) curve'}, kind: derived}
   - {id: ch1_fig1_9_claim_friction_leads_high_freq, target: hirai_fig1_9, quantity: 'at every ω of at.omega (above the crossing at ω = β = 0.8), ξ decreases strictly with F/KA (the phase lead over the linear curve grows)', at: {omega: [2.0, 5.0, 10.0]}, value: true, source: {where: 'L356, Fig 1.9', line: 356, quote: F/KA の値が大きくなるほど高周波域では線形系よりも位相が進むようになり, paraphrase: 'the larger F/KA, the more the phase leads the linear system at high frequency'}, kind: claim}
   - {id: ch1_fig1_9_claim_sticks_below_circle, target: hirai_fig1_9, quantity: 'smallest stuck-time fraction of the simulation of (1.4) at 0.95 × the circle frequency ω_c(F/KA), over at.F_over_KA (ζ = 0.6)', at: {factor: 0.95, F_over_KA: [0.1, 0.2, 0.3, 0.4]}, value: 0.001, compare: ge, tolerance_reason: 'simulated stuck-time fraction: exactly 0 without sticking; sticking, where it appears, takes 0.6–2 % of the period (cross-check of Fig 1.7 in the independent precomputation); 0.001 separates the two far from both', source: {where: 'L356, Fig 1.9', line: 356, quote: 低周波域では各曲線に対して丸印で示した点よりも低い角周波数に対して出力に停滞現象を生ずるようになる, paraphrase: 'at low frequency the output sticks below the frequency of the circle on each curve'}, kind: claim, note: 'test point within 5 % of the printed boundary; the simulation is independent of the closed-form onset'}
-  - {id: ch1_fig1_9_no_stick_above_circle, target: hirai_fig1_9, quantity: 'largest stuck-time fraction at 1.05 × ω_c over the same F/KA', at: {factor: 1.05, F_over_KA: [0.1, 0.2, 0.3, 0.4]}, value: 0.0, compare: le, tolerance_reason: 'simulated stuck-time fraction: exactly 0 without sticking; sticking, where it appears, takes 0.6–2 % of the period (cross-check of Fig 1.7 in the independent precomputation); 0.001 separates the two far from both', source: {where: 'L356: the other side of the circle (implied, not printed)'}, kind: derived}
+  - {id: ch1_fig1_9_no_stick_above_circle, target: hirai_fig1_9, quantity: 'largest stuck-time fraction at 1.05 × ω_c over the same F/KA', at: {factor: 1.05, F_over_KA: [0.1, 0.2, 0.3, 0.4]}, value: 0.0, compare: le, tolerance_reason: 'simulated stuck-time fraction: exactly 0 without sticking; sticking, where it appears, takes 0.6–2 % of the period (cross-check of Fig 1.7 in the independent precomputation); 0.001 separates the two far from both', source: {where: 'L356 『丸印で示した点よりも低い角周波数』: the other side of the circle (implied, not printed)'}, kind: derived}
   - id: ch1_fig1_9_printed_c8_w2
     target: hirai_fig1_9
     quantity: ξ [deg] from (1.20) as printed (factor B1 instead of 1/B1), F/KA = 0.2, ω = 2
@@ -1246,7 +1246,7 @@ entries:
     tolerance: {abs: 5.0e-05}
     tolerance_reason: half a unit of the 4th decimal of the independent precomputation
     source:
-      where: 'independent precomputation, Fig 1.14 ((ζ1,ζ2)=(0.4, 0.5), ω=0.7); the cases are printed at L470'
+      where: 'independent precomputation, Fig 1.14 ((ζ1,ζ2)=(0.4, 0.5), ω=0.7); the cases are printed at L470 『ζ1 = 0.4、ζ2 = 0.5 および ζ1 = 0.4、ζ2 = 1.5』'
     kind: derived
   - id: ch1_fig1_14_case1_w1
     target: hirai_fig1_14
@@ -1256,7 +1256,7 @@ entries:
     tolerance: {abs: 5.0e-05}
     tolerance_reason: half a unit of the 4th decimal of the independent precomputation
     source:
-      where: 'independent precomputation, Fig 1.14 ((ζ1,ζ2)=(0.4, 0.5), ω=1.0); the cases are printed at L470'
+      where: 'independent precomputation, Fig 1.14 ((ζ1,ζ2)=(0.4, 0.5), ω=1.0); the cases are printed at L470 『ζ1 = 0.4、ζ2 = 0.5 および ζ1 = 0.4、ζ2 = 1.5』'
     kind: derived
   - id: ch1_fig1_14_case2_w1
     target: hirai_fig1_14
@@ -1266,7 +1266,7 @@ entries:
     tolerance: {abs: 5.0e-05}
     tolerance_reason: half a unit of the 4th decimal of the independent precomputation
     source:
-      where: 'independent precomputation, Fig 1.14 ((ζ1,ζ2)=(0.4, 1.5), ω=1.0); the cases are printed at L470'
+      where: 'independent precomputation, Fig 1.14 ((ζ1,ζ2)=(0.4, 1.5), ω=1.0); the cases are printed at L470 『ζ1 = 0.4、ζ2 = 0.5 および ζ1 = 0.4、ζ2 = 1.5』'
     kind: derived
   - id: ch1_fig1_14_case2_w2
     target: hirai_fig1_14
@@ -1276,7 +1276,7 @@ entries:
     tolerance: {abs: 5.0e-05}
     tolerance_reason: half a unit of the 4th decimal of the independent precomputation
     source:
-      where: 'independent precomputation, Fig 1.14 ((ζ1,ζ2)=(0.4, 1.5), ω=2.0); the cases are printed at L470'
+      where: 'independent precomputation, Fig 1.14 ((ζ1,ζ2)=(0.4, 1.5), ω=2.0); the cases are printed at L470 『ζ1 = 0.4、ζ2 = 0.5 および ζ1 = 0.4、ζ2 = 1.5』'
     kind: derived
   - id: ch1_fig1_14_low_freq_asymptote
     target: hirai_fig1_14
@@ -1316,7 +1316,7 @@ entries:
     tolerance: {abs: 5.0e-05}
     tolerance_reason: half a unit of the 4th decimal of the independent precomputation
     source:
-      where: 'independent precomputation, Fig 2.5 (F/M=0.0; KM=50, h=10, T1=0.1 printed at L610)'
+      where: 'independent precomputation, Fig 2.5 (F/M=0.0; KM=50, h=10, T1=0.1 printed at L610 『KM=50, h=10, T_1=0.1』)'
     kind: derived
   - id: ch2_fig2_5_omega0_a02
     target: hirai_fig2_5
@@ -1326,7 +1326,7 @@ entries:
     tolerance: {abs: 5.0e-05}
     tolerance_reason: half a unit of the 4th decimal of the independent precomputation
     source:
-      where: 'independent precomputation, Fig 2.5 (F/M=0.2; KM=50, h=10, T1=0.1 printed at L610)'
+      where: 'independent precomputation, Fig 2.5 (F/M=0.2; KM=50, h=10, T1=0.1 printed at L610 『KM=50, h=10, T_1=0.1』)'
     kind: derived
   - id: ch2_fig2_5_omega0_a05
     target: hirai_fig2_5
@@ -1336,7 +1336,7 @@ entries:
     tolerance: {abs: 5.0e-05}
     tolerance_reason: half a unit of the 4th decimal of the independent precomputation
     source:
-      where: 'independent precomputation, Fig 2.5 (F/M=0.5; KM=50, h=10, T1=0.1 printed at L610)'
+      where: 'independent precomputation, Fig 2.5 (F/M=0.5; KM=50, h=10, T1=0.1 printed at L610 『KM=50, h=10, T_1=0.1』)'
     kind: derived
   - id: ch2_fig2_5_omega0_a09
     target: hirai_fig2_5
@@ -1346,7 +1346,7 @@ entries:
     tolerance: {abs: 5.0e-05}
     tolerance_reason: half a unit of the 4th decimal of the independent precomputation
     source:
-      where: 'independent precomputation, Fig 2.5 (F/M=0.9; KM=50, h=10, T1=0.1 printed at L610)'
+      where: 'independent precomputation, Fig 2.5 (F/M=0.9; KM=50, h=10, T1=0.1 printed at L610 『KM=50, h=10, T_1=0.1』)'
     kind: derived
   - id: ch2_fig2_5_phi2_deg_a0
     target: hirai_fig2_5
@@ -1380,7 +1380,7 @@ entries:
     tolerance: {abs: 5.0e-06}
     tolerance_reason: half a unit of the 5th decimal of the independent precomputation
     source:
-      where: 'independent precomputation, Fig 2.6 (parameters printed in the caption, L621)'
+      where: 'independent precomputation, Fig 2.6 (parameters printed in the caption, L621 『KM=50, h=10, T_1=0.1, F/M=0.2』)'
     kind: derived
   - id: ch2_fig2_6_half_period
     target: hirai_fig2_6
@@ -1499,9 +1499,9 @@ entries:
       where: 'independent precomputation, Fig 2.8: A_min → h/2 = 5 as ω→∞'
     kind: derived
   - {id: ch2_fig2_8_sim_fundamental, target: hirai_fig2_8, quantity: 'max deviation (rad) of the simulated relay-switch phase and period from the fundamental solution at A = at.A_over_Amin × A_min (start perturbed 2 %)', at: {F_over_M: 0.2, omega: 20.0, A_over_Amin: [1.05, 1.5]}, value: 1.0e-06, compare: le, tolerance_reason: 'simulation (DOP853, rtol 1e-10, atol 1e-12, events located on the dense output) vs closed form: errors are ~1e-10 or below, bound 1e-6', source: {where: 'L690, Fig 2.8', line: 690, quote: 入力信号の振幅 A の値がこれらの曲線の与える値より大きいとき、入力信号と同一角周波数の基本調波振動を発生することになる, paraphrase: 'above the curves a fundamental-harmonic oscillation occurs'}, kind: claim, note: 'test points 5 % and 50 % above the boundary'}
-  - {id: ch2_fig2_8_claim_no_fundamental_below, target: hirai_fig2_8, quantity: 'largest |ω Δt − 2π| of the relay''s +switching intervals (second half of a 60-period simulation from rest) at A = 0.95 A_min', at: {F_over_M: 0.2, omega: 20.0, A_over_Amin: 0.95}, value: 0.01, compare: ge, tolerance_reason: 'a fundamental-harmonic oscillation gives |ω Δt − 2π| ≤ 1e-6 (simulation accuracy), anything else O(1); 0.01 rad (0.16 % of the period) separates the two far from both', source: {where: 'L697, Figs 2.8, 2.9', line: 697, quote: なお第2.8図、2.9図において各曲線より下の領域に対する入力信号に対しては入力と同一周波数の出力を発生せず、概周期振動あるいは分数調波振動を発生する, paraphrase: 'below the curves the output is not at the input frequency: almost-periodic or subharmonic oscillation'}, kind: claim, note: 'h = 10 (Fig 2.8) only; at h = 0 the ideal relay slides (see the not_carried item of L729)'}
+  - {id: ch2_fig2_8_claim_no_fundamental_below, target: hirai_fig2_8, quantity: 'largest |ω Δt − 2π| of the relay''s +switching intervals (second half of a 60-period simulation from rest) at A = 0.95 A_min', at: {F_over_M: 0.2, omega: 20.0, A_over_Amin: 0.95}, value: 0.01, compare: ge, tolerance_reason: 'a fundamental-harmonic oscillation gives |ω Δt − 2π| ≤ 1e-6 (simulation accuracy), anything else O(1); 0.01 rad (0.16 % of the period) separates the two far from both', source: {where: 'L697, Figs 2.8, 2.9', line: 697, quote: なお第2.8図、2.9図において各曲線より下の領域に対する入力信号に対しては入力と同一周波数の出力を発生せず、概周期振動あるいは分数調波振動を発生する, paraphrase: 'below the curves the output is not at the input frequency: almost-periodic or subharmonic oscillation'}, kind: claim, note: 'h = 10 (Fig 2.8) only; at h = 0 the ideal relay slides (see the not_carried item of L729 「入力信号の角周波数が丸印で示した点の角周波数よりも小さい場合には基本調波振動を発生しない」)'}
   - {id: ch2_fig2_8_claim_conditions_2_3_automatic, target: hirai_fig2_8, quantity: 'on the grid of at: every fundamental solution allowed by (2.20) satisfies x′(π/ω) < 0 and x(t) > −h/2 on (0, π/ω) (2nd and 3rd conditions of (2.15))', at: {h: [0.0, 10.0], F_over_M: [0.0, 0.2, 0.6], omega: [2.0, 4.0, 6.0, 10.0, 20.0, 50.0], A_over_Amin: [1.001, 1.5, 3.0]}, value: true, source: {where: 'L688, §3.2', line: 688, quote: 入力信号がこの条件を満足する場合の基本調波振動は(2.15)式の第2、第3式の条件を満足している, paraphrase: 'a fundamental allowed by (2.20) satisfies the 2nd and 3rd conditions of (2.15) automatically'}, kind: claim, expect: discrepancy, explanation: 'fails in a thin band above the (2.20) boundary: at h = 0, F/M = 0.6, ω = 2, A = 1.001 A_min the solution of (2.19) (either arcsin branch) has x(t) < −h/2 inside (0, π/ω) (min x = −0.62 at t = 0.34 s on the principal branch φ1 = −87.4°), so the relay would switch early and this fundamental does not exist; from A = 1.05 A_min on the conditions hold at every grid point (ch2_fig2_8_conditions_2_3_away_from_boundary). The existence boundary is there slightly above the (2.20) curve', note: 'x(t) checked on 2000 points of (0, π/ω); the grid of the independent precomputation (which found no violation)'}
-  - {id: ch2_fig2_8_conditions_2_3_away_from_boundary, target: hirai_fig2_8, quantity: 'narrowed ch2_fig2_8_claim_conditions_2_3_automatic: the same test with A ≥ 1.05 A_min', at: {h: [0.0, 10.0], F_over_M: [0.0, 0.2, 0.6], omega: [2.0, 4.0, 6.0, 10.0, 20.0, 50.0], A_over_Amin: [1.05, 1.5, 3.0]}, value: true, source: {where: 'narrowed reading of L688 (not printed)'}, kind: derived}
+  - {id: ch2_fig2_8_conditions_2_3_away_from_boundary, target: hirai_fig2_8, quantity: 'narrowed ch2_fig2_8_claim_conditions_2_3_automatic: the same test with A ≥ 1.05 A_min', at: {h: [0.0, 10.0], F_over_M: [0.0, 0.2, 0.6], omega: [2.0, 4.0, 6.0, 10.0, 20.0, 50.0], A_over_Amin: [1.05, 1.5, 3.0]}, value: true, source: {where: 'narrowed reading of L688 『(2.15)式の第2、第3式の条件を満足している』 (not printed)'}, kind: derived}
   - id: ch2_fig2_9_a0_w10
     target: hirai_fig2_9
     quantity: A_min, h = 0
@@ -1551,7 +1551,7 @@ entries:
     tolerance: {abs: 5.0e-08}
     tolerance_reason: half a unit of the 7th decimal
     source:
-      where: 'independent precomputation, Fig 2.10 (KM=50, T1=0.1, F/M=0.1, A=10, ω=20 printed, L708)'
+      where: 'independent precomputation, Fig 2.10 (KM=50, T1=0.1, F/M=0.1, A=10, ω=20 printed, L708 『KM=50, T_1=0.1, F/M=0.1, A=10, ω=20』)'
     kind: derived
   - id: ch2_fig2_10_phi2_deg
     target: hirai_fig2_10
@@ -1633,10 +1633,10 @@ entries:
       where: 'independent precomputation, Fig 2.11'
     kind: derived
   - {id: ch2_fig2_11_claim_asymptote_above_minus90_increasing, target: hirai_fig2_11, quantity: φ(ω = 1e5) > −90° for F/M > 0 and increasing with F/M, value: true, source: {where: 'L729, Fig 2.11', line: 729, quote: 角周波数が大きくなるにつれて φ の値はクーロン摩擦トルクとリレーの出力トルクとの比 F/M によつて定まる -90° よりも大きい一定値に收れんし、その値は F/M の値が大きくなるほど大きくなる, paraphrase: 'at high frequency φ converges to a constant above −90° set by F/M, larger for larger F/M'}, kind: claim, note: 'sign of φ: assumption a2_a6_fig2_11 (fixed by the linear-servo sentence of L729, entry ch2_fig2_11_claim_linear_servo_90_to_minus90)'}
-  - {id: ch2_fig2_11_circles_on_fig2_9_boundary, target: hirai_fig2_11, quantity: max |A_min(ω_circle) − A| over the family, value: 1.0e-09, compare: le, tolerance_reason: brentq tolerance 1e-13 in ω, source: {where: 'L729: the circle is computed as the root of A_min(ω) = A, so this is the solver''s stop rule (derived)'}, kind: derived}
+  - {id: ch2_fig2_11_circles_on_fig2_9_boundary, target: hirai_fig2_11, quantity: max |A_min(ω_circle) − A| over the family, value: 1.0e-09, compare: le, tolerance_reason: brentq tolerance 1e-13 in ω, source: {where: 'L729 『これらの点は第2.9図に示した基本調波振動の発生領域の境界上にある』: the circle is computed as the root of A_min(ω) = A, so this is the solver''s stop rule (derived)'}, kind: derived}
   - {id: ch2_fig2_11_claim_linear_servo_90_to_minus90, target: hirai_fig2_11, quantity: 'phase lead of the velocity over the input of the linear servo KM/(s(1+T1 s)) in unity feedback: within 1° of +90° at ω = 1e-3 and of −90° at ω = 1e4 rad/s, strictly decreasing in between', value: true, source: {where: 'L729', line: 729, quote: リレー要素およびクーロン摩擦を含まない2階の線形サーボ機構においては、φ の値は角周波数の変化に伴つて 90° から -90° の間で変化する, paraphrase: 'for the linear second-order servo φ runs from 90° to −90°'}, kind: claim, note: '±90° are the asymptotes; 1° at the ends of seven decades'}
   - {id: ch2_stability_printed_verdict_stable, target: hirai_text_ch2_stability, quantity: all physical roots of (2.55) with (2.53) as printed inside |Z| < 1 (all cases), value: true, source: {where: 'L927, §4', line: 927, quote: 数値計算によって (2.56) 式を検討した結果、さきに求めた自励振動ならびに強制振動は安定であることがわかる, paraphrase: 'the numerical study of (2.56) shows the self-oscillation and the forced oscillations to be stable'}, kind: claim, note: 'the document''s method taken as printed: (2.51)-(2.55) with (2.53) as printed, roots instead of the mis-printed (2.56) (c22). Underdetermined: (2.53) contradicts (2.28) by a factor 2 (c20_c21); with (2.28) and the consistent factor every self-oscillation case has |Z| > 1 (ch2_stability_harmonic_mean_flags_self_unstable). Operating points: assumption a7_stability_cases'}
-  - {id: ch2_stability_exact_forced_stable, target: hirai_text_ch2_stability, quantity: 'forced oscillations: max |Z| < 1 with the exact switching linearisation (method comparison)', value: true, source: {where: 'L927 (forced part of the verdict), evaluated with the exact linearisation instead of the paper''s (2.28); independent precomputation: the forced oscillations are asymptotically stable in every case tested, under every version of the friction gain'}, kind: derived}
+  - {id: ch2_stability_exact_forced_stable, target: hirai_text_ch2_stability, quantity: 'forced oscillations: max |Z| < 1 with the exact switching linearisation (method comparison)', value: true, source: {where: 'L927 『さきに求めた自励振動ならびに強制振動は安定である』 (forced part of the verdict), evaluated with the exact linearisation instead of the paper''s (2.28); independent precomputation: the forced oscillations are asymptotically stable in every case tested, under every version of the friction gain'}, kind: derived}
   - id: ch2_stability_exact_self_neutral_root
     target: hirai_text_ch2_stability
     quantity: 'exact linearisation, self-oscillation F/M = 0.2: the neutral root'
@@ -1684,7 +1684,7 @@ entries:
     tolerance: {abs: 5.0e-05}
     tolerance_reason: half a unit of the 4th decimal of the independent precomputation
     source:
-      where: 'independent precomputation, Fig 2.13 (F/M=0.2, ω0=2; T1=0.1, KM=50, n=1 printed L999)'
+      where: 'independent precomputation, Fig 2.13 (F/M=0.2, ω0=2; T1=0.1, KM=50 printed L999 『T_I = 0.1, KM = 50』, n=1 L1001 『計算を簡単にするため n=1』)'
     kind: derived
   - id: ch2_fig2_13_j2_a02_w10
     target: hirai_fig2_13
@@ -1694,7 +1694,7 @@ entries:
     tolerance: {abs: 5.0e-05}
     tolerance_reason: half a unit of the 4th decimal of the independent precomputation
     source:
-      where: 'independent precomputation, Fig 2.13 (F/M=0.2, ω0=10; T1=0.1, KM=50, n=1 printed L999)'
+      where: 'independent precomputation, Fig 2.13 (F/M=0.2, ω0=10; T1=0.1, KM=50 printed L999 『T_I = 0.1, KM = 50』, n=1 L1001 『計算を簡単にするため n=1』)'
     kind: derived
   - id: ch2_fig2_13_j1_a02_w75
     target: hirai_fig2_13
@@ -1704,7 +1704,7 @@ entries:
     tolerance: {abs: 5.0e-05}
     tolerance_reason: half a unit of the 4th decimal of the independent precomputation
     source:
-      where: 'independent precomputation, Fig 2.13 (F/M=0.2, ω0=7.5; T1=0.1, KM=50, n=1 printed L999)'
+      where: 'independent precomputation, Fig 2.13 (F/M=0.2, ω0=7.5; T1=0.1, KM=50 printed L999 『T_I = 0.1, KM = 50』, n=1 L1001 『計算を簡単にするため n=1』)'
     kind: derived
   - id: ch2_fig2_13_j1_a05_w6
     target: hirai_fig2_13
@@ -1714,7 +1714,7 @@ entries:
     tolerance: {abs: 5.0e-05}
     tolerance_reason: half a unit of the 4th decimal of the independent precomputation
     source:
-      where: 'independent precomputation, Fig 2.13 (F/M=0.5, ω0=6; T1=0.1, KM=50, n=1 printed L999)'
+      where: 'independent precomputation, Fig 2.13 (F/M=0.5, ω0=6; T1=0.1, KM=50 printed L999 『T_I = 0.1, KM = 50』, n=1 L1001 『計算を簡単にするため n=1』)'
     kind: derived
   - {id: ch2_fig2_13_j1_a02_none_below_6, target: hirai_fig2_13, quantity: no J₁ locus point at ω0 = 6 for F/M = 0.2, at: {F_over_M: 0.2, omega0: 6.0}, value: true, source: {where: 'independent precomputation: J₁ at F/M=0.2 … (no real solution for ω₀ ≤ 6)'}, kind: derived}
   - {id: ch2_fig2_13_loci_satisfy_2_69, target: hirai_fig2_13, quantity: residual of Im J1 = −h/2 and Im J2 = 0 of the generic (2.69) on the explicit loci, at: {F_over_M: 0.2, omega0_J1: 7.5, omega0_J2: 4.0}, value: 1.0e-09, compare: le, tolerance_reason: 'exact identities, rounding only', source: {where: '(2.61), (2.62), (2.69); independent evaluation of the complex first-harmonic J functions'}, kind: derived}
@@ -1758,7 +1758,7 @@ entries:
     source:
       where: 'independent precomputation, Fig 2.14'
     kind: derived
-  - {id: ch2_fig2_14_graphical_underestimates_omega0, target: hirai_fig2_14, quantity: graphical ω0 < exact ω0 for every F/M of the grid, value: true, source: {where: 'independent precomputation: The graphical method underestimates ω₀ by 2–15 % (the paper only compares the curves, L1011)'}, kind: derived}
+  - {id: ch2_fig2_14_graphical_underestimates_omega0, target: hirai_fig2_14, quantity: graphical ω0 < exact ω0 for every F/M of the grid, value: true, source: {where: 'independent precomputation: The graphical method underestimates ω₀ by 2–15 % (the paper only compares the curves, L1012 『点線が図式的に求めたものであり』)'}, kind: derived}
   - {id: ch2_fig2_14_graphical_overestimates_phi2, target: hirai_fig2_14, quantity: graphical φ2 > exact φ2 for every F/M of the grid, value: true, source: {where: 'independent precomputation: … and overestimates φ₂'}, kind: derived}
   # ================================================================ appendix 1
   - {id: app_table1_row1_formula, target: hirai_table_appendix, quantity: 'max |z_table − z_exact| over 201 points of 0 ≤ τ ≤ T, G = 1/(1+T1 s)', at: {omega0: 1.7, zeta: 0.3, T: 1.3, T1: 0.4}, value: 1.0e-10, compare: le, tolerance_reason: 'both exact: the printed closed form against the exact antiperiodic solution of the state-space model (matrix exponential); rounding ~1e-14, bound 1e-10', source: {where: '付第1表 (L2634–L2642), row G = 1/(1+T1 s)', line: 2637, quote: '1/1+T_1 s 1 - (1 + tanh T/2T_1) exp(-τ/T_1)'}, kind: table}
@@ -1767,7 +1767,7 @@ entries:
   - {id: app_table1_row4_formula, target: hirai_table_appendix, quantity: 'max |z_table − z_exact| over 201 points of 0 ≤ τ ≤ T, G = 1/(s(1+T1 s))', at: {omega0: 1.7, zeta: 0.3, T: 1.3, T1: 0.4}, value: 1.0e-10, compare: le, tolerance_reason: 'both exact: the printed closed form against the exact antiperiodic solution of the state-space model (matrix exponential); rounding ~1e-14, bound 1e-10', source: {where: '付第1表 (L2634–L2642), row G = 1/(s(1+T1 s))', line: 2640, quote: '1/s(1+T_1 s) τ - T/2 - T_1 … 1 - (1 + tanh T/2T_1) exp(-τ/T_1)'}, kind: table}
   - {id: app_table1_row5_formula, target: hirai_table_appendix, quantity: 'max |z_table − z_exact| over 201 points of 0 ≤ τ ≤ T, G = s/(s²+2ζω0 s+ω0²)', at: {omega0: 1.7, zeta: 0.3, T: 1.3, T1: 0.4}, value: 1.0e-10, compare: le, tolerance_reason: 'both exact: the printed closed form against the exact antiperiodic solution of the state-space model (matrix exponential); rounding ~1e-14, bound 1e-10', source: {where: '付第1表 (L2634–L2642), row G = s/(s²+2ζω0 s+ω0²)', line: 2641, quote: 's/s^2 + 2ζω_0 s + ω_0^2 2/β sinβτ - sinβ(T-τ)exp(-αT)/1 + 2exp(-αT)cosβT + exp(-2αT) exp(-ατ)'}, kind: table}
   - {id: app_table1_row6_formula, target: hirai_table_appendix, quantity: 'max |z_table − z_exact| over 201 points of 0 ≤ τ ≤ T, G = 1/(s²+2ζω0 s+ω0²)', at: {omega0: 1.7, zeta: 0.3, T: 1.3, T1: 0.4}, value: 1.0e-10, compare: le, tolerance_reason: 'both exact: the printed closed form against the exact antiperiodic solution of the state-space model (matrix exponential); rounding ~1e-14, bound 1e-10', source: {where: '付第1表 (L2634–L2642), row G = 1/(s²+2ζω0 s+ω0²)', line: 2642, quote: '1/ω_0^2 [ 1 - 2/β exp(-ατ)/1 + 2exp(-αT)cosβT + exp(-2αT) … α + exp(-αT)αcosβT … + exp(-αT)βsinβT … sinβτ … β + exp(-αT)βcosβT … - exp(-αT)αsinβT … cosβτ', paraphrase: 'the table''s 1/ω0² [1 − (2/β) e^{−ατ}/(1+2e^{−αT}cos βT+e^{−2αT}) {(α + e^{−αT}α cos βT + e^{−αT}β sin βT) sin βτ + (β + e^{−αT}β cos βT − e^{−αT}α sin βT) cos βτ}]'}, kind: table}
-  - {id: app_text_iv_printed_error, target: hirai_table_appendix, quantity: 'max |z − z_exact| of the running-text result (iv) as printed (without the factor exp(−ατ)), G = s/(s²+2ζω0 s+ω0²)', value: 0.01, compare: ge, tolerance_reason: 'records that the printed form is wrong: an error of 0.01 is far above rounding (1e-14) of the correct form', source: {where: 'App. 1 (iv), L2618; correction c27_appendix_T1: the table row L2641 has the factor'}, kind: derived}
+  - {id: app_text_iv_printed_error, target: hirai_table_appendix, quantity: 'max |z − z_exact| of the running-text result (iv) as printed (without the factor exp(−ατ)), G = s/(s²+2ζω0 s+ω0²)', value: 0.01, compare: ge, tolerance_reason: 'records that the printed form is wrong: an error of 0.01 is far above rounding (1e-14) of the correct form', source: {where: 'App. 1 (iv), L2618 『z(τ) = 2/β』; correction c27_appendix_T1: the table row L2641 『exp(-ατ)』 has the factor'}, kind: derived}
   - id: app_table1_row1_tau0
     target: hirai_table_appendix
     quantity: row 1/(1+T1 s), z(0)
@@ -1955,7 +1955,7 @@ entries:
       quote: ζ = 0.4 の系においてクーロン摩擦のないときは、L > 0.75 で不安定
     kind: text
     expect: discrepancy
-    explanation: 'A graphical value (the author solved (3.8) graphically, L1083): deviation −0.131 (−15 %) from the exact limit, beyond ±0.005. The exact stability limit of x'''' + 0.8x'' + x(τ−L) = 0 is L_c = arccos(ω_c²)/ω_c = 0.8808 (ω_c = 0.8544), confirmed by the DDE simulation (L = 0.8 decays, L = 0.95 grows, tests) and by the characteristic-root crossing; the OCR-literal √(1−ω²) formulas give 1.021. 0.75 equals the critical phase ω_c L_c = 0.7525 rad, or L_c for ζ ≈ 0.35: probably a reading error of the graphical solution. No correction of the model makes 0.75 reproduce.'
+    explanation: 'A graphical value (the author solved (3.8) graphically, L1083 「図式的にとくことができる」): deviation −0.131 (−15 %) from the exact limit, beyond ±0.005. The exact stability limit of x'''' + 0.8x'' + x(τ−L) = 0 is L_c = arccos(ω_c²)/ω_c = 0.8808 (ω_c = 0.8544), confirmed by the DDE simulation (L = 0.8 decays, L = 0.95 grows, tests) and by the characteristic-root crossing; the OCR-literal √(1−ω²) formulas give 1.021. 0.75 equals the critical phase ω_c L_c = 0.7525 rad, or L_c for ζ ≈ 0.35: probably a reading error of the graphical solution. No correction of the model makes 0.75 reproduce.'
   - id: ch3_fig3_4_lc_z04
     target: hirai_fig3_4
     quantity: exact L_c(ζ = 0.4)
@@ -1965,7 +1965,7 @@ entries:
       abs: 5.0e-05
     tolerance_reason: 'half a unit in decimal place 4, as the independent precomputation records it'
     source:
-      where: 'independent precomputation, Fig 3.4: the exact value of the printed L > 0.75 for ζ = 0.4 (L1104) is 0.8808'
+      where: 'independent precomputation, Fig 3.4: the exact value of the printed L > 0.75 for ζ = 0.4 (L1104 『L > 0.75 で不安定となった』) is 0.8808'
     kind: derived
   - id: ch3_fig3_4_lc_z04_ocr_formula
     target: hirai_fig3_4
@@ -1976,7 +1976,7 @@ entries:
       abs: 0.0005
     tolerance_reason: 'half a unit in decimal place 3, as the independent precomputation records it'
     source:
-      where: 'independent precomputation, Fig 3.4: the OCR-literal formula gives 1.021 for the printed L > 0.75 (L1104)'
+      where: 'independent precomputation, Fig 3.4: the OCR-literal formula gives 1.021 for the printed L > 0.75 (L1104 『L > 0.75 で不安定となった』)'
     kind: derived
   - id: ch3_fig3_4_lc_z02
     target: hirai_fig3_4
@@ -2376,7 +2376,7 @@ entries:
     value: false
     compare: eq
     source:
-      where: 'L1188, the same trajectories as Fig 3.10 against time (L1221-L1238): duplicate of ch3_fig3_10_l04_grows, which carries the claim'
+      where: 'L1188 『第3.10図はこのような方法で描いた (3.12) 式の位相面軌道である』, the same trajectories as Fig 3.10 against time (L1221-L1238 『時間を横軸にとつてかきなおしたもの』): duplicate of ch3_fig3_10_l04_grows, which carries the claim'
     kind: derived
   - id: ch3_fig3_12_l1_x1
     target: hirai_fig3_12
@@ -2428,7 +2428,7 @@ entries:
     value: true
     compare: eq
     source:
-      where: 'L1188, the same trajectories as Fig 3.10 against time (L1221-L1238): duplicate of ch3_fig3_10_l1_grows, which carries the claim'
+      where: 'L1188 『第3.10図はこのような方法で描いた (3.12) 式の位相面軌道である』, the same trajectories as Fig 3.10 against time (L1221-L1238 『時間を横軸にとつてかきなおしたもの』): duplicate of ch3_fig3_10_l1_grows, which carries the claim'
     kind: derived
   - id: ch3_fig3_12_delta_agrees
     target: hirai_fig3_12
@@ -2489,7 +2489,7 @@ entries:
     value: true
     compare: eq
     source:
-      where: 'L1215 sticking rule |ε(τ−L)| ≤ F/K at ε̇ = 0: the simulator''s own stop rule (a restart when |ε(τ−L)| > F/K), true by construction once the run stops'
+      where: 'L1215 『|ε(τ-L)| ≤ F/K』 sticking rule |ε(τ−L)| ≤ F/K at ε̇ = 0: the simulator''s own stop rule (a restart when |ε(τ−L)| > F/K), true by construction once the run stops'
     kind: derived
   - id: ch3_fig3_11_settles
     target: hirai_fig3_11
@@ -2497,7 +2497,7 @@ entries:
     value: true
     compare: eq
     source:
-      where: §3.2.1 L1104; §2.3 L1215
+      where: §3.2.1 L1104; §2.3 L1215 『|ε(τ-L)| ≤ F/K』
       line: 1104
       quote: クーロン摩擦の存在のために L が 0.75 以上の値をとつても不安定とならず、安定化されることがわかる
       more:
@@ -2553,7 +2553,7 @@ entries:
     value: true
     compare: eq
     source:
-      where: 'L1215 sticking rule |ε(τ−L)| ≤ F/K at ε̇ = 0: the simulator''s own stop rule (a restart when |ε(τ−L)| > F/K), true by construction once the run stops'
+      where: 'L1215 『|ε(τ-L)| ≤ F/K』 sticking rule |ε(τ−L)| ≤ F/K at ε̇ = 0: the simulator''s own stop rule (a restart when |ε(τ−L)| > F/K), true by construction once the run stops'
     kind: derived
   - id: ch3_fig3_13_delta_agrees
     target: hirai_fig3_13
@@ -2666,12 +2666,12 @@ entries:
     explanation: 'As printed the claim fails: the simulation settles into a sustained stagnating self-oscillation (ω = 39.867 rad/s, peak θ′ ≈ 7.5 rad/s, entries ch3_fig3_16_corrected_zero_a04 and ch3_fig3_16_sim_stagnating_selfosc_a04). With an ideal relay and F < M the servo cannot rest at θ ≠ 0, so for α*(0.05) = 0.349 < F/M < 1/2 an oscillation with dwells remains. Only the narrowed statement holds: no no-stagnation self-oscillation, (3.41) has no root (ch3_fig3_16_a04_no_touch_no_stagnation), which is what the published Fig 3.16 shows (its stagnation branch (3.38) does not reach A = 0 below π/L).'
   - id: ch3_fig3_16_a04_no_touch_no_stagnation
     target: hirai_fig3_16
-    quantity: 'narrowed L1443: at F/M = 0.4 the no-stagnation self-oscillation condition (3.41) with (3.25) has no root on 0 < ω < min(ω_stag, π/L)'
+    quantity: 'narrowed L1443 「F/M=0.4 となると自励振動を発生しない」: at F/M = 0.4 the no-stagnation self-oscillation condition (3.41) with (3.25) has no root on 0 < ω < min(ω_stag, π/L)'
     at: {alpha: 0.4}
     value: true
     compare: eq
     source:
-      where: 'L1443 narrowed to the no-stagnation branch (a stagnating self-oscillation exists for α* < F/M < 1/2): the printed claim itself is ch3_fig3_16_a04_no_touch'
+      where: 'L1443 『F/M=0.4 となると自励振動を発生しない』 narrowed to the no-stagnation branch (a stagnating self-oscillation exists for α* < F/M < 1/2): the printed claim itself is ch3_fig3_16_a04_no_touch'
     kind: derived
   - id: ch3_fig3_16_a03_touch
     target: hirai_fig3_16
@@ -2751,7 +2751,7 @@ entries:
       abs: 5.0e-06
     tolerance_reason: 'half a unit in decimal place 5, as the independent precomputation records it'
     source:
-      where: 'independent precomputation, Fig 3.17, KM = 50, T1 = 0.1, L = 0.05, A = 10, ω = 20 (printed, L1343)'
+      where: 'independent precomputation, Fig 3.17, KM = 50, T1 = 0.1, L = 0.05, A = 10, ω = 20 (printed, L1343 『T_i = 0.1 、 KM = 50 、 ω = 20 、 A = 10 、 L = 0.05』)'
     kind: derived
   - id: ch3_fig3_17a_phi2_deg
     target: hirai_fig3_17
@@ -2761,7 +2761,7 @@ entries:
       abs: 0.005
     tolerance_reason: 'half a unit in decimal place 2, as the independent precomputation records it'
     source:
-      where: 'independent precomputation, Fig 3.17, KM = 50, T1 = 0.1, L = 0.05, A = 10, ω = 20 (printed, L1343)'
+      where: 'independent precomputation, Fig 3.17, KM = 50, T1 = 0.1, L = 0.05, A = 10, ω = 20 (printed, L1343 『T_i = 0.1 、 KM = 50 、 ω = 20 、 A = 10 、 L = 0.05』)'
     kind: derived
   - id: ch3_fig3_17a_phi1_deg
     target: hirai_fig3_17
@@ -2771,7 +2771,7 @@ entries:
       abs: 0.0005
     tolerance_reason: 'half a unit in decimal place 3, as the independent precomputation records it'
     source:
-      where: 'independent precomputation, Fig 3.17, KM = 50, T1 = 0.1, L = 0.05, A = 10, ω = 20 (printed, L1343)'
+      where: 'independent precomputation, Fig 3.17, KM = 50, T1 = 0.1, L = 0.05, A = 10, ω = 20 (printed, L1343 『T_i = 0.1 、 KM = 50 、 ω = 20 、 A = 10 、 L = 0.05』)'
     kind: derived
   - id: ch3_fig3_17a_v0
     target: hirai_fig3_17
@@ -2781,7 +2781,7 @@ entries:
       abs: 0.0005
     tolerance_reason: 'half a unit in decimal place 3, as the independent precomputation records it'
     source:
-      where: 'independent precomputation, Fig 3.17, KM = 50, T1 = 0.1, L = 0.05, A = 10, ω = 20 (printed, L1343)'
+      where: 'independent precomputation, Fig 3.17, KM = 50, T1 = 0.1, L = 0.05, A = 10, ω = 20 (printed, L1343 『T_i = 0.1 、 KM = 50 、 ω = 20 、 A = 10 、 L = 0.05』)'
     kind: derived
   - id: ch3_fig3_17a_vl
     target: hirai_fig3_17
@@ -2791,7 +2791,7 @@ entries:
       abs: 0.0005
     tolerance_reason: 'half a unit in decimal place 3, as the independent precomputation records it'
     source:
-      where: 'independent precomputation, Fig 3.17, KM = 50, T1 = 0.1, L = 0.05, A = 10, ω = 20 (printed, L1343)'
+      where: 'independent precomputation, Fig 3.17, KM = 50, T1 = 0.1, L = 0.05, A = 10, ω = 20 (printed, L1343 『T_i = 0.1 、 KM = 50 、 ω = 20 、 A = 10 、 L = 0.05』)'
     kind: derived
   - id: ch3_fig3_17a_vt2
     target: hirai_fig3_17
@@ -2801,7 +2801,7 @@ entries:
       abs: 0.0005
     tolerance_reason: 'half a unit in decimal place 3, as the independent precomputation records it'
     source:
-      where: 'independent precomputation, Fig 3.17, KM = 50, T1 = 0.1, L = 0.05, A = 10, ω = 20 (printed, L1343)'
+      where: 'independent precomputation, Fig 3.17, KM = 50, T1 = 0.1, L = 0.05, A = 10, ω = 20 (printed, L1343 『T_i = 0.1 、 KM = 50 、 ω = 20 、 A = 10 、 L = 0.05』)'
     kind: derived
   - id: ch3_fig3_17a_max_theta
     target: hirai_fig3_17
@@ -2811,7 +2811,7 @@ entries:
       abs: 0.0002
     tolerance_reason: 4th decimal plus the 801-point sampling of the maximum
     source:
-      where: 'independent precomputation, Fig 3.17, KM = 50, T1 = 0.1, L = 0.05, A = 10, ω = 20 (printed, L1343)'
+      where: 'independent precomputation, Fig 3.17, KM = 50, T1 = 0.1, L = 0.05, A = 10, ω = 20 (printed, L1343 『T_i = 0.1 、 KM = 50 、 ω = 20 、 A = 10 、 L = 0.05』)'
     kind: derived
   - id: ch3_fig3_17a_sim_waveform
     target: hirai_fig3_17
@@ -2831,7 +2831,7 @@ entries:
     value: true
     compare: eq
     source:
-      where: 'L1343-1351: the figure is computed from (3.22)-(3.24)'
+      where: 'L1343-1351 『(3.22)~(3.24)式から出力速度波形』: the figure is computed from (3.22)-(3.24)'
     kind: derived
   - id: ch3_fig3_17b_t0
     target: hirai_fig3_17
@@ -2841,7 +2841,7 @@ entries:
       abs: 5.0e-06
     tolerance_reason: 'half a unit in decimal place 5, as the independent precomputation records it'
     source:
-      where: 'independent precomputation, Fig 3.17, KM = 50, T1 = 0.1, L = 0.05, A = 10, ω = 20 (printed, L1343)'
+      where: 'independent precomputation, Fig 3.17, KM = 50, T1 = 0.1, L = 0.05, A = 10, ω = 20 (printed, L1343 『T_i = 0.1 、 KM = 50 、 ω = 20 、 A = 10 、 L = 0.05』)'
     kind: derived
   - id: ch3_fig3_17b_phi2_deg
     target: hirai_fig3_17
@@ -2851,7 +2851,7 @@ entries:
       abs: 0.005
     tolerance_reason: 'half a unit in decimal place 2, as the independent precomputation records it'
     source:
-      where: 'independent precomputation, Fig 3.17, KM = 50, T1 = 0.1, L = 0.05, A = 10, ω = 20 (printed, L1343)'
+      where: 'independent precomputation, Fig 3.17, KM = 50, T1 = 0.1, L = 0.05, A = 10, ω = 20 (printed, L1343 『T_i = 0.1 、 KM = 50 、 ω = 20 、 A = 10 、 L = 0.05』)'
     kind: derived
   - id: ch3_fig3_17b_phi1_deg
     target: hirai_fig3_17
@@ -2861,7 +2861,7 @@ entries:
       abs: 0.0005
     tolerance_reason: 'half a unit in decimal place 3, as the independent precomputation records it'
     source:
-      where: 'independent precomputation, Fig 3.17, KM = 50, T1 = 0.1, L = 0.05, A = 10, ω = 20 (printed, L1343)'
+      where: 'independent precomputation, Fig 3.17, KM = 50, T1 = 0.1, L = 0.05, A = 10, ω = 20 (printed, L1343 『T_i = 0.1 、 KM = 50 、 ω = 20 、 A = 10 、 L = 0.05』)'
     kind: derived
   - id: ch3_fig3_17b_v0
     target: hirai_fig3_17
@@ -2871,7 +2871,7 @@ entries:
       abs: 0.0005
     tolerance_reason: 'half a unit in decimal place 3, as the independent precomputation records it'
     source:
-      where: 'independent precomputation, Fig 3.17, KM = 50, T1 = 0.1, L = 0.05, A = 10, ω = 20 (printed, L1343)'
+      where: 'independent precomputation, Fig 3.17, KM = 50, T1 = 0.1, L = 0.05, A = 10, ω = 20 (printed, L1343 『T_i = 0.1 、 KM = 50 、 ω = 20 、 A = 10 、 L = 0.05』)'
     kind: derived
   - id: ch3_fig3_17b_vl
     target: hirai_fig3_17
@@ -2881,7 +2881,7 @@ entries:
       abs: 0.0005
     tolerance_reason: 'half a unit in decimal place 3, as the independent precomputation records it'
     source:
-      where: 'independent precomputation, Fig 3.17, KM = 50, T1 = 0.1, L = 0.05, A = 10, ω = 20 (printed, L1343)'
+      where: 'independent precomputation, Fig 3.17, KM = 50, T1 = 0.1, L = 0.05, A = 10, ω = 20 (printed, L1343 『T_i = 0.1 、 KM = 50 、 ω = 20 、 A = 10 、 L = 0.05』)'
     kind: derived
   - id: ch3_fig3_17b_vt2
     target: hirai_fig3_17
@@ -2891,7 +2891,7 @@ entries:
       abs: 0.0005
     tolerance_reason: 'half a unit in decimal place 3, as the independent precomputation records it'
     source:
-      where: 'independent precomputation, Fig 3.17, KM = 50, T1 = 0.1, L = 0.05, A = 10, ω = 20 (printed, L1343)'
+      where: 'independent precomputation, Fig 3.17, KM = 50, T1 = 0.1, L = 0.05, A = 10, ω = 20 (printed, L1343 『T_i = 0.1 、 KM = 50 、 ω = 20 、 A = 10 、 L = 0.05』)'
     kind: derived
   - id: ch3_fig3_17b_max_theta
     target: hirai_fig3_17
@@ -2901,7 +2901,7 @@ entries:
       abs: 0.0002
     tolerance_reason: 4th decimal plus the 801-point sampling of the maximum
     source:
-      where: 'independent precomputation, Fig 3.17, KM = 50, T1 = 0.1, L = 0.05, A = 10, ω = 20 (printed, L1343)'
+      where: 'independent precomputation, Fig 3.17, KM = 50, T1 = 0.1, L = 0.05, A = 10, ω = 20 (printed, L1343 『T_i = 0.1 、 KM = 50 、 ω = 20 、 A = 10 、 L = 0.05』)'
     kind: derived
   - id: ch3_fig3_17b_sim_waveform
     target: hirai_fig3_17
@@ -2921,7 +2921,7 @@ entries:
     value: true
     compare: eq
     source:
-      where: 'L1343-1351: the figure is computed from (3.22)-(3.24)'
+      where: 'L1343-1351 『(3.22)~(3.24)式から出力速度波形』: the figure is computed from (3.22)-(3.24)'
     kind: derived
   - id: ch3_fig3_19_peak
     target: hirai_fig3_19
@@ -3204,12 +3204,12 @@ entries:
     explanation: 'As printed the claim fails just above the boundary: the simulation keeps a stagnating self-oscillation (ω ≈ 37.8 rad/s, peak θ′ ≈ 8.7 rad/s) at F/M = 0.384. The curve (3.43) = (3.44) bounds only the no-stagnation oscillation (narrowed statement: ch3_fig3_21_above_no_selfosc_no_stagnation); with an ideal relay and F < M the servo cannot rest at θ ≠ 0, and the oscillation with dwells persists up to F/M = 1/2 (same finding as ch3_fig3_16_a04_no_touch).'
   - id: ch3_fig3_21_above_no_selfosc_no_stagnation
     target: hirai_fig3_21
-    quantity: 'narrowed L1476: at F/M = 1.1 α*(0.05) (3.41) with (3.25) has no no-stagnation root'
+    quantity: 'narrowed L1476 「曲線より上にあれば系は自励振動を発生せず」: at F/M = 1.1 α*(0.05) (3.41) with (3.25) has no no-stagnation root'
     at: {L: 0.05, alpha_over_astar: 1.1}
     value: true
     compare: eq
     source:
-      where: 'L1476 narrowed to the no-stagnation branch (a stagnating self-oscillation exists for α* < F/M < 1/2): the printed claim itself is ch3_fig3_21_above_no_selfosc'
+      where: 'L1476 『曲線より上にあれば系は自励振動を発生せず』 narrowed to the no-stagnation branch (a stagnating self-oscillation exists for α* < F/M < 1/2): the printed claim itself is ch3_fig3_21_above_no_selfosc'
     kind: derived
   - id: ch3_fig3_21_f0_always_selfosc
     target: hirai_fig3_21
@@ -3409,7 +3409,7 @@ entries:
     source:
       where: 'independent precomputation: α = 0.40 → ω = 39.867 (stagnating self-oscillation, L = 0.05)'
     kind: derived
-    note: 'the corrected branch touches A = 0: a small stagnating self-oscillation exists at F/M = 0.4, so L1443 (no self-oscillation at F/M = 0.4) holds only for the no-stagnation type (finding F1)'
+    note: 'the corrected branch touches A = 0: a small stagnating self-oscillation exists at F/M = 0.4, so L1443 「F/M=0.4 となると自励振動を発生しない」 (no self-oscillation at F/M = 0.4) holds only for the no-stagnation type (finding F1)'
   - id: ch3_fig3_16_sim_stagnating_selfosc_a04
     target: hirai_fig3_16
     quantity: '|ω_sim/ω_B7 − 1|: relay simulation with A = 0 (from θ = 0.1, 6 s) oscillates at the corrected-branch zero'
@@ -3619,7 +3619,7 @@ entries:
     kind: derived
   - id: ch3_s1_b_sigma_minus_stable
     target: hirai_text_ch3_s1
-    quantity: 'Fig 3.17(b): stable with the literal σ = −1 (L1620–1630)'
+    quantity: 'Fig 3.17(b): stable with the literal σ = −1 (L1620–1630 「G*(s) = Z(1-d)/(Z-1)(Z-d)」)'
     value: false
     compare: eq
     source:
@@ -3632,7 +3632,7 @@ entries:
     value: false
     compare: eq
     source:
-      where: 'independent precomputation of the §3.3 verdict for Fig 3.24: moduli {0.191, 0.233, 0.233, 1.0, 1.017}, formally unstable; the printed verdict (L1663) is carried by ch3_s1_24_corrected_stable and ch3_s1_24_kf_after_stable'
+      where: 'independent precomputation of the §3.3 verdict for Fig 3.24: moduli {0.191, 0.233, 0.233, 1.0, 1.017}, formally unstable; the printed verdict (L1663 『先に求めた振動は安定であることがわかる』) is carried by ch3_s1_24_corrected_stable and ch3_s1_24_kf_after_stable'
     kind: derived
     note: 'The author''s quintic has roots {−1.0168, 1, −0.1907, 0.2331, 0.2331}: after removing the spurious z = 1 the root −1.017 lies outside the unit circle, so the printed test says ''unstable''. This root is the neutral time-shift mode z = −1 that every autonomous oscillation has under half-period sampling, displaced by the approximate friction gain k_F = 2αT1/(1−α²) of (3.47); with k_F from θ''''(t0+) it is exactly −1 (entry ch3_s1_24_kf_after_neutral) and the rest is stable, as is the corrected 2x2 and the simulation (the orbit converges from θ = 0.3). The source''s verdict ''stable'' is right; its test as printed does not show it.'
   - id: ch3_s1_24_kf_after_neutral
@@ -3673,7 +3673,7 @@ entries:
       abs: 5.0e-05
     tolerance_reason: half a unit of the 4th decimal of the independent precomputation
     source:
-      where: 'independent precomputation, Fig 4.4: z(0) = −10.7266; (4.3) L1719 at the printed KM=50, T1=0.1, ω=5 (L1730)'
+      where: 'independent precomputation, Fig 4.4: z(0) = −10.7266; (4.3) L1719 at the printed KM=50, T1=0.1, ω=5 (L1730 『KM=50, T_1=0.1, ω=5』)'
     kind: derived
   - id: ch4_fig4_4_a
     target: hirai_fig4_4
@@ -3725,9 +3725,9 @@ entries:
     tolerance: {abs: 5.0e-05}
     tolerance_reason: half a unit of the 4th decimal of the project's value
     source:
-      where: L1730–1736 (the printed case of Fig 4.4); project's measure of the approximation
+      where: L1730–1736 『KM=50, T_1=0.1, ω=5 の場合について』 (the printed case of Fig 4.4); project's measure of the approximation
     kind: derived
-    note: the text (L1736) allows z1 for z in the small-ω range; the distortion is larger at small ω (0.130 at ω = 2) and smaller at large ω (entry ch4_fig4_4_distortion_w20), see not_carried L1730
+    note: the text (L1736 「z_1(t) をとつて考えても差支えない」) allows z1 for z in the small-ω range; the distortion is larger at small ω (0.130 at ω = 2) and smaller at large ω (entry ch4_fig4_4_distortion_w20), see not_carried L1730 「第4.4図からわかるように」
   - id: ch4_fig4_4_distortion_w20
     target: hirai_fig4_4
     quantity: max |z − z1| / max |z| over a period at ω = 20
@@ -3746,7 +3746,7 @@ entries:
     tolerance: {abs: 0.005}
     tolerance_reason: half a unit of the 2nd decimal of the independent precomputation
     source:
-      where: 'independent precomputation, Fig 4.6 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809'
+      where: 'independent precomputation, Fig 4.6 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809 『この限界を第4.6図の破線で示した』'
     kind: derived
   - id: ch4_fig4_6_wdash_b1
     target: hirai_fig4_6
@@ -3756,7 +3756,7 @@ entries:
     tolerance: {abs: 0.005}
     tolerance_reason: half a unit of the 2nd decimal of the independent precomputation
     source:
-      where: 'independent precomputation, Fig 4.6 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809'
+      where: 'independent precomputation, Fig 4.6 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809 『この限界を第4.6図の破線で示した』'
     kind: derived
   - id: ch4_fig4_6_wdash_b2
     target: hirai_fig4_6
@@ -3766,7 +3766,7 @@ entries:
     tolerance: {abs: 0.005}
     tolerance_reason: half a unit of the 2nd decimal of the independent precomputation
     source:
-      where: 'independent precomputation, Fig 4.6 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809'
+      where: 'independent precomputation, Fig 4.6 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809 『この限界を第4.6図の破線で示した』'
     kind: derived
   - id: ch4_fig4_6_zero_b0p5
     target: hirai_fig4_6
@@ -3927,7 +3927,7 @@ entries:
     value: false
     tolerance_reason: 'period-1 test of the forced simulation (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); A fixed at ±5 % of the DF curve A_c before simulating; the value is what the simulation gave (method comparison)'
     source:
-      where: 'method comparison (the exact method against the author''s approximate one): the author''s DF region boundary (curve, L1795-1809) against the simulated loop near the curve'
+      where: 'method comparison (the exact method against the author''s approximate one): the author''s DF region boundary (curve, L1795-1809 『(4.8)式で与えられる領域』) against the simulated loop near the curve'
     kind: derived
     note: the DF curve says not period-1; the simulation agrees
   - id: ch4_fig4_6_sim_near_above
@@ -3937,7 +3937,7 @@ entries:
     value: false
     tolerance_reason: 'period-1 test of the forced simulation (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); A fixed at ±5 % of the DF curve A_c before simulating; the value is what the simulation gave (method comparison)'
     source:
-      where: 'method comparison (the exact method against the author''s approximate one): the author''s DF region boundary (curve, L1795-1809) against the simulated loop near the curve'
+      where: 'method comparison (the exact method against the author''s approximate one): the author''s DF region boundary (curve, L1795-1809 『(4.8)式で与えられる領域』) against the simulated loop near the curve'
     kind: derived
     note: 'the DF curve says period-1; the simulation disagrees: the true boundary lies on the other side of the DF curve here (compare the semi-exact bound in the check note)'
   - id: ch4_fig4_7_wdash_b0p5
@@ -3948,7 +3948,7 @@ entries:
     tolerance: {abs: 0.005}
     tolerance_reason: half a unit of the 2nd decimal of the independent precomputation
     source:
-      where: 'independent precomputation, Fig 4.7 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809'
+      where: 'independent precomputation, Fig 4.7 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809 『この限界を第4.6図の破線で示した』'
     kind: derived
   - id: ch4_fig4_7_wdash_b1
     target: hirai_fig4_7
@@ -3958,7 +3958,7 @@ entries:
     tolerance: {abs: 0.005}
     tolerance_reason: half a unit of the 2nd decimal of the independent precomputation
     source:
-      where: 'independent precomputation, Fig 4.7 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809'
+      where: 'independent precomputation, Fig 4.7 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809 『この限界を第4.6図の破線で示した』'
     kind: derived
   - id: ch4_fig4_7_wdash_b2
     target: hirai_fig4_7
@@ -3968,7 +3968,7 @@ entries:
     tolerance: {abs: 0.005}
     tolerance_reason: half a unit of the 2nd decimal of the independent precomputation
     source:
-      where: 'independent precomputation, Fig 4.7 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809'
+      where: 'independent precomputation, Fig 4.7 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809 『この限界を第4.6図の破線で示した』'
     kind: derived
   - id: ch4_fig4_7_zero_b0
     target: hirai_fig4_7
@@ -4096,7 +4096,7 @@ entries:
     at: {what: limit_decreasing, family: b, b: [0.0, 0.5, 1.0, 2.0], h: 2.0, L: 0.0}
     value: true
     source:
-      where: project's extension to Fig 4.7 of the Fig 4.6 statements L1811/L1813 (the text states no b- or L-trend for this figure)
+      where: project's extension to Fig 4.7 of the Fig 4.6 statements L1811 『バックラッシュの幅が大きくなるに従って基本調波振動の発生領域は減少し』 and L1813 『この領域はバックラッシュの幅が大きい程減少してゆく』 (the text states no b- or L-trend for this figure)
     kind: derived
     note: 'derived: not printed for this figure'
   - id: ch4_fig4_7_area_shrinks
@@ -4105,7 +4105,7 @@ entries:
     at: {what: area_decreasing, family: b, b: [0.0, 0.5, 1.0, 2.0], h: 2.0, L: 0.0, omega: {start: 1.0, stop: 40.0, num: 2000}}
     value: true
     source:
-      where: project's extension to Fig 4.7 of the Fig 4.6 statements L1811/L1813 (the text states no b- or L-trend for this figure)
+      where: project's extension to Fig 4.7 of the Fig 4.6 statements L1811 『バックラッシュの幅が大きくなるに従って基本調波振動の発生領域は減少し』 and L1813 『この領域はバックラッシュの幅が大きい程減少してゆく』 (the text states no b- or L-trend for this figure)
     kind: derived
     note: 'derived: not printed for this figure'
   - id: ch4_fig4_7_sim_above
@@ -4135,7 +4135,7 @@ entries:
     value: false
     tolerance_reason: 'period-1 test of the forced simulation (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); A fixed at ±5 % of the DF curve A_c before simulating; the value is what the simulation gave (method comparison)'
     source:
-      where: 'method comparison (the exact method against the author''s approximate one): the author''s DF region boundary (curve, L1795-1809) against the simulated loop near the curve'
+      where: 'method comparison (the exact method against the author''s approximate one): the author''s DF region boundary (curve, L1795-1809 『(4.8)式で与えられる領域』) against the simulated loop near the curve'
     kind: derived
     note: the DF curve says not period-1; the simulation agrees
   - id: ch4_fig4_7_sim_near_above
@@ -4145,7 +4145,7 @@ entries:
     value: false
     tolerance_reason: 'period-1 test of the forced simulation (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); A fixed at ±5 % of the DF curve A_c before simulating; the value is what the simulation gave (method comparison)'
     source:
-      where: 'method comparison (the exact method against the author''s approximate one): the author''s DF region boundary (curve, L1795-1809) against the simulated loop near the curve'
+      where: 'method comparison (the exact method against the author''s approximate one): the author''s DF region boundary (curve, L1795-1809 『(4.8)式で与えられる領域』) against the simulated loop near the curve'
     kind: derived
     note: 'the DF curve says period-1; the simulation disagrees: the true boundary lies on the other side of the DF curve here (compare the semi-exact bound in the check note)'
   - id: ch4_fig4_11_wdash_b1
@@ -4156,7 +4156,7 @@ entries:
     tolerance: {abs: 0.005}
     tolerance_reason: half a unit of the 2nd decimal of the independent precomputation
     source:
-      where: 'independent precomputation, Fig 4.11 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809'
+      where: 'independent precomputation, Fig 4.11 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809 『この限界を第4.6図の破線で示した』'
     kind: derived
   - id: ch4_fig4_11_wdash_b0p5
     target: hirai_fig4_11
@@ -4166,7 +4166,7 @@ entries:
     tolerance: {abs: 0.005}
     tolerance_reason: half a unit of the 2nd decimal of the independent precomputation
     source:
-      where: 'independent precomputation, Fig 4.11 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809'
+      where: 'independent precomputation, Fig 4.11 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809 『この限界を第4.6図の破線で示した』'
     kind: derived
   - id: ch4_fig4_11_wdash_b2
     target: hirai_fig4_11
@@ -4176,7 +4176,7 @@ entries:
     tolerance: {abs: 0.005}
     tolerance_reason: half a unit of the 2nd decimal of the independent precomputation
     source:
-      where: 'independent precomputation, Fig 4.11 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809'
+      where: 'independent precomputation, Fig 4.11 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809 『この限界を第4.6図の破線で示した』'
     kind: derived
   - id: ch4_fig4_11_zero_b0
     target: hirai_fig4_11
@@ -4317,7 +4317,7 @@ entries:
     at: {what: limit_decreasing, family: b, b: [0.0, 0.5, 1.0, 2.0], h: 0.0, L: 0.2}
     value: true
     source:
-      where: project's extension to Fig 4.11 of the Fig 4.6 statements L1811/L1813 (the text states no b- or L-trend for this figure)
+      where: project's extension to Fig 4.11 of the Fig 4.6 statements L1811 『バックラッシュの幅が大きくなるに従って基本調波振動の発生領域は減少し』 and L1813 『この領域はバックラッシュの幅が大きい程減少してゆく』 (the text states no b- or L-trend for this figure)
     kind: derived
     note: 'derived: not printed for this figure'
   - id: ch4_fig4_11_area_shrinks
@@ -4326,7 +4326,7 @@ entries:
     at: {what: area_decreasing, family: b, b: [0.0, 0.5, 1.0, 2.0], h: 0.0, L: 0.2, omega: {start: 1.0, stop: 16.0, num: 2000}}
     value: true
     source:
-      where: project's extension to Fig 4.11 of the Fig 4.6 statements L1811/L1813 (the text states no b- or L-trend for this figure)
+      where: project's extension to Fig 4.11 of the Fig 4.6 statements L1811 『バックラッシュの幅が大きくなるに従って基本調波振動の発生領域は減少し』 and L1813 『この領域はバックラッシュの幅が大きい程減少してゆく』 (the text states no b- or L-trend for this figure)
     kind: derived
     note: 'derived: not printed for this figure'
   - id: ch4_fig4_11_sim_above
@@ -4356,7 +4356,7 @@ entries:
     value: true
     tolerance_reason: 'period-1 test of the forced simulation (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); A fixed at ±5 % of the DF curve A_c before simulating; the value is what the simulation gave (method comparison)'
     source:
-      where: 'method comparison (the exact method against the author''s approximate one): the author''s DF region boundary (curve, L1795-1809) against the simulated loop near the curve'
+      where: 'method comparison (the exact method against the author''s approximate one): the author''s DF region boundary (curve, L1795-1809 『(4.8)式で与えられる領域』) against the simulated loop near the curve'
     kind: derived
     note: 'the DF curve says not period-1; the simulation disagrees: the true boundary lies on the other side of the DF curve here (compare the semi-exact bound in the check note)'
   - id: ch4_fig4_11_sim_near_above
@@ -4366,7 +4366,7 @@ entries:
     value: true
     tolerance_reason: 'period-1 test of the forced simulation (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); A fixed at ±5 % of the DF curve A_c before simulating; the value is what the simulation gave (method comparison)'
     source:
-      where: 'method comparison (the exact method against the author''s approximate one): the author''s DF region boundary (curve, L1795-1809) against the simulated loop near the curve'
+      where: 'method comparison (the exact method against the author''s approximate one): the author''s DF region boundary (curve, L1795-1809 『(4.8)式で与えられる領域』) against the simulated loop near the curve'
     kind: derived
     note: the DF curve says period-1; the simulation agrees
   - id: ch4_fig4_12_wdash_b0p5
@@ -4377,7 +4377,7 @@ entries:
     tolerance: {abs: 0.005}
     tolerance_reason: half a unit of the 2nd decimal of the independent precomputation
     source:
-      where: 'independent precomputation, Fig 4.12 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809'
+      where: 'independent precomputation, Fig 4.12 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809 『この限界を第4.6図の破線で示した』'
     kind: derived
   - id: ch4_fig4_12_wdash_b1
     target: hirai_fig4_12
@@ -4387,7 +4387,7 @@ entries:
     tolerance: {abs: 0.005}
     tolerance_reason: half a unit of the 2nd decimal of the independent precomputation
     source:
-      where: 'independent precomputation, Fig 4.12 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809'
+      where: 'independent precomputation, Fig 4.12 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809 『この限界を第4.6図の破線で示した』'
     kind: derived
   - id: ch4_fig4_12_wdash_b2
     target: hirai_fig4_12
@@ -4397,7 +4397,7 @@ entries:
     tolerance: {abs: 0.005}
     tolerance_reason: half a unit of the 2nd decimal of the independent precomputation
     source:
-      where: 'independent precomputation, Fig 4.12 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809'
+      where: 'independent precomputation, Fig 4.12 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809 『この限界を第4.6図の破線で示した』'
     kind: derived
   - id: ch4_fig4_12_zero_b0
     target: hirai_fig4_12
@@ -4538,7 +4538,7 @@ entries:
     at: {what: limit_decreasing, family: b, b: [0.0, 0.5, 1.0, 2.0], h: 0.0, L: 0.1}
     value: true
     source:
-      where: project's extension to Fig 4.12 of the Fig 4.6 statements L1811/L1813 (the text states no b- or L-trend for this figure)
+      where: project's extension to Fig 4.12 of the Fig 4.6 statements L1811 『バックラッシュの幅が大きくなるに従って基本調波振動の発生領域は減少し』 and L1813 『この領域はバックラッシュの幅が大きい程減少してゆく』 (the text states no b- or L-trend for this figure)
     kind: derived
     note: 'derived: not printed for this figure'
   - id: ch4_fig4_12_area_shrinks
@@ -4547,7 +4547,7 @@ entries:
     at: {what: area_decreasing, family: b, b: [0.0, 0.5, 1.0, 2.0], h: 0.0, L: 0.1, omega: {start: 1.0, stop: 32.0, num: 2000}}
     value: true
     source:
-      where: project's extension to Fig 4.12 of the Fig 4.6 statements L1811/L1813 (the text states no b- or L-trend for this figure)
+      where: project's extension to Fig 4.12 of the Fig 4.6 statements L1811 『バックラッシュの幅が大きくなるに従って基本調波振動の発生領域は減少し』 and L1813 『この領域はバックラッシュの幅が大きい程減少してゆく』 (the text states no b- or L-trend for this figure)
     kind: derived
     note: 'derived: not printed for this figure'
   - id: ch4_fig4_12_sim_above
@@ -4577,7 +4577,7 @@ entries:
     value: false
     tolerance_reason: 'period-1 test of the forced simulation (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); A fixed at ±5 % of the DF curve A_c before simulating; the value is what the simulation gave (method comparison)'
     source:
-      where: 'method comparison (the exact method against the author''s approximate one): the author''s DF region boundary (curve, L1795-1809) against the simulated loop near the curve'
+      where: 'method comparison (the exact method against the author''s approximate one): the author''s DF region boundary (curve, L1795-1809 『(4.8)式で与えられる領域』) against the simulated loop near the curve'
     kind: derived
     note: the DF curve says not period-1; the simulation agrees
   - id: ch4_fig4_12_sim_near_above
@@ -4587,7 +4587,7 @@ entries:
     value: false
     tolerance_reason: 'period-1 test of the forced simulation (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); A fixed at ±5 % of the DF curve A_c before simulating; the value is what the simulation gave (method comparison)'
     source:
-      where: 'method comparison (the exact method against the author''s approximate one): the author''s DF region boundary (curve, L1795-1809) against the simulated loop near the curve'
+      where: 'method comparison (the exact method against the author''s approximate one): the author''s DF region boundary (curve, L1795-1809 『(4.8)式で与えられる領域』) against the simulated loop near the curve'
     kind: derived
     note: 'the DF curve says period-1; the simulation disagrees: the true boundary lies on the other side of the DF curve here (compare the semi-exact bound in the check note)'
   - id: ch4_fig4_14_wdash_b0p5
@@ -4598,7 +4598,7 @@ entries:
     tolerance: {abs: 0.005}
     tolerance_reason: half a unit of the 2nd decimal of the independent precomputation
     source:
-      where: 'independent precomputation, Fig 4.14 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809'
+      where: 'independent precomputation, Fig 4.14 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809 『この限界を第4.6図の破線で示した』'
     kind: derived
   - id: ch4_fig4_14_wdash_b1
     target: hirai_fig4_14
@@ -4608,7 +4608,7 @@ entries:
     tolerance: {abs: 0.005}
     tolerance_reason: half a unit of the 2nd decimal of the independent precomputation
     source:
-      where: 'independent precomputation, Fig 4.14 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809'
+      where: 'independent precomputation, Fig 4.14 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809 『この限界を第4.6図の破線で示した』'
     kind: derived
   - id: ch4_fig4_14_wdash_b2
     target: hirai_fig4_14
@@ -4618,7 +4618,7 @@ entries:
     tolerance: {abs: 0.005}
     tolerance_reason: half a unit of the 2nd decimal of the independent precomputation
     source:
-      where: 'independent precomputation, Fig 4.14 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809'
+      where: 'independent precomputation, Fig 4.14 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809 『この限界を第4.6図の破線で示した』'
     kind: derived
   - id: ch4_fig4_14_zero_b0
     target: hirai_fig4_14
@@ -4759,7 +4759,7 @@ entries:
     at: {what: limit_decreasing, family: b, b: [0.0, 0.5, 1.0, 2.0], h: 2.0, L: 0.1}
     value: true
     source:
-      where: project's extension to Fig 4.14 of the Fig 4.6 statements L1811/L1813 (the text states no b- or L-trend for this figure)
+      where: project's extension to Fig 4.14 of the Fig 4.6 statements L1811 『バックラッシュの幅が大きくなるに従って基本調波振動の発生領域は減少し』 and L1813 『この領域はバックラッシュの幅が大きい程減少してゆく』 (the text states no b- or L-trend for this figure)
     kind: derived
     note: 'derived: not printed for this figure'
   - id: ch4_fig4_14_area_shrinks
@@ -4768,7 +4768,7 @@ entries:
     at: {what: area_decreasing, family: b, b: [0.0, 0.5, 1.0, 2.0], h: 2.0, L: 0.1, omega: {start: 1.0, stop: 32.0, num: 2000}}
     value: true
     source:
-      where: project's extension to Fig 4.14 of the Fig 4.6 statements L1811/L1813 (the text states no b- or L-trend for this figure)
+      where: project's extension to Fig 4.14 of the Fig 4.6 statements L1811 『バックラッシュの幅が大きくなるに従って基本調波振動の発生領域は減少し』 and L1813 『この領域はバックラッシュの幅が大きい程減少してゆく』 (the text states no b- or L-trend for this figure)
     kind: derived
     note: 'derived: not printed for this figure'
   - id: ch4_fig4_14_sim_above
@@ -4798,7 +4798,7 @@ entries:
     value: false
     tolerance_reason: 'period-1 test of the forced simulation (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); A fixed at ±5 % of the DF curve A_c before simulating; the value is what the simulation gave (method comparison)'
     source:
-      where: 'method comparison (the exact method against the author''s approximate one): the author''s DF region boundary (curve, L1795-1809) against the simulated loop near the curve'
+      where: 'method comparison (the exact method against the author''s approximate one): the author''s DF region boundary (curve, L1795-1809 『(4.8)式で与えられる領域』) against the simulated loop near the curve'
     kind: derived
     note: the DF curve says not period-1; the simulation agrees
   - id: ch4_fig4_14_sim_near_above
@@ -4808,7 +4808,7 @@ entries:
     value: true
     tolerance_reason: 'period-1 test of the forced simulation (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); A fixed at ±5 % of the DF curve A_c before simulating; the value is what the simulation gave (method comparison)'
     source:
-      where: 'method comparison (the exact method against the author''s approximate one): the author''s DF region boundary (curve, L1795-1809) against the simulated loop near the curve'
+      where: 'method comparison (the exact method against the author''s approximate one): the author''s DF region boundary (curve, L1795-1809 『(4.8)式で与えられる領域』) against the simulated loop near the curve'
     kind: derived
     note: the DF curve says period-1; the simulation agrees
   - id: ch4_fig4_15_wdash_b0p5
@@ -4819,7 +4819,7 @@ entries:
     tolerance: {abs: 0.005}
     tolerance_reason: half a unit of the 2nd decimal of the independent precomputation
     source:
-      where: 'independent precomputation, Fig 4.15 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809'
+      where: 'independent precomputation, Fig 4.15 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809 『この限界を第4.6図の破線で示した』'
     kind: derived
   - id: ch4_fig4_15_wdash_b1
     target: hirai_fig4_15
@@ -4829,7 +4829,7 @@ entries:
     tolerance: {abs: 0.005}
     tolerance_reason: half a unit of the 2nd decimal of the independent precomputation
     source:
-      where: 'independent precomputation, Fig 4.15 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809'
+      where: 'independent precomputation, Fig 4.15 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809 『この限界を第4.6図の破線で示した』'
     kind: derived
   - id: ch4_fig4_15_wdash_b2
     target: hirai_fig4_15
@@ -4839,7 +4839,7 @@ entries:
     tolerance: {abs: 0.005}
     tolerance_reason: half a unit of the 2nd decimal of the independent precomputation
     source:
-      where: 'independent precomputation, Fig 4.15 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809'
+      where: 'independent precomputation, Fig 4.15 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809 『この限界を第4.6図の破線で示した』'
     kind: derived
   - id: ch4_fig4_15_zero_b0
     target: hirai_fig4_15
@@ -4980,7 +4980,7 @@ entries:
     at: {what: limit_decreasing, family: b, b: [0.0, 0.5, 1.0, 2.0], h: 2.0, L: 0.2}
     value: true
     source:
-      where: project's extension to Fig 4.15 of the Fig 4.6 statements L1811/L1813 (the text states no b- or L-trend for this figure)
+      where: project's extension to Fig 4.15 of the Fig 4.6 statements L1811 『バックラッシュの幅が大きくなるに従って基本調波振動の発生領域は減少し』 and L1813 『この領域はバックラッシュの幅が大きい程減少してゆく』 (the text states no b- or L-trend for this figure)
     kind: derived
     note: 'derived: not printed for this figure'
   - id: ch4_fig4_15_area_shrinks
@@ -4989,7 +4989,7 @@ entries:
     at: {what: area_decreasing, family: b, b: [0.0, 0.5, 1.0, 2.0], h: 2.0, L: 0.2, omega: {start: 1.0, stop: 16.0, num: 2000}}
     value: true
     source:
-      where: project's extension to Fig 4.15 of the Fig 4.6 statements L1811/L1813 (the text states no b- or L-trend for this figure)
+      where: project's extension to Fig 4.15 of the Fig 4.6 statements L1811 『バックラッシュの幅が大きくなるに従って基本調波振動の発生領域は減少し』 and L1813 『この領域はバックラッシュの幅が大きい程減少してゆく』 (the text states no b- or L-trend for this figure)
     kind: derived
     note: 'derived: not printed for this figure'
   - id: ch4_fig4_15_sim_above
@@ -5019,7 +5019,7 @@ entries:
     value: false
     tolerance_reason: 'period-1 test of the forced simulation (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); A fixed at ±5 % of the DF curve A_c before simulating; the value is what the simulation gave (method comparison)'
     source:
-      where: 'method comparison (the exact method against the author''s approximate one): the author''s DF region boundary (curve, L1795-1809) against the simulated loop near the curve'
+      where: 'method comparison (the exact method against the author''s approximate one): the author''s DF region boundary (curve, L1795-1809 『(4.8)式で与えられる領域』) against the simulated loop near the curve'
     kind: derived
     note: the DF curve says not period-1; the simulation agrees
   - id: ch4_fig4_15_sim_near_above
@@ -5029,7 +5029,7 @@ entries:
     value: false
     tolerance_reason: 'period-1 test of the forced simulation (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); A fixed at ±5 % of the DF curve A_c before simulating; the value is what the simulation gave (method comparison)'
     source:
-      where: 'method comparison (the exact method against the author''s approximate one): the author''s DF region boundary (curve, L1795-1809) against the simulated loop near the curve'
+      where: 'method comparison (the exact method against the author''s approximate one): the author''s DF region boundary (curve, L1795-1809 『(4.8)式で与えられる領域』) against the simulated loop near the curve'
     kind: derived
     note: 'the DF curve says period-1; the simulation disagrees: the true boundary lies on the other side of the DF curve here (compare the semi-exact bound in the check note)'
   - id: ch4_fig4_13_wdash_l0p1
@@ -5040,7 +5040,7 @@ entries:
     tolerance: {abs: 0.005}
     tolerance_reason: half a unit of the 2nd decimal of the independent precomputation
     source:
-      where: 'independent precomputation, Figs 4.6/4.12/4.11: b = 1 rows (Fig 4.13 reuses them) (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809'
+      where: 'independent precomputation, Figs 4.6/4.12/4.11: b = 1 rows (Fig 4.13 reuses them) (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809 『この限界を第4.6図の破線で示した』'
     kind: derived
   - id: ch4_fig4_13_wdash_l0p2
     target: hirai_fig4_13
@@ -5050,7 +5050,7 @@ entries:
     tolerance: {abs: 0.005}
     tolerance_reason: half a unit of the 2nd decimal of the independent precomputation
     source:
-      where: 'independent precomputation, Figs 4.6/4.12/4.11: b = 1 rows (Fig 4.13 reuses them) (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809'
+      where: 'independent precomputation, Figs 4.6/4.12/4.11: b = 1 rows (Fig 4.13 reuses them) (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809 『この限界を第4.6図の破線で示した』'
     kind: derived
   - id: ch4_fig4_13_wdash_l0
     target: hirai_fig4_13
@@ -5060,7 +5060,7 @@ entries:
     tolerance: {abs: 0.005}
     tolerance_reason: half a unit of the 2nd decimal of the independent precomputation
     source:
-      where: 'independent precomputation, Figs 4.6/4.12/4.11: b = 1 rows (Fig 4.13 reuses them) (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809'
+      where: 'independent precomputation, Figs 4.6/4.12/4.11: b = 1 rows (Fig 4.13 reuses them) (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809 『この限界を第4.6図の破線で示した』'
     kind: derived
   - id: ch4_fig4_13_zero_l0
     target: hirai_fig4_13
@@ -5160,7 +5160,7 @@ entries:
     value: false
     tolerance_reason: 'period-1 test of the forced simulation (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); A fixed at ±5 % of the DF curve A_c before simulating; the value is what the simulation gave (method comparison)'
     source:
-      where: 'method comparison (the exact method against the author''s approximate one): the author''s DF region boundary (curve, L1795-1809) against the simulated loop near the curve'
+      where: 'method comparison (the exact method against the author''s approximate one): the author''s DF region boundary (curve, L1795-1809 『(4.8)式で与えられる領域』) against the simulated loop near the curve'
     kind: derived
     note: the DF curve says not period-1; the simulation agrees
   - id: ch4_fig4_13_sim_near_above
@@ -5170,7 +5170,7 @@ entries:
     value: true
     tolerance_reason: 'period-1 test of the forced simulation (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); A fixed at ±5 % of the DF curve A_c before simulating; the value is what the simulation gave (method comparison)'
     source:
-      where: 'method comparison (the exact method against the author''s approximate one): the author''s DF region boundary (curve, L1795-1809) against the simulated loop near the curve'
+      where: 'method comparison (the exact method against the author''s approximate one): the author''s DF region boundary (curve, L1795-1809 『(4.8)式で与えられる領域』) against the simulated loop near the curve'
     kind: derived
     note: the DF curve says period-1; the simulation agrees
   - id: ch4_fig4_16_wdash_l0p1
@@ -5181,7 +5181,7 @@ entries:
     tolerance: {abs: 0.005}
     tolerance_reason: half a unit of the 2nd decimal of the independent precomputation
     source:
-      where: 'independent precomputation, Figs 4.7/4.14/4.15: b = 1 rows (Fig 4.16 reuses them) (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809'
+      where: 'independent precomputation, Figs 4.7/4.14/4.15: b = 1 rows (Fig 4.16 reuses them) (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809 『この限界を第4.6図の破線で示した』'
     kind: derived
   - id: ch4_fig4_16_wdash_l0p2
     target: hirai_fig4_16
@@ -5191,7 +5191,7 @@ entries:
     tolerance: {abs: 0.005}
     tolerance_reason: half a unit of the 2nd decimal of the independent precomputation
     source:
-      where: 'independent precomputation, Figs 4.7/4.14/4.15: b = 1 rows (Fig 4.16 reuses them) (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809'
+      where: 'independent precomputation, Figs 4.7/4.14/4.15: b = 1 rows (Fig 4.16 reuses them) (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809 『この限界を第4.6図の破線で示した』'
     kind: derived
   - id: ch4_fig4_16_wdash_l0
     target: hirai_fig4_16
@@ -5201,7 +5201,7 @@ entries:
     tolerance: {abs: 0.005}
     tolerance_reason: half a unit of the 2nd decimal of the independent precomputation
     source:
-      where: 'independent precomputation, Figs 4.7/4.14/4.15: b = 1 rows (Fig 4.16 reuses them) (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809'
+      where: 'independent precomputation, Figs 4.7/4.14/4.15: b = 1 rows (Fig 4.16 reuses them) (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809 『この限界を第4.6図の破線で示した』'
     kind: derived
   - id: ch4_fig4_16_zero_l0
     target: hirai_fig4_16
@@ -5269,7 +5269,7 @@ entries:
     at: {what: limit_decreasing, family: L, L: [0.0, 0.05, 0.1, 0.2], b: 1.0, h: 2.0}
     value: true
     source:
-      where: project's extension to Fig 4.16 of L1949 (L1981 only says that Fig 4.16 shows the effect of the dead time, without a trend)
+      where: project's extension to Fig 4.16 of L1949 『むだ時間がふえれば基本調波振動の発生領域が減少する』 (L1981 『基本調波振動発生領域に対するむだ時間の影響をみれば第4.16図を得る』 only says that Fig 4.16 shows the effect of the dead time, without a trend)
     kind: derived
     note: 'derived: not printed for this figure'
   - id: ch4_fig4_16_sim_above
@@ -5299,7 +5299,7 @@ entries:
     value: false
     tolerance_reason: 'period-1 test of the forced simulation (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); A fixed at ±5 % of the DF curve A_c before simulating; the value is what the simulation gave (method comparison)'
     source:
-      where: 'method comparison (the exact method against the author''s approximate one): the author''s DF region boundary (curve, L1795-1809) against the simulated loop near the curve'
+      where: 'method comparison (the exact method against the author''s approximate one): the author''s DF region boundary (curve, L1795-1809 『(4.8)式で与えられる領域』) against the simulated loop near the curve'
     kind: derived
     note: the DF curve says not period-1; the simulation agrees
   - id: ch4_fig4_16_sim_near_above
@@ -5309,7 +5309,7 @@ entries:
     value: true
     tolerance_reason: 'period-1 test of the forced simulation (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); A fixed at ±5 % of the DF curve A_c before simulating; the value is what the simulation gave (method comparison)'
     source:
-      where: 'method comparison (the exact method against the author''s approximate one): the author''s DF region boundary (curve, L1795-1809) against the simulated loop near the curve'
+      where: 'method comparison (the exact method against the author''s approximate one): the author''s DF region boundary (curve, L1795-1809 『(4.8)式で与えられる領域』) against the simulated loop near the curve'
     kind: derived
     note: the DF curve says period-1; the simulation agrees
   - id: ch4_fig4_8_b1h0_df
@@ -5335,7 +5335,7 @@ entries:
     tolerance: {abs: 0.005}
     tolerance_reason: half a unit of the 2nd decimal of the independent precomputation (16.87)
     source:
-      where: 'exact periodic solution of the relay-backlash loop; independent precomputation, Fig 4.8; method comparison for L2066'
+      where: 'exact periodic solution of the relay-backlash loop; independent precomputation, Fig 4.8; method comparison for L2066 『ω = 15.8, a = 2.15』'
     kind: derived
     note: 'method comparison (the exact method against the author''s approximate one): the exact value lies 3.8 % above the DF value and 6.8 % above the printed 15.8'
   - id: ch4_fig4_8_b2h0_df
@@ -5404,7 +5404,7 @@ entries:
     at: {what: decreasing_in_family, family: h, h: [0.0, 1.0, 2.0, 5.0], L: 0.0, b: {start: 0.0, stop: 3.0, num: 61}}
     value: true
     source:
-      where: project's check on Fig 4.8 (L1855 draws the h family without stating a trend; the h-trend is printed only for the dead-time case, L1999–2006)
+      where: project's check on Fig 4.8 (L1855 draws the h family without stating a trend; the h-trend is printed only for the dead-time case, L1999–2006 『むだ時間がある一定値をとるとき、リレーのヒステリシスの幅』)
     kind: derived
     note: 'derived: not printed for Fig 4.8'
   - id: ch4_fig4_8_h0_needs_b
@@ -5438,9 +5438,9 @@ entries:
     tolerance: {abs: 0.005}
     tolerance_reason: half a unit of the 2nd decimal of the independent precomputation
     source:
-      where: 'independent precomputation, Fig 4.17; the printed 9.6 (L2113) belongs to Fig 4.21 and is carried there (ch4_fig4_21_omega_df)'
+      where: 'independent precomputation, Fig 4.17; the printed 9.6 (L2113 『ω=9.6 の振幅軌跡』) belongs to Fig 4.21 and is carried there (ch4_fig4_21_omega_df)'
     kind: derived
-    note: 'derived: no value is printed for Fig 4.17 (the text does not relate the L2113 value to it)'
+    note: 'derived: no value is printed for Fig 4.17 (the text does not relate the value of L2113 「ω=9.6 の振幅軌跡」 to it)'
   - id: ch4_fig4_17_b1h0_exact
     target: hirai_fig4_17
     quantity: exact periodic-solution ω0 at b = 1, h = 0, L = 0.1 (method comparison)
@@ -5622,7 +5622,7 @@ entries:
     tolerance: {abs: 0.005}
     tolerance_reason: half a unit of the 2nd decimal of the independent precomputation (16.87)
     source:
-      where: exact periodic solution of the relay-backlash loop; method comparison for L2066
+      where: exact periodic solution of the relay-backlash loop; method comparison for L2066 『ω = 15.8, a = 2.15』
     kind: derived
   - id: ch4_fig4_20_a_of_printed_omega
     target: hirai_fig4_20
@@ -5667,7 +5667,7 @@ entries:
     compare: le
     tolerance_reason: 'identity: the DF intersection equals the Tsypkin-type condition (phase and magnitude balance), root found to xtol 1e-13'
     source:
-      where: "the intersection of (4.22') is identical to the Tsypkin-type self-oscillation condition without dead time (L1844)"
+      where: "the intersection of (4.22') is identical to the Tsypkin-type self-oscillation condition without dead time (L1844 『Im J(ω) = 0』)"
     kind: derived
   - id: ch4_fig4_20_stable_all_b
     target: hirai_fig4_20
@@ -5687,7 +5687,7 @@ entries:
     quantity: 'simulation (h = 0), every b of the family: from rest at z = θ = 0.1 and 3 × the exact cycle peak, the last 2 of 10 periods (frequency and |z| peaks) within 1e-4 of the exact cycle'
     value: true
     source:
-      where: 'method comparison (the exact method against the author''s approximate one) for the DF stability statements L2070, L2117–2123: simulated approach to the exact cycle from below and above'
+      where: 'method comparison (the exact method against the author''s approximate one) for the DF stability statements L2070 『第2節で論じたりレーのきりかえにむだ時間のない場合の自励振動は安定』, L2117–2123 『リレーにヒステリシスがない場合を』: simulated approach to the exact cycle from below and above'
     kind: derived
     note: 'derived: the author''s verdict is by the DF (Loeb) argument, carried by the claim entries; the simulation is the exact method'
   - id: ch4_fig4_20_stable_hysteresis
@@ -5707,7 +5707,7 @@ entries:
     quantity: simulation as above on the grid b x h, h in [0.5, 1, 2]
     value: true
     source:
-      where: 'method comparison (the exact method against the author''s approximate one) for the DF stability statements L2070, L2117–2123: simulated approach to the exact cycle from below and above'
+      where: 'method comparison (the exact method against the author''s approximate one) for the DF stability statements L2070 『第2節で論じたりレーのきりかえにむだ時間のない場合の自励振動は安定』, L2117–2123 『リレーにヒステリシスがない場合を』: simulated approach to the exact cycle from below and above'
     kind: derived
     note: 'derived: the author''s verdict is by the DF (Loeb) argument, carried by the claim entries; the simulation is the exact method'
   - id: ch4_fig4_20_family_gap
@@ -5733,7 +5733,7 @@ entries:
       quote: 同図より ω=9.6 の振幅軌跡と G(jω) の周波数軌跡の交点で系は自励振動をする
     kind: text
     expect: discrepancy
-    explanation: 'the matching DF intersection (corrected (4.24)–(4.25), b = 1, L = 0.1, KM = 50, T1 = 0.1) is at ω = ω_p = 9.956, 0.356 (3.7 %) above the printed 9.6, beyond half a unit (0.05). Likely cause: graphical reading among the family of amplitude loci drawn for discrete ω_p (L2111). Method comparison: exact 10.233 (ch4_fig4_21_omega_exact)'
+    explanation: 'the matching DF intersection (corrected (4.24)–(4.25), b = 1, L = 0.1, KM = 50, T1 = 0.1) is at ω = ω_p = 9.956, 0.356 (3.7 %) above the printed 9.6, beyond half a unit (0.05). Likely cause: graphical reading among the family of amplitude loci drawn for discrete ω_p (L2111 「ω をパラメータとする振幅軌跡群」). Method comparison: exact 10.233 (ch4_fig4_21_omega_exact)'
     note: DF 9.956
   - id: ch4_fig4_21_omega_exact
     target: hirai_fig4_21
@@ -5743,7 +5743,7 @@ entries:
     tolerance: {abs: 0.005}
     tolerance_reason: half a unit of the 2nd decimal of the independent precomputation (10.23)
     source:
-      where: exact periodic solution of the relay-backlash loop; method comparison for L2113
+      where: exact periodic solution of the relay-backlash loop; method comparison for L2113 『ω=9.6 の振幅軌跡』
     kind: derived
   - id: ch4_fig4_21_a_df
     target: hirai_fig4_21
@@ -5774,7 +5774,7 @@ entries:
     compare: le
     tolerance_reason: 'identity: the DF intersection equals the Tsypkin-type condition (root to xtol 1e-13)'
     source:
-      where: "(4.26') is identical to the Tsypkin-type condition of the dead-time relay (L1990)"
+      where: "(4.26') is identical to the Tsypkin-type condition of the dead-time relay (L1990 『Im J_L(ω) = 0』)"
     kind: derived
   - id: ch4_fig4_21_stable_all_b
     target: hirai_fig4_21
@@ -5794,7 +5794,7 @@ entries:
     quantity: 'simulation (h = 0, L = 0.1), every b of the family: from rest at z = θ = 0.1 and 3 × the exact cycle peak, the last 2 of 10 periods (frequency and |z| peaks) within 1e-4 of the exact cycle'
     value: true
     source:
-      where: 'method comparison (the exact method against the author''s approximate one) for the DF stability statements L2115, L2117–2123: simulated approach to the exact cycle from below and above'
+      where: 'method comparison (the exact method against the author''s approximate one) for the DF stability statements L2115 『第3節で論じたりレーのきりかえにむだ時間のある場合の自励振動は安定』, L2117–2123 『リレーにヒステリシスがない場合を』: simulated approach to the exact cycle from below and above'
     kind: derived
     note: 'derived: the author''s verdict is by the DF (Loeb) argument, carried by the claim entries; the simulation is the exact method'
   - id: ch4_fig4_21_stable_hysteresis
@@ -5814,7 +5814,7 @@ entries:
     quantity: simulation as above on the grid b x h, h in [0.5, 1, 2], L = 0.1
     value: true
     source:
-      where: 'method comparison (the exact method against the author''s approximate one) for the DF stability statements L2115, L2117–2123: simulated approach to the exact cycle from below and above'
+      where: 'method comparison (the exact method against the author''s approximate one) for the DF stability statements L2115 『第3節で論じたりレーのきりかえにむだ時間のある場合の自励振動は安定』, L2117–2123 『リレーにヒステリシスがない場合を』: simulated approach to the exact cycle from below and above'
     kind: derived
     note: 'derived: the author''s verdict is by the DF (Loeb) argument, carried by the claim entries; the simulation is the exact method'
   - id: ch4_fig4_21_family_gap
@@ -6055,7 +6055,7 @@ entries:
     tolerance: {abs: 0.0005}
     tolerance_reason: half a unit of the last digit of the independent precomputation
     source:
-      where: 'independent precomputation, Fig 5.7: the loci equation solved at the printed ωT1 = 1.23 (L2435), a diagnostic of the printed point'
+      where: 'independent precomputation, Fig 5.7: the loci equation solved at the printed ωT1 = 1.23 (L2435 『ωT_i=1.23』), a diagnostic of the printed point'
     kind: derived
     note: 'derived: uses a printed output (ωT1) as input; the printed values are carried once, by the text entries ch5_fig5_7_p*_*'
   - id: ch5_fig5_7_p1_at_u_zp_over_a
@@ -6066,7 +6066,7 @@ entries:
     tolerance: {abs: 0.0005}
     tolerance_reason: half a unit of the last digit of the independent precomputation
     source:
-      where: 'independent precomputation, Fig 5.7: the loci equation solved at the printed ωT1 = 1.23 (L2435), a diagnostic of the printed point'
+      where: 'independent precomputation, Fig 5.7: the loci equation solved at the printed ωT1 = 1.23 (L2435 『ωT_i=1.23』), a diagnostic of the printed point'
     kind: derived
     note: 'derived: uses a printed output (ωT1) as input; the printed values are carried once, by the text entries ch5_fig5_7_p*_*'
   - id: ch5_fig5_7_p1_at_u_a_over_b
@@ -6077,7 +6077,7 @@ entries:
     tolerance: {abs: 0.0005}
     tolerance_reason: half a unit of the last digit of the independent precomputation
     source:
-      where: 'independent precomputation, Fig 5.7: the loci equation solved at the printed ωT1 = 1.23 (L2435), a diagnostic of the printed point'
+      where: 'independent precomputation, Fig 5.7: the loci equation solved at the printed ωT1 = 1.23 (L2435 『ωT_i=1.23』), a diagnostic of the printed point'
     kind: derived
     note: 'derived: uses a printed output (ωT1) as input; the printed values are carried once, by the text entries ch5_fig5_7_p*_*'
   - id: ch5_fig5_7_p1_at_u_k
@@ -6098,7 +6098,7 @@ entries:
     tolerance: {abs: 5.0e-05}
     tolerance_reason: half a unit of the last digit of the independent precomputation
     source:
-      where: 'independent precomputation, Fig 5.7: the loci equation solved at the printed ωT1 = 0.55 (L2435), a diagnostic of the printed point'
+      where: 'independent precomputation, Fig 5.7: the loci equation solved at the printed ωT1 = 0.55 (L2435 『ωT_i=0.55』), a diagnostic of the printed point'
     kind: derived
     note: 'derived: uses a printed output (ωT1) as input; the printed values are carried once, by the text entries ch5_fig5_7_p*_*'
   - id: ch5_fig5_7_p2_at_u_zp_over_a
@@ -6109,7 +6109,7 @@ entries:
     tolerance: {abs: 0.0005}
     tolerance_reason: half a unit of the last digit of the independent precomputation
     source:
-      where: 'independent precomputation, Fig 5.7: the loci equation solved at the printed ωT1 = 0.55 (L2435), a diagnostic of the printed point'
+      where: 'independent precomputation, Fig 5.7: the loci equation solved at the printed ωT1 = 0.55 (L2435 『ωT_i=0.55』), a diagnostic of the printed point'
     kind: derived
     note: 'derived: uses a printed output (ωT1) as input; the printed values are carried once, by the text entries ch5_fig5_7_p*_*'
   - id: ch5_fig5_7_p2_at_u_a_over_b
@@ -6120,7 +6120,7 @@ entries:
     tolerance: {abs: 5.0e-05}
     tolerance_reason: half a unit of the last digit of the independent precomputation
     source:
-      where: 'independent precomputation, Fig 5.7: the loci equation solved at the printed ωT1 = 0.55 (L2435), a diagnostic of the printed point'
+      where: 'independent precomputation, Fig 5.7: the loci equation solved at the printed ωT1 = 0.55 (L2435 『ωT_i=0.55』), a diagnostic of the printed point'
     kind: derived
     note: 'derived: uses a printed output (ωT1) as input; the printed values are carried once, by the text entries ch5_fig5_7_p*_*'
   - id: ch5_fig5_7_n_intersections
@@ -6143,7 +6143,7 @@ entries:
       abs: 0.0005
     tolerance_reason: half a unit of the printed 3rd decimal
     source:
-      where: 'L2437–2439 (printed 0.427); confirms that the tabulated quantity is A/b = (Z_p/b)/(Z_p/A), correction ch5_c23_amplitude_reading'
+      where: 'L2437–2439 『P_1 点では 0.427』 (printed 0.427); confirms that the tabulated quantity is A/b = (Z_p/b)/(Z_p/A), correction ch5_c23_amplitude_reading'
     kind: derived
   - id: ch5_fig5_7_printed_arithmetic_p2
     target: hirai_fig5_7
@@ -6154,7 +6154,7 @@ entries:
       abs: 5.0e-05
     tolerance_reason: half a unit of the printed 4th decimal
     source:
-      where: L2437–2439 (printed 0.1285); correction ch5_c23_amplitude_reading
+      where: L2437–2439 『P_2 点では 0.1285』 (printed 0.1285); correction ch5_c23_amplitude_reading
     kind: derived
   - id: ch5_fig5_9_p1_stable
     target: hirai_fig5_9
@@ -6267,7 +6267,7 @@ entries:
     tolerance: {abs: 5.0e-05}
     tolerance_reason: half a unit of the 4th decimal of the independent precomputation
     source:
-      where: 'independent precomputation, Fig 5.10, (5.37) L2506'
+      where: 'independent precomputation, Fig 5.10 from (5.37), L2506'
     kind: derived
   - id: ch5_fig5_10_u1
     target: hirai_fig5_10
@@ -6277,7 +6277,7 @@ entries:
     tolerance: {abs: 5.0e-05}
     tolerance_reason: half a unit of the 4th decimal of the independent precomputation
     source:
-      where: 'independent precomputation, Fig 5.10, (5.37) L2506'
+      where: 'independent precomputation, Fig 5.10 from (5.37), L2506'
     kind: derived
   - id: ch5_fig5_10_u2
     target: hirai_fig5_10
@@ -6287,7 +6287,7 @@ entries:
     tolerance: {abs: 5.0e-05}
     tolerance_reason: half a unit of the 4th decimal of the independent precomputation
     source:
-      where: 'independent precomputation, Fig 5.10, (5.37) L2506'
+      where: 'independent precomputation, Fig 5.10 from (5.37), L2506'
     kind: derived
   - id: ch5_fig5_10_u5
     target: hirai_fig5_10
@@ -6297,7 +6297,7 @@ entries:
     tolerance: {abs: 5.0e-05}
     tolerance_reason: half a unit of the 4th decimal of the independent precomputation
     source:
-      where: 'independent precomputation, Fig 5.10, (5.37) L2506'
+      where: 'independent precomputation, Fig 5.10 from (5.37), L2506'
     kind: derived
   - id: ch5_fig5_10_sim_u1
     target: hirai_fig5_10
@@ -6328,5 +6328,5 @@ entries:
     quantity: (5.37) increases monotonically with ωT1
     value: true
     source:
-      where: 'independent precomputation: limits ωT1/2 (ωT1 → 0) and 0.5370 (→ ∞), monotone; L2508: the stop region lies above the curve'
+      where: 'independent precomputation: limits ωT1/2 (ωT1 → 0) and 0.5370 (→ ∞), monotone; L2508 『曲線の上側の領域がモータが停止する領域である』: the stop region lies above the curve'
     kind: derived

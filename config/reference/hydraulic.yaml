@@ -41,7 +41,7 @@ assumptions:
     targets: [hydraulic_table1, hydraulic_fig8, hydraulic_text_values]
     parameter: "G"
     value: "max |d²Y/dT²| over the whole braking transient from eq (19) to settling, including both one-sided limits at every lock crossing"
-    reason: "symbol table (G = |Ÿ|max, line 92) and the footnote of ch. 2 (line 231: 系の全挙動間に現われるものの絶対値の最大値)"
+    reason: "symbol table (G = |Ÿ|max, line 92 「G = |Ÿ|max」) and the footnote of ch. 2 (line 231 「系の全挙動間に現われるものの絶対値の最大値」)"
     decides: [fig8.g_decreases_with_rf, fig8.g_decreases_with_tau, fig8.g_increases_with_cl,
               fig8.g_tau_decrease_saturates, text.ratio_rf, text.ratio_tau, text.ratio_cl,
               text.s53_g_grows_with_cl, text.s53_g_falls_with_tau, text.s53_g_falls_with_rf]
@@ -98,7 +98,7 @@ assumptions:
       the printed table is not. The threshold 0.03 comes from an earlier independent analysis
       of ours; it was found on an R_f
       grid of step 0.2 inferred from the printed answers (14 of 16 cells), a grid that
-      contradicts 表1 (line 447) and is withdrawn. It is kept unchanged on the 表1 grid,
+      contradicts 表1 (lines 442–447; its R_f row, line 447 「位置、速度フィードバック比」) and is withdrawn. It is kept unchanged on the 表1 grid,
       because re-choosing a threshold now, with the results known, would be tuning.
     decides: [table2.tau03_cl025, table2.tau03_cl05, table2.tau03_cl075, table2.tau03_cl1,
               table2.tau04_cl025, table2.tau04_cl05, table2.tau04_cl075, table2.tau04_cl1,
@@ -124,7 +124,7 @@ entries:
     value: 2340
     compare: eq
     source:
-      where: '表1 (lines 445-447): τ 0.1~10 [13 values], C_L 0.25~10 [12 values], R_f 0.0~2.0 [0.1 steps to 0.4, then 0.2]; τ 0.6, 0.8 (not in 表1) from 表2 and the captions'
+      where: '表1 (lines 442-447): τ 0.1~10 [13 values], C_L 0.25~10 [12 values], R_f 0.0~2.0 [0.1 steps to 0.4, then 0.2]; τ 0.6, 0.8 (not in 表1) from 表2 and the captions'
     kind: derived
     note: "the grid read back (an input): derived"
   - id: table1.all_settled
@@ -150,7 +150,7 @@ entries:
     value: 1294
     compare: eq
     source:
-      where: 'count of an earlier independent reproduction of the 表1 grid: 1294 of the 2340 runs; against assumption iv of §3.1 (line 265)'
+      where: 'count of an earlier independent reproduction of the 表1 grid: 1294 of the 2340 runs; against assumption iv of §3.1 (line 265 『キャビテーションを生ずることもない』)'
     kind: derived
   - id: table1.n_resaturating
     target: hydraulic_table1
@@ -184,7 +184,7 @@ entries:
     quantity: "every run plotted (reference solver) settles"
     value: true
     source:
-      where: 'project cross-check: the reference solver settles too; the claim of line 430 is carried by table1.all_settled'
+      where: 'project cross-check: the reference solver settles too; the claim of line 430 『Y = 0, Ẏ = 0 に整定する』 is carried by table1.all_settled'
     kind: derived
   - id: fig7.fast_vs_reference_g
     target: hydraulic_fig7
@@ -638,7 +638,7 @@ entries:
     kind: table
     expect: discrepancy
     explanation: >-
-      On the 表1 grid R_f = 0.1 already gives ΔY = 0.0092 <= 0.03 (ΔY = 0.0355 at R_f 0), so the minimum is 0.1, not the printed 0.2; 0.2 is what an R_f grid of step 0.2 would give, which 表1 (line 447) does not print. No single threshold reproduces all 16 cells on the 表1 grid (best 12, table2.best_threshold_cells); 'any overshoot' gives R_f >= 2 sqrt(τ) - 1, independent of C_L (0 cells). The threshold was not re-chosen.
+      On the 表1 grid R_f = 0.1 already gives ΔY = 0.0092 <= 0.03 (ΔY = 0.0355 at R_f 0), so the minimum is 0.1, not the printed 0.2; 0.2 is what an R_f grid of step 0.2 would give, which 表1 (lines 442–447; its R_f row, line 447 「位置、速度フィードバック比」) does not print. No single threshold reproduces all 16 cells on the 表1 grid (best 12, table2.best_threshold_cells); 'any overshoot' gives R_f >= 2 sqrt(τ) - 1, independent of C_L (0 cells). The threshold was not re-chosen.
   - id: table2.tau04_cl05
     target: hydraulic_table2
     quantity: "minimum R_f of the 表1 R_f grid with Delta Y <= 0.03 (assumption table2_criterion), τ = 0.4, C_L = 0.5"
@@ -816,7 +816,7 @@ entries:
     value: 0
     compare: eq
     source:
-      where: 'literal reading of ΔY を生じない (line 471); exact bound R_f >= 2 sqrt(τ) - 1, independent of C_L (where the linear tail τ s² + (1 + R_f) s + 1 stops oscillating)'
+      where: 'literal reading of ΔY を生じない (line 471 『オーバシュート (ΔY) を生じない』); exact bound R_f >= 2 sqrt(τ) - 1, independent of C_L (where the linear tail τ s² + (1 + R_f) s + 1 stops oscillating)'
     kind: derived
   - id: table2.hard_servo_tau_threshold
     target: hydraulic_table2
@@ -841,7 +841,7 @@ not_carried:
   - {line: 216, quote: "任意に定めた値以下の小さい衝撃加速度でオーバシュートすることなく追従する系である", category: definition, reason: "definition of a soft servomechanism"}
   - {line: 224, quote: "減衰係数 ζ ≈ 0.7 に相当するものである", category: definition, reason: "trajectory I of the schematic Fig. 3 (conventional ideal damping); not a result"}
   - {line: 226, quote: "前述の第一の方法によってはステップ入力に対する応答時間が長く、しかもなお相当の衝撃加速度とオーバシュートを生ずる恐れがある", category: qualitative, reason: "about the two conventional softening methods, for which no parameters are given"}
-  - {line: 229, quote: "高いループゲインで安定に動作させることが可能である", category: qualitative, reason: "design argument; the model has no stability limit in the loop gain (resonances ignored, line 485)"}
+  - {line: 229, quote: "高いループゲインで安定に動作させることが可能である", category: qualitative, reason: "design argument; the model has no stability limit in the loop gain (resonances ignored, line 485 「共振現象は総て無視している」)"}
   - {line: 231, quote: "系の全挙動間に現われるものの絶対値の最大値を指すものとする", category: definition, reason: "definition of G, used as assumption shock_acceleration"}
   - {line: 233, quote: "いわゆる制御理論的な観点に立つ位置誤差は零になる", category: duplicate, reason: "settling at Y = 0 is carried by table1.all_settled"}
   - {line: 265, quote: "又動作中にキャビテーションを生ずることもない", category: definition, reason: "assumption iv of the model; the model as written violates it in 1294 of 2340 runs (derived entry table1.n_cavitating, max|P| flagged per run in 表1)"}
@@ -866,13 +866,13 @@ not_carried:
   - {line: 481, quote: "特に γ の大きい系に適用することがより有効であろうと推論することができる", category: qualitative, reason: "design inference without a measure of 'more effective'"}
   - {line: 481, quote: "しかし R_f を大きくすることは他面でサーボ弁の制御域 H を広げる結果になり", category: not-checkable, reason: "the longer total response time needs a step height I and a settling band, which the report does not give; the model starts at the end of saturation (19)"}
   - {line: 481, quote: "R_f は要求仕様に応じた動作条件のもとで満足できる限りはなるべく低い値に抑えることが望ましいと云える", category: qualitative, reason: "design recommendation"}
-  - {line: 483, quote: "ある値以上では系が発振してリミットサイクルに陥ることが多い", category: experimental, reason: "behaviour of real rigs; the model ignores the resonances that cause it (line 485)"}
+  - {line: 483, quote: "ある値以上では系が発振してリミットサイクルに陥ることが多い", category: experimental, reason: "behaviour of real rigs; the model ignores the resonances that cause it (line 485 「共振現象は総て無視している」)"}
   - {line: 485, quote: "従って基礎方程式によってこれらの共振現象を説明することができず", category: qualitative, reason: "limitation of the model, stated by the report"}
   - {line: 494, quote: "速度フィードバックを適量加えることにより、原系の特長を損なうことなくソフトな特性を得ることができた", category: qualitative, reason: "conclusion i), summary of §5 (carried there)"}
   - {line: 499, quote: "最大衝撃加速度とオーバシュートを位置、速度フィードバック比、サーボ弁時定数、負荷係数の三個のパラメータによって定量的に求めた", category: qualitative, reason: "conclusion iii), summary"}
   - {line: 505, quote: "(a) C_L = 0.25 , r = 0.3 の場合", target: hydraulic_fig7, category: definition, reason: "panel parameters of the lost Fig. 7 (r is τ, OCR); config hydraulic.fig7"}
   - {line: 513, quote: "(b) C_L = 0.25 , r = 0.8 の場合", target: hydraulic_fig7, category: definition, reason: "panel parameters of the lost Fig. 7; config hydraulic.fig7"}
-  - {line: 534, quote: "(a) γ を定めて C_L を変えた場合", target: hydraulic_fig8, category: definition, reason: "panel layout of the lost Fig. 8 (τ = 0.3, 0.4, 0.8 at lines 522-532); assumption fig8_families"}
-  - {line: 552, quote: "(b) C_L を定めて γ を変えた場合", target: hydraulic_fig8, category: definition, reason: "panel layout of the lost Fig. 8 (C_L = 0.25, 0.5, 1.0 at lines 541-550); assumption fig8_families"}
-  - {line: 573, quote: "(a) C_L = 0.25 一定に定めて r を変えた場合", target: hydraulic_fig9, category: definition, reason: "panel layout of the lost Fig. 9 (with (b) C_L 0.5 at line 598 and (c) C_L 1.0 at line 610); config hydraulic.fig9"}
+  - {line: 534, quote: "(a) γ を定めて C_L を変えた場合", target: hydraulic_fig8, category: definition, reason: "panel layout of the lost Fig. 8 (τ = 0.3, 0.4, 0.8 at lines 522-532 「γ = 0.3」); assumption fig8_families"}
+  - {line: 552, quote: "(b) C_L を定めて γ を変えた場合", target: hydraulic_fig8, category: definition, reason: "panel layout of the lost Fig. 8 (C_L = 0.25, 0.5, 1.0 at lines 541-550 「C_L = 0.25」); assumption fig8_families"}
+  - {line: 573, quote: "(a) C_L = 0.25 一定に定めて r を変えた場合", target: hydraulic_fig9, category: definition, reason: "panel layout of the lost Fig. 9 (with (b) C_L 0.5 at line 598 「C_L = 0.5 一定に定めて」 and (c) C_L 1.0 at line 610 「C_L = 1.0 一定に定めて」); config hydraulic.fig9"}
   - {line: 614, quote: "実験データとの対応による裏付け、評価が望ましいと云える", category: qualitative, reason: "no experimental data in the report"}

@@ -57,7 +57,7 @@ assumptions:
     parameter: "which residual the printed 0g_i of cases (b), (c) is"
     value: "the paper's own index rule of §3.1(a): jg_i = f(-_{j+1}α_i; _{j+1}K), so 0g_i is the residual after the first step"
     reason: >-
-      §3.1(a) defines jg_i with the iterate j+1 (line 353); (b) and (c) then speak of 0g_i.
+      §3.1(a) defines jg_i with the iterate j+1 (line 353 「_jg_i は -_j+1α_i」); (b) and (c) then speak of 0g_i.
       The other reading, the residual f(-_0α_i; _0K) at the initial guess itself, is also
       consistent with the wording of (b)/(c) ("giving α0 ... makes 0g_i larger").
     readings: >-
@@ -157,7 +157,7 @@ entries:
     tolerance: {abs: 5.0e-9}
     tolerance_reason: "half a unit of the last printed digit (1.3120000e-1: unit 1e-8)"
     source:
-      where: §3.1(a), line 353 (8α3 = 1.3120000e-1)
+      where: §3.1(a), line 353 『8α3=1.3120000』 (8α3 = 1.3120000e-1)
     kind: derived
     note: >-
       by construction: α_3 is the pushed root, 0.12 plus the prescribed δ_3 = 1e-2 + 1e-3
@@ -195,7 +195,7 @@ entries:
     explanation: >-
       In float64 the corrections keep falling quadratically (1.9e-8 at j = 6, 1.1e-14 at
       j = 7, 7e-17 at j = 8): log10 = -16.2, eight decades below the printed level. The
-      printed floor ~1e-8 (and line 355: jδ_1 does not converge to 0) is the working
+      printed floor ~1e-8 (and line 355 「0 に収束しない」: jδ_1 does not converge to 0) is the working
       precision of the paper's machine, not a property of the method; the printed α_1
       differs from the exact root by 3e-9 for the same reason (ex1a_alpha1_j8).
   - id: ex1a_residual_j8
@@ -223,7 +223,7 @@ entries:
     at: {case: a, region: [0.12, 0.133]}
     value: true
     source:
-      where: §3.1(a), line 345 (0.12 < jα3 < 0.133)
+      where: §3.1(a), line 345 『0.12 < _jα_3 < 0.133』 (0.12 < jα3 < 0.133)
     kind: derived
     note: "by construction: the final α_3 = 0.12 + sum of the prescribed δ_3 = 0.1312 (input)"
   - id: ex1a_k_exact
@@ -270,7 +270,7 @@ entries:
     kind: claim
     note: >-
       "not sufficiently small" as the complement of the level the paper reports for the
-      converged case (a), 10^-10 ~ 10^-11 (line 353; its upper end, as in ex1d_converged)
+      converged case (a), 10^-10 ~ 10^-11 (line 353 「10-10 ~ 10-11」; its upper end, as in ex1d_converged)
   - id: ex1b_alpha_not_converged
     target: rootshift_fig1
     quantity: "α_i still change by more than 5e-10 in the last step of case (b)"
@@ -424,7 +424,7 @@ entries:
     at: {case: d}
     value: true
     source:
-      where: "project check; the aim of the method (まえがき, line 74: every root in a region)"
+      where: "project check; the aim of the method (まえがき, line 74 『すべての根がある一定領域内に存在しなければならない』: every root in a region)"
     kind: derived
   - id: ex1e_stable
     target: rootshift_fig2
@@ -529,11 +529,11 @@ not_carried:
   - {line: 385, quote: 'ここで土の符号のいずれを選ぶかは、まず両方の符号について計算し', target: rootshift_fig2, category: definition,
      reason: "the sign rule of cases (d)-(f); implemented (assumption sign_selection_reading)"}
   - {line: 383, quote: '±10^-2, ±10^-2, ±10^-3, 10^-4, ±10^-4, ±10^-4, 0, 0, 0', target: rootshift_fig2, category: definition,
-     reason: "δ_3 schedules of (d), (e) (line 393) and (f) (line 397): inputs"}
+     reason: "δ_3 schedules of (d), (e) (line 393 「10-3, ±10-3, ±10-4, ±10-4」) and (f) (line 397 「±10-2, ±10-2, ±10-2, ±10-3」): inputs"}
   - {line: 399, quote: 'このことは最初に与える α_i(i=1, 2, 3) および K は f(x)=0 を満足する値の近似値であること', category: qualitative,
      reason: "a requirement drawn from the examples; the basin map (rootshift_basin, derived) illustrates it"}
   - {line: 429, quote: '0α1 = 0.100', target: rootshift_fig3, category: definition,
-     reason: "initial values of example 2 (lines 429-437) and the schedule jδ_i = 10^-(j+1) (line 447): inputs"}
+     reason: "initial values of example 2 (lines 429-437 「_0α_1 = 0.100」) and the schedule jδ_i = 10^-(j+1) (line 447 「jδ_i = 10-(j+1)」): inputs"}
   - {line: 459, quote: '計算回数を横軸に取り、縦軸に誤差 g の絶対値を取り', target: rootshift_fig3, category: lost-figure,
      reason: "describes the plot of 図3, which is lost; the recomputed |g| history is drawn"}
   - {line: 463, quote: '誤差は jδ_i の大きさに影響されている', target: rootshift_fig3, category: qualitative,
@@ -543,4 +543,4 @@ not_carried:
   - {line: 472, quote: '本論文の近似法により解くほうがよりすぐれた方法である', category: qualitative,
      reason: "comparison with repeated root solving; no measure printed (the basin map compares with least squares instead)"}
   - {line: 512, quote: '制御系が望ましい安定状態であるためには', category: duplicate,
-     reason: "abstract card (repeated on lines 512-529): restates the method, no numbers"}
+     reason: "abstract card (repeated on lines 512-529 「制御系が望ましい安定状態であるためには」): restates the method, no numbers"}
