@@ -522,3 +522,39 @@ def test_controller_stage_rejects_bad_options() -> None:
         lmi_synthesis(plant, 1, 1, controller="unique")
     old = lmi_synthesis(plant, 1, 1, controller="conditioned")
     assert old.certified and old.info["controller"] == "conditioned"
+
+
+def test_conditioning_does_not_depend_on_where_the_maximisation_stops() -> None:
+    # Railway type 2 at gamma ~ 10: the maximisation of b crawls (after 27 iterations
+    # b = 8.13, after 200 still growing at 9.09, gap 1e-8), so a beta taken from its last
+    # iterate would follow the iteration budget across the ladder point B_1 = 8.86. The
+    # ladder point found must be the same for every budget, feasible, and the highest one.
+    from servorepro import railway as rw
+    from servorepro.hinf import lmi, lmi_cvxpy
+    from servorepro.pipeline import load_config
+
+    cfg = load_config()["railway"]
+    gp = rw.generalized_plant(rw.VehicleParameters(**cfg["vehicle"]), 2, 10.0103,
+                              rw.Weights.from_config(cfg["weights"]))
+    scaled, _, _ = scale_plant(gp.system, gp.nmeas, gp.ncon)
+    p = partition(scaled, gp.nmeas, gp.ncon)
+    level = 770.3
+    betas = set()
+    for budget in (30, 100, 200):
+        statuses: dict = {}
+        betas.add(lmi._conditioning(p, level, 1e-8, False, "CLARABEL",
+                                    {"max_threads": 1, "max_iter": budget}, statuses, {}, ""))
+        if budget == 30:
+            assert statuses["condition"] != "optimal"  # the ladder was searched
+    assert len(betas) == 1
+    (beta,) = betas
+    k = round(8 * math.log2(math.log(beta)))
+    assert beta == pytest.approx(lmi._ladder_beta(k), rel=1e-15)
+    b_k = math.exp(2.0 * 2.0 ** (k / 8.0))
+    feas = lmi_cvxpy.coupling_feasibility_problem(p, level, 1e-8, b_k, False)
+    assert feas.solve("CLARABEL", {"max_threads": 1})[0] == "optimal"
+    top = lmi._ladder_index(lmi._BETA_MAX)
+    if k < top:
+        above = lmi_cvxpy.coupling_feasibility_problem(
+            p, level, 1e-8, math.exp(2.0 * 2.0 ** ((k + 1) / 8.0)), False)
+        assert above.solve("CLARABEL", {"max_threads": 1})[0] != "optimal"

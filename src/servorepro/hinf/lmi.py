@@ -18,8 +18,9 @@ JE3 and NN15 stall 6.7e-3 and 5.7e-3 high without it). (2) at the design level
 ``backoff * gamma_opt`` (or a given ``gamma``), the controller stage. By default
 (``controller="well_posed"``) it has a unique solution, continuous in the data: ``beta``
 in ``[[X, beta I], [beta I, Y]] >= 0`` (which keeps ``I - X Y`` away from singular, so the
-controller reconstruction is well conditioned) is fixed below the square root of its
-largest value ``b*`` (an optimal value), then the strongly convex
+controller reconstruction is well conditioned) is fixed at the square root of the highest
+point of a fixed ladder at which that inequality is feasible (found from the maximiser of
+``beta`` when it converges, else by feasibility tests), then the strongly convex
 ``tr X + tr Y + rho |(X, Y, Ah, Bh, Ch, Dh)|_F^2`` is minimised in the scaled plant's
 coordinates, with ``rho`` relative to the size of ``X`` and ``Y`` where they are large, or
 else the least ``|(X, Y, Ah, Bh, Ch, Dh)|_F`` in the coordinates that balance the
@@ -461,8 +462,9 @@ def lmi_synthesis(plant: ct.StateSpace, nmeas: int, ncon: int, *,
         only reproducible bit for bit, for the same data, solver build and CPU.
     controller : {"well_posed", "conditioned"}, optional
         How the controller is chosen at the design level. ``"well_posed"`` (default): with
-        ``beta`` fixed below ``sqrt(b*)`` (``b*`` the largest conditioning at that level,
-        an optimal value; ``ln beta`` on a fixed ladder, see :func:`_beta_below`), minimise
+        ``beta`` fixed at ``sqrt(B_k)``, ``B_k`` the highest point of a fixed ladder
+        (``ln B_k = 2 * 2**(k/8)``) at which ``[[X, b I], [b I, Y]] >= 0`` is feasible at
+        that level (see :func:`_conditioning`), minimise
         the strongly convex ``tr X + tr Y + rho |(X, Y, Ah, Bh, Ch, Dh)|_F^2``; where
         Clarabel cannot solve that accurately (near the optimum the unknowns reach
         1e4-1e5), the same with ``rho`` divided by the size of the least-norm ``(R, S)``
@@ -794,10 +796,66 @@ def _beta_below(b_max: float) -> float:
     1e-4 near the optimal level), except where ``sqrt(b_max)`` lies within that rounding of
     a ladder point.
     """
-    half = 0.5 * math.log(b_max)
+    k = _ladder_index(b_max)
+    return 1.0 if k is None else _ladder_beta(k)
+
+
+def _ladder_index(b: float) -> int | None:
+    """Index ``k`` of the highest ladder point ``B_k = exp(2 * 2**(k/8)) <= b`` (``None``
+    for ``b`` within rounding of 1, below every point)."""
+    half = 0.5 * math.log(b)
     if not half > 1e-12:
-        return 1.0
-    return math.exp(2.0 ** (math.floor(8.0 * math.log2(half)) / 8.0))
+        return None
+    return math.floor(8.0 * math.log2(half))
+
+
+def _ladder_beta(k: int) -> float:
+    """``sqrt(B_k)``: the ``beta`` of ladder point ``k``."""
+    return math.exp(2.0 ** (k / 8.0))
+
+
+def _conditioning(p: Partition, level: float, margin: float, feedthrough: bool,
+                  solver: str, options: dict, statuses: dict, timings: dict,
+                  tag: str) -> float | None:
+    """``beta`` of the well-posed design at ``level``: the square root of the highest
+    ladder point ``B_k <= _BETA_MAX`` at which ``[[X, b I], [b I, Y]] >= 0`` is feasible
+    (:func:`_ladder_index`), ``None`` if none is found.
+
+    The largest feasible ``b`` is first maximised. If that solve ends ``optimal``, its
+    ``b*`` places ``beta`` (:func:`_beta_below`). Otherwise the maximisation may stop far
+    below ``b*``: on the railway type-2 plants ``b`` still grows by 1e-3 an iteration after
+    200 iterations with a duality gap of 1e-8, so where the solver stops, not the problem,
+    would decide ``beta``. The ladder is then searched by feasibility tests, each counted
+    feasible only when it ends ``optimal``: up from the last iterate's ``b`` while the next
+    point is feasible, or, where that point is not (or there is no iterate), down from it
+    (from the top) by at most eight points.
+    """
+    cond, _ = lmi_cvxpy.fixed_level_problems(p, level, margin, _BETA_MAX, feedthrough)
+    key = f"condition{tag}"
+    statuses[key], sol, timings[key] = _solve(cond, solver, options)
+    b = (min(max(cond.value(sol, "b"), 1.0), _BETA_MAX)
+         if statuses[key] in _OK and sol is not None else None)
+    if statuses[key] == "optimal":
+        return _beta_below(b)
+
+    def feasible(k: int) -> bool:
+        b_k = math.exp(2.0 * 2.0 ** (k / 8.0))
+        prob = lmi_cvxpy.coupling_feasibility_problem(p, level, margin, b_k, feedthrough)
+        test = f"coupling at b = {b_k:.6g}{tag}"
+        statuses[test], _, timings[test] = _solve(prob, solver, options)
+        return statuses[test] == "optimal"
+
+    top = _ladder_index(_BETA_MAX)
+    k = top if b is None else _ladder_index(b)
+    if k is not None and feasible(k):
+        while k < top and feasible(k + 1):
+            k += 1
+        return _ladder_beta(k)
+    start = top if k is None else k - 1
+    for k in range(start, start - 8, -1):
+        if feasible(k):
+            return _ladder_beta(k)
+    return None
 
 
 def _well_posed(coords: ct.StateSpace, nmeas: int, ncon: int, level: float, margin: float,
@@ -805,10 +863,11 @@ def _well_posed(coords: ct.StateSpace, nmeas: int, ncon: int, level: float, marg
                 tag: str) -> tuple[tuple | None, float, ct.StateSpace]:
     """Fixed-level design with a unique solution, continuous in the data.
 
-    First ``b*``, the largest conditioning at ``level`` (an optimal *value*, continuous in
-    the data even where its maximiser is not unique), and ``beta`` below ``sqrt(b*)``
-    (:func:`_beta_below`), strictly inside the feasible range. Then, each solve required
-    to end ``optimal`` (an inaccurate one is not the unique minimiser):
+    First ``beta``: the square root of the highest point ``B_k`` of a fixed ladder at which
+    the conditioning ``[[X, b I], [b I, Y]] >= 0`` is feasible at ``level``
+    (:func:`_conditioning`; a property of the problem, not of the solver's path, and
+    strictly inside the feasible range). Then, each solve required to end ``optimal`` (an
+    inaccurate one is not the unique minimiser):
 
     1. the strongly convex problem of :func:`~servorepro.hinf.lmi_cvxpy.well_posed_problem`
        in ``coords``;
@@ -825,15 +884,12 @@ def _well_posed(coords: ct.StateSpace, nmeas: int, ncon: int, level: float, marg
     paths), ``beta`` and the coordinates of the solution.
     """
     p = partition(coords, nmeas, ncon)
-    cond, _ = lmi_cvxpy.fixed_level_problems(p, level, margin, _BETA_MAX, feedthrough)
-    key = f"condition{tag}"
-    statuses[key], sol, timings[key] = _solve(cond, solver, options)
-    # An inaccurate b* only places beta (the later solves must be feasible with it).
-    if statuses[key] not in _OK or sol is None:
-        return None, math.nan, coords
-    beta = _beta_below(min(max(cond.value(sol, "b"), 1.0), _BETA_MAX))
     if solver == "CLARABEL":
         options = {"max_iter": _WELL_POSED_MAX_ITER, **options}
+    beta = _conditioning(p, level, margin, feedthrough, solver, options, statuses, timings,
+                         tag)
+    if beta is None:
+        return None, math.nan, coords
     prob = lmi_cvxpy.well_posed_problem(p, level, margin, beta, _REGULARISATION, feedthrough)
     key = f"well-posed{tag}"
     statuses[key], sol, timings[key] = _solve(prob, solver, options)

@@ -333,6 +333,33 @@ def fixed_level_problems(p: Partition, level: float, margin: float, beta_max: fl
     return CvxpyProgram(cond, {**v, "b": b}), CvxpyProgram(feas, v)
 
 
+def coupling_feasibility_problem(p: Partition, level: float, margin: float, b: float,
+                                 feedthrough: bool) -> CvxpyProgram:
+    """Whether the fixed-level design admits ``[[X, b I], [b I, Y]] >= 0`` (no objective).
+
+    Parameters
+    ----------
+    p : Partition
+        Plant blocks (``D22 = 0``), ``n`` states.
+    level : float
+        The design level (closed-loop H∞ bound).
+    margin : float
+        Strictness of the bounded-real LMI (absolute, in the LMI's units).
+    b : float
+        The conditioning tested (``b >= 1``).
+    feedthrough : bool
+        Whether ``Dh`` is an unknown (else zero).
+
+    Returns
+    -------
+    CvxpyProgram
+        Unknowns ``X``, ``Y``, ``Ah``, ``Bh``, ``Ch``, ``Dh``.
+    """
+    v = _variables(p, feedthrough)
+    return CvxpyProgram(cp.Problem(cp.Minimize(0), _design_constraints(p, v, level, margin, b)),
+                        v)
+
+
 def well_posed_problem(p: Partition, level: float, margin: float, beta: float,
                        regularisation: float, feedthrough: bool) -> CvxpyProgram:
     """The fixed-level design with a unique solution: strictly convex objective.
