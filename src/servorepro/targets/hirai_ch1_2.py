@@ -182,7 +182,8 @@ def fig1_7(settings: dict[str, Any], entries: dict[str, dict[str, Any]]) -> Targ
     w_lo = entries["ch1_fig1_7_claim_low_freq_smaller_zeta_wider"]["at"]["omega"]
     at = {x: np.array([float(fr.sticking_limit(x, z)) for z in zs]) for x in (w_lo, w_hi)}
     spread = float(np.ptp(at[w_hi]) / np.mean(at[w_hi]))
-    # validity of the non-sticking solution on the limit (A8): velocity > 0 on (0, T)
+    # validity of the non-sticking solution on the limit, which the paper does not check:
+    # velocity > 0 on (0, T)
     valid = all(fr.limit_solution_valid(w[:: max(1, w.size // 200)], float(z)) for z in zs)
     # L314-L320: sticking above the curves, none below (simulated within +-3 % of them)
     below = _stuck_at(entries["ch1_fig1_7_sim_below_no_stick"])

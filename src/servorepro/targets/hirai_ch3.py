@@ -1001,7 +1001,8 @@ def _self_osc_family(s: dict[str, Any]) -> pd.DataFrame:
         sv = _servo(s, astar, L)
         rows.append({"L": L, "alpha": astar, "omega": sv.omega_s_limit(),
                      "phi2_deg": np.degrees(sv.omega_s_limit() * L), "curve": "limit"})
-    # the dashed limit as a locus over L spanning the family (reading B3)
+    # the dashed limit (its construction is not printed), read as the locus (α*(L), ω_s(L))
+    # over L spanning the family (not the per-L curve (3.43))
     for L in np.geomspace(min(s["L_family"]), max(s["L_family"]), 40):
         astar = dt.self_oscillation_limit_alpha(float(L), T1)
         w_s = _servo(s, astar, float(L)).omega_s_limit()
@@ -1122,7 +1123,8 @@ def fig3_24(settings: dict[str, Any]) -> TargetResult:
                                    f"L = {s['relay']['L']}, F/M = {a} (printed); ω = {w:.4f}")
 
 
-# the S-1 ids per case (Fig 3.17(a), (b), Fig 3.24): quantity -> literal id
+# the entry ids of the sampled-data stability verdicts of sec. 3.3 per case (Fig 3.17(a), (b),
+# Fig 3.24): quantity -> literal id
 S1_IDS: dict[str, dict[str, str]] = {
     "a": {"k_x": "ch3_s1_a_k_x", "k_l": "ch3_s1_a_k_l", "author_stable": "ch3_s1_a_author_stable",
           "author_max_modulus": "ch3_s1_a_author_max_modulus",
@@ -1148,7 +1150,7 @@ S1_IDS: dict[str, dict[str, str]] = {
 
 
 def _s1_obtained(case: sampled.PeriodicCase) -> dict[str, Any]:
-    """S-1 (sec. 3.3) verdicts of one periodic oscillation, keyed by quantity."""
+    """Sampled-data stability verdicts (sec. 3.3) of one periodic oscillation, by quantity."""
     v = sampled.verdicts(case)
     out = {"k_x": v["k_x"], "k_l": v["k_L"], "author_stable": v["author"]["stable"],
            "author_max_modulus": v["author"]["max_modulus"],
@@ -1163,8 +1165,9 @@ def _s1_obtained(case: sampled.PeriodicCase) -> dict[str, Any]:
 
 @target("hirai_text_ch3_s0", entries=True)
 def text_ch3_s0(settings: dict[str, Any], entries: dict[str, Any]) -> TargetResult:
-    """S-0 (sec. 2.2): sign of the limit-cycle stability criterion (3.10)/(3.11) along the
-    describing-function curves of Fig 3.4; negative everywhere means 'unstable'.
+    """The stability verdict of sec. 2.2: sign of the limit-cycle stability criterion
+    (3.10)/(3.11) along the describing-function curves of Fig 3.4; negative everywhere means
+    'unstable'.
 
     Parameters
     ----------
@@ -1209,9 +1212,9 @@ def text_ch3_s0(settings: dict[str, Any], entries: dict[str, Any]) -> TargetResu
 
 
 def _s1_rows(s: dict[str, Any]) -> tuple[pd.DataFrame, dict[str, Any]]:
-    """S-1 verdicts of the periodic oscillations of Figs 3.17(a), 3.17(b) and 3.24, with the
-    Floquet multipliers of the simulated orbits (Jacobian of the half-period map) for the
-    forced cases as the independent check."""
+    """Sampled-data stability verdicts (sec. 3.3) of the periodic oscillations of Figs 3.17(a),
+    3.17(b) and 3.24, with the Floquet multipliers of the simulated orbits (Jacobian of the
+    half-period map) for the forced cases as the independent check."""
     p = s["fig3_17"]
     A, w = p["A"], p["omega"]
     T = np.pi / w
