@@ -1,10 +1,17 @@
 """No free-text field or comment of a reference file leans on the specifications, issue
 threads or the codes defined only there (the rule of tests/selfcontained.py, also applied to
 the catalog notes): the check files and the report show these texts to readers who have only
-the repository. Quotes, ids, values, tolerances and evaluation points are not free text."""
+the repository. Quotes, ids, values, tolerances and evaluation points are not free text.
+
+The same rule holds for the docstrings and comments of the Python package (src/servorepro),
+against the codes any of the seeds prints; a ``# noqa: ...`` marker is not text."""
 
 from __future__ import annotations
 
+import ast
+import io
+import re
+import tokenize
 from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
@@ -14,9 +21,20 @@ import yaml
 from selfcontained import free_texts, outside_problems, printed_codes
 
 from servorepro.paths import REFERENCE_DIR
-from servorepro.seeds import load_seed
+from servorepro.seeds import SEEDS, load_seed
 
 REFERENCES = sorted(REFERENCE_DIR.glob("*.yaml"))
+PACKAGE = Path(__file__).resolve().parents[1] / "src" / "servorepro"
+MODULES = sorted(PACKAGE.rglob("*.py"))
+# Modules whose docstrings or comments still name codes of the specifications or lean on
+# them; each must become self-contained, then leave this list (the xfail is strict).
+OPEN_MODULES = {
+    "nonlinear/backlash_sim.py": "'Spec'",
+    "nonlinear/friction.py": "A8, C5, C7, C8, C11, C12, C13",
+    "nonlinear/relay_servo.py": "A6, C24",
+    "nonlinear/squarewave.py": "C27",
+}
+NOQA = re.compile(r"#\s*noqa\b.*$|#\s*type:\s*ignore.*$")
 def comments(text: str) -> Iterator[tuple[str, str]]:
     """(where, text) of every comment line of a YAML text."""
     for number, line in enumerate(text.splitlines(), 1):
@@ -78,3 +96,43 @@ def test_a_symbol_the_seed_prints_may_be_named():
     assert {"B01", "C1"} <= printed
     assert outside_problems("B01(2) vs the printed kL1/m1", printed) == []
     assert outside_problems("correction S-0", printed) != []
+
+
+def python_texts(source: str) -> Iterator[tuple[int, str]]:
+    """(line, text) of every comment and docstring of a Python source."""
+    for token in tokenize.generate_tokens(io.StringIO(source).readline):
+        if token.type == tokenize.COMMENT:
+            yield token.start[0], NOQA.sub("", token.string)
+    for node in ast.walk(ast.parse(source)):
+        if isinstance(node, (ast.Module, ast.ClassDef, ast.FunctionDef, ast.AsyncFunctionDef)):
+            if (doc := ast.get_docstring(node, clean=False)) is not None:
+                yield node.body[0].lineno, doc
+
+
+def python_problems(source: str) -> list[str]:
+    """What in the docstrings and comments of a Python source leans on the specifications."""
+    printed = set().union(*(printed_codes(load_seed(doc).lines) for doc in SEEDS))
+    return [f"line {line}: {problem}" for line, text in python_texts(source)
+            for problem in outside_problems(text, printed)]
+
+
+@pytest.mark.parametrize("path", [
+    pytest.param(p, marks=pytest.mark.xfail(reason=OPEN_MODULES[key], strict=True))
+    if (key := p.relative_to(PACKAGE).as_posix()) in OPEN_MODULES else p for p in MODULES],
+    ids=lambda p: p.relative_to(PACKAGE).as_posix())
+def test_docstrings_and_comments_are_self_contained(path):
+    problems = python_problems(path.read_text(encoding="utf-8"))
+    assert not problems, f"{len(problems)} texts of {path.name}:\n" + "\n".join(problems)
+
+
+@pytest.mark.parametrize("source, problem", [
+    ('def f():\n    """S-1 verdicts of one oscillation."""\n', "['S-1']"),
+    ("x = 1  # validity on the limit (A8)\n", "['A8']"),
+    ("# as 001_ch3.md says\nx = 1\n", "'.md'"),
+])
+def test_a_python_text_leaning_on_the_specifications_is_reported(source, problem):
+    assert any(problem in p for p in python_problems(source))
+
+
+def test_a_noqa_marker_is_not_text():
+    assert python_problems("x = yaml.load(s)  # noqa: S506\n") == []
