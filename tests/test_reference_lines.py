@@ -225,17 +225,16 @@ def problems_of(data: dict) -> list[str]:
     return problems
 
 
-# railway.yaml is edited elsewhere; its three unverifiable citations (the lines are right,
-# only the quote is missing) are listed here until they carry one.
-RAILWAY_OPEN = ("assumptions[a3_y3_noise].reason: line 133, not_carried[1].reason: line 231, "
-                "not_carried[6].reason: line 143: unverifiable (no quote next to them)")
-CASES = [pytest.param(p, marks=pytest.mark.xfail(reason=RAILWAY_OPEN, strict=True))
-         if p.stem == "railway" else p for p in REFERENCES]
+# Citations of railway.yaml (edited elsewhere) that point at the right line but had no quote
+# next to them; tolerated until that file gives them one (then drop this list).
+OPEN = {"railway": ("assumptions[a3_y3_noise].reason: line 133: ",
+                    "not_carried[1].reason: line 231: ", "not_carried[6].reason: line 143: ")}
 
 
-@pytest.mark.parametrize("path", CASES, ids=lambda p: p.stem)
+@pytest.mark.parametrize("path", REFERENCES, ids=lambda p: p.stem)
 def test_every_line_citation_holds(path):
-    problems = problems_of(yaml.safe_load(path.read_text(encoding="utf-8")))
+    problems = [p for p in problems_of(yaml.safe_load(path.read_text(encoding="utf-8")))
+                if not p.startswith(OPEN.get(path.stem, ()))]
     assert not problems, f"{len(problems)} citations of {path.name}:\n" + "\n".join(problems)
 
 
