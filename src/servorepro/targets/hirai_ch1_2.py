@@ -261,7 +261,7 @@ def fig1_8(settings: dict[str, Any], entries: dict[str, dict[str, Any]]) -> Targ
     rows.append(pd.DataFrame({"F_over_KA": flim, "omega": w, "theta_dot_max_over_A": boundary,
                               "curve": "sticking-limit boundary"}))
     table = pd.concat(rows, ignore_index=True)
-    # claim L347: gain maximal near the natural frequency; drops as F/KA grows
+    # claim L343: gain maximal near the natural frequency; drops as F/KA grows
     peaks = {f: float(w[np.nanargmax(g)]) for f, g in gain.items()}
     f_narrow = entries["ch1_fig1_8_peak_near_natural_narrowed"]["at"]["F_over_KA_max"]
     stacked = np.vstack([gain[f] for f in sorted(gain)])
