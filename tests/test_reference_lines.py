@@ -225,16 +225,9 @@ def problems_of(data: dict) -> list[str]:
     return problems
 
 
-# Citations of railway.yaml (edited elsewhere) that point at the right line but had no quote
-# next to them; tolerated until that file gives them one (then drop this list).
-OPEN = {"railway": ("assumptions[a3_y3_noise].reason: line 133: ",
-                    "not_carried[1].reason: line 231: ", "not_carried[6].reason: line 143: ")}
-
-
 @pytest.mark.parametrize("path", REFERENCES, ids=lambda p: p.stem)
 def test_every_line_citation_holds(path):
-    problems = [p for p in problems_of(yaml.safe_load(path.read_text(encoding="utf-8")))
-                if not p.startswith(OPEN.get(path.stem, ()))]
+    problems = problems_of(yaml.safe_load(path.read_text(encoding="utf-8")))
     assert not problems, f"{len(problems)} citations of {path.name}:\n" + "\n".join(problems)
 
 

@@ -237,7 +237,7 @@ assumptions:
   parameter: fictitious measurement disturbance of y3 (types 3/4)
   value: 'none as printed (D21 = 0: types 3/4 designed by the LMI, assumption a9); regularised Riccati variant d
     = eps (1, 1, 0.1), eps = 1e-3 (config weights.y3_variant)'
-  reason: §3.1 adds the fictitious disturbance only for y = y2 (line 133); the earlier primary design with noise
+  reason: §3.1 adds the fictitious disturbance only for y = y2 (line 133 「車体の加速度のみを観測する $y = y_2$ の場合、 コントローラの安定性の改善を目的として仮想外乱を 考慮した」); the earlier primary design with noise
     on y3 pinned a closed-loop pole at -d_x2/sqrt(2) on which several claims passed by construction. The variant
     is kept only to show the eps -> 0 behaviour (Table 2, part eps study) and for the Riccati-based weight study.
   decides:
@@ -437,7 +437,7 @@ not_carried:
 - line: 15
   quote: The control performance is improved further by shortening the sampling period
   category: duplicate
-  reason: 'the same statement as 4.1.2 (line 231): fig7.1ms_better_response'
+  reason: 'the same statement as 4.1.2 (line 231 「サンプリング周期を5msから1msに短縮 することにより、さらに大幅な制振性能の改善が可能 となる」): fig7.1ms_better_response'
 - line: 15
   quote: it is also shown that the
   category: duplicate
@@ -458,7 +458,7 @@ not_carried:
 - line: 141
   quote: 計算上,極が安定領域に収まるよ う試行錯誤的に調整し
   category: not-checkable
-  reason: the trial-and-error tuning of d_x2, d_phi is not described; the printed values (line 143) are inputs
+  reason: the trial-and-error tuning of d_x2, d_phi is not described; the printed values (line 143 「$d_{x2}=1.0, d_{\phi}=0.1$」) are inputs
 - line: 143
   quote: d_{x2}=1.0, d_{\phi}=0.1
   category: definition
@@ -1197,22 +1197,26 @@ entries:
 - id: fig7.1ms_better_response
   target: railway_fig7
   quantity: 'mean dB of |x2/x_R| on 3-10 Hz: 1 ms at gamma = 10 below 5 ms at gamma = 40 (as-printed type 4, Tustin
-    + delay; inf when the sampled loop is unstable)'
+    + delay), with both sampled loops stable (an unstable loop has no steady-state response to compare; false
+    when the 5 ms loop is unstable)'
   value: true
   source:
     where: 4.1.2
     line: 231
     quote: 車体、台車両方の状態量 を観測し、サンプリング周期を5msから1msに短縮 することにより、さらに大幅な制振性能の改善が可能 となる
   kind: claim
-  note: >-
-    as printed (LMI type 4): 1 ms at gamma = 10 gives -10.97 dB (sampled loop stable, spectral
-    radius 0.99986); at 5 ms and gamma = 40 the sampled loop is unstable (spectral radius 1.11,
-    obtained inf). The predicate holds, but against a 5 ms loop that has no steady-state response in
-    the model although it ran on the rig (fig6.sampled_all_stable). The conditioned controller stage
+  expect: discrepancy
+  explanation: >-
+    As printed (LMI type 4) 1 ms at gamma = 10 gives -10.97 dB (sampled loop stable, spectral
+    radius 0.99986), but at 5 ms and gamma = 40 the sampled loop is unstable in the model (spectral
+    radius 1.11) although it ran on the rig (line 231 「サンプリング周期5msでの実験は γ= 40 が限界」:
+    the 5 ms experiment worked down to gamma = 40; the model's 5 ms limits are in
+    fig7.type4_5ms_min_gamma, and fig6.sampled_all_stable is the same instability). So the printed comparison of two working
+    loops cannot be made: the 1 ms response is not compared with a 5 ms response but with an
+    unstable loop, against which any stable loop would be "better". Counted as a discrepancy, whose
+    cause is the 5 ms instability of the model. The conditioned controller stage
     (controller='conditioned', not unique, rounding-decided) gives both sampled loops unstable
-    (spectral radii 2.13 and 2.62: inf against inf). The default controller stage is well-posed
-    (unique minimiser; 1e-15 perturbations of the solver data move the achieved norm by < 1e-6), so
-    the outcome does not depend on rounding.
+    (spectral radii 2.13 and 2.62).
 - id: fig7.type2_zero_distance_1ms
   target: railway_fig7
   quantity: '|1 − z| of the real zero nearest to z = 1 over the channels of the type-2 Riccati controller (γ = 95)

@@ -382,7 +382,9 @@ def _fig7_checks(settings: dict[str, Any], data: Fig7Data) -> tuple[dict[str, An
         "fig7.type4_1ms_min_gamma": limit(4, 1.0),
         "fig7.type4_1ms_helps": bool(limit(4, 1.0) < limit(4, 5.0)),
         "fig7.type2_1ms_no_help": bool(limit(2, 1.0) >= limit(2, 5.0)),
-        "fig7.1ms_better_response": bool(mid[1.0] < mid[5.0]),
+        # Compared only between loops with a steady state: an unstable loop (mean inf) has
+        # no response to be better than, and against it the claim would hold by convention.
+        "fig7.1ms_better_response": bool(np.isfinite(mid[5.0]) and mid[1.0] < mid[5.0]),
         "fig7.type2_zero_distance_1ms": float(z2_1["zero distance |1 - z|"]),
         "fig7.type2_zero_distance_5ms": float(z2_5["zero distance |1 - z|"]),
         "fig7.type2_zero_closer_than_type4": bool(z2_1["zero distance |1 - z|"]
