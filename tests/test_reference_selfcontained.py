@@ -26,14 +26,6 @@ from servorepro.seeds import SEEDS, load_seed
 REFERENCES = sorted(REFERENCE_DIR.glob("*.yaml"))
 PACKAGE = Path(__file__).resolve().parents[1] / "src" / "servorepro"
 MODULES = sorted(PACKAGE.rglob("*.py"))
-# Modules whose docstrings or comments still name codes of the specifications or lean on
-# them; each must become self-contained, then leave this list (the xfail is strict).
-OPEN_MODULES = {
-    "nonlinear/backlash_sim.py": "'Spec'",
-    "nonlinear/friction.py": "A8, C5, C7, C8, C11, C12, C13",
-    "nonlinear/relay_servo.py": "A6, C24",
-    "nonlinear/squarewave.py": "C27",
-}
 NOQA = re.compile(r"#\s*noqa\b.*$|#\s*type:\s*ignore.*$")
 def comments(text: str) -> Iterator[tuple[str, str]]:
     """(where, text) of every comment line of a YAML text."""
@@ -77,6 +69,9 @@ def test_the_free_texts_are_found():
     ("reason", "flagged in issue 17", "'issue'"),
     ("reason", "the correction (C7)", "['C7']"),
     ("reason", "compared with the same method (rule 2)", "'rule 2'"),
+    ("reason", "meet their rule-1 tolerances", "'rule-1'"),
+    ("reason", "0.4322 [DER]", "'[DER]'"),
+    ("reason", "holds only for one type (finding F1)", "['F1']"),
     ("comment", "# Spec: shared/spec/004_railway_hinf.md", "'Spec'"),
 ])
 def test_a_text_leaning_on_the_specifications_is_reported(field, planted, problem):
@@ -116,10 +111,7 @@ def python_problems(source: str) -> list[str]:
             for problem in outside_problems(text, printed)]
 
 
-@pytest.mark.parametrize("path", [
-    pytest.param(p, marks=pytest.mark.xfail(reason=OPEN_MODULES[key], strict=True))
-    if (key := p.relative_to(PACKAGE).as_posix()) in OPEN_MODULES else p for p in MODULES],
-    ids=lambda p: p.relative_to(PACKAGE).as_posix())
+@pytest.mark.parametrize("path", MODULES, ids=lambda p: p.relative_to(PACKAGE).as_posix())
 def test_docstrings_and_comments_are_self_contained(path):
     problems = python_problems(path.read_text(encoding="utf-8"))
     assert not problems, f"{len(problems)} texts of {path.name}:\n" + "\n".join(problems)

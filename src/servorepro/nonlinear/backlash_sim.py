@@ -730,8 +730,8 @@ def cycle_approach(KM: float, T1: float, b: float, h: float, L: float, start: fl
     (backlash centred) to ``t_end`` and record the swing peaks and periods.
 
     Each peak is the maximum of ``|z|`` on ``n_grid`` points of the dense output per half
-    cycle, refined by a bounded scalar search. Spec 8.1: the simulated limit cycles are
-    attracting.
+    cycle, refined by a bounded scalar search. Runs started inside and outside a limit cycle
+    show whether it attracts them.
 
     Parameters
     ----------

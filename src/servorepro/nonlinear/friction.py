@@ -1,6 +1,7 @@
 """Steady-state forced response of servos with Coulomb friction (Hirai ch. 1).
 
-Second-order servo, normalised (eq. 1.4 corrected, C2; dots = d/dtau, tau = omega0 t):
+Second-order servo, normalised (eq. 1.4 with the position term ``theta`` that the print
+omits; dots = d/dtau, tau = omega0 t):
 ``theta'' + 2 zeta theta' + theta + (F/K) sgn theta' = A sin(omega tau + xi)``.
 Third-order servo (sec. 6, in state-space form, correction ``c10_eq1_21_friction_term``):
 ``theta'' + 2 zeta1 theta' = u - (F/K2) sgn theta'``, ``u' = 2 zeta2 (r - theta - u)``.
@@ -62,7 +63,8 @@ def _sc(zeta: float, u: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
 
 
 def _linear(omega: np.ndarray, zeta: float) -> tuple[np.ndarray, np.ndarray]:
-    """Gain B1 and phase psi of s/(s^2 + 2 zeta s + 1) at omega (eq. 1.5, C3)."""
+    """Gain B1 and phase psi of s/(s^2 + 2 zeta s + 1) at omega (eq. 1.5 with the
+    four-quadrant arctangent, so that psi lies in (pi/2, pi) for omega > 1)."""
     b1 = omega / np.sqrt((1 - omega**2) ** 2 + 4 * zeta**2 * omega**2)
     psi = np.pi / 2 - np.arctan2(2 * zeta * omega, 1 - omega**2)
     return b1, psi
@@ -82,7 +84,8 @@ def _limit_parts(omega: np.ndarray, zeta: float):
 def sticking_limit(omega: ArrayLike, zeta: float) -> np.ndarray:
     """Largest friction ratio ``F/(KA)`` without output sticking (eqs. 1.17, 1.18 corr.).
 
-    Closed form of (1.17) with the corrected (1.18) (C7):
+    Closed form of (1.17) with (1.18) corrected (the factor zeta on ``E sin(beta T)``, which
+    the print omits):
     ``f_lim = (R^2/2) B1 / sqrt(E^2 S(T)^2 + (1 + E C(T) + zeta E S(T))^2 / omega^2)``.
 
     Parameters
@@ -105,7 +108,7 @@ def sticking_limit(omega: ArrayLike, zeta: float) -> np.ndarray:
 
 def sticking_limit_printed_c7(omega: ArrayLike, zeta: float) -> np.ndarray:
     """The sticking limit with (1.18) *as printed* (``E sin(beta T)`` without the factor
-    zeta, correction C7), for drawing beside the corrected curve; ``zeta < 1`` only.
+    zeta), for drawing beside the corrected curve; ``zeta < 1`` only.
 
     Parameters
     ----------
@@ -185,9 +188,9 @@ def phase(omega: ArrayLike, zeta: float, f: float) -> np.ndarray:
 
 
 def phase_printed_c8(omega: ArrayLike, zeta: float, f: float) -> np.ndarray:
-    """xi (rad) from (1.20) *as printed*, with ``B1`` instead of ``1/B1`` in the arcsin
-    (correction C8), for drawing beside the corrected curve; ``zeta < 1``; nan where the
-    arcsin argument leaves [-1, 1] or the output sticks.
+    """xi (rad) from (1.20) *as printed*, with ``B1`` instead of ``1/B1`` in the arcsin,
+    for drawing beside the corrected curve; ``zeta < 1``; nan where the arcsin argument
+    leaves [-1, 1] or the output sticks.
 
     Parameters
     ----------
@@ -263,7 +266,8 @@ class SecondOrderResponse:
         return self._both(tau)[0]
 
     def acceleration(self, tau: ArrayLike) -> np.ndarray:
-        """``theta_ddot/A`` (eq. 1.11 corrected, C5).
+        """``theta_ddot/A`` (eq. 1.11 with the decay ``exp(-zeta tau)``, where the print has
+        ``exp(-zeta T)``).
 
         Parameters
         ----------
@@ -303,8 +307,9 @@ class SecondOrderResponse:
 
 def limit_solution_valid(omega: ArrayLike, zeta: float, n_points: int = 400,
                          tol: float = 1e-12) -> bool:
-    """Whether the non-sticking solution on the sticking limit is consistent (A8): its
-    velocity stays positive (above ``-tol``) inside the half period at every ``omega``.
+    """Whether the non-sticking solution on the sticking limit is consistent (the paper
+    does not check it): its velocity stays positive (above ``-tol``) inside the half period
+    at every ``omega``.
 
     Parameters
     ----------
@@ -438,7 +443,8 @@ def sticking_onset(f: float, zeta: float, omega_min: float = 1e-3, omega_max: fl
 @dataclass(frozen=True)
 class ThirdOrderFactors:
     """Factorisation ``s^3 + 2(z1+z2)s^2 + 4 z1 z2 s + 2 z2 = (s+a)(s^2+bs+c)`` and the
-    partial-fraction constants of (1.24) (``h1 = h/c``, C11)."""
+    partial-fraction constants of (1.24) (``h1 = h/c``, where the print has
+    ``h/sqrt(c)``)."""
 
     zeta1: float
     zeta2: float
@@ -484,7 +490,7 @@ def third_order_factors(zeta1: float, zeta2: float, h1_rule: str = "corrected"
     zeta1, zeta2 : float
         Damping parameters of (1.21) (dimensionless).
     h1_rule : str
-        ``"corrected"`` or ``"printed"`` (``h' = h/sqrt(c)``, C11).
+        ``"corrected"`` (``h' = h/c``) or ``"printed"`` (``h' = h/sqrt(c)``).
 
     Returns
     -------
@@ -532,9 +538,10 @@ def _third_parts(omega: np.ndarray, fac: ThirdOrderFactors):
 
 def third_order_sticking_limit(omega: ArrayLike, zeta1: float, zeta2: float,
                                h1_rule: str = "corrected") -> np.ndarray:
-    """Largest ``F/(K2 A)`` without sticking, third-order servo (eqs. 1.28-1.29 corr.,
-    C11-C13): ``M / sqrt(U^2 + V^2/omega^2)``. ``h1_rule="printed"`` uses the printed
-    ``h' = h/sqrt(c)`` (to show the effect of C11).
+    """Largest ``F/(K2 A)`` without sticking, third-order servo (eqs. 1.28-1.29 with
+    ``h' = h/c`` and with P, Q re-derived from (1.27), whose print confuses g and gamma):
+    ``M / sqrt(U^2 + V^2/omega^2)``. ``h1_rule="printed"`` uses the printed
+    ``h' = h/sqrt(c)`` (to show the effect of that correction).
 
     Parameters
     ----------
@@ -623,7 +630,8 @@ def third_order_max_velocity(omega: ArrayLike, zeta1: float, zeta2: float, f: fl
 
 def third_order_velocity(tau: ArrayLike, omega: float, zeta1: float, zeta2: float,
                          f: float) -> np.ndarray:
-    """``theta_dot/A`` of the third-order servo (eq. 1.27 corrected, C12), any tau.
+    """``theta_dot/A`` of the third-order servo (eq. 1.27 with ``g D``,
+    ``g E`` in the g-term, where the print has ``gamma D``, ``gamma E``), any tau.
 
     Parameters
     ----------

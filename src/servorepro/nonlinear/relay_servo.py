@@ -263,8 +263,9 @@ class RelayServo:
         return brentq(lambda x: float(self.A_min(x)) - A, w[k[0]], w[k[0] + 1], xtol=1e-13)
 
     def forced_phase(self, A: float, omega: ArrayLike) -> np.ndarray:
-        """Velocity phase lead ``-(phi1 + phi2)`` (rad, reading A6 of (2.22)); nan below
-        the existence boundary.
+        """Velocity phase lead ``-(phi1 + phi2)`` (rad): (2.22) read as the velocity lead,
+        the only reading under which the phase tends at high omega to a constant above -90
+        degrees that grows with F/M, as the text says; nan below the existence boundary.
 
         Parameters
         ----------
@@ -569,7 +570,7 @@ def j_functions(servo: RelayServo, omega0: ArrayLike, phi2: ArrayLike, G=None,
     else:
         Gj = G(1j * w)
     KM = servo.KM if K is None else K
-    mag, arg = np.abs(Gj), np.angle(Gj)       # 4-quadrant arg (C24)
+    mag, arg = np.abs(Gj), np.angle(Gj)       # 4-quadrant arg: in (-pi, -pi/2) for 1/(s(1+T1 s))
     a = servo.alpha
     c = 4 * KM / np.pi
     J1 = c * (Gj - a * mag * np.exp(-1j * (p - arg)))

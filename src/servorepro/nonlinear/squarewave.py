@@ -1,7 +1,7 @@
 """Steady-state responses to a unit square wave (Hirai, Appendix 1 and its Table 1).
 
 The square wave is +1 on ``[0, T)`` and -1 on ``[T, 2T)``; the responses are antiperiodic.
-:func:`table1` holds the six closed forms printed in 付第1表 (``T_i`` read as ``T1``, C27);
+:func:`table1` holds the six closed forms printed in 付第1表 (the OCR's ``T_i`` read as ``T1``);
 :func:`periodic_response` computes the same for any strictly proper plant by the exact
 periodic solution of its state-space model (matrix exponentials), the independent check.
 """
