@@ -944,7 +944,7 @@ items:
     caption_en: "Appendix Table 1: steady-state responses z(τ), 0 ≤ τ ≤ T, of six transfer functions G(s) to a unit square wave"
     source: "seed line 2634 「付第1表」 (label only); the rows lines 2636–2642 「G(s)」; cited line 2632 「以上の結果をまとめると、付第1表のようになる。」"
     note: "analytic table, reproduce with a numeric verification column; the only table of the dissertation"
-  # ------------------------------------------------------------------ hirai non-figure verdicts named in the specs
+  # ------------------------------------------------------------------ hirai verdicts printed without a figure
   - target: hirai_text_ch2_stability
     doc: hirai
     original: "第2章 §4 (2.55), (2.56)式 (図なし)"

@@ -1,8 +1,9 @@
 """The one rule for text that must stand on its own in the repository (catalog notes and the
 free-text fields of the reference files): it must not lean on the specifications (files
 outside the repository, named as spec, specs, specification or by a ``.md`` file name), on
-issue threads, on the numbered rules of their tolerance policy ("rule 2"), or on the codes
-the specifications give their ambiguities, corrections and verdicts (A6, A-16, B1, C7, S-0),
+issue threads, on the numbered rules of their tolerance policy ("rule 2", "rule-1"), on their
+mark for values derived while they were written ("[DER]"), or on the codes the specifications
+give their ambiguities, corrections, findings and verdicts (A6, A-16, B1, C7, F1, S-0),
 unless the document's seed prints the same code itself, as an equation number ("(A-16)") or
 as a symbol ("B_{01}", "C_1")."""
 
@@ -15,9 +16,9 @@ from typing import Any
 
 from servorepro.seeds import _detex
 
-OUTSIDE = re.compile(r"\.md\b|\bspec(?:s|ification)?\b|\bissues?\b|\brules? [123]\b",
+OUTSIDE = re.compile(r"\.md\b|\bspec(?:s|ification)?\b|\bissues?\b|\brules?[ -][123]\b|\[DER\]",
                      re.IGNORECASE)
-CODE = re.compile(r"\b[ABCS]-?\d+\b")
+CODE = re.compile(r"\b[ABCFS]-?\d+\b")
 
 
 def printed_codes(lines: Iterable[str]) -> set[str]:

@@ -603,7 +603,7 @@ not_carried:
   - line: 1027
     quote: クーロン摩擦が或る程度存在するとこの摩擦トルクのために、自励振動の発生をおさえ、系を安定化ならしめる
     category: duplicate
-    reason: carried by ch3_fig3_11_settles, ch3_fig3_5_stable_region_grows (part A) and ch3_fig3_21_above_no_selfosc (part B)
+    reason: carried by ch3_fig3_11_settles, ch3_fig3_5_stable_region_grows (dead time in the electrical part, ch. 3 sec. 2) and ch3_fig3_21_above_no_selfosc (relay switching dead time, ch. 3 sec. 3)
   - line: 1083
     quote: (3.8) 式は超越方程式であるが、左辺と右辺を別々にグラフに画きその交点を求めることにより図式的にとくことができる
     target: hirai_fig3_2
@@ -1635,7 +1635,7 @@ entries:
   - {id: ch2_fig2_11_claim_asymptote_above_minus90_increasing, target: hirai_fig2_11, quantity: φ(ω = 1e5) > −90° for F/M > 0 and increasing with F/M, value: true, source: {where: 'L729, Fig 2.11', line: 729, quote: 角周波数が大きくなるにつれて φ の値はクーロン摩擦トルクとリレーの出力トルクとの比 F/M によつて定まる -90° よりも大きい一定値に收れんし、その値は F/M の値が大きくなるほど大きくなる, paraphrase: 'at high frequency φ converges to a constant above −90° set by F/M, larger for larger F/M'}, kind: claim, note: 'sign of φ: assumption a2_a6_fig2_11 (fixed by the linear-servo sentence of L729, entry ch2_fig2_11_claim_linear_servo_90_to_minus90)'}
   - {id: ch2_fig2_11_circles_on_fig2_9_boundary, target: hirai_fig2_11, quantity: max |A_min(ω_circle) − A| over the family, value: 1.0e-09, compare: le, tolerance_reason: brentq tolerance 1e-13 in ω, source: {where: 'L729 『これらの点は第2.9図に示した基本調波振動の発生領域の境界上にある』: the circle is computed as the root of A_min(ω) = A, so this is the solver''s stop rule (derived)'}, kind: derived}
   - {id: ch2_fig2_11_claim_linear_servo_90_to_minus90, target: hirai_fig2_11, quantity: 'phase lead of the velocity over the input of the linear servo KM/(s(1+T1 s)) in unity feedback: within 1° of +90° at ω = 1e-3 and of −90° at ω = 1e4 rad/s, strictly decreasing in between', value: true, source: {where: 'L729', line: 729, quote: リレー要素およびクーロン摩擦を含まない2階の線形サーボ機構においては、φ の値は角周波数の変化に伴つて 90° から -90° の間で変化する, paraphrase: 'for the linear second-order servo φ runs from 90° to −90°'}, kind: claim, note: '±90° are the asymptotes; 1° at the ends of seven decades'}
-  - {id: ch2_stability_printed_verdict_stable, target: hirai_text_ch2_stability, quantity: all physical roots of (2.55) with (2.53) as printed inside |Z| < 1 (all cases), value: true, source: {where: 'L927, §4', line: 927, quote: 数値計算によって (2.56) 式を検討した結果、さきに求めた自励振動ならびに強制振動は安定であることがわかる, paraphrase: 'the numerical study of (2.56) shows the self-oscillation and the forced oscillations to be stable'}, kind: claim, note: 'the document''s method taken as printed: (2.51)-(2.55) with (2.53) as printed, roots instead of the mis-printed (2.56) (c22). Underdetermined: (2.53) contradicts (2.28) by a factor 2 (c20_c21); with (2.28) and the consistent factor every self-oscillation case has |Z| > 1 (ch2_stability_harmonic_mean_flags_self_unstable). Operating points: assumption a7_stability_cases'}
+  - {id: ch2_stability_printed_verdict_stable, target: hirai_text_ch2_stability, quantity: all physical roots of (2.55) with (2.53) as printed inside |Z| < 1 (all cases), value: true, source: {where: 'L927, §4', line: 927, quote: 数値計算によって (2.56) 式を検討した結果、さきに求めた自励振動ならびに強制振動は安定であることがわかる, paraphrase: 'the numerical study of (2.56) shows the self-oscillation and the forced oscillations to be stable'}, kind: claim, note: 'the document''s method taken as printed: (2.51)-(2.55) with (2.53) as printed, roots instead of the mis-printed (2.56) (correction c22_jury_third_condition). Underdetermined: (2.53) contradicts (2.28) by a factor 2 (correction c20_c21_stability_constants); with (2.28) and the consistent factor every self-oscillation case has |Z| > 1 (ch2_stability_harmonic_mean_flags_self_unstable). Operating points: assumption a7_stability_cases'}
   - {id: ch2_stability_exact_forced_stable, target: hirai_text_ch2_stability, quantity: 'forced oscillations: max |Z| < 1 with the exact switching linearisation (method comparison)', value: true, source: {where: 'L927 『さきに求めた自励振動ならびに強制振動は安定である』 (forced part of the verdict), evaluated with the exact linearisation instead of the paper''s (2.28); independent precomputation: the forced oscillations are asymptotically stable in every case tested, under every version of the friction gain'}, kind: derived}
   - id: ch2_stability_exact_self_neutral_root
     target: hirai_text_ch2_stability
@@ -1665,7 +1665,7 @@ entries:
     tolerance: {abs: 5.0e-06}
     tolerance_reason: half a unit of the 5th decimal of the independent precomputation
     source:
-      where: 'independent precomputation: printed third condition −0.91798 (so the printed form is wrong); correction c22'
+      where: 'independent precomputation: printed third condition −0.91798 (so the printed form is wrong); correction c22_jury_third_condition'
     kind: derived
   - id: ch2_stability_jury_corrected
     target: hirai_text_ch2_stability
@@ -3409,7 +3409,7 @@ entries:
     source:
       where: 'independent precomputation: α = 0.40 → ω = 39.867 (stagnating self-oscillation, L = 0.05)'
     kind: derived
-    note: 'the corrected branch touches A = 0: a small stagnating self-oscillation exists at F/M = 0.4, so L1443 「F/M=0.4 となると自励振動を発生しない」 (no self-oscillation at F/M = 0.4) holds only for the no-stagnation type (finding F1)'
+    note: 'the corrected branch touches A = 0: a small stagnating self-oscillation exists at F/M = 0.4, so L1443 「F/M=0.4 となると自励振動を発生しない」 (no self-oscillation at F/M = 0.4) holds only for the no-stagnation type (simulated in ch3_fig3_16_sim_stagnating_selfosc_a04)'
   - id: ch3_fig3_16_sim_stagnating_selfosc_a04
     target: hirai_fig3_16
     quantity: '|ω_sim/ω_B7 − 1|: relay simulation with A = 0 (from θ = 0.1, 6 s) oscillates at the corrected-branch zero'

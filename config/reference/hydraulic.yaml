@@ -408,7 +408,7 @@ entries:
       stated-before choice.
   - id: text.ratios_consistent_points
     target: hydraulic_text_values
-    quantity: "number of grid points (τ, C_L, R_f) at which all three §5.1 ratios meet their rule-1 tolerances at once"
+    quantity: "number of grid points (τ, C_L, R_f) at which all three §5.1 ratios meet their tolerances (half a unit of the last printed digit) at once"
     at: {check: ratio_consistency, ratios: [text.ratio_rf, text.ratio_tau, text.ratio_cl]}
     value: 3
     compare: eq
