@@ -41,6 +41,7 @@ import warnings  # noqa: E402
 from dataclasses import replace  # noqa: E402
 
 import control as ct  # noqa: E402
+import numpy as np  # noqa: E402
 from record import record  # noqa: E402  (benchmarks/record.py, this folder)
 
 from servorepro import grids  # noqa: E402
@@ -50,7 +51,11 @@ from servorepro.hinf import (  # noqa: E402
     hinf_norm,
     lmi_synthesis,
     riccati_synthesis,
+    sdp,
 )
+from servorepro.hinf import lmi as lmi_module  # noqa: E402
+from servorepro.hinf.plant import partition  # noqa: E402
+from servorepro.hinf.scaling import scale_plant  # noqa: E402
 from servorepro.pipeline import load_config  # noqa: E402
 
 
@@ -63,6 +68,19 @@ def _timed(fn, repeats: int) -> tuple[float, float, object]:
         cpu = min(cpu, time.process_time() - c0)
         wall = min(wall, time.perf_counter() - w0)
     return cpu, wall, out
+
+
+def _floor(plant, nmeas: int, ncon: int, repeats: int) -> float:
+    """Least CPU seconds of one Clarabel solve of the projection LMI (the level search's
+    first solve, conic data built in numpy): the least any LMI design costs, before the
+    refinement and the controller stage's larger problems."""
+    d = np.asarray(plant.D, float).copy()
+    d[plant.noutputs - nmeas:, plant.ninputs - ncon:] = 0.0  # D22 = 0, as lmi_synthesis
+    scaled, _, _ = scale_plant(ct.ss(plant.A, plant.B, plant.C, d), nmeas, ncon)
+    q, a, b, cones = lmi_module._projection_problem(partition(scaled, nmeas, ncon),
+                                                     1e-8).conic_data()
+    cpu, _, _ = _timed(lambda: sdp._clarabel(q, a, b, cones, {"max_threads": 1}), repeats)
+    return cpu
 
 
 def _designs(cfg: dict, sweep: bool) -> list[tuple[str, int, float]]:
@@ -111,6 +129,7 @@ def main() -> None:
           f"{'cpu x':>6} {'lmi wall':>8} {'ric wall':>8} {'wall x':>6} {'lmi opt':>12} "
           f"{'opt/ric-1':>10} {'achieved':>12} {'ach/level':>9}  lmi path")
     ratios: dict[str, list[float]] = {"cvxpy": [], "direct": []}
+    floors: list[float] = []
     worst = dict.fromkeys(ratios, 0.0)
     for label, ctype, g in _designs(cfg, args.sweep):
         gp = rw.generalized_plant(veh, ctype, g, weights)
@@ -129,6 +148,8 @@ def main() -> None:
                 times[be].append((c, w))
         rc, rwt = (min(t[i] for t in times["riccati"]) for i in (0, 1))
         ric = out["riccati"]
+        one = _floor(gp.system, gp.nmeas, gp.ncon, args.repeats)
+        floors.append(one / rc)
         for be in ratios:
             lc, lw = (min(t[i] for t in times[be]) for i in (0, 1))
             res = out[be]
@@ -141,6 +162,10 @@ def main() -> None:
                   f"{opt / ric.gamma_certified - 1:+10.2e} {res.gamma:12.9g} "
                   f"{res.gamma / res.gamma_certified:9.6f}  {res.info['variant']}, "
                   f"{len(res.info['level_attempts'])} level solves")
+        solves = {k: v for k, v in out["cvxpy"].timings.items()
+                  if k not in ("check", "total", "synthesis")}
+        print(f"{'':>14} one projection solve {one:.3f} s CPU = {one / rc:.2f} x Riccati; "
+              f"the cvxpy design made {len(solves)} solves, {sum(solves.values()):.3f} s wall")
         dev = (out["direct"].info["gamma_opt"] / out["cvxpy"].info["gamma_opt"] - 1,
                out["direct"].gamma / out["cvxpy"].gamma - 1)
         print(f"{'':>14} direct vs cvxpy: optimum {dev[0]:+.2e}, achieved norm {dev[1]:+.2e}")
@@ -157,6 +182,9 @@ def main() -> None:
             for be in ratios:
                 print(f"--- profile, backend {be}")
                 print(_profile(gp.system, gp.nmeas, gp.ncon, backoff, be))
+    print(f"# one Clarabel solve of the projection LMI alone / checked Riccati: "
+          f"{min(floors):.2f} - {max(floors):.2f} (a design needs at least two solves: the "
+          f"level and the controller)")
     for be, rs in ratios.items():
         gm = math.exp(sum(math.log(r) for r in rs) / len(rs))
         print(f"# backend {be}: CPU time LMI / checked Riccati: geometric mean {gm:.3g}, "
