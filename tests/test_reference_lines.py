@@ -8,10 +8,10 @@ claims is written next to it:
 - the equation, figure or table numbers written immediately before it, joined to it and to
   each other only by commas, slashes, dashes or "and" (``eqs. (1.27), (1.29), L449–L470``,
   ``(2.49) L873``, ``Fig 1.7, L320``, ``表1 (line 447)``);
-- a 「quote」 written immediately after it (``L1188 「…」``; in a ``source.where``, whose
-  schema keeps 「」 for the ``quote`` field, as 『quote』); when nothing stands before it,
-  also a figure or equation number written immediately after it that no later citation
-  claims (``L367 第1.10図``);
+- a 「quote」 written immediately after it (``L1188 「…」``; quotes are written 「…」 only,
+  other marks such as 『…』 are reported); when nothing stands before it, also a figure or
+  equation number written immediately after it that no later citation claims
+  (``L367 第1.10図``);
 - failing both, the verbatim quotes of the entry, source or not-carried item the text
   belongs to (its ``quote`` at ``line``, its ``source``'s and their ``more``; they stand
   there by tests/test_quotes.py): ``where: L320`` beside ``line: 320, quote: …``.
@@ -50,7 +50,9 @@ LOOSE = re.compile(r"(?<![\w{])L\d+[A-Za-z]\w*|\blines? \d+[A-Za-z]\w*")
 EQUATION = re.compile(r"\((\d+[.·-]\d+[a-z]?)\)|\beqs?\.? \((\d+[a-z]?)\)")
 FIGURE = re.compile(r"\bFigs?\.? (\d+(?:\.\d+)?)(?:\s?\([a-z]\))?|第\s?(\d+(?:\.\d+)?)\s?図")
 TABLE = re.compile(r"\bTables? (\d+(?:\.\d+)?)|(?:第\s?)?表\s?(\d+)")
-QUOTE = re.compile(r"「([^「」]+)」|『([^『』]+)』")
+QUOTE = re.compile(r"「([^「」]+)」")
+# Quote marks other than 「」 (the seeds print none of them).
+OTHER_MARKS = re.compile(r"『[^『』]*』|[『』]")
 # What may stand between two items, or between the last item and the citation.
 JOIN = re.compile(r"[\s,/–-]*(?:and\s+|&\s*)?[\s,/–-]*(?:\(|, at |at )?")
 AFTER = re.compile(r"\s*:?\s*")
@@ -115,7 +117,7 @@ def _items(text: str) -> list[tuple[int, int, str, str]]:
         found.append((m.start(), m.end(), "figure", f"第{m.group(1) or m.group(2)}図"))
     for m in TABLE.finditer(text):
         found.append((m.start(), m.end(), "table", f"表{m.group(1) or m.group(2)}"))
-    quotes = [(m.start(), m.end(), "quote", m.group(1) or m.group(2))
+    quotes = [(m.start(), m.end(), "quote", m.group(1))
               for m in QUOTE.finditer(text)]
     found = [i for i in found if not any(q[0] < i[0] < q[1] for q in quotes)]
     return sorted(found + quotes)
@@ -220,6 +222,8 @@ def problems_of(data: dict) -> list[str]:
     for where, text, quotes in texts_with_quotes(data):
         problems += [f"{where}: {m.group(0)}: not a citation form (write L123 or L123–L130)"
                      for m in LOOSE.finditer(text)]
+        problems += [f"{where}: {m.group(0)}: quotes are written 「…」"
+                     for m in OTHER_MARKS.finditer(text)]
         problems += [f"{where}: {cite.text}: {problem}" for cite in citations(text, quotes)
                      if (problem := citation_problem(seed, cite)) is not None]
     return problems
@@ -255,7 +259,6 @@ def test_what_each_citation_claims():
     "ch. 1 eq. (1.4), L198",
     "eqs. (1.27), (1.29), L449–L470",
     "L1188 「δ_1 = 2ζẋ の直線」",
-    "L1188 『δ_1 = 2ζẋ の直線』",
     "L367 第1.10図",  # the OCR prints 图
     "project's check on Fig 4.8 (L1855",  # the OCR prints オ4.8図
     "Fig 2.14, L1009",  # the OCR prints 第2・14 図
@@ -284,6 +287,13 @@ def test_the_quote_of_the_entry_counts_only_on_its_line():
     quotes = ((320, "この図から高周波域では"),)
     assert _problems("L320, after Fig 1.7", quotes=quotes) == []
     assert "quotes of its entry begin on line(s) [320]" in _problems("L325", quotes=quotes)[0]
+
+
+def test_a_quote_in_other_marks_is_reported():
+    data = {"doc": "hirai", "entries": [{"id": "e", "source": {
+        "where": "L1188 『δ_1 = 2ζẋ の直線』", "line": 1188, "quote": "δ_1 = 2ζẋ の直線"}}]}
+    assert problems_of(data) == ["entries[e].source.where: 『δ_1 = 2ζẋ の直線』: quotes are "
+                                 "written 「…」"]
 
 
 def test_a_line_number_in_another_form_is_reported():

@@ -984,7 +984,7 @@ entries:
     tolerance: {abs: 0.0005}
     tolerance_reason: half a unit of the 3rd decimal of 36.532 (independent precomputation)
     source:
-      where: 'independent precomputation, Fig 1.6: ξ=0.637605 rad = 36.53° from (1.10) at the printed ω=2, ζ=0.6, F/KA=0.2 (L265 『ω=2, ζ=0.6, F/KA=0.2』)'
+      where: 'independent precomputation, Fig 1.6: ξ=0.637605 rad = 36.53° from (1.10) at the printed ω=2, ζ=0.6, F/KA=0.2 (L265 「ω=2, ζ=0.6, F/KA=0.2」)'
     kind: derived
   - id: ch1_fig1_6_vmax
     target: hirai_fig1_6
@@ -995,7 +995,7 @@ entries:
     source:
       where: 'independent precomputation, Fig 1.6: θ̇max/A=0.42648 at τ≈0.848'
     kind: derived
-  - {id: ch1_fig1_6_not_sticking, target: hirai_fig1_6, quantity: the printed case lies below the sticking limit (0.4322), value: true, source: {where: 'L265–L271 『(1.9), (1.10)両式から』: the figure shows a waveform computed from (1.9), which holds only without sticking (implicit in the paper, hence derived)'}, kind: derived}
+  - {id: ch1_fig1_6_not_sticking, target: hirai_fig1_6, quantity: the printed case lies below the sticking limit (0.4322), value: true, source: {where: 'L265–L271 「(1.9), (1.10)両式から」: the figure shows a waveform computed from (1.9), which holds only without sticking (implicit in the paper, hence derived)'}, kind: derived}
   - {id: ch1_fig1_6_sim_waveform, target: hirai_fig1_6, quantity: 'max |θ̇_sim − θ̇_closed|/A over one period (simulation from rest, 40 periods)', value: 1.0e-06, compare: le, tolerance_reason: 'simulation (DOP853, rtol 1e-10, atol 1e-12, events located on the dense output) vs closed form: errors are ~1e-10 or below, bound 1e-6', source: {where: 'independent precomputation, Fig 1.6: simulation of (1.4) reproduces the waveform to 2e-12'}, kind: derived}
   - {id: ch1_fig1_6_sim_xi, target: hirai_fig1_6, quantity: '|ξ_sim − ξ_closed| [rad]', value: 1.0e-06, compare: le, tolerance_reason: 'simulation (DOP853, rtol 1e-10, atol 1e-12, events located on the dense output) vs closed form: errors are ~1e-10 or below, bound 1e-6', source: {where: 'independent precomputation, Fig 1.6 (ξ to 4e-12)'}, kind: derived}
   - id: ch1_fig1_7_lim_z06_w05
@@ -1139,7 +1139,7 @@ entries:
       where: 'independent precomputation, Fig 1.8: Hatched boundary (ζ=0.6) … (1, 0.3407, 0.5100)'
     kind: derived
   - {id: ch1_fig1_8_claim_peak_near_natural, target: hirai_fig1_8, quantity: 'max |ln ω_peak| over every gain curve of the family (ω_peak = where the curve is largest on its existence range)', value: 0.2231, compare: le, tolerance_reason: 'near the natural frequency = within a factor 1.25 of ω = 1 (fixed before the builder ran, assumption a_claim_thresholds)', source: {where: 'L343, Fig 1.8', line: 343, quote: このサーボ機構の固有角周波数の近傍で利得が最大になることがわかる, paraphrase: 'the gain is largest near the natural frequency of the servo'}, kind: claim, expect: discrepancy, explanation: 'on the assumed family F/KA = 0…0.4 (ζ = 0.6) the curves F/KA ≤ 0.3 peak at ω = 0.87–1.0, but F/KA = 0.4 exists only above its sticking onset ω_c = 1.44 and is largest there (|ln 1.44| = 0.37 > ln 1.25). Underdetermined: the printed family is lost; with F/KA ≤ 0.3 the printed statement holds (entry ch1_fig1_8_peak_near_natural_narrowed)', note: '0.2231 = ln 1.25; threshold: assumption a_claim_thresholds; family: assumption a1_fig1_8_9_family'}
-  - {id: ch1_fig1_8_peak_near_natural_narrowed, target: hirai_fig1_8, quantity: 'max |ln ω_peak| over the curves with F/KA ≤ at.F_over_KA_max (narrowed version of ch1_fig1_8_claim_peak_near_natural)', at: {F_over_KA_max: 0.3}, value: 0.2231, compare: le, tolerance_reason: same threshold as the printed claim (ln 1.25), source: {where: 'narrowed reading of L343 『固有角周波数の近傍で利得が最大になる』: only the curves whose maximum lies where they exist below the F/KA = 0.4 onset'}, kind: derived}
+  - {id: ch1_fig1_8_peak_near_natural_narrowed, target: hirai_fig1_8, quantity: 'max |ln ω_peak| over the curves with F/KA ≤ at.F_over_KA_max (narrowed version of ch1_fig1_8_claim_peak_near_natural)', at: {F_over_KA_max: 0.3}, value: 0.2231, compare: le, tolerance_reason: same threshold as the printed claim (ln 1.25), source: {where: 'narrowed reading of L343 「固有角周波数の近傍で利得が最大になる」: only the curves whose maximum lies where they exist below the F/KA = 0.4 onset'}, kind: derived}
   - {id: ch1_fig1_8_claim_gain_drops_with_friction, target: hirai_fig1_8, quantity: at every ω the gain decreases strictly with F/KA (where the curves exist), value: true, source: {where: 'L343, Fig 1.8', line: 343, quote: F/KA の値が大きくなると利得が低下し、ついには出力に停滞現象を生ずるようになる, paraphrase: 'as F/KA grows the gain drops until the output sticks'}, kind: claim}
   - {id: ch1_fig1_8_sim_vmax, target: hirai_fig1_8, quantity: '|θ̇max_sim − θ̇max_closed| at ω = 1, F/KA = 0.2', value: 1.0e-06, compare: le, tolerance_reason: 'simulated max read on a 2001-point grid of the dense output: grid error ≤ θ̈''s curvature × (π/2000)² / 8 ≈ 1e-7; bound 1e-6', source: {where: 'independent precomputation, Fig 1.8: cross-check (0.426477 vs 0.426477 at the Fig 1.6 point)'}, kind: derived}
   - id: ch1_fig1_9_f02_w2
@@ -1199,7 +1199,7 @@ entries:
   - {id: ch1_fig1_9_curves_cross_at_beta, target: hirai_fig1_9, quantity: 'spread of ξ over the F/KA family at ω = β = √(1−ζ²) [deg]', value: 1.0e-09, compare: le, tolerance_reason: exact identity; 1e-9 deg covers rounding, source: {where: 'independent precomputation: At ω = β … sin βT = 0, so every F/KA curve of Fig 1.9 crosses the linear (F=0) curve'}, kind: derived}
   - {id: ch1_fig1_9_claim_friction_leads_high_freq, target: hirai_fig1_9, quantity: 'at every ω of at.omega (above the crossing at ω = β = 0.8), ξ decreases strictly with F/KA (the phase lead over the linear curve grows)', at: {omega: [2.0, 5.0, 10.0]}, value: true, source: {where: 'L356, Fig 1.9', line: 356, quote: F/KA の値が大きくなるほど高周波域では線形系よりも位相が進むようになり, paraphrase: 'the larger F/KA, the more the phase leads the linear system at high frequency'}, kind: claim}
   - {id: ch1_fig1_9_claim_sticks_below_circle, target: hirai_fig1_9, quantity: 'smallest stuck-time fraction of the simulation of (1.4) at 0.95 × the circle frequency ω_c(F/KA), over at.F_over_KA (ζ = 0.6)', at: {factor: 0.95, F_over_KA: [0.1, 0.2, 0.3, 0.4]}, value: 0.001, compare: ge, tolerance_reason: 'simulated stuck-time fraction: exactly 0 without sticking; sticking, where it appears, takes 0.6–2 % of the period (cross-check of Fig 1.7 in the independent precomputation); 0.001 separates the two far from both', source: {where: 'L356, Fig 1.9', line: 356, quote: 低周波域では各曲線に対して丸印で示した点よりも低い角周波数に対して出力に停滞現象を生ずるようになる, paraphrase: 'at low frequency the output sticks below the frequency of the circle on each curve'}, kind: claim, note: 'test point within 5 % of the printed boundary; the simulation is independent of the closed-form onset'}
-  - {id: ch1_fig1_9_no_stick_above_circle, target: hirai_fig1_9, quantity: 'largest stuck-time fraction at 1.05 × ω_c over the same F/KA', at: {factor: 1.05, F_over_KA: [0.1, 0.2, 0.3, 0.4]}, value: 0.0, compare: le, tolerance_reason: 'simulated stuck-time fraction: exactly 0 without sticking; sticking, where it appears, takes 0.6–2 % of the period (cross-check of Fig 1.7 in the independent precomputation); 0.001 separates the two far from both', source: {where: 'L356 『丸印で示した点よりも低い角周波数』: the other side of the circle (implied, not printed)'}, kind: derived}
+  - {id: ch1_fig1_9_no_stick_above_circle, target: hirai_fig1_9, quantity: 'largest stuck-time fraction at 1.05 × ω_c over the same F/KA', at: {factor: 1.05, F_over_KA: [0.1, 0.2, 0.3, 0.4]}, value: 0.0, compare: le, tolerance_reason: 'simulated stuck-time fraction: exactly 0 without sticking; sticking, where it appears, takes 0.6–2 % of the period (cross-check of Fig 1.7 in the independent precomputation); 0.001 separates the two far from both', source: {where: 'L356 「丸印で示した点よりも低い角周波数」: the other side of the circle (implied, not printed)'}, kind: derived}
   - id: ch1_fig1_9_printed_c8_w2
     target: hirai_fig1_9
     quantity: ξ [deg] from (1.20) as printed (factor B1 instead of 1/B1), F/KA = 0.2, ω = 2
@@ -1246,7 +1246,7 @@ entries:
     tolerance: {abs: 5.0e-05}
     tolerance_reason: half a unit of the 4th decimal of the independent precomputation
     source:
-      where: 'independent precomputation, Fig 1.14 ((ζ1,ζ2)=(0.4, 0.5), ω=0.7); the cases are printed at L470 『ζ1 = 0.4、ζ2 = 0.5 および ζ1 = 0.4、ζ2 = 1.5』'
+      where: 'independent precomputation, Fig 1.14 ((ζ1,ζ2)=(0.4, 0.5), ω=0.7); the cases are printed at L470 「ζ1 = 0.4、ζ2 = 0.5 および ζ1 = 0.4、ζ2 = 1.5」'
     kind: derived
   - id: ch1_fig1_14_case1_w1
     target: hirai_fig1_14
@@ -1256,7 +1256,7 @@ entries:
     tolerance: {abs: 5.0e-05}
     tolerance_reason: half a unit of the 4th decimal of the independent precomputation
     source:
-      where: 'independent precomputation, Fig 1.14 ((ζ1,ζ2)=(0.4, 0.5), ω=1.0); the cases are printed at L470 『ζ1 = 0.4、ζ2 = 0.5 および ζ1 = 0.4、ζ2 = 1.5』'
+      where: 'independent precomputation, Fig 1.14 ((ζ1,ζ2)=(0.4, 0.5), ω=1.0); the cases are printed at L470 「ζ1 = 0.4、ζ2 = 0.5 および ζ1 = 0.4、ζ2 = 1.5」'
     kind: derived
   - id: ch1_fig1_14_case2_w1
     target: hirai_fig1_14
@@ -1266,7 +1266,7 @@ entries:
     tolerance: {abs: 5.0e-05}
     tolerance_reason: half a unit of the 4th decimal of the independent precomputation
     source:
-      where: 'independent precomputation, Fig 1.14 ((ζ1,ζ2)=(0.4, 1.5), ω=1.0); the cases are printed at L470 『ζ1 = 0.4、ζ2 = 0.5 および ζ1 = 0.4、ζ2 = 1.5』'
+      where: 'independent precomputation, Fig 1.14 ((ζ1,ζ2)=(0.4, 1.5), ω=1.0); the cases are printed at L470 「ζ1 = 0.4、ζ2 = 0.5 および ζ1 = 0.4、ζ2 = 1.5」'
     kind: derived
   - id: ch1_fig1_14_case2_w2
     target: hirai_fig1_14
@@ -1276,7 +1276,7 @@ entries:
     tolerance: {abs: 5.0e-05}
     tolerance_reason: half a unit of the 4th decimal of the independent precomputation
     source:
-      where: 'independent precomputation, Fig 1.14 ((ζ1,ζ2)=(0.4, 1.5), ω=2.0); the cases are printed at L470 『ζ1 = 0.4、ζ2 = 0.5 および ζ1 = 0.4、ζ2 = 1.5』'
+      where: 'independent precomputation, Fig 1.14 ((ζ1,ζ2)=(0.4, 1.5), ω=2.0); the cases are printed at L470 「ζ1 = 0.4、ζ2 = 0.5 および ζ1 = 0.4、ζ2 = 1.5」'
     kind: derived
   - id: ch1_fig1_14_low_freq_asymptote
     target: hirai_fig1_14
@@ -1316,7 +1316,7 @@ entries:
     tolerance: {abs: 5.0e-05}
     tolerance_reason: half a unit of the 4th decimal of the independent precomputation
     source:
-      where: 'independent precomputation, Fig 2.5 (F/M=0.0; KM=50, h=10, T1=0.1 printed at L610 『KM=50, h=10, T_1=0.1』)'
+      where: 'independent precomputation, Fig 2.5 (F/M=0.0; KM=50, h=10, T1=0.1 printed at L610 「KM=50, h=10, T_1=0.1」)'
     kind: derived
   - id: ch2_fig2_5_omega0_a02
     target: hirai_fig2_5
@@ -1326,7 +1326,7 @@ entries:
     tolerance: {abs: 5.0e-05}
     tolerance_reason: half a unit of the 4th decimal of the independent precomputation
     source:
-      where: 'independent precomputation, Fig 2.5 (F/M=0.2; KM=50, h=10, T1=0.1 printed at L610 『KM=50, h=10, T_1=0.1』)'
+      where: 'independent precomputation, Fig 2.5 (F/M=0.2; KM=50, h=10, T1=0.1 printed at L610 「KM=50, h=10, T_1=0.1」)'
     kind: derived
   - id: ch2_fig2_5_omega0_a05
     target: hirai_fig2_5
@@ -1336,7 +1336,7 @@ entries:
     tolerance: {abs: 5.0e-05}
     tolerance_reason: half a unit of the 4th decimal of the independent precomputation
     source:
-      where: 'independent precomputation, Fig 2.5 (F/M=0.5; KM=50, h=10, T1=0.1 printed at L610 『KM=50, h=10, T_1=0.1』)'
+      where: 'independent precomputation, Fig 2.5 (F/M=0.5; KM=50, h=10, T1=0.1 printed at L610 「KM=50, h=10, T_1=0.1」)'
     kind: derived
   - id: ch2_fig2_5_omega0_a09
     target: hirai_fig2_5
@@ -1346,7 +1346,7 @@ entries:
     tolerance: {abs: 5.0e-05}
     tolerance_reason: half a unit of the 4th decimal of the independent precomputation
     source:
-      where: 'independent precomputation, Fig 2.5 (F/M=0.9; KM=50, h=10, T1=0.1 printed at L610 『KM=50, h=10, T_1=0.1』)'
+      where: 'independent precomputation, Fig 2.5 (F/M=0.9; KM=50, h=10, T1=0.1 printed at L610 「KM=50, h=10, T_1=0.1」)'
     kind: derived
   - id: ch2_fig2_5_phi2_deg_a0
     target: hirai_fig2_5
@@ -1380,7 +1380,7 @@ entries:
     tolerance: {abs: 5.0e-06}
     tolerance_reason: half a unit of the 5th decimal of the independent precomputation
     source:
-      where: 'independent precomputation, Fig 2.6 (parameters printed in the caption, L621 『KM=50, h=10, T_1=0.1, F/M=0.2』)'
+      where: 'independent precomputation, Fig 2.6 (parameters printed in the caption, L621 「KM=50, h=10, T_1=0.1, F/M=0.2」)'
     kind: derived
   - id: ch2_fig2_6_half_period
     target: hirai_fig2_6
@@ -1501,7 +1501,7 @@ entries:
   - {id: ch2_fig2_8_sim_fundamental, target: hirai_fig2_8, quantity: 'max deviation (rad) of the simulated relay-switch phase and period from the fundamental solution at A = at.A_over_Amin × A_min (start perturbed 2 %)', at: {F_over_M: 0.2, omega: 20.0, A_over_Amin: [1.05, 1.5]}, value: 1.0e-06, compare: le, tolerance_reason: 'simulation (DOP853, rtol 1e-10, atol 1e-12, events located on the dense output) vs closed form: errors are ~1e-10 or below, bound 1e-6', source: {where: 'L690, Fig 2.8', line: 690, quote: 入力信号の振幅 A の値がこれらの曲線の与える値より大きいとき、入力信号と同一角周波数の基本調波振動を発生することになる, paraphrase: 'above the curves a fundamental-harmonic oscillation occurs'}, kind: claim, note: 'test points 5 % and 50 % above the boundary'}
   - {id: ch2_fig2_8_claim_no_fundamental_below, target: hirai_fig2_8, quantity: 'largest |ω Δt − 2π| of the relay''s +switching intervals (second half of a 60-period simulation from rest) at A = 0.95 A_min', at: {F_over_M: 0.2, omega: 20.0, A_over_Amin: 0.95}, value: 0.01, compare: ge, tolerance_reason: 'a fundamental-harmonic oscillation gives |ω Δt − 2π| ≤ 1e-6 (simulation accuracy), anything else O(1); 0.01 rad (0.16 % of the period) separates the two far from both', source: {where: 'L697, Figs 2.8, 2.9', line: 697, quote: なお第2.8図、2.9図において各曲線より下の領域に対する入力信号に対しては入力と同一周波数の出力を発生せず、概周期振動あるいは分数調波振動を発生する, paraphrase: 'below the curves the output is not at the input frequency: almost-periodic or subharmonic oscillation'}, kind: claim, note: 'h = 10 (Fig 2.8) only; at h = 0 the ideal relay slides (see the not_carried item of L729 「入力信号の角周波数が丸印で示した点の角周波数よりも小さい場合には基本調波振動を発生しない」)'}
   - {id: ch2_fig2_8_claim_conditions_2_3_automatic, target: hirai_fig2_8, quantity: 'on the grid of at: every fundamental solution allowed by (2.20) satisfies x′(π/ω) < 0 and x(t) > −h/2 on (0, π/ω) (2nd and 3rd conditions of (2.15))', at: {h: [0.0, 10.0], F_over_M: [0.0, 0.2, 0.6], omega: [2.0, 4.0, 6.0, 10.0, 20.0, 50.0], A_over_Amin: [1.001, 1.5, 3.0]}, value: true, source: {where: 'L688, §3.2', line: 688, quote: 入力信号がこの条件を満足する場合の基本調波振動は(2.15)式の第2、第3式の条件を満足している, paraphrase: 'a fundamental allowed by (2.20) satisfies the 2nd and 3rd conditions of (2.15) automatically'}, kind: claim, expect: discrepancy, explanation: 'fails in a thin band above the (2.20) boundary: at h = 0, F/M = 0.6, ω = 2, A = 1.001 A_min the solution of (2.19) (either arcsin branch) has x(t) < −h/2 inside (0, π/ω) (min x = −0.62 at t = 0.34 s on the principal branch φ1 = −87.4°), so the relay would switch early and this fundamental does not exist; from A = 1.05 A_min on the conditions hold at every grid point (ch2_fig2_8_conditions_2_3_away_from_boundary). The existence boundary is there slightly above the (2.20) curve', note: 'x(t) checked on 2000 points of (0, π/ω); the grid of the independent precomputation (which found no violation)'}
-  - {id: ch2_fig2_8_conditions_2_3_away_from_boundary, target: hirai_fig2_8, quantity: 'narrowed ch2_fig2_8_claim_conditions_2_3_automatic: the same test with A ≥ 1.05 A_min', at: {h: [0.0, 10.0], F_over_M: [0.0, 0.2, 0.6], omega: [2.0, 4.0, 6.0, 10.0, 20.0, 50.0], A_over_Amin: [1.05, 1.5, 3.0]}, value: true, source: {where: 'narrowed reading of L688 『(2.15)式の第2、第3式の条件を満足している』 (not printed)'}, kind: derived}
+  - {id: ch2_fig2_8_conditions_2_3_away_from_boundary, target: hirai_fig2_8, quantity: 'narrowed ch2_fig2_8_claim_conditions_2_3_automatic: the same test with A ≥ 1.05 A_min', at: {h: [0.0, 10.0], F_over_M: [0.0, 0.2, 0.6], omega: [2.0, 4.0, 6.0, 10.0, 20.0, 50.0], A_over_Amin: [1.05, 1.5, 3.0]}, value: true, source: {where: 'narrowed reading of L688 「(2.15)式の第2、第3式の条件を満足している」 (not printed)'}, kind: derived}
   - id: ch2_fig2_9_a0_w10
     target: hirai_fig2_9
     quantity: A_min, h = 0
@@ -1551,7 +1551,7 @@ entries:
     tolerance: {abs: 5.0e-08}
     tolerance_reason: half a unit of the 7th decimal
     source:
-      where: 'independent precomputation, Fig 2.10 (KM=50, T1=0.1, F/M=0.1, A=10, ω=20 printed, L708 『KM=50, T_1=0.1, F/M=0.1, A=10, ω=20』)'
+      where: 'independent precomputation, Fig 2.10 (KM=50, T1=0.1, F/M=0.1, A=10, ω=20 printed, L708 「KM=50, T_1=0.1, F/M=0.1, A=10, ω=20」)'
     kind: derived
   - id: ch2_fig2_10_phi2_deg
     target: hirai_fig2_10
@@ -1633,10 +1633,10 @@ entries:
       where: 'independent precomputation, Fig 2.11'
     kind: derived
   - {id: ch2_fig2_11_claim_asymptote_above_minus90_increasing, target: hirai_fig2_11, quantity: φ(ω = 1e5) > −90° for F/M > 0 and increasing with F/M, value: true, source: {where: 'L729, Fig 2.11', line: 729, quote: 角周波数が大きくなるにつれて φ の値はクーロン摩擦トルクとリレーの出力トルクとの比 F/M によつて定まる -90° よりも大きい一定値に收れんし、その値は F/M の値が大きくなるほど大きくなる, paraphrase: 'at high frequency φ converges to a constant above −90° set by F/M, larger for larger F/M'}, kind: claim, note: 'sign of φ: assumption a2_a6_fig2_11 (fixed by the linear-servo sentence of L729, entry ch2_fig2_11_claim_linear_servo_90_to_minus90)'}
-  - {id: ch2_fig2_11_circles_on_fig2_9_boundary, target: hirai_fig2_11, quantity: max |A_min(ω_circle) − A| over the family, value: 1.0e-09, compare: le, tolerance_reason: brentq tolerance 1e-13 in ω, source: {where: 'L729 『これらの点は第2.9図に示した基本調波振動の発生領域の境界上にある』: the circle is computed as the root of A_min(ω) = A, so this is the solver''s stop rule (derived)'}, kind: derived}
+  - {id: ch2_fig2_11_circles_on_fig2_9_boundary, target: hirai_fig2_11, quantity: max |A_min(ω_circle) − A| over the family, value: 1.0e-09, compare: le, tolerance_reason: brentq tolerance 1e-13 in ω, source: {where: 'L729 「これらの点は第2.9図に示した基本調波振動の発生領域の境界上にある」: the circle is computed as the root of A_min(ω) = A, so this is the solver''s stop rule (derived)'}, kind: derived}
   - {id: ch2_fig2_11_claim_linear_servo_90_to_minus90, target: hirai_fig2_11, quantity: 'phase lead of the velocity over the input of the linear servo KM/(s(1+T1 s)) in unity feedback: within 1° of +90° at ω = 1e-3 and of −90° at ω = 1e4 rad/s, strictly decreasing in between', value: true, source: {where: 'L729', line: 729, quote: リレー要素およびクーロン摩擦を含まない2階の線形サーボ機構においては、φ の値は角周波数の変化に伴つて 90° から -90° の間で変化する, paraphrase: 'for the linear second-order servo φ runs from 90° to −90°'}, kind: claim, note: '±90° are the asymptotes; 1° at the ends of seven decades'}
   - {id: ch2_stability_printed_verdict_stable, target: hirai_text_ch2_stability, quantity: all physical roots of (2.55) with (2.53) as printed inside |Z| < 1 (all cases), value: true, source: {where: 'L927, §4', line: 927, quote: 数値計算によって (2.56) 式を検討した結果、さきに求めた自励振動ならびに強制振動は安定であることがわかる, paraphrase: 'the numerical study of (2.56) shows the self-oscillation and the forced oscillations to be stable'}, kind: claim, note: 'the document''s method taken as printed: (2.51)-(2.55) with (2.53) as printed, roots instead of the mis-printed (2.56) (correction c22_jury_third_condition). Underdetermined: (2.53) contradicts (2.28) by a factor 2 (correction c20_c21_stability_constants); with (2.28) and the consistent factor every self-oscillation case has |Z| > 1 (ch2_stability_harmonic_mean_flags_self_unstable). Operating points: assumption a7_stability_cases'}
-  - {id: ch2_stability_exact_forced_stable, target: hirai_text_ch2_stability, quantity: 'forced oscillations: max |Z| < 1 with the exact switching linearisation (method comparison)', value: true, source: {where: 'L927 『さきに求めた自励振動ならびに強制振動は安定である』 (forced part of the verdict), evaluated with the exact linearisation instead of the paper''s (2.28); independent precomputation: the forced oscillations are asymptotically stable in every case tested, under every version of the friction gain'}, kind: derived}
+  - {id: ch2_stability_exact_forced_stable, target: hirai_text_ch2_stability, quantity: 'forced oscillations: max |Z| < 1 with the exact switching linearisation (method comparison)', value: true, source: {where: 'L927 「さきに求めた自励振動ならびに強制振動は安定である」 (forced part of the verdict), evaluated with the exact linearisation instead of the paper''s (2.28); independent precomputation: the forced oscillations are asymptotically stable in every case tested, under every version of the friction gain'}, kind: derived}
   - id: ch2_stability_exact_self_neutral_root
     target: hirai_text_ch2_stability
     quantity: 'exact linearisation, self-oscillation F/M = 0.2: the neutral root'
@@ -1684,7 +1684,7 @@ entries:
     tolerance: {abs: 5.0e-05}
     tolerance_reason: half a unit of the 4th decimal of the independent precomputation
     source:
-      where: 'independent precomputation, Fig 2.13 (F/M=0.2, ω0=2; T1=0.1, KM=50 printed L999 『T_I = 0.1, KM = 50』, n=1 L1001 『計算を簡単にするため n=1』)'
+      where: 'independent precomputation, Fig 2.13 (F/M=0.2, ω0=2; T1=0.1, KM=50 printed L999 「T_I = 0.1, KM = 50」, n=1 L1001 「計算を簡単にするため n=1」)'
     kind: derived
   - id: ch2_fig2_13_j2_a02_w10
     target: hirai_fig2_13
@@ -1694,7 +1694,7 @@ entries:
     tolerance: {abs: 5.0e-05}
     tolerance_reason: half a unit of the 4th decimal of the independent precomputation
     source:
-      where: 'independent precomputation, Fig 2.13 (F/M=0.2, ω0=10; T1=0.1, KM=50 printed L999 『T_I = 0.1, KM = 50』, n=1 L1001 『計算を簡単にするため n=1』)'
+      where: 'independent precomputation, Fig 2.13 (F/M=0.2, ω0=10; T1=0.1, KM=50 printed L999 「T_I = 0.1, KM = 50」, n=1 L1001 「計算を簡単にするため n=1」)'
     kind: derived
   - id: ch2_fig2_13_j1_a02_w75
     target: hirai_fig2_13
@@ -1704,7 +1704,7 @@ entries:
     tolerance: {abs: 5.0e-05}
     tolerance_reason: half a unit of the 4th decimal of the independent precomputation
     source:
-      where: 'independent precomputation, Fig 2.13 (F/M=0.2, ω0=7.5; T1=0.1, KM=50 printed L999 『T_I = 0.1, KM = 50』, n=1 L1001 『計算を簡単にするため n=1』)'
+      where: 'independent precomputation, Fig 2.13 (F/M=0.2, ω0=7.5; T1=0.1, KM=50 printed L999 「T_I = 0.1, KM = 50」, n=1 L1001 「計算を簡単にするため n=1」)'
     kind: derived
   - id: ch2_fig2_13_j1_a05_w6
     target: hirai_fig2_13
@@ -1714,7 +1714,7 @@ entries:
     tolerance: {abs: 5.0e-05}
     tolerance_reason: half a unit of the 4th decimal of the independent precomputation
     source:
-      where: 'independent precomputation, Fig 2.13 (F/M=0.5, ω0=6; T1=0.1, KM=50 printed L999 『T_I = 0.1, KM = 50』, n=1 L1001 『計算を簡単にするため n=1』)'
+      where: 'independent precomputation, Fig 2.13 (F/M=0.5, ω0=6; T1=0.1, KM=50 printed L999 「T_I = 0.1, KM = 50」, n=1 L1001 「計算を簡単にするため n=1」)'
     kind: derived
   - {id: ch2_fig2_13_j1_a02_none_below_6, target: hirai_fig2_13, quantity: no J₁ locus point at ω0 = 6 for F/M = 0.2, at: {F_over_M: 0.2, omega0: 6.0}, value: true, source: {where: 'independent precomputation: J₁ at F/M=0.2 … (no real solution for ω₀ ≤ 6)'}, kind: derived}
   - {id: ch2_fig2_13_loci_satisfy_2_69, target: hirai_fig2_13, quantity: residual of Im J1 = −h/2 and Im J2 = 0 of the generic (2.69) on the explicit loci, at: {F_over_M: 0.2, omega0_J1: 7.5, omega0_J2: 4.0}, value: 1.0e-09, compare: le, tolerance_reason: 'exact identities, rounding only', source: {where: '(2.61), (2.62), (2.69); independent evaluation of the complex first-harmonic J functions'}, kind: derived}
@@ -1758,7 +1758,7 @@ entries:
     source:
       where: 'independent precomputation, Fig 2.14'
     kind: derived
-  - {id: ch2_fig2_14_graphical_underestimates_omega0, target: hirai_fig2_14, quantity: graphical ω0 < exact ω0 for every F/M of the grid, value: true, source: {where: 'independent precomputation: The graphical method underestimates ω₀ by 2–15 % (the paper only compares the curves, L1012 『点線が図式的に求めたものであり』)'}, kind: derived}
+  - {id: ch2_fig2_14_graphical_underestimates_omega0, target: hirai_fig2_14, quantity: graphical ω0 < exact ω0 for every F/M of the grid, value: true, source: {where: 'independent precomputation: The graphical method underestimates ω₀ by 2–15 % (the paper only compares the curves, L1012 「点線が図式的に求めたものであり」)'}, kind: derived}
   - {id: ch2_fig2_14_graphical_overestimates_phi2, target: hirai_fig2_14, quantity: graphical φ2 > exact φ2 for every F/M of the grid, value: true, source: {where: 'independent precomputation: … and overestimates φ₂'}, kind: derived}
   # ================================================================ appendix 1
   - {id: app_table1_row1_formula, target: hirai_table_appendix, quantity: 'max |z_table − z_exact| over 201 points of 0 ≤ τ ≤ T, G = 1/(1+T1 s)', at: {omega0: 1.7, zeta: 0.3, T: 1.3, T1: 0.4}, value: 1.0e-10, compare: le, tolerance_reason: 'both exact: the printed closed form against the exact antiperiodic solution of the state-space model (matrix exponential); rounding ~1e-14, bound 1e-10', source: {where: '付第1表 (L2634–L2642), row G = 1/(1+T1 s)', line: 2637, quote: '1/1+T_1 s 1 - (1 + tanh T/2T_1) exp(-τ/T_1)'}, kind: table}
@@ -1767,7 +1767,7 @@ entries:
   - {id: app_table1_row4_formula, target: hirai_table_appendix, quantity: 'max |z_table − z_exact| over 201 points of 0 ≤ τ ≤ T, G = 1/(s(1+T1 s))', at: {omega0: 1.7, zeta: 0.3, T: 1.3, T1: 0.4}, value: 1.0e-10, compare: le, tolerance_reason: 'both exact: the printed closed form against the exact antiperiodic solution of the state-space model (matrix exponential); rounding ~1e-14, bound 1e-10', source: {where: '付第1表 (L2634–L2642), row G = 1/(s(1+T1 s))', line: 2640, quote: '1/s(1+T_1 s) τ - T/2 - T_1 … 1 - (1 + tanh T/2T_1) exp(-τ/T_1)'}, kind: table}
   - {id: app_table1_row5_formula, target: hirai_table_appendix, quantity: 'max |z_table − z_exact| over 201 points of 0 ≤ τ ≤ T, G = s/(s²+2ζω0 s+ω0²)', at: {omega0: 1.7, zeta: 0.3, T: 1.3, T1: 0.4}, value: 1.0e-10, compare: le, tolerance_reason: 'both exact: the printed closed form against the exact antiperiodic solution of the state-space model (matrix exponential); rounding ~1e-14, bound 1e-10', source: {where: '付第1表 (L2634–L2642), row G = s/(s²+2ζω0 s+ω0²)', line: 2641, quote: 's/s^2 + 2ζω_0 s + ω_0^2 2/β sinβτ - sinβ(T-τ)exp(-αT)/1 + 2exp(-αT)cosβT + exp(-2αT) exp(-ατ)'}, kind: table}
   - {id: app_table1_row6_formula, target: hirai_table_appendix, quantity: 'max |z_table − z_exact| over 201 points of 0 ≤ τ ≤ T, G = 1/(s²+2ζω0 s+ω0²)', at: {omega0: 1.7, zeta: 0.3, T: 1.3, T1: 0.4}, value: 1.0e-10, compare: le, tolerance_reason: 'both exact: the printed closed form against the exact antiperiodic solution of the state-space model (matrix exponential); rounding ~1e-14, bound 1e-10', source: {where: '付第1表 (L2634–L2642), row G = 1/(s²+2ζω0 s+ω0²)', line: 2642, quote: '1/ω_0^2 [ 1 - 2/β exp(-ατ)/1 + 2exp(-αT)cosβT + exp(-2αT) … α + exp(-αT)αcosβT … + exp(-αT)βsinβT … sinβτ … β + exp(-αT)βcosβT … - exp(-αT)αsinβT … cosβτ', paraphrase: 'the table''s 1/ω0² [1 − (2/β) e^{−ατ}/(1+2e^{−αT}cos βT+e^{−2αT}) {(α + e^{−αT}α cos βT + e^{−αT}β sin βT) sin βτ + (β + e^{−αT}β cos βT − e^{−αT}α sin βT) cos βτ}]'}, kind: table}
-  - {id: app_text_iv_printed_error, target: hirai_table_appendix, quantity: 'max |z − z_exact| of the running-text result (iv) as printed (without the factor exp(−ατ)), G = s/(s²+2ζω0 s+ω0²)', value: 0.01, compare: ge, tolerance_reason: 'records that the printed form is wrong: an error of 0.01 is far above rounding (1e-14) of the correct form', source: {where: 'App. 1 (iv), L2618 『z(τ) = 2/β』; correction c27_appendix_T1: the table row L2641 『exp(-ατ)』 has the factor'}, kind: derived}
+  - {id: app_text_iv_printed_error, target: hirai_table_appendix, quantity: 'max |z − z_exact| of the running-text result (iv) as printed (without the factor exp(−ατ)), G = s/(s²+2ζω0 s+ω0²)', value: 0.01, compare: ge, tolerance_reason: 'records that the printed form is wrong: an error of 0.01 is far above rounding (1e-14) of the correct form', source: {where: 'App. 1 (iv), L2618 「z(τ) = 2/β」; correction c27_appendix_T1: the table row L2641 「exp(-ατ)」 has the factor'}, kind: derived}
   - id: app_table1_row1_tau0
     target: hirai_table_appendix
     quantity: row 1/(1+T1 s), z(0)
@@ -1965,7 +1965,7 @@ entries:
       abs: 5.0e-05
     tolerance_reason: 'half a unit in decimal place 4, as the independent precomputation records it'
     source:
-      where: 'independent precomputation, Fig 3.4: the exact value of the printed L > 0.75 for ζ = 0.4 (L1104 『L > 0.75 で不安定となった』) is 0.8808'
+      where: 'independent precomputation, Fig 3.4: the exact value of the printed L > 0.75 for ζ = 0.4 (L1104 「L > 0.75 で不安定となった」) is 0.8808'
     kind: derived
   - id: ch3_fig3_4_lc_z04_ocr_formula
     target: hirai_fig3_4
@@ -1976,7 +1976,7 @@ entries:
       abs: 0.0005
     tolerance_reason: 'half a unit in decimal place 3, as the independent precomputation records it'
     source:
-      where: 'independent precomputation, Fig 3.4: the OCR-literal formula gives 1.021 for the printed L > 0.75 (L1104 『L > 0.75 で不安定となった』)'
+      where: 'independent precomputation, Fig 3.4: the OCR-literal formula gives 1.021 for the printed L > 0.75 (L1104 「L > 0.75 で不安定となった」)'
     kind: derived
   - id: ch3_fig3_4_lc_z02
     target: hirai_fig3_4
@@ -2376,7 +2376,7 @@ entries:
     value: false
     compare: eq
     source:
-      where: 'L1188 『第3.10図はこのような方法で描いた (3.12) 式の位相面軌道である』, the same trajectories as Fig 3.10 against time (L1221-L1238 『時間を横軸にとつてかきなおしたもの』): duplicate of ch3_fig3_10_l04_grows, which carries the claim'
+      where: 'L1188 「第3.10図はこのような方法で描いた (3.12) 式の位相面軌道である」, the same trajectories as Fig 3.10 against time (L1221-L1238 「時間を横軸にとつてかきなおしたもの」): duplicate of ch3_fig3_10_l04_grows, which carries the claim'
     kind: derived
   - id: ch3_fig3_12_l1_x1
     target: hirai_fig3_12
@@ -2428,7 +2428,7 @@ entries:
     value: true
     compare: eq
     source:
-      where: 'L1188 『第3.10図はこのような方法で描いた (3.12) 式の位相面軌道である』, the same trajectories as Fig 3.10 against time (L1221-L1238 『時間を横軸にとつてかきなおしたもの』): duplicate of ch3_fig3_10_l1_grows, which carries the claim'
+      where: 'L1188 「第3.10図はこのような方法で描いた (3.12) 式の位相面軌道である」, the same trajectories as Fig 3.10 against time (L1221-L1238 「時間を横軸にとつてかきなおしたもの」): duplicate of ch3_fig3_10_l1_grows, which carries the claim'
     kind: derived
   - id: ch3_fig3_12_delta_agrees
     target: hirai_fig3_12
@@ -2489,7 +2489,7 @@ entries:
     value: true
     compare: eq
     source:
-      where: 'L1215 『|ε(τ-L)| ≤ F/K』 sticking rule |ε(τ−L)| ≤ F/K at ε̇ = 0: the simulator''s own stop rule (a restart when |ε(τ−L)| > F/K), true by construction once the run stops'
+      where: 'L1215 「|ε(τ-L)| ≤ F/K」 sticking rule |ε(τ−L)| ≤ F/K at ε̇ = 0: the simulator''s own stop rule (a restart when |ε(τ−L)| > F/K), true by construction once the run stops'
     kind: derived
   - id: ch3_fig3_11_settles
     target: hirai_fig3_11
@@ -2497,7 +2497,7 @@ entries:
     value: true
     compare: eq
     source:
-      where: §3.2.1 L1104; §2.3 L1215 『|ε(τ-L)| ≤ F/K』
+      where: §3.2.1 L1104; §2.3 L1215 「|ε(τ-L)| ≤ F/K」
       line: 1104
       quote: クーロン摩擦の存在のために L が 0.75 以上の値をとつても不安定とならず、安定化されることがわかる
       more:
@@ -2553,7 +2553,7 @@ entries:
     value: true
     compare: eq
     source:
-      where: 'L1215 『|ε(τ-L)| ≤ F/K』 sticking rule |ε(τ−L)| ≤ F/K at ε̇ = 0: the simulator''s own stop rule (a restart when |ε(τ−L)| > F/K), true by construction once the run stops'
+      where: 'L1215 「|ε(τ-L)| ≤ F/K」 sticking rule |ε(τ−L)| ≤ F/K at ε̇ = 0: the simulator''s own stop rule (a restart when |ε(τ−L)| > F/K), true by construction once the run stops'
     kind: derived
   - id: ch3_fig3_13_delta_agrees
     target: hirai_fig3_13
@@ -2671,7 +2671,7 @@ entries:
     value: true
     compare: eq
     source:
-      where: 'L1443 『F/M=0.4 となると自励振動を発生しない』 narrowed to the no-stagnation branch (a stagnating self-oscillation exists for α* < F/M < 1/2): the printed claim itself is ch3_fig3_16_a04_no_touch'
+      where: 'L1443 「F/M=0.4 となると自励振動を発生しない」 narrowed to the no-stagnation branch (a stagnating self-oscillation exists for α* < F/M < 1/2): the printed claim itself is ch3_fig3_16_a04_no_touch'
     kind: derived
   - id: ch3_fig3_16_a03_touch
     target: hirai_fig3_16
@@ -2751,7 +2751,7 @@ entries:
       abs: 5.0e-06
     tolerance_reason: 'half a unit in decimal place 5, as the independent precomputation records it'
     source:
-      where: 'independent precomputation, Fig 3.17, KM = 50, T1 = 0.1, L = 0.05, A = 10, ω = 20 (printed, L1343 『T_i = 0.1 、 KM = 50 、 ω = 20 、 A = 10 、 L = 0.05』)'
+      where: 'independent precomputation, Fig 3.17, KM = 50, T1 = 0.1, L = 0.05, A = 10, ω = 20 (printed, L1343 「T_i = 0.1 、 KM = 50 、 ω = 20 、 A = 10 、 L = 0.05」)'
     kind: derived
   - id: ch3_fig3_17a_phi2_deg
     target: hirai_fig3_17
@@ -2761,7 +2761,7 @@ entries:
       abs: 0.005
     tolerance_reason: 'half a unit in decimal place 2, as the independent precomputation records it'
     source:
-      where: 'independent precomputation, Fig 3.17, KM = 50, T1 = 0.1, L = 0.05, A = 10, ω = 20 (printed, L1343 『T_i = 0.1 、 KM = 50 、 ω = 20 、 A = 10 、 L = 0.05』)'
+      where: 'independent precomputation, Fig 3.17, KM = 50, T1 = 0.1, L = 0.05, A = 10, ω = 20 (printed, L1343 「T_i = 0.1 、 KM = 50 、 ω = 20 、 A = 10 、 L = 0.05」)'
     kind: derived
   - id: ch3_fig3_17a_phi1_deg
     target: hirai_fig3_17
@@ -2771,7 +2771,7 @@ entries:
       abs: 0.0005
     tolerance_reason: 'half a unit in decimal place 3, as the independent precomputation records it'
     source:
-      where: 'independent precomputation, Fig 3.17, KM = 50, T1 = 0.1, L = 0.05, A = 10, ω = 20 (printed, L1343 『T_i = 0.1 、 KM = 50 、 ω = 20 、 A = 10 、 L = 0.05』)'
+      where: 'independent precomputation, Fig 3.17, KM = 50, T1 = 0.1, L = 0.05, A = 10, ω = 20 (printed, L1343 「T_i = 0.1 、 KM = 50 、 ω = 20 、 A = 10 、 L = 0.05」)'
     kind: derived
   - id: ch3_fig3_17a_v0
     target: hirai_fig3_17
@@ -2781,7 +2781,7 @@ entries:
       abs: 0.0005
     tolerance_reason: 'half a unit in decimal place 3, as the independent precomputation records it'
     source:
-      where: 'independent precomputation, Fig 3.17, KM = 50, T1 = 0.1, L = 0.05, A = 10, ω = 20 (printed, L1343 『T_i = 0.1 、 KM = 50 、 ω = 20 、 A = 10 、 L = 0.05』)'
+      where: 'independent precomputation, Fig 3.17, KM = 50, T1 = 0.1, L = 0.05, A = 10, ω = 20 (printed, L1343 「T_i = 0.1 、 KM = 50 、 ω = 20 、 A = 10 、 L = 0.05」)'
     kind: derived
   - id: ch3_fig3_17a_vl
     target: hirai_fig3_17
@@ -2791,7 +2791,7 @@ entries:
       abs: 0.0005
     tolerance_reason: 'half a unit in decimal place 3, as the independent precomputation records it'
     source:
-      where: 'independent precomputation, Fig 3.17, KM = 50, T1 = 0.1, L = 0.05, A = 10, ω = 20 (printed, L1343 『T_i = 0.1 、 KM = 50 、 ω = 20 、 A = 10 、 L = 0.05』)'
+      where: 'independent precomputation, Fig 3.17, KM = 50, T1 = 0.1, L = 0.05, A = 10, ω = 20 (printed, L1343 「T_i = 0.1 、 KM = 50 、 ω = 20 、 A = 10 、 L = 0.05」)'
     kind: derived
   - id: ch3_fig3_17a_vt2
     target: hirai_fig3_17
@@ -2801,7 +2801,7 @@ entries:
       abs: 0.0005
     tolerance_reason: 'half a unit in decimal place 3, as the independent precomputation records it'
     source:
-      where: 'independent precomputation, Fig 3.17, KM = 50, T1 = 0.1, L = 0.05, A = 10, ω = 20 (printed, L1343 『T_i = 0.1 、 KM = 50 、 ω = 20 、 A = 10 、 L = 0.05』)'
+      where: 'independent precomputation, Fig 3.17, KM = 50, T1 = 0.1, L = 0.05, A = 10, ω = 20 (printed, L1343 「T_i = 0.1 、 KM = 50 、 ω = 20 、 A = 10 、 L = 0.05」)'
     kind: derived
   - id: ch3_fig3_17a_max_theta
     target: hirai_fig3_17
@@ -2811,7 +2811,7 @@ entries:
       abs: 0.0002
     tolerance_reason: 4th decimal plus the 801-point sampling of the maximum
     source:
-      where: 'independent precomputation, Fig 3.17, KM = 50, T1 = 0.1, L = 0.05, A = 10, ω = 20 (printed, L1343 『T_i = 0.1 、 KM = 50 、 ω = 20 、 A = 10 、 L = 0.05』)'
+      where: 'independent precomputation, Fig 3.17, KM = 50, T1 = 0.1, L = 0.05, A = 10, ω = 20 (printed, L1343 「T_i = 0.1 、 KM = 50 、 ω = 20 、 A = 10 、 L = 0.05」)'
     kind: derived
   - id: ch3_fig3_17a_sim_waveform
     target: hirai_fig3_17
@@ -2831,7 +2831,7 @@ entries:
     value: true
     compare: eq
     source:
-      where: 'L1343-1351 『(3.22)~(3.24)式から出力速度波形』: the figure is computed from (3.22)-(3.24)'
+      where: 'L1343-1351 「(3.22)~(3.24)式から出力速度波形」: the figure is computed from (3.22)-(3.24)'
     kind: derived
   - id: ch3_fig3_17b_t0
     target: hirai_fig3_17
@@ -2841,7 +2841,7 @@ entries:
       abs: 5.0e-06
     tolerance_reason: 'half a unit in decimal place 5, as the independent precomputation records it'
     source:
-      where: 'independent precomputation, Fig 3.17, KM = 50, T1 = 0.1, L = 0.05, A = 10, ω = 20 (printed, L1343 『T_i = 0.1 、 KM = 50 、 ω = 20 、 A = 10 、 L = 0.05』)'
+      where: 'independent precomputation, Fig 3.17, KM = 50, T1 = 0.1, L = 0.05, A = 10, ω = 20 (printed, L1343 「T_i = 0.1 、 KM = 50 、 ω = 20 、 A = 10 、 L = 0.05」)'
     kind: derived
   - id: ch3_fig3_17b_phi2_deg
     target: hirai_fig3_17
@@ -2851,7 +2851,7 @@ entries:
       abs: 0.005
     tolerance_reason: 'half a unit in decimal place 2, as the independent precomputation records it'
     source:
-      where: 'independent precomputation, Fig 3.17, KM = 50, T1 = 0.1, L = 0.05, A = 10, ω = 20 (printed, L1343 『T_i = 0.1 、 KM = 50 、 ω = 20 、 A = 10 、 L = 0.05』)'
+      where: 'independent precomputation, Fig 3.17, KM = 50, T1 = 0.1, L = 0.05, A = 10, ω = 20 (printed, L1343 「T_i = 0.1 、 KM = 50 、 ω = 20 、 A = 10 、 L = 0.05」)'
     kind: derived
   - id: ch3_fig3_17b_phi1_deg
     target: hirai_fig3_17
@@ -2861,7 +2861,7 @@ entries:
       abs: 0.0005
     tolerance_reason: 'half a unit in decimal place 3, as the independent precomputation records it'
     source:
-      where: 'independent precomputation, Fig 3.17, KM = 50, T1 = 0.1, L = 0.05, A = 10, ω = 20 (printed, L1343 『T_i = 0.1 、 KM = 50 、 ω = 20 、 A = 10 、 L = 0.05』)'
+      where: 'independent precomputation, Fig 3.17, KM = 50, T1 = 0.1, L = 0.05, A = 10, ω = 20 (printed, L1343 「T_i = 0.1 、 KM = 50 、 ω = 20 、 A = 10 、 L = 0.05」)'
     kind: derived
   - id: ch3_fig3_17b_v0
     target: hirai_fig3_17
@@ -2871,7 +2871,7 @@ entries:
       abs: 0.0005
     tolerance_reason: 'half a unit in decimal place 3, as the independent precomputation records it'
     source:
-      where: 'independent precomputation, Fig 3.17, KM = 50, T1 = 0.1, L = 0.05, A = 10, ω = 20 (printed, L1343 『T_i = 0.1 、 KM = 50 、 ω = 20 、 A = 10 、 L = 0.05』)'
+      where: 'independent precomputation, Fig 3.17, KM = 50, T1 = 0.1, L = 0.05, A = 10, ω = 20 (printed, L1343 「T_i = 0.1 、 KM = 50 、 ω = 20 、 A = 10 、 L = 0.05」)'
     kind: derived
   - id: ch3_fig3_17b_vl
     target: hirai_fig3_17
@@ -2881,7 +2881,7 @@ entries:
       abs: 0.0005
     tolerance_reason: 'half a unit in decimal place 3, as the independent precomputation records it'
     source:
-      where: 'independent precomputation, Fig 3.17, KM = 50, T1 = 0.1, L = 0.05, A = 10, ω = 20 (printed, L1343 『T_i = 0.1 、 KM = 50 、 ω = 20 、 A = 10 、 L = 0.05』)'
+      where: 'independent precomputation, Fig 3.17, KM = 50, T1 = 0.1, L = 0.05, A = 10, ω = 20 (printed, L1343 「T_i = 0.1 、 KM = 50 、 ω = 20 、 A = 10 、 L = 0.05」)'
     kind: derived
   - id: ch3_fig3_17b_vt2
     target: hirai_fig3_17
@@ -2891,7 +2891,7 @@ entries:
       abs: 0.0005
     tolerance_reason: 'half a unit in decimal place 3, as the independent precomputation records it'
     source:
-      where: 'independent precomputation, Fig 3.17, KM = 50, T1 = 0.1, L = 0.05, A = 10, ω = 20 (printed, L1343 『T_i = 0.1 、 KM = 50 、 ω = 20 、 A = 10 、 L = 0.05』)'
+      where: 'independent precomputation, Fig 3.17, KM = 50, T1 = 0.1, L = 0.05, A = 10, ω = 20 (printed, L1343 「T_i = 0.1 、 KM = 50 、 ω = 20 、 A = 10 、 L = 0.05」)'
     kind: derived
   - id: ch3_fig3_17b_max_theta
     target: hirai_fig3_17
@@ -2901,7 +2901,7 @@ entries:
       abs: 0.0002
     tolerance_reason: 4th decimal plus the 801-point sampling of the maximum
     source:
-      where: 'independent precomputation, Fig 3.17, KM = 50, T1 = 0.1, L = 0.05, A = 10, ω = 20 (printed, L1343 『T_i = 0.1 、 KM = 50 、 ω = 20 、 A = 10 、 L = 0.05』)'
+      where: 'independent precomputation, Fig 3.17, KM = 50, T1 = 0.1, L = 0.05, A = 10, ω = 20 (printed, L1343 「T_i = 0.1 、 KM = 50 、 ω = 20 、 A = 10 、 L = 0.05」)'
     kind: derived
   - id: ch3_fig3_17b_sim_waveform
     target: hirai_fig3_17
@@ -2921,7 +2921,7 @@ entries:
     value: true
     compare: eq
     source:
-      where: 'L1343-1351 『(3.22)~(3.24)式から出力速度波形』: the figure is computed from (3.22)-(3.24)'
+      where: 'L1343-1351 「(3.22)~(3.24)式から出力速度波形」: the figure is computed from (3.22)-(3.24)'
     kind: derived
   - id: ch3_fig3_19_peak
     target: hirai_fig3_19
@@ -3209,7 +3209,7 @@ entries:
     value: true
     compare: eq
     source:
-      where: 'L1476 『曲線より上にあれば系は自励振動を発生せず』 narrowed to the no-stagnation branch (a stagnating self-oscillation exists for α* < F/M < 1/2): the printed claim itself is ch3_fig3_21_above_no_selfosc'
+      where: 'L1476 「曲線より上にあれば系は自励振動を発生せず」 narrowed to the no-stagnation branch (a stagnating self-oscillation exists for α* < F/M < 1/2): the printed claim itself is ch3_fig3_21_above_no_selfosc'
     kind: derived
   - id: ch3_fig3_21_f0_always_selfosc
     target: hirai_fig3_21
@@ -3632,7 +3632,7 @@ entries:
     value: false
     compare: eq
     source:
-      where: 'independent precomputation of the §3.3 verdict for Fig 3.24: moduli {0.191, 0.233, 0.233, 1.0, 1.017}, formally unstable; the printed verdict (L1663 『先に求めた振動は安定であることがわかる』) is carried by ch3_s1_24_corrected_stable and ch3_s1_24_kf_after_stable'
+      where: 'independent precomputation of the §3.3 verdict for Fig 3.24: moduli {0.191, 0.233, 0.233, 1.0, 1.017}, formally unstable; the printed verdict (L1663 「先に求めた振動は安定であることがわかる」) is carried by ch3_s1_24_corrected_stable and ch3_s1_24_kf_after_stable'
     kind: derived
     note: 'The author''s quintic has roots {−1.0168, 1, −0.1907, 0.2331, 0.2331}: after removing the spurious z = 1 the root −1.017 lies outside the unit circle, so the printed test says ''unstable''. This root is the neutral time-shift mode z = −1 that every autonomous oscillation has under half-period sampling, displaced by the approximate friction gain k_F = 2αT1/(1−α²) of (3.47); with k_F from θ''''(t0+) it is exactly −1 (entry ch3_s1_24_kf_after_neutral) and the rest is stable, as is the corrected 2x2 and the simulation (the orbit converges from θ = 0.3). The source''s verdict ''stable'' is right; its test as printed does not show it.'
   - id: ch3_s1_24_kf_after_neutral
@@ -3673,7 +3673,7 @@ entries:
       abs: 5.0e-05
     tolerance_reason: half a unit of the 4th decimal of the independent precomputation
     source:
-      where: 'independent precomputation, Fig 4.4: z(0) = −10.7266; (4.3) L1719 at the printed KM=50, T1=0.1, ω=5 (L1730 『KM=50, T_1=0.1, ω=5』)'
+      where: 'independent precomputation, Fig 4.4: z(0) = −10.7266; (4.3) L1719 at the printed KM=50, T1=0.1, ω=5 (L1730 「KM=50, T_1=0.1, ω=5」)'
     kind: derived
   - id: ch4_fig4_4_a
     target: hirai_fig4_4
@@ -3725,7 +3725,7 @@ entries:
     tolerance: {abs: 5.0e-05}
     tolerance_reason: half a unit of the 4th decimal of the project's value
     source:
-      where: L1730–1736 『KM=50, T_1=0.1, ω=5 の場合について』 (the printed case of Fig 4.4); project's measure of the approximation
+      where: L1730–1736 「KM=50, T_1=0.1, ω=5 の場合について」 (the printed case of Fig 4.4); project's measure of the approximation
     kind: derived
     note: the text (L1736 「z_1(t) をとつて考えても差支えない」) allows z1 for z in the small-ω range; the distortion is larger at small ω (0.130 at ω = 2) and smaller at large ω (entry ch4_fig4_4_distortion_w20), see not_carried L1730 「第4.4図からわかるように」
   - id: ch4_fig4_4_distortion_w20
@@ -3746,7 +3746,7 @@ entries:
     tolerance: {abs: 0.005}
     tolerance_reason: half a unit of the 2nd decimal of the independent precomputation
     source:
-      where: 'independent precomputation, Fig 4.6 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809 『この限界を第4.6図の破線で示した』'
+      where: 'independent precomputation, Fig 4.6 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809 「この限界を第4.6図の破線で示した」'
     kind: derived
   - id: ch4_fig4_6_wdash_b1
     target: hirai_fig4_6
@@ -3756,7 +3756,7 @@ entries:
     tolerance: {abs: 0.005}
     tolerance_reason: half a unit of the 2nd decimal of the independent precomputation
     source:
-      where: 'independent precomputation, Fig 4.6 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809 『この限界を第4.6図の破線で示した』'
+      where: 'independent precomputation, Fig 4.6 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809 「この限界を第4.6図の破線で示した」'
     kind: derived
   - id: ch4_fig4_6_wdash_b2
     target: hirai_fig4_6
@@ -3766,7 +3766,7 @@ entries:
     tolerance: {abs: 0.005}
     tolerance_reason: half a unit of the 2nd decimal of the independent precomputation
     source:
-      where: 'independent precomputation, Fig 4.6 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809 『この限界を第4.6図の破線で示した』'
+      where: 'independent precomputation, Fig 4.6 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809 「この限界を第4.6図の破線で示した」'
     kind: derived
   - id: ch4_fig4_6_zero_b0p5
     target: hirai_fig4_6
@@ -3927,7 +3927,7 @@ entries:
     value: false
     tolerance_reason: 'period-1 test of the forced simulation (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); A fixed at ±5 % of the DF curve A_c before simulating; the value is what the simulation gave (method comparison)'
     source:
-      where: 'method comparison (the exact method against the author''s approximate one): the author''s DF region boundary (curve, L1795-1809 『(4.8)式で与えられる領域』) against the simulated loop near the curve'
+      where: 'method comparison (the exact method against the author''s approximate one): the author''s DF region boundary (curve, L1795-1809 「(4.8)式で与えられる領域」) against the simulated loop near the curve'
     kind: derived
     note: the DF curve says not period-1; the simulation agrees
   - id: ch4_fig4_6_sim_near_above
@@ -3937,7 +3937,7 @@ entries:
     value: false
     tolerance_reason: 'period-1 test of the forced simulation (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); A fixed at ±5 % of the DF curve A_c before simulating; the value is what the simulation gave (method comparison)'
     source:
-      where: 'method comparison (the exact method against the author''s approximate one): the author''s DF region boundary (curve, L1795-1809 『(4.8)式で与えられる領域』) against the simulated loop near the curve'
+      where: 'method comparison (the exact method against the author''s approximate one): the author''s DF region boundary (curve, L1795-1809 「(4.8)式で与えられる領域」) against the simulated loop near the curve'
     kind: derived
     note: 'the DF curve says period-1; the simulation disagrees: the true boundary lies on the other side of the DF curve here (compare the semi-exact bound in the check note)'
   - id: ch4_fig4_7_wdash_b0p5
@@ -3948,7 +3948,7 @@ entries:
     tolerance: {abs: 0.005}
     tolerance_reason: half a unit of the 2nd decimal of the independent precomputation
     source:
-      where: 'independent precomputation, Fig 4.7 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809 『この限界を第4.6図の破線で示した』'
+      where: 'independent precomputation, Fig 4.7 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809 「この限界を第4.6図の破線で示した」'
     kind: derived
   - id: ch4_fig4_7_wdash_b1
     target: hirai_fig4_7
@@ -3958,7 +3958,7 @@ entries:
     tolerance: {abs: 0.005}
     tolerance_reason: half a unit of the 2nd decimal of the independent precomputation
     source:
-      where: 'independent precomputation, Fig 4.7 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809 『この限界を第4.6図の破線で示した』'
+      where: 'independent precomputation, Fig 4.7 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809 「この限界を第4.6図の破線で示した」'
     kind: derived
   - id: ch4_fig4_7_wdash_b2
     target: hirai_fig4_7
@@ -3968,7 +3968,7 @@ entries:
     tolerance: {abs: 0.005}
     tolerance_reason: half a unit of the 2nd decimal of the independent precomputation
     source:
-      where: 'independent precomputation, Fig 4.7 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809 『この限界を第4.6図の破線で示した』'
+      where: 'independent precomputation, Fig 4.7 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809 「この限界を第4.6図の破線で示した」'
     kind: derived
   - id: ch4_fig4_7_zero_b0
     target: hirai_fig4_7
@@ -4096,7 +4096,7 @@ entries:
     at: {what: limit_decreasing, family: b, b: [0.0, 0.5, 1.0, 2.0], h: 2.0, L: 0.0}
     value: true
     source:
-      where: project's extension to Fig 4.7 of the Fig 4.6 statements L1811 『バックラッシュの幅が大きくなるに従って基本調波振動の発生領域は減少し』 and L1813 『この領域はバックラッシュの幅が大きい程減少してゆく』 (the text states no b- or L-trend for this figure)
+      where: project's extension to Fig 4.7 of the Fig 4.6 statements L1811 「バックラッシュの幅が大きくなるに従って基本調波振動の発生領域は減少し」 and L1813 「この領域はバックラッシュの幅が大きい程減少してゆく」 (the text states no b- or L-trend for this figure)
     kind: derived
     note: 'derived: not printed for this figure'
   - id: ch4_fig4_7_area_shrinks
@@ -4105,7 +4105,7 @@ entries:
     at: {what: area_decreasing, family: b, b: [0.0, 0.5, 1.0, 2.0], h: 2.0, L: 0.0, omega: {start: 1.0, stop: 40.0, num: 2000}}
     value: true
     source:
-      where: project's extension to Fig 4.7 of the Fig 4.6 statements L1811 『バックラッシュの幅が大きくなるに従って基本調波振動の発生領域は減少し』 and L1813 『この領域はバックラッシュの幅が大きい程減少してゆく』 (the text states no b- or L-trend for this figure)
+      where: project's extension to Fig 4.7 of the Fig 4.6 statements L1811 「バックラッシュの幅が大きくなるに従って基本調波振動の発生領域は減少し」 and L1813 「この領域はバックラッシュの幅が大きい程減少してゆく」 (the text states no b- or L-trend for this figure)
     kind: derived
     note: 'derived: not printed for this figure'
   - id: ch4_fig4_7_sim_above
@@ -4135,7 +4135,7 @@ entries:
     value: false
     tolerance_reason: 'period-1 test of the forced simulation (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); A fixed at ±5 % of the DF curve A_c before simulating; the value is what the simulation gave (method comparison)'
     source:
-      where: 'method comparison (the exact method against the author''s approximate one): the author''s DF region boundary (curve, L1795-1809 『(4.8)式で与えられる領域』) against the simulated loop near the curve'
+      where: 'method comparison (the exact method against the author''s approximate one): the author''s DF region boundary (curve, L1795-1809 「(4.8)式で与えられる領域」) against the simulated loop near the curve'
     kind: derived
     note: the DF curve says not period-1; the simulation agrees
   - id: ch4_fig4_7_sim_near_above
@@ -4145,7 +4145,7 @@ entries:
     value: false
     tolerance_reason: 'period-1 test of the forced simulation (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); A fixed at ±5 % of the DF curve A_c before simulating; the value is what the simulation gave (method comparison)'
     source:
-      where: 'method comparison (the exact method against the author''s approximate one): the author''s DF region boundary (curve, L1795-1809 『(4.8)式で与えられる領域』) against the simulated loop near the curve'
+      where: 'method comparison (the exact method against the author''s approximate one): the author''s DF region boundary (curve, L1795-1809 「(4.8)式で与えられる領域」) against the simulated loop near the curve'
     kind: derived
     note: 'the DF curve says period-1; the simulation disagrees: the true boundary lies on the other side of the DF curve here (compare the semi-exact bound in the check note)'
   - id: ch4_fig4_11_wdash_b1
@@ -4156,7 +4156,7 @@ entries:
     tolerance: {abs: 0.005}
     tolerance_reason: half a unit of the 2nd decimal of the independent precomputation
     source:
-      where: 'independent precomputation, Fig 4.11 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809 『この限界を第4.6図の破線で示した』'
+      where: 'independent precomputation, Fig 4.11 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809 「この限界を第4.6図の破線で示した」'
     kind: derived
   - id: ch4_fig4_11_wdash_b0p5
     target: hirai_fig4_11
@@ -4166,7 +4166,7 @@ entries:
     tolerance: {abs: 0.005}
     tolerance_reason: half a unit of the 2nd decimal of the independent precomputation
     source:
-      where: 'independent precomputation, Fig 4.11 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809 『この限界を第4.6図の破線で示した』'
+      where: 'independent precomputation, Fig 4.11 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809 「この限界を第4.6図の破線で示した」'
     kind: derived
   - id: ch4_fig4_11_wdash_b2
     target: hirai_fig4_11
@@ -4176,7 +4176,7 @@ entries:
     tolerance: {abs: 0.005}
     tolerance_reason: half a unit of the 2nd decimal of the independent precomputation
     source:
-      where: 'independent precomputation, Fig 4.11 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809 『この限界を第4.6図の破線で示した』'
+      where: 'independent precomputation, Fig 4.11 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809 「この限界を第4.6図の破線で示した」'
     kind: derived
   - id: ch4_fig4_11_zero_b0
     target: hirai_fig4_11
@@ -4317,7 +4317,7 @@ entries:
     at: {what: limit_decreasing, family: b, b: [0.0, 0.5, 1.0, 2.0], h: 0.0, L: 0.2}
     value: true
     source:
-      where: project's extension to Fig 4.11 of the Fig 4.6 statements L1811 『バックラッシュの幅が大きくなるに従って基本調波振動の発生領域は減少し』 and L1813 『この領域はバックラッシュの幅が大きい程減少してゆく』 (the text states no b- or L-trend for this figure)
+      where: project's extension to Fig 4.11 of the Fig 4.6 statements L1811 「バックラッシュの幅が大きくなるに従って基本調波振動の発生領域は減少し」 and L1813 「この領域はバックラッシュの幅が大きい程減少してゆく」 (the text states no b- or L-trend for this figure)
     kind: derived
     note: 'derived: not printed for this figure'
   - id: ch4_fig4_11_area_shrinks
@@ -4326,7 +4326,7 @@ entries:
     at: {what: area_decreasing, family: b, b: [0.0, 0.5, 1.0, 2.0], h: 0.0, L: 0.2, omega: {start: 1.0, stop: 16.0, num: 2000}}
     value: true
     source:
-      where: project's extension to Fig 4.11 of the Fig 4.6 statements L1811 『バックラッシュの幅が大きくなるに従って基本調波振動の発生領域は減少し』 and L1813 『この領域はバックラッシュの幅が大きい程減少してゆく』 (the text states no b- or L-trend for this figure)
+      where: project's extension to Fig 4.11 of the Fig 4.6 statements L1811 「バックラッシュの幅が大きくなるに従って基本調波振動の発生領域は減少し」 and L1813 「この領域はバックラッシュの幅が大きい程減少してゆく」 (the text states no b- or L-trend for this figure)
     kind: derived
     note: 'derived: not printed for this figure'
   - id: ch4_fig4_11_sim_above
@@ -4356,7 +4356,7 @@ entries:
     value: true
     tolerance_reason: 'period-1 test of the forced simulation (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); A fixed at ±5 % of the DF curve A_c before simulating; the value is what the simulation gave (method comparison)'
     source:
-      where: 'method comparison (the exact method against the author''s approximate one): the author''s DF region boundary (curve, L1795-1809 『(4.8)式で与えられる領域』) against the simulated loop near the curve'
+      where: 'method comparison (the exact method against the author''s approximate one): the author''s DF region boundary (curve, L1795-1809 「(4.8)式で与えられる領域」) against the simulated loop near the curve'
     kind: derived
     note: 'the DF curve says not period-1; the simulation disagrees: the true boundary lies on the other side of the DF curve here (compare the semi-exact bound in the check note)'
   - id: ch4_fig4_11_sim_near_above
@@ -4366,7 +4366,7 @@ entries:
     value: true
     tolerance_reason: 'period-1 test of the forced simulation (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); A fixed at ±5 % of the DF curve A_c before simulating; the value is what the simulation gave (method comparison)'
     source:
-      where: 'method comparison (the exact method against the author''s approximate one): the author''s DF region boundary (curve, L1795-1809 『(4.8)式で与えられる領域』) against the simulated loop near the curve'
+      where: 'method comparison (the exact method against the author''s approximate one): the author''s DF region boundary (curve, L1795-1809 「(4.8)式で与えられる領域」) against the simulated loop near the curve'
     kind: derived
     note: the DF curve says period-1; the simulation agrees
   - id: ch4_fig4_12_wdash_b0p5
@@ -4377,7 +4377,7 @@ entries:
     tolerance: {abs: 0.005}
     tolerance_reason: half a unit of the 2nd decimal of the independent precomputation
     source:
-      where: 'independent precomputation, Fig 4.12 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809 『この限界を第4.6図の破線で示した』'
+      where: 'independent precomputation, Fig 4.12 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809 「この限界を第4.6図の破線で示した」'
     kind: derived
   - id: ch4_fig4_12_wdash_b1
     target: hirai_fig4_12
@@ -4387,7 +4387,7 @@ entries:
     tolerance: {abs: 0.005}
     tolerance_reason: half a unit of the 2nd decimal of the independent precomputation
     source:
-      where: 'independent precomputation, Fig 4.12 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809 『この限界を第4.6図の破線で示した』'
+      where: 'independent precomputation, Fig 4.12 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809 「この限界を第4.6図の破線で示した」'
     kind: derived
   - id: ch4_fig4_12_wdash_b2
     target: hirai_fig4_12
@@ -4397,7 +4397,7 @@ entries:
     tolerance: {abs: 0.005}
     tolerance_reason: half a unit of the 2nd decimal of the independent precomputation
     source:
-      where: 'independent precomputation, Fig 4.12 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809 『この限界を第4.6図の破線で示した』'
+      where: 'independent precomputation, Fig 4.12 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809 「この限界を第4.6図の破線で示した」'
     kind: derived
   - id: ch4_fig4_12_zero_b0
     target: hirai_fig4_12
@@ -4538,7 +4538,7 @@ entries:
     at: {what: limit_decreasing, family: b, b: [0.0, 0.5, 1.0, 2.0], h: 0.0, L: 0.1}
     value: true
     source:
-      where: project's extension to Fig 4.12 of the Fig 4.6 statements L1811 『バックラッシュの幅が大きくなるに従って基本調波振動の発生領域は減少し』 and L1813 『この領域はバックラッシュの幅が大きい程減少してゆく』 (the text states no b- or L-trend for this figure)
+      where: project's extension to Fig 4.12 of the Fig 4.6 statements L1811 「バックラッシュの幅が大きくなるに従って基本調波振動の発生領域は減少し」 and L1813 「この領域はバックラッシュの幅が大きい程減少してゆく」 (the text states no b- or L-trend for this figure)
     kind: derived
     note: 'derived: not printed for this figure'
   - id: ch4_fig4_12_area_shrinks
@@ -4547,7 +4547,7 @@ entries:
     at: {what: area_decreasing, family: b, b: [0.0, 0.5, 1.0, 2.0], h: 0.0, L: 0.1, omega: {start: 1.0, stop: 32.0, num: 2000}}
     value: true
     source:
-      where: project's extension to Fig 4.12 of the Fig 4.6 statements L1811 『バックラッシュの幅が大きくなるに従って基本調波振動の発生領域は減少し』 and L1813 『この領域はバックラッシュの幅が大きい程減少してゆく』 (the text states no b- or L-trend for this figure)
+      where: project's extension to Fig 4.12 of the Fig 4.6 statements L1811 「バックラッシュの幅が大きくなるに従って基本調波振動の発生領域は減少し」 and L1813 「この領域はバックラッシュの幅が大きい程減少してゆく」 (the text states no b- or L-trend for this figure)
     kind: derived
     note: 'derived: not printed for this figure'
   - id: ch4_fig4_12_sim_above
@@ -4577,7 +4577,7 @@ entries:
     value: false
     tolerance_reason: 'period-1 test of the forced simulation (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); A fixed at ±5 % of the DF curve A_c before simulating; the value is what the simulation gave (method comparison)'
     source:
-      where: 'method comparison (the exact method against the author''s approximate one): the author''s DF region boundary (curve, L1795-1809 『(4.8)式で与えられる領域』) against the simulated loop near the curve'
+      where: 'method comparison (the exact method against the author''s approximate one): the author''s DF region boundary (curve, L1795-1809 「(4.8)式で与えられる領域」) against the simulated loop near the curve'
     kind: derived
     note: the DF curve says not period-1; the simulation agrees
   - id: ch4_fig4_12_sim_near_above
@@ -4587,7 +4587,7 @@ entries:
     value: false
     tolerance_reason: 'period-1 test of the forced simulation (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); A fixed at ±5 % of the DF curve A_c before simulating; the value is what the simulation gave (method comparison)'
     source:
-      where: 'method comparison (the exact method against the author''s approximate one): the author''s DF region boundary (curve, L1795-1809 『(4.8)式で与えられる領域』) against the simulated loop near the curve'
+      where: 'method comparison (the exact method against the author''s approximate one): the author''s DF region boundary (curve, L1795-1809 「(4.8)式で与えられる領域」) against the simulated loop near the curve'
     kind: derived
     note: 'the DF curve says period-1; the simulation disagrees: the true boundary lies on the other side of the DF curve here (compare the semi-exact bound in the check note)'
   - id: ch4_fig4_14_wdash_b0p5
@@ -4598,7 +4598,7 @@ entries:
     tolerance: {abs: 0.005}
     tolerance_reason: half a unit of the 2nd decimal of the independent precomputation
     source:
-      where: 'independent precomputation, Fig 4.14 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809 『この限界を第4.6図の破線で示した』'
+      where: 'independent precomputation, Fig 4.14 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809 「この限界を第4.6図の破線で示した」'
     kind: derived
   - id: ch4_fig4_14_wdash_b1
     target: hirai_fig4_14
@@ -4608,7 +4608,7 @@ entries:
     tolerance: {abs: 0.005}
     tolerance_reason: half a unit of the 2nd decimal of the independent precomputation
     source:
-      where: 'independent precomputation, Fig 4.14 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809 『この限界を第4.6図の破線で示した』'
+      where: 'independent precomputation, Fig 4.14 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809 「この限界を第4.6図の破線で示した」'
     kind: derived
   - id: ch4_fig4_14_wdash_b2
     target: hirai_fig4_14
@@ -4618,7 +4618,7 @@ entries:
     tolerance: {abs: 0.005}
     tolerance_reason: half a unit of the 2nd decimal of the independent precomputation
     source:
-      where: 'independent precomputation, Fig 4.14 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809 『この限界を第4.6図の破線で示した』'
+      where: 'independent precomputation, Fig 4.14 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809 「この限界を第4.6図の破線で示した」'
     kind: derived
   - id: ch4_fig4_14_zero_b0
     target: hirai_fig4_14
@@ -4759,7 +4759,7 @@ entries:
     at: {what: limit_decreasing, family: b, b: [0.0, 0.5, 1.0, 2.0], h: 2.0, L: 0.1}
     value: true
     source:
-      where: project's extension to Fig 4.14 of the Fig 4.6 statements L1811 『バックラッシュの幅が大きくなるに従って基本調波振動の発生領域は減少し』 and L1813 『この領域はバックラッシュの幅が大きい程減少してゆく』 (the text states no b- or L-trend for this figure)
+      where: project's extension to Fig 4.14 of the Fig 4.6 statements L1811 「バックラッシュの幅が大きくなるに従って基本調波振動の発生領域は減少し」 and L1813 「この領域はバックラッシュの幅が大きい程減少してゆく」 (the text states no b- or L-trend for this figure)
     kind: derived
     note: 'derived: not printed for this figure'
   - id: ch4_fig4_14_area_shrinks
@@ -4768,7 +4768,7 @@ entries:
     at: {what: area_decreasing, family: b, b: [0.0, 0.5, 1.0, 2.0], h: 2.0, L: 0.1, omega: {start: 1.0, stop: 32.0, num: 2000}}
     value: true
     source:
-      where: project's extension to Fig 4.14 of the Fig 4.6 statements L1811 『バックラッシュの幅が大きくなるに従って基本調波振動の発生領域は減少し』 and L1813 『この領域はバックラッシュの幅が大きい程減少してゆく』 (the text states no b- or L-trend for this figure)
+      where: project's extension to Fig 4.14 of the Fig 4.6 statements L1811 「バックラッシュの幅が大きくなるに従って基本調波振動の発生領域は減少し」 and L1813 「この領域はバックラッシュの幅が大きい程減少してゆく」 (the text states no b- or L-trend for this figure)
     kind: derived
     note: 'derived: not printed for this figure'
   - id: ch4_fig4_14_sim_above
@@ -4798,7 +4798,7 @@ entries:
     value: false
     tolerance_reason: 'period-1 test of the forced simulation (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); A fixed at ±5 % of the DF curve A_c before simulating; the value is what the simulation gave (method comparison)'
     source:
-      where: 'method comparison (the exact method against the author''s approximate one): the author''s DF region boundary (curve, L1795-1809 『(4.8)式で与えられる領域』) against the simulated loop near the curve'
+      where: 'method comparison (the exact method against the author''s approximate one): the author''s DF region boundary (curve, L1795-1809 「(4.8)式で与えられる領域」) against the simulated loop near the curve'
     kind: derived
     note: the DF curve says not period-1; the simulation agrees
   - id: ch4_fig4_14_sim_near_above
@@ -4808,7 +4808,7 @@ entries:
     value: true
     tolerance_reason: 'period-1 test of the forced simulation (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); A fixed at ±5 % of the DF curve A_c before simulating; the value is what the simulation gave (method comparison)'
     source:
-      where: 'method comparison (the exact method against the author''s approximate one): the author''s DF region boundary (curve, L1795-1809 『(4.8)式で与えられる領域』) against the simulated loop near the curve'
+      where: 'method comparison (the exact method against the author''s approximate one): the author''s DF region boundary (curve, L1795-1809 「(4.8)式で与えられる領域」) against the simulated loop near the curve'
     kind: derived
     note: the DF curve says period-1; the simulation agrees
   - id: ch4_fig4_15_wdash_b0p5
@@ -4819,7 +4819,7 @@ entries:
     tolerance: {abs: 0.005}
     tolerance_reason: half a unit of the 2nd decimal of the independent precomputation
     source:
-      where: 'independent precomputation, Fig 4.15 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809 『この限界を第4.6図の破線で示した』'
+      where: 'independent precomputation, Fig 4.15 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809 「この限界を第4.6図の破線で示した」'
     kind: derived
   - id: ch4_fig4_15_wdash_b1
     target: hirai_fig4_15
@@ -4829,7 +4829,7 @@ entries:
     tolerance: {abs: 0.005}
     tolerance_reason: half a unit of the 2nd decimal of the independent precomputation
     source:
-      where: 'independent precomputation, Fig 4.15 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809 『この限界を第4.6図の破線で示した』'
+      where: 'independent precomputation, Fig 4.15 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809 「この限界を第4.6図の破線で示した」'
     kind: derived
   - id: ch4_fig4_15_wdash_b2
     target: hirai_fig4_15
@@ -4839,7 +4839,7 @@ entries:
     tolerance: {abs: 0.005}
     tolerance_reason: half a unit of the 2nd decimal of the independent precomputation
     source:
-      where: 'independent precomputation, Fig 4.15 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809 『この限界を第4.6図の破線で示した』'
+      where: 'independent precomputation, Fig 4.15 (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809 「この限界を第4.6図の破線で示した」'
     kind: derived
   - id: ch4_fig4_15_zero_b0
     target: hirai_fig4_15
@@ -4980,7 +4980,7 @@ entries:
     at: {what: limit_decreasing, family: b, b: [0.0, 0.5, 1.0, 2.0], h: 2.0, L: 0.2}
     value: true
     source:
-      where: project's extension to Fig 4.15 of the Fig 4.6 statements L1811 『バックラッシュの幅が大きくなるに従って基本調波振動の発生領域は減少し』 and L1813 『この領域はバックラッシュの幅が大きい程減少してゆく』 (the text states no b- or L-trend for this figure)
+      where: project's extension to Fig 4.15 of the Fig 4.6 statements L1811 「バックラッシュの幅が大きくなるに従って基本調波振動の発生領域は減少し」 and L1813 「この領域はバックラッシュの幅が大きい程減少してゆく」 (the text states no b- or L-trend for this figure)
     kind: derived
     note: 'derived: not printed for this figure'
   - id: ch4_fig4_15_area_shrinks
@@ -4989,7 +4989,7 @@ entries:
     at: {what: area_decreasing, family: b, b: [0.0, 0.5, 1.0, 2.0], h: 2.0, L: 0.2, omega: {start: 1.0, stop: 16.0, num: 2000}}
     value: true
     source:
-      where: project's extension to Fig 4.15 of the Fig 4.6 statements L1811 『バックラッシュの幅が大きくなるに従って基本調波振動の発生領域は減少し』 and L1813 『この領域はバックラッシュの幅が大きい程減少してゆく』 (the text states no b- or L-trend for this figure)
+      where: project's extension to Fig 4.15 of the Fig 4.6 statements L1811 「バックラッシュの幅が大きくなるに従って基本調波振動の発生領域は減少し」 and L1813 「この領域はバックラッシュの幅が大きい程減少してゆく」 (the text states no b- or L-trend for this figure)
     kind: derived
     note: 'derived: not printed for this figure'
   - id: ch4_fig4_15_sim_above
@@ -5019,7 +5019,7 @@ entries:
     value: false
     tolerance_reason: 'period-1 test of the forced simulation (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); A fixed at ±5 % of the DF curve A_c before simulating; the value is what the simulation gave (method comparison)'
     source:
-      where: 'method comparison (the exact method against the author''s approximate one): the author''s DF region boundary (curve, L1795-1809 『(4.8)式で与えられる領域』) against the simulated loop near the curve'
+      where: 'method comparison (the exact method against the author''s approximate one): the author''s DF region boundary (curve, L1795-1809 「(4.8)式で与えられる領域」) against the simulated loop near the curve'
     kind: derived
     note: the DF curve says not period-1; the simulation agrees
   - id: ch4_fig4_15_sim_near_above
@@ -5029,7 +5029,7 @@ entries:
     value: false
     tolerance_reason: 'period-1 test of the forced simulation (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); A fixed at ±5 % of the DF curve A_c before simulating; the value is what the simulation gave (method comparison)'
     source:
-      where: 'method comparison (the exact method against the author''s approximate one): the author''s DF region boundary (curve, L1795-1809 『(4.8)式で与えられる領域』) against the simulated loop near the curve'
+      where: 'method comparison (the exact method against the author''s approximate one): the author''s DF region boundary (curve, L1795-1809 「(4.8)式で与えられる領域」) against the simulated loop near the curve'
     kind: derived
     note: 'the DF curve says period-1; the simulation disagrees: the true boundary lies on the other side of the DF curve here (compare the semi-exact bound in the check note)'
   - id: ch4_fig4_13_wdash_l0p1
@@ -5040,7 +5040,7 @@ entries:
     tolerance: {abs: 0.005}
     tolerance_reason: half a unit of the 2nd decimal of the independent precomputation
     source:
-      where: 'independent precomputation, Figs 4.6/4.12/4.11: b = 1 rows (Fig 4.13 reuses them) (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809 『この限界を第4.6図の破線で示した』'
+      where: 'independent precomputation, Figs 4.6/4.12/4.11: b = 1 rows (Fig 4.13 reuses them) (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809 「この限界を第4.6図の破線で示した」'
     kind: derived
   - id: ch4_fig4_13_wdash_l0p2
     target: hirai_fig4_13
@@ -5050,7 +5050,7 @@ entries:
     tolerance: {abs: 0.005}
     tolerance_reason: half a unit of the 2nd decimal of the independent precomputation
     source:
-      where: 'independent precomputation, Figs 4.6/4.12/4.11: b = 1 rows (Fig 4.13 reuses them) (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809 『この限界を第4.6図の破線で示した』'
+      where: 'independent precomputation, Figs 4.6/4.12/4.11: b = 1 rows (Fig 4.13 reuses them) (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809 「この限界を第4.6図の破線で示した」'
     kind: derived
   - id: ch4_fig4_13_wdash_l0
     target: hirai_fig4_13
@@ -5060,7 +5060,7 @@ entries:
     tolerance: {abs: 0.005}
     tolerance_reason: half a unit of the 2nd decimal of the independent precomputation
     source:
-      where: 'independent precomputation, Figs 4.6/4.12/4.11: b = 1 rows (Fig 4.13 reuses them) (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809 『この限界を第4.6図の破線で示した』'
+      where: 'independent precomputation, Figs 4.6/4.12/4.11: b = 1 rows (Fig 4.13 reuses them) (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809 「この限界を第4.6図の破線で示した」'
     kind: derived
   - id: ch4_fig4_13_zero_l0
     target: hirai_fig4_13
@@ -5160,7 +5160,7 @@ entries:
     value: false
     tolerance_reason: 'period-1 test of the forced simulation (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); A fixed at ±5 % of the DF curve A_c before simulating; the value is what the simulation gave (method comparison)'
     source:
-      where: 'method comparison (the exact method against the author''s approximate one): the author''s DF region boundary (curve, L1795-1809 『(4.8)式で与えられる領域』) against the simulated loop near the curve'
+      where: 'method comparison (the exact method against the author''s approximate one): the author''s DF region boundary (curve, L1795-1809 「(4.8)式で与えられる領域」) against the simulated loop near the curve'
     kind: derived
     note: the DF curve says not period-1; the simulation agrees
   - id: ch4_fig4_13_sim_near_above
@@ -5170,7 +5170,7 @@ entries:
     value: true
     tolerance_reason: 'period-1 test of the forced simulation (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); A fixed at ±5 % of the DF curve A_c before simulating; the value is what the simulation gave (method comparison)'
     source:
-      where: 'method comparison (the exact method against the author''s approximate one): the author''s DF region boundary (curve, L1795-1809 『(4.8)式で与えられる領域』) against the simulated loop near the curve'
+      where: 'method comparison (the exact method against the author''s approximate one): the author''s DF region boundary (curve, L1795-1809 「(4.8)式で与えられる領域」) against the simulated loop near the curve'
     kind: derived
     note: the DF curve says period-1; the simulation agrees
   - id: ch4_fig4_16_wdash_l0p1
@@ -5181,7 +5181,7 @@ entries:
     tolerance: {abs: 0.005}
     tolerance_reason: half a unit of the 2nd decimal of the independent precomputation
     source:
-      where: 'independent precomputation, Figs 4.7/4.14/4.15: b = 1 rows (Fig 4.16 reuses them) (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809 『この限界を第4.6図の破線で示した』'
+      where: 'independent precomputation, Figs 4.7/4.14/4.15: b = 1 rows (Fig 4.16 reuses them) (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809 「この限界を第4.6図の破線で示した」'
     kind: derived
   - id: ch4_fig4_16_wdash_l0p2
     target: hirai_fig4_16
@@ -5191,7 +5191,7 @@ entries:
     tolerance: {abs: 0.005}
     tolerance_reason: half a unit of the 2nd decimal of the independent precomputation
     source:
-      where: 'independent precomputation, Figs 4.7/4.14/4.15: b = 1 rows (Fig 4.16 reuses them) (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809 『この限界を第4.6図の破線で示した』'
+      where: 'independent precomputation, Figs 4.7/4.14/4.15: b = 1 rows (Fig 4.16 reuses them) (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809 「この限界を第4.6図の破線で示した」'
     kind: derived
   - id: ch4_fig4_16_wdash_l0
     target: hirai_fig4_16
@@ -5201,7 +5201,7 @@ entries:
     tolerance: {abs: 0.005}
     tolerance_reason: half a unit of the 2nd decimal of the independent precomputation
     source:
-      where: 'independent precomputation, Figs 4.7/4.14/4.15: b = 1 rows (Fig 4.16 reuses them) (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809 『この限界を第4.6図の破線で示した』'
+      where: 'independent precomputation, Figs 4.7/4.14/4.15: b = 1 rows (Fig 4.16 reuses them) (interpretation: A_c = distance from J to the half-line Im = −h/2, Re < 0); dashed line, L1807–1809 「この限界を第4.6図の破線で示した」'
     kind: derived
   - id: ch4_fig4_16_zero_l0
     target: hirai_fig4_16
@@ -5269,7 +5269,7 @@ entries:
     at: {what: limit_decreasing, family: L, L: [0.0, 0.05, 0.1, 0.2], b: 1.0, h: 2.0}
     value: true
     source:
-      where: project's extension to Fig 4.16 of L1949 『むだ時間がふえれば基本調波振動の発生領域が減少する』 (L1981 『基本調波振動発生領域に対するむだ時間の影響をみれば第4.16図を得る』 only says that Fig 4.16 shows the effect of the dead time, without a trend)
+      where: project's extension to Fig 4.16 of L1949 「むだ時間がふえれば基本調波振動の発生領域が減少する」 (L1981 「基本調波振動発生領域に対するむだ時間の影響をみれば第4.16図を得る」 only says that Fig 4.16 shows the effect of the dead time, without a trend)
     kind: derived
     note: 'derived: not printed for this figure'
   - id: ch4_fig4_16_sim_above
@@ -5299,7 +5299,7 @@ entries:
     value: false
     tolerance_reason: 'period-1 test of the forced simulation (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); A fixed at ±5 % of the DF curve A_c before simulating; the value is what the simulation gave (method comparison)'
     source:
-      where: 'method comparison (the exact method against the author''s approximate one): the author''s DF region boundary (curve, L1795-1809 『(4.8)式で与えられる領域』) against the simulated loop near the curve'
+      where: 'method comparison (the exact method against the author''s approximate one): the author''s DF region boundary (curve, L1795-1809 「(4.8)式で与えられる領域」) against the simulated loop near the curve'
     kind: derived
     note: the DF curve says not period-1; the simulation agrees
   - id: ch4_fig4_16_sim_near_above
@@ -5309,7 +5309,7 @@ entries:
     value: true
     tolerance_reason: 'period-1 test of the forced simulation (40 input periods discarded, next 10: exactly 20 switchings in two phase clusters of spread < 0.01 period); A fixed at ±5 % of the DF curve A_c before simulating; the value is what the simulation gave (method comparison)'
     source:
-      where: 'method comparison (the exact method against the author''s approximate one): the author''s DF region boundary (curve, L1795-1809 『(4.8)式で与えられる領域』) against the simulated loop near the curve'
+      where: 'method comparison (the exact method against the author''s approximate one): the author''s DF region boundary (curve, L1795-1809 「(4.8)式で与えられる領域」) against the simulated loop near the curve'
     kind: derived
     note: the DF curve says period-1; the simulation agrees
   - id: ch4_fig4_8_b1h0_df
@@ -5335,7 +5335,7 @@ entries:
     tolerance: {abs: 0.005}
     tolerance_reason: half a unit of the 2nd decimal of the independent precomputation (16.87)
     source:
-      where: 'exact periodic solution of the relay-backlash loop; independent precomputation, Fig 4.8; method comparison for L2066 『ω = 15.8, a = 2.15』'
+      where: 'exact periodic solution of the relay-backlash loop; independent precomputation, Fig 4.8; method comparison for L2066 「ω = 15.8, a = 2.15」'
     kind: derived
     note: 'method comparison (the exact method against the author''s approximate one): the exact value lies 3.8 % above the DF value and 6.8 % above the printed 15.8'
   - id: ch4_fig4_8_b2h0_df
@@ -5404,7 +5404,7 @@ entries:
     at: {what: decreasing_in_family, family: h, h: [0.0, 1.0, 2.0, 5.0], L: 0.0, b: {start: 0.0, stop: 3.0, num: 61}}
     value: true
     source:
-      where: project's check on Fig 4.8 (L1855 draws the h family without stating a trend; the h-trend is printed only for the dead-time case, L1999–2006 『むだ時間がある一定値をとるとき、リレーのヒステリシスの幅』)
+      where: project's check on Fig 4.8 (L1855 draws the h family without stating a trend; the h-trend is printed only for the dead-time case, L1999–2006 「むだ時間がある一定値をとるとき、リレーのヒステリシスの幅」)
     kind: derived
     note: 'derived: not printed for Fig 4.8'
   - id: ch4_fig4_8_h0_needs_b
@@ -5438,7 +5438,7 @@ entries:
     tolerance: {abs: 0.005}
     tolerance_reason: half a unit of the 2nd decimal of the independent precomputation
     source:
-      where: 'independent precomputation, Fig 4.17; the printed 9.6 (L2113 『ω=9.6 の振幅軌跡』) belongs to Fig 4.21 and is carried there (ch4_fig4_21_omega_df)'
+      where: 'independent precomputation, Fig 4.17; the printed 9.6 (L2113 「ω=9.6 の振幅軌跡」) belongs to Fig 4.21 and is carried there (ch4_fig4_21_omega_df)'
     kind: derived
     note: 'derived: no value is printed for Fig 4.17 (the text does not relate the value of L2113 「ω=9.6 の振幅軌跡」 to it)'
   - id: ch4_fig4_17_b1h0_exact
@@ -5622,7 +5622,7 @@ entries:
     tolerance: {abs: 0.005}
     tolerance_reason: half a unit of the 2nd decimal of the independent precomputation (16.87)
     source:
-      where: exact periodic solution of the relay-backlash loop; method comparison for L2066 『ω = 15.8, a = 2.15』
+      where: exact periodic solution of the relay-backlash loop; method comparison for L2066 「ω = 15.8, a = 2.15」
     kind: derived
   - id: ch4_fig4_20_a_of_printed_omega
     target: hirai_fig4_20
@@ -5667,7 +5667,7 @@ entries:
     compare: le
     tolerance_reason: 'identity: the DF intersection equals the Tsypkin-type condition (phase and magnitude balance), root found to xtol 1e-13'
     source:
-      where: "the intersection of (4.22') is identical to the Tsypkin-type self-oscillation condition without dead time (L1844 『Im J(ω) = 0』)"
+      where: "the intersection of (4.22') is identical to the Tsypkin-type self-oscillation condition without dead time (L1844 「Im J(ω) = 0」)"
     kind: derived
   - id: ch4_fig4_20_stable_all_b
     target: hirai_fig4_20
@@ -5687,7 +5687,7 @@ entries:
     quantity: 'simulation (h = 0), every b of the family: from rest at z = θ = 0.1 and 3 × the exact cycle peak, the last 2 of 10 periods (frequency and |z| peaks) within 1e-4 of the exact cycle'
     value: true
     source:
-      where: 'method comparison (the exact method against the author''s approximate one) for the DF stability statements L2070 『第2節で論じたりレーのきりかえにむだ時間のない場合の自励振動は安定』, L2117–2123 『リレーにヒステリシスがない場合を』: simulated approach to the exact cycle from below and above'
+      where: 'method comparison (the exact method against the author''s approximate one) for the DF stability statements L2070 「第2節で論じたりレーのきりかえにむだ時間のない場合の自励振動は安定」, L2117–2123 「リレーにヒステリシスがない場合を」: simulated approach to the exact cycle from below and above'
     kind: derived
     note: 'derived: the author''s verdict is by the DF (Loeb) argument, carried by the claim entries; the simulation is the exact method'
   - id: ch4_fig4_20_stable_hysteresis
@@ -5707,7 +5707,7 @@ entries:
     quantity: simulation as above on the grid b x h, h in [0.5, 1, 2]
     value: true
     source:
-      where: 'method comparison (the exact method against the author''s approximate one) for the DF stability statements L2070 『第2節で論じたりレーのきりかえにむだ時間のない場合の自励振動は安定』, L2117–2123 『リレーにヒステリシスがない場合を』: simulated approach to the exact cycle from below and above'
+      where: 'method comparison (the exact method against the author''s approximate one) for the DF stability statements L2070 「第2節で論じたりレーのきりかえにむだ時間のない場合の自励振動は安定」, L2117–2123 「リレーにヒステリシスがない場合を」: simulated approach to the exact cycle from below and above'
     kind: derived
     note: 'derived: the author''s verdict is by the DF (Loeb) argument, carried by the claim entries; the simulation is the exact method'
   - id: ch4_fig4_20_family_gap
@@ -5743,7 +5743,7 @@ entries:
     tolerance: {abs: 0.005}
     tolerance_reason: half a unit of the 2nd decimal of the independent precomputation (10.23)
     source:
-      where: exact periodic solution of the relay-backlash loop; method comparison for L2113 『ω=9.6 の振幅軌跡』
+      where: exact periodic solution of the relay-backlash loop; method comparison for L2113 「ω=9.6 の振幅軌跡」
     kind: derived
   - id: ch4_fig4_21_a_df
     target: hirai_fig4_21
@@ -5774,7 +5774,7 @@ entries:
     compare: le
     tolerance_reason: 'identity: the DF intersection equals the Tsypkin-type condition (root to xtol 1e-13)'
     source:
-      where: "(4.26') is identical to the Tsypkin-type condition of the dead-time relay (L1990 『Im J_L(ω) = 0』)"
+      where: "(4.26') is identical to the Tsypkin-type condition of the dead-time relay (L1990 「Im J_L(ω) = 0」)"
     kind: derived
   - id: ch4_fig4_21_stable_all_b
     target: hirai_fig4_21
@@ -5794,7 +5794,7 @@ entries:
     quantity: 'simulation (h = 0, L = 0.1), every b of the family: from rest at z = θ = 0.1 and 3 × the exact cycle peak, the last 2 of 10 periods (frequency and |z| peaks) within 1e-4 of the exact cycle'
     value: true
     source:
-      where: 'method comparison (the exact method against the author''s approximate one) for the DF stability statements L2115 『第3節で論じたりレーのきりかえにむだ時間のある場合の自励振動は安定』, L2117–2123 『リレーにヒステリシスがない場合を』: simulated approach to the exact cycle from below and above'
+      where: 'method comparison (the exact method against the author''s approximate one) for the DF stability statements L2115 「第3節で論じたりレーのきりかえにむだ時間のある場合の自励振動は安定」, L2117–2123 「リレーにヒステリシスがない場合を」: simulated approach to the exact cycle from below and above'
     kind: derived
     note: 'derived: the author''s verdict is by the DF (Loeb) argument, carried by the claim entries; the simulation is the exact method'
   - id: ch4_fig4_21_stable_hysteresis
@@ -5814,7 +5814,7 @@ entries:
     quantity: simulation as above on the grid b x h, h in [0.5, 1, 2], L = 0.1
     value: true
     source:
-      where: 'method comparison (the exact method against the author''s approximate one) for the DF stability statements L2115 『第3節で論じたりレーのきりかえにむだ時間のある場合の自励振動は安定』, L2117–2123 『リレーにヒステリシスがない場合を』: simulated approach to the exact cycle from below and above'
+      where: 'method comparison (the exact method against the author''s approximate one) for the DF stability statements L2115 「第3節で論じたりレーのきりかえにむだ時間のある場合の自励振動は安定」, L2117–2123 「リレーにヒステリシスがない場合を」: simulated approach to the exact cycle from below and above'
     kind: derived
     note: 'derived: the author''s verdict is by the DF (Loeb) argument, carried by the claim entries; the simulation is the exact method'
   - id: ch4_fig4_21_family_gap
@@ -6055,7 +6055,7 @@ entries:
     tolerance: {abs: 0.0005}
     tolerance_reason: half a unit of the last digit of the independent precomputation
     source:
-      where: 'independent precomputation, Fig 5.7: the loci equation solved at the printed ωT1 = 1.23 (L2435 『ωT_i=1.23』), a diagnostic of the printed point'
+      where: 'independent precomputation, Fig 5.7: the loci equation solved at the printed ωT1 = 1.23 (L2435 「ωT_i=1.23」), a diagnostic of the printed point'
     kind: derived
     note: 'derived: uses a printed output (ωT1) as input; the printed values are carried once, by the text entries ch5_fig5_7_p*_*'
   - id: ch5_fig5_7_p1_at_u_zp_over_a
@@ -6066,7 +6066,7 @@ entries:
     tolerance: {abs: 0.0005}
     tolerance_reason: half a unit of the last digit of the independent precomputation
     source:
-      where: 'independent precomputation, Fig 5.7: the loci equation solved at the printed ωT1 = 1.23 (L2435 『ωT_i=1.23』), a diagnostic of the printed point'
+      where: 'independent precomputation, Fig 5.7: the loci equation solved at the printed ωT1 = 1.23 (L2435 「ωT_i=1.23」), a diagnostic of the printed point'
     kind: derived
     note: 'derived: uses a printed output (ωT1) as input; the printed values are carried once, by the text entries ch5_fig5_7_p*_*'
   - id: ch5_fig5_7_p1_at_u_a_over_b
@@ -6077,7 +6077,7 @@ entries:
     tolerance: {abs: 0.0005}
     tolerance_reason: half a unit of the last digit of the independent precomputation
     source:
-      where: 'independent precomputation, Fig 5.7: the loci equation solved at the printed ωT1 = 1.23 (L2435 『ωT_i=1.23』), a diagnostic of the printed point'
+      where: 'independent precomputation, Fig 5.7: the loci equation solved at the printed ωT1 = 1.23 (L2435 「ωT_i=1.23」), a diagnostic of the printed point'
     kind: derived
     note: 'derived: uses a printed output (ωT1) as input; the printed values are carried once, by the text entries ch5_fig5_7_p*_*'
   - id: ch5_fig5_7_p1_at_u_k
@@ -6098,7 +6098,7 @@ entries:
     tolerance: {abs: 5.0e-05}
     tolerance_reason: half a unit of the last digit of the independent precomputation
     source:
-      where: 'independent precomputation, Fig 5.7: the loci equation solved at the printed ωT1 = 0.55 (L2435 『ωT_i=0.55』), a diagnostic of the printed point'
+      where: 'independent precomputation, Fig 5.7: the loci equation solved at the printed ωT1 = 0.55 (L2435 「ωT_i=0.55」), a diagnostic of the printed point'
     kind: derived
     note: 'derived: uses a printed output (ωT1) as input; the printed values are carried once, by the text entries ch5_fig5_7_p*_*'
   - id: ch5_fig5_7_p2_at_u_zp_over_a
@@ -6109,7 +6109,7 @@ entries:
     tolerance: {abs: 0.0005}
     tolerance_reason: half a unit of the last digit of the independent precomputation
     source:
-      where: 'independent precomputation, Fig 5.7: the loci equation solved at the printed ωT1 = 0.55 (L2435 『ωT_i=0.55』), a diagnostic of the printed point'
+      where: 'independent precomputation, Fig 5.7: the loci equation solved at the printed ωT1 = 0.55 (L2435 「ωT_i=0.55」), a diagnostic of the printed point'
     kind: derived
     note: 'derived: uses a printed output (ωT1) as input; the printed values are carried once, by the text entries ch5_fig5_7_p*_*'
   - id: ch5_fig5_7_p2_at_u_a_over_b
@@ -6120,7 +6120,7 @@ entries:
     tolerance: {abs: 5.0e-05}
     tolerance_reason: half a unit of the last digit of the independent precomputation
     source:
-      where: 'independent precomputation, Fig 5.7: the loci equation solved at the printed ωT1 = 0.55 (L2435 『ωT_i=0.55』), a diagnostic of the printed point'
+      where: 'independent precomputation, Fig 5.7: the loci equation solved at the printed ωT1 = 0.55 (L2435 「ωT_i=0.55」), a diagnostic of the printed point'
     kind: derived
     note: 'derived: uses a printed output (ωT1) as input; the printed values are carried once, by the text entries ch5_fig5_7_p*_*'
   - id: ch5_fig5_7_n_intersections
@@ -6143,7 +6143,7 @@ entries:
       abs: 0.0005
     tolerance_reason: half a unit of the printed 3rd decimal
     source:
-      where: 'L2437–2439 『P_1 点では 0.427』 (printed 0.427); confirms that the tabulated quantity is A/b = (Z_p/b)/(Z_p/A), correction ch5_c23_amplitude_reading'
+      where: 'L2437–2439 「P_1 点では 0.427」 (printed 0.427); confirms that the tabulated quantity is A/b = (Z_p/b)/(Z_p/A), correction ch5_c23_amplitude_reading'
     kind: derived
   - id: ch5_fig5_7_printed_arithmetic_p2
     target: hirai_fig5_7
@@ -6154,7 +6154,7 @@ entries:
       abs: 5.0e-05
     tolerance_reason: half a unit of the printed 4th decimal
     source:
-      where: L2437–2439 『P_2 点では 0.1285』 (printed 0.1285); correction ch5_c23_amplitude_reading
+      where: L2437–2439 「P_2 点では 0.1285」 (printed 0.1285); correction ch5_c23_amplitude_reading
     kind: derived
   - id: ch5_fig5_9_p1_stable
     target: hirai_fig5_9
@@ -6328,5 +6328,5 @@ entries:
     quantity: (5.37) increases monotonically with ωT1
     value: true
     source:
-      where: 'independent precomputation: limits ωT1/2 (ωT1 → 0) and 0.5370 (→ ∞), monotone; L2508 『曲線の上側の領域がモータが停止する領域である』: the stop region lies above the curve'
+      where: 'independent precomputation: limits ωT1/2 (ωT1 → 0) and 0.5370 (→ ∞), monotone; L2508 「曲線の上側の領域がモータが停止する領域である」: the stop region lies above the curve'
     kind: derived

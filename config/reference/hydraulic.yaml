@@ -150,7 +150,7 @@ entries:
     value: 1294
     compare: eq
     source:
-      where: 'count of an earlier independent reproduction of the 表1 grid: 1294 of the 2340 runs; against assumption iv of §3.1 (line 265 『キャビテーションを生ずることもない』)'
+      where: 'count of an earlier independent reproduction of the 表1 grid: 1294 of the 2340 runs; against assumption iv of §3.1 (line 265 「キャビテーションを生ずることもない」)'
     kind: derived
   - id: table1.n_resaturating
     target: hydraulic_table1
@@ -184,7 +184,7 @@ entries:
     quantity: "every run plotted (reference solver) settles"
     value: true
     source:
-      where: 'project cross-check: the reference solver settles too; the claim of line 430 『Y = 0, Ẏ = 0 に整定する』 is carried by table1.all_settled'
+      where: 'project cross-check: the reference solver settles too; the claim of line 430 「Y = 0, Ẏ = 0 に整定する」 is carried by table1.all_settled'
     kind: derived
   - id: fig7.fast_vs_reference_g
     target: hydraulic_fig7
@@ -816,7 +816,7 @@ entries:
     value: 0
     compare: eq
     source:
-      where: 'literal reading of ΔY を生じない (line 471 『オーバシュート (ΔY) を生じない』); exact bound R_f >= 2 sqrt(τ) - 1, independent of C_L (where the linear tail τ s² + (1 + R_f) s + 1 stops oscillating)'
+      where: 'literal reading of ΔY を生じない (line 471 「オーバシュート (ΔY) を生じない」); exact bound R_f >= 2 sqrt(τ) - 1, independent of C_L (where the linear tail τ s² + (1 + R_f) s + 1 stops oscillating)'
     kind: derived
   - id: table2.hard_servo_tau_threshold
     target: hydraulic_table2

@@ -157,7 +157,7 @@ entries:
     tolerance: {abs: 5.0e-9}
     tolerance_reason: "half a unit of the last printed digit (1.3120000e-1: unit 1e-8)"
     source:
-      where: §3.1(a), line 353 『8α3=1.3120000』 (8α3 = 1.3120000e-1)
+      where: §3.1(a), line 353 「8α3=1.3120000」 (8α3 = 1.3120000e-1)
     kind: derived
     note: >-
       by construction: α_3 is the pushed root, 0.12 plus the prescribed δ_3 = 1e-2 + 1e-3
@@ -223,7 +223,7 @@ entries:
     at: {case: a, region: [0.12, 0.133]}
     value: true
     source:
-      where: §3.1(a), line 345 『0.12 < _jα_3 < 0.133』 (0.12 < jα3 < 0.133)
+      where: §3.1(a), line 345 「0.12 < _jα_3 < 0.133」 (0.12 < jα3 < 0.133)
     kind: derived
     note: "by construction: the final α_3 = 0.12 + sum of the prescribed δ_3 = 0.1312 (input)"
   - id: ex1a_k_exact
@@ -424,7 +424,7 @@ entries:
     at: {case: d}
     value: true
     source:
-      where: "project check; the aim of the method (まえがき, line 74 『すべての根がある一定領域内に存在しなければならない』: every root in a region)"
+      where: "project check; the aim of the method (まえがき, line 74 「すべての根がある一定領域内に存在しなければならない」: every root in a region)"
     kind: derived
   - id: ex1e_stable
     target: rootshift_fig2

@@ -287,7 +287,7 @@ entries:
     tolerance: {abs: 0.05}
     tolerance_reason: "half a unit of the last printed digit (0.5)"
     source:
-      where: 3-1, line 265 『= -0.5 + j0.866』 (S_j' = -0.5 + j0.866); the arithmetic of ξ0 = 0.5
+      where: 3-1, line 265 「= -0.5 + j0.866」 (S_j' = -0.5 + j0.866); the arithmetic of ξ0 = 0.5
     kind: derived
   - id: sj_prime.imag
     target: sensitivity_table_examples
@@ -297,7 +297,7 @@ entries:
     tolerance: {abs: 0.0005}
     tolerance_reason: "half a unit of the last printed digit (0.866)"
     source:
-      where: 3-1, line 265 『= -0.5 + j0.866』; the arithmetic of ξ0 = 0.5
+      where: 3-1, line 265 「= -0.5 + j0.866」; the arithmetic of ξ0 = 0.5
     kind: derived
   - id: eq3_4.three_sj2.real
     target: sensitivity_table_examples

@@ -104,12 +104,18 @@ properties:
             Where the value is printed: section/table/equation (where), the seed line the
             quote begins on (line) and a quote that stands verbatim in the seed (quote; the
             normalisation is documented in servorepro.seeds). Agreement and calibration
-            entries need line and quote; derived entries may cite the spec in where.
+            entries need line and quote; derived entries name the project's computation in
+            where. A further quote in where stands in 「」 right after the line citation it
+            is checked at (L610 「…」, line 265 「…」; tests/test_reference_lines.py), so
+            no paraphrase in where reads as a quote; quote holds the bare text, no 「」.
           type: object
           required: [where]
           additionalProperties: false
           properties:
-            where: {type: string, minLength: 1, pattern: "^[^「」]*$"}
+            where:
+              type: string
+              minLength: 1
+              pattern: "^[^「」]*(?:(?:L|lines? )\\d[\\d–/L -]*:?\\s*「[^「」]+」(?:\\s*「[^「」]+」)*[^「」]*)*$"
             line: {type: integer, minimum: 1}
             quote: {type: string, minLength: 1, pattern: "^[^「」]*$"}
             more:
