@@ -235,7 +235,7 @@ assumptions:
   - railway_fig9
   - railway_table2
   parameter: fictitious measurement disturbance of y3 (types 3/4)
-  value: 'none as printed (D21 = 0: types 3/4 designed by the LMI, assumption a9); regularised Riccati variant d
+  value: 'none as printed (D21 = 0: types 3/4 designed by the LMI, assumption a9_types34_lmi); regularised Riccati variant d
     = eps (1, 1, 0.1), eps = 1e-3 (config weights.y3_variant)'
   reason: §3.1 adds the fictitious disturbance only for y = y2 (line 133 「車体の加速度のみを観測する $y = y_2$ の場合、 コントローラの安定性の改善を目的として仮想外乱を 考慮した」); the earlier primary design with noise
     on y3 pinned a closed-loop pole at -d_x2/sqrt(2) on which several claims passed by construction. The variant
@@ -454,7 +454,7 @@ not_carried:
 - line: 109
   quote: \mu_{II} = 3.00 \times 10^{1} \text{ kg}
   category: definition
-  reason: printed parameters (lines 109-125), inputs of the model (corrections c1, c2)
+  reason: printed parameters (lines 109-125), inputs of the model (corrections c1_m1_symbol, c2_as_symbol)
 - line: 141
   quote: 計算上,極が安定領域に収まるよ う試行錯誤的に調整し
   category: not-checkable
@@ -706,7 +706,7 @@ entries:
     abs: 0.005
   tolerance_reason: half a unit of the last digit of the recorded 2.20 Hz
   source:
-    where: 'not printed in the paper: our eigen-analysis of the reconstructed model A0 (corrections c1-c3), recorded
+    where: 'not printed in the paper: our eigen-analysis of the reconstructed model A0 (corrections c1_m1_symbol, c2_as_symbol, c3_roll_equation), recorded
       when the model was first checked: −0.180 ± 13.81j, f1 = 2.20 Hz, zeta 0.013, lower sway'
   kind: derived
 - id: plant.zeta1
@@ -788,7 +788,7 @@ entries:
     line: 196
     quote: 車体の状態量のみ観測するタイプ2の場合,γを約95 より小さくすると,安定性は著しく劣化している
   kind: calibration
-  note: used to fix the W_u gain cu (assumption a2); not agreement
+  note: used to fix the W_u gain cu (assumption a2_control_weight); not agreement
 - id: fig5.type2_unstable_below_threshold
   target: railway_fig5
   quantity: every type-2 grid design below the threshold has α_Km > 0 (sharp degradation, no recovery)
@@ -816,7 +816,7 @@ entries:
     -0.0058 at gamma = 100, -5.30 at gamma = 200), so it stays stable down to gamma = 1 as printed.
     The conditioned controller stage (controller='conditioned', not unique, rounding-decided) gives
     unstable controllers at 16 of the 24 grid points (alpha_Km up to +1.26e4 1/s) and a limit of
-    126. The regularised Riccati variant (eps = 1e-3, assumption a3) is stable only down to 3.98
+    126. The regularised Riccati variant (eps = 1e-3, assumption a3_y3_noise) is stable only down to 3.98
     (fig5.variant_type4_min_stable_gamma). The default controller stage is well-posed (unique
     minimiser; 1e-15 perturbations of the solver data move the achieved norm by < 1e-6), so the
     outcome does not depend on rounding.
@@ -858,7 +858,7 @@ entries:
     abs: 0.5
   tolerance_reason: a count
   source:
-    where: 'project: the as-printed design of types 3/4 (assumption a9)'
+    where: 'project: the as-printed design of types 3/4 (assumption a9_types34_lmi)'
   kind: derived
   note: >-
     0: the default (well-posed) controller stage gives a stable type-4 controller at every grid
@@ -942,11 +942,11 @@ entries:
   compare: le
   tolerance_reason: as fig6.bogie_observation_improves_damping
   source:
-    where: assumption variant a3 (a3_y3_noise)
+    where: the regularised variant of assumption a3_y3_noise
   kind: derived
   expect: discrepancy
   explanation: 'with y3 noise eps = 1e-3 the bogie acceleration makes the band worse: type 3 - type 1 = +0.33 dB,
-    type 4 - type 2 = +0.72 dB (the audit finding); the outcome of the headline depends on the y3 noise'
+    type 4 - type 2 = +0.72 dB, so the printed improvement holds for neither pair here; the outcome of the headline depends on the y3 noise'
 - id: fig6.variant_type4_minus_type3_mid_db
   target: railway_fig6
   quantity: type 4 minus type 3, mean dB on 3-10 Hz, with the regularised Riccati variant (reported)

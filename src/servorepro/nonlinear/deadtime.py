@@ -145,7 +145,8 @@ def critical_delay(zeta: float) -> float:
 
 def stability_limit(omega: ArrayLike, zeta: float, eps0: float) -> np.ndarray:
     """``F/K`` on the stability limit for a step ``eps0``: ``(F/Ka) eps0 omega``
-    (``a = eps0 omega``, correction A2); parametric in ``omega`` with ``L = df_delay``.
+    (``a = eps0 omega``: the printed ``eps0 = a omega`` read as ``eps0 = a / omega``,
+    correction ch3_c_amplitude_a_over_omega); parametric in ``omega`` with ``L = df_delay``.
 
     Parameters
     ----------
