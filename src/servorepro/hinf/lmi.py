@@ -818,44 +818,41 @@ def _conditioning(p: Partition, level: float, margin: float, feedthrough: bool,
                   solver: str, options: dict, statuses: dict, timings: dict,
                   tag: str) -> float | None:
     """``beta`` of the well-posed design at ``level``: the square root of the highest
-    ladder point ``B_k <= _BETA_MAX`` at which ``[[X, b I], [b I, Y]] >= 0`` is feasible
-    (:func:`_ladder_index`), ``None`` if none is found.
+    ladder point ``B_k <= _BETA_MAX`` (:func:`_ladder_index`) at which
+    ``[[X, b I], [b I, Y]] >= 0`` is feasible, as far as the solver can tell; ``None`` if
+    the maximisation of ``b`` gives no solution.
 
-    The largest feasible ``b`` is first maximised. If that solve ends ``optimal``, its
-    ``b*`` places ``beta`` (:func:`_beta_below`). Otherwise the maximisation may stop far
-    below ``b*``: on the railway type-2 plants ``b`` still grows by 1e-3 an iteration after
-    200 iterations with a duality gap of 1e-8, so where the solver stops, not the problem,
-    would decide ``beta``. The ladder is then searched by feasibility tests, each counted
-    feasible only when it ends ``optimal``: up from the last iterate's ``b`` while the next
-    point is feasible, or, where that point is not (or there is no iterate), down from it
-    (from the top) by at most eight points.
+    If that maximisation ends ``optimal``, its ``b*`` places ``beta``
+    (:func:`_beta_below`). Otherwise it may stop far below ``b*``: on the railway type-2
+    plants ``b`` still grows by 1e-3 an iteration after 200 iterations with a duality gap of
+    1e-8, so where the solver stops, not the problem, would decide ``beta``. Its last
+    iterate's ``b`` is then a lower end, and the ladder points above it up to
+    ``_BETA_MAX`` are bisected by feasibility tests: one ending ``optimal`` is feasible, one
+    ending infeasible is not, and any other ends the search at the highest point known
+    feasible (a large plant whose solves do not converge costs one test, not a search).
     """
     cond, _ = lmi_cvxpy.fixed_level_problems(p, level, margin, _BETA_MAX, feedthrough)
     key = f"condition{tag}"
     statuses[key], sol, timings[key] = _solve(cond, solver, options)
-    b = (min(max(cond.value(sol, "b"), 1.0), _BETA_MAX)
-         if statuses[key] in _OK and sol is not None else None)
-    if statuses[key] == "optimal":
+    if statuses[key] not in _OK or sol is None:
+        return None
+    b = min(max(cond.value(sol, "b"), 1.0), _BETA_MAX)
+    lo, hi = _ladder_index(b), _ladder_index(_BETA_MAX)
+    if statuses[key] == "optimal" or lo is None:
         return _beta_below(b)
-
-    def feasible(k: int) -> bool:
-        b_k = math.exp(2.0 * 2.0 ** (k / 8.0))
-        prob = lmi_cvxpy.coupling_feasibility_problem(p, level, margin, b_k, feedthrough)
-        test = f"coupling at b = {b_k:.6g}{tag}"
+    while lo < hi:
+        mid = (lo + hi + 1) // 2
+        b_mid = math.exp(2.0 * 2.0 ** (mid / 8.0))
+        prob = lmi_cvxpy.coupling_feasibility_problem(p, level, margin, b_mid, feedthrough)
+        test = f"coupling at b = {b_mid:.6g}{tag}"
         statuses[test], _, timings[test] = _solve(prob, solver, options)
-        return statuses[test] == "optimal"
-
-    top = _ladder_index(_BETA_MAX)
-    k = top if b is None else _ladder_index(b)
-    if k is not None and feasible(k):
-        while k < top and feasible(k + 1):
-            k += 1
-        return _ladder_beta(k)
-    start = top if k is None else k - 1
-    for k in range(start, start - 8, -1):
-        if feasible(k):
-            return _ladder_beta(k)
-    return None
+        if statuses[test] == "optimal":
+            lo = mid
+        elif statuses[test] in ("infeasible", "infeasible_inaccurate"):
+            hi = mid - 1
+        else:
+            break
+    return _ladder_beta(lo)
 
 
 def _well_posed(coords: ct.StateSpace, nmeas: int, ncon: int, level: float, margin: float,
