@@ -37,6 +37,7 @@ from servorepro.hydraulic.analysis import (
     sweep,
     threshold_scan,
 )
+from servorepro.hydraulic.fast import _u_split_saturated
 from servorepro.hydraulic.model import lock_crossing, rhs
 
 METHODS = ["BDF", "Radau", "LSODA", "DOP853", "RK45"]
@@ -208,9 +209,41 @@ def test_relief_clip_keeps_pressure_within_supply():
     assert o.max_abs_P <= 1.0 + 1e-9 and o.valid and o.settled
 
 
-# cavitating as written (|P| clipped at once), re-saturating valve, overshoot with locks
+def test_reference_carries_the_velocity_through_an_open_relief_valve():
+    # At (3, 2, 0) the relief valve is open (P = -1) as X reaches 0 with V > 0: V keeps
+    # its sign through X = 0 and, with |P| = 1, falls at the rate 1/C_L, so the largest Y
+    # is Y(X = 0) + C_L V(X = 0)^2 / 2 (no lock: V does not jump to the slow manifold).
+    sv = SoftServo(3.0, 2.0, 0.0, treatment="relief_clip")
+    o, traj = solve_reference(sv, amp_stop=1e-5, t_max=4.0, samples_per_segment=400)
+    a = traj.arrays(sv)
+    k = np.flatnonzero((a["X"][:-1] > 0) & (a["X"][1:] <= 0))[0]
+    f = a["X"][k] / (a["X"][k] - a["X"][k + 1])
+    y_c, v_c = (a[c][k] + f * (a[c][k + 1] - a[c][k]) for c in ("Y", "V"))
+    assert v_c > 0.05 and np.any((a["X"] < 0) & (a["V"] > 0))
+    assert o.delta_Y == pytest.approx(y_c + 0.5 * sv.C_L * v_c ** 2, abs=1e-8)
+
+
+def test_saturated_ratio_splitting_is_second_order_near_the_lock():
+    # the step in u = V/X with the valve input frozen at Z = -1: X exact, V to O(h^3)
+    tau, C_L, R_f, y0, x0 = 4.0, 2.0, 0.3, 1.28, 0.01
+    v0 = 1.3 * x0
+    errors = []
+    for h in (4e-3, 2e-3, 1e-3):
+        ref = solve_ivp(lambda _t, u: rhs(*u, 1.0, tau, C_L, R_f, True)[:3], (0.0, h),
+                        [y0, v0, x0], method="Radau", rtol=1e-13, atol=1e-16).y[:, -1]
+        _, y1, x1, v1 = _u_split_saturated(*(np.array([c]) for c in (y0, v0, x0, tau, C_L,
+                                                                     -1.0, h)))
+        assert x1[0] == pytest.approx(ref[2], abs=1e-14)
+        errors.append(abs(v1[0] - ref[1]))
+    assert 6.0 < errors[0] / errors[1] < 10.0 and 6.0 < errors[1] / errors[2] < 10.0
+
+
+# cavitating as written (|P| clipped at once), re-saturating valve, overshoot with locks;
+# the hard cases: the valve input saturated at a lock (4, 2, 0.3), the relief valve open
+# through X = 0 (3, 2, 0), max|P| grazing 1 (C_L within 1e-3 of the clip's onset)
 CLIP_SAMPLE = [(0.3, 4.0, 0.0), (0.8, 0.25, 0.0), (0.6, 1.0, 0.0), (2.0, 4.0, 0.4),
-               (1.5, 3.0, 0.6), (0.3, 1.0, 1.0)]
+               (1.5, 3.0, 0.6), (0.3, 1.0, 1.0), (4.0, 2.0, 0.3), (3.0, 2.0, 0.0),
+               (3.0, 1.7901092, 0.3)]
 
 
 @pytest.mark.heavy
@@ -226,21 +259,16 @@ def test_fast_relief_clip_meets_the_error_bound_against_the_reference():
     assert fast["max_abs_Z"][0] > 1.0  # the valve re-saturates: the Z clip is exercised
 
 
-def test_relief_clip_sweep_says_it_runs_the_reference_and_why(caplog):
-    with caplog.at_level("WARNING", logger="servorepro.hydraulic.analysis"):
-        sweep([0.3], [4.0], [0.0], "relief_clip", reference={"amp_stop": 1e-5})
-    assert any("1 cases on the reference solver" in r.message and "sweep_chunks" in r.message
-               and "fast solver is not used" in r.message for r in caplog.records)
-
-
 def test_sweep_labels_treatment_and_solver():
     df = sweep([0.3], [0.25], [0.0, 1.0], fast=FAST)
     assert set(df["treatment"]) == {"as_written"} and set(df["solver"]) == {"fast"}
     assert len(df) == 2
-    clip = sweep([0.3], [4.0], [0.0], "relief_clip", fast=FAST, solver="fast")
+    clip = sweep([0.3], [4.0], [0.0], "relief_clip", fast=FAST)
     assert list(clip["solver"]) == ["fast"] and clip["max_abs_P"].iloc[0] <= 1.0
-    ref = sweep([0.3], [4.0], [0.0], "relief_clip", reference={"amp_stop": 1e-5})
-    assert list(ref["solver"]) == ["reference"]  # the default for relief_clip
+    ref = sweep([0.3], [4.0], [0.0], "relief_clip", reference={"amp_stop": 1e-5},
+                solver="reference")
+    assert list(ref["solver"]) == ["reference"]
+    assert ref["G"].iloc[0] == pytest.approx(clip["G"].iloc[0], rel=1e-4)
     with pytest.raises(ValueError, match="solver.*'fast', 'reference'"):
         sweep([0.3], [4.0], [0.0], solver="exact")
 

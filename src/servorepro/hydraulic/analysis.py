@@ -20,10 +20,6 @@ from .solve import solve_reference
 
 log = logging.getLogger(__name__)
 
-# CPU seconds of one reference-solver case under relief_clip on the Table 1 grid (a 2-core
-# machine; for the time estimate of the warning only).
-_REFERENCE_S = 1.8
-
 OUTCOME_COLUMNS = ["G", "delta_Y", "T_G", "max_abs_P", "valid", "max_abs_Z", "n_locks",
                    "T_end", "settled"]
 
@@ -47,10 +43,10 @@ def sweep(tau, C_L, R_f, treatment: str = "as_written",
         ``(index, count)``: solve only the cases ``index::count`` of the grid, so a sweep
         can be scattered over jobs and gathered by sorting on ``case``.
     solver : str, optional
-        ``"fast"`` (the whole chunk at once) or ``"reference"`` (case by case, minutes).
-        Default: fast for ``"as_written"``; reference for ``"relief_clip"``, whose fast
-        path is not within the fast solver's 1e-4 (see :func:`.fast.solve_fast` and
-        benchmarks/hydraulic_sweep.py); a warning says so with the expected CPU time.
+        ``"fast"`` (the whole chunk at once; the default, within 1e-4 of the reference in
+        G and Delta Y for both treatments, see :func:`.fast.solve_fast` and
+        benchmarks/hydraulic_sweep.py) or ``"reference"`` (case by case: about 2 s CPU a
+        case, over a minute for a case that does not settle).
 
     Returns
     -------
@@ -59,7 +55,7 @@ def sweep(tau, C_L, R_f, treatment: str = "as_written",
         and the :class:`.solve.Outcome` fields.
     """
     if solver is None:
-        solver = "fast" if treatment == "as_written" else "reference"
+        solver = "fast"
     if solver not in ("fast", "reference"):
         raise ValueError(f"parameter solver={solver!r} invalid; allowed: 'fast', 'reference'")
     index, count = chunk
@@ -75,13 +71,6 @@ def sweep(tau, C_L, R_f, treatment: str = "as_written",
                          progress=progress)
         df = pd.DataFrame({k: out[k] for k in ("tau", "C_L", "R_f", *OUTCOME_COLUMNS)})
     else:
-        if treatment == "relief_clip":
-            log.warning("hydraulic sweep (relief_clip): %d cases on the reference solver one "
-                        "by one, about %.0f CPU minutes at ~%.1f s a case (scatter them over "
-                        "jobs with sweep_chunks); the fast solver is not used for relief_clip: "
-                        "on a sample of the Table 1 grid its G is off by up to 8.5e-2 and its "
-                        "Delta Y by up to 5.5e-3, beyond the 1e-4 it meets as written",
-                        len(grid), len(grid) * _REFERENCE_S / 60.0, _REFERENCE_S)
         rows = []
         for t, c, r in grid:
             o, _ = solve_reference(SoftServo(t, c, r, treatment), **(reference or {}))

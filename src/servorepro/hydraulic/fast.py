@@ -24,6 +24,12 @@ Every lane (one parameter set) has its own step: fixed (scaled with ``tau``) whe
 ``|P|`` may reach its maximum, cut near a lock whose pressure limit may set G, and
 elsewhere sized so that the state moves by a fraction ``eta`` of its amplitude; a lane
 retires when settled.
+
+Under ``"relief_clip"`` the sub-flows are the clipped ones (still exact); the splitting in
+``u`` is used where the pressure is not clipped, with the valve input frozen at its limit
+where that is saturated. The step is cut to ``1/16`` where ``|P| > 0.99`` while G is still
+to find (the clip's onset), and to 3 fine steps wherever Delta Y is still to find after
+``|P| = 1`` has set G.
 """
 
 from __future__ import annotations
@@ -32,11 +38,16 @@ import numpy as np
 
 from ..progress import Progress
 from .model import check_parameters, initial_state, lock_ratio, pressure_rate
-from .solve import SolverError
+from .solve import SolverError, relief_open
 
 # Relief clip: once |P| = 1 has set G, steps that may still set Delta Y are at most this
 # many times the fine step (the state error of longer ones shows in Delta Y).
 _CLIP_STEP_CAP = 3.0
+# Relief clip: while G is still to find, a step starting with |P| above _ONSET_P is
+# _ONSET_H times the fine step (where |P| grazes 1 the sub-flows' clip kinks make the
+# splitting error in max|P| several times that of a smooth peak).
+_ONSET_P = 0.99
+_ONSET_H = 0.0625
 # A step may set G only where |P| or the limit at a coming lock exceeds this fraction of the
 # largest |P| so far (below it, the step is sized by the solution's own rate).
 _QUIET = 0.8
@@ -175,6 +186,8 @@ def _ratio_step(y, u, x, tau, C_L, R_f, dt):
     ``b0 = C_L (-sY - |X|)/tau`` and ``k = 1 - C_L R_f |X|/tau`` (the velocity feedback
     makes ``d|X|/dT`` depend on ``u``); used near the lock, where ``k > 0``. Its stable
     root is the slow manifold: ``rho`` approaching the lock, ``1/rho`` leaving it.
+    With the valve input saturated at ``Z = zc`` (+-1) the same flow holds with ``Y = -zc``
+    and ``R_f = 0`` (``tau dX/dT = zc - X`` does not depend on ``u``).
     """
     k_abs = np.abs(x)
     b0 = C_L * (-np.sign(x) * y - k_abs) / tau
@@ -212,6 +225,13 @@ def _linear_step(y, x, u, tau, R_f, h):
             e * (-sh / tau * y + (c + sh * (-(1.0 + R_f * u) / tau - m)) * x))
 
 
+def _linear_step_saturated(y, x, u, tau, zc, h):
+    """Exact step of ``Y' = u X, tau X' = zc - X`` (valve input saturated at ``zc``) with
+    ``u`` frozen."""
+    lag = -tau * np.expm1(-h / tau)  # integral of exp(-t/tau) over the step
+    return y + u * (zc * h + (x - zc) * lag), zc + (x - zc) * np.exp(-h / tau)
+
+
 def _pressure_rate(y, v, x, p, s, tau, C_L, R_f, clip: bool):
     """``dP/dT`` at the state ``(Y, V, X)`` with load pressure ``p`` on branch ``s``."""
     z = -y - R_f * v
@@ -242,6 +262,14 @@ def _u_split(y, v, x, tau, C_L, R_f, h):
     return u_h * x, y1, x1, u1 * x1
 
 
+def _u_split_saturated(y, v, x, tau, C_L, zc, h):
+    """:func:`_u_split` with the valve input saturated at ``Z = zc`` (+-1) over the step."""
+    u_h = _ratio_step(-zc, v / x, x, tau, C_L, 0.0, 0.5 * h)
+    y1, x1 = _linear_step_saturated(y, x, u_h, tau, zc, h)
+    u1 = _ratio_step(-zc, u_h, x1, tau, C_L, 0.0, 0.5 * h)
+    return u_h * x, y1, x1, u1 * x1
+
+
 def _advance(y, v, x, t, bp, tb, my, mz, nl, ns, amp, sx, pc, z, ta, cl, rf, h0, clip: bool,
              eta: float, lock_resolution: float, tail_amplitude: float, t_max: float) -> list:
     """One step of every running lane.
@@ -253,7 +281,7 @@ def _advance(y, v, x, t, bp, tb, my, mz, nl, ns, amp, sx, pc, z, ta, cl, rf, h0,
     """
     xd = (z - x) / ta
     if clip:
-        unclipped = (np.abs(pc) < 1.0) & (np.abs(z) < 1.0)
+        p_free = np.abs(pc) < 1.0
         pc = np.clip(pc, -1.0, 1.0)
         xd = (np.clip(z, -1.0, 1.0) - x) / ta
     rate = np.sqrt(v * v + (pc / cl) ** 2 + xd * xd)
@@ -262,7 +290,7 @@ def _advance(y, v, x, t, bp, tb, my, mz, nl, ns, amp, sx, pc, z, ta, cl, rf, h0,
     rho = lock_ratio(cl, np.abs(xd))
     p_lock = rho * rho - 1.0
     if clip:  # the relief valve opens at a lock whose limit exceeds 1
-        unclipped &= p_lock < 1.0
+        p_free &= p_lock < 1.0
         p_lock = np.minimum(p_lock, 1.0)
     # ... and no lock is coming with a new largest Y (a Delta Y candidate).
     overshoot = (sx * xd < 0) & (y > 0) & (y > 0.5 * my)
@@ -275,13 +303,22 @@ def _advance(y, v, x, t, bp, tb, my, mz, nl, ns, amp, sx, pc, z, ta, cl, rf, h0,
     h = np.where(quiet, np.maximum(h0, eta * amp / rate), h0)
     if clip:  # Delta Y still to find: steps of at most _CLIP_STEP_CAP h0
         h = np.where(g_final & ~quiet_g, np.minimum(h, _CLIP_STEP_CAP * h0), h)
+        h = np.where(~g_final & (np.abs(pc) > _ONSET_P), h0 * _ONSET_H, h)
     # The splitting in u = V/X keeps the slow manifold of the lock exact; it needs
     # k = 1 - C_L R_f |X| / tau > 0 (else its Riccati part is unstable), so lanes
     # far from the lock with strong velocity feedback use the splitting in V.
-    # Under the relief clip the u-splitting (unclipped model) only where no clip acts.
+    # Under the relief clip the u-splitting only where the pressure is not clipped (nor
+    # likely to be within the step: u moves from its start towards the stable root, near
+    # rho < sqrt 2 as p_lock < 1); where the valve input is saturated, with it frozen at
+    # its limit zc (then k = 1 whatever R_f: the ratio flow of Y = -zc without velocity
+    # feedback).
     ulane = (cl * rf * np.abs(x) < 0.5 * ta) & (x != 0)
     if clip:
-        ulane &= unclipped
+        zc = np.where(np.abs(z) >= 1.0, np.sign(z), 0.0)
+        ulane = (ulane | (zc != 0)) & (x != 0) & p_free
+        y_r, rf_r = np.where(zc != 0, -zc, y), np.where(zc != 0, 0.0, rf)
+    else:
+        y_r, rf_r = y, rf
     # Resolve the |P| peak just before a lock that may set G.
     # (the velocity relaxes at the rate 2 rho / (C_L |X|) there)
     h_lock = lock_resolution * cl * np.abs(x) / rho
@@ -290,7 +327,7 @@ def _advance(y, v, x, t, bp, tb, my, mz, nl, ns, amp, sx, pc, z, ta, cl, rf, h0,
     near = (p_lock > bq) & (h_lock < h)
     j = np.flatnonzero(near & ulane)
     if j.size:
-        relaxed = _on_manifold(y[j], v[j] / x[j], x[j], ta[j], cl[j], rf[j])
+        relaxed = _on_manifold(y_r[j], v[j] / x[j], x[j], ta[j], cl[j], rf_r[j])
         h_lock[j] = np.where(relaxed, np.maximum(h_lock[j], 0.5 * np.abs(x[j] / xd[j])),
                              h_lock[j])
         near[j] = h_lock[j] < h[j]
@@ -299,14 +336,15 @@ def _advance(y, v, x, t, bp, tb, my, mz, nl, ns, amp, sx, pc, z, ta, cl, rf, h0,
     h = np.where(near, np.maximum(h_lock, 1e-4 * h0), h)
     h = np.where(np.isfinite(h), h, 0.0)
     h = np.minimum(h, np.maximum(t_max - t, 0.0))
-    split = _v_split_clipped if clip else _v_split
-    if ulane.all():
+    if clip:
+        vh, y1, x1, v1 = _clipped_step(y, v, x, ta, cl, rf, h, ulane, zc)
+    elif ulane.all():
         vh, y1, x1, v1 = _u_split(y, v, x, ta, cl, rf, h)
     elif not ulane.any():
-        vh, y1, x1, v1 = split(y, v, x, ta, cl, rf, h)
+        vh, y1, x1, v1 = _v_split(y, v, x, ta, cl, rf, h)
     else:  # each lane through its own splitting only
         vh, y1, x1, v1 = (np.empty_like(y) for _ in range(4))
-        for j, step in ((np.flatnonzero(ulane), _u_split), (np.flatnonzero(~ulane), split)):
+        for j, step in ((np.flatnonzero(ulane), _u_split), (np.flatnonzero(~ulane), _v_split)):
             vh[j], y1[j], x1[j], v1[j] = step(y[j], v[j], x[j], ta[j], cl[j], rf[j], h[j])
     amp1, s1, p1_free, z1 = _at_state(y1, v1, x1, rf)
     crossed = s1 != sx
@@ -347,9 +385,11 @@ def _advance(y, v, x, t, bp, tb, my, mz, nl, ns, amp, sx, pc, z, ta, cl, rf, h0,
         rho = lock_ratio(cl[c], (np.minimum(np.abs(yc), 1.0) if clip else np.abs(yc)) / ta[c])
         p_lim = rho * rho - 1.0
         nl = nl.copy()
-        if clip:  # a lock only where the relief valve stays shut
-            nl[c] += p_lim <= 1.0
-            p_lim = np.minimum(p_lim, 1.0)
+        if clip:  # a lock only where the relief valve shuts before X = 0 (from the
+            # state at the step's start; where it stays open |P| = 1 sets pm already)
+            shut = ~relief_open(v[c] / x[c], cl[c] * np.abs(xd[c]), p_lim)
+            nl[c] += shut
+            p_lim = np.where(shut, p_lim, 0.0)
         else:
             nl[c] += 1
         th[c] = np.where(p_lim >= pm[c], frac, th[c])
@@ -358,6 +398,25 @@ def _advance(y, v, x, t, bp, tb, my, mz, nl, ns, amp, sx, pc, z, ta, cl, rf, h0,
     better = pm > bp
     return [y1, v1, x1, t + h, np.where(better, pm, bp), np.where(better, t + th * h, tb),
             np.maximum(my, ym), np.maximum(mz, np.abs(z1)), nl, ns + 1, amp1, s1, p1_free, z1]
+
+
+def _clipped_step(y, v, x, tau, C_L, R_f, h, ulane, zc):
+    """One step of the ``"relief_clip"`` model: lanes ``ulane`` split in ``u = V/X``
+    (with the valve input frozen at ``zc`` where that is +-1), the others in ``V``.
+    Returns V at the half step and the new Y, X, V."""
+    out = tuple(np.empty_like(y) for _ in range(4))
+    groups = ((ulane & (zc == 0), lambda j: _u_split(y[j], v[j], x[j], tau[j], C_L[j],
+                                                     R_f[j], h[j])),
+              (ulane & (zc != 0), lambda j: _u_split_saturated(y[j], v[j], x[j], tau[j],
+                                                               C_L[j], zc[j], h[j])),
+              (~ulane, lambda j: _v_split_clipped(y[j], v[j], x[j], tau[j], C_L[j],
+                                                  R_f[j], h[j])))
+    for mask, step in groups:
+        j = _lanes(mask)
+        if j is not None:
+            for whole, part in zip(out, step(j), strict=True):
+                whole[j] = part
+    return out
 
 
 def _at_state(y, v, x, R_f):
@@ -386,13 +445,14 @@ def solve_fast(tau, C_L, R_f, treatment: str = "as_written", h_rel: float = 2.5e
     tau, C_L, R_f : array_like
         Parameter sets (broadcast together), constraints as :class:`.model.SoftServo`.
     treatment : str
-        ``"as_written"`` or ``"relief_clip"`` (P and Z clipped to [-1, 1]: the sub-flows
-        of the splitting are the clipped ones, still exact; near a lock the splitting in
-        ``u = V/X`` is used only where neither clip is active). Under ``"relief_clip"`` it
-        is not yet accurate: on a sample of the Table 1 grid G is off by up to 8.5e-2
-        (at ``(tau, C_L, R_f) = (4, 2, 0.3)`` it reaches ``|P| = 1`` where the reference's
-        largest ``|P|`` is 0.92) and ``delta_Y`` by up to 5.5e-3 (where Z is clipped at a
-        lock the u-splitting is off), so :func:`.analysis.sweep` uses the reference there.
+        ``"as_written"`` or ``"relief_clip"`` (P and Z clipped to [-1, 1], see the module
+        docstring). Measured against :func:`.solve.solve_reference` (BDF, rtol 1e-10) by
+        benchmarks/hydraulic_sweep.py with the default settings: as written, worst
+        relative G error 1.5e-5 and worst absolute Delta Y error 6.3e-6 on 60 random
+        cases of the Table 1 grid; under ``"relief_clip"`` 9.1e-6 and 2.7e-5 there, and
+        1.6e-5 and 2.0e-5 on its 16 hard cases (the valve input saturated at a lock, the
+        relief valve open through ``X = 0``, ``max|P|`` grazing 1, the valve
+        re-saturating, a limit cycle).
     h_rel : float
         Step wherever G may be set, ``h_rel * min(1, max(tau, h_tau_floor)) *
         max(1, tau)**0.5``; the error is second order in it.

@@ -4,7 +4,10 @@ Each segment between two lock crossings is integrated on a fixed branch ``s`` (s
 right-hand side is smooth there) with ``scipy.integrate.solve_ivp``. A *signed* event
 ``s X - eps |Y|`` ends the segment just before the valve passes null (an ``|X| - eps``
 event is missed when a step straddles zero); :func:`.model.lock_crossing` carries the state
-across and the next segment starts on the other branch. Peaks of ``|P|`` are located by an
+across and the next segment starts on the other branch. Under ``"relief_clip"`` a relief
+valve open through ``X = 0`` (:func:`relief_open`) makes the right-hand side continuous
+there: the segment only changes branch, ``V`` keeps its value, and the largest ``Y`` is
+then also sought where ``V`` turns, on the dense output. Peaks of ``|P|`` are located by an
 bounded maximisation on the dense output around each large step-point maximum, not
 from step points alone: the acceleration jumps
 at the lock and has sharp maxima near it.
@@ -202,6 +205,8 @@ def solve_reference(servo: SoftServo, method: str = "BDF", rtol: float = 1e-10,
             if p[k] > best_p:
                 best_p, t_best = float(p[k]), float(sol.t[k])
         max_y = max(max_y, float(np.max(sol.y[0])))
+        if clip:  # V changes sign off the lock only with the relief valve open
+            max_y = max(max_y, _turning_max_y(sol.t, sol.y[1], sol.sol))
         max_z = max(max_z, float(np.max(np.abs(valve_input(sol.y[0], sol.y[1], R_f, False)))))
         if samples_per_segment > 0:
             ts = np.union1d(np.linspace(sol.t[0], sol.t[-1], samples_per_segment), sol.t)
@@ -214,12 +219,12 @@ def solve_reference(servo: SoftServo, method: str = "BDF", rtol: float = 1e-10,
         if sol.t_events[0].size:  # amplitude below the stop level
             settled = True
             break
-        # Lock event: relief valve open (clip, |P| of the manifold > 1) -> the right-hand
-        # side is continuous through X = 0, change branch only; otherwise cross exactly.
+        # Lock event: relief valve open through X = 0 (clip, see relief_open) -> the
+        # right-hand side is continuous there, change branch only; otherwise cross exactly.
         y, v, x = state
         a = abs(valve_input(y, v, R_f, clip) - x) / tau
         y_n, v_n, x_n, dt, y_c, p_in, p_out = lock_crossing(y, v, x, s, tau, C_L, R_f, clip)
-        if clip and p_in > 1.0:
+        if clip and relief_open(v / x, C_L * a, p_in):
             s = -s
             continue
         if a == 0.0:
@@ -248,6 +253,45 @@ def _rhs_scalar(y: float, v: float, x: float, s: float, tau: float, C_L: float, 
     if clip:
         p, z = min(max(p, -1.0), 1.0), min(max(z, -1.0), 1.0)
     return v, p / C_L, (z - x) / tau
+
+
+def relief_open(u, ca, p_manifold):
+    """Whether the relief valve stays open through ``X = 0`` (``"relief_clip"``), from
+    ``u = V/X`` and ``C_L a`` (``a = |dX/dT|``) at the lock event, just before ``X = 0``.
+
+    Open when the slow manifold's limit ``p_manifold = rho^2 - 1`` exceeds 1 (``V`` is
+    driven above ``sqrt(2) X``, where ``|P|`` is clipped), or when ``V`` has not relaxed
+    onto the manifold but still moves against the spool (``u < 0``) or at least
+    ``1/(C_L a)`` times faster (``u C_L a > 1``): with ``|P| = 1``, ``V`` changes at the
+    rate ``1/C_L`` and ``X`` at ``a``, so ``X`` reaches 0 before ``V`` does.
+
+    Parameters
+    ----------
+    u : float or ndarray
+        ``V/X`` at the lock event (non-dimensional).
+    ca : float or ndarray
+        ``C_L |dX/dT|`` there (non-dimensional).
+    p_manifold : float or ndarray
+        ``|P|`` limit of the slow manifold at the crossing, ``rho^2 - 1``.
+
+    Returns
+    -------
+    bool or ndarray of bool
+        Open (no lock: the state passes ``X = 0`` with ``|P| = 1``).
+    """
+    return (p_manifold > 1.0) | (u < 0.0) | (u * ca > 1.0)
+
+
+def _turning_max_y(t: np.ndarray, v: np.ndarray, sol) -> float:
+    """Largest ``Y`` where ``V`` turns from positive to not positive between two step
+    points, located on the dense output ``sol`` (-inf where it does not)."""
+    best = -np.inf
+    for k in np.flatnonzero((v[:-1] > 0) & (v[1:] <= 0)):
+        lo, hi = t[k], t[k + 1]
+        res = minimize_scalar(lambda tt: -sol(tt)[0], bounds=(lo, hi), method="bounded",
+                              options={"xatol": 1e-12 * max(1.0, hi)})
+        best = max(best, float(-res.fun), float(sol(lo)[0]), float(sol(hi)[0]))
+    return best
 
 
 def _peak_steps(p: np.ndarray, keep: float = 0.5) -> np.ndarray:
