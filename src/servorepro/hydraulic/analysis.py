@@ -46,7 +46,7 @@ def sweep(tau, C_L, R_f, treatment: str = "as_written",
         ``"fast"`` (the whole chunk at once; the default, within 1e-4 of the reference in
         G and Delta Y for both treatments, see :func:`.fast.solve_fast` and
         benchmarks/hydraulic_sweep.py) or ``"reference"`` (case by case: about 2 s CPU a
-        case, over a minute for a case that does not settle).
+        case, about a minute for one that does not settle by t_max).
 
     Returns
     -------
