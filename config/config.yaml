@@ -24,7 +24,7 @@ hydraulic:
     C_L: [0.25, 0.5, 0.75, 1.0, 1.5, 2.0, 2.5, 3.0, 4.0, 5.0, 7.0, 10.0]
     R_f: [0.0, 0.1, 0.2, 0.3, 0.4, 0.6, 0.8, 1.0, 1.2, 1.4, 1.6, 1.8, 2.0]
   # Jobs the grid sweep is scattered over (cases i::n, gathered in grid order); raise it on
-  # a cluster, for a finer grid or for relief_clip (reference solver case by case).
+  # a cluster or for a finer grid.
   sweep_chunks: 1
   # Numerical settings (not from the report): fast grid solver and per-case reference.
   fast: {h_rel: 2.5e-3, eta: 5.0e-2, lock_resolution: 0.05, amp_stop: 1.0e-6, t_max: 2000.0}

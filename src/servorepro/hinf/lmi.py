@@ -863,8 +863,8 @@ def _well_posed(coords: ct.StateSpace, nmeas: int, ncon: int, level: float, marg
     First ``beta``: the square root of the highest point ``B_k`` of a fixed ladder at which
     the conditioning ``[[X, b I], [b I, Y]] >= 0`` is feasible at ``level``
     (:func:`_conditioning`: the highest one the solver shows feasible, not wherever its
-    maximisation of ``b`` stops; strictly inside the feasible range). Then, each solve required to end ``optimal`` (an
-    inaccurate one is not the unique minimiser):
+    maximisation of ``b`` stops; strictly inside the feasible range). Then, each solve
+    required to end ``optimal`` (an inaccurate one is not the unique minimiser):
 
     1. the strongly convex problem of :func:`~servorepro.hinf.lmi_cvxpy.well_posed_problem`
        in ``coords``;

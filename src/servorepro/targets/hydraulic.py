@@ -482,7 +482,7 @@ def compute_table2(settings: dict[str, Any], df: pd.DataFrame,
     exact, tstar = bisect_delta_y(
         [rf_bisection(taus, cls, thr, brackets[:, 0], brackets[:, 1], iterations=14),
          tau_bisection(at["C_L"], at["R_f"], thr, lo_t, hi_t, iterations=20)],
-        **_fast_kwargs(settings))
+        treatment=settings["treatment"], **_fast_kwargs(settings))
     dy_grid = np.array([[lookup(df, "delta_Y", tau=t, C_L=c, R_f=r) for r in rf_grid]
                         for t, c in zip(taus, cls, strict=True)])
     rows = []
