@@ -41,7 +41,6 @@ import warnings  # noqa: E402
 from dataclasses import replace  # noqa: E402
 
 import control as ct  # noqa: E402
-import numpy as np  # noqa: E402
 from record import record  # noqa: E402  (benchmarks/record.py, this folder)
 
 from servorepro import grids  # noqa: E402
@@ -54,7 +53,7 @@ from servorepro.hinf import (  # noqa: E402
     sdp,
 )
 from servorepro.hinf import lmi as lmi_module  # noqa: E402
-from servorepro.hinf.plant import partition  # noqa: E402
+from servorepro.hinf.plant import partition, without_d22  # noqa: E402
 from servorepro.hinf.scaling import scale_plant  # noqa: E402
 from servorepro.pipeline import load_config  # noqa: E402
 
@@ -74,9 +73,7 @@ def _floor(plant, nmeas: int, ncon: int, repeats: int) -> float:
     """Least CPU seconds of one Clarabel solve of the projection LMI (the level search's
     first solve, conic data built in numpy): the least any LMI design costs, before the
     refinement and the controller stage's larger problems."""
-    d = np.asarray(plant.D, float).copy()
-    d[plant.noutputs - nmeas:, plant.ninputs - ncon:] = 0.0  # D22 = 0, as lmi_synthesis
-    scaled, _, _ = scale_plant(ct.ss(plant.A, plant.B, plant.C, d), nmeas, ncon)
+    scaled, _, _ = scale_plant(without_d22(plant, nmeas, ncon), nmeas, ncon)
     q, a, b, cones = lmi_module._projection_problem(partition(scaled, nmeas, ncon),
                                                      1e-8).conic_data()
     cpu, _, _ = _timed(lambda: sdp._clarabel(q, a, b, cones, {"max_threads": 1}), repeats)

@@ -550,11 +550,10 @@ def test_conditioning_does_not_depend_on_where_the_maximisation_stops() -> None:
     (beta,) = betas
     k = round(8 * math.log2(math.log(beta)))
     assert beta == pytest.approx(lmi._ladder_beta(k), rel=1e-15)
-    b_k = math.exp(2.0 * 2.0 ** (k / 8.0))
-    feas = lmi_cvxpy.coupling_feasibility_problem(p, level, 1e-8, b_k, False)
+    feas = lmi_cvxpy.coupling_feasibility_problem(p, level, 1e-8, lmi._ladder_point(k), False)
     assert feas.solve("CLARABEL", {"max_threads": 1})[0] == "optimal"
     top = lmi._ladder_index(lmi._BETA_MAX)
     if k < top:
-        above = lmi_cvxpy.coupling_feasibility_problem(
-            p, level, 1e-8, math.exp(2.0 * 2.0 ** ((k + 1) / 8.0)), False)
+        above = lmi_cvxpy.coupling_feasibility_problem(p, level, 1e-8,
+                                                       lmi._ladder_point(k + 1), False)
         assert above.solve("CLARABEL", {"max_threads": 1})[0] != "optimal"

@@ -69,6 +69,7 @@ from servorepro.hinf.plant import (
     closed_loop,
     partition,
     undo_loop_shift,
+    without_d22,
 )
 from servorepro.hinf.riccati import is_regular, riccati_synthesis
 from servorepro.hinf.scaling import (
@@ -548,9 +549,7 @@ def lmi_synthesis(plant: ct.StateSpace, nmeas: int, ncon: int, *,
         else level_method
 
     # Loop shifting: design for D22 = 0, then K = K0 (I + D22 K0)^{-1}.
-    d = np.asarray(plant.D, float).copy()
-    d[p0.dims["nz"]:, p0.dims["nw"]:] = 0.0
-    plant0 = ct.ss(plant.A, plant.B, plant.C, d)
+    plant0 = without_d22(plant, nmeas, ncon)
     statuses: dict[str, str] = {}
     timings: dict[str, float] = {}
     t_check = [0.0]
@@ -809,6 +808,11 @@ def _ladder_index(b: float) -> int | None:
     return math.floor(8.0 * math.log2(half))
 
 
+def _ladder_point(k: int) -> float:
+    """``B_k = exp(2 * 2**(k/8))``: the conditioning ``b`` of ladder point ``k``."""
+    return math.exp(2.0 * 2.0 ** (k / 8.0))
+
+
 def _ladder_beta(k: int) -> float:
     """``sqrt(B_k)``: the ``beta`` of ladder point ``k``."""
     return math.exp(2.0 ** (k / 8.0))
@@ -826,10 +830,13 @@ def _conditioning(p: Partition, level: float, margin: float, feedthrough: bool,
     (:func:`_beta_below`). Otherwise it may stop far below ``b*``: on the railway type-2
     plants ``b`` still grows by 1e-3 an iteration after 200 iterations with a duality gap of
     1e-8, so where the solver stops, not the problem, would decide ``beta``. Its last
-    iterate's ``b`` is then a lower end, and the ladder points above it up to
-    ``_BETA_MAX`` are bisected by feasibility tests: one ending ``optimal`` is feasible, one
-    ending infeasible is not, and any other ends the search at the highest point known
-    feasible (a large plant whose solves do not converge costs one test, not a search).
+    iterate's ``b`` is then taken as a lower end (not checked: ``beta = sqrt(B_k)`` stays
+    far inside the feasible range even if that iterate is slightly infeasible, and every
+    later solve must end ``optimal`` and the controller certify), and the ladder points
+    above it up to ``_BETA_MAX`` are bisected by feasibility tests: one ending ``optimal``
+    is feasible, one ending infeasible is not, and any other ends the search at the highest
+    point known feasible (a large plant whose solves do not converge costs one test, not a
+    search).
     """
     cond, _ = lmi_cvxpy.fixed_level_problems(p, level, margin, _BETA_MAX, feedthrough)
     key = f"condition{tag}"
@@ -842,7 +849,7 @@ def _conditioning(p: Partition, level: float, margin: float, feedthrough: bool,
         return _beta_below(b)
     while lo < hi:
         mid = (lo + hi + 1) // 2
-        b_mid = math.exp(2.0 * 2.0 ** (mid / 8.0))
+        b_mid = _ladder_point(mid)
         prob = lmi_cvxpy.coupling_feasibility_problem(p, level, margin, b_mid, feedthrough)
         test = f"coupling at b = {b_mid:.6g}{tag}"
         statuses[test], _, timings[test] = _solve(prob, solver, options)

@@ -10,7 +10,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 __all__ = ["HinfResult", "HinfSynthesisError", "Partition", "closed_loop", "partition",
-           "undo_loop_shift"]
+           "undo_loop_shift", "without_d22"]
 
 
 class HinfSynthesisError(RuntimeError):
@@ -181,6 +181,27 @@ def closed_loop(plant: ct.StateSpace, controller: ct.StateSpace, nmeas: int,
     ccl = np.hstack([p.C1 + p.D12 @ u_x, p.D12 @ u_xk])
     dcl = p.D11 + p.D12 @ u_w
     return ct.ss(acl, bcl, ccl, dcl)
+
+
+def without_d22(plant: ct.StateSpace, nmeas: int, ncon: int) -> ct.StateSpace:
+    """The plant with ``D22 = 0``: the loop-shifted plant a controller is designed for
+    (:func:`undo_loop_shift` maps that controller back).
+
+    Parameters
+    ----------
+    plant : control.StateSpace
+        Generalised plant, inputs ``[w; u]``, outputs ``[z; y]``.
+    nmeas, ncon : int
+        Number of measurements and controls (the last outputs/inputs).
+
+    Returns
+    -------
+    control.StateSpace
+        The same ``A``, ``B``, ``C`` and ``D`` with its ``u -> y`` block zero.
+    """
+    d = np.asarray(plant.D, float).copy()
+    d[plant.noutputs - nmeas:, plant.ninputs - ncon:] = 0.0
+    return ct.ss(plant.A, plant.B, plant.C, d)
 
 
 def undo_loop_shift(k0: ct.StateSpace, d22: NDArray) -> ct.StateSpace:
