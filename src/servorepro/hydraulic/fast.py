@@ -336,16 +336,12 @@ def _advance(y, v, x, t, bp, tb, my, mz, nl, ns, amp, sx, pc, z, ta, cl, rf, h0,
     h = np.where(near, np.maximum(h_lock, 1e-4 * h0), h)
     h = np.where(np.isfinite(h), h, 0.0)
     h = np.minimum(h, np.maximum(t_max - t, 0.0))
-    if clip:
-        vh, y1, x1, v1 = _clipped_step(y, v, x, ta, cl, rf, h, ulane, zc)
-    elif ulane.all():
-        vh, y1, x1, v1 = _u_split(y, v, x, ta, cl, rf, h)
-    elif not ulane.any():
-        vh, y1, x1, v1 = _v_split(y, v, x, ta, cl, rf, h)
-    else:  # each lane through its own splitting only
-        vh, y1, x1, v1 = (np.empty_like(y) for _ in range(4))
-        for j, step in ((np.flatnonzero(ulane), _u_split), (np.flatnonzero(~ulane), _v_split)):
-            vh[j], y1[j], x1[j], v1[j] = step(y[j], v[j], x[j], ta[j], cl[j], rf[j], h[j])
+    if clip:  # the valve input frozen at zc (in R_f's place) where that is saturated
+        groups = ((ulane & (zc == 0), _u_split, rf), (ulane & (zc != 0), _u_split_saturated, zc),
+                  (~ulane, _v_split_clipped, rf))
+    else:
+        groups = ((ulane, _u_split, rf), (~ulane, _v_split, rf))
+    vh, y1, x1, v1 = _split_step(y, v, x, ta, cl, h, groups)
     amp1, s1, p1_free, z1 = _at_state(y1, v1, x1, rf)
     crossed = s1 != sx
     # |P| at the step points (dP/dT below, for the Hermite refinement).
@@ -400,22 +396,21 @@ def _advance(y, v, x, t, bp, tb, my, mz, nl, ns, amp, sx, pc, z, ta, cl, rf, h0,
             np.maximum(my, ym), np.maximum(mz, np.abs(z1)), nl, ns + 1, amp1, s1, p1_free, z1]
 
 
-def _clipped_step(y, v, x, tau, C_L, R_f, h, ulane, zc):
-    """One step of the ``"relief_clip"`` model: lanes ``ulane`` split in ``u = V/X``
-    (with the valve input frozen at ``zc`` where that is +-1), the others in ``V``.
-    Returns V at the half step and the new Y, X, V."""
+def _split_step(y, v, x, tau, C_L, h, groups):
+    """One step of every lane through its own splitting only: ``groups`` holds
+    ``(mask, step, arg)``, ``step(y, v, x, tau, C_L, arg, h)`` on the lanes of ``mask``
+    (``arg``: ``R_f``, or the saturated valve input). Returns V at the half step and the
+    new Y, X, V."""
     out = tuple(np.empty_like(y) for _ in range(4))
-    groups = ((ulane & (zc == 0), lambda j: _u_split(y[j], v[j], x[j], tau[j], C_L[j],
-                                                     R_f[j], h[j])),
-              (ulane & (zc != 0), lambda j: _u_split_saturated(y[j], v[j], x[j], tau[j],
-                                                               C_L[j], zc[j], h[j])),
-              (~ulane, lambda j: _v_split_clipped(y[j], v[j], x[j], tau[j], C_L[j],
-                                                  R_f[j], h[j])))
-    for mask, step in groups:
+    for mask, step, arg in groups:
         j = _lanes(mask)
-        if j is not None:
-            for whole, part in zip(out, step(j), strict=True):
-                whole[j] = part
+        if j is None:
+            continue
+        part = step(y[j], v[j], x[j], tau[j], C_L[j], arg[j], h[j])
+        if isinstance(j, slice):  # every lane in this group: no scatter
+            return part
+        for whole, lanes in zip(out, part, strict=True):
+            whole[j] = lanes
     return out
 
 
